@@ -1,0 +1,17 @@
+//! The one place that turns errors into words for people.
+//!
+//! Every stage reports plain data (`syntax::SyntaxError`, ...). This module owns the source
+//! texts ([`SourceMap`]), converts each stage's errors into codespan diagnostics (one
+//! submodule per stage) and renders them as `file:line:col`, the source line, a caret and a
+//! message.
+
+mod render;
+mod source_map;
+mod syntax;
+
+pub use render::render;
+pub use source_map::SourceMap;
+pub use syntax::syntax_diagnostic;
+
+/// A diagnostic ready to render; labels point into files of a [`SourceMap`].
+pub type Diagnostic = codespan_reporting::diagnostic::Diagnostic<crate::syntax::ast::FileId>;

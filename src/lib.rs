@@ -1,0 +1,11 @@
+//! hydrosim: an equation-based modelling language in Modelica syntax, with a compiler and
+//! simulator made for fluid power.
+//!
+//! The pipeline, one folder a stage: `syntax` (text -> AST) -> instantiate -> flatten ->
+//! structure -> eval -> solve -> output. Each stage has its own error type, plain data;
+//! `diagnostics` is the one place that renders them for people, and `driver` runs the
+//! stages for the command line and the tests.
+
+pub mod diagnostics;
+pub mod driver;
+pub mod syntax;

@@ -1,0 +1,92 @@
+//! The `hydrosim` command line.
+
+use clap::{Parser, Subcommand, ValueEnum};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use hydrosim::driver::Report;
+use hydrosim::syntax::printer;
+
+/// Exit code for a clean run.
+const OK: u8 = 0;
+/// Exit code when the model has errors.
+const MODEL_ERROR: u8 = 1;
+/// Exit code for usage errors: bad arguments, unreadable files (clap uses it too).
+const USAGE_ERROR: u8 = 2;
+
+#[derive(Parser)]
+#[command(name = "hydrosim", version, about = "Modelica models of fluid power circuits: check, compile, simulate")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Check Modelica files: exit 0 when clean, 1 on model errors, 2 on usage errors.
+    Check {
+        /// The files to check.
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+    },
+    /// Parse one file and print it.
+    Parse {
+        file: PathBuf,
+        /// What to print: the syntax tree, or the file as hydrosim prints it back.
+        #[arg(long, value_enum, default_value_t = Emit::Ast)]
+        emit: Emit,
+    },
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Emit {
+    Ast,
+    Source,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let code = match cli.command {
+        Command::Check { files } => check(&files),
+        Command::Parse { file, emit } => parse(&file, emit),
+    };
+    ExitCode::from(code)
+}
+
+fn check(files: &[PathBuf]) -> u8 {
+    let mut report = Report::new();
+    for path in files {
+        if let Err(e) = report.parse_file(path) {
+            eprintln!("error: cannot read `{}`: {}", e.path, e.reason);
+            return USAGE_ERROR;
+        }
+    }
+    eprint!("{}", report.render());
+    let errors = report.diagnostics.len();
+    let noun = if files.len() == 1 { "file" } else { "files" };
+    if errors == 0 {
+        eprintln!("checked {} {noun}: no errors", files.len());
+        OK
+    } else {
+        eprintln!("checked {} {noun}: {errors} error{}", files.len(), if errors == 1 { "" } else { "s" });
+        MODEL_ERROR
+    }
+}
+
+fn parse(file: &PathBuf, emit: Emit) -> u8 {
+    let mut report = Report::new();
+    let parsed = match report.parse_file(file) {
+        Ok(parsed) => parsed,
+        Err(e) => {
+            eprintln!("error: cannot read `{}`: {}", e.path, e.reason);
+            return USAGE_ERROR;
+        }
+    };
+    eprint!("{}", report.render());
+    match (parsed, emit) {
+        (Some(def), Emit::Ast) => println!("{def:#?}"),
+        (Some(def), Emit::Source) => print!("{}", printer::print(&def)),
+        (None, _) => return MODEL_ERROR,
+    }
+    OK
+}

@@ -1,0 +1,116 @@
+//! pest pairs -> typed AST.
+//!
+//! Reads the pair tree of one successful parse of `grammar/modelica.pest`; produces the AST
+//! of `syntax::ast` and the errors that the grammar leaves to it (end names that do not match,
+//! argument order). The shape of the pairs is fixed by the grammar, so a pair that is not
+//! where the grammar puts it is a bug here, reported by `expect`.
+
+mod class;
+mod equation;
+mod expr;
+
+use pest::iterators::{Pair, Pairs};
+use std::iter::Peekable;
+
+use super::ast::{FileId, Ident, Name, Span, StringLit};
+use super::error::{SyntaxError, SyntaxErrorKind};
+use super::grammar::Rule;
+
+pub(crate) type P<'i> = Pair<'i, Rule>;
+
+/// Stack kept free before recursing into a nested construct, and the size of each extra
+/// segment: deep but legal nesting grows the stack on the heap instead of overflowing it.
+const RED_ZONE: usize = 128 * 1024;
+const STACK_SEGMENT: usize = 4 * 1024 * 1024;
+
+pub(crate) fn with_stack<T>(f: impl FnOnce() -> T) -> T {
+    stacker::maybe_grow(RED_ZONE, STACK_SEGMENT, f)
+}
+
+pub(crate) struct Builder {
+    file: FileId,
+    pub(crate) errors: Vec<SyntaxError>,
+}
+
+impl Builder {
+    pub(crate) fn new(file: FileId) -> Builder {
+        Builder { file, errors: Vec::new() }
+    }
+
+    fn span(&self, p: &P) -> Span {
+        let s = p.as_span();
+        Span::new(self.file, s.start(), s.end())
+    }
+
+    fn error(&mut self, kind: SyntaxErrorKind, span: Span) {
+        self.errors.push(SyntaxError::new(kind, span));
+    }
+
+    fn ident(&self, p: P) -> Ident {
+        Ident { name: p.as_str().to_string(), span: self.span(&p) }
+    }
+
+    /// `name`: `A.B.C`.
+    fn name(&self, p: P) -> Name {
+        let span = self.span(&p);
+        Name { global: false, parts: p.into_inner().map(|i| self.ident(i)).collect(), span }
+    }
+
+    /// `type_specifier`: `[.] name`.
+    fn type_specifier(&self, p: P) -> Name {
+        let span = self.span(&p);
+        let mut c = Cursor::new(p);
+        let global = c.flag(Rule::root_dot);
+        let mut name = self.name(c.next());
+        name.global = global;
+        name.span = span;
+        name
+    }
+
+    fn string(&self, p: P) -> StringLit {
+        let text = p.as_str();
+        StringLit { raw: text[1..text.len() - 1].to_string(), span: self.span(&p) }
+    }
+
+    fn description_string(&self, p: P) -> Vec<StringLit> {
+        p.into_inner().map(|s| self.string(s)).collect()
+    }
+}
+
+/// Walks the children of one pair in order, taking optional ones by rule.
+pub(crate) struct Cursor<'i> {
+    pairs: Peekable<Pairs<'i, Rule>>,
+}
+
+impl<'i> Cursor<'i> {
+    pub(crate) fn new(p: P<'i>) -> Cursor<'i> {
+        Cursor { pairs: p.into_inner().peekable() }
+    }
+
+    /// The next child if it is a `rule`.
+    pub(crate) fn take(&mut self, rule: Rule) -> Option<P<'i>> {
+        match self.pairs.peek() {
+            Some(p) if p.as_rule() == rule => self.pairs.next(),
+            _ => None,
+        }
+    }
+
+    /// Whether the next child is a `rule` (a keyword flag such as `partial`), consuming it.
+    pub(crate) fn flag(&mut self, rule: Rule) -> bool {
+        self.take(rule).is_some()
+    }
+
+    /// The next child, which the grammar guarantees.
+    pub(crate) fn next(&mut self) -> P<'i> {
+        self.pairs.next().expect("grammar guarantees another child here")
+    }
+
+    pub(crate) fn peek_rule(&mut self) -> Option<Rule> {
+        self.pairs.peek().map(|p| p.as_rule())
+    }
+
+    /// The remaining children.
+    pub(crate) fn rest(self) -> impl Iterator<Item = P<'i>> {
+        self.pairs
+    }
+}

@@ -1,0 +1,16 @@
+//! Stage 1, syntax: source text -> typed AST ([`ast`]) with spans, and back ([`printer`]).
+//!
+//! Reads: one file's text. Produces: a [`ast::StoredDefinition`] or the syntax errors found,
+//! several per file where the parser can recover at the next `;` or `end`.
+
+pub mod ast;
+mod build;
+mod diagnose;
+mod error;
+mod grammar;
+pub mod parser;
+pub mod printer;
+pub(crate) mod tokens;
+
+pub use error::{Construct, Expected, Found, SyntaxError, SyntaxErrorKind};
+pub use parser::{parse, parse_expression};

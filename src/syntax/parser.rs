@@ -1,0 +1,108 @@
+//! Entry points of the syntax stage: text -> AST, with error recovery.
+//!
+//! Reads one file's text. pest parses it; on success `build` makes the AST. On failure the
+//! error is diagnosed (`diagnose`), the text is repaired in a copy of the same length (a
+//! missing `;` inserted, or the broken statement blanked out) and parsed again, so several
+//! independent errors are reported together. Offsets never move, so every span points into
+//! the original text.
+
+use pest::Parser;
+use std::borrow::Cow;
+
+use super::ast::{Expr, FileId, Span, StoredDefinition};
+use super::build::Builder;
+use super::diagnose::{diagnose, Repair};
+use super::error::{SyntaxError, SyntaxErrorKind};
+use super::grammar::{ModelicaParser, Rule};
+
+/// At most this many errors are reported for one file; after that recovery stops.
+const MAX_ERRORS: usize = 20;
+/// Largest file accepted: spans are 32-bit offsets.
+const MAX_FILE_BYTES: usize = u32::MAX as usize / 2;
+/// pest recurses once per nesting level; parsing runs on a stack of this size (reserved, not
+/// committed) and pest's own guard turns deeper nesting into an error.
+const PARSER_STACK: usize = 256 * 1024 * 1024;
+
+/// Parses a whole file (a Modelica `stored-definition`).
+pub fn parse(source: &str, file: FileId) -> Result<StoredDefinition, Vec<SyntaxError>> {
+    parse_rule(source, file, Rule::stored_definition, |b, p| b.stored_definition(p))
+}
+
+/// Parses one expression, for tests, `--set` values and tools.
+pub fn parse_expression(source: &str, file: FileId) -> Result<Expr, Vec<SyntaxError>> {
+    parse_rule(source, file, Rule::expression_only, |b, p| {
+        let expr = p.into_inner().next().expect("expression_only has an expression");
+        b.expression(expr)
+    })
+}
+
+fn parse_rule<T>(
+    source: &str,
+    file: FileId,
+    rule: Rule,
+    build: impl Fn(&mut Builder, pest::iterators::Pair<Rule>) -> T,
+) -> Result<T, Vec<SyntaxError>> {
+    if source.len() > MAX_FILE_BYTES {
+        let kind = SyntaxErrorKind::FileTooLarge { bytes: source.len(), limit: MAX_FILE_BYTES };
+        return Err(vec![SyntaxError::new(kind, Span::new(file, 0, 0))]);
+    }
+    pest::set_error_detail(true);
+    let mut text = Cow::Borrowed(source);
+    let mut errors: Vec<SyntaxError> = Vec::new();
+    loop {
+        let outcome = stacker::grow(PARSER_STACK, || match ModelicaParser::parse(rule, &text) {
+            Ok(mut pairs) => {
+                let mut builder = Builder::new(file);
+                let value = build(&mut builder, pairs.next().expect("the start rule matched"));
+                Ok((value, builder.errors))
+            }
+            Err(e) => Err(diagnose(&text, file, &e)),
+        });
+        match outcome {
+            Ok((value, found)) => {
+                errors.extend(found);
+                return finish(value, errors);
+            }
+            Err((error, repair)) => {
+                let stuck = errors.last().is_some_and(|last| last.span.start >= error.span.start);
+                let repaired = if stuck { None } else { apply(&text, &repair) };
+                errors.push(error);
+                match repaired {
+                    Some(t) if errors.len() < MAX_ERRORS => text = Cow::Owned(t),
+                    _ => return finish_errors(errors),
+                }
+            }
+        }
+    }
+}
+
+fn finish<T>(value: T, errors: Vec<SyntaxError>) -> Result<T, Vec<SyntaxError>> {
+    if errors.is_empty() { Ok(value) } else { finish_errors(errors) }
+}
+
+fn finish_errors<T>(mut errors: Vec<SyntaxError>) -> Result<T, Vec<SyntaxError>> {
+    errors.sort_by_key(|e| (e.span.start, e.span.end));
+    errors.dedup_by(|a, b| a.span.same_location(&b.span) && a.kind == b.kind);
+    Err(errors)
+}
+
+/// A repaired copy of `text`, the same length, or `None` when nothing sensible can be done.
+fn apply(text: &str, repair: &Repair) -> Option<String> {
+    let mut bytes = text.as_bytes().to_vec();
+    match *repair {
+        Repair::Stop => return None,
+        Repair::InsertSemicolon(at) => bytes[at] = b';',
+        Repair::Blank(start, end) => {
+            if start >= end {
+                return None;
+            }
+            for b in &mut bytes[start..end] {
+                if *b != b'\n' {
+                    *b = b' ';
+                }
+            }
+        }
+    }
+    // Only whole characters were replaced by ASCII, so the text stays UTF-8.
+    String::from_utf8(bytes).ok()
+}
