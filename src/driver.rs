@@ -44,7 +44,8 @@ impl Report {
         match syntax::parse(self.sources.text(id), id) {
             Ok(def) => Some(def),
             Err(errors) => {
-                self.diagnostics.extend(errors.iter().map(diagnostics::syntax_diagnostic));
+                self.diagnostics
+                    .extend(errors.iter().map(diagnostics::syntax_diagnostic));
                 None
             }
         }
@@ -53,8 +54,10 @@ impl Report {
     /// Reads and parses one file. Text that is not UTF-8 is a model error located at the
     /// first bad byte; a file that cannot be read is a [`ReadError`].
     pub fn parse_file(&mut self, path: &Path) -> Result<Option<StoredDefinition>, ReadError> {
-        let bytes = std::fs::read(path)
-            .map_err(|e| ReadError { path: path.display().to_string(), reason: e.to_string() })?;
+        let bytes = std::fs::read(path).map_err(|e| ReadError {
+            path: path.display().to_string(),
+            reason: e.to_string(),
+        })?;
         let name = path.display().to_string();
         match String::from_utf8(bytes) {
             Ok(text) => Ok(self.parse_source(&name, &text)),
@@ -74,6 +77,11 @@ fn not_utf8(id: syntax::ast::FileId, at: usize) -> diagnostics::Diagnostic {
     Diagnostic::error()
         .with_code("E0001")
         .with_message("the file is not UTF-8 text")
-        .with_labels(vec![Label::primary(id, at..at).with_message("first byte that is not UTF-8")])
-        .with_notes(vec!["Modelica files are stored as UTF-8; convert the file, e.g. `iconv -f latin1 -t utf-8`".into()])
+        .with_labels(vec![
+            Label::primary(id, at..at).with_message("first byte that is not UTF-8"),
+        ])
+        .with_notes(vec![
+            "Modelica files are stored as UTF-8; convert the file, e.g. `iconv -f latin1 -t utf-8`"
+                .into(),
+        ])
 }

@@ -1,7 +1,7 @@
 //! The `hydrosim` command line.
 
 use clap::{Parser, Subcommand, ValueEnum};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use hydrosim::driver::Report;
@@ -15,7 +15,11 @@ const MODEL_ERROR: u8 = 1;
 const USAGE_ERROR: u8 = 2;
 
 #[derive(Parser)]
-#[command(name = "hydrosim", version, about = "Modelica models of fluid power circuits: check, compile, simulate")]
+#[command(
+    name = "hydrosim",
+    version,
+    about = "Modelica models of fluid power circuits: check, compile, simulate"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -68,12 +72,16 @@ fn check(files: &[PathBuf]) -> u8 {
         eprintln!("checked {} {noun}: no errors", files.len());
         OK
     } else {
-        eprintln!("checked {} {noun}: {errors} error{}", files.len(), if errors == 1 { "" } else { "s" });
+        eprintln!(
+            "checked {} {noun}: {errors} error{}",
+            files.len(),
+            if errors == 1 { "" } else { "s" }
+        );
         MODEL_ERROR
     }
 }
 
-fn parse(file: &PathBuf, emit: Emit) -> u8 {
+fn parse(file: &Path, emit: Emit) -> u8 {
     let mut report = Report::new();
     let parsed = match report.parse_file(file) {
         Ok(parsed) => parsed,

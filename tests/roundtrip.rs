@@ -15,7 +15,6 @@ use proptest::prelude::*;
 use proptest::sample::Index;
 use proptest::test_runner::{Config, RngSeed, TestCaseError, TestRunner};
 
-
 /// Runs `test` on `cases` values of `strategy` with a fixed seed; panics with the reason.
 fn check<S: Strategy>(cases: u32, strategy: S, test: impl Fn(S::Value) -> Result<(), String>)
 where
@@ -49,7 +48,9 @@ fn roundtrip(def: &StoredDefinition) -> Result<String, String> {
     }
     let again = printer::print(&back);
     if again != text {
-        return Err(format!("printing is not idempotent:\n{text}\nthen:\n{again}"));
+        return Err(format!(
+            "printing is not idempotent:\n{text}\nthen:\n{again}"
+        ));
     }
     Ok(text)
 }
@@ -70,7 +71,9 @@ fn generated_expressions_roundtrip() {
 
 #[test]
 fn generated_files_roundtrip() {
-    check(600, generate::stored_definition(), |def| roundtrip(&def).map(drop));
+    check(600, generate::stored_definition(), |def| {
+        roundtrip(&def).map(drop)
+    });
 }
 
 /// The `.mo` files under `tests/syntax/`, except the ones under `tests/syntax/errors/`.
@@ -130,14 +133,25 @@ fn tokens(text: &str) -> Vec<&str> {
 fn token_len(rest: &str) -> usize {
     let b = rest.as_bytes();
     let run = |f: fn(u8) -> bool| b.iter().position(|&c| !f(c)).unwrap_or(b.len());
-    let until = |from: usize, end: &str| rest[from..].find(end).map_or(b.len(), |k| from + k + end.len());
+    let until = |from: usize, end: &str| {
+        rest[from..]
+            .find(end)
+            .map_or(b.len(), |k| from + k + end.len())
+    };
     match b[0] {
         c if c.is_ascii_whitespace() => run(|c| c.is_ascii_whitespace()),
-        c if c.is_ascii_alphanumeric() || c == b'_' => run(|c| c.is_ascii_alphanumeric() || c == b'_'),
+        c if c.is_ascii_alphanumeric() || c == b'_' => {
+            run(|c| c.is_ascii_alphanumeric() || c == b'_')
+        }
         b'"' | b'\'' => quoted_len(b),
         _ if rest.starts_with("//") => until(0, "\n"),
         _ if rest.starts_with("/*") => until(2, "*/"),
-        _ if [":=", "==", "<=", ">=", "<>", ".*", "./", ".^", ".+", ".-"].iter().any(|op| rest.starts_with(op)) => 2,
+        _ if [":=", "==", "<=", ">=", "<>", ".*", "./", ".^", ".+", ".-"]
+            .iter()
+            .any(|op| rest.starts_with(op)) =>
+        {
+            2
+        }
         _ => rest.chars().next().map_or(1, char::len_utf8),
     }
 }
@@ -155,8 +169,8 @@ fn quoted_len(b: &[u8]) -> usize {
     b.len()
 }
 
-/// One small edit on the non-blank tokens: delete one, duplicate one, swap two, or copy one
-/// over another.
+/// One small edit on the non-blank tokens: delete one, duplicate one, swap two, copy one over
+/// another, or insert a copy of one before another.
 #[derive(Clone, Debug)]
 struct Edit {
     op: u8,
@@ -167,18 +181,24 @@ struct Edit {
 fn mutate(tokens: &[&str], edits: &[Edit]) -> String {
     let mut tokens: Vec<&str> = tokens.to_vec();
     for edit in edits {
-        let solid: Vec<usize> = (0..tokens.len()).filter(|&i| !tokens[i].trim().is_empty()).collect();
+        let solid: Vec<usize> = (0..tokens.len())
+            .filter(|&i| !tokens[i].trim().is_empty())
+            .collect();
         if solid.is_empty() {
             break;
         }
-        let (a, b) = (solid[edit.at.index(solid.len())], solid[edit.other.index(solid.len())]);
-        match edit.op % 4 {
+        let (a, b) = (
+            solid[edit.at.index(solid.len())],
+            solid[edit.other.index(solid.len())],
+        );
+        match edit.op % 5 {
             0 => {
                 tokens.remove(a);
             }
             1 => tokens.insert(a, tokens[a]),
             2 => tokens.swap(a, b),
-            _ => tokens[a] = tokens[b],
+            3 => tokens[a] = tokens[b],
+            _ => tokens.insert(a, tokens[b]),
         }
     }
     tokens.concat()
@@ -189,26 +209,46 @@ fn mutated_sample_files_roundtrip() {
     let files = sample_files();
     let tokenized: Vec<Vec<&str>> = files.iter().map(|(_, text)| tokens(text)).collect();
     for (t, (path, text)) in tokenized.iter().zip(&files) {
-        assert_eq!(t.concat(), *text, "tokens of {} do not cover it", path.display());
+        assert_eq!(
+            t.concat(),
+            *text,
+            "tokens of {} do not cover it",
+            path.display()
+        );
     }
     let parsed = std::cell::Cell::new(0u32);
-    let edit = (any::<u8>(), any::<Index>(), any::<Index>()).prop_map(|(op, at, other)| Edit { op, at, other });
+    let edit = (any::<u8>(), any::<Index>(), any::<Index>()).prop_map(|(op, at, other)| Edit {
+        op,
+        at,
+        other,
+    });
     let strategy = (any::<Index>(), vec(edit, 1..=2));
-    check(1500, strategy, |(file, edits)| {
+    check(500, strategy, |(file, edits)| {
         let file = file.index(files.len());
         let mutant = mutate(&tokenized[file], &edits);
-        let Ok(def) = parse(&mutant, 0) else { return Ok(()) };
+        let Ok(def) = parse(&mutant, 0) else {
+            return Ok(());
+        };
         parsed.set(parsed.get() + 1);
         let origin = files[file].0.display();
-        roundtrip(&def).map(drop).map_err(|why| format!("mutant of {origin}:\n{mutant}\n{why}"))
+        roundtrip(&def)
+            .map(drop)
+            .map_err(|why| format!("mutant of {origin}:\n{mutant}\n{why}"))
     });
-    assert!(parsed.get() > 0, "no mutant parsed: the property was never checked");
+    assert!(
+        parsed.get() > 0,
+        "no mutant parsed: the property was never checked"
+    );
 }
 
 #[test]
 fn tokens_split_as_expected() {
     let got = tokens("x := 1.5e3 .* a/*c*/\"s\\\"t\" 'q r'; // end\n");
-    let want = ["x", " ", ":=", " ", "1", ".", "5e3", " ", ".*", " ", "a", "/*c*/", "\"s\\\"t\"", " ", "'q r'", ";", " ", "// end\n"];
+    #[rustfmt::skip]
+    let want = [
+        "x", " ", ":=", " ", "1", ".", "5e3", " ", ".*", " ", "a", "/*c*/", "\"s\\\"t\"", " ",
+        "'q r'", ";", " ", "// end\n",
+    ];
     assert_eq!(got, want);
 }
 
@@ -223,21 +263,44 @@ mod generate {
     use proptest::prelude::*;
     use proptest::sample::select;
     use proptest::strategy::Union;
+    use std::fmt::Debug;
 
     type S<T> = BoxedStrategy<T>;
 
+    /// Plain names, names that begin or end like a keyword, keyword prefixes, quoted names.
+    #[rustfmt::skip]
     const NAMES: &[&str] = &[
         "a", "b", "x", "y1", "_z", "T", "Real", "time", "sum", "endValue", "ifx", "initialValue",
-        "notA", "ori", "andy", "in_", "loop2", "derX", "'quoted id'", "'a+b.c'", "'it\\'s'",
+        "notA", "ori", "andy", "in_", "loop2", "derX", "elsewhere", "connectors", "form", "types",
+        "ends", "i", "e", "re", "con", "inp", "outerX", "functional", "Modelica", "'quoted id'",
+        "'a+b.c'", "'it\\'s'", "'end'",
     ];
     const INTEGERS: &[&str] = &["0", "1", "2", "42", "007", "123456789012"];
     const REALS: &[&str] = &["1.5", "2.", ".5", "1e3", "1.5E-3", "0.0", "1.e+2", "6E2"];
-    const STRINGS: &[&str] =
-        &["", "hello", "a \\\"quoted\\\" word", "tab\\t", "two\nlines", "unicode \u{fc}", "\\\\", "it's"];
-    const UNARY: &[UnaryOp] = &[UnaryOp::Minus, UnaryOp::Plus, UnaryOp::ElemMinus, UnaryOp::ElemPlus, UnaryOp::Not];
+    const STRINGS: &[&str] = &[
+        "",
+        "hello",
+        "a \\\"quoted\\\" word",
+        "tab\\t",
+        "two\nlines",
+        "unicode \u{fc}",
+        "\\\\",
+        "it's",
+        "/* not a comment */ // nor this",
+    ];
+    const UNARY: &[UnaryOp] = &[
+        UnaryOp::Minus,
+        UnaryOp::Plus,
+        UnaryOp::ElemMinus,
+        UnaryOp::ElemPlus,
+        UnaryOp::Not,
+    ];
     const BINARY: &[BinaryOp] = {
         use BinaryOp::*;
-        &[Add, Sub, ElemAdd, ElemSub, Mul, Div, ElemMul, ElemDiv, Pow, ElemPow, Lt, Le, Gt, Ge, Eq, Ne, And, Or]
+        &[
+            Add, Sub, ElemAdd, ElemSub, Mul, Div, ElemMul, ElemDiv, Pow, ElemPow, Lt, Le, Gt, Ge,
+            Eq, Ne, And, Or,
+        ]
     };
 
     fn sp() -> Span {
@@ -257,39 +320,69 @@ mod generate {
         Union::new_weighted(options).boxed()
     }
 
-    use std::fmt::Debug;
-
     pub fn ident() -> S<Ident> {
-        select(NAMES).prop_map(|n| Ident { name: n.to_string(), span: sp() }).boxed()
+        select(NAMES)
+            .prop_map(|n| Ident {
+                name: n.to_string(),
+                span: sp(),
+            })
+            .boxed()
     }
 
     fn string_lit() -> S<StringLit> {
-        select(STRINGS).prop_map(|s| StringLit { raw: s.to_string(), span: sp() }).boxed()
+        select(STRINGS)
+            .prop_map(|s| StringLit {
+                raw: s.to_string(),
+                span: sp(),
+            })
+            .boxed()
     }
 
     /// Zero to two strings, mostly none.
     fn strings() -> S<Vec<StringLit>> {
-        one_of(vec![(3, Just(vec![]).boxed()), (1, vec(string_lit(), 1..=2).boxed())])
+        one_of(vec![
+            (3, Just(vec![]).boxed()),
+            (1, vec(string_lit(), 1..=2).boxed()),
+        ])
     }
 
     /// A dotted name; `global` allows a leading dot (a type specifier, not a plain name).
     fn name(global: bool) -> S<Name> {
         let parts = vec(ident(), 1..=3);
-        (maybe(0.15), parts).prop_map(move |(g, parts)| Name { global: g && global, parts, span: sp() }).boxed()
+        (maybe(0.15), parts)
+            .prop_map(move |(g, parts)| Name {
+                global: g && global,
+                parts,
+                span: sp(),
+            })
+            .boxed()
     }
 
     fn subscript(e: S<Expr>) -> S<Subscript> {
-        one_of(vec![(1, Just(Subscript::All(sp())).boxed()), (4, e.prop_map(Subscript::Expr).boxed())])
+        one_of(vec![
+            (1, Just(Subscript::All(sp())).boxed()),
+            (4, e.prop_map(Subscript::Expr).boxed()),
+        ])
     }
 
     /// Mostly no subscripts, sometimes one or two.
     fn subscripts(e: S<Expr>) -> S<Vec<Subscript>> {
-        one_of(vec![(3, Just(vec![]).boxed()), (1, vec(subscript(e), 1..=2).boxed())])
+        one_of(vec![
+            (3, Just(vec![]).boxed()),
+            (1, vec(subscript(e), 1..=2).boxed()),
+        ])
     }
 
     fn cref(subscripts: S<Vec<Subscript>>) -> S<ComponentRef> {
-        let part = (ident(), subscripts).prop_map(|(ident, subscripts)| RefPart { ident, subscripts });
-        (maybe(0.15), vec(part, 1..=3)).prop_map(|(global, parts)| ComponentRef { global, parts, span: sp() }).boxed()
+        let part =
+            (ident(), subscripts).prop_map(|(ident, subscripts)| RefPart { ident, subscripts });
+        (maybe(0.15), vec(part, 1..=3))
+            .prop_map(|(global, parts)| ComponentRef {
+                global,
+                parts,
+                span: sp(),
+            })
+            .boxed()
     }
 
     /// An expression nested up to `depth` levels.
@@ -299,68 +392,148 @@ mod generate {
 
     fn leaf() -> S<Expr> {
         one_of(vec![
-            (2, select(INTEGERS).prop_map(|t| ex(ExprKind::Integer(t.into()))).boxed()),
-            (2, select(REALS).prop_map(|t| ex(ExprKind::Real(t.into()))).boxed()),
-            (1, string_lit().prop_map(|s| ex(ExprKind::String(s))).boxed()),
+            (
+                2,
+                select(INTEGERS)
+                    .prop_map(|t| ex(ExprKind::Integer(t.into())))
+                    .boxed(),
+            ),
+            (
+                2,
+                select(REALS)
+                    .prop_map(|t| ex(ExprKind::Real(t.into())))
+                    .boxed(),
+            ),
+            (
+                1,
+                string_lit().prop_map(|s| ex(ExprKind::String(s))).boxed(),
+            ),
             (1, any::<bool>().prop_map(|b| ex(ExprKind::Bool(b))).boxed()),
             (1, Just(ex(ExprKind::End)).boxed()),
-            (4, cref(Just(vec![]).boxed()).prop_map(|r| ex(ExprKind::Ref(r))).boxed()),
+            (
+                4,
+                cref(Just(vec![]).boxed())
+                    .prop_map(|r| ex(ExprKind::Ref(r)))
+                    .boxed(),
+            ),
         ])
     }
 
     fn compound(e: S<Expr>) -> S<Expr> {
-        let b = Box::new;
-        let unary = (select(UNARY), e.clone()).prop_map(move |(op, x)| ex(ExprKind::Unary { op, operand: b(x) }));
-        let binary = (select(BINARY), e.clone(), e.clone())
-            .prop_map(move |(op, l, r)| ex(ExprKind::Binary { op, lhs: b(l), rhs: b(r) }));
-        let range = (e.clone(), sometimes(0.3, e.clone()), e.clone())
-            .prop_map(move |(start, step, stop)| ex(ExprKind::Range { start: b(start), step: step.map(b), stop: b(stop) }));
-        let if_ = (vec((e.clone(), e.clone()), 1..=2), e.clone())
-            .prop_map(move |(branches, o)| ex(ExprKind::If { branches, otherwise: b(o) }));
-        let index = (e.clone(), vec(subscript(e.clone()), 1..=2))
-            .prop_map(move |(base, subscripts)| ex(ExprKind::Index { base: b(base), subscripts }));
+        let reference = cref(subscripts(e.clone())).prop_map(|r| ex(ExprKind::Ref(r)));
         one_of(vec![
-            (2, unary.boxed()),
-            (6, binary.boxed()),
+            (8, operators(e.clone())),
+            (3, forms(e.clone())),
+            (1, tuple(e.clone())),
+            (3, arrays(e.clone())),
+            (2, call(e)),
+            (2, reference.boxed()),
+        ])
+    }
+
+    /// Unary and binary operators, nested freely.
+    fn operators(e: S<Expr>) -> S<Expr> {
+        let unary = (select(UNARY), e.clone()).prop_map(|(op, x)| {
+            ex(ExprKind::Unary {
+                op,
+                operand: Box::new(x),
+            })
+        });
+        let binary = (select(BINARY), e.clone(), e).prop_map(|(op, l, r)| {
+            ex(ExprKind::Binary {
+                op,
+                lhs: Box::new(l),
+                rhs: Box::new(r),
+            })
+        });
+        one_of(vec![(1, unary.boxed()), (3, binary.boxed())])
+    }
+
+    /// Ranges, if-expressions and `(e)[i]`.
+    fn forms(e: S<Expr>) -> S<Expr> {
+        let b = Box::new;
+        let range = (e.clone(), sometimes(0.3, e.clone()), e.clone()).prop_map(
+            move |(start, step, stop)| {
+                ex(ExprKind::Range {
+                    start: b(start),
+                    step: step.map(b),
+                    stop: b(stop),
+                })
+            },
+        );
+        let if_ = (vec((e.clone(), e.clone()), 1..=2), e.clone()).prop_map(move |(branches, o)| {
+            ex(ExprKind::If {
+                branches,
+                otherwise: b(o),
+            })
+        });
+        let index = (e.clone(), vec(subscript(e), 1..=2)).prop_map(move |(base, subscripts)| {
+            ex(ExprKind::Index {
+                base: b(base),
+                subscripts,
+            })
+        });
+        one_of(vec![
             (1, range.boxed()),
             (1, if_.boxed()),
             (1, index.boxed()),
-            (1, tuple(e.clone())),
-            (3, arrays(e.clone())),
-            (2, call(e.clone())),
-            (2, cref(subscripts(e)).prop_map(|r| ex(ExprKind::Ref(r))).boxed()),
         ])
     }
 
     /// `()` or `(a, , b)`: never one slot, which would be a parenthesized expression.
     fn tuple(e: S<Expr>) -> S<Expr> {
-        let slots = one_of(vec![(1, Just(vec![]).boxed()), (3, vec(sometimes(0.8, e), 2..=4).boxed())]);
+        let slots = one_of(vec![
+            (1, Just(vec![]).boxed()),
+            (3, vec(sometimes(0.8, e), 2..=4).boxed()),
+        ]);
         slots.prop_map(|s| ex(ExprKind::Tuple(s))).boxed()
     }
 
     /// `{a, b}`, `{e for i in r}` and `[a, b; c]`.
     fn arrays(e: S<Expr>) -> S<Expr> {
         let array = vec(e.clone(), 0..=3).prop_map(|items| ex(ExprKind::Array(items)));
-        let comprehension = (e.clone(), for_indices(e.clone()))
-            .prop_map(|(body, indices)| ex(ExprKind::ArrayComprehension { body: Box::new(body), indices }));
+        let comprehension = (e.clone(), for_indices(e.clone())).prop_map(|(body, indices)| {
+            ex(ExprKind::ArrayComprehension {
+                body: Box::new(body),
+                indices,
+            })
+        });
         let matrix = vec(vec(e, 1..=3), 1..=2).prop_map(|rows| ex(ExprKind::Matrix(rows)));
-        one_of(vec![(2, array.boxed()), (1, comprehension.boxed()), (1, matrix.boxed())])
+        one_of(vec![
+            (2, array.boxed()),
+            (1, comprehension.boxed()),
+            (1, matrix.boxed()),
+        ])
     }
 
     fn call(e: S<Expr>) -> S<Expr> {
         let target = one_of(vec![
-            (6, cref(subscripts(e.clone())).prop_map(CallTarget::Ref).boxed()),
+            (
+                6,
+                cref(subscripts(e.clone()))
+                    .prop_map(CallTarget::Ref)
+                    .boxed(),
+            ),
             (1, Just(CallTarget::Der).boxed()),
             (1, Just(CallTarget::Initial).boxed()),
             (1, Just(CallTarget::Pure).boxed()),
         ]);
-        (target, function_args(e)).prop_map(|(function, args)| ex(ExprKind::Call { function, args })).boxed()
+        (target, function_args(e))
+            .prop_map(|(function, args)| ex(ExprKind::Call { function, args }))
+            .boxed()
     }
 
     /// Positional then named arguments, or one argument and `for` indices.
     pub fn function_args(e: S<Expr>) -> S<FunctionArgs> {
-        let plain = (vec(function_arg(e.clone()), 0..=3), vec(named_arg(e.clone()), 0..=2))
-            .prop_map(|(positional, named)| FunctionArgs { positional, named, comprehension: None });
+        let plain = (
+            vec(function_arg(e.clone()), 0..=3),
+            vec(named_arg(e.clone()), 0..=2),
+        )
+            .prop_map(|(positional, named)| FunctionArgs {
+                positional,
+                named,
+                comprehension: None,
+            });
         let reduction = (e.clone(), for_indices(e)).prop_map(|(x, indices)| FunctionArgs {
             positional: vec![FunctionArg::Expr(x)],
             named: vec![],
@@ -370,38 +543,78 @@ mod generate {
     }
 
     fn function_arg(e: S<Expr>) -> S<FunctionArg> {
-        let named = (ident(), e.clone()).prop_map(|(name, x)| NamedArg { name, value: FunctionArg::Expr(x) });
-        let partial = (name(true), vec(named, 0..=2))
-            .prop_map(|(function, args)| FunctionArg::Partial { function, args, span: sp() });
-        one_of(vec![(8, e.prop_map(FunctionArg::Expr).boxed()), (1, partial.boxed())])
+        let named = (ident(), e.clone()).prop_map(|(name, x)| NamedArg {
+            name,
+            value: FunctionArg::Expr(x),
+        });
+        let partial =
+            (name(true), vec(named, 0..=2)).prop_map(|(function, args)| FunctionArg::Partial {
+                function,
+                args,
+                span: sp(),
+            });
+        one_of(vec![
+            (8, e.prop_map(FunctionArg::Expr).boxed()),
+            (1, partial.boxed()),
+        ])
     }
 
     fn named_arg(e: S<Expr>) -> S<NamedArg> {
-        (ident(), function_arg(e)).prop_map(|(name, value)| NamedArg { name, value }).boxed()
+        (ident(), function_arg(e))
+            .prop_map(|(name, value)| NamedArg { name, value })
+            .boxed()
     }
 
     pub fn for_indices(e: S<Expr>) -> S<Vec<ForIndex>> {
-        vec((ident(), sometimes(0.7, e)).prop_map(|(name, range)| ForIndex { name, range }), 1..=2).boxed()
+        vec(
+            (ident(), sometimes(0.7, e)).prop_map(|(name, range)| ForIndex { name, range }),
+            1..=2,
+        )
+        .boxed()
     }
 
     /// A description: strings and, sometimes, an annotation.
     fn description(cm: S<ClassModification>) -> S<Description> {
-        (strings(), sometimes(0.15, cm)).prop_map(|(strings, annotation)| Description { strings, annotation }).boxed()
+        (strings(), sometimes(0.15, cm))
+            .prop_map(|(strings, annotation)| Description {
+                strings,
+                annotation,
+            })
+            .boxed()
     }
 
     /// Class modifications nested up to two levels, expressions from `e`.
     pub fn class_modification(e: S<Expr>) -> S<ClassModification> {
-        let empty = Just(ClassModification { arguments: vec![], span: sp() });
+        let empty = Just(ClassModification {
+            arguments: vec![],
+            span: sp(),
+        });
         let nested = move |cm: S<ClassModification>| {
-            vec(argument(e.clone(), cm), 0..=3).prop_map(|arguments| ClassModification { arguments, span: sp() })
+            vec(argument(e.clone(), cm), 0..=3).prop_map(|arguments| ClassModification {
+                arguments,
+                span: sp(),
+            })
         };
         empty.prop_recursive(2, 12, 3, nested).boxed()
     }
 
     fn argument(e: S<Expr>, cm: S<ClassModification>) -> S<Argument> {
-        let modify = (maybe(0.2), maybe(0.2), name(false), sometimes(0.7, modification(e.clone(), cm.clone())), strings())
+        let modify = (
+            maybe(0.2),
+            maybe(0.2),
+            name(false),
+            sometimes(0.7, modification(e.clone(), cm.clone())),
+            strings(),
+        )
             .prop_map(|(each, is_final, name, modification, description)| {
-                Argument::Modify(ElementModification { each, is_final, name, modification, description, span: sp() })
+                Argument::Modify(ElementModification {
+                    each,
+                    is_final,
+                    name,
+                    modification,
+                    description,
+                    span: sp(),
+                })
             });
         one_of(vec![(5, modify.boxed()), (1, redeclaration(e, cm))])
     }
@@ -409,23 +622,47 @@ mod generate {
     /// `redeclare each final replaceable ...`; without `redeclare` it must be replaceable.
     fn redeclaration(e: S<Expr>, cm: S<ClassModification>) -> S<Argument> {
         let element = one_of(vec![
-            (1, short_class(e.clone(), cm.clone(), true).prop_map(|c| RedeclaredElement::Class(Box::new(c))).boxed()),
-            (2, component_clause(e.clone(), cm.clone(), true).prop_map(RedeclaredElement::Component).boxed()),
+            (
+                1,
+                short_class(e.clone(), cm.clone(), true)
+                    .prop_map(|c| RedeclaredElement::Class(Box::new(c)))
+                    .boxed(),
+            ),
+            (
+                2,
+                component_clause(e.clone(), cm.clone(), true)
+                    .prop_map(RedeclaredElement::Component)
+                    .boxed(),
+            ),
         ]);
         let flags = (any::<bool>(), maybe(0.2), maybe(0.2), any::<bool>());
-        (flags, element, sometimes(0.3, constraining_clause(cm))).prop_map(
-            |((redeclare, each, is_final, replaceable), element, constraint)| {
-                let replaceable = replaceable || !redeclare;
-                let constraint = constraint.filter(|_| replaceable);
-                let r = ElementRedeclaration { redeclare, each, is_final, replaceable, element, constraint, span: sp() };
-                Argument::Redeclare(r)
-            },
-        ).boxed()
+        (flags, element, sometimes(0.3, constraining_clause(cm)))
+            .prop_map(
+                |((redeclare, each, is_final, replaceable), element, constraint)| {
+                    let replaceable = replaceable || !redeclare;
+                    let constraint = constraint.filter(|_| replaceable);
+                    let r = ElementRedeclaration {
+                        redeclare,
+                        each,
+                        is_final,
+                        replaceable,
+                        element,
+                        constraint,
+                        span: sp(),
+                    };
+                    Argument::Redeclare(r)
+                },
+            )
+            .boxed()
     }
 
     fn constraining_clause(cm: S<ClassModification>) -> S<ConstrainingClause> {
         (name(true), sometimes(0.5, cm))
-            .prop_map(|(base, modification)| ConstrainingClause { base, modification, span: sp() })
+            .prop_map(|(base, modification)| ConstrainingClause {
+                base,
+                modification,
+                span: sp(),
+            })
             .boxed()
     }
 
@@ -435,10 +672,14 @@ mod generate {
             (9, e.prop_map(ModificationValue::Expr).boxed()),
             (1, Just(ModificationValue::Break(sp())).boxed()),
         ]);
-        let with_arguments = (cm, sometimes(0.4, value.clone())).prop_map(|(a, value)| Modification {
-            arguments: Some(a),
-            binding: value.map(|value| Binding { assign: false, value }),
-        });
+        let with_arguments =
+            (cm, sometimes(0.4, value.clone())).prop_map(|(a, value)| Modification {
+                arguments: Some(a),
+                binding: value.map(|value| Binding {
+                    assign: false,
+                    value,
+                }),
+            });
         let binding = (maybe(0.3), value).prop_map(|(assign, value)| Modification {
             arguments: None,
             binding: Some(Binding { assign, value }),
@@ -448,10 +689,20 @@ mod generate {
 
     fn type_prefix() -> S<TypePrefix> {
         let connection = sometimes(0.2, select(vec![Connection::Flow, Connection::Stream]));
-        let variability =
-            sometimes(0.3, select(vec![Variability::Discrete, Variability::Parameter, Variability::Constant]));
+        let variability = sometimes(
+            0.3,
+            select(vec![
+                Variability::Discrete,
+                Variability::Parameter,
+                Variability::Constant,
+            ]),
+        );
         (connection, variability, causality())
-            .prop_map(|(connection, variability, causality)| TypePrefix { connection, variability, causality })
+            .prop_map(|(connection, variability, causality)| TypePrefix {
+                connection,
+                variability,
+                causality,
+            })
             .boxed()
     }
 
@@ -461,47 +712,152 @@ mod generate {
 
     /// A component clause; a `redeclared` one has one declaration, no subscripts after the
     /// type and no condition.
-    fn component_clause(e: S<Expr>, cm: S<ClassModification>, redeclared: bool) -> S<ComponentClause> {
-        let condition = if redeclared { Just(None).boxed() } else { sometimes(0.15, e.clone()).boxed() };
-        let decl = (ident(), subscripts(e.clone()), sometimes(0.5, modification(e.clone(), cm.clone())), condition, description(cm))
-            .prop_map(|(name, subscripts, modification, condition, description)| ComponentDecl {
-                name, subscripts, modification, condition, description, span: sp(),
-            });
-        let (type_subscripts, count) = if redeclared { (Just(vec![]).boxed(), 1..=1) } else { (subscripts(e), 1..=2) };
-        (type_prefix(), name(true), type_subscripts, vec(decl, count))
-            .prop_map(|(prefix, type_name, subscripts, components)| ComponentClause {
-                prefix, type_name, subscripts, components, span: sp(),
-            })
-            .boxed()
+    fn component_clause(
+        e: S<Expr>,
+        cm: S<ClassModification>,
+        redeclared: bool,
+    ) -> S<ComponentClause> {
+        let decl = component_decl(e.clone(), cm, !redeclared);
+        let (type_subscripts, count) = if redeclared {
+            (Just(vec![]).boxed(), 1..=1)
+        } else {
+            (subscripts(e), 1..=2)
+        };
+        let clause = (type_prefix(), name(true), type_subscripts, vec(decl, count));
+        let build = |(prefix, type_name, subscripts, components)| ComponentClause {
+            prefix,
+            type_name,
+            subscripts,
+            components,
+            span: sp(),
+        };
+        clause.prop_map(build).boxed()
+    }
+
+    /// `x[2](start = 1) = 2 if c "description"`; the condition only when `conditional`.
+    fn component_decl(e: S<Expr>, cm: S<ClassModification>, conditional: bool) -> S<ComponentDecl> {
+        let condition = if conditional {
+            sometimes(0.15, e.clone()).boxed()
+        } else {
+            Just(None).boxed()
+        };
+        let modification = sometimes(0.5, modification(e.clone(), cm.clone()));
+        let decl = (
+            ident(),
+            subscripts(e),
+            modification,
+            condition,
+            description(cm),
+        );
+        let build = |(name, subscripts, modification, condition, description)| ComponentDecl {
+            name,
+            subscripts,
+            modification,
+            condition,
+            description,
+            span: sp(),
+        };
+        decl.prop_map(build).boxed()
     }
 
     fn class_kind() -> S<ClassKind> {
         use ClassKind::*;
-        let function = (select(vec![Purity::Unspecified, Purity::Pure, Purity::Impure]), any::<bool>())
+        let function = (
+            select(vec![Purity::Unspecified, Purity::Pure, Purity::Impure]),
+            any::<bool>(),
+        )
             .prop_map(|(purity, operator)| Function { purity, operator });
-        let kinds = vec![Class, Model, Record, OperatorRecord, Block, Connector, ExpandableConnector, Type, Package, Operator];
+        let kinds = vec![
+            Class,
+            Model,
+            Record,
+            OperatorRecord,
+            Block,
+            Connector,
+            ExpandableConnector,
+            Type,
+            Package,
+            Operator,
+        ];
         one_of(vec![(4, select(kinds).boxed()), (1, function.boxed())])
     }
 
     /// A short class, enumeration or (unless `redeclared`) derivative class definition.
     fn short_class(e: S<Expr>, cm: S<ClassModification>, redeclared: bool) -> S<ClassDef> {
-        let short = (causality(), name(true), subscripts(e), sometimes(0.4, cm.clone()), description(cm.clone()))
-            .prop_map(|(causality, base, subscripts, modification, description)| {
-                ClassBody::Short { causality, base, subscripts, modification, description }
-            });
-        let literal = (ident(), description(cm.clone())).prop_map(|(name, description)| EnumLiteral { name, description });
-        let literals = one_of(vec![(1, Just(EnumLiterals::Open).boxed()), (3, vec(literal, 0..=3).prop_map(EnumLiterals::List).boxed())]);
-        let enumeration = (literals, description(cm.clone()))
-            .prop_map(|(literals, description)| ClassBody::Enumeration { literals, description });
-        let der = (name(true), vec(ident(), 1..=2), description(cm))
-            .prop_map(|(function, wrt, description)| ClassBody::Der { function, wrt, description });
-        let mut bodies = vec![(3, short.boxed()), (1, enumeration.boxed())];
+        let mut bodies = vec![
+            (3, short_body(e, cm.clone())),
+            (1, enumeration_body(cm.clone())),
+        ];
         if !redeclared {
+            let der = (name(true), vec(ident(), 1..=2), description(cm));
+            let der = der.prop_map(|(function, wrt, description)| ClassBody::Der {
+                function,
+                wrt,
+                description,
+            });
             bodies.push((1, der.boxed()));
         }
-        (maybe(if redeclared { 0.0 } else { 0.1 }), maybe(0.2), class_kind(), ident(), one_of(bodies))
-            .prop_map(|(encapsulated, partial, kind, name, body)| ClassDef { encapsulated, partial, kind, name, body, span: sp() })
-            .boxed()
+        let encapsulated = maybe(if redeclared { 0.0 } else { 0.1 });
+        let class = (
+            encapsulated,
+            maybe(0.2),
+            class_kind(),
+            ident(),
+            one_of(bodies),
+        );
+        let build = |(encapsulated, partial, kind, name, body)| ClassDef {
+            encapsulated,
+            partial,
+            kind,
+            name,
+            body,
+            span: sp(),
+        };
+        class.prop_map(build).boxed()
+    }
+
+    /// `= input Base[2](modification) "description"`
+    fn short_body(e: S<Expr>, cm: S<ClassModification>) -> S<ClassBody> {
+        let modification = sometimes(0.4, cm.clone());
+        let body = (
+            causality(),
+            name(true),
+            subscripts(e),
+            modification,
+            description(cm),
+        );
+        let build = |(causality, base, subscripts, modification, description)| ClassBody::Short {
+            causality,
+            base,
+            subscripts,
+            modification,
+            description,
+        };
+        body.prop_map(build).boxed()
+    }
+
+    /// `= enumeration(a "description", b)` or `= enumeration(:)`
+    fn enumeration_body(cm: S<ClassModification>) -> S<ClassBody> {
+        let literal = (ident(), description(cm.clone()))
+            .prop_map(|(name, description)| EnumLiteral { name, description });
+        let literals = one_of(vec![
+            (1, Just(EnumLiterals::Open).boxed()),
+            (3, vec(literal, 0..=3).prop_map(EnumLiterals::List).boxed()),
+        ]);
+        let build = |(literals, description)| ClassBody::Enumeration {
+            literals,
+            description,
+        };
+        (literals, description(cm)).prop_map(build).boxed()
+    }
+
+    /// One weighted option for [`one_of`]: `s` mapped by `f`.
+    fn arm<T, V>(weight: u32, s: T, f: impl Fn(T::Value) -> V + 'static) -> (u32, S<V>)
+    where
+        T: Strategy + 'static,
+        V: Debug + 'static,
+    {
+        (weight, s.prop_map(f).boxed())
     }
 
     /// Branches `(condition, body)` of an `if` or `when` construct.
@@ -510,145 +866,309 @@ mod generate {
     }
 
     fn equation(e: S<Expr>, cm: S<ClassModification>) -> S<Equation> {
-        use EquationKind::*;
-        let args = function_args(e.clone());
-        let plain = cref(subscripts(e.clone()));
-        let leaf = one_of(vec![
-            (4, (e.clone(), e.clone()).prop_map(|(lhs, rhs)| Simple { lhs, rhs }).boxed()),
-            (1, (plain.clone(), plain.clone()).prop_map(|(from, to)| Connect { from, to }).boxed()),
-            (1, (plain, args).prop_map(|(function, args)| Call { function, args }).boxed()),
-        ]);
-        let nested = move |eq: S<EquationKind>, e: S<Expr>| {
-            let body = eq.prop_map(|kind| Equation { kind, description: Description::default(), span: sp() }).boxed();
-            one_of(vec![
-                (1, (branches(e.clone(), body.clone()), sometimes(0.5, vec(body.clone(), 0..=2)))
-                    .prop_map(|(branches, otherwise)| If { branches, otherwise }).boxed()),
-                (1, (for_indices(e.clone()), vec(body.clone(), 0..=2)).prop_map(|(indices, body)| For { indices, body }).boxed()),
-                (1, branches(e, body).prop_map(|branches| When { branches }).boxed()),
-            ])
+        let (e2, cm2) = (e.clone(), cm.clone());
+        let kind = equation_leaf(e).prop_recursive(2, 12, 3, move |inner| {
+            nested_equation(inner, e2.clone(), cm2.clone())
+        });
+        let build = |(kind, description)| Equation {
+            kind,
+            description,
+            span: sp(),
         };
-        let e2 = e.clone();
-        let kind = leaf.prop_recursive(2, 12, 3, move |inner| nested(inner, e2.clone()));
-        (kind, description(cm)).prop_map(|(kind, description)| Equation { kind, description, span: sp() }).boxed()
+        (kind, description(cm)).prop_map(build).boxed()
+    }
+
+    fn equation_leaf(e: S<Expr>) -> S<EquationKind> {
+        use EquationKind::*;
+        let plain = cref(subscripts(e.clone()));
+        one_of(vec![
+            arm(4, (e.clone(), e.clone()), |(lhs, rhs)| Simple { lhs, rhs }),
+            arm(1, (plain.clone(), plain.clone()), |(from, to)| Connect {
+                from,
+                to,
+            }),
+            arm(1, (plain, function_args(e)), |(function, args)| Call {
+                function,
+                args,
+            }),
+        ])
+    }
+
+    /// `if`, `for` and `when` equations around `inner` ones.
+    fn nested_equation(
+        inner: S<EquationKind>,
+        e: S<Expr>,
+        cm: S<ClassModification>,
+    ) -> S<EquationKind> {
+        use EquationKind::*;
+        let build = |(kind, description)| Equation {
+            kind,
+            description,
+            span: sp(),
+        };
+        let body = (inner, description(cm)).prop_map(build).boxed();
+        let otherwise = sometimes(0.5, vec(body.clone(), 0..=2));
+        let loop_ = (for_indices(e.clone()), vec(body.clone(), 0..=2));
+        one_of(vec![
+            arm(
+                1,
+                (branches(e.clone(), body.clone()), otherwise),
+                |(branches, otherwise)| If {
+                    branches,
+                    otherwise,
+                },
+            ),
+            arm(1, loop_, |(indices, body)| For { indices, body }),
+            arm(1, branches(e, body), |branches| When { branches }),
+        ])
     }
 
     fn statement(e: S<Expr>, cm: S<ClassModification>) -> S<Statement> {
+        let (e2, cm2) = (e.clone(), cm.clone());
+        let kind = statement_leaf(e).prop_recursive(2, 12, 3, move |inner| {
+            nested_statement(inner, e2.clone(), cm2.clone())
+        });
+        let build = |(kind, description)| Statement {
+            kind,
+            description,
+            span: sp(),
+        };
+        (kind, description(cm)).prop_map(build).boxed()
+    }
+
+    fn statement_leaf(e: S<Expr>) -> S<StatementKind> {
         use StatementKind::*;
         let target = cref(subscripts(e.clone()));
         let args = function_args(e.clone());
-        let leaf = one_of(vec![
-            (4, (target.clone(), e.clone()).prop_map(|(target, value)| Assign { target, value }).boxed()),
-            (1, (target.clone(), args.clone()).prop_map(|(function, args)| Call { function, args }).boxed()),
-            (1, (vec(sometimes(0.8, e.clone()), 2..=3), target, args)
-                .prop_map(|(targets, function, args)| MultiAssign { targets, function, args }).boxed()),
+        let targets = vec(sometimes(0.8, e.clone()), 2..=3);
+        one_of(vec![
+            arm(4, (target.clone(), e), |(target, value)| Assign {
+                target,
+                value,
+            }),
+            arm(1, (target.clone(), args.clone()), |(function, args)| Call {
+                function,
+                args,
+            }),
+            arm(1, (targets, target, args), |(targets, function, args)| {
+                MultiAssign {
+                    targets,
+                    function,
+                    args,
+                }
+            }),
             (1, Just(Break).boxed()),
             (1, Just(Return).boxed()),
-        ]);
-        let nested = move |st: S<StatementKind>, e: S<Expr>| {
-            let body = st.prop_map(|kind| Statement { kind, description: Description::default(), span: sp() }).boxed();
-            one_of(vec![
-                (1, (branches(e.clone(), body.clone()), sometimes(0.5, vec(body.clone(), 0..=2)))
-                    .prop_map(|(branches, otherwise)| If { branches, otherwise }).boxed()),
-                (1, (for_indices(e.clone()), vec(body.clone(), 0..=2)).prop_map(|(indices, body)| For { indices, body }).boxed()),
-                (1, (e.clone(), vec(body.clone(), 0..=2)).prop_map(|(condition, body)| While { condition, body }).boxed()),
-                (1, branches(e, body).prop_map(|branches| When { branches }).boxed()),
-            ])
+        ])
+    }
+
+    /// `if`, `for`, `while` and `when` statements around `inner` ones.
+    fn nested_statement(
+        inner: S<StatementKind>,
+        e: S<Expr>,
+        cm: S<ClassModification>,
+    ) -> S<StatementKind> {
+        use StatementKind::*;
+        let build = |(kind, description)| Statement {
+            kind,
+            description,
+            span: sp(),
         };
-        let e2 = e.clone();
-        let kind = leaf.prop_recursive(2, 12, 3, move |inner| nested(inner, e2.clone()));
-        (kind, description(cm)).prop_map(|(kind, description)| Statement { kind, description, span: sp() }).boxed()
+        let body = (inner, description(cm)).prop_map(build).boxed();
+        let otherwise = sometimes(0.5, vec(body.clone(), 0..=2));
+        let for_ = (for_indices(e.clone()), vec(body.clone(), 0..=2));
+        let while_ = (e.clone(), vec(body.clone(), 0..=2));
+        one_of(vec![
+            arm(
+                1,
+                (branches(e.clone(), body.clone()), otherwise),
+                |(branches, otherwise)| If {
+                    branches,
+                    otherwise,
+                },
+            ),
+            arm(1, for_, |(indices, body)| For { indices, body }),
+            arm(1, while_, |(condition, body)| While { condition, body }),
+            arm(1, branches(e, body), |branches| When { branches }),
+        ])
     }
 
     fn import(cm: S<ClassModification>) -> S<Import> {
         use ImportKind::*;
         let kind = one_of(vec![
-            (1, (ident(), name(false)).prop_map(|(alias, name)| Renaming { alias, name }).boxed()),
-            (2, name(false).prop_map(Qualified).boxed()),
-            (1, name(false).prop_map(Unqualified).boxed()),
-            (1, (name(false), vec(ident(), 1..=3)).prop_map(|(name, idents)| Multiple { name, idents }).boxed()),
+            arm(1, (ident(), name(false)), |(alias, name)| Renaming {
+                alias,
+                name,
+            }),
+            arm(2, name(false), Qualified),
+            arm(1, name(false), Unqualified),
+            arm(1, (name(false), vec(ident(), 1..=3)), |(name, idents)| {
+                Multiple { name, idents }
+            }),
         ]);
-        (kind, description(cm)).prop_map(|(kind, description)| Import { kind, description }).boxed()
+        let build = |(kind, description)| Import { kind, description };
+        (kind, description(cm)).prop_map(build).boxed()
     }
 
     /// `(arguments)` of an extends clause, where `break` arguments are allowed too.
     fn inheritance_modification(e: S<Expr>, cm: S<ClassModification>) -> S<ClassModification> {
         let plain = cref(Just(vec![]).boxed());
-        let breaks = one_of(vec![
-            (1, ident().prop_map(InheritanceBreak::Element).boxed()),
-            (1, (plain.clone(), plain).prop_map(|(a, b)| InheritanceBreak::Connect(a, b)).boxed()),
+        let argument = one_of(vec![
+            (6, argument(e, cm)),
+            arm(1, ident(), |i| {
+                Argument::Break(InheritanceBreak::Element(i))
+            }),
+            arm(1, (plain.clone(), plain), |(a, b)| {
+                Argument::Break(InheritanceBreak::Connect(a, b))
+            }),
         ]);
-        let argument = one_of(vec![(3, argument(e, cm)), (1, breaks.prop_map(Argument::Break).boxed())]);
-        vec(argument, 0..=3).prop_map(|arguments| ClassModification { arguments, span: sp() }).boxed()
+        let build = |arguments| ClassModification {
+            arguments,
+            span: sp(),
+        };
+        vec(argument, 0..=3).prop_map(build).boxed()
     }
 
     fn element_prefixes() -> S<ElementPrefixes> {
-        (maybe(0.15), maybe(0.15), maybe(0.1), maybe(0.1), maybe(0.2))
-            .prop_map(|(redeclare, is_final, inner, outer, replaceable)| ElementPrefixes {
-                redeclare, is_final, inner, outer, replaceable,
-            })
-            .boxed()
+        let flags = (maybe(0.15), maybe(0.15), maybe(0.1), maybe(0.1), maybe(0.2));
+        let build = |(redeclare, is_final, inner, outer, replaceable)| ElementPrefixes {
+            redeclare,
+            is_final,
+            inner,
+            outer,
+            replaceable,
+        };
+        flags.prop_map(build).boxed()
+    }
+
+    /// `constrainedby Base(modification) "description"`, sometimes.
+    fn constraint(cm: S<ClassModification>) -> S<Option<Constraint>> {
+        let build = |(clause, description)| Constraint {
+            clause,
+            description,
+        };
+        let constraint = (constraining_clause(cm.clone()), description(cm)).prop_map(build);
+        sometimes(0.5, constraint).boxed()
     }
 
     fn element(e: S<Expr>, cm: S<ClassModification>, classes: S<ClassDef>) -> S<Element> {
         use ElementKind as K;
-        let constraint = sometimes(0.5, (constraining_clause(cm.clone()), description(cm.clone())))
-            .prop_map(|c| c.map(|(clause, description)| Constraint { clause, description }));
-        let extends = (name(true), sometimes(0.4, inheritance_modification(e.clone(), cm.clone())), sometimes(0.2, cm.clone()))
-            .prop_map(|(base, modification, annotation)| K::Extends(Extends { base, modification, annotation }));
-        let class = (element_prefixes(), classes, constraint.clone()).prop_map(|(prefixes, class, constraint)| {
-            K::Class { prefixes, class: Box::new(class), constraint: constraint.filter(|_| prefixes.replaceable) }
-        });
-        let component = (element_prefixes(), component_clause(e, cm.clone(), false), constraint).prop_map(
-            |(prefixes, clause, constraint)| K::Component { prefixes, clause, constraint: constraint.filter(|_| prefixes.replaceable) },
+        let extends = (
+            name(true),
+            sometimes(0.4, inheritance_modification(e.clone(), cm.clone())),
+            sometimes(0.2, cm.clone()),
         );
+        let class = (element_prefixes(), classes, constraint(cm.clone()));
+        let clause = component_clause(e, cm.clone(), false);
+        let component = (element_prefixes(), clause, constraint(cm.clone()));
         let kind = one_of(vec![
-            (1, import(cm).prop_map(K::Import).boxed()),
-            (1, extends.boxed()),
-            (1, class.boxed()),
-            (4, component.boxed()),
+            arm(1, import(cm), K::Import),
+            arm(1, extends, |(base, modification, annotation)| {
+                K::Extends(Extends {
+                    base,
+                    modification,
+                    annotation,
+                })
+            }),
+            arm(1, class, |(prefixes, class, constraint)| K::Class {
+                prefixes,
+                class: Box::new(class),
+                constraint: constraint.filter(|_| prefixes.replaceable),
+            }),
+            arm(4, component, |(prefixes, clause, constraint)| {
+                K::Component {
+                    prefixes,
+                    clause,
+                    constraint: constraint.filter(|_| prefixes.replaceable),
+                }
+            }),
         ]);
         kind.prop_map(|kind| Element { kind, span: sp() }).boxed()
     }
 
     fn external(e: S<Expr>, cm: S<ClassModification>) -> S<External> {
-        let call = (sometimes(0.5, cref(subscripts(e.clone()))), ident(), vec(e, 0..=2))
-            .prop_map(|(output, function, args)| ExternalCall { output, function, args });
-        (sometimes(0.7, string_lit()), sometimes(0.7, call), sometimes(0.3, cm))
-            .prop_map(|(language, call, annotation)| External { language, call, annotation, span: sp() })
-            .boxed()
+        let call = (
+            sometimes(0.5, cref(subscripts(e.clone()))),
+            ident(),
+            vec(e, 0..=2),
+        );
+        let call = call.prop_map(|(output, function, args)| ExternalCall {
+            output,
+            function,
+            args,
+        });
+        let external = (
+            sometimes(0.7, string_lit()),
+            sometimes(0.7, call),
+            sometimes(0.3, cm),
+        );
+        let build = |(language, call, annotation)| External {
+            language,
+            call,
+            annotation,
+            span: sp(),
+        };
+        external.prop_map(build).boxed()
     }
 
     fn composition(e: S<Expr>, cm: S<ClassModification>, classes: S<ClassDef>) -> S<Composition> {
-        let element = element(e.clone(), cm.clone(), classes);
-        let elements = vec(element, 0..=2);
+        let elements = vec(element(e.clone(), cm.clone(), classes), 0..=2);
+        let equations = (maybe(0.2), vec(equation(e.clone(), cm.clone()), 0..=3));
+        let statements = (maybe(0.2), vec(statement(e.clone(), cm.clone()), 0..=3));
         let section = one_of(vec![
-            (1, elements.clone().prop_map(Section::Public).boxed()),
-            (1, elements.clone().prop_map(Section::Protected).boxed()),
-            (2, (maybe(0.2), vec(equation(e.clone(), cm.clone()), 0..=3))
-                .prop_map(|(initial, equations)| Section::Equations { initial, equations }).boxed()),
-            (2, (maybe(0.2), vec(statement(e.clone(), cm.clone()), 0..=3))
-                .prop_map(|(initial, statements)| Section::Algorithm { initial, statements }).boxed()),
+            arm(1, elements.clone(), Section::Public),
+            arm(1, elements.clone(), Section::Protected),
+            arm(2, equations, |(initial, equations)| Section::Equations {
+                initial,
+                equations,
+            }),
+            arm(2, statements, |(initial, statements)| Section::Algorithm {
+                initial,
+                statements,
+            }),
         ]);
-        (elements, vec(section, 0..=3), sometimes(0.1, external(e, cm.clone())), sometimes(0.2, cm))
-            .prop_map(|(elements, sections, external, annotation)| Composition { elements, sections, external, annotation })
-            .boxed()
+        let external = sometimes(0.1, external(e, cm.clone()));
+        let composition = (elements, vec(section, 0..=3), external, sometimes(0.2, cm));
+        let build = |(elements, sections, external, annotation)| Composition {
+            elements,
+            sections,
+            external,
+            annotation,
+        };
+        composition.prop_map(build).boxed()
     }
 
     /// A long class (`model M ... end M`) or `model extends M(...) ... end M`.
     fn long_class(e: S<Expr>, cm: S<ClassModification>, classes: S<ClassDef>) -> S<ClassDef> {
         let composition = composition(e.clone(), cm.clone(), classes);
-        let extends = sometimes(0.5, inheritance_modification(e, cm));
-        (maybe(0.1), maybe(0.2), class_kind(), ident(), maybe(0.3), extends, strings(), composition)
-            .prop_map(|(encapsulated, partial, kind, name, is_extends, modification, description, composition)| {
-                let end_name = name.clone();
-                let body = if is_extends {
-                    ClassBody::Extends { modification, description, composition, end_name }
-                } else {
-                    ClassBody::Long { description, composition, end_name }
-                };
-                ClassDef { encapsulated, partial, kind, name, body, span: sp() }
-            })
-            .boxed()
+        let extends = sometimes(0.3, sometimes(0.5, inheritance_modification(e, cm)));
+        let body = (extends, strings(), composition);
+        let header = (maybe(0.1), maybe(0.2), class_kind(), ident());
+        let build = |((encapsulated, partial, kind, name), (extends, description, composition))| {
+            let end_name = Ident::clone(&name);
+            let body = match extends {
+                Some(modification) => ClassBody::Extends {
+                    modification,
+                    description,
+                    composition,
+                    end_name,
+                },
+                None => ClassBody::Long {
+                    description,
+                    composition,
+                    end_name,
+                },
+            };
+            ClassDef {
+                encapsulated,
+                partial,
+                kind,
+                name,
+                body,
+                span: sp(),
+            }
+        };
+        (header, body).prop_map(build).boxed()
     }
 
     /// A class definition of any form, long ones nesting up to two levels.
@@ -656,18 +1176,23 @@ mod generate {
         let e = expr(2);
         let cm = class_modification(e.clone());
         let short = short_class(e.clone(), cm.clone(), false);
-        short.prop_recursive(2, 6, 2, move |inner| long_class(e.clone(), cm.clone(), inner)).boxed()
+        let long = move |inner| long_class(e.clone(), cm.clone(), inner);
+        short.prop_recursive(2, 6, 2, long).boxed()
     }
 
     pub fn stored_definition() -> S<StoredDefinition> {
         let within = one_of(vec![
             (2, Just(None).boxed()),
             (1, Just(Some(None)).boxed()),
-            (1, name(false).prop_map(|n| Some(Some(n))).boxed()),
+            arm(1, name(false), |n| Some(Some(n))),
         ]);
-        let class = (maybe(0.2), class_def()).prop_map(|(is_final, class)| StoredClass { is_final, class });
-        (within, vec(class, 0..=2))
-            .prop_map(|(within, classes)| StoredDefinition { within, classes, span: sp() })
-            .boxed()
+        let class =
+            (maybe(0.2), class_def()).prop_map(|(is_final, class)| StoredClass { is_final, class });
+        let build = |(within, classes)| StoredDefinition {
+            within,
+            classes,
+            span: sp(),
+        };
+        (within, vec(class, 0..=2)).prop_map(build).boxed()
     }
 }

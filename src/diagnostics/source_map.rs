@@ -27,7 +27,11 @@ impl SourceMap {
         let line_starts = std::iter::once(0)
             .chain(text.match_indices('\n').map(|(i, _)| i + 1))
             .collect();
-        self.files.push(SourceFile { name: name.into(), text, line_starts });
+        self.files.push(SourceFile {
+            name: name.into(),
+            text,
+            line_starts,
+        });
         (self.files.len() - 1) as FileId
     }
 
@@ -59,7 +63,9 @@ impl<'a> Files<'a> for SourceMap {
 
     fn line_index(&'a self, id: FileId, byte_index: usize) -> Result<usize, Error> {
         let starts = &self.file(id)?.line_starts;
-        Ok(starts.partition_point(|&s| s <= byte_index).saturating_sub(1))
+        Ok(starts
+            .partition_point(|&s| s <= byte_index)
+            .saturating_sub(1))
     }
 
     fn line_range(&'a self, id: FileId, line_index: usize) -> Result<Range<usize>, Error> {
@@ -67,8 +73,15 @@ impl<'a> Files<'a> for SourceMap {
         let start = *file
             .line_starts
             .get(line_index)
-            .ok_or(Error::LineTooLarge { given: line_index, max: file.line_starts.len() - 1 })?;
-        let end = file.line_starts.get(line_index + 1).copied().unwrap_or(file.text.len());
+            .ok_or(Error::LineTooLarge {
+                given: line_index,
+                max: file.line_starts.len() - 1,
+            })?;
+        let end = file
+            .line_starts
+            .get(line_index + 1)
+            .copied()
+            .unwrap_or(file.text.len());
         Ok(start..end)
     }
 }

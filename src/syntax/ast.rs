@@ -14,7 +14,7 @@ use std::fmt;
 pub type FileId = u32;
 
 /// A byte range in one source file.
-#[derive(Clone, Copy, Default, Hash)]
+#[derive(Clone, Copy, Default)]
 pub struct Span {
     pub file: FileId,
     pub start: u32,
@@ -23,12 +23,20 @@ pub struct Span {
 
 impl Span {
     pub fn new(file: FileId, start: usize, end: usize) -> Span {
-        Span { file, start: start as u32, end: end as u32 }
+        Span {
+            file,
+            start: start as u32,
+            end: end as u32,
+        }
     }
 
     /// The smallest span covering both.
     pub fn to(self, other: Span) -> Span {
-        Span { file: self.file, start: self.start.min(other.start), end: self.end.max(other.end) }
+        Span {
+            file: self.file,
+            start: self.start.min(other.start),
+            end: self.end.max(other.end),
+        }
     }
 
     /// True when both spans point at the same bytes of the same file (`==` ignores spans).
@@ -127,7 +135,11 @@ pub enum Purity {
 #[derive(Clone, Debug, PartialEq)]
 pub enum ClassBody {
     /// `name "description" composition end name`
-    Long { description: Vec<StringLit>, composition: Composition, end_name: Ident },
+    Long {
+        description: Vec<StringLit>,
+        composition: Composition,
+        end_name: Ident,
+    },
     /// `extends name(modification) "description" composition end name`
     Extends {
         modification: Option<ClassModification>,
@@ -144,9 +156,16 @@ pub enum ClassBody {
         description: Description,
     },
     /// `name = enumeration(a, b)` or `name = enumeration(:)`
-    Enumeration { literals: EnumLiterals, description: Description },
+    Enumeration {
+        literals: EnumLiterals,
+        description: Description,
+    },
     /// `name = der(f, x, y)`
-    Der { function: Name, wrt: Vec<Ident>, description: Description },
+    Der {
+        function: Name,
+        wrt: Vec<Ident>,
+        description: Description,
+    },
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -182,8 +201,14 @@ pub struct Composition {
 pub enum Section {
     Public(Vec<Element>),
     Protected(Vec<Element>),
-    Equations { initial: bool, equations: Vec<Equation> },
-    Algorithm { initial: bool, statements: Vec<Statement> },
+    Equations {
+        initial: bool,
+        equations: Vec<Equation>,
+    },
+    Algorithm {
+        initial: bool,
+        statements: Vec<Statement>,
+    },
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -211,8 +236,16 @@ pub struct Element {
 pub enum ElementKind {
     Import(Import),
     Extends(Extends),
-    Class { prefixes: ElementPrefixes, class: Box<ClassDef>, constraint: Option<Constraint> },
-    Component { prefixes: ElementPrefixes, clause: ComponentClause, constraint: Option<Constraint> },
+    Class {
+        prefixes: ElementPrefixes,
+        class: Box<ClassDef>,
+        constraint: Option<Constraint>,
+    },
+    Component {
+        prefixes: ElementPrefixes,
+        clause: ComponentClause,
+        constraint: Option<Constraint>,
+    },
 }
 
 /// `redeclare final inner outer replaceable`, in that order.
@@ -393,12 +426,29 @@ pub struct Equation {
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum EquationKind {
-    Simple { lhs: Expr, rhs: Expr },
-    If { branches: Vec<(Expr, Vec<Equation>)>, otherwise: Option<Vec<Equation>> },
-    For { indices: Vec<ForIndex>, body: Vec<Equation> },
-    Connect { from: ComponentRef, to: ComponentRef },
-    When { branches: Vec<(Expr, Vec<Equation>)> },
-    Call { function: ComponentRef, args: FunctionArgs },
+    Simple {
+        lhs: Expr,
+        rhs: Expr,
+    },
+    If {
+        branches: Vec<(Expr, Vec<Equation>)>,
+        otherwise: Option<Vec<Equation>>,
+    },
+    For {
+        indices: Vec<ForIndex>,
+        body: Vec<Equation>,
+    },
+    Connect {
+        from: ComponentRef,
+        to: ComponentRef,
+    },
+    When {
+        branches: Vec<(Expr, Vec<Equation>)>,
+    },
+    Call {
+        function: ComponentRef,
+        args: FunctionArgs,
+    },
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -410,16 +460,37 @@ pub struct Statement {
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum StatementKind {
-    Assign { target: ComponentRef, value: Expr },
-    Call { function: ComponentRef, args: FunctionArgs },
+    Assign {
+        target: ComponentRef,
+        value: Expr,
+    },
+    Call {
+        function: ComponentRef,
+        args: FunctionArgs,
+    },
     /// `(a, , b) := f(x)`
-    MultiAssign { targets: Vec<Option<Expr>>, function: ComponentRef, args: FunctionArgs },
+    MultiAssign {
+        targets: Vec<Option<Expr>>,
+        function: ComponentRef,
+        args: FunctionArgs,
+    },
     Break,
     Return,
-    If { branches: Vec<(Expr, Vec<Statement>)>, otherwise: Option<Vec<Statement>> },
-    For { indices: Vec<ForIndex>, body: Vec<Statement> },
-    While { condition: Expr, body: Vec<Statement> },
-    When { branches: Vec<(Expr, Vec<Statement>)> },
+    If {
+        branches: Vec<(Expr, Vec<Statement>)>,
+        otherwise: Option<Vec<Statement>>,
+    },
+    For {
+        indices: Vec<ForIndex>,
+        body: Vec<Statement>,
+    },
+    While {
+        condition: Expr,
+        body: Vec<Statement>,
+    },
+    When {
+        branches: Vec<(Expr, Vec<Statement>)>,
+    },
 }
 
 /// `i in 1:n`, or `i` alone (range deduced from use).
@@ -465,20 +536,43 @@ pub enum ExprKind {
     String(StringLit),
     Bool(bool),
     Ref(ComponentRef),
-    Call { function: CallTarget, args: FunctionArgs },
-    Unary { op: UnaryOp, operand: Box<Expr> },
-    Binary { op: BinaryOp, lhs: Box<Expr>, rhs: Box<Expr> },
+    Call {
+        function: CallTarget,
+        args: FunctionArgs,
+    },
+    Unary {
+        op: UnaryOp,
+        operand: Box<Expr>,
+    },
+    Binary {
+        op: BinaryOp,
+        lhs: Box<Expr>,
+        rhs: Box<Expr>,
+    },
     /// `start:stop` or `start:step:stop`.
-    Range { start: Box<Expr>, step: Option<Box<Expr>>, stop: Box<Expr> },
-    If { branches: Vec<(Expr, Expr)>, otherwise: Box<Expr> },
+    Range {
+        start: Box<Expr>,
+        step: Option<Box<Expr>>,
+        stop: Box<Expr>,
+    },
+    If {
+        branches: Vec<(Expr, Expr)>,
+        otherwise: Box<Expr>,
+    },
     /// `(a, , b)` with two or more slots, or `()`: the output list of a multi-output call.
     Tuple(Vec<Option<Expr>>),
     /// `(expression)[subscripts]`.
-    Index { base: Box<Expr>, subscripts: Vec<Subscript> },
+    Index {
+        base: Box<Expr>,
+        subscripts: Vec<Subscript>,
+    },
     /// `{a, b, c}`
     Array(Vec<Expr>),
     /// `{e for i in r}`
-    ArrayComprehension { body: Box<Expr>, indices: Vec<ForIndex> },
+    ArrayComprehension {
+        body: Box<Expr>,
+        indices: Vec<ForIndex>,
+    },
     /// `[a, b; c, d]`: rows of comma-separated expressions.
     Matrix(Vec<Vec<Expr>>),
     /// `end` inside a subscript.
@@ -506,7 +600,11 @@ pub struct FunctionArgs {
 pub enum FunctionArg {
     Expr(Expr),
     /// `function f(a = 1)`: a function with some inputs bound, passed as an argument.
-    Partial { function: Name, args: Vec<NamedArg>, span: Span },
+    Partial {
+        function: Name,
+        args: Vec<NamedArg>,
+        span: Span,
+    },
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -646,7 +744,9 @@ impl Expr {
         match &self.kind {
             ExprKind::If { .. } => Precedence::If,
             ExprKind::Range { .. } => Precedence::Range,
-            ExprKind::Unary { op: UnaryOp::Not, .. } => Precedence::Not,
+            ExprKind::Unary {
+                op: UnaryOp::Not, ..
+            } => Precedence::Not,
             ExprKind::Unary { .. } => Precedence::Additive,
             ExprKind::Binary { op, .. } => op.precedence(),
             _ => Precedence::Primary,

@@ -56,11 +56,21 @@ pub enum Found {
 #[derive(Clone, Debug, PartialEq)]
 pub enum SyntaxErrorKind {
     /// The general case: the parser wanted one of `expected` and saw `found`.
-    Unexpected { expected: Vec<Expected>, found: Found, context: Option<Construct> },
+    Unexpected {
+        expected: Vec<Expected>,
+        found: Found,
+        context: Option<Construct>,
+    },
     /// `model A ... end B;`; `span` is the end name, `class_span` the class name.
-    EndNameMismatch { class: String, end: String, class_span: Span },
+    EndNameMismatch {
+        class: String,
+        end: String,
+        class_span: Span,
+    },
     /// A `"` with no closing `"` before the end of the file.
     UnterminatedString,
+    /// A `'` opening a quoted name with no closing `'`.
+    UnterminatedQuotedName,
     /// A `/*` with no closing `*/`.
     UnterminatedComment,
     /// `a^b^c`: `^` takes one operand on each side.
@@ -77,6 +87,12 @@ pub enum SyntaxErrorKind {
     ReductionArguments,
     /// Nesting beyond what the parser's stack allows.
     TooDeep,
+    /// `1e` or `2.5E+`: an exponent without digits.
+    BadNumber,
+    /// `within` after the first class: it must open the file.
+    WithinNotFirst,
+    /// `x := 1` in an equation section (`=` there), or `x = 1` in an algorithm (`:=` there).
+    WrongAssignment { in_algorithm: bool },
     /// The file is larger than the parser accepts (offsets are 32-bit).
     FileTooLarge { bytes: usize, limit: usize },
 }
@@ -101,6 +117,10 @@ impl SyntaxError {
             SyntaxErrorKind::ReductionArguments => "E0110",
             SyntaxErrorKind::TooDeep => "E0111",
             SyntaxErrorKind::FileTooLarge { .. } => "E0112",
+            SyntaxErrorKind::BadNumber => "E0113",
+            SyntaxErrorKind::UnterminatedQuotedName => "E0116",
+            SyntaxErrorKind::WithinNotFirst => "E0114",
+            SyntaxErrorKind::WrongAssignment { .. } => "E0115",
         }
     }
 }

@@ -8,15 +8,20 @@
 
 use pest::Parser;
 use std::borrow::Cow;
+use std::sync::Mutex;
 
 use super::ast::{Expr, FileId, Span, StoredDefinition};
 use super::build::Builder;
-use super::diagnose::{diagnose, Repair};
+use super::diagnose::{Repair, diagnose};
 use super::error::{SyntaxError, SyntaxErrorKind};
 use super::grammar::{ModelicaParser, Rule};
 
 /// At most this many errors are reported for one file; after that recovery stops.
 const MAX_ERRORS: usize = 20;
+/// Deepest parse tree accepted. One level of parentheses is 13 grammar levels, so this
+/// allows about 750 nested parentheses; it bounds the depth of every AST, so that dropping,
+/// printing and later stages never recurse deeper than a thread's stack allows.
+const MAX_PAIR_DEPTH: usize = 10_000;
 /// Largest file accepted: spans are 32-bit offsets.
 const MAX_FILE_BYTES: usize = u32::MAX as usize / 2;
 /// pest recurses once per nesting level; parsing runs on a stack of this size (reserved, not
@@ -25,13 +30,18 @@ const PARSER_STACK: usize = 256 * 1024 * 1024;
 
 /// Parses a whole file (a Modelica `stored-definition`).
 pub fn parse(source: &str, file: FileId) -> Result<StoredDefinition, Vec<SyntaxError>> {
-    parse_rule(source, file, Rule::stored_definition, |b, p| b.stored_definition(p))
+    parse_rule(source, file, Rule::stored_definition, |b, p| {
+        b.stored_definition(p)
+    })
 }
 
 /// Parses one expression, for tests, `--set` values and tools.
 pub fn parse_expression(source: &str, file: FileId) -> Result<Expr, Vec<SyntaxError>> {
     parse_rule(source, file, Rule::expression_only, |b, p| {
-        let expr = p.into_inner().next().expect("expression_only has an expression");
+        let expr = p
+            .into_inner()
+            .next()
+            .expect("expression_only has an expression");
         b.expression(expr)
     })
 }
@@ -43,20 +53,26 @@ fn parse_rule<T>(
     build: impl Fn(&mut Builder, pest::iterators::Pair<Rule>) -> T,
 ) -> Result<T, Vec<SyntaxError>> {
     if source.len() > MAX_FILE_BYTES {
-        let kind = SyntaxErrorKind::FileTooLarge { bytes: source.len(), limit: MAX_FILE_BYTES };
+        let kind = SyntaxErrorKind::FileTooLarge {
+            bytes: source.len(),
+            limit: MAX_FILE_BYTES,
+        };
         return Err(vec![SyntaxError::new(kind, Span::new(file, 0, 0))]);
     }
-    pest::set_error_detail(true);
     let mut text = Cow::Borrowed(source);
     let mut errors: Vec<SyntaxError> = Vec::new();
     loop {
         let outcome = stacker::grow(PARSER_STACK, || match ModelicaParser::parse(rule, &text) {
             Ok(mut pairs) => {
+                if let Some(at) = too_deep(&pairs) {
+                    let error = SyntaxError::new(SyntaxErrorKind::TooDeep, Span::new(file, at, at));
+                    return Err((error, Repair::Stop));
+                }
                 let mut builder = Builder::new(file);
                 let value = build(&mut builder, pairs.next().expect("the start rule matched"));
                 Ok((value, builder.errors))
             }
-            Err(e) => Err(diagnose(&text, file, &e)),
+            Err(_) => Err(diagnose_in_detail(&text, file, rule)),
         });
         match outcome {
             Ok((value, found)) => {
@@ -64,7 +80,9 @@ fn parse_rule<T>(
                 return finish(value, errors);
             }
             Err((error, repair)) => {
-                let stuck = errors.last().is_some_and(|last| last.span.start >= error.span.start);
+                let stuck = errors
+                    .last()
+                    .is_some_and(|last| last.span.start >= error.span.start);
                 let repaired = if stuck { None } else { apply(&text, &repair) };
                 errors.push(error);
                 match repaired {
@@ -76,8 +94,49 @@ fn parse_rule<T>(
     }
 }
 
+/// The offset where the parse tree nests deeper than [`MAX_PAIR_DEPTH`], if it does. Walks
+/// the pairs in order with a stack of open ends, so the check itself cannot overflow.
+fn too_deep(pairs: &pest::iterators::Pairs<Rule>) -> Option<usize> {
+    let mut open_ends: Vec<usize> = Vec::new();
+    for pair in pairs.clone().flatten() {
+        let span = pair.as_span();
+        while open_ends
+            .last()
+            .is_some_and(|&end| end <= span.start() && end != span.end())
+        {
+            open_ends.pop();
+        }
+        open_ends.push(span.end());
+        if open_ends.len() > MAX_PAIR_DEPTH {
+            return Some(span.start());
+        }
+    }
+    None
+}
+
+/// Parses `text` again with pest's error detail on, to learn what it expected where it
+/// stopped. Detail slows every parse down, so it is on only for these second attempts; the
+/// lock keeps another thread from switching it off in between.
+fn diagnose_in_detail(text: &str, file: FileId, rule: Rule) -> (SyntaxError, Repair) {
+    static DETAIL: Mutex<()> = Mutex::new(());
+    let _guard = DETAIL
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
+    pest::set_error_detail(true);
+    let result = ModelicaParser::parse(rule, text);
+    pest::set_error_detail(false);
+    match result {
+        Err(e) => diagnose(text, file, &e),
+        Ok(_) => unreachable!("the same text failed to parse a moment ago"),
+    }
+}
+
 fn finish<T>(value: T, errors: Vec<SyntaxError>) -> Result<T, Vec<SyntaxError>> {
-    if errors.is_empty() { Ok(value) } else { finish_errors(errors) }
+    if errors.is_empty() {
+        Ok(value)
+    } else {
+        finish_errors(errors)
+    }
 }
 
 fn finish_errors<T>(mut errors: Vec<SyntaxError>) -> Result<T, Vec<SyntaxError>> {

@@ -8,8 +8,8 @@
 //!
 //! The work is split by what is printed: this file does classes, sections, equations and
 //! statements (the parts that span lines); `expr` does expressions, references and call
-//! arguments; `modification` does modifications, component clauses, descriptions and the
-//! one-line class specifiers.
+//! arguments; `modification` does the one-line parts of elements (modifications, component
+//! clauses, descriptions, short class specifiers, prefixes, imports).
 
 mod expr;
 mod modification;
@@ -114,13 +114,22 @@ impl Printer {
     fn class_def(&mut self, c: &ClassDef) {
         self.class_header(c);
         match &c.body {
-            ClassBody::Long { description, composition, end_name } => {
+            ClassBody::Long {
+                description,
+                composition,
+                end_name,
+            } => {
                 self.w(" ");
                 self.ident(&c.name);
                 self.description_strings(description);
                 self.composition(composition, end_name);
             }
-            ClassBody::Extends { modification, description, composition, end_name } => {
+            ClassBody::Extends {
+                modification,
+                description,
+                composition,
+                end_name,
+            } => {
                 self.w(" extends ");
                 self.ident(&c.name);
                 if let Some(m) = modification {
@@ -171,11 +180,22 @@ impl Printer {
                 self.block(elements, Self::element);
             }
             Section::Equations { initial, equations } => {
-                self.w(if *initial { "initial equation" } else { "equation" });
+                self.w(if *initial {
+                    "initial equation"
+                } else {
+                    "equation"
+                });
                 self.block(equations, Self::equation);
             }
-            Section::Algorithm { initial, statements } => {
-                self.w(if *initial { "initial algorithm" } else { "algorithm" });
+            Section::Algorithm {
+                initial,
+                statements,
+            } => {
+                self.w(if *initial {
+                    "initial algorithm"
+                } else {
+                    "algorithm"
+                });
                 self.block(statements, Self::statement);
             }
         }
@@ -220,63 +240,25 @@ impl Printer {
                     self.annotation(a);
                 }
             }
-            ElementKind::Class { prefixes, class, constraint } => {
+            ElementKind::Class {
+                prefixes,
+                class,
+                constraint,
+            } => {
                 self.element_prefixes(prefixes);
                 self.class_def(class);
                 self.constraint(constraint.as_ref());
             }
-            ElementKind::Component { prefixes, clause, constraint } => {
+            ElementKind::Component {
+                prefixes,
+                clause,
+                constraint,
+            } => {
                 self.element_prefixes(prefixes);
                 self.component_clause(clause);
                 self.constraint(constraint.as_ref());
             }
         }
-    }
-
-    fn element_prefixes(&mut self, p: &ElementPrefixes) {
-        let words = [
-            (p.redeclare, "redeclare "),
-            (p.is_final, "final "),
-            (p.inner, "inner "),
-            (p.outer, "outer "),
-            (p.replaceable, "replaceable "),
-        ];
-        for (on, word) in words {
-            if on {
-                self.w(word);
-            }
-        }
-    }
-
-    fn constraint(&mut self, c: Option<&Constraint>) {
-        if let Some(c) = c {
-            self.w(" ");
-            self.constraining_clause(&c.clause);
-            self.description(&c.description);
-        }
-    }
-
-    fn import(&mut self, i: &Import) {
-        self.w("import ");
-        match &i.kind {
-            ImportKind::Renaming { alias, name } => {
-                self.ident(alias);
-                self.w(" = ");
-                self.name(name);
-            }
-            ImportKind::Qualified(name) => self.name(name),
-            ImportKind::Unqualified(name) => {
-                self.name(name);
-                self.w(".*");
-            }
-            ImportKind::Multiple { name, idents } => {
-                self.name(name);
-                self.w(".{");
-                self.list(idents, ", ", Self::ident);
-                self.w("}");
-            }
-        }
-        self.description(&i.description);
     }
 
     /// `kw c then ... elsewhen c then ...`: the branches of an `if` or `when` construct.
@@ -296,7 +278,12 @@ impl Printer {
     }
 
     /// An `if` equation or statement, `end if` included.
-    fn if_block<T>(&mut self, branches: &[(Expr, Vec<T>)], otherwise: Option<&[T]>, body: fn(&mut Self, &T)) {
+    fn if_block<T>(
+        &mut self,
+        branches: &[(Expr, Vec<T>)],
+        otherwise: Option<&[T]>,
+        body: fn(&mut Self, &T),
+    ) {
         self.branches(["if", "elseif"], branches, body);
         if let Some(items) = otherwise {
             self.newline();
@@ -307,7 +294,14 @@ impl Printer {
         self.w("end if");
     }
 
-    /// `for i in r loop ... end for` or `while c loop ... end while`.
+    /// `for i in r loop ... end for`
+    fn for_loop<T>(&mut self, indices: &[ForIndex], items: &[T], body: fn(&mut Self, &T)) {
+        self.w("for ");
+        self.for_indices(indices);
+        self.loop_block(items, body, "end for");
+    }
+
+    /// `loop ... end for` or `loop ... end while`, after the header.
     fn loop_block<T>(&mut self, items: &[T], body: fn(&mut Self, &T), end: &str) {
         self.w(" loop");
         self.block(items, body);
@@ -322,14 +316,11 @@ impl Printer {
                 self.w(" = ");
                 self.expr(rhs);
             }
-            EquationKind::If { branches, otherwise } => {
-                self.if_block(branches, otherwise.as_deref(), Self::equation)
-            }
-            EquationKind::For { indices, body } => {
-                self.w("for ");
-                self.for_indices(indices);
-                self.loop_block(body, Self::equation, "end for");
-            }
+            EquationKind::If {
+                branches,
+                otherwise,
+            } => self.if_block(branches, otherwise.as_deref(), Self::equation),
+            EquationKind::For { indices, body } => self.for_loop(indices, body, Self::equation),
             EquationKind::Connect { from, to } => self.connect(from, to),
             EquationKind::When { branches } => {
                 self.branches(["when", "elsewhen"], branches, Self::equation);
@@ -355,7 +346,11 @@ impl Printer {
                 self.cref(function);
                 self.function_args(args);
             }
-            StatementKind::MultiAssign { targets, function, args } => {
+            StatementKind::MultiAssign {
+                targets,
+                function,
+                args,
+            } => {
                 self.slots(targets);
                 self.w(" := ");
                 self.cref(function);
@@ -363,14 +358,11 @@ impl Printer {
             }
             StatementKind::Break => self.w("break"),
             StatementKind::Return => self.w("return"),
-            StatementKind::If { branches, otherwise } => {
-                self.if_block(branches, otherwise.as_deref(), Self::statement)
-            }
-            StatementKind::For { indices, body } => {
-                self.w("for ");
-                self.for_indices(indices);
-                self.loop_block(body, Self::statement, "end for");
-            }
+            StatementKind::If {
+                branches,
+                otherwise,
+            } => self.if_block(branches, otherwise.as_deref(), Self::statement),
+            StatementKind::For { indices, body } => self.for_loop(indices, body, Self::statement),
             StatementKind::While { condition, body } => {
                 self.w("while ");
                 self.expr(condition);
@@ -404,9 +396,19 @@ mod tests {
     }
 
     fn var(name: &str) -> Expr {
-        let ident = Ident { name: name.into(), span: Span::default() };
-        let part = RefPart { ident, subscripts: vec![] };
-        e(ExprKind::Ref(ComponentRef { global: false, parts: vec![part], span: Span::default() }))
+        let ident = Ident {
+            name: name.into(),
+            span: Span::default(),
+        };
+        let part = RefPart {
+            ident,
+            subscripts: vec![],
+        };
+        e(ExprKind::Ref(ComponentRef {
+            global: false,
+            parts: vec![part],
+            span: Span::default(),
+        }))
     }
 
     fn int(text: &str) -> Expr {
@@ -414,19 +416,33 @@ mod tests {
     }
 
     fn bin(op: BinaryOp, lhs: Expr, rhs: Expr) -> Expr {
-        e(ExprKind::Binary { op, lhs: Box::new(lhs), rhs: Box::new(rhs) })
+        e(ExprKind::Binary {
+            op,
+            lhs: Box::new(lhs),
+            rhs: Box::new(rhs),
+        })
     }
 
     fn un(op: UnaryOp, operand: Expr) -> Expr {
-        e(ExprKind::Unary { op, operand: Box::new(operand) })
+        e(ExprKind::Unary {
+            op,
+            operand: Box::new(operand),
+        })
     }
 
     fn range(start: Expr, stop: Expr) -> Expr {
-        e(ExprKind::Range { start: Box::new(start), step: None, stop: Box::new(stop) })
+        e(ExprKind::Range {
+            start: Box::new(start),
+            step: None,
+            stop: Box::new(stop),
+        })
     }
 
     fn if_(c: Expr, a: Expr, b: Expr) -> Expr {
-        e(ExprKind::If { branches: vec![(c, a)], otherwise: Box::new(b) })
+        e(ExprKind::If {
+            branches: vec![(c, a)],
+            otherwise: Box::new(b),
+        })
     }
 
     fn p(x: Expr) -> String {
@@ -454,21 +470,51 @@ mod tests {
 
     #[test]
     fn left_associative_operators() {
-        assert_eq!(p(bin(Sub, var("a"), bin(Sub, var("b"), var("c")))), "a - (b - c)");
-        assert_eq!(p(bin(Sub, bin(Sub, var("a"), var("b")), var("c"))), "a - b - c");
-        assert_eq!(p(bin(Div, var("a"), bin(Mul, var("b"), var("c")))), "a / (b * c)");
-        assert_eq!(p(bin(Mul, bin(Add, var("a"), var("b")), var("c"))), "(a + b) * c");
-        assert_eq!(p(bin(Or, var("a"), bin(Or, var("b"), var("c")))), "a or (b or c)");
-        assert_eq!(p(bin(And, bin(Or, var("a"), var("b")), var("c"))), "(a or b) and c");
+        assert_eq!(
+            p(bin(Sub, var("a"), bin(Sub, var("b"), var("c")))),
+            "a - (b - c)"
+        );
+        assert_eq!(
+            p(bin(Sub, bin(Sub, var("a"), var("b")), var("c"))),
+            "a - b - c"
+        );
+        assert_eq!(
+            p(bin(Div, var("a"), bin(Mul, var("b"), var("c")))),
+            "a / (b * c)"
+        );
+        assert_eq!(
+            p(bin(Mul, bin(Add, var("a"), var("b")), var("c"))),
+            "(a + b) * c"
+        );
+        assert_eq!(
+            p(bin(Or, var("a"), bin(Or, var("b"), var("c")))),
+            "a or (b or c)"
+        );
+        assert_eq!(
+            p(bin(And, bin(Or, var("a"), var("b")), var("c"))),
+            "(a or b) and c"
+        );
     }
 
     #[test]
     fn power_and_relation_do_not_chain() {
-        assert_eq!(p(bin(Pow, bin(Pow, var("a"), var("b")), var("c"))), "(a ^ b) ^ c");
+        assert_eq!(
+            p(bin(Pow, bin(Pow, var("a"), var("b")), var("c"))),
+            "(a ^ b) ^ c"
+        );
         assert_eq!(p(bin(Pow, var("a"), un(Minus, var("b")))), "a ^ (-b)");
-        assert_eq!(p(bin(ElemPow, int("2"), bin(ElemMul, var("b"), var("c")))), "2 .^ (b .* c)");
-        assert_eq!(p(bin(Lt, bin(Lt, var("a"), var("b")), var("c"))), "(a < b) < c");
-        assert_eq!(p(bin(Eq, var("a"), bin(Ne, var("b"), var("c")))), "a == (b <> c)");
+        assert_eq!(
+            p(bin(ElemPow, int("2"), bin(ElemMul, var("b"), var("c")))),
+            "2 .^ (b .* c)"
+        );
+        assert_eq!(
+            p(bin(Lt, bin(Lt, var("a"), var("b")), var("c"))),
+            "(a < b) < c"
+        );
+        assert_eq!(
+            p(bin(Eq, var("a"), bin(Ne, var("b"), var("c")))),
+            "a == (b <> c)"
+        );
     }
 
     #[test]
@@ -483,22 +529,72 @@ mod tests {
     #[test]
     fn ranges_and_ifs_inside_operators() {
         assert_eq!(p(range(int("1"), bin(Add, var("n"), int("1")))), "1:n + 1");
-        assert_eq!(p(bin(Add, range(int("1"), var("n")), int("1"))), "(1:n) + 1");
+        assert_eq!(
+            p(bin(Add, range(int("1"), var("n")), int("1"))),
+            "(1:n) + 1"
+        );
         assert_eq!(p(range(range(int("1"), int("2")), int("3"))), "(1:2):3");
         let cond = if_(var("c"), var("a"), var("b"));
-        assert_eq!(p(bin(Mul, cond.clone(), int("2"))), "(if c then a else b) * 2");
-        assert_eq!(p(if_(var("c"), cond.clone(), cond)), "if c then if c then a else b else if c then a else b");
+        assert_eq!(
+            p(bin(Mul, cond.clone(), int("2"))),
+            "(if c then a else b) * 2"
+        );
+        assert_eq!(
+            p(if_(var("c"), cond.clone(), cond)),
+            "if c then if c then a else b else if c then a else b"
+        );
     }
 
     #[test]
     fn primaries() {
-        let index = e(ExprKind::Index { base: Box::new(var("a")), subscripts: vec![Subscript::Expr(int("1"))] });
+        let index = e(ExprKind::Index {
+            base: Box::new(var("a")),
+            subscripts: vec![Subscript::Expr(int("1"))],
+        });
         assert_eq!(p(index), "(a)[1]");
-        assert_eq!(p(e(ExprKind::Tuple(vec![Some(var("a")), None, Some(var("b"))]))), "(a, , b)");
+        assert_eq!(
+            p(e(ExprKind::Tuple(vec![
+                Some(var("a")),
+                None,
+                Some(var("b"))
+            ]))),
+            "(a, , b)"
+        );
         assert_eq!(p(e(ExprKind::Tuple(vec![]))), "()");
-        let matrix = e(ExprKind::Matrix(vec![vec![int("1"), int("2")], vec![int("3"), int("4")]]));
+        let matrix = e(ExprKind::Matrix(vec![
+            vec![int("1"), int("2")],
+            vec![int("3"), int("4")],
+        ]));
         assert_eq!(p(matrix), "[1, 2; 3, 4]");
         assert_eq!(p(bin(ElemMul, int("2"), var("x"))), "2 .* x");
         assert_eq!(p(e(ExprKind::Array(vec![]))), "{}");
+    }
+
+    #[test]
+    fn canonical_layout() {
+        let source = "within A.B; model M \"m\" extends C(x=1) annotation(a=1); protected Real y(start=1)=2 \"d\";
+            equation if y>1 then y=2; else connect(a,b) annotation(c); end if; algorithm (a,,b):=f(x);
+            annotation(version=\"1\"); end M; type E=enumeration(:);";
+        let expected = "within A.B;
+
+model M \"m\"
+  extends C(x = 1) annotation(a = 1);
+protected
+  Real y(start = 1) = 2 \"d\";
+equation
+  if y > 1 then
+    y = 2;
+  else
+    connect(a, b) annotation(c);
+  end if;
+algorithm
+  (a, , b) := f(x);
+  annotation(version = \"1\");
+end M;
+
+type E = enumeration(:);
+";
+        let def = crate::syntax::parse(source, 0).expect("the sample parses");
+        assert_eq!(print(&def), expected);
     }
 }

@@ -20,18 +20,70 @@ pub(crate) struct Token {
 
 /// The operators and punctuation of Modelica, longest first.
 pub(crate) const PUNCTUATION: &[&str] = &[
-    ".^", ".*", "./", ".+", ".-", ":=", "<=", ">=", "==", "<>", "(", ")", "[", "]", "{", "}", ";", ",",
-    ".", ":", "=", "+", "-", "*", "/", "^", "<", ">",
+    ".^", ".*", "./", ".+", ".-", ":=", "<=", ">=", "==", "<>", "(", ")", "[", "]", "{", "}", ";",
+    ",", ".", ":", "=", "+", "-", "*", "/", "^", "<", ">",
 ];
 
 pub(crate) const KEYWORDS: &[&str] = &[
-    "algorithm", "and", "annotation", "block", "break", "class", "connect", "connector", "constant",
-    "constrainedby", "der", "discrete", "each", "else", "elseif", "elsewhen", "encapsulated", "end",
-    "enumeration", "equation", "expandable", "extends", "external", "false", "final", "flow", "for",
-    "function", "if", "import", "impure", "in", "initial", "inner", "input", "loop", "model", "not",
-    "operator", "or", "outer", "output", "package", "parameter", "partial", "protected", "public",
-    "pure", "record", "redeclare", "replaceable", "return", "stream", "then", "true", "type", "when",
-    "while", "within",
+    "algorithm",
+    "and",
+    "annotation",
+    "block",
+    "break",
+    "class",
+    "connect",
+    "connector",
+    "constant",
+    "constrainedby",
+    "der",
+    "discrete",
+    "each",
+    "else",
+    "elseif",
+    "elsewhen",
+    "encapsulated",
+    "end",
+    "enumeration",
+    "equation",
+    "expandable",
+    "extends",
+    "external",
+    "false",
+    "final",
+    "flow",
+    "for",
+    "function",
+    "if",
+    "import",
+    "impure",
+    "in",
+    "initial",
+    "inner",
+    "input",
+    "loop",
+    "model",
+    "not",
+    "operator",
+    "or",
+    "outer",
+    "output",
+    "package",
+    "parameter",
+    "partial",
+    "protected",
+    "public",
+    "pure",
+    "record",
+    "redeclare",
+    "replaceable",
+    "return",
+    "stream",
+    "then",
+    "true",
+    "type",
+    "when",
+    "while",
+    "within",
 ];
 
 pub(crate) fn is_keyword(word: &str) -> bool {
@@ -66,7 +118,8 @@ pub(crate) fn token_at(src: &str, i: usize) -> Option<Token> {
     } else if c == '\'' {
         string_len(rest, '\'')
     } else if c.is_ascii_alphabetic() || c == '_' {
-        rest.find(|c: char| !(c.is_ascii_alphanumeric() || c == '_')).unwrap_or(rest.len())
+        rest.find(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+            .unwrap_or(rest.len())
     } else if c.is_ascii_digit() {
         number_len(rest)
     } else if let Some(p) = PUNCTUATION.iter().find(|p| rest.starts_with(**p)) {
@@ -80,7 +133,11 @@ pub(crate) fn token_at(src: &str, i: usize) -> Option<Token> {
         '0'..='9' => TokenKind::Number,
         _ => TokenKind::Punct,
     };
-    Some(Token { kind, start: i, end: i + len })
+    Some(Token {
+        kind,
+        start: i,
+        end: i + len,
+    })
 }
 
 /// Length of a quoted string or Q-identifier; to the end of the text when unterminated.
@@ -110,7 +167,10 @@ fn number_len(rest: &str) -> usize {
     }
     if matches!(b.get(k), Some(b'e' | b'E')) {
         let sign = usize::from(matches!(b.get(k + 1), Some(b'+' | b'-')));
-        let digits = b[k + 1 + sign..].iter().take_while(|c| c.is_ascii_digit()).count();
+        let digits = b[k + 1 + sign..]
+            .iter()
+            .take_while(|c| c.is_ascii_digit())
+            .count();
         if digits > 0 {
             k += 1 + sign + digits;
         }

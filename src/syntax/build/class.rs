@@ -1,6 +1,6 @@
 //! Classes, compositions, elements and modifications.
 
-use super::{with_stack, Builder, Cursor, P};
+use super::{Builder, Cursor, P, with_stack};
 use crate::syntax::ast::*;
 use crate::syntax::error::SyntaxErrorKind;
 use crate::syntax::grammar::Rule;
@@ -20,12 +20,19 @@ impl Builder {
                 Rule::stored_class => {
                     let mut c = Cursor::new(child);
                     let is_final = c.flag(Rule::kw_final);
-                    classes.push(StoredClass { is_final, class: self.class_definition(c.next()) });
+                    classes.push(StoredClass {
+                        is_final,
+                        class: self.class_definition(c.next()),
+                    });
                 }
                 _ => {}
             }
         }
-        StoredDefinition { within, classes, span }
+        StoredDefinition {
+            within,
+            classes,
+            span,
+        }
     }
 
     pub(crate) fn class_definition(&mut self, p: P) -> ClassDef {
@@ -35,7 +42,14 @@ impl Builder {
             let encapsulated = c.flag(Rule::kw_encapsulated);
             let (partial, kind) = self.class_prefixes(c.next());
             let (name, body) = self.class_specifier(c.next().into_inner().next().unwrap());
-            ClassDef { encapsulated, partial, kind, name, body, span }
+            ClassDef {
+                encapsulated,
+                partial,
+                kind,
+                name,
+                body,
+                span,
+            }
         })
     }
 
@@ -43,7 +57,12 @@ impl Builder {
         let mut c = Cursor::new(p);
         let partial = c.flag(Rule::kw_partial);
         let rules: Vec<P> = c.next().into_inner().collect();
-        let kind = match rules.iter().map(|r| r.as_rule()).collect::<Vec<_>>().as_slice() {
+        let kind = match rules
+            .iter()
+            .map(|r| r.as_rule())
+            .collect::<Vec<_>>()
+            .as_slice()
+        {
             [Rule::kw_class] => ClassKind::Class,
             [Rule::kw_model] => ClassKind::Model,
             [Rule::kw_operator, Rule::kw_record] => ClassKind::OperatorRecord,
@@ -68,17 +87,33 @@ impl Builder {
                 let description = self.description_string(c.next());
                 let composition = self.composition(c.next());
                 let end_name = self.end_name(&name, &mut c);
-                (name, ClassBody::Long { description, composition, end_name })
+                (
+                    name,
+                    ClassBody::Long {
+                        description,
+                        composition,
+                        end_name,
+                    },
+                )
             }
             Rule::extends_class_specifier => {
                 c.flag(Rule::kw_extends);
                 let name = self.ident(c.next());
-                let modification =
-                    c.take(Rule::class_or_inheritance_modification).map(|m| self.class_modification(m));
+                let modification = c
+                    .take(Rule::class_or_inheritance_modification)
+                    .map(|m| self.class_modification(m));
                 let description = self.description_string(c.next());
                 let composition = self.composition(c.next());
                 let end_name = self.end_name(&name, &mut c);
-                (name, ClassBody::Extends { modification, description, composition, end_name })
+                (
+                    name,
+                    ClassBody::Extends {
+                        modification,
+                        description,
+                        composition,
+                        end_name,
+                    },
+                )
             }
             Rule::short_class_specifier => self.short_class_specifier(c),
             Rule::enum_class_specifier => self.enum_class_specifier(c),
@@ -108,10 +143,24 @@ impl Builder {
             _ => Causality::Output,
         });
         let base = self.type_specifier(c.next());
-        let subscripts = c.take(Rule::array_subscripts).map(|s| self.subscripts(s)).unwrap_or_default();
-        let modification = c.take(Rule::class_modification).map(|m| self.class_modification(m));
+        let subscripts = c
+            .take(Rule::array_subscripts)
+            .map(|s| self.subscripts(s))
+            .unwrap_or_default();
+        let modification = c
+            .take(Rule::class_modification)
+            .map(|m| self.class_modification(m));
         let description = self.description(c.next());
-        (name, ClassBody::Short { causality, base, subscripts, modification, description })
+        (
+            name,
+            ClassBody::Short {
+                causality,
+                base,
+                subscripts,
+                modification,
+                description,
+            },
+        )
     }
 
     fn enum_class_specifier(&mut self, mut c: Cursor) -> (Ident, ClassBody) {
@@ -120,18 +169,31 @@ impl Builder {
         let literals = if c.flag(Rule::enum_colon) {
             EnumLiterals::Open
         } else if let Some(list) = c.take(Rule::enum_list) {
-            EnumLiterals::List(list.into_inner().map(|l| self.enumeration_literal(l)).collect())
+            EnumLiterals::List(
+                list.into_inner()
+                    .map(|l| self.enumeration_literal(l))
+                    .collect(),
+            )
         } else {
             EnumLiterals::List(Vec::new())
         };
         let description = self.description(c.next());
-        (name, ClassBody::Enumeration { literals, description })
+        (
+            name,
+            ClassBody::Enumeration {
+                literals,
+                description,
+            },
+        )
     }
 
     fn enumeration_literal(&mut self, p: P) -> EnumLiteral {
         let mut c = Cursor::new(p);
         let name = self.ident(c.next());
-        EnumLiteral { name, description: self.description(c.next()) }
+        EnumLiteral {
+            name,
+            description: self.description(c.next()),
+        }
     }
 
     fn der_class_specifier(&mut self, mut c: Cursor) -> (Ident, ClassBody) {
@@ -143,14 +205,24 @@ impl Builder {
             wrt.push(self.ident(i));
         }
         let description = self.description(c.next());
-        (name, ClassBody::Der { function, wrt, description })
+        (
+            name,
+            ClassBody::Der {
+                function,
+                wrt,
+                description,
+            },
+        )
     }
 
     pub(crate) fn description(&mut self, p: P) -> Description {
         let mut c = Cursor::new(p);
         let strings = self.description_string(c.next());
         let annotation = c.take(Rule::annotation_clause).map(|a| self.annotation(a));
-        Description { strings, annotation }
+        Description {
+            strings,
+            annotation,
+        }
     }
 
     fn annotation(&mut self, p: P) -> ClassModification {
@@ -162,19 +234,27 @@ impl Builder {
     fn composition(&mut self, p: P) -> Composition {
         let mut c = Cursor::new(p);
         let elements = self.element_list(c.next());
-        let mut composition = Composition { elements, sections: Vec::new(), external: None, annotation: None };
+        let mut composition = Composition {
+            elements,
+            sections: Vec::new(),
+            external: None,
+            annotation: None,
+        };
         for child in c.rest() {
             match child.as_rule() {
-                Rule::public_section => {
-                    composition.sections.push(Section::Public(self.element_list(last_child(child))))
-                }
-                Rule::protected_section => {
-                    composition.sections.push(Section::Protected(self.element_list(last_child(child))))
-                }
+                Rule::public_section => composition
+                    .sections
+                    .push(Section::Public(self.element_list(last_child(child)))),
+                Rule::protected_section => composition
+                    .sections
+                    .push(Section::Protected(self.element_list(last_child(child)))),
                 Rule::equation_section => composition.sections.push(self.equation_section(child)),
                 Rule::algorithm_section => composition.sections.push(self.algorithm_section(child)),
                 Rule::external_clause => composition.external = Some(self.external_clause(child)),
-                _ => composition.annotation = Some(self.annotation(child.into_inner().next().unwrap())),
+                _ => {
+                    composition.annotation =
+                        Some(self.annotation(child.into_inner().next().unwrap()))
+                }
             }
         }
         composition
@@ -187,13 +267,27 @@ impl Builder {
         let language = c.take(Rule::STRING).map(|s| self.string(s));
         let call = c.take(Rule::external_function_call).map(|f| {
             let mut c = Cursor::new(f);
-            let output = c.take(Rule::component_reference).map(|r| self.component_reference(r));
+            let output = c
+                .take(Rule::component_reference)
+                .map(|r| self.component_reference(r));
             let function = self.ident(c.next());
-            let args = c.take(Rule::expression_list).map(|l| self.expression_list(l)).unwrap_or_default();
-            ExternalCall { output, function, args }
+            let args = c
+                .take(Rule::expression_list)
+                .map(|l| self.expression_list(l))
+                .unwrap_or_default();
+            ExternalCall {
+                output,
+                function,
+                args,
+            }
         });
         let annotation = c.take(Rule::annotation_clause).map(|a| self.annotation(a));
-        External { language, call, annotation, span }
+        External {
+            language,
+            call,
+            annotation,
+            span,
+        }
     }
 
     fn element_list(&mut self, p: P) -> Vec<Element> {
@@ -230,14 +324,23 @@ impl Builder {
             constraint = r.take(Rule::element_constraint).map(|k| {
                 let mut k = Cursor::new(k);
                 let clause = self.constraining_clause(k.next());
-                Constraint { clause, description: self.description(k.next()) }
+                Constraint {
+                    clause,
+                    description: self.description(k.next()),
+                }
             });
         }
         match element.as_rule() {
-            Rule::class_definition => {
-                ElementKind::Class { prefixes, class: Box::new(self.class_definition(element)), constraint }
-            }
-            _ => ElementKind::Component { prefixes, clause: self.component_clause(element), constraint },
+            Rule::class_definition => ElementKind::Class {
+                prefixes,
+                class: Box::new(self.class_definition(element)),
+                constraint,
+            },
+            _ => ElementKind::Component {
+                prefixes,
+                clause: self.component_clause(element),
+                constraint,
+            },
         }
     }
 
@@ -250,26 +353,40 @@ impl Builder {
         let kind = match rule {
             Rule::import_renaming => {
                 let alias = self.ident(f.next());
-                ImportKind::Renaming { alias, name: self.name(f.next()) }
+                ImportKind::Renaming {
+                    alias,
+                    name: self.name(f.next()),
+                }
             }
             Rule::import_unqualified => ImportKind::Unqualified(self.name(f.next())),
             Rule::import_multiple => {
                 let name = self.name(f.next());
-                ImportKind::Multiple { name, idents: f.rest().map(|i| self.ident(i)).collect() }
+                ImportKind::Multiple {
+                    name,
+                    idents: f.rest().map(|i| self.ident(i)).collect(),
+                }
             }
             _ => ImportKind::Qualified(self.name(f.next())),
         };
-        Import { kind, description: self.description(c.next()) }
+        Import {
+            kind,
+            description: self.description(c.next()),
+        }
     }
 
     fn extends_clause(&mut self, p: P) -> Extends {
         let mut c = Cursor::new(p);
         c.flag(Rule::kw_extends);
         let base = self.type_specifier(c.next());
-        let modification =
-            c.take(Rule::class_or_inheritance_modification).map(|m| self.class_modification(m));
+        let modification = c
+            .take(Rule::class_or_inheritance_modification)
+            .map(|m| self.class_modification(m));
         let annotation = c.take(Rule::annotation_clause).map(|a| self.annotation(a));
-        Extends { base, modification, annotation }
+        Extends {
+            base,
+            modification,
+            annotation,
+        }
     }
 
     fn constraining_clause(&mut self, p: P) -> ConstrainingClause {
@@ -277,8 +394,14 @@ impl Builder {
         let mut c = Cursor::new(p);
         c.flag(Rule::kw_constrainedby);
         let base = self.type_specifier(c.next());
-        let modification = c.take(Rule::class_modification).map(|m| self.class_modification(m));
-        ConstrainingClause { base, modification, span }
+        let modification = c
+            .take(Rule::class_modification)
+            .map(|m| self.class_modification(m));
+        ConstrainingClause {
+            base,
+            modification,
+            span,
+        }
     }
 
     pub(crate) fn component_clause(&mut self, p: P) -> ComponentClause {
@@ -286,9 +409,22 @@ impl Builder {
         let mut c = Cursor::new(p);
         let prefix = type_prefix(c.next());
         let type_name = self.type_specifier(c.next());
-        let subscripts = c.take(Rule::array_subscripts).map(|s| self.subscripts(s)).unwrap_or_default();
-        let components = c.next().into_inner().map(|d| self.component_declaration(d)).collect();
-        ComponentClause { prefix, type_name, subscripts, components, span }
+        let subscripts = c
+            .take(Rule::array_subscripts)
+            .map(|s| self.subscripts(s))
+            .unwrap_or_default();
+        let components = c
+            .next()
+            .into_inner()
+            .map(|d| self.component_declaration(d))
+            .collect();
+        ComponentClause {
+            prefix,
+            type_name,
+            subscripts,
+            components,
+            span,
+        }
     }
 
     /// `component_declaration` and `component_declaration1` (the latter has no condition).
@@ -297,17 +433,31 @@ impl Builder {
         let mut c = Cursor::new(p);
         let mut d = Cursor::new(c.next());
         let name = self.ident(d.next());
-        let subscripts = d.take(Rule::array_subscripts).map(|s| self.subscripts(s)).unwrap_or_default();
+        let subscripts = d
+            .take(Rule::array_subscripts)
+            .map(|s| self.subscripts(s))
+            .unwrap_or_default();
         let modification = d.take(Rule::modification).map(|m| self.modification(m));
-        let condition = c.take(Rule::condition_attribute).map(|a| self.expression(last_child(a)));
+        let condition = c
+            .take(Rule::condition_attribute)
+            .map(|a| self.expression(last_child(a)));
         let description = self.description(c.next());
-        ComponentDecl { name, subscripts, modification, condition, description, span }
+        ComponentDecl {
+            name,
+            subscripts,
+            modification,
+            condition,
+            description,
+            span,
+        }
     }
 
     fn modification(&mut self, p: P) -> Modification {
         let assign = p.as_str().starts_with(":=");
         let mut c = Cursor::new(p);
-        let arguments = c.take(Rule::class_modification).map(|m| self.class_modification(m));
+        let arguments = c
+            .take(Rule::class_modification)
+            .map(|m| self.class_modification(m));
         let binding = c.take(Rule::modification_expression).map(|v| {
             let inner = v.into_inner().next().unwrap();
             let value = match inner.as_rule() {
@@ -326,8 +476,12 @@ impl Builder {
             let mut arguments = Vec::new();
             for child in p.into_inner() {
                 match child.as_rule() {
-                    Rule::argument_list => arguments.extend(child.into_inner().map(|a| self.argument(a))),
-                    Rule::inheritance_modification => arguments.push(self.inheritance_modification(child)),
+                    Rule::argument_list => {
+                        arguments.extend(child.into_inner().map(|a| self.argument(a)))
+                    }
+                    Rule::inheritance_modification => {
+                        arguments.push(self.inheritance_modification(child))
+                    }
                     _ => arguments.push(self.argument(child)),
                 }
             }
@@ -343,7 +497,10 @@ impl Builder {
         let mut c = Cursor::new(target);
         c.flag(Rule::kw_connect);
         let from = self.component_reference(c.next());
-        Argument::Break(InheritanceBreak::Connect(from, self.component_reference(c.next())))
+        Argument::Break(InheritanceBreak::Connect(
+            from,
+            self.component_reference(c.next()),
+        ))
     }
 
     fn argument(&mut self, p: P) -> Argument {
@@ -380,14 +537,26 @@ impl Builder {
         let name = self.name(c.next());
         let modification = c.take(Rule::modification).map(|m| self.modification(m));
         let description = self.description_string(c.next());
-        ElementModification { each, is_final, name, modification, description, span }
+        ElementModification {
+            each,
+            is_final,
+            name,
+            modification,
+            description,
+            span,
+        }
     }
 
-    fn element_replaceable(&mut self, p: P) -> (bool, RedeclaredElement, Option<ConstrainingClause>) {
+    fn element_replaceable(
+        &mut self,
+        p: P,
+    ) -> (bool, RedeclaredElement, Option<ConstrainingClause>) {
         let mut c = Cursor::new(p);
         c.flag(Rule::kw_replaceable);
         let element = self.redeclared_element(c.next());
-        let constraint = c.take(Rule::constraining_clause).map(|k| self.constraining_clause(k));
+        let constraint = c
+            .take(Rule::constraining_clause)
+            .map(|k| self.constraining_clause(k));
         (true, element, constraint)
     }
 
@@ -399,13 +568,26 @@ impl Builder {
         if rule == Rule::short_class_definition {
             let (partial, kind) = self.class_prefixes(c.next());
             let (name, body) = self.class_specifier(c.next());
-            let class = ClassDef { encapsulated: false, partial, kind, name, body, span };
+            let class = ClassDef {
+                encapsulated: false,
+                partial,
+                kind,
+                name,
+                body,
+                span,
+            };
             return RedeclaredElement::Class(Box::new(class));
         }
         let prefix = type_prefix(c.next());
         let type_name = self.type_specifier(c.next());
         let components = vec![self.component_declaration(c.next())];
-        RedeclaredElement::Component(ComponentClause { prefix, type_name, subscripts: Vec::new(), components, span })
+        RedeclaredElement::Component(ComponentClause {
+            prefix,
+            type_name,
+            subscripts: Vec::new(),
+            components,
+            span,
+        })
     }
 }
 
@@ -440,5 +622,7 @@ fn type_prefix(p: P) -> TypePrefix {
 
 /// The last child of a pair (the payload after its leading keywords).
 pub(crate) fn last_child(p: P) -> P {
-    p.into_inner().last().expect("grammar guarantees a child here")
+    p.into_inner()
+        .last()
+        .expect("grammar guarantees a child here")
 }

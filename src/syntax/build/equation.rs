@@ -1,6 +1,6 @@
 //! Equation and algorithm sections, equations and statements.
 
-use super::{with_stack, Builder, Cursor, P};
+use super::{Builder, Cursor, P, with_stack};
 use crate::syntax::ast::*;
 use crate::syntax::grammar::Rule;
 
@@ -9,14 +9,20 @@ impl Builder {
         let mut c = Cursor::new(p);
         let initial = c.flag(Rule::kw_initial);
         c.flag(Rule::kw_equation);
-        Section::Equations { initial, equations: self.equation_list(c.next()) }
+        Section::Equations {
+            initial,
+            equations: self.equation_list(c.next()),
+        }
     }
 
     pub(crate) fn algorithm_section(&mut self, p: P) -> Section {
         let mut c = Cursor::new(p);
         let initial = c.flag(Rule::kw_initial);
         c.flag(Rule::kw_algorithm);
-        Section::Algorithm { initial, statements: self.statement_list(c.next()) }
+        Section::Algorithm {
+            initial,
+            statements: self.statement_list(c.next()),
+        }
     }
 
     fn equation_list(&mut self, p: P) -> Vec<Equation> {
@@ -33,7 +39,11 @@ impl Builder {
             let mut c = Cursor::new(p);
             let body = c.next();
             let kind = self.equation_kind(body);
-            Equation { kind, description: self.description(c.next()), span }
+            Equation {
+                kind,
+                description: self.description(c.next()),
+                span,
+            }
         })
     }
 
@@ -43,20 +53,32 @@ impl Builder {
         match rule {
             Rule::simple_equation => {
                 let lhs = self.expression(c.next());
-                EquationKind::Simple { lhs, rhs: self.expression(c.next()) }
+                EquationKind::Simple {
+                    lhs,
+                    rhs: self.expression(c.next()),
+                }
             }
             Rule::call_equation => {
                 let function = self.component_reference(c.next());
-                EquationKind::Call { function, args: self.function_call_args(c.next()) }
+                EquationKind::Call {
+                    function,
+                    args: self.function_call_args(c.next()),
+                }
             }
             Rule::connect_clause => {
                 c.flag(Rule::kw_connect);
                 let from = self.component_reference(c.next());
-                EquationKind::Connect { from, to: self.component_reference(c.next()) }
+                EquationKind::Connect {
+                    from,
+                    to: self.component_reference(c.next()),
+                }
             }
             Rule::for_equation => {
                 let (indices, body) = self.for_loop(c);
-                EquationKind::For { indices, body: self.equation_list(body) }
+                EquationKind::For {
+                    indices,
+                    body: self.equation_list(body),
+                }
             }
             Rule::when_equation => {
                 let branches = self.branches(c, |b, l| b.equation_list(l));
@@ -64,7 +86,10 @@ impl Builder {
             }
             _ => {
                 let (branches, otherwise) = self.if_branches(c, |b, l| b.equation_list(l));
-                EquationKind::If { branches, otherwise }
+                EquationKind::If {
+                    branches,
+                    otherwise,
+                }
             }
         }
     }
@@ -75,7 +100,11 @@ impl Builder {
             let mut c = Cursor::new(p);
             let body = c.next();
             let kind = self.statement_kind(body);
-            Statement { kind, description: self.description(c.next()), span }
+            Statement {
+                kind,
+                description: self.description(c.next()),
+                span,
+            }
         })
     }
 
@@ -87,33 +116,52 @@ impl Builder {
             Rule::kw_return => StatementKind::Return,
             Rule::assignment => {
                 let target = self.component_reference(c.next());
-                StatementKind::Assign { target, value: self.expression(c.next()) }
+                StatementKind::Assign {
+                    target,
+                    value: self.expression(c.next()),
+                }
             }
             Rule::call_statement => {
                 let function = self.component_reference(c.next());
-                StatementKind::Call { function, args: self.function_call_args(c.next()) }
+                StatementKind::Call {
+                    function,
+                    args: self.function_call_args(c.next()),
+                }
             }
             Rule::multi_assignment => {
                 let targets = self.output_slots(c.next());
                 let function = self.component_reference(c.next());
-                StatementKind::MultiAssign { targets, function, args: self.function_call_args(c.next()) }
+                StatementKind::MultiAssign {
+                    targets,
+                    function,
+                    args: self.function_call_args(c.next()),
+                }
             }
             Rule::for_statement => {
                 let (indices, body) = self.for_loop(c);
-                StatementKind::For { indices, body: self.statement_list(body) }
+                StatementKind::For {
+                    indices,
+                    body: self.statement_list(body),
+                }
             }
             Rule::while_statement => {
                 c.flag(Rule::kw_while);
                 let condition = self.expression(c.next());
                 c.flag(Rule::kw_loop);
-                StatementKind::While { condition, body: self.statement_list(c.next()) }
+                StatementKind::While {
+                    condition,
+                    body: self.statement_list(c.next()),
+                }
             }
-            Rule::when_statement => {
-                StatementKind::When { branches: self.branches(c, |b, l| b.statement_list(l)) }
-            }
+            Rule::when_statement => StatementKind::When {
+                branches: self.branches(c, |b, l| b.statement_list(l)),
+            },
             _ => {
                 let (branches, otherwise) = self.if_branches(c, |b, l| b.statement_list(l));
-                StatementKind::If { branches, otherwise }
+                StatementKind::If {
+                    branches,
+                    otherwise,
+                }
             }
         }
     }
@@ -160,7 +208,11 @@ impl Builder {
     }
 
     /// `when c then body {elsewhen c then body} end when`.
-    fn branches<T>(&mut self, c: Cursor, list: impl Fn(&mut Builder, P) -> Vec<T>) -> Vec<(Expr, Vec<T>)> {
+    fn branches<T>(
+        &mut self,
+        c: Cursor,
+        list: impl Fn(&mut Builder, P) -> Vec<T>,
+    ) -> Vec<(Expr, Vec<T>)> {
         let mut branches = Vec::new();
         let mut pending: Option<Expr> = None;
         for child in c.rest() {
@@ -189,7 +241,10 @@ impl Builder {
                 let mut c = Cursor::new(i);
                 let name = self.ident(c.next());
                 c.flag(Rule::kw_in);
-                ForIndex { name, range: c.take(Rule::expression).map(|e| self.expression(e)) }
+                ForIndex {
+                    name,
+                    range: c.take(Rule::expression).map(|e| self.expression(e)),
+                }
             })
             .collect()
     }

@@ -4,7 +4,7 @@
 //! left to right; the levels that the specification makes non-associative (`^`, relations)
 //! take at most one operator by the grammar itself.
 
-use super::{with_stack, Builder, Cursor, P};
+use super::{Builder, Cursor, P, with_stack};
 use crate::syntax::ast::*;
 use crate::syntax::error::SyntaxErrorKind;
 use crate::syntax::grammar::Rule;
@@ -31,7 +31,10 @@ impl Builder {
             match child.as_rule() {
                 Rule::expression => exprs.push(self.expression(child)),
                 Rule::elseif_expression => {
-                    for e in child.into_inner().filter(|e| e.as_rule() == Rule::expression) {
+                    for e in child
+                        .into_inner()
+                        .filter(|e| e.as_rule() == Rule::expression)
+                    {
                         exprs.push(self.expression(e));
                     }
                 }
@@ -44,7 +47,13 @@ impl Builder {
         while let (Some(c), Some(v)) = (it.next(), it.next()) {
             branches.push((c, v));
         }
-        Expr::new(ExprKind::If { branches, otherwise }, span)
+        Expr::new(
+            ExprKind::If {
+                branches,
+                otherwise,
+            },
+            span,
+        )
     }
 
     fn simple_expression(&mut self, p: P) -> Expr {
@@ -55,7 +64,14 @@ impl Builder {
             2 => {
                 let stop = Box::new(parts.pop().unwrap());
                 let start = Box::new(parts.pop().unwrap());
-                Expr::new(ExprKind::Range { start, step: None, stop }, span)
+                Expr::new(
+                    ExprKind::Range {
+                        start,
+                        step: None,
+                        stop,
+                    },
+                    span,
+                )
             }
             _ => {
                 let stop = Box::new(parts.pop().unwrap());
@@ -75,7 +91,14 @@ impl Builder {
             let op = BinaryOp::from_symbol(op.as_str()).expect("operator token");
             let rhs = self.expression(c.next());
             let span = lhs.span.to(rhs.span);
-            lhs = Expr::new(ExprKind::Binary { op, lhs: Box::new(lhs), rhs: Box::new(rhs) }, span);
+            lhs = Expr::new(
+                ExprKind::Binary {
+                    op,
+                    lhs: Box::new(lhs),
+                    rhs: Box::new(rhs),
+                },
+                span,
+            );
         }
         lhs
     }
@@ -88,7 +111,13 @@ impl Builder {
         if !not {
             return operand;
         }
-        Expr::new(ExprKind::Unary { op: UnaryOp::Not, operand: Box::new(operand) }, span)
+        Expr::new(
+            ExprKind::Unary {
+                op: UnaryOp::Not,
+                operand: Box::new(operand),
+            },
+            span,
+        )
     }
 
     fn arithmetic_expression(&mut self, p: P) -> Expr {
@@ -105,20 +134,37 @@ impl Builder {
                     _ => UnaryOp::ElemPlus,
                 };
                 let span = self.span(&sign).to(first.span);
-                Expr::new(ExprKind::Unary { op, operand: Box::new(first) }, span)
+                Expr::new(
+                    ExprKind::Unary {
+                        op,
+                        operand: Box::new(first),
+                    },
+                    span,
+                )
             }
         };
         while let Some(op) = c.pairs_next() {
             let op = BinaryOp::from_symbol(op.as_str()).expect("additive operator");
             let rhs = self.expression(c.next());
             let span = lhs.span.to(rhs.span);
-            lhs = Expr::new(ExprKind::Binary { op, lhs: Box::new(lhs), rhs: Box::new(rhs) }, span);
+            lhs = Expr::new(
+                ExprKind::Binary {
+                    op,
+                    lhs: Box::new(lhs),
+                    rhs: Box::new(rhs),
+                },
+                span,
+            );
         }
         lhs
     }
 
     fn primary(&mut self, p: P) -> Expr {
-        let p = if p.as_rule() == Rule::primary { p.into_inner().next().unwrap() } else { p };
+        let p = if p.as_rule() == Rule::primary {
+            p.into_inner().next().unwrap()
+        } else {
+            p
+        };
         let span = self.span(&p);
         let kind = match p.as_rule() {
             Rule::UNSIGNED_INTEGER => ExprKind::Integer(p.as_str().to_string()),
@@ -130,9 +176,11 @@ impl Builder {
             Rule::builtin_call => self.builtin_call(p),
             Rule::reference_or_call => self.reference_or_call(p),
             Rule::parenthesized => return self.parenthesized(p),
-            Rule::matrix => {
-                ExprKind::Matrix(p.into_inner().map(|row| self.expression_list(row)).collect())
-            }
+            Rule::matrix => ExprKind::Matrix(
+                p.into_inner()
+                    .map(|row| self.expression_list(row))
+                    .collect(),
+            ),
             _ => self.array_constructor(p),
         };
         Expr::new(kind, span)
@@ -145,16 +193,20 @@ impl Builder {
             Rule::kw_initial => CallTarget::Initial,
             _ => CallTarget::Pure,
         };
-        ExprKind::Call { function, args: self.function_call_args(c.next()) }
+        ExprKind::Call {
+            function,
+            args: self.function_call_args(c.next()),
+        }
     }
 
     fn reference_or_call(&mut self, p: P) -> ExprKind {
         let mut c = Cursor::new(p);
         let reference = self.component_reference(c.next());
         match c.take(Rule::function_call_args) {
-            Some(args) => {
-                ExprKind::Call { function: CallTarget::Ref(reference), args: self.function_call_args(args) }
-            }
+            Some(args) => ExprKind::Call {
+                function: CallTarget::Ref(reference),
+                args: self.function_call_args(args),
+            },
             None => ExprKind::Ref(reference),
         }
     }
@@ -174,14 +226,22 @@ impl Builder {
         match c.take(Rule::array_subscripts) {
             Some(s) => {
                 let subscripts = self.subscripts(s);
-                Expr::new(ExprKind::Index { base: Box::new(base), subscripts }, span)
+                Expr::new(
+                    ExprKind::Index {
+                        base: Box::new(base),
+                        subscripts,
+                    },
+                    span,
+                )
             }
             None => base,
         }
     }
 
     pub(crate) fn output_slots(&mut self, p: P) -> Vec<Option<Expr>> {
-        p.into_inner().map(|slot| slot.into_inner().next().map(|e| self.expression(e))).collect()
+        p.into_inner()
+            .map(|slot| slot.into_inner().next().map(|e| self.expression(e)))
+            .collect()
     }
 
     fn array_constructor(&mut self, p: P) -> ExprKind {
@@ -192,7 +252,10 @@ impl Builder {
         let first = self.expression(c.next());
         if let Some(comprehension) = c.take(Rule::comprehension) {
             let indices = self.for_indices(super::class::last_child(comprehension));
-            return ExprKind::ArrayComprehension { body: Box::new(first), indices };
+            return ExprKind::ArrayComprehension {
+                body: Box::new(first),
+                indices,
+            };
         }
         let mut elements = vec![first];
         elements.extend(c.rest().map(|e| self.expression(e)));
@@ -212,11 +275,18 @@ impl Builder {
             .map(|part| {
                 let mut r = Cursor::new(part);
                 let ident = self.ident(r.next());
-                let subscripts = r.take(Rule::array_subscripts).map(|s| self.subscripts(s)).unwrap_or_default();
+                let subscripts = r
+                    .take(Rule::array_subscripts)
+                    .map(|s| self.subscripts(s))
+                    .unwrap_or_default();
                 RefPart { ident, subscripts }
             })
             .collect();
-        ComponentRef { global, parts, span }
+        ComponentRef {
+            global,
+            parts,
+            span,
+        }
     }
 
     pub(crate) fn subscripts(&mut self, p: P) -> Vec<Subscript> {
@@ -264,7 +334,10 @@ impl Builder {
     fn named_argument(&mut self, p: P) -> NamedArg {
         let mut c = Cursor::new(p);
         let name = self.ident(c.next());
-        NamedArg { name, value: self.function_argument(c.next()) }
+        NamedArg {
+            name,
+            value: self.function_argument(c.next()),
+        }
     }
 
     fn function_argument(&mut self, p: P) -> FunctionArg {
@@ -280,7 +353,11 @@ impl Builder {
             Some(list) => list.into_inner().map(|a| self.named_argument(a)).collect(),
             None => Vec::new(),
         };
-        FunctionArg::Partial { function, args, span }
+        FunctionArg::Partial {
+            function,
+            args,
+            span,
+        }
     }
 }
 

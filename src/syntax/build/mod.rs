@@ -34,12 +34,21 @@ pub(crate) struct Builder {
 
 impl Builder {
     pub(crate) fn new(file: FileId) -> Builder {
-        Builder { file, errors: Vec::new() }
+        Builder {
+            file,
+            errors: Vec::new(),
+        }
     }
 
+    /// The pair's span without the whitespace and comments that pest's implicit skipping
+    /// leaves at its end when the rule ends with an optional part that matched nothing.
     fn span(&self, p: &P) -> Span {
         let s = p.as_span();
-        Span::new(self.file, s.start(), s.end())
+        Span::new(
+            self.file,
+            s.start(),
+            s.start() + without_trailing_trivia(p.as_str()),
+        )
     }
 
     fn error(&mut self, kind: SyntaxErrorKind, span: Span) {
@@ -47,13 +56,20 @@ impl Builder {
     }
 
     fn ident(&self, p: P) -> Ident {
-        Ident { name: p.as_str().to_string(), span: self.span(&p) }
+        Ident {
+            name: p.as_str().to_string(),
+            span: self.span(&p),
+        }
     }
 
     /// `name`: `A.B.C`.
     fn name(&self, p: P) -> Name {
         let span = self.span(&p);
-        Name { global: false, parts: p.into_inner().map(|i| self.ident(i)).collect(), span }
+        Name {
+            global: false,
+            parts: p.into_inner().map(|i| self.ident(i)).collect(),
+            span,
+        }
     }
 
     /// `type_specifier`: `[.] name`.
@@ -69,12 +85,50 @@ impl Builder {
 
     fn string(&self, p: P) -> StringLit {
         let text = p.as_str();
-        StringLit { raw: text[1..text.len() - 1].to_string(), span: self.span(&p) }
+        StringLit {
+            raw: text[1..text.len() - 1].to_string(),
+            span: self.span(&p),
+        }
     }
 
     fn description_string(&self, p: P) -> Vec<StringLit> {
         p.into_inner().map(|s| self.string(s)).collect()
     }
+}
+
+/// Length of `text` without trailing whitespace and comments.
+fn without_trailing_trivia(text: &str) -> usize {
+    let mut end = text.len();
+    loop {
+        let trimmed = text[..end].trim_end().len();
+        if text[..trimmed].ends_with("*/")
+            && let Some(open) = text[..trimmed - 2].rfind("/*")
+        {
+            end = open;
+            continue;
+        }
+        let line_start = text[..trimmed].rfind('\n').map_or(0, |i| i + 1);
+        match line_comment_start(&text[line_start..trimmed]) {
+            Some(at) => end = line_start + at,
+            None => return trimmed,
+        }
+    }
+}
+
+/// Where a `//` comment begins on one line, outside string literals.
+fn line_comment_start(line: &str) -> Option<usize> {
+    let bytes = line.as_bytes();
+    let (mut in_string, mut escaped) = (false, false);
+    for (i, &b) in bytes.iter().enumerate() {
+        match b {
+            _ if escaped => escaped = false,
+            b'\\' if in_string => escaped = true,
+            b'"' => in_string = !in_string,
+            b'/' if !in_string && bytes.get(i + 1) == Some(&b'/') => return Some(i),
+            _ => {}
+        }
+    }
+    None
 }
 
 /// Walks the children of one pair in order, taking optional ones by rule.
@@ -84,7 +138,9 @@ pub(crate) struct Cursor<'i> {
 
 impl<'i> Cursor<'i> {
     pub(crate) fn new(p: P<'i>) -> Cursor<'i> {
-        Cursor { pairs: p.into_inner().peekable() }
+        Cursor {
+            pairs: p.into_inner().peekable(),
+        }
     }
 
     /// The next child if it is a `rule`.
@@ -102,7 +158,9 @@ impl<'i> Cursor<'i> {
 
     /// The next child, which the grammar guarantees.
     pub(crate) fn next(&mut self) -> P<'i> {
-        self.pairs.next().expect("grammar guarantees another child here")
+        self.pairs
+            .next()
+            .expect("grammar guarantees another child here")
     }
 
     pub(crate) fn peek_rule(&mut self) -> Option<Rule> {

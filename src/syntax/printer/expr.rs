@@ -90,26 +90,14 @@ impl Printer {
             ExprKind::String(s) => self.string(s),
             ExprKind::Bool(b) => self.w(if *b { "true" } else { "false" }),
             ExprKind::Ref(r) => self.cref(r),
-            ExprKind::Call { function, args } => {
-                match function {
-                    CallTarget::Ref(r) => self.cref(r),
-                    CallTarget::Der => self.w("der"),
-                    CallTarget::Initial => self.w("initial"),
-                    CallTarget::Pure => self.w("pure"),
-                }
-                self.function_args(args);
-            }
-            ExprKind::Unary { op: UnaryOp::Not, operand } => {
-                self.w("not ");
-                self.expr_at(operand, Precedence::Relation);
-            }
-            ExprKind::Unary { op, operand } => {
-                self.w(op.symbol());
-                self.expr_at(operand, Precedence::Multiplicative);
-            }
+            ExprKind::Call { function, args } => self.call(function, args),
+            ExprKind::Unary { op, operand } => self.unary(*op, operand),
             ExprKind::Binary { op, lhs, rhs } => self.binary(*op, lhs, rhs),
             ExprKind::Range { start, step, stop } => self.range(start, step.as_deref(), stop),
-            ExprKind::If { branches, otherwise } => self.if_expr(branches, otherwise),
+            ExprKind::If {
+                branches,
+                otherwise,
+            } => self.if_expr(branches, otherwise),
             ExprKind::Tuple(slots) => self.slots(slots),
             ExprKind::Index { base, subscripts } => {
                 self.w("(");
@@ -117,6 +105,26 @@ impl Printer {
                 self.w(")");
                 self.subscripts(subscripts);
             }
+            ExprKind::Array(_) | ExprKind::ArrayComprehension { .. } | ExprKind::Matrix(_) => {
+                self.array(kind)
+            }
+            ExprKind::End => self.w("end"),
+        }
+    }
+
+    fn call(&mut self, function: &CallTarget, args: &FunctionArgs) {
+        match function {
+            CallTarget::Ref(r) => self.cref(r),
+            CallTarget::Der => self.w("der"),
+            CallTarget::Initial => self.w("initial"),
+            CallTarget::Pure => self.w("pure"),
+        }
+        self.function_args(args);
+    }
+
+    /// `{a, b}`, `{e for i in r}` or `[a, b; c, d]`.
+    fn array(&mut self, kind: &ExprKind) {
+        match kind {
             ExprKind::Array(items) => {
                 self.w("{");
                 self.list(items, ", ", Self::expr);
@@ -134,7 +142,18 @@ impl Printer {
                 self.list(rows, "; ", |p, row| p.list(row, ", ", Self::expr));
                 self.w("]");
             }
-            ExprKind::End => self.w("end"),
+            _ => self.expr_kind(kind),
+        }
+    }
+
+    /// `not` takes a relation; a sign takes a term (so `-(a + b)` but `-a * b`, `-x ^ 2`).
+    fn unary(&mut self, op: UnaryOp, operand: &Expr) {
+        if op == UnaryOp::Not {
+            self.w("not ");
+            self.expr_at(operand, Precedence::Relation);
+        } else {
+            self.w(op.symbol());
+            self.expr_at(operand, Precedence::Multiplicative);
         }
     }
 

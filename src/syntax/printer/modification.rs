@@ -1,4 +1,5 @@
-//! Modifications, component clauses, descriptions and one-line class specifiers.
+//! The one-line parts of elements: modifications, component clauses, descriptions, class
+//! specifiers of the short forms, element prefixes and imports.
 //!
 //! Everything here fits on one line except a long class definition inside a redeclaration,
 //! which the grammar does not allow there and which is printed anyway through
@@ -188,10 +189,29 @@ impl Printer {
         self.w(class_kind(c.kind));
     }
 
+    /// ` = enumeration(a "description", b)` or ` = enumeration(:)`.
+    fn enumeration(&mut self, literals: &EnumLiterals) {
+        self.w(" = enumeration(");
+        match literals {
+            EnumLiterals::Open => self.w(":"),
+            EnumLiterals::List(list) => self.list(list, ", ", |p, literal| {
+                p.ident(&literal.name);
+                p.description(&literal.description);
+            }),
+        }
+        self.w(")");
+    }
+
     /// ` = input Base[3](modification) "description"`, ` = enumeration(...)`, ` = der(...)`.
     pub(super) fn short_class_body(&mut self, body: &ClassBody) {
         match body {
-            ClassBody::Short { causality, base, subscripts, modification, description } => {
+            ClassBody::Short {
+                causality,
+                base,
+                subscripts,
+                modification,
+                description,
+            } => {
                 self.w(" = ");
                 self.causality(*causality);
                 self.name(base);
@@ -201,19 +221,18 @@ impl Printer {
                 }
                 self.description(description);
             }
-            ClassBody::Enumeration { literals, description } => {
-                self.w(" = enumeration(");
-                match literals {
-                    EnumLiterals::Open => self.w(":"),
-                    EnumLiterals::List(list) => self.list(list, ", ", |p, literal| {
-                        p.ident(&literal.name);
-                        p.description(&literal.description);
-                    }),
-                }
-                self.w(")");
+            ClassBody::Enumeration {
+                literals,
+                description,
+            } => {
+                self.enumeration(literals);
                 self.description(description);
             }
-            ClassBody::Der { function, wrt, description } => {
+            ClassBody::Der {
+                function,
+                wrt,
+                description,
+            } => {
                 self.w(" = der(");
                 self.name(function);
                 for ident in wrt {
@@ -225,5 +244,51 @@ impl Printer {
             }
             ClassBody::Long { .. } | ClassBody::Extends { .. } => {}
         }
+    }
+
+    pub(super) fn element_prefixes(&mut self, p: &ElementPrefixes) {
+        let words = [
+            (p.redeclare, "redeclare "),
+            (p.is_final, "final "),
+            (p.inner, "inner "),
+            (p.outer, "outer "),
+            (p.replaceable, "replaceable "),
+        ];
+        for (on, word) in words {
+            if on {
+                self.w(word);
+            }
+        }
+    }
+
+    pub(super) fn constraint(&mut self, c: Option<&Constraint>) {
+        if let Some(c) = c {
+            self.w(" ");
+            self.constraining_clause(&c.clause);
+            self.description(&c.description);
+        }
+    }
+
+    pub(super) fn import(&mut self, i: &Import) {
+        self.w("import ");
+        match &i.kind {
+            ImportKind::Renaming { alias, name } => {
+                self.ident(alias);
+                self.w(" = ");
+                self.name(name);
+            }
+            ImportKind::Qualified(name) => self.name(name),
+            ImportKind::Unqualified(name) => {
+                self.name(name);
+                self.w(".*");
+            }
+            ImportKind::Multiple { name, idents } => {
+                self.name(name);
+                self.w(".{");
+                self.list(idents, ", ", Self::ident);
+                self.w("}");
+            }
+        }
+        self.description(&i.description);
     }
 }

@@ -1,7 +1,7 @@
 // Covers: selective model extension in an extends clause: `break name` and
 // `break connect(a.p, b.p)` mixed with ordinary modifications, and `= break` removing an
-// inherited binding. (The `break` deselections are MCP-0032 and are in the specification
-// text after 3.6; the grammar of hydrosim accepts them.)
+// inherited binding. (The `break` deselections are MCP-0032: confirmed in the 3.7-dev
+// specification text, possibly not in 3.6; the grammar of hydrosim accepts them.)
 package SelectiveExtension "Removing inherited components and connections"
   connector Port
     Real p;

@@ -1,0 +1,96 @@
+//! Rendered syntax errors: one insta snapshot per broken input in `tests/syntax/errors/`,
+//! plus exact checks of what the issue asks for (line, caret, the word `;`, several errors).
+
+use hydrosim::driver::Report;
+use std::path::Path;
+
+/// Renders the diagnostics of one file as `hydrosim check` prints them.
+fn render(path: &Path) -> (String, usize) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let name = format!(
+        "tests/syntax/errors/{}",
+        path.file_name().unwrap().to_string_lossy()
+    );
+    let mut report = Report::new();
+    assert!(
+        report.parse_source(&name, &text).is_none(),
+        "{name} should not parse"
+    );
+    (report.render(), report.diagnostics.len())
+}
+
+fn error_files() -> Vec<std::path::PathBuf> {
+    let mut files: Vec<_> = std::fs::read_dir("tests/syntax/errors")
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "mo"))
+        .collect();
+    files.sort();
+    files
+}
+
+#[test]
+fn every_broken_input_renders_a_located_error() {
+    let files = error_files();
+    assert!(
+        files.len() >= 10,
+        "at least 10 broken inputs, found {}",
+        files.len()
+    );
+    for path in files {
+        let (rendered, count) = render(&path);
+        assert!(count >= 1);
+        assert!(rendered.contains("-->"), "no location in:\n{rendered}");
+        assert!(rendered.contains('^'), "no caret in:\n{rendered}");
+        assert!(
+            !rendered.contains("something else"),
+            "vague message in:\n{rendered}"
+        );
+        let stem = path.file_stem().unwrap().to_string_lossy().to_string();
+        insta::assert_snapshot!(stem, rendered);
+    }
+}
+
+#[test]
+fn missing_semicolon_points_at_line_two_with_the_word_semicolon() {
+    let (rendered, count) = render(Path::new("tests/syntax/errors/missing_semicolon.mo"));
+    assert_eq!(count, 1, "{rendered}");
+    let location = rendered.lines().find(|l| l.contains("-->")).unwrap();
+    let line: usize = location.rsplit(':').nth(1).unwrap().parse().unwrap();
+    assert!(
+        line == 2 || line == 3,
+        "reported at line {line}:\n{rendered}"
+    );
+    assert!(rendered.contains("expected `;`"), "{rendered}");
+}
+
+#[test]
+fn two_independent_errors_are_reported_together() {
+    let (rendered, count) = render(Path::new("tests/syntax/errors/two_errors.mo"));
+    assert_eq!(count, 2, "{rendered}");
+    assert!(
+        rendered.contains("two_errors.mo:3:") && rendered.contains("two_errors.mo:6:"),
+        "{rendered}"
+    );
+}
+
+#[test]
+fn error_codes_are_stable_per_kind() {
+    let cases = [
+        ("power_chain", "E0105"),
+        ("relation_chain", "E0106"),
+        ("unary_after_mul", "E0107"),
+        ("keyword_as_name", "E0108"),
+        ("end_name_mismatch", "E0102"),
+        ("unterminated_string", "E0103"),
+        ("unterminated_comment", "E0104"),
+        ("named_before_positional", "E0109"),
+    ];
+    for (file, code) in cases {
+        let (rendered, _) = render(&Path::new("tests/syntax/errors").join(format!("{file}.mo")));
+        assert!(
+            rendered.contains(&format!("error[{code}]")),
+            "{file}: expected {code} in\n{rendered}"
+        );
+    }
+}

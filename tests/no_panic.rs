@@ -1,0 +1,245 @@
+//! No input makes hydrosim panic: thousands of mutated versions of every `.mo` file in the
+//! repository go through `check` (in-process, and a share of them through the binary, where a
+//! panic would be exit code 101), plus pathological nesting and bytes that are not UTF-8.
+
+use hydrosim::driver::Report;
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::path::PathBuf;
+use std::process::Command;
+
+/// Tokens worth inserting: the ones whose absence or surplus breaks a parser.
+const INSERTS: &[&str] = &[
+    ";",
+    "end",
+    "(",
+    ")",
+    "[",
+    "]",
+    "{",
+    "}",
+    "\"",
+    "'",
+    "/*",
+    "*/",
+    "//",
+    "model",
+    "=",
+    ":=",
+    "^",
+    "-",
+    ",",
+    ".",
+    ":",
+    "if",
+    "then",
+    "for",
+    "loop",
+    "equation",
+    "algorithm",
+    "annotation(",
+    "end if;",
+    "connect(",
+    "der(",
+    "1e",
+    ".5",
+    "'q",
+    "\\",
+    "Δ",
+    "\u{FEFF}",
+    "\n",
+    "within;",
+    "break",
+    "final",
+];
+
+/// xorshift64*: deterministic, so a failure reproduces.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n.max(1) as u64) as usize
+    }
+}
+
+fn corpus() -> Vec<PathBuf> {
+    let mut files = Vec::new();
+    let mut dirs = vec![
+        PathBuf::from("tests"),
+        PathBuf::from("models"),
+        PathBuf::from("stdlib"),
+    ];
+    while let Some(dir) = dirs.pop() {
+        let Ok(entries) = std::fs::read_dir(&dir) else {
+            continue;
+        };
+        for entry in entries {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                dirs.push(path);
+            } else if path.extension().is_some_and(|e| e == "mo") {
+                files.push(path);
+            }
+        }
+    }
+    files.sort();
+    files
+}
+
+/// A char boundary of `text` chosen at random.
+fn boundary(text: &str, rng: &mut Rng) -> usize {
+    let mut i = rng.below(text.len() + 1);
+    while !text.is_char_boundary(i) {
+        i -= 1;
+    }
+    i
+}
+
+fn mutate(text: &str, rng: &mut Rng) -> String {
+    let a = boundary(text, rng);
+    let b = boundary(text, rng);
+    let (lo, hi) = (a.min(b), a.max(b));
+    let mut hi = hi.min(lo + 40);
+    while !text.is_char_boundary(hi) {
+        hi += 1;
+    }
+    match rng.below(6) {
+        0 => format!("{}{}", &text[..lo], &text[hi..]),
+        1 => format!(
+            "{}{}{}",
+            &text[..lo],
+            INSERTS[rng.below(INSERTS.len())],
+            &text[lo..]
+        ),
+        2 => format!("{}{}{}", &text[..hi], &text[lo..hi], &text[hi..]),
+        3 => text[..lo].to_string(),
+        4 => format!(
+            "{}{}{}",
+            &text[..lo],
+            INSERTS[rng.below(INSERTS.len())],
+            &text[hi..]
+        ),
+        _ => {
+            let c = char::from(32 + rng.below(95) as u8);
+            format!("{}{c}{}", &text[..lo], &text[hi..])
+        }
+    }
+}
+
+fn check_in_process(name: &str, text: &str) {
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        let mut report = Report::new();
+        report.parse_source(name, text);
+        report.render()
+    }));
+    assert!(
+        outcome.is_ok(),
+        "panic on a mutant of {name}:\n-----\n{text}\n-----"
+    );
+}
+
+#[test]
+fn thousands_of_mutants_never_panic() {
+    let files = corpus();
+    assert!(files.len() >= 20, "corpus too small: {}", files.len());
+    let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
+    let per_file = 4000 / files.len() + 1;
+    let mut total = 0;
+    for path in &files {
+        let text = std::fs::read_to_string(path).unwrap();
+        let mut mutant = text.clone();
+        for k in 0..per_file {
+            // Every third mutant stacks another edit on the previous one.
+            mutant = if k % 3 == 0 {
+                mutate(&text, &mut rng)
+            } else {
+                mutate(&mutant, &mut rng)
+            };
+            check_in_process(&path.display().to_string(), &mutant);
+            total += 1;
+        }
+    }
+    assert!(total >= 4000, "only {total} mutants");
+}
+
+#[test]
+fn pathological_nesting_is_an_error_or_parses_never_a_crash() {
+    let deep = 30_000;
+    let cases = [
+        format!(
+            "model A Real x = {}1{}; end A;",
+            "(".repeat(deep),
+            ")".repeat(deep)
+        ),
+        format!("model A Real x = {}1; end A;", "(".repeat(deep)),
+        format!(
+            "model A Real x = {}1{}; end A;",
+            "if a then ".repeat(deep),
+            " else 2".repeat(deep)
+        ),
+        format!("{}{}", "model A ".repeat(deep), "end A; ".repeat(deep)),
+        format!("model A equation {} end A;", "if a then ".repeat(deep)),
+        format!("model A Real x = {{{}}}; end A;", "{".repeat(deep)),
+        format!("model A Real x(a{}); end A;", "(b".repeat(deep)),
+        "model A\n".repeat(deep),
+        "\"".repeat(deep),
+    ];
+    for text in cases {
+        check_in_process("deep.mo", &text);
+    }
+}
+
+#[test]
+fn the_binary_exits_0_or_1_on_mutants_and_on_bytes_that_are_not_utf8() {
+    let dir = std::env::temp_dir().join(format!("hydrosim-no-panic-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut rng = Rng(42);
+    let mut paths = Vec::new();
+    for (k, path) in corpus().iter().enumerate() {
+        let text = std::fs::read_to_string(path).unwrap();
+        for j in 0..4 {
+            let out = dir.join(format!("m{k}_{j}.mo"));
+            std::fs::write(&out, mutate(&text, &mut rng)).unwrap();
+            paths.push(out);
+        }
+    }
+    let latin1 = dir.join("latin1.mo");
+    std::fs::write(&latin1, b"model A \"Druck \xe4\" Real p; end A;").unwrap();
+    paths.push(latin1);
+    for chunk in paths.chunks(25) {
+        let status = Command::new(env!("CARGO_BIN_EXE_hydrosim"))
+            .arg("check")
+            .args(chunk)
+            .output()
+            .unwrap();
+        let code = status.status.code();
+        assert!(
+            matches!(code, Some(0 | 1)),
+            "exit {code:?} for {chunk:?}\n{}",
+            String::from_utf8_lossy(&status.stderr)
+        );
+    }
+    std::fs::remove_dir_all(&dir).ok();
+    assert_exit(&["check", "does/not/exist.mo"], 2);
+    assert_exit(&["check"], 2);
+    assert_exit(&["frobnicate"], 2);
+}
+
+fn assert_exit(args: &[&str], expected: i32) {
+    let out = Command::new(env!("CARGO_BIN_EXE_hydrosim"))
+        .args(args)
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(expected),
+        "hydrosim {args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
