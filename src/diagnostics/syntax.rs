@@ -77,6 +77,12 @@ pub fn syntax_diagnostic(e: &SyntaxError) -> Diagnostic<FileId> {
             .with_message("relations cannot be chained in Modelica")
             .with_labels(vec![here("a second relational operator".into())])
             .with_notes(vec!["write `a < b and b < c`".into()]),
+        SyntaxErrorKind::SignAfterOperator { operator, sign } if operator.is_empty() => d
+            .with_message(format!("a second sign `{sign}`"))
+            .with_labels(vec![here("this sign".into())])
+            .with_notes(vec![format!(
+                "put the signed operand in parentheses: `-({sign}b)`"
+            )]),
         SyntaxErrorKind::SignAfterOperator { operator, sign } => d
             .with_message(format!(
                 "a sign `{sign}` cannot follow `{operator}` directly"
@@ -84,6 +90,12 @@ pub fn syntax_diagnostic(e: &SyntaxError) -> Diagnostic<FileId> {
             .with_labels(vec![here("this sign".into())])
             .with_notes(vec![format!(
                 "put the signed operand in parentheses: `a {operator} ({sign}b)`"
+            )]),
+        SyntaxErrorKind::MisplacedNot { after } => d
+            .with_message(format!("`not` cannot follow `{after}` directly"))
+            .with_labels(vec![here("this `not`".into())])
+            .with_notes(vec![format!(
+                "put the negated operand in parentheses: `{after} (not b)`"
             )]),
         SyntaxErrorKind::KeywordAsName { keyword } => d
             .with_message(format!(

@@ -26,9 +26,6 @@ pub(crate) enum Repair {
 const CLOSERS: &[&str] = &[
     ";", ")", "]", "}", "end", "then", "loop", "else", "elseif", "elsewhen", "=", ":=", "in",
 ];
-const SIGNS: &[&str] = &["+", "-", ".+", ".-"];
-const MUL_POW: &[&str] = &["*", "/", ".*", "./", "^", ".^", "+", "-", ".+", ".-"];
-const RELATIONS: &[&str] = &["<", "<=", ">", ">=", "==", "<>"];
 /// Tokens that can begin an expression; folded into [`Expected::Expression`].
 const EXPRESSION_STARTS: &[&str] = &[
     "(", "[", "{", ".", "der", "initial", "pure", "true", "false", "end", "if", "not", "+", "-",
@@ -94,7 +91,8 @@ pub(crate) fn diagnose(text: &str, file: FileId, e: &Error<Rule>) -> (SyntaxErro
         .iter()
         .flat_map(|a| a.call_stacks())
         .filter_map(|s| s.deepest.get_rule().copied())
-        .find_map(construct_of);
+        .filter_map(construct_of)
+        .min_by_key(|c| context_rank(*c));
     let found_token = token_at(text, pos);
     let found_text = found_token.map(|t| shown(&text[t.start..t.end]));
     let span = found_token.map_or(at(pos, pos), |t| {
@@ -175,23 +173,7 @@ fn special_case(
     if word == "=" && tried.contains(&":=") && !tried.contains(&"=") {
         return Some(SyntaxErrorKind::WrongAssignment { in_algorithm: true });
     }
-    let after_operand = tried.contains(&"*");
-    if (word == "^" || word == ".^") && after_operand {
-        return Some(SyntaxErrorKind::PowerChain);
-    }
-    if RELATIONS.contains(&word) && tried.contains(&"and") {
-        return Some(SyntaxErrorKind::RelationChain);
-    }
     let wants_expression = tried.contains(&"der");
-    if SIGNS.contains(&word) && wants_expression {
-        let previous = previous_token(text, pos).map(|t| &text[t.start..t.end]);
-        if let Some(op) = previous.filter(|p| MUL_POW.contains(p)) {
-            return Some(SyntaxErrorKind::SignAfterOperator {
-                operator: op.to_string(),
-                sign: word.to_string(),
-            });
-        }
-    }
     let wants_only_name = positives.contains(&Rule::IDENT)
         && !positives
             .iter()
@@ -259,6 +241,17 @@ fn token_word(t: impl std::fmt::Display) -> Option<&'static str> {
         .copied()
 }
 
+/// Which construct names the place best when pest was inside several: the statement-level
+/// ones first; an expression before the subscripts or arguments it may have been continuing.
+fn context_rank(c: Construct) -> u8 {
+    match c {
+        Construct::Expression => 1,
+        Construct::FunctionArguments => 2,
+        Construct::Subscripts => 3,
+        _ => 0,
+    }
+}
+
 /// The construct a rule belongs to, for "after the component declaration".
 fn construct_of(rule: Rule) -> Option<Construct> {
     Some(match rule {
@@ -305,10 +298,10 @@ fn construct_of(rule: Rule) -> Option<Construct> {
         Rule::expression
         | Rule::simple_expression
         | Rule::primary
-        | Rule::arithmetic_expression
-        | Rule::term
-        | Rule::factor
-        | Rule::relation => Construct::Expression,
+        | Rule::operator_expression
+        | Rule::parenthesized
+        | Rule::binary_operator
+        | Rule::prefix_operator => Construct::Expression,
         _ => return None,
     })
 }

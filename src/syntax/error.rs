@@ -79,6 +79,8 @@ pub enum SyntaxErrorKind {
     RelationChain,
     /// `2*-3`: a sign stands only at the start of an arithmetic expression.
     SignAfterOperator { operator: String, sign: String },
+    /// `not` where no logical factor begins (`a < not b`, `not not a`).
+    MisplacedNot { after: String },
     /// A reserved word where a name should stand (`Real end;`).
     KeywordAsName { keyword: String },
     /// `f(a = 1, 2)`: positional arguments come before named ones.
@@ -119,6 +121,7 @@ impl SyntaxError {
             SyntaxErrorKind::FileTooLarge { .. } => "E0112",
             SyntaxErrorKind::BadNumber => "E0113",
             SyntaxErrorKind::UnterminatedQuotedName => "E0116",
+            SyntaxErrorKind::MisplacedNot { .. } => "E0117",
             SyntaxErrorKind::WithinNotFirst => "E0114",
             SyntaxErrorKind::WrongAssignment { .. } => "E0115",
         }

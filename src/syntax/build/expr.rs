@@ -1,8 +1,5 @@
-//! Expressions, component references, subscripts and call arguments.
-//!
-//! The grammar has one rule per precedence level, so each level here folds its operands
-//! left to right; the levels that the specification makes non-associative (`^`, relations)
-//! take at most one operator by the grammar itself.
+//! Expressions, component references, subscripts and call arguments. Operator expressions
+//! (read flat by the grammar) are put together in `build::operators`.
 
 use super::{Builder, Cursor, P, with_stack};
 use crate::syntax::ast::*;
@@ -15,11 +12,7 @@ impl Builder {
             Rule::expression => self.expression(p.into_inner().next().unwrap()),
             Rule::if_expression => self.if_expression(p),
             Rule::simple_expression => self.simple_expression(p),
-            Rule::logical_expression | Rule::logical_term | Rule::term => self.left_fold(p),
-            Rule::logical_factor => self.logical_factor(p),
-            Rule::relation => self.left_fold(p),
-            Rule::arithmetic_expression => self.arithmetic_expression(p),
-            Rule::factor => self.left_fold(p),
+            Rule::operator_expression => self.operator_expression(p),
             _ => self.primary(p),
         })
     }
@@ -82,84 +75,7 @@ impl Builder {
         }
     }
 
-    /// `operand {operator operand}` folded to the left; operators are `kw_or`, `kw_and` or
-    /// operator tokens.
-    fn left_fold(&mut self, p: P) -> Expr {
-        let mut c = Cursor::new(p);
-        let mut lhs = self.expression(c.next());
-        while let Some(op) = c.pairs_next() {
-            let op = BinaryOp::from_symbol(op.as_str()).expect("operator token");
-            let rhs = self.expression(c.next());
-            let span = lhs.span.to(rhs.span);
-            lhs = Expr::new(
-                ExprKind::Binary {
-                    op,
-                    lhs: Box::new(lhs),
-                    rhs: Box::new(rhs),
-                },
-                span,
-            );
-        }
-        lhs
-    }
-
-    fn logical_factor(&mut self, p: P) -> Expr {
-        let span = self.span(&p);
-        let mut c = Cursor::new(p);
-        let not = c.flag(Rule::kw_not);
-        let operand = self.expression(c.next());
-        if !not {
-            return operand;
-        }
-        Expr::new(
-            ExprKind::Unary {
-                op: UnaryOp::Not,
-                operand: Box::new(operand),
-            },
-            span,
-        )
-    }
-
-    fn arithmetic_expression(&mut self, p: P) -> Expr {
-        let mut c = Cursor::new(p);
-        let sign = c.take(Rule::add_operator);
-        let first = self.expression(c.next());
-        let mut lhs = match sign {
-            None => first,
-            Some(sign) => {
-                let op = match sign.as_str() {
-                    "-" => UnaryOp::Minus,
-                    "+" => UnaryOp::Plus,
-                    ".-" => UnaryOp::ElemMinus,
-                    _ => UnaryOp::ElemPlus,
-                };
-                let span = self.span(&sign).to(first.span);
-                Expr::new(
-                    ExprKind::Unary {
-                        op,
-                        operand: Box::new(first),
-                    },
-                    span,
-                )
-            }
-        };
-        while let Some(op) = c.pairs_next() {
-            let op = BinaryOp::from_symbol(op.as_str()).expect("additive operator");
-            let rhs = self.expression(c.next());
-            let span = lhs.span.to(rhs.span);
-            lhs = Expr::new(
-                ExprKind::Binary {
-                    op,
-                    lhs: Box::new(lhs),
-                    rhs: Box::new(rhs),
-                },
-                span,
-            );
-        }
-        lhs
-    }
-
-    fn primary(&mut self, p: P) -> Expr {
+    pub(crate) fn primary(&mut self, p: P) -> Expr {
         let p = if p.as_rule() == Rule::primary {
             p.into_inner().next().unwrap()
         } else {
@@ -358,13 +274,5 @@ impl Builder {
             args,
             span,
         }
-    }
-}
-
-impl<'i> Cursor<'i> {
-    /// The next child, if any (an operator between operands).
-    fn pairs_next(&mut self) -> Option<P<'i>> {
-        self.peek_rule()?;
-        Some(self.next())
     }
 }

@@ -8,6 +8,7 @@
 mod class;
 mod equation;
 mod expr;
+mod operators;
 
 use pest::iterators::{Pair, Pairs};
 use std::iter::Peekable;
@@ -161,10 +162,6 @@ impl<'i> Cursor<'i> {
         self.pairs
             .next()
             .expect("grammar guarantees another child here")
-    }
-
-    pub(crate) fn peek_rule(&mut self) -> Option<Rule> {
-        self.pairs.peek().map(|p| p.as_rule())
     }
 
     /// The remaining children.
