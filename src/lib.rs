@@ -8,4 +8,5 @@
 
 pub mod diagnostics;
 pub mod driver;
+pub mod library;
 pub mod syntax;

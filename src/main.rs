@@ -4,6 +4,7 @@ use clap::{Parser, Subcommand, ValueEnum};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+use hydrosim::diagnostics::catalogue;
 use hydrosim::driver::Report;
 use hydrosim::syntax::printer;
 
@@ -33,6 +34,15 @@ enum Command {
         #[arg(required = true)]
         files: Vec<PathBuf>,
     },
+    /// Explain an error code (`hydrosim explain E0101`), or list them all with `--all`.
+    Explain {
+        /// The code, as printed in `error[E0101]`.
+        #[arg(required_unless_present = "all")]
+        code: Option<String>,
+        /// Print the whole catalogue as Markdown.
+        #[arg(long)]
+        all: bool,
+    },
     /// Parse one file and print it.
     Parse {
         file: PathBuf,
@@ -53,6 +63,7 @@ fn main() -> ExitCode {
     let code = match cli.command {
         Command::Check { files } => check(&files),
         Command::Parse { file, emit } => parse(&file, emit),
+        Command::Explain { code, all } => explain(code.as_deref(), all),
     };
     ExitCode::from(code)
 }
@@ -78,6 +89,25 @@ fn check(files: &[PathBuf]) -> u8 {
             if errors == 1 { "" } else { "s" }
         );
         MODEL_ERROR
+    }
+}
+
+fn explain(code: Option<&str>, all: bool) -> u8 {
+    if all {
+        print!("{}", catalogue::catalogue_markdown());
+        return OK;
+    }
+    let code = code.unwrap_or_default();
+    match catalogue::explain(code) {
+        Some(entry) => {
+            print!("{}", catalogue::render_explanation(entry));
+            OK
+        }
+        None => {
+            let known: Vec<&str> = catalogue::CATALOGUE.iter().map(|e| e.code).collect();
+            eprintln!("error: no error code `{code}`; known codes: {}", known.join(", "));
+            USAGE_ERROR
+        }
     }
 }
 

@@ -94,3 +94,32 @@ fn error_codes_are_stable_per_kind() {
         );
     }
 }
+
+#[test]
+fn every_catalogue_example_produces_its_own_code() {
+    use hydrosim::diagnostics::catalogue::{CATALOGUE, explain};
+    let mut codes: Vec<&str> = CATALOGUE.iter().map(|e| e.code).collect();
+    let listed = codes.clone();
+    codes.sort();
+    codes.dedup();
+    assert_eq!(codes, listed, "catalogue codes must be unique and in order");
+    for entry in CATALOGUE.iter().filter(|e| !e.example.is_empty()) {
+        let mut report = Report::new();
+        assert!(report.parse_source("example.mo", entry.example).is_none(), "{} example parses", entry.code);
+        let rendered = report.render();
+        let first = rendered.lines().next().unwrap_or_default();
+        assert!(first.starts_with(&format!("error[{}]", entry.code)), "{}: example gives\n{rendered}", entry.code);
+        assert!(explain(&entry.code.to_lowercase()).is_some());
+    }
+}
+
+#[test]
+fn every_code_in_the_snapshots_is_explained() {
+    for entry in std::fs::read_dir("tests/snapshots").unwrap() {
+        let text = std::fs::read_to_string(entry.unwrap().path()).unwrap();
+        for (i, _) in text.match_indices("error[E") {
+            let code = &text[i + 6..i + 11];
+            assert!(hydrosim::diagnostics::catalogue::explain(code).is_some(), "{code} has no explanation");
+        }
+    }
+}

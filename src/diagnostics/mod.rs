@@ -5,10 +5,13 @@
 //! submodule per stage) and renders them as `file:line:col`, the source line, a caret and a
 //! message.
 
+mod library;
+pub mod catalogue;
 mod render;
 mod source_map;
 mod syntax;
 
+pub use library::library_diagnostic;
 pub use render::render;
 pub use source_map::SourceMap;
 pub use syntax::syntax_diagnostic;
