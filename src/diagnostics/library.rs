@@ -11,6 +11,27 @@ use crate::syntax::ast::{ClassKind, FileId, Span};
 
 pub fn library_diagnostic(e: &LibraryError) -> Diagnostic<FileId> {
     let d = Diagnostic::error().with_code(e.code());
+    use LibraryError::*;
+    match e {
+        MissingRoot { .. }
+        | Unreadable { .. }
+        | RootIsPackage { .. }
+        | SymlinkOutsideRoot { .. }
+        | SymlinkCycle { .. } => tree_diagnostic(e, d),
+        WithinMismatch { .. }
+        | ClassCount { .. }
+        | ClassNameMismatch { .. }
+        | NotAPackage { .. } => file_diagnostic(e, d),
+        DuplicateClass { .. } | OrderEntryMissing { .. } | OrderEntryTwice { .. } => {
+            package_diagnostic(e, d)
+        }
+        NotUtf8 { file, at } => not_utf8(d, *file, *at),
+        Syntax(e) => syntax_diagnostic(e),
+    }
+}
+
+/// Roots, directories and links.
+fn tree_diagnostic(e: &LibraryError, d: Diagnostic<FileId>) -> Diagnostic<FileId> {
     match e {
         LibraryError::MissingRoot { path, origin } => d
             .with_message(format!(
@@ -34,6 +55,13 @@ pub fn library_diagnostic(e: &LibraryError) -> Diagnostic<FileId> {
                 "skipped `{path}`: the link leads back into a directory being loaded"
             ))
             .with_notes(vec![format!("it leads to `{target}`")]),
+        _ => unreachable!("library_diagnostic sends only tree errors here"),
+    }
+}
+
+/// What one file of a package tree says.
+fn file_diagnostic(e: &LibraryError, d: Diagnostic<FileId>) -> Diagnostic<FileId> {
+    match e {
         LibraryError::WithinMismatch {
             path,
             expected,
@@ -58,6 +86,13 @@ pub fn library_diagnostic(e: &LibraryError) -> Diagnostic<FileId> {
             kind,
             span,
         } => not_a_package(d, path, name, *kind, *span),
+        _ => unreachable!("library_diagnostic sends only file errors here"),
+    }
+}
+
+/// A package's members and `package.order`.
+fn package_diagnostic(e: &LibraryError, d: Diagnostic<FileId>) -> Diagnostic<FileId> {
+    match e {
         LibraryError::DuplicateClass {
             name,
             used,
@@ -80,14 +115,15 @@ pub fn library_diagnostic(e: &LibraryError) -> Diagnostic<FileId> {
             span,
             first,
         } => d
-            .with_message(format!("`package.order` of `{package}` lists `{name}` twice"))
+            .with_message(format!(
+                "`package.order` of `{package}` lists `{name}` twice"
+            ))
             .with_labels(vec![
                 label(*span, "listed again here".into()),
                 Label::secondary(first.file, first.range()).with_message("first listed here"),
             ])
             .with_notes(vec!["list each name once: remove the second line".into()]),
-        LibraryError::NotUtf8 { file, at } => not_utf8(d, *file, *at),
-        LibraryError::Syntax(e) => syntax_diagnostic(e),
+        _ => unreachable!("library_diagnostic sends only package errors here"),
     }
 }
 
@@ -173,9 +209,18 @@ fn within_mismatch(
     span: Span,
 ) -> Diagnostic<FileId> {
     let (message, label_text) = match found {
-        Within::Absent => (format!("`{path}` has no `within` clause"), "add one before this".to_string()),
-        Within::TopLevel => (format!("`{path}` says `within;`"), "says the top level".to_string()),
-        Within::Package(p) => (format!("`{path}` says `within {p};`"), format!("says package `{p}`")),
+        Within::Absent => (
+            format!("`{path}` has no `within` clause"),
+            "no `within` clause before this class".to_string(),
+        ),
+        Within::TopLevel => (
+            format!("`{path}` says `within;`"),
+            "says the top level".to_string(),
+        ),
+        Within::Package(p) => (
+            format!("`{path}` says `within {p};`"),
+            format!("says package `{p}`"),
+        ),
     };
     let (message, note) = match expected {
         Some(q) => (
@@ -201,7 +246,9 @@ fn class_count(
 ) -> Diagnostic<FileId> {
     let d = match found {
         [] => d
-            .with_message(format!("`{path}` defines no class; it should define `{expected}`"))
+            .with_message(format!(
+                "`{path}` defines no class; it should define `{expected}`"
+            ))
             .with_labels(vec![label(span, "no class in this file".into())]),
         _ => d
             .with_message(format!(
@@ -253,7 +300,11 @@ fn kind_keyword(kind: ClassKind) -> &'static str {
 /// `a model`, `an operator`, ...
 fn kind_words(kind: ClassKind) -> String {
     let keyword = kind_keyword(kind);
-    let article = if keyword.starts_with(['a', 'e', 'o']) { "an" } else { "a" };
+    let article = if keyword.starts_with(['a', 'e', 'o']) {
+        "an"
+    } else {
+        "a"
+    };
     format!("{article} {keyword}")
 }
 
@@ -264,7 +315,10 @@ mod tests {
     #[test]
     fn articles_follow_the_keyword() {
         assert_eq!(kind_words(ClassKind::Model), "a model");
-        assert_eq!(kind_words(ClassKind::ExpandableConnector), "an expandable connector");
+        assert_eq!(
+            kind_words(ClassKind::ExpandableConnector),
+            "an expandable connector"
+        );
         assert_eq!(kind_words(ClassKind::OperatorRecord), "an operator record");
     }
 

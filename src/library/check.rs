@@ -6,7 +6,7 @@
 //! `package.mo` whose class is not a package.
 
 use super::error::{LibraryError, Within};
-use crate::syntax::ast::{ClassKind, FileId, Span, StoredDefinition};
+use crate::syntax::ast::{ClassDef, ClassKind, FileId, Span, StoredDefinition};
 
 /// What a file's place in the tree says it defines.
 pub(crate) struct Expect<'a> {
@@ -65,13 +65,25 @@ fn within_span(def: &StoredDefinition, text: &str, file: FileId) -> Span {
         Some(Some(name)) => Span::new(file, keyword, name.span.end as usize),
         Some(None) => {
             let after = skip_trivia(text, keyword + "within".len());
-            let end = if text[after..].starts_with(';') { after + 1 } else { after };
+            let end = if text[after..].starts_with(';') {
+                after + 1
+            } else {
+                after
+            };
             Span::new(file, keyword, end)
         }
         None => match def.classes.first() {
-            Some(c) => c.class.span.to(c.class.name.span),
+            Some(c) => header(&c.class),
             None => Span::new(file, 0, 0),
         },
+    }
+}
+
+/// A class's prefixes, keyword and name: `partial model C`.
+fn header(class: &ClassDef) -> Span {
+    Span {
+        end: class.name.span.end,
+        ..class.span
     }
 }
 
@@ -99,38 +111,54 @@ pub(crate) fn pick_class(
     expect: &Expect,
     errors: &mut Vec<LibraryError>,
 ) -> Option<usize> {
-    let names: Vec<&str> = def.classes.iter().map(|c| c.class.name.name.as_str()).collect();
-    let index = match names.as_slice() {
-        [only] if *only == expect.name => Some(0),
-        [_] => {
-            errors.push(LibraryError::ClassNameMismatch {
-                path: expect.path.to_string(),
-                expected: expect.name.to_string(),
-                found: names[0].to_string(),
-                span: def.classes[0].class.name.span,
-            });
-            None
-        }
-        _ => {
-            errors.push(LibraryError::ClassCount {
-                path: expect.path.to_string(),
-                expected: expect.name.to_string(),
-                found: names.iter().map(|n| n.to_string()).collect(),
-                span: def.classes.get(1).map_or(Span::new(file, 0, 0), |c| c.class.name.span),
-            });
-            names.iter().position(|n| *n == expect.name)
-        }
-    }?;
+    let index = named_class(def, file, expect, errors)?;
     let class = &def.classes[index].class;
     if expect.package && class.kind != ClassKind::Package {
         errors.push(LibraryError::NotAPackage {
             path: expect.path.to_string(),
             name: expect.name.to_string(),
             kind: class.kind,
-            span: class.span.to(class.name.span),
+            span: header(class),
         });
     }
     Some(index)
+}
+
+/// The index of the file's one class, when it has the expected name; with several classes,
+/// the one with that name (reported all the same).
+fn named_class(
+    def: &StoredDefinition,
+    file: FileId,
+    expect: &Expect,
+    errors: &mut Vec<LibraryError>,
+) -> Option<usize> {
+    let names: Vec<&str> = def
+        .classes
+        .iter()
+        .map(|c| c.class.name.name.as_str())
+        .collect();
+    match names.as_slice() {
+        [only] if *only == expect.name => Some(0),
+        [only] => {
+            errors.push(LibraryError::ClassNameMismatch {
+                path: expect.path.to_string(),
+                expected: expect.name.to_string(),
+                found: only.to_string(),
+                span: def.classes[0].class.name.span,
+            });
+            None
+        }
+        _ => {
+            let second = def.classes.get(1).map(|c| c.class.name.span);
+            errors.push(LibraryError::ClassCount {
+                path: expect.path.to_string(),
+                expected: expect.name.to_string(),
+                found: names.iter().map(|n| n.to_string()).collect(),
+                span: second.unwrap_or(Span::new(file, 0, 0)),
+            });
+            names.iter().position(|n| *n == expect.name)
+        }
+    }
 }
 
 #[cfg(test)]
@@ -159,11 +187,17 @@ mod tests {
 
     #[test]
     fn within_must_name_the_enclosing_package() {
-        assert_eq!(within_error("within P.Sub; model C end C;", Some("P.Sub")), None);
+        assert_eq!(
+            within_error("within P.Sub; model C end C;", Some("P.Sub")),
+            None
+        );
         assert_eq!(within_error("within; package C end C;", None), None);
         assert_eq!(within_error("package C end C;", None), None);
         let (found, shown) = within_error("within Q.R; model C end C;", Some("P")).unwrap();
-        assert_eq!((found, shown.as_str()), (Within::Package("Q.R".into()), "within Q.R"));
+        assert_eq!(
+            (found, shown.as_str()),
+            (Within::Package("Q.R".into()), "within Q.R")
+        );
     }
 
     #[test]
@@ -189,7 +223,10 @@ mod tests {
         assert_eq!(pick("model C end C;", "C", false), (Some(0), vec![]));
         assert_eq!(pick("model D end D;", "C", false), (None, vec!["E0208"]));
         assert_eq!(pick("", "C", false), (None, vec!["E0207"]));
-        assert_eq!(pick("model D end D; model C end C;", "C", false), (Some(1), vec!["E0207"]));
+        assert_eq!(
+            pick("model D end D; model C end C;", "C", false),
+            (Some(1), vec!["E0207"])
+        );
         assert_eq!(pick("model C end C;", "C", true), (Some(0), vec!["E0209"]));
         assert_eq!(pick("package C end C;", "C", true), (Some(0), vec![]));
     }

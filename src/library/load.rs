@@ -28,7 +28,9 @@ impl Sink<'_> {
             Ok(text) => (self.sources.add(name, text), true),
             Err(e) => {
                 let at = e.valid_up_to();
-                let file = self.sources.add(name, String::from_utf8_lossy(bytes).into_owned());
+                let file = self
+                    .sources
+                    .add(name, String::from_utf8_lossy(bytes).into_owned());
                 self.errors.push(LibraryError::NotUtf8 { file, at });
                 (file, false)
             }
@@ -139,15 +141,16 @@ impl Loader<'_> {
 
     /// Finds the members of the package `id` in its directory, orders them and loads them.
     fn load_members(&mut self, id: ClassId, rel: &RelPath) {
-        let mut members: Vec<(String, Member)> = std::mem::take(&mut self.sink.store.class_mut(id).members)
-            .into_iter()
-            .map(|m| (self.sink.store.class(m).name.clone(), Member::Loaded(m)))
-            .collect();
+        let mut members: Vec<(String, Member)> =
+            std::mem::take(&mut self.sink.store.class_mut(id).members)
+                .into_iter()
+                .map(|m| (self.sink.store.class(m).name.clone(), Member::Loaded(m)))
+                .collect();
         let package = self.sink.store.full_name(id);
         let found = classes_in(self.tree, rel, &package, self.sink.errors);
         for (name, is_dir) in found {
             let member = if is_dir { Member::Dir } else { Member::File };
-            if !self.is_duplicate(id, rel, &members, &name) {
+            if !self.is_duplicate(id, rel, &members, &name, is_dir) {
                 members.push((name, member));
             }
         }
@@ -156,7 +159,9 @@ impl Loader<'_> {
         for (name, member) in members {
             let class = match member {
                 Member::Loaded(class) => Some(class),
-                Member::File => Some(self.load_file(&child(rel, &format!("{name}.mo")), &name, Some(id), false)),
+                Member::File => {
+                    Some(self.load_file(&child(rel, &format!("{name}.mo")), &name, Some(id), false))
+                }
                 Member::Dir => self.load_dir(&child(rel, &name), &name, Some(id)),
             };
             loaded.extend(class);
@@ -165,11 +170,18 @@ impl Loader<'_> {
     }
 
     /// True (and reported) when `name` is already a class written inside `package.mo`.
-    fn is_duplicate(&mut self, id: ClassId, rel: &RelPath, members: &[(String, Member)], name: &str) -> bool {
+    fn is_duplicate(
+        &mut self,
+        id: ClassId,
+        rel: &RelPath,
+        members: &[(String, Member)],
+        name: &str,
+        is_dir: bool,
+    ) -> bool {
         let Some((_, Member::Loaded(_))) = members.iter().find(|(n, _)| n == name) else {
             return false;
         };
-        let ignored = match self.tree.is_file(&child(&child(rel, name), "package.mo")) {
+        let ignored = match is_dir {
             true => child(&child(rel, name), "package.mo"),
             false => child(rel, &format!("{name}.mo")),
         };
@@ -182,7 +194,12 @@ impl Loader<'_> {
     }
 
     /// Orders members by `package.order` when the directory has one.
-    fn apply_order(&mut self, id: ClassId, rel: &RelPath, members: Vec<(String, Member)>) -> Vec<(String, Member)> {
+    fn apply_order(
+        &mut self,
+        id: ClassId,
+        rel: &RelPath,
+        members: Vec<(String, Member)>,
+    ) -> Vec<(String, Member)> {
         let order = child(rel, "package.order");
         if !self.tree.is_file(&order) {
             return members;
@@ -278,5 +295,89 @@ pub(crate) fn qualified(package: &str, name: &str) -> String {
         name.to_string()
     } else {
         format!("{package}.{name}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::library::path::LibraryPath;
+
+    static FILES: &[(&str, &str)] = &[
+        (
+            "lib/P/package.mo",
+            "within;\npackage P\n  constant Real k = 1;\n  model In end In;\nend P;",
+        ),
+        ("lib/P/package.order", "B\nk\nIn\n"),
+        ("lib/P/A.mo", "within P; model A end A;"),
+        ("lib/P/B.mo", "within P; model B end B;"),
+        ("lib/P/B/package.mo", "within P; package B end B;"),
+        ("lib/P/B/X.mo", "within P.B; model X end X;"),
+        ("lib/P/In.mo", "within P; model In end In;"),
+        ("lib/Q.mo", "within; package Q end Q;"),
+    ];
+
+    fn tree() -> Tree {
+        let mut path = LibraryPath::empty();
+        path.push_files(FILES, "lib");
+        Tree::open(&path.roots[0]).unwrap()
+    }
+
+    #[test]
+    fn a_directory_wins_over_a_file_of_the_same_name_and_both_are_named() {
+        let mut errors = Vec::new();
+        let found = classes_in(&tree(), &["P".to_string()], "P", &mut errors);
+        let expected = [("A", false), ("B", true), ("In", false)];
+        let expected: Vec<(String, bool)> =
+            expected.iter().map(|(n, d)| (n.to_string(), *d)).collect();
+        assert_eq!(found, expected);
+        let [
+            LibraryError::DuplicateClass {
+                name,
+                used,
+                ignored,
+            },
+        ] = errors.as_slice()
+        else {
+            panic!("{errors:?}");
+        };
+        assert_eq!(name, "P.B");
+        assert_eq!(used, "<embedded>/lib/P/B/package.mo");
+        assert_eq!(ignored, "<embedded>/lib/P/B.mo");
+        let top = classes_in(&tree(), &[], "", &mut Vec::new());
+        assert_eq!(top, [("P".to_string(), true), ("Q".to_string(), false)]);
+    }
+
+    #[test]
+    fn an_in_memory_tree_loads_in_order_with_its_sub_package() {
+        let (mut store, mut errors, mut sources) = (Store::default(), Vec::new(), SourceMap::new());
+        let mut tree = tree();
+        let mut loader = Loader {
+            tree: &mut tree,
+            sink: Sink {
+                store: &mut store,
+                errors: &mut errors,
+                sources: &mut sources,
+            },
+        };
+        let p = loader.load_top("P", true).unwrap();
+        let names = |id: ClassId| -> Vec<String> {
+            let members = &store.class(id).members;
+            members
+                .iter()
+                .map(|&m| store.class(m).name.clone())
+                .collect()
+        };
+        assert_eq!(names(p), ["B", "In", "A"]);
+        let b = store.member(p, "B").unwrap();
+        assert_eq!(names(b), ["X"]);
+        assert_eq!(store.full_name(store.member(b, "X").unwrap()), "P.B.X");
+        // `In` is written in package.mo and stored as `In.mo`: package.mo's wins.
+        let codes: Vec<&str> = errors.iter().map(LibraryError::code).collect();
+        assert_eq!(codes, ["E0210", "E0210"]);
+        assert_eq!(
+            sources.name(store.class(store.member(p, "In").unwrap()).file.unwrap()),
+            "<embedded>/lib/P/package.mo"
+        );
     }
 }

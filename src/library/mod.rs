@@ -91,10 +91,12 @@ impl Library {
             return;
         };
         if tree.is_file(&child(&[], "package.mo")) {
+            // Its files are members of that package, not top-level classes: skip them all.
             self.errors.push(LibraryError::RootIsPackage {
                 path: tree.display(&[]),
                 origin: tree.origin,
             });
+            return;
         }
         for (name, is_dir) in classes_in(tree, &[], "", &mut self.errors) {
             self.tops.entry(name).or_insert(Top {
@@ -185,10 +187,16 @@ impl Library {
             Within::Package(p) => Some(p),
             Within::Absent | Within::TopLevel => None,
         };
-        let names: Vec<String> = def.classes.iter().map(|c| c.class.name.name.clone()).collect();
+        let names: Vec<String> = def
+            .classes
+            .iter()
+            .map(|c| c.class.name.name.clone())
+            .collect();
         let mut ids = Vec::with_capacity(names.len());
         for (index, class_name) in names.iter().enumerate() {
-            let id = self.store.add_file_class(class_name, None, unit, index, name.clone());
+            let id = self
+                .store
+                .add_file_class(class_name, None, unit, index, name.clone());
             self.store.class_mut(id).within = within.clone();
             ids.push(id);
         }
@@ -214,7 +222,10 @@ impl Library {
     pub fn find_id(&self, dotted: &str) -> Option<ClassId> {
         let parts: Vec<&str> = dotted.trim_start_matches('.').split('.').collect();
         for &id in &self.user {
-            let key = load::qualified(self.class(id).within.as_deref().unwrap_or(""), &self.class(id).name);
+            let key = load::qualified(
+                self.class(id).within.as_deref().unwrap_or(""),
+                &self.class(id).name,
+            );
             let depth = key.split('.').count();
             if parts.len() >= depth && parts[..depth].join(".") == key {
                 return self.descend(id, &parts[depth..]);
@@ -288,5 +299,70 @@ impl Library {
     /// The problems found so far; the list starts again empty.
     pub fn take_errors(&mut self) -> Vec<LibraryError> {
         std::mem::take(&mut self.errors)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    static FIRST: &[(&str, &str)] = &[("a/P.mo", "within; package P model One end One; end P;")];
+    static SECOND: &[(&str, &str)] = &[
+        (
+            "b/P/package.mo",
+            "within; package P model Two end Two; end P;",
+        ),
+        ("b/R/package.mo", "within; package R end R;"),
+    ];
+
+    fn library() -> (Library, SourceMap) {
+        let mut path = LibraryPath::empty();
+        path.push_files(FIRST, "a");
+        path.push_files(SECOND, "b");
+        (Library::new(path), SourceMap::new())
+    }
+
+    #[test]
+    fn the_first_root_with_a_name_wins() {
+        let (mut library, mut sources) = library();
+        assert_eq!(library.top_level_names().collect::<Vec<_>>(), ["P", "R"]);
+        assert_eq!(library.top_level_path("P").unwrap(), "<embedded>/a/P.mo");
+        assert!(library.resolve("P.One", &mut sources).is_some());
+        assert!(library.find_id("P.Two").is_none());
+        assert!(library.find_id("R").is_none(), "R is not loaded yet");
+        library.load_all(&mut sources);
+        assert!(library.find("R").is_some());
+        assert!(library.errors().is_empty(), "{:?}", library.errors());
+    }
+
+    #[test]
+    fn a_single_file_shadows_the_library_path() {
+        let (mut library, mut sources) = library();
+        let ids = library.load_source(
+            "mine.mo",
+            "package P model Mine end Mine; end P;",
+            &mut sources,
+        );
+        assert_eq!(
+            library.resolve("P.Mine", &mut sources),
+            library.members(ids[0]).first().copied()
+        );
+        assert!(library.resolve("P.One", &mut sources).is_none());
+        assert_eq!(
+            library.full_name(library.find_id("P.Mine").unwrap()),
+            "P.Mine"
+        );
+    }
+
+    #[test]
+    fn a_broken_single_file_records_its_errors_and_gives_no_classes() {
+        let (mut library, mut sources) = library();
+        assert!(
+            library
+                .load_source("bad.mo", "model A Real x end A;", &mut sources)
+                .is_empty()
+        );
+        assert_eq!(library.take_errors().len(), 1);
+        assert!(library.errors().is_empty());
     }
 }

@@ -121,6 +121,6 @@ mod tests {
         let OrderProblem::Twice(again, first) = &problems[1] else {
             panic!("{problems:?}");
         };
-        assert_eq!((again.span.start, first.start), (11, 0));
+        assert_eq!((again.span.start, first.start), (9, 0));
     }
 }

@@ -85,7 +85,11 @@ impl LibraryPath {
 
     /// Appends a root made of an in-memory file list (paths `/`-separated): the files under
     /// `dir/`. The embedded trees are such lists; tests can make their own.
-    pub fn push_files(&mut self, files: &'static [(&'static str, &'static str)], dir: &'static str) {
+    pub fn push_files(
+        &mut self,
+        files: &'static [(&'static str, &'static str)],
+        dir: &'static str,
+    ) {
         self.roots.push(Root {
             source: RootSource::Embedded { files, dir },
             origin: RootOrigin::Embedded,

@@ -42,9 +42,11 @@ pub(crate) fn child(rel: &RelPath, name: &str) -> Vec<String> {
 }
 
 /// Could this name matter to a package tree? Dot files never do, nor names with a dot other
-/// than `*.mo` and `package.order` (a package directory's name is an identifier).
+/// than `*.mo` and `package.order` (a package directory's name is an identifier), nor names
+/// with white space (such as the versioned `Modelica 4.0.0/`, not supported yet).
 fn relevant(name: &str) -> bool {
     !name.starts_with('.')
+        && !name.contains(char::is_whitespace)
         && (name.ends_with(".mo") || name == "package.order" || !name.contains('.'))
 }
 
@@ -306,7 +308,9 @@ mod tests {
         assert_eq!(&*t.read(&rel).unwrap(), b"within A; model B end B;");
         assert_eq!(t.display(&rel), "<embedded>/lib/A/B.mo");
         let missing = t.read(&["Nope.mo".to_string()]).unwrap_err();
-        assert!(matches!(missing, LibraryError::Unreadable { path, .. } if path == "<embedded>/lib/Nope.mo"));
+        assert!(
+            matches!(missing, LibraryError::Unreadable { path, .. } if path == "<embedded>/lib/Nope.mo")
+        );
     }
 
     #[test]
@@ -316,12 +320,15 @@ mod tests {
         let Err(e) = Tree::open(&path.roots[0]) else {
             panic!("opened a missing directory");
         };
-        assert!(matches!(e, LibraryError::MissingRoot { path, origin: RootOrigin::Lib } if path == "no/such/dir"));
+        assert!(
+            matches!(e, LibraryError::MissingRoot { path, origin: RootOrigin::Lib } if path == "no/such/dir")
+        );
     }
 
     #[test]
     fn relevant_names() {
         assert!(relevant("C.mo") && relevant("package.order") && relevant("Sub"));
         assert!(!relevant(".git") && !relevant("README.md") && !relevant(".C.mo"));
+        assert!(!relevant("Modelica 4.0.0") && !relevant("Modelica 4.0.0.mo"));
     }
 }

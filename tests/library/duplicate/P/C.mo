@@ -1,0 +1,3 @@
+within P;
+model C "The file"
+end C;

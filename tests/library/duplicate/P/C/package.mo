@@ -1,0 +1,3 @@
+within P;
+package C "The directory"
+end C;

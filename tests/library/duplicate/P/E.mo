@@ -1,0 +1,3 @@
+within P;
+model E "The file"
+end E;

@@ -1,0 +1,3 @@
+within P;
+model D "In C.mo"
+end D;

@@ -1,0 +1,3 @@
+within P;
+model M "A model stored as a directory"
+end M;

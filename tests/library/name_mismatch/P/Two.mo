@@ -1,0 +1,5 @@
+within P;
+model Two
+end Two;
+model Extra
+end Extra;

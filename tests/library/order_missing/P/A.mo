@@ -1,0 +1,3 @@
+within P;
+model A
+end A;

@@ -1,0 +1,3 @@
+within Fluid;
+model Accumulator "Not listed"
+end Accumulator;

@@ -1,0 +1,6 @@
+within Fluid;
+model Pipe "Listed second"
+  Real x;
+equation
+  x = 1;
+end Pipe;

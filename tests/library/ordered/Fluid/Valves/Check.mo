@@ -1,0 +1,3 @@
+within Fluid.Valves;
+model Check
+end Check;

@@ -1,0 +1,3 @@
+within Fluid;
+package Valves "A sub-package without package.order"
+end Valves;

@@ -1,0 +1,5 @@
+within Fluid;
+model Zeta "Not listed, sorted last"
+  model Part "Nested in a file class"
+  end Part;
+end Zeta;

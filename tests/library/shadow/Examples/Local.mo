@@ -1,0 +1,3 @@
+within Examples;
+model Local
+end Local;

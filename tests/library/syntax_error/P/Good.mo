@@ -1,0 +1,3 @@
+within P;
+model Good
+end Good;

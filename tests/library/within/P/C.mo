@@ -1,0 +1,3 @@
+within Q;
+model C
+end C;

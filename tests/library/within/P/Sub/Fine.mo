@@ -1,0 +1,3 @@
+within P.Sub;
+model Fine
+end Fine;

@@ -1,0 +1,3 @@
+// The within clause is missing.
+package Sub
+end Sub;
