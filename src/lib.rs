@@ -8,5 +8,8 @@
 
 pub mod diagnostics;
 pub mod driver;
+pub mod eval;
+pub mod flat;
+pub mod instantiate;
 pub mod library;
 pub mod syntax;

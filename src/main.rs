@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use hydrosim::diagnostics::catalogue;
-use hydrosim::driver::Report;
+use hydrosim::driver::{LibraryOptions, Report};
 use hydrosim::syntax::printer;
 
 /// Exit code for a clean run.
@@ -33,6 +33,19 @@ enum Command {
         /// The files to check.
         #[arg(required = true)]
         files: Vec<PathBuf>,
+        #[command(flatten)]
+        library: LibraryArgs,
+    },
+    /// Instantiate a model and print it as one flat Modelica model.
+    Flatten {
+        /// A `.mo` file, or the full name of a class on the library path
+        /// (`Examples.GasSpringMass`).
+        target: String,
+        /// The class to use when the file defines several.
+        #[arg(long)]
+        model: Option<String>,
+        #[command(flatten)]
+        library: LibraryArgs,
     },
     /// Explain an error code (`hydrosim explain E0101`), or list them all with `--all`.
     Explain {
@@ -52,6 +65,24 @@ enum Command {
     },
 }
 
+/// Where classes come from.
+#[derive(clap::Args)]
+struct LibraryArgs {
+    /// A directory of top-level packages, searched before `MODELICAPATH` and the built-in
+    /// library (repeatable).
+    #[arg(long = "lib", value_name = "DIR")]
+    lib_dirs: Vec<PathBuf>,
+}
+
+impl LibraryArgs {
+    fn options(&self) -> LibraryOptions {
+        LibraryOptions {
+            lib_dirs: self.lib_dirs.clone(),
+            modelicapath: std::env::var_os("MODELICAPATH"),
+        }
+    }
+}
+
 #[derive(Clone, Copy, ValueEnum)]
 enum Emit {
     Ast,
@@ -61,34 +92,64 @@ enum Emit {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let code = match cli.command {
-        Command::Check { files } => check(&files),
+        Command::Check { files, library } => check(&files, &library),
         Command::Parse { file, emit } => parse(&file, emit),
         Command::Explain { code, all } => explain(code.as_deref(), all),
+        Command::Flatten {
+            target,
+            model,
+            library,
+        } => flatten(&target, model.as_deref(), &library),
     };
     ExitCode::from(code)
 }
 
-fn check(files: &[PathBuf]) -> u8 {
+fn check(files: &[PathBuf], library: &LibraryArgs) -> u8 {
     let mut report = Report::new();
+    let mut models = 0;
     for path in files {
-        if let Err(e) = report.parse_file(path) {
-            eprintln!("error: cannot read `{}`: {}", e.path, e.reason);
-            return USAGE_ERROR;
+        match report.check_file(path, &library.options()) {
+            Ok(n) => models += n,
+            Err(e) => {
+                eprintln!("error: cannot read `{}`: {}", e.path, e.reason);
+                return USAGE_ERROR;
+            }
         }
     }
     eprint!("{}", report.render());
     let errors = report.diagnostics.len();
-    let noun = if files.len() == 1 { "file" } else { "files" };
+    let files_text = plural(files.len(), "file");
+    let models_text = plural(models, "model");
     if errors == 0 {
-        eprintln!("checked {} {noun}: no errors", files.len());
+        eprintln!("checked {files_text} ({models_text} instantiated): no errors");
         OK
     } else {
         eprintln!(
-            "checked {} {noun}: {errors} error{}",
-            files.len(),
-            if errors == 1 { "" } else { "s" }
+            "checked {files_text} ({models_text}): {}",
+            plural(errors, "error")
         );
         MODEL_ERROR
+    }
+}
+
+fn plural(n: usize, noun: &str) -> String {
+    if n == 1 {
+        format!("1 {noun}")
+    } else {
+        format!("{n} {noun}s")
+    }
+}
+
+fn flatten(target: &str, model: Option<&str>, library: &LibraryArgs) -> u8 {
+    let mut report = Report::new();
+    let flat = report.flatten(target, model, &library.options());
+    eprint!("{}", report.render());
+    match flat {
+        Some(model) => {
+            print!("{}", hydrosim::flat::print(&model));
+            OK
+        }
+        None => MODEL_ERROR,
     }
 }
 
@@ -105,7 +166,10 @@ fn explain(code: Option<&str>, all: bool) -> u8 {
         }
         None => {
             let known: Vec<&str> = catalogue::CATALOGUE.iter().map(|e| e.code).collect();
-            eprintln!("error: no error code `{code}`; known codes: {}", known.join(", "));
+            eprintln!(
+                "error: no error code `{code}`; known codes: {}",
+                known.join(", ")
+            );
             USAGE_ERROR
         }
     }

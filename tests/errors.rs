@@ -103,12 +103,28 @@ fn every_catalogue_example_produces_its_own_code() {
     codes.sort();
     codes.dedup();
     assert_eq!(codes, listed, "catalogue codes must be unique and in order");
+    let dir = std::env::temp_dir().join(format!("hydrosim-catalogue-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
     for entry in CATALOGUE.iter().filter(|e| !e.example.is_empty()) {
         let mut report = Report::new();
-        assert!(report.parse_source("example.mo", entry.example).is_none(), "{} example parses", entry.code);
+        if entry.code < "E0400" {
+            let parsed = report.parse_source("example.mo", entry.example);
+            assert!(parsed.is_none(), "{} example parses", entry.code);
+        } else {
+            // Instantiation errors: the example is flattened as a file.
+            let path = dir.join("example.mo");
+            std::fs::write(&path, entry.example).unwrap();
+            let options = hydrosim::driver::LibraryOptions::default();
+            let flat = report.flatten(path.to_str().unwrap(), None, &options);
+            assert!(flat.is_none(), "{} example flattens", entry.code);
+        }
         let rendered = report.render();
         let first = rendered.lines().next().unwrap_or_default();
-        assert!(first.starts_with(&format!("error[{}]", entry.code)), "{}: example gives\n{rendered}", entry.code);
+        assert!(
+            first.starts_with(&format!("error[{}]", entry.code)),
+            "{}: example gives\n{rendered}",
+            entry.code
+        );
         assert!(explain(&entry.code.to_lowercase()).is_some());
     }
 }
@@ -119,7 +135,10 @@ fn every_code_in_the_snapshots_is_explained() {
         let text = std::fs::read_to_string(entry.unwrap().path()).unwrap();
         for (i, _) in text.match_indices("error[E") {
             let code = &text[i + 6..i + 11];
-            assert!(hydrosim::diagnostics::catalogue::explain(code).is_some(), "{code} has no explanation");
+            assert!(
+                hydrosim::diagnostics::catalogue::explain(code).is_some(),
+                "{code} has no explanation"
+            );
         }
     }
 }

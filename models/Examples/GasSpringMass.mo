@@ -1,7 +1,7 @@
 within Examples;
 model GasSpringMass
   "Dead load on a piston over a gas-loaded accumulator: the gas spring / mass oscillator of the HBC rig (paper eq. (1) without friction)"
-  import Modelica.Constants.pi;
+  constant Real pi = 3.141592653589793 "Ratio of circumference to diameter";
 
   // Load and cylinder (paper Tab. 2)
   parameter Real m(unit = "kg") = 20 "Dead load";

@@ -5,12 +5,16 @@
 //! submodule per stage) and renders them as `file:line:col`, the source line, a caret and a
 //! message.
 
-mod library;
 pub mod catalogue;
+mod eval;
+mod instantiate;
+mod library;
 mod render;
 mod source_map;
 mod syntax;
 
+pub use eval::eval_diagnostic;
+pub use instantiate::instantiate_diagnostic;
 pub use library::library_diagnostic;
 pub use render::render;
 pub use source_map::SourceMap;

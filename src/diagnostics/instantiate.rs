@@ -1,0 +1,98 @@
+//! Words for instantiation errors.
+
+use codespan_reporting::diagnostic::{Diagnostic, Label};
+
+use crate::instantiate::{InstError, InstErrorKind};
+use crate::syntax::ast::FileId;
+
+pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
+    let here = |msg: String| Label::primary(e.span.file, e.span.range()).with_message(msg);
+    let d = Diagnostic::error().with_code(e.code());
+    let did_you_mean = |s: &[String]| -> Vec<String> {
+        match s {
+            [] => Vec::new(),
+            [one] => vec![format!("did you mean `{one}`?")],
+            many => vec![format!(
+                "did you mean one of {}?",
+                many.iter()
+                    .map(|n| format!("`{n}`"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )],
+        }
+    };
+    match &e.kind {
+        InstErrorKind::UnknownClass { name, suggestions } => d
+            .with_message(format!("no class `{name}` found"))
+            .with_notes(did_you_mean(suggestions)),
+        InstErrorKind::UnknownName { name, suggestions } => d
+            .with_message(format!("unknown name `{name}`"))
+            .with_labels(vec![here("not found in this scope".into())])
+            .with_notes(did_you_mean(suggestions)),
+        InstErrorKind::UnknownModifier {
+            name,
+            class,
+            suggestions,
+        } => d
+            .with_message(format!("`{class}` has no element `{name}` to modify"))
+            .with_labels(vec![here("this modifier".into())])
+            .with_notes(did_you_mean(suggestions)),
+        InstErrorKind::NotAType { name } => d
+            .with_message(format!("`{name}` is not a type"))
+            .with_labels(vec![here("a class is expected here".into())]),
+        InstErrorKind::Unsupported { construct } => d
+            .with_message(format!("not supported yet: {construct}"))
+            .with_labels(vec![here("here".into())])
+            .with_notes(vec![
+                "this is valid Modelica that hydrosim does not handle yet".into(),
+            ]),
+        InstErrorKind::NotStructural { what, reason } => d
+            .with_message(format!("{what} must be known when compiling: {reason}"))
+            .with_labels(vec![here("evaluated here".into())]),
+        InstErrorKind::ShapeMismatch { what, left, right } => d
+            .with_message(format!("{what} do not fit: {left} against {right}"))
+            .with_labels(vec![here("here".into())]),
+        InstErrorKind::NotAConnector { name } => d
+            .with_message(format!("`{name}` is not a connector"))
+            .with_labels(vec![here("connect joins connectors".into())]),
+        InstErrorKind::CyclicExtends { class } => d
+            .with_message(format!("class `{class}` extends itself"))
+            .with_labels(vec![here("through this".into())]),
+        InstErrorKind::TooDeep { path, limit } => d
+            .with_message(format!(
+                "components nest deeper than {limit} levels at `{path}`"
+            ))
+            .with_labels(vec![here("a class that contains itself?".into())]),
+        InstErrorKind::Unbalanced {
+            equations,
+            unknowns,
+            free,
+        } => {
+            let mut notes = vec![format!("{equations} equation(s) for {unknowns} unknown(s)")];
+            if !free.is_empty() {
+                notes.push(format!("appearing in no equation: {}", free.join(", ")));
+            }
+            d.with_message("the model is not balanced")
+                .with_labels(vec![here("in this model".into())])
+                .with_notes(notes)
+        }
+        InstErrorKind::CyclicBindings { cycle } => d
+            .with_message(format!(
+                "parameter bindings depend on each other: {}",
+                cycle.join(" -> ")
+            ))
+            .with_labels(vec![here("needed here".into())])
+            .with_notes(vec![
+                "give one of them a value that does not depend on the others".into(),
+            ]),
+        InstErrorKind::Evaluation { what, error } => {
+            let inner = super::eval_diagnostic(error);
+            d.with_message(format!(
+                "{what} must be known when compiling: {}",
+                inner.message
+            ))
+            .with_labels(vec![here("evaluated here".into())])
+            .with_notes(inner.notes)
+        }
+    }
+}

@@ -1,0 +1,654 @@
+//! Calls of user functions and record constructors (specification chapter 12).
+//!
+//! Reads a function's (or record's) class: its components, with `extends` followed through
+//! the environment, and its algorithm sections. Binds the arguments to the inputs
+//! (positional, then named, then defaults, which may use other inputs), declares outputs and
+//! protected variables, runs the algorithm and returns the outputs in declaration order. A
+//! scalar input given an array makes a vectorised call, one call per element. `external`
+//! functions are not run (`external "builtin"` ones are the built-ins they name).
+
+use super::arrays::{self, check_size};
+use super::error::{EvalErrorKind, unsupported};
+use super::machine::{Local, Machine, Role};
+use super::statements::Flow;
+use super::types::{self, VarType};
+use super::{Array, Env, EvalError, MAX_CALL_DEPTH, ScopeId, Value};
+use crate::syntax::ast::{
+    ClassBody, ClassDef, ClassKind, ComponentClause, Composition, Element, ElementKind, Expr,
+    External, ModificationValue, Name, Section, Span, Statement, Subscript, Variability,
+};
+
+/// A call to run: the class, the scope its names are looked up in, the arguments and where
+/// the call is written.
+pub(crate) struct Call<'a> {
+    pub(crate) def: &'a ClassDef,
+    pub(crate) scope: ScopeId,
+    pub(crate) args: Vec<Value>,
+    pub(crate) named: Vec<(String, Value)>,
+    pub(crate) span: Span,
+}
+
+/// One declared variable of a function or field of a record.
+struct Decl<'a> {
+    name: &'a str,
+    role: Role,
+    type_name: &'a Name,
+    dims: Vec<&'a Subscript>,
+    binding: Option<&'a Expr>,
+    span: Span,
+    /// The scope of the class that declares it (an inherited one for `extends`).
+    scope: ScopeId,
+}
+
+/// A function or record with its inherited parts gathered.
+struct Body<'a> {
+    name: String,
+    record: bool,
+    decls: Vec<Decl<'a>>,
+    algorithms: Vec<(&'a [Statement], ScopeId)>,
+    external: Option<&'a External>,
+}
+
+/// How deep `extends` chains (and short definitions `function f = g;`) are followed.
+const MAX_EXTENDS_DEPTH: usize = 32;
+
+impl Machine<'_> {
+    /// Runs a call; returns the outputs (a record constructor returns the record).
+    pub(crate) fn call_user(&mut self, call: Call) -> Result<Vec<Value>, EvalError> {
+        let name = call.def.name.name.clone();
+        let at = |kind| EvalError::new(kind, call.span);
+        if self.depth >= MAX_CALL_DEPTH {
+            let depth = MAX_CALL_DEPTH;
+            return Err(at(EvalErrorKind::RecursionTooDeep {
+                function: name,
+                depth,
+            }));
+        }
+        let record = matches!(call.def.kind, ClassKind::Record | ClassKind::OperatorRecord);
+        if !record && !matches!(call.def.kind, ClassKind::Function { .. }) {
+            let kind = kind_text(call.def.kind).to_string();
+            return Err(at(EvalErrorKind::NotAFunction { name, kind }));
+        }
+        let mut body = Body {
+            name,
+            record,
+            decls: Vec::new(),
+            algorithms: Vec::new(),
+            external: None,
+        };
+        gather(self.env, call.def, call.scope, &mut body, 0)?;
+        if let Some(ext) = body.external.filter(|e| !is_builtin_external(e)) {
+            let name = body.name.clone();
+            return Err(EvalError::new(
+                EvalErrorKind::ExternalFunction { name },
+                ext.span,
+            ));
+        }
+        let slots = bind(&body, call.args, call.named).map_err(at)?;
+        match self.vectorized(&body, &slots, call.span) {
+            Some(result) => result,
+            None => self.run(&body, slots, call.span),
+        }
+    }
+
+    /// A call with arrays for scalar inputs: one call per element, the first outputs
+    /// gathered into an array. `None` when the call is not vectorised.
+    fn vectorized(
+        &mut self,
+        body: &Body,
+        slots: &[Option<Value>],
+        span: Span,
+    ) -> Option<Result<Vec<Value>, EvalError>> {
+        let inputs = body.decls.iter().filter(|d| d.role == Role::Input);
+        let spread: Vec<usize> = inputs
+            .zip(slots)
+            .enumerate()
+            .filter(|(_, (d, slot))| d.dims.is_empty() && matches!(slot, Some(Value::Array(_))))
+            .map(|(i, _)| i)
+            .collect();
+        let first = *spread.first()?;
+        if body.record {
+            return None;
+        }
+        let shape = slots[first].as_ref()?.dims().to_vec();
+        for &i in &spread {
+            let dims = slots[i].as_ref().map_or(&[][..], |v| v.dims());
+            if dims != shape.as_slice() {
+                let op = format!("the vectorised call of `{}`", body.name);
+                let kind = EvalErrorKind::ShapeMismatch {
+                    op,
+                    lhs: shape,
+                    rhs: dims.to_vec(),
+                };
+                return Some(Err(EvalError::new(kind, span)));
+            }
+        }
+        Some(self.run_each(body, slots, &spread, shape, span))
+    }
+
+    fn run_each(
+        &mut self,
+        body: &Body,
+        slots: &[Option<Value>],
+        spread: &[usize],
+        shape: Vec<usize>,
+        span: Span,
+    ) -> Result<Vec<Value>, EvalError> {
+        let count = shape.iter().product::<usize>();
+        let mut results = Vec::with_capacity(count);
+        for k in 0..count {
+            let mut one = slots.to_vec();
+            for &i in spread {
+                if let Some(Value::Array(a)) = &slots[i] {
+                    one[i] = a.elements().get(k).cloned();
+                }
+            }
+            let outputs = self.run(body, one, span)?;
+            let Some(first) = outputs.into_iter().next() else {
+                let function = body.name.clone();
+                return Err(EvalError::new(EvalErrorKind::NoOutput { function }, span));
+            };
+            results.push(first);
+        }
+        let value = arrays::combine(shape, results, "a vectorised call");
+        Ok(vec![value.map_err(|k| EvalError::new(k, span))?])
+    }
+
+    /// Runs the body with bound inputs, in a machine of its own.
+    fn run(
+        &mut self,
+        body: &Body,
+        slots: Vec<Option<Value>>,
+        span: Span,
+    ) -> Result<Vec<Value>, EvalError> {
+        let mut m = Machine::new(self.env, self.scope);
+        m.depth = self.depth + 1;
+        m.function = Some(body.name.clone());
+        m.declare(body, slots, span)?;
+        if let Some(ext) = body.external {
+            return m.builtin_external(body, ext, span).map(|v| vec![v]);
+        }
+        for (statements, scope) in &body.algorithms {
+            m.scope = *scope;
+            if let Flow::Return = m.exec_block(statements)? {
+                break;
+            }
+        }
+        m.results(body, span)
+    }
+
+    /// Declares all variables: inputs from the arguments or their defaults, then outputs and
+    /// protected variables from their bindings.
+    fn declare(
+        &mut self,
+        body: &Body,
+        slots: Vec<Option<Value>>,
+        span: Span,
+    ) -> Result<(), EvalError> {
+        for d in &body.decls {
+            let ty = types::resolve(self.env, d.scope, d.type_name).ty;
+            let value = None;
+            let (name, role) = (d.name.to_string(), d.role);
+            self.locals.push(Local {
+                name,
+                value,
+                role,
+                ty,
+            });
+        }
+        let inputs: Vec<usize> = (0..body.decls.len())
+            .filter(|&i| body.decls[i].role == Role::Input)
+            .collect();
+        for (slot, &pos) in slots.into_iter().zip(&inputs) {
+            if let Some(v) = slot {
+                let value = self.typed(pos, v, body, span)?;
+                self.locals[pos].value = Some(value);
+            }
+        }
+        self.input_defaults(body, &inputs, span)?;
+        for &pos in &inputs {
+            self.check_size(body, pos, span)?;
+        }
+        for (pos, d) in body.decls.iter().enumerate() {
+            if d.role != Role::Input {
+                self.initialize(d, pos, body, span)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// `v` converted to the type of local `pos`.
+    fn typed(&self, pos: usize, v: Value, body: &Body, span: Span) -> Result<Value, EvalError> {
+        let what = || format!("`{}` of `{}`", self.locals[pos].name, body.name);
+        types::coerce(&self.locals[pos].ty, v, what).map_err(|k| EvalError::new(k, span))
+    }
+
+    /// Evaluates the defaults of inputs without arguments. A default may use other inputs,
+    /// also ones declared after it: defaults waiting for another are retried.
+    fn input_defaults(
+        &mut self,
+        body: &Body,
+        inputs: &[usize],
+        span: Span,
+    ) -> Result<(), EvalError> {
+        let mut pending: Vec<usize> = inputs
+            .iter()
+            .copied()
+            .filter(|&p| self.locals[p].value.is_none())
+            .collect();
+        if let Some(&p) = pending.iter().find(|&&p| body.decls[p].binding.is_none()) {
+            let (function, name) = (body.name.clone(), body.decls[p].name.to_string());
+            return Err(EvalError::new(
+                EvalErrorKind::MissingArgument { function, name },
+                span,
+            ));
+        }
+        while !pending.is_empty() {
+            let mut waiting = Vec::new();
+            let mut blocked = None;
+            for &p in &pending {
+                let d = &body.decls[p];
+                self.scope = d.scope;
+                match d.binding.map(|b| self.eval(b)) {
+                    Some(Ok(v)) => self.locals[p].value = Some(self.typed(p, v, body, span)?),
+                    Some(Err(e)) if self.waits_for(&e, &pending) => {
+                        waiting.push(p);
+                        blocked = Some(e);
+                    }
+                    Some(Err(e)) => return Err(e),
+                    None => {}
+                }
+            }
+            if waiting.len() == pending.len() {
+                return blocked.map_or(Ok(()), Err);
+            }
+            pending = waiting;
+        }
+        Ok(())
+    }
+
+    /// Whether `e` says that one of the `pending` inputs has no value yet.
+    fn waits_for(&self, e: &EvalError, pending: &[usize]) -> bool {
+        let EvalErrorKind::Unassigned { name } = &e.kind else {
+            return false;
+        };
+        e.calls.is_empty() && pending.iter().any(|&p| &self.locals[p].name == name)
+    }
+
+    /// The declared sizes of `d`; `None` for `:`. A type name as size (`Boolean`, an
+    /// enumeration) counts its values.
+    fn declared_dims(&mut self, d: &Decl) -> Result<Vec<Option<usize>>, EvalError> {
+        let mut dims = Vec::with_capacity(d.dims.len());
+        for sub in &d.dims {
+            let Subscript::Expr(e) = sub else {
+                dims.push(None);
+                continue;
+            };
+            self.scope = d.scope;
+            let value = match &e.kind {
+                crate::syntax::ast::ExprKind::Ref(r) if self.local_of(r).is_none() => {
+                    self.type_size(r).map(|n| Value::Integer(n as i64))
+                }
+                _ => None,
+            };
+            let value = match value {
+                Some(v) => v,
+                None => self.eval(e)?,
+            };
+            match value.as_integer().and_then(|n| usize::try_from(n).ok()) {
+                Some(n) => dims.push(Some(n)),
+                None => {
+                    let what = format!("the size of `{}`", d.name);
+                    let kind = super::error::wrong_type(what, "an Integer >= 0", value.to_string());
+                    return Err(EvalError::new(kind, e.span));
+                }
+            }
+        }
+        Ok(dims)
+    }
+
+    /// Checks an input's value against its declared sizes.
+    fn check_size(&mut self, body: &Body, pos: usize, span: Span) -> Result<(), EvalError> {
+        let d = &body.decls[pos];
+        let declared = self.declared_dims(d)?;
+        let found = self.locals[pos]
+            .value
+            .as_ref()
+            .map_or(Vec::new(), |v| v.dims().to_vec());
+        let fits = declared.len() == found.len()
+            && declared
+                .iter()
+                .zip(&found)
+                .all(|(d, f)| d.is_none_or(|d| d == *f));
+        if fits {
+            return Ok(());
+        }
+        let name = format!("{}.{}", body.name, d.name);
+        let kind = EvalErrorKind::DeclaredSize {
+            name,
+            declared,
+            found,
+        };
+        Err(EvalError::new(kind, span))
+    }
+
+    /// An output or protected variable: its binding, or for an array with known sizes its
+    /// elements' default, or for a record the record's defaults; else no value yet.
+    fn initialize(
+        &mut self,
+        d: &Decl,
+        pos: usize,
+        body: &Body,
+        span: Span,
+    ) -> Result<(), EvalError> {
+        self.scope = d.scope;
+        if let Some(binding) = d.binding {
+            let v = self.eval(binding)?;
+            self.locals[pos].value = Some(self.typed(pos, v, body, span)?);
+            return Ok(());
+        }
+        let dims = self.declared_dims(d)?;
+        let Some(dims) = dims.into_iter().collect::<Option<Vec<usize>>>() else {
+            return Ok(());
+        };
+        let element = match types::default_element(&self.locals[pos].ty) {
+            Some(e) => Some(e),
+            None => self.default_record(d),
+        };
+        let Some(element) = element else {
+            return Ok(());
+        };
+        let value = if dims.is_empty() {
+            (self.locals[pos].ty == VarType::Record).then_some(element)
+        } else {
+            let count = check_size(&dims).map_err(|k| EvalError::new(k, d.span))?;
+            Some(Value::Array(Array::from_parts(dims, vec![element; count])))
+        };
+        self.locals[pos].value = value;
+        Ok(())
+    }
+
+    /// The value of a record constructor call without arguments, if the record has one.
+    fn default_record(&mut self, d: &Decl) -> Option<Value> {
+        let (def, scope) = types::resolve(self.env, d.scope, d.type_name).record?;
+        let call = Call {
+            def,
+            scope,
+            args: Vec::new(),
+            named: Vec::new(),
+            span: d.span,
+        };
+        self.call_user(call).ok()?.into_iter().next()
+    }
+
+    /// The outputs in declaration order, or for a record constructor the record.
+    fn results(&mut self, body: &Body, span: Span) -> Result<Vec<Value>, EvalError> {
+        let mut fields = Vec::new();
+        for (pos, d) in body.decls.iter().enumerate() {
+            if !body.record && d.role != Role::Output {
+                continue;
+            }
+            let Some(value) = self.locals[pos].value.take() else {
+                let (function, name) = (body.name.clone(), d.name.to_string());
+                let kind = EvalErrorKind::OutputNotAssigned { function, name };
+                return Err(EvalError::new(
+                    kind,
+                    if body.record { span } else { d.span },
+                ));
+            };
+            fields.push((d.name.to_string(), value));
+        }
+        if body.record {
+            let type_name = body.name.clone();
+            return Ok(vec![Value::Record { type_name, fields }]);
+        }
+        Ok(fields.into_iter().map(|(_, v)| v).collect())
+    }
+
+    /// `external "builtin" y = sin(u);`: the built-in of that name, applied to the inputs
+    /// (or to the external call's arguments).
+    fn builtin_external(
+        &mut self,
+        body: &Body,
+        ext: &External,
+        span: Span,
+    ) -> Result<Value, EvalError> {
+        let (name, args) = match &ext.call {
+            Some(call) => {
+                let args = call
+                    .args
+                    .iter()
+                    .map(|a| self.eval(a))
+                    .collect::<Result<Vec<_>, _>>()?;
+                (call.function.name.clone(), args)
+            }
+            None => {
+                let inputs = (0..body.decls.len()).filter(|&p| body.decls[p].role == Role::Input);
+                let args = inputs
+                    .filter_map(|p| self.locals[p].value.clone())
+                    .collect();
+                (body.name.clone(), args)
+            }
+        };
+        super::builtins::apply(&name, args, Vec::new()).map_err(|k| EvalError::new(k, span))
+    }
+}
+
+/// Positional then named arguments -> one slot per input, in declaration order.
+fn bind(
+    body: &Body,
+    args: Vec<Value>,
+    named: Vec<(String, Value)>,
+) -> Result<Vec<Option<Value>>, EvalErrorKind> {
+    let inputs: Vec<&str> = body
+        .decls
+        .iter()
+        .filter(|d| d.role == Role::Input)
+        .map(|d| d.name)
+        .collect();
+    let function = body.name.clone();
+    if args.len() > inputs.len() {
+        let (given, expected) = (
+            args.len() + named.len(),
+            format!("at most {}", inputs.len()),
+        );
+        return Err(EvalErrorKind::ArgumentCount {
+            function,
+            given,
+            expected,
+        });
+    }
+    let mut slots: Vec<Option<Value>> = vec![None; inputs.len()];
+    for (slot, v) in slots.iter_mut().zip(args) {
+        *slot = Some(v);
+    }
+    for (name, v) in named {
+        let Some(i) = inputs.iter().position(|n| *n == name) else {
+            return Err(EvalErrorKind::UnknownArgument { function, name });
+        };
+        if slots[i].is_some() {
+            return Err(EvalErrorKind::DuplicateArgument { function, name });
+        }
+        slots[i] = Some(v);
+    }
+    Ok(slots)
+}
+
+/// Gathers the variables and algorithms of `def`, inherited ones first.
+fn gather<'a>(
+    env: &'a dyn Env,
+    def: &'a ClassDef,
+    scope: ScopeId,
+    body: &mut Body<'a>,
+    depth: usize,
+) -> Result<(), EvalError> {
+    if depth > MAX_EXTENDS_DEPTH {
+        let what = format!("`extends` nested deeper than {MAX_EXTENDS_DEPTH} classes");
+        return Err(EvalError::new(unsupported(what), def.name.span));
+    }
+    match &def.body {
+        ClassBody::Long { composition, .. } => {
+            gather_composition(env, composition, scope, body, depth)
+        }
+        ClassBody::Short {
+            base,
+            subscripts,
+            modification,
+            ..
+        } if subscripts.is_empty() && modification.is_none() => {
+            let (base_def, s) = find_class(env, scope, base)?;
+            gather(env, base_def, s, body, depth + 1)
+        }
+        _ => Err(EvalError::new(
+            unsupported(format!(
+                "calling `{}`: only functions and records written out in full (or as \
+                 `function f = g;`) can be evaluated",
+                def.name.name
+            )),
+            def.name.span,
+        )),
+    }
+}
+
+fn gather_composition<'a>(
+    env: &'a dyn Env,
+    c: &'a Composition,
+    scope: ScopeId,
+    body: &mut Body<'a>,
+    depth: usize,
+) -> Result<(), EvalError> {
+    gather_elements(env, &c.elements, false, scope, body, depth)?;
+    for section in &c.sections {
+        match section {
+            Section::Public(elements) => gather_elements(env, elements, false, scope, body, depth)?,
+            Section::Protected(elements) => {
+                gather_elements(env, elements, true, scope, body, depth)?
+            }
+            Section::Algorithm {
+                initial: false,
+                statements,
+            } => body.algorithms.push((statements, scope)),
+            Section::Algorithm { statements, .. } => {
+                let span = statements.first().map_or(Span::default(), |s| s.span);
+                let what = format!("an `initial algorithm` in `{}`", body.name);
+                return Err(EvalError::new(unsupported(what), span));
+            }
+            Section::Equations { equations, .. } => {
+                let span = equations.first().map_or(Span::default(), |e| e.span);
+                let what = format!(
+                    "equations in `{}`: a function computes with algorithms",
+                    body.name
+                );
+                return Err(EvalError::new(unsupported(what), span));
+            }
+        }
+    }
+    if c.external.is_some() && body.external.is_none() {
+        body.external = c.external.as_ref();
+    }
+    Ok(())
+}
+
+fn gather_elements<'a>(
+    env: &'a dyn Env,
+    elements: &'a [Element],
+    protected: bool,
+    scope: ScopeId,
+    body: &mut Body<'a>,
+    depth: usize,
+) -> Result<(), EvalError> {
+    for element in elements {
+        match &element.kind {
+            ElementKind::Component { clause, .. } => {
+                declare_clause(clause, protected, scope, body)?
+            }
+            ElementKind::Extends(ext) if ext.modification.is_some() => {
+                let what = "`extends` with modifications in a function or record";
+                return Err(EvalError::new(unsupported(what), element.span));
+            }
+            ElementKind::Extends(ext) => {
+                let (base, s) = find_class(env, scope, &ext.base)?;
+                gather(env, base, s, body, depth + 1)?;
+            }
+            ElementKind::Import(_) | ElementKind::Class { .. } => {}
+        }
+    }
+    Ok(())
+}
+
+fn declare_clause<'a>(
+    clause: &'a ComponentClause,
+    protected: bool,
+    scope: ScopeId,
+    body: &mut Body<'a>,
+) -> Result<(), EvalError> {
+    let constant = clause.prefix.variability == Some(Variability::Constant);
+    for decl in &clause.components {
+        if let Some(condition) = &decl.condition {
+            let what = "a conditional component (`if ...`) in a function or record";
+            return Err(EvalError::new(unsupported(what), condition.span));
+        }
+        let binding = decl
+            .modification
+            .as_ref()
+            .and_then(|m| m.binding.as_ref())
+            .and_then(|b| match &b.value {
+                ModificationValue::Expr(e) => Some(e),
+                ModificationValue::Break(_) => None,
+            });
+        let role = match clause.prefix.causality {
+            _ if protected => Role::Protected,
+            Some(crate::syntax::ast::Causality::Input) => Role::Input,
+            Some(crate::syntax::ast::Causality::Output) => Role::Output,
+            None if body.record && !(constant && binding.is_some()) => Role::Input,
+            None => Role::Protected,
+        };
+        let mut dims: Vec<&Subscript> = decl.subscripts.iter().collect();
+        dims.extend(clause.subscripts.iter());
+        body.decls.push(Decl {
+            name: &decl.name.name,
+            role,
+            type_name: &clause.type_name,
+            dims,
+            binding,
+            span: decl.span,
+            scope,
+        });
+    }
+    Ok(())
+}
+
+/// A class for `extends` or `function f = g`: looked up as a function first, then as a class.
+fn find_class<'a>(
+    env: &'a dyn Env,
+    scope: ScopeId,
+    name: &Name,
+) -> Result<(&'a ClassDef, ScopeId), EvalError> {
+    let cref = super::machine::name_ref(name);
+    env.function(scope, &cref)
+        .or_else(|| env.class(scope, name))
+        .ok_or_else(|| {
+            let name = name.dotted();
+            EvalError::new(EvalErrorKind::UnknownName { name }, cref.span)
+        })
+}
+
+fn is_builtin_external(ext: &External) -> bool {
+    ext.language.as_ref().is_some_and(|l| l.raw == "builtin")
+}
+
+fn kind_text(kind: ClassKind) -> &'static str {
+    match kind {
+        ClassKind::Class => "class",
+        ClassKind::Model => "model",
+        ClassKind::Record => "record",
+        ClassKind::OperatorRecord => "operator record",
+        ClassKind::Block => "block",
+        ClassKind::Connector => "connector",
+        ClassKind::ExpandableConnector => "expandable connector",
+        ClassKind::Type => "type",
+        ClassKind::Package => "package",
+        ClassKind::Function { .. } => "function",
+        ClassKind::Operator => "operator",
+    }
+}

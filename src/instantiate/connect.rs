@@ -1,0 +1,210 @@
+//! `connect` equations -> connection sets -> equations (spec 9.2).
+//!
+//! Each connector variable takes part as an inside element (its connector is a component of
+//! a component of the instance where `connect` is written) or an outside one (a connector of
+//! that instance itself). Elements joined by `connect` form connection sets, found with
+//! petgraph's union-find; a set of potentials gives `a = b = ...`, a set of flows gives
+//! `sum(inside) - sum(outside) = 0`. A flow that is in no set as an inside element gets
+//! `f = 0`: connectors left open, top-level connectors included.
+//!
+//! Reads the pending connects and the flat variables; adds equations to the flat model.
+
+use std::collections::BTreeMap;
+
+use petgraph::unionfind::UnionFind;
+
+use crate::flat::{Connection, Equation, EquationKind, FlatExpr, Origin, VarId};
+
+use super::Instantiator;
+use super::error::InstErrorKind;
+use super::tree::{InstanceId, InstanceKind};
+
+/// One participant of a connection set: a variable, taken from inside or outside.
+type Element = (VarId, bool);
+
+impl<'a> Instantiator<'a> {
+    pub(crate) fn connect_equations(&mut self) {
+        let mut index: BTreeMap<Element, usize> = BTreeMap::new();
+        let mut joins: Vec<(usize, usize, crate::syntax::ast::Span)> = Vec::new();
+        for pending in std::mem::take(&mut self.pending) {
+            if pending.from.ids.len() != pending.to.ids.len() {
+                let kind = InstErrorKind::ShapeMismatch {
+                    what: "the two sides of `connect`".into(),
+                    left: format!("{} connector(s)", pending.from.ids.len()),
+                    right: format!("{} connector(s)", pending.to.ids.len()),
+                };
+                self.error(kind, pending.span);
+                continue;
+            }
+            for (&a, &b) in pending.from.ids.iter().zip(&pending.to.ids) {
+                for (va, vb) in self.matching_leaves(a, b, pending.span) {
+                    let ea = intern(&mut index, (va, self.is_inside(a, pending.scope)));
+                    let eb = intern(&mut index, (vb, self.is_inside(b, pending.scope)));
+                    joins.push((ea, eb, pending.span));
+                }
+            }
+        }
+        let elements: Vec<Element> = {
+            let mut by_position = vec![(VarId(0), false); index.len()];
+            for (element, &k) in &index {
+                by_position[k] = *element;
+            }
+            by_position
+        };
+        let mut sets = UnionFind::new(elements.len());
+        for (a, b, _) in &joins {
+            sets.union(*a, *b);
+        }
+        self.set_equations(&elements, &mut sets, &joins);
+        self.open_flows(&index);
+    }
+
+    /// Equations of every connection set, in the order of its first `connect`.
+    fn set_equations(
+        &mut self,
+        elements: &[Element],
+        sets: &mut UnionFind<usize>,
+        joins: &[(usize, usize, crate::syntax::ast::Span)],
+    ) {
+        let mut members: BTreeMap<usize, Vec<usize>> = BTreeMap::new();
+        let mut first_span: BTreeMap<usize, crate::syntax::ast::Span> = BTreeMap::new();
+        let mut order: Vec<usize> = Vec::new();
+        for (a, _, span) in joins {
+            let root = sets.find(*a);
+            if let std::collections::btree_map::Entry::Vacant(e) = first_span.entry(root) {
+                e.insert(*span);
+                order.push(root);
+            }
+        }
+        for k in 0..elements.len() {
+            members.entry(sets.find(k)).or_default().push(k);
+        }
+        for root in order {
+            let set: Vec<Element> = members[&root].iter().map(|&k| elements[k]).collect();
+            let origin = Origin {
+                component: String::from("connect"),
+                span: first_span[&root],
+            };
+            self.one_set(&set, origin);
+        }
+    }
+
+    fn one_set(&mut self, set: &[Element], origin: Origin) {
+        let flow = set
+            .iter()
+            .any(|(v, _)| self.model.variable(*v).connection == Connection::Flow);
+        if flow {
+            let terms = set
+                .iter()
+                .map(|(v, inside)| (if *inside { 1.0 } else { -1.0 }, *v))
+                .collect();
+            self.model.equations.push(Equation {
+                kind: EquationKind::FlowSum(terms),
+                origin,
+            });
+            return;
+        }
+        let mut vars: Vec<VarId> = set.iter().map(|(v, _)| *v).collect();
+        vars.dedup();
+        for pair in vars.windows(2) {
+            let kind = EquationKind::Equal(FlatExpr::Var(pair[0]), FlatExpr::Var(pair[1]));
+            self.model.equations.push(Equation {
+                kind,
+                origin: origin.clone(),
+            });
+        }
+    }
+
+    /// `f = 0` for each flow variable of a connector that no `connect` reaches from outside.
+    fn open_flows(&mut self, index: &BTreeMap<Element, usize>) {
+        for k in 0..self.model.variables.len() {
+            let v = VarId(k as u32);
+            let variable = self.model.variable(v);
+            if variable.connection != Connection::Flow || index.contains_key(&(v, true)) {
+                continue;
+            }
+            let origin = Origin {
+                component: String::from("unconnected"),
+                span: variable.origin.span,
+            };
+            let kind = EquationKind::Equal(FlatExpr::Var(v), FlatExpr::real(0.0));
+            self.model.equations.push(Equation { kind, origin });
+        }
+    }
+
+    /// Whether connector `c`, referenced in a `connect` of instance `scope`, is inside: the
+    /// component of `scope` that holds it is not itself a connector.
+    fn is_inside(&self, c: InstanceId, scope: InstanceId) -> bool {
+        let mut at = c;
+        while let Some(parent) = self.instance(at).parent.filter(|&p| p != scope) {
+            at = parent;
+        }
+        !matches!(
+            self.instance(at).kind,
+            InstanceKind::Composite {
+                connector: true,
+                ..
+            }
+        ) && !matches!(self.instance(at).kind, InstanceKind::Scalar(_))
+    }
+
+    /// The scalar variables of two connectors paired by their names inside the connectors.
+    fn matching_leaves(
+        &mut self,
+        a: InstanceId,
+        b: InstanceId,
+        span: crate::syntax::ast::Span,
+    ) -> Vec<(VarId, VarId)> {
+        let (la, lb) = (self.leaves(a, ""), self.leaves(b, ""));
+        let names = |l: &[(String, VarId)]| l.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>();
+        if names(&la) != names(&lb) {
+            let kind = InstErrorKind::ShapeMismatch {
+                what: "the connectors".into(),
+                left: format!(
+                    "`{}` with {{{}}}",
+                    self.instance(a).path,
+                    names(&la).join(", ")
+                ),
+                right: format!(
+                    "`{}` with {{{}}}",
+                    self.instance(b).path,
+                    names(&lb).join(", ")
+                ),
+            };
+            self.error(kind, span);
+            return Vec::new();
+        }
+        la.into_iter()
+            .zip(lb)
+            .map(|((_, x), (_, y))| (x, y))
+            .collect()
+    }
+
+    /// The scalars of an instance with their names relative to it.
+    fn leaves(&self, id: InstanceId, prefix: &str) -> Vec<(String, VarId)> {
+        match self.instance(id).kind {
+            InstanceKind::Scalar(_) => self.var_of[id.0 as usize]
+                .map(|v| (prefix.to_string(), v))
+                .into_iter()
+                .collect(),
+            InstanceKind::Composite { .. } => self
+                .instance(id)
+                .children
+                .iter()
+                .flat_map(|&c| {
+                    let name = if prefix.is_empty() {
+                        self.instance(c).name.clone()
+                    } else {
+                        format!("{prefix}.{}", self.instance(c).name)
+                    };
+                    self.leaves(c, &name)
+                })
+                .collect(),
+        }
+    }
+}
+
+fn intern(index: &mut BTreeMap<Element, usize>, element: Element) -> usize {
+    let next = index.len();
+    *index.entry(element).or_insert(next)
+}

@@ -1,0 +1,150 @@
+//! Scalar instances -> flat variables, with their attributes and bindings.
+//!
+//! Reads the instance tree; adds every scalar instance to the flat model in tree order
+//! (declaration order, inherited elements first), first all of them, then their attributes
+//! and bindings, which may refer to any of them.
+
+use crate::flat::{self, Attributes, Connection, Origin, ScalarType, StateSelect, Variable};
+use crate::syntax::ast::{self, ExprKind, Variability};
+
+use super::Instantiator;
+use super::expr::Locals;
+use super::modifier::Modifier;
+use super::tree::{InstanceId, InstanceKind};
+
+impl<'a> Instantiator<'a> {
+    pub(crate) fn emit_variables(&mut self) {
+        self.var_of = vec![None; self.instances.len()];
+        for k in 0..self.instances.len() {
+            let id = InstanceId(k as u32);
+            if let InstanceKind::Scalar(ty) = self.instance(id).kind.clone() {
+                let variable = self.bare_variable(id, ty);
+                self.var_of[k] = Some(self.model.add_variable(variable));
+            }
+        }
+        for k in 0..self.instances.len() {
+            if let Some(v) = self.var_of[k] {
+                let modifier = self.instances[k].modifier.clone();
+                self.fill_variable(v, &modifier);
+            }
+        }
+    }
+
+    fn bare_variable(&self, id: InstanceId, ty: ScalarType) -> Variable {
+        let instance = self.instance(id);
+        let variability = match (instance.prefix.variability, &ty) {
+            (Some(Variability::Constant), _) => flat::Variability::Constant,
+            (Some(Variability::Parameter), _) => flat::Variability::Parameter,
+            (Some(Variability::Discrete), _)
+            | (None, ScalarType::Integer | ScalarType::Boolean | ScalarType::String) => {
+                flat::Variability::Discrete
+            }
+            (None, _) => flat::Variability::Continuous,
+        };
+        let connection = match instance.prefix.connection {
+            Some(ast::Connection::Flow) => Connection::Flow,
+            Some(ast::Connection::Stream) => Connection::Stream,
+            None => Connection::Potential,
+        };
+        let top_level = instance
+            .parent
+            .is_some_and(|p| self.instance(p).parent.is_none());
+        let component = instance
+            .parent
+            .map(|p| self.instance(p).path.clone())
+            .unwrap_or_default();
+        Variable {
+            name: instance.path.clone(),
+            variability,
+            ty,
+            attributes: Attributes::default(),
+            binding: None,
+            causality: if top_level {
+                instance.prefix.causality
+            } else {
+                None
+            },
+            connection,
+            description: instance.description.clone(),
+            origin: Origin {
+                component,
+                span: instance.span,
+            },
+        }
+    }
+
+    fn fill_variable(&mut self, v: flat::VarId, modifier: &Modifier<'a>) {
+        let binding = modifier
+            .value
+            .as_ref()
+            .and_then(|m| self.translate_scalar(m.expr, m.scope, &Locals::default()));
+        let mut attributes = Attributes::default();
+        for (name, child, span) in &modifier.children {
+            let Some(value) = &child.value else { continue };
+            let text = string_literal(value.expr);
+            match name.as_str() {
+                "quantity" => attributes.quantity = text,
+                "unit" => attributes.unit = text,
+                "displayUnit" => attributes.display_unit = text,
+                "fixed" => attributes.fixed = self.boolean(value.expr, value.scope),
+                "stateSelect" => attributes.state_select = state_select(value.expr),
+                "min" | "max" | "start" | "nominal" => {
+                    let e = self.translate_scalar(value.expr, value.scope, &Locals::default());
+                    match name.as_str() {
+                        "min" => attributes.min = e,
+                        "max" => attributes.max = e,
+                        "start" => attributes.start = e,
+                        _ => attributes.nominal = e,
+                    }
+                }
+                _ => {
+                    let known = super::resolve::ATTRIBUTES
+                        .iter()
+                        .map(|a| a.to_string())
+                        .collect::<Vec<_>>();
+                    let suggestions =
+                        super::error::suggestions(name, known.iter().map(String::as_str));
+                    let class = format!("{:?}", self.model.variable(v).ty);
+                    let kind = super::InstErrorKind::UnknownModifier {
+                        name: name.clone(),
+                        class,
+                        suggestions,
+                    };
+                    self.error(kind, *span);
+                }
+            }
+        }
+        let variable = &mut self.model.variables[v.0 as usize];
+        variable.binding = binding;
+        variable.attributes = attributes;
+    }
+
+    fn boolean(&mut self, e: &'a ast::Expr, scope: super::modifier::Scope) -> Option<bool> {
+        match self.structural(e, scope, &Locals::default(), "the `fixed` attribute")? {
+            crate::eval::Value::Boolean(b) => Some(b),
+            _ => None,
+        }
+    }
+}
+
+fn string_literal(e: &ast::Expr) -> Option<String> {
+    match &e.kind {
+        ExprKind::String(s) => Some(s.raw.clone()),
+        _ => None,
+    }
+}
+
+fn state_select(e: &ast::Expr) -> Option<StateSelect> {
+    let ExprKind::Ref(r) = &e.kind else {
+        return None;
+    };
+    let literal = r.parts.last()?.ident.name.as_str();
+    Some(match literal {
+        "never" => StateSelect::Never,
+        "avoid" => StateSelect::Avoid,
+        "default" => StateSelect::Default,
+        "prefer" => StateSelect::Prefer,
+        "always" => StateSelect::Always,
+        _ => return None,
+    })
+}

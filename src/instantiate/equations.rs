@@ -1,0 +1,478 @@
+//! AST equations -> flat equations, in the scope of the instance that brings them: arrays
+//! expanded element by element, `for` loops unrolled, `if` on parameters decided, `connect`
+//! set aside for the connection sets. Also the experiment annotation and the balance check.
+//!
+//! Reads the instance tree and its flat variables; adds equations to the flat model.
+
+use crate::eval::Value;
+use crate::flat::{EquationKind, Experiment, FlatExpr, Origin, Variability};
+use crate::library::ClassId;
+use crate::syntax::ast::{
+    self, Argument, Equation, ExprKind, FunctionArg, FunctionArgs, ModificationValue, Span,
+};
+
+use super::Instantiator;
+use super::error::InstErrorKind;
+use super::expr::Locals;
+use super::modifier::Scope;
+use super::resolve::Selection;
+use super::tree::InstanceId;
+
+/// A `connect` waiting for the connection sets: the instance it is written in and the two
+/// connectors it joins.
+pub struct PendingConnect {
+    pub scope: InstanceId,
+    pub from: Selection,
+    pub to: Selection,
+    pub span: Span,
+}
+
+impl<'a> Instantiator<'a> {
+    pub(crate) fn translate_equations(&mut self) {
+        for k in 0..self.instances.len() {
+            let id = InstanceId(k as u32);
+            for source in self.instances[k].equations.clone() {
+                let scope = Scope {
+                    instance: Some(id),
+                    class: source.class,
+                };
+                let origin_component = self.instance(id).path.clone();
+                let mut out = Vec::new();
+                for e in source.equations {
+                    self.equation(e, scope, &Locals::default(), &mut out);
+                }
+                for mut eq in out {
+                    eq.origin.component = origin_component.clone();
+                    if source.initial {
+                        self.model.initial_equations.push(eq);
+                    } else {
+                        self.model.equations.push(eq);
+                    }
+                }
+            }
+        }
+    }
+
+    fn equation(
+        &mut self,
+        e: &'a Equation,
+        scope: Scope,
+        locals: &Locals,
+        out: &mut Vec<crate::flat::Equation>,
+    ) {
+        let origin = Origin {
+            component: String::new(),
+            span: e.span,
+        };
+        let push = |out: &mut Vec<crate::flat::Equation>, kind| {
+            out.push(crate::flat::Equation {
+                kind,
+                origin: origin.clone(),
+            })
+        };
+        match &e.kind {
+            ast::EquationKind::Simple { lhs, rhs } => {
+                let (Some(l), Some(r)) = (
+                    self.translate(lhs, scope, locals),
+                    self.translate(rhs, scope, locals),
+                ) else {
+                    return;
+                };
+                if l.dims != r.dims {
+                    let kind = InstErrorKind::ShapeMismatch {
+                        what: "the two sides of the equation".into(),
+                        left: format!("{:?}", l.dims),
+                        right: format!("{:?}", r.dims),
+                    };
+                    self.error(kind, e.span);
+                    return;
+                }
+                for (a, b) in l.elements.into_iter().zip(r.elements) {
+                    push(out, EquationKind::Equal(a, b));
+                }
+            }
+            ast::EquationKind::For { indices, body } => {
+                self.for_equation(indices, body, scope, locals, out)
+            }
+            ast::EquationKind::If {
+                branches,
+                otherwise,
+            } => {
+                if let Some(kind) =
+                    self.if_equation(branches, otherwise.as_deref(), scope, locals, out)
+                {
+                    push(out, kind);
+                }
+            }
+            ast::EquationKind::When { branches } => {
+                let mut flat = Vec::new();
+                for (c, body) in branches {
+                    let Some(c) = self.translate_scalar(c, scope, locals) else {
+                        return;
+                    };
+                    let mut inner = Vec::new();
+                    body.iter()
+                        .for_each(|b| self.equation(b, scope, locals, &mut inner));
+                    flat.push((c, inner));
+                }
+                push(out, EquationKind::When { branches: flat });
+            }
+            ast::EquationKind::Connect { from, to } => {
+                self.connect(from, to, scope, locals, e.span)
+            }
+            ast::EquationKind::Call { function, args } => {
+                if let Some(kind) = self.call_equation(function, args, scope, locals, e.span) {
+                    push(out, kind);
+                }
+            }
+        }
+    }
+
+    fn for_equation(
+        &mut self,
+        indices: &'a [ast::ForIndex],
+        body: &'a [Equation],
+        scope: Scope,
+        locals: &Locals,
+        out: &mut Vec<crate::flat::Equation>,
+    ) {
+        let Some((first, rest)) = indices.split_first() else {
+            body.iter()
+                .for_each(|b| self.equation(b, scope, locals, out));
+            return;
+        };
+        let Some(range) = &first.range else {
+            self.unsupported(
+                "for-loops without `in` (range deduced from use)",
+                first.name.span,
+            );
+            return;
+        };
+        let Some(values) = self.integer_values(range, scope, locals) else {
+            return;
+        };
+        for v in values {
+            let inner = locals.with(&first.name.name, v);
+            self.for_equation(rest, body, scope, &inner, out);
+        }
+    }
+
+    /// The values of a for-range: an Integer vector known at compile time.
+    fn integer_values(
+        &mut self,
+        range: &ast::Expr,
+        scope: Scope,
+        locals: &Locals,
+    ) -> Option<Vec<i64>> {
+        let value = self.structural(range, scope, locals, "a for-range")?;
+        let values: Option<Vec<i64>> = match &value {
+            Value::Array(a) => a
+                .elements()
+                .iter()
+                .map(|v| {
+                    if let Value::Integer(i) = v {
+                        Some(*i)
+                    } else {
+                        None
+                    }
+                })
+                .collect(),
+            Value::Integer(i) => Some(vec![*i]),
+            _ => None,
+        };
+        if values.is_none() {
+            let reason = format!("it is {}, not a vector of Integers", value.type_text());
+            self.error(
+                InstErrorKind::NotStructural {
+                    what: "a for-range".into(),
+                    reason,
+                },
+                range.span,
+            );
+        }
+        values
+    }
+
+    /// An if-equation: decided now when its conditions are parameters, else kept.
+    fn if_equation(
+        &mut self,
+        branches: &'a [(ast::Expr, Vec<Equation>)],
+        otherwise: Option<&'a [Equation]>,
+        scope: Scope,
+        locals: &Locals,
+        out: &mut Vec<crate::flat::Equation>,
+    ) -> Option<EquationKind> {
+        if let Some(chosen) = self.decided_branch(branches, otherwise, scope, locals) {
+            chosen
+                .iter()
+                .for_each(|b| self.equation(b, scope, locals, out));
+            return None;
+        }
+        let mut flat = Vec::new();
+        for (c, body) in branches {
+            let c = self.translate_scalar(c, scope, locals)?;
+            let mut inner = Vec::new();
+            body.iter()
+                .for_each(|b| self.equation(b, scope, locals, &mut inner));
+            flat.push((c, inner));
+        }
+        let mut rest = Vec::new();
+        otherwise
+            .unwrap_or_default()
+            .iter()
+            .for_each(|b| self.equation(b, scope, locals, &mut rest));
+        Some(EquationKind::If {
+            branches: flat,
+            otherwise: rest,
+        })
+    }
+
+    /// The branch taken when every condition up to it is known now.
+    fn decided_branch(
+        &mut self,
+        branches: &'a [(ast::Expr, Vec<Equation>)],
+        otherwise: Option<&'a [Equation]>,
+        scope: Scope,
+        locals: &Locals,
+    ) -> Option<&'a [Equation]> {
+        for (c, body) in branches {
+            match self.quiet_structural(c, scope, locals)? {
+                Value::Boolean(true) => return Some(body),
+                Value::Boolean(false) => continue,
+                _ => return None,
+            }
+        }
+        Some(otherwise.unwrap_or_default())
+    }
+
+    /// Evaluates now if possible, recording nothing when it is not.
+    fn quiet_structural(&mut self, e: &ast::Expr, scope: Scope, locals: &Locals) -> Option<Value> {
+        let errors = self.errors.len();
+        let value = self.structural(e, scope, locals, "a condition");
+        self.errors.truncate(errors);
+        value
+    }
+
+    fn call_equation(
+        &mut self,
+        function: &'a ast::ComponentRef,
+        args: &'a FunctionArgs,
+        scope: Scope,
+        locals: &Locals,
+        span: Span,
+    ) -> Option<EquationKind> {
+        let name: Vec<&str> = function
+            .parts
+            .iter()
+            .map(|p| p.ident.name.as_str())
+            .collect();
+        let exprs: Vec<&'a ast::Expr> = args
+            .positional
+            .iter()
+            .filter_map(|a| {
+                if let FunctionArg::Expr(e) = a {
+                    Some(e)
+                } else {
+                    None
+                }
+            })
+            .collect();
+        match (name.as_slice(), exprs.as_slice()) {
+            (["assert"], [condition, message, rest @ ..]) => {
+                let condition = self.translate_scalar(condition, scope, locals)?;
+                let message = self.translate_scalar(message, scope, locals)?;
+                let warning = rest.first().is_some_and(|l| is_warning(l))
+                    || args.named.iter().any(|n| {
+                        n.name.name == "level"
+                            && matches!(&n.value, FunctionArg::Expr(e) if is_warning(e))
+                    });
+                Some(EquationKind::Assert {
+                    condition,
+                    message,
+                    warning,
+                })
+            }
+            (["terminate"], [message]) => Some(EquationKind::Terminate(
+                self.translate_scalar(message, scope, locals)?,
+            )),
+            (["reinit"], [target, value]) => {
+                let FlatExpr::Var(v) = self.translate_scalar(target, scope, locals)? else {
+                    self.unsupported("`reinit` of something that is not a variable", target.span);
+                    return None;
+                };
+                Some(EquationKind::Reinit(
+                    v,
+                    self.translate_scalar(value, scope, locals)?,
+                ))
+            }
+            _ => {
+                self.unsupported(
+                    &format!("the call equation `{}(...)`", name.join(".")),
+                    span,
+                );
+                None
+            }
+        }
+    }
+
+    fn connect(
+        &mut self,
+        from: &'a ast::ComponentRef,
+        to: &'a ast::ComponentRef,
+        scope: Scope,
+        locals: &Locals,
+        span: Span,
+    ) {
+        let Some(instance) = scope.instance else {
+            return;
+        };
+        let (Some(a), Some(b)) = (
+            self.select(instance, from, scope, locals),
+            self.select(instance, to, scope, locals),
+        ) else {
+            return;
+        };
+        self.pending.push(PendingConnect {
+            scope: instance,
+            from: a,
+            to: b,
+            span,
+        });
+    }
+
+    /// Defaults of the simulation from `annotation(experiment(...))` of the model.
+    pub(crate) fn read_experiment(&mut self, class: ClassId) {
+        let Some(annotation) = self
+            .library
+            .def(class)
+            .and_then(|d| d.composition())
+            .and_then(|c| c.annotation.as_ref())
+        else {
+            return;
+        };
+        let mut experiment = Experiment::default();
+        for argument in &annotation.arguments {
+            let Argument::Modify(m) = argument else {
+                continue;
+            };
+            if m.name.dotted() != "experiment" {
+                continue;
+            }
+            let Some(args) = m.modification.as_ref().and_then(|x| x.arguments.as_ref()) else {
+                continue;
+            };
+            for a in &args.arguments {
+                let Argument::Modify(field) = a else { continue };
+                let value = field
+                    .modification
+                    .as_ref()
+                    .and_then(|x| x.binding.as_ref())
+                    .and_then(|b| match &b.value {
+                        ModificationValue::Expr(e) => number(e),
+                        ModificationValue::Break(_) => None,
+                    });
+                match field.name.dotted().as_str() {
+                    "StartTime" => experiment.start_time = value,
+                    "StopTime" => experiment.stop_time = value,
+                    "Interval" => experiment.interval = value,
+                    "Tolerance" => experiment.tolerance = value,
+                    _ => {}
+                }
+            }
+        }
+        self.model.experiment = experiment;
+    }
+
+    /// Equations against unknowns: every continuous or discrete scalar without a binding is an
+    /// unknown; each scalar equation counts one (an if-equation counts its first branch).
+    pub(crate) fn check_balance(&mut self, span: Span) {
+        let unknowns: Vec<usize> = (0..self.model.variables.len())
+            .filter(|&k| {
+                let v = &self.model.variables[k];
+                matches!(
+                    v.variability,
+                    Variability::Continuous | Variability::Discrete
+                ) && v.binding.is_none()
+            })
+            .collect();
+        let equations: usize = self.model.equations.iter().map(|e| count(&e.kind)).sum();
+        if equations == unknowns.len() {
+            return;
+        }
+        let mut used = vec![false; self.model.variables.len()];
+        for e in &self.model.equations {
+            mark(&e.kind, &mut used);
+        }
+        let free = unknowns
+            .iter()
+            .filter(|&&k| !used[k])
+            .map(|&k| self.model.variables[k].name.clone())
+            .collect();
+        self.error(
+            InstErrorKind::Unbalanced {
+                equations,
+                unknowns: unknowns.len(),
+                free,
+            },
+            span,
+        );
+    }
+}
+
+fn is_warning(e: &ast::Expr) -> bool {
+    matches!(&e.kind, ExprKind::Ref(r) if r.parts.last().is_some_and(|p| p.ident.name == "warning"))
+}
+
+fn number(e: &ast::Expr) -> Option<f64> {
+    match &e.kind {
+        ExprKind::Integer(t) | ExprKind::Real(t) => t.parse().ok(),
+        ExprKind::Unary {
+            op: ast::UnaryOp::Minus,
+            operand,
+        } => number(operand).map(|x| -x),
+        _ => None,
+    }
+}
+
+/// Scalar equations an equation stands for.
+fn count(kind: &EquationKind) -> usize {
+    match kind {
+        EquationKind::Equal(..) | EquationKind::FlowSum(_) => 1,
+        EquationKind::If { branches, .. } => branches
+            .first()
+            .map_or(0, |(_, b)| b.iter().map(|e| count(&e.kind)).sum()),
+        EquationKind::When { branches } => branches
+            .first()
+            .map_or(0, |(_, b)| b.iter().map(|e| count(&e.kind)).sum()),
+        EquationKind::Reinit(..) | EquationKind::Assert { .. } | EquationKind::Terminate(_) => 0,
+    }
+}
+
+fn mark(kind: &EquationKind, used: &mut [bool]) {
+    let mut vars = Vec::new();
+    match kind {
+        EquationKind::Equal(a, b) => {
+            a.variables(&mut vars);
+            b.variables(&mut vars);
+        }
+        EquationKind::FlowSum(terms) => vars.extend(terms.iter().map(|(_, v)| *v)),
+        EquationKind::If {
+            branches,
+            otherwise,
+        } => {
+            branches
+                .iter()
+                .flat_map(|(_, b)| b)
+                .chain(otherwise)
+                .for_each(|e| mark(&e.kind, used));
+        }
+        EquationKind::When { branches } => branches
+            .iter()
+            .flat_map(|(_, b)| b)
+            .for_each(|e| mark(&e.kind, used)),
+        EquationKind::Reinit(..) | EquationKind::Assert { .. } | EquationKind::Terminate(_) => {}
+    }
+    for v in vars {
+        used[v.0 as usize] = true;
+    }
+}

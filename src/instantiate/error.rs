@@ -1,0 +1,135 @@
+//! Instantiation errors as plain data; `diagnostics::instantiate` words them.
+
+use crate::syntax::ast::Span;
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct InstError {
+    pub kind: InstErrorKind,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum InstErrorKind {
+    /// No class of that name is visible (`--model` or the model argument).
+    UnknownClass {
+        name: String,
+        suggestions: Vec<String>,
+    },
+    /// A name in an expression, a type or an extends clause that resolves to nothing.
+    UnknownName {
+        name: String,
+        suggestions: Vec<String>,
+    },
+    /// A modifier names an element the class does not have.
+    UnknownModifier {
+        name: String,
+        class: String,
+        suggestions: Vec<String>,
+    },
+    /// A component's type names something that is not a class (a component, a function...).
+    NotAType { name: String },
+    /// A language construct that instantiation does not handle yet.
+    Unsupported { construct: String },
+    /// A value that must be known when compiling (array size, for-range, condition) is not.
+    NotStructural { what: String, reason: String },
+    /// Two sides of an equation or connection do not fit: array sizes or connector shapes.
+    ShapeMismatch {
+        what: String,
+        left: String,
+        right: String,
+    },
+    /// `connect` of something that is not a connector.
+    NotAConnector { name: String },
+    /// A class extends itself (directly or through others).
+    CyclicExtends { class: String },
+    /// Instantiation nests deeper than the limit (a component of its own class).
+    TooDeep { path: String, limit: usize },
+    /// Equations and unknowns do not balance.
+    Unbalanced {
+        equations: usize,
+        unknowns: usize,
+        free: Vec<String>,
+    },
+    /// Parameter bindings that need each other's values: `n = m + 1`, `m = n`.
+    CyclicBindings { cycle: Vec<String> },
+    /// The evaluator failed on a value needed now (`what`: "an array size", ...).
+    Evaluation {
+        what: String,
+        error: crate::eval::EvalError,
+    },
+}
+
+impl InstError {
+    pub fn new(kind: InstErrorKind, span: Span) -> InstError {
+        InstError { kind, span }
+    }
+
+    pub fn code(&self) -> &'static str {
+        match self.kind {
+            InstErrorKind::UnknownClass { .. } => "E0401",
+            InstErrorKind::UnknownName { .. } => "E0402",
+            InstErrorKind::UnknownModifier { .. } => "E0403",
+            InstErrorKind::NotAType { .. } => "E0404",
+            InstErrorKind::Unsupported { .. } => "E0405",
+            InstErrorKind::NotStructural { .. } => "E0406",
+            InstErrorKind::ShapeMismatch { .. } => "E0407",
+            InstErrorKind::NotAConnector { .. } => "E0408",
+            InstErrorKind::CyclicExtends { .. } => "E0409",
+            InstErrorKind::TooDeep { .. } => "E0410",
+            InstErrorKind::Unbalanced { .. } => "E0411",
+            InstErrorKind::Evaluation { .. } => "E0412",
+            InstErrorKind::CyclicBindings { .. } => "E0413",
+        }
+    }
+}
+
+/// Names close to `wanted` among `candidates`, closest first (at most three), for "did you
+/// mean". Close means an edit distance of at most a third of the length, and at least one.
+pub fn suggestions<'a>(wanted: &str, candidates: impl IntoIterator<Item = &'a str>) -> Vec<String> {
+    let limit = (wanted.chars().count() / 3).max(1);
+    let mut scored: Vec<(usize, &str)> = candidates
+        .into_iter()
+        .map(|c| (edit_distance(wanted, c), c))
+        .filter(|(d, c)| *d <= limit && *c != wanted)
+        .collect();
+    scored.sort();
+    scored.dedup();
+    scored
+        .into_iter()
+        .take(3)
+        .map(|(_, c)| c.to_string())
+        .collect()
+}
+
+/// Levenshtein distance, counting a case change as half an edit rounded down (so `port_A`
+/// is close to `port_a`).
+fn edit_distance(a: &str, b: &str) -> usize {
+    let a: Vec<char> = a.chars().collect();
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.iter().enumerate() {
+        let mut diagonal = row[0];
+        row[0] = i + 1;
+        for (j, cb) in b.iter().enumerate() {
+            let cost = usize::from(!ca.eq_ignore_ascii_case(cb));
+            let next = (row[j] + 1).min(row[j + 1] + 1).min(diagonal + cost);
+            diagonal = row[j + 1];
+            row[j + 1] = next;
+        }
+    }
+    row[b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn suggests_close_names_closest_first() {
+        let names = ["port_a", "port_b", "volume", "p"];
+        assert_eq!(suggestions("prot_a", names), vec!["port_a"]);
+        assert_eq!(suggestions("port_c", names), vec!["port_a", "port_b"]);
+        assert_eq!(suggestions("PORT_A", names), vec!["port_a", "port_b"]);
+        assert!(suggestions("xyz", names).is_empty());
+    }
+}

@@ -1,0 +1,466 @@
+//! AST expressions -> flat expressions, in the scope of one instance: names become
+//! variables, loop indices become numbers, arrays are expanded element by element.
+//!
+//! Reads the instance tree and the flat variables emitted for it; produces [`Shaped`]
+//! expressions (a scalar, or an array of scalars with its dimensions).
+
+use crate::flat::{BuiltinCall, FlatExpr, Literal};
+use crate::syntax::ast::{BinaryOp, CallTarget, Expr, ExprKind, FunctionArg, FunctionArgs, Span};
+
+use super::Instantiator;
+use super::error::InstErrorKind;
+use super::modifier::Scope;
+
+/// Values of `for` indices in scope, innermost last.
+#[derive(Clone, Debug, Default)]
+pub struct Locals {
+    pub indices: Vec<(String, i64)>,
+}
+
+impl Locals {
+    pub fn get(&self, name: &str) -> Option<i64> {
+        self.indices
+            .iter()
+            .rev()
+            .find(|(n, _)| n == name)
+            .map(|(_, v)| *v)
+    }
+
+    pub fn with(&self, name: &str, value: i64) -> Locals {
+        let mut indices = self.indices.clone();
+        indices.push((name.to_string(), value));
+        Locals { indices }
+    }
+}
+
+/// A scalar (`dims` empty) or an array of scalars, row-major.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Shaped {
+    pub dims: Vec<usize>,
+    pub elements: Vec<FlatExpr>,
+}
+
+impl Shaped {
+    pub fn scalar(e: FlatExpr) -> Shaped {
+        Shaped {
+            dims: Vec::new(),
+            elements: vec![e],
+        }
+    }
+
+    pub fn into_scalar(mut self) -> Option<FlatExpr> {
+        if self.dims.is_empty() {
+            self.elements.pop()
+        } else {
+            None
+        }
+    }
+
+    fn shape_text(&self) -> String {
+        if self.dims.is_empty() {
+            return "a scalar".into();
+        }
+        let dims: Vec<String> = self.dims.iter().map(usize::to_string).collect();
+        format!("an array [{}]", dims.join(", "))
+    }
+}
+
+impl<'a> Instantiator<'a> {
+    /// Translates an expression; errors are recorded and give `None`.
+    pub(crate) fn translate(
+        &mut self,
+        e: &'a Expr,
+        scope: Scope,
+        locals: &Locals,
+    ) -> Option<Shaped> {
+        let scalar = |x: FlatExpr| Some(Shaped::scalar(x));
+        match &e.kind {
+            ExprKind::Integer(text) => match text.parse::<i64>() {
+                Ok(i) => scalar(FlatExpr::Literal(Literal::Integer(i))),
+                Err(_) => self.not_here(&format!("the integer literal {text} (too large)"), e.span),
+            },
+            ExprKind::Real(text) => scalar(FlatExpr::real(text.parse::<f64>().unwrap_or(f64::NAN))),
+            ExprKind::String(s) => scalar(FlatExpr::Literal(Literal::String(s.raw.clone()))),
+            ExprKind::Bool(b) => scalar(FlatExpr::Literal(Literal::Boolean(*b))),
+            ExprKind::Ref(r) => self.reference(r, scope, locals),
+            ExprKind::Call { function, args } => self.call(function, args, scope, locals, e.span),
+            ExprKind::Unary { op, operand } => {
+                let inner = self.translate(operand, scope, locals)?;
+                Some(map(inner, |x| FlatExpr::Unary(*op, Box::new(x))))
+            }
+            ExprKind::Binary { op, lhs, rhs } => {
+                let l = self.translate(lhs, scope, locals)?;
+                let r = self.translate(rhs, scope, locals)?;
+                self.binary(*op, l, r, e.span)
+            }
+            ExprKind::If {
+                branches,
+                otherwise,
+            } => self.if_expression(branches, otherwise, scope, locals),
+            ExprKind::Array(items) => self.array(items, scope, locals, e.span),
+            ExprKind::Range { .. }
+            | ExprKind::Tuple(_)
+            | ExprKind::Index { .. }
+            | ExprKind::ArrayComprehension { .. }
+            | ExprKind::Matrix(_)
+            | ExprKind::End => self.not_here(construct_name(&e.kind), e.span),
+        }
+    }
+
+    /// A translated expression that must be a scalar.
+    pub(crate) fn translate_scalar(
+        &mut self,
+        e: &'a Expr,
+        scope: Scope,
+        locals: &Locals,
+    ) -> Option<FlatExpr> {
+        let shaped = self.translate(e, scope, locals)?;
+        let text = shaped.shape_text();
+        match shaped.into_scalar() {
+            Some(x) => Some(x),
+            None => {
+                let kind = InstErrorKind::ShapeMismatch {
+                    what: "this expression".into(),
+                    left: "a scalar".into(),
+                    right: text,
+                };
+                self.error(kind, e.span);
+                None
+            }
+        }
+    }
+
+    fn not_here<T>(&mut self, construct: &str, span: Span) -> Option<T> {
+        self.unsupported(construct, span);
+        None
+    }
+
+    fn binary(&mut self, op: BinaryOp, l: Shaped, r: Shaped, span: Span) -> Option<Shaped> {
+        let same_shape = l.dims == r.dims;
+        let elementwise = is_elementwise(op) || matches!(op, BinaryOp::Add | BinaryOp::Sub);
+        if same_shape && (l.dims.is_empty() || elementwise) {
+            let elements = l
+                .elements
+                .into_iter()
+                .zip(r.elements)
+                .map(|(a, b)| FlatExpr::binary(op, a, b))
+                .collect();
+            return Some(Shaped {
+                dims: l.dims,
+                elements,
+            });
+        }
+        if l.dims.is_empty() && is_broadcast(op, true) {
+            let x = l.elements[0].clone();
+            return Some(map(r, |b| FlatExpr::binary(op, x.clone(), b)));
+        }
+        if r.dims.is_empty() && is_broadcast(op, false) {
+            let y = r.elements[0].clone();
+            return Some(map(l, |a| FlatExpr::binary(op, a, y.clone())));
+        }
+        let kind = InstErrorKind::ShapeMismatch {
+            what: format!("the operands of `{}`", op.symbol()),
+            left: l.shape_text(),
+            right: r.shape_text(),
+        };
+        self.error(kind, span);
+        None
+    }
+
+    fn if_expression(
+        &mut self,
+        branches: &'a [(Expr, Expr)],
+        otherwise: &'a Expr,
+        scope: Scope,
+        locals: &Locals,
+    ) -> Option<Shaped> {
+        let mut flat = Vec::new();
+        for (c, v) in branches {
+            let c = self.translate_scalar(c, scope, locals)?;
+            flat.push((c, self.translate_scalar(v, scope, locals)?));
+        }
+        let otherwise = Box::new(self.translate_scalar(otherwise, scope, locals)?);
+        Some(Shaped::scalar(FlatExpr::If {
+            branches: flat,
+            otherwise,
+        }))
+    }
+
+    fn array(
+        &mut self,
+        items: &'a [Expr],
+        scope: Scope,
+        locals: &Locals,
+        span: Span,
+    ) -> Option<Shaped> {
+        let parts: Vec<Shaped> = items
+            .iter()
+            .map(|i| self.translate(i, scope, locals))
+            .collect::<Option<_>>()?;
+        let inner = parts.first().map(|p| p.dims.clone()).unwrap_or_default();
+        if parts.iter().any(|p| p.dims != inner) {
+            let kind = InstErrorKind::ShapeMismatch {
+                what: "the elements of this array".into(),
+                left: parts[0].shape_text(),
+                right: parts.iter().find(|p| p.dims != inner).unwrap().shape_text(),
+            };
+            self.error(kind, span);
+            return None;
+        }
+        let dims = [vec![parts.len()], inner].concat();
+        Some(Shaped {
+            dims,
+            elements: parts.into_iter().flat_map(|p| p.elements).collect(),
+        })
+    }
+
+    fn call(
+        &mut self,
+        target: &'a CallTarget,
+        args: &'a FunctionArgs,
+        scope: Scope,
+        locals: &Locals,
+        span: Span,
+    ) -> Option<Shaped> {
+        if args.comprehension.is_some() {
+            return self.not_here("reductions (`... for i in ...`) in equations", span);
+        }
+        let name = match target {
+            CallTarget::Der => "der".to_string(),
+            CallTarget::Initial => "initial".to_string(),
+            CallTarget::Pure => return self.pure_call(args, scope, locals, span),
+            CallTarget::Ref(r) => r
+                .parts
+                .iter()
+                .map(|p| p.ident.name.as_str())
+                .collect::<Vec<_>>()
+                .join("."),
+        };
+        if name == "homotopy" {
+            return self.homotopy(args, scope, locals, span);
+        }
+        let positional = self.positional(args, scope, locals, span)?;
+        if let Some(builtin) = BuiltinCall::from_name(&name) {
+            return self.builtin(builtin, positional, span);
+        }
+        match name.as_str() {
+            "sum" | "product" => self.reduce(&name, positional, span),
+            _ if ARRAY_FUNCTIONS.contains(&name.as_str()) => {
+                self.not_here(&format!("`{name}` in equations"), span)
+            }
+            _ => self.user_call(target, &name, positional, scope, span),
+        }
+    }
+
+    fn positional(
+        &mut self,
+        args: &'a FunctionArgs,
+        scope: Scope,
+        locals: &Locals,
+        span: Span,
+    ) -> Option<Vec<Shaped>> {
+        if !args.named.is_empty() {
+            return self.not_here("named arguments in calls within equations", span);
+        }
+        let mut out = Vec::new();
+        for a in &args.positional {
+            match a {
+                FunctionArg::Expr(e) => out.push(self.translate(e, scope, locals)?),
+                FunctionArg::Partial { span, .. } => {
+                    return self.not_here("function partial application", *span);
+                }
+            }
+        }
+        Some(out)
+    }
+
+    /// Built-ins apply element-wise to one array argument (`sin(x)`, `der(x)`); otherwise
+    /// all arguments must be scalars.
+    fn builtin(&mut self, builtin: BuiltinCall, args: Vec<Shaped>, span: Span) -> Option<Shaped> {
+        if let [one] = args.as_slice()
+            && !one.dims.is_empty()
+        {
+            return Some(map(one.clone(), |x| FlatExpr::Builtin(builtin, vec![x])));
+        }
+        let scalars = self.all_scalars(args, builtin.name(), span)?;
+        Some(Shaped::scalar(FlatExpr::Builtin(builtin, scalars)))
+    }
+
+    /// `sum(x)` and `product(x)` of one array.
+    fn reduce(&mut self, name: &str, mut args: Vec<Shaped>, span: Span) -> Option<Shaped> {
+        if args.len() != 1 {
+            return self.not_here(&format!("`{name}` with other than one argument"), span);
+        }
+        let array = args.pop()?;
+        let (op, unit) = if name == "sum" {
+            (BinaryOp::Add, 0.0)
+        } else {
+            (BinaryOp::Mul, 1.0)
+        };
+        let folded = array
+            .elements
+            .into_iter()
+            .reduce(|a, b| FlatExpr::binary(op, a, b));
+        Some(Shaped::scalar(folded.unwrap_or(FlatExpr::real(unit))))
+    }
+
+    pub(crate) fn all_scalars(
+        &mut self,
+        args: Vec<Shaped>,
+        function: &str,
+        span: Span,
+    ) -> Option<Vec<FlatExpr>> {
+        let mut out = Vec::new();
+        for a in args {
+            let text = a.shape_text();
+            match a.into_scalar() {
+                Some(x) => out.push(x),
+                None => {
+                    let what = format!("an argument of `{function}`");
+                    self.error(
+                        InstErrorKind::ShapeMismatch {
+                            what,
+                            left: "a scalar".into(),
+                            right: text,
+                        },
+                        span,
+                    );
+                    return None;
+                }
+            }
+        }
+        Some(out)
+    }
+
+    fn pure_call(
+        &mut self,
+        args: &'a FunctionArgs,
+        scope: Scope,
+        locals: &Locals,
+        span: Span,
+    ) -> Option<Shaped> {
+        match args.positional.as_slice() {
+            [FunctionArg::Expr(e)] => self.translate(e, scope, locals),
+            _ => self.not_here("`pure` with other than one argument", span),
+        }
+    }
+
+    /// `homotopy(actual = a, simplified = s)` is `a` for simulation.
+    fn homotopy(
+        &mut self,
+        args: &'a FunctionArgs,
+        scope: Scope,
+        locals: &Locals,
+        span: Span,
+    ) -> Option<Shaped> {
+        let named = args
+            .named
+            .iter()
+            .find(|n| n.name.name == "actual")
+            .map(|n| &n.value);
+        match (args.positional.first(), named) {
+            (Some(FunctionArg::Expr(e)), _) | (None, Some(FunctionArg::Expr(e))) => {
+                self.translate(e, scope, locals)
+            }
+            _ => self.not_here("this form of `homotopy`", span),
+        }
+    }
+}
+
+impl<'a> Instantiator<'a> {
+    /// A call of a user function: looked up as a class from where the call is written; kept
+    /// as a call by full name, with scalar arguments.
+    fn user_call(
+        &mut self,
+        target: &'a CallTarget,
+        name: &str,
+        args: Vec<Shaped>,
+        scope: Scope,
+        span: Span,
+    ) -> Option<Shaped> {
+        let CallTarget::Ref(r) = target else {
+            return None;
+        };
+        let dotted = crate::syntax::ast::Name {
+            global: r.global,
+            parts: r.parts.iter().map(|p| p.ident.clone()).collect(),
+            span: r.span,
+        };
+        let class = match self.lookup.class(Some(scope.class), &dotted) {
+            Some(super::lookup::TypeRef::Class(c)) => c,
+            _ => {
+                self.unknown_name(name, Some(scope.class), r.span);
+                return None;
+            }
+        };
+        let is_function = self
+            .library
+            .def(class)
+            .is_some_and(|d| matches!(d.kind, crate::syntax::ast::ClassKind::Function { .. }));
+        if !is_function {
+            self.unsupported(&format!("calling `{name}`, which is not a function"), span);
+            return None;
+        }
+        let scalars = self.all_scalars(args, name, span)?;
+        Some(Shaped::scalar(FlatExpr::Call(
+            self.library.full_name(class),
+            scalars,
+        )))
+    }
+}
+
+/// Built-in array functions (spec 10.3) that equations cannot use yet.
+const ARRAY_FUNCTIONS: &[&str] = &[
+    "fill",
+    "zeros",
+    "ones",
+    "linspace",
+    "cat",
+    "identity",
+    "diagonal",
+    "transpose",
+    "size",
+    "ndims",
+    "scalar",
+    "vector",
+    "matrix",
+    "cross",
+    "skew",
+    "outerProduct",
+    "symmetric",
+    "array",
+];
+
+fn map(s: Shaped, f: impl Fn(FlatExpr) -> FlatExpr) -> Shaped {
+    Shaped {
+        dims: s.dims,
+        elements: s.elements.into_iter().map(f).collect(),
+    }
+}
+
+fn is_elementwise(op: BinaryOp) -> bool {
+    matches!(
+        op,
+        BinaryOp::ElemAdd
+            | BinaryOp::ElemSub
+            | BinaryOp::ElemMul
+            | BinaryOp::ElemDiv
+            | BinaryOp::ElemPow
+    )
+}
+
+/// Whether `scalar op array` (scalar on the left) or `array op scalar` is element-wise.
+fn is_broadcast(op: BinaryOp, scalar_left: bool) -> bool {
+    is_elementwise(op) || op == BinaryOp::Mul || (!scalar_left && op == BinaryOp::Div)
+}
+
+fn construct_name(kind: &ExprKind) -> &'static str {
+    match kind {
+        ExprKind::Range { .. } => "a range outside a for-loop or subscript",
+        ExprKind::Tuple(_) => "a tuple outside a multi-output call",
+        ExprKind::Index { .. } => "subscripts on a parenthesised expression",
+        ExprKind::ArrayComprehension { .. } => "array comprehensions in equations",
+        ExprKind::Matrix(_) => "matrix constructors `[a, b; c, d]` in equations",
+        _ => "`end` outside a subscript",
+    }
+}

@@ -1,0 +1,116 @@
+//! Stage 2, instantiation: a class of the library -> one flat model.
+//!
+//! Reads the loaded [`Library`]. Builds the instance tree (`tree`: extends, components,
+//! modifiers merged outer-over-inner), turns its scalars into flat variables (`emit`), its
+//! equations into flat equations with every name resolved (`equations`, `expr`), and its
+//! `connect` equations into connection-set equations (`connect`). Changes nothing in the
+//! library; errors are collected, not thrown, so one run reports them all.
+
+mod connect;
+mod emit;
+mod equations;
+mod error;
+mod expr;
+mod lookup;
+mod modifier;
+mod resolve;
+mod structural;
+mod tree;
+
+pub use error::{InstError, InstErrorKind, suggestions};
+
+use crate::flat::{FlatModel, VarId};
+use crate::library::{ClassId, Library};
+use crate::syntax::ast::{Span, TypePrefix};
+
+use lookup::Lookup;
+use modifier::Modifier;
+use tree::{Instance, InstanceKind};
+
+/// Instantiates `class` as the top-level model.
+pub fn instantiate(library: &Library, class: ClassId) -> Result<FlatModel, Vec<InstError>> {
+    let mut inst = Instantiator::new(library);
+    let model = inst.run(class);
+    if inst.errors.is_empty() {
+        Ok(model)
+    } else {
+        Err(inst.errors)
+    }
+}
+
+pub(crate) struct Instantiator<'a> {
+    pub(crate) library: &'a Library,
+    pub(crate) lookup: Lookup<'a>,
+    pub(crate) instances: Vec<Instance<'a>>,
+    pub(crate) errors: Vec<InstError>,
+    /// The flat variable of each scalar instance, indexed like `instances`.
+    pub(crate) var_of: Vec<Option<VarId>>,
+    pub(crate) model: FlatModel,
+    /// `connect` equations, turned into connection sets after all equations are read.
+    pub(crate) pending: Vec<equations::PendingConnect>,
+    /// Components that could not be instantiated (error reported), by enclosing instance.
+    pub(crate) broken: Vec<(tree::InstanceId, String)>,
+}
+
+impl<'a> Instantiator<'a> {
+    fn new(library: &'a Library) -> Instantiator<'a> {
+        Instantiator {
+            library,
+            lookup: Lookup::new(library),
+            instances: Vec::new(),
+            errors: Vec::new(),
+            var_of: Vec::new(),
+            model: FlatModel::default(),
+            pending: Vec::new(),
+            broken: Vec::new(),
+        }
+    }
+
+    fn run(&mut self, class: ClassId) -> FlatModel {
+        let span = self
+            .library
+            .def(class)
+            .map(|d| d.name.span)
+            .unwrap_or_default();
+        let connector = false;
+        let root = self.add_instance(Instance {
+            name: String::new(),
+            path: String::new(),
+            parent: None,
+            kind: InstanceKind::Composite { class, connector },
+            prefix: TypePrefix::default(),
+            modifier: Modifier::default(),
+            children: Vec::new(),
+            equations: Vec::new(),
+            description: String::new(),
+            span,
+            declared_in: None,
+        });
+        self.fill(root, class, Modifier::default(), &mut Vec::new());
+        self.model.name = self.library.full_name(class);
+        self.emit_variables();
+        self.translate_equations();
+        self.connect_equations();
+        self.read_experiment(class);
+        if self.errors.is_empty() {
+            self.check_balance(span);
+        }
+        std::mem::take(&mut self.model)
+    }
+
+    /// Records an error once: the same error at the same place (a cycle met from several
+    /// uses) is reported one time.
+    pub(crate) fn error(&mut self, kind: InstErrorKind, span: Span) {
+        let error = InstError::new(kind, span);
+        let same_cycle = |e: &InstError| {
+            matches!(e.kind, InstErrorKind::CyclicBindings { .. }) && e.kind == error.kind
+        };
+        let seen = self
+            .errors
+            .iter()
+            .any(|e| e.kind == error.kind && e.span.same_location(&error.span) || same_cycle(e));
+        if !seen {
+            self.errors.push(error);
+        }
+    }
+}

@@ -1,0 +1,116 @@
+//! Modifiers: what a declaration, an extends clause or a short class definition changes in an
+//! element, as a tree merged outer-over-inner (Modelica spec 7.2.4).
+//!
+//! Reads class modifications of the AST; produces [`Modifier`] trees whose values remember
+//! the scope they were written in, because `o(Qn = Qtotal/2)` is evaluated where `o` is
+//! declared, not inside `o`.
+
+use crate::syntax::ast::{self, Argument, ClassModification, Expr, ModificationValue, Span};
+
+use super::tree::InstanceId;
+use crate::library::ClassId;
+
+/// Where an expression was written: the instance whose components its names refer to
+/// (none for a package constant), and the class whose text it is (for classes, functions and
+/// constants of enclosing packages).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Scope {
+    pub instance: Option<InstanceId>,
+    pub class: ClassId,
+}
+
+/// A value set by a modifier, with the scope its names are resolved in.
+#[derive(Clone, Debug)]
+pub struct ModValue<'a> {
+    pub expr: &'a Expr,
+    pub scope: Scope,
+}
+
+/// A modification of one element: its value (`= e`), the modifications of its own elements
+/// (`(start = 1, port(p = 2))`), and the `each`/`final` flags.
+#[derive(Clone, Debug, Default)]
+pub struct Modifier<'a> {
+    pub value: Option<ModValue<'a>>,
+    /// `= break`: the inherited value is removed.
+    pub broken: bool,
+    pub each: bool,
+    pub is_final: bool,
+    /// In written order; a name appears once (merging keeps the outermost).
+    pub children: Vec<(String, Modifier<'a>, Span)>,
+}
+
+impl<'a> Modifier<'a> {
+    /// The modifier of a declaration: `(arguments) = value`.
+    pub fn from_modification(m: &'a ast::Modification, scope: Scope) -> Modifier<'a> {
+        let mut modifier = m
+            .arguments
+            .as_ref()
+            .map(|a| Modifier::from_arguments(a, scope))
+            .unwrap_or_default();
+        match m.binding.as_ref().map(|b| &b.value) {
+            Some(ModificationValue::Expr(expr)) => modifier.value = Some(ModValue { expr, scope }),
+            Some(ModificationValue::Break(_)) => modifier.broken = true,
+            None => {}
+        }
+        modifier
+    }
+
+    /// The modifier of a class modification `(a = 1, b(c = 2))`; redeclarations and `break`
+    /// arguments are not modifiers of values and are skipped here.
+    pub fn from_arguments(arguments: &'a ClassModification, scope: Scope) -> Modifier<'a> {
+        let mut modifier = Modifier::default();
+        for argument in &arguments.arguments {
+            let Argument::Modify(m) = argument else {
+                continue;
+            };
+            let mut inner = m
+                .modification
+                .as_ref()
+                .map(|x| Modifier::from_modification(x, scope))
+                .unwrap_or_default();
+            inner.each = m.each;
+            inner.is_final = m.is_final;
+            // `a.b.c = 1` is `a(b(c = 1))`.
+            let names: Vec<&str> = m.name.parts.iter().map(|p| p.name.as_str()).collect();
+            for name in names[1..].iter().rev() {
+                inner = Modifier {
+                    children: vec![(name.to_string(), inner, m.span)],
+                    ..Modifier::default()
+                };
+            }
+            modifier.insert(names[0], inner, m.span);
+        }
+        modifier
+    }
+
+    /// Adds a child modifier, merging with one already there for the same name (the one
+    /// already there is outer and wins).
+    fn insert(&mut self, name: &str, child: Modifier<'a>, span: Span) {
+        match self.children.iter_mut().find(|(n, _, _)| n == name) {
+            Some((_, existing, _)) => *existing = std::mem::take(existing).merged_over(child),
+            None => self.children.push((name.to_string(), child, span)),
+        }
+    }
+
+    /// `self` (outer) merged over `inner`: outer values win, children merge by name.
+    pub fn merged_over(mut self, inner: Modifier<'a>) -> Modifier<'a> {
+        if self.value.is_none() && !self.broken {
+            self.value = inner.value;
+            self.broken = inner.broken;
+        }
+        self.is_final |= inner.is_final;
+        for (name, child, span) in inner.children {
+            match self.children.iter_mut().find(|(n, _, _)| *n == name) {
+                Some((_, outer, _)) => *outer = std::mem::take(outer).merged_over(child),
+                None => self.children.push((name, child, span)),
+            }
+        }
+        self
+    }
+
+    /// The modifier of element `name`, if any (taken out of the tree).
+    pub fn take(&mut self, name: &str) -> Option<Modifier<'a>> {
+        let at = self.children.iter().position(|(n, _, _)| n == name)?;
+        Some(self.children.remove(at).1)
+    }
+}

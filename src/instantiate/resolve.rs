@@ -1,0 +1,514 @@
+//! Component references -> instances (Modelica spec 5.3.1-5.3.2): the first identifier is a
+//! component of the instance whose class the text belongs to; failing that, a constant of an
+//! enclosing package, `time`, or a literal of a predefined enumeration. Subscripts select
+//! array elements, `:` keeps a dimension.
+//!
+//! Reads the instance tree; produces instances or flat expressions.
+
+use crate::flat::{FlatExpr, Literal};
+use crate::library::ClassId;
+use crate::syntax::ast::{
+    ComponentRef, ElementKind, Expr, ExprKind, Name, Span, Subscript, Variability,
+};
+
+use super::Instantiator;
+use super::error::{InstErrorKind, suggestions};
+use super::expr::{Locals, Shaped};
+use super::lookup::{TypeRef, elements};
+use super::modifier::Scope;
+use super::tree::{InstanceId, InstanceKind};
+
+/// Instances selected by a reference: one, or an array of them with its dimensions.
+#[derive(Clone, Debug)]
+pub struct Selection {
+    pub dims: Vec<usize>,
+    pub ids: Vec<InstanceId>,
+}
+
+impl<'a> Instantiator<'a> {
+    /// A reference in an expression.
+    pub(crate) fn reference(
+        &mut self,
+        r: &'a ComponentRef,
+        scope: Scope,
+        locals: &Locals,
+    ) -> Option<Shaped> {
+        let first = &r.parts[0];
+        if r.parts.len() == 1 && first.subscripts.is_empty() {
+            if let Some(i) = locals.get(&first.ident.name) {
+                return Some(Shaped::scalar(FlatExpr::Literal(Literal::Integer(i))));
+            }
+            if first.ident.name == "time" && self.find_child(scope, "time").is_none() {
+                return Some(Shaped::scalar(FlatExpr::Time));
+            }
+        }
+        if let Some(instance) = scope
+            .instance
+            .filter(|&i| self.has_child(i, &first.ident.name))
+        {
+            let selection = self.select(instance, r, scope, locals)?;
+            return self.variables_of(selection, r.span);
+        }
+        if let Some(literal) = enumeration_literal(r) {
+            return Some(Shaped::scalar(literal));
+        }
+        if let Some(value) = self.package_constant(r, scope, locals) {
+            return Some(value);
+        }
+        let broken = scope.instance.is_some_and(|i| {
+            self.broken
+                .iter()
+                .any(|(b, n)| *b == i && *n == first.ident.name)
+        });
+        if !broken {
+            self.unknown_reference(r, scope);
+        }
+        None
+    }
+
+    /// The instances a reference selects, starting among the children of `start`.
+    pub(crate) fn select(
+        &mut self,
+        start: InstanceId,
+        r: &'a ComponentRef,
+        scope: Scope,
+        locals: &Locals,
+    ) -> Option<Selection> {
+        let mut current = Selection {
+            dims: Vec::new(),
+            ids: vec![start],
+        };
+        for part in &r.parts {
+            let mut next = Selection {
+                dims: Vec::new(),
+                ids: Vec::new(),
+            };
+            for &id in &current.ids {
+                let elements = self.children_named(id, &part.ident.name);
+                if elements.ids.is_empty() {
+                    self.unknown_member(id, &part.ident.name, part.ident.span);
+                    return None;
+                }
+                let picked =
+                    self.subscript(elements, &part.subscripts, scope, locals, part.ident.span)?;
+                next.dims = picked.dims;
+                next.ids.extend(picked.ids);
+            }
+            current = Selection {
+                dims: [current.dims, next.dims].concat(),
+                ids: next.ids,
+            };
+        }
+        Some(current)
+    }
+
+    /// The children of `id` called `name`: the scalar or all elements of the array `name`,
+    /// with the array's dimensions.
+    fn children_named(&self, id: InstanceId, name: &str) -> Selection {
+        let mut ids = Vec::new();
+        let mut dims = Vec::new();
+        for &c in &self.instance(id).children {
+            let child = &self.instance(c).name;
+            if child == name {
+                return Selection {
+                    dims: Vec::new(),
+                    ids: vec![c],
+                };
+            }
+            if let Some(index) = child
+                .strip_prefix(name)
+                .and_then(|rest| rest.strip_prefix('['))
+            {
+                dims = index
+                    .trim_end_matches(']')
+                    .split(',')
+                    .filter_map(|i| i.parse().ok())
+                    .collect();
+                ids.push(c);
+            }
+        }
+        Selection { dims, ids }
+    }
+
+    fn has_child(&self, id: InstanceId, name: &str) -> bool {
+        !self.children_named(id, name).ids.is_empty()
+    }
+
+    fn find_child(&self, scope: Scope, name: &str) -> Option<InstanceId> {
+        scope
+            .instance
+            .and_then(|i| self.children_named(i, name).ids.first().copied())
+    }
+
+    /// Applies subscripts to an array selection: integers pick, `:` keeps the dimension.
+    fn subscript(
+        &mut self,
+        array: Selection,
+        subscripts: &'a [Subscript],
+        scope: Scope,
+        locals: &Locals,
+        span: Span,
+    ) -> Option<Selection> {
+        if subscripts.is_empty() {
+            return Some(array);
+        }
+        if subscripts.len() != array.dims.len() {
+            let kind = InstErrorKind::ShapeMismatch {
+                what: "the subscripts".into(),
+                left: format!("{} subscript(s)", subscripts.len()),
+                right: format!("{} dimension(s)", array.dims.len()),
+            };
+            self.error(kind, span);
+            return None;
+        }
+        let mut choices: Vec<Vec<usize>> = Vec::new();
+        for (k, s) in subscripts.iter().enumerate() {
+            let size = array.dims[k];
+            choices.push(match s {
+                Subscript::All(_) => (1..=size).collect(),
+                Subscript::Expr(e) => vec![self.index_value(e, size, scope, locals)?],
+            });
+        }
+        let kept: Vec<usize> = subscripts
+            .iter()
+            .zip(&array.dims)
+            .filter(|(s, _)| matches!(s, Subscript::All(_)))
+            .map(|(_, d)| *d)
+            .collect();
+        let ids = combinations(&choices)
+            .into_iter()
+            .map(|index| array.ids[row_major(&index, &array.dims)])
+            .collect();
+        Some(Selection { dims: kept, ids })
+    }
+
+    /// One subscript's value, checked against the dimension.
+    fn index_value(
+        &mut self,
+        e: &'a Expr,
+        size: usize,
+        scope: Scope,
+        locals: &Locals,
+    ) -> Option<usize> {
+        let value = self.integer_with_end(e, size, scope, locals)?;
+        if value < 1 || value as usize > size {
+            let kind = InstErrorKind::ShapeMismatch {
+                what: "the subscript".into(),
+                left: format!("index {value}"),
+                right: format!("a dimension of size {size}"),
+            };
+            self.error(kind, e.span);
+            return None;
+        }
+        Some(value as usize)
+    }
+
+    /// The flat variables of a selection of scalar instances.
+    fn variables_of(&mut self, selection: Selection, span: Span) -> Option<Shaped> {
+        let mut elements = Vec::new();
+        for id in selection.ids {
+            match (
+                self.var_of.get(id.0 as usize).copied().flatten(),
+                &self.instance(id).kind,
+            ) {
+                (Some(v), _) => elements.push(FlatExpr::Var(v)),
+                (None, InstanceKind::Composite { .. }) => {
+                    let what = format!(
+                        "`{}` (a record or connector) in an expression",
+                        self.instance(id).path
+                    );
+                    self.unsupported(&what, span);
+                    return None;
+                }
+                (None, InstanceKind::Scalar(_)) => {
+                    // Referred to before its variable exists: a binding during tree building.
+                    let what = format!(
+                        "`{}` used before the model's variables exist",
+                        self.instance(id).path
+                    );
+                    self.unsupported(&what, span);
+                    return None;
+                }
+            }
+        }
+        Some(Shaped {
+            dims: selection.dims,
+            elements,
+        })
+    }
+
+    /// `P.c` or `c`: a constant declared in an enclosing package, replaced by its value.
+    fn package_constant(
+        &mut self,
+        r: &'a ComponentRef,
+        scope: Scope,
+        locals: &Locals,
+    ) -> Option<Shaped> {
+        if r.parts.iter().any(|p| !p.subscripts.is_empty()) {
+            return None;
+        }
+        let names: Vec<&str> = r.parts.iter().map(|p| p.ident.name.as_str()).collect();
+        let (last, packages) = names.split_last()?;
+        let class = if packages.is_empty() {
+            self.enclosing_with_constant(scope.class, last)?
+        } else {
+            let name = Name {
+                global: r.global,
+                parts: r.parts[..packages.len()]
+                    .iter()
+                    .map(|p| p.ident.clone())
+                    .collect(),
+                span: r.span,
+            };
+            match self.lookup.class(Some(scope.class), &name)? {
+                TypeRef::Class(c) => c,
+                TypeRef::Builtin(_) => return None,
+            }
+        };
+        let binding = constant_binding(self.library.def(class)?, last)?;
+        self.translate(
+            binding,
+            Scope {
+                instance: None,
+                class,
+            },
+            locals,
+        )
+    }
+
+    /// The innermost class around `from` (itself included) that declares constant `name`.
+    fn enclosing_with_constant(&self, from: ClassId, name: &str) -> Option<ClassId> {
+        let mut at = Some(from);
+        while let Some(c) = at {
+            if self
+                .library
+                .def(c)
+                .and_then(|d| constant_binding(d, name))
+                .is_some()
+            {
+                return Some(c);
+            }
+            at = self.library.class(c).parent;
+        }
+        None
+    }
+
+    fn unknown_reference(&mut self, r: &ComponentRef, scope: Scope) {
+        let name: Vec<&str> = r.parts.iter().map(|p| p.ident.name.as_str()).collect();
+        let mut visible: Vec<String> = scope
+            .instance
+            .map(|i| {
+                self.instance(i)
+                    .children
+                    .iter()
+                    .map(|&c| base_name(&self.instance(c).name).to_string())
+                    .collect()
+            })
+            .unwrap_or_default();
+        visible.push("time".into());
+        let suggestions = suggestions(name[0], visible.iter().map(String::as_str));
+        self.error(
+            InstErrorKind::UnknownName {
+                name: name.join("."),
+                suggestions,
+            },
+            r.span,
+        );
+    }
+
+    fn unknown_member(&mut self, id: InstanceId, name: &str, span: Span) {
+        let children: Vec<String> = self
+            .instance(id)
+            .children
+            .iter()
+            .map(|&c| base_name(&self.instance(c).name).to_string())
+            .collect();
+        let suggestions = suggestions(name, children.iter().map(String::as_str));
+        let owner = self.instance(id).path.clone();
+        let full = if owner.is_empty() {
+            name.to_string()
+        } else {
+            format!("{owner}.{name}")
+        };
+        self.error(
+            InstErrorKind::UnknownName {
+                name: full,
+                suggestions,
+            },
+            span,
+        );
+    }
+
+    /// The element names of a class and its bases, for modifier checks.
+    pub(crate) fn element_names(&self, class: ClassId) -> Vec<String> {
+        let mut names = Vec::new();
+        let Some(def) = self.library.def(class) else {
+            return names;
+        };
+        for (element, _) in elements(def) {
+            match &element.kind {
+                ElementKind::Component { clause, .. } => {
+                    names.extend(clause.components.iter().map(|d| d.name.name.clone()))
+                }
+                ElementKind::Class { class, .. } => names.push(class.name.name.clone()),
+                _ => {}
+            }
+        }
+        for base in self.lookup.bases(class, def) {
+            if base != class {
+                names.extend(self.element_names(base));
+            }
+        }
+        if matches!(def.body, crate::syntax::ast::ClassBody::Short { .. }) || names.is_empty() {
+            names.extend(ATTRIBUTES.iter().map(|a| a.to_string()));
+        }
+        names
+    }
+}
+
+impl<'a> Instantiator<'a> {
+    /// The class of a composite instance.
+    pub(crate) fn class_of(&self, id: InstanceId) -> Option<ClassId> {
+        match self.instance(id).kind {
+            InstanceKind::Composite { class, .. } => Some(class),
+            InstanceKind::Scalar(_) => self.instance(id).declared_in,
+        }
+    }
+
+    /// The scalar instances a reference names for the evaluator: all parts but the last with
+    /// literal subscripts, the last without (a whole array, with its dimensions).
+    pub(crate) fn find_value_instances(
+        &self,
+        start: InstanceId,
+        r: &ComponentRef,
+    ) -> Option<(Vec<usize>, Vec<InstanceId>)> {
+        let (last, init) = r.parts.split_last()?;
+        let mut at = start;
+        if !init.is_empty() {
+            let prefix = ComponentRef {
+                global: r.global,
+                parts: init.to_vec(),
+                span: r.span,
+            };
+            at = self.find_scalar(start, &prefix)?;
+        }
+        let selection = self.children_named(at, &last.ident.name);
+        if selection.ids.is_empty() {
+            None
+        } else {
+            Some((selection.dims, selection.ids))
+        }
+    }
+
+    /// The instance a reference with literal (or no) subscripts names, looked up among the
+    /// children of `start`: for the evaluator, which must not record errors.
+    pub(crate) fn find_scalar(&self, start: InstanceId, r: &ComponentRef) -> Option<InstanceId> {
+        let mut at = start;
+        for part in &r.parts {
+            let mut name = part.ident.name.clone();
+            if !part.subscripts.is_empty() {
+                let index: Option<Vec<String>> = part
+                    .subscripts
+                    .iter()
+                    .map(|s| match s {
+                        Subscript::Expr(Expr {
+                            kind: ExprKind::Integer(i),
+                            ..
+                        }) => Some(i.clone()),
+                        _ => None,
+                    })
+                    .collect();
+                name = format!("{name}[{}]", index?.join(","));
+            }
+            at = self
+                .instance(at)
+                .children
+                .iter()
+                .copied()
+                .find(|&c| self.instance(c).name == name)?;
+        }
+        Some(at)
+    }
+}
+
+/// The attributes of the predefined types (spec 4.9), which modifiers may set.
+pub const ATTRIBUTES: &[&str] = &[
+    "quantity",
+    "unit",
+    "displayUnit",
+    "min",
+    "max",
+    "start",
+    "fixed",
+    "nominal",
+    "stateSelect",
+    "unbounded",
+];
+
+fn base_name(name: &str) -> &str {
+    name.split('[').next().unwrap_or(name)
+}
+
+/// The binding of constant (or parameter) `name` declared in a class.
+fn constant_binding<'d>(def: &'d crate::syntax::ast::ClassDef, name: &str) -> Option<&'d Expr> {
+    for (element, _) in elements(def) {
+        let ElementKind::Component { clause, .. } = &element.kind else {
+            continue;
+        };
+        if clause.prefix.variability != Some(Variability::Constant) {
+            continue;
+        }
+        for decl in clause.components.iter().filter(|d| d.name.name == name) {
+            let binding = decl.modification.as_ref()?.binding.as_ref()?;
+            if let crate::syntax::ast::ModificationValue::Expr(e) = &binding.value {
+                return Some(e);
+            }
+        }
+    }
+    None
+}
+
+/// `StateSelect.prefer`, `AssertionLevel.warning`: literals of predefined enumerations.
+fn enumeration_literal(r: &ComponentRef) -> Option<FlatExpr> {
+    let [ty, literal] = r.parts.as_slice() else {
+        return None;
+    };
+    let (type_name, literals): (&str, &[&str]) = match ty.ident.name.as_str() {
+        "StateSelect" => (
+            "StateSelect",
+            &["never", "avoid", "default", "prefer", "always"],
+        ),
+        "AssertionLevel" => ("AssertionLevel", &["error", "warning"]),
+        _ => return None,
+    };
+    let index = literals.iter().position(|l| *l == literal.ident.name)?;
+    Some(FlatExpr::Literal(Literal::Enum {
+        type_name: type_name.into(),
+        literal: literal.ident.name.clone(),
+        index: index as u32 + 1,
+    }))
+}
+
+/// Every index tuple picking one value from each choice list, row-major.
+fn combinations(choices: &[Vec<usize>]) -> Vec<Vec<usize>> {
+    let mut out = vec![Vec::new()];
+    for choice in choices {
+        out = out
+            .into_iter()
+            .flat_map(|prefix| {
+                choice
+                    .iter()
+                    .map(move |c| [prefix.clone(), vec![*c]].concat())
+            })
+            .collect();
+    }
+    out
+}
+
+/// Row-major position of a 1-based index tuple.
+fn row_major(index: &[usize], dims: &[usize]) -> usize {
+    index
+        .iter()
+        .zip(dims)
+        .fold(0, |acc, (i, d)| acc * d + (i - 1))
+}

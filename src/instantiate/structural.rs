@@ -1,0 +1,369 @@
+//! Values that fix the structure of the model, known at compile time (spec 4.5, 8.3.3):
+//! array sizes, conditions of conditional components and of if-equations, for-ranges and
+//! subscripts. They are evaluated by `eval` on the AST, with names resolved through the
+//! instance tree: a parameter's value is its binding, evaluated in the scope it was written
+//! in, and a binding that needs itself is reported as a cycle.
+
+use std::cell::RefCell;
+
+use crate::eval::{self, Array, Env, EvalError, EvalErrorKind, ScopeId, Value};
+use crate::library::ClassId;
+use crate::syntax::ast::{ClassDef, ComponentRef, Expr, ExprKind, Span, Subscript, Variability};
+
+use super::Instantiator;
+use super::error::InstErrorKind;
+use super::expr::Locals;
+use super::modifier::{ModValue, Modifier, Scope};
+use super::tree::{InstanceId, InstanceKind};
+
+/// Scope ids handed to the evaluator: an instance, or (high bit set) a class alone.
+const CLASS_SCOPE: u32 = 1 << 31;
+
+impl<'a> Instantiator<'a> {
+    /// The dimensions given by declaration subscripts, each a non-negative Integer.
+    pub(crate) fn dimensions(
+        &mut self,
+        subscripts: &[&'a Subscript],
+        scope: Scope,
+        span: Span,
+    ) -> Option<Vec<usize>> {
+        let mut dims = Vec::new();
+        for s in subscripts {
+            let Subscript::Expr(e) = s else {
+                self.unsupported("array dimensions `:` given by the binding", span);
+                return None;
+            };
+            let n = self.structural_integer(e, scope, &Locals::default(), "an array size")?;
+            if n < 0 {
+                let reason = format!("it is {n}");
+                self.error(
+                    InstErrorKind::NotStructural {
+                        what: "an array size".into(),
+                        reason,
+                    },
+                    e.span,
+                );
+                return None;
+            }
+            dims.push(n as usize);
+        }
+        Some(dims)
+    }
+
+    /// The condition of a conditional component (a parameter Boolean expression).
+    pub(crate) fn condition_holds(&mut self, condition: &'a Expr, scope: Scope) -> bool {
+        match self.structural(
+            condition,
+            scope,
+            &Locals::default(),
+            "the condition of a conditional component",
+        ) {
+            Some(Value::Boolean(b)) => b,
+            Some(_) => {
+                let reason = "it is not a Boolean".to_string();
+                self.error(
+                    InstErrorKind::NotStructural {
+                        what: "the condition".into(),
+                        reason,
+                    },
+                    condition.span,
+                );
+                false
+            }
+            None => false,
+        }
+    }
+
+    /// A subscript's value, with `end` standing for the size of the dimension.
+    pub(crate) fn integer_with_end(
+        &mut self,
+        e: &'a Expr,
+        size: usize,
+        scope: Scope,
+        locals: &Locals,
+    ) -> Option<i64> {
+        if contains_end(e) {
+            return self.structural_integer(&replace_end(e, size), scope, locals, "a subscript");
+        }
+        self.structural_integer(e, scope, locals, "a subscript")
+    }
+
+    pub(crate) fn structural_integer(
+        &mut self,
+        e: &Expr,
+        scope: Scope,
+        locals: &Locals,
+        what: &str,
+    ) -> Option<i64> {
+        match self.structural(e, scope, locals, what)? {
+            Value::Integer(i) => Some(i),
+            other => {
+                let reason = format!("it is {}, not an Integer", other.type_text());
+                self.error(
+                    InstErrorKind::NotStructural {
+                        what: what.to_string(),
+                        reason,
+                    },
+                    e.span,
+                );
+                None
+            }
+        }
+    }
+
+    /// Evaluates `e` now; an error is recorded and gives `None`.
+    pub(crate) fn structural(
+        &mut self,
+        e: &Expr,
+        scope: Scope,
+        locals: &Locals,
+        what: &str,
+    ) -> Option<Value> {
+        let (result, cycle) = {
+            let env = TreeEnv {
+                inst: self,
+                locals,
+                stack: RefCell::new(Vec::new()),
+                cycle: RefCell::new(None),
+            };
+            let result = eval::eval(e, env.scope_id(scope), &env);
+            (result, env.cycle.into_inner())
+        };
+        match result {
+            Ok(v) => Some(v),
+            Err(_) if cycle.is_some() => {
+                let cycle = cycle.unwrap_or_default();
+                self.error(InstErrorKind::CyclicBindings { cycle }, e.span);
+                None
+            }
+            Err(error) => {
+                let span = if error.span.end > 0 {
+                    error.span
+                } else {
+                    e.span
+                };
+                self.error(
+                    InstErrorKind::Evaluation {
+                        what: what.to_string(),
+                        error,
+                    },
+                    span,
+                );
+                None
+            }
+        }
+    }
+
+    /// The modifier of one array element: an array literal value that is not `each` gives
+    /// element `index` its own entry.
+    pub(crate) fn modifier_for_element(
+        &self,
+        modifier: &Modifier<'a>,
+        index: &[usize],
+    ) -> Modifier<'a> {
+        let mut m = modifier.clone();
+        if !index.is_empty() {
+            m.value = m.value.and_then(|v| {
+                if m.each {
+                    Some(v)
+                } else {
+                    element_of(v, index)
+                }
+            });
+            m.children = m
+                .children
+                .into_iter()
+                .map(|(name, child, span)| (name, self.modifier_for_element(&child, index), span))
+                .collect();
+        }
+        m
+    }
+}
+
+/// Element `index` of an array literal value; other values apply to every element.
+fn element_of<'a>(v: ModValue<'a>, index: &[usize]) -> Option<ModValue<'a>> {
+    let mut expr = v.expr;
+    for &i in index {
+        match &expr.kind {
+            ExprKind::Array(items) if i <= items.len() => expr = &items[i - 1],
+            ExprKind::Array(_) => return None,
+            _ => {
+                return Some(ModValue {
+                    expr,
+                    scope: v.scope,
+                });
+            }
+        }
+    }
+    Some(ModValue {
+        expr,
+        scope: v.scope,
+    })
+}
+
+fn contains_end(e: &Expr) -> bool {
+    match &e.kind {
+        ExprKind::End => true,
+        ExprKind::Unary { operand, .. } => contains_end(operand),
+        ExprKind::Binary { lhs, rhs, .. } => contains_end(lhs) || contains_end(rhs),
+        _ => false,
+    }
+}
+
+fn replace_end(e: &Expr, size: usize) -> Expr {
+    let kind = match &e.kind {
+        ExprKind::End => ExprKind::Integer(size.to_string()),
+        ExprKind::Unary { op, operand } => ExprKind::Unary {
+            op: *op,
+            operand: Box::new(replace_end(operand, size)),
+        },
+        ExprKind::Binary { op, lhs, rhs } => ExprKind::Binary {
+            op: *op,
+            lhs: Box::new(replace_end(lhs, size)),
+            rhs: Box::new(replace_end(rhs, size)),
+        },
+        other => other.clone(),
+    };
+    Expr::new(kind, e.span)
+}
+
+fn not_constant(what: &str, span: Span) -> EvalError {
+    EvalError {
+        kind: EvalErrorKind::NotConstant {
+            what: what.to_string(),
+        },
+        span,
+        calls: Vec::new(),
+    }
+}
+
+/// The instance tree as the evaluator's environment.
+struct TreeEnv<'i, 'a> {
+    inst: &'i Instantiator<'a>,
+    locals: &'i Locals,
+    /// Parameters whose binding is being evaluated, innermost last.
+    stack: RefCell<Vec<InstanceId>>,
+    /// The first cycle of bindings met, by name, closed (`n -> m -> n`).
+    cycle: RefCell<Option<Vec<String>>>,
+}
+
+impl TreeEnv<'_, '_> {
+    fn scope_id(&self, scope: Scope) -> ScopeId {
+        match scope.instance {
+            Some(i) => ScopeId(i.0),
+            None => ScopeId(scope.class.0 | CLASS_SCOPE),
+        }
+    }
+
+    fn scope_of(&self, id: ScopeId) -> (Option<InstanceId>, Option<ClassId>) {
+        if id.0 & CLASS_SCOPE != 0 {
+            (None, Some(ClassId(id.0 & !CLASS_SCOPE)))
+        } else {
+            let instance = InstanceId(id.0);
+            (Some(instance), self.inst.class_of(instance))
+        }
+    }
+
+    /// The value of a scalar parameter or constant instance: its binding, evaluated where it
+    /// was written.
+    fn value_of(&self, id: InstanceId, span: Span) -> Result<Option<Value>, EvalError> {
+        let instance = self.inst.instance(id);
+        let constant = matches!(
+            instance.prefix.variability,
+            Some(Variability::Parameter | Variability::Constant)
+        );
+        if !constant {
+            return Err(not_constant(
+                &format!("`{}` is not a parameter or constant", instance.path),
+                span,
+            ));
+        }
+        let Some(value) = &instance.modifier.value else {
+            return Err(not_constant(
+                &format!("parameter `{}` has no value", instance.path),
+                span,
+            ));
+        };
+        if let Some(at) = self.stack.borrow().iter().position(|&i| i == id) {
+            let stack = self.stack.borrow();
+            let mut cycle: Vec<String> = stack[at..]
+                .iter()
+                .map(|i| self.inst.instance(*i).path.clone())
+                .collect();
+            cycle.push(instance.path.clone());
+            self.cycle.borrow_mut().get_or_insert(cycle);
+            return Err(not_constant(
+                "a parameter whose binding depends on itself",
+                span,
+            ));
+        }
+        self.stack.borrow_mut().push(id);
+        let result = eval::eval(value.expr, self.scope_id(value.scope), self);
+        self.stack.borrow_mut().pop();
+        result.map(Some)
+    }
+}
+
+impl Env for TreeEnv<'_, '_> {
+    fn variable(&self, scope: ScopeId, name: &ComponentRef) -> Result<Option<Value>, EvalError> {
+        if let [only] = name.parts.as_slice()
+            && let Some(i) = self
+                .locals
+                .get(&only.ident.name)
+                .filter(|_| only.subscripts.is_empty())
+        {
+            return Ok(Some(Value::Integer(i)));
+        }
+        let (instance, _) = self.scope_of(scope);
+        let Some(start) = instance else {
+            return Ok(None);
+        };
+        let Some((dims, ids)) = self.inst.find_value_instances(start, name) else {
+            return Ok(None);
+        };
+        if ids
+            .iter()
+            .any(|&id| !matches!(self.inst.instance(id).kind, InstanceKind::Scalar(_)))
+        {
+            return Err(not_constant(
+                &format!("`{}` is a record or connector", name_text(name)),
+                name.span,
+            ));
+        }
+        if dims.is_empty() {
+            return self.value_of(ids[0], name.span);
+        }
+        let mut elements = Vec::new();
+        for id in ids {
+            match self.value_of(id, name.span)? {
+                Some(v) => elements.push(v),
+                None => return Ok(None),
+            }
+        }
+        Ok(Array::new(dims, elements).map(Value::Array))
+    }
+
+    fn function(&self, scope: ScopeId, name: &ComponentRef) -> Option<(&ClassDef, ScopeId)> {
+        let (_, class) = self.scope_of(scope);
+        let dotted = crate::syntax::ast::Name {
+            global: name.global,
+            parts: name.parts.iter().map(|p| p.ident.clone()).collect(),
+            span: name.span,
+        };
+        match self.inst.lookup.class(class, &dotted)? {
+            super::lookup::TypeRef::Class(c) => {
+                let def = self.inst.library.def(c)?;
+                Some((def, ScopeId(c.0 | CLASS_SCOPE)))
+            }
+            super::lookup::TypeRef::Builtin(_) => None,
+        }
+    }
+}
+
+fn name_text(r: &ComponentRef) -> String {
+    r.parts
+        .iter()
+        .map(|p| p.ident.name.as_str())
+        .collect::<Vec<_>>()
+        .join(".")
+}

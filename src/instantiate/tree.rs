@@ -1,0 +1,512 @@
+//! The instance tree: one node per component instance (array elements separately), built by
+//! walking classes, their `extends` and their component declarations with the modifiers
+//! merged outer-over-inner.
+//!
+//! Reads the library's classes through [`Lookup`]; produces [`Instance`]s in an arena and
+//! the equation sections each instance brings, still as AST (translated in `equations`).
+
+use crate::flat::ScalarType;
+use crate::library::ClassId;
+use crate::syntax::ast::{
+    ClassBody, ClassDef, ClassKind, ComponentClause, ComponentDecl, ElementKind, Equation, Section,
+    Span, Subscript, TypePrefix, Variability,
+};
+
+use super::Instantiator;
+use super::error::{InstError, InstErrorKind, suggestions};
+use super::lookup::{TypeRef, elements};
+use super::modifier::{Modifier, Scope};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub struct InstanceId(pub u32);
+
+#[derive(Clone, Debug)]
+pub enum InstanceKind {
+    /// A scalar of a predefined type.
+    Scalar(ScalarType),
+    /// An instance of a class: its components are the children.
+    Composite { class: ClassId, connector: bool },
+}
+
+/// Equations written in one class, to be translated in the scope of one instance.
+#[derive(Clone, Debug)]
+pub struct EquationSource<'a> {
+    pub equations: &'a [Equation],
+    pub initial: bool,
+    /// The class they are written in (for name lookup of classes and constants).
+    pub class: ClassId,
+}
+
+#[derive(Clone, Debug)]
+pub struct Instance<'a> {
+    /// The local name, `port` or `v[2]`.
+    pub name: String,
+    /// The flat name, `vol.port` or `v[2].p`.
+    pub path: String,
+    pub parent: Option<InstanceId>,
+    pub kind: InstanceKind,
+    /// Effective prefixes: the declaration's, with variability and connection inherited
+    /// from the enclosing component (`parameter Record r` makes its fields parameters).
+    pub prefix: TypePrefix,
+    /// What is left of the modifiers for a scalar: its value and attributes.
+    pub modifier: Modifier<'a>,
+    pub children: Vec<InstanceId>,
+    pub equations: Vec<EquationSource<'a>>,
+    pub description: String,
+    /// The declaration (for errors and origins).
+    pub span: Span,
+    /// The class whose declaration created this instance (None for the top level).
+    pub declared_in: Option<ClassId>,
+}
+
+/// Deepest instance nesting accepted: a component whose class contains itself would
+/// otherwise recurse for ever.
+const MAX_DEPTH: usize = 64;
+
+impl<'a> Instantiator<'a> {
+    pub(crate) fn add_instance(&mut self, instance: Instance<'a>) -> InstanceId {
+        let id = InstanceId(self.instances.len() as u32);
+        if let Some(parent) = instance.parent {
+            self.instances[parent.0 as usize].children.push(id);
+        }
+        self.instances.push(instance);
+        id
+    }
+
+    pub(crate) fn instance(&self, id: InstanceId) -> &Instance<'a> {
+        &self.instances[id.0 as usize]
+    }
+
+    fn depth(&self, mut id: InstanceId) -> usize {
+        let mut depth = 0;
+        while let Some(p) = self.instance(id).parent {
+            depth += 1;
+            id = p;
+        }
+        depth
+    }
+
+    /// Fills composite instance `id` with the elements of `class` under `modifier`.
+    pub(crate) fn fill(
+        &mut self,
+        id: InstanceId,
+        class: ClassId,
+        mut modifier: Modifier<'a>,
+        chain: &mut Vec<ClassId>,
+    ) {
+        if chain.contains(&class) {
+            let name = self.library.full_name(class);
+            self.error(
+                InstErrorKind::CyclicExtends { class: name },
+                self.instance(id).span,
+            );
+            return;
+        }
+        let Some(def) = self.library.def(class) else {
+            return;
+        };
+        if let ClassBody::Short {
+            base, modification, ..
+        } = &def.body
+        {
+            let scope = Scope {
+                instance: Some(id),
+                class,
+            };
+            let own = modification
+                .as_ref()
+                .map(|m| Modifier::from_arguments(m, scope))
+                .unwrap_or_default();
+            let from = self.library.class(class).parent;
+            match self.lookup.class(from, base) {
+                Some(TypeRef::Class(b)) => {
+                    chain.push(class);
+                    self.fill(id, b, modifier.merged_over(own), chain);
+                    chain.pop();
+                }
+                _ => self.unknown_name(&base.dotted(), from, base.span),
+            }
+            return;
+        }
+        chain.push(class);
+        self.fill_elements(id, class, def, &mut modifier, chain);
+        chain.pop();
+        self.collect_equations(id, class, def);
+        self.report_unused(class, &modifier);
+    }
+
+    fn fill_elements(
+        &mut self,
+        id: InstanceId,
+        class: ClassId,
+        def: &'a ClassDef,
+        modifier: &mut Modifier<'a>,
+        chain: &mut Vec<ClassId>,
+    ) {
+        for (element, _protected) in elements(def) {
+            match &element.kind {
+                ElementKind::Extends(e) => {
+                    let scope = Scope {
+                        instance: Some(id),
+                        class,
+                    };
+                    let own = e
+                        .modification
+                        .as_ref()
+                        .map(|m| Modifier::from_arguments(m, scope))
+                        .unwrap_or_default();
+                    let from = self.library.class(class).parent.or(Some(class));
+                    match self.lookup.class(from, &e.base) {
+                        Some(TypeRef::Class(base)) => {
+                            // The instance's own modifier applies to inherited elements too.
+                            let merged = std::mem::take(modifier).merged_over(own);
+                            let mut rest = merged;
+                            self.fill_inherited(id, base, &mut rest, chain);
+                            *modifier = rest;
+                        }
+                        _ => self.unknown_name(&e.base.dotted(), from, e.base.span),
+                    }
+                }
+                ElementKind::Component {
+                    clause, prefixes, ..
+                } => {
+                    if prefixes.inner || prefixes.outer {
+                        self.unsupported("`inner`/`outer` components", element.span);
+                        continue;
+                    }
+                    self.component_clause(id, class, clause, modifier);
+                }
+                ElementKind::Import(_) | ElementKind::Class { .. } => {}
+            }
+        }
+    }
+
+    /// The elements and equations of a base class, added to instance `id`.
+    fn fill_inherited(
+        &mut self,
+        id: InstanceId,
+        base: ClassId,
+        modifier: &mut Modifier<'a>,
+        chain: &mut Vec<ClassId>,
+    ) {
+        if chain.contains(&base) {
+            let name = self.library.full_name(base);
+            self.error(
+                InstErrorKind::CyclicExtends { class: name },
+                self.instance(id).span,
+            );
+            return;
+        }
+        let Some(def) = self.library.def(base) else {
+            return;
+        };
+        if !matches!(def.body, ClassBody::Long { .. }) {
+            self.unsupported("extending a short class or an enumeration", def.span);
+            return;
+        }
+        chain.push(base);
+        self.fill_elements(id, base, def, modifier, chain);
+        chain.pop();
+        self.collect_equations(id, base, def);
+    }
+
+    fn collect_equations(&mut self, id: InstanceId, class: ClassId, def: &'a ClassDef) {
+        let Some(c) = def.composition() else { return };
+        for section in &c.sections {
+            match section {
+                Section::Equations { initial, equations } => {
+                    let source = EquationSource {
+                        equations,
+                        initial: *initial,
+                        class,
+                    };
+                    self.instances[id.0 as usize].equations.push(source);
+                }
+                Section::Algorithm { .. }
+                    if def.kind == ClassKind::Model || def.kind == ClassKind::Block =>
+                {
+                    self.unsupported("algorithm sections in models", def.span);
+                }
+                _ => {}
+            }
+        }
+    }
+
+    fn component_clause(
+        &mut self,
+        id: InstanceId,
+        class: ClassId,
+        clause: &'a ComponentClause,
+        modifier: &mut Modifier<'a>,
+    ) {
+        for decl in &clause.components {
+            let outer = modifier.take(&decl.name.name).unwrap_or_default();
+            let scope = Scope {
+                instance: Some(id),
+                class,
+            };
+            let own = decl
+                .modification
+                .as_ref()
+                .map(|m| Modifier::from_modification(m, scope))
+                .unwrap_or_default();
+            let merged = outer.merged_over(own);
+            if let Some(condition) = &decl.condition
+                && !self.condition_holds(condition, scope)
+            {
+                continue;
+            }
+            self.component(id, class, clause, decl, merged);
+        }
+    }
+
+    fn component(
+        &mut self,
+        parent: InstanceId,
+        class: ClassId,
+        clause: &'a ComponentClause,
+        decl: &'a ComponentDecl,
+        modifier: Modifier<'a>,
+    ) {
+        if self.depth(parent) >= MAX_DEPTH {
+            let path = self.instance(parent).path.clone();
+            self.error(
+                InstErrorKind::TooDeep {
+                    path,
+                    limit: MAX_DEPTH,
+                },
+                decl.span,
+            );
+            return;
+        }
+        let subscripts: Vec<&Subscript> =
+            clause.subscripts.iter().chain(&decl.subscripts).collect();
+        let kind = self.type_of(class, clause);
+        let dims = self.dimensions(
+            &subscripts,
+            Scope {
+                instance: Some(parent),
+                class,
+            },
+            decl.span,
+        );
+        let (Some(kind), Some(dims)) = (kind, dims) else {
+            // Already reported; uses of the component would only repeat it.
+            self.broken.push((parent, decl.name.name.clone()));
+            return;
+        };
+        let prefix = self.effective_prefix(parent, clause.prefix);
+        let description = decl
+            .description
+            .strings
+            .iter()
+            .map(|s| s.raw.as_str())
+            .collect::<String>();
+        for index in indices(&dims) {
+            let name = format!("{}{}", decl.name.name, subscript_text(&index));
+            let path = self.child_path(parent, &name);
+            let element_modifier = self.modifier_for_element(&modifier, &index);
+            let instance = Instance {
+                name,
+                path,
+                parent: Some(parent),
+                kind: kind.clone(),
+                prefix,
+                modifier: Modifier::default(),
+                children: Vec::new(),
+                equations: Vec::new(),
+                description: description.clone(),
+                span: decl.span,
+                declared_in: Some(class),
+            };
+            let element_modifier = match kind {
+                InstanceKind::Scalar(_) => {
+                    element_modifier.merged_over(self.type_modifier(class, clause, decl.span))
+                }
+                InstanceKind::Composite { .. } => element_modifier,
+            };
+            let child = self.add_instance(instance);
+            match kind {
+                InstanceKind::Composite { class, .. } => {
+                    self.fill(child, class, element_modifier, &mut Vec::new())
+                }
+                InstanceKind::Scalar(_) => {
+                    self.instances[child.0 as usize].modifier = element_modifier
+                }
+            }
+        }
+    }
+
+    fn type_of(&mut self, class: ClassId, clause: &ComponentClause) -> Option<InstanceKind> {
+        match self.lookup.class(Some(class), &clause.type_name) {
+            Some(TypeRef::Builtin(ty)) => Some(InstanceKind::Scalar(ty)),
+            Some(TypeRef::Class(c)) => Some(self.kind_of_class(c, clause)),
+            None => {
+                self.unknown_name(
+                    &clause.type_name.dotted(),
+                    Some(class),
+                    clause.type_name.span,
+                );
+                None
+            }
+        }
+    }
+
+    /// A class used as a type: a predefined type behind short type definitions, or a
+    /// composite.
+    fn kind_of_class(&self, class: ClassId, clause: &ComponentClause) -> InstanceKind {
+        let mut at = class;
+        for _ in 0..MAX_DEPTH {
+            let Some(def) = self.library.def(at) else {
+                break;
+            };
+            let ClassBody::Short { base, .. } = &def.body else {
+                break;
+            };
+            match self.lookup.class(self.library.class(at).parent, base) {
+                Some(TypeRef::Builtin(ty)) => return InstanceKind::Scalar(ty),
+                Some(TypeRef::Class(next)) => at = next,
+                None => break,
+            }
+        }
+        let connector = self.library.def(class).is_some_and(|d| {
+            matches!(
+                d.kind,
+                ClassKind::Connector | ClassKind::ExpandableConnector
+            )
+        }) || clause.prefix.connection.is_some();
+        InstanceKind::Composite { class, connector }
+    }
+
+    /// The modifiers of the short type definitions between a component's type and the
+    /// predefined type (`type Pressure = Real(unit = "Pa")`), the nearest outermost.
+    fn type_modifier(
+        &mut self,
+        class: ClassId,
+        clause: &'a ComponentClause,
+        span: Span,
+    ) -> Modifier<'a> {
+        let mut merged = Modifier::default();
+        let mut at = match self.lookup.class(Some(class), &clause.type_name) {
+            Some(TypeRef::Class(c)) => c,
+            _ => return merged,
+        };
+        for _ in 0..MAX_DEPTH {
+            let Some(def) = self.library.def(at) else {
+                break;
+            };
+            let ClassBody::Short {
+                base,
+                modification,
+                subscripts,
+                ..
+            } = &def.body
+            else {
+                break;
+            };
+            if !subscripts.is_empty() {
+                self.unsupported("array dimensions in a short type definition", span);
+            }
+            let parent = self.library.class(at).parent.unwrap_or(at);
+            let scope = Scope {
+                instance: None,
+                class: parent,
+            };
+            if let Some(m) = modification {
+                merged = merged.merged_over(Modifier::from_arguments(m, scope));
+            }
+            match self.lookup.class(self.library.class(at).parent, base) {
+                Some(TypeRef::Class(next)) => at = next,
+                _ => break,
+            }
+        }
+        merged
+    }
+
+    fn effective_prefix(&self, parent: InstanceId, own: TypePrefix) -> TypePrefix {
+        let outer = self.instance(parent).prefix;
+        TypePrefix {
+            connection: own.connection.or(outer.connection),
+            variability: match (own.variability, outer.variability) {
+                (Some(Variability::Constant), _) | (_, Some(Variability::Constant)) => {
+                    Some(Variability::Constant)
+                }
+                (Some(Variability::Parameter), _) | (_, Some(Variability::Parameter)) => {
+                    Some(Variability::Parameter)
+                }
+                (a, b) => a.or(b),
+            },
+            causality: own.causality,
+        }
+    }
+
+    fn child_path(&self, parent: InstanceId, name: &str) -> String {
+        let p = &self.instance(parent).path;
+        if p.is_empty() {
+            name.to_string()
+        } else {
+            format!("{p}.{name}")
+        }
+    }
+
+    /// Modifiers left over after instantiating a class name elements it does not have.
+    fn report_unused(&mut self, class: ClassId, modifier: &Modifier<'a>) {
+        let known = self.element_names(class);
+        for (name, _, span) in &modifier.children {
+            if !known.contains(name) {
+                let class_name = self.library.full_name(class);
+                let suggestions = suggestions(name, known.iter().map(String::as_str));
+                self.error(
+                    InstErrorKind::UnknownModifier {
+                        name: name.clone(),
+                        class: class_name,
+                        suggestions,
+                    },
+                    *span,
+                );
+            }
+        }
+    }
+
+    pub(crate) fn unsupported(&mut self, construct: &str, span: Span) {
+        self.error(
+            InstErrorKind::Unsupported {
+                construct: construct.to_string(),
+            },
+            span,
+        );
+    }
+
+    pub(crate) fn unknown_name(&mut self, name: &str, from: Option<ClassId>, span: Span) {
+        let visible = self.lookup.visible_names(from);
+        let suggestions = suggestions(name, visible.iter().map(String::as_str));
+        self.errors.push(InstError::new(
+            InstErrorKind::UnknownName {
+                name: name.to_string(),
+                suggestions,
+            },
+            span,
+        ));
+    }
+}
+
+/// All index tuples of an array with `dims`, row-major; one empty tuple for a scalar.
+pub fn indices(dims: &[usize]) -> Vec<Vec<usize>> {
+    let mut out = vec![Vec::new()];
+    for &d in dims {
+        out = out
+            .into_iter()
+            .flat_map(|prefix| (1..=d).map(move |i| [prefix.clone(), vec![i]].concat()))
+            .collect();
+    }
+    out
+}
+
+/// `[2,3]` for index `(2, 3)`; empty for a scalar.
+pub fn subscript_text(index: &[usize]) -> String {
+    if index.is_empty() {
+        return String::new();
+    }
+    let parts: Vec<String> = index.iter().map(usize::to_string).collect();
+    format!("[{}]", parts.join(","))
+}

@@ -1,0 +1,98 @@
+//! Instantiation and flattening: insta snapshots of `hydrosim flatten` for small circuits,
+//! exact checks of the connection-set equations, and rendered errors.
+
+use hydrosim::driver::{LibraryOptions, Report};
+use hydrosim::flat::{EquationKind, FlatModel};
+
+fn flatten(file: &str, model: Option<&str>) -> Result<FlatModel, String> {
+    let mut report = Report::new();
+    let flat = report.flatten(
+        &format!("tests/flatten/{file}"),
+        model,
+        &LibraryOptions::default(),
+    );
+    match flat {
+        Some(m) if !report.has_errors() => Ok(m),
+        _ => Err(report.render()),
+    }
+}
+
+fn flat_text(file: &str, model: Option<&str>) -> String {
+    let m = flatten(file, model).unwrap_or_else(|e| panic!("{file}: {e}"));
+    hydrosim::flat::print(&m)
+}
+
+#[test]
+fn circuit_of_connectors() {
+    insta::assert_snapshot!(flat_text("Circuit.mo", Some("Circuit.System")));
+}
+
+#[test]
+fn three_connectors_in_one_set_sum_their_flows() {
+    let m = flatten("ThreeWay.mo", None).unwrap();
+    let name = |v: hydrosim::flat::VarId| m.variable(v).name.clone();
+    let sums: Vec<Vec<(f64, String)>> = m
+        .equations
+        .iter()
+        .filter_map(|e| match &e.kind {
+            EquationKind::FlowSum(terms) => {
+                Some(terms.iter().map(|(s, v)| (*s, name(*v))).collect())
+            }
+            _ => None,
+        })
+        .collect();
+    assert_eq!(sums.len(), 2, "{sums:?}");
+    let node: Vec<(f64, String)> = ["s.p.i", "a.p.i", "b.p.i", "c.p.i"]
+        .iter()
+        .map(|n| (1.0, n.to_string()))
+        .collect();
+    let mut first = sums[0].clone();
+    first.sort_by(|a, b| a.1.cmp(&b.1));
+    let mut expected = node.clone();
+    expected.sort_by(|a, b| a.1.cmp(&b.1));
+    assert_eq!(first, expected);
+    let text = hydrosim::flat::print(&m);
+    assert!(
+        text.contains("probe.i = 0.0;"),
+        "unconnected top-level flow must be zero:\n{text}"
+    );
+    assert!(
+        !text.contains("a.p.i = 0.0;"),
+        "a connected flow must not be zeroed:\n{text}"
+    );
+    insta::assert_snapshot!(text);
+}
+
+#[test]
+fn gas_spring_mass_example() {
+    let mut report = Report::new();
+    let m = report.flatten("Examples.GasSpringMass", None, &LibraryOptions::default());
+    assert!(!report.has_errors(), "{}", report.render());
+    let m = m.unwrap();
+    assert_eq!(m.experiment.stop_time, Some(1.0));
+    insta::assert_snapshot!(hydrosim::flat::print(&m));
+}
+
+#[test]
+fn arrays_and_for_equations() {
+    insta::assert_snapshot!(flat_text("Arrays.mo", None));
+}
+
+#[test]
+fn when_clause_with_reinit() {
+    insta::assert_snapshot!(flat_text("WhenClause.mo", None));
+}
+
+#[test]
+fn rendered_errors() {
+    for model in [
+        "UnknownName",
+        "Unbalanced",
+        "BadModifier",
+        "SizeMismatch",
+        "CyclicBinding",
+    ] {
+        let rendered = flatten("Errors.mo", Some(&format!("Errors.{model}"))).expect_err(model);
+        insta::assert_snapshot!(format!("error_{model}"), rendered);
+    }
+}
