@@ -337,14 +337,21 @@ pub(crate) fn cat(k: usize, values: Vec<Value>) -> KindResult<Value> {
         match v {
             Value::Array(a) => arrays.push(a),
             other => {
-                return Err(wrong_type(
-                    "an argument of `cat`",
-                    "an array",
-                    other.type_text(),
-                ));
+                let what = "an argument of `cat`";
+                return Err(wrong_type(what, "an array", other.type_text()));
             }
         }
     }
+    let dims = cat_dims(k, &arrays)?;
+    if check_size(&dims)? == 0 {
+        return Ok(Value::from_dims(dims, Vec::new()));
+    }
+    let elements = cat_elements(k, &dims, &arrays)?;
+    Ok(Value::from_dims(dims, elements))
+}
+
+/// The sizes of the concatenation along dimension `k` (0-based).
+fn cat_dims(k: usize, arrays: &[Array]) -> KindResult<Vec<usize>> {
     let Some(first) = arrays.first() else {
         return Err(wrong_type("`cat`", "at least one array", "nothing".into()));
     };
@@ -359,7 +366,7 @@ pub(crate) fn cat(k: usize, values: Vec<Value>) -> KindResult<Value> {
     }
     let mut dims = first.dims().to_vec();
     dims[k] = 0;
-    for a in &arrays {
+    for a in arrays {
         let fits = a.ndims() == nd && (0..nd).all(|j| j == k || a.dims()[j] == first.dims()[j]);
         if !fits {
             let (lhs, rhs) = (first.dims().to_vec(), a.dims().to_vec());
@@ -369,13 +376,9 @@ pub(crate) fn cat(k: usize, values: Vec<Value>) -> KindResult<Value> {
                 rhs,
             });
         }
-        dims[k] += a.dims()[k];
+        dims[k] = dims[k].saturating_add(a.dims()[k]);
     }
-    check_size(&dims)?;
-    Ok(Value::from_dims(
-        dims.clone(),
-        cat_elements(k, &dims, &arrays)?,
-    ))
+    Ok(dims)
 }
 
 fn cat_elements(k: usize, dims: &[usize], arrays: &[Array]) -> KindResult<Vec<Value>> {

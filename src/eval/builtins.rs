@@ -211,6 +211,13 @@ pub(crate) fn apply(
             let [a] = exactly(name, args)?;
             fold(name, a)
         }
+        _ => apply_other(name, args),
+    }
+}
+
+/// `semiLinear`, `Integer`, the operators that pass a value through, and array functions.
+fn apply_other(name: &str, args: Vec<Value>) -> KindResult<Value> {
+    match name {
         "semiLinear" => {
             let [x, k_pos, k_neg] = exactly(name, args)?;
             semi_linear(&x, &k_pos, &k_neg)

@@ -180,10 +180,16 @@ impl EvalError {
         self
     }
 
-    /// Records that the error happened inside a call of `function` written at `span`.
+    /// Records that the error happened inside a call of `function` written at `span`. A call
+    /// at the place already shown last (the error's own place, or the same recursive call
+    /// again) adds nothing.
     pub(crate) fn called_from(mut self, function: &str, span: Span) -> EvalError {
         const KEEP: usize = 4;
-        if self.span.same_location(&span) && self.calls.is_empty() {
+        let repeated = match self.calls.last() {
+            Some(last) => last.span.same_location(&span),
+            None => self.span.same_location(&span),
+        };
+        if repeated {
             return self;
         }
         let frame = CallFrame {

@@ -32,25 +32,37 @@ pub(crate) fn string(args: Vec<Value>, named: Vec<(String, Value)>) -> KindResul
         }
         other => {
             let expected = "a Real, Integer, Boolean or enumeration value";
-            return Err(wrong_type(
-                "the argument of `String`",
-                expected,
-                other.type_text(),
-            ));
+            let what = "the argument of `String`";
+            return Err(wrong_type(what, expected, other.type_text()));
         }
     };
+    let formattable = matches!(x, Value::Real(_) | Value::Integer(_));
+    let options = gather_options(args.collect(), named, order, formattable)?;
+    let options = read_options(options)?;
+    let text = match &options.format {
+        Some(f) => printf(f, &x)?,
+        None => plain(&x, options.significant_digits),
+    };
+    pad(text, options.minimum_length, options.left_justified)
+}
+
+/// The options by name: positional ones in `order`, then named ones (`format` only for
+/// numbers).
+fn gather_options(
+    positional: Vec<Value>,
+    named: Vec<(String, Value)>,
+    order: &[&str],
+    formattable: bool,
+) -> KindResult<Vec<(String, Value)>> {
+    let given = 1 + positional.len() + named.len();
     let mut options: Vec<(String, Value)> = Vec::new();
-    for (i, v) in args.enumerate() {
+    for (i, v) in positional.into_iter().enumerate() {
         let Some(name) = order.get(i) else {
-            return Err(arity(
-                "String",
-                given,
-                &format!("at most {}", order.len() + 1),
-            ));
+            let expected = format!("at most {}", order.len() + 1);
+            return Err(arity("String", given, &expected));
         };
         options.push((name.to_string(), v));
     }
-    let formattable = matches!(x, Value::Real(_) | Value::Integer(_));
     for (name, v) in named {
         let known = order.contains(&name.as_str()) || (formattable && name == "format");
         let function = "String".to_string();
@@ -62,12 +74,7 @@ pub(crate) fn string(args: Vec<Value>, named: Vec<(String, Value)>) -> KindResul
         }
         options.push((name, v));
     }
-    let options = read_options(options)?;
-    let text = match &options.format {
-        Some(f) => printf(f, &x)?,
-        None => plain(&x, options.significant_digits),
-    };
-    pad(text, options.minimum_length, options.left_justified)
+    Ok(options)
 }
 
 fn read_options(given: Vec<(String, Value)>) -> KindResult<Options> {

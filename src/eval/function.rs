@@ -1,22 +1,20 @@
 //! Calls of user functions and record constructors (specification chapter 12).
 //!
-//! Reads a function's (or record's) class: its components, with `extends` followed through
-//! the environment, and its algorithm sections. Binds the arguments to the inputs
+//! Reads a function's (or record's) class, gathered by `class` (components, with `extends`
+//! followed through the environment, and algorithm sections). Binds the arguments to the inputs
 //! (positional, then named, then defaults, which may use other inputs), declares outputs and
 //! protected variables, runs the algorithm and returns the outputs in declaration order. A
 //! scalar input given an array makes a vectorised call, one call per element. `external`
 //! functions are not run (`external "builtin"` ones are the built-ins they name).
 
 use super::arrays::{self, check_size};
-use super::error::{EvalErrorKind, unsupported};
+use super::class::{self, Body, Decl};
+use super::error::EvalErrorKind;
 use super::machine::{Local, Machine, Role};
 use super::statements::Flow;
 use super::types::{self, VarType};
-use super::{Array, Env, EvalError, MAX_CALL_DEPTH, ScopeId, Value};
-use crate::syntax::ast::{
-    ClassBody, ClassDef, ClassKind, ComponentClause, Composition, Element, ElementKind, Expr,
-    External, ModificationValue, Name, Section, Span, Statement, Subscript, Variability,
-};
+use super::{Array, EvalError, MAX_CALL_DEPTH, ScopeId, Value};
+use crate::syntax::ast::{ClassDef, ClassKind, External, Span, Subscript};
 
 /// A call to run: the class, the scope its names are looked up in, the arguments and where
 /// the call is written.
@@ -27,30 +25,6 @@ pub(crate) struct Call<'a> {
     pub(crate) named: Vec<(String, Value)>,
     pub(crate) span: Span,
 }
-
-/// One declared variable of a function or field of a record.
-struct Decl<'a> {
-    name: &'a str,
-    role: Role,
-    type_name: &'a Name,
-    dims: Vec<&'a Subscript>,
-    binding: Option<&'a Expr>,
-    span: Span,
-    /// The scope of the class that declares it (an inherited one for `extends`).
-    scope: ScopeId,
-}
-
-/// A function or record with its inherited parts gathered.
-struct Body<'a> {
-    name: String,
-    record: bool,
-    decls: Vec<Decl<'a>>,
-    algorithms: Vec<(&'a [Statement], ScopeId)>,
-    external: Option<&'a External>,
-}
-
-/// How deep `extends` chains (and short definitions `function f = g;`) are followed.
-const MAX_EXTENDS_DEPTH: usize = 32;
 
 impl Machine<'_> {
     /// Runs a call; returns the outputs (a record constructor returns the record).
@@ -66,18 +40,11 @@ impl Machine<'_> {
         }
         let record = matches!(call.def.kind, ClassKind::Record | ClassKind::OperatorRecord);
         if !record && !matches!(call.def.kind, ClassKind::Function { .. }) {
-            let kind = kind_text(call.def.kind).to_string();
+            let kind = class::kind_text(call.def.kind).to_string();
             return Err(at(EvalErrorKind::NotAFunction { name, kind }));
         }
-        let mut body = Body {
-            name,
-            record,
-            decls: Vec::new(),
-            algorithms: Vec::new(),
-            external: None,
-        };
-        gather(self.env, call.def, call.scope, &mut body, 0)?;
-        if let Some(ext) = body.external.filter(|e| !is_builtin_external(e)) {
+        let body = class::body_of(self.env, call.def, call.scope, name, record)?;
+        if let Some(ext) = body.external.filter(|e| !class::is_builtin_external(e)) {
             let name = body.name.clone();
             return Err(EvalError::new(
                 EvalErrorKind::ExternalFunction { name },
@@ -238,10 +205,8 @@ impl Machine<'_> {
             .collect();
         if let Some(&p) = pending.iter().find(|&&p| body.decls[p].binding.is_none()) {
             let (function, name) = (body.name.clone(), body.decls[p].name.to_string());
-            return Err(EvalError::new(
-                EvalErrorKind::MissingArgument { function, name },
-                span,
-            ));
+            let kind = EvalErrorKind::MissingArgument { function, name };
+            return Err(EvalError::new(kind, span));
         }
         while !pending.is_empty() {
             let mut waiting = Vec::new();
@@ -472,183 +437,4 @@ fn bind(
         slots[i] = Some(v);
     }
     Ok(slots)
-}
-
-/// Gathers the variables and algorithms of `def`, inherited ones first.
-fn gather<'a>(
-    env: &'a dyn Env,
-    def: &'a ClassDef,
-    scope: ScopeId,
-    body: &mut Body<'a>,
-    depth: usize,
-) -> Result<(), EvalError> {
-    if depth > MAX_EXTENDS_DEPTH {
-        let what = format!("`extends` nested deeper than {MAX_EXTENDS_DEPTH} classes");
-        return Err(EvalError::new(unsupported(what), def.name.span));
-    }
-    match &def.body {
-        ClassBody::Long { composition, .. } => {
-            gather_composition(env, composition, scope, body, depth)
-        }
-        ClassBody::Short {
-            base,
-            subscripts,
-            modification,
-            ..
-        } if subscripts.is_empty() && modification.is_none() => {
-            let (base_def, s) = find_class(env, scope, base)?;
-            gather(env, base_def, s, body, depth + 1)
-        }
-        _ => Err(EvalError::new(
-            unsupported(format!(
-                "calling `{}`: only functions and records written out in full (or as \
-                 `function f = g;`) can be evaluated",
-                def.name.name
-            )),
-            def.name.span,
-        )),
-    }
-}
-
-fn gather_composition<'a>(
-    env: &'a dyn Env,
-    c: &'a Composition,
-    scope: ScopeId,
-    body: &mut Body<'a>,
-    depth: usize,
-) -> Result<(), EvalError> {
-    gather_elements(env, &c.elements, false, scope, body, depth)?;
-    for section in &c.sections {
-        match section {
-            Section::Public(elements) => gather_elements(env, elements, false, scope, body, depth)?,
-            Section::Protected(elements) => {
-                gather_elements(env, elements, true, scope, body, depth)?
-            }
-            Section::Algorithm {
-                initial: false,
-                statements,
-            } => body.algorithms.push((statements, scope)),
-            Section::Algorithm { statements, .. } => {
-                let span = statements.first().map_or(Span::default(), |s| s.span);
-                let what = format!("an `initial algorithm` in `{}`", body.name);
-                return Err(EvalError::new(unsupported(what), span));
-            }
-            Section::Equations { equations, .. } => {
-                let span = equations.first().map_or(Span::default(), |e| e.span);
-                let what = format!(
-                    "equations in `{}`: a function computes with algorithms",
-                    body.name
-                );
-                return Err(EvalError::new(unsupported(what), span));
-            }
-        }
-    }
-    if c.external.is_some() && body.external.is_none() {
-        body.external = c.external.as_ref();
-    }
-    Ok(())
-}
-
-fn gather_elements<'a>(
-    env: &'a dyn Env,
-    elements: &'a [Element],
-    protected: bool,
-    scope: ScopeId,
-    body: &mut Body<'a>,
-    depth: usize,
-) -> Result<(), EvalError> {
-    for element in elements {
-        match &element.kind {
-            ElementKind::Component { clause, .. } => {
-                declare_clause(clause, protected, scope, body)?
-            }
-            ElementKind::Extends(ext) if ext.modification.is_some() => {
-                let what = "`extends` with modifications in a function or record";
-                return Err(EvalError::new(unsupported(what), element.span));
-            }
-            ElementKind::Extends(ext) => {
-                let (base, s) = find_class(env, scope, &ext.base)?;
-                gather(env, base, s, body, depth + 1)?;
-            }
-            ElementKind::Import(_) | ElementKind::Class { .. } => {}
-        }
-    }
-    Ok(())
-}
-
-fn declare_clause<'a>(
-    clause: &'a ComponentClause,
-    protected: bool,
-    scope: ScopeId,
-    body: &mut Body<'a>,
-) -> Result<(), EvalError> {
-    let constant = clause.prefix.variability == Some(Variability::Constant);
-    for decl in &clause.components {
-        if let Some(condition) = &decl.condition {
-            let what = "a conditional component (`if ...`) in a function or record";
-            return Err(EvalError::new(unsupported(what), condition.span));
-        }
-        let binding = decl
-            .modification
-            .as_ref()
-            .and_then(|m| m.binding.as_ref())
-            .and_then(|b| match &b.value {
-                ModificationValue::Expr(e) => Some(e),
-                ModificationValue::Break(_) => None,
-            });
-        let role = match clause.prefix.causality {
-            _ if protected => Role::Protected,
-            Some(crate::syntax::ast::Causality::Input) => Role::Input,
-            Some(crate::syntax::ast::Causality::Output) => Role::Output,
-            None if body.record && !(constant && binding.is_some()) => Role::Input,
-            None => Role::Protected,
-        };
-        let mut dims: Vec<&Subscript> = decl.subscripts.iter().collect();
-        dims.extend(clause.subscripts.iter());
-        body.decls.push(Decl {
-            name: &decl.name.name,
-            role,
-            type_name: &clause.type_name,
-            dims,
-            binding,
-            span: decl.span,
-            scope,
-        });
-    }
-    Ok(())
-}
-
-/// A class for `extends` or `function f = g`: looked up as a function first, then as a class.
-fn find_class<'a>(
-    env: &'a dyn Env,
-    scope: ScopeId,
-    name: &Name,
-) -> Result<(&'a ClassDef, ScopeId), EvalError> {
-    let cref = super::machine::name_ref(name);
-    env.function(scope, &cref)
-        .or_else(|| env.class(scope, name))
-        .ok_or_else(|| {
-            let name = name.dotted();
-            EvalError::new(EvalErrorKind::UnknownName { name }, cref.span)
-        })
-}
-
-fn is_builtin_external(ext: &External) -> bool {
-    ext.language.as_ref().is_some_and(|l| l.raw == "builtin")
-}
-
-fn kind_text(kind: ClassKind) -> &'static str {
-    match kind {
-        ClassKind::Class => "class",
-        ClassKind::Model => "model",
-        ClassKind::Record => "record",
-        ClassKind::OperatorRecord => "operator record",
-        ClassKind::Block => "block",
-        ClassKind::Connector => "connector",
-        ClassKind::ExpandableConnector => "expandable connector",
-        ClassKind::Type => "type",
-        ClassKind::Package => "package",
-        ClassKind::Function { .. } => "function",
-        ClassKind::Operator => "operator",
-    }
 }

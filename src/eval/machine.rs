@@ -70,7 +70,13 @@ impl<'e> Machine<'e> {
 
     /// Evaluates one expression; deep nesting moves to fresh stack segments.
     pub(crate) fn eval(&mut self, e: &Expr) -> Result<Value, EvalError> {
-        stacker::maybe_grow(RED_ZONE, STACK_SEGMENT, || self.eval_kind(e))
+        match &e.kind {
+            // Leaves do not recurse: no need to check the stack.
+            ExprKind::Integer(_) | ExprKind::Real(_) | ExprKind::Bool(_) | ExprKind::Ref(_) => {
+                self.eval_kind(e)
+            }
+            _ => stacker::maybe_grow(RED_ZONE, STACK_SEGMENT, || self.eval_kind(e)),
+        }
     }
 
     fn eval_kind(&mut self, e: &Expr) -> Result<Value, EvalError> {

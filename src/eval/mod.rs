@@ -21,6 +21,7 @@
 mod array_builtins;
 mod arrays;
 mod builtins;
+mod class;
 mod error;
 mod format;
 mod function;
@@ -42,8 +43,9 @@ use machine::Machine;
 
 /// The most elements an array may have (about 0.5 GB of values).
 pub const MAX_ARRAY_ELEMENTS: usize = 10_000_000;
-/// The most iterations one loop, reduction or array constructor may run.
-pub const MAX_LOOP_ITERATIONS: usize = 100_000_000;
+/// The most iterations one loop or reduction may run (an endless `while` loop stops after
+/// a few seconds).
+pub const MAX_LOOP_ITERATIONS: usize = 10_000_000;
 /// The deepest nesting of function calls.
 pub const MAX_CALL_DEPTH: usize = 1000;
 /// The longest string (in bytes) `+` and `String(...)` build.

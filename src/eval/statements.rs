@@ -250,10 +250,10 @@ impl Machine<'_> {
     /// `target := value` for a local variable, its elements, slices and fields.
     pub(crate) fn assign(&mut self, target: &ComponentRef, value: Value) -> Result<(), EvalError> {
         let at = |kind| EvalError::new(kind, target.span);
-        let name = target.parts[0].ident.name.clone();
+        let name = || target.parts[0].ident.name.clone();
         let not_assignable = |reason| {
             at(EvalErrorKind::NotAssignable {
-                name: name.clone(),
+                name: name(),
                 reason,
             })
         };
@@ -268,12 +268,12 @@ impl Machine<'_> {
         let steps = self.target_steps(index, target)?;
         let local = &mut self.locals[index];
         if steps.is_empty() {
-            let what = || format!("the value assigned to `{name}`");
+            let what = || format!("the value assigned to `{}`", name());
             local.value = Some(types::coerce(&local.ty, value, what).map_err(at)?);
             return Ok(());
         }
         let Some(slot) = local.value.as_mut() else {
-            return Err(at(EvalErrorKind::Unassigned { name }));
+            return Err(at(EvalErrorKind::Unassigned { name: name() }));
         };
         place(slot, &steps, value).map_err(at)
     }

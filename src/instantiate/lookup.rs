@@ -5,7 +5,8 @@
 //!
 //! Reads the loaded [`Library`] and the AST of its classes; changes nothing.
 
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
+use std::collections::BTreeMap;
 
 use crate::flat::ScalarType;
 use crate::library::{ClassId, Library};
@@ -48,6 +49,8 @@ pub struct Lookup<'a> {
     pub library: &'a Library,
     /// Nesting of `member` calls: extends cycles must not recurse for ever.
     depth: Cell<usize>,
+    /// The bases of each class asked about: a class with 10,000 components is read once.
+    bases: RefCell<BTreeMap<ClassId, Vec<ClassId>>>,
 }
 
 /// Deepest chain of inherited-member lookups followed.
@@ -58,6 +61,7 @@ impl<'a> Lookup<'a> {
         Lookup {
             library,
             depth: Cell::new(0),
+            bases: RefCell::new(BTreeMap::new()),
         }
     }
 
@@ -127,6 +131,15 @@ impl<'a> Lookup<'a> {
 
     /// The classes that `class` extends (those that resolve).
     pub fn bases(&self, class: ClassId, def: &ClassDef) -> Vec<ClassId> {
+        if let Some(known) = self.bases.borrow().get(&class) {
+            return known.clone();
+        }
+        let found = self.find_bases(class, def);
+        self.bases.borrow_mut().insert(class, found.clone());
+        found
+    }
+
+    fn find_bases(&self, class: ClassId, def: &ClassDef) -> Vec<ClassId> {
         let mut out = Vec::new();
         for (element, _) in elements(def) {
             if let ElementKind::Extends(e) = &element.kind {

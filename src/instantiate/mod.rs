@@ -50,6 +50,8 @@ pub(crate) struct Instantiator<'a> {
     pub(crate) pending: Vec<equations::PendingConnect>,
     /// Components that could not be instantiated (error reported), by enclosing instance.
     pub(crate) broken: Vec<(tree::InstanceId, String)>,
+    /// Element names per class, for the modifier check.
+    pub(crate) element_names: std::cell::RefCell<std::collections::BTreeMap<ClassId, Vec<String>>>,
 }
 
 impl<'a> Instantiator<'a> {
@@ -63,6 +65,7 @@ impl<'a> Instantiator<'a> {
             model: FlatModel::default(),
             pending: Vec::new(),
             broken: Vec::new(),
+            element_names: Default::default(),
         }
     }
 
@@ -81,6 +84,7 @@ impl<'a> Instantiator<'a> {
             prefix: TypePrefix::default(),
             modifier: Modifier::default(),
             children: Vec::new(),
+            by_name: Default::default(),
             equations: Vec::new(),
             description: String::new(),
             span,

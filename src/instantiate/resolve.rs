@@ -105,29 +105,28 @@ impl<'a> Instantiator<'a> {
     /// The children of `id` called `name`: the scalar or all elements of the array `name`,
     /// with the array's dimensions.
     fn children_named(&self, id: InstanceId, name: &str) -> Selection {
-        let mut ids = Vec::new();
-        let mut dims = Vec::new();
-        for &c in &self.instance(id).children {
-            let child = &self.instance(c).name;
-            if child == name {
-                return Selection {
-                    dims: Vec::new(),
-                    ids: vec![c],
-                };
-            }
-            if let Some(index) = child
-                .strip_prefix(name)
-                .and_then(|rest| rest.strip_prefix('['))
-            {
-                dims = index
-                    .trim_end_matches(']')
-                    .split(',')
-                    .filter_map(|i| i.parse().ok())
-                    .collect();
-                ids.push(c);
-            }
+        let Some(ids) = self.instance(id).by_name.get(name) else {
+            return Selection {
+                dims: Vec::new(),
+                ids: Vec::new(),
+            };
+        };
+        let last = &self.instance(*ids.last().unwrap()).name;
+        let dims = match last
+            .strip_prefix(name)
+            .and_then(|rest| rest.strip_prefix('['))
+        {
+            Some(index) => index
+                .trim_end_matches(']')
+                .split(',')
+                .filter_map(|i| i.parse().ok())
+                .collect(),
+            None => Vec::new(),
+        };
+        Selection {
+            dims,
+            ids: ids.clone(),
         }
-        Selection { dims, ids }
     }
 
     fn has_child(&self, id: InstanceId, name: &str) -> bool {
@@ -339,8 +338,17 @@ impl<'a> Instantiator<'a> {
         );
     }
 
-    /// The element names of a class and its bases, for modifier checks.
+    /// The element names of a class and its bases, for modifier checks (cached per class).
     pub(crate) fn element_names(&self, class: ClassId) -> Vec<String> {
+        if let Some(known) = self.element_names.borrow().get(&class) {
+            return known.clone();
+        }
+        let names = self.find_element_names(class);
+        self.element_names.borrow_mut().insert(class, names.clone());
+        names
+    }
+
+    fn find_element_names(&self, class: ClassId) -> Vec<String> {
         let mut names = Vec::new();
         let Some(def) = self.library.def(class) else {
             return names;

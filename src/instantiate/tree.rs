@@ -5,6 +5,8 @@
 //! Reads the library's classes through [`Lookup`]; produces [`Instance`]s in an arena and
 //! the equation sections each instance brings, still as AST (translated in `equations`).
 
+use std::collections::BTreeMap;
+
 use crate::flat::ScalarType;
 use crate::library::ClassId;
 use crate::syntax::ast::{
@@ -51,6 +53,8 @@ pub struct Instance<'a> {
     /// What is left of the modifiers for a scalar: its value and attributes.
     pub modifier: Modifier<'a>,
     pub children: Vec<InstanceId>,
+    /// Children by name without subscripts (`v` for `v[1]`, `v[2]`), for lookup.
+    pub by_name: BTreeMap<String, Vec<InstanceId>>,
     pub equations: Vec<EquationSource<'a>>,
     pub description: String,
     /// The declaration (for errors and origins).
@@ -67,7 +71,15 @@ impl<'a> Instantiator<'a> {
     pub(crate) fn add_instance(&mut self, instance: Instance<'a>) -> InstanceId {
         let id = InstanceId(self.instances.len() as u32);
         if let Some(parent) = instance.parent {
-            self.instances[parent.0 as usize].children.push(id);
+            let base = instance
+                .name
+                .split('[')
+                .next()
+                .unwrap_or_default()
+                .to_string();
+            let parent = &mut self.instances[parent.0 as usize];
+            parent.children.push(id);
+            parent.by_name.entry(base).or_default().push(id);
         }
         self.instances.push(instance);
         id
@@ -314,6 +326,7 @@ impl<'a> Instantiator<'a> {
                 prefix,
                 modifier: Modifier::default(),
                 children: Vec::new(),
+                by_name: BTreeMap::new(),
                 equations: Vec::new(),
                 description: description.clone(),
                 span: decl.span,
