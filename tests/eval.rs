@@ -435,6 +435,50 @@ fn function_errors() {
 }
 
 #[test]
+fn statements_and_assignments() {
+    // 3 + 5, then the n(n + 1)/2 pairs i <= j, then 100 * 4.
+    assert_eq!(value("loops(3)"), int(414));
+    assert_eq!(value("loops(0)"), int(408));
+    assert_eq!(value("sliceAssign()"), reals(&[2.0, 7.0, 8.0, 0.0, 1.5]));
+    assert_eq!(
+        kind("wrongSize()"),
+        EvalErrorKind::DeclaredSize {
+            name: "y".into(),
+            declared: vec![Some(3)],
+            found: vec![2]
+        }
+    );
+    assert_eq!(value("takesThree({1, 2, 3.5})"), real(6.5));
+    assert_eq!(
+        kind("takesThree({1, 2})"),
+        EvalErrorKind::DeclaredSize {
+            name: "takesThree.x".into(),
+            declared: vec![Some(3)],
+            found: vec![2]
+        }
+    );
+    assert_eq!(
+        kind("readsUnassigned(1)"),
+        EvalErrorKind::Unassigned { name: "t".into() }
+    );
+    assert_eq!(
+        kind("tooManyTargets()"),
+        EvalErrorKind::OutputCount {
+            function: "divmod".into(),
+            targets: 3,
+            outputs: 2
+        }
+    );
+    assert_eq!(
+        kind("assignsIterator()"),
+        EvalErrorKind::NotAssignable {
+            name: "i".into(),
+            reason: NotAssignableReason::Iterator
+        }
+    );
+}
+
+#[test]
 fn endless_while_loop_stops_at_the_limit() {
     assert_eq!(
         kind("spin(1)"),

@@ -96,3 +96,18 @@ fn rendered_errors() {
         insta::assert_snapshot!(format!("error_{model}"), rendered);
     }
 }
+
+#[test]
+fn function_with_an_algorithm_section() {
+    let m = flatten("Function.mo", Some("Function.Line")).unwrap();
+    // segments(1.15) by the function's while loop: 0.25 * 5 >= 1.15 first at n = 5.
+    assert_eq!(
+        m.variables
+            .iter()
+            .filter(|v| v.name.starts_with("p["))
+            .count(),
+        5
+    );
+    assert_eq!(m.functions.len(), 1, "only regRoot is called at run time");
+    insta::assert_snapshot!(hydrosim::flat::print(&m));
+}

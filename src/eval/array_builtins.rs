@@ -86,32 +86,34 @@ fn size_argument(function: &str, v: &Value) -> KindResult<usize> {
 
 /// `size(A)` (all sizes) and `size(A, k)`.
 fn size(args: Vec<Value>) -> KindResult<Value> {
-    match args.len() {
-        1 => {
-            let [a] = exactly("size", args)?;
-            let sizes = a.dims().iter().map(|d| Value::Integer(*d as i64)).collect();
-            arrays::stack(sizes)
-        }
-        2 => {
-            let [a, k] = exactly("size", args)?;
-            let ndims = a.dims().len();
-            let Some(k) = k.as_integer() else {
-                return Err(wrong_type(
-                    "the dimension of `size`",
-                    "an Integer",
-                    k.type_text(),
-                ));
-            };
-            match usize::try_from(k).ok().filter(|k| (1..=ndims).contains(k)) {
-                Some(k) => Ok(Value::Integer(a.dims()[k - 1] as i64)),
-                None => Err(EvalErrorKind::BadDimension {
-                    function: "size".into(),
-                    dim: k,
-                    ndims,
-                }),
-            }
-        }
-        n => Err(arity("size", n, "1 or 2")),
+    let given = args.len();
+    let mut args = args.into_iter();
+    match (args.next(), args.next(), args.next()) {
+        (Some(a), k, None) => size_of(a.dims(), k),
+        _ => Err(arity("size", given, "1 or 2")),
+    }
+}
+
+/// `size` of a value with sizes `dims`: all of them, or the `k`-th.
+pub(crate) fn size_of(dims: &[usize], k: Option<Value>) -> KindResult<Value> {
+    let Some(k) = k else {
+        let sizes = dims.iter().map(|d| Value::Integer(*d as i64)).collect();
+        return arrays::stack(sizes);
+    };
+    let Some(k) = k.as_integer() else {
+        let what = "the dimension of `size`";
+        return Err(wrong_type(what, "an Integer", k.type_text()));
+    };
+    match usize::try_from(k)
+        .ok()
+        .filter(|k| (1..=dims.len()).contains(k))
+    {
+        Some(k) => Ok(Value::Integer(dims[k - 1] as i64)),
+        None => Err(EvalErrorKind::BadDimension {
+            function: "size".into(),
+            dim: k,
+            ndims: dims.len(),
+        }),
     }
 }
 

@@ -12,7 +12,7 @@ use super::iterate::{empty_reduction, extremum, reduce};
 use super::machine::Machine;
 use super::ops::{self, Num, finite};
 use super::{EvalError, Value, format};
-use crate::syntax::ast::{FunctionArg, FunctionArgs, Span};
+use crate::syntax::ast::{Expr, ExprKind, FunctionArg, FunctionArgs, Span};
 
 /// Operators whose value depends on time or events.
 const NOT_CONSTANT: &[&str] = &[
@@ -114,6 +114,7 @@ impl Machine<'_> {
             "noEvent" => self.only_argument(name, args, 0, 1, span),
             "smooth" => self.only_argument(name, args, 1, 2, span),
             "homotopy" => self.homotopy(args, span),
+            "size" | "ndims" => self.size_call(name, args, span),
             _ => {
                 let (positional, named) = self.call_arguments(args)?;
                 apply(name, positional, named).map_err(at)
@@ -135,6 +136,51 @@ impl Machine<'_> {
             Some(FunctionArg::Expr(e)) if given == count && args.named.is_empty() => self.eval(e),
             _ => Err(EvalError::new(arity(name, given, &count.to_string()), span)),
         }
+    }
+
+    /// `size(A, k)`, `size(A)`, `ndims(A)`. Sizes are constant even when the elements are
+    /// not: for a variable without a value the sizes come from
+    /// [`Env::dims`](super::Env::dims).
+    fn size_call(
+        &mut self,
+        name: &str,
+        args: &FunctionArgs,
+        span: Span,
+    ) -> Result<Value, EvalError> {
+        let at = |kind| EvalError::new(kind, span);
+        let given = args.positional.len() + args.named.len();
+        let most = if name == "size" { 2 } else { 1 };
+        let (Some(FunctionArg::Expr(first)), true) = (
+            args.positional.first(),
+            given <= most && args.named.is_empty(),
+        ) else {
+            return Err(at(arity(
+                name,
+                given,
+                if name == "size" { "1 or 2" } else { "1" },
+            )));
+        };
+        let dims = match self.eval(first) {
+            Ok(v) => v.dims().to_vec(),
+            Err(e) => self.dims_of_variable(first).ok_or(e)?,
+        };
+        if name == "ndims" {
+            return Ok(Value::Integer(dims.len() as i64));
+        }
+        let k = match args.positional.get(1) {
+            Some(FunctionArg::Expr(e)) => Some(self.eval(e)?),
+            _ => None,
+        };
+        array_builtins::size_of(&dims, k).map_err(at)
+    }
+
+    /// The sizes the environment gives for a variable named by `e`, if `e` is such a name.
+    fn dims_of_variable(&self, e: &Expr) -> Option<Vec<usize>> {
+        let ExprKind::Ref(r) = &e.kind else {
+            return None;
+        };
+        let plain = r.parts.iter().all(|p| p.subscripts.is_empty());
+        (plain && self.local_of(r).is_none()).then(|| self.env.dims(self.scope, r))?
     }
 
     /// `homotopy(actual, simplified)`: the value of `actual`, the only one evaluated.

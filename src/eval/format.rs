@@ -277,16 +277,16 @@ mod tests {
         assert_eq!(general(1e-5, 6, false, false), "1e-05");
         assert_eq!(general(-2.5e-300, 3, false, false), "-2.5e-300");
         assert_eq!(general(0.0, 6, false, false), "0");
-        assert_eq!(general(3.14159, 3, false, true), "3.14");
+        assert_eq!(general(1.23456, 3, false, true), "1.23");
         assert_eq!(general(1.5, 4, true, false), "1.500");
     }
 
     #[test]
     fn printf_conversions_match_c() {
-        let x = Value::Real(3.14159);
-        assert_eq!(printf("8.3f", &x).unwrap(), "   3.142");
-        assert_eq!(printf("%-8.2f", &x).unwrap(), "3.14    ");
-        assert_eq!(printf("+.1e", &x).unwrap(), "+3.1e+00");
+        let x = Value::Real(1.23456);
+        assert_eq!(printf("8.3f", &x).unwrap(), "   1.235");
+        assert_eq!(printf("%-8.2f", &x).unwrap(), "1.23    ");
+        assert_eq!(printf("+.1e", &x).unwrap(), "+1.2e+00");
         assert_eq!(printf("E", &Value::Real(-1234.5)).unwrap(), "-1.234500E+03");
         assert_eq!(printf("06d", &Value::Integer(-42)).unwrap(), "-00042");
         assert_eq!(printf("g", &Value::Integer(7)).unwrap(), "7");

@@ -156,11 +156,13 @@ impl Machine<'_> {
             let ty = types::resolve(self.env, d.scope, d.type_name).ty;
             let value = None;
             let (name, role) = (d.name.to_string(), d.role);
+            let sizes = None;
             self.locals.push(Local {
                 name,
                 value,
                 role,
                 ty,
+                sizes,
             });
         }
         let inputs: Vec<usize> = (0..body.decls.len())
@@ -178,7 +180,7 @@ impl Machine<'_> {
         }
         for (pos, d) in body.decls.iter().enumerate() {
             if d.role != Role::Input {
-                self.initialize(d, pos, body, span)?;
+                self.initialize(d, pos, body)?;
             }
         }
         Ok(())
@@ -272,20 +274,25 @@ impl Machine<'_> {
         Ok(dims)
     }
 
-    /// Checks an input's value against its declared sizes.
+    /// Evaluates the declared sizes of local `pos` and keeps them for later assignments
+    /// (when its type is known).
+    fn declare_sizes(&mut self, d: &Decl, pos: usize) -> Result<Vec<Option<usize>>, EvalError> {
+        let declared = self.declared_dims(d)?;
+        if self.locals[pos].ty != VarType::Unknown {
+            self.locals[pos].sizes = Some(declared.clone());
+        }
+        Ok(declared)
+    }
+
+    /// Checks the value of local `pos` against its declared sizes.
     fn check_size(&mut self, body: &Body, pos: usize, span: Span) -> Result<(), EvalError> {
         let d = &body.decls[pos];
-        let declared = self.declared_dims(d)?;
+        let declared = self.declare_sizes(d, pos)?;
         let found = self.locals[pos]
             .value
             .as_ref()
             .map_or(Vec::new(), |v| v.dims().to_vec());
-        let fits = declared.len() == found.len()
-            && declared
-                .iter()
-                .zip(&found)
-                .all(|(d, f)| d.is_none_or(|d| d == *f));
-        if fits {
+        if self.locals[pos].value.is_none() || types::fits(&declared, &found) {
             return Ok(());
         }
         let name = format!("{}.{}", body.name, d.name);
@@ -299,20 +306,14 @@ impl Machine<'_> {
 
     /// An output or protected variable: its binding, or for an array with known sizes its
     /// elements' default, or for a record the record's defaults; else no value yet.
-    fn initialize(
-        &mut self,
-        d: &Decl,
-        pos: usize,
-        body: &Body,
-        span: Span,
-    ) -> Result<(), EvalError> {
+    fn initialize(&mut self, d: &Decl, pos: usize, body: &Body) -> Result<(), EvalError> {
         self.scope = d.scope;
         if let Some(binding) = d.binding {
             let v = self.eval(binding)?;
-            self.locals[pos].value = Some(self.typed(pos, v, body, span)?);
-            return Ok(());
+            self.locals[pos].value = Some(self.typed(pos, v, body, binding.span)?);
+            return self.check_size(body, pos, binding.span);
         }
-        let dims = self.declared_dims(d)?;
+        let dims = self.declare_sizes(d, pos)?;
         let Some(dims) = dims.into_iter().collect::<Option<Vec<usize>>>() else {
             return Ok(());
         };

@@ -8,9 +8,9 @@
 
 use super::arrays::{self, check_size};
 use super::error::{EvalErrorKind, KindResult, unsupported, wrong_type};
-use super::machine::{Local, Machine, Role};
+use super::machine::{Local, Machine};
 use super::ops::{self, Num, compare};
-use super::types::{VarType, enum_literals};
+use super::types::enum_literals;
 use super::{EvalError, MAX_LOOP_ITERATIONS, Value};
 use crate::syntax::ast::{BinaryOp, ComponentRef, Expr, ExprKind, ForIndex, Span};
 
@@ -272,12 +272,8 @@ impl Machine<'_> {
         }
         let base = self.locals.len();
         for (name, seq) in seqs {
-            self.locals.push(Local {
-                name: name.clone(),
-                value: Some(seq.get(0)),
-                role: Role::Iterator,
-                ty: VarType::Unknown,
-            });
+            self.locals
+                .push(Local::iterator(name.clone(), Some(seq.get(0))));
         }
         let mut idx = vec![0usize; seqs.len()];
         let result = loop {

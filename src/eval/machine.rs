@@ -46,6 +46,21 @@ pub(crate) struct Local {
     pub(crate) value: Option<Value>,
     pub(crate) role: Role,
     pub(crate) ty: VarType,
+    /// The declared sizes (`None` for `:`) that assignments must keep; `None` when they are
+    /// not checked (iterators, variables of a type the environment does not know).
+    pub(crate) sizes: Option<Vec<Option<usize>>>,
+}
+
+impl Local {
+    pub(crate) fn iterator(name: String, value: Option<Value>) -> Local {
+        Local {
+            name,
+            value,
+            role: Role::Iterator,
+            ty: VarType::Unknown,
+            sizes: None,
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

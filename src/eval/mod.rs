@@ -71,6 +71,13 @@ pub trait Env {
     /// definition and the scope its body's names are looked up in.
     fn function(&self, scope: ScopeId, name: &ComponentRef) -> Option<(&ClassDef, ScopeId)>;
 
+    /// The sizes of a variable that has no value at compile time (a state, an input...):
+    /// `size(x, 1)` is a constant all the same. Default: unknown.
+    fn dims(&self, scope: ScopeId, name: &ComponentRef) -> Option<Vec<usize>> {
+        let _ = (scope, name);
+        None
+    }
+
     /// Any class visible from `scope` (a type, record or enumeration), for the declared types
     /// of function variables, enumeration ranges and `extends` in functions. Without it only
     /// the built-in types are known: Integers are then converted to Real only for variables

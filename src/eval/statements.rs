@@ -7,7 +7,7 @@
 use super::arrays::{self, Sel, strides};
 use super::error::{EvalErrorKind, KindResult, NotAssignableReason, unsupported, wrong_type};
 use super::machine::{Local, Machine, Role};
-use super::types::{self, VarType};
+use super::types::{self, fits};
 use super::{EvalError, MAX_LOOP_ITERATIONS, Value};
 use crate::syntax::ast::{
     ComponentRef, Expr, ExprKind, ForIndex, FunctionArg, FunctionArgs, Span, Statement,
@@ -97,12 +97,8 @@ impl Machine<'_> {
             return Err(self.loop_limit(range.span));
         }
         let base = self.locals.len();
-        self.locals.push(Local {
-            name: first.name.name.clone(),
-            value: None,
-            role: Role::Iterator,
-            ty: VarType::Unknown,
-        });
+        self.locals
+            .push(Local::iterator(first.name.name.clone(), None));
         let mut flow = Ok(Flow::Next);
         for i in 0..seq.len() {
             self.locals[base].value = Some(seq.get(i));
@@ -269,7 +265,15 @@ impl Machine<'_> {
         let local = &mut self.locals[index];
         if steps.is_empty() {
             let what = || format!("the value assigned to `{}`", name());
-            local.value = Some(types::coerce(&local.ty, value, what).map_err(at)?);
+            let value = types::coerce(&local.ty, value, what).map_err(at)?;
+            if let Some(declared) = local.sizes.as_ref().filter(|d| !fits(d, value.dims())) {
+                return Err(at(EvalErrorKind::DeclaredSize {
+                    name: name(),
+                    declared: declared.clone(),
+                    found: value.dims().to_vec(),
+                }));
+            }
+            local.value = Some(value);
             return Ok(());
         }
         let Some(slot) = local.value.as_mut() else {

@@ -96,6 +96,15 @@ pub(crate) fn coerce(ty: &VarType, v: Value, what: impl FnOnce() -> String) -> K
     }
 }
 
+/// Whether a value of sizes `found` fits declared sizes (`None` is `:`).
+pub(crate) fn fits(declared: &[Option<usize>], found: &[usize]) -> bool {
+    declared.len() == found.len()
+        && declared
+            .iter()
+            .zip(found)
+            .all(|(d, f)| d.is_none_or(|d| d == *f))
+}
+
 /// The default element of a variable of type `ty` that is allocated before it is assigned
 /// (an array declared with its sizes); `None` when there is none to give.
 pub(crate) fn default_element(ty: &VarType) -> Option<Value> {

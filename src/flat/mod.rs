@@ -138,9 +138,19 @@ pub struct Experiment {
     pub tolerance: Option<f64>,
 }
 
+/// A user function the model calls: its full name and its definition as written (its body
+/// is evaluated by `eval`, which looks its names up from the class it was written in).
+#[derive(Clone, Debug, PartialEq)]
+pub struct FlatFunction {
+    pub name: String,
+    pub definition: crate::syntax::ast::ClassDef,
+}
+
 /// One flat model.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct FlatModel {
+    /// The functions called from equations and bindings, in order of first call.
+    pub functions: Vec<FlatFunction>,
     /// The full name of the instantiated class.
     pub name: String,
     pub variables: Vec<Variable>,

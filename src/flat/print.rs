@@ -14,7 +14,22 @@ use crate::syntax::ast::{
 use crate::syntax::printer::print_expr;
 
 pub fn print(model: &FlatModel) -> String {
-    let mut out = format!("model {}\n", model.name);
+    let mut out = String::new();
+    for f in &model.functions {
+        let mut definition = f.definition.clone();
+        rename(&mut definition, &f.name);
+        let file = ast::StoredDefinition {
+            within: None,
+            classes: vec![ast::StoredClass {
+                is_final: false,
+                class: definition,
+            }],
+            span: Span::default(),
+        };
+        out.push_str(&crate::syntax::printer::print(&file));
+        out.push('\n');
+    }
+    writeln!(out, "model {}", model.name).unwrap();
     for v in &model.variables {
         writeln!(out, "  {};", declaration(model, v)).unwrap();
     }
@@ -26,6 +41,14 @@ pub fn print(model: &FlatModel) -> String {
     equations(model, &model.equations, 1, &mut out);
     writeln!(out, "end {};", model.name).unwrap();
     out
+}
+
+/// A function printed under its full name, so the flat model names it as its calls do.
+fn rename(def: &mut ast::ClassDef, full: &str) {
+    def.name.name = full.to_string();
+    if let ast::ClassBody::Long { end_name, .. } = &mut def.body {
+        end_name.name = full.to_string();
+    }
 }
 
 fn declaration(model: &FlatModel, v: &Variable) -> String {

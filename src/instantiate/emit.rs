@@ -24,8 +24,20 @@ impl<'a> Instantiator<'a> {
         }
         for k in 0..self.instances.len() {
             if let Some(v) = self.var_of[k] {
-                let modifier = self.instances[k].modifier.clone();
+                let mut modifier = self.instances[k].modifier.clone();
+                let fixed = self
+                    .structural_values
+                    .borrow()
+                    .get(&InstanceId(k as u32))
+                    .and_then(literal);
+                if fixed.is_some() {
+                    // A structural parameter: its binding was evaluated; the value stands.
+                    modifier.value = None;
+                }
                 self.fill_variable(v, &modifier);
+                if fixed.is_some() {
+                    self.model.variables[v.0 as usize].binding = fixed;
+                }
             }
         }
     }
@@ -125,6 +137,19 @@ impl<'a> Instantiator<'a> {
             _ => None,
         }
     }
+}
+
+/// A scalar value as a flat literal.
+fn literal(value: &crate::eval::Value) -> Option<crate::flat::FlatExpr> {
+    use crate::eval::Value;
+    use crate::flat::{FlatExpr, Literal};
+    Some(FlatExpr::Literal(match value {
+        Value::Real(x) => Literal::Real(*x),
+        Value::Integer(i) => Literal::Integer(*i),
+        Value::Boolean(b) => Literal::Boolean(*b),
+        Value::String(s) => Literal::String(s.clone()),
+        _ => return None,
+    }))
 }
 
 fn string_literal(e: &ast::Expr) -> Option<String> {

@@ -402,10 +402,15 @@ impl<'a> Instantiator<'a> {
             return None;
         }
         let scalars = self.all_scalars(args, name, span)?;
-        Some(Shaped::scalar(FlatExpr::Call(
-            self.library.full_name(class),
-            scalars,
-        )))
+        let full = self.library.full_name(class);
+        if !self.model.functions.iter().any(|f| f.name == full) {
+            let definition = self.library.def(class)?.clone();
+            self.model.functions.push(crate::flat::FlatFunction {
+                name: full.clone(),
+                definition,
+            });
+        }
+        Some(Shaped::scalar(FlatExpr::Call(full, scalars)))
     }
 }
 

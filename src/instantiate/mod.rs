@@ -50,6 +50,10 @@ pub(crate) struct Instantiator<'a> {
     pub(crate) pending: Vec<equations::PendingConnect>,
     /// Components that could not be instantiated (error reported), by enclosing instance.
     pub(crate) broken: Vec<(tree::InstanceId, String)>,
+    /// Parameters whose values fixed the structure (an array size, a for-range...), with the
+    /// value used: their bindings are replaced by that value in the flat model.
+    pub(crate) structural_values:
+        std::cell::RefCell<std::collections::BTreeMap<tree::InstanceId, crate::eval::Value>>,
     /// Element names per class, for the modifier check.
     pub(crate) element_names: std::cell::RefCell<std::collections::BTreeMap<ClassId, Vec<String>>>,
 }
@@ -66,6 +70,7 @@ impl<'a> Instantiator<'a> {
             pending: Vec::new(),
             broken: Vec::new(),
             element_names: Default::default(),
+            structural_values: Default::default(),
         }
     }
 

@@ -297,9 +297,18 @@ impl TreeEnv<'_, '_> {
                 span,
             ));
         }
+        if let Some(known) = self.inst.structural_values.borrow().get(&id) {
+            return Ok(Some(known.clone()));
+        }
         self.stack.borrow_mut().push(id);
         let result = eval::eval(value.expr, self.scope_id(value.scope), self);
         self.stack.borrow_mut().pop();
+        if let Ok(v) = &result {
+            self.inst
+                .structural_values
+                .borrow_mut()
+                .insert(id, v.clone());
+        }
         result.map(Some)
     }
 }

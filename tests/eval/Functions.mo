@@ -282,4 +282,71 @@ package Functions "Functions evaluated at compile time by tests/eval.rs"
   algorithm
     y := notDefinedAnywhere(x);
   end callsUnknown;
+  function loops "A for loop over an array, two iterators, a while loop left by break"
+    input Integer n;
+    output Integer total = 0;
+  protected
+    Integer k = 0;
+  algorithm
+    for v in {3, 5} loop
+      total := total + v;
+    end for;
+    for i in 1:n, j in i:n loop
+      total := total + 1;
+    end for;
+    while true loop
+      k := k + 1;
+      if k >= 4 then
+        break;
+      end if;
+    end while;
+    total := total + 100 * k;
+  end loops;
+
+  function sliceAssign
+    output Real y[5] = zeros(5);
+  algorithm
+    y[2:3] := {7, 8};
+    y[{5, 1}] := {1, 2};
+    y[end] := y[end] + 0.5;
+  end sliceAssign;
+
+  function wrongSize
+    output Real y[3];
+  algorithm
+    y := {1, 2};
+  end wrongSize;
+
+  function takesThree
+    input Real x[3];
+    output Real s = sum(x);
+  end takesThree;
+
+  function readsUnassigned
+    input Real x;
+    output Real y;
+  protected
+    Real t;
+  algorithm
+    y := x + t;
+  end readsUnassigned;
+
+  function tooManyTargets
+    output Real s;
+  protected
+    Integer a;
+    Integer b;
+    Integer c;
+  algorithm
+    (a, b, c) := divmod(7, 2);
+    s := a;
+  end tooManyTargets;
+
+  function assignsIterator
+    output Integer s = 0;
+  algorithm
+    for i in 1:3 loop
+      i := 2;
+    end for;
+  end assignsIterator;
 end Functions;

@@ -155,6 +155,24 @@ fn sum_product_size_ndims() {
     );
     assert_eq!(val("ndims(M)"), int(2));
     assert_eq!(val("ndims(5)"), int(0));
+    // Sizes of a variable without a value come from the environment.
+    assert_eq!(val("size(state, 1)"), int(4));
+    assert_eq!(val("size(state)"), ints(&[4]));
+    assert_eq!(val("ndims(state)"), int(1));
+    assert_eq!(
+        err("size(state + 1, 1)"),
+        EvalErrorKind::NotConstant {
+            what: "state".into()
+        }
+    );
+    assert!(matches!(
+        err("size(M, 1, 2)"),
+        EvalErrorKind::ArgumentCount { given: 3, .. }
+    ));
+    assert!(matches!(
+        err("ndims()"),
+        EvalErrorKind::ArgumentCount { given: 0, .. }
+    ));
 }
 
 #[test]

@@ -12,7 +12,7 @@ use crate::syntax::ast::{ClassDef, ComponentRef, Name, StoredDefinition};
 use crate::syntax::{parse, parse_expression, printer::print_component_ref};
 
 /// Constants by name, an enumeration type `E = enumeration(a, b, c)`, and a variable
-/// `state` that is not constant.
+/// `state` of 4 elements that is not constant.
 struct TestEnv {
     values: Vec<(&'static str, Value)>,
     types: StoredDefinition,
@@ -38,6 +38,10 @@ impl Env for TestEnv {
 
     fn function(&self, _: ScopeId, _: &ComponentRef) -> Option<(&ClassDef, ScopeId)> {
         None
+    }
+
+    fn dims(&self, _: ScopeId, name: &ComponentRef) -> Option<Vec<usize>> {
+        (print_component_ref(name) == "state").then(|| vec![4])
     }
 
     fn class(&self, _: ScopeId, name: &Name) -> Option<(&ClassDef, ScopeId)> {
