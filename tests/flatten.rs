@@ -111,3 +111,35 @@ fn function_with_an_algorithm_section() {
     assert_eq!(m.functions.len(), 1, "only regRoot is called at run time");
     insta::assert_snapshot!(hydrosim::flat::print(&m));
 }
+
+#[test]
+fn enumeration_parameter() {
+    let text = flat_text("Enumeration.mo", None);
+    assert!(
+        text.contains("parameter E.Mode mode = E.Mode.complementary;"),
+        "{text}"
+    );
+    insta::assert_snapshot!(text);
+}
+
+#[test]
+fn redeclarations_are_reported_not_dropped() {
+    let dir = std::env::temp_dir().join(format!("hydrosim-redeclare-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("R.mo");
+    let text = "model R\n  model Part\n    replaceable model Inner = Real;\n    parameter Real k = 1;\n  end Part;\n  Part p(redeclare model Inner = Integer, k = 2);\nend R;\n";
+    std::fs::write(&path, text).unwrap();
+    let mut report = Report::new();
+    assert!(
+        report
+            .flatten(path.to_str().unwrap(), None, &LibraryOptions::default())
+            .is_none()
+    );
+    assert!(
+        report
+            .render()
+            .contains("error[E0405]: not supported yet: `redeclare`"),
+        "{}",
+        report.render()
+    );
+}

@@ -51,13 +51,11 @@ impl Words {
 fn words(kind: &EvalErrorKind) -> Words {
     use EvalErrorKind::*;
     match kind {
-        UnknownName { .. } | UnknownFunction { .. } | NotConstant { .. } | Cycle { .. } => {
-            names(kind)
-        }
-        Unsupported { what } => say(
-            format!("hydrosim does not evaluate {what} yet"),
-            "not supported",
-        ),
+        UnknownName { .. }
+        | UnknownFunction { .. }
+        | NotConstant { .. }
+        | Cycle { .. }
+        | Unsupported { .. } => names(kind),
         BinaryTypes { .. } | UnaryType { .. } | WrongType { .. } | MixedTypes { .. } => types(kind),
         ShapeMismatch { op, lhs, rhs } => shape_mismatch(op, lhs, rhs),
         IndexOutOfRange { .. }
@@ -117,6 +115,10 @@ fn names(kind: &EvalErrorKind) -> Words {
             format!("the value of `{name}` depends on itself"),
             "cyclic definition",
         ),
+        Unsupported { what } => say(
+            format!("hydrosim does not evaluate {what} yet"),
+            "not supported",
+        ),
         _ => other(kind),
     }
 }
@@ -163,6 +165,7 @@ fn shape_mismatch(op: &str, lhs: &[usize], rhs: &[usize]) -> Words {
         "cat" | "{...}" | "{... for ...}" | "." => {
             format!("`{op}` needs parts of one size, found {l} and {r}")
         }
+        _ if op.contains(' ') => format!("{op}: {l} and {r} do not fit together"),
         _ => format!("`{op}` cannot combine {l} and {r}"),
     };
     let scalar = lhs.is_empty() || rhs.is_empty();

@@ -117,7 +117,7 @@ impl Machine<'_> {
             };
             results.push(first);
         }
-        let value = arrays::combine(shape, results, "a vectorised call");
+        let value = arrays::combine(shape, results, "the results of a vectorised call");
         Ok(vec![value.map_err(|k| EvalError::new(k, span))?])
     }
 

@@ -90,6 +90,13 @@ impl<'a> Instantiator<'a> {
     }
 
     fn one_set(&mut self, set: &[Element], origin: Origin) {
+        if set
+            .iter()
+            .any(|(v, _)| self.model.variable(*v).connection == Connection::Stream)
+        {
+            self.unsupported("`stream` variables in connections", origin.span);
+            return;
+        }
         let flow = set
             .iter()
             .any(|(v, _)| self.model.variable(*v).connection == Connection::Flow);

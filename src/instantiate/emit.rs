@@ -86,6 +86,9 @@ impl<'a> Instantiator<'a> {
     }
 
     fn fill_variable(&mut self, v: flat::VarId, modifier: &Modifier<'a>) {
+        for (construct, span) in &modifier.unsupported {
+            self.unsupported(construct, *span);
+        }
         let binding = modifier
             .value
             .as_ref()

@@ -37,6 +37,9 @@ pub struct Modifier<'a> {
     pub is_final: bool,
     /// In written order; a name appears once (merging keeps the outermost).
     pub children: Vec<(String, Modifier<'a>, Span)>,
+    /// Arguments instantiation does not apply yet (redeclarations, `break`), reported where
+    /// the modifier is used rather than dropped.
+    pub unsupported: Vec<(&'static str, Span)>,
 }
 
 impl<'a> Modifier<'a> {
@@ -56,12 +59,24 @@ impl<'a> Modifier<'a> {
     }
 
     /// The modifier of a class modification `(a = 1, b(c = 2))`; redeclarations and `break`
-    /// arguments are not modifiers of values and are skipped here.
+    /// arguments are recorded as unsupported.
     pub fn from_arguments(arguments: &'a ClassModification, scope: Scope) -> Modifier<'a> {
         let mut modifier = Modifier::default();
         for argument in &arguments.arguments {
-            let Argument::Modify(m) = argument else {
-                continue;
+            let m = match argument {
+                Argument::Modify(m) => m,
+                Argument::Redeclare(r) => {
+                    modifier
+                        .unsupported
+                        .push(("`redeclare`/`replaceable` in a modification", r.span));
+                    continue;
+                }
+                Argument::Break(_) => {
+                    modifier
+                        .unsupported
+                        .push(("`break` in an extends clause", arguments.span));
+                    continue;
+                }
             };
             let mut inner = m
                 .modification
@@ -99,6 +114,7 @@ impl<'a> Modifier<'a> {
             self.broken = inner.broken;
         }
         self.is_final |= inner.is_final;
+        self.unsupported.extend(inner.unsupported);
         for (name, child, span) in inner.children {
             match self.children.iter_mut().find(|(n, _, _)| *n == name) {
                 Some((_, outer, _)) => *outer = std::mem::take(outer).merged_over(child),

@@ -264,6 +264,9 @@ impl<'a> Instantiator<'a> {
                 TypeRef::Builtin(_) => return None,
             }
         };
+        if let Some(literal) = self.enumeration_member(class, last) {
+            return Some(Shaped::scalar(literal));
+        }
         let binding = constant_binding(self.library.def(class)?, last)?;
         self.translate(
             binding,
@@ -273,6 +276,27 @@ impl<'a> Instantiator<'a> {
             },
             locals,
         )
+    }
+
+    /// `E.literal` for an enumeration type `E`.
+    fn enumeration_member(&self, class: ClassId, literal: &str) -> Option<FlatExpr> {
+        use crate::syntax::ast::{ClassBody, EnumLiterals};
+        let def = self.library.def(class)?;
+        let ClassBody::Enumeration {
+            literals: EnumLiterals::List(list),
+            ..
+        } = &def.body
+        else {
+            return None;
+        };
+        let index = list.iter().position(|l| l.name.name == literal)?;
+        let type_name = self.library.full_name(class);
+        let literal = literal.to_string();
+        Some(FlatExpr::Literal(Literal::Enum {
+            type_name,
+            literal,
+            index: index as u32 + 1,
+        }))
     }
 
     /// The innermost class around `from` (itself included) that declares constant `name`.

@@ -10,8 +10,8 @@ use std::collections::BTreeMap;
 use crate::flat::ScalarType;
 use crate::library::ClassId;
 use crate::syntax::ast::{
-    ClassBody, ClassDef, ClassKind, ComponentClause, ComponentDecl, ElementKind, Equation, Section,
-    Span, Subscript, TypePrefix, Variability,
+    ClassBody, ClassDef, ClassKind, ComponentClause, ComponentDecl, ElementKind, EnumLiterals,
+    Equation, Section, Span, Subscript, TypePrefix, Variability,
 };
 
 use super::Instantiator;
@@ -140,6 +140,13 @@ impl<'a> Instantiator<'a> {
             }
             return;
         }
+        if matches!(def.body, ClassBody::Extends { .. }) {
+            self.unsupported(
+                "a class defined by `extends Name(...) ... end Name` (class extension)",
+                def.span,
+            );
+            return;
+        }
         chain.push(class);
         self.fill_elements(id, class, def, &mut modifier, chain);
         chain.pop();
@@ -186,7 +193,14 @@ impl<'a> Instantiator<'a> {
                         self.unsupported("`inner`/`outer` components", element.span);
                         continue;
                     }
+                    if prefixes.redeclare {
+                        self.unsupported("`redeclare` of a component element", element.span);
+                        continue;
+                    }
                     self.component_clause(id, class, clause, modifier);
+                }
+                ElementKind::Class { prefixes, .. } if prefixes.redeclare => {
+                    self.unsupported("`redeclare` of a class element", element.span);
                 }
                 ElementKind::Import(_) | ElementKind::Class { .. } => {}
             }
@@ -234,9 +248,7 @@ impl<'a> Instantiator<'a> {
                     };
                     self.instances[id.0 as usize].equations.push(source);
                 }
-                Section::Algorithm { .. }
-                    if def.kind == ClassKind::Model || def.kind == ClassKind::Block =>
-                {
+                Section::Algorithm { .. } if !matches!(def.kind, ClassKind::Function { .. }) => {
                     self.unsupported("algorithm sections in models", def.span);
                 }
                 _ => {}
@@ -373,6 +385,15 @@ impl<'a> Instantiator<'a> {
             let Some(def) = self.library.def(at) else {
                 break;
             };
+            if let ClassBody::Enumeration {
+                literals: EnumLiterals::List(list),
+                ..
+            } = &def.body
+            {
+                let name = self.library.full_name(at);
+                let literals = list.iter().map(|l| l.name.name.clone()).collect();
+                return InstanceKind::Scalar(ScalarType::Enumeration { name, literals });
+            }
             let ClassBody::Short { base, .. } = &def.body else {
                 break;
             };
@@ -464,6 +485,9 @@ impl<'a> Instantiator<'a> {
 
     /// Modifiers left over after instantiating a class name elements it does not have.
     fn report_unused(&mut self, class: ClassId, modifier: &Modifier<'a>) {
+        for (construct, span) in &modifier.unsupported {
+            self.unsupported(construct, *span);
+        }
         let known = self.element_names(class);
         for (name, _, span) in &modifier.children {
             if !known.contains(name) {
