@@ -43,7 +43,9 @@ pub enum EvalErrorKind {
     UnknownName { name: String },
     /// A called name that is neither a built-in nor a function the environment knows.
     UnknownFunction { name: String },
-    /// Something that has no value at compile time: `der`, `pre`, `time`, a state...
+    /// Something that has no value at compile time: `der`, `pre`, `time`, a state... `what`
+    /// is the operator or variable as written (`der`, `x`); an environment may instead give
+    /// a whole sentence (containing a space), which is then the message.
     NotConstant { what: String },
     /// A binary operator applied to operands of types it does not take.
     BinaryTypes {

@@ -15,8 +15,9 @@
 //! The work is split by what is evaluated: `machine` (expressions, names, subscripts),
 //! `ops` (operators), `arrays` (array construction and indexing), `iterate` (ranges,
 //! iterators, reductions), `builtins` and `array_builtins` (built-in functions), `format`
-//! (`String(...)`), `function` (calls of user functions), `statements` (algorithm sections)
-//! and `types` (declared types of function variables).
+//! (`String(...)`), `class` (a function's or record's variables and algorithms, through
+//! `extends`), `function` (calls of user functions), `statements` (algorithm sections) and
+//! `types` (declared types of function variables).
 
 mod array_builtins;
 mod arrays;

@@ -128,3 +128,90 @@ fn odd_inputs_never_panic() {
         let _ = ev(input);
     }
 }
+
+mod random {
+    use super::*;
+    use proptest::prelude::*;
+
+    const LEAVES: &[&str] = &[
+        "0", "1", "2", "3", "-1", "2.5", "1e308", "true", "false", "\"s\"", "x", "M", "v", "n",
+        "E.a", "r", "rs", "state", "end", "time",
+    ];
+    const OPERATORS: &[&str] = &[
+        "+", "-", "*", "/", "^", ".+", ".*", "./", ".^", "<", "==", "<>", "and", "or",
+    ];
+    const UNARY: &[&str] = &[
+        "-",
+        "not ",
+        "abs",
+        "sqrt",
+        "sum",
+        "max",
+        "size",
+        "transpose",
+        "vector",
+        "matrix",
+        "scalar",
+        "String",
+        "integer",
+        "Integer",
+        "der",
+        "log",
+        "exp",
+        "diagonal",
+        "skew",
+    ];
+    const BINARY: &[&str] = &[
+        "div",
+        "mod",
+        "max",
+        "size",
+        "cat",
+        "cross",
+        "outerProduct",
+        "atan2",
+        "semiLinear",
+    ];
+
+    /// Small random expressions: sizes stay small, so every case runs fast.
+    fn expression() -> impl Strategy<Value = String> {
+        let leaf = prop::sample::select(LEAVES).prop_map(String::from);
+        leaf.prop_recursive(3, 24, 3, |inner| {
+            prop_oneof![
+                (
+                    inner.clone(),
+                    prop::sample::select(OPERATORS),
+                    inner.clone()
+                )
+                    .prop_map(|(a, op, b)| format!("({a} {op} {b})")),
+                (prop::sample::select(UNARY), inner.clone()).prop_map(|(f, a)| format!("{f}({a})")),
+                (prop::sample::select(BINARY), inner.clone(), inner.clone())
+                    .prop_map(|(f, a, b)| format!("{f}({a}, {b})")),
+                prop::collection::vec(inner.clone(), 1..4)
+                    .prop_map(|v| format!("{{{}}}", v.join(", "))),
+                prop::collection::vec(inner.clone(), 1..3).prop_map(|v| format!(
+                    "[{}; {}]",
+                    v.join(", "),
+                    v.join(", ")
+                )),
+                (inner.clone(), inner.clone()).prop_map(|(a, b)| format!("({a})[{b}]")),
+                (inner.clone(), inner.clone(), inner.clone())
+                    .prop_map(|(c, a, b)| format!("if {c} then {a} else {b}")),
+                (inner.clone(), inner.clone()).prop_map(|(a, b)| format!("{{{a} for i in {b}}}")),
+                (inner.clone(), inner.clone()).prop_map(|(a, b)| format!("sum({a} for i in {b})")),
+                (inner.clone(), inner.clone()).prop_map(|(a, b)| format!("({a}):({b})")),
+            ]
+        })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(1500))]
+
+        #[test]
+        fn random_expressions_evaluate_or_fail_without_panic(text in expression()) {
+            if let Ok(e) = parse_expression(&text, 0) {
+                let _ = eval(&e, ScopeId(0), &test_env());
+            }
+        }
+    }
+}
