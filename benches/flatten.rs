@@ -7,7 +7,9 @@
 
 use std::fmt::Write as _;
 use std::hint::black_box;
-use std::time::{Duration, Instant};
+mod common;
+
+use common::best_of;
 
 use hydrosim::driver::{LibraryOptions, Report};
 
@@ -70,17 +72,6 @@ fn circuit(pairs: usize) -> String {
     }
     s.push_str("  end Circuit;\nend Gen;\n");
     s
-}
-
-fn best_of(runs: usize, mut f: impl FnMut()) -> Duration {
-    (0..runs)
-        .map(|_| {
-            let t = Instant::now();
-            f();
-            t.elapsed()
-        })
-        .min()
-        .unwrap()
 }
 
 fn main() {

@@ -6,7 +6,9 @@
 
 use std::fmt::Write as _;
 use std::hint::black_box;
-use std::time::{Duration, Instant};
+mod common;
+
+use common::best_of;
 
 /// A package of `n` hydraulic component models and one circuit that uses them: declarations
 /// with modifiers and descriptions, equations with calls, if-expressions and arrays.
@@ -43,18 +45,6 @@ fn generate(n: usize) -> String {
     }
     s.push_str("  end Circuit;\nend Generated;\n");
     s
-}
-
-/// Best of several timed runs of `f`.
-fn best_of(runs: usize, mut f: impl FnMut()) -> Duration {
-    (0..runs)
-        .map(|_| {
-            let t = Instant::now();
-            f();
-            t.elapsed()
-        })
-        .min()
-        .unwrap()
 }
 
 fn main() {

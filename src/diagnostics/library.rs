@@ -170,7 +170,7 @@ fn not_a_package(
     .with_labels(vec![label(span, "not a package".into())])
     .with_notes(vec![format!(
         "write `package {name}`, or store the {} as `{name}.mo`",
-        kind_keyword(kind)
+        kind.keyword()
     )])
 }
 
@@ -280,26 +280,9 @@ fn origin_words(origin: RootOrigin) -> &'static str {
     }
 }
 
-/// The class keyword, `model`, `function`, ...
-fn kind_keyword(kind: ClassKind) -> &'static str {
-    match kind {
-        ClassKind::Class => "class",
-        ClassKind::Model => "model",
-        ClassKind::Record => "record",
-        ClassKind::OperatorRecord => "operator record",
-        ClassKind::Block => "block",
-        ClassKind::Connector => "connector",
-        ClassKind::ExpandableConnector => "expandable connector",
-        ClassKind::Type => "type",
-        ClassKind::Package => "package",
-        ClassKind::Function { .. } => "function",
-        ClassKind::Operator => "operator",
-    }
-}
-
 /// `a model`, `an operator`, ...
 fn kind_words(kind: ClassKind) -> String {
-    let keyword = kind_keyword(kind);
+    let keyword = kind.keyword();
     let article = if keyword.starts_with(['a', 'e', 'o']) {
         "an"
     } else {

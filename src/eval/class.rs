@@ -9,9 +9,9 @@ use super::error::{EvalErrorKind, unsupported};
 use super::machine::Role;
 use super::{Env, EvalError, ScopeId};
 use crate::syntax::ast::{
-    Causality, ClassBody, ClassDef, ClassKind, ComponentClause, ComponentDecl, Composition,
-    Element, ElementKind, Expr, External, ModificationValue, Name, Section, Span, Statement,
-    Subscript, Variability,
+    Causality, ClassBody, ClassDef, ComponentClause, ComponentDecl, Composition, Element,
+    ElementKind, Expr, External, ModificationValue, Name, Section, Span, Statement, Subscript,
+    Variability,
 };
 
 /// One declared variable of a function or field of a record.
@@ -220,20 +220,4 @@ fn find_class<'a>(
 
 pub(crate) fn is_builtin_external(ext: &External) -> bool {
     ext.language.as_ref().is_some_and(|l| l.raw == "builtin")
-}
-
-pub(crate) fn kind_text(kind: ClassKind) -> &'static str {
-    match kind {
-        ClassKind::Class => "class",
-        ClassKind::Model => "model",
-        ClassKind::Record => "record",
-        ClassKind::OperatorRecord => "operator record",
-        ClassKind::Block => "block",
-        ClassKind::Connector => "connector",
-        ClassKind::ExpandableConnector => "expandable connector",
-        ClassKind::Type => "type",
-        ClassKind::Package => "package",
-        ClassKind::Function { .. } => "function",
-        ClassKind::Operator => "operator",
-    }
 }

@@ -40,7 +40,7 @@ impl Machine<'_> {
         }
         let record = matches!(call.def.kind, ClassKind::Record | ClassKind::OperatorRecord);
         if !record && !matches!(call.def.kind, ClassKind::Function { .. }) {
-            let kind = class::kind_text(call.def.kind).to_string();
+            let kind = call.def.kind.keyword().to_string();
             return Err(at(EvalErrorKind::NotAFunction { name, kind }));
         }
         let body = class::body_of(self.env, call.def, call.scope, name, record)?;

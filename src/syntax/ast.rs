@@ -763,6 +763,25 @@ impl Name {
     }
 }
 
+impl ClassKind {
+    /// The class keyword as written, without purity prefixes: `model`, `operator record`.
+    pub fn keyword(self) -> &'static str {
+        match self {
+            ClassKind::Class => "class",
+            ClassKind::Model => "model",
+            ClassKind::Record => "record",
+            ClassKind::OperatorRecord => "operator record",
+            ClassKind::Block => "block",
+            ClassKind::Connector => "connector",
+            ClassKind::ExpandableConnector => "expandable connector",
+            ClassKind::Type => "type",
+            ClassKind::Package => "package",
+            ClassKind::Function { .. } => "function",
+            ClassKind::Operator => "operator",
+        }
+    }
+}
+
 impl ClassDef {
     /// The composition of a long class (with or without `extends`), if it has one.
     pub fn composition(&self) -> Option<&Composition> {
