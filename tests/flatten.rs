@@ -138,8 +138,28 @@ fn redeclarations_are_reported_not_dropped() {
     assert!(
         report
             .render()
-            .contains("error[E0405]: not supported yet: `redeclare`"),
+            .contains("error[E0405]: not supported yet: redeclaring a class"),
         "{}",
         report.render()
     );
+}
+
+#[test]
+fn extends_modifiers_and_a_redeclared_component() {
+    let text = flat_text("Redeclare.mo", Some("Redeclare.System"));
+    assert!(
+        text.contains("parameter Real valve.characteristic.gain = 2;"),
+        "{text}"
+    );
+    assert!(
+        text.contains(
+            "valve.characteristic.k = valve.characteristic.gain * valve.characteristic.a ^ 2;"
+        ),
+        "{text}"
+    );
+    assert!(
+        !text.contains("valve.characteristic.k = valve.characteristic.a;"),
+        "the original type's equation stays out:\n{text}"
+    );
+    insta::assert_snapshot!(text);
 }

@@ -26,6 +26,15 @@ pub struct ModValue<'a> {
     pub scope: Scope,
 }
 
+/// A component redeclaration and the scope it was written in (its type and modifiers are
+/// looked up there).
+#[derive(Clone, Debug)]
+pub struct Redeclared<'a> {
+    pub name: String,
+    pub clause: &'a ast::ComponentClause,
+    pub scope: Scope,
+}
+
 /// A modification of one element: its value (`= e`), the modifications of its own elements
 /// (`(start = 1, port(p = 2))`), and the `each`/`final` flags.
 #[derive(Clone, Debug, Default)]
@@ -37,6 +46,8 @@ pub struct Modifier<'a> {
     pub is_final: bool,
     /// In written order; a name appears once (merging keeps the outermost).
     pub children: Vec<(String, Modifier<'a>, Span)>,
+    /// `redeclare Type name(...)`: components replaced, outermost first.
+    pub redeclared: Vec<Redeclared<'a>>,
     /// Arguments instantiation does not apply yet (redeclarations, `break`), reported where
     /// the modifier is used rather than dropped.
     pub unsupported: Vec<(&'static str, Span)>,
@@ -66,9 +77,20 @@ impl<'a> Modifier<'a> {
             let m = match argument {
                 Argument::Modify(m) => m,
                 Argument::Redeclare(r) => {
-                    modifier
-                        .unsupported
-                        .push(("`redeclare`/`replaceable` in a modification", r.span));
+                    match (&r.element, r.redeclare) {
+                        (ast::RedeclaredElement::Component(clause), true) => {
+                            let name = clause.components[0].name.name.clone();
+                            modifier.redeclared.push(Redeclared {
+                                name,
+                                clause,
+                                scope,
+                            });
+                        }
+                        _ => modifier.unsupported.push((
+                            "redeclaring a class, or `replaceable` in a modification",
+                            r.span,
+                        )),
+                    }
                     continue;
                 }
                 Argument::Break(_) => {
@@ -115,6 +137,7 @@ impl<'a> Modifier<'a> {
         }
         self.is_final |= inner.is_final;
         self.unsupported.extend(inner.unsupported);
+        self.redeclared.extend(inner.redeclared);
         for (name, child, span) in inner.children {
             match self.children.iter_mut().find(|(n, _, _)| *n == name) {
                 Some((_, outer, _)) => *outer = std::mem::take(outer).merged_over(child),
@@ -122,6 +145,14 @@ impl<'a> Modifier<'a> {
             }
         }
         self
+    }
+
+    /// The redeclaration of component `name`, if any (the outermost; all are taken out).
+    pub fn take_redeclaration(&mut self, name: &str) -> Option<Redeclared<'a>> {
+        let first = self.redeclared.iter().position(|r| r.name == name)?;
+        let found = self.redeclared[first].clone();
+        self.redeclared.retain(|r| r.name != name);
+        Some(found)
     }
 
     /// The modifier of element `name`, if any (taken out of the tree).

@@ -264,6 +264,10 @@ impl<'a> Instantiator<'a> {
         modifier: &mut Modifier<'a>,
     ) {
         for decl in &clause.components {
+            if let Some(redeclared) = modifier.take_redeclaration(&decl.name.name) {
+                self.redeclared_component(id, decl, redeclared, modifier);
+                continue;
+            }
             let outer = modifier.take(&decl.name.name).unwrap_or_default();
             let scope = Scope {
                 instance: Some(id),
@@ -282,6 +286,27 @@ impl<'a> Instantiator<'a> {
             }
             self.component(id, class, clause, decl, merged);
         }
+    }
+
+    /// A component replaced by `redeclare Type name(...)`: the new type and modifiers, looked
+    /// up where the redeclaration was written; the original declaration's modifiers are
+    /// dropped (spec 7.3), the outer ones still apply.
+    fn redeclared_component(
+        &mut self,
+        id: InstanceId,
+        original: &'a ComponentDecl,
+        redeclared: super::modifier::Redeclared<'a>,
+        modifier: &mut Modifier<'a>,
+    ) {
+        let outer = modifier.take(&original.name.name).unwrap_or_default();
+        let decl = &redeclared.clause.components[0];
+        let own = decl
+            .modification
+            .as_ref()
+            .map(|m| Modifier::from_modification(m, redeclared.scope))
+            .unwrap_or_default();
+        let class = redeclared.scope.class;
+        self.component(id, class, redeclared.clause, decl, outer.merged_over(own));
     }
 
     fn component(
