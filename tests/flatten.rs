@@ -127,7 +127,7 @@ fn redeclarations_are_reported_not_dropped() {
     let dir = std::env::temp_dir().join(format!("hydrosim-redeclare-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("R.mo");
-    let text = "model R\n  model Part\n    replaceable model Inner = Real;\n    parameter Real k = 1;\n  end Part;\n  Part p(redeclare model Inner = Integer, k = 2);\nend R;\n";
+    let text = "model R\n  model Part\n    replaceable model Inner = Real;\n    parameter Real k = 1;\n  end Part;\n  Part p(redeclare model Inner = Integer(min = 0), k = 2);\nend R;\n";
     std::fs::write(&path, text).unwrap();
     let mut report = Report::new();
     assert!(
@@ -138,7 +138,7 @@ fn redeclarations_are_reported_not_dropped() {
     assert!(
         report
             .render()
-            .contains("error[E0405]: not supported yet: redeclaring a class"),
+            .contains("error[E0405]: not supported yet: redeclaring a class other than `= Name`"),
         "{}",
         report.render()
     );
@@ -160,6 +160,30 @@ fn extends_modifiers_and_a_redeclared_component() {
     assert!(
         !text.contains("valve.characteristic.k = valve.characteristic.a;"),
         "the original type's equation stays out:\n{text}"
+    );
+    insta::assert_snapshot!(text);
+}
+
+#[test]
+fn redeclared_package_of_fluid_properties() {
+    let text = flat_text("Medium.mo", Some("Medium.System"));
+    // The water line and the volume inside it (redeclared `Fluid = Fluid`) use Water.
+    assert!(
+        text.contains("der(water.q) = water.A / (998 * water.L)"),
+        "{text}"
+    );
+    assert!(
+        text.contains("der(water.vol.p) = 2200000000.0 / water.vol.V"),
+        "{text}"
+    );
+    assert!(
+        text.contains("Real water.vol.p(unit = \"Pa\", min = 0,"),
+        "{text}"
+    );
+    // The oil line keeps the default.
+    assert!(
+        text.contains("der(oil.vol.p) = 1400000000.0 / oil.vol.V"),
+        "{text}"
     );
     insta::assert_snapshot!(text);
 }

@@ -386,7 +386,7 @@ impl<'a> Instantiator<'a> {
             parts: r.parts.iter().map(|p| p.ident.clone()).collect(),
             span: r.span,
         };
-        let class = match self.lookup.class(Some(scope.class), &dotted) {
+        let class = match self.class_in_scope(scope.instance, scope.class, &dotted) {
             Some(super::lookup::TypeRef::Class(c)) => c,
             _ => {
                 self.unknown_name(name, Some(scope.class), r.span);

@@ -91,6 +91,7 @@ impl<'a> Instantiator<'a> {
             children: Vec::new(),
             by_name: Default::default(),
             equations: Vec::new(),
+            class_overrides: Vec::new(),
             description: String::new(),
             span,
             declared_in: None,

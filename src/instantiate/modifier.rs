@@ -35,6 +35,14 @@ pub struct Redeclared<'a> {
     pub scope: Scope,
 }
 
+/// A class redeclaration `redeclare model M = N` and the scope `N` is looked up in.
+#[derive(Clone, Debug)]
+pub struct RedeclaredClass<'a> {
+    pub name: String,
+    pub base: &'a ast::Name,
+    pub scope: Scope,
+}
+
 /// A modification of one element: its value (`= e`), the modifications of its own elements
 /// (`(start = 1, port(p = 2))`), and the `each`/`final` flags.
 #[derive(Clone, Debug, Default)]
@@ -48,6 +56,8 @@ pub struct Modifier<'a> {
     pub children: Vec<(String, Modifier<'a>, Span)>,
     /// `redeclare Type name(...)`: components replaced, outermost first.
     pub redeclared: Vec<Redeclared<'a>>,
+    /// `redeclare package Medium = Oil`: classes replaced, outermost first.
+    pub redeclared_classes: Vec<RedeclaredClass<'a>>,
     /// Arguments instantiation does not apply yet (redeclarations, `break`), reported where
     /// the modifier is used rather than dropped.
     pub unsupported: Vec<(&'static str, Span)>,
@@ -86,8 +96,26 @@ impl<'a> Modifier<'a> {
                                 scope,
                             });
                         }
+                        (ast::RedeclaredElement::Class(def), true) => match &def.body {
+                            ast::ClassBody::Short {
+                                base,
+                                modification: None,
+                                subscripts,
+                                ..
+                            } if subscripts.is_empty() => {
+                                let name = def.name.name.clone();
+                                modifier.redeclared_classes.push(RedeclaredClass {
+                                    name,
+                                    base,
+                                    scope,
+                                });
+                            }
+                            _ => modifier
+                                .unsupported
+                                .push(("redeclaring a class other than `= Name`", r.span)),
+                        },
                         _ => modifier.unsupported.push((
-                            "redeclaring a class, or `replaceable` in a modification",
+                            "`replaceable` without `redeclare` in a modification",
                             r.span,
                         )),
                     }
@@ -138,6 +166,7 @@ impl<'a> Modifier<'a> {
         self.is_final |= inner.is_final;
         self.unsupported.extend(inner.unsupported);
         self.redeclared.extend(inner.redeclared);
+        self.redeclared_classes.extend(inner.redeclared_classes);
         for (name, child, span) in inner.children {
             match self.children.iter_mut().find(|(n, _, _)| *n == name) {
                 Some((_, outer, _)) => *outer = std::mem::take(outer).merged_over(child),

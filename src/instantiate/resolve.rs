@@ -259,7 +259,7 @@ impl<'a> Instantiator<'a> {
                     .collect(),
                 span: r.span,
             };
-            match self.lookup.class(Some(scope.class), &name)? {
+            match self.class_in_scope(scope.instance, scope.class, &name)? {
                 TypeRef::Class(c) => c,
                 TypeRef::Builtin(_) => return None,
             }
@@ -267,15 +267,36 @@ impl<'a> Instantiator<'a> {
         if let Some(literal) = self.enumeration_member(class, last) {
             return Some(Shaped::scalar(literal));
         }
-        let binding = constant_binding(self.library.def(class)?, last)?;
+        let (owner, binding) = self.inherited_constant(class, last, 0)?;
         self.translate(
             binding,
             Scope {
                 instance: None,
-                class,
+                class: owner,
             },
             locals,
         )
+    }
+
+    /// Constant `name` of `class` or of a class it extends (a short class `P = Q` included),
+    /// with the class that declares it.
+    fn inherited_constant(
+        &self,
+        class: ClassId,
+        name: &str,
+        depth: usize,
+    ) -> Option<(ClassId, &'a Expr)> {
+        let def = self.library.def(class)?;
+        if let Some(binding) = constant_binding(def, name) {
+            return Some((class, binding));
+        }
+        if depth > 32 {
+            return None;
+        }
+        self.lookup
+            .bases(class, def)
+            .into_iter()
+            .find_map(|b| self.inherited_constant(b, name, depth + 1))
     }
 
     /// `E.literal` for an enumeration type `E`.

@@ -56,6 +56,8 @@ pub struct Instance<'a> {
     /// Children by name without subscripts (`v` for `v[1]`, `v[2]`), for lookup.
     pub by_name: BTreeMap<String, Vec<InstanceId>>,
     pub equations: Vec<EquationSource<'a>>,
+    /// Replaceable classes redeclared for this instance: name -> the class used instead.
+    pub class_overrides: Vec<(String, ClassId)>,
     pub description: String,
     /// The declaration (for errors and origins).
     pub span: Span,
@@ -117,6 +119,7 @@ impl<'a> Instantiator<'a> {
         let Some(def) = self.library.def(class) else {
             return;
         };
+        self.apply_class_redeclarations(id, &mut modifier);
         if let ClassBody::Short {
             base, modification, ..
         } = &def.body
@@ -330,7 +333,7 @@ impl<'a> Instantiator<'a> {
         }
         let subscripts: Vec<&Subscript> =
             clause.subscripts.iter().chain(&decl.subscripts).collect();
-        let kind = self.type_of(class, clause);
+        let kind = self.type_of(parent, class, clause);
         let dims = self.dimensions(
             &subscripts,
             Scope {
@@ -365,14 +368,14 @@ impl<'a> Instantiator<'a> {
                 children: Vec::new(),
                 by_name: BTreeMap::new(),
                 equations: Vec::new(),
+                class_overrides: Vec::new(),
                 description: description.clone(),
                 span: decl.span,
                 declared_in: Some(class),
             };
             let element_modifier = match kind {
-                InstanceKind::Scalar(_) => {
-                    element_modifier.merged_over(self.type_modifier(class, clause, decl.span))
-                }
+                InstanceKind::Scalar(_) => element_modifier
+                    .merged_over(self.type_modifier(parent, class, clause, decl.span)),
                 InstanceKind::Composite { .. } => element_modifier,
             };
             let child = self.add_instance(instance);
@@ -387,8 +390,59 @@ impl<'a> Instantiator<'a> {
         }
     }
 
-    fn type_of(&mut self, class: ClassId, clause: &ComponentClause) -> Option<InstanceKind> {
-        match self.lookup.class(Some(class), &clause.type_name) {
+    /// The redeclared classes of `modifier`, resolved where they were written and recorded
+    /// on instance `id`, so that names inside it find them.
+    fn apply_class_redeclarations(&mut self, id: InstanceId, modifier: &mut Modifier<'a>) {
+        for redeclared in std::mem::take(&mut modifier.redeclared_classes) {
+            let scope = redeclared.scope;
+            match self.class_in_scope(scope.instance, scope.class, redeclared.base) {
+                Some(TypeRef::Class(c)) => {
+                    let overrides = &mut self.instances[id.0 as usize].class_overrides;
+                    if !overrides.iter().any(|(n, _)| *n == redeclared.name) {
+                        overrides.push((redeclared.name, c));
+                    }
+                }
+                _ => self.unknown_name(
+                    &redeclared.base.dotted(),
+                    Some(scope.class),
+                    redeclared.base.span,
+                ),
+            }
+        }
+    }
+
+    /// A class name written in `class` for instance `instance`: a redeclared class of the
+    /// instance first, then the ordinary lookup.
+    pub(crate) fn class_in_scope(
+        &self,
+        instance: Option<InstanceId>,
+        class: ClassId,
+        name: &crate::syntax::ast::Name,
+    ) -> Option<TypeRef> {
+        let first = name.parts.first()?.name.as_str();
+        let replaced = instance.and_then(|i| {
+            self.instance(i)
+                .class_overrides
+                .iter()
+                .find(|(n, _)| n == first)
+                .map(|(_, c)| *c)
+        });
+        let Some(mut at) = replaced.filter(|_| !name.global) else {
+            return self.lookup.class(Some(class), name);
+        };
+        for part in &name.parts[1..] {
+            at = self.lookup.member(at, &part.name)?;
+        }
+        Some(TypeRef::Class(at))
+    }
+
+    fn type_of(
+        &mut self,
+        parent: InstanceId,
+        class: ClassId,
+        clause: &ComponentClause,
+    ) -> Option<InstanceKind> {
+        match self.class_in_scope(Some(parent), class, &clause.type_name) {
             Some(TypeRef::Builtin(ty)) => Some(InstanceKind::Scalar(ty)),
             Some(TypeRef::Class(c)) => Some(self.kind_of_class(c, clause)),
             None => {
@@ -441,12 +495,13 @@ impl<'a> Instantiator<'a> {
     /// predefined type (`type Pressure = Real(unit = "Pa")`), the nearest outermost.
     fn type_modifier(
         &mut self,
+        parent: InstanceId,
         class: ClassId,
         clause: &'a ComponentClause,
         span: Span,
     ) -> Modifier<'a> {
         let mut merged = Modifier::default();
-        let mut at = match self.lookup.class(Some(class), &clause.type_name) {
+        let mut at = match self.class_in_scope(Some(parent), class, &clause.type_name) {
             Some(TypeRef::Class(c)) => c,
             _ => return merged,
         };
