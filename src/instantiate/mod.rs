@@ -16,6 +16,7 @@ mod modifier;
 mod resolve;
 mod structural;
 mod tree;
+mod types;
 
 pub use error::{InstError, InstErrorKind, suggestions};
 

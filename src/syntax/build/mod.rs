@@ -8,6 +8,7 @@
 mod class;
 mod equation;
 mod expr;
+mod modification;
 mod operators;
 
 use pest::iterators::{Pair, Pairs};
