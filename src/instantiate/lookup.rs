@@ -10,7 +10,7 @@ use std::collections::BTreeMap;
 
 use crate::flat::ScalarType;
 use crate::library::{ClassId, Library};
-use crate::syntax::ast::{ClassBody, ClassDef, ElementKind, ImportKind, Name, Section};
+use crate::syntax::ast::{ClassBody, ClassDef, ElementKind, Import, ImportKind, Name, Section};
 
 /// What a type name denotes.
 #[derive(Clone, Debug, PartialEq)]
@@ -51,6 +51,7 @@ pub struct Lookup<'a> {
     depth: Cell<usize>,
     /// The bases of each class asked about: a class with 10,000 components is read once.
     bases: RefCell<BTreeMap<ClassId, Vec<ClassId>>>,
+    imports: RefCell<BTreeMap<ClassId, Vec<&'a Import>>>,
 }
 
 /// Deepest chain of inherited-member lookups followed.
@@ -62,6 +63,7 @@ impl<'a> Lookup<'a> {
             library,
             depth: Cell::new(0),
             bases: RefCell::new(BTreeMap::new()),
+            imports: RefCell::new(BTreeMap::new()),
         }
     }
 
@@ -161,11 +163,7 @@ impl<'a> Lookup<'a> {
 
     /// A class brought in by an import clause of `class`.
     fn imported(&self, class: ClassId, ident: &str) -> Option<ClassId> {
-        let def = self.library.def(class)?;
-        for (element, _) in elements(def) {
-            let ElementKind::Import(import) = &element.kind else {
-                continue;
-            };
+        for import in self.imports_of(class) {
             let target = match &import.kind {
                 ImportKind::Renaming { alias, name } if alias.name == ident => {
                     self.class(None, name)
@@ -188,6 +186,28 @@ impl<'a> Lookup<'a> {
             }
         }
         None
+    }
+
+    /// The import clauses of a class (cached: a class with 10,000 components is scanned once).
+    fn imports_of(&self, class: ClassId) -> Vec<&'a Import> {
+        if let Some(known) = self.imports.borrow().get(&class) {
+            return known.clone();
+        }
+        let found: Vec<&'a Import> = match self.library.def(class) {
+            Some(def) => elements(def)
+                .into_iter()
+                .filter_map(|(e, _)| {
+                    if let ElementKind::Import(i) = &e.kind {
+                        Some(i)
+                    } else {
+                        None
+                    }
+                })
+                .collect(),
+            None => Vec::new(),
+        };
+        self.imports.borrow_mut().insert(class, found.clone());
+        found
     }
 
     fn in_class(&self, package: TypeRef, ident: &str) -> Option<TypeRef> {
