@@ -187,3 +187,13 @@ fn redeclared_package_of_fluid_properties() {
     );
     insta::assert_snapshot!(text);
 }
+
+#[test]
+fn imported_constants() {
+    let text = flat_text("Imports.mo", Some("Imp.M"));
+    assert!(
+        text.contains("parameter Real A = 3.141592653589793 / 4 * d ^ 2;"),
+        "{text}"
+    );
+    assert!(text.contains("parameter Real w = 9.80665;"), "{text}");
+}

@@ -249,7 +249,10 @@ impl<'a> Instantiator<'a> {
         let names: Vec<&str> = r.parts.iter().map(|p| p.ident.name.as_str()).collect();
         let (last, packages) = names.split_last()?;
         let class = if packages.is_empty() {
-            self.enclosing_with_constant(scope.class, last)?
+            match self.enclosing_with_constant(scope.class, last) {
+                Some(c) => c,
+                None => self.imported_constant_owner(scope.class, last)?,
+            }
         } else {
             let name = Name {
                 global: r.global,
@@ -318,6 +321,46 @@ impl<'a> Instantiator<'a> {
             literal,
             index: index as u32 + 1,
         }))
+    }
+
+    /// The package that `import P.name;` (or `import P.*;`) in `from` or an enclosing class
+    /// brings constant `name` from.
+    fn imported_constant_owner(&self, from: ClassId, name: &str) -> Option<ClassId> {
+        use crate::syntax::ast::ImportKind;
+        let mut at = Some(from);
+        while let Some(c) = at {
+            for (element, _) in self.library.def(c).map(elements).unwrap_or_default() {
+                let ElementKind::Import(import) = &element.kind else {
+                    continue;
+                };
+                let package = match &import.kind {
+                    ImportKind::Qualified(n) if n.parts.last().is_some_and(|p| p.name == name) => {
+                        Name {
+                            global: n.global,
+                            parts: n.parts[..n.parts.len() - 1].to_vec(),
+                            span: n.span,
+                        }
+                    }
+                    ImportKind::Multiple { name: n, idents }
+                        if idents.iter().any(|i| i.name == name) =>
+                    {
+                        n.clone()
+                    }
+                    ImportKind::Unqualified(n) => n.clone(),
+                    _ => continue,
+                };
+                if package.parts.is_empty() {
+                    continue;
+                }
+                if let Some(TypeRef::Class(p)) = self.lookup.class(Some(c), &package)
+                    && self.inherited_constant(p, name, 0).is_some()
+                {
+                    return Some(p);
+                }
+            }
+            at = self.library.class(c).parent;
+        }
+        None
     }
 
     /// The innermost class around `from` (itself included) that declares constant `name`.
