@@ -132,6 +132,25 @@ fn mutate(text: &str, rng: &mut Rng) -> String {
     }
 }
 
+/// Parses, loads and instantiates a mutant as `hydrosim check` does, catching panics.
+/// Returns how many models were instantiated.
+fn check_file_in_process(path: &std::path::Path, text: &str) -> usize {
+    std::fs::write(path, text).unwrap();
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        let mut report = Report::new();
+        let models = report
+            .check_file(path, &hydrosim::driver::LibraryOptions::default())
+            .unwrap_or(0);
+        let _ = report.render();
+        models
+    }));
+    assert!(
+        outcome.is_ok(),
+        "panic while checking a mutant:\n-----\n{text}\n-----"
+    );
+    outcome.unwrap_or(0)
+}
+
 fn check_in_process(name: &str, text: &str) {
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         let mut report = Report::new();
@@ -151,6 +170,10 @@ fn thousands_of_mutants_never_panic() {
     let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
     let per_file = 4000 / files.len() + 1;
     let mut total = 0;
+    let dir = std::env::temp_dir().join(format!("hydrosim-mutants-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scratch = dir.join("mutant.mo");
+    let mut instantiated = 0;
     for path in &files {
         let text = std::fs::read_to_string(path).unwrap();
         let mut mutant = text.clone();
@@ -162,10 +185,19 @@ fn thousands_of_mutants_never_panic() {
                 mutate(&mutant, &mut rng)
             };
             check_in_process(&path.display().to_string(), &mutant);
+            // Every other mutant also goes through loading and instantiation.
+            if k % 2 == 0 {
+                instantiated += check_file_in_process(&scratch, &mutant);
+            }
             total += 1;
         }
     }
+    std::fs::remove_dir_all(&dir).ok();
     assert!(total >= 4000, "only {total} mutants");
+    assert!(
+        instantiated >= 200,
+        "only {instantiated} mutant models reached instantiation"
+    );
 }
 
 #[test]
