@@ -7,6 +7,7 @@
 //! library; errors are collected, not thrown, so one run reports them all.
 
 mod connect;
+mod constants;
 mod emit;
 mod equations;
 mod error;

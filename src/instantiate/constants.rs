@@ -1,0 +1,200 @@
+//! Names that are not components: constants of enclosing packages (also through imports
+//! and redeclared packages, and inherited), literals of enumeration types and of the
+//! predefined enumerations. Each is replaced by its value.
+//!
+//! Reads the library's class definitions; changes nothing.
+
+use crate::flat::{FlatExpr, Literal};
+use crate::library::ClassId;
+use crate::syntax::ast::{ComponentRef, ElementKind, Expr, Name, Variability};
+
+use super::Instantiator;
+use super::expr::{Locals, Shaped};
+use super::lookup::{TypeRef, elements};
+use super::modifier::Scope;
+
+impl<'a> Instantiator<'a> {
+    /// `P.c` or `c`: a constant declared in an enclosing package, replaced by its value.
+    pub(crate) fn package_constant(
+        &mut self,
+        r: &'a ComponentRef,
+        scope: Scope,
+        locals: &Locals,
+    ) -> Option<Shaped> {
+        if r.parts.iter().any(|p| !p.subscripts.is_empty()) {
+            return None;
+        }
+        let names: Vec<&str> = r.parts.iter().map(|p| p.ident.name.as_str()).collect();
+        let (last, packages) = names.split_last()?;
+        let class = if packages.is_empty() {
+            match self.enclosing_with_constant(scope.class, last) {
+                Some(c) => c,
+                None => self.imported_constant_owner(scope.class, last)?,
+            }
+        } else {
+            let name = Name {
+                global: r.global,
+                parts: r.parts[..packages.len()]
+                    .iter()
+                    .map(|p| p.ident.clone())
+                    .collect(),
+                span: r.span,
+            };
+            match self.class_in_scope(scope.instance, scope.class, &name)? {
+                TypeRef::Class(c) => c,
+                TypeRef::Builtin(_) => return None,
+            }
+        };
+        if let Some(literal) = self.enumeration_member(class, last) {
+            return Some(Shaped::scalar(literal));
+        }
+        let (owner, binding) = self.inherited_constant(class, last, 0)?;
+        self.translate(
+            binding,
+            Scope {
+                instance: None,
+                class: owner,
+            },
+            locals,
+        )
+    }
+
+    /// The package that `import P.name;` (or `import P.*;`) in `from` or an enclosing class
+    /// brings constant `name` from.
+    fn imported_constant_owner(&self, from: ClassId, name: &str) -> Option<ClassId> {
+        use crate::syntax::ast::ImportKind;
+        let mut at = Some(from);
+        while let Some(c) = at {
+            for (element, _) in self.library.def(c).map(elements).unwrap_or_default() {
+                let ElementKind::Import(import) = &element.kind else {
+                    continue;
+                };
+                let package = match &import.kind {
+                    ImportKind::Qualified(n) if n.parts.last().is_some_and(|p| p.name == name) => {
+                        Name {
+                            global: n.global,
+                            parts: n.parts[..n.parts.len() - 1].to_vec(),
+                            span: n.span,
+                        }
+                    }
+                    ImportKind::Multiple { name: n, idents }
+                        if idents.iter().any(|i| i.name == name) =>
+                    {
+                        n.clone()
+                    }
+                    ImportKind::Unqualified(n) => n.clone(),
+                    _ => continue,
+                };
+                if package.parts.is_empty() {
+                    continue;
+                }
+                if let Some(TypeRef::Class(p)) = self.lookup.class(Some(c), &package)
+                    && self.inherited_constant(p, name, 0).is_some()
+                {
+                    return Some(p);
+                }
+            }
+            at = self.library.class(c).parent;
+        }
+        None
+    }
+
+    /// The innermost class around `from` (itself included) that declares constant `name`.
+    fn enclosing_with_constant(&self, from: ClassId, name: &str) -> Option<ClassId> {
+        let mut at = Some(from);
+        while let Some(c) = at {
+            if self
+                .library
+                .def(c)
+                .and_then(|d| constant_binding(d, name))
+                .is_some()
+            {
+                return Some(c);
+            }
+            at = self.library.class(c).parent;
+        }
+        None
+    }
+
+    /// Constant `name` of `class` or of a class it extends (a short class `P = Q` included),
+    /// with the class that declares it.
+    fn inherited_constant(
+        &self,
+        class: ClassId,
+        name: &str,
+        depth: usize,
+    ) -> Option<(ClassId, &'a Expr)> {
+        let def = self.library.def(class)?;
+        if let Some(binding) = constant_binding(def, name) {
+            return Some((class, binding));
+        }
+        if depth > 32 {
+            return None;
+        }
+        self.lookup
+            .bases(class, def)
+            .into_iter()
+            .find_map(|b| self.inherited_constant(b, name, depth + 1))
+    }
+
+    /// `E.literal` for an enumeration type `E`.
+    fn enumeration_member(&self, class: ClassId, literal: &str) -> Option<FlatExpr> {
+        use crate::syntax::ast::{ClassBody, EnumLiterals};
+        let def = self.library.def(class)?;
+        let ClassBody::Enumeration {
+            literals: EnumLiterals::List(list),
+            ..
+        } = &def.body
+        else {
+            return None;
+        };
+        let index = list.iter().position(|l| l.name.name == literal)?;
+        let type_name = self.library.full_name(class);
+        let literal = literal.to_string();
+        Some(FlatExpr::Literal(Literal::Enum {
+            type_name,
+            literal,
+            index: index as u32 + 1,
+        }))
+    }
+}
+
+/// The binding of constant (or parameter) `name` declared in a class.
+fn constant_binding<'d>(def: &'d crate::syntax::ast::ClassDef, name: &str) -> Option<&'d Expr> {
+    for (element, _) in elements(def) {
+        let ElementKind::Component { clause, .. } = &element.kind else {
+            continue;
+        };
+        if clause.prefix.variability != Some(Variability::Constant) {
+            continue;
+        }
+        for decl in clause.components.iter().filter(|d| d.name.name == name) {
+            let binding = decl.modification.as_ref()?.binding.as_ref()?;
+            if let crate::syntax::ast::ModificationValue::Expr(e) = &binding.value {
+                return Some(e);
+            }
+        }
+    }
+    None
+}
+
+/// `StateSelect.prefer`, `AssertionLevel.warning`: literals of predefined enumerations.
+pub(crate) fn enumeration_literal(r: &ComponentRef) -> Option<FlatExpr> {
+    let [ty, literal] = r.parts.as_slice() else {
+        return None;
+    };
+    let (type_name, literals): (&str, &[&str]) = match ty.ident.name.as_str() {
+        "StateSelect" => (
+            "StateSelect",
+            &["never", "avoid", "default", "prefer", "always"],
+        ),
+        "AssertionLevel" => ("AssertionLevel", &["error", "warning"]),
+        _ => return None,
+    };
+    let index = literals.iter().position(|l| *l == literal.ident.name)?;
+    Some(FlatExpr::Literal(Literal::Enum {
+        type_name: type_name.into(),
+        literal: literal.ident.name.clone(),
+        index: index as u32 + 1,
+    }))
+}
