@@ -197,3 +197,22 @@ fn imported_constants() {
     );
     assert!(text.contains("parameter Real w = 9.80665;"), "{text}");
 }
+
+#[test]
+fn size_of_a_state_array_is_known_when_compiling() {
+    let m = flatten("SizeOf.mo", None).unwrap();
+    assert_eq!(
+        m.variables
+            .iter()
+            .filter(|v| v.name.starts_with("y["))
+            .count(),
+        4
+    );
+    let n = m.find("n").map(|v| m.variable(v).binding.clone());
+    assert_eq!(
+        n,
+        Some(Some(hydrosim::flat::FlatExpr::Literal(
+            hydrosim::flat::Literal::Integer(4)
+        )))
+    );
+}

@@ -353,19 +353,39 @@ impl Env for TreeEnv<'_, '_> {
     }
 
     fn function(&self, scope: ScopeId, name: &ComponentRef) -> Option<(&ClassDef, ScopeId)> {
-        let (_, class) = self.scope_of(scope);
         let dotted = crate::syntax::ast::Name {
             global: name.global,
             parts: name.parts.iter().map(|p| p.ident.clone()).collect(),
             span: name.span,
         };
-        match self.inst.lookup.class(class, &dotted)? {
+        self.class(scope, &dotted)
+    }
+
+    /// Any class visible from `scope`, redeclared classes of the instance first.
+    fn class(
+        &self,
+        scope: ScopeId,
+        name: &crate::syntax::ast::Name,
+    ) -> Option<(&ClassDef, ScopeId)> {
+        let (instance, class) = self.scope_of(scope);
+        let found = match class {
+            Some(c) => self.inst.class_in_scope(instance, c, name)?,
+            None => self.inst.lookup.class(None, name)?,
+        };
+        match found {
             super::lookup::TypeRef::Class(c) => {
-                let def = self.inst.library.def(c)?;
-                Some((def, ScopeId(c.0 | CLASS_SCOPE)))
+                Some((self.inst.library.def(c)?, ScopeId(c.0 | CLASS_SCOPE)))
             }
             super::lookup::TypeRef::Builtin(_) => None,
         }
+    }
+
+    /// The dimensions of an array variable (a state's too): `size(x, 1)` needs no value.
+    fn dims(&self, scope: ScopeId, name: &ComponentRef) -> Option<Vec<usize>> {
+        let (instance, _) = self.scope_of(scope);
+        self.inst
+            .find_value_instances(instance?, name)
+            .map(|(dims, _)| dims)
     }
 }
 
