@@ -91,6 +91,7 @@ fn rendered_errors() {
         "BadModifier",
         "SizeMismatch",
         "CyclicBinding",
+        "FinalModified",
     ] {
         let rendered = flatten("Errors.mo", Some(&format!("Errors.{model}"))).expect_err(model);
         insta::assert_snapshot!(format!("error_{model}"), rendered);

@@ -607,6 +607,13 @@ pub const CATALOGUE: &[Explanation] = &[
         example: "model A\n  parameter Integer n = m + 1;\n  parameter Integer m = n;\n  Real x[n];\nequation\n  der(x) = {1};\nend A;\n",
         fix: "Give one of them a value that does not depend on the others.",
     },
+    Explanation {
+        code: "E0414",
+        title: "final element modified",
+        explanation: "An element declared `final`, or given a value with `final` in a modification or a type definition, keeps that value; a modifier further out may not change it.",
+        example: "model A\n  type Pressure = Real(final unit = \"Pa\");\n  Pressure p(unit = \"bar\");\nequation\n  p = 1e5;\nend A;\n",
+        fix: "Remove the modification, or drop `final` where the element is defined.",
+    },
 ];
 
 /// The entry for a code such as `E0101` (case-insensitive; `0101` and `101` work too).

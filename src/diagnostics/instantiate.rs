@@ -85,6 +85,12 @@ pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
             .with_notes(vec![
                 "give one of them a value that does not depend on the others".into(),
             ]),
+        InstErrorKind::FinalModified { name } => d
+            .with_message(format!("`{name}` is final and cannot be modified"))
+            .with_labels(vec![here("this modification".into())])
+            .with_notes(vec![
+                "a `final` element keeps the value its class gives it".into(),
+            ]),
         InstErrorKind::Evaluation { what, error } => {
             let inner = super::eval_diagnostic(error);
             d.with_message(format!(

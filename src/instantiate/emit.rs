@@ -89,6 +89,12 @@ impl<'a> Instantiator<'a> {
         for (construct, span) in &modifier.unsupported {
             self.unsupported(construct, *span);
         }
+        for (name, span) in &modifier.final_violations {
+            self.error(
+                super::InstErrorKind::FinalModified { name: name.clone() },
+                *span,
+            );
+        }
         let binding = modifier
             .value
             .as_ref()

@@ -52,6 +52,8 @@ pub enum InstErrorKind {
     },
     /// Parameter bindings that need each other's values: `n = m + 1`, `m = n`.
     CyclicBindings { cycle: Vec<String> },
+    /// A modifier changes an element declared or modified `final`.
+    FinalModified { name: String },
     /// The evaluator failed on a value needed now (`what`: "an array size", ...).
     Evaluation {
         what: String,
@@ -79,6 +81,7 @@ impl InstError {
             InstErrorKind::Unbalanced { .. } => "E0411",
             InstErrorKind::Evaluation { .. } => "E0412",
             InstErrorKind::CyclicBindings { .. } => "E0413",
+            InstErrorKind::FinalModified { .. } => "E0414",
         }
     }
 }

@@ -58,6 +58,8 @@ pub struct Modifier<'a> {
     pub redeclared: Vec<Redeclared<'a>>,
     /// `redeclare package Medium = Oil`: classes replaced, outermost first.
     pub redeclared_classes: Vec<RedeclaredClass<'a>>,
+    /// Elements declared `final` that an outer modifier tried to change, with its span.
+    pub final_violations: Vec<(String, Span)>,
     /// Arguments instantiation does not apply yet (redeclarations, `break`), reported where
     /// the modifier is used rather than dropped.
     pub unsupported: Vec<(&'static str, Span)>,
@@ -169,11 +171,28 @@ impl<'a> Modifier<'a> {
         self.redeclared_classes.extend(inner.redeclared_classes);
         for (name, child, span) in inner.children {
             match self.children.iter_mut().find(|(n, _, _)| *n == name) {
-                Some((_, outer, _)) => *outer = std::mem::take(outer).merged_over(child),
+                Some((_, outer, outer_span)) => {
+                    if child.is_final && outer.value.is_some() {
+                        self.final_violations.push((name.clone(), *outer_span));
+                    }
+                    let merged = std::mem::take(outer).merged_over(child);
+                    *outer = merged;
+                }
                 None => self.children.push((name, child, span)),
             }
         }
+        let nested: Vec<(String, Span)> = self
+            .children
+            .iter_mut()
+            .flat_map(|(_, c, _)| std::mem::take(&mut c.final_violations))
+            .collect();
+        self.final_violations.extend(nested);
         self
+    }
+
+    /// Whether the modifier changes anything (a value or an element).
+    pub fn changes_something(&self) -> bool {
+        self.value.is_some() || self.broken || !self.children.is_empty()
     }
 
     /// The redeclaration of component `name`, if any (the outermost; all are taken out).

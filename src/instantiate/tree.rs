@@ -200,7 +200,7 @@ impl<'a> Instantiator<'a> {
                         self.unsupported("`redeclare` of a component element", element.span);
                         continue;
                     }
-                    self.component_clause(id, class, clause, modifier);
+                    self.component_clause(id, class, clause, prefixes.is_final, modifier);
                 }
                 ElementKind::Class { prefixes, .. } if prefixes.redeclare => {
                     self.unsupported("`redeclare` of a class element", element.span);
@@ -264,6 +264,7 @@ impl<'a> Instantiator<'a> {
         id: InstanceId,
         class: ClassId,
         clause: &'a ComponentClause,
+        is_final: bool,
         modifier: &mut Modifier<'a>,
     ) {
         for decl in &clause.components {
@@ -272,6 +273,15 @@ impl<'a> Instantiator<'a> {
                 continue;
             }
             let outer = modifier.take(&decl.name.name).unwrap_or_default();
+            if is_final && outer.changes_something() {
+                let span = outer.value.as_ref().map_or(decl.name.span, |v| v.expr.span);
+                self.error(
+                    InstErrorKind::FinalModified {
+                        name: decl.name.name.clone(),
+                    },
+                    span,
+                );
+            }
             let scope = Scope {
                 instance: Some(id),
                 class,
@@ -418,6 +428,9 @@ impl<'a> Instantiator<'a> {
 
     /// Modifiers left over after instantiating a class name elements it does not have.
     fn report_unused(&mut self, class: ClassId, modifier: &Modifier<'a>) {
+        for (name, span) in &modifier.final_violations {
+            self.error(InstErrorKind::FinalModified { name: name.clone() }, *span);
+        }
         for (construct, span) in &modifier.unsupported {
             self.unsupported(construct, *span);
         }

@@ -41,4 +41,11 @@ package Errors
       der(x[i]) = 1;
     end for;
   end CyclicBinding;
+
+  model FinalModified
+    type Pressure = Real(final unit = "Pa");
+    Pressure p(unit = "bar");
+  equation
+    p = 1e5;
+  end FinalModified;
 end Errors;
