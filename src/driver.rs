@@ -173,15 +173,15 @@ impl Report {
         let mut known: Vec<String> = classes.iter().map(|&c| library.full_name(c)).collect();
         known.extend(library.top_level_names().map(str::to_string));
         // `P.Q.Typo`: the members of the longest prefix that exists are the candidates.
-        if let Some((prefix, _)) = name.rsplit_once('.') {
-            if let Some(package) = library.resolve(prefix, &mut self.sources) {
-                known.extend(
-                    library
-                        .members(package)
-                        .iter()
-                        .map(|&m| library.full_name(m)),
-                );
-            }
+        if let Some((prefix, _)) = name.rsplit_once('.')
+            && let Some(package) = library.resolve(prefix, &mut self.sources)
+        {
+            known.extend(
+                library
+                    .members(package)
+                    .iter()
+                    .map(|&m| library.full_name(m)),
+            );
         }
         let suggestions = instantiate::suggestions(name, known.iter().map(String::as_str));
         let error = InstError::new(
