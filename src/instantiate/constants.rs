@@ -32,14 +32,7 @@ impl<'a> Instantiator<'a> {
                 None => self.imported_constant_owner(scope.class, last)?,
             }
         } else {
-            let name = Name {
-                global: r.global,
-                parts: r.parts[..packages.len()]
-                    .iter()
-                    .map(|p| p.ident.clone())
-                    .collect(),
-                span: r.span,
-            };
+            let name = r.as_name(packages.len());
             match self.class_in_scope(scope.instance, scope.class, &name)? {
                 TypeRef::Class(c) => c,
                 TypeRef::Builtin(_) => return None,

@@ -381,11 +381,7 @@ impl<'a> Instantiator<'a> {
         let CallTarget::Ref(r) = target else {
             return None;
         };
-        let dotted = crate::syntax::ast::Name {
-            global: r.global,
-            parts: r.parts.iter().map(|p| p.ident.clone()).collect(),
-            span: r.span,
-        };
+        let dotted = r.as_name(r.parts.len());
         let class = match self.class_in_scope(scope.instance, scope.class, &dotted) {
             Some(super::lookup::TypeRef::Class(c)) => c,
             _ => {

@@ -353,12 +353,7 @@ impl Env for TreeEnv<'_, '_> {
     }
 
     fn function(&self, scope: ScopeId, name: &ComponentRef) -> Option<(&ClassDef, ScopeId)> {
-        let dotted = crate::syntax::ast::Name {
-            global: name.global,
-            parts: name.parts.iter().map(|p| p.ident.clone()).collect(),
-            span: name.span,
-        };
-        self.class(scope, &dotted)
+        self.class(scope, &name.as_name(name.parts.len()))
     }
 
     /// Any class visible from `scope`, redeclared classes of the instance first.

@@ -434,6 +434,9 @@ impl<'a> Instantiator<'a> {
         for (construct, span) in &modifier.unsupported {
             self.unsupported(construct, *span);
         }
+        if modifier.children.is_empty() {
+            return;
+        }
         let known = self.element_names(class);
         for (name, _, span) in &modifier.children {
             if !known.contains(name) {
