@@ -12,4 +12,7 @@ pub mod eval;
 pub mod flat;
 pub mod instantiate;
 pub mod library;
+pub mod solve;
+pub mod structure;
+pub mod symbolic;
 pub mod syntax;

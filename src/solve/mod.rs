@@ -1,0 +1,2 @@
+//! The numeric engine: integrates a sorted system with diffsol, handles time and state
+//! events, delays, and streams results.
