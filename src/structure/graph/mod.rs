@@ -1,0 +1,16 @@
+//! Structural graph algorithms on integer ids (no expressions): reads incidence structures
+//! (equation -> variables, in preference order) built by the caller and returns matchings,
+//! singularity diagnoses, BLT blocks in evaluation order, torn algebraic loops and the
+//! structural index reduction (Pantelides) with dummy-derivative state selection.
+//!
+//! Everything is deterministic (no hash-order dependence; ties go to the lowest index) and
+//! iterative (explicit stacks), since systems reach ~200,000 equations.
+
+pub mod incidence;
+pub mod matching;
+
+pub use incidence::Incidence;
+pub use matching::{Matching, Visited, extend_matching, maximum_matching};
+
+#[cfg(test)]
+mod testutil;
