@@ -76,12 +76,13 @@ pub fn maximum_matching(inc: &Incidence) -> Matching {
             m.set(e as u32, v);
         }
     }
+    let csr = Csr::new(inc);
     let mut hk = HopcroftKarp::new(inc.n_eqs());
-    while hk.bfs(inc, &m) {
+    while hk.bfs(&csr, &m) {
         let mut augmented = false;
         for e in 0..inc.n_eqs() {
             if m.eq_to_var[e].is_none() {
-                augmented |= hk.dfs(inc, &mut m, e as u32);
+                augmented |= hk.dfs(&csr, &mut m, e as u32);
             }
         }
         if !augmented {
@@ -89,6 +90,30 @@ pub fn maximum_matching(inc: &Incidence) -> Matching {
         }
     }
     m
+}
+
+/// The rows flattened into one array: the phases scan every row many times, and one
+/// contiguous array is far kinder to the cache than one allocation per row.
+struct Csr {
+    start: Vec<usize>,
+    adj: Vec<u32>,
+}
+
+impl Csr {
+    fn new(inc: &Incidence) -> Self {
+        let mut start = Vec::with_capacity(inc.n_eqs() + 1);
+        let mut adj = Vec::new();
+        start.push(0);
+        for row in &inc.rows {
+            adj.extend_from_slice(row);
+            start.push(adj.len());
+        }
+        Csr { start, adj }
+    }
+
+    fn row(&self, e: u32) -> &[u32] {
+        &self.adj[self.start[e as usize]..self.start[e as usize + 1]]
+    }
 }
 
 const INF: u32 = u32::MAX;
@@ -116,7 +141,7 @@ impl HopcroftKarp {
 
     /// Layers equations by alternating distance from the free ones; true if some free
     /// variable is reachable (then `limit` is the shortest path's last layer).
-    fn bfs(&mut self, inc: &Incidence, m: &Matching) -> bool {
+    fn bfs(&mut self, csr: &Csr, m: &Matching) -> bool {
         self.limit = INF;
         self.queue.clear();
         for (e, mate) in m.eq_to_var.iter().enumerate() {
@@ -131,7 +156,7 @@ impl HopcroftKarp {
             if d >= self.limit {
                 continue;
             }
-            for &v in &inc.rows[e as usize] {
+            for &v in csr.row(e) {
                 match m.var_to_eq[v as usize] {
                     None => self.limit = self.limit.min(d),
                     Some(w) if self.dist[w as usize] == INF => {
@@ -147,12 +172,12 @@ impl HopcroftKarp {
 
     /// Iterative layered DFS from free equation `root`; augments and returns true if a
     /// shortest augmenting path is found. Dead equations get `dist = INF` for the phase.
-    fn dfs(&mut self, inc: &Incidence, m: &mut Matching, root: u32) -> bool {
+    fn dfs(&mut self, csr: &Csr, m: &mut Matching, root: u32) -> bool {
         self.stack.clear();
         self.stack.push(root);
         while let Some(&e) = self.stack.last() {
             let (eu, d) = (e as usize, self.dist[e as usize]);
-            let row = &inc.rows[eu];
+            let row = csr.row(e);
             if d > self.limit || self.cursor[eu] as usize >= row.len() {
                 self.dist[eu] = INF;
                 self.stack.pop();
@@ -162,7 +187,7 @@ impl HopcroftKarp {
             self.cursor[eu] += 1;
             match m.var_to_eq[v as usize] {
                 None if d == self.limit => {
-                    self.augment_along_stack(inc, m, v);
+                    self.augment_along_stack(csr, m, v);
                     return true;
                 }
                 Some(w) if d != INF && self.dist[w as usize] == d + 1 => self.stack.push(w),
@@ -174,7 +199,7 @@ impl HopcroftKarp {
 
     /// The top equation takes free `v`; each lower one takes the variable it used to reach
     /// the equation above it (the entry just before its cursor).
-    fn augment_along_stack(&mut self, inc: &Incidence, m: &mut Matching, v: u32) {
+    fn augment_along_stack(&mut self, csr: &Csr, m: &mut Matching, v: u32) {
         let mut var = v;
         while let Some(e) = self.stack.pop() {
             let next = m.eq_to_var[e as usize];
@@ -182,7 +207,7 @@ impl HopcroftKarp {
             self.dist[e as usize] = INF; // used: keep paths of one phase disjoint
             if let Some(below) = self.stack.last() {
                 let b = *below as usize;
-                var = inc.rows[b][self.cursor[b] as usize - 1];
+                var = csr.row(*below)[self.cursor[b] as usize - 1];
                 debug_assert_eq!(next, Some(var));
             }
         }

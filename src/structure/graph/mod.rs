@@ -6,11 +6,15 @@
 //! Everything is deterministic (no hash-order dependence; ties go to the lowest index) and
 //! iterative (explicit stacks), since systems reach ~200,000 equations.
 
+pub mod blt;
 pub mod incidence;
 pub mod matching;
+pub mod singular;
 
+pub use blt::{Block, blt};
 pub use incidence::Incidence;
 pub use matching::{Matching, Visited, extend_matching, maximum_matching};
+pub use singular::{Singularity, singular_parts};
 
 #[cfg(test)]
 mod testutil;

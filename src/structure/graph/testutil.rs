@@ -81,3 +81,13 @@ impl Lcg {
         ((self.0 >> 33) % n as u64) as u32
     }
 }
+
+impl Named {
+    /// `"[e0: x] [e1 e2: y z]"`: blocks in order, each with its equations and variables.
+    pub fn show_blocks(&self, blocks: &[super::blt::Block]) -> String {
+        let shown = blocks
+            .iter()
+            .map(|b| format!("[{}: {}]", self.show_eqs(&b.eqs), self.show_vars(&b.vars)));
+        shown.collect::<Vec<_>>().join(" ")
+    }
+}
