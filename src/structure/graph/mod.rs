@@ -10,11 +10,13 @@ pub mod blt;
 pub mod incidence;
 pub mod matching;
 pub mod singular;
+pub mod tearing;
 
 pub use blt::{Block, blt};
 pub use incidence::Incidence;
 pub use matching::{Matching, Visited, extend_matching, maximum_matching};
 pub use singular::{Singularity, singular_parts};
+pub use tearing::{TornBlock, tear};
 
 #[cfg(test)]
 mod testutil;
