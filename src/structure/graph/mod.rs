@@ -7,14 +7,18 @@
 //! iterative (explicit stacks), since systems reach ~200,000 equations.
 
 pub mod blt;
+pub mod dummy;
 pub mod incidence;
 pub mod matching;
+pub mod pantelides;
 pub mod singular;
 pub mod tearing;
 
 pub use blt::{Block, blt};
+pub use dummy::{StateSelection, select_states};
 pub use incidence::Incidence;
 pub use matching::{Matching, Visited, extend_matching, maximum_matching};
+pub use pantelides::{IndexReduction, StructurallySingular, pantelides};
 pub use singular::{Singularity, singular_parts};
 pub use tearing::{TornBlock, tear};
 

@@ -1,0 +1,159 @@
+//! Tests of index reduction and state selection: read ASCII incidences over variables and
+//! their derivatives, check the differentiated equations, the new variables, the matching
+//! and the chosen states, spelled with names (`der(dx)`, `d(e4)`) in the expectations.
+
+use super::super::dummy::select_states;
+use super::super::testutil::{Named, assert_valid};
+use super::*;
+
+/// Parses the system and the derivative pairs `(x, dx)`: `dx` is der(x).
+fn system(text: &str, ders: &[(&str, &str)]) -> (Named, Vec<Option<u32>>) {
+    let n = Named::parse(text);
+    let mut der = vec![None; n.inc.n_vars];
+    for (x, dx) in ders {
+        der[n.var(x) as usize] = Some(n.var(dx));
+    }
+    (n, der)
+}
+
+/// Names the new variables `der(..)` and new equations `d(..)`.
+fn name_new(n: &mut Named, red: &IndexReduction) {
+    for &(d, v) in &red.new_vars {
+        assert_eq!(d as usize, n.vars.len());
+        let name = format!("der({})", n.var_name(v));
+        n.vars.push(name);
+    }
+    for e in n.eqs.len()..red.inc.n_eqs() {
+        let of = red.eq_derivative_of[e].unwrap();
+        let name = format!("d({})", n.eq_name(of));
+        n.eqs.push(name);
+    }
+}
+
+fn highest_matched(red: &IndexReduction) {
+    assert_valid(&red.inc, &red.matching);
+    let differentiated: Vec<u32> = red.eq_derivative_of.iter().flatten().copied().collect();
+    for e in 0..red.inc.n_eqs() as u32 {
+        let matched = red.matching.eq_to_var[e as usize];
+        assert_eq!(matched.is_some(), !differentiated.contains(&e), "e{e}");
+        if let Some(v) = matched {
+            assert!(
+                red.der[v as usize].is_none(),
+                "e{e} matched to a known variable"
+            );
+        }
+    }
+}
+
+const PENDULUM: &str = "
+           x y vx vy lam dx dy dvx dvy
+      e0   . .  *  .  .   *  .  .   .
+      e1   . .  .  *  .   .  *  .   .
+      e2   * .  .  .  *   .  .  *   .
+      e3   . *  .  .  *   .  .  .   *
+      e4   * *  .  .  .   .  .  .   .
+";
+const PENDULUM_DER: &[(&str, &str)] = &[("x", "dx"), ("y", "dy"), ("vx", "dvx"), ("vy", "dvy")];
+
+#[test]
+fn pendulum_differentiates_the_constraint_twice() {
+    // e0: der(x) = vx  e1: der(y) = vy  e2: der(vx) = -lam*x  e3: der(vy) = -lam*y - g
+    // e4: x^2 + y^2 = L^2
+    let (mut n, mut der) = system(PENDULUM, PENDULUM_DER);
+    let red = pantelides(&n.inc, &mut der).unwrap();
+    name_new(&mut n, &red);
+    assert_eq!(der, red.der);
+    assert_eq!(
+        n.show_eqs(&(5..red.inc.n_eqs() as u32).collect::<Vec<_>>()),
+        "d(e4) d(d(e4)) d(e0) d(e1)"
+    );
+    let new: Vec<u32> = red.new_vars.iter().map(|&(d, _)| d).collect();
+    assert_eq!(n.show_vars(&new), "der(dx) der(dy)");
+    assert_eq!(n.show_vars(&red.inc.rows[6]), "der(dx) der(dy) dx dy x y");
+    highest_matched(&red);
+    assert_eq!(
+        n.show_matching(&red.matching),
+        "e0- e1- e2-lam e3-dvy e4- d(e4)- d(d(e4))-der(dx) d(e0)-dvx d(e1)-der(dy)"
+    );
+}
+
+#[test]
+fn pendulum_state_selection_follows_priority() {
+    let (mut n, mut der) = system(PENDULUM, PENDULUM_DER);
+    let red = pantelides(&n.inc, &mut der).unwrap();
+    name_new(&mut n, &red);
+    let s = select_states(&red, &|_| 0);
+    assert_eq!(n.show_vars(&s.states), "y vy");
+    assert_eq!(n.show_vars(&s.dummy), "dx dvx der(dx) der(dy)");
+    let (x, vx) = (n.var("x"), n.var("vx"));
+    let s = select_states(&red, &|v| i32::from(v == x || v == vx));
+    assert_eq!(n.show_vars(&s.states), "x vx");
+    assert_eq!(n.show_vars(&s.dummy), "dy dvy der(dx) der(dy)");
+}
+
+const HOSE: &str = "
+           q v p2 x dq dv dx
+      e0   . .  *  .  *  .  .
+      e1   . .  *  *  .  *  .
+      e2   . *  .  .  .  .  *
+      e3   * *  .  .  .  .  .
+";
+const HOSE_DER: &[(&str, &str)] = &[("q", "dq"), ("v", "dv"), ("x", "dx")];
+
+#[test]
+fn hose_on_piston_differentiates_the_coupling_once() {
+    // e0: der(q) = (p - p2)/L  e1: m*der(v) = A*p2 - k*x  e2: der(x) = v  e3: q = A*v
+    let (mut n, mut der) = system(HOSE, HOSE_DER);
+    let red = pantelides(&n.inc, &mut der).unwrap();
+    name_new(&mut n, &red);
+    assert!(red.new_vars.is_empty());
+    assert_eq!(red.eq_derivative_of[4], Some(3));
+    assert_eq!(n.show_vars(&red.inc.rows[4]), "dq dv q v");
+    highest_matched(&red);
+    assert_eq!(
+        n.show_matching(&red.matching),
+        "e0-p2 e1-dv e2-dx e3- d(e3)-dq"
+    );
+    let (q, v) = (n.var("q"), n.var("v"));
+    let keep_q = select_states(&red, &|w| i32::from(w == q));
+    assert_eq!(n.show_vars(&keep_q.states), "q x");
+    assert_eq!(n.show_vars(&keep_q.dummy), "dv");
+    let keep_v = select_states(&red, &|w| i32::from(w == v));
+    assert_eq!(n.show_vars(&keep_v.states), "v x");
+    assert_eq!(n.show_vars(&keep_v.dummy), "dq");
+}
+
+#[test]
+fn index_one_system_is_left_alone() {
+    let (n, mut der) = system(
+        "
+               x y dx
+          e0   . * *
+          e1   * * .
+        ",
+        &[("x", "dx")],
+    );
+    let red = pantelides(&n.inc, &mut der).unwrap();
+    assert_eq!(red.inc, n.inc);
+    assert_eq!(n.show_matching(&red.matching), "e0-dx e1-y");
+    let s = select_states(&red, &|_| 0);
+    assert_eq!(n.show_vars(&s.states), "x");
+    assert!(s.dummy.is_empty());
+}
+
+#[test]
+fn structurally_singular_system_is_an_error() {
+    // e0 and e1 both only determine x (or its derivative); y is never used.
+    let (n, mut der) = system(
+        "
+               x y dx
+          e0   * . *
+          e1   * . .
+          e2   * . .
+        ",
+        &[("x", "dx")],
+    );
+    let err = pantelides(&n.inc, &mut der).unwrap_err();
+    assert_eq!(err.eq, 1);
+    assert_eq!(n.show_eqs(&err.over_determined_eqs), "e0 e1 e2");
+}
