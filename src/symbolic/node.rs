@@ -1,0 +1,145 @@
+//! The nodes of the expression graph. A node refers to its operands by [`ExprId`]; equal
+//! nodes are stored once (hash-consing), so an id identifies a value, and structural
+//! algorithms can compare expressions by id.
+
+use crate::flat::VarId;
+
+/// Index of a node in an [`ExprGraph`](super::ExprGraph).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct ExprId(pub u32);
+
+/// A real constant, compared and hashed by its bits so that nodes can be interned.
+/// `-0.0` and `0.0` are distinct constants; every NaN with the same bits is one constant.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Const(u64);
+
+impl Const {
+    pub fn new(value: f64) -> Const {
+        Const(value.to_bits())
+    }
+
+    pub fn value(self) -> f64 {
+        f64::from_bits(self.0)
+    }
+}
+
+/// Relations. They evaluate to 1.0 (true) or 0.0 (false).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Relation {
+    Lt,
+    Le,
+    Gt,
+    Ge,
+    Eq,
+    Ne,
+}
+
+/// Whether a relation generates events (Modelica spec 3.7.4.2: relations outside `noEvent`
+/// in continuous-time equations become zero-crossing functions) or is evaluated literally.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Crossing {
+    Event,
+    NoEvent,
+}
+
+/// Functions of one real argument.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Fn1 {
+    Abs,
+    Sign,
+    Sqrt,
+    Sin,
+    Cos,
+    Tan,
+    Asin,
+    Acos,
+    Atan,
+    Sinh,
+    Cosh,
+    Tanh,
+    Exp,
+    Log,
+    Log10,
+    Ceil,
+    Floor,
+    /// `integer(x)`: the largest integer not greater than x, as a real.
+    Integer,
+}
+
+/// Functions of two real arguments.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Fn2 {
+    Atan2,
+    Min,
+    Max,
+    /// `div(x, y)`: the quotient truncated toward zero.
+    Div,
+    /// `mod(x, y)`: `x - floor(x/y)*y`.
+    Mod,
+    /// `rem(x, y)`: `x - div(x, y)*y`.
+    Rem,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum Node {
+    Const(Const),
+    /// The value of a flat variable at the current time.
+    Var(VarId),
+    /// The time derivative `der(v)` of a flat variable.
+    Der(VarId),
+    /// `pre(v)`: the value of a discrete variable before the current event.
+    Pre(VarId),
+    Time,
+    Neg(ExprId),
+    Add(ExprId, ExprId),
+    Sub(ExprId, ExprId),
+    Mul(ExprId, ExprId),
+    Div(ExprId, ExprId),
+    Pow(ExprId, ExprId),
+    Compare(Relation, Crossing, ExprId, ExprId),
+    And(ExprId, ExprId),
+    Or(ExprId, ExprId),
+    Not(ExprId),
+    /// `if c then a else b`, with `c` a Boolean expression (nonzero is true).
+    If(ExprId, ExprId, ExprId),
+    Fn1(Fn1, ExprId),
+    Fn2(Fn2, ExprId, ExprId),
+    /// `delay(expr, delayTime, delayMax)`.
+    Delay(ExprId, ExprId, ExprId),
+    /// `sample(start, interval)`: true at the instants `start + k*interval`.
+    Sample(ExprId, ExprId),
+    /// `initial()`: true during the initialization.
+    Initial,
+    /// `terminal()`: true at the end of a successful run.
+    Terminal,
+    /// A user function with one scalar result, by index in the flat model's functions.
+    Call(u32, Vec<ExprId>),
+}
+
+impl Node {
+    /// The operands of this node, in order.
+    pub fn operands(&self) -> Vec<ExprId> {
+        match self {
+            Node::Const(_)
+            | Node::Var(_)
+            | Node::Der(_)
+            | Node::Pre(_)
+            | Node::Time
+            | Node::Initial
+            | Node::Terminal => Vec::new(),
+            Node::Neg(a) | Node::Not(a) | Node::Fn1(_, a) => vec![*a],
+            Node::Add(a, b)
+            | Node::Sub(a, b)
+            | Node::Mul(a, b)
+            | Node::Div(a, b)
+            | Node::Pow(a, b)
+            | Node::Compare(_, _, a, b)
+            | Node::And(a, b)
+            | Node::Or(a, b)
+            | Node::Fn2(_, a, b)
+            | Node::Sample(a, b) => vec![*a, *b],
+            Node::If(c, a, b) | Node::Delay(c, a, b) => vec![*c, *a, *b],
+            Node::Call(_, args) => args.clone(),
+        }
+    }
+}
