@@ -3,8 +3,26 @@
 //! for a variable that appears linearly. Read by the structural analysis; compiled to a tape
 //! for the numeric engine.
 
+mod diff;
+#[cfg(test)]
+mod diff_tests;
 mod graph;
 mod node;
+mod print;
+mod solve;
+mod tape;
+mod tape_eval;
+#[cfg(test)]
+mod tape_tests;
+#[cfg(test)]
+mod testgen;
+mod walk;
 
+pub use diff::{DiffError, diff, diff_leaf, diff_time, diff_time_with};
 pub use graph::{ExprGraph, apply_fn1, apply_fn2, relation_holds};
 pub use node::{Const, Crossing, ExprId, Fn1, Fn2, Node, Relation};
+pub use print::{to_text, to_text_with};
+pub use solve::{Solvability, solve_for, solve_for_node};
+pub use tape::{DelayInfo, RelationInfo, SampleInfo, Step, Tape, TapeError};
+pub use tape_eval::{Ctx, EvalError, Mode, Scratch};
+pub use walk::{contains, eval_reference, reachable, rebuild, substitute};

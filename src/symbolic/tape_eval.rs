@@ -1,0 +1,393 @@
+//! Evaluating a compiled [`Tape`]: values, zero-crossing functions and forward-mode
+//! tangents. Reads the tape; writes only the caller's arrays, the scratch registers and the
+//! relation states in the context.
+//!
+//! Both branches of an `if` are evaluated (the tape has no jumps); the result selects one.
+//! So a delay or user function in an unselected branch is still called.
+
+use std::f64::consts::LN_10;
+
+use super::graph::{apply_fn1, apply_fn2, relation_holds};
+use super::node::{Fn1, Fn2};
+use super::tape::{Op, Tape};
+
+/// Whether relations are held (between events) or recomputed (at an event).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    /// Event relations read their value from `Ctx::relations` (Modelica spec 8.5: relations
+    /// keep their value between events; the engine watches the crossing functions instead).
+    Continuous,
+    /// Event relations are computed and their values written to `Ctx::relations`.
+    Event,
+}
+
+/// What an evaluation needs besides the input slots.
+pub struct Ctx<'a> {
+    pub time: f64,
+    pub mode: Mode,
+    /// One per [`Tape::relations`] entry.
+    pub relations: &'a mut [bool],
+    /// One per [`Tape::samples`] entry: true only at the sample's instants.
+    pub samples: &'a [bool],
+    pub initial: bool,
+    pub terminal: bool,
+    /// `(delay index, current input, delay time) -> delayed value`; the engine keeps history.
+    pub delay: &'a mut dyn FnMut(u32, f64, f64) -> f64,
+    /// `(function index, arguments) -> result` for user functions.
+    pub call: &'a mut dyn FnMut(u32, &[f64]) -> f64,
+}
+
+/// Register storage for evaluating a tape, reused across evaluations so that evaluating
+/// allocates nothing. Made for one tape; given another, it reinitialises itself.
+#[derive(Clone, Debug, Default)]
+pub struct Scratch {
+    tape: u64,
+    regs: Vec<f64>,
+    dregs: Vec<f64>,
+    args: Vec<f64>,
+}
+
+/// An array passed to an evaluation is shorter than the tape needs.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct EvalError {
+    pub what: &'static str,
+    pub needed: usize,
+    pub got: usize,
+}
+
+impl std::fmt::Display for EvalError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let EvalError { what, needed, got } = self;
+        write!(f, "{what} has {got} entries, the tape needs {needed}")
+    }
+}
+
+fn need(what: &'static str, needed: usize, got: usize) -> Result<(), EvalError> {
+    if got < needed {
+        Err(EvalError { what, needed, got })
+    } else {
+        Ok(())
+    }
+}
+
+fn b2f(b: bool) -> f64 {
+    if b { 1.0 } else { 0.0 }
+}
+
+impl Tape {
+    pub fn scratch(&self) -> Scratch {
+        let mut s = Scratch::default();
+        self.prepare(&mut s);
+        s
+    }
+
+    fn prepare(&self, s: &mut Scratch) {
+        if s.tape == self.id {
+            return;
+        }
+        s.tape = self.id;
+        s.regs = vec![0.0; self.n_regs];
+        s.dregs = vec![0.0; self.n_regs];
+        for &(r, v) in &self.consts {
+            s.regs[r as usize] = v;
+        }
+    }
+
+    fn check(&self, values: usize, outputs: usize, ctx: &Ctx) -> Result<(), EvalError> {
+        need("values", self.n_slots, values)?;
+        need("outputs", self.n_outputs, outputs)?;
+        need("relations", self.relations().len(), ctx.relations.len())?;
+        need("samples", self.samples().len(), ctx.samples.len())
+    }
+
+    /// Runs the steps: assigned slots in `values` are overwritten, outputs written.
+    pub fn eval(
+        &self,
+        s: &mut Scratch,
+        values: &mut [f64],
+        outputs: &mut [f64],
+        ctx: &mut Ctx,
+    ) -> Result<(), EvalError> {
+        self.check(values.len(), outputs.len(), ctx)?;
+        self.prepare(s);
+        self.run(s, values, outputs, None, ctx);
+        Ok(())
+    }
+
+    /// As [`Tape::eval`], and writes the zero-crossing function `lhs - rhs` of every event
+    /// relation to `crossings` (by relation index; a relation the steps do not reach keeps
+    /// its old entry).
+    pub fn eval_crossings(
+        &self,
+        s: &mut Scratch,
+        values: &mut [f64],
+        outputs: &mut [f64],
+        crossings: &mut [f64],
+        ctx: &mut Ctx,
+    ) -> Result<(), EvalError> {
+        self.check(values.len(), outputs.len(), ctx)?;
+        need("crossings", self.relations().len(), crossings.len())?;
+        self.prepare(s);
+        self.run(s, values, outputs, Some(crossings), ctx);
+        Ok(())
+    }
+
+    fn run(
+        &self,
+        s: &mut Scratch,
+        values: &mut [f64],
+        outputs: &mut [f64],
+        mut crossings: Option<&mut [f64]>,
+        ctx: &mut Ctx,
+    ) {
+        let Scratch { regs, args, .. } = s;
+        for ins in &self.code {
+            let v = match ins.op {
+                Op::Store(slot, src) => {
+                    values[slot as usize] = regs[src as usize];
+                    continue;
+                }
+                Op::Out(i, src) => {
+                    outputs[i as usize] = regs[src as usize];
+                    continue;
+                }
+                op => self.value(op, regs, values, args, crossings.as_deref_mut(), ctx),
+            };
+            regs[ins.dst as usize] = v;
+        }
+    }
+
+    /// The value of one instruction other than a store or output.
+    #[inline(always)]
+    fn value(
+        &self,
+        op: Op,
+        r: &[f64],
+        values: &[f64],
+        args: &mut Vec<f64>,
+        crossings: Option<&mut [f64]>,
+        ctx: &mut Ctx,
+    ) -> f64 {
+        let g = |i: u32| r[i as usize];
+        match op {
+            Op::Load(s) => values[s as usize],
+            Op::Time => ctx.time,
+            Op::Initial => b2f(ctx.initial),
+            Op::Terminal => b2f(ctx.terminal),
+            Op::Sample(k) => b2f(ctx.samples[k as usize]),
+            Op::Neg(a) => -g(a),
+            Op::Add(a, b) => g(a) + g(b),
+            Op::Sub(a, b) => g(a) - g(b),
+            Op::Mul(a, b) => g(a) * g(b),
+            Op::Div(a, b) => g(a) / g(b),
+            Op::Pow(a, b) => g(a).powf(g(b)),
+            Op::PowI(a, n) => g(a).powi(n),
+            Op::Cmp(rel, a, b) => b2f(relation_holds(rel, g(a), g(b))),
+            Op::Event(rel, k, a, b) => {
+                if let Some(c) = crossings {
+                    c[k as usize] = g(a) - g(b);
+                }
+                let k = k as usize;
+                if ctx.mode == Mode::Event {
+                    ctx.relations[k] = relation_holds(rel, g(a), g(b));
+                }
+                b2f(ctx.relations[k])
+            }
+            Op::And(a, b) => b2f(g(a) != 0.0 && g(b) != 0.0),
+            Op::Or(a, b) => b2f(g(a) != 0.0 || g(b) != 0.0),
+            Op::Not(a) => b2f(g(a) == 0.0),
+            Op::If(c, a, b) => {
+                if g(c) != 0.0 {
+                    g(a)
+                } else {
+                    g(b)
+                }
+            }
+            Op::F1(f, a) => apply_fn1(f, g(a)),
+            Op::F2(f, a, b) => apply_fn2(f, g(a), g(b)),
+            Op::Delay(k, x, t) => (ctx.delay)(k, g(x), g(t)),
+            Op::Call(f, start, len) => {
+                args.clear();
+                let regs = &self.call_args[start as usize..(start + len) as usize];
+                args.extend(regs.iter().map(|&i| g(i)));
+                (ctx.call)(f, args)
+            }
+            Op::Store(..) | Op::Out(..) => 0.0,
+        }
+    }
+
+    /// Forward mode: as [`Tape::eval`], and propagates `tangents` (the seed direction for
+    /// input slots; assigned slots receive their tangents) to `output_tangents`. Exact rules
+    /// for every instruction except user functions, which use a central difference (the one
+    /// approximation); relations and piecewise-constant functions have tangent 0, a delay 0
+    /// unless its delay time is 0 at run time, an `if` the tangent of the selected branch.
+    pub fn eval_tangent(
+        &self,
+        s: &mut Scratch,
+        values: &mut [f64],
+        tangents: &mut [f64],
+        outputs: &mut [f64],
+        output_tangents: &mut [f64],
+        ctx: &mut Ctx,
+    ) -> Result<(), EvalError> {
+        self.check(values.len(), outputs.len(), ctx)?;
+        need("tangents", self.n_slots, tangents.len())?;
+        need("output tangents", self.n_outputs, output_tangents.len())?;
+        self.prepare(s);
+        let Scratch {
+            regs, dregs, args, ..
+        } = s;
+        for ins in &self.code {
+            let (v, dv) = match ins.op {
+                Op::Store(slot, src) => {
+                    values[slot as usize] = regs[src as usize];
+                    tangents[slot as usize] = dregs[src as usize];
+                    continue;
+                }
+                Op::Out(i, src) => {
+                    outputs[i as usize] = regs[src as usize];
+                    output_tangents[i as usize] = dregs[src as usize];
+                    continue;
+                }
+                Op::Load(slot) => (values[slot as usize], tangents[slot as usize]),
+                op => {
+                    let v = self.value(op, regs, values, args, None, ctx);
+                    (v, self.tangent(op, regs, dregs, v, args, ctx))
+                }
+            };
+            regs[ins.dst as usize] = v;
+            dregs[ins.dst as usize] = dv;
+        }
+        Ok(())
+    }
+
+    /// The tangent of an instruction with value `v`, from its operands' values and tangents.
+    #[inline(always)]
+    fn tangent(
+        &self,
+        op: Op,
+        r: &[f64],
+        d: &[f64],
+        v: f64,
+        args: &mut Vec<f64>,
+        ctx: &mut Ctx,
+    ) -> f64 {
+        let (g, t) = (|i: u32| r[i as usize], |i: u32| d[i as usize]);
+        match op {
+            Op::Neg(a) => -t(a),
+            Op::Add(a, b) => t(a) + t(b),
+            Op::Sub(a, b) => t(a) - t(b),
+            Op::Mul(a, b) => t(a) * g(b) + g(a) * t(b),
+            Op::Div(a, b) => (t(a) - v * t(b)) / g(b),
+            Op::Pow(a, b) => pow_tangent(g(a), g(b), v, t(a), t(b)),
+            Op::PowI(a, n) if t(a) != 0.0 => n as f64 * g(a).powi(n - 1) * t(a),
+            Op::If(c, a, b) => {
+                if g(c) != 0.0 {
+                    t(a)
+                } else {
+                    t(b)
+                }
+            }
+            Op::F1(f, a) if t(a) != 0.0 => fn1_tangent(f, g(a), v, t(a)),
+            Op::F2(f, a, b) if t(a) != 0.0 || t(b) != 0.0 => fn2_tangent(f, g(a), g(b), t(a), t(b)),
+            Op::Delay(_, x, dt) if g(dt) == 0.0 => t(x),
+            Op::Call(f, start, len) => {
+                let regs = &self.call_args[start as usize..(start + len) as usize];
+                call_tangent(f, regs, r, d, args, ctx)
+            }
+            _ => 0.0,
+        }
+    }
+}
+
+/// `(a^b)' = b*a^(b-1)*a' + a^b*ln(a)*b'`, each term only if its tangent is nonzero (a
+/// constant exponent of a nonpositive base stays finite), as in `diff`.
+fn pow_tangent(a: f64, b: f64, v: f64, da: f64, db: f64) -> f64 {
+    let mut out = 0.0;
+    if da != 0.0 {
+        out += b * a.powf(b - 1.0) * da;
+    }
+    if db != 0.0 {
+        out += v * a.ln() * db;
+    }
+    out
+}
+
+fn fn1_tangent(f: Fn1, x: f64, v: f64, dx: f64) -> f64 {
+    match f {
+        Fn1::Abs => {
+            if x >= 0.0 {
+                dx
+            } else {
+                -dx
+            }
+        }
+        Fn1::Sign | Fn1::Ceil | Fn1::Floor | Fn1::Integer => 0.0,
+        Fn1::Sqrt => dx / (2.0 * v),
+        Fn1::Sin => x.cos() * dx,
+        Fn1::Cos => -x.sin() * dx,
+        Fn1::Tan => dx / x.cos().powi(2),
+        Fn1::Asin => dx / (1.0 - x * x).sqrt(),
+        Fn1::Acos => -(dx / (1.0 - x * x).sqrt()),
+        Fn1::Atan => dx / (1.0 + x * x),
+        Fn1::Sinh => x.cosh() * dx,
+        Fn1::Cosh => x.sinh() * dx,
+        Fn1::Tanh => dx / x.cosh().powi(2),
+        Fn1::Exp => v * dx,
+        Fn1::Log => dx / x,
+        Fn1::Log10 => dx / (x * LN_10),
+    }
+}
+
+fn fn2_tangent(f: Fn2, a: f64, b: f64, da: f64, db: f64) -> f64 {
+    match f {
+        Fn2::Atan2 => (b * da - a * db) / (a * a + b * b),
+        Fn2::Min => {
+            if a <= b {
+                da
+            } else {
+                db
+            }
+        }
+        Fn2::Max => {
+            if a >= b {
+                da
+            } else {
+                db
+            }
+        }
+        Fn2::Div => 0.0,
+        Fn2::Mod => da - (a / b).floor() * db,
+        Fn2::Rem => da - (a / b).trunc() * db,
+    }
+}
+
+/// Central difference along the argument tangents, one pair of calls per argument with a
+/// nonzero tangent; the step is ε^(1/3) scaled by the argument, near-optimal for a central
+/// difference of a smooth function in f64.
+fn call_tangent(
+    f: u32,
+    regs: &[u32],
+    r: &[f64],
+    d: &[f64],
+    args: &mut Vec<f64>,
+    ctx: &mut Ctx,
+) -> f64 {
+    let mut out = 0.0;
+    for (j, &rj) in regs.iter().enumerate() {
+        let dj = d[rj as usize];
+        if dj == 0.0 {
+            continue;
+        }
+        let x = r[rj as usize];
+        let h = 6.0554544523933395e-6 * x.abs().max(1.0);
+        args.clear();
+        args.extend(regs.iter().map(|&i| r[i as usize]));
+        args[j] = x + h;
+        let hi = (ctx.call)(f, args);
+        args[j] = x - h;
+        let lo = (ctx.call)(f, args);
+        out += (hi - lo) / (2.0 * h) * dj;
+    }
+    out
+}

@@ -1,0 +1,139 @@
+//! Traversal helpers shared by differentiation, solving, printing and the tape compiler:
+//! the nodes reachable from some roots in id (topological) order, rebuilding a node with
+//! new operands through the simplifying constructors, and an iterative reference evaluator.
+//! Reads the graph; `rebuild` and `substitute` may add nodes to it.
+
+use std::collections::HashSet;
+
+use super::graph::{ExprGraph, apply_fn1, apply_fn2, relation_holds};
+use super::node::{ExprId, Node};
+
+/// Every node reachable from `roots`, ascending by id. Operands have smaller ids than their
+/// users, so the result is a topological order. Uses an explicit stack (deep chains are
+/// fine) and a set sized by the reachable part, not by the whole graph, so calling it once
+/// per equation on a large graph stays cheap.
+pub fn reachable(g: &ExprGraph, roots: &[ExprId]) -> Vec<ExprId> {
+    let mut seen: HashSet<ExprId> = HashSet::new();
+    let mut stack: Vec<ExprId> = roots.to_vec();
+    let mut out = Vec::new();
+    while let Some(id) = stack.pop() {
+        if (id.0 as usize) >= g.len() || !seen.insert(id) {
+            continue;
+        }
+        out.push(id);
+        stack.extend(g.node(id).operands());
+    }
+    // Sorting makes the order independent of the set's iteration (which is never used).
+    out.sort_unstable();
+    out
+}
+
+/// The node `node` with each operand replaced by `map(operand)`, built through the
+/// simplifying constructors (nodes without one are interned as they are).
+pub fn rebuild(g: &mut ExprGraph, node: &Node, map: &dyn Fn(ExprId) -> ExprId) -> ExprId {
+    let m = map;
+    match node {
+        Node::Const(_)
+        | Node::Var(_)
+        | Node::Der(_)
+        | Node::Pre(_)
+        | Node::Time
+        | Node::Initial
+        | Node::Terminal => g.intern(node.clone()),
+        Node::Neg(a) => g.neg(m(*a)),
+        Node::Add(a, b) => g.add(m(*a), m(*b)),
+        Node::Sub(a, b) => g.sub(m(*a), m(*b)),
+        Node::Mul(a, b) => g.mul(m(*a), m(*b)),
+        Node::Div(a, b) => g.div(m(*a), m(*b)),
+        Node::Pow(a, b) => g.pow(m(*a), m(*b)),
+        Node::Compare(r, c, a, b) => g.compare(*r, *c, m(*a), m(*b)),
+        Node::And(a, b) => g.and(m(*a), m(*b)),
+        Node::Or(a, b) => g.or(m(*a), m(*b)),
+        Node::Not(a) => g.not(m(*a)),
+        Node::If(c, a, b) => g.if_(m(*c), m(*a), m(*b)),
+        Node::Fn1(f, a) => g.fn1(*f, m(*a)),
+        Node::Fn2(f, a, b) => g.fn2(*f, m(*a), m(*b)),
+        Node::Delay(e, t, tmax) => g.intern(Node::Delay(m(*e), m(*t), m(*tmax))),
+        Node::Sample(a, b) => g.intern(Node::Sample(m(*a), m(*b))),
+        Node::Call(f, args) => g.intern(Node::Call(*f, args.iter().map(|a| m(*a)).collect())),
+    }
+}
+
+/// `e` with every occurrence of the node `target` replaced by `with`, simplified on the way
+/// (so substituting `x := 0` into `a*x + b` gives `b`). Iterative, in id order.
+pub fn substitute(g: &mut ExprGraph, e: ExprId, target: ExprId, with: ExprId) -> ExprId {
+    let order = reachable(g, &[e]);
+    let mut map: std::collections::HashMap<ExprId, ExprId> = std::collections::HashMap::new();
+    for id in order {
+        let new = if id == target {
+            with
+        } else {
+            let node = g.node(id).clone();
+            let lookup = |o: ExprId| map.get(&o).copied().unwrap_or(o);
+            rebuild(g, &node, &lookup)
+        };
+        map.insert(id, new);
+    }
+    map.get(&e).copied().unwrap_or(e)
+}
+
+/// Whether the node `target` occurs in `e`.
+pub fn contains(g: &ExprGraph, e: ExprId, target: ExprId) -> bool {
+    target <= e && reachable(g, &[e]).binary_search(&target).is_ok()
+}
+
+/// A straightforward evaluator, used as the reference the tape is tested against and for
+/// evaluating parameter expressions. `leaf` gives the value of `Var`, `Der`, `Pre`, `Time`,
+/// `Initial`, `Terminal` and `Sample` nodes; `call` evaluates user functions. Relations are
+/// evaluated literally (no event hysteresis) and `delay(e, T, Tmax)` evaluates to the current
+/// value of `e`, i.e. as if the delay time were zero — the reference has no history.
+pub fn eval_reference(
+    g: &ExprGraph,
+    e: ExprId,
+    leaf: &dyn Fn(&Node) -> f64,
+    call: &dyn Fn(u32, &[f64]) -> f64,
+) -> f64 {
+    let order = reachable(g, &[e]);
+    let mut vals: Vec<f64> = Vec::with_capacity(order.len());
+    let pos = |id: ExprId| order.binary_search(&id).unwrap_or(0);
+    for &id in &order {
+        let v = |o: ExprId| vals[pos(o)];
+        let b = |x: bool| if x { 1.0 } else { 0.0 };
+        let value = match g.node(id) {
+            Node::Const(c) => c.value(),
+            n @ (Node::Var(_)
+            | Node::Der(_)
+            | Node::Pre(_)
+            | Node::Time
+            | Node::Initial
+            | Node::Terminal
+            | Node::Sample(..)) => leaf(n),
+            Node::Neg(a) => -v(*a),
+            Node::Add(x, y) => v(*x) + v(*y),
+            Node::Sub(x, y) => v(*x) - v(*y),
+            Node::Mul(x, y) => v(*x) * v(*y),
+            Node::Div(x, y) => v(*x) / v(*y),
+            Node::Pow(x, y) => v(*x).powf(v(*y)),
+            Node::Compare(r, _, x, y) => b(relation_holds(*r, v(*x), v(*y))),
+            Node::And(x, y) => b(v(*x) != 0.0 && v(*y) != 0.0),
+            Node::Or(x, y) => b(v(*x) != 0.0 || v(*y) != 0.0),
+            Node::Not(x) => b(v(*x) == 0.0),
+            Node::If(c, x, y) => {
+                if v(*c) != 0.0 {
+                    v(*x)
+                } else {
+                    v(*y)
+                }
+            }
+            Node::Fn1(f, x) => apply_fn1(*f, v(*x)),
+            Node::Fn2(f, x, y) => apply_fn2(*f, v(*x), v(*y)),
+            Node::Delay(x, _, _) => v(*x),
+            Node::Call(f, args) => {
+                let xs: Vec<f64> = args.iter().map(|a| v(*a)).collect();
+                call(*f, &xs)
+            }
+        };
+        vals.push(value);
+    }
+    vals.last().copied().unwrap_or(f64::NAN)
+}
