@@ -1,0 +1,101 @@
+//! The integrator's errors, plain data: each carries the time it happened and what the
+//! driver knew then. Reads nothing, changes nothing.
+
+use std::fmt;
+use std::io;
+
+use super::Stats;
+
+#[derive(Debug)]
+pub enum SolveError {
+    /// Options that cannot describe a run (stop before start, interval <= 0, ...).
+    InvalidOptions { message: String },
+    /// The model contradicts itself (sparsity out of range, a non-positive max step, ...).
+    InvalidModel { message: String },
+    /// The right-hand side (or an event's new state) produced NaN or infinity.
+    /// `index` is the state whose derivative (or value) was not finite; `x` the state then.
+    NonFinite {
+        t: f64,
+        index: usize,
+        x: Vec<f64>,
+        in_rhs: bool,
+    },
+    /// diffsol could not take a step. diffsol does not expose the error estimate, so the
+    /// last accepted state is given instead.
+    StepFailed {
+        t: f64,
+        h: f64,
+        message: String,
+        x: Vec<f64>,
+    },
+    /// `max_steps` reached.
+    TooManySteps { t: f64, steps: usize },
+    /// More than `max` events within `window` seconds up to `t`; `roots` are the zero-crossing
+    /// functions involved (empty for time events only).
+    Chattering {
+        t: f64,
+        events: usize,
+        window: f64,
+        roots: Vec<usize>,
+    },
+    /// The result sink failed.
+    Output { t: f64, error: io::Error },
+}
+
+impl fmt::Display for SolveError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::InvalidOptions { message } => write!(f, "invalid solver options: {message}"),
+            Self::InvalidModel { message } => write!(f, "invalid model: {message}"),
+            Self::NonFinite {
+                t,
+                index,
+                in_rhs: true,
+                ..
+            } => {
+                write!(f, "derivative of state {index} is not finite at t = {t}")
+            }
+            Self::NonFinite { t, index, .. } => {
+                write!(f, "state {index} is not finite at t = {t}")
+            }
+            Self::StepFailed { t, h, message, .. } => {
+                write!(f, "step failed at t = {t} (h = {h:e}): {message}")
+            }
+            Self::TooManySteps { t, steps } => {
+                write!(f, "maximum number of steps ({steps}) reached at t = {t}")
+            }
+            Self::Chattering {
+                t,
+                events,
+                window,
+                roots,
+            } => write!(
+                f,
+                "chattering: {events} events within {window:e} s before t = {t} \
+                 (zero-crossing functions {roots:?})"
+            ),
+            Self::Output { t, error } => write!(f, "writing results at t = {t}: {error}"),
+        }
+    }
+}
+
+impl std::error::Error for SolveError {}
+
+/// A failed run: the error and what the run cost up to it.
+#[derive(Debug)]
+pub struct SolveFailure {
+    pub error: SolveError,
+    pub stats: Stats,
+}
+
+impl fmt::Display for SolveFailure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.error.fmt(f)
+    }
+}
+
+impl std::error::Error for SolveFailure {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        Some(&self.error)
+    }
+}
