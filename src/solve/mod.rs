@@ -9,6 +9,13 @@
 //! Default tolerances: `rtol = 1e-6`, `atol = 1e-8` (scaled per state by
 //! [`OdeModel::state_nominal`]). Measured: a harmonic oscillator keeps its amplitude to
 //! well within 1 % over 20 periods with every method at these settings.
+//!
+//! Event semantics: an event instant writes two rows (left limit, right limit) and stands
+//! for a grid point at the same time. A root event is placed where every crossed function is
+//! strictly past zero (the model sees its relation flipped); a function crossing back (a ball
+//! rising through h = 0 after the bounce) is another event, for the model to ignore. Time
+//! events at `stop` are not processed. Known gap: a reinit that puts a root function at
+//! exactly 0 hides its next crossing (diffsol ignores a sign change starting from 0).
 
 mod driver;
 mod equations;
