@@ -12,6 +12,8 @@ pub mod eval;
 pub mod flat;
 pub mod instantiate;
 pub mod library;
+pub mod output;
+pub mod runtime;
 pub mod solve;
 pub mod structure;
 pub mod symbolic;

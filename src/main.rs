@@ -8,6 +8,8 @@ use hydrosim::diagnostics::catalogue;
 use hydrosim::driver::{LibraryOptions, Report};
 use hydrosim::syntax::printer;
 
+mod cli_simulate;
+
 /// Exit code for a clean run.
 const OK: u8 = 0;
 /// Exit code when the model has errors.
@@ -36,6 +38,13 @@ enum Command {
         #[command(flatten)]
         library: LibraryArgs,
     },
+    /// Simulate a model and write its results as CSV.
+    Simulate {
+        #[command(flatten)]
+        args: cli_simulate::SimulateArgs,
+        #[command(flatten)]
+        library: LibraryArgs,
+    },
     /// Instantiate a model and print it as one flat Modelica model.
     Flatten {
         /// A `.mo` file, or the full name of a class on the library path
@@ -44,6 +53,9 @@ enum Command {
         /// The class to use when the file defines several.
         #[arg(long)]
         model: Option<String>,
+        /// What to print: the flat model, or the sorted system (states, blocks, loops).
+        #[arg(long, value_enum, default_value_t = FlatEmit::Flat)]
+        emit: FlatEmit,
         #[command(flatten)]
         library: LibraryArgs,
     },
@@ -84,6 +96,12 @@ impl LibraryArgs {
 }
 
 #[derive(Clone, Copy, ValueEnum)]
+enum FlatEmit {
+    Flat,
+    Blt,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
 enum Emit {
     Ast,
     Source,
@@ -98,8 +116,10 @@ fn main() -> ExitCode {
         Command::Flatten {
             target,
             model,
+            emit,
             library,
-        } => flatten(&target, model.as_deref(), &library),
+        } => flatten(&target, model.as_deref(), emit, &library),
+        Command::Simulate { args, library } => cli_simulate::simulate(&args, &library.options()),
     };
     ExitCode::from(code)
 }
@@ -140,13 +160,18 @@ fn plural(n: usize, noun: &str) -> String {
     }
 }
 
-fn flatten(target: &str, model: Option<&str>, library: &LibraryArgs) -> u8 {
+fn flatten(target: &str, model: Option<&str>, emit: FlatEmit, library: &LibraryArgs) -> u8 {
     let mut report = Report::new();
     let flat = report.flatten(target, model, &library.options());
+    let text = match (&flat, emit) {
+        (Some(model), FlatEmit::Flat) => Some(hydrosim::flat::print(model)),
+        (Some(model), FlatEmit::Blt) => cli_simulate::blt(&mut report, model),
+        (None, _) => None,
+    };
     eprint!("{}", report.render());
-    match flat {
-        Some(model) => {
-            print!("{}", hydrosim::flat::print(&model));
+    match text {
+        Some(text) => {
+            print!("{text}");
             OK
         }
         None => MODEL_ERROR,

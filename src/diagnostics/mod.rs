@@ -11,6 +11,7 @@ mod instantiate;
 mod library;
 mod render;
 mod source_map;
+mod structure;
 mod syntax;
 
 pub use eval::eval_diagnostic;
@@ -18,6 +19,7 @@ pub use instantiate::instantiate_diagnostic;
 pub use library::library_diagnostic;
 pub use render::render;
 pub use source_map::SourceMap;
+pub use structure::structure_diagnostic;
 pub use syntax::syntax_diagnostic;
 
 /// A diagnostic ready to render; labels point into files of a [`SourceMap`].

@@ -10,7 +10,7 @@ mod expr;
 mod print;
 
 pub use expr::{BuiltinCall, FlatExpr, Literal};
-pub use print::print;
+pub use print::{expr as print_expr, print};
 
 use crate::syntax::ast::{BinaryOp, Span, UnaryOp};
 

@@ -1,3 +1,24 @@
 //! Structural analysis: reads the flat model, writes a sorted, solvable system (states,
 //! blocks in evaluation order, torn loops, the initialization system).
 pub mod graph;
+
+mod alias;
+mod analyse;
+mod causalize;
+mod dae;
+mod emit;
+mod error;
+mod expr;
+mod lower;
+mod text;
+mod unknowns;
+
+pub use analyse::{Analysis, analyse};
+pub use emit::emit_blt;
+pub use alias::{Alias, AliasValue, eliminate_aliases};
+pub use dae::{AssertCheck, Dae, Residual, Role, WhenAction, WhenBranch, WhenClause};
+pub use error::{Culprit, StructureError, StructureErrorKind};
+pub use causalize::{SolvedBlock, SortedSystem, TornSystem, causalize};
+pub use lower::lower;
+pub use text::{equation_text, expr_text};
+pub use unknowns::Unknown;

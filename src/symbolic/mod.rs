@@ -17,6 +17,7 @@ mod tape_tests;
 #[cfg(test)]
 mod testgen;
 mod walk;
+mod rebuild;
 
 pub use diff::{DiffError, diff, diff_leaf, diff_time, diff_time_with};
 pub use graph::{ExprGraph, apply_fn1, apply_fn2, relation_holds};

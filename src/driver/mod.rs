@@ -294,3 +294,6 @@ fn collect_models(library: &Library, class: ClassId, out: &mut Vec<ClassId>) {
         collect_models(library, member, out);
     }
 }
+
+mod simulate;
+pub use simulate::{SimulateOptions, SimulationOutcome};

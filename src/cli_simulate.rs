@@ -1,0 +1,136 @@
+//! `hydrosim simulate` and `hydrosim flatten --emit blt` on the command line: argument
+//! types, output file handling, the run statistics.
+
+use std::fs::File;
+use std::io::{self, BufWriter, Write};
+use std::path::PathBuf;
+
+use clap::ValueEnum;
+use hydrosim::driver::{LibraryOptions, Report, SimulateOptions, SimulationOutcome};
+use hydrosim::solve::Method;
+
+#[derive(Clone, Copy, ValueEnum)]
+pub enum MethodArg {
+    /// Variable-order BDF (default).
+    Bdf,
+    /// Singly diagonally implicit Runge-Kutta, order 3/4: cheap restarts after events.
+    Esdirk34,
+    /// TR-BDF2, order 2, one-step.
+    TrBdf2,
+}
+
+impl MethodArg {
+    fn method(self) -> Method {
+        match self {
+            MethodArg::Bdf => Method::Bdf,
+            MethodArg::Esdirk34 => Method::Esdirk34,
+            MethodArg::TrBdf2 => Method::TrBdf2,
+        }
+    }
+}
+
+#[derive(clap::Args)]
+pub struct SimulateArgs {
+    /// A `.mo` file, or the full name of a class on the library path.
+    pub target: String,
+    /// The class to simulate when the file defines several.
+    #[arg(long)]
+    pub model: Option<String>,
+    /// Start time in s (default: the model's experiment annotation, else 0).
+    #[arg(long)]
+    pub start: Option<f64>,
+    /// Stop time in s (default: experiment annotation, else start + 1).
+    #[arg(long)]
+    pub stop: Option<f64>,
+    /// Output interval in s (default: experiment annotation, else 1/500 of the run).
+    #[arg(long)]
+    pub interval: Option<f64>,
+    /// Relative and absolute tolerance (default: experiment annotation, else 1e-6).
+    #[arg(long)]
+    pub tolerance: Option<f64>,
+    #[arg(long, value_enum, default_value_t = MethodArg::Bdf)]
+    pub method: MethodArg,
+    /// Override a parameter: `--set m=25` (repeatable).
+    #[arg(long = "set", value_name = "NAME=VALUE", value_parser = parse_set)]
+    pub sets: Vec<(String, f64)>,
+    /// Write the CSV here (default: standard output).
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+    /// Result columns by glob pattern, comma-separated: `--vars 'x,vol.*'` (default: all).
+    #[arg(long, value_delimiter = ',')]
+    pub vars: Vec<String>,
+    /// Print run statistics to standard error.
+    #[arg(long)]
+    pub stats: bool,
+}
+
+fn parse_set(text: &str) -> Result<(String, f64), String> {
+    let (name, value) = text.split_once('=').ok_or("expected NAME=VALUE")?;
+    let value: f64 = value.trim().parse().map_err(|_| format!("`{value}` is not a number"))?;
+    Ok((name.trim().to_string(), value))
+}
+
+pub fn simulate(args: &SimulateArgs, library: &LibraryOptions) -> u8 {
+    let mut report = Report::new();
+    let flat = report.flatten(&args.target, args.model.as_deref(), library);
+    let Some(flat) = flat else {
+        eprint!("{}", report.render());
+        return 1;
+    };
+    let mut out: Box<dyn Write> = match &args.out {
+        Some(path) => match File::create(path) {
+            Ok(f) => Box::new(BufWriter::new(f)),
+            Err(e) => {
+                eprintln!("error: cannot create `{}`: {e}", path.display());
+                return 2;
+            }
+        },
+        None => Box::new(BufWriter::new(io::stdout().lock())),
+    };
+    let options = SimulateOptions {
+        start: args.start,
+        stop: args.stop,
+        interval: args.interval,
+        tolerance: args.tolerance,
+        method: args.method.method(),
+        sets: args.sets.clone(),
+        vars: args.vars.clone(),
+    };
+    let outcome = report.simulate(flat, &options, &mut out);
+    let _ = out.flush();
+    eprint!("{}", report.render());
+    let Some(outcome) = outcome else { return 1 };
+    for m in &outcome.messages {
+        eprintln!("warning: {m}");
+    }
+    if args.stats || outcome.failure.is_some() {
+        print_stats(&outcome);
+    }
+    match &outcome.failure {
+        Some(f) => {
+            eprintln!("error: the simulation failed {f}");
+            eprintln!("(the results up to t = {} are kept)", outcome.stats.end_time);
+            1
+        }
+        None => 0,
+    }
+}
+
+fn print_stats(o: &SimulationOutcome) {
+    let s = &o.stats;
+    let partial = if o.failure.is_some() { " (partial)" } else { "" };
+    eprintln!("run: t = {} .. {}{partial}, {} rows x {} columns", o.options.start, s.end_time, s.rows, o.columns);
+    eprintln!("steps: {} ({} rejected), Newton iterations {} ({} failed), LU setups {}", s.steps, s.rejected_steps, s.nonlinear_iterations, s.nonlinear_failures, s.linear_setups);
+    eprintln!("evaluations: rhs {}, jvp {}, jacobian {}, roots {}", s.rhs_evals, s.jvp_evals, s.jac_evals, s.root_evals);
+    eprintln!("events: {} time, {} state", s.time_events, s.state_events);
+    eprintln!("wall: {:.3} ms (integration)", s.wall.as_secs_f64() * 1e3);
+    if let Some(m) = &s.terminated {
+        eprintln!("terminated: {m}");
+    }
+}
+
+/// `flatten --emit blt`.
+pub fn blt(report: &mut Report, flat: &hydrosim::flat::FlatModel) -> Option<String> {
+    let analysis = report.analyse(flat)?;
+    Some(hydrosim::structure::emit_blt(&analysis, flat))
+}

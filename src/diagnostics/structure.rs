@@ -1,0 +1,73 @@
+//! Words for structural-analysis errors.
+//!
+//! Reads a [`StructureError`] (plain data from `structure`); produces a codespan
+//! diagnostic at the equation or declaration at fault, with a label for every equation and
+//! variable a structural singularity involves.
+
+use codespan_reporting::diagnostic::{Diagnostic, Label};
+
+use crate::structure::{Culprit, StructureError, StructureErrorKind as Kind};
+use crate::syntax::ast::FileId;
+
+pub fn structure_diagnostic(e: &StructureError) -> Diagnostic<FileId> {
+    let (message, label, notes) = words(&e.kind);
+    let mut labels = Vec::new();
+    if e.origin.span.range().end > 0 {
+        labels.push(Label::primary(e.origin.span.file, e.origin.span.range()).with_message(label));
+    }
+    if let Kind::Singular { over_equations, under_variables } = &e.kind {
+        labels.extend(over_equations.iter().skip(1).map(|c| secondary(c, "over-determined")));
+        labels.extend(under_variables.iter().map(|c| secondary(c, "under-determined")));
+    }
+    Diagnostic::error()
+        .with_code(e.code())
+        .with_message(message)
+        .with_labels(labels)
+        .with_notes(notes)
+}
+
+fn secondary(c: &Culprit, what: &str) -> Label<FileId> {
+    Label::secondary(c.origin.span.file, c.origin.span.range()).with_message(format!("{what}: {}", c.text))
+}
+
+fn names(list: &[Culprit]) -> String {
+    list.iter().map(|c| format!("`{}`", c.text)).collect::<Vec<_>>().join(", ")
+}
+
+fn words(kind: &Kind) -> (String, String, Vec<String>) {
+    let simple = |m: String, l: &str| (m, l.to_string(), Vec::new());
+    match kind {
+        Kind::Unsupported { construct } => simple(format!("not supported by the simulator yet: {construct}"), "here"),
+        Kind::StringInEquation { name } => simple(format!("`{name}` is a String, which an equation cannot solve for"), "used here"),
+        Kind::ParameterValue { name, reason } => simple(format!("the value of parameter `{name}` cannot be computed: {reason}"), "declared here"),
+        Kind::IfBranchSizes { counts } => simple(
+            format!("the branches of this if-equation have {} equations: each branch needs as many", counts.iter().map(|c| c.to_string()).collect::<Vec<_>>().join(", ")),
+            "this if-equation",
+        ),
+        Kind::ReinitOutsideWhen => simple("`reinit` is only allowed inside a when-clause".into(), "here"),
+        Kind::WhenEquationForm => simple("an equation in a when-clause must be `v = expression` for a variable `v`".into(), "this equation"),
+        Kind::ReinitNotState { name } => simple(format!("`reinit` of `{name}`, which is not a state"), "here"),
+        Kind::Derivative { reason } => simple(format!("cannot differentiate: {reason}"), "here"),
+        Kind::Singular { over_equations, under_variables } => {
+            let mut notes = Vec::new();
+            if !over_equations.is_empty() {
+                notes.push(format!("over-determined equations: {}", names(over_equations)));
+            }
+            if !under_variables.is_empty() {
+                notes.push(format!("variables no equation can be solved for: {}", names(under_variables)));
+            }
+            let message = "the equations cannot be solved for the unknowns (structurally singular)".to_string();
+            (message, "this equation is one too many".into(), notes)
+        }
+        Kind::InitializationBalance { equations, unknowns, free, over } => {
+            let mut notes = Vec::new();
+            if !free.is_empty() {
+                notes.push(format!("not determined: {}", names(free)));
+            }
+            if !over.is_empty() {
+                notes.push(format!("too many: {}", names(over)));
+            }
+            (format!("the initialization has {equations} equations for {unknowns} unknowns"), "here".into(), notes)
+        }
+    }
+}

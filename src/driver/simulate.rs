@@ -1,0 +1,180 @@
+//! `hydrosim simulate` as a library call: parameter overrides, structural analysis,
+//! compilation, integration with results streamed to a writer, and a failure report that
+//! names the time, the equations and the variables involved. Reads the flat model;
+//! writes only to the writer it is given.
+
+use std::cell::RefCell;
+use std::io::Write;
+use std::rc::Rc;
+
+use codespan_reporting::diagnostic::Diagnostic;
+
+use super::Report;
+use crate::diagnostics;
+use crate::flat::{FlatExpr, FlatModel, Variability};
+use crate::output::{CsvSink, select_columns};
+use crate::runtime::{EvalFailure, SimModel, compile};
+use crate::solve::{self, Method, SolveError, SolverOptions, Stats};
+use crate::structure::{Analysis, analyse, equation_text};
+
+/// What the command line may override; `None` takes the model's `experiment` annotation.
+#[derive(Clone, Debug)]
+pub struct SimulateOptions {
+    pub start: Option<f64>,
+    pub stop: Option<f64>,
+    pub interval: Option<f64>,
+    pub tolerance: Option<f64>,
+    pub method: Method,
+    /// `--set name=value` for parameters.
+    pub sets: Vec<(String, f64)>,
+    /// `--vars` glob patterns; empty = every variable.
+    pub vars: Vec<String>,
+}
+
+impl Default for SimulateOptions {
+    fn default() -> SimulateOptions {
+        SimulateOptions {
+            start: None,
+            stop: None,
+            interval: None,
+            tolerance: None,
+            method: Method::Bdf,
+            sets: Vec::new(),
+            vars: Vec::new(),
+        }
+    }
+}
+
+/// How a run ended. `failure` is set when it stopped early; the rows written until then
+/// stay in the output.
+#[derive(Debug)]
+pub struct SimulationOutcome {
+    pub stats: Stats,
+    pub failure: Option<String>,
+    pub messages: Vec<String>,
+    pub columns: usize,
+    pub options: SolverOptions,
+}
+
+impl Report {
+    /// Runs the structural analysis; its error becomes a diagnostic.
+    pub fn analyse(&mut self, flat: &FlatModel) -> Option<Analysis> {
+        match analyse(flat) {
+            Ok(a) => Some(a),
+            Err(e) => {
+                self.diagnostics.push(diagnostics::structure_diagnostic(&e));
+                None
+            }
+        }
+    }
+
+    /// Simulates `flat`, writing CSV to `out`. Model errors become diagnostics (and
+    /// `None`); a run that fails part-way is an outcome with `failure` set.
+    pub fn simulate(&mut self, mut flat: FlatModel, opts: &SimulateOptions, out: &mut dyn Write) -> Option<SimulationOutcome> {
+        self.apply_sets(&mut flat, &opts.sets)?;
+        let analysis = self.analyse(&flat)?;
+        let compiled = match compile(&flat, &analysis.dae, &analysis.sorted, &analysis.aliases) {
+            Ok(c) => c,
+            Err(e) => return self.fail_plain("E0520", format!("the model could not be compiled: {e}")),
+        };
+        let solver = solver_options(&flat, opts);
+        let model = SimModel::new(compiled, solver.start);
+        let names = model.column_names();
+        let (columns, unmatched) = select_columns(&names, &opts.vars);
+        if !unmatched.is_empty() {
+            let message = format!("--vars: no variable matches {}", unmatched.join(", "));
+            return self.fail_plain("E0521", message);
+        }
+        let ncolumns = columns.len();
+        let mut sink = match CsvSink::new(out, &names, columns) {
+            Ok(s) => s,
+            Err(e) => return self.fail_plain("E0522", format!("cannot write results: {e}")),
+        };
+        let model = Rc::new(RefCell::new(model));
+        let result = solve::integrate_shared(model.clone(), &solver, &mut sink);
+        let _ = sink.flush();
+        let model = model.borrow();
+        let (stats, mut failure) = match result {
+            Ok(stats) => (stats, None),
+            Err(f) => (f.stats, Some(describe_failure(&f.error, &model, &analysis, &flat))),
+        };
+        if failure.is_none() && model.assert_failed {
+            failure = stats.terminated.clone();
+        }
+        Some(SimulationOutcome { stats, failure, messages: model.messages.clone(), columns: ncolumns, options: solver })
+    }
+
+    fn fail_plain<T>(&mut self, code: &str, message: String) -> Option<T> {
+        self.diagnostics.push(Diagnostic::error().with_code(code).with_message(message));
+        None
+    }
+
+    /// `--set name=value`: the parameter's binding becomes the value; parameters computed
+    /// from it follow (structural parameters were fixed during instantiation).
+    fn apply_sets(&mut self, flat: &mut FlatModel, sets: &[(String, f64)]) -> Option<()> {
+        for (name, value) in sets {
+            let Some(id) = flat.find(name) else {
+                let names = flat.variables.iter().filter(|v| v.variability == Variability::Parameter).map(|v| v.name.as_str());
+                let hint = crate::instantiate::suggestions(name, names);
+                let hint = if hint.is_empty() { String::new() } else { format!(" (did you mean {}?)", hint.join(", ")) };
+                return self.fail_plain("E0523", format!("--set: the model has no parameter `{name}`{hint}"));
+            };
+            let var = &mut flat.variables[id.0 as usize];
+            if var.variability != Variability::Parameter {
+                return self.fail_plain("E0523", format!("--set: `{name}` is not a parameter"));
+            }
+            var.binding = Some(FlatExpr::real(*value));
+        }
+        Some(())
+    }
+}
+
+/// Command line first, then the `experiment` annotation, then defaults (0 to 1 s, 500
+/// intervals, tolerance 1e-6).
+fn solver_options(flat: &FlatModel, opts: &SimulateOptions) -> SolverOptions {
+    let e = &flat.experiment;
+    let start = opts.start.or(e.start_time).unwrap_or(0.0);
+    let stop = opts.stop.or(e.stop_time).unwrap_or(start + 1.0);
+    let interval = opts.interval.or(e.interval).unwrap_or((stop - start) / 500.0);
+    let mut solver = SolverOptions::new(start, stop, interval);
+    let tolerance = opts.tolerance.or(e.tolerance).unwrap_or(1e-6);
+    solver.rtol = tolerance;
+    solver.atol = tolerance;
+    solver.method = opts.method;
+    solver
+}
+
+/// The integrator's error in the model's words: the failing block's equations, the state
+/// by name.
+fn describe_failure(error: &SolveError, model: &SimModel, a: &Analysis, flat: &FlatModel) -> String {
+    if let Some((t, failure)) = model.failure.borrow().as_ref() {
+        return match failure {
+            EvalFailure::Newton { equations, residual, .. } if !equations.is_empty() => {
+                let list: Vec<String> = equations
+                    .iter()
+                    .map(|e| {
+                        let eq = &a.dae.equations[*e];
+                        let place = if eq.origin.component.is_empty() { String::new() } else { format!(" (in {})", eq.origin.component) };
+                        format!("`{}`{place}", equation_text(&a.dae, flat, eq.expr))
+                    })
+                    .collect();
+                format!("at t = {t}: Newton's method did not converge (residual {residual:e}) on {}", list.join(", "))
+            }
+            EvalFailure::Newton { residual, .. } => {
+                format!("at t = {t}: the initialization did not converge (residual {residual:e})")
+            }
+            EvalFailure::Internal(m) => format!("at t = {t}: internal error: {m}"),
+        };
+    }
+    let state_name = |i: &usize| {
+        let sys = model.sys.borrow();
+        sys.model.states.get(*i).map(|v| flat.variables[*v as usize].name.clone()).unwrap_or_default()
+    };
+    match error {
+        SolveError::NonFinite { t, index, in_rhs, .. } => {
+            let what = if *in_rhs { "the derivative of" } else { "" };
+            format!("at t = {t}: {what} `{}` is not finite (NaN or infinite)", state_name(index))
+        }
+        other => other.to_string(),
+    }
+}

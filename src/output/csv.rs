@@ -1,0 +1,55 @@
+//! CSV results: a header `time,<names>` and one row per grid point or event side, numbers
+//! printed in Rust's shortest round-trip form (the same input gives the same bytes).
+
+use std::io::{self, Write};
+
+use crate::solve::ResultSink;
+
+pub struct CsvSink<W: Write> {
+    out: W,
+    columns: Vec<usize>,
+    rows: usize,
+}
+
+impl<W: Write> CsvSink<W> {
+    /// Writes the header at once, so even a run that fails at the start leaves it.
+    pub fn new(mut out: W, names: &[String], columns: Vec<usize>) -> io::Result<CsvSink<W>> {
+        let mut header = String::from("time");
+        for &c in &columns {
+            header.push(',');
+            header.push_str(&quote(&names[c]));
+        }
+        writeln!(out, "{header}")?;
+        Ok(CsvSink { out, columns, rows: 0 })
+    }
+
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+
+    pub fn flush(&mut self) -> io::Result<()> {
+        self.out.flush()
+    }
+}
+
+/// Names with a comma or quote are quoted (`a[1,2]`).
+fn quote(name: &str) -> String {
+    if name.contains([',', '"']) {
+        format!("\"{}\"", name.replace('"', "\"\""))
+    } else {
+        name.to_string()
+    }
+}
+
+impl<W: Write> ResultSink for CsvSink<W> {
+    fn row(&mut self, t: f64, values: &[f64]) -> io::Result<()> {
+        let mut line = format!("{t:?}");
+        for &c in &self.columns {
+            line.push(',');
+            line.push_str(&format!("{:?}", values[c]));
+        }
+        writeln!(self.out, "{line}")?;
+        self.rows += 1;
+        Ok(())
+    }
+}

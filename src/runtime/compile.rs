@@ -1,0 +1,336 @@
+//! Compiling the sorted system into tapes: reads the DAE and the sorted system, writes a
+//! [`CompiledModel`] — runs of explicit blocks as one tape each, every implicit or torn
+//! block as a tape of its inner assignments and residuals (solved by Newton at run time),
+//! and one "discrete" tape for when-conditions, their assigned values and asserts.
+//!
+//! Slots: every flat variable `v` has three: its value `v`, `der(v)` at `n + v`, and
+//! `pre(v)` at `2n + v` (n = number of flat variables).
+
+use crate::flat::{FlatModel, VarId};
+use crate::structure::{
+    Alias, AliasValue, Dae, Role, SolvedBlock, SortedSystem, TornSystem, Unknown, WhenAction,
+};
+use crate::symbolic::{ExprId, Node, Step, Tape, TapeError};
+
+/// One evaluation unit of the continuous system.
+#[derive(Clone, Debug)]
+pub struct Segment {
+    pub tape: Tape,
+    /// The steps the tape was compiled from.
+    pub steps: Vec<Step>,
+    /// Empty for explicit runs; else the slots Newton iterates on (as many as outputs).
+    pub tear_slots: Vec<u32>,
+    pub linear: bool,
+    /// The equations of the block, for error messages.
+    pub equations: Vec<usize>,
+}
+
+/// What one when-branch does, as outputs of the discrete tape.
+#[derive(Clone, Debug)]
+pub struct BranchLayout {
+    pub condition: u32,
+    /// The condition contains `initial()` or `sample()`: it may fire at the start time.
+    pub fires_at_start: bool,
+    pub actions: Vec<ActionLayout>,
+}
+
+#[derive(Clone, Debug)]
+pub enum ActionLayout {
+    Assign { slot: u32, output: u32 },
+    Reinit { state: usize, output: u32 },
+    Assert { output: u32, message: String, warning: bool },
+    Terminate { message: String },
+}
+
+/// A result column: a slot, a negated slot, or a constant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Column {
+    Slot(u32),
+    NegatedSlot(u32),
+    Const(f64),
+}
+
+#[derive(Clone, Debug)]
+pub struct CompiledModel {
+    pub n_vars: usize,
+    /// Flat variable of each state, in state vector order.
+    pub states: Vec<u32>,
+    pub segments: Vec<Segment>,
+    pub discrete: Tape,
+    pub whens: Vec<Vec<BranchLayout>>,
+    /// Asserts outside when-clauses: output of the discrete tape, message, warning.
+    pub asserts: Vec<(u32, String, bool)>,
+    pub names: Vec<String>,
+    pub columns: Vec<Column>,
+    /// Per flat variable: start value (0 if none), fixed, nominal.
+    pub start: Vec<f64>,
+    pub fixed: Vec<bool>,
+    pub nominal: Vec<f64>,
+    /// Values of parameters, written to their slots once.
+    pub parameters: Vec<(u32, f64)>,
+    /// Flat variables assigned in when-clauses.
+    pub discrete_vars: Vec<u32>,
+    /// The initial equations' residuals, as outputs.
+    pub initial: Tape,
+    /// Per tape (segments, then discrete): for each relation, `Some(+1.0)` if it compares
+    /// `time` (left) with an expression of parameters and discrete variables only, `Some(-1.0)`
+    /// if `time` is on the right: such relations switch at a time known in advance.
+    pub time_relations: Vec<Vec<Option<f64>>>,
+    /// The smallest delay time, which bounds the step size.
+    pub min_delay: Option<f64>,
+    /// Per tape: (start, interval) of each `sample`.
+    pub samples: Vec<Vec<(f64, f64)>>,
+}
+
+/// Whether a node satisfying `pred` is reachable from `root`.
+fn reaches(dae: &Dae, root: ExprId, pred: impl Fn(&Node) -> bool) -> bool {
+    let mut found = false;
+    dae.graph.visit(root, &mut |n| found |= pred(n));
+    found
+}
+
+/// See [`CompiledModel::time_relations`].
+fn time_relation(dae: &Dae, info: &crate::symbolic::RelationInfo) -> Option<f64> {
+    let time = |e: ExprId| matches!(dae.graph.node(e), Node::Time);
+    let known = |e: ExprId| {
+        !reaches(dae, e, |n| match n {
+            Node::Var(v) | Node::Der(v) => dae.roles[v.0 as usize] == Role::Unknown,
+            Node::Time | Node::Delay(..) | Node::Call(..) => true,
+            _ => false,
+        })
+    };
+    if time(info.lhs) && known(info.rhs) {
+        Some(1.0)
+    } else if time(info.rhs) && known(info.lhs) {
+        Some(-1.0)
+    } else {
+        None
+    }
+}
+
+pub fn slot_of(n: usize) -> impl Fn(&Node) -> Option<u32> {
+    move |node| match node {
+        Node::Var(v) => Some(v.0),
+        Node::Der(v) => Some(n as u32 + v.0),
+        Node::Pre(v) => Some(2 * n as u32 + v.0),
+        _ => None,
+    }
+}
+
+fn unknown_slot(n: usize, u: Unknown) -> u32 {
+    match u {
+        Unknown::Var(v) => v.0,
+        Unknown::Der(v) => n as u32 + v.0,
+    }
+}
+
+pub fn compile(
+    model: &FlatModel,
+    dae: &Dae,
+    sorted: &SortedSystem,
+    aliases: &[Alias],
+) -> Result<CompiledModel, TapeError> {
+    let n = model.variables.len();
+    let segments = segments(dae, sorted, n)?;
+    let (discrete, whens, asserts) = discrete_tape(dae, sorted, n)?;
+    let (names, columns) = columns(model, dae, aliases);
+    let start = dae.start.iter().map(|s| s.unwrap_or(0.0)).collect();
+    let nominal = dae.nominal.iter().map(|s| s.map_or(1.0, f64::abs).max(1e-300)).collect();
+    let parameters = (0..n)
+        .filter_map(|v| dae.values[v].map(|x| (v as u32, x)))
+        .collect();
+    let discrete_vars = (0..n).filter(|v| dae.roles[*v] == Role::Discrete).map(|v| v as u32).collect();
+    let init_steps: Vec<Step> = dae
+        .initial
+        .iter()
+        .enumerate()
+        .map(|(i, r)| Step::Output { index: i as u32, expr: r.expr })
+        .collect();
+    let initial = Tape::compile(&dae.graph, &init_steps, &slot_of(n))?;
+    let tapes: Vec<&Tape> = segments.iter().map(|s| &s.tape).chain([&discrete]).collect();
+    let time_relations = tapes
+        .iter()
+        .map(|t| t.relations().iter().map(|r| time_relation(dae, r)).collect())
+        .collect();
+    let constant = |e: ExprId| dae.graph.as_const(e);
+    let min_delay = tapes
+        .iter()
+        .flat_map(|t| t.delays().iter().filter_map(|d| constant(d.delay_time)))
+        .filter(|t| *t > 0.0)
+        .reduce(f64::min);
+    let samples = tapes
+        .iter()
+        .map(|t| {
+            t.samples()
+                .iter()
+                .map(|s| (constant(s.start).unwrap_or(f64::NAN), constant(s.interval).unwrap_or(f64::NAN)))
+                .collect()
+        })
+        .collect();
+    Ok(CompiledModel {
+        n_vars: n,
+        states: sorted.states.iter().map(|v| v.0).collect(),
+        segments,
+        discrete,
+        whens,
+        asserts,
+        names,
+        columns,
+        start,
+        fixed: dae.fixed.clone(),
+        nominal,
+        parameters,
+        discrete_vars,
+        initial,
+        time_relations,
+        min_delay,
+        samples,
+    })
+}
+
+fn segments(dae: &Dae, sorted: &SortedSystem, n: usize) -> Result<Vec<Segment>, TapeError> {
+    let slots = slot_of(n);
+    let mut out = Vec::new();
+    let mut run: Vec<Step> = Vec::new();
+    let mut run_eqs = Vec::new();
+    for block in &sorted.blocks {
+        match block {
+            SolvedBlock::Explicit { unknown, value, equation } => {
+                run.push(Step::Assign { slot: unknown_slot(n, *unknown), expr: *value });
+                run_eqs.push(*equation);
+            }
+            SolvedBlock::Implicit { unknown, residual, equation } => {
+                flush(dae, &mut run, &mut run_eqs, &mut out, &slots)?;
+                let steps = [Step::Output { index: 0, expr: *residual }];
+                out.push(Segment {
+                    tape: Tape::compile(&dae.graph, &steps, &slots)?,
+                    steps: steps.to_vec(),
+                    tear_slots: vec![unknown_slot(n, *unknown)],
+                    linear: false,
+                    equations: vec![*equation],
+                });
+            }
+            SolvedBlock::Torn(torn) => {
+                flush(dae, &mut run, &mut run_eqs, &mut out, &slots)?;
+                out.push(torn_segment(dae, torn, n, &slots)?);
+            }
+        }
+    }
+    flush(dae, &mut run, &mut run_eqs, &mut out, &slots)?;
+    Ok(out)
+}
+
+fn flush(
+    dae: &Dae,
+    run: &mut Vec<Step>,
+    eqs: &mut Vec<usize>,
+    out: &mut Vec<Segment>,
+    slots: &dyn Fn(&Node) -> Option<u32>,
+) -> Result<(), TapeError> {
+    if run.is_empty() {
+        return Ok(());
+    }
+    out.push(Segment {
+        tape: Tape::compile(&dae.graph, run, slots)?,
+        steps: run.clone(),
+        tear_slots: Vec::new(),
+        linear: true,
+        equations: std::mem::take(eqs),
+    });
+    run.clear();
+    Ok(())
+}
+
+fn torn_segment(
+    dae: &Dae,
+    torn: &TornSystem,
+    n: usize,
+    slots: &dyn Fn(&Node) -> Option<u32>,
+) -> Result<Segment, TapeError> {
+    let mut steps: Vec<Step> = torn
+        .inner
+        .iter()
+        .map(|(u, value, _)| Step::Assign { slot: unknown_slot(n, *u), expr: *value })
+        .collect();
+    for (i, (residual, _)) in torn.residuals.iter().enumerate() {
+        steps.push(Step::Output { index: i as u32, expr: *residual });
+    }
+    let equations = torn.inner.iter().map(|x| x.2).chain(torn.residuals.iter().map(|r| r.1)).collect();
+    Ok(Segment {
+        tape: Tape::compile(&dae.graph, &steps, slots)?,
+        steps: steps.clone(),
+        tear_slots: torn.tear.iter().map(|u| unknown_slot(n, *u)).collect(),
+        linear: torn.linear,
+        equations,
+    })
+}
+
+type DiscreteParts = (Tape, Vec<Vec<BranchLayout>>, Vec<(u32, String, bool)>);
+
+/// The discrete tape: outputs are when-conditions, assigned values, reinit values and
+/// assert conditions, in the order of the when-clauses.
+fn discrete_tape(dae: &Dae, sorted: &SortedSystem, n: usize) -> Result<DiscreteParts, TapeError> {
+    let mut steps = Vec::new();
+    let output = |expr: ExprId, steps: &mut Vec<Step>| {
+        let index = steps.len() as u32;
+        steps.push(Step::Output { index, expr });
+        index
+    };
+    let state_index = |v: VarId| sorted.states.iter().position(|s| *s == v);
+    let mut whens = Vec::new();
+    for clause in &dae.whens {
+        let mut branches = Vec::new();
+        for branch in &clause.branches {
+            let condition = output(branch.condition, &mut steps);
+            let mut actions = Vec::new();
+            for action in &branch.actions {
+                actions.push(match action {
+                    WhenAction::Assign(v, e, _) => ActionLayout::Assign { slot: v.0, output: output(*e, &mut steps) },
+                    WhenAction::Reinit(v, e, _) => ActionLayout::Reinit {
+                        state: state_index(*v).unwrap_or(usize::MAX),
+                        output: output(*e, &mut steps),
+                    },
+                    WhenAction::Assert(a) => ActionLayout::Assert {
+                        output: output(a.condition, &mut steps),
+                        message: a.message.clone(),
+                        warning: a.warning,
+                    },
+                    WhenAction::Terminate(m, _) => ActionLayout::Terminate { message: m.clone() },
+                });
+            }
+            let fires_at_start = reaches(dae, branch.condition, |n| matches!(n, Node::Initial | Node::Sample(..)));
+            branches.push(BranchLayout { condition, fires_at_start, actions });
+        }
+        whens.push(branches);
+    }
+    let asserts = dae
+        .asserts
+        .iter()
+        .map(|a| (output(a.condition, &mut steps), a.message.clone(), a.warning))
+        .collect();
+    Ok((Tape::compile(&dae.graph, &steps, &slot_of(n))?, whens, asserts))
+}
+
+/// Every non-parameter flat variable is a column, in flat order; aliases read what they
+/// alias.
+fn columns(model: &FlatModel, dae: &Dae, aliases: &[Alias]) -> (Vec<String>, Vec<Column>) {
+    let mut alias_of = vec![None; model.variables.len()];
+    for a in aliases {
+        alias_of[a.var.0 as usize] = Some(a.value);
+    }
+    let mut names = Vec::new();
+    let mut columns = Vec::new();
+    for (v, var) in model.variables.iter().enumerate() {
+        if dae.roles[v] == Role::Parameter {
+            continue;
+        }
+        names.push(var.name.clone());
+        columns.push(match alias_of[v] {
+            Some(AliasValue::Const(c)) => Column::Const(c),
+            Some(AliasValue::Var { of, negated: false }) => Column::Slot(of.0),
+            Some(AliasValue::Var { of, negated: true }) => Column::NegatedSlot(of.0),
+            None => Column::Slot(v as u32),
+        });
+    }
+    (names, columns)
+}

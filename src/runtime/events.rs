@@ -1,0 +1,223 @@
+//! Event handling with Modelica semantics: reads the event's cause; writes relation states,
+//! discrete variables, `pre` values, reinitialised states and the schedule of time
+//! relations. At an event: `pre` takes the left-limit values, relations are recomputed
+//! (those whose crossing function fired are flipped, so an event found at `h = 1e-15`
+//! still switches `h < 0`), when-clauses whose condition became true act, and this repeats
+//! until no discrete variable changes (event iteration).
+
+use super::compile::ActionLayout;
+use super::model::SimModel;
+use super::system::System;
+use crate::solve::{EventAction, EventCause};
+use crate::symbolic::Mode;
+
+/// The most iterations of one event before it is reported as not settling.
+const MAX_EVENT_ITERATIONS: usize = 100;
+
+/// The first instant `start + k*interval` (k >= 0) strictly after `after`.
+pub fn next_instant(start: f64, interval: f64, after: f64) -> Option<f64> {
+    if !(interval > 0.0) || !start.is_finite() {
+        return None;
+    }
+    let tolerance = 1e-12 * interval.max(after.abs());
+    let k = ((after - start) / interval).floor().max(-1.0) + 1.0;
+    let mut t = start + k * interval;
+    if t <= after + tolerance {
+        t = start + (k + 1.0) * interval;
+    }
+    Some(t)
+}
+
+fn is_instant(start: f64, interval: f64, t: f64) -> bool {
+    if !(interval > 0.0) {
+        return false;
+    }
+    let k = ((t - start) / interval).round();
+    k >= 0.0 && (start + k * interval - t).abs() <= 1e-9 * interval
+}
+
+fn set_samples(sys: &mut System, t: f64, active: bool) {
+    for (tape, flags) in sys.samples.iter_mut().enumerate() {
+        for (k, flag) in flags.iter_mut().enumerate() {
+            let (s, i) = sys.model.samples[tape][k];
+            *flag = active && is_instant(s, i, t);
+        }
+    }
+}
+
+/// The (tape, relation) of each global root index.
+fn root_location(sys: &System, root: usize) -> Option<(usize, usize)> {
+    let mut offset = 0;
+    for (tape, r) in sys.relations.iter().enumerate() {
+        if root < offset + r.len() {
+            return Some((tape, root - offset));
+        }
+        offset += r.len();
+    }
+    None
+}
+
+pub fn handle(model: &mut SimModel, t: f64, x: &mut [f64], cause: EventCause) -> EventAction {
+    let initial = cause == EventCause::Initial;
+    let fired: Vec<(usize, usize)> = match &cause {
+        EventCause::State { roots } => {
+            let sys = model.sys.borrow();
+            roots.iter().filter_map(|r| root_location(&sys, *r)).collect()
+        }
+        // A relation on time scheduled for now switches now, whatever rounding says.
+        EventCause::Time => {
+            let tolerance = 1e-12 * t.abs().max(1.0);
+            model.scheduled.iter().filter(|s| (s.0 - t).abs() <= tolerance).map(|s| (s.1, s.2)).collect()
+        }
+        EventCause::Initial => Vec::new(),
+    };
+    let flipped: Vec<(usize, usize, bool)> = {
+        let sys = model.sys.borrow();
+        fired.iter().map(|&(a, b)| (a, b, !sys.relations[a][b])).collect()
+    };
+    {
+        let mut sys = model.sys.borrow_mut();
+        sys.set_states(x);
+        sys.initial = initial;
+        set_samples(&mut sys, t, true);
+        let n = sys.n();
+        let (values, pre) = sys.values.split_at_mut(2 * n);
+        pre.copy_from_slice(&values[..n]);
+    }
+    let action = iterate(model, t, x, &flipped, initial);
+    let mut sys = model.sys.borrow_mut();
+    set_samples(&mut sys, t, false);
+    sys.initial = false;
+    sys.set_states(x);
+    if let Err(e) = sys.evaluate(t, Mode::Continuous) {
+        model.failure.borrow_mut().get_or_insert((t, e));
+    }
+    drop(sys);
+    schedule_time_relations(model, t);
+    action
+}
+
+/// Evaluates in event mode with the fired relations flipped.
+fn evaluate_event(model: &SimModel, t: f64, flipped: &[(usize, usize, bool)]) -> bool {
+    let mut sys = model.sys.borrow_mut();
+    let mut result = sys.evaluate(t, Mode::Event);
+    if result.is_ok() && !flipped.is_empty() {
+        for &(tape, k, value) in flipped {
+            sys.relations[tape][k] = value;
+        }
+        result = sys.evaluate(t, Mode::Continuous);
+    }
+    let segments = sys.model.segments.len();
+    result = result.and_then(|_| sys.evaluate_discrete(t, Mode::Event, None));
+    if result.is_ok() && flipped.iter().any(|f| f.0 == segments) {
+        for &(tape, k, value) in flipped.iter().filter(|f| f.0 == segments) {
+            sys.relations[tape][k] = value;
+        }
+        result = sys.evaluate_discrete(t, Mode::Continuous, None);
+    }
+    match result {
+        Ok(()) => true,
+        Err(e) => {
+            model.failure.borrow_mut().get_or_insert((t, e));
+            false
+        }
+    }
+}
+
+fn iterate(model: &mut SimModel, t: f64, x: &mut [f64], flipped: &[(usize, usize, bool)], initial: bool) -> EventAction {
+    for _ in 0..MAX_EVENT_ITERATIONS {
+        if !evaluate_event(model, t, flipped) {
+            return EventAction::Terminate { message: "evaluation failed at an event".into() };
+        }
+        let (changed, action) = fire_whens(model, t, x, initial);
+        if let Some(action) = action {
+            return action;
+        }
+        let mut sys = model.sys.borrow_mut();
+        let n = sys.n();
+        let discrete_changed = sys.model.discrete_vars.iter().any(|&v| {
+            let v = v as usize;
+            sys.values[v] != sys.values[2 * n + v]
+        });
+        if !changed && !discrete_changed {
+            return EventAction::Continue;
+        }
+        let (values, pre) = sys.values.split_at_mut(2 * n);
+        pre.copy_from_slice(&values[..n]);
+        sys.set_states(x);
+    }
+    EventAction::Terminate {
+        message: format!("the event at t = {t} did not settle after {MAX_EVENT_ITERATIONS} iterations"),
+    }
+}
+
+/// Runs the when-clauses whose condition became true. Returns whether a state was
+/// reinitialised, and an action that ends the run (terminate, failed assert).
+fn fire_whens(model: &mut SimModel, t: f64, x: &mut [f64], initial: bool) -> (bool, Option<EventAction>) {
+    let mut sys = model.sys.borrow_mut();
+    let mut reinit = false;
+    let whens = sys.model.whens.clone();
+    for (c, branches) in whens.iter().enumerate() {
+        let mut acted = false;
+        for (b, branch) in branches.iter().enumerate() {
+            let now = sys.discrete_outputs[branch.condition as usize] != 0.0;
+            let became = now && if initial { branch.fires_at_start } else { !model.when_before[c][b] };
+            model.when_before[c][b] = now;
+            if !became || acted {
+                continue;
+            }
+            acted = true;
+            for action in &branch.actions {
+                match action {
+                    ActionLayout::Assign { slot, output } => sys.values[*slot as usize] = sys.discrete_outputs[*output as usize],
+                    ActionLayout::Reinit { state, output } => {
+                        if let Some(xi) = x.get_mut(*state) {
+                            *xi = sys.discrete_outputs[*output as usize];
+                            reinit = true;
+                        }
+                    }
+                    ActionLayout::Assert { output, message, warning } => {
+                        if sys.discrete_outputs[*output as usize] == 0.0 {
+                            model.messages.push(format!("assert at t = {t}: {message}"));
+                            if !warning {
+                                model.assert_failed = true;
+                                return (reinit, Some(EventAction::Terminate { message: format!("assertion failed at t = {t}: {message}") }));
+                            }
+                        }
+                    }
+                    ActionLayout::Terminate { message } => {
+                        return (reinit, Some(EventAction::Terminate { message: message.clone() }));
+                    }
+                }
+            }
+        }
+    }
+    if reinit {
+        sys.set_states(x);
+    }
+    (reinit, None)
+}
+
+/// After an event, the times at which relations on `time` will switch: `time - c` is zero
+/// at `t - g` for the crossing value `g` now.
+fn schedule_time_relations(model: &mut SimModel, t: f64) {
+    let mut sys = model.sys.borrow_mut();
+    let mut g = vec![0.0; sys.n_relations()];
+    if sys.crossings(t, &mut g).is_err() {
+        return;
+    }
+    model.scheduled.clear();
+    let mut k = 0;
+    for (tape, relations) in sys.model.time_relations.iter().enumerate() {
+        for (r, orientation) in relations.iter().enumerate() {
+            if let Some(o) = orientation {
+                let at = t - o * g[k];
+                if at > t + 1e-12 * t.abs().max(1.0) && at.is_finite() {
+                    model.scheduled.push((at, tape, r));
+                }
+            }
+            k += 1;
+        }
+    }
+    model.scheduled.sort_by(|a, b| a.0.total_cmp(&b.0));
+}

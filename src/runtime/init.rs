@@ -1,0 +1,108 @@
+//! Initialization: reads the compiled model's start values, `fixed` flags and initial
+//! equations; writes consistent values of every slot at the start time. Unknowns are the
+//! states without `fixed = true` and the outputs of delays (which at the start time equal
+//! their inputs: an algebraic loop through the delay lines); equations are the initial
+//! equations and `delay output = input`. Solved by damped Newton with a finite-difference
+//! Jacobian (a one-off, small system).
+
+use nalgebra::{DMatrix, DVector};
+
+use super::system::{EvalFailure, System};
+use crate::symbolic::Mode;
+
+pub fn initialize(sys: &mut System, t: f64) -> Result<(), EvalFailure> {
+    let n = sys.n();
+    let parameters: Vec<bool> = {
+        let mut p = vec![false; n];
+        sys.model.parameters.iter().for_each(|(s, _)| p[*s as usize] = true);
+        p
+    };
+    for v in (0..n).filter(|v| !parameters[*v]) {
+        sys.values[v] = sys.model.start[v];
+        sys.values[2 * n + v] = sys.model.start[v];
+    }
+    sys.initial = true;
+    let n_eq = sys.model.initial.outputs();
+    let free: Vec<u32> = sys.model.states.iter().copied().filter(|s| !sys.model.fixed[*s as usize]).take(n_eq).collect();
+    let n_delays = sys.delays.len();
+    let result = solve(sys, t, &free, n_eq, n_delays);
+    sys.delays.fixed_outputs = None;
+    result?;
+    sys.delays.record(t);
+    Ok(())
+}
+
+/// Residuals of the initialization system for unknowns `z` = (free states, delay outputs).
+fn residuals(sys: &mut System, t: f64, free: &[u32], z: &[f64], n_eq: usize, out: &mut [f64]) -> Result<(), EvalFailure> {
+    for (i, s) in free.iter().enumerate() {
+        sys.values[*s as usize] = z[i];
+    }
+    let delays = &z[free.len()..];
+    if !delays.is_empty() {
+        sys.delays.fixed_outputs = Some(delays.to_vec());
+    }
+    sys.evaluate(t, Mode::Event)?;
+    let mut init = vec![0.0; n_eq];
+    sys.initial_residuals(t, &mut init)?;
+    out[..n_eq.min(free.len())].copy_from_slice(&init[..n_eq.min(free.len())]);
+    for (k, y) in delays.iter().enumerate() {
+        out[free.len() + k] = y - sys.delays.inputs[k];
+    }
+    Ok(())
+}
+
+fn solve(sys: &mut System, t: f64, free: &[u32], n_eq: usize, n_delays: usize) -> Result<(), EvalFailure> {
+    let m = free.len() + n_delays;
+    let mut z: Vec<f64> = free.iter().map(|s| sys.values[*s as usize]).collect();
+    sys.evaluate(t, Mode::Event)?;
+    z.extend_from_slice(&sys.delays.inputs);
+    let mut r = vec![0.0; m];
+    residuals(sys, t, free, &z, n_eq, &mut r)?;
+    for _ in 0..50 {
+        let norm = r.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+        if m == 0 || norm == 0.0 {
+            return Ok(());
+        }
+        let j = jacobian(sys, t, free, &z, n_eq, &r)?;
+        let Some(step) = j.lu().solve(&DVector::from_column_slice(&r)) else { break };
+        let before = z.clone();
+        let mut lambda = 1.0;
+        loop {
+            for i in 0..m {
+                z[i] = before[i] - lambda * step[i];
+            }
+            residuals(sys, t, free, &z, n_eq, &mut r)?;
+            let new_norm = r.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+            if new_norm < norm || lambda < 1e-4 {
+                break;
+            }
+            lambda *= 0.5;
+        }
+        if (0..m).all(|i| (z[i] - before[i]).abs() <= 1e-12 * before[i].abs().max(1e-300) + 1e-300) {
+            return Ok(());
+        }
+    }
+    let residual = r.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+    if residual <= 1e-9 {
+        return Ok(());
+    }
+    Err(EvalFailure::Newton { segment: usize::MAX, equations: Vec::new(), residual })
+}
+
+fn jacobian(sys: &mut System, t: f64, free: &[u32], z: &[f64], n_eq: usize, r: &[f64]) -> Result<DMatrix<f64>, EvalFailure> {
+    let m = z.len();
+    let mut j = DMatrix::zeros(m, m);
+    let mut zp = z.to_vec();
+    let mut rp = vec![0.0; m];
+    for c in 0..m {
+        let h = 1e-7 * z[c].abs().max(1e-6);
+        zp[c] = z[c] + h;
+        residuals(sys, t, free, &zp, n_eq, &mut rp)?;
+        for row in 0..m {
+            j[(row, c)] = (rp[row] - r[row]) / h;
+        }
+        zp[c] = z[c];
+    }
+    residuals(sys, t, free, z, n_eq, &mut rp)?;
+    Ok(j)
+}

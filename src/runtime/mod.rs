@@ -1,0 +1,15 @@
+//! The runtime: the sorted system compiled to tapes and run for the integrator. Reads the
+//! structural analysis' output; the integrator (`solve`) drives it through [`SimModel`],
+//! which implements `solve::OdeModel`.
+
+mod compile;
+mod delay;
+mod events;
+mod init;
+mod model;
+mod sparsity;
+mod system;
+
+pub use compile::{Column, CompiledModel, compile};
+pub use model::SimModel;
+pub use system::EvalFailure;

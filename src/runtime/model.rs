@@ -1,0 +1,165 @@
+//! The compiled model as the integrator sees it ([`OdeModel`]): reads and writes the
+//! evaluation state in [`System`]; the event logic is in `events`, the initialization in
+//! `init`. A failure inside a callback that cannot return an error (rhs, roots) makes the
+//! derivatives NaN so the driver stops, and is kept in [`SimModel::failure`] with the
+//! time, for the report.
+
+use std::cell::RefCell;
+
+use super::compile::{Column, CompiledModel};
+use super::system::{EvalFailure, System};
+use crate::solve::{EventAction, EventCause, OdeModel};
+use crate::symbolic::Mode;
+
+pub struct SimModel {
+    pub sys: RefCell<System>,
+    pub failure: RefCell<Option<(f64, EvalFailure)>>,
+    /// Per when-clause branch: the condition's value after the last event.
+    pub when_before: Vec<Vec<bool>>,
+    /// Times at which relations on `time` switch, found after each event.
+    /// (time, tape, relation) of relations on `time` that switch at a known time.
+    pub scheduled: Vec<(f64, usize, usize)>,
+    /// Messages of asserts that failed (the run ends at the first failed error-level one)
+    /// and warnings.
+    pub messages: Vec<String>,
+    pub assert_failed: bool,
+    pub start: f64,
+}
+
+impl SimModel {
+    pub fn new(model: CompiledModel, start: f64) -> SimModel {
+        let when_before = model.whens.iter().map(|c| vec![false; c.len()]).collect();
+        SimModel {
+            sys: RefCell::new(System::new(model)),
+            failure: RefCell::new(None),
+            when_before,
+            scheduled: Vec::new(),
+            messages: Vec::new(),
+            assert_failed: false,
+            start,
+        }
+    }
+
+    pub fn column_names(&self) -> Vec<String> {
+        self.sys.borrow().model.names.clone()
+    }
+
+    /// Sets the states and evaluates the continuous system; a failure is remembered.
+    pub(super) fn evaluate_at(&self, t: f64, x: &[f64]) -> bool {
+        let mut sys = self.sys.borrow_mut();
+        sys.set_states(x);
+        match sys.evaluate(t, Mode::Continuous) {
+            Ok(()) => true,
+            Err(e) => {
+                self.failure.borrow_mut().get_or_insert((t, e));
+                false
+            }
+        }
+    }
+}
+
+impl OdeModel for SimModel {
+    fn n_states(&self) -> usize {
+        self.sys.borrow().model.states.len()
+    }
+
+    fn n_roots(&self) -> usize {
+        self.sys.borrow().n_relations()
+    }
+
+    fn initial_state(&self, t: f64, x: &mut [f64]) {
+        let mut sys = self.sys.borrow_mut();
+        if let Err(e) = super::init::initialize(&mut sys, t) {
+            self.failure.borrow_mut().get_or_insert((t, e));
+        }
+        for (i, &v) in sys.model.states.iter().enumerate() {
+            x[i] = sys.values[v as usize];
+        }
+    }
+
+    fn rhs(&self, t: f64, x: &[f64], dx: &mut [f64]) {
+        if self.evaluate_at(t, x) {
+            self.sys.borrow().derivatives(dx);
+        } else {
+            dx.iter_mut().for_each(|d| *d = f64::NAN);
+        }
+    }
+
+    fn jvp(&self, t: f64, x: &[f64], v: &[f64], jv: &mut [f64]) {
+        let ok = self.evaluate_at(t, x) && {
+            let result = self.sys.borrow_mut().jvp(t, v, jv);
+            result.map_err(|e| self.failure.borrow_mut().get_or_insert((t, e)).clone()).is_ok()
+        };
+        if !ok {
+            jv.iter_mut().for_each(|d| *d = f64::NAN);
+        }
+    }
+
+    fn jacobian_sparsity(&self) -> Vec<(usize, usize)> {
+        super::sparsity::pattern(&self.sys.borrow().model)
+    }
+
+    fn roots(&self, t: f64, x: &[f64], g: &mut [f64]) {
+        if !self.evaluate_at(t, x) {
+            g.iter_mut().for_each(|v| *v = 1.0);
+            return;
+        }
+        let mut sys = self.sys.borrow_mut();
+        if let Err(e) = sys.crossings(t, g) {
+            self.failure.borrow_mut().get_or_insert((t, e));
+        }
+        // Relations on time switch at scheduled time events, not by root finding.
+        let mut k = 0;
+        for tape in &sys.model.time_relations {
+            for orientation in tape {
+                if orientation.is_some() {
+                    g[k] = 1.0;
+                }
+                k += 1;
+            }
+        }
+    }
+
+    fn next_time_event(&self, after: f64) -> Option<f64> {
+        let sys = self.sys.borrow();
+        let samples = sys.model.samples.iter().flatten();
+        let next_sample = samples.filter_map(|&(s, i)| super::events::next_instant(s, i, after));
+        let next_scheduled = self.scheduled.iter().map(|s| s.0).filter(|t| *t > after);
+        next_sample.chain(next_scheduled).reduce(f64::min)
+    }
+
+    fn event(&mut self, t: f64, x: &mut [f64], cause: EventCause) -> EventAction {
+        super::events::handle(self, t, x, cause)
+    }
+
+    fn max_step(&self) -> Option<f64> {
+        self.sys.borrow().model.min_delay
+    }
+
+    fn accepted_step(&mut self, t: f64, x: &[f64]) {
+        if self.evaluate_at(t, x) {
+            self.sys.borrow_mut().delays.record(t);
+        }
+    }
+
+    fn state_nominal(&self, i: usize) -> f64 {
+        let sys = self.sys.borrow();
+        sys.model.nominal[sys.model.states[i] as usize]
+    }
+
+    fn n_outputs(&self) -> usize {
+        self.sys.borrow().model.columns.len()
+    }
+
+    fn outputs(&self, t: f64, x: &[f64], out: &mut [f64]) {
+        self.evaluate_at(t, x);
+        let sys = self.sys.borrow();
+        for (o, c) in out.iter_mut().zip(&sys.model.columns) {
+            *o = match *c {
+                Column::Slot(s) => sys.values[s as usize],
+                Column::NegatedSlot(s) => -sys.values[s as usize],
+                Column::Const(c) => c,
+            };
+        }
+    }
+}

@@ -1,0 +1,310 @@
+//! Evaluating the compiled continuous system at a time and state: reads the compiled model,
+//! writes the slot values (every unknown, every derivative), the relation states (in event
+//! mode) and the delay inputs. Implicit and torn blocks are solved by Newton's method with
+//! the exact Jacobian from the tapes' forward-mode tangents.
+
+use nalgebra::{DMatrix, DVector};
+
+use super::compile::CompiledModel;
+use super::delay::Delays;
+use crate::symbolic::{Ctx, Mode, Scratch, Tape};
+
+/// Why an evaluation failed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum EvalFailure {
+    /// Newton did not converge on the block made of these equations.
+    Newton { segment: usize, equations: Vec<usize>, residual: f64 },
+    /// The tape was given arrays of the wrong size (a compiler bug, reported not panicked).
+    Internal(String),
+}
+
+/// Mutable evaluation state: slot values, registers, relation states, sample flags.
+pub struct System {
+    pub model: CompiledModel,
+    pub values: Vec<f64>,
+    tangents: Vec<f64>,
+    probe: Vec<f64>,
+    scratch: Vec<Scratch>,
+    discrete_scratch: Scratch,
+    /// Per segment, then the discrete tape last.
+    pub relations: Vec<Vec<bool>>,
+    /// Per tape (segments, then the discrete tape): is each of its samples active now.
+    pub samples: Vec<Vec<bool>>,
+    pub delays: Delays,
+    pub initial: bool,
+    pub terminal: bool,
+    outputs: Vec<f64>,
+    output_tangents: Vec<f64>,
+    pub discrete_outputs: Vec<f64>,
+}
+
+fn no_call(_: u32, _: &[f64]) -> f64 {
+    f64::NAN
+}
+
+impl System {
+    pub fn new(model: CompiledModel) -> System {
+        let n = model.n_vars;
+        let tapes: Vec<&Tape> = model.segments.iter().map(|s| &s.tape).chain([&model.discrete]).collect();
+        let relations = tapes.iter().map(|t| vec![false; t.relations().len()]).collect();
+        let samples = tapes.iter().map(|t| vec![false; t.samples().len()]).collect();
+        let delays = Delays::new(&tapes);
+        let scratch = model.segments.iter().map(|s| s.tape.scratch()).collect();
+        let width = model.segments.iter().map(|s| s.tape.outputs()).max().unwrap_or(0);
+        let mut values = vec![0.0; 3 * n];
+        for &(slot, x) in &model.parameters {
+            values[slot as usize] = x;
+            values[2 * n + slot as usize] = x;
+        }
+        System {
+            discrete_scratch: model.discrete.scratch(),
+            discrete_outputs: vec![0.0; model.discrete.outputs()],
+            model,
+            values,
+            tangents: vec![0.0; 3 * n],
+            probe: vec![0.0; 3 * n],
+            scratch,
+            relations,
+            samples,
+            delays,
+            initial: false,
+            terminal: false,
+            outputs: vec![0.0; width],
+            output_tangents: vec![0.0; width],
+        }
+    }
+
+    pub fn n(&self) -> usize {
+        self.model.n_vars
+    }
+
+    /// Writes the state vector into the value slots.
+    pub fn set_states(&mut self, x: &[f64]) {
+        for (i, &v) in self.model.states.iter().enumerate() {
+            self.values[v as usize] = x[i];
+        }
+    }
+
+    /// The derivatives of the states, after [`System::evaluate`].
+    pub fn derivatives(&self, dx: &mut [f64]) {
+        let n = self.n();
+        for (i, &v) in self.model.states.iter().enumerate() {
+            dx[i] = self.values[n + v as usize];
+        }
+    }
+
+    /// Evaluates every segment at time `t` (states already in their slots).
+    pub fn evaluate(&mut self, t: f64, mode: Mode) -> Result<(), EvalFailure> {
+        for i in 0..self.model.segments.len() {
+            if self.model.segments[i].tear_slots.is_empty() {
+                self.run_segment(i, t, mode, None)?;
+            } else {
+                self.newton(i, t, mode)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Evaluates segment `i` once; with `crossings`, also writes its zero-crossing values.
+    fn run_segment(&mut self, i: usize, t: f64, mode: Mode, crossings: Option<&mut [f64]>) -> Result<(), EvalFailure> {
+        let System { model, values, scratch, relations, samples, delays, outputs, .. } = self;
+        let tape = &model.segments[i].tape;
+        let mut delay = |k: u32, input: f64, delay_time: f64| delays.value(i, k, input, t, delay_time);
+        let mut call = no_call;
+        let mut ctx = Ctx {
+            time: t,
+            mode,
+            relations: &mut relations[i],
+            samples: &samples[i],
+            initial: self.initial,
+            terminal: self.terminal,
+            delay: &mut delay,
+            call: &mut call,
+        };
+        let result = match crossings {
+            Some(g) => tape.eval_crossings(&mut scratch[i], values, outputs, g, &mut ctx),
+            None => tape.eval(&mut scratch[i], values, outputs, &mut ctx),
+        };
+        result.map_err(|e| EvalFailure::Internal(e.to_string()))
+    }
+
+    /// Forward-mode tangents of segment `i` with the tangents currently in `self.tangents`
+    /// (or `self.probe` when `probe`), writing output tangents.
+    fn tangent_segment(&mut self, i: usize, t: f64, probe: bool) -> Result<(), EvalFailure> {
+        let System { model, values, tangents, probe: p, scratch, relations, samples, delays, outputs, output_tangents, .. } = self;
+        let tape = &model.segments[i].tape;
+        let mut delay = |k: u32, input: f64, delay_time: f64| delays.value(i, k, input, t, delay_time);
+        let mut call = no_call;
+        let mut ctx = Ctx {
+            time: t,
+            mode: Mode::Continuous,
+            relations: &mut relations[i],
+            samples: &samples[i],
+            initial: self.initial,
+            terminal: self.terminal,
+            delay: &mut delay,
+            call: &mut call,
+        };
+        let tangents = if probe { p } else { tangents };
+        tape.eval_tangent(&mut scratch[i], values, tangents, outputs, output_tangents, &mut ctx)
+            .map_err(|e| EvalFailure::Internal(e.to_string()))
+    }
+
+    /// The Jacobian of segment `i`'s residuals with respect to its tearing variables.
+    fn block_jacobian(&mut self, i: usize, t: f64) -> Result<DMatrix<f64>, EvalFailure> {
+        let tear = self.model.segments[i].tear_slots.clone();
+        let k = tear.len();
+        let mut j = DMatrix::zeros(k, k);
+        for (col, &slot) in tear.iter().enumerate() {
+            self.probe.iter_mut().for_each(|x| *x = 0.0);
+            self.probe[slot as usize] = 1.0;
+            self.tangent_segment(i, t, true)?;
+            for row in 0..k {
+                j[(row, col)] = self.output_tangents[row];
+            }
+        }
+        Ok(j)
+    }
+
+    fn residual_norm(&self, k: usize) -> f64 {
+        self.outputs[..k].iter().fold(0.0, |m, r| if r.is_nan() { f64::INFINITY } else { m.max(r.abs()) })
+    }
+
+    /// Solves segment `i` for its tearing variables, starting from their current values.
+    fn newton(&mut self, i: usize, t: f64, mode: Mode) -> Result<(), EvalFailure> {
+        let tear = self.model.segments[i].tear_slots.clone();
+        let k = tear.len();
+        self.run_segment(i, t, mode, None)?;
+        let mut norm = self.residual_norm(k);
+        for _ in 0..60 {
+            if norm == 0.0 {
+                return Ok(());
+            }
+            let j = self.block_jacobian(i, t)?;
+            let r = DVector::from_column_slice(&self.outputs[..k]);
+            let Some(step) = j.lu().solve(&r) else { break };
+            let before: Vec<f64> = tear.iter().map(|s| self.values[*s as usize]).collect();
+            let mut lambda = 1.0;
+            let mut small = true;
+            for _ in 0..12 {
+                for (c, s) in tear.iter().enumerate() {
+                    self.values[*s as usize] = before[c] - lambda * step[c];
+                }
+                self.run_segment(i, t, Mode::Continuous, None)?;
+                let new_norm = self.residual_norm(k);
+                if new_norm < norm || new_norm == 0.0 || lambda < 1e-3 {
+                    norm = new_norm;
+                    break;
+                }
+                lambda *= 0.5;
+            }
+            for (c, s) in tear.iter().enumerate() {
+                let scale = before[c].abs().max(self.model.nominal[(*s as usize) % self.n()]);
+                small &= (lambda * step[c]).abs() <= 1e-11 * scale;
+            }
+            if small && norm.is_finite() {
+                return Ok(());
+            }
+        }
+        Err(EvalFailure::Newton {
+            segment: i,
+            equations: self.model.segments[i].equations.clone(),
+            residual: norm,
+        })
+    }
+
+    /// Evaluates the discrete tape (when-conditions, assigned values, asserts).
+    pub fn evaluate_discrete(&mut self, t: f64, mode: Mode, crossings: Option<&mut [f64]>) -> Result<(), EvalFailure> {
+        let last = self.model.segments.len();
+        let System { model, values, discrete_scratch, relations, samples, delays, discrete_outputs, .. } = self;
+        let mut delay = |k: u32, input: f64, delay_time: f64| delays.value(last, k, input, t, delay_time);
+        let mut call = no_call;
+        let mut ctx = Ctx {
+            time: t,
+            mode,
+            relations: &mut relations[last],
+            samples: &samples[last],
+            initial: self.initial,
+            terminal: self.terminal,
+            delay: &mut delay,
+            call: &mut call,
+        };
+        let result = match crossings {
+            Some(g) => model.discrete.eval_crossings(discrete_scratch, values, discrete_outputs, g, &mut ctx),
+            None => model.discrete.eval(discrete_scratch, values, discrete_outputs, &mut ctx),
+        };
+        result.map_err(|e| EvalFailure::Internal(e.to_string()))
+    }
+
+    /// Zero-crossing functions of every tape, concatenated (segments, then discrete), at the
+    /// values last evaluated.
+    pub fn crossings(&mut self, t: f64, g: &mut [f64]) -> Result<(), EvalFailure> {
+        let mut offset = 0;
+        for i in 0..self.model.segments.len() {
+            let m = self.relations[i].len();
+            self.run_segment(i, t, Mode::Continuous, Some(&mut g[offset..offset + m]))?;
+            offset += m;
+        }
+        let m = self.relations[self.model.segments.len()].len();
+        self.evaluate_discrete(t, Mode::Continuous, Some(&mut g[offset..offset + m]))
+    }
+
+    /// `(d der(x)/dx) v` at the values last evaluated.
+    pub fn jvp(&mut self, t: f64, v: &[f64], jv: &mut [f64]) -> Result<(), EvalFailure> {
+        let n = self.n();
+        self.tangents.iter_mut().for_each(|x| *x = 0.0);
+        for (i, &s) in self.model.states.iter().enumerate() {
+            self.tangents[s as usize] = v[i];
+        }
+        for i in 0..self.model.segments.len() {
+            let tear = self.model.segments[i].tear_slots.clone();
+            if tear.is_empty() {
+                self.tangent_segment(i, t, false)?;
+                continue;
+            }
+            // Implicit function theorem: r(z, y) = 0 => dz = -J_z^{-1} (dr/dy dy).
+            tear.iter().for_each(|s| self.tangents[*s as usize] = 0.0);
+            self.tangent_segment(i, t, false)?;
+            let rhs = DVector::from_column_slice(&self.output_tangents[..tear.len()]);
+            let j = self.block_jacobian(i, t)?;
+            let dz = j.lu().solve(&rhs).unwrap_or_else(|| DVector::from_element(tear.len(), f64::NAN));
+            for (c, s) in tear.iter().enumerate() {
+                self.tangents[*s as usize] = -dz[c];
+            }
+            self.tangent_segment(i, t, false)?;
+        }
+        for (i, &s) in self.model.states.iter().enumerate() {
+            jv[i] = self.tangents[n + s as usize];
+        }
+        Ok(())
+    }
+
+    pub fn n_relations(&self) -> usize {
+        self.relations.iter().map(Vec::len).sum()
+    }
+}
+
+impl System {
+    /// The residuals of the initial equations at the values last evaluated.
+    pub fn initial_residuals(&mut self, t: f64, out: &mut [f64]) -> Result<(), EvalFailure> {
+        let System { model, values, delays, .. } = self;
+        let tape = &model.initial;
+        let mut scratch = tape.scratch();
+        let mut relations = vec![false; tape.relations().len()];
+        let samples = vec![false; tape.samples().len()];
+        let mut delay = |_: u32, input: f64, _: f64| input;
+        let _ = delays;
+        let mut call = no_call;
+        let mut ctx = Ctx {
+            time: t,
+            mode: Mode::Event,
+            relations: &mut relations,
+            samples: &samples,
+            initial: true,
+            terminal: false,
+            delay: &mut delay,
+            call: &mut call,
+        };
+        tape.eval(&mut scratch, values, out, &mut ctx).map_err(|e| EvalFailure::Internal(e.to_string()))
+    }
+}

@@ -1,0 +1,22 @@
+//! The structural passes in order: lowering, alias elimination, causalization. Reads the
+//! flat model; returns everything the runtime and `--emit blt` need.
+
+use super::alias::{Alias, eliminate_aliases};
+use super::causalize::{SortedSystem, causalize};
+use super::dae::Dae;
+use super::error::StructureError;
+use super::lower::lower;
+use crate::flat::FlatModel;
+
+pub struct Analysis {
+    pub dae: Dae,
+    pub aliases: Vec<Alias>,
+    pub sorted: SortedSystem,
+}
+
+pub fn analyse(model: &FlatModel) -> Result<Analysis, StructureError> {
+    let mut dae = lower(model)?;
+    let aliases = eliminate_aliases(&mut dae, model)?;
+    let sorted = causalize(&mut dae, model)?;
+    Ok(Analysis { dae, aliases, sorted })
+}

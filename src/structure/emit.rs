@@ -1,0 +1,65 @@
+//! `hydrosim flatten --emit blt`: the sorted system as deterministic text — states,
+//! eliminated aliases, the blocks in evaluation order (what each solves, how, from which
+//! equation) and the initial equations. Reads only.
+
+use std::fmt::Write;
+
+use super::alias::AliasValue;
+use super::analyse::Analysis;
+use super::causalize::SolvedBlock;
+use super::text::{equation_text, expr_text};
+use crate::flat::FlatModel;
+
+pub fn emit_blt(a: &Analysis, model: &FlatModel) -> String {
+    let name = |v: crate::flat::VarId| model.variable(v).name.clone();
+    let mut out = String::new();
+    let states: Vec<String> = a.sorted.states.iter().map(|v| name(*v)).collect();
+    let _ = writeln!(out, "states ({}): {}", states.len(), states.join(", "));
+    let _ = writeln!(out, "aliases ({}):", a.aliases.len());
+    for alias in &a.aliases {
+        let value = match alias.value {
+            AliasValue::Var { of, negated: false } => name(of),
+            AliasValue::Var { of, negated: true } => format!("-{}", name(of)),
+            AliasValue::Const(c) => format!("{c}"),
+        };
+        let _ = writeln!(out, "  {} = {}", name(alias.var), value);
+    }
+    let _ = writeln!(out, "blocks ({}):", a.sorted.blocks.len());
+    for (i, block) in a.sorted.blocks.iter().enumerate() {
+        emit_block(&mut out, i + 1, block, a, model);
+    }
+    let _ = writeln!(out, "initial equations ({}):", a.dae.initial.len());
+    for r in &a.dae.initial {
+        let _ = writeln!(out, "  {}", equation_text(&a.dae, model, r.expr));
+    }
+    out
+}
+
+fn origin(a: &Analysis, equation: usize) -> String {
+    let component = &a.dae.equations[equation].origin.component;
+    if component.is_empty() { String::new() } else { format!("  [in {component}]") }
+}
+
+fn emit_block(out: &mut String, i: usize, block: &SolvedBlock, a: &Analysis, model: &FlatModel) {
+    let text = |e| expr_text(&a.dae, model, e);
+    match block {
+        SolvedBlock::Explicit { unknown, value, equation } => {
+            let _ = writeln!(out, "  {i}. {} := {}{}", unknown.name(model), text(*value), origin(a, *equation));
+        }
+        SolvedBlock::Implicit { unknown, residual, equation } => {
+            let _ = writeln!(out, "  {i}. solve 0 = {} for {} (Newton){}", text(*residual), unknown.name(model), origin(a, *equation));
+        }
+        SolvedBlock::Torn(t) => {
+            let size = t.inner.len() + t.tear.len();
+            let kind = if t.linear { "linear" } else { "nonlinear" };
+            let tear: Vec<String> = t.tear.iter().map(|u| u.name(model)).collect();
+            let _ = writeln!(out, "  {i}. torn {kind} loop of {size}, tearing {}:", tear.join(", "));
+            for (u, value, eq) in &t.inner {
+                let _ = writeln!(out, "       {} := {}{}", u.name(model), text(*value), origin(a, *eq));
+            }
+            for (r, eq) in &t.residuals {
+                let _ = writeln!(out, "       residual 0 = {}{}", text(*r), origin(a, *eq));
+            }
+        }
+    }
+}

@@ -1,0 +1,313 @@
+//! Flat expressions into the expression graph: parameters and constants become their
+//! values (computed here, in dependency order), built-in operators become graph nodes, and
+//! relations inside `noEvent` are marked as not generating events. Reads the flat model;
+//! writes only its own graph and value table.
+
+use petgraph::algo::toposort;
+use petgraph::graph::DiGraph;
+
+use super::error::{StructureError, StructureErrorKind as Kind};
+use crate::flat::{BuiltinCall, FlatExpr, FlatModel, Literal, Origin, ScalarType, VarId, Variability};
+use crate::symbolic::{Crossing, ExprGraph, ExprId, Fn1, Fn2, Node, Relation};
+use crate::syntax::ast::{BinaryOp, UnaryOp};
+
+pub struct ExprLowering<'m> {
+    model: &'m FlatModel,
+    graph: ExprGraph,
+    values: Vec<Option<f64>>,
+    crossing: Crossing,
+}
+
+type Lowered = Result<ExprId, StructureError>;
+
+impl<'m> ExprLowering<'m> {
+    pub fn new(model: &'m FlatModel) -> ExprLowering<'m> {
+        ExprLowering {
+            model,
+            graph: ExprGraph::new(),
+            values: vec![None; model.variables.len()],
+            crossing: Crossing::Event,
+        }
+    }
+
+    pub fn model(&self) -> &'m FlatModel {
+        self.model
+    }
+
+    pub fn graph(&mut self) -> &mut ExprGraph {
+        &mut self.graph
+    }
+
+    pub fn into_graph(self) -> ExprGraph {
+        self.graph
+    }
+
+    pub fn value(&self, v: VarId) -> Option<f64> {
+        self.values[v.0 as usize]
+    }
+
+    pub fn values(&self) -> Vec<Option<f64>> {
+        self.values.clone()
+    }
+
+    /// Computes every parameter and constant from its binding (or its start value), in
+    /// dependency order.
+    pub fn evaluate_parameters(&mut self) -> Result<(), StructureError> {
+        for index in self.parameter_order()? {
+            let var = &self.model.variables[index];
+            let Some(expr) = var.binding.as_ref().or(var.attributes.start.as_ref()) else {
+                continue; // reported by `lower` as a parameter without a value
+            };
+            let lowered = self.lower(expr, &var.origin)?;
+            match self.graph.as_const(lowered) {
+                Some(x) => self.values[index] = Some(x),
+                None => return Err(parameter_error(&var.name, "its binding is not constant", &var.origin)),
+            }
+        }
+        Ok(())
+    }
+
+    /// Numeric parameters and constants, each after the ones its binding reads.
+    fn parameter_order(&self) -> Result<Vec<usize>, StructureError> {
+        let vars = &self.model.variables;
+        let is_param = |i: usize| {
+            matches!(vars[i].variability, Variability::Parameter | Variability::Constant)
+                && vars[i].ty != ScalarType::String
+        };
+        let mut deps = DiGraph::<usize, ()>::new();
+        let nodes: Vec<_> = (0..vars.len()).map(|i| deps.add_node(i)).collect();
+        for (i, var) in vars.iter().enumerate().filter(|(i, _)| is_param(*i)) {
+            let mut read = Vec::new();
+            if let Some(e) = var.binding.as_ref().or(var.attributes.start.as_ref()) {
+                e.variables(&mut read);
+            }
+            for r in read {
+                deps.add_edge(nodes[r.0 as usize], nodes[i], ());
+            }
+        }
+        let order = toposort(&deps, None).map_err(|cycle| {
+            let var = &vars[deps[cycle.node_id()]];
+            parameter_error(&var.name, "its binding depends on itself", &var.origin)
+        })?;
+        Ok(order.into_iter().map(|n| deps[n]).filter(|i| is_param(*i)).collect())
+    }
+
+    /// Lowers one expression. `origin` locates errors.
+    pub fn lower(&mut self, e: &FlatExpr, origin: &Origin) -> Lowered {
+        stacker::maybe_grow(64 * 1024, 1024 * 1024, || self.lower_inner(e, origin))
+    }
+
+    fn lower_inner(&mut self, e: &FlatExpr, origin: &Origin) -> Lowered {
+        match e {
+            FlatExpr::Literal(l) => self.literal(l, origin),
+            FlatExpr::Var(v) => self.variable(*v, origin),
+            FlatExpr::Time => Ok(self.graph.time()),
+            FlatExpr::Unary(op, a) => {
+                let a = self.lower(a, origin)?;
+                Ok(match op {
+                    UnaryOp::Minus | UnaryOp::ElemMinus => self.graph.neg(a),
+                    UnaryOp::Plus | UnaryOp::ElemPlus => a,
+                    UnaryOp::Not => self.graph.not(a),
+                })
+            }
+            FlatExpr::Binary(op, a, b) => {
+                let (a, b) = (self.lower(a, origin)?, self.lower(b, origin)?);
+                Ok(self.binary(*op, a, b))
+            }
+            FlatExpr::If {
+                branches,
+                otherwise,
+            } => {
+                let mut result = self.lower(otherwise, origin)?;
+                for (c, v) in branches.iter().rev() {
+                    let (c, v) = (self.lower(c, origin)?, self.lower(v, origin)?);
+                    result = self.graph.if_(c, v, result);
+                }
+                Ok(result)
+            }
+            FlatExpr::Builtin(b, args) => self.builtin(*b, args, origin),
+            FlatExpr::Call(name, args) => self.call(name, args, origin),
+        }
+    }
+
+    fn literal(&mut self, l: &Literal, origin: &Origin) -> Lowered {
+        let value = match l {
+            Literal::Real(x) => *x,
+            Literal::Integer(i) => *i as f64,
+            Literal::Boolean(b) => f64::from(u8::from(*b)),
+            Literal::Enum { index, .. } => f64::from(*index),
+            Literal::String(_) => {
+                return Err(StructureError::new(
+                    Kind::StringInEquation {
+                        name: "a string literal".into(),
+                    },
+                    origin.clone(),
+                ));
+            }
+        };
+        Ok(self.graph.constant(value))
+    }
+
+    fn variable(&mut self, v: VarId, origin: &Origin) -> Lowered {
+        if let Some(x) = self.values[v.0 as usize] {
+            return Ok(self.graph.constant(x));
+        }
+        let var = self.model.variable(v);
+        if var.ty == ScalarType::String {
+            let name = var.name.clone();
+            return Err(StructureError::new(Kind::StringInEquation { name }, origin.clone()));
+        }
+        if matches!(var.variability, Variability::Parameter | Variability::Constant) {
+            return Err(parameter_error(&var.name, "it has no value", origin));
+        }
+        Ok(self.graph.var(v))
+    }
+
+    fn binary(&mut self, op: BinaryOp, a: ExprId, b: ExprId) -> ExprId {
+        let g = &mut self.graph;
+        let c = self.crossing;
+        match op {
+            BinaryOp::Add | BinaryOp::ElemAdd => g.add(a, b),
+            BinaryOp::Sub | BinaryOp::ElemSub => g.sub(a, b),
+            BinaryOp::Mul | BinaryOp::ElemMul => g.mul(a, b),
+            BinaryOp::Div | BinaryOp::ElemDiv => g.div(a, b),
+            BinaryOp::Pow | BinaryOp::ElemPow => g.pow(a, b),
+            BinaryOp::Lt => g.compare(Relation::Lt, c, a, b),
+            BinaryOp::Le => g.compare(Relation::Le, c, a, b),
+            BinaryOp::Gt => g.compare(Relation::Gt, c, a, b),
+            BinaryOp::Ge => g.compare(Relation::Ge, c, a, b),
+            BinaryOp::Eq => g.compare(Relation::Eq, c, a, b),
+            BinaryOp::Ne => g.compare(Relation::Ne, c, a, b),
+            BinaryOp::And => g.and(a, b),
+            BinaryOp::Or => g.or(a, b),
+        }
+    }
+
+    fn call(&mut self, name: &str, args: &[FlatExpr], origin: &Origin) -> Lowered {
+        let index = self.model.functions.iter().position(|f| f.name == name);
+        let Some(index) = index else {
+            return Err(unsupported(&format!("a call of `{name}`"), origin));
+        };
+        let mut lowered = Vec::new();
+        for a in args {
+            lowered.push(self.lower(a, origin)?);
+        }
+        Ok(self.graph.intern(Node::Call(index as u32, lowered)))
+    }
+
+    fn builtin(&mut self, b: BuiltinCall, args: &[FlatExpr], origin: &Origin) -> Lowered {
+        use BuiltinCall as B;
+        match (b, args) {
+            (B::Der, [FlatExpr::Var(v)]) => Ok(self.graph.der(*v)),
+            (B::Der, [_]) => Err(StructureError::new(
+                Kind::Derivative {
+                    reason: "der() of an expression: write der() of each variable".into(),
+                },
+                origin.clone(),
+            )),
+            (B::Pre, [FlatExpr::Var(v)]) => Ok(self.graph.intern(Node::Pre(*v))),
+            (B::Edge, [FlatExpr::Var(v)]) => {
+                let (now, before) = (self.graph.var(*v), self.graph.intern(Node::Pre(*v)));
+                let not_before = self.graph.not(before);
+                Ok(self.graph.and(now, not_before))
+            }
+            (B::Change, [FlatExpr::Var(v)]) => {
+                let (now, before) = (self.graph.var(*v), self.graph.intern(Node::Pre(*v)));
+                Ok(self.graph.compare(Relation::Ne, Crossing::NoEvent, now, before))
+            }
+            (B::Initial, []) => Ok(self.graph.intern(Node::Initial)),
+            (B::Terminal, []) => Ok(self.graph.intern(Node::Terminal)),
+            (B::NoEvent, [a]) => {
+                let saved = std::mem::replace(&mut self.crossing, Crossing::NoEvent);
+                let result = self.lower(a, origin);
+                self.crossing = saved;
+                result
+            }
+            (B::Smooth, [_, a]) | (B::Homotopy, [a, _]) => self.lower(a, origin),
+            _ => self.numeric_builtin(b, args, origin),
+        }
+    }
+
+    fn numeric_builtin(&mut self, b: BuiltinCall, args: &[FlatExpr], origin: &Origin) -> Lowered {
+        use BuiltinCall as B;
+        let mut lowered = Vec::with_capacity(args.len());
+        for a in args {
+            lowered.push(self.lower(a, origin)?);
+        }
+        let g = &mut self.graph;
+        Ok(match (b, lowered.as_slice()) {
+            (B::Sample, [a, b]) => g.intern(Node::Sample(*a, *b)),
+            (B::Delay, [e, t]) => g.intern(Node::Delay(*e, *t, *t)),
+            (B::Delay, [e, t, max]) => g.intern(Node::Delay(*e, *t, *max)),
+            (B::SemiLinear, [x, kp, km]) => {
+                let zero = g.constant(0.0);
+                let positive = g.compare(Relation::Ge, self.crossing, *x, zero);
+                let (up, down) = (g.mul(*kp, *x), g.mul(*km, *x));
+                g.if_(positive, up, down)
+            }
+            (_, [a]) if fn1(b).is_some() => g.fn1(fn1(b).unwrap_or(Fn1::Abs), *a),
+            (_, [a, c]) if fn2(b).is_some() => g.fn2(fn2(b).unwrap_or(Fn2::Min), *a, *c),
+            _ => {
+                let what = format!("{}() with {} argument(s)", b.name(), args.len());
+                return Err(unsupported(&what, origin));
+            }
+        })
+    }
+}
+
+fn fn1(b: BuiltinCall) -> Option<Fn1> {
+    use BuiltinCall as B;
+    Some(match b {
+        B::Abs => Fn1::Abs,
+        B::Sign => Fn1::Sign,
+        B::Sqrt => Fn1::Sqrt,
+        B::Sin => Fn1::Sin,
+        B::Cos => Fn1::Cos,
+        B::Tan => Fn1::Tan,
+        B::Asin => Fn1::Asin,
+        B::Acos => Fn1::Acos,
+        B::Atan => Fn1::Atan,
+        B::Sinh => Fn1::Sinh,
+        B::Cosh => Fn1::Cosh,
+        B::Tanh => Fn1::Tanh,
+        B::Exp => Fn1::Exp,
+        B::Log => Fn1::Log,
+        B::Log10 => Fn1::Log10,
+        B::Ceil => Fn1::Ceil,
+        B::Floor => Fn1::Floor,
+        B::Integer => Fn1::Integer,
+        _ => return None,
+    })
+}
+
+fn fn2(b: BuiltinCall) -> Option<Fn2> {
+    use BuiltinCall as B;
+    Some(match b {
+        B::Atan2 => Fn2::Atan2,
+        B::Min => Fn2::Min,
+        B::Max => Fn2::Max,
+        B::Div => Fn2::Div,
+        B::Mod => Fn2::Mod,
+        B::Rem => Fn2::Rem,
+        _ => return None,
+    })
+}
+
+fn parameter_error(name: &str, reason: &str, origin: &Origin) -> StructureError {
+    StructureError::new(
+        Kind::ParameterValue {
+            name: name.to_string(),
+            reason: reason.to_string(),
+        },
+        origin.clone(),
+    )
+}
+
+fn unsupported(what: &str, origin: &Origin) -> StructureError {
+    StructureError::new(
+        Kind::Unsupported {
+            construct: what.to_string(),
+        },
+        origin.clone(),
+    )
+}

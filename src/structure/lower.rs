@@ -1,0 +1,287 @@
+//! Lowering: reads the flat model, writes the [`Dae`]: parameter and constant values
+//! computed, every continuous equation as one residual `lhs - rhs` in the expression
+//! graph (if-equations with time-varying conditions become if-expressions per equation),
+//! when-clauses as lists of discrete assignments and reinits, asserts kept for checking.
+//! It changes nothing in the flat model.
+
+use super::dae::{AssertCheck, Dae, Residual, Role, WhenAction, WhenBranch, WhenClause};
+use super::error::{StructureError, StructureErrorKind as Kind};
+use super::expr::ExprLowering;
+use crate::flat::{Equation, EquationKind, FlatExpr, FlatModel, Literal, Origin, VarId, Variability};
+
+/// Lowers `model`. The first error found is returned.
+pub fn lower(model: &FlatModel) -> Result<Dae, StructureError> {
+    let mut lowering = ExprLowering::new(model);
+    lowering.evaluate_parameters()?;
+    let mut dae = Dae::new(model);
+    let when_assigned = when_assigned_variables(model);
+    for (i, var) in model.variables.iter().enumerate() {
+        let id = VarId(i as u32);
+        dae.roles[i] = if lowering.value(id).is_some() || var.ty == crate::flat::ScalarType::String {
+            Role::Parameter
+        } else if when_assigned.contains(&id) {
+            Role::Discrete
+        } else {
+            Role::Unknown
+        };
+        if var.variability == Variability::Parameter && dae.roles[i] != Role::Parameter {
+            return Err(StructureError::new(
+                Kind::Unsupported {
+                    construct: format!("parameter `{}` without a value (fixed = false)", var.name),
+                },
+                var.origin.clone(),
+            ));
+        }
+    }
+    lower_attributes(&mut lowering, model, &mut dae)?;
+    for eq in &model.equations {
+        lower_equation(&mut lowering, eq, &mut dae, false)?;
+    }
+    for eq in &model.initial_equations {
+        lower_equation(&mut lowering, eq, &mut dae, true)?;
+    }
+    dae.values = lowering.values();
+    dae.graph = lowering.into_graph();
+    Ok(dae)
+}
+
+/// `start`, `fixed`, `nominal` and `stateSelect` of every non-parameter variable; start
+/// and nominal values must be parameter expressions.
+fn lower_attributes(l: &mut ExprLowering, model: &FlatModel, dae: &mut Dae) -> Result<(), StructureError> {
+    for (i, var) in model.variables.iter().enumerate() {
+        if dae.roles[i] == Role::Parameter {
+            continue;
+        }
+        let a = &var.attributes;
+        dae.start[i] = constant_attribute(l, a.start.as_ref(), "start", var)?;
+        dae.nominal[i] = constant_attribute(l, a.nominal.as_ref(), "nominal", var)?;
+        // Modelica: discrete variables default to fixed = true, continuous ones to false.
+        dae.fixed[i] = a.fixed.unwrap_or(var.variability == Variability::Discrete || dae.roles[i] == Role::Discrete);
+        dae.state_select[i] = a.state_select.unwrap_or(crate::flat::StateSelect::Default);
+    }
+    Ok(())
+}
+
+fn constant_attribute(
+    l: &mut ExprLowering,
+    e: Option<&FlatExpr>,
+    what: &str,
+    var: &crate::flat::Variable,
+) -> Result<Option<f64>, StructureError> {
+    let Some(e) = e else { return Ok(None) };
+    let lowered = l.lower(e, &var.origin)?;
+    match l.graph().as_const(lowered) {
+        Some(x) => Ok(Some(x)),
+        None => Err(StructureError::new(
+            Kind::Unsupported {
+                construct: format!("a {what} value of `{}` that is not a parameter expression", var.name),
+            },
+            var.origin.clone(),
+        )),
+    }
+}
+
+/// The variables assigned by `v = expr` inside some when-clause: they keep their value
+/// between events, so the continuous system reads them as known.
+fn when_assigned_variables(model: &FlatModel) -> Vec<VarId> {
+    let mut out = Vec::new();
+    for eq in &model.equations {
+        if let EquationKind::When { branches } = &eq.kind {
+            for (_, body) in branches {
+                for e in body {
+                    if let EquationKind::Equal(FlatExpr::Var(v), _) = &e.kind {
+                        out.push(*v);
+                    }
+                }
+            }
+        }
+    }
+    out.sort();
+    out.dedup();
+    out
+}
+
+fn lower_equation(
+    l: &mut ExprLowering,
+    eq: &Equation,
+    dae: &mut Dae,
+    initial: bool,
+) -> Result<(), StructureError> {
+    match &eq.kind {
+        EquationKind::When { branches } if !initial => {
+            let clause = lower_when(l, branches)?;
+            dae.whens.push(clause);
+        }
+        EquationKind::Reinit(..) => {
+            return Err(StructureError::new(Kind::ReinitOutsideWhen, eq.origin.clone()));
+        }
+        EquationKind::Assert {
+            condition,
+            message,
+            warning,
+        } => {
+            let check = AssertCheck {
+                condition: l.lower(condition, &eq.origin)?,
+                message: message_text(l.model(), message),
+                warning: *warning,
+                origin: eq.origin.clone(),
+            };
+            dae.asserts.push(check);
+        }
+        _ => {
+            for residual in residuals(l, eq)? {
+                let r = Residual {
+                    expr: residual,
+                    origin: eq.origin.clone(),
+                };
+                if initial {
+                    dae.initial.push(r);
+                } else {
+                    dae.equations.push(r);
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The residuals of an equation that is not a when-clause or an assert, in order.
+fn residuals(
+    l: &mut ExprLowering,
+    eq: &Equation,
+) -> Result<Vec<crate::symbolic::ExprId>, StructureError> {
+    match &eq.kind {
+        EquationKind::Equal(lhs, rhs) => {
+            let a = l.lower(lhs, &eq.origin)?;
+            let b = l.lower(rhs, &eq.origin)?;
+            Ok(vec![l.graph().sub(a, b)])
+        }
+        EquationKind::FlowSum(terms) => {
+            let g = l.graph();
+            let mut sum = g.constant(0.0);
+            for (coefficient, v) in terms {
+                let (c, x) = (g.constant(*coefficient), g.var(*v));
+                let term = g.mul(c, x);
+                sum = g.add(sum, term);
+            }
+            Ok(vec![sum])
+        }
+        EquationKind::If {
+            branches,
+            otherwise,
+        } => lower_if(l, branches, otherwise, &eq.origin),
+        EquationKind::When { .. } => Err(unsupported("when-clause in an initial equation", eq)),
+        EquationKind::Terminate(_) => Err(unsupported("terminate outside a when-clause", eq)),
+        EquationKind::Reinit(..) | EquationKind::Assert { .. } => {
+            Err(StructureError::new(Kind::ReinitOutsideWhen, eq.origin.clone()))
+        }
+    }
+}
+
+fn unsupported(what: &str, eq: &Equation) -> StructureError {
+    StructureError::new(
+        Kind::Unsupported {
+            construct: what.to_string(),
+        },
+        eq.origin.clone(),
+    )
+}
+
+/// `if c1 then A elseif c2 then B else C end if` → residual i is
+/// `if c1 then A[i] elseif c2 then B[i] else C[i]`; every branch needs as many equations.
+fn lower_if(
+    l: &mut ExprLowering,
+    branches: &[(FlatExpr, Vec<Equation>)],
+    otherwise: &[Equation],
+    origin: &Origin,
+) -> Result<Vec<crate::symbolic::ExprId>, StructureError> {
+    let mut lowered = Vec::new();
+    for (condition, body) in branches {
+        let c = l.lower(condition, origin)?;
+        lowered.push((c, branch_residuals(l, body)?));
+    }
+    let mut result = branch_residuals(l, otherwise)?;
+    let counts: Vec<usize> = lowered
+        .iter()
+        .map(|(_, r)| r.len())
+        .chain([result.len()])
+        .collect();
+    if counts.iter().any(|n| *n != result.len()) {
+        return Err(StructureError::new(
+            Kind::IfBranchSizes { counts },
+            origin.clone(),
+        ));
+    }
+    for (c, branch) in lowered.into_iter().rev() {
+        for (r, b) in result.iter_mut().zip(branch) {
+            *r = l.graph().if_(c, b, *r);
+        }
+    }
+    Ok(result)
+}
+
+fn branch_residuals(
+    l: &mut ExprLowering,
+    body: &[Equation],
+) -> Result<Vec<crate::symbolic::ExprId>, StructureError> {
+    let mut out = Vec::new();
+    for eq in body {
+        if let EquationKind::Assert { .. } = eq.kind {
+            continue; // asserts inside if-branches are not checked yet
+        }
+        out.extend(residuals(l, eq)?);
+    }
+    Ok(out)
+}
+
+fn lower_when(
+    l: &mut ExprLowering,
+    branches: &[(FlatExpr, Vec<Equation>)],
+) -> Result<WhenClause, StructureError> {
+    let mut clause = WhenClause {
+        branches: Vec::new(),
+    };
+    for (condition, body) in branches {
+        let origin = body.first().map(|e| e.origin.clone()).unwrap_or_default();
+        let condition = l.lower(condition, &origin)?;
+        let mut actions = Vec::new();
+        for eq in body {
+            actions.push(when_action(l, eq)?);
+        }
+        clause.branches.push(WhenBranch { condition, actions });
+    }
+    Ok(clause)
+}
+
+fn when_action(l: &mut ExprLowering, eq: &Equation) -> Result<WhenAction, StructureError> {
+    let origin = eq.origin.clone();
+    Ok(match &eq.kind {
+        EquationKind::Equal(FlatExpr::Var(v), rhs) => {
+            WhenAction::Assign(*v, l.lower(rhs, &origin)?, origin)
+        }
+        EquationKind::Reinit(v, value) => WhenAction::Reinit(*v, l.lower(value, &origin)?, origin),
+        EquationKind::Terminate(message) => {
+            WhenAction::Terminate(message_text(l.model(), message), origin)
+        }
+        EquationKind::Assert {
+            condition,
+            message,
+            warning,
+        } => WhenAction::Assert(AssertCheck {
+            condition: l.lower(condition, &origin)?,
+            message: message_text(l.model(), message),
+            warning: *warning,
+            origin,
+        }),
+        _ => return Err(StructureError::new(Kind::WhenEquationForm, origin)),
+    })
+}
+
+/// The text of an assert or terminate message: the string itself if it is a literal, else
+/// the expression as written.
+fn message_text(model: &FlatModel, message: &FlatExpr) -> String {
+    match message {
+        FlatExpr::Literal(Literal::String(s)) => s.clone(),
+        other => crate::flat::print_expr(model, other),
+    }
+}
