@@ -1,7 +1,8 @@
 //! Symbolic expressions: a hash-consed expression graph built from the flat model's
-//! expressions, with simplification that never changes meaning, differentiation and solving
-//! for a variable that appears linearly. Read by the structural analysis; compiled to a tape
-//! for the numeric engine.
+//! expressions, with simplification that never changes meaning, differentiation (`diff`),
+//! solving for an unknown that appears linearly (`solve`), printing in Modelica syntax
+//! (`print`), and compilation to a flat evaluation tape with forward-mode tangents (`tape`,
+//! `tape_eval`) for the numeric engine. Read by the structural analysis and the simulator.
 
 mod diff;
 #[cfg(test)]

@@ -308,19 +308,24 @@ fn measure(sin: bool) {
     let mut t = vec![0.0; 20];
     t[3] = 1.0;
     let mut s = tape.scratch();
-    let n = 20_000;
+    // The best of several batches: the build machine is shared, so the minimum is the
+    // least disturbed estimate.
+    let best = |f: &mut dyn FnMut()| {
+        let n = 2_000;
+        (0..10)
+            .map(|_| {
+                let start = std::time::Instant::now();
+                (0..n).for_each(|_| f());
+                start.elapsed().as_nanos() as f64 / n as f64
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
     with_ctx(&tape, 0.0, Mode::Continuous, |ctx| {
-        let start = std::time::Instant::now();
-        for _ in 0..n {
-            tape.eval(&mut s, &mut values, &mut out, ctx).unwrap();
-        }
-        let ns = start.elapsed().as_nanos() as f64 / n as f64;
-        let start = std::time::Instant::now();
-        for _ in 0..n {
+        let ns = best(&mut || tape.eval(&mut s, &mut values, &mut out, ctx).unwrap());
+        let nst = best(&mut || {
             tape.eval_tangent(&mut s, &mut values, &mut t, &mut out, &mut dout, ctx)
-                .unwrap();
-        }
-        let nst = start.elapsed().as_nanos() as f64 / n as f64;
+                .unwrap()
+        });
         let k = tape.len() as f64;
         println!(
             "sin {sin}: graph {} nodes, tape {} instructions, {} outputs: eval {ns:.0} ns ({:.2} ns/instr), tangent {nst:.0} ns ({:.2} ns/instr)",
