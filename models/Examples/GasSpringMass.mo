@@ -21,10 +21,10 @@ model GasSpringMass
   parameter Real kappa = 1.4 "Polytropic exponent of the gas (assumed)";
 
   parameter Real p_hold(unit = "Pa") = (p_S * A_2 + m * g) / A_1 "Pressure that holds the load (63.4 bar)";
-  parameter Real x_0(unit = "m") = 1e-3 "Initial displacement from the holding position";
+  parameter Real v_0(unit = "m/s") = 0.01 "Initial velocity (a push from the holding position)";
 
-  Real x(unit = "m", start = x_0, fixed = true) "Piston position relative to the holding position";
-  Real v(unit = "m/s", start = 0, fixed = true) "Piston velocity";
+  Real x(unit = "m", start = 0, fixed = true) "Piston position relative to the holding position";
+  Real v(unit = "m/s", start = v_0, fixed = true) "Piston velocity";
   Real p_A(unit = "Pa", start = p_hold, fixed = true) "Pressure in the piston chamber and accumulator";
 equation
   der(x) = v;

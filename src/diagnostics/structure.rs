@@ -57,7 +57,8 @@ fn words(kind: &Kind) -> (String, String, Vec<String>) {
                 notes.push(format!("variables no equation can be solved for: {}", names(under_variables)));
             }
             let message = "the equations cannot be solved for the unknowns (structurally singular)".to_string();
-            (message, "this equation is one too many".into(), notes)
+            let label = if over_equations.is_empty() { "no equation determines this variable" } else { "this equation is one too many" };
+            (message, label.into(), notes)
         }
         Kind::InitializationBalance { equations, unknowns, free, over } => {
             let mut notes = Vec::new();

@@ -72,8 +72,8 @@ impl Report {
     /// `None`); a run that fails part-way is an outcome with `failure` set.
     pub fn simulate(&mut self, mut flat: FlatModel, opts: &SimulateOptions, out: &mut dyn Write) -> Option<SimulationOutcome> {
         self.apply_sets(&mut flat, &opts.sets)?;
-        let analysis = self.analyse(&flat)?;
-        let compiled = match compile(&flat, &analysis.dae, &analysis.sorted, &analysis.aliases) {
+        let mut analysis = self.analyse(&flat)?;
+        let compiled = match compile(&flat, &mut analysis.dae, &analysis.sorted, &analysis.aliases) {
             Ok(c) => c,
             Err(e) => return self.fail_plain("E0520", format!("the model could not be compiled: {e}")),
         };

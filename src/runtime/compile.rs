@@ -72,12 +72,14 @@ pub struct CompiledModel {
     pub discrete_vars: Vec<u32>,
     /// The initial equations' residuals, as outputs.
     pub initial: Tape,
-    /// Per tape (segments, then discrete): for each relation, `Some(+1.0)` if it compares
-    /// `time` (left) with an expression of parameters and discrete variables only, `Some(-1.0)`
-    /// if `time` is on the right: such relations switch at a time known in advance.
+    /// Per tape (segments, then discrete): for each relation whose crossing function is
+    /// `c*time + (parameters and discrete variables)`, `Some(c)`: it switches at a time known
+    /// in advance, scheduled as a time event.
     pub time_relations: Vec<Vec<Option<f64>>>,
     /// The smallest delay time, which bounds the step size.
     pub min_delay: Option<f64>,
+    /// The delay time of every delay (tapes in order), if it is a parameter expression.
+    pub delay_times: Vec<Option<f64>>,
     /// Per tape: (start, interval) of each `sample`.
     pub samples: Vec<Vec<(f64, f64)>>,
 }
@@ -89,23 +91,24 @@ fn reaches(dae: &Dae, root: ExprId, pred: impl Fn(&Node) -> bool) -> bool {
     found
 }
 
-/// See [`CompiledModel::time_relations`].
-fn time_relation(dae: &Dae, info: &crate::symbolic::RelationInfo) -> Option<f64> {
-    let time = |e: ExprId| matches!(dae.graph.node(e), Node::Time);
-    let known = |e: ExprId| {
-        !reaches(dae, e, |n| match n {
+/// See [`CompiledModel::time_relations`]: the crossing function `lhs - rhs` must be
+/// `c*time + (parameters and discrete variables)` with a constant `c != 0`; returns `c`.
+fn time_relation(dae: &mut Dae, info: &crate::symbolic::RelationInfo) -> Option<f64> {
+    let continuous = |dae: &Dae, e: ExprId| {
+        reaches(dae, e, |n| match n {
             Node::Var(v) | Node::Der(v) => dae.roles[v.0 as usize] == Role::Unknown,
-            Node::Time | Node::Delay(..) | Node::Call(..) => true,
+            Node::Delay(..) | Node::Call(..) => true,
             _ => false,
         })
     };
-    if time(info.lhs) && known(info.rhs) {
-        Some(1.0)
-    } else if time(info.rhs) && known(info.lhs) {
-        Some(-1.0)
-    } else {
-        None
+    let uses_time = |dae: &Dae, e: ExprId| reaches(dae, e, |n| matches!(n, Node::Time));
+    if continuous(dae, info.lhs) || continuous(dae, info.rhs) || !(uses_time(dae, info.lhs) || uses_time(dae, info.rhs)) {
+        return None;
     }
+    let g = dae.graph.sub(info.lhs, info.rhs);
+    let time = dae.graph.time();
+    let slope = crate::symbolic::diff_leaf(&mut dae.graph, g, time).ok()?;
+    dae.graph.as_const(slope).filter(|c| *c != 0.0 && c.is_finite())
 }
 
 pub fn slot_of(n: usize) -> impl Fn(&Node) -> Option<u32> {
@@ -126,7 +129,7 @@ fn unknown_slot(n: usize, u: Unknown) -> u32 {
 
 pub fn compile(
     model: &FlatModel,
-    dae: &Dae,
+    dae: &mut Dae,
     sorted: &SortedSystem,
     aliases: &[Alias],
 ) -> Result<CompiledModel, TapeError> {
@@ -152,12 +155,14 @@ pub fn compile(
         .iter()
         .map(|t| t.relations().iter().map(|r| time_relation(dae, r)).collect())
         .collect();
+    let dae = &*dae;
     let constant = |e: ExprId| dae.graph.as_const(e);
     let min_delay = tapes
         .iter()
         .flat_map(|t| t.delays().iter().filter_map(|d| constant(d.delay_time)))
         .filter(|t| *t > 0.0)
         .reduce(f64::min);
+    let delay_times = tapes.iter().flat_map(|t| t.delays().iter().map(|d| constant(d.delay_time))).collect();
     let samples = tapes
         .iter()
         .map(|t| {
@@ -184,6 +189,7 @@ pub fn compile(
         initial,
         time_relations,
         min_delay,
+        delay_times,
         samples,
     })
 }

@@ -14,6 +14,10 @@ pub struct Delays {
     pub inputs: Vec<f64>,
     /// During initialization: the outputs to return.
     pub fixed_outputs: Option<Vec<f64>>,
+    /// At a jump recorded in the history (two entries at one time), answer the value after
+    /// it: set while an event computes its right limit, so a jump comes out of the line at
+    /// exactly one delay time later.
+    pub right_limit: bool,
 }
 
 impl Delays {
@@ -29,6 +33,7 @@ impl Delays {
             history: vec![Vec::new(); total],
             inputs: vec![0.0; total],
             fixed_outputs: None,
+            right_limit: false,
         }
     }
 
@@ -55,7 +60,8 @@ impl Delays {
         if tq <= t0 {
             return v0;
         }
-        let i = h.partition_point(|(ti, _)| *ti <= tq);
+        let right = self.right_limit;
+        let i = h.partition_point(|(ti, _)| if right { *ti <= tq } else { *ti < tq });
         if i >= h.len() {
             return h[h.len() - 1].1;
         }
@@ -83,7 +89,7 @@ mod tests {
 
     #[test]
     fn interpolates_between_records_and_holds_the_start_value() {
-        let mut d = Delays { offsets: vec![0], history: vec![Vec::new()], inputs: vec![0.0], fixed_outputs: None };
+        let mut d = Delays { offsets: vec![0], history: vec![Vec::new()], inputs: vec![0.0], fixed_outputs: None, right_limit: false };
         // Empty history: the current input (the initial loop).
         assert_eq!(d.value(0, 0, 5.0, 0.0, 1.0), 5.0);
         d.record(0.0);
@@ -92,5 +98,19 @@ mod tests {
         assert_eq!(d.value(0, 0, 0.0, 0.5, 1.0), 5.0); // before start + T
         assert!((d.value(0, 0, 0.0, 2.0, 1.0) - 7.5).abs() < 1e-12);
         assert_eq!(d.value(0, 0, 0.0, 9.0, 1.0), 10.0); // past the last record: held
+    }
+
+    #[test]
+    fn a_recorded_jump_has_a_left_and_a_right_value() {
+        let mut d = Delays { offsets: vec![0], history: vec![Vec::new()], inputs: vec![1.0], fixed_outputs: None, right_limit: false };
+        d.record(0.0);
+        d.record(1.0);
+        d.inputs[0] = 2.0;
+        d.record(1.0);
+        d.record(3.0);
+        assert_eq!(d.value(0, 0, 0.0, 1.5, 0.5), 1.0);
+        d.right_limit = true;
+        assert_eq!(d.value(0, 0, 0.0, 1.5, 0.5), 2.0);
+        assert_eq!(d.value(0, 0, 0.0, 1.5 + 1e-9, 0.5), 2.0);
     }
 }

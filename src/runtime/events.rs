@@ -75,6 +75,8 @@ pub fn handle(model: &mut SimModel, t: f64, x: &mut [f64], cause: EventCause) ->
         let sys = model.sys.borrow();
         fired.iter().map(|&(a, b)| (a, b, !sys.relations[a][b])).collect()
     };
+    let left_inputs = delay_inputs_now(model, t, x);
+    model.sys.borrow_mut().delays.right_limit = true;
     {
         let mut sys = model.sys.borrow_mut();
         sys.set_states(x);
@@ -89,10 +91,20 @@ pub fn handle(model: &mut SimModel, t: f64, x: &mut [f64], cause: EventCause) ->
     set_samples(&mut sys, t, false);
     sys.initial = false;
     sys.set_states(x);
-    if let Err(e) = sys.evaluate(t, Mode::Continuous) {
-        model.failure.borrow_mut().get_or_insert((t, e));
+    // Twice, so the delays see their inputs' right-limit values; recorded, so a jump at an
+    // event stays a jump when it arrives at the end of a delay line.
+    let result = sys.evaluate(t, Mode::Continuous).and_then(|_| sys.evaluate(t, Mode::Continuous));
+    match result {
+        Ok(()) => sys.delays.record(t),
+        Err(e) => {
+            model.failure.borrow_mut().get_or_insert((t, e));
+        }
     }
+    let right_inputs = sys.delays.inputs.clone();
+    sys.delays.right_limit = false;
+    let delay_times = sys.model.delay_times.clone();
     drop(sys);
+    schedule_arrivals(model, t, &left_inputs, &right_inputs, &delay_times);
     schedule_time_relations(model, t);
     action
 }
@@ -198,8 +210,32 @@ fn fire_whens(model: &mut SimModel, t: f64, x: &mut [f64], initial: bool) -> (bo
     (reinit, None)
 }
 
-/// After an event, the times at which relations on `time` will switch: `time - c` is zero
-/// at `t - g` for the crossing value `g` now.
+/// The delays' inputs at the left limit of an event.
+fn delay_inputs_now(model: &SimModel, t: f64, x: &[f64]) -> Vec<f64> {
+    let _ = model.evaluate_at(t, x) && model.evaluate_at(t, x);
+    model.sys.borrow().delays.inputs.clone()
+}
+
+/// A delay whose input jumped at this event emits the jump one delay time later: that
+/// instant becomes a time event.
+fn schedule_arrivals(model: &mut SimModel, t: f64, left: &[f64], right: &[f64], times: &[Option<f64>]) {
+    model.arrivals.retain(|a| *a > t);
+    for ((l, r), delay) in left.iter().zip(right).zip(times) {
+        let jump = (r - l).abs();
+        let scale = l.abs().max(r.abs());
+        if let Some(d) = delay.filter(|d| *d > 0.0)
+            && jump > 1e-9 * scale
+            && jump.is_finite()
+        {
+            model.arrivals.push(t + d);
+        }
+    }
+    model.arrivals.sort_by(f64::total_cmp);
+    model.arrivals.dedup();
+}
+
+/// After an event, the times at which relations on `time` will switch: a crossing function
+/// `c*time + k` with value `g` now is zero at `t - g/c`.
 fn schedule_time_relations(model: &mut SimModel, t: f64) {
     let mut sys = model.sys.borrow_mut();
     let mut g = vec![0.0; sys.n_relations()];
@@ -211,7 +247,7 @@ fn schedule_time_relations(model: &mut SimModel, t: f64) {
     for (tape, relations) in sys.model.time_relations.iter().enumerate() {
         for (r, orientation) in relations.iter().enumerate() {
             if let Some(o) = orientation {
-                let at = t - o * g[k];
+                let at = t - g[k] / o;
                 if at > t + 1e-12 * t.abs().max(1.0) && at.is_finite() {
                     model.scheduled.push((at, tape, r));
                 }

@@ -41,6 +41,8 @@ fn residuals(sys: &mut System, t: f64, free: &[u32], z: &[f64], n_eq: usize, out
     if !delays.is_empty() {
         sys.delays.fixed_outputs = Some(delays.to_vec());
     }
+    // Twice: the delays' inputs are read in the second pass, after everything is computed.
+    sys.evaluate(t, Mode::Event)?;
     sys.evaluate(t, Mode::Event)?;
     let mut init = vec![0.0; n_eq];
     sys.initial_residuals(t, &mut init)?;

@@ -19,6 +19,9 @@ pub struct SimModel {
     /// Times at which relations on `time` switch, found after each event.
     /// (time, tape, relation) of relations on `time` that switch at a known time.
     pub scheduled: Vec<(f64, usize, usize)>,
+    /// Times at which a jump that entered a delay line comes out of it (time events, so the
+    /// jump is resolved exactly however large the steps are).
+    pub arrivals: Vec<f64>,
     /// Messages of asserts that failed (the run ends at the first failed error-level one)
     /// and warnings.
     pub messages: Vec<String>,
@@ -34,6 +37,7 @@ impl SimModel {
             failure: RefCell::new(None),
             when_before,
             scheduled: Vec::new(),
+            arrivals: Vec::new(),
             messages: Vec::new(),
             assert_failed: false,
             start,
@@ -125,7 +129,8 @@ impl OdeModel for SimModel {
         let samples = sys.model.samples.iter().flatten();
         let next_sample = samples.filter_map(|&(s, i)| super::events::next_instant(s, i, after));
         let next_scheduled = self.scheduled.iter().map(|s| s.0).filter(|t| *t > after);
-        next_sample.chain(next_scheduled).reduce(f64::min)
+        let next_arrival = self.arrivals.iter().copied().filter(|t| *t > after);
+        next_sample.chain(next_scheduled).chain(next_arrival).reduce(f64::min)
     }
 
     fn event(&mut self, t: f64, x: &mut [f64], cause: EventCause) -> EventAction {
@@ -137,7 +142,9 @@ impl OdeModel for SimModel {
     }
 
     fn accepted_step(&mut self, t: f64, x: &[f64]) {
-        if self.evaluate_at(t, x) {
+        // A delay's input is read where the tape meets the delay, which in sorted order may
+        // be before the input's variables are computed: the second pass sees them all.
+        if self.evaluate_at(t, x) && self.evaluate_at(t, x) {
             self.sys.borrow_mut().delays.record(t);
         }
     }

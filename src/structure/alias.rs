@@ -242,6 +242,7 @@ fn substitute(dae: &mut Dae, aliases: &[Alias]) {
     let mut replacement: Vec<Option<AliasValue>> = vec![None; dae.roles.len()];
     for a in aliases {
         replacement[a.var.0 as usize] = Some(a.value);
+        dae.roles[a.var.0 as usize] = Role::Alias;
     }
     let roots = dae.expression_roots();
     let mut map = |g: &mut ExprGraph, node: &Node| {

@@ -14,6 +14,8 @@ pub enum Role {
     Unknown,
     /// Assigned in a when-clause: constant between events.
     Discrete,
+    /// Eliminated by alias elimination: equal to another variable or a constant.
+    Alias,
 }
 
 /// One scalar equation `expr = 0`.
