@@ -76,6 +76,14 @@ pub fn maximum_matching(inc: &Incidence) -> Matching {
             m.set(e as u32, v);
         }
     }
+    // Short searches with look-ahead catch most of what greedy missed, at a fraction of
+    // the cost of a Hopcroft-Karp phase; the budget keeps their worst case linear.
+    let mut visited = Visited::new();
+    for e in 0..inc.n_eqs() as u32 {
+        if m.eq_to_var[e as usize].is_none() {
+            search(inc, &mut m, e, &|_| true, &mut visited, LOOKAHEAD_BUDGET);
+        }
+    }
     let csr = Csr::new(inc);
     let mut hk = HopcroftKarp::new(inc.n_eqs());
     while hk.bfs(&csr, &m) {
@@ -117,6 +125,9 @@ impl Csr {
 }
 
 const INF: u32 = u32::MAX;
+
+/// Equations one look-ahead search may visit before leaving the equation to Hopcroft-Karp.
+const LOOKAHEAD_BUDGET: usize = 32;
 
 /// Scratch state of the Hopcroft–Karp phases: BFS layers and per-equation edge cursors.
 struct HopcroftKarp {
@@ -272,6 +283,19 @@ pub fn extend_matching(
         "equation {eq} already matched"
     );
     let ok = |v: u32| allowed.is_none_or(|f| f(v));
+    search(inc, m, eq, &ok, visited, usize::MAX)
+}
+
+/// The search of [`extend_matching`], giving up (false) once more than `budget` equations
+/// are visited.
+fn search(
+    inc: &Incidence,
+    m: &mut Matching,
+    eq: u32,
+    ok: &dyn Fn(u32) -> bool,
+    visited: &mut Visited,
+    budget: usize,
+) -> bool {
     visited.reset(inc.n_eqs(), inc.n_vars);
     visited.mark_eq(eq);
     // (equation, cursor into its row); the variable used to go up is row[cursor - 1].
@@ -298,6 +322,9 @@ pub fn extend_matching(
         stack.last_mut().unwrap().1 = cursor + offset + 1;
         visited.mark_var(v);
         if let Some(w) = m.var_to_eq[v as usize].filter(|&w| !visited.eq_seen[w as usize]) {
+            if visited.eqs.len() >= budget {
+                return false;
+            }
             visited.mark_eq(w);
             stack.push((w, 0));
         }

@@ -157,3 +157,53 @@ fn structurally_singular_system_is_an_error() {
     assert_eq!(err.eq, 1);
     assert_eq!(n.show_eqs(&err.over_determined_eqs), "e0 e1 e2");
 }
+
+/// `k` hose/piston systems (4 equations each) chained through their pressures, so the
+/// system is one connected index-2 DAE.
+fn hose_chain(k: u32) -> (Incidence, Vec<Option<u32>>) {
+    // Per system s, variables 7s..7s+7: q v p2 x dq dv dx.
+    let mut inc = Incidence::new(7 * k as usize);
+    let mut der = vec![None; inc.n_vars];
+    for s in 0..k {
+        let b = 7 * s;
+        let (q, v, p2, x, dq, dv, dx) = (b, b + 1, b + 2, b + 3, b + 4, b + 5, b + 6);
+        der[q as usize] = Some(dq);
+        der[v as usize] = Some(dv);
+        der[x as usize] = Some(dx);
+        let upstream = if s == 0 { vec![] } else { vec![p2 - 7] };
+        inc.push_row([vec![dq, p2], upstream].concat());
+        inc.push_row(vec![dv, p2, x]);
+        inc.push_row(vec![dx, v]);
+        inc.push_row(vec![q, v]);
+    }
+    (inc, der)
+}
+
+#[test]
+fn hose_chain_reduces_every_coupling() {
+    let (inc, mut der) = hose_chain(1000);
+    let red = pantelides(&inc, &mut der).unwrap();
+    assert_eq!(red.inc.n_eqs(), 5000);
+    highest_matched(&red);
+    let s = select_states(&red, &|_| 0);
+    assert_eq!(s.states.len(), 2000);
+    assert_eq!(s.dummy.len(), 1000);
+}
+
+/// Run with `-- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn timing_pantelides_200k() {
+    let (inc, mut der) = hose_chain(50_000);
+    let t = std::time::Instant::now();
+    let red = pantelides(&inc, &mut der).unwrap();
+    let tp = t.elapsed();
+    let t = std::time::Instant::now();
+    let s = select_states(&red, &|_| 0);
+    println!(
+        "hose chain, {} eqs: pantelides {tp:?}, select_states {:?} ({} states)",
+        inc.n_eqs(),
+        t.elapsed(),
+        s.states.len()
+    );
+}
