@@ -89,3 +89,58 @@ fn deep_chain_and_big_loop_without_recursion() {
     assert_eq!(blocks.len(), 1);
     assert_eq!(blocks[0].eqs.len(), n as usize);
 }
+
+/// Run with `-- --ignored --nocapture`: BLT of a 200,000-equation banded system, then
+/// tearing of its largest block, and tearing of a 100,000-equation ring.
+#[test]
+#[ignore]
+fn timing_blt_and_tearing() {
+    use super::super::tearing::tear;
+    use super::super::testutil::Lcg;
+    let n = 200_000u32;
+    let mut rng = Lcg(5);
+    let mut inc = Incidence::new(n as usize);
+    for i in 0..n {
+        let mut row = vec![i];
+        for _ in 0..4 {
+            let v = (i + n - 3 + rng.below(5)) % n;
+            if !row.contains(&v) {
+                row.push(v);
+            }
+        }
+        inc.push_row(row);
+    }
+    let m = maximum_matching(&inc);
+    let t = std::time::Instant::now();
+    let blocks = blt(&inc, &m);
+    let largest = blocks.iter().max_by_key(|b| b.eqs.len()).unwrap();
+    println!(
+        "blt 200k: {:?}, {} blocks, largest {}",
+        t.elapsed(),
+        blocks.len(),
+        largest.eqs.len()
+    );
+    let t = std::time::Instant::now();
+    let torn = tear(largest, &inc, &|e, v| (e + v) % 3 != 0, &|_| 0);
+    println!(
+        "tear largest: {:?}, {} tear vars",
+        t.elapsed(),
+        torn.tear_vars.len()
+    );
+    let k = 100_000u32;
+    let mut ring = Incidence::new(k as usize);
+    for i in 0..k {
+        ring.push_row(vec![i, (i + 1) % k]);
+    }
+    let block = Block {
+        eqs: (0..k).collect(),
+        vars: (0..k).collect(),
+    };
+    let t = std::time::Instant::now();
+    let torn = tear(&block, &ring, &|_, _| true, &|_| 0);
+    println!(
+        "tear ring 100k: {:?}, {} tear vars",
+        t.elapsed(),
+        torn.tear_vars.len()
+    );
+}

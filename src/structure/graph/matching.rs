@@ -266,7 +266,7 @@ impl Visited {
     }
 }
 
-/// Tries to match the unmatched equation `eq` by one augmenting path, using only variables
+/// Tries to match `eq` (which must be unmatched) by one augmenting path, using only variables
 /// for which `allowed` returns true (all variables if `None`). Each equation first looks for
 /// a free allowed variable in preference order, then recurses (iteratively) through its
 /// allowed, unvisited matched variables. Returns true and updates `m` on success; on failure

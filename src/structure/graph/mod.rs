@@ -5,6 +5,12 @@
 //!
 //! Everything is deterministic (no hash-order dependence; ties go to the lowest index) and
 //! iterative (explicit stacks), since systems reach ~200,000 equations.
+//!
+//! Typical use: build an [`Incidence`] (rows in explicit-solve preference order), run
+//! [`pantelides()`] and [`select_states`] for index reduction, then on the resulting
+//! square system [`maximum_matching`] (diagnose with [`singular_parts`] when it is not
+//! perfect), [`blt()`] for the blocks in evaluation order and [`tear`] for each block with
+//! more than one equation.
 
 pub mod blt;
 pub mod dummy;

@@ -90,32 +90,13 @@ pub fn pantelides(
 /// Matches equations to variable families (a variable merged with all its derivatives).
 /// Every equation must be matched, or Pantelides would differentiate forever.
 fn check_merged(inc: &Incidence, der: &[Option<u32>]) -> Result<(), StructurallySingular> {
-    let mut anti: Vec<Option<u32>> = vec![None; inc.n_vars];
-    for (v, d) in der.iter().enumerate() {
-        if let Some(d) = *d {
-            assert!((d as usize) < inc.n_vars, "der[{v}] = {d} out of range");
-            assert!(
-                anti[d as usize].is_none(),
-                "v{d} is the derivative of two variables"
-            );
-            anti[d as usize] = Some(v as u32);
-        }
-    }
-    let root = |mut v: u32| {
-        for _ in 0..=inc.n_vars {
-            match anti[v as usize] {
-                Some(a) => v = a,
-                None => return v,
-            }
-        }
-        panic!("der has a cycle through v{v}");
-    };
+    let root = family_roots(der);
     let merged = Incidence {
         n_vars: inc.n_vars,
         rows: inc
             .rows
             .iter()
-            .map(|r| r.iter().map(|&v| root(v)).collect())
+            .map(|r| r.iter().map(|&v| root[v as usize]).collect())
             .collect(),
     };
     let m = maximum_matching(&merged);
@@ -126,6 +107,35 @@ fn check_merged(inc: &Incidence, der: &[Option<u32>]) -> Result<(), Structurally
             over_determined_eqs: singular_parts(&merged, &m).over_determined_eqs,
         }),
     }
+}
+
+/// Each variable's family root: the variable it is a (repeated) derivative of, or itself.
+/// Panics on a malformed `der` (out of range, two variables sharing a derivative, or a
+/// cycle), which is a bug in the caller.
+fn family_roots(der: &[Option<u32>]) -> Vec<u32> {
+    let mut anti: Vec<Option<u32>> = vec![None; der.len()];
+    for (v, d) in der.iter().enumerate() {
+        if let Some(d) = *d {
+            assert!((d as usize) < der.len(), "der[{v}] = {d} out of range");
+            assert!(
+                anti[d as usize].is_none(),
+                "v{d} is the derivative of two variables"
+            );
+            anti[d as usize] = Some(v as u32);
+        }
+    }
+    (0..der.len() as u32)
+        .map(|v| {
+            let mut r = v;
+            for _ in 0..=der.len() {
+                match anti[r as usize] {
+                    Some(a) => r = a,
+                    None => return r,
+                }
+            }
+            panic!("der has a cycle through v{v}");
+        })
+        .collect()
 }
 
 /// The growing system while Pantelides runs.
