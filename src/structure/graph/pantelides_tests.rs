@@ -207,3 +207,46 @@ fn timing_pantelides_200k() {
         s.states.len()
     );
 }
+
+/// Random small DAEs: whenever the merged system is square and regular, the reduced system
+/// with the selected states is square (unknowns = all variables but the states), every
+/// level chose as many dummies as it had equations, and the result is deterministic.
+#[test]
+fn random_daes_reduce_to_square_systems() {
+    use super::super::testutil::Lcg;
+    let mut rng = Lcg(9);
+    let mut regular = 0;
+    for _ in 0..300 {
+        let k = 2 + rng.below(6);
+        // Variables 0..k; the first `s` have derivatives k..k+s.
+        let s = rng.below(k + 1);
+        let mut inc = Incidence::new((k + s) as usize);
+        let mut der = vec![None; (k + s) as usize];
+        for v in 0..s {
+            der[v as usize] = Some(k + v);
+        }
+        for _ in 0..k {
+            let len = 1 + rng.below(3);
+            let mut row: Vec<u32> = Vec::new();
+            for _ in 0..len {
+                let v = rng.below(k + s);
+                if !row.contains(&v) {
+                    row.push(v);
+                }
+            }
+            inc.push_row(row);
+        }
+        let Ok(red) = pantelides(&inc, &mut der.clone()) else {
+            continue;
+        };
+        regular += 1;
+        highest_matched(&red);
+        let sel = select_states(&red, &|v| (v % 3) as i32 - 1);
+        let n_new_eqs = red.inc.n_eqs() - inc.n_eqs();
+        assert_eq!(sel.dummy.len(), n_new_eqs);
+        assert_eq!(red.inc.n_vars - sel.states.len(), red.inc.n_eqs());
+        assert_eq!(red, pantelides(&inc, &mut der.clone()).unwrap());
+        assert_eq!(sel, select_states(&red, &|v| (v % 3) as i32 - 1));
+    }
+    assert!(regular > 50, "only {regular} regular systems generated");
+}
