@@ -203,3 +203,31 @@ fn vars_selects_columns_and_the_output_is_deterministic() {
     let b = simulate_with("tests/simulate/WaterHammer.mo", &opts);
     assert_eq!(a.rows, b.rows);
 }
+
+#[test]
+fn hose_inertance_on_a_rigid_piston_moves_with_the_transformed_mass() {
+    let r = simulate("tests/simulate/HoseOnPiston.mo");
+    let (p, a1, k, m, l): (f64, f64, f64, f64, f64) = (50e5, 8.042477193189871e-4, 1e5, 20.0, 1.42e8);
+    let w = (k / (m + l * a1 * a1)).sqrt();
+    let stroke = p * a1 / k;
+    let (t, x) = (r.time(), r.column("x"));
+    let worst = t.iter().zip(&x).map(|(t, x)| (x - stroke * (1.0 - (w * t).cos())).abs()).fold(0.0, f64::max);
+    assert!(worst < 0.005 * stroke, "max error {worst} m, 0.5 % of the stroke is {} m", 0.005 * stroke);
+}
+
+#[test]
+fn four_variable_loop_of_orifices_and_a_junction_is_solved_by_tearing() {
+    let r = simulate("tests/simulate/OrificeJunction.mo");
+    let (ps, pt, k1, k2, g) = (100e5, 1e5, 2e-7f64, 1e-7f64, 1e-11);
+    // K1 sqrt(ps - p) = K2 sqrt(p - pt) + G (p - pt), by bisection.
+    let f = |p: f64| k1 * (ps - p).sqrt() - k2 * (p - pt).sqrt() - g * (p - pt);
+    let (mut lo, mut hi) = (pt, ps);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if f(mid) > 0.0 { lo = mid } else { hi = mid }
+    }
+    let p_j = *r.column("p_j").last().unwrap();
+    assert!((p_j - lo).abs() / lo < 1e-9, "p_j = {p_j}, algebraic solution {lo}");
+    let (q1, q2, q3) = (r.column("q1")[0], r.column("q2")[0], r.column("q3")[0]);
+    assert!((q1 - q2 - q3).abs() < 1e-12 * q1, "junction balance {q1} {q2} {q3}");
+}

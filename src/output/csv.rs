@@ -9,6 +9,8 @@ pub struct CsvSink<W: Write> {
     out: W,
     columns: Vec<usize>,
     rows: usize,
+    /// One line, reused: formatting a row allocates nothing.
+    line: String,
 }
 
 impl<W: Write> CsvSink<W> {
@@ -20,7 +22,7 @@ impl<W: Write> CsvSink<W> {
             header.push_str(&quote(&names[c]));
         }
         writeln!(out, "{header}")?;
-        Ok(CsvSink { out, columns, rows: 0 })
+        Ok(CsvSink { out, columns, rows: 0, line: String::new() })
     }
 
     pub fn rows(&self) -> usize {
@@ -43,12 +45,14 @@ fn quote(name: &str) -> String {
 
 impl<W: Write> ResultSink for CsvSink<W> {
     fn row(&mut self, t: f64, values: &[f64]) -> io::Result<()> {
-        let mut line = format!("{t:?}");
+        use std::fmt::Write as _;
+        self.line.clear();
+        let _ = write!(self.line, "{t:?}");
         for &c in &self.columns {
-            line.push(',');
-            line.push_str(&format!("{:?}", values[c]));
+            let _ = write!(self.line, ",{:?}", values[c]);
         }
-        writeln!(self.out, "{line}")?;
+        self.line.push('\n');
+        self.out.write_all(self.line.as_bytes())?;
         self.rows += 1;
         Ok(())
     }

@@ -7,8 +7,9 @@
 use super::dae::{Dae, Role};
 use super::error::{Culprit, StructureError, StructureErrorKind as Kind};
 use super::graph::{self, Incidence, Matching};
+use super::index::reduce_index;
 use super::unknowns::{Unknown, Unknowns};
-use crate::flat::{FlatModel, Origin};
+use crate::flat::{FlatModel, Origin, VarId};
 use crate::symbolic::{ExprId, Solvability, solve_for_node};
 
 /// One block of the sorted system.
@@ -49,34 +50,59 @@ pub struct SortedSystem {
 }
 
 /// Sorts the continuous equations of `dae`.
+/// Sorts the continuous equations of `dae`; when they cannot be matched, reduces the
+/// index first (which appends differentiated equations to `dae`).
 pub fn causalize(dae: &mut Dae, model: &FlatModel) -> Result<SortedSystem, StructureError> {
-    let states = dae.state_flags();
-    let unknowns = Unknowns::new(dae, &states);
-    let incidence = incidence(dae, &unknowns);
-    let matching = graph::maximum_matching(&incidence);
-    if !matching.is_perfect() || incidence.n_eqs() != incidence.n_vars {
-        return Err(singular(dae, model, &unknowns, &incidence, &matching));
+    let flags = dae.state_flags();
+    let mut unknowns = Unknowns::new(dae, &flags);
+    let mut states: Vec<VarId> = (0..dae.roles.len())
+        .filter(|v| flags[*v] && dae.roles[*v] == Role::Unknown)
+        .map(|v| VarId(v as u32))
+        .collect();
+    let mut solutions = Solutions::new();
+    let mut incidence = incidence(dae, &unknowns, &mut solutions);
+    let mut matching = graph::maximum_matching(&incidence);
+    if !is_regular(&incidence, &matching) {
+        if let Some(reduced) = reduce_index(dae, model, &flags)? {
+            unknowns = Unknowns::from_list(dae, reduced.unknowns);
+            states = reduced.states;
+            solutions.clear();
+            incidence = self::incidence(dae, &unknowns, &mut solutions);
+            matching = graph::maximum_matching(&incidence);
+        }
+        if !is_regular(&incidence, &matching) {
+            return Err(singular(dae, model, &unknowns, &incidence, &matching));
+        }
     }
     let mut blocks = Vec::new();
     for block in graph::blt(&incidence, &matching) {
-        blocks.push(solve_block(dae, &unknowns, &incidence, &block));
+        blocks.push(solve_block(dae, &unknowns, &incidence, &block, &solutions));
     }
-    let states = (0..dae.roles.len())
-        .filter(|v| states[*v] && dae.roles[*v] == Role::Unknown)
-        .map(|v| crate::flat::VarId(v as u32))
-        .collect();
     Ok(SortedSystem { states, blocks })
 }
 
+fn is_regular(incidence: &Incidence, matching: &Matching) -> bool {
+    matching.is_perfect() && incidence.n_eqs() == incidence.n_vars
+}
+
+/// How each equation can be solved for each unknown in it, found once (solving is the
+/// expensive part of causalization). Only looked up, so hash order never matters.
+type Solutions = std::collections::HashMap<(u32, u32), Solvability>;
+
 /// Equation → unknowns, each row with the unknowns the equation can be solved for
 /// explicitly (linear, constant coefficient) first.
-fn incidence(dae: &mut Dae, unknowns: &Unknowns) -> Incidence {
+fn incidence(dae: &mut Dae, unknowns: &Unknowns, solutions: &mut Solutions) -> Incidence {
     let mut inc = Incidence::new(unknowns.len());
     let mut stamp = vec![u32::MAX; dae.graph.len()];
     for e in 0..dae.equations.len() {
         let expr = dae.equations[e].expr;
         let found = unknowns.in_expression(&dae.graph, expr, &mut stamp, e as u32);
-        let mut ranked: Vec<(u8, u32)> = found.iter().map(|u| (rank(dae, expr, unknowns.node(*u)), *u)).collect();
+        let mut ranked: Vec<(u8, u32)> = Vec::with_capacity(found.len());
+        for &u in &found {
+            let solution = solve_for_node(&mut dae.graph, expr, unknowns.node(u));
+            ranked.push((rank(dae, &solution), u));
+            solutions.insert((e as u32, u), solution);
+        }
         ranked.sort_by_key(|(r, u)| (std::cmp::Reverse(*r), *u));
         let found: Vec<u32> = ranked.into_iter().map(|(_, u)| u).collect();
         inc.push_row(found);
@@ -84,21 +110,21 @@ fn incidence(dae: &mut Dae, unknowns: &Unknowns) -> Incidence {
     inc
 }
 
-/// How well `residual` can be solved for `unknown`: 2 linear with a constant coefficient,
-/// 1 linear, 0 not.
-fn rank(dae: &mut Dae, residual: ExprId, unknown: ExprId) -> u8 {
-    match solve_for_node(&mut dae.graph, residual, unknown) {
+/// How well an equation can be solved for an unknown: 2 linear with a constant
+/// coefficient, 1 linear, 0 not.
+fn rank(dae: &Dae, solution: &Solvability) -> u8 {
+    match *solution {
         Solvability::Linear { coefficient, .. } if dae.graph.as_const(coefficient).is_some() => 2,
         Solvability::Linear { .. } => 1,
         _ => 0,
     }
 }
 
-fn solve_block(dae: &mut Dae, unknowns: &Unknowns, inc: &Incidence, block: &graph::Block) -> SolvedBlock {
+fn solve_block(dae: &Dae, unknowns: &Unknowns, inc: &Incidence, block: &graph::Block, solutions: &Solutions) -> SolvedBlock {
     if let ([e], [u]) = (block.eqs.as_slice(), block.vars.as_slice()) {
         let residual = dae.equations[*e as usize].expr;
         let unknown = unknowns.get(*u);
-        return match solve_for_node(&mut dae.graph, residual, unknowns.node(*u)) {
+        return match solutions.get(&(*e, *u)).copied().unwrap_or(Solvability::Nonlinear) {
             Solvability::Linear { value, .. } => SolvedBlock::Explicit {
                 unknown,
                 value,
@@ -111,22 +137,22 @@ fn solve_block(dae: &mut Dae, unknowns: &Unknowns, inc: &Incidence, block: &grap
             },
         };
     }
-    SolvedBlock::Torn(tear_block(dae, unknowns, inc, block))
+    SolvedBlock::Torn(tear_block(dae, unknowns, inc, block, solutions))
 }
 
-fn tear_block(dae: &mut Dae, unknowns: &Unknowns, inc: &Incidence, block: &graph::Block) -> TornSystem {
+fn tear_block(dae: &Dae, unknowns: &Unknowns, inc: &Incidence, block: &graph::Block, solutions: &Solutions) -> TornSystem {
+    let in_block: std::collections::BTreeSet<u32> = block.vars.iter().copied().collect();
     let mut solved = std::collections::BTreeMap::new();
     for (&e, row) in block.eqs.iter().map(|e| (e, &inc.rows[*e as usize])) {
-        for &u in row.iter().filter(|u| block.vars.contains(u)) {
-            let residual = dae.equations[e as usize].expr;
-            if let Solvability::Linear { value, .. } = solve_for_node(&mut dae.graph, residual, unknowns.node(u)) {
-                solved.insert((e, u), value);
+        for &u in row.iter().filter(|u| in_block.contains(u)) {
+            if let Some(Solvability::Linear { value, .. }) = solutions.get(&(e, u)) {
+                solved.insert((e, u), *value);
             }
         }
     }
     let linear = block.eqs.iter().all(|&e| {
         let row = &inc.rows[e as usize];
-        row.iter().filter(|u| block.vars.contains(u)).all(|u| solved.contains_key(&(e, *u)))
+        row.iter().filter(|u| in_block.contains(u)).all(|u| solved.contains_key(&(e, *u)))
     });
     let solvable = |e: u32, u: u32| solved.contains_key(&(e, u));
     let priority = |u: u32| unknowns.tear_priority(dae, u);

@@ -14,7 +14,7 @@ pub fn emit_blt(a: &Analysis, model: &FlatModel) -> String {
     let name = |v: crate::flat::VarId| model.variable(v).name.clone();
     let mut out = String::new();
     let states: Vec<String> = a.sorted.states.iter().map(|v| name(*v)).collect();
-    let _ = writeln!(out, "states ({}): {}", states.len(), states.join(", "));
+    let _ = writeln!(out, "states ({}):{}{}", states.len(), if states.is_empty() { "" } else { " " }, states.join(", "));
     let _ = writeln!(out, "aliases ({}):", a.aliases.len());
     for alias in &a.aliases {
         let value = match alias.value {

@@ -9,6 +9,7 @@ mod dae;
 mod emit;
 mod error;
 mod expr;
+mod index;
 mod lower;
 mod text;
 mod unknowns;

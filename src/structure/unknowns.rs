@@ -35,6 +35,7 @@ pub struct Unknowns {
 }
 
 impl Unknowns {
+    /// `der(x)` for every state, the variable itself for every other unknown.
     pub fn new(dae: &mut Dae, states: &[bool]) -> Unknowns {
         let mut list = Vec::new();
         for (v, role) in dae.roles.iter().enumerate() {
@@ -43,6 +44,11 @@ impl Unknowns {
                 list.push(if states[v] { Unknown::Der(id) } else { Unknown::Var(id) });
             }
         }
+        Unknowns::from_list(dae, list)
+    }
+
+    /// Exactly these unknowns (after index reduction).
+    pub fn from_list(dae: &mut Dae, list: Vec<Unknown>) -> Unknowns {
         let nodes: Vec<ExprId> = list
             .iter()
             .map(|u| match u {
@@ -59,10 +65,6 @@ impl Unknowns {
 
     pub fn len(&self) -> usize {
         self.list.len()
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.list.is_empty()
     }
 
     pub fn get(&self, u: u32) -> Unknown {

@@ -1,0 +1,55 @@
+//! The sorted system (`hydrosim flatten --emit blt`) as snapshots: states, aliases, blocks,
+//! torn loops; and structural errors that name the culprit.
+
+use hydrosim::driver::{LibraryOptions, Report};
+
+fn blt(target: &str) -> String {
+    blt_of(target, None)
+}
+
+fn blt_of(target: &str, model: Option<&str>) -> String {
+    let mut report = Report::new();
+    let flat = report.flatten(target, model, &LibraryOptions::default());
+    let flat = flat.unwrap_or_else(|| panic!("{}", report.render()));
+    match report.analyse(&flat) {
+        Some(a) => hydrosim::structure::emit_blt(&a, &flat),
+        None => report.render(),
+    }
+}
+
+#[test]
+fn circuit_of_connectors_sorts_into_explicit_blocks_with_aliases_removed() {
+    // The volume sits straight on the tank: its pressure is pinned, so index reduction
+    // turns the would-be state into an algebraic variable.
+    let text = blt_of("tests/flatten/Circuit.mo", Some("Circuit.System"));
+    assert!(text.starts_with("states (0)"), "{text}");
+    assert!(text.contains("vol.port.p := 800000"), "{text}");
+    insta::assert_snapshot!(text);
+}
+
+#[test]
+fn orifices_and_junction_form_one_torn_loop_of_four() {
+    let text = blt("tests/simulate/OrificeJunction.mo");
+    assert!(text.contains("torn nonlinear loop of 4, tearing"), "{text}");
+    insta::assert_snapshot!(text);
+}
+
+#[test]
+fn hose_on_piston_is_reduced_to_index_one_with_a_dummy_derivative() {
+    let text = blt("tests/simulate/HoseOnPiston.mo");
+    assert!(text.starts_with("states (2)"), "{text}");
+    insta::assert_snapshot!(text);
+}
+
+#[test]
+fn bouncing_ball_has_two_states_and_no_loops() {
+    insta::assert_snapshot!(blt("tests/simulate/BouncingBall.mo"));
+}
+
+#[test]
+fn a_variable_no_equation_determines_is_named() {
+    let text = blt("tests/structure/Underdetermined.mo");
+    assert!(text.contains("E0508"), "{text}");
+    assert!(text.contains("`y`"), "{text}");
+    insta::assert_snapshot!(text);
+}
