@@ -27,16 +27,28 @@ use hydrosim::solve::{Method, OdeModel, Stats};
 const METHODS: [Method; 3] = [Method::Bdf, Method::Esdirk34, Method::TrBdf2];
 
 fn runs() -> usize {
-    std::env::var("RUNS").ok().and_then(|v| v.parse().ok()).unwrap_or(3)
+    std::env::var("RUNS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(3)
 }
 
 fn main() {
-    println!("(a) right-hand side of the orifice/volume chain, best of {} runs", runs());
-    println!("  {:>7} {:>11} {:>9} {:>11} {:>9} {:>12} {:>7}", "volumes", "rhs ns", "ns/state", "jvp ns", "ns/state", "by hand ns", "ratio");
+    println!(
+        "(a) right-hand side of the orifice/volume chain, best of {} runs",
+        runs()
+    );
+    println!(
+        "  {:>7} {:>11} {:>9} {:>11} {:>9} {:>12} {:>7}",
+        "volumes", "rhs ns", "ns/state", "jvp ns", "ns/state", "by hand ns", "ratio"
+    );
     for pairs in [10, 100, 1_000, 5_000] {
         rhs_row(pairs);
     }
-    println!("\n(b) full simulations through Report::simulate, best of {} runs", runs());
+    println!(
+        "\n(b) full simulations through Report::simulate, best of {} runs",
+        runs()
+    );
     pwm_table();
     chain_table(100);
 }
@@ -62,16 +74,27 @@ fn rhs_row(pairs: usize) {
     let n = model.n_states();
     let mut x = vec![0.0; n];
     model.initial_state(0.0, &mut x);
-    x.iter_mut().enumerate().for_each(|(i, p)| *p += 1e3 * i as f64);
+    x.iter_mut()
+        .enumerate()
+        .for_each(|(i, p)| *p += 1e3 * i as f64);
     let (mut dx, v) = (vec![0.0; n], vec![1.0; n]);
     let rhs = per_call(n, || model.rhs(0.0, black_box(&x), black_box(&mut dx)));
     let mut by_model = dx.clone();
     model.rhs(0.0, &x, &mut by_model);
-    let jvp = per_call(n, || model.jvp(0.0, black_box(&x), black_box(&v), black_box(&mut dx)));
+    let jvp = per_call(n, || {
+        model.jvp(0.0, black_box(&x), black_box(&v), black_box(&mut dx))
+    });
     let by_hand = per_call(n, || chain_rhs(black_box(&x), black_box(&mut dx)));
     chain_rhs(&x, &mut dx);
-    let worst = dx.iter().zip(&by_model).map(|(a, b)| (a - b).abs() / a.abs().max(1.0)).fold(0.0, f64::max);
-    assert!(worst < 1e-9, "hand-written rhs disagrees with the model by {worst:e}");
+    let worst = dx
+        .iter()
+        .zip(&by_model)
+        .map(|(a, b)| (a - b).abs() / a.abs().max(1.0))
+        .fold(0.0, f64::max);
+    assert!(
+        worst < 1e-9,
+        "hand-written rhs disagrees with the model by {worst:e}"
+    );
     let per = |t: f64| t / n as f64;
     println!(
         "  {n:>7} {rhs:>11.0} {:>9.1} {jvp:>11.0} {:>9.1} {by_hand:>12.0} {:>7.1}",
@@ -96,7 +119,8 @@ fn chain_rhs(p: &[f64], dx: &mut [f64]) {
     }
 }
 
-const PWM: &str = "model PwmVolume \"100 Hz PWM valve into a volume drained by a laminar resistance\"
+const PWM: &str =
+    "model PwmVolume \"100 Hz PWM valve into a volume drained by a laminar resistance\"
   parameter Real period = 0.01;
   parameter Real duty = 0.3;
   parameter Real E = 1.4e9;
@@ -124,7 +148,11 @@ fn pwm_exact(t: f64) -> f64 {
     while t0 < t {
         let k = (t0 / period + 1e-9).floor();
         let on = t0 - k * period < duty * period - 1e-12;
-        let end = if on { k * period + duty * period } else { (k + 1.0) * period };
+        let end = if on {
+            k * period + duty * period
+        } else {
+            (k + 1.0) * period
+        };
         let target = if on { b / a } else { 0.0 };
         let until = end.min(t);
         p = target + (p - target) * (-a * (until - t0)).exp();
@@ -147,11 +175,17 @@ fn simulate(file: &TempModel, model: Option<&str>, opts: &SimulateOptions) -> Ru
     for _ in 0..runs() {
         let mut csv = Vec::new();
         let started = std::time::Instant::now();
-        let outcome = Report::new().simulate(flat.clone(), opts, &mut csv).expect("simulates");
+        let outcome = Report::new()
+            .simulate(flat.clone(), opts, &mut csv)
+            .expect("simulates");
         let total = started.elapsed();
         assert!(outcome.failure.is_none(), "{:?}", outcome.failure);
         if best.as_ref().is_none_or(|b| total < b.total) {
-            best = Some(Run { stats: outcome.stats, total, csv: String::from_utf8(csv).unwrap() });
+            best = Some(Run {
+                stats: outcome.stats,
+                total,
+                csv: String::from_utf8(csv).unwrap(),
+            });
         }
     }
     best.unwrap()
@@ -161,7 +195,9 @@ fn simulate(file: &TempModel, model: Option<&str>, opts: &SimulateOptions) -> Ru
 fn table(csv: &str) -> (Vec<&str>, Vec<Vec<f64>>) {
     let mut lines = csv.lines();
     let names = lines.next().unwrap().split(',').collect();
-    let rows = lines.map(|l| l.split(',').map(|x| x.parse().unwrap()).collect()).collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
     (names, rows)
 }
 
@@ -169,7 +205,18 @@ fn print_header(what: &str) {
     println!("\n  {what}");
     println!(
         "  {:<9} {:>6} {:>5} {:>7} {:>6} {:>6} {:>6} {:>6} {:>5} {:>9} {:>9} {:>11}",
-        "method", "steps", "rej", "rhs", "jvp", "jac", "LU", "t-ev", "s-ev", "solve ms", "total ms", "max error"
+        "method",
+        "steps",
+        "rej",
+        "rhs",
+        "jvp",
+        "jac",
+        "LU",
+        "t-ev",
+        "s-ev",
+        "solve ms",
+        "total ms",
+        "max error"
     );
 }
 
@@ -194,20 +241,32 @@ fn print_run(method: Method, r: &Run, error: f64, unit: &str) {
 
 fn pwm_table() {
     let file = TempModel::new("PwmVolume.mo", PWM);
-    print_header("PWM volume, 100 Hz, 1 s, tolerance 1e-6 (exact p up to 2.8e6 Pa); error = max |p - exact| / 2.8e6 over the grid");
+    print_header(
+        "PWM volume, 100 Hz, 1 s, tolerance 1e-6 (exact p up to 2.8e6 Pa); error = max |p - exact| / 2.8e6 over the grid",
+    );
     for method in METHODS {
-        let opts = SimulateOptions { method, ..SimulateOptions::default() };
+        let opts = SimulateOptions {
+            method,
+            ..SimulateOptions::default()
+        };
         let r = simulate(&file, None, &opts);
         let (names, rows) = table(&r.csv);
         let (it, ip) = (column(&names, "time"), column(&names, "p"));
-        let error = rows.iter().map(|row| (row[ip] - pwm_exact(row[it])).abs()).fold(0.0, f64::max) / 2.8e6;
+        let error = rows
+            .iter()
+            .map(|row| (row[ip] - pwm_exact(row[it])).abs())
+            .fold(0.0, f64::max)
+            / 2.8e6;
         print_run(method, &r, error, "");
     }
     std::io::stdout().flush().ok();
 }
 
 fn column(names: &[&str], name: &str) -> usize {
-    names.iter().position(|n| *n == name).unwrap_or_else(|| panic!("no column {name}"))
+    names
+        .iter()
+        .position(|n| *n == name)
+        .unwrap_or_else(|| panic!("no column {name}"))
 }
 
 /// The chain's steady pressures: one flow through every orifice in series.
@@ -216,10 +275,12 @@ fn chain_steady(pairs: usize) -> Vec<f64> {
     let resistance: f64 = (0..=pairs).map(|i| 1.0 / g(i)).sum();
     let q = (1e7 - 8e5) / resistance;
     let mut p = 1e7;
-    (0..pairs).map(|i| {
-        p -= q / g(i);
-        p
-    }).collect()
+    (0..pairs)
+        .map(|i| {
+            p -= q / g(i);
+            p
+        })
+        .collect()
 }
 
 fn chain_table(pairs: usize) {
@@ -229,9 +290,17 @@ fn chain_table(pairs: usize) {
     ));
     let steady = chain_steady(pairs);
     let vars = vec!["v*.port.p".to_string()];
-    let opts = SimulateOptions { stop: Some(0.02), interval: Some(2e-3), ..SimulateOptions::default() };
+    let opts = SimulateOptions {
+        stop: Some(0.02),
+        interval: Some(2e-3),
+        ..SimulateOptions::default()
+    };
     for method in METHODS {
-        let opts = SimulateOptions { method, vars: vars.clone(), ..opts.clone() };
+        let opts = SimulateOptions {
+            method,
+            vars: vars.clone(),
+            ..opts.clone()
+        };
         let r = simulate(&file, Some("Gen.Circuit"), &opts);
         let (names, rows) = table(&r.csv);
         let last = rows.last().unwrap();
@@ -245,8 +314,18 @@ fn chain_table(pairs: usize) {
 
 /// Bdf on the chain again, writing 1001 rows instead of 11: the pressures, then every column.
 fn output_cost(file: &TempModel, opts: &SimulateOptions) {
-    let fine = SimulateOptions { interval: Some(2e-5), ..opts.clone() };
-    let some = simulate(file, Some("Gen.Circuit"), &SimulateOptions { vars: vec!["v*.port.p".into()], ..fine.clone() });
+    let fine = SimulateOptions {
+        interval: Some(2e-5),
+        ..opts.clone()
+    };
+    let some = simulate(
+        file,
+        Some("Gen.Circuit"),
+        &SimulateOptions {
+            vars: vec!["v*.port.p".into()],
+            ..fine.clone()
+        },
+    );
     let all = simulate(file, Some("Gen.Circuit"), &fine);
     let columns = |r: &Run| table(&r.csv).0.len() - 1;
     println!(

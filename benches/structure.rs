@@ -21,15 +21,26 @@ use hydrosim::structure::{self, Analysis, Dae, Role, SolvedBlock};
 use hydrosim::symbolic::{ExprId, Node, reachable, solve_for_node};
 
 fn env(name: &str, default: usize) -> usize {
-    std::env::var(name).ok().and_then(|v| v.parse().ok()).unwrap_or(default)
+    std::env::var(name)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
 }
 
 fn main() {
     let (pairs, runs) = (env("PAIRS", 5_000), env("RUNS", 3));
     println!("structural analysis, best of {runs} runs; times in ms\n");
     measure("chain: orifice, volume", &chain(pairs, 1), runs);
-    measure("loops: 3 orifices in series, volume", &chain(pairs / 2, 3), runs);
-    measure("loops: 19 orifices in series, volume", &chain(pairs / 10, 19), runs);
+    measure(
+        "loops: 3 orifices in series, volume",
+        &chain(pairs / 2, 3),
+        runs,
+    );
+    measure(
+        "loops: 19 orifices in series, volume",
+        &chain(pairs / 10, 19),
+        runs,
+    );
 }
 
 /// One row of the table: a stage and its reference.
@@ -53,24 +64,48 @@ fn measure(title: &str, text: &str, runs: usize) {
     print_rows(&rows);
     println!("{detail}");
     print_sizes(&flat, &analysis, &compiled);
-    let total = rows.iter().find(|r| r.stage == "structure::analyse").unwrap().time;
-    let verdict = if total.as_secs_f64() < 1.0 { "met" } else { "NOT met" };
+    let total = rows
+        .iter()
+        .find(|r| r.stage == "structure::analyse")
+        .unwrap()
+        .time;
+    let verdict = if total.as_secs_f64() < 1.0 {
+        "met"
+    } else {
+        "NOT met"
+    };
     println!("goal: analyse < 1 s: {verdict} ({:.0} ms)\n", ms(total));
 }
 
 fn components(flat: &FlatModel) -> usize {
-    let mut names: Vec<&str> = flat.variables.iter().filter_map(|v| v.name.split_once('.').map(|(c, _)| c)).collect();
+    let mut names: Vec<&str> = flat
+        .variables
+        .iter()
+        .filter_map(|v| v.name.split_once('.').map(|(c, _)| c))
+        .collect();
     names.sort_unstable();
     names.dedup();
     names.len()
 }
 
 fn front_end(file: &TempModel, text: &str, clone_flat: Duration, runs: usize) -> Vec<Row> {
-    let parse = best_of(runs, || drop(black_box(hydrosim::syntax::parse(text, 0).unwrap())));
+    let parse = best_of(runs, || {
+        drop(black_box(hydrosim::syntax::parse(text, 0).unwrap()))
+    });
     let flatten = best_of(runs, || drop(black_box(file.flatten(Some("Gen.Circuit")))));
     vec![
-        Row { stage: "parse", time: parse, reference: "clone flat model", reference_time: clone_flat },
-        Row { stage: "flatten (incl. parse)", time: flatten, reference: "clone flat model", reference_time: clone_flat },
+        Row {
+            stage: "parse",
+            time: parse,
+            reference: "clone flat model",
+            reference_time: clone_flat,
+        },
+        Row {
+            stage: "flatten (incl. parse)",
+            time: flatten,
+            reference: "clone flat model",
+            reference_time: clone_flat,
+        },
     ]
 }
 
@@ -80,22 +115,50 @@ fn passes(flat: &FlatModel, runs: usize) -> (Analysis, Vec<Row>, String) {
     let lower = best_of(runs, || drop(black_box(structure::lower(flat).unwrap())));
     let lowered = structure::lower(flat).unwrap();
     let clone_dae = best_of(runs, || drop(black_box(lowered.clone())));
-    let alias = best_of_with(runs, || lowered.clone(), |mut d: Dae| {
-        black_box(structure::eliminate_aliases(&mut d, flat).unwrap());
-    });
+    let alias = best_of_with(
+        runs,
+        || lowered.clone(),
+        |mut d: Dae| {
+            black_box(structure::eliminate_aliases(&mut d, flat).unwrap());
+        },
+    );
     let mut reduced = lowered.clone();
     structure::eliminate_aliases(&mut reduced, flat).unwrap();
-    let causalize = best_of_with(runs, || reduced.clone(), |mut d: Dae| {
-        black_box(structure::causalize(&mut d, flat).unwrap());
-    });
+    let causalize = best_of_with(
+        runs,
+        || reduced.clone(),
+        |mut d: Dae| {
+            black_box(structure::causalize(&mut d, flat).unwrap());
+        },
+    );
     let detail = solve_detail(&reduced, runs);
     let mut analysis = None;
     let analyse = best_of(runs, || analysis = Some(structure::analyse(flat).unwrap()));
     let rows = vec![
-        Row { stage: "structure::lower", time: lower, reference: "clone flat model", reference_time: clone_flat },
-        Row { stage: "eliminate_aliases", time: alias, reference: "clone DAE", reference_time: clone_dae },
-        Row { stage: "causalize", time: causalize, reference: "clone DAE", reference_time: clone_dae },
-        Row { stage: "structure::analyse", time: analyse, reference: "clone flat model", reference_time: clone_flat },
+        Row {
+            stage: "structure::lower",
+            time: lower,
+            reference: "clone flat model",
+            reference_time: clone_flat,
+        },
+        Row {
+            stage: "eliminate_aliases",
+            time: alias,
+            reference: "clone DAE",
+            reference_time: clone_dae,
+        },
+        Row {
+            stage: "causalize",
+            time: causalize,
+            reference: "clone DAE",
+            reference_time: clone_dae,
+        },
+        Row {
+            stage: "structure::analyse",
+            time: analyse,
+            reference: "clone flat model",
+            reference_time: clone_flat,
+        },
     ];
     (analysis.unwrap(), rows, detail)
 }
@@ -104,11 +167,15 @@ fn passes(flat: &FlatModel, runs: usize) -> (Analysis, Vec<Row>, String) {
 /// as it does to rank the incidence rows, against one `reachable` walk per equation.
 fn solve_detail(dae: &Dae, runs: usize) -> String {
     let pairs = equation_unknown_pairs(dae);
-    let solve = best_of_with(runs, || dae.clone(), |mut d: Dae| {
-        for &(e, u) in &pairs {
-            black_box(solve_for_node(&mut d.graph, e, u));
-        }
-    });
+    let solve = best_of_with(
+        runs,
+        || dae.clone(),
+        |mut d: Dae| {
+            for &(e, u) in &pairs {
+                black_box(solve_for_node(&mut d.graph, e, u));
+            }
+        },
+    );
     let walk = best_of(runs, || {
         for r in &dae.equations {
             black_box(reachable(&dae.graph, &[r.expr]));
@@ -148,17 +215,29 @@ fn equation_unknown_pairs(dae: &Dae) -> Vec<(ExprId, ExprId)> {
 
 fn compile_stage(flat: &FlatModel, a: &Analysis, runs: usize) -> (CompiledModel, Vec<Row>) {
     let mut compiled = None;
-    let time = best_of_with(runs, || a.dae.clone(), |mut d: Dae| {
-        compiled = Some(compile(flat, &mut d, &a.sorted, &a.aliases).unwrap());
-    });
+    let time = best_of_with(
+        runs,
+        || a.dae.clone(),
+        |mut d: Dae| {
+            compiled = Some(compile(flat, &mut d, &a.sorted, &a.aliases).unwrap());
+        },
+    );
     let compiled = compiled.unwrap();
     let reference_time = best_of(runs, || drop(black_box(compiled.clone())));
-    let row = Row { stage: "runtime::compile", time, reference: "clone compiled model", reference_time };
+    let row = Row {
+        stage: "runtime::compile",
+        time,
+        reference: "clone compiled model",
+        reference_time,
+    };
     (compiled, vec![row])
 }
 
 fn print_rows(rows: &[Row]) {
-    println!("  {:<24} {:>9}   {:<22} {:>9} {:>7}", "stage", "ms", "reference", "ms", "ratio");
+    println!(
+        "  {:<24} {:>9}   {:<22} {:>9} {:>7}",
+        "stage", "ms", "reference", "ms", "ratio"
+    );
     for r in rows {
         let ratio = r.time.as_secs_f64() / r.reference_time.as_secs_f64();
         println!(
@@ -173,12 +252,27 @@ fn print_rows(rows: &[Row]) {
 }
 
 fn print_sizes(flat: &FlatModel, a: &Analysis, c: &CompiledModel) {
-    let torn: Vec<_> = a.sorted.blocks.iter().filter_map(|b| if let SolvedBlock::Torn(t) = b { Some(t) } else { None }).collect();
+    let torn: Vec<_> = a
+        .sorted
+        .blocks
+        .iter()
+        .filter_map(|b| {
+            if let SolvedBlock::Torn(t) = b {
+                Some(t)
+            } else {
+                None
+            }
+        })
+        .collect();
     let count = |f: fn(&SolvedBlock) -> bool| a.sorted.blocks.iter().filter(|b| f(b)).count();
     let explicit = count(|b| matches!(b, SolvedBlock::Explicit { .. }));
     let implicit = count(|b| matches!(b, SolvedBlock::Implicit { .. }));
     let tears: usize = torn.iter().map(|t| t.tear.len()).sum();
-    let largest = torn.iter().map(|t| t.inner.len() + t.residuals.len()).max().unwrap_or(0);
+    let largest = torn
+        .iter()
+        .map(|t| t.inner.len() + t.residuals.len())
+        .max()
+        .unwrap_or(0);
     let linear = torn.iter().filter(|t| t.linear).count();
     let instructions: usize = c.segments.iter().map(|s| s.tape.len()).sum();
     println!(
@@ -194,5 +288,8 @@ fn print_sizes(flat: &FlatModel, a: &Analysis, c: &CompiledModel) {
         a.sorted.blocks.len(),
         torn.len()
     );
-    println!("         {} segments, {instructions} tape instructions", c.segments.len());
+    println!(
+        "         {} segments, {instructions} tape instructions",
+        c.segments.len()
+    );
 }

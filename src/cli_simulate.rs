@@ -66,7 +66,10 @@ pub struct SimulateArgs {
 
 fn parse_set(text: &str) -> Result<(String, f64), String> {
     let (name, value) = text.split_once('=').ok_or("expected NAME=VALUE")?;
-    let value: f64 = value.trim().parse().map_err(|_| format!("`{value}` is not a number"))?;
+    let value: f64 = value
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{value}` is not a number"))?;
     Ok((name.trim().to_string(), value))
 }
 
@@ -109,7 +112,10 @@ pub fn simulate(args: &SimulateArgs, library: &LibraryOptions) -> u8 {
     match &outcome.failure {
         Some(f) => {
             eprintln!("error: the simulation failed {f}");
-            eprintln!("(the results up to t = {} are kept)", outcome.stats.end_time);
+            eprintln!(
+                "(the results up to t = {} are kept)",
+                outcome.stats.end_time
+            );
             1
         }
         None => 0,
@@ -118,10 +124,23 @@ pub fn simulate(args: &SimulateArgs, library: &LibraryOptions) -> u8 {
 
 fn print_stats(o: &SimulationOutcome) {
     let s = &o.stats;
-    let partial = if o.failure.is_some() { " (partial)" } else { "" };
-    eprintln!("run: t = {} .. {}{partial}, {} rows x {} columns", o.options.start, s.end_time, s.rows, o.columns);
-    eprintln!("steps: {} ({} rejected), Newton iterations {} ({} failed), LU setups {}", s.steps, s.rejected_steps, s.nonlinear_iterations, s.nonlinear_failures, s.linear_setups);
-    eprintln!("evaluations: rhs {}, jvp {}, jacobian {}, roots {}", s.rhs_evals, s.jvp_evals, s.jac_evals, s.root_evals);
+    let partial = if o.failure.is_some() {
+        " (partial)"
+    } else {
+        ""
+    };
+    eprintln!(
+        "run: t = {} .. {}{partial}, {} rows x {} columns",
+        o.options.start, s.end_time, s.rows, o.columns
+    );
+    eprintln!(
+        "steps: {} ({} rejected), Newton iterations {} ({} failed), LU setups {}",
+        s.steps, s.rejected_steps, s.nonlinear_iterations, s.nonlinear_failures, s.linear_setups
+    );
+    eprintln!(
+        "evaluations: rhs {}, jvp {}, jacobian {}, roots {}",
+        s.rhs_evals, s.jvp_evals, s.jac_evals, s.root_evals
+    );
     eprintln!("events: {} time, {} state", s.time_events, s.state_events);
     eprintln!("wall: {:.3} ms (integration)", s.wall.as_secs_f64() * 1e3);
     if let Some(m) = &s.terminated {

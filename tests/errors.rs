@@ -111,12 +111,22 @@ fn every_catalogue_example_produces_its_own_code() {
             let parsed = report.parse_source("example.mo", entry.example);
             assert!(parsed.is_none(), "{} example parses", entry.code);
         } else {
-            // Instantiation errors: the example is flattened as a file.
+            // Instantiation errors: the example is flattened as a file; structural errors
+            // (E05xx) flatten and fail in the analysis.
             let path = dir.join("example.mo");
             std::fs::write(&path, entry.example).unwrap();
             let options = hydrosim::driver::LibraryOptions::default();
             let flat = report.flatten(path.to_str().unwrap(), None, &options);
-            assert!(flat.is_none(), "{} example flattens", entry.code);
+            if entry.code < "E0500" {
+                assert!(flat.is_none(), "{} example flattens", entry.code);
+            } else {
+                let flat = flat.unwrap_or_else(|| panic!("{}: {}", entry.code, report.render()));
+                assert!(
+                    report.analyse(&flat).is_none(),
+                    "{} example passes the analysis",
+                    entry.code
+                );
+            }
         }
         let rendered = report.render();
         let first = rendered.lines().next().unwrap_or_default();

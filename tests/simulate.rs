@@ -10,7 +10,11 @@ struct Results {
 
 impl Results {
     fn column(&self, name: &str) -> Vec<f64> {
-        let i = self.names.iter().position(|n| n == name).unwrap_or_else(|| panic!("no column {name}: {:?}", self.names));
+        let i = self
+            .names
+            .iter()
+            .position(|n| n == name)
+            .unwrap_or_else(|| panic!("no column {name}: {:?}", self.names));
         self.rows.iter().map(|r| r[i]).collect()
     }
 
@@ -21,7 +25,10 @@ impl Results {
     /// Times that appear twice in a row: the left and right limits of an event.
     fn event_times(&self) -> Vec<f64> {
         let t = self.time();
-        t.windows(2).filter(|w| w[0] == w[1]).map(|w| w[0]).collect()
+        t.windows(2)
+            .filter(|w| w[0] == w[1])
+            .map(|w| w[0])
+            .collect()
     }
 }
 
@@ -30,12 +37,21 @@ fn simulate_with(target: &str, opts: &SimulateOptions) -> Results {
     let flat = report.flatten(target, None, &LibraryOptions::default());
     let flat = flat.unwrap_or_else(|| panic!("{}", report.render()));
     let mut csv = Vec::new();
-    let outcome = report.simulate(flat, opts, &mut csv).unwrap_or_else(|| panic!("{}", report.render()));
+    let outcome = report
+        .simulate(flat, opts, &mut csv)
+        .unwrap_or_else(|| panic!("{}", report.render()));
     assert!(outcome.failure.is_none(), "{target}: {:?}", outcome.failure);
     let text = String::from_utf8(csv).expect("utf-8");
     let mut lines = text.lines();
-    let names = lines.next().expect("header").split(',').map(str::to_string).collect();
-    let rows = lines.map(|l| l.split(',').map(|x| x.parse().expect("number")).collect()).collect();
+    let names = lines
+        .next()
+        .expect("header")
+        .split(',')
+        .map(str::to_string)
+        .collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|x| x.parse().expect("number")).collect())
+        .collect();
     Results { names, rows }
 }
 
@@ -47,7 +63,11 @@ fn simulate(target: &str) -> Results {
 fn exponential_decay_matches_the_analytic_solution() {
     let r = simulate("tests/simulate/Decay.mo");
     let (t, x) = (r.time(), r.column("x"));
-    let worst = t.iter().zip(&x).map(|(t, x)| (x - 3.0 * (-2.5 * t).exp()).abs()).fold(0.0, f64::max);
+    let worst = t
+        .iter()
+        .zip(&x)
+        .map(|(t, x)| (x - 3.0 * (-2.5 * t).exp()).abs())
+        .fold(0.0, f64::max);
     assert!(worst < 3e-5, "max error {worst}");
     assert_eq!(*t.last().unwrap(), 2.0);
 }
@@ -56,11 +76,26 @@ fn exponential_decay_matches_the_analytic_solution() {
 fn oscillator_keeps_its_amplitude_over_20_periods() {
     let r = simulate("tests/simulate/Oscillator.mo");
     let (t, x) = (r.time(), r.column("x"));
-    let last_period: Vec<f64> = t.iter().zip(&x).filter(|(t, _)| **t >= 19.0).map(|(_, x)| x.abs()).collect();
+    let last_period: Vec<f64> = t
+        .iter()
+        .zip(&x)
+        .filter(|(t, _)| **t >= 19.0)
+        .map(|(_, x)| x.abs())
+        .collect();
     let amplitude = last_period.iter().copied().fold(0.0, f64::max);
-    assert!((amplitude - 1.0).abs() < 0.01, "amplitude after 20 periods {amplitude}");
-    let phase_error = t.iter().zip(&x).map(|(t, x)| (x - (2.0 * std::f64::consts::PI * t).cos()).abs()).fold(0.0, f64::max);
-    assert!(phase_error < 0.02, "max deviation from cos(w t): {phase_error}");
+    assert!(
+        (amplitude - 1.0).abs() < 0.01,
+        "amplitude after 20 periods {amplitude}"
+    );
+    let phase_error = t
+        .iter()
+        .zip(&x)
+        .map(|(t, x)| (x - (2.0 * std::f64::consts::PI * t).cos()).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        phase_error < 0.02,
+        "max deviation from cos(w t): {phase_error}"
+    );
 }
 
 /// Times where `v` crosses zero upwards, by linear interpolation between rows.
@@ -81,14 +116,23 @@ fn gas_spring_and_mass_oscillate_at_the_linearised_natural_frequency() {
     let (m, g, d_p, d_r, p_s) = (20.0, 9.81, 0.032f64, 0.020f64, 100e5);
     let (e_oil, v_a, p_0g, kappa) = (1.4e9, 0.04e-3, 40e5, 1.4f64);
     let pi = std::f64::consts::PI;
-    let (a1, a2) = (pi / 4.0 * d_p.powi(2), pi / 4.0 * (d_p.powi(2) - d_r.powi(2)));
+    let (a1, a2) = (
+        pi / 4.0 * d_p.powi(2),
+        pi / 4.0 * (d_p.powi(2) - d_r.powi(2)),
+    );
     let p = (p_s * a2 + m * g) / a1;
     let v_g = v_a * (p_0g / p).powf(1.0 / kappa);
     let c = v_g / (kappa * p) + (v_a - v_g) / e_oil;
     let f_expected = (a1 * a1 / (m * c)).sqrt() / (2.0 * pi);
     let f = 1.0 / period;
-    assert!((f - f_expected).abs() / f_expected < 0.005, "f = {f} Hz, linearised {f_expected} Hz");
-    assert!((f_expected - 15.9).abs() < 0.1, "rigs.md says 15.9 Hz, formula gives {f_expected}");
+    assert!(
+        (f - f_expected).abs() / f_expected < 0.005,
+        "f = {f} Hz, linearised {f_expected} Hz"
+    );
+    assert!(
+        (f_expected - 15.9).abs() < 0.1,
+        "rigs.md says 15.9 Hz, formula gives {f_expected}"
+    );
 }
 
 #[test]
@@ -105,14 +149,24 @@ fn bouncing_ball_hits_the_ground_at_the_analytic_times() {
     // Impacts: events at which the velocity jumps from falling to rising. (The ball leaving
     // h = 0 just after is an event too, where nothing changes.)
     let (t, v) = (r.time(), r.column("v"));
-    let impacts: Vec<f64> = (1..t.len()).filter(|&i| t[i] == t[i - 1] && v[i - 1] < 0.0 && v[i] > 0.0).map(|i| t[i]).collect();
+    let impacts: Vec<f64> = (1..t.len())
+        .filter(|&i| t[i] == t[i - 1] && v[i - 1] < 0.0 && v[i] > 0.0)
+        .map(|i| t[i])
+        .collect();
     assert!(impacts.len() >= 4, "impacts {impacts:?}");
     for (got, want) in impacts.iter().zip(&expected) {
-        assert!((got - want).abs() < 1e-6, "impact at {got}, analytic {want}");
+        assert!(
+            (got - want).abs() < 1e-6,
+            "impact at {got}, analytic {want}"
+        );
     }
     for w in impacts.windows(1) {
         let i = t.iter().position(|x| *x == w[0]).unwrap();
-        assert!((v[i + 1] + 0.8 * v[i]).abs() < 1e-9, "reinit(v, -e*pre(v)) at {}", w[0]);
+        assert!(
+            (v[i + 1] + 0.8 * v[i]).abs() < 1e-9,
+            "reinit(v, -e*pre(v)) at {}",
+            w[0]
+        );
     }
     let bounces = r.column("bounces");
     assert_eq!(*bounces.last().unwrap(), impacts.len() as f64);
@@ -133,7 +187,10 @@ fn pwm_valve_switches_exactly_and_follows_the_piecewise_exponential() {
     let events = r.event_times();
     assert_eq!(events.len(), switching.len(), "events {events:?}");
     for (got, want) in events.iter().zip(&switching) {
-        assert!((got - want).abs() < 1e-9, "switch at {got}, expected {want}");
+        assert!(
+            (got - want).abs() < 1e-9,
+            "switch at {got}, expected {want}"
+        );
     }
     // Exact solution: p' = b u - a p, piecewise exponential between the switching instants.
     let (e, v, q_in, res) = (1.4e9, 1e-4, 1e-4, 2.8e10);
@@ -143,7 +200,11 @@ fn pwm_valve_switches_exactly_and_follows_the_piecewise_exponential() {
         loop {
             let k = (t0 / period + 1e-9).floor();
             let phase_on = t0 - k * period < duty * period - 1e-12;
-            let end = if phase_on { k * period + duty * period } else { (k + 1.0) * period };
+            let end = if phase_on {
+                k * period + duty * period
+            } else {
+                (k + 1.0) * period
+            };
             let u = if phase_on { 1.0 } else { 0.0 };
             let target = b * u / a;
             let until = end.min(t);
@@ -156,8 +217,15 @@ fn pwm_valve_switches_exactly_and_follows_the_piecewise_exponential() {
     };
     let (t, p) = (r.time(), r.column("p"));
     let scale = q_in * res;
-    let worst = t.iter().zip(&p).map(|(t, p)| (p - exact(*t)).abs() / scale).fold(0.0, f64::max);
-    assert!(worst < 1e-5, "max relative deviation from the exact solution {worst}");
+    let worst = t
+        .iter()
+        .zip(&p)
+        .map(|(t, p)| (p - exact(*t)).abs() / scale)
+        .fold(0.0, f64::max);
+    assert!(
+        worst < 1e-5,
+        "max relative deviation from the exact solution {worst}"
+    );
 }
 
 #[test]
@@ -167,8 +235,14 @@ fn orifices_in_series_settle_at_the_algebraic_pressure() {
     let (ps, pt, k1, k2) = (100e5, 1e5, 2e-7f64, 3e-7f64);
     // K1^2 (ps - p) = K2^2 (p - pt)
     let expected = (k1 * k1 * ps + k2 * k2 * pt) / (k1 * k1 + k2 * k2);
-    assert!((p - expected).abs() / expected < 1e-4, "p = {p}, expected {expected}");
-    let (q1, q2) = (*r.column("q1").last().unwrap(), *r.column("q2").last().unwrap());
+    assert!(
+        (p - expected).abs() / expected < 1e-4,
+        "p = {p}, expected {expected}"
+    );
+    let (q1, q2) = (
+        *r.column("q1").last().unwrap(),
+        *r.column("q2").last().unwrap(),
+    );
     assert!((q1 - q2).abs() / q1 < 1e-4, "flows {q1} {q2}");
 }
 
@@ -179,17 +253,31 @@ fn delay_line_surge_is_joukowsky_and_the_reflection_returns_after_2l_over_c() {
     let joukowsky = rho * c * v0;
     let (t, p_b) = (r.time(), r.column("p_B"));
     let surge = p_b.iter().copied().fold(f64::MIN, f64::max) - p0;
-    assert!((surge - joukowsky).abs() / joukowsky < 0.005, "surge {surge} Pa, Joukowsky {joukowsky} Pa");
+    assert!(
+        (surge - joukowsky).abs() / joukowsky < 0.005,
+        "surge {surge} Pa, Joukowsky {joukowsky} Pa"
+    );
     // The relief wave arrives back at the valve 2L/c after closing: p_B falls below p0.
-    let back = t.iter().zip(&p_b).find(|(t, p)| **t > t_c && **p < p0 - 0.5 * joukowsky).map(|(t, _)| *t);
+    let back = t
+        .iter()
+        .zip(&p_b)
+        .find(|(t, p)| **t > t_c && **p < p0 - 0.5 * joukowsky)
+        .map(|(t, _)| *t);
     let back = back.expect("the reflected wave never arrived");
     let expected = 2.0 * l / c;
-    assert!(((back - t_c) - expected).abs() / expected < 0.01, "reflection after {} s, 2L/c = {expected} s", back - t_c);
+    assert!(
+        ((back - t_c) - expected).abs() / expected < 0.01,
+        "reflection after {} s, 2L/c = {expected} s",
+        back - t_c
+    );
 }
 
 #[test]
 fn set_overrides_a_parameter_and_dependent_parameters_follow() {
-    let opts = SimulateOptions { sets: vec![("k".into(), 1.0)], ..SimulateOptions::default() };
+    let opts = SimulateOptions {
+        sets: vec![("k".into(), 1.0)],
+        ..SimulateOptions::default()
+    };
     let r = simulate_with("tests/simulate/Decay.mo", &opts);
     let x = *r.column("x").last().unwrap();
     assert!((x - 3.0 * (-2.0f64).exp()).abs() < 3e-5, "x(2) = {x}");
@@ -197,7 +285,10 @@ fn set_overrides_a_parameter_and_dependent_parameters_follow() {
 
 #[test]
 fn vars_selects_columns_and_the_output_is_deterministic() {
-    let opts = SimulateOptions { vars: vec!["p*".into()], ..SimulateOptions::default() };
+    let opts = SimulateOptions {
+        vars: vec!["p*".into()],
+        ..SimulateOptions::default()
+    };
     let a = simulate_with("tests/simulate/WaterHammer.mo", &opts);
     assert_eq!(a.names, ["time", "p_A", "p_B"]);
     let b = simulate_with("tests/simulate/WaterHammer.mo", &opts);
@@ -207,12 +298,21 @@ fn vars_selects_columns_and_the_output_is_deterministic() {
 #[test]
 fn hose_inertance_on_a_rigid_piston_moves_with_the_transformed_mass() {
     let r = simulate("tests/simulate/HoseOnPiston.mo");
-    let (p, a1, k, m, l): (f64, f64, f64, f64, f64) = (50e5, 8.042477193189871e-4, 1e5, 20.0, 1.42e8);
+    let (p, a1, k, m, l): (f64, f64, f64, f64, f64) =
+        (50e5, 8.042477193189871e-4, 1e5, 20.0, 1.42e8);
     let w = (k / (m + l * a1 * a1)).sqrt();
     let stroke = p * a1 / k;
     let (t, x) = (r.time(), r.column("x"));
-    let worst = t.iter().zip(&x).map(|(t, x)| (x - stroke * (1.0 - (w * t).cos())).abs()).fold(0.0, f64::max);
-    assert!(worst < 0.005 * stroke, "max error {worst} m, 0.5 % of the stroke is {} m", 0.005 * stroke);
+    let worst = t
+        .iter()
+        .zip(&x)
+        .map(|(t, x)| (x - stroke * (1.0 - (w * t).cos())).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        worst < 0.005 * stroke,
+        "max error {worst} m, 0.5 % of the stroke is {} m",
+        0.005 * stroke
+    );
 }
 
 #[test]
@@ -227,7 +327,13 @@ fn four_variable_loop_of_orifices_and_a_junction_is_solved_by_tearing() {
         if f(mid) > 0.0 { lo = mid } else { hi = mid }
     }
     let p_j = *r.column("p_j").last().unwrap();
-    assert!((p_j - lo).abs() / lo < 1e-9, "p_j = {p_j}, algebraic solution {lo}");
+    assert!(
+        (p_j - lo).abs() / lo < 1e-9,
+        "p_j = {p_j}, algebraic solution {lo}"
+    );
     let (q1, q2, q3) = (r.column("q1")[0], r.column("q2")[0], r.column("q3")[0]);
-    assert!((q1 - q2 - q3).abs() < 1e-12 * q1, "junction balance {q1} {q2} {q3}");
+    assert!(
+        (q1 - q2 - q3).abs() < 1e-12 * q1,
+        "junction balance {q1} {q2} {q3}"
+    );
 }

@@ -22,7 +22,11 @@ pub fn best_of(runs: usize, mut f: impl FnMut()) -> Duration {
 }
 
 /// As [`best_of`], with an untimed `setup` before each run whose result `f` consumes.
-pub fn best_of_with<T>(runs: usize, mut setup: impl FnMut() -> T, mut f: impl FnMut(T)) -> Duration {
+pub fn best_of_with<T>(
+    runs: usize,
+    mut setup: impl FnMut() -> T,
+    mut f: impl FnMut(T),
+) -> Duration {
     (0..runs)
         .map(|_| {
             let input = setup();
@@ -89,7 +93,13 @@ pub fn circuit(pairs: usize) -> String {
 /// `series > 1` the junctions between orifices have no volume: each stage is an algebraic
 /// loop (linear) for tearing.
 pub fn chain(stages: usize, series: usize) -> String {
-    let name = |i: usize, k: usize| if series == 1 { format!("o{i}") } else { format!("o{i}_{k}") };
+    let name = |i: usize, k: usize| {
+        if series == 1 {
+            format!("o{i}")
+        } else {
+            format!("o{i}_{k}")
+        }
+    };
     let mut s = String::from(COMPONENTS);
     for i in 0..stages {
         for k in 0..series {
@@ -97,7 +107,13 @@ pub fn chain(stages: usize, series: usize) -> String {
         }
         writeln!(s, "    Volume v{i};").unwrap();
     }
-    writeln!(s, "    Orifice {}(G = {}e-9);", name(stages, 0), 1 + stages % 7).unwrap();
+    writeln!(
+        s,
+        "    Orifice {}(G = {}e-9);",
+        name(stages, 0),
+        1 + stages % 7
+    )
+    .unwrap();
     writeln!(s, "  equation\n    connect(supply.port, {}.a);", name(0, 0)).unwrap();
     for i in 0..stages {
         for k in 1..series {

@@ -15,9 +15,22 @@ pub fn structure_diagnostic(e: &StructureError) -> Diagnostic<FileId> {
     if e.origin.span.range().end > 0 {
         labels.push(Label::primary(e.origin.span.file, e.origin.span.range()).with_message(label));
     }
-    if let Kind::Singular { over_equations, under_variables } = &e.kind {
-        labels.extend(over_equations.iter().skip(1).map(|c| secondary(c, "over-determined")));
-        labels.extend(under_variables.iter().map(|c| secondary(c, "under-determined")));
+    if let Kind::Singular {
+        over_equations,
+        under_variables,
+    } = &e.kind
+    {
+        labels.extend(
+            over_equations
+                .iter()
+                .skip(1)
+                .map(|c| secondary(c, "over-determined")),
+        );
+        labels.extend(
+            under_variables
+                .iter()
+                .map(|c| secondary(c, "under-determined")),
+        );
     }
     Diagnostic::error()
         .with_code(e.code())
@@ -27,40 +40,88 @@ pub fn structure_diagnostic(e: &StructureError) -> Diagnostic<FileId> {
 }
 
 fn secondary(c: &Culprit, what: &str) -> Label<FileId> {
-    Label::secondary(c.origin.span.file, c.origin.span.range()).with_message(format!("{what}: {}", c.text))
+    Label::secondary(c.origin.span.file, c.origin.span.range())
+        .with_message(format!("{what}: {}", c.text))
 }
 
 fn names(list: &[Culprit]) -> String {
-    list.iter().map(|c| format!("`{}`", c.text)).collect::<Vec<_>>().join(", ")
+    list.iter()
+        .map(|c| format!("`{}`", c.text))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 fn words(kind: &Kind) -> (String, String, Vec<String>) {
     let simple = |m: String, l: &str| (m, l.to_string(), Vec::new());
     match kind {
-        Kind::Unsupported { construct } => simple(format!("not supported by the simulator yet: {construct}"), "here"),
-        Kind::StringInEquation { name } => simple(format!("`{name}` is a String, which an equation cannot solve for"), "used here"),
-        Kind::ParameterValue { name, reason } => simple(format!("the value of parameter `{name}` cannot be computed: {reason}"), "declared here"),
+        Kind::Unsupported { construct } => simple(
+            format!("not supported by the simulator yet: {construct}"),
+            "here",
+        ),
+        Kind::StringInEquation { name } => simple(
+            format!("`{name}` is a String, which an equation cannot solve for"),
+            "used here",
+        ),
+        Kind::ParameterValue { name, reason } => simple(
+            format!("the value of parameter `{name}` cannot be computed: {reason}"),
+            "declared here",
+        ),
         Kind::IfBranchSizes { counts } => simple(
-            format!("the branches of this if-equation have {} equations: each branch needs as many", counts.iter().map(|c| c.to_string()).collect::<Vec<_>>().join(", ")),
+            format!(
+                "the branches of this if-equation have {} equations: each branch needs as many",
+                counts
+                    .iter()
+                    .map(|c| c.to_string())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
             "this if-equation",
         ),
-        Kind::ReinitOutsideWhen => simple("`reinit` is only allowed inside a when-clause".into(), "here"),
-        Kind::WhenEquationForm => simple("an equation in a when-clause must be `v = expression` for a variable `v`".into(), "this equation"),
-        Kind::ReinitNotState { name } => simple(format!("`reinit` of `{name}`, which is not a state"), "here"),
+        Kind::ReinitOutsideWhen => simple(
+            "`reinit` is only allowed inside a when-clause".into(),
+            "here",
+        ),
+        Kind::WhenEquationForm => simple(
+            "an equation in a when-clause must be `v = expression` for a variable `v`".into(),
+            "this equation",
+        ),
+        Kind::ReinitNotState { name } => simple(
+            format!("`reinit` of `{name}`, which is not a state"),
+            "here",
+        ),
         Kind::Derivative { reason } => simple(format!("cannot differentiate: {reason}"), "here"),
-        Kind::Singular { over_equations, under_variables } => {
+        Kind::Singular {
+            over_equations,
+            under_variables,
+        } => {
             let mut notes = Vec::new();
             if !over_equations.is_empty() {
-                notes.push(format!("over-determined equations: {}", names(over_equations)));
+                notes.push(format!(
+                    "over-determined equations: {}",
+                    names(over_equations)
+                ));
             }
             if !under_variables.is_empty() {
-                notes.push(format!("variables no equation can be solved for: {}", names(under_variables)));
+                notes.push(format!(
+                    "variables no equation can be solved for: {}",
+                    names(under_variables)
+                ));
             }
-            let message = "the equations cannot be solved for the unknowns (structurally singular)".to_string();
-            let label = if over_equations.is_empty() { "no equation determines this variable" } else { "this equation is one too many" };
+            let message = "the equations cannot be solved for the unknowns (structurally singular)"
+                .to_string();
+            let label = if over_equations.is_empty() {
+                "no equation determines this variable"
+            } else {
+                "this equation is one too many"
+            };
             (message, label.into(), notes)
         }
-        Kind::InitializationBalance { equations, unknowns, free, over } => {
+        Kind::InitializationBalance {
+            equations,
+            unknowns,
+            free,
+            over,
+        } => {
             let mut notes = Vec::new();
             if !free.is_empty() {
                 notes.push(format!("not determined: {}", names(free)));
@@ -68,7 +129,11 @@ fn words(kind: &Kind) -> (String, String, Vec<String>) {
             if !over.is_empty() {
                 notes.push(format!("too many: {}", names(over)));
             }
-            (format!("the initialization has {equations} equations for {unknowns} unknowns"), "here".into(), notes)
+            (
+                format!("the initialization has {equations} equations for {unknowns} unknowns"),
+                "here".into(),
+                notes,
+            )
         }
     }
 }

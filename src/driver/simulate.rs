@@ -70,12 +70,24 @@ impl Report {
 
     /// Simulates `flat`, writing CSV to `out`. Model errors become diagnostics (and
     /// `None`); a run that fails part-way is an outcome with `failure` set.
-    pub fn simulate(&mut self, mut flat: FlatModel, opts: &SimulateOptions, out: &mut dyn Write) -> Option<SimulationOutcome> {
+    pub fn simulate(
+        &mut self,
+        mut flat: FlatModel,
+        opts: &SimulateOptions,
+        out: &mut dyn Write,
+    ) -> Option<SimulationOutcome> {
         self.apply_sets(&mut flat, &opts.sets)?;
         let mut analysis = self.analyse(&flat)?;
-        let compiled = match compile(&flat, &mut analysis.dae, &analysis.sorted, &analysis.aliases) {
+        let compiled = match compile(
+            &flat,
+            &mut analysis.dae,
+            &analysis.sorted,
+            &analysis.aliases,
+        ) {
             Ok(c) => c,
-            Err(e) => return self.fail_plain("E0520", format!("the model could not be compiled: {e}")),
+            Err(e) => {
+                return self.fail_plain("E0520", format!("the model could not be compiled: {e}"));
+            }
         };
         let solver = solver_options(&flat, opts);
         let model = SimModel::new(compiled, solver.start);
@@ -96,16 +108,26 @@ impl Report {
         let model = model.borrow();
         let (stats, mut failure) = match result {
             Ok(stats) => (stats, None),
-            Err(f) => (f.stats, Some(describe_failure(&f.error, &model, &analysis, &flat))),
+            Err(f) => (
+                f.stats,
+                Some(describe_failure(&f.error, &model, &analysis, &flat)),
+            ),
         };
         if failure.is_none() && model.assert_failed {
             failure = stats.terminated.clone();
         }
-        Some(SimulationOutcome { stats, failure, messages: model.messages.clone(), columns: ncolumns, options: solver })
+        Some(SimulationOutcome {
+            stats,
+            failure,
+            messages: model.messages.clone(),
+            columns: ncolumns,
+            options: solver,
+        })
     }
 
     fn fail_plain<T>(&mut self, code: &str, message: String) -> Option<T> {
-        self.diagnostics.push(Diagnostic::error().with_code(code).with_message(message));
+        self.diagnostics
+            .push(Diagnostic::error().with_code(code).with_message(message));
         None
     }
 
@@ -114,10 +136,21 @@ impl Report {
     fn apply_sets(&mut self, flat: &mut FlatModel, sets: &[(String, f64)]) -> Option<()> {
         for (name, value) in sets {
             let Some(id) = flat.find(name) else {
-                let names = flat.variables.iter().filter(|v| v.variability == Variability::Parameter).map(|v| v.name.as_str());
+                let names = flat
+                    .variables
+                    .iter()
+                    .filter(|v| v.variability == Variability::Parameter)
+                    .map(|v| v.name.as_str());
                 let hint = crate::instantiate::suggestions(name, names);
-                let hint = if hint.is_empty() { String::new() } else { format!(" (did you mean {}?)", hint.join(", ")) };
-                return self.fail_plain("E0523", format!("--set: the model has no parameter `{name}`{hint}"));
+                let hint = if hint.is_empty() {
+                    String::new()
+                } else {
+                    format!(" (did you mean {}?)", hint.join(", "))
+                };
+                return self.fail_plain(
+                    "E0523",
+                    format!("--set: the model has no parameter `{name}`{hint}"),
+                );
             };
             let var = &mut flat.variables[id.0 as usize];
             if var.variability != Variability::Parameter {
@@ -135,7 +168,10 @@ fn solver_options(flat: &FlatModel, opts: &SimulateOptions) -> SolverOptions {
     let e = &flat.experiment;
     let start = opts.start.or(e.start_time).unwrap_or(0.0);
     let stop = opts.stop.or(e.stop_time).unwrap_or(start + 1.0);
-    let interval = opts.interval.or(e.interval).unwrap_or((stop - start) / 500.0);
+    let interval = opts
+        .interval
+        .or(e.interval)
+        .unwrap_or((stop - start) / 500.0);
     let mut solver = SolverOptions::new(start, stop, interval);
     let tolerance = opts.tolerance.or(e.tolerance).unwrap_or(1e-6);
     solver.rtol = tolerance;
@@ -146,19 +182,35 @@ fn solver_options(flat: &FlatModel, opts: &SimulateOptions) -> SolverOptions {
 
 /// The integrator's error in the model's words: the failing block's equations, the state
 /// by name.
-fn describe_failure(error: &SolveError, model: &SimModel, a: &Analysis, flat: &FlatModel) -> String {
+fn describe_failure(
+    error: &SolveError,
+    model: &SimModel,
+    a: &Analysis,
+    flat: &FlatModel,
+) -> String {
     if let Some((t, failure)) = model.failure.borrow().as_ref() {
         return match failure {
-            EvalFailure::Newton { equations, residual, .. } if !equations.is_empty() => {
+            EvalFailure::Newton {
+                equations,
+                residual,
+                ..
+            } if !equations.is_empty() => {
                 let list: Vec<String> = equations
                     .iter()
                     .map(|e| {
                         let eq = &a.dae.equations[*e];
-                        let place = if eq.origin.component.is_empty() { String::new() } else { format!(" (in {})", eq.origin.component) };
+                        let place = if eq.origin.component.is_empty() {
+                            String::new()
+                        } else {
+                            format!(" (in {})", eq.origin.component)
+                        };
                         format!("`{}`{place}", equation_text(&a.dae, flat, eq.expr))
                     })
                     .collect();
-                format!("at t = {t}: Newton's method did not converge (residual {residual:e}) on {}", list.join(", "))
+                format!(
+                    "at t = {t}: Newton's method did not converge (residual {residual:e}) on {}",
+                    list.join(", ")
+                )
             }
             EvalFailure::Newton { residual, .. } => {
                 format!("at t = {t}: the initialization did not converge (residual {residual:e})")
@@ -168,12 +220,21 @@ fn describe_failure(error: &SolveError, model: &SimModel, a: &Analysis, flat: &F
     }
     let state_name = |i: &usize| {
         let sys = model.sys.borrow();
-        sys.model.states.get(*i).map(|v| flat.variables[*v as usize].name.clone()).unwrap_or_default()
+        sys.model
+            .states
+            .get(*i)
+            .map(|v| flat.variables[*v as usize].name.clone())
+            .unwrap_or_default()
     };
     match error {
-        SolveError::NonFinite { t, index, in_rhs, .. } => {
+        SolveError::NonFinite {
+            t, index, in_rhs, ..
+        } => {
             let what = if *in_rhs { "the derivative of" } else { "" };
-            format!("at t = {t}: {what} `{}` is not finite (NaN or infinite)", state_name(index))
+            format!(
+                "at t = {t}: {what} `{}` is not finite (NaN or infinite)",
+                state_name(index)
+            )
         }
         other => other.to_string(),
     }

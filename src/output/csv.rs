@@ -22,7 +22,12 @@ impl<W: Write> CsvSink<W> {
             header.push_str(&quote(&names[c]));
         }
         writeln!(out, "{header}")?;
-        Ok(CsvSink { out, columns, rows: 0, line: String::new() })
+        Ok(CsvSink {
+            out,
+            columns,
+            rows: 0,
+            line: String::new(),
+        })
     }
 
     pub fn rows(&self) -> usize {

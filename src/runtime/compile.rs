@@ -36,10 +36,22 @@ pub struct BranchLayout {
 
 #[derive(Clone, Debug)]
 pub enum ActionLayout {
-    Assign { slot: u32, output: u32 },
-    Reinit { state: usize, output: u32 },
-    Assert { output: u32, message: String, warning: bool },
-    Terminate { message: String },
+    Assign {
+        slot: u32,
+        output: u32,
+    },
+    Reinit {
+        state: usize,
+        output: u32,
+    },
+    Assert {
+        output: u32,
+        message: String,
+        warning: bool,
+    },
+    Terminate {
+        message: String,
+    },
 }
 
 /// A result column: a slot, a negated slot, or a constant.
@@ -102,13 +114,18 @@ fn time_relation(dae: &mut Dae, info: &crate::symbolic::RelationInfo) -> Option<
         })
     };
     let uses_time = |dae: &Dae, e: ExprId| reaches(dae, e, |n| matches!(n, Node::Time));
-    if continuous(dae, info.lhs) || continuous(dae, info.rhs) || !(uses_time(dae, info.lhs) || uses_time(dae, info.rhs)) {
+    if continuous(dae, info.lhs)
+        || continuous(dae, info.rhs)
+        || !(uses_time(dae, info.lhs) || uses_time(dae, info.rhs))
+    {
         return None;
     }
     let g = dae.graph.sub(info.lhs, info.rhs);
     let time = dae.graph.time();
     let slope = crate::symbolic::diff_leaf(&mut dae.graph, g, time).ok()?;
-    dae.graph.as_const(slope).filter(|c| *c != 0.0 && c.is_finite())
+    dae.graph
+        .as_const(slope)
+        .filter(|c| *c != 0.0 && c.is_finite())
 }
 
 pub fn slot_of(n: usize) -> impl Fn(&Node) -> Option<u32> {
@@ -138,22 +155,41 @@ pub fn compile(
     let (discrete, whens, asserts) = discrete_tape(dae, sorted, n)?;
     let (names, columns) = columns(model, dae, aliases);
     let start = dae.start.iter().map(|s| s.unwrap_or(0.0)).collect();
-    let nominal = dae.nominal.iter().map(|s| s.map_or(1.0, f64::abs).max(1e-300)).collect();
+    let nominal = dae
+        .nominal
+        .iter()
+        .map(|s| s.map_or(1.0, f64::abs).max(1e-300))
+        .collect();
     let parameters = (0..n)
         .filter_map(|v| dae.values[v].map(|x| (v as u32, x)))
         .collect();
-    let discrete_vars = (0..n).filter(|v| dae.roles[*v] == Role::Discrete).map(|v| v as u32).collect();
+    let discrete_vars = (0..n)
+        .filter(|v| dae.roles[*v] == Role::Discrete)
+        .map(|v| v as u32)
+        .collect();
     let init_steps: Vec<Step> = dae
         .initial
         .iter()
         .enumerate()
-        .map(|(i, r)| Step::Output { index: i as u32, expr: r.expr })
+        .map(|(i, r)| Step::Output {
+            index: i as u32,
+            expr: r.expr,
+        })
         .collect();
     let initial = Tape::compile(&dae.graph, &init_steps, &slot_of(n))?;
-    let tapes: Vec<&Tape> = segments.iter().map(|s| &s.tape).chain([&discrete]).collect();
+    let tapes: Vec<&Tape> = segments
+        .iter()
+        .map(|s| &s.tape)
+        .chain([&discrete])
+        .collect();
     let time_relations = tapes
         .iter()
-        .map(|t| t.relations().iter().map(|r| time_relation(dae, r)).collect())
+        .map(|t| {
+            t.relations()
+                .iter()
+                .map(|r| time_relation(dae, r))
+                .collect()
+        })
         .collect();
     let dae = &*dae;
     let constant = |e: ExprId| dae.graph.as_const(e);
@@ -162,13 +198,21 @@ pub fn compile(
         .flat_map(|t| t.delays().iter().filter_map(|d| constant(d.delay_time)))
         .filter(|t| *t > 0.0)
         .reduce(f64::min);
-    let delay_times = tapes.iter().flat_map(|t| t.delays().iter().map(|d| constant(d.delay_time))).collect();
+    let delay_times = tapes
+        .iter()
+        .flat_map(|t| t.delays().iter().map(|d| constant(d.delay_time)))
+        .collect();
     let samples = tapes
         .iter()
         .map(|t| {
             t.samples()
                 .iter()
-                .map(|s| (constant(s.start).unwrap_or(f64::NAN), constant(s.interval).unwrap_or(f64::NAN)))
+                .map(|s| {
+                    (
+                        constant(s.start).unwrap_or(f64::NAN),
+                        constant(s.interval).unwrap_or(f64::NAN),
+                    )
+                })
                 .collect()
         })
         .collect();
@@ -201,13 +245,27 @@ fn segments(dae: &Dae, sorted: &SortedSystem, n: usize) -> Result<Vec<Segment>, 
     let mut run_eqs = Vec::new();
     for block in &sorted.blocks {
         match block {
-            SolvedBlock::Explicit { unknown, value, equation } => {
-                run.push(Step::Assign { slot: unknown_slot(n, *unknown), expr: *value });
+            SolvedBlock::Explicit {
+                unknown,
+                value,
+                equation,
+            } => {
+                run.push(Step::Assign {
+                    slot: unknown_slot(n, *unknown),
+                    expr: *value,
+                });
                 run_eqs.push(*equation);
             }
-            SolvedBlock::Implicit { unknown, residual, equation } => {
+            SolvedBlock::Implicit {
+                unknown,
+                residual,
+                equation,
+            } => {
                 flush(dae, &mut run, &mut run_eqs, &mut out, &slots)?;
-                let steps = [Step::Output { index: 0, expr: *residual }];
+                let steps = [Step::Output {
+                    index: 0,
+                    expr: *residual,
+                }];
                 out.push(Segment {
                     tape: Tape::compile(&dae.graph, &steps, &slots)?,
                     steps: steps.to_vec(),
@@ -256,12 +314,23 @@ fn torn_segment(
     let mut steps: Vec<Step> = torn
         .inner
         .iter()
-        .map(|(u, value, _)| Step::Assign { slot: unknown_slot(n, *u), expr: *value })
+        .map(|(u, value, _)| Step::Assign {
+            slot: unknown_slot(n, *u),
+            expr: *value,
+        })
         .collect();
     for (i, (residual, _)) in torn.residuals.iter().enumerate() {
-        steps.push(Step::Output { index: i as u32, expr: *residual });
+        steps.push(Step::Output {
+            index: i as u32,
+            expr: *residual,
+        });
     }
-    let equations = torn.inner.iter().map(|x| x.2).chain(torn.residuals.iter().map(|r| r.1)).collect();
+    let equations = torn
+        .inner
+        .iter()
+        .map(|x| x.2)
+        .chain(torn.residuals.iter().map(|r| r.1))
+        .collect();
     Ok(Segment {
         tape: Tape::compile(&dae.graph, &steps, slots)?,
         steps: steps.clone(),
@@ -291,7 +360,10 @@ fn discrete_tape(dae: &Dae, sorted: &SortedSystem, n: usize) -> Result<DiscreteP
             let mut actions = Vec::new();
             for action in &branch.actions {
                 actions.push(match action {
-                    WhenAction::Assign(v, e, _) => ActionLayout::Assign { slot: v.0, output: output(*e, &mut steps) },
+                    WhenAction::Assign(v, e, _) => ActionLayout::Assign {
+                        slot: v.0,
+                        output: output(*e, &mut steps),
+                    },
                     WhenAction::Reinit(v, e, _) => ActionLayout::Reinit {
                         state: state_index(*v).unwrap_or(usize::MAX),
                         output: output(*e, &mut steps),
@@ -304,17 +376,33 @@ fn discrete_tape(dae: &Dae, sorted: &SortedSystem, n: usize) -> Result<DiscreteP
                     WhenAction::Terminate(m, _) => ActionLayout::Terminate { message: m.clone() },
                 });
             }
-            let fires_at_start = reaches(dae, branch.condition, |n| matches!(n, Node::Initial | Node::Sample(..)));
-            branches.push(BranchLayout { condition, fires_at_start, actions });
+            let fires_at_start = reaches(dae, branch.condition, |n| {
+                matches!(n, Node::Initial | Node::Sample(..))
+            });
+            branches.push(BranchLayout {
+                condition,
+                fires_at_start,
+                actions,
+            });
         }
         whens.push(branches);
     }
     let asserts = dae
         .asserts
         .iter()
-        .map(|a| (output(a.condition, &mut steps), a.message.clone(), a.warning))
+        .map(|a| {
+            (
+                output(a.condition, &mut steps),
+                a.message.clone(),
+                a.warning,
+            )
+        })
         .collect();
-    Ok((Tape::compile(&dae.graph, &steps, &slot_of(n))?, whens, asserts))
+    Ok((
+        Tape::compile(&dae.graph, &steps, &slot_of(n))?,
+        whens,
+        asserts,
+    ))
 }
 
 /// Every non-parameter flat variable is a column, in flat order; aliases read what they

@@ -89,7 +89,13 @@ mod tests {
 
     #[test]
     fn interpolates_between_records_and_holds_the_start_value() {
-        let mut d = Delays { offsets: vec![0], history: vec![Vec::new()], inputs: vec![0.0], fixed_outputs: None, right_limit: false };
+        let mut d = Delays {
+            offsets: vec![0],
+            history: vec![Vec::new()],
+            inputs: vec![0.0],
+            fixed_outputs: None,
+            right_limit: false,
+        };
         // Empty history: the current input (the initial loop).
         assert_eq!(d.value(0, 0, 5.0, 0.0, 1.0), 5.0);
         d.record(0.0);
@@ -102,7 +108,13 @@ mod tests {
 
     #[test]
     fn a_recorded_jump_has_a_left_and_a_right_value() {
-        let mut d = Delays { offsets: vec![0], history: vec![Vec::new()], inputs: vec![1.0], fixed_outputs: None, right_limit: false };
+        let mut d = Delays {
+            offsets: vec![0],
+            history: vec![Vec::new()],
+            inputs: vec![1.0],
+            fixed_outputs: None,
+            right_limit: false,
+        };
         d.record(0.0);
         d.record(1.0);
         d.inputs[0] = 2.0;

@@ -16,7 +16,8 @@ const MAX_EVENT_ITERATIONS: usize = 100;
 
 /// The first instant `start + k*interval` (k >= 0) strictly after `after`.
 pub fn next_instant(start: f64, interval: f64, after: f64) -> Option<f64> {
-    if !(interval > 0.0) || !start.is_finite() {
+    // NaN intervals (a sample of non-parameters) never fire.
+    if interval.is_nan() || interval <= 0.0 || !start.is_finite() {
         return None;
     }
     let tolerance = 1e-12 * interval.max(after.abs());
@@ -29,7 +30,7 @@ pub fn next_instant(start: f64, interval: f64, after: f64) -> Option<f64> {
 }
 
 fn is_instant(start: f64, interval: f64, t: f64) -> bool {
-    if !(interval > 0.0) {
+    if interval.is_nan() || interval <= 0.0 {
         return false;
     }
     let k = ((t - start) / interval).round();
@@ -62,18 +63,29 @@ pub fn handle(model: &mut SimModel, t: f64, x: &mut [f64], cause: EventCause) ->
     let fired: Vec<(usize, usize)> = match &cause {
         EventCause::State { roots } => {
             let sys = model.sys.borrow();
-            roots.iter().filter_map(|r| root_location(&sys, *r)).collect()
+            roots
+                .iter()
+                .filter_map(|r| root_location(&sys, *r))
+                .collect()
         }
         // A relation on time scheduled for now switches now, whatever rounding says.
         EventCause::Time => {
             let tolerance = 1e-12 * t.abs().max(1.0);
-            model.scheduled.iter().filter(|s| (s.0 - t).abs() <= tolerance).map(|s| (s.1, s.2)).collect()
+            model
+                .scheduled
+                .iter()
+                .filter(|s| (s.0 - t).abs() <= tolerance)
+                .map(|s| (s.1, s.2))
+                .collect()
         }
         EventCause::Initial => Vec::new(),
     };
     let flipped: Vec<(usize, usize, bool)> = {
         let sys = model.sys.borrow();
-        fired.iter().map(|&(a, b)| (a, b, !sys.relations[a][b])).collect()
+        fired
+            .iter()
+            .map(|&(a, b)| (a, b, !sys.relations[a][b]))
+            .collect()
     };
     let left_inputs = delay_inputs_now(model, t, x);
     model.sys.borrow_mut().delays.right_limit = true;
@@ -93,7 +105,9 @@ pub fn handle(model: &mut SimModel, t: f64, x: &mut [f64], cause: EventCause) ->
     sys.set_states(x);
     // Twice, so the delays see their inputs' right-limit values; recorded, so a jump at an
     // event stays a jump when it arrives at the end of a delay line.
-    let result = sys.evaluate(t, Mode::Continuous).and_then(|_| sys.evaluate(t, Mode::Continuous));
+    let result = sys
+        .evaluate(t, Mode::Continuous)
+        .and_then(|_| sys.evaluate(t, Mode::Continuous));
     match result {
         Ok(()) => sys.delays.record(t),
         Err(e) => {
@@ -136,10 +150,18 @@ fn evaluate_event(model: &SimModel, t: f64, flipped: &[(usize, usize, bool)]) ->
     }
 }
 
-fn iterate(model: &mut SimModel, t: f64, x: &mut [f64], flipped: &[(usize, usize, bool)], initial: bool) -> EventAction {
+fn iterate(
+    model: &mut SimModel,
+    t: f64,
+    x: &mut [f64],
+    flipped: &[(usize, usize, bool)],
+    initial: bool,
+) -> EventAction {
     for _ in 0..MAX_EVENT_ITERATIONS {
         if !evaluate_event(model, t, flipped) {
-            return EventAction::Terminate { message: "evaluation failed at an event".into() };
+            return EventAction::Terminate {
+                message: "evaluation failed at an event".into(),
+            };
         }
         let (changed, action) = fire_whens(model, t, x, initial);
         if let Some(action) = action {
@@ -159,13 +181,20 @@ fn iterate(model: &mut SimModel, t: f64, x: &mut [f64], flipped: &[(usize, usize
         sys.set_states(x);
     }
     EventAction::Terminate {
-        message: format!("the event at t = {t} did not settle after {MAX_EVENT_ITERATIONS} iterations"),
+        message: format!(
+            "the event at t = {t} did not settle after {MAX_EVENT_ITERATIONS} iterations"
+        ),
     }
 }
 
 /// Runs the when-clauses whose condition became true. Returns whether a state was
 /// reinitialised, and an action that ends the run (terminate, failed assert).
-fn fire_whens(model: &mut SimModel, t: f64, x: &mut [f64], initial: bool) -> (bool, Option<EventAction>) {
+fn fire_whens(
+    model: &mut SimModel,
+    t: f64,
+    x: &mut [f64],
+    initial: bool,
+) -> (bool, Option<EventAction>) {
     let mut sys = model.sys.borrow_mut();
     let mut reinit = false;
     let whens = sys.model.whens.clone();
@@ -173,7 +202,12 @@ fn fire_whens(model: &mut SimModel, t: f64, x: &mut [f64], initial: bool) -> (bo
         let mut acted = false;
         for (b, branch) in branches.iter().enumerate() {
             let now = sys.discrete_outputs[branch.condition as usize] != 0.0;
-            let became = now && if initial { branch.fires_at_start } else { !model.when_before[c][b] };
+            let became = now
+                && if initial {
+                    branch.fires_at_start
+                } else {
+                    !model.when_before[c][b]
+                };
             model.when_before[c][b] = now;
             if !became || acted {
                 continue;
@@ -181,24 +215,40 @@ fn fire_whens(model: &mut SimModel, t: f64, x: &mut [f64], initial: bool) -> (bo
             acted = true;
             for action in &branch.actions {
                 match action {
-                    ActionLayout::Assign { slot, output } => sys.values[*slot as usize] = sys.discrete_outputs[*output as usize],
+                    ActionLayout::Assign { slot, output } => {
+                        sys.values[*slot as usize] = sys.discrete_outputs[*output as usize]
+                    }
                     ActionLayout::Reinit { state, output } => {
                         if let Some(xi) = x.get_mut(*state) {
                             *xi = sys.discrete_outputs[*output as usize];
                             reinit = true;
                         }
                     }
-                    ActionLayout::Assert { output, message, warning } => {
+                    ActionLayout::Assert {
+                        output,
+                        message,
+                        warning,
+                    } => {
                         if sys.discrete_outputs[*output as usize] == 0.0 {
                             model.messages.push(format!("assert at t = {t}: {message}"));
                             if !warning {
                                 model.assert_failed = true;
-                                return (reinit, Some(EventAction::Terminate { message: format!("assertion failed at t = {t}: {message}") }));
+                                return (
+                                    reinit,
+                                    Some(EventAction::Terminate {
+                                        message: format!("assertion failed at t = {t}: {message}"),
+                                    }),
+                                );
                             }
                         }
                     }
                     ActionLayout::Terminate { message } => {
-                        return (reinit, Some(EventAction::Terminate { message: message.clone() }));
+                        return (
+                            reinit,
+                            Some(EventAction::Terminate {
+                                message: message.clone(),
+                            }),
+                        );
                     }
                 }
             }
@@ -218,7 +268,13 @@ fn delay_inputs_now(model: &SimModel, t: f64, x: &[f64]) -> Vec<f64> {
 
 /// A delay whose input jumped at this event emits the jump one delay time later: that
 /// instant becomes a time event.
-fn schedule_arrivals(model: &mut SimModel, t: f64, left: &[f64], right: &[f64], times: &[Option<f64>]) {
+fn schedule_arrivals(
+    model: &mut SimModel,
+    t: f64,
+    left: &[f64],
+    right: &[f64],
+    times: &[Option<f64>],
+) {
     model.arrivals.retain(|a| *a > t);
     for ((l, r), delay) in left.iter().zip(right).zip(times) {
         let jump = (r - l).abs();

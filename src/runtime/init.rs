@@ -14,7 +14,10 @@ pub fn initialize(sys: &mut System, t: f64) -> Result<(), EvalFailure> {
     let n = sys.n();
     let parameters: Vec<bool> = {
         let mut p = vec![false; n];
-        sys.model.parameters.iter().for_each(|(s, _)| p[*s as usize] = true);
+        sys.model
+            .parameters
+            .iter()
+            .for_each(|(s, _)| p[*s as usize] = true);
         p
     };
     for v in (0..n).filter(|v| !parameters[*v]) {
@@ -23,7 +26,14 @@ pub fn initialize(sys: &mut System, t: f64) -> Result<(), EvalFailure> {
     }
     sys.initial = true;
     let n_eq = sys.model.initial.outputs();
-    let free: Vec<u32> = sys.model.states.iter().copied().filter(|s| !sys.model.fixed[*s as usize]).take(n_eq).collect();
+    let free: Vec<u32> = sys
+        .model
+        .states
+        .iter()
+        .copied()
+        .filter(|s| !sys.model.fixed[*s as usize])
+        .take(n_eq)
+        .collect();
     let n_delays = sys.delays.len();
     let result = solve(sys, t, &free, n_eq, n_delays);
     sys.delays.fixed_outputs = None;
@@ -33,7 +43,14 @@ pub fn initialize(sys: &mut System, t: f64) -> Result<(), EvalFailure> {
 }
 
 /// Residuals of the initialization system for unknowns `z` = (free states, delay outputs).
-fn residuals(sys: &mut System, t: f64, free: &[u32], z: &[f64], n_eq: usize, out: &mut [f64]) -> Result<(), EvalFailure> {
+fn residuals(
+    sys: &mut System,
+    t: f64,
+    free: &[u32],
+    z: &[f64],
+    n_eq: usize,
+    out: &mut [f64],
+) -> Result<(), EvalFailure> {
     for (i, s) in free.iter().enumerate() {
         sys.values[*s as usize] = z[i];
     }
@@ -53,7 +70,13 @@ fn residuals(sys: &mut System, t: f64, free: &[u32], z: &[f64], n_eq: usize, out
     Ok(())
 }
 
-fn solve(sys: &mut System, t: f64, free: &[u32], n_eq: usize, n_delays: usize) -> Result<(), EvalFailure> {
+fn solve(
+    sys: &mut System,
+    t: f64,
+    free: &[u32],
+    n_eq: usize,
+    n_delays: usize,
+) -> Result<(), EvalFailure> {
     let m = free.len() + n_delays;
     let mut z: Vec<f64> = free.iter().map(|s| sys.values[*s as usize]).collect();
     sys.evaluate(t, Mode::Event)?;
@@ -66,7 +89,9 @@ fn solve(sys: &mut System, t: f64, free: &[u32], n_eq: usize, n_delays: usize) -
             return Ok(());
         }
         let j = jacobian(sys, t, free, &z, n_eq, &r)?;
-        let Some(step) = j.lu().solve(&DVector::from_column_slice(&r)) else { break };
+        let Some(step) = j.lu().solve(&DVector::from_column_slice(&r)) else {
+            break;
+        };
         let before = z.clone();
         let mut lambda = 1.0;
         loop {
@@ -80,7 +105,8 @@ fn solve(sys: &mut System, t: f64, free: &[u32], n_eq: usize, n_delays: usize) -
             }
             lambda *= 0.5;
         }
-        if (0..m).all(|i| (z[i] - before[i]).abs() <= 1e-12 * before[i].abs().max(1e-300) + 1e-300) {
+        if (0..m).all(|i| (z[i] - before[i]).abs() <= 1e-12 * before[i].abs().max(1e-300) + 1e-300)
+        {
             return Ok(());
         }
     }
@@ -88,10 +114,21 @@ fn solve(sys: &mut System, t: f64, free: &[u32], n_eq: usize, n_delays: usize) -
     if residual <= 1e-9 {
         return Ok(());
     }
-    Err(EvalFailure::Newton { segment: usize::MAX, equations: Vec::new(), residual })
+    Err(EvalFailure::Newton {
+        segment: usize::MAX,
+        equations: Vec::new(),
+        residual,
+    })
 }
 
-fn jacobian(sys: &mut System, t: f64, free: &[u32], z: &[f64], n_eq: usize, r: &[f64]) -> Result<DMatrix<f64>, EvalFailure> {
+fn jacobian(
+    sys: &mut System,
+    t: f64,
+    free: &[u32],
+    z: &[f64],
+    n_eq: usize,
+    r: &[f64],
+) -> Result<DMatrix<f64>, EvalFailure> {
     let m = z.len();
     let mut j = DMatrix::zeros(m, m);
     let mut zp = z.to_vec();

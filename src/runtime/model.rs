@@ -92,7 +92,9 @@ impl OdeModel for SimModel {
     fn jvp(&self, t: f64, x: &[f64], v: &[f64], jv: &mut [f64]) {
         let ok = self.evaluate_at(t, x) && {
             let result = self.sys.borrow_mut().jvp(t, v, jv);
-            result.map_err(|e| self.failure.borrow_mut().get_or_insert((t, e)).clone()).is_ok()
+            result
+                .map_err(|e| self.failure.borrow_mut().get_or_insert((t, e)).clone())
+                .is_ok()
         };
         if !ok {
             jv.iter_mut().for_each(|d| *d = f64::NAN);
@@ -130,7 +132,10 @@ impl OdeModel for SimModel {
         let next_sample = samples.filter_map(|&(s, i)| super::events::next_instant(s, i, after));
         let next_scheduled = self.scheduled.iter().map(|s| s.0).filter(|t| *t > after);
         let next_arrival = self.arrivals.iter().copied().filter(|t| *t > after);
-        next_sample.chain(next_scheduled).chain(next_arrival).reduce(f64::min)
+        next_sample
+            .chain(next_scheduled)
+            .chain(next_arrival)
+            .reduce(f64::min)
     }
 
     fn event(&mut self, t: f64, x: &mut [f64], cause: EventCause) -> EventAction {

@@ -21,7 +21,10 @@ pub fn pattern(model: &CompiledModel) -> Vec<(usize, usize)> {
     for seg in &model.segments {
         let deps = seg.tape.dependencies();
         let reads = |inputs: &[u32], depends: &[BTreeSet<usize>]| -> BTreeSet<usize> {
-            inputs.iter().flat_map(|s| depends[*s as usize].iter().copied()).collect()
+            inputs
+                .iter()
+                .flat_map(|s| depends[*s as usize].iter().copied())
+                .collect()
         };
         if seg.tear_slots.is_empty() {
             for (step, inputs) in seg.steps.iter().zip(deps) {
@@ -37,7 +40,12 @@ pub fn pattern(model: &CompiledModel) -> Vec<(usize, usize)> {
             Step::Assign { slot, .. } => Some(*slot),
             Step::Output { .. } => None,
         }));
-        let outside: Vec<u32> = deps.iter().flatten().copied().filter(|s| !inside.contains(s)).collect();
+        let outside: Vec<u32> = deps
+            .iter()
+            .flatten()
+            .copied()
+            .filter(|s| !inside.contains(s))
+            .collect();
         let block = reads(&outside, &depends);
         for s in inside {
             depends[s as usize] = block.clone();

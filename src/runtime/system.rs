@@ -13,7 +13,11 @@ use crate::symbolic::{Ctx, Mode, Scratch, Tape};
 #[derive(Clone, Debug, PartialEq)]
 pub enum EvalFailure {
     /// Newton did not converge on the block made of these equations.
-    Newton { segment: usize, equations: Vec<usize>, residual: f64 },
+    Newton {
+        segment: usize,
+        equations: Vec<usize>,
+        residual: f64,
+    },
     /// The tape was given arrays of the wrong size (a compiler bug, reported not panicked).
     Internal(String),
 }
@@ -45,12 +49,28 @@ fn no_call(_: u32, _: &[f64]) -> f64 {
 impl System {
     pub fn new(model: CompiledModel) -> System {
         let n = model.n_vars;
-        let tapes: Vec<&Tape> = model.segments.iter().map(|s| &s.tape).chain([&model.discrete]).collect();
-        let relations = tapes.iter().map(|t| vec![false; t.relations().len()]).collect();
-        let samples = tapes.iter().map(|t| vec![false; t.samples().len()]).collect();
+        let tapes: Vec<&Tape> = model
+            .segments
+            .iter()
+            .map(|s| &s.tape)
+            .chain([&model.discrete])
+            .collect();
+        let relations = tapes
+            .iter()
+            .map(|t| vec![false; t.relations().len()])
+            .collect();
+        let samples = tapes
+            .iter()
+            .map(|t| vec![false; t.samples().len()])
+            .collect();
         let delays = Delays::new(&tapes);
         let scratch = model.segments.iter().map(|s| s.tape.scratch()).collect();
-        let width = model.segments.iter().map(|s| s.tape.outputs()).max().unwrap_or(0);
+        let width = model
+            .segments
+            .iter()
+            .map(|s| s.tape.outputs())
+            .max()
+            .unwrap_or(0);
         let mut values = vec![0.0; 3 * n];
         for &(slot, x) in &model.parameters {
             values[slot as usize] = x;
@@ -106,10 +126,26 @@ impl System {
     }
 
     /// Evaluates segment `i` once; with `crossings`, also writes its zero-crossing values.
-    fn run_segment(&mut self, i: usize, t: f64, mode: Mode, crossings: Option<&mut [f64]>) -> Result<(), EvalFailure> {
-        let System { model, values, scratch, relations, samples, delays, outputs, .. } = self;
+    fn run_segment(
+        &mut self,
+        i: usize,
+        t: f64,
+        mode: Mode,
+        crossings: Option<&mut [f64]>,
+    ) -> Result<(), EvalFailure> {
+        let System {
+            model,
+            values,
+            scratch,
+            relations,
+            samples,
+            delays,
+            outputs,
+            ..
+        } = self;
         let tape = &model.segments[i].tape;
-        let mut delay = |k: u32, input: f64, delay_time: f64| delays.value(i, k, input, t, delay_time);
+        let mut delay =
+            |k: u32, input: f64, delay_time: f64| delays.value(i, k, input, t, delay_time);
         let mut call = no_call;
         let mut ctx = Ctx {
             time: t,
@@ -131,9 +167,22 @@ impl System {
     /// Forward-mode tangents of segment `i` with the tangents currently in `self.tangents`
     /// (or `self.probe` when `probe`), writing output tangents.
     fn tangent_segment(&mut self, i: usize, t: f64, probe: bool) -> Result<(), EvalFailure> {
-        let System { model, values, tangents, probe: p, scratch, relations, samples, delays, outputs, output_tangents, .. } = self;
+        let System {
+            model,
+            values,
+            tangents,
+            probe: p,
+            scratch,
+            relations,
+            samples,
+            delays,
+            outputs,
+            output_tangents,
+            ..
+        } = self;
         let tape = &model.segments[i].tape;
-        let mut delay = |k: u32, input: f64, delay_time: f64| delays.value(i, k, input, t, delay_time);
+        let mut delay =
+            |k: u32, input: f64, delay_time: f64| delays.value(i, k, input, t, delay_time);
         let mut call = no_call;
         let mut ctx = Ctx {
             time: t,
@@ -146,8 +195,15 @@ impl System {
             call: &mut call,
         };
         let tangents = if probe { p } else { tangents };
-        tape.eval_tangent(&mut scratch[i], values, tangents, outputs, output_tangents, &mut ctx)
-            .map_err(|e| EvalFailure::Internal(e.to_string()))
+        tape.eval_tangent(
+            &mut scratch[i],
+            values,
+            tangents,
+            outputs,
+            output_tangents,
+            &mut ctx,
+        )
+        .map_err(|e| EvalFailure::Internal(e.to_string()))
     }
 
     /// The Jacobian of segment `i`'s residuals with respect to its tearing variables.
@@ -167,7 +223,13 @@ impl System {
     }
 
     fn residual_norm(&self, k: usize) -> f64 {
-        self.outputs[..k].iter().fold(0.0, |m, r| if r.is_nan() { f64::INFINITY } else { m.max(r.abs()) })
+        self.outputs[..k].iter().fold(0.0, |m, r| {
+            if r.is_nan() {
+                f64::INFINITY
+            } else {
+                m.max(r.abs())
+            }
+        })
     }
 
     /// Solves segment `i` for its tearing variables, starting from their current values.
@@ -199,7 +261,9 @@ impl System {
                 lambda *= 0.5;
             }
             for (c, s) in tear.iter().enumerate() {
-                let scale = before[c].abs().max(self.model.nominal[(*s as usize) % self.n()]);
+                let scale = before[c]
+                    .abs()
+                    .max(self.model.nominal[(*s as usize) % self.n()]);
                 small &= (lambda * step[c]).abs() <= 1e-11 * scale;
             }
             if small && norm.is_finite() {
@@ -214,10 +278,25 @@ impl System {
     }
 
     /// Evaluates the discrete tape (when-conditions, assigned values, asserts).
-    pub fn evaluate_discrete(&mut self, t: f64, mode: Mode, crossings: Option<&mut [f64]>) -> Result<(), EvalFailure> {
+    pub fn evaluate_discrete(
+        &mut self,
+        t: f64,
+        mode: Mode,
+        crossings: Option<&mut [f64]>,
+    ) -> Result<(), EvalFailure> {
         let last = self.model.segments.len();
-        let System { model, values, discrete_scratch, relations, samples, delays, discrete_outputs, .. } = self;
-        let mut delay = |k: u32, input: f64, delay_time: f64| delays.value(last, k, input, t, delay_time);
+        let System {
+            model,
+            values,
+            discrete_scratch,
+            relations,
+            samples,
+            delays,
+            discrete_outputs,
+            ..
+        } = self;
+        let mut delay =
+            |k: u32, input: f64, delay_time: f64| delays.value(last, k, input, t, delay_time);
         let mut call = no_call;
         let mut ctx = Ctx {
             time: t,
@@ -230,8 +309,16 @@ impl System {
             call: &mut call,
         };
         let result = match crossings {
-            Some(g) => model.discrete.eval_crossings(discrete_scratch, values, discrete_outputs, g, &mut ctx),
-            None => model.discrete.eval(discrete_scratch, values, discrete_outputs, &mut ctx),
+            Some(g) => model.discrete.eval_crossings(
+                discrete_scratch,
+                values,
+                discrete_outputs,
+                g,
+                &mut ctx,
+            ),
+            None => model
+                .discrete
+                .eval(discrete_scratch, values, discrete_outputs, &mut ctx),
         };
         result.map_err(|e| EvalFailure::Internal(e.to_string()))
     }
@@ -267,7 +354,10 @@ impl System {
             self.tangent_segment(i, t, false)?;
             let rhs = DVector::from_column_slice(&self.output_tangents[..tear.len()]);
             let j = self.block_jacobian(i, t)?;
-            let dz = j.lu().solve(&rhs).unwrap_or_else(|| DVector::from_element(tear.len(), f64::NAN));
+            let dz = j
+                .lu()
+                .solve(&rhs)
+                .unwrap_or_else(|| DVector::from_element(tear.len(), f64::NAN));
             for (c, s) in tear.iter().enumerate() {
                 self.tangents[*s as usize] = -dz[c];
             }
@@ -287,7 +377,12 @@ impl System {
 impl System {
     /// The residuals of the initial equations at the values last evaluated.
     pub fn initial_residuals(&mut self, t: f64, out: &mut [f64]) -> Result<(), EvalFailure> {
-        let System { model, values, delays, .. } = self;
+        let System {
+            model,
+            values,
+            delays,
+            ..
+        } = self;
         let tape = &model.initial;
         let mut scratch = tape.scratch();
         let mut relations = vec![false; tape.relations().len()];
@@ -305,6 +400,7 @@ impl System {
             delay: &mut delay,
             call: &mut call,
         };
-        tape.eval(&mut scratch, values, out, &mut ctx).map_err(|e| EvalFailure::Internal(e.to_string()))
+        tape.eval(&mut scratch, values, out, &mut ctx)
+            .map_err(|e| EvalFailure::Internal(e.to_string()))
     }
 }

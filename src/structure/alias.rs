@@ -14,7 +14,10 @@ use crate::symbolic::{ExprGraph, ExprId, Node};
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum AliasValue {
     /// `var = of` or `var = -of`.
-    Var { of: VarId, negated: bool },
+    Var {
+        of: VarId,
+        negated: bool,
+    },
     Const(f64),
 }
 
@@ -65,7 +68,14 @@ impl Groups {
             self.negated[p as usize] = acc;
             self.parent[p as usize] = x;
         }
-        (x, if path.is_empty() { false } else { self.negated[v as usize] })
+        (
+            x,
+            if path.is_empty() {
+                false
+            } else {
+                self.negated[v as usize]
+            },
+        )
     }
 }
 
@@ -76,8 +86,12 @@ pub fn eliminate_aliases(dae: &mut Dae, model: &FlatModel) -> Result<Vec<Alias>,
     for eq in std::mem::take(&mut dae.equations) {
         let eligible = |v: VarId| dae.roles[v.0 as usize] == Role::Unknown;
         let merged = match alias_equation(&dae.graph, eq.expr) {
-            Some(AliasEq::Pair(a, b, neg)) if eligible(a) && eligible(b) => join(&mut groups, a, b, neg),
-            Some(AliasEq::Const(a, c)) if eligible(a) && !states[a.0 as usize] => fix(&mut groups, a, c),
+            Some(AliasEq::Pair(a, b, neg)) if eligible(a) && eligible(b) => {
+                join(&mut groups, a, b, neg)
+            }
+            Some(AliasEq::Const(a, c)) if eligible(a) && !states[a.0 as usize] => {
+                fix(&mut groups, a, c)
+            }
             _ => false,
         };
         if !merged {
@@ -138,7 +152,9 @@ fn alias_equation(g: &ExprGraph, r: ExprId) -> Option<AliasEq> {
                 (Some(a), Some(b), ..) => Some(AliasEq::Pair(a, b, !minus)),
                 (Some(a), _, _, Some(c)) => Some(AliasEq::Const(a, if minus { c } else { -c })),
                 (_, Some(a), Some(c), _) => Some(AliasEq::Const(a, if minus { c } else { -c })),
-                _ if !minus => neg_var(*x).zip(var(*y)).map(|(a, b)| AliasEq::Pair(a, b, false)),
+                _ if !minus => neg_var(*x)
+                    .zip(var(*y))
+                    .map(|(a, b)| AliasEq::Pair(a, b, false)),
                 _ => None,
             }
         }
@@ -170,7 +186,10 @@ fn choose_representatives(
         if let Some(c) = groups.constant[root] {
             for &(v, negated) in group {
                 let value = AliasValue::Const(if negated { -c } else { c });
-                aliases.push(Alias { var: VarId(v), value });
+                aliases.push(Alias {
+                    var: VarId(v),
+                    value,
+                });
             }
         } else if group.len() > 1 {
             aliases.extend(merge_group(dae, group, states, model)?);
@@ -188,15 +207,27 @@ fn merge_group(
 ) -> Result<Vec<Alias>, StructureError> {
     let key = |&(v, _): &(u32, bool)| {
         let i = v as usize;
-        (states[i], select_rank(dae.state_select[i]), dae.fixed[i], dae.start[i].is_some(), std::cmp::Reverse(v))
+        (
+            states[i],
+            select_rank(dae.state_select[i]),
+            dae.fixed[i],
+            dae.start[i].is_some(),
+            std::cmp::Reverse(v),
+        )
     };
     let &(rep, rep_negated) = group.iter().max_by_key(|m| key(m)).unwrap_or(&group[0]);
     let mut out = Vec::new();
     for &(v, negated) in group.iter().filter(|(v, _)| *v != rep) {
         let flip = negated ^ rep_negated;
         merge_attributes(dae, rep as usize, v as usize, flip, model)?;
-        let value = AliasValue::Var { of: VarId(rep), negated: flip };
-        out.push(Alias { var: VarId(v), value });
+        let value = AliasValue::Var {
+            of: VarId(rep),
+            negated: flip,
+        };
+        out.push(Alias {
+            var: VarId(v),
+            value,
+        });
     }
     Ok(out)
 }
@@ -212,14 +243,25 @@ fn select_rank(s: StateSelect) -> u8 {
 }
 
 /// Moves the attributes of `member` (which equals `±rep`) onto `rep`.
-fn merge_attributes(dae: &mut Dae, rep: usize, member: usize, flip: bool, model: &FlatModel) -> Result<(), StructureError> {
+fn merge_attributes(
+    dae: &mut Dae,
+    rep: usize,
+    member: usize,
+    flip: bool,
+    model: &FlatModel,
+) -> Result<(), StructureError> {
     let signed = |x: Option<f64>| x.map(|x| if flip { -x } else { x });
     let start = signed(dae.start[member]);
     if dae.fixed[member] {
         if dae.fixed[rep] && start != dae.start[rep] {
-            let names = format!("`{}` and `{}`", model.variables[rep].name, model.variables[member].name);
+            let names = format!(
+                "`{}` and `{}`",
+                model.variables[rep].name, model.variables[member].name
+            );
             return Err(StructureError::new(
-                Kind::Unsupported { construct: format!("{names} are aliases with different fixed start values") },
+                Kind::Unsupported {
+                    construct: format!("{names} are aliases with different fixed start values"),
+                },
                 model.variables[member].origin.clone(),
             ));
         }
@@ -253,7 +295,10 @@ fn substitute(dae: &mut Dae, aliases: &[Alias]) {
             _ => return None,
         };
         Some(match replacement[v.0 as usize]? {
-            AliasValue::Const(c) if matches!(node, Node::Der(_)) => { let _ = c; g.constant(0.0) }
+            AliasValue::Const(c) if matches!(node, Node::Der(_)) => {
+                let _ = c;
+                g.constant(0.0)
+            }
             AliasValue::Const(c) => g.constant(c),
             AliasValue::Var { of, negated } => {
                 let x = g.intern(leaf(of));

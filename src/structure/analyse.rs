@@ -18,5 +18,9 @@ pub fn analyse(model: &FlatModel) -> Result<Analysis, StructureError> {
     let mut dae = lower(model)?;
     let aliases = eliminate_aliases(&mut dae, model)?;
     let sorted = causalize(&mut dae, model)?;
-    Ok(Analysis { dae, aliases, sorted })
+    Ok(Analysis {
+        dae,
+        aliases,
+        sorted,
+    })
 }

@@ -9,7 +9,7 @@ use super::error::{Culprit, StructureError, StructureErrorKind as Kind};
 use super::graph::{self, Incidence, Matching};
 use super::index::reduce_index;
 use super::unknowns::{Unknown, Unknowns};
-use crate::flat::{FlatModel, Origin, VarId};
+use crate::flat::{FlatModel, VarId};
 use crate::symbolic::{ExprId, Solvability, solve_for_node};
 
 /// One block of the sorted system.
@@ -120,11 +120,21 @@ fn rank(dae: &Dae, solution: &Solvability) -> u8 {
     }
 }
 
-fn solve_block(dae: &Dae, unknowns: &Unknowns, inc: &Incidence, block: &graph::Block, solutions: &Solutions) -> SolvedBlock {
+fn solve_block(
+    dae: &Dae,
+    unknowns: &Unknowns,
+    inc: &Incidence,
+    block: &graph::Block,
+    solutions: &Solutions,
+) -> SolvedBlock {
     if let ([e], [u]) = (block.eqs.as_slice(), block.vars.as_slice()) {
         let residual = dae.equations[*e as usize].expr;
         let unknown = unknowns.get(*u);
-        return match solutions.get(&(*e, *u)).copied().unwrap_or(Solvability::Nonlinear) {
+        return match solutions
+            .get(&(*e, *u))
+            .copied()
+            .unwrap_or(Solvability::Nonlinear)
+        {
             Solvability::Linear { value, .. } => SolvedBlock::Explicit {
                 unknown,
                 value,
@@ -140,7 +150,13 @@ fn solve_block(dae: &Dae, unknowns: &Unknowns, inc: &Incidence, block: &graph::B
     SolvedBlock::Torn(tear_block(dae, unknowns, inc, block, solutions))
 }
 
-fn tear_block(dae: &Dae, unknowns: &Unknowns, inc: &Incidence, block: &graph::Block, solutions: &Solutions) -> TornSystem {
+fn tear_block(
+    dae: &Dae,
+    unknowns: &Unknowns,
+    inc: &Incidence,
+    block: &graph::Block,
+    solutions: &Solutions,
+) -> TornSystem {
     let in_block: std::collections::BTreeSet<u32> = block.vars.iter().copied().collect();
     let mut solved = std::collections::BTreeMap::new();
     for (&e, row) in block.eqs.iter().map(|e| (e, &inc.rows[*e as usize])) {
@@ -152,7 +168,9 @@ fn tear_block(dae: &Dae, unknowns: &Unknowns, inc: &Incidence, block: &graph::Bl
     }
     let linear = block.eqs.iter().all(|&e| {
         let row = &inc.rows[e as usize];
-        row.iter().filter(|u| in_block.contains(u)).all(|u| solved.contains_key(&(e, *u)))
+        row.iter()
+            .filter(|u| in_block.contains(u))
+            .all(|u| solved.contains_key(&(e, *u)))
     });
     let solvable = |e: u32, u: u32| solved.contains_key(&(e, u));
     let priority = |u: u32| unknowns.tear_priority(dae, u);
@@ -175,7 +193,13 @@ fn tear_block(dae: &Dae, unknowns: &Unknowns, inc: &Incidence, block: &graph::Bl
 
 /// The structural singularity as an error: the over-determined equations and the
 /// under-determined unknowns.
-fn singular(dae: &Dae, model: &FlatModel, unknowns: &Unknowns, inc: &Incidence, m: &Matching) -> StructureError {
+fn singular(
+    dae: &Dae,
+    model: &FlatModel,
+    unknowns: &Unknowns,
+    inc: &Incidence,
+    m: &Matching,
+) -> StructureError {
     let parts = graph::singular_parts(inc, m);
     let equation = |e: &u32| Culprit {
         text: super::text::equation_text(dae, model, dae.equations[*e as usize].expr),
@@ -191,7 +215,7 @@ fn singular(dae: &Dae, model: &FlatModel, unknowns: &Unknowns, inc: &Incidence, 
         .first()
         .or(under_variables.first())
         .map(|c| c.origin.clone())
-        .unwrap_or_else(Origin::default);
+        .unwrap_or_default();
     StructureError::new(
         Kind::Singular {
             over_equations,

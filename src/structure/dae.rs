@@ -97,7 +97,9 @@ impl Dae {
         let reachable = self.graph.reachable(&roots);
         let mut states = vec![false; self.roles.len()];
         for (i, seen) in reachable.iter().enumerate() {
-            if let (true, crate::symbolic::Node::Der(v)) = (*seen, self.graph.node(ExprId(i as u32))) {
+            if let (true, crate::symbolic::Node::Der(v)) =
+                (*seen, self.graph.node(ExprId(i as u32)))
+            {
                 states[v.0 as usize] = true;
             }
         }
@@ -107,7 +109,12 @@ impl Dae {
     /// Every expression of the DAE in a fixed order: equations, initial equations, when
     /// conditions and actions, asserts. [`Dae::set_expression_roots`] takes them back.
     pub fn expression_roots(&self) -> Vec<ExprId> {
-        let mut out: Vec<ExprId> = self.equations.iter().chain(&self.initial).map(|r| r.expr).collect();
+        let mut out: Vec<ExprId> = self
+            .equations
+            .iter()
+            .chain(&self.initial)
+            .map(|r| r.expr)
+            .collect();
         for clause in &self.whens {
             for branch in &clause.branches {
                 out.push(branch.condition);

@@ -14,7 +14,13 @@ pub fn emit_blt(a: &Analysis, model: &FlatModel) -> String {
     let name = |v: crate::flat::VarId| model.variable(v).name.clone();
     let mut out = String::new();
     let states: Vec<String> = a.sorted.states.iter().map(|v| name(*v)).collect();
-    let _ = writeln!(out, "states ({}):{}{}", states.len(), if states.is_empty() { "" } else { " " }, states.join(", "));
+    let _ = writeln!(
+        out,
+        "states ({}):{}{}",
+        states.len(),
+        if states.is_empty() { "" } else { " " },
+        states.join(", ")
+    );
     let _ = writeln!(out, "aliases ({}):", a.aliases.len());
     for alias in &a.aliases {
         let value = match alias.value {
@@ -37,25 +43,59 @@ pub fn emit_blt(a: &Analysis, model: &FlatModel) -> String {
 
 fn origin(a: &Analysis, equation: usize) -> String {
     let component = &a.dae.equations[equation].origin.component;
-    if component.is_empty() { String::new() } else { format!("  [in {component}]") }
+    if component.is_empty() {
+        String::new()
+    } else {
+        format!("  [in {component}]")
+    }
 }
 
 fn emit_block(out: &mut String, i: usize, block: &SolvedBlock, a: &Analysis, model: &FlatModel) {
     let text = |e| expr_text(&a.dae, model, e);
     match block {
-        SolvedBlock::Explicit { unknown, value, equation } => {
-            let _ = writeln!(out, "  {i}. {} := {}{}", unknown.name(model), text(*value), origin(a, *equation));
+        SolvedBlock::Explicit {
+            unknown,
+            value,
+            equation,
+        } => {
+            let _ = writeln!(
+                out,
+                "  {i}. {} := {}{}",
+                unknown.name(model),
+                text(*value),
+                origin(a, *equation)
+            );
         }
-        SolvedBlock::Implicit { unknown, residual, equation } => {
-            let _ = writeln!(out, "  {i}. solve 0 = {} for {} (Newton){}", text(*residual), unknown.name(model), origin(a, *equation));
+        SolvedBlock::Implicit {
+            unknown,
+            residual,
+            equation,
+        } => {
+            let _ = writeln!(
+                out,
+                "  {i}. solve 0 = {} for {} (Newton){}",
+                text(*residual),
+                unknown.name(model),
+                origin(a, *equation)
+            );
         }
         SolvedBlock::Torn(t) => {
             let size = t.inner.len() + t.tear.len();
             let kind = if t.linear { "linear" } else { "nonlinear" };
             let tear: Vec<String> = t.tear.iter().map(|u| u.name(model)).collect();
-            let _ = writeln!(out, "  {i}. torn {kind} loop of {size}, tearing {}:", tear.join(", "));
+            let _ = writeln!(
+                out,
+                "  {i}. torn {kind} loop of {size}, tearing {}:",
+                tear.join(", ")
+            );
             for (u, value, eq) in &t.inner {
-                let _ = writeln!(out, "       {} := {}{}", u.name(model), text(*value), origin(a, *eq));
+                let _ = writeln!(
+                    out,
+                    "       {} := {}{}",
+                    u.name(model),
+                    text(*value),
+                    origin(a, *eq)
+                );
             }
             for (r, eq) in &t.residuals {
                 let _ = writeln!(out, "       residual 0 = {}{}", text(*r), origin(a, *eq));

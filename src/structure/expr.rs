@@ -7,7 +7,9 @@ use petgraph::algo::toposort;
 use petgraph::graph::DiGraph;
 
 use super::error::{StructureError, StructureErrorKind as Kind};
-use crate::flat::{BuiltinCall, FlatExpr, FlatModel, Literal, Origin, ScalarType, VarId, Variability};
+use crate::flat::{
+    BuiltinCall, FlatExpr, FlatModel, Literal, Origin, ScalarType, VarId, Variability,
+};
 use crate::symbolic::{Crossing, ExprGraph, ExprId, Fn1, Fn2, Node, Relation};
 use crate::syntax::ast::{BinaryOp, UnaryOp};
 
@@ -61,7 +63,13 @@ impl<'m> ExprLowering<'m> {
             let lowered = self.lower(expr, &var.origin)?;
             match self.graph.as_const(lowered) {
                 Some(x) => self.values[index] = Some(x),
-                None => return Err(parameter_error(&var.name, "its binding is not constant", &var.origin)),
+                None => {
+                    return Err(parameter_error(
+                        &var.name,
+                        "its binding is not constant",
+                        &var.origin,
+                    ));
+                }
             }
         }
         Ok(())
@@ -71,8 +79,10 @@ impl<'m> ExprLowering<'m> {
     fn parameter_order(&self) -> Result<Vec<usize>, StructureError> {
         let vars = &self.model.variables;
         let is_param = |i: usize| {
-            matches!(vars[i].variability, Variability::Parameter | Variability::Constant)
-                && vars[i].ty != ScalarType::String
+            matches!(
+                vars[i].variability,
+                Variability::Parameter | Variability::Constant
+            ) && vars[i].ty != ScalarType::String
         };
         let mut deps = DiGraph::<usize, ()>::new();
         let nodes: Vec<_> = (0..vars.len()).map(|i| deps.add_node(i)).collect();
@@ -89,7 +99,11 @@ impl<'m> ExprLowering<'m> {
             let var = &vars[deps[cycle.node_id()]];
             parameter_error(&var.name, "its binding depends on itself", &var.origin)
         })?;
-        Ok(order.into_iter().map(|n| deps[n]).filter(|i| is_param(*i)).collect())
+        Ok(order
+            .into_iter()
+            .map(|n| deps[n])
+            .filter(|i| is_param(*i))
+            .collect())
     }
 
     /// Lowers one expression. `origin` locates errors.
@@ -155,9 +169,15 @@ impl<'m> ExprLowering<'m> {
         let var = self.model.variable(v);
         if var.ty == ScalarType::String {
             let name = var.name.clone();
-            return Err(StructureError::new(Kind::StringInEquation { name }, origin.clone()));
+            return Err(StructureError::new(
+                Kind::StringInEquation { name },
+                origin.clone(),
+            ));
         }
-        if matches!(var.variability, Variability::Parameter | Variability::Constant) {
+        if matches!(
+            var.variability,
+            Variability::Parameter | Variability::Constant
+        ) {
             return Err(parameter_error(&var.name, "it has no value", origin));
         }
         Ok(self.graph.var(v))
@@ -213,7 +233,9 @@ impl<'m> ExprLowering<'m> {
             }
             (B::Change, [FlatExpr::Var(v)]) => {
                 let (now, before) = (self.graph.var(*v), self.graph.intern(Node::Pre(*v)));
-                Ok(self.graph.compare(Relation::Ne, Crossing::NoEvent, now, before))
+                Ok(self
+                    .graph
+                    .compare(Relation::Ne, Crossing::NoEvent, now, before))
             }
             (B::Initial, []) => Ok(self.graph.intern(Node::Initial)),
             (B::Terminal, []) => Ok(self.graph.intern(Node::Terminal)),

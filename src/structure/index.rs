@@ -57,7 +57,12 @@ fn incidence(dae: &mut Dae, list: &[Unknown]) -> Incidence {
         let reachable = crate::symbolic::reachable(&dae.graph, &[eq.expr]);
         let mut row: Vec<u32> = reachable
             .iter()
-            .filter_map(|n| by_node.get(n.0 as usize).copied().filter(|u| *u != u32::MAX))
+            .filter_map(|n| {
+                by_node
+                    .get(n.0 as usize)
+                    .copied()
+                    .filter(|u| *u != u32::MAX)
+            })
             .collect();
         row.sort_unstable();
         inc.push_row(row);
@@ -75,7 +80,11 @@ fn priority(s: StateSelect) -> i32 {
     }
 }
 
-pub fn reduce_index(dae: &mut Dae, model: &FlatModel, states: &[bool]) -> Result<Option<Reduced>, StructureError> {
+pub fn reduce_index(
+    dae: &mut Dae,
+    model: &FlatModel,
+    states: &[bool],
+) -> Result<Option<Reduced>, StructureError> {
     let (mut list, mut der) = structural_variables(dae, states);
     let inc = incidence(dae, &list);
     let Ok(red) = graph::pantelides(&inc, &mut der) else {
@@ -92,7 +101,9 @@ pub fn reduce_index(dae: &mut Dae, model: &FlatModel, states: &[bool]) -> Result
         }
     }
     differentiate_equations(dae, model, &red.eq_derivative_of)?;
-    let selection = graph::select_states(&red, &|v| priority(dae.state_select[list[v as usize].var().0 as usize]));
+    let selection = graph::select_states(&red, &|v| {
+        priority(dae.state_select[list[v as usize].var().0 as usize])
+    });
     let dummy: std::collections::BTreeSet<u32> = selection.dummy.iter().copied().collect();
     let mut unknowns = Vec::new();
     let mut chosen = Vec::new();
@@ -102,28 +113,45 @@ pub fn reduce_index(dae: &mut Dae, model: &FlatModel, states: &[bool]) -> Result
             _ => unknowns.push(*u),
         }
     }
-    Ok(Some(Reduced { unknowns, states: chosen }))
+    Ok(Some(Reduced {
+        unknowns,
+        states: chosen,
+    }))
 }
 
 fn second_derivative(model: &FlatModel, v: VarId) -> StructureError {
     let name = &model.variable(v).name;
     StructureError::new(
-        Kind::Unsupported { construct: format!("index reduction needs the second derivative of `{name}` (index > 2)") },
+        Kind::Unsupported {
+            construct: format!(
+                "index reduction needs the second derivative of `{name}` (index > 2)"
+            ),
+        },
         model.variable(v).origin.clone(),
     )
 }
 
 /// Appends `d/dt` of the equations Pantelides differentiated, in its order. Discrete
 /// variables are constant between events: their derivatives are zero.
-fn differentiate_equations(dae: &mut Dae, model: &FlatModel, derivative_of: &[Option<u32>]) -> Result<(), StructureError> {
+fn differentiate_equations(
+    dae: &mut Dae,
+    model: &FlatModel,
+    derivative_of: &[Option<u32>],
+) -> Result<(), StructureError> {
     for (e, source) in derivative_of.iter().enumerate() {
         let Some(source) = source else { continue };
         debug_assert_eq!(e, dae.equations.len());
         let original = dae.equations[*source as usize].clone();
         let mut no_second = |_: &mut crate::symbolic::ExprGraph, _: VarId| None;
-        let derivative = diff_time_with(&mut dae.graph, original.expr, &mut no_second).map_err(|err| {
-            StructureError::new(Kind::Derivative { reason: err.to_string() }, original.origin.clone())
-        })?;
+        let derivative =
+            diff_time_with(&mut dae.graph, original.expr, &mut no_second).map_err(|err| {
+                StructureError::new(
+                    Kind::Derivative {
+                        reason: err.to_string(),
+                    },
+                    original.origin.clone(),
+                )
+            })?;
         let roles = dae.roles.clone();
         let mut zero_discrete = |g: &mut crate::symbolic::ExprGraph, n: &Node| match n {
             Node::Der(v) if roles[v.0 as usize] != Role::Unknown => Some(g.constant(0.0)),
@@ -131,7 +159,10 @@ fn differentiate_equations(dae: &mut Dae, model: &FlatModel, derivative_of: &[Op
         };
         let derivative = dae.graph.rewrite(&[derivative], &mut zero_discrete)[0];
         let _ = model;
-        dae.equations.push(super::dae::Residual { expr: derivative, origin: original.origin });
+        dae.equations.push(super::dae::Residual {
+            expr: derivative,
+            origin: original.origin,
+        });
     }
     Ok(())
 }

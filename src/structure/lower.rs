@@ -7,7 +7,9 @@
 use super::dae::{AssertCheck, Dae, Residual, Role, WhenAction, WhenBranch, WhenClause};
 use super::error::{StructureError, StructureErrorKind as Kind};
 use super::expr::ExprLowering;
-use crate::flat::{Equation, EquationKind, FlatExpr, FlatModel, Literal, Origin, VarId, Variability};
+use crate::flat::{
+    Equation, EquationKind, FlatExpr, FlatModel, Literal, Origin, VarId, Variability,
+};
 
 /// Lowers `model`. The first error found is returned.
 pub fn lower(model: &FlatModel) -> Result<Dae, StructureError> {
@@ -17,7 +19,8 @@ pub fn lower(model: &FlatModel) -> Result<Dae, StructureError> {
     let when_assigned = when_assigned_variables(model);
     for (i, var) in model.variables.iter().enumerate() {
         let id = VarId(i as u32);
-        dae.roles[i] = if lowering.value(id).is_some() || var.ty == crate::flat::ScalarType::String {
+        dae.roles[i] = if lowering.value(id).is_some() || var.ty == crate::flat::ScalarType::String
+        {
             Role::Parameter
         } else if when_assigned.contains(&id) {
             Role::Discrete
@@ -47,7 +50,11 @@ pub fn lower(model: &FlatModel) -> Result<Dae, StructureError> {
 
 /// `start`, `fixed`, `nominal` and `stateSelect` of every non-parameter variable; start
 /// and nominal values must be parameter expressions.
-fn lower_attributes(l: &mut ExprLowering, model: &FlatModel, dae: &mut Dae) -> Result<(), StructureError> {
+fn lower_attributes(
+    l: &mut ExprLowering,
+    model: &FlatModel,
+    dae: &mut Dae,
+) -> Result<(), StructureError> {
     for (i, var) in model.variables.iter().enumerate() {
         if dae.roles[i] == Role::Parameter {
             continue;
@@ -56,7 +63,9 @@ fn lower_attributes(l: &mut ExprLowering, model: &FlatModel, dae: &mut Dae) -> R
         dae.start[i] = constant_attribute(l, a.start.as_ref(), "start", var)?;
         dae.nominal[i] = constant_attribute(l, a.nominal.as_ref(), "nominal", var)?;
         // Modelica: discrete variables default to fixed = true, continuous ones to false.
-        dae.fixed[i] = a.fixed.unwrap_or(var.variability == Variability::Discrete || dae.roles[i] == Role::Discrete);
+        dae.fixed[i] = a
+            .fixed
+            .unwrap_or(var.variability == Variability::Discrete || dae.roles[i] == Role::Discrete);
         dae.state_select[i] = a.state_select.unwrap_or(crate::flat::StateSelect::Default);
     }
     Ok(())
@@ -74,7 +83,10 @@ fn constant_attribute(
         Some(x) => Ok(Some(x)),
         None => Err(StructureError::new(
             Kind::Unsupported {
-                construct: format!("a {what} value of `{}` that is not a parameter expression", var.name),
+                construct: format!(
+                    "a {what} value of `{}` that is not a parameter expression",
+                    var.name
+                ),
             },
             var.origin.clone(),
         )),
@@ -113,7 +125,10 @@ fn lower_equation(
             dae.whens.push(clause);
         }
         EquationKind::Reinit(..) => {
-            return Err(StructureError::new(Kind::ReinitOutsideWhen, eq.origin.clone()));
+            return Err(StructureError::new(
+                Kind::ReinitOutsideWhen,
+                eq.origin.clone(),
+            ));
         }
         EquationKind::Assert {
             condition,
@@ -172,9 +187,10 @@ fn residuals(
         } => lower_if(l, branches, otherwise, &eq.origin),
         EquationKind::When { .. } => Err(unsupported("when-clause in an initial equation", eq)),
         EquationKind::Terminate(_) => Err(unsupported("terminate outside a when-clause", eq)),
-        EquationKind::Reinit(..) | EquationKind::Assert { .. } => {
-            Err(StructureError::new(Kind::ReinitOutsideWhen, eq.origin.clone()))
-        }
+        EquationKind::Reinit(..) | EquationKind::Assert { .. } => Err(StructureError::new(
+            Kind::ReinitOutsideWhen,
+            eq.origin.clone(),
+        )),
     }
 }
 

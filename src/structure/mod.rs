@@ -14,12 +14,12 @@ mod lower;
 mod text;
 mod unknowns;
 
-pub use analyse::{Analysis, analyse};
-pub use emit::emit_blt;
 pub use alias::{Alias, AliasValue, eliminate_aliases};
-pub use dae::{AssertCheck, Dae, Residual, Role, WhenAction, WhenBranch, WhenClause};
-pub use error::{Culprit, StructureError, StructureErrorKind};
+pub use analyse::{Analysis, analyse};
 pub use causalize::{SolvedBlock, SortedSystem, TornSystem, causalize};
+pub use dae::{AssertCheck, Dae, Residual, Role, WhenAction, WhenBranch, WhenClause};
+pub use emit::emit_blt;
+pub use error::{Culprit, StructureError, StructureErrorKind};
 pub use lower::lower;
 pub use text::{equation_text, expr_text};
 pub use unknowns::Unknown;

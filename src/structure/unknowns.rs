@@ -41,7 +41,11 @@ impl Unknowns {
         for (v, role) in dae.roles.iter().enumerate() {
             if *role == Role::Unknown {
                 let id = VarId(v as u32);
-                list.push(if states[v] { Unknown::Der(id) } else { Unknown::Var(id) });
+                list.push(if states[v] {
+                    Unknown::Der(id)
+                } else {
+                    Unknown::Var(id)
+                });
             }
         }
         Unknowns::from_list(dae, list)
@@ -60,7 +64,11 @@ impl Unknowns {
         for (i, n) in nodes.iter().enumerate() {
             by_node[n.0 as usize] = i as u32;
         }
-        Unknowns { list, nodes, by_node }
+        Unknowns {
+            list,
+            nodes,
+            by_node,
+        }
     }
 
     pub fn len(&self) -> usize {
@@ -87,7 +95,13 @@ impl Unknowns {
     /// The unknowns `root` reads at the current time, ascending. The delayed expression of a
     /// `delay` is not read at the current time. `stamp` marks visited nodes with `mark`, so a
     /// pass over many expressions costs their sizes, not the graph's size each time.
-    pub fn in_expression(&self, g: &ExprGraph, root: ExprId, stamp: &mut Vec<u32>, mark: u32) -> Vec<u32> {
+    pub fn in_expression(
+        &self,
+        g: &ExprGraph,
+        root: ExprId,
+        stamp: &mut Vec<u32>,
+        mark: u32,
+    ) -> Vec<u32> {
         stamp.resize(g.len(), u32::MAX);
         let mut out = Vec::new();
         let mut stack = vec![root];

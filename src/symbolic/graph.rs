@@ -184,8 +184,8 @@ impl ExprGraph {
 
     pub fn and(&mut self, a: ExprId, b: ExprId) -> ExprId {
         match (self.as_const(a), self.as_const(b)) {
-            (Some(x), _) if x == 0.0 => a,
-            (_, Some(y)) if y == 0.0 => b,
+            (Some(0.0), _) => a,
+            (_, Some(0.0)) => b,
             (Some(_), _) => b,
             (_, Some(_)) => a,
             _ => self.intern(Node::And(a, b)),

@@ -10,6 +10,7 @@ mod diff_tests;
 mod graph;
 mod node;
 mod print;
+mod rebuild;
 mod solve;
 mod tape;
 mod tape_eval;
@@ -18,7 +19,6 @@ mod tape_tests;
 #[cfg(test)]
 mod testgen;
 mod walk;
-mod rebuild;
 
 pub use diff::{DiffError, diff, diff_leaf, diff_time, diff_time_with};
 pub use graph::{ExprGraph, apply_fn1, apply_fn2, relation_holds};

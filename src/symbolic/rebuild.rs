@@ -53,10 +53,21 @@ impl ExprGraph {
         let mut new_id: Vec<Option<ExprId>> = vec![None; reachable.len()];
         for index in (0..reachable.len()).filter(|i| reachable[*i]) {
             let node = self.node(ExprId(index as u32)).clone();
-            let ops: Vec<ExprId> = node.operands().iter().map(|o| new_id[o.0 as usize].unwrap_or(*o)).collect();
-            let replaced = if ops.is_empty() { map(self, &node) } else { None };
+            let ops: Vec<ExprId> = node
+                .operands()
+                .iter()
+                .map(|o| new_id[o.0 as usize].unwrap_or(*o))
+                .collect();
+            let replaced = if ops.is_empty() {
+                map(self, &node)
+            } else {
+                None
+            };
             new_id[index] = Some(replaced.unwrap_or_else(|| self.rebuild(&node, &ops)));
         }
-        roots.iter().map(|r| new_id[r.0 as usize].unwrap_or(*r)).collect()
+        roots
+            .iter()
+            .map(|r| new_id[r.0 as usize].unwrap_or(*r))
+            .collect()
     }
 }

@@ -1,18 +1,9 @@
-//! The error catalogue behind `hydrosim explain CODE`: for each stable code a title, an
-//! explanation, a small input that produces it and the fix. The tests check that every
-//! example really produces its code, so the catalogue cannot drift from the compiler.
+//! Catalogue entries of the front end: reading files (E0001), syntax (E01xx), libraries
+//! (E02xx), evaluation (E03xx), instantiation (E04xx).
 
-/// One entry of the catalogue.
-pub struct Explanation {
-    pub code: &'static str,
-    pub title: &'static str,
-    pub explanation: &'static str,
-    /// A file that produces exactly this error.
-    pub example: &'static str,
-    pub fix: &'static str,
-}
+use super::Explanation;
 
-pub const CATALOGUE: &[Explanation] = &[
+pub const ENTRIES: &[Explanation] = &[
     Explanation {
         code: "E0001",
         title: "the file is not UTF-8 text",
@@ -615,43 +606,3 @@ pub const CATALOGUE: &[Explanation] = &[
         fix: "Remove the modification, or drop `final` where the element is defined.",
     },
 ];
-
-/// The entry for a code such as `E0101` (case-insensitive; `0101` and `101` work too).
-pub fn explain(code: &str) -> Option<&'static Explanation> {
-    let digits: String = code.trim().trim_start_matches(['E', 'e']).to_string();
-    let wanted = format!("E{digits:0>4}");
-    CATALOGUE.iter().find(|e| e.code == wanted)
-}
-
-/// One entry as text for the terminal.
-pub fn render_explanation(e: &Explanation) -> String {
-    let mut out = format!("{}: {}\n\n{}\n", e.code, e.title, wrap(e.explanation));
-    if !e.example.is_empty() {
-        out.push_str("\nExample:\n\n");
-        for line in e.example.lines() {
-            out.push_str(&format!("    {line}\n"));
-        }
-    }
-    out.push_str(&format!("\nFix: {}\n", wrap(e.fix)));
-    out
-}
-
-/// The whole catalogue as a Markdown page (`hydrosim explain --all`).
-pub fn catalogue_markdown() -> String {
-    let mut out = String::from("# hydrosim error codes\n\n");
-    for e in CATALOGUE {
-        out.push_str(&format!(
-            "## {} — {}\n\n{}\n\n",
-            e.code, e.title, e.explanation
-        ));
-        if !e.example.is_empty() {
-            out.push_str(&format!("```modelica\n{}```\n\n", e.example));
-        }
-        out.push_str(&format!("Fix: {}\n\n", e.fix));
-    }
-    out
-}
-
-fn wrap(text: &str) -> String {
-    text.split_whitespace().collect::<Vec<_>>().join(" ")
-}

@@ -1,0 +1,104 @@
+//! Catalogue entries of the structural analysis and the simulator (E05xx).
+
+use super::Explanation;
+
+pub const ENTRIES: &[Explanation] = &[
+    Explanation {
+        code: "E0501",
+        title: "not supported by the simulator yet",
+        explanation: "The model is valid Modelica, but it uses a construct the structural analysis or the simulator does not handle yet (the message names it), for example a parameter with `fixed = false`, a start value that depends on a variable, or an index above 2.",
+        example: "model A\n  Real x(start = 1, fixed = true);\n  Real y(start = x);\nequation\n  der(x) = -x;\n  y = 2 * x;\nend A;\n",
+        fix: "Rewrite the construct as the message suggests (a start value from parameters, a parameter with a binding), or tell us which model needs it.",
+    },
+    Explanation {
+        code: "E0502",
+        title: "a String in an equation",
+        explanation: "Equations are solved numerically; a String variable or literal cannot take part (strings belong in descriptions, `assert` messages and annotations).",
+        example: "model A\n  String s = \"a\";\n  Real x;\nequation\n  x = if s == \"a\" then 1 else 2;\nend A;\n",
+        fix: "Use an Integer, Boolean or enumeration for the choice.",
+    },
+    Explanation {
+        code: "E0503",
+        title: "a parameter value cannot be computed",
+        explanation: "A parameter's binding must be computable from constants and other parameters before the simulation starts; this one reads a time-varying variable, calls a function the simulator cannot evaluate at compile time, or has no binding and no start value.",
+        example: "model A\n  Real x(start = 1, fixed = true);\n  parameter Real k = x;\nequation\n  der(x) = -k * x;\nend A;\n",
+        fix: "Bind the parameter to constants and parameters only; a value that changes with time is a variable, not a parameter.",
+    },
+    Explanation {
+        code: "E0504",
+        title: "if-equation branches of different sizes",
+        explanation: "An if-equation whose condition changes during the simulation must have the same number of equations in every branch, since the number of unknowns does not change (Modelica spec 8.3.4).",
+        example: "model A\n  Real x(start = 0, fixed = true);\n  Real y;\nequation\n  der(x) = 1;\n  if x > 1 then\n    y = 1;\n  else\n  end if;\nend A;\n",
+        fix: "Give every branch the same equations (e.g. `y = 0` in the else-branch).",
+    },
+    Explanation {
+        code: "E0505",
+        title: "reinit outside a when-clause",
+        explanation: "`reinit(x, value)` changes a state at an event, so it is only allowed inside a when-clause.",
+        example: "",
+        fix: "Put it in `when condition then reinit(x, value); end when;`.",
+    },
+    Explanation {
+        code: "E0506",
+        title: "equation form in a when-clause",
+        explanation: "Inside a when-clause every equation must assign one variable: `v = expression` (or `reinit`, `assert`, `terminate`), because the equations are evaluated only at the event, in order.",
+        example: "",
+        fix: "Write the equation as `v = expression` with the variable on the left.",
+    },
+    Explanation {
+        code: "E0507",
+        title: "reinit of a variable that is not a state",
+        explanation: "Only a state (a variable whose `der` appears in the equations) can be reinitialised.",
+        example: "",
+        fix: "Reinitialise the state the variable is computed from.",
+    },
+    Explanation {
+        code: "E0508",
+        title: "structurally singular",
+        explanation: "The model has as many equations as unknowns, but they cannot be matched: some equations determine the same variables (over-determined), so others are determined by no equation (under-determined). The message lists both groups with their places.",
+        example: "model A\n  Real x(start = 1, fixed = true);\n  Real y;\n  Real z;\nequation\n  der(x) = -x;\n  z = 2 * x;\n  z = x + 1;\nend A;\n",
+        fix: "Find the equation that is one too many among the over-determined ones (often a connection that pins a pressure twice) and the variable nothing determines; a missing or doubled `connect` is the usual cause.",
+    },
+    Explanation {
+        code: "E0509",
+        title: "cannot differentiate",
+        explanation: "`der()` of an expression, or index reduction, needs the derivative of something the compiler cannot differentiate (a user function without a derivative annotation, or a second derivative).",
+        example: "",
+        fix: "Write `der()` of variables only, or give the function a `derivative` annotation.",
+    },
+    Explanation {
+        code: "E0510",
+        title: "initialization unbalanced",
+        explanation: "The initial equations and `fixed = true` start values do not determine the start state exactly: too many or too few conditions.",
+        example: "",
+        fix: "Remove an initial equation or a `fixed = true`, or add one, as the message lists.",
+    },
+    Explanation {
+        code: "E0520",
+        title: "the model could not be compiled",
+        explanation: "An internal step turning the sorted equations into evaluable code failed. This is a bug in hydrosim, not in the model.",
+        example: "",
+        fix: "Please report it with the model.",
+    },
+    Explanation {
+        code: "E0521",
+        title: "--vars matches nothing",
+        explanation: "A `--vars` pattern selects no result column; patterns use `*` and `?` and match the flat names (`vol.port.p`, `p[3]`).",
+        example: "",
+        fix: "Check the names with `hydrosim flatten`.",
+    },
+    Explanation {
+        code: "E0522",
+        title: "results cannot be written",
+        explanation: "The output file could not be written.",
+        example: "",
+        fix: "Check the path given to `--out` and the free space.",
+    },
+    Explanation {
+        code: "E0523",
+        title: "--set names no parameter",
+        explanation: "`--set name=value` overrides a parameter of the simulated model; the name must be a parameter's flat name.",
+        example: "",
+        fix: "Use a name from `hydrosim flatten` (the message suggests close ones).",
+    },
+];
