@@ -58,7 +58,7 @@ fn sim_model(pairs: usize) -> SimModel {
     let file = TempModel::new("Gen.mo", &chain(pairs, 1));
     let flat = file.flatten(Some("Gen.Circuit"));
     let mut a = hydrosim::structure::analyse(&flat).unwrap();
-    let compiled = compile(&flat, &mut a.dae, &a.sorted, &a.aliases).unwrap();
+    let compiled = compile(&flat, &mut a.dae, &a.sorted, &a.aliases, &a.init).unwrap();
     SimModel::new(compiled, 0.0)
 }
 

@@ -219,7 +219,7 @@ fn compile_stage(flat: &FlatModel, a: &Analysis, runs: usize) -> (CompiledModel,
         runs,
         || a.dae.clone(),
         |mut d: Dae| {
-            compiled = Some(compile(flat, &mut d, &a.sorted, &a.aliases).unwrap());
+            compiled = Some(compile(flat, &mut d, &a.sorted, &a.aliases, &a.init).unwrap());
         },
     );
     let compiled = compiled.unwrap();

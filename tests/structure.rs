@@ -18,12 +18,12 @@ fn blt_of(target: &str, model: Option<&str>) -> String {
 }
 
 #[test]
-fn circuit_of_connectors_sorts_into_explicit_blocks_with_aliases_removed() {
-    // The volume sits straight on the tank: its pressure is pinned, so index reduction
-    // turns the would-be state into an algebraic variable.
+fn a_volume_pinned_by_a_tank_cannot_also_have_a_fixed_start() {
+    // The volume sits straight on the tank: index reduction makes its pressure algebraic
+    // (800000 Pa), so its `fixed = true` start value of 1e5 Pa is one condition too many.
     let text = blt_of("tests/flatten/Circuit.mo", Some("Circuit.System"));
-    assert!(text.starts_with("states (0)"), "{text}");
-    assert!(text.contains("vol.port.p := 800000"), "{text}");
+    assert!(text.contains("E0510"), "{text}");
+    assert!(text.contains("vol.port.p - 100000"), "{text}");
     insta::assert_snapshot!(text);
 }
 

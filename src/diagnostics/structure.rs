@@ -130,10 +130,22 @@ fn words(kind: &Kind) -> (String, String, Vec<String>) {
                 notes.push(format!("too many: {}", names(over)));
             }
             (
-                format!("the initialization has {equations} equations for {unknowns} unknowns"),
+                format!(
+                    "the initialization has {} for {}",
+                    count(*equations, "equation"),
+                    count(*unknowns, "unknown")
+                ),
                 "here".into(),
                 notes,
             )
         }
+    }
+}
+
+fn count(n: usize, noun: &str) -> String {
+    if n == 1 {
+        format!("1 {noun}")
+    } else {
+        format!("{n} {noun}s")
     }
 }

@@ -83,6 +83,7 @@ impl Report {
             &mut analysis.dae,
             &analysis.sorted,
             &analysis.aliases,
+            &analysis.init,
         ) {
             Ok(c) => c,
             Err(e) => {

@@ -8,7 +8,8 @@
 
 use crate::flat::{FlatModel, VarId};
 use crate::structure::{
-    Alias, AliasValue, Dae, Role, SolvedBlock, SortedSystem, TornSystem, Unknown, WhenAction,
+    Alias, AliasValue, Dae, InitSystem, Role, SolvedBlock, SortedSystem, TornSystem, Unknown,
+    WhenAction,
 };
 use crate::symbolic::{ExprId, Node, Step, Tape, TapeError};
 
@@ -82,8 +83,10 @@ pub struct CompiledModel {
     pub parameters: Vec<(u32, f64)>,
     /// Flat variables assigned in when-clauses.
     pub discrete_vars: Vec<u32>,
-    /// The initial equations' residuals, as outputs.
+    /// The initialization's residuals, as outputs.
     pub initial: Tape,
+    /// The states the initialization solves for.
+    pub init_unknowns: Vec<u32>,
     /// Per tape (segments, then discrete): for each relation whose crossing function is
     /// `c*time + (parameters and discrete variables)`, `Some(c)`: it switches at a time known
     /// in advance, scheduled as a time event.
@@ -149,6 +152,7 @@ pub fn compile(
     dae: &mut Dae,
     sorted: &SortedSystem,
     aliases: &[Alias],
+    init: &InitSystem,
 ) -> Result<CompiledModel, TapeError> {
     let n = model.variables.len();
     let segments = segments(dae, sorted, n)?;
@@ -167,8 +171,8 @@ pub fn compile(
         .filter(|v| dae.roles[*v] == Role::Discrete)
         .map(|v| v as u32)
         .collect();
-    let init_steps: Vec<Step> = dae
-        .initial
+    let init_steps: Vec<Step> = init
+        .equations
         .iter()
         .enumerate()
         .map(|(i, r)| Step::Output {
@@ -231,6 +235,7 @@ pub fn compile(
         parameters,
         discrete_vars,
         initial,
+        init_unknowns: init.free_states.iter().map(|v| v.0).collect(),
         time_relations,
         min_delay,
         delay_times,

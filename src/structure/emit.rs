@@ -34,9 +34,24 @@ pub fn emit_blt(a: &Analysis, model: &FlatModel) -> String {
     for (i, block) in a.sorted.blocks.iter().enumerate() {
         emit_block(&mut out, i + 1, block, a, model);
     }
-    let _ = writeln!(out, "initial equations ({}):", a.dae.initial.len());
-    for r in &a.dae.initial {
-        let _ = writeln!(out, "  {}", equation_text(&a.dae, model, r.expr));
+    let names =
+        |list: &[crate::flat::VarId]| list.iter().map(|v| name(*v)).collect::<Vec<_>>().join(", ");
+    let init = &a.init;
+    let _ = writeln!(
+        out,
+        "initialization: solves for ({}): {}",
+        init.free_states.len(),
+        names(&init.free_states)
+    );
+    let _ = writeln!(
+        out,
+        "  at their start values, no equation determines them ({}): {}",
+        init.defaulted.len(),
+        names(&init.defaulted)
+    );
+    let _ = writeln!(out, "  equations ({}):", init.equations.len());
+    for r in &init.equations {
+        let _ = writeln!(out, "    {}", equation_text(&a.dae, model, r.expr));
     }
     out
 }

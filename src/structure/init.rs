@@ -1,0 +1,195 @@
+//! The initialization problem: reads the sorted system, the initial equations and the
+//! `fixed`/`start` attributes; writes the [`InitSystem`] — its equations (the initial
+//! equations, then `v = start` for every algebraic unknown with `fixed = true`), the
+//! states it solves for, and the free states no equation determines (they keep their start
+//! value, as other Modelica tools do). Equations that determine nothing new are an error
+//! (E0510) naming them. Structure only: which state each equation can determine is found
+//! by matching equations to the states they depend on through the sorted blocks.
+
+use std::collections::BTreeSet;
+
+use super::causalize::{SolvedBlock, SortedSystem};
+use super::dae::{Dae, Residual, Role};
+use super::error::{Culprit, StructureError, StructureErrorKind as Kind};
+use super::graph::{Incidence, maximum_matching};
+use super::unknowns::Unknown;
+use crate::flat::{FlatModel, VarId};
+use crate::symbolic::{ExprId, Node};
+
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct InitSystem {
+    pub equations: Vec<Residual>,
+    /// The states the initialization solves for (their start values are guesses).
+    pub free_states: Vec<VarId>,
+    /// States without `fixed = true` that no initial equation determines: they start at
+    /// their start value.
+    pub defaulted: Vec<VarId>,
+}
+
+pub fn initialization(
+    dae: &mut Dae,
+    sorted: &SortedSystem,
+    model: &FlatModel,
+) -> Result<InitSystem, StructureError> {
+    let mut equations = dae.initial.clone();
+    let state_set: BTreeSet<VarId> = sorted.states.iter().copied().collect();
+    for (v, role) in dae.roles.iter().enumerate() {
+        let id = VarId(v as u32);
+        if *role == Role::Unknown && dae.fixed[v] && !state_set.contains(&id) {
+            let (x, start) = (
+                dae.graph.var(id),
+                dae.graph.constant(dae.start[v].unwrap_or(0.0)),
+            );
+            let origin = model.variable(id).origin.clone();
+            equations.push(Residual {
+                expr: dae.graph.sub(x, start),
+                origin,
+            });
+        }
+    }
+    let free: Vec<VarId> = sorted
+        .states
+        .iter()
+        .copied()
+        .filter(|s| !dae.fixed[s.0 as usize])
+        .collect();
+    if equations.is_empty() {
+        return Ok(InitSystem {
+            equations,
+            free_states: Vec::new(),
+            defaulted: free,
+        });
+    }
+    let mut walk = Walk {
+        stamp: vec![0; dae.graph.len()],
+        mark: 0,
+    };
+    let deps = state_dependencies(dae, sorted, &mut walk);
+    let mut inc = Incidence::new(free.len());
+    for eq in &equations {
+        let states = walk.dependencies(dae, eq.expr, &deps);
+        inc.push_row(
+            free.iter()
+                .enumerate()
+                .filter(|(_, s)| states.contains(s))
+                .map(|(i, _)| i as u32)
+                .collect(),
+        );
+    }
+    let matching = maximum_matching(&inc);
+    let unmatched = matching.unmatched_eqs();
+    if !unmatched.is_empty() {
+        return Err(over_determined(dae, model, &equations, &unmatched, &free));
+    }
+    let (mut solved, mut defaulted) = (Vec::new(), Vec::new());
+    for (i, s) in free.iter().enumerate() {
+        if matching.var_to_eq[i].is_some() {
+            solved.push(*s)
+        } else {
+            defaulted.push(*s)
+        }
+    }
+    Ok(InitSystem {
+        equations,
+        free_states: solved,
+        defaulted,
+    })
+}
+
+/// For every flat variable computed by the sorted system (and every `der(x)`): the
+/// states it depends on. Index `v` for values, `n + v` for derivatives.
+fn state_dependencies(dae: &Dae, sorted: &SortedSystem, walk: &mut Walk) -> Vec<BTreeSet<VarId>> {
+    let n = dae.roles.len();
+    let mut deps = vec![BTreeSet::new(); 2 * n];
+    for s in &sorted.states {
+        deps[s.0 as usize].insert(*s);
+    }
+    let slot = |u: &Unknown| match u {
+        Unknown::Var(v) => v.0 as usize,
+        Unknown::Der(v) => n + v.0 as usize,
+    };
+    for block in &sorted.blocks {
+        let (unknowns, exprs): (Vec<Unknown>, Vec<ExprId>) = match block {
+            SolvedBlock::Explicit { unknown, value, .. } => (vec![*unknown], vec![*value]),
+            SolvedBlock::Implicit {
+                unknown, residual, ..
+            } => (vec![*unknown], vec![*residual]),
+            SolvedBlock::Torn(t) => (
+                t.tear
+                    .iter()
+                    .chain(t.inner.iter().map(|i| &i.0))
+                    .copied()
+                    .collect(),
+                t.inner
+                    .iter()
+                    .map(|i| i.1)
+                    .chain(t.residuals.iter().map(|r| r.0))
+                    .collect(),
+            ),
+        };
+        let mut set = BTreeSet::new();
+        for e in exprs {
+            set.extend(walk.dependencies(dae, e, &deps));
+        }
+        for u in &unknowns {
+            deps[slot(u)] = set.clone();
+        }
+    }
+    deps
+}
+
+/// A traversal that marks visited nodes with a fresh number each time, so many walks over
+/// a large graph cost the sizes of the expressions walked, not of the graph.
+struct Walk {
+    stamp: Vec<u32>,
+    mark: u32,
+}
+
+impl Walk {
+    /// The states `e` depends on, through the variables it reads.
+    fn dependencies(&mut self, dae: &Dae, e: ExprId, deps: &[BTreeSet<VarId>]) -> BTreeSet<VarId> {
+        let n = dae.roles.len();
+        self.mark += 1;
+        self.stamp.resize(dae.graph.len(), 0);
+        let mut out = BTreeSet::new();
+        let mut stack = vec![e];
+        while let Some(id) = stack.pop() {
+            if std::mem::replace(&mut self.stamp[id.0 as usize], self.mark) == self.mark {
+                continue;
+            }
+            match dae.graph.node(id) {
+                Node::Var(v) => out.extend(deps[v.0 as usize].iter().copied()),
+                Node::Der(v) => out.extend(deps[n + v.0 as usize].iter().copied()),
+                node => stack.extend(node.operands()),
+            }
+        }
+        out
+    }
+}
+
+fn over_determined(
+    dae: &Dae,
+    model: &FlatModel,
+    equations: &[Residual],
+    unmatched: &[u32],
+    free: &[VarId],
+) -> StructureError {
+    let over: Vec<Culprit> = unmatched
+        .iter()
+        .map(|e| {
+            let eq = &equations[*e as usize];
+            Culprit {
+                text: super::text::equation_text(dae, model, eq.expr),
+                origin: eq.origin.clone(),
+            }
+        })
+        .collect();
+    let origin = over[0].origin.clone();
+    let kind = Kind::InitializationBalance {
+        equations: equations.len(),
+        unknowns: free.len(),
+        free: Vec::new(),
+        over,
+    };
+    StructureError::new(kind, origin)
+}
