@@ -178,6 +178,10 @@ fn solver_options(flat: &FlatModel, opts: &SimulateOptions) -> SolverOptions {
     solver.rtol = tolerance;
     solver.atol = tolerance;
     solver.method = opts.method;
+    // Chattering: 100 events within a millionth of the run (a 100 Hz PWM valve has two per
+    // hundredth of a second; a relay that switches its own input has them picoseconds apart).
+    solver.max_events_in_window = 100;
+    solver.event_window = Some(1e-6 * (stop - start).abs());
     solver
 }
 
@@ -228,6 +232,17 @@ fn describe_failure(
             .unwrap_or_default()
     };
     match error {
+        SolveError::Chattering { t, events, window, roots } => {
+            let relations: Vec<String> = roots
+                .iter()
+                .filter_map(|r| model.relation_of_root(*r))
+                .map(|e| format!("`{}`", crate::structure::expr_text(&a.dae, flat, e)))
+                .collect();
+            format!(
+                "at t = {t}: chattering, {events} events within {window:e} s, switching {}; add hysteresis or dynamics to the component that switches",
+                relations.join(", ")
+            )
+        }
         SolveError::NonFinite {
             t, index, in_rhs, ..
         } => {

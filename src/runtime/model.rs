@@ -26,6 +26,8 @@ pub struct SimModel {
     /// and warnings.
     pub messages: Vec<String>,
     pub assert_failed: bool,
+    /// An assertion that failed at an accepted step: the run stops at an immediate event.
+    pub pending_stop: Option<String>,
     pub start: f64,
 }
 
@@ -40,6 +42,7 @@ impl SimModel {
             arrivals: Vec::new(),
             messages: Vec::new(),
             assert_failed: false,
+            pending_stop: None,
             start,
         }
     }
@@ -57,6 +60,47 @@ impl SimModel {
             Err(e) => {
                 self.failure.borrow_mut().get_or_insert((t, e));
                 false
+            }
+        }
+    }
+}
+
+impl SimModel {
+    /// The relation (as an expression of the DAE's graph) behind zero-crossing `root`.
+    pub fn relation_of_root(&self, root: usize) -> Option<crate::symbolic::ExprId> {
+        let sys = self.sys.borrow();
+        let tapes = sys.model.segments.iter().map(|s| &s.tape).chain([&sys.model.discrete]);
+        let mut offset = 0;
+        for tape in tapes {
+            let relations = tape.relations();
+            if root < offset + relations.len() {
+                return Some(relations[root - offset].node);
+            }
+            offset += relations.len();
+        }
+        None
+    }
+
+    /// Checks the asserts outside when-clauses at the values last evaluated: a failed
+    /// warning is remembered, a failed error stops the run.
+    fn check_asserts(&mut self, t: f64) {
+        let mut sys = self.sys.borrow_mut();
+        if sys.model.asserts.is_empty() || sys.evaluate_discrete(t, Mode::Continuous, None).is_err() {
+            return;
+        }
+        for (output, message, warning) in sys.model.asserts.clone() {
+            if sys.discrete_outputs[output as usize] != 0.0 {
+                continue;
+            }
+            let text = format!("assertion failed at t = {t}: {message}");
+            if warning {
+                if !self.messages.contains(&text) && self.messages.len() < 100 {
+                    self.messages.push(text);
+                }
+            } else if self.pending_stop.is_none() {
+                self.assert_failed = true;
+                self.messages.push(text.clone());
+                self.pending_stop = Some(text);
             }
         }
     }
@@ -132,6 +176,9 @@ impl OdeModel for SimModel {
         let next_sample = samples.filter_map(|&(s, i)| super::events::next_instant(s, i, after));
         let next_scheduled = self.scheduled.iter().map(|s| s.0).filter(|t| *t > after);
         let next_arrival = self.arrivals.iter().copied().filter(|t| *t > after);
+        if self.pending_stop.is_some() {
+            return Some(after + 1e-12 * after.abs().max(1.0));
+        }
         next_sample
             .chain(next_scheduled)
             .chain(next_arrival)
@@ -139,6 +186,9 @@ impl OdeModel for SimModel {
     }
 
     fn event(&mut self, t: f64, x: &mut [f64], cause: EventCause) -> EventAction {
+        if let Some(message) = self.pending_stop.take() {
+            return EventAction::Terminate { message };
+        }
         super::events::handle(self, t, x, cause)
     }
 
@@ -151,6 +201,7 @@ impl OdeModel for SimModel {
         // be before the input's variables are computed: the second pass sees them all.
         if self.evaluate_at(t, x) && self.evaluate_at(t, x) {
             self.sys.borrow_mut().delays.record(t);
+            self.check_asserts(t);
         }
     }
 
