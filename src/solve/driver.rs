@@ -1,10 +1,13 @@
 //! The integration loop: reads the options and the model, steps a diffsol solver, stops
 //! exactly at time events (diffsol's stop time), restarts after state events (roots), writes
 //! rows to the sink. Changes the model only through `event` and `accepted_step`, and the
-//! solver state only at event instants (a restart).
+//! solver state only at event instants (a restart). Models without states go to
+//! `algebraic` instead of diffsol. Between steps both loops check the deadline and the
+//! interrupt flag and tell the progress hook.
 
 use std::cell::RefCell;
 use std::rc::Rc;
+use std::sync::atomic::Ordering;
 use std::time::Instant;
 
 use diffsol::error::OdeSolverError;
@@ -42,6 +45,9 @@ pub(crate) fn run<Mo: OdeModel>(
     stats.jac_evals = counters.jac.get();
     stats.root_evals = counters.roots.get();
     stats.wall = started.elapsed();
+    if let Some(p) = &opts.progress {
+        p.finish(stats.end_time);
+    }
     match result {
         Ok(()) => Ok(stats),
         Err(error) => Err(Box::new(SolveFailure { error, stats })),
@@ -161,6 +167,9 @@ fn run_with<Mo: OdeModel, B: Backend>(
     let Some(x0) = run.initial()? else {
         return Ok(());
     };
+    if run.n == 0 {
+        return run.drive_algebraic();
+    }
     let eqn = ModelEqn::<Mo, B::M>::new(model.clone(), counters.clone(), x0, &pattern)
         .map_err(|message| SolveError::InvalidModel { message })?;
     let mut problem = OdeBuilder::<B::M>::new()
@@ -205,10 +214,6 @@ impl<'s, Mo: OdeModel> Run<'s, Mo> {
             let m = model.borrow();
             (m.n_states(), m.n_roots(), m.n_outputs(), m.max_step())
         };
-        if n == 0 {
-            let message = "a model without states cannot be integrated yet".into();
-            return Err(SolveError::InvalidModel { message });
-        }
         if let Some(h) = h_max.filter(|h| h.is_nan() || *h <= 0.0) {
             let message = format!("max_step {h} is not positive");
             return Err(SolveError::InvalidModel { message });
@@ -266,6 +271,62 @@ impl<'s, Mo: OdeModel> Run<'s, Mo> {
         self.row(t, &x)?;
         self.model.borrow_mut().accepted_step(t, &x);
         Ok(self.finish_event(t, action).then_some(x))
+    }
+
+    /// The deadline and the interrupt flag, checked between steps; then the progress hook.
+    fn between_steps(&self, t: f64) -> Result<(), SolveError> {
+        let o = self.opts;
+        if o.interrupt
+            .as_ref()
+            .is_some_and(|f| f.load(Ordering::Relaxed))
+        {
+            return Err(SolveError::Interrupted { t });
+        }
+        if o.deadline.is_some_and(|d| Instant::now() >= d) {
+            return Err(SolveError::Timeout { t });
+        }
+        if let Some(p) = &o.progress {
+            p.update(o.start, t, o.stop);
+        }
+        Ok(())
+    }
+
+    /// The solver-free part of an event instant: chattering check, left-limit row, the
+    /// model's event, right-limit row, the next time event. Returns whether to go on.
+    fn event_rows(&mut self, t: f64, x: &mut [f64], cause: EventCause) -> Result<bool, SolveError> {
+        let roots = match &cause {
+            EventCause::State { roots } => {
+                self.stats.state_events += 1;
+                roots.clone()
+            }
+            _ => {
+                self.stats.time_events += 1;
+                vec![]
+            }
+        };
+        if let Some((events, roots)) = self.chatter.record(t, &roots) {
+            let window = self.chatter.window;
+            return Err(SolveError::Chattering {
+                t,
+                events,
+                window,
+                roots,
+            });
+        }
+        self.grid.skip_at(t);
+        self.row(t, x)?;
+        let action = self.model.borrow_mut().event(t, x, cause);
+        check_state(t, x)?;
+        self.row(t, x)?;
+        self.next_te = self.model.borrow().next_time_event(t);
+        Ok(self.finish_event(t, action))
+    }
+
+    /// Roots that changed sign (or reached zero) from `g_prev` to `g`.
+    fn fired(&self, g: &[f64]) -> Vec<usize> {
+        let changed = |i: &usize| self.g_prev[*i] * g[*i] < 0.0;
+        let on_zero = |i: &usize| g[*i] == 0.0 && self.g_prev[*i] != 0.0;
+        (0..g.len()).filter(|i| changed(i) || on_zero(i)).collect()
     }
 
     /// Records a Terminate; returns whether to go on.
@@ -326,4 +387,5 @@ fn check_state(t: f64, x: &[f64]) -> Result<(), SolveError> {
     }
 }
 
+mod algebraic;
 mod stepping;

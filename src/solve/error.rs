@@ -40,6 +40,12 @@ pub enum SolveError {
     },
     /// The result sink failed.
     Output { t: f64, error: io::Error },
+    /// [`SolverOptions::deadline`](super::SolverOptions::deadline) passed; `t` is the time
+    /// reached.
+    Timeout { t: f64 },
+    /// [`SolverOptions::interrupt`](super::SolverOptions::interrupt) was set; `t` is the time
+    /// reached.
+    Interrupted { t: f64 },
 }
 
 impl fmt::Display for SolveError {
@@ -75,6 +81,8 @@ impl fmt::Display for SolveError {
                  (zero-crossing functions {roots:?})"
             ),
             Self::Output { t, error } => write!(f, "writing results at t = {t}: {error}"),
+            Self::Timeout { t } => write!(f, "at t = {t}: the wall-clock time limit was reached"),
+            Self::Interrupted { t } => write!(f, "at t = {t}: interrupted"),
         }
     }
 }

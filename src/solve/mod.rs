@@ -16,16 +16,30 @@
 //! rising through h = 0 after the bounce) is another event, for the model to ignore. Time
 //! events at `stop` are not processed. Known gap: a reinit that puts a root function at
 //! exactly 0 hides its next crossing (diffsol ignores a sign change starting from 0).
+//!
+//! Models without states (purely algebraic circuits driven by time events or delays) run
+//! without diffsol: the driver visits every grid point, time event and max-step waypoint in
+//! turn. Their zero-crossing functions are evaluated at the visited times only, so a sign
+//! change is an event at the first visited time past it (approximate, within one interval).
+//!
+//! Run control: [`SolverOptions::deadline`] and [`SolverOptions::interrupt`] are checked
+//! between steps (a run ends with [`SolveError::Timeout`] / [`SolveError::Interrupted`], the
+//! rows so far written); [`SolverOptions::progress`] hears the time reached after each step.
 
 mod driver;
 mod equations;
 mod error;
 mod grid;
+#[cfg(test)]
+mod tests;
 
 use std::cell::RefCell;
+use std::fmt;
 use std::io;
 use std::rc::Rc;
-use std::time::Duration;
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+use std::time::{Duration, Instant};
 
 pub use error::{SolveError, SolveFailure};
 
@@ -124,7 +138,21 @@ pub enum LinearAlgebra {
 /// 2.5x faster at 100, 43x at 500).
 pub const SPARSE_FROM_STATES: usize = 50;
 
-#[derive(Clone, Debug, PartialEq)]
+/// Hears how far a run has come; the library calls it, a front end draws it.
+pub trait Progress: Send + Sync {
+    /// Simulated time `t` reached in a run from `start` to `stop` (after each step).
+    fn update(&self, start: f64, t: f64, stop: f64);
+    /// The run ended at `t`, whether it succeeded or not.
+    fn finish(&self, _t: f64) {}
+}
+
+impl fmt::Debug for dyn Progress {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("Progress")
+    }
+}
+
+#[derive(Clone, Debug)]
 pub struct SolverOptions {
     pub start: f64,
     pub stop: f64,
@@ -140,6 +168,37 @@ pub struct SolverOptions {
     pub max_events_in_window: usize,
     /// `None`: `1e-9 * (stop - start)`.
     pub event_window: Option<f64>,
+    /// Wall-clock limit, checked between steps: past it the run ends with
+    /// [`SolveError::Timeout`].
+    pub deadline: Option<Instant>,
+    /// Set (from any thread, e.g. a Ctrl-C handler) to end the run with
+    /// [`SolveError::Interrupted`] at the next step.
+    pub interrupt: Option<Arc<AtomicBool>>,
+    /// Told the time reached after every step.
+    pub progress: Option<Arc<dyn Progress>>,
+}
+
+/// Field by field; the interrupt flag and the progress hook compare by identity.
+impl PartialEq for SolverOptions {
+    fn eq(&self, o: &Self) -> bool {
+        let same_flag = match (&self.interrupt, &o.interrupt) {
+            (Some(a), Some(b)) => Arc::ptr_eq(a, b),
+            (a, b) => a.is_none() && b.is_none(),
+        };
+        let same_progress = match (&self.progress, &o.progress) {
+            (Some(a), Some(b)) => std::ptr::addr_eq(Arc::as_ptr(a), Arc::as_ptr(b)),
+            (a, b) => a.is_none() && b.is_none(),
+        };
+        let numbers = (self.start, self.stop, self.interval, self.rtol, self.atol)
+            == (o.start, o.stop, o.interval, o.rtol, o.atol);
+        numbers
+            && (self.method, self.max_steps, self.linear) == (o.method, o.max_steps, o.linear)
+            && self.max_events_in_window == o.max_events_in_window
+            && self.event_window == o.event_window
+            && self.deadline == o.deadline
+            && same_flag
+            && same_progress
+    }
 }
 
 impl SolverOptions {
@@ -155,6 +214,9 @@ impl SolverOptions {
             linear: LinearAlgebra::Auto,
             max_events_in_window: 1000,
             event_window: None,
+            deadline: None,
+            interrupt: None,
+            progress: None,
         }
     }
 }

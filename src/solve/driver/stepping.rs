@@ -36,6 +36,7 @@ impl<Mo: OdeModel> Run<'_, Mo> {
             if t >= self.opts.stop - self.grid.tol {
                 return self.emit_grid(solver, self.opts.stop, false);
             }
+            self.between_steps(t)?;
             // a time event due now (e.g. two switchings at one instant): no step in between
             if self.next_te.is_some_and(|te| te <= t + self.grid.tol) {
                 let x = solver.state().y.clone_as_vec();
@@ -61,7 +62,7 @@ impl<Mo: OdeModel> Run<'_, Mo> {
     }
 
     /// The next time the solver must land on exactly: a time event, stop, or the max step.
-    fn next_target(&self, t: f64) -> f64 {
+    pub(super) fn next_target(&self, t: f64) -> f64 {
         let mut target = self.opts.stop;
         if let Some(te) = self.next_te {
             target = target.min(te);
@@ -240,10 +241,8 @@ impl<Mo: OdeModel> Run<'_, Mo> {
         loop {
             let x = self.interpolate(solver, t)?;
             let g = self.roots(t, &x);
-            let changed = |i: &usize| self.g_prev[*i] * g[*i] < 0.0;
-            let on_zero = |i: &usize| g[*i] == 0.0 && self.g_prev[*i] != 0.0;
-            let fired: Vec<usize> = (0..g.len()).filter(|i| changed(i) || on_zero(i)).collect();
-            if !fired.iter().any(on_zero) || t >= t_end {
+            let fired = self.fired(&g);
+            if !fired.iter().any(|&i| g[i] == 0.0) || t >= t_end {
                 return Ok((t, x, fired));
             }
             t = (tr + dt).min(t_end);
@@ -264,32 +263,7 @@ impl<Mo: OdeModel> Run<'_, Mo> {
         S: OdeSolverMethod<'a, Eqn<Mo, M>>,
         Eqn<Mo, M>: 'a,
     {
-        let roots = match &cause {
-            EventCause::State { roots } => {
-                self.stats.state_events += 1;
-                roots.clone()
-            }
-            _ => {
-                self.stats.time_events += 1;
-                vec![]
-            }
-        };
-        if let Some((events, roots)) = self.chatter.record(t, &roots) {
-            let window = self.chatter.window;
-            return Err(SolveError::Chattering {
-                t,
-                events,
-                window,
-                roots,
-            });
-        }
-        self.grid.skip_at(t);
-        self.row(t, &x)?;
-        let action = self.model.borrow_mut().event(t, &mut x, cause);
-        check_state(t, &x)?;
-        self.row(t, &x)?;
-        self.next_te = self.model.borrow().next_time_event(t);
-        if self.finish_event(t, action) {
+        if self.event_rows(t, &mut x, cause)? {
             self.restart(solver, t, &x)?;
         }
         Ok(())
