@@ -1,5 +1,7 @@
 //! `hydrosim simulate` and `hydrosim flatten --emit blt` on the command line: argument
-//! types, output file handling, the run statistics.
+//! types, output file handling, the run statistics, and the run controls: `--timeout`,
+//! Ctrl-C (ends the run cleanly, the CSV flushed) and a progress bar on a terminal's stderr.
+//! Reads the arguments; writes the output file, stdout and stderr.
 
 use std::fs::File;
 use std::io::{self, BufWriter, Write};
@@ -66,7 +68,10 @@ pub struct SimulateArgs {
 
 fn parse_set(text: &str) -> Result<(String, f64), String> {
     let (name, value) = text.split_once('=').ok_or("expected NAME=VALUE")?;
-    let value: f64 = value.trim().parse().map_err(|_| format!("`{value}` is not a number"))?;
+    let value: f64 = value
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{value}` is not a number"))?;
     Ok((name.trim().to_string(), value))
 }
 
@@ -109,7 +114,10 @@ pub fn simulate(args: &SimulateArgs, library: &LibraryOptions) -> u8 {
     match &outcome.failure {
         Some(f) => {
             eprintln!("error: the simulation failed {f}");
-            eprintln!("(the results up to t = {} are kept)", outcome.stats.end_time);
+            eprintln!(
+                "(the results up to t = {} are kept)",
+                outcome.stats.end_time
+            );
             1
         }
         None => 0,
@@ -118,10 +126,23 @@ pub fn simulate(args: &SimulateArgs, library: &LibraryOptions) -> u8 {
 
 fn print_stats(o: &SimulationOutcome) {
     let s = &o.stats;
-    let partial = if o.failure.is_some() { " (partial)" } else { "" };
-    eprintln!("run: t = {} .. {}{partial}, {} rows x {} columns", o.options.start, s.end_time, s.rows, o.columns);
-    eprintln!("steps: {} ({} rejected), Newton iterations {} ({} failed), LU setups {}", s.steps, s.rejected_steps, s.nonlinear_iterations, s.nonlinear_failures, s.linear_setups);
-    eprintln!("evaluations: rhs {}, jvp {}, jacobian {}, roots {}", s.rhs_evals, s.jvp_evals, s.jac_evals, s.root_evals);
+    let partial = if o.failure.is_some() {
+        " (partial)"
+    } else {
+        ""
+    };
+    eprintln!(
+        "run: t = {} .. {}{partial}, {} rows x {} columns",
+        o.options.start, s.end_time, s.rows, o.columns
+    );
+    eprintln!(
+        "steps: {} ({} rejected), Newton iterations {} ({} failed), LU setups {}",
+        s.steps, s.rejected_steps, s.nonlinear_iterations, s.nonlinear_failures, s.linear_setups
+    );
+    eprintln!(
+        "evaluations: rhs {}, jvp {}, jacobian {}, roots {}",
+        s.rhs_evals, s.jvp_evals, s.jac_evals, s.root_evals
+    );
     eprintln!("events: {} time, {} state", s.time_events, s.state_events);
     eprintln!("wall: {:.3} ms (integration)", s.wall.as_secs_f64() * 1e3);
     if let Some(m) = &s.terminated {
@@ -133,4 +154,106 @@ fn print_stats(o: &SimulationOutcome) {
 pub fn blt(report: &mut Report, flat: &hydrosim::flat::FlatModel) -> Option<String> {
     let analysis = report.analyse(flat)?;
     Some(hydrosim::structure::emit_blt(&analysis, flat))
+}
+
+/// The run controls: `--timeout`, Ctrl-C and the progress bar. They reach the solver through
+/// `SimulateOptions { deadline, interrupt, progress }`, which `src/driver/simulate.rs` does not
+/// have yet: until it does, nothing here is called (the expectation below then fails, as a
+/// reminder to delete it).
+#[expect(
+    dead_code,
+    reason = "wired once SimulateOptions carries the run controls"
+)]
+mod controls {
+    use std::io;
+    use std::sync::atomic::{AtomicBool, Ordering};
+    use std::sync::{Arc, Mutex};
+    use std::time::{Duration, Instant};
+
+    use hydrosim::solve::Progress;
+    use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+
+    /// `--timeout SECONDS`.
+    pub fn parse_timeout(text: &str) -> Result<Duration, String> {
+        let secs: f64 = text
+            .trim()
+            .parse()
+            .map_err(|_| format!("`{text}` is not a number"))?;
+        Duration::try_from_secs_f64(secs).map_err(|_| format!("`{text}` is not a duration in s"))
+    }
+
+    /// A flag that Ctrl-C sets; a second Ctrl-C ends the process at once (exit code 130).
+    /// `None` if the handler cannot be installed (the run is then not interruptible).
+    pub fn ctrl_c_flag() -> Option<Arc<AtomicBool>> {
+        let flag = Arc::new(AtomicBool::new(false));
+        let seen = flag.clone();
+        let handler = move || {
+            if seen.swap(true, Ordering::SeqCst) {
+                std::process::exit(130);
+            }
+        };
+        ctrlc::set_handler(handler).ok().map(|()| flag)
+    }
+
+    /// A progress bar on stderr if it is a terminal; it appears once the run has lasted a second.
+    pub fn progress_bar() -> Option<Arc<dyn Progress>> {
+        use std::io::IsTerminal;
+        if !io::stderr().is_terminal() {
+            return None;
+        }
+        let bar = ProgressBar::with_draw_target(Some(BAR_STEPS), ProgressDrawTarget::hidden());
+        if let Ok(style) = ProgressStyle::with_template("{bar:40} {msg}  [{elapsed}]") {
+            bar.set_style(style);
+        }
+        let state = BarState {
+            last: Instant::now(),
+            shown: false,
+        };
+        Some(Arc::new(Bar {
+            bar,
+            started: Instant::now(),
+            state: Mutex::new(state),
+        }))
+    }
+
+    const BAR_STEPS: u64 = 1000;
+
+    /// Simulated time over stop time, redrawn at most every 50 ms.
+    struct Bar {
+        bar: ProgressBar,
+        started: Instant,
+        state: Mutex<BarState>,
+    }
+
+    struct BarState {
+        last: Instant,
+        shown: bool,
+    }
+
+    impl Progress for Bar {
+        fn update(&self, start: f64, t: f64, stop: f64) {
+            let Ok(mut state) = self.state.lock() else {
+                return;
+            };
+            let now = Instant::now();
+            if now.duration_since(state.last) < Duration::from_millis(50) {
+                return;
+            }
+            state.last = now;
+            if !state.shown {
+                if now.duration_since(self.started) < Duration::from_secs(1) {
+                    return;
+                }
+                self.bar.set_draw_target(ProgressDrawTarget::stderr());
+                state.shown = true;
+            }
+            let fraction = ((t - start) / (stop - start)).clamp(0.0, 1.0);
+            self.bar.set_position((fraction * BAR_STEPS as f64) as u64);
+            self.bar.set_message(format!("t = {t:.6} / {stop} s"));
+        }
+
+        fn finish(&self, _t: f64) {
+            self.bar.finish_and_clear();
+        }
+    }
 }
