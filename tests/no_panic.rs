@@ -1,11 +1,18 @@
 //! No input makes hydrosim panic: thousands of mutated versions of every `.mo` file in the
 //! repository go through `check` (in-process, and a share of them through the binary, where a
 //! panic would be exit code 101), plus pathological nesting and bytes that are not UTF-8.
+//! Mutants of the simulatable models (`models/`, `tests/simulate/`) also go through flatten
+//! and a short simulation, each on a worker thread with a wall-clock bound. Writes only
+//! temporary files.
 
 use hydrosim::driver::Report;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 use std::process::Command;
+use std::sync::mpsc;
+use std::time::{Duration, Instant};
+
+use hydrosim::driver::{LibraryOptions, SimulateOptions};
 
 /// Tokens worth inserting: the ones whose absence or surplus breaks a parser.
 const INSERTS: &[&str] = &[
@@ -274,4 +281,162 @@ fn assert_exit(args: &[&str], expected: i32) {
         "hydrosim {args:?}: {}",
         String::from_utf8_lossy(&out.stderr)
     );
+}
+
+/// The models that simulate as shipped; a package member's `within` is dropped so that the
+/// file stands alone.
+fn simulatable() -> Vec<(String, String)> {
+    let mut files = Vec::new();
+    for dir in ["models/Examples", "tests/simulate"] {
+        let Ok(entries) = std::fs::read_dir(dir) else {
+            continue;
+        };
+        for path in entries.flatten().map(|e| e.path()) {
+            let is_mo = path.extension().is_some_and(|e| e == "mo");
+            if !is_mo || path.ends_with("package.mo") {
+                continue;
+            }
+            let text = std::fs::read_to_string(&path).unwrap_or_default();
+            let name = path
+                .file_name()
+                .unwrap_or_default()
+                .to_string_lossy()
+                .into_owned();
+            files.push((name, text.replace("within Examples;", "within;")));
+        }
+    }
+    files.sort();
+    files
+}
+
+/// Values that stress a simulation: zero, signs, extremes.
+const NUMBERS: &[&str] = &[
+    "0", "-1", "1e300", "1e-300", "0.5", "-0.0", "1e9", "2", "-1e-9",
+];
+const OPERATORS: &[&str] = &["+", "-", "*", "/", "^"];
+
+/// Replaces one number literal or one arithmetic operator: the model still parses, and
+/// mostly still flattens, so the numbers reach the solver.
+fn mutate_values(text: &str, rng: &mut Rng) -> String {
+    let spots: Vec<(usize, usize)> = value_spots(text);
+    if spots.is_empty() {
+        return text.to_string();
+    }
+    let (lo, hi) = spots[rng.below(spots.len())];
+    let pool = if text[lo..hi].starts_with(|c: char| c.is_ascii_digit()) {
+        NUMBERS
+    } else {
+        OPERATORS
+    };
+    format!(
+        "{}{}{}",
+        &text[..lo],
+        pool[rng.below(pool.len())],
+        &text[hi..]
+    )
+}
+
+/// Byte ranges of number literals and of `+ - * / ^` in `text`.
+fn value_spots(text: &str) -> Vec<(usize, usize)> {
+    let bytes = text.as_bytes();
+    let mut spots = Vec::new();
+    let mut i = 0;
+    while i < bytes.len() {
+        let c = bytes[i];
+        let after_name = i > 0 && (bytes[i - 1].is_ascii_alphanumeric() || bytes[i - 1] == b'_');
+        if c.is_ascii_digit() && !after_name {
+            let start = i;
+            while i < bytes.len() && (bytes[i].is_ascii_alphanumeric() || bytes[i] == b'.') {
+                i += 1;
+            }
+            spots.push((start, i));
+            continue;
+        }
+        if b"+-*/^".contains(&c) && bytes.get(i + 1).is_none_or(|n| !b"/*".contains(n)) {
+            spots.push((i, i + 1));
+        }
+        i += 1;
+    }
+    spots
+}
+
+/// How far a mutant got.
+#[derive(Debug, PartialEq)]
+enum Reached {
+    Flatten,
+    Simulate,
+    Ran,
+}
+
+/// Flattens and simulates `path` for 10 ms of model time, catching panics.
+fn simulate_in_process(path: &std::path::Path) -> std::thread::Result<Reached> {
+    catch_unwind(AssertUnwindSafe(|| {
+        let mut report = Report::new();
+        let target = path.to_string_lossy();
+        let Some(flat) = report.flatten(&target, None, &LibraryOptions::default()) else {
+            return Reached::Flatten;
+        };
+        let opts = SimulateOptions {
+            stop: Some(0.01),
+            ..SimulateOptions::default()
+        };
+        let mut csv = Vec::new();
+        let outcome = report.simulate(flat, &opts, &mut csv);
+        let _ = report.render();
+        if outcome.is_some() {
+            Reached::Ran
+        } else {
+            Reached::Simulate
+        }
+    }))
+}
+
+/// Runs one mutant on its own thread; a run longer than `bound` is a failure too.
+fn simulate_bounded(path: std::path::PathBuf, text: &str, bound: Duration) -> Reached {
+    let (send, receive) = mpsc::channel();
+    let worker = std::thread::spawn(move || {
+        let _ = send.send(simulate_in_process(&path));
+    });
+    match receive.recv_timeout(bound) {
+        Ok(Ok(reached)) => {
+            let _ = worker.join();
+            reached
+        }
+        Ok(Err(_)) => panic!("panic while simulating a mutant:\n-----\n{text}\n-----"),
+        Err(_) => panic!("a mutant ran longer than {bound:?}:\n-----\n{text}\n-----"),
+    }
+}
+
+#[test]
+fn hundreds_of_model_mutants_flatten_and_simulate_without_panic() {
+    let files = simulatable();
+    assert!(files.len() >= 5, "too few models: {files:?}");
+    let dir = std::env::temp_dir().join(format!("hydrosim-sim-mutants-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut rng = Rng(0xD1B5_4A32_D192_ED03);
+    let per_file = 600 / files.len() + 1;
+    let started = Instant::now();
+    let mut ran = 0;
+    for (name, text) in &files {
+        let mut mutant = text.clone();
+        for k in 0..per_file {
+            // from the original: a syntax edit, or up to three value edits; stacked otherwise
+            mutant = match k % 4 {
+                0 => mutate(text, &mut rng),
+                1 => mutate(&mutant, &mut rng),
+                _ => (0..1 + rng.below(3)).fold(text.clone(), |m, _| mutate_values(&m, &mut rng)),
+            };
+            let path = dir.join(name);
+            std::fs::write(&path, &mutant).unwrap();
+            let reached = simulate_bounded(path, &mutant, Duration::from_secs(30));
+            ran += usize::from(reached == Reached::Ran);
+        }
+    }
+    std::fs::remove_dir_all(&dir).ok();
+    println!(
+        "{} mutants, {ran} simulated, in {:?}",
+        per_file * files.len(),
+        started.elapsed()
+    );
+    assert!(ran >= 200, "only {ran} mutants reached a simulation");
 }
