@@ -64,6 +64,9 @@ pub struct SimulateArgs {
     /// Print run statistics to standard error.
     #[arg(long)]
     pub stats: bool,
+    /// Wall-clock limit in s: the run stops there, keeping the rows so far (exit code 1).
+    #[arg(long, value_name = "SECONDS", value_parser = controls::parse_timeout)]
+    pub timeout: Option<std::time::Duration>,
 }
 
 fn parse_set(text: &str) -> Result<(String, f64), String> {
@@ -100,6 +103,11 @@ pub fn simulate(args: &SimulateArgs, library: &LibraryOptions) -> u8 {
         method: args.method.method(),
         sets: args.sets.clone(),
         vars: args.vars.clone(),
+        deadline: args
+            .timeout
+            .and_then(|d| std::time::Instant::now().checked_add(d)),
+        interrupt: controls::ctrl_c_flag(),
+        progress: controls::progress_bar(),
     };
     let outcome = report.simulate(flat, &options, &mut out);
     let _ = out.flush();
@@ -156,14 +164,8 @@ pub fn blt(report: &mut Report, flat: &hydrosim::flat::FlatModel) -> Option<Stri
     Some(hydrosim::structure::emit_blt(&analysis, flat))
 }
 
-/// The run controls: `--timeout`, Ctrl-C and the progress bar. They reach the solver through
-/// `SimulateOptions { deadline, interrupt, progress }`, which `src/driver/simulate.rs` does not
-/// have yet: until it does, nothing here is called (the expectation below then fails, as a
-/// reminder to delete it).
-#[expect(
-    dead_code,
-    reason = "wired once SimulateOptions carries the run controls"
-)]
+/// The run controls: `--timeout`, Ctrl-C and the progress bar; they reach the solver through
+/// `SimulateOptions { deadline, interrupt, progress }`.
 mod controls {
     use std::io;
     use std::sync::atomic::{AtomicBool, Ordering};

@@ -337,3 +337,50 @@ fn four_variable_loop_of_orifices_and_a_junction_is_solved_by_tearing() {
         "junction balance {q1} {q2} {q3}"
     );
 }
+
+#[test]
+fn a_failed_assert_stops_the_run_at_the_crossing_and_keeps_the_rows() {
+    let mut report = Report::new();
+    let flat = report
+        .flatten("tests/simulate/Assert.mo", None, &LibraryOptions::default())
+        .unwrap();
+    let mut csv = Vec::new();
+    let outcome = report
+        .simulate(flat, &SimulateOptions::default(), &mut csv)
+        .unwrap();
+    let failure = outcome.failure.expect("the assert must stop the run");
+    assert!(failure.contains("pressure above p_max"), "{failure}");
+    // p = 1e5 + 1e5 t reaches p_max = 2e5 at t = 1.
+    assert!(
+        (outcome.stats.end_time - 1.0).abs() < 1e-6,
+        "stopped at {}",
+        outcome.stats.end_time
+    );
+    let rows = String::from_utf8(csv).unwrap().lines().count();
+    assert!(rows > 10, "rows kept: {rows}");
+}
+
+#[test]
+fn a_relay_that_switches_its_own_input_is_reported_as_chattering() {
+    let mut report = Report::new();
+    let flat = report
+        .flatten(
+            "tests/simulate/Chatter.mo",
+            None,
+            &LibraryOptions::default(),
+        )
+        .unwrap();
+    let outcome = report
+        .simulate(flat, &SimulateOptions::default(), &mut std::io::sink())
+        .unwrap();
+    let failure = outcome.failure.expect("chattering must stop the run");
+    assert!(
+        failure.contains("chattering") && failure.contains("`p < 100000`"),
+        "{failure}"
+    );
+    assert!(
+        (outcome.stats.end_time - 0.5).abs() < 1e-6,
+        "stopped at {}",
+        outcome.stats.end_time
+    );
+}

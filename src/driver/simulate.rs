@@ -6,6 +6,9 @@
 use std::cell::RefCell;
 use std::io::Write;
 use std::rc::Rc;
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+use std::time::Instant;
 
 use codespan_reporting::diagnostic::Diagnostic;
 
@@ -14,7 +17,7 @@ use crate::diagnostics;
 use crate::flat::{FlatExpr, FlatModel, Variability};
 use crate::output::{CsvSink, select_columns};
 use crate::runtime::{EvalFailure, SimModel, compile};
-use crate::solve::{self, Method, SolveError, SolverOptions, Stats};
+use crate::solve::{self, Method, Progress, SolveError, SolverOptions, Stats};
 use crate::structure::{Analysis, analyse, equation_text};
 
 /// What the command line may override; `None` takes the model's `experiment` annotation.
@@ -29,6 +32,12 @@ pub struct SimulateOptions {
     pub sets: Vec<(String, f64)>,
     /// `--vars` glob patterns; empty = every variable.
     pub vars: Vec<String>,
+    /// Passed on to [`SolverOptions::deadline`]: the run stops there (a failure, rows kept).
+    pub deadline: Option<Instant>,
+    /// Passed on to [`SolverOptions::interrupt`].
+    pub interrupt: Option<Arc<AtomicBool>>,
+    /// Passed on to [`SolverOptions::progress`].
+    pub progress: Option<Arc<dyn Progress>>,
 }
 
 impl Default for SimulateOptions {
@@ -41,6 +50,9 @@ impl Default for SimulateOptions {
             method: Method::Bdf,
             sets: Vec::new(),
             vars: Vec::new(),
+            deadline: None,
+            interrupt: None,
+            progress: None,
         }
     }
 }
@@ -90,8 +102,14 @@ impl Report {
                 return self.fail_plain("E0520", format!("the model could not be compiled: {e}"));
             }
         };
-        let solver = solver_options(&flat, opts);
-        let model = SimModel::new(compiled, solver.start);
+        let mut solver = solver_options(&flat, opts);
+        // The model stops the run through the same flag as Ctrl-C (a failed assert).
+        let stop = solver
+            .interrupt
+            .get_or_insert_with(Default::default)
+            .clone();
+        let mut model = SimModel::new(compiled, solver.start);
+        model.stop_flag = Some(stop);
         let names = model.column_names();
         let (columns, unmatched) = select_columns(&names, &opts.vars);
         if !unmatched.is_empty() {
@@ -182,6 +200,9 @@ fn solver_options(flat: &FlatModel, opts: &SimulateOptions) -> SolverOptions {
     // hundredth of a second; a relay that switches its own input has them picoseconds apart).
     solver.max_events_in_window = 100;
     solver.event_window = Some(1e-6 * (stop - start).abs());
+    solver.deadline = opts.deadline;
+    solver.interrupt = opts.interrupt.clone();
+    solver.progress = opts.progress.clone();
     solver
 }
 
@@ -193,6 +214,9 @@ fn describe_failure(
     a: &Analysis,
     flat: &FlatModel,
 ) -> String {
+    if let (true, Some(message)) = (model.assert_failed, model.pending_stop.as_ref()) {
+        return message.clone();
+    }
     if let Some((t, failure)) = model.failure.borrow().as_ref() {
         return match failure {
             EvalFailure::Newton {
@@ -232,7 +256,12 @@ fn describe_failure(
             .unwrap_or_default()
     };
     match error {
-        SolveError::Chattering { t, events, window, roots } => {
+        SolveError::Chattering {
+            t,
+            events,
+            window,
+            roots,
+        } => {
             let relations: Vec<String> = roots
                 .iter()
                 .filter_map(|r| model.relation_of_root(*r))

@@ -52,6 +52,9 @@ impl Delays {
         if let Some(fixed) = &self.fixed_outputs {
             return fixed[g];
         }
+        if delay_time <= 0.0 {
+            return input; // delay(x, 0) = x
+        }
         let h = &self.history[g];
         let Some(&(t0, v0)) = h.first() else {
             return input;

@@ -119,6 +119,7 @@ pub fn handle(model: &mut SimModel, t: f64, x: &mut [f64], cause: EventCause) ->
     let delay_times = sys.model.delay_times.clone();
     drop(sys);
     schedule_arrivals(model, t, &left_inputs, &right_inputs, &delay_times);
+    model.check_asserts(t);
     schedule_time_relations(model, t);
     action
 }

@@ -26,8 +26,10 @@ pub struct SimModel {
     /// and warnings.
     pub messages: Vec<String>,
     pub assert_failed: bool,
-    /// An assertion that failed at an accepted step: the run stops at an immediate event.
+    /// An assertion that failed at an accepted step: the run stops at the next event.
     pub pending_stop: Option<String>,
+    /// Set to stop the integrator between steps (a failed assertion).
+    pub stop_flag: Option<std::sync::Arc<std::sync::atomic::AtomicBool>>,
     pub start: f64,
 }
 
@@ -43,6 +45,7 @@ impl SimModel {
             messages: Vec::new(),
             assert_failed: false,
             pending_stop: None,
+            stop_flag: None,
             start,
         }
     }
@@ -69,7 +72,12 @@ impl SimModel {
     /// The relation (as an expression of the DAE's graph) behind zero-crossing `root`.
     pub fn relation_of_root(&self, root: usize) -> Option<crate::symbolic::ExprId> {
         let sys = self.sys.borrow();
-        let tapes = sys.model.segments.iter().map(|s| &s.tape).chain([&sys.model.discrete]);
+        let tapes = sys
+            .model
+            .segments
+            .iter()
+            .map(|s| &s.tape)
+            .chain([&sys.model.discrete]);
         let mut offset = 0;
         for tape in tapes {
             let relations = tape.relations();
@@ -83,9 +91,10 @@ impl SimModel {
 
     /// Checks the asserts outside when-clauses at the values last evaluated: a failed
     /// warning is remembered, a failed error stops the run.
-    fn check_asserts(&mut self, t: f64) {
+    pub(super) fn check_asserts(&mut self, t: f64) {
         let mut sys = self.sys.borrow_mut();
-        if sys.model.asserts.is_empty() || sys.evaluate_discrete(t, Mode::Continuous, None).is_err() {
+        if sys.model.asserts.is_empty() || sys.evaluate_discrete(t, Mode::Continuous, None).is_err()
+        {
             return;
         }
         for (output, message, warning) in sys.model.asserts.clone() {
@@ -99,8 +108,10 @@ impl SimModel {
                 }
             } else if self.pending_stop.is_none() {
                 self.assert_failed = true;
-                self.messages.push(text.clone());
                 self.pending_stop = Some(text);
+                if let Some(flag) = &self.stop_flag {
+                    flag.store(true, std::sync::atomic::Ordering::Relaxed);
+                }
             }
         }
     }
@@ -176,9 +187,6 @@ impl OdeModel for SimModel {
         let next_sample = samples.filter_map(|&(s, i)| super::events::next_instant(s, i, after));
         let next_scheduled = self.scheduled.iter().map(|s| s.0).filter(|t| *t > after);
         let next_arrival = self.arrivals.iter().copied().filter(|t| *t > after);
-        if self.pending_stop.is_some() {
-            return Some(after + 1e-12 * after.abs().max(1.0));
-        }
         next_sample
             .chain(next_scheduled)
             .chain(next_arrival)
@@ -186,7 +194,7 @@ impl OdeModel for SimModel {
     }
 
     fn event(&mut self, t: f64, x: &mut [f64], cause: EventCause) -> EventAction {
-        if let Some(message) = self.pending_stop.take() {
+        if let Some(message) = self.pending_stop.clone() {
             return EventAction::Terminate { message };
         }
         super::events::handle(self, t, x, cause)

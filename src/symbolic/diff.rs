@@ -261,13 +261,23 @@ fn fn2_rule(g: &mut ExprGraph, f: Fn2, a: ExprId, b: ExprId, da: ExprId, db: Exp
 }
 
 /// Time derivative: `d/dt x(t - T(t)) = x'(t - T) * (1 - T')`. Partial derivative: the
-/// delayed value does not depend on current values (0), except when the delay time is the
-/// constant 0 and the delay is the identity. A delay time that only becomes 0 at run time
-/// is not detected here.
+/// delayed value does not depend on current values (0), except when the delay time is 0
+/// and the delay is the identity: a constant 0 gives the input's derivative, a delay time
+/// computed at run time gives `if T == 0 then x' else 0` (as the tape's tangent does).
 fn delay_rule(g: &mut ExprGraph, t: ExprId, tmax: ExprId, d: &[ExprId], by: &By) -> ExprId {
     match by {
         By::Leaf(_) if g.as_const(t) == Some(0.0) => d[0],
-        By::Leaf(_) => g.constant(0.0),
+        By::Leaf(_) if g.as_const(t).is_some() || g.as_const(d[0]) == Some(0.0) => g.constant(0.0),
+        By::Leaf(_) => {
+            let zero = g.constant(0.0);
+            let instantaneous = g.compare(
+                crate::symbolic::Relation::Eq,
+                crate::symbolic::Crossing::NoEvent,
+                t,
+                zero,
+            );
+            g.if_(instantaneous, d[0], zero)
+        }
         By::Time(_) if g.as_const(d[0]) == Some(0.0) => d[0],
         By::Time(_) => {
             let dx = g.intern(Node::Delay(d[0], t, tmax));

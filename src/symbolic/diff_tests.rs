@@ -65,7 +65,14 @@ fn delays_and_calls() {
     let half = g.mul(y, t);
     let d = g.intern(Node::Delay(x, half, one));
     let dd = diff(&mut g, d, VarId(0)).unwrap();
-    assert_eq!(g.as_const(dd), Some(0.0));
+    // Only a delay time of zero makes the delay the identity (as the tape's tangent says).
+    assert_eq!(
+        to_text(&g, dd, &names),
+        "if noEvent(y*time == 0) then 1 else 0"
+    );
+    let fixed = g.intern(Node::Delay(x, one, one));
+    let dfixed = diff(&mut g, fixed, VarId(0)).unwrap();
+    assert_eq!(g.as_const(dfixed), Some(0.0));
     let dt = diff_time(&mut g, d).unwrap();
     assert_eq!(
         to_text(&g, dt, &names),
