@@ -80,7 +80,9 @@ fn parse_set(text: &str) -> Result<(String, f64), String> {
 
 pub fn simulate(args: &SimulateArgs, library: &LibraryOptions) -> u8 {
     let mut report = Report::new();
+    let clock = std::time::Instant::now();
     let flat = report.flatten(&args.target, args.model.as_deref(), library);
+    let flatten_wall = clock.elapsed();
     let Some(flat) = flat else {
         eprint!("{}", report.render());
         return 1;
@@ -117,7 +119,7 @@ pub fn simulate(args: &SimulateArgs, library: &LibraryOptions) -> u8 {
         eprintln!("warning: {m}");
     }
     if args.stats || outcome.failure.is_some() {
-        print_stats(&outcome);
+        print_stats(&outcome, flatten_wall);
     }
     match &outcome.failure {
         Some(f) => {
@@ -132,7 +134,7 @@ pub fn simulate(args: &SimulateArgs, library: &LibraryOptions) -> u8 {
     }
 }
 
-fn print_stats(o: &SimulationOutcome) {
+fn print_stats(o: &SimulationOutcome, flatten_wall: std::time::Duration) {
     let s = &o.stats;
     let partial = if o.failure.is_some() {
         " (partial)"
@@ -152,7 +154,14 @@ fn print_stats(o: &SimulationOutcome) {
         s.rhs_evals, s.jvp_evals, s.jac_evals, s.root_evals
     );
     eprintln!("events: {} time, {} state", s.time_events, s.state_events);
-    eprintln!("wall: {:.3} ms (integration)", s.wall.as_secs_f64() * 1e3);
+    let ms = |d: std::time::Duration| d.as_secs_f64() * 1e3;
+    eprintln!(
+        "wall: flatten {:.3} ms, analyse {:.3} ms, compile {:.3} ms, integrate {:.3} ms (with writing results)",
+        ms(flatten_wall),
+        ms(o.analyse_wall),
+        ms(o.compile_wall),
+        ms(s.wall)
+    );
     if let Some(m) = &s.terminated {
         eprintln!("terminated: {m}");
     }

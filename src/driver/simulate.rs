@@ -62,6 +62,9 @@ impl Default for SimulateOptions {
 #[derive(Debug)]
 pub struct SimulationOutcome {
     pub stats: Stats,
+    /// Wall time of the structural analysis and of compiling to tapes.
+    pub analyse_wall: std::time::Duration,
+    pub compile_wall: std::time::Duration,
     pub failure: Option<String>,
     pub messages: Vec<String>,
     pub columns: usize,
@@ -89,7 +92,10 @@ impl Report {
         out: &mut dyn Write,
     ) -> Option<SimulationOutcome> {
         self.apply_sets(&mut flat, &opts.sets)?;
+        let clock = std::time::Instant::now();
         let mut analysis = self.analyse(&flat)?;
+        let analyse_wall = clock.elapsed();
+        let clock = std::time::Instant::now();
         let compiled = match compile(
             &flat,
             &mut analysis.dae,
@@ -102,6 +108,7 @@ impl Report {
                 return self.fail_plain("E0520", format!("the model could not be compiled: {e}"));
             }
         };
+        let compile_wall = clock.elapsed();
         let mut solver = solver_options(&flat, opts);
         // The model stops the run through the same flag as Ctrl-C (a failed assert).
         let stop = solver
@@ -137,6 +144,8 @@ impl Report {
         }
         Some(SimulationOutcome {
             stats,
+            analyse_wall,
+            compile_wall,
             failure,
             messages: model.messages.clone(),
             columns: ncolumns,

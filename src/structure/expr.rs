@@ -208,6 +208,14 @@ impl<'m> ExprLowering<'m> {
         let Some(index) = index else {
             return Err(unsupported(&format!("a call of `{name}`"), origin));
         };
+        // The runtime has no evaluator for user functions yet: refuse rather than compute
+        // NaN. (Calls with constant arguments in bindings were evaluated by instantiation.)
+        if !args.is_empty() {
+            let what = format!(
+                "a call of the user function `{name}` in an equation or a parameter binding"
+            );
+            return Err(unsupported(&what, origin));
+        }
         let mut lowered = Vec::new();
         for a in args {
             lowered.push(self.lower(a, origin)?);
