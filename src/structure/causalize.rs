@@ -94,12 +94,17 @@ type Solutions = std::collections::HashMap<(u32, u32), Solvability>;
 fn incidence(dae: &mut Dae, unknowns: &Unknowns, solutions: &mut Solutions) -> Incidence {
     let mut inc = Incidence::new(unknowns.len());
     let mut stamp = vec![u32::MAX; dae.graph.len()];
+    let (mut inner, mut counter) = (vec![u32::MAX; dae.graph.len()], 0u32);
     for e in 0..dae.equations.len() {
         let expr = dae.equations[e].expr;
         let found = unknowns.in_expression(&dae.graph, expr, &mut stamp, e as u32);
         let mut ranked: Vec<(u8, u32)> = Vec::with_capacity(found.len());
         for &u in &found {
-            let solution = solve_for_node(&mut dae.graph, expr, unknowns.node(u));
+            counter += 1;
+            let solution = match explicit_form(dae, unknowns, expr, u, &mut inner, counter) {
+                Some(solution) => solution,
+                None => solve_for_node(&mut dae.graph, expr, unknowns.node(u)),
+            };
             ranked.push((rank(dae, &solution), u));
             solutions.insert((e as u32, u), solution);
         }
@@ -108,6 +113,42 @@ fn incidence(dae: &mut Dae, unknowns: &Unknowns, solutions: &mut Solutions) -> I
         inc.push_row(found);
     }
     inc
+}
+
+/// The common shapes `u - b`, `b - u`, `u + b` and `c*u - b` (c a nonzero constant, `u` not
+/// in `b`) solved without the general method: most equations of a circuit look like this,
+/// and the general method costs several graph walks per (equation, unknown) pair.
+fn explicit_form(
+    dae: &mut Dae,
+    unknowns: &Unknowns,
+    residual: ExprId,
+    u: u32,
+    stamp: &mut Vec<u32>,
+    mark: u32,
+) -> Option<Solvability> {
+    use crate::symbolic::Node;
+    let node = unknowns.node(u);
+    let g = &dae.graph;
+    let (scale, other, negate) = match *g.node(residual) {
+        Node::Sub(a, b) if a == node => (1.0, b, false),
+        Node::Sub(a, b) if b == node => (1.0, a, false),
+        Node::Add(a, b) if a == node => (1.0, b, true),
+        Node::Add(a, b) if b == node => (1.0, a, true),
+        Node::Sub(a, b) => match *g.node(a) {
+            Node::Mul(c, x) if x == node && g.as_const(c).is_some_and(|c| c != 0.0) => (g.as_const(c)?, b, false),
+            _ => return None,
+        },
+        _ => return None,
+    };
+    // `mark` is new for every call, so the walk visits `other` afresh.
+    if unknowns.in_expression(g, other, stamp, mark).contains(&u) {
+        return None;
+    }
+    let g = &mut dae.graph;
+    let value = if negate { g.neg(other) } else { other };
+    let coefficient = g.constant(scale);
+    let value = if scale == 1.0 { value } else { g.div(value, coefficient) };
+    Some(Solvability::Linear { value, coefficient })
 }
 
 /// How well an equation can be solved for an unknown: 2 linear with a constant
