@@ -208,13 +208,21 @@ impl System {
 
     /// The Jacobian of segment `i`'s residuals with respect to its tearing variables.
     fn block_jacobian(&mut self, i: usize, t: f64) -> Result<DMatrix<f64>, EvalFailure> {
-        let tear = self.model.segments[i].tear_slots.clone();
-        let k = tear.len();
+        let k = self.model.segments[i].tear_slots.len();
         let mut j = DMatrix::zeros(k, k);
-        for (col, &slot) in tear.iter().enumerate() {
-            self.probe.iter_mut().for_each(|x| *x = 0.0);
-            self.probe[slot as usize] = 1.0;
-            self.tangent_segment(i, t, true)?;
+        for col in 0..k {
+            let slot = self.model.segments[i].tear_slots[col] as usize;
+            self.probe[slot] = 1.0;
+            let result = self.tangent_segment(i, t, true);
+            // `probe` stays all zero between passes: clear only what this pass wrote (the
+            // seed and the segment's assigned slots), not all 3n slots, in the hot path.
+            self.probe[slot] = 0.0;
+            for step in &self.model.segments[i].steps {
+                if let crate::symbolic::Step::Assign { slot, .. } = step {
+                    self.probe[*slot as usize] = 0.0;
+                }
+            }
+            result?;
             for row in 0..k {
                 j[(row, col)] = self.output_tangents[row];
             }
@@ -377,18 +385,12 @@ impl System {
 impl System {
     /// The residuals of the initial equations at the values last evaluated.
     pub fn initial_residuals(&mut self, t: f64, out: &mut [f64]) -> Result<(), EvalFailure> {
-        let System {
-            model,
-            values,
-            delays,
-            ..
-        } = self;
+        let System { model, values, .. } = self;
         let tape = &model.initial;
         let mut scratch = tape.scratch();
         let mut relations = vec![false; tape.relations().len()];
         let samples = vec![false; tape.samples().len()];
         let mut delay = |_: u32, input: f64, _: f64| input;
-        let _ = delays;
         let mut call = no_call;
         let mut ctx = Ctx {
             time: t,

@@ -295,10 +295,7 @@ fn substitute(dae: &mut Dae, aliases: &[Alias]) {
             _ => return None,
         };
         Some(match replacement[v.0 as usize]? {
-            AliasValue::Const(c) if matches!(node, Node::Der(_)) => {
-                let _ = c;
-                g.constant(0.0)
-            }
+            AliasValue::Const(_) if matches!(node, Node::Der(_)) => g.constant(0.0),
             AliasValue::Const(c) => g.constant(c),
             AliasValue::Var { of, negated } => {
                 let x = g.intern(leaf(of));

@@ -135,7 +135,9 @@ fn explicit_form(
         Node::Add(a, b) if a == node => (1.0, b, true),
         Node::Add(a, b) if b == node => (1.0, a, true),
         Node::Sub(a, b) => match *g.node(a) {
-            Node::Mul(c, x) if x == node && g.as_const(c).is_some_and(|c| c != 0.0) => (g.as_const(c)?, b, false),
+            Node::Mul(c, x) if x == node && g.as_const(c).is_some_and(|c| c != 0.0) => {
+                (g.as_const(c)?, b, false)
+            }
             _ => return None,
         },
         _ => return None,
@@ -147,7 +149,11 @@ fn explicit_form(
     let g = &mut dae.graph;
     let value = if negate { g.neg(other) } else { other };
     let coefficient = g.constant(scale);
-    let value = if scale == 1.0 { value } else { g.div(value, coefficient) };
+    let value = if scale == 1.0 {
+        value
+    } else {
+        g.div(value, coefficient)
+    };
     Some(Solvability::Linear { value, coefficient })
 }
 

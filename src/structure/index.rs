@@ -100,7 +100,7 @@ pub fn reduce_index(
             Unknown::Der(v) => return Err(second_derivative(model, v)),
         }
     }
-    differentiate_equations(dae, model, &red.eq_derivative_of)?;
+    differentiate_equations(dae, &red.eq_derivative_of)?;
     let selection = graph::select_states(&red, &|v| {
         priority(dae.state_select[list[v as usize].var().0 as usize])
     });
@@ -135,9 +135,9 @@ fn second_derivative(model: &FlatModel, v: VarId) -> StructureError {
 /// variables are constant between events: their derivatives are zero.
 fn differentiate_equations(
     dae: &mut Dae,
-    model: &FlatModel,
     derivative_of: &[Option<u32>],
 ) -> Result<(), StructureError> {
+    let roles = dae.roles.clone();
     for (e, source) in derivative_of.iter().enumerate() {
         let Some(source) = source else { continue };
         debug_assert_eq!(e, dae.equations.len());
@@ -152,13 +152,11 @@ fn differentiate_equations(
                     original.origin.clone(),
                 )
             })?;
-        let roles = dae.roles.clone();
         let mut zero_discrete = |g: &mut crate::symbolic::ExprGraph, n: &Node| match n {
             Node::Der(v) if roles[v.0 as usize] != Role::Unknown => Some(g.constant(0.0)),
             _ => None,
         };
         let derivative = dae.graph.rewrite(&[derivative], &mut zero_discrete)[0];
-        let _ = model;
         dae.equations.push(super::dae::Residual {
             expr: derivative,
             origin: original.origin,
