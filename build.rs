@@ -2,7 +2,9 @@
 //!
 //! Reads those two directories (no links followed, dot files skipped) and writes
 //! `$OUT_DIR/embedded_library.rs`: a sorted list of (path relative to the crate, text) pairs,
-//! each text an `include_str!` of the absolute path, for `src/library/embedded.rs`. Only
+//! each text an `include_str!` of `CARGO_MANIFEST_DIR` + that path, for
+//! `src/library/embedded.rs`. The crate directory is read when the library compiles, not
+//! written here, so a build directory shared by two checkouts never points at the other. Only
 //! `*.mo` files and `package.order` files are embedded. No dependencies, no other effects.
 
 use std::fmt::Write as _;
@@ -26,11 +28,10 @@ fn main() {
          pub(super) static FILES: &[(&str, &str)] = &[\n",
     );
     for parts in &files {
-        let absolute = parts.iter().fold(crate_dir.clone(), |p, part| p.join(part));
-        let absolute = absolute.to_str().expect("the crate path is UTF-8");
+        let relative = format!("/{}", parts.join("/"));
         writeln!(
             out,
-            "    ({:?}, include_str!({absolute:?})),",
+            "    ({:?}, include_str!(concat!(env!(\"CARGO_MANIFEST_DIR\"), {relative:?}))),",
             parts.join("/")
         )
         .unwrap();

@@ -1,8 +1,7 @@
 //! Fuzz target: any text as a `.mo` file through flatten and a 1 ms simulation (results to
 //! memory). Writes the input to one temporary file per process; nothing else.
-//!
-//! `SimulateOptions` has no deadline yet, so a slow input shows as a libFuzzer timeout
-//! (`-timeout=N`); once it has one, set it here.
+//! The simulation has a 2 s wall-clock deadline, so only a hang outside the integrator
+//! (parsing, flattening, analysis) shows as a libFuzzer timeout.
 #![no_main]
 
 use std::path::PathBuf;
@@ -30,6 +29,7 @@ fuzz_target!(|data: &[u8]| {
     if let Some(flat) = report.flatten(&target, None, &LibraryOptions::default()) {
         let opts = SimulateOptions {
             stop: Some(0.001),
+            deadline: Some(std::time::Instant::now() + std::time::Duration::from_secs(2)),
             ..SimulateOptions::default()
         };
         let _ = report.simulate(flat, &opts, &mut Vec::new());
