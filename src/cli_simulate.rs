@@ -121,17 +121,8 @@ pub fn simulate(args: &SimulateArgs, library: &LibraryOptions) -> u8 {
     if args.stats || outcome.failure.is_some() {
         print_stats(&outcome, flatten_wall);
     }
-    match &outcome.failure {
-        Some(f) => {
-            eprintln!("error: the simulation failed {f}");
-            eprintln!(
-                "(the results up to t = {} are kept)",
-                outcome.stats.end_time
-            );
-            1
-        }
-        None => 0,
-    }
+    // A failure was rendered with the other diagnostics above.
+    u8::from(outcome.failure.is_some())
 }
 
 fn print_stats(o: &SimulationOutcome, flatten_wall: std::time::Duration) {

@@ -119,6 +119,21 @@ fn every_catalogue_example_produces_its_own_code() {
             let flat = report.flatten(path.to_str().unwrap(), None, &options);
             if entry.code < "E0500" {
                 assert!(flat.is_none(), "{} example flattens", entry.code);
+            } else if ("E0520".."E0530").contains(&entry.code) {
+                // Run options: the example flattens and `simulate` refuses to start.
+                let flat = flat.unwrap_or_else(|| panic!("{}: {}", entry.code, report.render()));
+                let outcome = report.simulate(flat, &Default::default(), &mut Vec::new());
+                assert!(outcome.is_none(), "{} example runs", entry.code);
+            } else if entry.code >= "E0530" {
+                // Run failures: the example analyses and compiles, and its run stops.
+                let flat = flat.unwrap_or_else(|| panic!("{}: {}", entry.code, report.render()));
+                let outcome = report
+                    .simulate(flat, &Default::default(), &mut Vec::new())
+                    .unwrap_or_else(|| panic!("{}: {}", entry.code, report.render()));
+                let failure = outcome
+                    .failure
+                    .unwrap_or_else(|| panic!("{}: the run must fail", entry.code));
+                assert_eq!(failure.code, entry.code, "{failure}");
             } else {
                 let flat = flat.unwrap_or_else(|| panic!("{}: {}", entry.code, report.render()));
                 assert!(

@@ -287,7 +287,7 @@ fn assert_exit(args: &[&str], expected: i32) {
 /// file stands alone.
 fn simulatable() -> Vec<(String, String)> {
     let mut files = Vec::new();
-    for dir in ["models/Examples", "tests/simulate"] {
+    for dir in ["models/Examples", "tests/simulate", "tests/faults"] {
         let Ok(entries) = std::fs::read_dir(dir) else {
             continue;
         };

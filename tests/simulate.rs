@@ -349,7 +349,11 @@ fn a_failed_assert_stops_the_run_at_the_crossing_and_keeps_the_rows() {
         .simulate(flat, &SimulateOptions::default(), &mut csv)
         .unwrap();
     let failure = outcome.failure.expect("the assert must stop the run");
-    assert!(failure.contains("pressure above p_max"), "{failure}");
+    assert_eq!(failure.code, "E0535", "{failure}");
+    assert!(
+        failure.message.contains("pressure above p_max"),
+        "{failure}"
+    );
     // p = 1e5 + 1e5 t reaches p_max = 2e5 at t = 1.
     assert!(
         (outcome.stats.end_time - 1.0).abs() < 1e-6,
@@ -374,8 +378,9 @@ fn a_relay_that_switches_its_own_input_is_reported_as_chattering() {
         .simulate(flat, &SimulateOptions::default(), &mut std::io::sink())
         .unwrap();
     let failure = outcome.failure.expect("chattering must stop the run");
+    assert_eq!(failure.code, "E0534", "{failure}");
     assert!(
-        failure.contains("chattering") && failure.contains("`p < 100000`"),
+        failure.message.contains("chattering") && failure.message.contains("`p < 100000`"),
         "{failure}"
     );
     assert!(

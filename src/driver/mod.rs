@@ -295,5 +295,7 @@ fn collect_models(library: &Library, class: ClassId, out: &mut Vec<ClassId>) {
     }
 }
 
+mod failure;
 mod simulate;
+pub use failure::RunFailure;
 pub use simulate::{SimulateOptions, SimulationOutcome};

@@ -13,12 +13,13 @@ use std::time::Instant;
 use codespan_reporting::diagnostic::Diagnostic;
 
 use super::Report;
+use super::failure::{self, RunFailure};
 use crate::diagnostics;
 use crate::flat::{FlatExpr, FlatModel, Variability};
 use crate::output::{CsvSink, select_columns};
-use crate::runtime::{EvalFailure, SimModel, compile};
-use crate::solve::{self, Method, Progress, SolveError, SolverOptions, Stats};
-use crate::structure::{Analysis, analyse, equation_text};
+use crate::runtime::{SimModel, compile};
+use crate::solve::{self, Method, Progress, SolverOptions, Stats};
+use crate::structure::{Analysis, analyse};
 
 /// What the command line may override; `None` takes the model's `experiment` annotation.
 #[derive(Clone, Debug)]
@@ -65,7 +66,7 @@ pub struct SimulationOutcome {
     /// Wall time of the structural analysis and of compiling to tapes.
     pub analyse_wall: std::time::Duration,
     pub compile_wall: std::time::Duration,
-    pub failure: Option<String>,
+    pub failure: Option<RunFailure>,
     pub messages: Vec<String>,
     pub columns: usize,
     pub options: SolverOptions,
@@ -110,6 +111,14 @@ impl Report {
         };
         let compile_wall = clock.elapsed();
         let mut solver = solver_options(&flat, opts);
+        let rows = (solver.stop - solver.start) / solver.interval;
+        if rows > MAX_GRID_ROWS {
+            let message = format!(
+                "the output interval {:e} s over {} .. {} s gives {rows:.3e} result rows; the limit is {MAX_GRID_ROWS:e}",
+                solver.interval, solver.start, solver.stop
+            );
+            return self.fail_plain("E0524", message);
+        }
         // The model stops the run through the same flag as Ctrl-C (a failed assert).
         let stop = solver
             .interrupt
@@ -134,13 +143,22 @@ impl Report {
         let model = model.borrow();
         let (stats, mut failure) = match result {
             Ok(stats) => (stats, None),
-            Err(f) => (
-                f.stats,
-                Some(describe_failure(&f.error, &model, &analysis, &flat)),
-            ),
+            Err(f) => {
+                let cx = failure::Context {
+                    model: &model,
+                    analysis: &analysis,
+                    flat: &flat,
+                };
+                (f.stats, Some(failure::describe(&f.error, &cx)))
+            }
         };
         if failure.is_none() && model.assert_failed {
-            failure = stats.terminated.clone();
+            let message = stats.terminated.clone().unwrap_or_default();
+            failure = Some(failure::assertion(stats.end_time, &message));
+        }
+        if let Some(f) = &failure {
+            self.diagnostics
+                .push(diagnostics::run_failure_diagnostic(f, stats.end_time));
         }
         Some(SimulationOutcome {
             stats,
@@ -190,6 +208,10 @@ impl Report {
     }
 }
 
+/// Result rows on the output grid a run may ask for (events add their own rows): ten
+/// million rows of one column is 250 MB of CSV.
+const MAX_GRID_ROWS: f64 = 1e7;
+
 /// Command line first, then the `experiment` annotation, then defaults (0 to 1 s, 500
 /// intervals, tolerance 1e-6).
 fn solver_options(flat: &FlatModel, opts: &SimulateOptions) -> SolverOptions {
@@ -213,83 +235,4 @@ fn solver_options(flat: &FlatModel, opts: &SimulateOptions) -> SolverOptions {
     solver.interrupt = opts.interrupt.clone();
     solver.progress = opts.progress.clone();
     solver
-}
-
-/// The integrator's error in the model's words: the failing block's equations, the state
-/// by name.
-fn describe_failure(
-    error: &SolveError,
-    model: &SimModel,
-    a: &Analysis,
-    flat: &FlatModel,
-) -> String {
-    if let (true, Some(message)) = (model.assert_failed, model.pending_stop.as_ref()) {
-        return message.clone();
-    }
-    if let Some((t, failure)) = model.failure.borrow().as_ref() {
-        return match failure {
-            EvalFailure::Newton {
-                equations,
-                residual,
-                ..
-            } if !equations.is_empty() => {
-                let list: Vec<String> = equations
-                    .iter()
-                    .map(|e| {
-                        let eq = &a.dae.equations[*e];
-                        let place = if eq.origin.component.is_empty() {
-                            String::new()
-                        } else {
-                            format!(" (in {})", eq.origin.component)
-                        };
-                        format!("`{}`{place}", equation_text(&a.dae, flat, eq.expr))
-                    })
-                    .collect();
-                format!(
-                    "at t = {t}: Newton's method did not converge (residual {residual:e}) on {}",
-                    list.join(", ")
-                )
-            }
-            EvalFailure::Newton { residual, .. } => {
-                format!("at t = {t}: the initialization did not converge (residual {residual:e})")
-            }
-            EvalFailure::Internal(m) => format!("at t = {t}: internal error: {m}"),
-        };
-    }
-    let state_name = |i: &usize| {
-        let sys = model.sys.borrow();
-        sys.model
-            .states
-            .get(*i)
-            .map(|v| flat.variables[*v as usize].name.clone())
-            .unwrap_or_default()
-    };
-    match error {
-        SolveError::Chattering {
-            t,
-            events,
-            window,
-            roots,
-        } => {
-            let relations: Vec<String> = roots
-                .iter()
-                .filter_map(|r| model.relation_of_root(*r))
-                .map(|e| format!("`{}`", crate::structure::expr_text(&a.dae, flat, e)))
-                .collect();
-            format!(
-                "at t = {t}: chattering, {events} events within {window:e} s, switching {}; add hysteresis or dynamics to the component that switches",
-                relations.join(", ")
-            )
-        }
-        SolveError::NonFinite {
-            t, index, in_rhs, ..
-        } => {
-            let what = if *in_rhs { "the derivative of" } else { "" };
-            format!(
-                "at t = {t}: {what} `{}` is not finite (NaN or infinite)",
-                state_name(index)
-            )
-        }
-        other => other.to_string(),
-    }
 }

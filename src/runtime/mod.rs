@@ -4,6 +4,7 @@
 
 mod compile;
 mod delay;
+mod diagnose;
 mod events;
 mod init;
 mod model;
@@ -11,5 +12,6 @@ mod sparsity;
 mod system;
 
 pub use compile::{Column, CompiledModel, compile};
+pub use diagnose::{DomainViolation, NonFiniteSite};
 pub use model::SimModel;
 pub use system::EvalFailure;

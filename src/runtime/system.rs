@@ -126,7 +126,7 @@ impl System {
     }
 
     /// Evaluates segment `i` once; with `crossings`, also writes its zero-crossing values.
-    fn run_segment(
+    pub(super) fn run_segment(
         &mut self,
         i: usize,
         t: f64,
@@ -241,7 +241,7 @@ impl System {
     }
 
     /// Solves segment `i` for its tearing variables, starting from their current values.
-    fn newton(&mut self, i: usize, t: f64, mode: Mode) -> Result<(), EvalFailure> {
+    pub(super) fn newton(&mut self, i: usize, t: f64, mode: Mode) -> Result<(), EvalFailure> {
         let tear = self.model.segments[i].tear_slots.clone();
         let k = tear.len();
         self.run_segment(i, t, mode, None)?;
