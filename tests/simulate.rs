@@ -389,3 +389,22 @@ fn a_relay_that_switches_its_own_input_is_reported_as_chattering() {
         outcome.stats.end_time
     );
 }
+
+#[test]
+fn declaration_equations_of_unknowns_are_equations() {
+    let r = simulate("tests/simulate/Bindings.mo");
+    let (t, x, v, s) = (r.time(), r.column("x"), r.column("v"), r.column("s"));
+    for i in 0..t.len() {
+        let exact = (-3.0 * t[i]).exp();
+        assert!(
+            (x[i] - exact).abs() < 1e-5,
+            "x({}) = {} vs {exact}",
+            t[i],
+            x[i]
+        );
+        assert_eq!(v[i], -3.0 * x[i]);
+    }
+    let last_before = t.iter().rposition(|t| *t < 0.5).unwrap();
+    assert_eq!(s[last_before], 1.0);
+    assert_eq!(*s.last().unwrap(), 2.0);
+}

@@ -53,3 +53,14 @@ fn a_variable_no_equation_determines_is_named() {
     assert!(text.contains("`y`"), "{text}");
     insta::assert_snapshot!(text);
 }
+
+#[test]
+fn an_external_function_is_refused_by_name() {
+    let text = blt("tests/structure/ExternalFunction.mo");
+    assert!(text.contains("error[E0501]"), "{text}");
+    assert!(
+        text.contains("external function `ExternalFunction.valveCharacteristic`"),
+        "{text}"
+    );
+    assert!(text.contains("ExternalFunction.mo:8:"), "{text}");
+}

@@ -63,6 +63,13 @@ pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
                 "components nest deeper than {limit} levels at `{path}`"
             ))
             .with_labels(vec![here("a class that contains itself?".into())]),
+        InstErrorKind::TooLarge { what, size, limit } => d
+            .with_message(format!("{what} has {size} elements; the limit is {limit}"))
+            .with_labels(vec![here("declared here".into())])
+            .with_notes(vec![
+                "hydrosim expands arrays into scalars; a model this large would exhaust the memory"
+                    .into(),
+            ]),
         InstErrorKind::Unbalanced {
             equations,
             unknowns,

@@ -44,6 +44,12 @@ pub enum InstErrorKind {
     CyclicExtends { class: String },
     /// Instantiation nests deeper than the limit (a component of its own class).
     TooDeep { path: String, limit: usize },
+    /// An array declaration (or the model as a whole) has more elements than the limit.
+    TooLarge {
+        what: String,
+        size: u128,
+        limit: usize,
+    },
     /// Equations and unknowns do not balance.
     Unbalanced {
         equations: usize,
@@ -78,6 +84,7 @@ impl InstError {
             InstErrorKind::NotAConnector { .. } => "E0408",
             InstErrorKind::CyclicExtends { .. } => "E0409",
             InstErrorKind::TooDeep { .. } => "E0410",
+            InstErrorKind::TooLarge { .. } => "E0430",
             InstErrorKind::Unbalanced { .. } => "E0411",
             InstErrorKind::Evaluation { .. } => "E0412",
             InstErrorKind::CyclicBindings { .. } => "E0413",

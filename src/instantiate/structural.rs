@@ -16,6 +16,10 @@ use super::expr::Locals;
 use super::modifier::{ModValue, Modifier, Scope};
 use super::tree::{InstanceId, InstanceKind};
 
+/// Elements one array declaration may have: every element becomes an instance (and each
+/// scalar a flat variable), so `Real x[1000000000]` is refused before anything is allocated.
+pub(crate) const MAX_DECLARED_ELEMENTS: usize = 1_000_000;
+
 /// Scope ids handed to the evaluator: an instance, or (high bit set) a class alone.
 const CLASS_SCOPE: u32 = 1 << 31;
 
@@ -46,6 +50,13 @@ impl<'a> Instantiator<'a> {
                 return None;
             }
             dims.push(n as usize);
+        }
+        let size = dims.iter().fold(1u128, |p, d| p.saturating_mul(*d as u128));
+        if size > MAX_DECLARED_ELEMENTS as u128 {
+            let what = "this array declaration".to_string();
+            let limit = MAX_DECLARED_ELEMENTS;
+            self.error(InstErrorKind::TooLarge { what, size, limit }, span);
+            return None;
         }
         Some(dims)
     }

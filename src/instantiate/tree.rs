@@ -69,6 +69,9 @@ pub struct Instance<'a> {
 /// otherwise recurse for ever.
 pub(crate) const MAX_DEPTH: usize = 64;
 
+/// Instances (components and variables, array elements counted) one model may have.
+pub(crate) const MAX_INSTANCES: usize = 5_000_000;
+
 impl<'a> Instantiator<'a> {
     pub(crate) fn add_instance(&mut self, instance: Instance<'a>) -> InstanceId {
         let id = InstanceId(self.instances.len() as u32);
@@ -357,6 +360,15 @@ impl<'a> Instantiator<'a> {
             self.broken.push((parent, decl.name.name.clone()));
             return;
         };
+        let elements = dims.iter().product::<usize>() as u128;
+        if self.instances.len() as u128 + elements > MAX_INSTANCES as u128 {
+            let what = "the model".to_string();
+            let size = self.instances.len() as u128 + elements;
+            let limit = MAX_INSTANCES;
+            self.error(InstErrorKind::TooLarge { what, size, limit }, decl.span);
+            self.broken.push((parent, decl.name.name.clone()));
+            return;
+        }
         let prefix = self.effective_prefix(parent, clause.prefix);
         let description = decl
             .description

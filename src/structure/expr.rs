@@ -208,6 +208,12 @@ impl<'m> ExprLowering<'m> {
         let Some(index) = index else {
             return Err(unsupported(&format!("a call of `{name}`"), origin));
         };
+        if is_external(&self.model.functions[index].definition) {
+            let what = format!(
+                "a call of the external function `{name}`: hydrosim never runs external code; write the function in Modelica"
+            );
+            return Err(unsupported(&what, origin));
+        }
         // The runtime has no evaluator for user functions yet: refuse rather than compute
         // NaN. (Calls with constant arguments in bindings were evaluated by instantiation.)
         if !args.is_empty() {
@@ -340,4 +346,15 @@ fn unsupported(what: &str, origin: &Origin) -> StructureError {
         },
         origin.clone(),
     )
+}
+
+/// Whether a function's body is an `external` clause.
+fn is_external(def: &crate::syntax::ast::ClassDef) -> bool {
+    use crate::syntax::ast::ClassBody;
+    match &def.body {
+        ClassBody::Long { composition, .. } | ClassBody::Extends { composition, .. } => {
+            composition.external.is_some()
+        }
+        _ => false,
+    }
 }

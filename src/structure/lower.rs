@@ -37,6 +37,9 @@ pub fn lower(model: &FlatModel) -> Result<Dae, StructureError> {
         }
     }
     lower_attributes(&mut lowering, model, &mut dae)?;
+    for eq in binding_equations(model, &dae) {
+        lower_equation(&mut lowering, &eq, &mut dae, false)?;
+    }
     for eq in &model.equations {
         lower_equation(&mut lowering, eq, &mut dae, false)?;
     }
@@ -46,6 +49,24 @@ pub fn lower(model: &FlatModel) -> Result<Dae, StructureError> {
     dae.values = lowering.values();
     dae.graph = lowering.into_graph();
     Ok(dae)
+}
+
+/// The declaration equations of unknowns: `Real q = k * dp;` is the equation `q = k * dp`
+/// (Modelica spec 4.4.1), with the declaration as its origin.
+fn binding_equations(model: &FlatModel, dae: &Dae) -> Vec<Equation> {
+    model
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| dae.roles[*i] != Role::Parameter)
+        .filter_map(|(i, var)| {
+            let binding = var.binding.clone()?;
+            Some(Equation {
+                kind: EquationKind::Equal(FlatExpr::Var(VarId(i as u32)), binding),
+                origin: var.origin.clone(),
+            })
+        })
+        .collect()
 }
 
 /// `start`, `fixed`, `nominal` and `stateSelect` of every non-parameter variable; start

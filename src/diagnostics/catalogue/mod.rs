@@ -13,6 +13,7 @@ pub struct Explanation {
 }
 
 mod front_end;
+mod limits;
 mod simulation;
 
 /// Every entry, in code order: the front end's (E0001-E0414), then the structural
@@ -21,6 +22,7 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
     std::sync::LazyLock::new(|| {
         front_end::ENTRIES
             .iter()
+            .chain(limits::ENTRIES)
             .chain(simulation::ENTRIES)
             .collect()
     });
