@@ -12,15 +12,22 @@ pub struct Explanation {
     pub fix: &'static str,
 }
 
+mod evaluation;
 mod front_end;
+mod library;
+mod names;
 mod simulation;
 
-/// Every entry, in code order: the front end's (E0001-E0414), then the structural
+/// Every entry, in code order, one file per stage: reading and syntax (E0001-E01xx),
+/// libraries (E02xx), evaluation (E03xx), instantiation (E04xx), then the structural
 /// analysis' and the simulator's (E05xx).
 pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
     std::sync::LazyLock::new(|| {
         front_end::ENTRIES
             .iter()
+            .chain(library::ENTRIES)
+            .chain(evaluation::ENTRIES)
+            .chain(names::ENTRIES)
             .chain(simulation::ENTRIES)
             .collect()
     });
