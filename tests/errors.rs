@@ -107,26 +107,26 @@ fn every_catalogue_example_produces_its_own_code() {
     std::fs::create_dir_all(&dir).unwrap();
     for entry in CATALOGUE.iter().filter(|e| !e.example.is_empty()) {
         let mut report = Report::new();
-        if entry.code < "E0400" {
+        let path = dir.join("example.mo");
+        std::fs::write(&path, entry.example).unwrap();
+        let options = hydrosim::driver::LibraryOptions::default();
+        if entry.code < "E0300" {
             let parsed = report.parse_source("example.mo", entry.example);
             assert!(parsed.is_none(), "{} example parses", entry.code);
+        } else if entry.code < "E0500" {
+            // Evaluation (E03xx) and instantiation errors (E04xx): the example is checked
+            // as `hydrosim check` does, which instantiates every model of the file.
+            report.check_file(&path, &options).unwrap();
+            assert!(report.has_errors(), "{} example checks", entry.code);
         } else {
-            // Instantiation errors: the example is flattened as a file; structural errors
-            // (E05xx) flatten and fail in the analysis.
-            let path = dir.join("example.mo");
-            std::fs::write(&path, entry.example).unwrap();
-            let options = hydrosim::driver::LibraryOptions::default();
+            // Structural errors (E05xx) flatten and fail in the analysis.
             let flat = report.flatten(path.to_str().unwrap(), None, &options);
-            if entry.code < "E0500" {
-                assert!(flat.is_none(), "{} example flattens", entry.code);
-            } else {
-                let flat = flat.unwrap_or_else(|| panic!("{}: {}", entry.code, report.render()));
-                assert!(
-                    report.analyse(&flat).is_none(),
-                    "{} example passes the analysis",
-                    entry.code
-                );
-            }
+            let flat = flat.unwrap_or_else(|| panic!("{}: {}", entry.code, report.render()));
+            assert!(
+                report.analyse(&flat).is_none(),
+                "{} example passes the analysis",
+                entry.code
+            );
         }
         let rendered = report.render();
         let first = rendered.lines().next().unwrap_or_default();

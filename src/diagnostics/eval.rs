@@ -339,16 +339,23 @@ fn limits(kind: &EvalErrorKind) -> Words {
             "too large to evaluate",
         ),
         StringTooLong { limit } => say(format!("a string longer than {limit} bytes"), "too long"),
-        LoopLimit { function, limit } => {
-            let place = function
-                .as_ref()
-                .map_or(String::new(), |f| format!(" in `{f}`"));
-            say(
-                format!("a loop{place} runs more than {limit} times"),
-                "stopped here",
-            )
-            .note("a `while` loop whose condition never becomes false runs for ever")
-        }
+        // Only a loop in a function can run for ever; a reduction's range was too long.
+        LoopLimit {
+            function: Some(f),
+            limit,
+        } => say(
+            format!("a loop in `{f}` runs more than {limit} times"),
+            "stopped here",
+        )
+        .note("a `while` loop whose condition never becomes false runs for ever"),
+        LoopLimit {
+            function: None,
+            limit,
+        } => say(
+            format!("a loop runs more than {limit} times"),
+            "stopped here",
+        )
+        .note("the range of the reduction (or the exponent) is too large to evaluate"),
         RecursionTooDeep { function, depth } => say(
             format!("calls of `{function}` nest deeper than {depth}"),
             "recursion too deep",

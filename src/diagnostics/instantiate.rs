@@ -91,14 +91,24 @@ pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
             .with_notes(vec![
                 "a `final` element keeps the value its class gives it".into(),
             ]),
+        // The evaluator found the error, so its code (E03xx) is the one shown: it says what
+        // went wrong, where E0412 would only say that something did.
         InstErrorKind::Evaluation { what, error } => {
             let inner = super::eval_diagnostic(error);
-            d.with_message(format!(
-                "{what} must be known when compiling: {}",
-                inner.message
-            ))
-            .with_labels(vec![here("evaluated here".into())])
-            .with_notes(inner.notes)
+            let mut inner_labels = inner.labels.into_iter();
+            let label = inner_labels
+                .next()
+                .map_or_else(|| "evaluated here".to_string(), |l| l.message);
+            let mut labels = vec![here(label)];
+            labels.extend(inner_labels);
+            Diagnostic::error()
+                .with_code(error.code())
+                .with_message(format!(
+                    "{what} must be known when compiling: {}",
+                    inner.message
+                ))
+                .with_labels(labels)
+                .with_notes(inner.notes)
         }
     }
 }

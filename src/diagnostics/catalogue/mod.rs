@@ -14,12 +14,13 @@ pub struct Explanation {
 
 mod evaluation;
 mod front_end;
+mod functions;
 mod library;
 mod names;
 mod simulation;
 
 /// Every entry, in code order, one file per stage: reading and syntax (E0001-E01xx),
-/// libraries (E02xx), evaluation (E03xx), instantiation (E04xx), then the structural
+/// libraries (E02xx), evaluation (E03xx, in two files), instantiation (E04xx), then the structural
 /// analysis' and the simulator's (E05xx).
 pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
     std::sync::LazyLock::new(|| {
@@ -27,6 +28,7 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
             .iter()
             .chain(library::ENTRIES)
             .chain(evaluation::ENTRIES)
+            .chain(functions::ENTRIES)
             .chain(names::ENTRIES)
             .chain(simulation::ENTRIES)
             .collect()

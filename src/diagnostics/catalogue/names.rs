@@ -7,7 +7,7 @@ pub const ENTRIES: &[Explanation] = &[
     Explanation {
         code: "E0401",
         title: "no such class",
-        explanation: "The class given to `hydrosim flatten` (or `--model`) is neither in the file nor on the library path (`--lib`, `MODELICAPATH`, the built-in library).",
+        explanation: "The class given to `hydrosim flatten` or `simulate` (or with `--model`) is neither in the file nor on the library path (`--lib`, `MODELICAPATH`, the built-in library). The same code is reported when a file defines several classes and none is chosen with `--model`.",
         example: "",
         fix: "Check the spelling and the full name (`Package.Model`); add the library's directory with `--lib`.",
     },
@@ -64,7 +64,15 @@ pub const ENTRIES: &[Explanation] = &[
         code: "E0409",
         title: "class extends itself",
         explanation: "A class inherits from itself, directly or through other classes.",
-        example: "",
+        example: r#"model Orifice
+  extends Restriction;
+end Orifice;
+
+model Restriction
+  extends Orifice;
+  Real dp;
+end Restriction;
+"#,
         fix: "Break the cycle of `extends` clauses.",
     },
     Explanation {
@@ -83,10 +91,10 @@ pub const ENTRIES: &[Explanation] = &[
     },
     Explanation {
         code: "E0412",
-        title: "evaluation failed",
-        explanation: "A value needed when compiling could not be computed; the message says why (a division by zero, a wrong type, an assertion in a function...).",
-        example: "model A\n  parameter Integer n = div(1, 0);\n  Real x[n];\nequation\n  x = {1};\nend A;\n",
-        fix: "Correct the expression as the message says.",
+        title: "evaluation failed (reported with the evaluator's code)",
+        explanation: "A value needed when compiling could not be computed. Such failures are reported with the evaluator's own code, E0301-E0340, which says why (a division by zero, a wrong type, an assertion in a function...); E0412 itself is no longer shown.",
+        example: "",
+        fix: "See the E03xx code in the message: `hydrosim explain E0312`.",
     },
     Explanation {
         code: "E0413",
