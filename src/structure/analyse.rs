@@ -4,7 +4,8 @@
 use super::alias::{Alias, eliminate_aliases};
 use super::causalize::{SortedSystem, causalize};
 use super::dae::Dae;
-use super::error::StructureError;
+use super::dae::WhenAction;
+use super::error::{StructureError, StructureErrorKind};
 use super::init::{InitSystem, initialization};
 use super::lower::lower;
 use crate::flat::FlatModel;
@@ -20,6 +21,7 @@ pub fn analyse(model: &FlatModel) -> Result<Analysis, StructureError> {
     let mut dae = lower(model)?;
     let aliases = eliminate_aliases(&mut dae, model)?;
     let sorted = causalize(&mut dae, model)?;
+    reinit_targets_are_states(&dae, &sorted, model)?;
     let init = initialization(&mut dae, &sorted, model)?;
     Ok(Analysis {
         dae,
@@ -27,4 +29,25 @@ pub fn analyse(model: &FlatModel) -> Result<Analysis, StructureError> {
         sorted,
         init,
     })
+}
+
+/// `reinit(v, e)` sets a state at an event; of any other variable it would do nothing, so it
+/// is an error (E0507). Runs after causalization, which chose the states.
+fn reinit_targets_are_states(
+    dae: &Dae,
+    sorted: &SortedSystem,
+    model: &FlatModel,
+) -> Result<(), StructureError> {
+    for branch in dae.whens.iter().flat_map(|c| &c.branches) {
+        for action in &branch.actions {
+            if let WhenAction::Reinit(v, _, origin) = action
+                && !sorted.states.contains(v)
+            {
+                let name = model.variables[v.0 as usize].name.clone();
+                let kind = StructureErrorKind::ReinitNotState { name };
+                return Err(StructureError::new(kind, origin.clone()));
+            }
+        }
+    }
+    Ok(())
 }

@@ -35,21 +35,46 @@ pub const ENTRIES: &[Explanation] = &[
         code: "E0505",
         title: "reinit outside a when-clause",
         explanation: "`reinit(x, value)` changes a state at an event, so it is only allowed inside a when-clause.",
-        example: "",
+        example: r#"model Accumulator
+  Real V(start = 1e-3, fixed = true);
+equation
+  der(V) = -1e-4;
+  reinit(V, 1e-3);
+end Accumulator;
+"#,
         fix: "Put it in `when condition then reinit(x, value); end when;`.",
     },
     Explanation {
         code: "E0506",
         title: "equation form in a when-clause",
         explanation: "Inside a when-clause every equation must assign one variable: `v = expression` (or `reinit`, `assert`, `terminate`), because the equations are evaluated only at the event, in order.",
-        example: "",
+        example: r#"model Relief
+  Real p(start = 1e5, fixed = true);
+  discrete Real opened(start = 0, fixed = true);
+equation
+  der(p) = 1e6;
+  when p > 2e7 then
+    opened + 1 = 2;
+  end when;
+end Relief;
+"#,
         fix: "Write the equation as `v = expression` with the variable on the left.",
     },
     Explanation {
         code: "E0507",
         title: "reinit of a variable that is not a state",
-        explanation: "Only a state (a variable whose `der` appears in the equations) can be reinitialised.",
-        example: "",
+        explanation: "Only a state (a variable whose `der` appears in the equations and that the analysis keeps as a state) can be reinitialised; `reinit` of any other variable would have no effect.",
+        example: r#"model Relief
+  Real p(start = 1e5, fixed = true);
+  Real q;
+equation
+  der(p) = 1e9 * (1e-3 - q);
+  q = 1e-3;
+  when p > 2e7 then
+    reinit(q, 0);
+  end when;
+end Relief;
+"#,
         fix: "Reinitialise the state the variable is computed from.",
     },
     Explanation {
@@ -62,15 +87,28 @@ pub const ENTRIES: &[Explanation] = &[
     Explanation {
         code: "E0509",
         title: "cannot differentiate",
-        explanation: "`der()` of an expression, or index reduction, needs the derivative of something the compiler cannot differentiate (a user function without a derivative annotation, or a second derivative).",
-        example: "",
-        fix: "Write `der()` of variables only, or give the function a `derivative` annotation.",
+        explanation: "hydrosim takes `der()` of variables only, so `der(p * V)` must be written out (`V * der(p)` for a constant `V`). Index reduction also needs derivatives of equations, and reports here what it cannot differentiate (a second derivative of an equation that already has one).",
+        example: r#"model Volume
+  parameter Real V = 1e-3;
+  Real p(start = 1e5, fixed = true);
+equation
+  der(p * V) = 1e-4;
+end Volume;
+"#,
+        fix: "Write `der()` of each variable: apply the product and chain rules by hand.",
     },
     Explanation {
         code: "E0510",
         title: "initialization unbalanced",
         explanation: "The initial equations and `fixed = true` start values do not determine the start state exactly: too many or too few conditions.",
-        example: "",
+        example: r#"model Volume
+  Real p(start = 1e5, fixed = true);
+initial equation
+  p = 2e5;
+equation
+  der(p) = 1e6;
+end Volume;
+"#,
         fix: "Remove an initial equation or a `fixed = true`, or add one, as the message lists.",
     },
     Explanation {
