@@ -184,6 +184,9 @@ impl Report {
             );
         }
         let suggestions = instantiate::suggestions(name, known.iter().map(String::as_str));
+        // What went wrong while looking (a missing root, a broken package file) is the
+        // cause, so it comes first.
+        self.library_errors(library);
         let error = InstError::new(
             InstErrorKind::UnknownClass {
                 name: name.to_string(),
