@@ -20,8 +20,8 @@ mod names;
 mod simulation;
 
 /// Every entry, in code order, one file per stage: reading and syntax (E0001-E01xx),
-/// libraries (E02xx), evaluation (E03xx, in two files), instantiation (E04xx), then the structural
-/// analysis' and the simulator's (E05xx).
+/// libraries (E02xx), evaluation (E03xx, in two files), instantiation (E04xx), then the
+/// structural analysis' and the simulator's (E05xx).
 pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
     std::sync::LazyLock::new(|| {
         front_end::ENTRIES
@@ -54,12 +54,45 @@ pub fn render_explanation(e: &Explanation) -> String {
     out
 }
 
-/// The whole catalogue as a Markdown page (`hydrosim explain --all`).
+/// The stages whose codes the catalogue lists, by the code's first digits.
+const STAGES: &[(&str, &str)] = &[
+    ("E00", "Reading files and syntax (E00xx, E01xx)"),
+    ("E02", "Libraries on disk (E02xx)"),
+    ("E03", "Values computed when compiling (E03xx)"),
+    ("E04", "Instantiation (E04xx)"),
+    ("E05", "Structural analysis and simulation (E05xx)"),
+];
+
+fn stage_heading(code: &str) -> Option<&'static str> {
+    // E01xx belongs to the first stage: reading and syntax share it.
+    let prefix = if code.starts_with("E01") {
+        "E00"
+    } else {
+        code.get(..3)?
+    };
+    STAGES.iter().find(|(p, _)| *p == prefix).map(|(_, h)| *h)
+}
+
+/// The whole catalogue as a Markdown page (`hydrosim explain --all`); `docs/errors.md` is
+/// this text, and a test keeps it so.
 pub fn catalogue_markdown() -> String {
-    let mut out = String::from("# hydrosim error codes\n\n");
+    let mut out = String::from(
+        "# hydrosim error codes\n\n\
+         Every error hydrosim reports has a stable code, given by the stage that finds it. \
+         `hydrosim explain CODE` prints one entry of this page; `hydrosim explain --all` \
+         prints the page itself (this file is its output). Each example is a file that \
+         produces its code as the first error, with `hydrosim check FILE` for codes below \
+         E0500 and `hydrosim simulate FILE` for the others.\n\n",
+    );
+    let mut heading = None;
     for e in CATALOGUE.iter() {
+        let stage = stage_heading(e.code);
+        if stage.is_some() && stage != heading {
+            heading = stage;
+            out.push_str(&format!("## {}\n\n", stage.unwrap_or_default()));
+        }
         out.push_str(&format!(
-            "## {} — {}\n\n{}\n\n",
+            "### {} — {}\n\n{}\n\n",
             e.code, e.title, e.explanation
         ));
         if !e.example.is_empty() {
