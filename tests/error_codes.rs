@@ -202,9 +202,12 @@ fn e0112_file_too_large() {
 const VALVE: &[u8] = b"within Hyd;\nmodel Valve\n  parameter Real k = 1e-5;\n  Real q;\nequation\n  q = k * sqrt(1e5);\nend Valve;\n";
 const HYD: &[u8] = b"within;\npackage Hyd\nend Hyd;\n";
 
+/// Files of a tree: path under the scratch directory, contents.
+type Files<'a> = &'a [(&'a str, &'a [u8])];
+
 /// `hydrosim flatten --lib lib Hyd.Valve` on a tree of `files` (path, contents) in a
 /// scratch directory.
-fn flatten_in_tree(code: &str, files: &[(&str, &[u8])], links: &[(&str, &str)]) -> String {
+fn flatten_in_tree(code: &str, files: Files, links: &[(&str, &str)]) -> String {
     let scratch = Scratch::new(code);
     for (path, text) in files {
         scratch.write(path, text);
@@ -243,7 +246,7 @@ fn e0201_to_e0203_library_roots() {
     snapshot("E0202", &report.render());
 
     // The tree loads with its root given, `--lib lib`; E0203 is for `--lib lib/Hyd`.
-    let files: &[(&str, &[u8])] = &[("lib/Hyd/package.mo", HYD), ("lib/Hyd/Valve.mo", VALVE)];
+    let files: Files = &[("lib/Hyd/package.mo", HYD), ("lib/Hyd/Valve.mo", VALVE)];
     let rendered = flatten_in_tree("E0203", files, &[]);
     assert!(rendered.is_empty(), "{rendered}");
     let scratch = Scratch::new("E0203b");
@@ -262,7 +265,7 @@ fn e0201_to_e0203_library_roots() {
 #[cfg(unix)]
 #[test]
 fn e0204_e0205_links() {
-    let files: &[(&str, &[u8])] = &[
+    let files: Files = &[
         ("lib/Hyd/package.mo", HYD),
         ("lib/Hyd/Valve.mo", VALVE),
         (
@@ -282,7 +285,7 @@ fn e0204_e0205_links() {
 
 #[test]
 fn e0206_to_e0210_package_files() {
-    let cases: &[(&str, &[(&str, &[u8])])] = &[
+    let cases: &[(&str, Files)] = &[
         (
             "E0206",
             &[
