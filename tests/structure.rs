@@ -53,3 +53,18 @@ fn a_variable_no_equation_determines_is_named() {
     assert!(text.contains("`y`"), "{text}");
     insta::assert_snapshot!(text);
 }
+
+#[test]
+fn reinit_of_an_alias_of_a_state_is_allowed_and_of_a_non_state_is_e0507() {
+    let text = blt("tests/structure/ReinitAlias.mo");
+    assert!(text.starts_with("states (2)"), "{text}");
+    let dir = std::env::temp_dir().join(format!("hydrosim-reinit-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("Relief.mo");
+    // `q` is computed by an algebraic equation: reinit of it would do nothing at run time.
+    let model = "model Relief\n  Real p(start = 1e5, fixed = true);\n  Real q;\nequation\n  der(p) = 1e9 * (1e-3 - q);\n  q = 1e-3;\n  when p > 2e7 then\n    reinit(q, 0);\n  end when;\nend Relief;\n";
+    std::fs::write(&path, model).unwrap();
+    let text = blt(path.to_str().unwrap());
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(text.starts_with("error[E0507]: `reinit` of `q`"), "{text}");
+}
