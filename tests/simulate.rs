@@ -408,3 +408,26 @@ fn declaration_equations_of_unknowns_are_equations() {
     assert_eq!(s[last_before], 1.0);
     assert_eq!(*s.last().unwrap(), 2.0);
 }
+
+#[test]
+fn user_functions_with_algorithms_and_recursion_are_evaluated_in_equations() {
+    let r = simulate("tests/simulate/Functions.mo");
+    let (t, v, q, y) = (r.time(), r.column("V"), r.column("q"), r.column("y"));
+    for i in 0..t.len() {
+        let exact_q = 1e-5 * t[i] * t[i] * 1e5;
+        assert!((q[i] - exact_q).abs() < 1e-12, "q({}) = {}", t[i], q[i]);
+        let exact_v = 1e-5 * 1e5 * t[i].powi(3) / 3.0;
+        assert!(
+            (v[i] - exact_v).abs() < 1e-6,
+            "V({}) = {} vs {exact_v}",
+            t[i],
+            v[i]
+        );
+        assert!(
+            (y[i] - (-t[i]).exp()).abs() < 1e-14,
+            "y({}) = {}",
+            t[i],
+            y[i]
+        );
+    }
+}

@@ -4,7 +4,7 @@
 //! at the failing state to find the equation that produced it; nothing else is changed.
 
 use crate::flat::FlatModel;
-use crate::runtime::{EvalFailure, NonFiniteSite, SimModel};
+use crate::runtime::{CallFailure, EvalFailure, NonFiniteSite, SimModel};
 use crate::solve::SolveError;
 use crate::structure::{Analysis, equation_text, expr_text};
 use crate::symbolic::{ExprId, Node, reachable};
@@ -50,8 +50,34 @@ pub(super) struct Context<'a> {
     pub flat: &'a FlatModel,
 }
 
-/// The integrator's `error` as the user should read it.
+/// The integrator's `error` as the user should read it, with the first failed call of a
+/// user function (whose NaN is often the cause) as a note.
 pub(super) fn describe(error: &SolveError, cx: &Context) -> RunFailure {
+    if let Some((t, call)) = &cx.model.call_failure {
+        return RunFailure::new("E0537", *t, call_text(call));
+    }
+    let mut f = describe_error(error, cx);
+    let call = cx.model.sys.borrow().functions.failure();
+    if let Some(call) = call {
+        f.notes.insert(0, call_text(&call));
+    }
+    f
+}
+
+/// `the call of `f` failed: <the evaluator's message> [code]`.
+fn call_text(call: &CallFailure) -> String {
+    let why = call
+        .error
+        .as_ref()
+        .map_or("its result is not a number".into(), |e| {
+            let d = crate::diagnostics::eval_diagnostic(e);
+            let code = d.code.map(|c| format!(" [{c}]")).unwrap_or_default();
+            format!("{}{code}", d.message)
+        });
+    format!("the call of `{}` failed: {why}", call.function)
+}
+
+fn describe_error(error: &SolveError, cx: &Context) -> RunFailure {
     if let (true, Some(message)) = (cx.model.assert_failed, cx.model.pending_stop.as_ref()) {
         return assertion(error_time(error), message);
     }

@@ -97,6 +97,8 @@ pub struct CompiledModel {
     pub delay_times: Vec<Option<f64>>,
     /// Per tape: (start, interval) of each `sample`.
     pub samples: Vec<Vec<(f64, f64)>>,
+    /// The user functions `Node::Call` indexes.
+    pub functions: Vec<crate::flat::FlatFunction>,
 }
 
 /// Whether a node satisfying `pred` is reachable from `root`.
@@ -240,6 +242,7 @@ pub fn compile(
         min_delay,
         delay_times,
         samples,
+        functions: model.functions.clone(),
     })
 }
 

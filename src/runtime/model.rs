@@ -26,6 +26,8 @@ pub struct SimModel {
     /// and warnings.
     pub messages: Vec<String>,
     pub assert_failed: bool,
+    /// A user function call that failed at an accepted step (time, call): the run stops.
+    pub call_failure: Option<(f64, super::functions::CallFailure)>,
     /// An assertion that failed at an accepted step: the run stops at the next event.
     pub pending_stop: Option<String>,
     /// Set to stop the integrator between steps (a failed assertion).
@@ -44,6 +46,7 @@ impl SimModel {
             arrivals: Vec::new(),
             messages: Vec::new(),
             assert_failed: false,
+            call_failure: None,
             pending_stop: None,
             stop_flag: None,
             start,
@@ -207,9 +210,20 @@ impl OdeModel for SimModel {
     fn accepted_step(&mut self, t: f64, x: &[f64]) {
         // A delay's input is read where the tape meets the delay, which in sorted order may
         // be before the input's variables are computed: the second pass sees them all.
+        // Calls of trial states may fail and be recovered from; a call that fails at an
+        // accepted state is an error of the model.
+        self.sys.borrow().functions.clear_failure();
         if self.evaluate_at(t, x) && self.evaluate_at(t, x) {
             self.sys.borrow_mut().delays.record(t);
             self.check_asserts(t);
+        }
+        let failed = self.sys.borrow().functions.failure();
+        if let (Some(call), None) = (failed, &self.call_failure) {
+            self.pending_stop = Some(format!("the call of `{}` failed", call.function));
+            self.call_failure = Some((t, call));
+            if let Some(flag) = &self.stop_flag {
+                flag.store(true, std::sync::atomic::Ordering::Relaxed);
+            }
         }
     }
 

@@ -214,14 +214,6 @@ impl<'m> ExprLowering<'m> {
             );
             return Err(unsupported(&what, origin));
         }
-        // The runtime has no evaluator for user functions yet: refuse rather than compute
-        // NaN. (Calls with constant arguments in bindings were evaluated by instantiation.)
-        if !args.is_empty() {
-            let what = format!(
-                "a call of the user function `{name}` in an equation or a parameter binding"
-            );
-            return Err(unsupported(&what, origin));
-        }
         let mut lowered = Vec::new();
         for a in args {
             lowered.push(self.lower(a, origin)?);

@@ -195,4 +195,11 @@ end Volume;
         example: "",
         fix: "Raise `--timeout`, or look at `--stats` for what the time went into (many rejected steps, events, Newton failures).",
     },
+    Explanation {
+        code: "E0537",
+        title: "a function call failed during the run",
+        explanation: "A user function called from an equation failed at an accepted step: an error of the evaluator (its code is given, e.g. `log` of a negative number E0313, a failed `assert` in the function E0332), or a result that is not a number. Calls at the integrator's trial states may fail and be recovered from; a call that fails at an accepted state stops the run.",
+        example: "model A\n  function logArea\n    input Real y;\n    output Real a;\n  algorithm\n    a := log(y);\n  end logArea;\n  Real b;\nequation\n  b = logArea(1 - 2 * time);\nend A;\n",
+        fix: "Keep the function's arguments in its domain (the message shows the failing operation), or guard inside the function.",
+    },
 ];

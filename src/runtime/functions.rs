@@ -1,0 +1,110 @@
+//! User functions called from simulated equations: reads the flat model's function
+//! definitions and evaluates a call with the compile-time evaluator (`eval`), exactly as
+//! instantiation does for constant arguments: algorithm sections, loops, recursion, the
+//! evaluator's limits. Changes nothing but its record of the first failure.
+//!
+//! A call's result is its first output as a Real. A call that fails (a function outside
+//! its domain, a name the function's body cannot find) gives NaN, and the evaluator's
+//! message is kept for the report. The tapes differentiate calls by central differences.
+
+use std::cell::RefCell;
+
+use crate::eval::{self, Env, EvalError, ScopeId, Value};
+use crate::flat::FlatFunction;
+use crate::syntax::ast::{ClassDef, ComponentRef};
+
+/// A call that failed: the function's full name and the evaluator's error (or `None` if
+/// the result was not a number).
+#[derive(Clone, Debug)]
+pub struct CallFailure {
+    pub function: String,
+    pub error: Option<EvalError>,
+}
+
+/// The functions of one model, by the index `Node::Call` uses.
+#[derive(Clone, Debug, Default)]
+pub struct Functions {
+    defs: Vec<FlatFunction>,
+    failure: RefCell<Option<CallFailure>>,
+}
+
+impl Functions {
+    pub fn new(defs: Vec<FlatFunction>) -> Functions {
+        Functions {
+            defs,
+            failure: RefCell::new(None),
+        }
+    }
+
+    /// Calls function `f` with Real arguments; NaN (and the message kept) if it fails.
+    pub fn call(&self, f: u32, args: &[f64]) -> f64 {
+        let Some(def) = self.defs.get(f as usize) else {
+            return f64::NAN;
+        };
+        let values = args.iter().map(|x| Value::Real(*x)).collect();
+        let outcome = eval::call_function(&def.definition, ScopeId(f), values, Vec::new(), self);
+        match outcome.map(|outputs| outputs.into_iter().next()) {
+            Ok(Some(Value::Real(x))) => x,
+            Ok(Some(Value::Integer(i))) => i as f64,
+            Ok(Some(Value::Boolean(b))) => f64::from(u8::from(b)),
+            Ok(_) => {
+                self.remember(&def.name, None);
+                f64::NAN
+            }
+            Err(e) => {
+                self.remember(&def.name, Some(e));
+                f64::NAN
+            }
+        }
+    }
+
+    /// The first call that failed.
+    pub fn failure(&self) -> Option<CallFailure> {
+        self.failure.borrow().clone()
+    }
+
+    pub fn clear_failure(&self) {
+        self.failure.borrow_mut().take();
+    }
+
+    fn remember(&self, name: &str, error: Option<EvalError>) {
+        self.failure
+            .borrow_mut()
+            .get_or_insert_with(|| CallFailure {
+                function: name.to_string(),
+                error,
+            });
+    }
+
+    /// The function `name` as seen from inside function `from`: Modelica looks a name up in
+    /// the enclosing classes, innermost first, then at the top.
+    fn resolve(&self, from: ScopeId, name: &str) -> Option<usize> {
+        let caller = self.defs.get(from.0 as usize)?;
+        let mut scope: Vec<&str> = caller.name.split('.').collect();
+        loop {
+            let full = if scope.is_empty() {
+                name.to_string()
+            } else {
+                format!("{}.{name}", scope.join("."))
+            };
+            if let Some(i) = self.defs.iter().position(|d| d.name == full) {
+                return Some(i);
+            }
+            scope.pop()?;
+        }
+    }
+}
+
+impl Env for Functions {
+    /// Function bodies read only their own variables: a constant of an enclosing package
+    /// is not available at run time yet (it fails the call, with the name).
+    fn variable(&self, _: ScopeId, _: &ComponentRef) -> Result<Option<Value>, EvalError> {
+        Ok(None)
+    }
+
+    fn function(&self, scope: ScopeId, name: &ComponentRef) -> Option<(&ClassDef, ScopeId)> {
+        let dotted: Vec<&str> = name.parts.iter().map(|p| p.ident.name.as_str()).collect();
+        let i = self.resolve(scope, &dotted.join("."))?;
+        Some((&self.defs[i].definition, ScopeId(i as u32)))
+    }
+}
