@@ -431,3 +431,22 @@ fn user_functions_with_algorithms_and_recursion_are_evaluated_in_equations() {
         );
     }
 }
+
+#[test]
+fn a_parameter_computed_by_a_function_follows_set() {
+    for (sets, d) in [(vec![], 1e-3), (vec![("d".to_string(), 2e-3)], 2e-3)] {
+        let opts = SimulateOptions {
+            sets,
+            ..SimulateOptions::default()
+        };
+        let r = simulate_with("tests/simulate/ParameterFunction.mo", &opts);
+        let rate = 1e6 * std::f64::consts::PI * d * d / 4.0;
+        for (t, p) in r.time().iter().zip(r.column("p")) {
+            let exact = 1e5 * (-rate * t).exp();
+            assert!(
+                (p - exact).abs() < 1e-6 * 1e5,
+                "d = {d}: p({t}) = {p} vs {exact}"
+            );
+        }
+    }
+}

@@ -3,8 +3,9 @@
 //! rendered by `diagnostics::run`). For a value that is not finite it re-evaluates the system
 //! at the failing state to find the equation that produced it; nothing else is changed.
 
+use crate::flat::CallFailure;
 use crate::flat::FlatModel;
-use crate::runtime::{CallFailure, EvalFailure, NonFiniteSite, SimModel};
+use crate::runtime::{EvalFailure, NonFiniteSite, SimModel};
 use crate::solve::SolveError;
 use crate::structure::{Analysis, equation_text, expr_text};
 use crate::symbolic::{ExprId, Node, reachable};

@@ -6,9 +6,11 @@
 //! parameters that fix the structure are evaluated, arrays are expanded into scalars named
 //! like `p[3]`, and connections are turned into equations.
 
+mod call;
 mod expr;
 mod print;
 
+pub use call::{CallFailure, Functions};
 pub use expr::{BuiltinCall, FlatExpr, Literal};
 pub use print::{expr as print_expr, print};
 

@@ -6,7 +6,6 @@ mod compile;
 mod delay;
 mod diagnose;
 mod events;
-mod functions;
 mod init;
 mod model;
 mod sparsity;
@@ -14,6 +13,5 @@ mod system;
 
 pub use compile::{Column, CompiledModel, compile};
 pub use diagnose::{DomainViolation, NonFiniteSite};
-pub use functions::CallFailure;
 pub use model::SimModel;
 pub use system::EvalFailure;

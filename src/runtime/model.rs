@@ -27,7 +27,7 @@ pub struct SimModel {
     pub messages: Vec<String>,
     pub assert_failed: bool,
     /// A user function call that failed at an accepted step (time, call): the run stops.
-    pub call_failure: Option<(f64, super::functions::CallFailure)>,
+    pub call_failure: Option<(f64, crate::flat::CallFailure)>,
     /// An assertion that failed at an accepted step: the run stops at the next event.
     pub pending_stop: Option<String>,
     /// Set to stop the integrator between steps (a failed assertion).

@@ -7,7 +7,7 @@ use nalgebra::{DMatrix, DVector};
 
 use super::compile::CompiledModel;
 use super::delay::Delays;
-use super::functions::Functions;
+use crate::flat::Functions;
 use crate::symbolic::{Ctx, Mode, Scratch, Tape};
 
 /// Why an evaluation failed.

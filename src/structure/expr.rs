@@ -61,7 +61,11 @@ impl<'m> ExprLowering<'m> {
                 continue; // reported by `lower` as a parameter without a value
             };
             let lowered = self.lower(expr, &var.origin)?;
-            match self.graph.as_const(lowered) {
+            let value = match self.graph.as_const(lowered) {
+                Some(x) => Some(x),
+                None => self.constant_with_calls(lowered, &var.name, &var.origin)?,
+            };
+            match value {
                 Some(x) => self.values[index] = Some(x),
                 None => {
                     return Err(parameter_error(
@@ -73,6 +77,39 @@ impl<'m> ExprLowering<'m> {
             }
         }
         Ok(())
+    }
+
+    /// A binding that calls user functions with constant arguments (`A = area(d)`, `d` a
+    /// parameter): the functions are run; `None` if it reads anything time-varying.
+    fn constant_with_calls(
+        &self,
+        e: ExprId,
+        name: &str,
+        origin: &Origin,
+    ) -> Result<Option<f64>, StructureError> {
+        let dynamic = crate::symbolic::reachable(&self.graph, &[e])
+            .into_iter()
+            .any(|id| !self.graph.node(id).is_constant_operation());
+        if dynamic {
+            return Ok(None);
+        }
+        let functions = crate::flat::Functions::new(self.model.functions.clone());
+        let call = |f: u32, args: &[f64]| functions.call(f, args);
+        let x = crate::symbolic::eval_reference(&self.graph, e, &|_| f64::NAN, &call);
+        match functions.failure() {
+            None if x.is_finite() => Ok(Some(x)),
+            None => Err(parameter_error(name, &format!("its value is {x}"), origin)),
+            Some(failed) => {
+                let why = failed
+                    .error
+                    .as_ref()
+                    .map_or("its result is not a number".into(), |e| {
+                        crate::diagnostics::eval_diagnostic(e).message
+                    });
+                let reason = format!("the call of `{}` failed: {why}", failed.function);
+                Err(parameter_error(name, &reason, origin))
+            }
+        }
     }
 
     /// Numeric parameters and constants, each after the ones its binding reads.

@@ -117,6 +117,22 @@ pub enum Node {
 }
 
 impl Node {
+    /// Whether this node's value is fixed by its operands alone: not a variable, `time`, a
+    /// delay, a sample or `initial()`/`terminal()`.
+    pub fn is_constant_operation(&self) -> bool {
+        !matches!(
+            self,
+            Node::Var(_)
+                | Node::Der(_)
+                | Node::Pre(_)
+                | Node::Time
+                | Node::Delay(..)
+                | Node::Sample(..)
+                | Node::Initial
+                | Node::Terminal
+        )
+    }
+
     /// The operands of this node, in order.
     pub fn operands(&self) -> Vec<ExprId> {
         match self {

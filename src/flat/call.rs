@@ -1,4 +1,5 @@
-//! User functions called from simulated equations: reads the flat model's function
+//! Calling the flat model's user functions with numbers, for parameter bindings (the
+//! structural analysis) and simulated equations (the runtime): reads the function
 //! definitions and evaluates a call with the compile-time evaluator (`eval`), exactly as
 //! instantiation does for constant arguments: algorithm sections, loops, recursion, the
 //! evaluator's limits. Changes nothing but its record of the first failure.
@@ -9,8 +10,8 @@
 
 use std::cell::RefCell;
 
+use super::FlatFunction;
 use crate::eval::{self, Env, EvalError, ScopeId, Value};
-use crate::flat::FlatFunction;
 use crate::syntax::ast::{ClassDef, ComponentRef};
 
 /// A call that failed: the function's full name and the evaluator's error (or `None` if
