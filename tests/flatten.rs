@@ -217,3 +217,26 @@ fn size_of_a_state_array_is_known_when_compiling() {
         )))
     );
 }
+
+#[test]
+fn disabled_conditional_components_and_their_connections_are_removed() {
+    let text = flat_text("Conditional.mo", Some("Conditional.System"));
+    assert!(!text.contains(" r."), "{text}");
+    assert!(!text.contains("rs["), "{text}");
+    assert!(!text.contains("b.r."), "{text}");
+    assert!(text.contains("y = kept.p.i;"), "{text}");
+    insta::assert_snapshot!(text);
+    let enabled = flat_text("Conditional.mo", Some("Conditional.Enabled"));
+    assert!(enabled.contains("rs[2].n.v = b.a.v;"), "{enabled}");
+    assert!(enabled.contains("y = r.p.v;"), "{enabled}");
+    assert!(!enabled.contains("kept."), "{enabled}");
+}
+
+#[test]
+fn conditional_component_errors() {
+    for model in ["Used", "Dynamic", "NotBoolean"] {
+        let rendered =
+            flatten("Conditional.mo", Some(&format!("Conditional.{model}"))).expect_err(model);
+        insta::assert_snapshot!(format!("conditional_{model}"), rendered);
+    }
+}

@@ -91,6 +91,20 @@ pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
             .with_notes(vec![
                 "a `final` element keeps the value its class gives it".into(),
             ]),
+        InstErrorKind::DisabledComponent { path, declared } => d
+            .with_message(format!(
+                "`{path}` is a conditional component whose condition is false"
+            ))
+            .with_labels(vec![
+                here("used here".into()),
+                Label::secondary(declared.file, declared.range())
+                    .with_message("declared here, with its condition"),
+            ])
+            .with_notes(vec![
+                "a disabled component exists only in `connect` equations, which are removed \
+                 with it; other uses need the same condition (an if-equation)"
+                    .into(),
+            ]),
         InstErrorKind::Evaluation { what, error } => {
             let inner = super::eval_diagnostic(error);
             d.with_message(format!(

@@ -326,6 +326,10 @@ impl<'a> Instantiator<'a> {
         let Some(instance) = scope.instance else {
             return;
         };
+        if self.disabled_in(instance, from).is_some() || self.disabled_in(instance, to).is_some() {
+            // A connection to a disabled conditional component is removed (spec 4.4.5).
+            return;
+        }
         let (Some(a), Some(b)) = (
             self.select(instance, from, scope, locals),
             self.select(instance, to, scope, locals),

@@ -54,6 +54,8 @@ pub enum InstErrorKind {
     CyclicBindings { cycle: Vec<String> },
     /// A modifier changes an element declared or modified `final`.
     FinalModified { name: String },
+    /// A conditional component whose condition is false, used outside `connect`.
+    DisabledComponent { path: String, declared: Span },
     /// The evaluator failed on a value needed now (`what`: "an array size", ...).
     Evaluation {
         what: String,
@@ -82,6 +84,7 @@ impl InstError {
             InstErrorKind::Evaluation { .. } => "E0412",
             InstErrorKind::CyclicBindings { .. } => "E0413",
             InstErrorKind::FinalModified { .. } => "E0414",
+            InstErrorKind::DisabledComponent { .. } => "E0415",
         }
     }
 }

@@ -6,6 +6,7 @@
 //! `connect` equations into connection-set equations (`connect`). Changes nothing in the
 //! library; errors are collected, not thrown, so one run reports them all.
 
+mod conditional;
 mod connect;
 mod constants;
 mod emit;
@@ -52,6 +53,9 @@ pub(crate) struct Instantiator<'a> {
     pub(crate) pending: Vec<equations::PendingConnect>,
     /// Components that could not be instantiated (error reported), by enclosing instance.
     pub(crate) broken: Vec<(tree::InstanceId, String)>,
+    /// Conditional components whose condition is false, by enclosing instance, with their
+    /// declaration: `connect` equations that reach them are dropped (spec 4.4.5).
+    pub(crate) disabled: Vec<(tree::InstanceId, String, Span)>,
     /// Parameters whose values fixed the structure (an array size, a for-range...), with the
     /// value used: their bindings are replaced by that value in the flat model.
     pub(crate) structural_values:
@@ -71,6 +75,7 @@ impl<'a> Instantiator<'a> {
             model: FlatModel::default(),
             pending: Vec::new(),
             broken: Vec::new(),
+            disabled: Vec::new(),
             element_names: Default::default(),
             structural_values: Default::default(),
         }

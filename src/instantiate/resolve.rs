@@ -58,8 +58,12 @@ impl<'a> Instantiator<'a> {
                 .iter()
                 .any(|(b, n)| *b == i && *n == first.ident.name)
         });
-        if !broken {
-            self.unknown_reference(r, scope);
+        match scope.instance {
+            Some(i) if self.is_disabled(i, &first.ident.name) => {
+                self.disabled_used(i, &first.ident.name, first.ident.span)
+            }
+            _ if !broken => self.unknown_reference(r, scope),
+            _ => {}
         }
         None
     }
@@ -258,6 +262,10 @@ impl<'a> Instantiator<'a> {
     }
 
     fn unknown_member(&mut self, id: InstanceId, name: &str, span: Span) {
+        if self.is_disabled(id, name) {
+            self.disabled_used(id, name, span);
+            return;
+        }
         let children: Vec<String> = self
             .instance(id)
             .children

@@ -50,30 +50,6 @@ impl<'a> Instantiator<'a> {
         Some(dims)
     }
 
-    /// The condition of a conditional component (a parameter Boolean expression).
-    pub(crate) fn condition_holds(&mut self, condition: &'a Expr, scope: Scope) -> bool {
-        match self.structural(
-            condition,
-            scope,
-            &Locals::default(),
-            "the condition of a conditional component",
-        ) {
-            Some(Value::Boolean(b)) => b,
-            Some(_) => {
-                let reason = "it is not a Boolean".to_string();
-                self.error(
-                    InstErrorKind::NotStructural {
-                        what: "the condition".into(),
-                        reason,
-                    },
-                    condition.span,
-                );
-                false
-            }
-            None => false,
-        }
-    }
-
     /// A subscript's value, with `end` standing for the size of the dimension.
     pub(crate) fn integer_with_end(
         &mut self,

@@ -293,7 +293,7 @@ impl<'a> Instantiator<'a> {
                 .unwrap_or_default();
             let merged = outer.merged_over(own);
             if let Some(condition) = &decl.condition
-                && !self.condition_holds(condition, scope)
+                && !self.conditional_present(id, decl, condition, scope)
             {
                 continue;
             }

@@ -13,14 +13,16 @@ pub struct Explanation {
 }
 
 mod front_end;
+mod instantiation;
 mod simulation;
 
-/// Every entry, in code order: the front end's (E0001-E0414), then the structural
-/// analysis' and the simulator's (E05xx).
+/// Every entry, in code order: the front end's (E0001-E0414), the later instantiation ones
+/// (E0415 upwards), then the structural analysis' and the simulator's (E05xx).
 pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
     std::sync::LazyLock::new(|| {
         front_end::ENTRIES
             .iter()
+            .chain(instantiation::ENTRIES)
             .chain(simulation::ENTRIES)
             .collect()
     });
