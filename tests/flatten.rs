@@ -92,6 +92,8 @@ fn rendered_errors() {
         "SizeMismatch",
         "CyclicBinding",
         "FinalModified",
+        "LocallyUnbalanced",
+        "DeepUnbalanced",
     ] {
         let rendered = flatten("Errors.mo", Some(&format!("Errors.{model}"))).expect_err(model);
         insta::assert_snapshot!(format!("error_{model}"), rendered);

@@ -67,13 +67,22 @@ pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
             equations,
             unknowns,
             free,
+            culprits,
         } => {
             let mut notes = vec![format!("{equations} equation(s) for {unknowns} unknown(s)")];
+            notes.extend(culprit_notes(culprits));
             if !free.is_empty() {
                 notes.push(format!("appearing in no equation: {}", free.join(", ")));
             }
+            let mut labels = vec![here("in this model".into())];
+            labels.extend(culprits.iter().take(MAX_CULPRITS).map(|c| {
+                Label::secondary(c.span.file, c.span.range()).with_message(format!(
+                    "`{}`: {} unknown(s), {} equation(s)",
+                    c.path, c.unknowns, c.equations
+                ))
+            }));
             d.with_message("the model is not balanced")
-                .with_labels(vec![here("in this model".into())])
+                .with_labels(labels)
                 .with_notes(notes)
         }
         InstErrorKind::CyclicBindings { cycle } => d
@@ -115,4 +124,35 @@ pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
             .with_notes(inner.notes)
         }
     }
+}
+
+/// Components named one by one in an unbalanced-model error; the rest are counted.
+const MAX_CULPRITS: usize = 5;
+
+/// One note per component that is not locally balanced (spec 4.7).
+fn culprit_notes(culprits: &[crate::instantiate::Unbalanced]) -> Vec<String> {
+    let mut notes: Vec<String> = culprits
+        .iter()
+        .take(MAX_CULPRITS)
+        .map(|c| {
+            let more = if c.equations > c.unknowns {
+                "more"
+            } else {
+                "fewer"
+            };
+            format!(
+                "component `{}` (class `{}`) has {more} equations than unknowns: {} unknown(s), \
+                 {} equation(s), counting its inputs and the flows of its connectors as given \
+                 from outside",
+                c.path, c.class, c.unknowns, c.equations
+            )
+        })
+        .collect();
+    if culprits.len() > MAX_CULPRITS {
+        notes.push(format!(
+            "and {} more component(s) that are not balanced",
+            culprits.len() - MAX_CULPRITS
+        ));
+    }
+    notes
 }

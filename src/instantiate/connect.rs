@@ -20,7 +20,14 @@ use super::error::InstErrorKind;
 use super::tree::{InstanceId, InstanceKind};
 
 /// One participant of a connection set: a variable, taken from inside or outside.
-type Element = (VarId, bool);
+pub(crate) type Element = (VarId, bool);
+
+/// Two elements a `connect` written in instance `scope` joins.
+pub(crate) struct Join {
+    pub scope: super::tree::InstanceId,
+    pub a: Element,
+    pub b: Element,
+}
 
 impl<'a> Instantiator<'a> {
     pub(crate) fn connect_equations(&mut self) {
@@ -38,8 +45,14 @@ impl<'a> Instantiator<'a> {
             }
             for (&a, &b) in pending.from.ids.iter().zip(&pending.to.ids) {
                 for (va, vb) in self.matching_leaves(a, b, pending.span) {
-                    let ea = intern(&mut index, (va, self.is_inside(a, pending.scope)));
-                    let eb = intern(&mut index, (vb, self.is_inside(b, pending.scope)));
+                    let join = Join {
+                        scope: pending.scope,
+                        a: (va, self.is_inside(a, pending.scope)),
+                        b: (vb, self.is_inside(b, pending.scope)),
+                    };
+                    let ea = intern(&mut index, join.a);
+                    let eb = intern(&mut index, join.b);
+                    self.joins.push(join);
                     joins.push((ea, eb, pending.span));
                 }
             }

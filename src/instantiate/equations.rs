@@ -1,11 +1,11 @@
 //! AST equations -> flat equations, in the scope of the instance that brings them: arrays
 //! expanded element by element, `for` loops unrolled, `if` on parameters decided, `connect`
-//! set aside for the connection sets. Also the experiment annotation and the balance check.
+//! set aside for the connection sets. Also the experiment annotation.
 //!
 //! Reads the instance tree and its flat variables; adds equations to the flat model.
 
 use crate::eval::Value;
-use crate::flat::{EquationKind, Experiment, FlatExpr, Origin, Variability};
+use crate::flat::{EquationKind, Experiment, FlatExpr, Origin};
 use crate::library::ClassId;
 use crate::syntax::ast::{
     self, Argument, Equation, ExprKind, FunctionArg, FunctionArgs, ModificationValue, Span,
@@ -386,41 +386,6 @@ impl<'a> Instantiator<'a> {
         }
         self.model.experiment = experiment;
     }
-
-    /// Equations against unknowns: every continuous or discrete scalar without a binding is an
-    /// unknown; each scalar equation counts one (an if-equation counts its first branch).
-    pub(crate) fn check_balance(&mut self, span: Span) {
-        let unknowns: Vec<usize> = (0..self.model.variables.len())
-            .filter(|&k| {
-                let v = &self.model.variables[k];
-                matches!(
-                    v.variability,
-                    Variability::Continuous | Variability::Discrete
-                ) && v.binding.is_none()
-            })
-            .collect();
-        let equations: usize = self.model.equations.iter().map(|e| count(&e.kind)).sum();
-        if equations == unknowns.len() {
-            return;
-        }
-        let mut used = vec![false; self.model.variables.len()];
-        for e in &self.model.equations {
-            mark(&e.kind, &mut used);
-        }
-        let free = unknowns
-            .iter()
-            .filter(|&&k| !used[k])
-            .map(|&k| self.model.variables[k].name.clone())
-            .collect();
-        self.error(
-            InstErrorKind::Unbalanced {
-                equations,
-                unknowns: unknowns.len(),
-                free,
-            },
-            span,
-        );
-    }
 }
 
 fn is_warning(e: &ast::Expr) -> bool {
@@ -435,48 +400,5 @@ fn number(e: &ast::Expr) -> Option<f64> {
             operand,
         } => number(operand).map(|x| -x),
         _ => None,
-    }
-}
-
-/// Scalar equations an equation stands for.
-fn count(kind: &EquationKind) -> usize {
-    match kind {
-        EquationKind::Equal(..) | EquationKind::FlowSum(_) => 1,
-        EquationKind::If { branches, .. } => branches
-            .first()
-            .map_or(0, |(_, b)| b.iter().map(|e| count(&e.kind)).sum()),
-        EquationKind::When { branches } => branches
-            .first()
-            .map_or(0, |(_, b)| b.iter().map(|e| count(&e.kind)).sum()),
-        EquationKind::Reinit(..) | EquationKind::Assert { .. } | EquationKind::Terminate(_) => 0,
-    }
-}
-
-fn mark(kind: &EquationKind, used: &mut [bool]) {
-    let mut vars = Vec::new();
-    match kind {
-        EquationKind::Equal(a, b) => {
-            a.variables(&mut vars);
-            b.variables(&mut vars);
-        }
-        EquationKind::FlowSum(terms) => vars.extend(terms.iter().map(|(_, v)| *v)),
-        EquationKind::If {
-            branches,
-            otherwise,
-        } => {
-            branches
-                .iter()
-                .flat_map(|(_, b)| b)
-                .chain(otherwise)
-                .for_each(|e| mark(&e.kind, used));
-        }
-        EquationKind::When { branches } => branches
-            .iter()
-            .flat_map(|(_, b)| b)
-            .for_each(|e| mark(&e.kind, used)),
-        EquationKind::Reinit(..) | EquationKind::Assert { .. } | EquationKind::Terminate(_) => {}
-    }
-    for v in vars {
-        used[v.0 as usize] = true;
     }
 }

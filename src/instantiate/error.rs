@@ -49,6 +49,8 @@ pub enum InstErrorKind {
         equations: usize,
         unknowns: usize,
         free: Vec<String>,
+        /// The deepest components whose own counts differ (spec 4.7).
+        culprits: Vec<Unbalanced>,
     },
     /// Parameter bindings that need each other's values: `n = m + 1`, `m = n`.
     CyclicBindings { cycle: Vec<String> },
@@ -61,6 +63,17 @@ pub enum InstErrorKind {
         what: String,
         error: crate::eval::EvalError,
     },
+}
+
+/// A component that is not locally balanced: its own unknowns and equations.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Unbalanced {
+    pub path: String,
+    pub class: String,
+    pub unknowns: usize,
+    pub equations: usize,
+    /// The component's declaration.
+    pub span: Span,
 }
 
 impl InstError {

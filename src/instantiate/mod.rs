@@ -6,6 +6,7 @@
 //! `connect` equations into connection-set equations (`connect`). Changes nothing in the
 //! library; errors are collected, not thrown, so one run reports them all.
 
+mod balance;
 mod conditional;
 mod connect;
 mod constants;
@@ -20,7 +21,7 @@ mod structural;
 mod tree;
 mod types;
 
-pub use error::{InstError, InstErrorKind, suggestions};
+pub use error::{InstError, InstErrorKind, Unbalanced, suggestions};
 
 use crate::flat::{FlatModel, VarId};
 use crate::library::{ClassId, Library};
@@ -51,6 +52,11 @@ pub(crate) struct Instantiator<'a> {
     pub(crate) model: FlatModel,
     /// `connect` equations, turned into connection sets after all equations are read.
     pub(crate) pending: Vec<equations::PendingConnect>,
+    /// Every pair of connector variables a `connect` joins, with where it is written (for
+    /// the local balance counts).
+    pub(crate) joins: Vec<connect::Join>,
+    /// How many equations precede the connection equations in the flat model.
+    pub(crate) own_equations: usize,
     /// Components that could not be instantiated (error reported), by enclosing instance.
     pub(crate) broken: Vec<(tree::InstanceId, String)>,
     /// Conditional components whose condition is false, by enclosing instance, with their
@@ -74,6 +80,8 @@ impl<'a> Instantiator<'a> {
             var_of: Vec::new(),
             model: FlatModel::default(),
             pending: Vec::new(),
+            joins: Vec::new(),
+            own_equations: 0,
             broken: Vec::new(),
             disabled: Vec::new(),
             element_names: Default::default(),
@@ -107,6 +115,7 @@ impl<'a> Instantiator<'a> {
         self.model.name = self.library.full_name(class);
         self.emit_variables();
         self.translate_equations();
+        self.own_equations = self.model.equations.len();
         self.connect_equations();
         self.read_experiment(class);
         if self.errors.is_empty() {

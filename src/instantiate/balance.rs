@@ -1,0 +1,266 @@
+//! The balance check (spec 4.7): as many scalar equations as unknowns. When the totals
+//! differ, every component of a model or block class is counted on its own, as the locally
+//! balanced rule counts a class: its unknowns are the unbound non-parameter variables of its
+//! subtree; its equations are those written in its subtree, the connection equations of the
+//! `connect`s written in its subtree (sets formed from those alone, unconnected inside flows
+//! zeroed), and one for each flow variable of its own connectors and each of its top-level
+//! inputs, which the enclosing model provides. The deepest components whose counts differ
+//! are named in the error.
+//!
+//! Reads the flat model, the instance tree and the joins of the connection sets; records
+//! at most one error.
+
+use std::collections::BTreeMap;
+
+use petgraph::unionfind::UnionFind;
+
+use crate::flat::{Connection, EquationKind, VarId, Variability};
+use crate::syntax::ast::{Causality, ClassKind, Span};
+
+use super::Instantiator;
+use super::connect::Element;
+use super::error::{InstErrorKind, Unbalanced};
+use super::tree::{InstanceId, InstanceKind};
+
+/// Per instance: what its subtree holds, before its connections are counted.
+#[derive(Clone, Default)]
+struct Local {
+    unknowns: usize,
+    equations: usize,
+    /// Joins of `connect`s written in the subtree, by index into `Instantiator::joins`.
+    joins: Vec<usize>,
+    /// Flow variables of the subtree outside the instance's own connectors.
+    inner_flows: Vec<VarId>,
+}
+
+impl<'a> Instantiator<'a> {
+    /// Equations against unknowns: every continuous or discrete scalar without a binding is an
+    /// unknown; each scalar equation counts one (an if-equation counts its first branch).
+    pub(crate) fn check_balance(&mut self, span: Span) {
+        let unknown: Vec<bool> = self
+            .model
+            .variables
+            .iter()
+            .map(|v| {
+                matches!(
+                    v.variability,
+                    Variability::Continuous | Variability::Discrete
+                ) && v.binding.is_none()
+            })
+            .collect();
+        let unknowns = unknown.iter().filter(|&&u| u).count();
+        let equations: usize = self.model.equations.iter().map(|e| count(&e.kind)).sum();
+        if equations == unknowns {
+            return;
+        }
+        let mut used = vec![false; self.model.variables.len()];
+        for e in &self.model.equations {
+            mark(&e.kind, &mut used);
+        }
+        let free = (0..unknown.len())
+            .filter(|&k| unknown[k] && !used[k])
+            .map(|k| self.model.variables[k].name.clone())
+            .collect();
+        let culprits = self.unbalanced_components(&unknown);
+        let kind = InstErrorKind::Unbalanced {
+            equations,
+            unknowns,
+            free,
+            culprits,
+        };
+        self.error(kind, span);
+    }
+
+    /// The deepest components of model or block classes whose own counts differ.
+    fn unbalanced_components(&self, unknown: &[bool]) -> Vec<Unbalanced> {
+        let mut local = self.local_counts(unknown);
+        let mut wrong = vec![false; self.instances.len()];
+        for k in 1..self.instances.len() {
+            let id = InstanceId(k as u32);
+            if self.counted(id) {
+                local[k].equations += self.connection_count(&local[k]);
+                wrong[k] = local[k].unknowns != local[k].equations;
+            }
+        }
+        let mut above_wrong = vec![false; self.instances.len()];
+        for k in (0..self.instances.len()).filter(|&k| wrong[k]) {
+            let mut at = self.instance(InstanceId(k as u32)).parent;
+            while let Some(p) = at {
+                above_wrong[p.0 as usize] = true;
+                at = self.instance(p).parent;
+            }
+        }
+        (0..self.instances.len())
+            .filter(|&k| wrong[k] && !above_wrong[k])
+            .map(|k| {
+                let instance = self.instance(InstanceId(k as u32));
+                let class = match instance.kind {
+                    InstanceKind::Composite { class, .. } => self.library.full_name(class),
+                    InstanceKind::Scalar(_) => String::new(),
+                };
+                Unbalanced {
+                    path: instance.path.clone(),
+                    class,
+                    unknowns: local[k].unknowns,
+                    equations: local[k].equations,
+                    span: instance.span,
+                }
+            })
+            .collect()
+    }
+
+    /// Whether an instance is counted on its own: a component of a model or block class.
+    fn counted(&self, id: InstanceId) -> bool {
+        let InstanceKind::Composite { class, connector } = self.instance(id).kind else {
+            return false;
+        };
+        !connector
+            && self.library.def(class).is_some_and(|d| {
+                matches!(
+                    d.kind,
+                    ClassKind::Model | ClassKind::Block | ClassKind::Class
+                )
+            })
+    }
+
+    /// Unknowns, written equations, interface equations, joins and inner flows of every
+    /// instance's subtree.
+    fn local_counts(&self, unknown: &[bool]) -> Vec<Local> {
+        let mut local = vec![Local::default(); self.instances.len()];
+        let by_path: BTreeMap<&str, InstanceId> = (0..self.instances.len())
+            .map(|k| (self.instances[k].path.as_str(), InstanceId(k as u32)))
+            .collect();
+        for e in &self.model.equations[..self.own_equations] {
+            if let Some(&i) = by_path.get(e.origin.component.as_str()) {
+                let n = count(&e.kind);
+                self.for_self_and_ancestors(i, |a| local[a.0 as usize].equations += n);
+            }
+        }
+        for (k, join) in self.joins.iter().enumerate() {
+            self.for_self_and_ancestors(join.scope, |a| local[a.0 as usize].joins.push(k));
+        }
+        for (k, var) in self.var_of.iter().enumerate() {
+            let Some(v) = *var else { continue };
+            let id = InstanceId(k as u32);
+            let is_unknown = unknown[v.0 as usize];
+            let flow = self.model.variable(v).connection == Connection::Flow;
+            let mut input = false;
+            let mut child = id;
+            let mut at = self.instance(id).parent;
+            while let Some(a) = at {
+                input |= self.instance(child).prefix.causality == Some(Causality::Input);
+                let entry = &mut local[a.0 as usize];
+                entry.unknowns += usize::from(is_unknown);
+                let own_connector = matches!(
+                    self.instance(child).kind,
+                    InstanceKind::Composite {
+                        connector: true,
+                        ..
+                    }
+                );
+                if (own_connector && flow) || ((own_connector || child == id) && input) {
+                    entry.equations += usize::from(is_unknown);
+                } else if flow {
+                    entry.inner_flows.push(v);
+                }
+                child = a;
+                at = self.instance(a).parent;
+            }
+        }
+        local
+    }
+
+    fn for_self_and_ancestors(&self, id: InstanceId, mut f: impl FnMut(InstanceId)) {
+        let mut at = Some(id);
+        while let Some(a) = at {
+            f(a);
+            at = self.instance(a).parent;
+        }
+    }
+
+    /// The connection equations of a subtree on its own: one per potential join that merges
+    /// two sets, one sum per set of flows, `f = 0` for inner flows no join reaches from
+    /// inside.
+    fn connection_count(&self, local: &Local) -> usize {
+        let mut index: BTreeMap<Element, usize> = BTreeMap::new();
+        let mut pairs = Vec::new();
+        for &k in &local.joins {
+            let join = &self.joins[k];
+            let next = index.len();
+            let a = *index.entry(join.a).or_insert(next);
+            let next = index.len();
+            let b = *index.entry(join.b).or_insert(next);
+            pairs.push((a, b));
+        }
+        let mut sets = UnionFind::new(index.len());
+        let mut set_equations = 0;
+        for (a, b) in pairs {
+            sets.union(a, b);
+        }
+        let mut members: BTreeMap<usize, Vec<VarId>> = BTreeMap::new();
+        for (&(v, _), &k) in &index {
+            members.entry(sets.find(k)).or_default().push(v);
+        }
+        for vars in members.values_mut() {
+            if vars
+                .iter()
+                .any(|&v| self.model.variable(v).connection == Connection::Flow)
+            {
+                set_equations += 1;
+            } else {
+                vars.sort();
+                vars.dedup();
+                set_equations += vars.len() - 1;
+            }
+        }
+        let open = local
+            .inner_flows
+            .iter()
+            .filter(|&&v| !index.contains_key(&(v, true)))
+            .count();
+        set_equations + open
+    }
+}
+
+/// Scalar equations an equation stands for.
+fn count(kind: &EquationKind) -> usize {
+    match kind {
+        EquationKind::Equal(..) | EquationKind::FlowSum(_) => 1,
+        EquationKind::If { branches, .. } => branches
+            .first()
+            .map_or(0, |(_, b)| b.iter().map(|e| count(&e.kind)).sum()),
+        EquationKind::When { branches } => branches
+            .first()
+            .map_or(0, |(_, b)| b.iter().map(|e| count(&e.kind)).sum()),
+        EquationKind::Reinit(..) | EquationKind::Assert { .. } | EquationKind::Terminate(_) => 0,
+    }
+}
+
+fn mark(kind: &EquationKind, used: &mut [bool]) {
+    let mut vars = Vec::new();
+    match kind {
+        EquationKind::Equal(a, b) => {
+            a.variables(&mut vars);
+            b.variables(&mut vars);
+        }
+        EquationKind::FlowSum(terms) => vars.extend(terms.iter().map(|(_, v)| *v)),
+        EquationKind::If {
+            branches,
+            otherwise,
+        } => {
+            branches
+                .iter()
+                .flat_map(|(_, b)| b)
+                .chain(otherwise)
+                .for_each(|e| mark(&e.kind, used));
+        }
+        EquationKind::When { branches } => branches
+            .iter()
+            .flat_map(|(_, b)| b)
+            .for_each(|e| mark(&e.kind, used)),
+        EquationKind::Reinit(..) | EquationKind::Assert { .. } | EquationKind::Terminate(_) => {}
+    }
+    for v in vars {
+        used[v.0 as usize] = true;
+    }
+}
