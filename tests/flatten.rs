@@ -242,3 +242,27 @@ fn conditional_component_errors() {
         insta::assert_snapshot!(format!("conditional_{model}"), rendered);
     }
 }
+
+#[test]
+fn vector_and_matrix_algebra_expands_to_scalars() {
+    let text = flat_text("Matrix.mo", Some("Matrix.Algebra"));
+    assert!(
+        text.contains(
+            "x[1] + x[2] + x[3] + max(max(x[1], x[2]), x[3]) + (x[1] * x[1] + x[2] * x[2] + x[3] * x[3]) = s;"
+        ),
+        "{text}"
+    );
+    assert!(
+        text.contains("Real y[2] = A[2,1] * 1 + A[2,2] * 1;"),
+        "{text}"
+    );
+    insta::assert_snapshot!(text);
+}
+
+#[test]
+fn array_size_errors_give_both_sizes() {
+    for model in ["RowsMisfit", "ProductMisfit", "BindingMisfit"] {
+        let rendered = flatten("Matrix.mo", Some(&format!("Matrix.{model}"))).expect_err(model);
+        insta::assert_snapshot!(format!("matrix_{model}"), rendered);
+    }
+}

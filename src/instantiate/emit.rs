@@ -9,7 +9,7 @@ use crate::syntax::ast::{self, ExprKind, Variability};
 
 use super::Instantiator;
 use super::expr::Locals;
-use super::modifier::Modifier;
+use super::modifier::{ModValue, Modifier};
 use super::tree::{InstanceId, InstanceKind};
 
 impl<'a> Instantiator<'a> {
@@ -95,10 +95,7 @@ impl<'a> Instantiator<'a> {
                 *span,
             );
         }
-        let binding = modifier
-            .value
-            .as_ref()
-            .and_then(|m| self.translate_scalar(m.expr, m.scope, &Locals::default()));
+        let binding = modifier.value.as_ref().and_then(|m| self.element_value(m));
         let mut attributes = Attributes::default();
         for (name, child, span) in &modifier.children {
             let Some(value) = &child.value else { continue };
@@ -110,7 +107,7 @@ impl<'a> Instantiator<'a> {
                 "fixed" => attributes.fixed = self.boolean(value.expr, value.scope),
                 "stateSelect" => attributes.state_select = state_select(value.expr),
                 "min" | "max" | "start" | "nominal" => {
-                    let e = self.translate_scalar(value.expr, value.scope, &Locals::default());
+                    let e = self.element_value(value);
                     match name.as_str() {
                         "min" => attributes.min = e,
                         "max" => attributes.max = e,
@@ -138,6 +135,45 @@ impl<'a> Instantiator<'a> {
         let variable = &mut self.model.variables[v.0 as usize];
         variable.binding = binding;
         variable.attributes = attributes;
+    }
+
+    /// A modifier's value for one scalar: the whole expression's value, or the element it
+    /// picks from an array expression (translated once per expression).
+    fn element_value(&mut self, m: &ModValue<'a>) -> Option<flat::FlatExpr> {
+        if m.pick.is_empty() {
+            return self.translate_scalar(m.expr, m.scope, &Locals::default());
+        }
+        let key = (
+            m.expr as *const ast::Expr as usize,
+            m.scope.instance,
+            m.scope.class,
+        );
+        let shaped = match self.element_cache.get(&key) {
+            Some(known) => known.clone(),
+            None => {
+                let shaped = self.translate(m.expr, m.scope, &Locals::default());
+                self.element_cache.insert(key, shaped.clone());
+                shaped
+            }
+        }?;
+        if shaped.dims.is_empty() {
+            return shaped.into_scalar();
+        }
+        if shaped.dims != m.dims {
+            let kind = super::InstErrorKind::ShapeMismatch {
+                what: "the value and the declared size".into(),
+                left: shaped.shape_text(),
+                right: format!("an array {}", crate::eval::dims_text(&m.dims)),
+            };
+            self.error(kind, m.expr.span);
+            return None;
+        }
+        let at = m
+            .pick
+            .iter()
+            .zip(&m.dims)
+            .fold(0, |acc, (i, d)| acc * d + (i - 1));
+        shaped.elements.get(at).cloned()
     }
 
     fn boolean(&mut self, e: &'a ast::Expr, scope: super::modifier::Scope) -> Option<bool> {

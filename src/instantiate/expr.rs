@@ -8,6 +8,7 @@ use crate::flat::{BuiltinCall, FlatExpr, Literal};
 use crate::syntax::ast::{BinaryOp, CallTarget, Expr, ExprKind, FunctionArg, FunctionArgs, Span};
 
 use super::Instantiator;
+use super::array_functions::ARRAY_FUNCTIONS;
 use super::error::InstErrorKind;
 use super::modifier::Scope;
 
@@ -56,7 +57,7 @@ impl Shaped {
         }
     }
 
-    fn shape_text(&self) -> String {
+    pub(crate) fn shape_text(&self) -> String {
         if self.dims.is_empty() {
             return "a scalar".into();
         }
@@ -98,11 +99,11 @@ impl<'a> Instantiator<'a> {
                 otherwise,
             } => self.if_expression(branches, otherwise, scope, locals),
             ExprKind::Array(items) => self.array(items, scope, locals, e.span),
-            ExprKind::Range { .. }
-            | ExprKind::Tuple(_)
+            ExprKind::Matrix(rows) => self.matrix(rows, scope, locals, e.span),
+            ExprKind::Range { .. } => self.range(e, scope, locals),
+            ExprKind::Tuple(_)
             | ExprKind::Index { .. }
             | ExprKind::ArrayComprehension { .. }
-            | ExprKind::Matrix(_)
             | ExprKind::End => self.not_here(construct_name(&e.kind), e.span),
         }
     }
@@ -157,6 +158,9 @@ impl<'a> Instantiator<'a> {
         if r.dims.is_empty() && is_broadcast(op, false) {
             let y = r.elements[0].clone();
             return Some(map(l, |a| FlatExpr::binary(op, a, y.clone())));
+        }
+        if op == BinaryOp::Mul && !l.dims.is_empty() && !r.dims.is_empty() {
+            return self.product(l, r, span);
         }
         let kind = InstErrorKind::ShapeMismatch {
             what: format!("the operands of `{}`", op.symbol()),
@@ -239,17 +243,19 @@ impl<'a> Instantiator<'a> {
         if name == "homotopy" {
             return self.homotopy(args, scope, locals, span);
         }
+        if ARRAY_FUNCTIONS.contains(&name.as_str()) {
+            return self.array_function(&name, args, scope, locals, span);
+        }
         let positional = self.positional(args, scope, locals, span)?;
+        match name.as_str() {
+            "sum" | "product" => return self.reduce(&name, positional, span),
+            "min" | "max" if positional.len() == 1 => return self.reduce(&name, positional, span),
+            _ => {}
+        }
         if let Some(builtin) = BuiltinCall::from_name(&name) {
             return self.builtin(builtin, positional, span);
         }
-        match name.as_str() {
-            "sum" | "product" => self.reduce(&name, positional, span),
-            _ if ARRAY_FUNCTIONS.contains(&name.as_str()) => {
-                self.not_here(&format!("`{name}` in equations"), span)
-            }
-            _ => self.user_call(target, &name, positional, scope, span),
-        }
+        self.user_call(target, &name, positional, scope, span)
     }
 
     fn positional(
@@ -286,22 +292,33 @@ impl<'a> Instantiator<'a> {
         Some(Shaped::scalar(FlatExpr::Builtin(builtin, scalars)))
     }
 
-    /// `sum(x)` and `product(x)` of one array.
+    /// `sum(x)`, `product(x)`, `min(x)` and `max(x)` of one array (of a scalar: itself).
     fn reduce(&mut self, name: &str, mut args: Vec<Shaped>, span: Span) -> Option<Shaped> {
         if args.len() != 1 {
             return self.not_here(&format!("`{name}` with other than one argument"), span);
         }
         let array = args.pop()?;
-        let (op, unit) = if name == "sum" {
-            (BinaryOp::Add, 0.0)
-        } else {
-            (BinaryOp::Mul, 1.0)
+        let fold = |a: FlatExpr, b: FlatExpr| match name {
+            "sum" => FlatExpr::binary(BinaryOp::Add, a, b),
+            "product" => FlatExpr::binary(BinaryOp::Mul, a, b),
+            "min" => FlatExpr::Builtin(BuiltinCall::Min, vec![a, b]),
+            _ => FlatExpr::Builtin(BuiltinCall::Max, vec![a, b]),
         };
-        let folded = array
-            .elements
-            .into_iter()
-            .reduce(|a, b| FlatExpr::binary(op, a, b));
-        Some(Shaped::scalar(folded.unwrap_or(FlatExpr::real(unit))))
+        let folded = array.elements.into_iter().reduce(fold);
+        match (folded, name) {
+            (Some(x), _) => Some(Shaped::scalar(x)),
+            (None, "sum") => Some(Shaped::scalar(FlatExpr::real(0.0))),
+            (None, "product") => Some(Shaped::scalar(FlatExpr::real(1.0))),
+            (None, _) => {
+                let kind = InstErrorKind::ShapeMismatch {
+                    what: format!("the argument of `{name}`"),
+                    left: "an empty array".into(),
+                    right: "at least one element".into(),
+                };
+                self.error(kind, span);
+                None
+            }
+        }
     }
 
     pub(crate) fn all_scalars(
@@ -410,28 +427,6 @@ impl<'a> Instantiator<'a> {
     }
 }
 
-/// Built-in array functions (spec 10.3) that equations cannot use yet.
-const ARRAY_FUNCTIONS: &[&str] = &[
-    "fill",
-    "zeros",
-    "ones",
-    "linspace",
-    "cat",
-    "identity",
-    "diagonal",
-    "transpose",
-    "size",
-    "ndims",
-    "scalar",
-    "vector",
-    "matrix",
-    "cross",
-    "skew",
-    "outerProduct",
-    "symmetric",
-    "array",
-];
-
 fn map(s: Shaped, f: impl Fn(FlatExpr) -> FlatExpr) -> Shaped {
     Shaped {
         dims: s.dims,
@@ -457,11 +452,9 @@ fn is_broadcast(op: BinaryOp, scalar_left: bool) -> bool {
 
 fn construct_name(kind: &ExprKind) -> &'static str {
     match kind {
-        ExprKind::Range { .. } => "a range outside a for-loop or subscript",
         ExprKind::Tuple(_) => "a tuple outside a multi-output call",
         ExprKind::Index { .. } => "subscripts on a parenthesised expression",
         ExprKind::ArrayComprehension { .. } => "array comprehensions in equations",
-        ExprKind::Matrix(_) => "matrix constructors `[a, b; c, d]` in equations",
         _ => "`end` outside a subscript",
     }
 }

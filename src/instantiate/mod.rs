@@ -6,6 +6,8 @@
 //! `connect` equations into connection-set equations (`connect`). Changes nothing in the
 //! library; errors are collected, not thrown, so one run reports them all.
 
+mod algebra;
+mod array_functions;
 mod balance;
 mod conditional;
 mod connect;
@@ -66,6 +68,12 @@ pub(crate) struct Instantiator<'a> {
     /// value used: their bindings are replaced by that value in the flat model.
     pub(crate) structural_values:
         std::cell::RefCell<std::collections::BTreeMap<tree::InstanceId, crate::eval::Value>>,
+    /// Array expressions given as the value of a whole array, translated once: by the
+    /// expression's address and its scope.
+    pub(crate) element_cache: std::collections::BTreeMap<
+        (usize, Option<tree::InstanceId>, ClassId),
+        Option<expr::Shaped>,
+    >,
     /// Element names per class, for the modifier check.
     pub(crate) element_names: std::cell::RefCell<std::collections::BTreeMap<ClassId, Vec<String>>>,
 }
@@ -85,6 +93,7 @@ impl<'a> Instantiator<'a> {
             broken: Vec::new(),
             disabled: Vec::new(),
             element_names: Default::default(),
+            element_cache: Default::default(),
             structural_values: Default::default(),
         }
     }

@@ -24,6 +24,22 @@ pub struct Scope {
 pub struct ModValue<'a> {
     pub expr: &'a Expr,
     pub scope: Scope,
+    /// For one element of an array given a whole array expression (`Real y[3] = 2 * x`):
+    /// the element's index in it, and the declared dimensions the index runs over. Empty
+    /// for a value that is the element's own.
+    pub pick: Vec<usize>,
+    pub dims: Vec<usize>,
+}
+
+impl<'a> ModValue<'a> {
+    pub fn new(expr: &'a Expr, scope: Scope) -> ModValue<'a> {
+        ModValue {
+            expr,
+            scope,
+            pick: Vec::new(),
+            dims: Vec::new(),
+        }
+    }
 }
 
 /// A component redeclaration and the scope it was written in (its type and modifiers are
@@ -74,7 +90,9 @@ impl<'a> Modifier<'a> {
             .map(|a| Modifier::from_arguments(a, scope))
             .unwrap_or_default();
         match m.binding.as_ref().map(|b| &b.value) {
-            Some(ModificationValue::Expr(expr)) => modifier.value = Some(ModValue { expr, scope }),
+            Some(ModificationValue::Expr(expr)) => {
+                modifier.value = Some(ModValue::new(expr, scope))
+            }
             Some(ModificationValue::Break(_)) => modifier.broken = true,
             None => {}
         }

@@ -131,11 +131,13 @@ impl<'a> Instantiator<'a> {
     }
 
     /// The modifier of one array element: an array literal value that is not `each` gives
-    /// element `index` its own entry.
+    /// element `index` (of an array declared with `dims`) its own entry; another array
+    /// expression is picked from when it is translated.
     pub(crate) fn modifier_for_element(
         &self,
         modifier: &Modifier<'a>,
         index: &[usize],
+        dims: &[usize],
     ) -> Modifier<'a> {
         let mut m = modifier.clone();
         if !index.is_empty() {
@@ -143,38 +145,60 @@ impl<'a> Instantiator<'a> {
                 if m.each {
                     Some(v)
                 } else {
-                    element_of(v, index)
+                    element_of(v, index, dims)
                 }
             });
             m.children = m
                 .children
                 .into_iter()
-                .map(|(name, child, span)| (name, self.modifier_for_element(&child, index), span))
+                .map(|(name, child, span)| {
+                    (name, self.modifier_for_element(&child, index, dims), span)
+                })
                 .collect();
         }
         m
     }
 }
 
-/// Element `index` of an array literal value; other values apply to every element.
-fn element_of<'a>(v: ModValue<'a>, index: &[usize]) -> Option<ModValue<'a>> {
-    let mut expr = v.expr;
-    for &i in index {
-        match &expr.kind {
-            ExprKind::Array(items) if i <= items.len() => expr = &items[i - 1],
+/// Element `index` of an array literal value; another value is picked from later (a scalar
+/// one applies to every element).
+fn element_of<'a>(mut v: ModValue<'a>, index: &[usize], dims: &[usize]) -> Option<ModValue<'a>> {
+    if !v.pick.is_empty() {
+        v.pick.extend_from_slice(index);
+        v.dims.extend_from_slice(dims);
+        return Some(v);
+    }
+    for (k, &i) in index.iter().enumerate() {
+        match &v.expr.kind {
+            ExprKind::Array(items) if i <= items.len() => v.expr = &items[i - 1],
             ExprKind::Array(_) => return None,
             _ => {
-                return Some(ModValue {
-                    expr,
-                    scope: v.scope,
-                });
+                v.pick = index[k..].to_vec();
+                v.dims = dims[k..].to_vec();
+                return Some(v);
             }
         }
     }
-    Some(ModValue {
-        expr,
-        scope: v.scope,
-    })
+    Some(v)
+}
+
+/// The element a [`ModValue`] picks from the value of its whole expression: a scalar value
+/// applies to every element.
+pub(crate) fn picked(value: Value, pick: &[usize], dims: &[usize]) -> Result<Value, Vec<usize>> {
+    let Value::Array(array) = value else {
+        return Ok(value);
+    };
+    if pick.is_empty() {
+        return Ok(Value::Array(array));
+    }
+    if array.dims() != dims {
+        return Err(array.dims().to_vec());
+    }
+    let at = pick
+        .iter()
+        .zip(dims)
+        .fold(0, |acc, (i, d)| acc * d + (i - 1));
+    Ok(array.elements()[at].clone())
 }
 
 fn contains_end(e: &Expr) -> bool {
@@ -277,7 +301,17 @@ impl TreeEnv<'_, '_> {
             return Ok(Some(known.clone()));
         }
         self.stack.borrow_mut().push(id);
-        let result = eval::eval(value.expr, self.scope_id(value.scope), self);
+        let result = eval::eval(value.expr, self.scope_id(value.scope), self).and_then(|v| {
+            picked(v, &value.pick, &value.dims).map_err(|found| EvalError {
+                kind: EvalErrorKind::DeclaredSize {
+                    name: instance.path.clone(),
+                    declared: value.dims.iter().map(|&d| Some(d)).collect(),
+                    found,
+                },
+                span: value.expr.span,
+                calls: Vec::new(),
+            })
+        });
         self.stack.borrow_mut().pop();
         if let Ok(v) = &result {
             self.inst

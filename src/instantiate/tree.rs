@@ -367,7 +367,7 @@ impl<'a> Instantiator<'a> {
         for index in indices(&dims) {
             let name = format!("{}{}", decl.name.name, subscript_text(&index));
             let path = self.child_path(parent, &name);
-            let element_modifier = self.modifier_for_element(&modifier, &index);
+            let element_modifier = self.modifier_for_element(&modifier, &index, &dims);
             let instance = Instance {
                 name,
                 path,
