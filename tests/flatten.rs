@@ -141,7 +141,7 @@ fn redeclarations_are_reported_not_dropped() {
     assert!(
         report
             .render()
-            .contains("error[E0405]: not supported yet: redeclaring a class other than `= Name`"),
+            .contains("error[E0405]: not supported yet: redeclaring a class as a predefined type"),
         "{}",
         report.render()
     );
@@ -264,5 +264,46 @@ fn array_size_errors_give_both_sizes() {
     for model in ["RowsMisfit", "ProductMisfit", "BindingMisfit"] {
         let rendered = flatten("Matrix.mo", Some(&format!("Matrix.{model}"))).expect_err(model);
         insta::assert_snapshot!(format!("matrix_{model}"), rendered);
+    }
+}
+
+#[test]
+fn replaceable_classes_redeclared_in_modifiers_extends_and_elements() {
+    let text = flat_text("Replaceable.mo", Some("Replaceable.InModifier"));
+    assert!(text.contains("parameter Real tank.vol.k = 5;"), "{text}");
+    assert!(
+        text.contains("parameter Real tank.props.rho = 998;"),
+        "{text}"
+    );
+    assert!(
+        text.contains("tank.y = Replaceable.sq(tank.vol.p)"),
+        "{text}"
+    );
+    insta::assert_snapshot!(text);
+    let extends = flat_text("Replaceable.mo", Some("Replaceable.InExtends"));
+    assert!(extends.contains("der(vol.p) = vol.k / vol.V;"), "{extends}");
+    let element = flat_text("Replaceable.mo", Some("Replaceable.AsElement"));
+    assert!(element.contains("parameter Real vol.k = 3;"), "{element}");
+    let again = flat_text("Replaceable.mo", Some("Replaceable.Replaceable2"));
+    assert!(again.contains("parameter Real tank.vol.k = 10;"), "{again}");
+    let component = flat_text("Replaceable.mo", Some("Replaceable.ComponentElement"));
+    assert!(
+        component.contains("parameter Real vol.k = 7;"),
+        "{component}"
+    );
+}
+
+#[test]
+fn redeclaration_errors() {
+    for model in [
+        "Incompatible",
+        "ComponentIncompatible",
+        "FinalAgain",
+        "NotReplaceable",
+        "NoSuchComponent",
+    ] {
+        let rendered =
+            flatten("Replaceable.mo", Some(&format!("Replaceable.{model}"))).expect_err(model);
+        insta::assert_snapshot!(format!("redeclare_{model}"), rendered);
     }
 }

@@ -114,6 +114,31 @@ pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
                  with it; other uses need the same condition (an if-equation)"
                     .into(),
             ]),
+        InstErrorKind::IncompatibleRedeclaration {
+            name,
+            class,
+            constraint,
+            missing,
+        } => d
+            .with_message(format!(
+                "`{class}` cannot replace `{name}`: it has no element `{missing}`"
+            ))
+            .with_labels(vec![here("this redeclaration".into())])
+            .with_notes(vec![format!(
+                "a redeclared class must have every public element of the constraining class \
+                 `{constraint}`"
+            )]),
+        InstErrorKind::FinalRedeclared { name } => d
+            .with_message(format!(
+                "`{name}` was redeclared `final` and cannot be redeclared again"
+            ))
+            .with_labels(vec![here("this redeclaration".into())]),
+        InstErrorKind::NotReplaceable { name } => d
+            .with_message(format!("`{name}` is not replaceable"))
+            .with_labels(vec![here("this redeclaration".into())])
+            .with_notes(vec![
+                "only an element declared `replaceable` can be redeclared".into(),
+            ]),
         InstErrorKind::Evaluation { what, error } => {
             let inner = super::eval_diagnostic(error);
             d.with_message(format!(

@@ -58,6 +58,17 @@ pub enum InstErrorKind {
     FinalModified { name: String },
     /// A conditional component whose condition is false, used outside `connect`.
     DisabledComponent { path: String, declared: Span },
+    /// A redeclared class lacks a public element of the constraining class.
+    IncompatibleRedeclaration {
+        name: String,
+        class: String,
+        constraint: String,
+        missing: String,
+    },
+    /// A redeclaration of an element that was redeclared `final` further in.
+    FinalRedeclared { name: String },
+    /// A redeclaration of an element that is not declared `replaceable`.
+    NotReplaceable { name: String },
     /// The evaluator failed on a value needed now (`what`: "an array size", ...).
     Evaluation {
         what: String,
@@ -98,6 +109,9 @@ impl InstError {
             InstErrorKind::CyclicBindings { .. } => "E0413",
             InstErrorKind::FinalModified { .. } => "E0414",
             InstErrorKind::DisabledComponent { .. } => "E0415",
+            InstErrorKind::IncompatibleRedeclaration { .. } => "E0416",
+            InstErrorKind::FinalRedeclared { .. } => "E0417",
+            InstErrorKind::NotReplaceable { .. } => "E0418",
         }
     }
 }

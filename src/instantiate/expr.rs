@@ -406,6 +406,14 @@ impl<'a> Instantiator<'a> {
                 return None;
             }
         };
+        if scope
+            .instance
+            .is_some_and(|i| self.override_modifier(i, &dotted).is_some())
+        {
+            let what = format!("calling `{name}`, a function redeclared with a modification");
+            self.unsupported(&what, span);
+            return None;
+        }
         let is_function = self
             .library
             .def(class)

@@ -49,14 +49,32 @@ pub struct Redeclared<'a> {
     pub name: String,
     pub clause: &'a ast::ComponentClause,
     pub scope: Scope,
+    /// `redeclare final`: no redeclaration further out may replace it.
+    pub is_final: bool,
+    pub span: Span,
+}
+
+/// What a class redeclaration puts in place of the replaceable class.
+#[derive(Clone, Debug)]
+pub enum ClassTarget<'a> {
+    /// `redeclare model M = N(k = 2)` in a modification: `N`, looked up in the scope, and
+    /// the modification applied to every component of type `M`.
+    Named {
+        base: &'a ast::Name,
+        modification: Option<&'a ClassModification>,
+    },
+    /// `redeclare model M ... end M;` as an element of a class: that class itself.
+    Class(ClassId),
 }
 
 /// A class redeclaration `redeclare model M = N` and the scope `N` is looked up in.
 #[derive(Clone, Debug)]
 pub struct RedeclaredClass<'a> {
     pub name: String,
-    pub base: &'a ast::Name,
+    pub target: ClassTarget<'a>,
     pub scope: Scope,
+    pub is_final: bool,
+    pub span: Span,
 }
 
 /// A modification of one element: its value (`= e`), the modifications of its own elements
@@ -107,38 +125,7 @@ impl<'a> Modifier<'a> {
             let m = match argument {
                 Argument::Modify(m) => m,
                 Argument::Redeclare(r) => {
-                    match (&r.element, r.redeclare) {
-                        (ast::RedeclaredElement::Component(clause), true) => {
-                            let name = clause.components[0].name.name.clone();
-                            modifier.redeclared.push(Redeclared {
-                                name,
-                                clause,
-                                scope,
-                            });
-                        }
-                        (ast::RedeclaredElement::Class(def), true) => match &def.body {
-                            ast::ClassBody::Short {
-                                base,
-                                modification: None,
-                                subscripts,
-                                ..
-                            } if subscripts.is_empty() => {
-                                let name = def.name.name.clone();
-                                modifier.redeclared_classes.push(RedeclaredClass {
-                                    name,
-                                    base,
-                                    scope,
-                                });
-                            }
-                            _ => modifier
-                                .unsupported
-                                .push(("redeclaring a class other than `= Name`", r.span)),
-                        },
-                        _ => modifier.unsupported.push((
-                            "`replaceable` without `redeclare` in a modification",
-                            r.span,
-                        )),
-                    }
+                    modifier.redeclaration(r, scope);
                     continue;
                 }
                 Argument::Break(_) => {
@@ -166,6 +153,52 @@ impl<'a> Modifier<'a> {
             modifier.insert(names[0], inner, m.span);
         }
         modifier
+    }
+
+    /// `redeclare ...` in a modification, recorded for the element it replaces.
+    fn redeclaration(&mut self, r: &'a ast::ElementRedeclaration, scope: Scope) {
+        if !r.redeclare {
+            self.unsupported.push((
+                "`replaceable` without `redeclare` in a modification",
+                r.span,
+            ));
+            return;
+        }
+        match &r.element {
+            ast::RedeclaredElement::Component(clause) => {
+                let name = clause.components[0].name.name.clone();
+                self.redeclared.push(Redeclared {
+                    name,
+                    clause,
+                    scope,
+                    is_final: r.is_final,
+                    span: r.span,
+                });
+            }
+            ast::RedeclaredElement::Class(def) => match &def.body {
+                ast::ClassBody::Short {
+                    base,
+                    modification,
+                    subscripts,
+                    ..
+                } if subscripts.is_empty() => {
+                    self.redeclared_classes.push(RedeclaredClass {
+                        name: def.name.name.clone(),
+                        target: ClassTarget::Named {
+                            base,
+                            modification: modification.as_ref(),
+                        },
+                        scope,
+                        is_final: r.is_final,
+                        span: r.span,
+                    });
+                }
+                _ => self.unsupported.push((
+                    "redeclaring a class other than `= Name(...)` (an enumeration, array dimensions)",
+                    r.span,
+                )),
+            },
+        }
     }
 
     /// Adds a child modifier, merging with one already there for the same name (the one
@@ -213,12 +246,13 @@ impl<'a> Modifier<'a> {
         self.value.is_some() || self.broken || !self.children.is_empty()
     }
 
-    /// The redeclaration of component `name`, if any (the outermost; all are taken out).
-    pub fn take_redeclaration(&mut self, name: &str) -> Option<Redeclared<'a>> {
-        let first = self.redeclared.iter().position(|r| r.name == name)?;
-        let found = self.redeclared[first].clone();
-        self.redeclared.retain(|r| r.name != name);
-        Some(found)
+    /// The redeclarations of component `name`, outermost first (all are taken out).
+    pub fn take_redeclarations(&mut self, name: &str) -> Vec<Redeclared<'a>> {
+        let (found, rest) = std::mem::take(&mut self.redeclared)
+            .into_iter()
+            .partition(|r| r.name == name);
+        self.redeclared = rest;
+        found
     }
 
     /// The modifier of element `name`, if any (taken out of the tree).

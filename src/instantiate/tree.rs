@@ -10,8 +10,8 @@ use std::collections::BTreeMap;
 use crate::flat::ScalarType;
 use crate::library::ClassId;
 use crate::syntax::ast::{
-    ClassBody, ClassDef, ClassKind, ComponentClause, ComponentDecl, ElementKind, Equation, Section,
-    Span, Subscript, TypePrefix, Variability,
+    ClassBody, ClassDef, ClassKind, ComponentClause, ComponentDecl, Element, ElementKind, Equation,
+    Section, Span, Subscript, TypePrefix, Variability,
 };
 
 use super::Instantiator;
@@ -56,13 +56,24 @@ pub struct Instance<'a> {
     /// Children by name without subscripts (`v` for `v[1]`, `v[2]`), for lookup.
     pub by_name: BTreeMap<String, Vec<InstanceId>>,
     pub equations: Vec<EquationSource<'a>>,
-    /// Replaceable classes redeclared for this instance: name -> the class used instead.
-    pub class_overrides: Vec<(String, ClassId)>,
+    /// Replaceable classes redeclared for this instance, outermost first.
+    pub class_overrides: Vec<ClassOverride<'a>>,
     pub description: String,
     /// The declaration (for errors and origins).
     pub span: Span,
     /// The class whose declaration created this instance (None for the top level).
     pub declared_in: Option<ClassId>,
+}
+
+/// A replaceable class redeclared for an instance: the class used instead, and the
+/// modification of `redeclare model M = N(k = 2)` that components of type `M` get.
+#[derive(Clone, Debug)]
+pub struct ClassOverride<'a> {
+    pub name: String,
+    pub class: ClassId,
+    pub modifier: Modifier<'a>,
+    /// The redeclaration (for errors).
+    pub span: Span,
 }
 
 /// Deepest instance nesting accepted: a component whose class contains itself would
@@ -119,7 +130,7 @@ impl<'a> Instantiator<'a> {
         let Some(def) = self.library.def(class) else {
             return;
         };
-        self.apply_class_redeclarations(id, &mut modifier);
+        self.apply_class_redeclarations(id, class, &mut modifier);
         if let ClassBody::Short {
             base, modification, ..
         } = &def.body
@@ -165,6 +176,8 @@ impl<'a> Instantiator<'a> {
         modifier: &mut Modifier<'a>,
         chain: &mut Vec<ClassId>,
     ) {
+        self.element_redeclarations(id, class, def, modifier);
+        self.apply_class_redeclarations(id, class, modifier);
         for (element, _protected) in elements(def) {
             match &element.kind {
                 ElementKind::Extends(e) => {
@@ -197,13 +210,10 @@ impl<'a> Instantiator<'a> {
                         continue;
                     }
                     if prefixes.redeclare {
-                        self.unsupported("`redeclare` of a component element", element.span);
+                        // Joined to the modifier by `element_redeclarations`.
                         continue;
                     }
-                    self.component_clause(id, class, clause, prefixes.is_final, modifier);
-                }
-                ElementKind::Class { prefixes, .. } if prefixes.redeclare => {
-                    self.unsupported("`redeclare` of a class element", element.span);
+                    self.component_clause(id, class, element, clause, modifier);
                 }
                 ElementKind::Import(_) | ElementKind::Class { .. } => {}
             }
@@ -263,13 +273,16 @@ impl<'a> Instantiator<'a> {
         &mut self,
         id: InstanceId,
         class: ClassId,
+        element: &'a Element,
         clause: &'a ComponentClause,
-        is_final: bool,
         modifier: &mut Modifier<'a>,
     ) {
+        let is_final =
+            matches!(&element.kind, ElementKind::Component { prefixes, .. } if prefixes.is_final);
         for decl in &clause.components {
-            if let Some(redeclared) = modifier.take_redeclaration(&decl.name.name) {
-                self.redeclared_component(id, decl, redeclared, modifier);
+            let redeclared = modifier.take_redeclarations(&decl.name.name);
+            if !redeclared.is_empty() {
+                self.redeclared_component(id, class, element, decl, redeclared, modifier);
                 continue;
             }
             let outer = modifier.take(&decl.name.name).unwrap_or_default();
@@ -307,10 +320,20 @@ impl<'a> Instantiator<'a> {
     fn redeclared_component(
         &mut self,
         id: InstanceId,
+        declaring: ClassId,
+        element: &'a Element,
         original: &'a ComponentDecl,
-        redeclared: super::modifier::Redeclared<'a>,
+        all: Vec<super::modifier::Redeclared<'a>>,
         modifier: &mut Modifier<'a>,
     ) {
+        let redeclared = all[0].clone();
+        let scope = redeclared.scope;
+        let new_type =
+            match self.class_in_scope(scope.instance, scope.class, &redeclared.clause.type_name) {
+                Some(super::lookup::TypeRef::Class(c)) => Some(c),
+                _ => None,
+            };
+        self.check_replaceable_component(declaring, element, &all, new_type);
         let outer = modifier.take(&original.name.name).unwrap_or_default();
         let decl = &redeclared.clause.components[0];
         let own = decl
@@ -344,6 +367,10 @@ impl<'a> Instantiator<'a> {
         let subscripts: Vec<&Subscript> =
             clause.subscripts.iter().chain(&decl.subscripts).collect();
         let kind = self.type_of(parent, class, clause);
+        let modifier = match self.override_modifier(parent, &clause.type_name) {
+            Some(redeclared) => modifier.merged_over(redeclared),
+            None => modifier,
+        };
         let dims = self.dimensions(
             &subscripts,
             Scope {
@@ -434,10 +461,15 @@ impl<'a> Instantiator<'a> {
         for (construct, span) in &modifier.unsupported {
             self.unsupported(construct, *span);
         }
-        if modifier.children.is_empty() {
-            return;
-        }
         let known = self.element_names(class);
+        for r in &modifier.redeclared {
+            let kind = InstErrorKind::UnknownModifier {
+                name: r.name.clone(),
+                class: self.library.full_name(class),
+                suggestions: suggestions(&r.name, known.iter().map(String::as_str)),
+            };
+            self.error(kind, r.span);
+        }
         for (name, _, span) in &modifier.children {
             if !known.contains(name) {
                 let class_name = self.library.full_name(class);

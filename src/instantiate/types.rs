@@ -15,31 +15,6 @@ use super::modifier::{Modifier, Scope};
 use super::tree::{InstanceId, InstanceKind, MAX_DEPTH};
 
 impl<'a> Instantiator<'a> {
-    /// The redeclared classes of `modifier`, resolved where they were written and recorded
-    /// on instance `id`, so that names inside it find them.
-    pub(crate) fn apply_class_redeclarations(
-        &mut self,
-        id: InstanceId,
-        modifier: &mut Modifier<'a>,
-    ) {
-        for redeclared in std::mem::take(&mut modifier.redeclared_classes) {
-            let scope = redeclared.scope;
-            match self.class_in_scope(scope.instance, scope.class, redeclared.base) {
-                Some(TypeRef::Class(c)) => {
-                    let overrides = &mut self.instances[id.0 as usize].class_overrides;
-                    if !overrides.iter().any(|(n, _)| *n == redeclared.name) {
-                        overrides.push((redeclared.name, c));
-                    }
-                }
-                _ => self.unknown_name(
-                    &redeclared.base.dotted(),
-                    Some(scope.class),
-                    redeclared.base.span,
-                ),
-            }
-        }
-    }
-
     /// A class name written in `class` for instance `instance`: a redeclared class of the
     /// instance first, then the ordinary lookup.
     pub(crate) fn class_in_scope(
@@ -53,8 +28,8 @@ impl<'a> Instantiator<'a> {
             self.instance(i)
                 .class_overrides
                 .iter()
-                .find(|(n, _)| n == first)
-                .map(|(_, c)| *c)
+                .find(|o| o.name == first)
+                .map(|o| o.class)
         });
         let Some(mut at) = replaced.filter(|_| !name.global) else {
             return self.lookup.class(Some(class), name);
@@ -63,6 +38,24 @@ impl<'a> Instantiator<'a> {
             at = self.lookup.member(at, &part.name)?;
         }
         Some(TypeRef::Class(at))
+    }
+
+    /// The modification a redeclared class `M = N(k = 2)` gives components of type `M`
+    /// declared in instance `instance`.
+    pub(crate) fn override_modifier(
+        &self,
+        instance: InstanceId,
+        type_name: &crate::syntax::ast::Name,
+    ) -> Option<Modifier<'a>> {
+        let [only] = type_name.parts.as_slice() else {
+            return None;
+        };
+        self.instance(instance)
+            .class_overrides
+            .iter()
+            .find(|o| o.name == only.name && !type_name.global)
+            .map(|o| o.modifier.clone())
+            .filter(|m| m.changes_something())
     }
 
     pub(crate) fn type_of(

@@ -2,15 +2,50 @@
 
 use super::Explanation;
 
-pub const ENTRIES: &[Explanation] = &[Explanation {
-    code: "E0415",
-    title: "disabled conditional component used",
-    explanation: "A component declared with a condition (`Resistor r if use_r;`) does not exist \
+pub const ENTRIES: &[Explanation] = &[
+    Explanation {
+        code: "E0415",
+        title: "disabled conditional component used",
+        explanation: "A component declared with a condition (`Resistor r if use_r;`) does not exist \
                   when its condition is false. `connect` equations that reach it are removed with \
                   it (spec 4.4.5); any other use of it, in an equation or a binding, has nothing \
                   to refer to.",
-    example: "model A\n  model R\n    Real y;\n  equation\n    y = 1;\n  end R;\n  parameter Boolean \
+        example: "model A\n  model R\n    Real y;\n  equation\n    y = 1;\n  end R;\n  parameter Boolean \
               b = false;\n  R r if b;\n  Real x;\nequation\n  x = r.y;\nend A;\n",
-    fix: "Put the equation under the same condition (`if b then x = r.y; else x = 0; end if;`), \
+        fix: "Put the equation under the same condition (`if b then x = r.y; else x = 0; end if;`), \
           or connect to the component instead.",
-}];
+    },
+    Explanation {
+        code: "E0416",
+        title: "redeclared class lacks an element of the constraint",
+        explanation: "A redeclaration replaces a replaceable class or component by another class, \
+                      which must offer every public element of the constraining class: the class \
+                      after `constrainedby`, or else the originally declared one (spec 7.3.2). The \
+                      message names the first element missing.",
+        example: "model A\n  model Base\n    Real p;\n  end Base;\n  model Bare\n    Real q = 1;\n  \
+                  end Bare;\n  model Holder\n    replaceable Base b constrainedby Base;\n  end Holder;\n  \
+                  Holder h(redeclare Bare b);\nend A;\n",
+        fix: "Redeclare with a class that extends the constraining class, or add the missing element.",
+    },
+    Explanation {
+        code: "E0417",
+        title: "final redeclaration redeclared again",
+        explanation: "`redeclare final` fixes the choice of class: no modifier further out may \
+                      redeclare the element again.",
+        example: "model A\n  model V\n    Real p = 1;\n  end V;\n  model W\n    Real p = 2;\n  end W;\n  \
+                  model Holder\n    replaceable model M = V;\n    M m;\n  end Holder;\n  model Fixed\n    \
+                  Holder h(redeclare final model M = W);\n  end Fixed;\n  Fixed f(h(redeclare model M = \
+                  V));\nend A;\n",
+        fix: "Remove the outer redeclaration, or drop `final` where the element is redeclared first.",
+    },
+    Explanation {
+        code: "E0418",
+        title: "element is not replaceable",
+        explanation: "Only a class or component declared `replaceable` (or redeclared `replaceable`) \
+                      may be redeclared.",
+        example: "model A\n  model V\n    Real p = 1;\n  end V;\n  model W\n    Real p = 2;\n  end W;\n  \
+                  model Holder\n    model M = V;\n    M m;\n  end Holder;\n  Holder h(redeclare model M = \
+                  W);\nend A;\n",
+        fix: "Declare the element `replaceable` in its class.",
+    },
+];
