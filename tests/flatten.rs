@@ -307,3 +307,28 @@ fn redeclaration_errors() {
         insta::assert_snapshot!(format!("redeclare_{model}"), rendered);
     }
 }
+
+#[test]
+fn whole_records_in_bindings_and_equations() {
+    let text = flat_text("Records.mo", Some("Records.System"));
+    assert!(
+        text.contains("parameter Real oil.beta = 1600000000.0;"),
+        "{text}"
+    );
+    assert!(
+        text.contains("parameter Real table[2].rho = 900;"),
+        "{text}"
+    );
+    assert!(text.contains("parameter Integer n = 2;"), "{text}");
+    assert!(text.contains("Real mirror.w[2] = port.w[2];"), "{text}");
+    assert!(text.contains("pair[2].q = b.q;"), "{text}");
+    insta::assert_snapshot!(text);
+}
+
+#[test]
+fn record_errors() {
+    for model in ["Misfit", "NotARecordValue"] {
+        let rendered = flatten("Records.mo", Some(&format!("Records.{model}"))).expect_err(model);
+        insta::assert_snapshot!(format!("records_{model}"), rendered);
+    }
+}

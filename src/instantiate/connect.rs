@@ -201,7 +201,7 @@ impl<'a> Instantiator<'a> {
     }
 
     /// The scalars of an instance with their names relative to it.
-    fn leaves(&self, id: InstanceId, prefix: &str) -> Vec<(String, VarId)> {
+    pub(crate) fn leaves(&self, id: InstanceId, prefix: &str) -> Vec<(String, VarId)> {
         match self.instance(id).kind {
             InstanceKind::Scalar(_) => self.var_of[id.0 as usize]
                 .map(|v| (prefix.to_string(), v))

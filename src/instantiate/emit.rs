@@ -140,6 +140,9 @@ impl<'a> Instantiator<'a> {
     /// A modifier's value for one scalar: the whole expression's value, or the element it
     /// picks from an array expression (translated once per expression).
     fn element_value(&mut self, m: &ModValue<'a>) -> Option<flat::FlatExpr> {
+        if !m.field.is_empty() {
+            return self.field_value(m);
+        }
         if m.pick.is_empty() {
             return self.translate_scalar(m.expr, m.scope, &Locals::default());
         }

@@ -72,6 +72,12 @@ impl<'a> Instantiator<'a> {
         };
         match &e.kind {
             ast::EquationKind::Simple { lhs, rhs } => {
+                if let Some(pairs) = self.record_equation(lhs, rhs, scope, locals, e.span) {
+                    for (a, b) in pairs.into_iter().flatten() {
+                        push(out, EquationKind::Equal(a, b));
+                    }
+                    return;
+                }
                 let (Some(l), Some(r)) = (
                     self.translate(lhs, scope, locals),
                     self.translate(rhs, scope, locals),

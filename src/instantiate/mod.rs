@@ -18,6 +18,7 @@ mod error;
 mod expr;
 mod lookup;
 mod modifier;
+mod records;
 mod redeclare;
 mod resolve;
 mod structural;

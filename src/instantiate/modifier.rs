@@ -29,6 +29,9 @@ pub struct ModValue<'a> {
     /// for a value that is the element's own.
     pub pick: Vec<usize>,
     pub dims: Vec<usize>,
+    /// For a field of a record given a whole record component (`R r = r0`): the field's
+    /// path in it. Empty otherwise.
+    pub field: Vec<String>,
 }
 
 impl<'a> ModValue<'a> {
@@ -38,6 +41,7 @@ impl<'a> ModValue<'a> {
             scope,
             pick: Vec::new(),
             dims: Vec::new(),
+            field: Vec::new(),
         }
     }
 }
@@ -203,7 +207,7 @@ impl<'a> Modifier<'a> {
 
     /// Adds a child modifier, merging with one already there for the same name (the one
     /// already there is outer and wins).
-    fn insert(&mut self, name: &str, child: Modifier<'a>, span: Span) {
+    pub(crate) fn insert(&mut self, name: &str, child: Modifier<'a>, span: Span) {
         match self.children.iter_mut().find(|(n, _, _)| n == name) {
             Some((_, existing, _)) => *existing = std::mem::take(existing).merged_over(child),
             None => self.children.push((name.to_string(), child, span)),

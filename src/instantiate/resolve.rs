@@ -106,7 +106,7 @@ impl<'a> Instantiator<'a> {
 
     /// The children of `id` called `name`: the scalar or all elements of the array `name`,
     /// with the array's dimensions.
-    fn children_named(&self, id: InstanceId, name: &str) -> Selection {
+    pub(crate) fn children_named(&self, id: InstanceId, name: &str) -> Selection {
         let Some(ids) = self.instance(id).by_name.get(name) else {
             return Selection {
                 dims: Vec::new(),

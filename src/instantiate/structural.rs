@@ -300,6 +300,9 @@ impl TreeEnv<'_, '_> {
         if let Some(known) = self.inst.structural_values.borrow().get(&id) {
             return Ok(Some(known.clone()));
         }
+        if !value.field.is_empty() {
+            return self.field_of_record(id, value, span);
+        }
         self.stack.borrow_mut().push(id);
         let result = eval::eval(value.expr, self.scope_id(value.scope), self).and_then(|v| {
             picked(v, &value.pick, &value.dims).map_err(|found| EvalError {
@@ -320,6 +323,44 @@ impl TreeEnv<'_, '_> {
                 .insert(id, v.clone());
         }
         result.map(Some)
+    }
+}
+
+impl TreeEnv<'_, '_> {
+    /// The value of a field given by a whole record component (`parameter R r = r0`): the
+    /// value of the same field of that component.
+    fn field_of_record(
+        &self,
+        id: InstanceId,
+        value: &ModValue<'_>,
+        span: Span,
+    ) -> Result<Option<Value>, EvalError> {
+        let found = match (&value.expr.kind, value.scope.instance) {
+            (ExprKind::Ref(r), Some(start)) if value.pick.is_empty() => {
+                let record = self.inst.find_scalar(start, r);
+                value.field.iter().fold(record, |at, f| {
+                    at.and_then(|at| {
+                        self.inst
+                            .instance(at)
+                            .children
+                            .iter()
+                            .copied()
+                            .find(|&c| self.inst.instance(c).name == *f)
+                    })
+                })
+            }
+            _ => None,
+        };
+        match found {
+            Some(field) if field != id => self.value_of(field, span),
+            _ => Err(not_constant(
+                &format!(
+                    "the value of `{}` comes from a record that is not known when compiling",
+                    self.inst.instance(id).path
+                ),
+                span,
+            )),
+        }
     }
 }
 

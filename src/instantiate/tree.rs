@@ -413,7 +413,11 @@ impl<'a> Instantiator<'a> {
             let element_modifier = match kind {
                 InstanceKind::Scalar(_) => element_modifier
                     .merged_over(self.type_modifier(parent, class, clause, decl.span)),
-                InstanceKind::Composite { .. } => element_modifier,
+                InstanceKind::Composite { class, .. } => {
+                    let mut m = element_modifier;
+                    self.spread_record_value(class, &mut m);
+                    m
+                }
             };
             let child = self.add_instance(instance);
             match kind {
