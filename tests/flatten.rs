@@ -332,3 +332,36 @@ fn record_errors() {
         insta::assert_snapshot!(format!("records_{model}"), rendered);
     }
 }
+
+#[test]
+fn outer_components_refer_to_the_nearest_inner() {
+    let text = flat_text("InnerOuter.mo", Some("InnerOuter.System"));
+    assert!(
+        text.contains("tank.p[3] = env.p_amb + 3 * env.T;"),
+        "{text}"
+    );
+    assert!(
+        text.contains("group.a.p[1] = group.env.p_amb + 1 * group.env.T;"),
+        "{text}"
+    );
+    assert!(!text.contains("tank.env"), "{text}");
+    insta::assert_snapshot!(text);
+}
+
+#[test]
+fn inner_outer_and_stream_errors() {
+    for model in ["NoInner", "Mismatch", "Modified"] {
+        let rendered =
+            flatten("InnerOuter.mo", Some(&format!("InnerOuter.{model}"))).expect_err(model);
+        insta::assert_snapshot!(format!("inner_outer_{model}"), rendered);
+    }
+    let rendered = flatten("Stream.mo", None).expect_err("stream");
+    assert!(
+        rendered.contains("`stream` variables in connections"),
+        "{rendered}"
+    );
+    assert!(
+        rendered.contains("`inStream` of `stream` variables"),
+        "{rendered}"
+    );
+}

@@ -139,6 +139,33 @@ pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
             .with_notes(vec![
                 "only an element declared `replaceable` can be redeclared".into(),
             ]),
+        InstErrorKind::MissingInner { name } => d
+            .with_message(format!("no `inner {name}` for this `outer {name}`"))
+            .with_labels(vec![here("declared `outer` here".into())])
+            .with_notes(vec![format!(
+                "an enclosing model must declare `inner ... {name}`, which this component refers to"
+            )]),
+        InstErrorKind::InnerMismatch {
+            name,
+            inner,
+            outer,
+            missing,
+        } => d
+            .with_message(format!(
+                "the `inner {name}` (`{inner}`) does not fit `outer {outer} {name}`: it has no \
+                 element `{missing}`"
+            ))
+            .with_labels(vec![here("declared `outer` here".into())])
+            .with_notes(vec![
+                "the inner component's class must have every public element of the outer one's"
+                    .into(),
+            ]),
+        InstErrorKind::OuterModified { name } => d
+            .with_message(format!("the `outer` component `{name}` cannot be modified"))
+            .with_labels(vec![here("this declaration".into())])
+            .with_notes(vec![
+                "an `outer` component takes its values from the `inner` one; modify that".into(),
+            ]),
         InstErrorKind::Evaluation { what, error } => {
             let inner = super::eval_diagnostic(error);
             d.with_message(format!(

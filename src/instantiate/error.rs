@@ -69,6 +69,17 @@ pub enum InstErrorKind {
     FinalRedeclared { name: String },
     /// A redeclaration of an element that is not declared `replaceable`.
     NotReplaceable { name: String },
+    /// An `outer` component with no `inner` of the same name in an enclosing instance.
+    MissingInner { name: String },
+    /// The `inner` component's class lacks a public element of the `outer` one's.
+    InnerMismatch {
+        name: String,
+        inner: String,
+        outer: String,
+        missing: String,
+    },
+    /// A modifier on an `outer` component (its values are the `inner` one's).
+    OuterModified { name: String },
     /// The evaluator failed on a value needed now (`what`: "an array size", ...).
     Evaluation {
         what: String,
@@ -112,6 +123,9 @@ impl InstError {
             InstErrorKind::IncompatibleRedeclaration { .. } => "E0416",
             InstErrorKind::FinalRedeclared { .. } => "E0417",
             InstErrorKind::NotReplaceable { .. } => "E0418",
+            InstErrorKind::MissingInner { .. } => "E0419",
+            InstErrorKind::InnerMismatch { .. } => "E0420",
+            InstErrorKind::OuterModified { .. } => "E0421",
         }
     }
 }

@@ -243,6 +243,10 @@ impl<'a> Instantiator<'a> {
         if name == "homotopy" {
             return self.homotopy(args, scope, locals, span);
         }
+        if name == "inStream" || name == "actualStream" {
+            let what = format!("`{name}` of `stream` variables");
+            return self.not_here(&what, span);
+        }
         if ARRAY_FUNCTIONS.contains(&name.as_str()) {
             return self.array_function(&name, args, scope, locals, span);
         }

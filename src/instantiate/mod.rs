@@ -16,6 +16,7 @@ mod emit;
 mod equations;
 mod error;
 mod expr;
+mod inner_outer;
 mod lookup;
 mod modifier;
 mod records;
@@ -76,6 +77,12 @@ pub(crate) struct Instantiator<'a> {
         (usize, Option<tree::InstanceId>, ClassId),
         Option<expr::Shaped>,
     >,
+    /// Components declared `inner`, by enclosing instance.
+    pub(crate) inners: std::collections::BTreeSet<(tree::InstanceId, String)>,
+    /// Components declared `outer`, by enclosing instance: no instances, names that refer
+    /// to an `inner` further out.
+    pub(crate) outers:
+        std::collections::BTreeMap<(tree::InstanceId, String), inner_outer::Outer<'a>>,
     /// Element names per class, for the modifier check.
     pub(crate) element_names: std::cell::RefCell<std::collections::BTreeMap<ClassId, Vec<String>>>,
 }
@@ -96,6 +103,8 @@ impl<'a> Instantiator<'a> {
             disabled: Vec::new(),
             element_names: Default::default(),
             element_cache: Default::default(),
+            inners: Default::default(),
+            outers: Default::default(),
             structural_values: Default::default(),
         }
     }

@@ -240,12 +240,7 @@ impl<'a> Instantiator<'a> {
         constraint: ClassId,
         span: Span,
     ) -> bool {
-        let offered = self.public_names(new, 0);
-        let missing = self
-            .public_names(constraint, 0)
-            .into_iter()
-            .find(|n| !offered.contains(n));
-        if let Some(missing) = missing {
+        if let Some(missing) = self.missing_element(new, constraint) {
             let kind = InstErrorKind::IncompatibleRedeclaration {
                 name: name.to_string(),
                 class: self.library.full_name(new),
@@ -256,6 +251,14 @@ impl<'a> Instantiator<'a> {
             return false;
         }
         true
+    }
+
+    /// The first public element of `wanted` that `class` lacks.
+    pub(crate) fn missing_element(&self, class: ClassId, wanted: ClassId) -> Option<String> {
+        let offered = self.public_names(class, 0);
+        self.public_names(wanted, 0)
+            .into_iter()
+            .find(|n| !offered.contains(n))
     }
 
     /// The public components and classes of a class, inherited ones included.

@@ -107,7 +107,8 @@ impl<'a> Instantiator<'a> {
     /// The children of `id` called `name`: the scalar or all elements of the array `name`,
     /// with the array's dimensions.
     pub(crate) fn children_named(&self, id: InstanceId, name: &str) -> Selection {
-        let Some(ids) = self.instance(id).by_name.get(name) else {
+        let own = self.instance(id).by_name.get(name);
+        let Some(ids) = own.or_else(|| self.resolve_outer(id, name)) else {
             return Selection {
                 dims: Vec::new(),
                 ids: Vec::new(),
@@ -378,12 +379,17 @@ impl<'a> Instantiator<'a> {
                     .collect();
                 name = format!("{name}[{}]", index?.join(","));
             }
-            at = self
+            let own = self
                 .instance(at)
                 .children
                 .iter()
                 .copied()
-                .find(|&c| self.instance(c).name == name)?;
+                .find(|&c| self.instance(c).name == name);
+            at = match own {
+                Some(c) => c,
+                None if part.subscripts.is_empty() => *self.resolve_outer(at, &name)?.first()?,
+                None => return None,
+            };
         }
         Some(at)
     }

@@ -178,7 +178,12 @@ impl<'a> Instantiator<'a> {
     ) {
         self.element_redeclarations(id, class, def, modifier);
         self.apply_class_redeclarations(id, class, modifier);
-        for (element, _protected) in elements(def) {
+        // `inner` components first: the components whose `outer` refers to them may need
+        // their values to be built (an array size `env.n`).
+        let inner_first = |e: &&Element| matches!(&e.kind, ElementKind::Component { prefixes, .. } if prefixes.inner && !prefixes.outer);
+        let all = elements(def);
+        let (inner, rest): (Vec<_>, Vec<_>) = all.into_iter().partition(|(e, _)| inner_first(e));
+        for (element, _protected) in inner.into_iter().chain(rest) {
             match &element.kind {
                 ElementKind::Extends(e) => {
                     let scope = Scope {
@@ -205,9 +210,19 @@ impl<'a> Instantiator<'a> {
                 ElementKind::Component {
                     clause, prefixes, ..
                 } => {
-                    if prefixes.inner || prefixes.outer {
-                        self.unsupported("`inner`/`outer` components", element.span);
+                    if prefixes.inner && prefixes.outer {
+                        let what = "components declared both `inner` and `outer`";
+                        self.unsupported(what, element.span);
                         continue;
+                    }
+                    if prefixes.outer {
+                        self.declare_outer(id, class, clause, modifier);
+                        continue;
+                    }
+                    if prefixes.inner {
+                        for decl in &clause.components {
+                            self.inners.insert((id, decl.name.name.clone()));
+                        }
                     }
                     if prefixes.redeclare {
                         // Joined to the modifier by `element_redeclarations`.

@@ -48,4 +48,34 @@ pub const ENTRIES: &[Explanation] = &[
                   W);\nend A;\n",
         fix: "Declare the element `replaceable` in its class.",
     },
+    Explanation {
+        code: "E0419",
+        title: "`outer` component without `inner`",
+        explanation: "An `outer` component creates no instance of its own: it refers to the \
+                      component of the same name declared `inner` in the nearest enclosing model \
+                      (spec 5.4). None of the enclosing models declares one.",
+        example: "model A\n  model Env\n    parameter Real T = 293;\n  end Env;\n  model Part\n    \
+                  outer Env env;\n    Real x = env.T;\n  end Part;\n  Part part;\nend A;\n",
+        fix: "Declare `inner Env env;` in the model that holds the components sharing it.",
+    },
+    Explanation {
+        code: "E0420",
+        title: "`inner` component does not fit its `outer`",
+        explanation: "The class of the `inner` component must have every public element of the \
+                      class the `outer` component is declared with; the message names the first \
+                      one missing.",
+        example: "model A\n  model Env\n    parameter Real T = 293;\n  end Env;\n  model Small\n    \
+                  parameter Real p = 1;\n  end Small;\n  model Part\n    outer Env env;\n  end Part;\n  \
+                  inner Small env;\n  Part part;\nend A;\n",
+        fix: "Declare the `inner` component with the `outer`'s class or one that extends it.",
+    },
+    Explanation {
+        code: "E0421",
+        title: "`outer` component modified",
+        explanation: "An `outer` component takes everything from its `inner` component, so it may \
+                      not have modifiers of its own.",
+        example: "model A\n  model Env\n    parameter Real T = 293;\n  end Env;\n  model Part\n    \
+                  outer Env env(T = 300);\n  end Part;\n  inner Env env;\n  Part part;\nend A;\n",
+        fix: "Modify the `inner` component instead.",
+    },
 ];
