@@ -286,6 +286,8 @@ fn replaceable_classes_redeclared_in_modifiers_extends_and_elements() {
     assert!(element.contains("parameter Real vol.k = 3;"), "{element}");
     let again = flat_text("Replaceable.mo", Some("Replaceable.Replaceable2"));
     assert!(again.contains("parameter Real tank.vol.k = 10;"), "{again}");
+    let twice = flat_text("Replaceable.mo", Some("Replaceable.ReplaceableTwice"));
+    assert!(!twice.contains("tank.vol.k"), "{twice}");
     let component = flat_text("Replaceable.mo", Some("Replaceable.ComponentElement"));
     assert!(
         component.contains("parameter Real vol.k = 7;"),
@@ -301,6 +303,7 @@ fn redeclaration_errors() {
         "FinalAgain",
         "NotReplaceable",
         "NoSuchComponent",
+        "RedeclaredTwice",
     ] {
         let rendered =
             flatten("Replaceable.mo", Some(&format!("Replaceable.{model}"))).expect_err(model);

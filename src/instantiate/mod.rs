@@ -1,10 +1,13 @@
 //! Stage 2, instantiation: a class of the library -> one flat model.
 //!
 //! Reads the loaded [`Library`]. Builds the instance tree (`tree`: extends, components,
-//! modifiers merged outer-over-inner), turns its scalars into flat variables (`emit`), its
-//! equations into flat equations with every name resolved (`equations`, `expr`), and its
-//! `connect` equations into connection-set equations (`connect`). Changes nothing in the
-//! library; errors are collected, not thrown, so one run reports them all.
+//! modifiers merged outer-over-inner; `redeclare`, `conditional`, `inner_outer`, `records`
+//! for redeclarations, conditional components, inner/outer and record values), turns its
+//! scalars into flat variables (`emit`), its equations into flat equations with every name
+//! resolved (`equations`, `expr`, with `algebra` and `array_functions` for arrays), and its
+//! `connect` equations into connection-set equations (`connect`); `balance` checks the
+//! counts. Changes nothing in the library; errors are collected, not thrown, so one run
+//! reports them all.
 
 mod algebra;
 mod array_functions;

@@ -55,6 +55,8 @@ pub struct Redeclared<'a> {
     pub scope: Scope,
     /// `redeclare final`: no redeclaration further out may replace it.
     pub is_final: bool,
+    /// `redeclare replaceable`: a redeclaration further out may replace it.
+    pub replaceable: bool,
     pub span: Span,
 }
 
@@ -78,6 +80,7 @@ pub struct RedeclaredClass<'a> {
     pub target: ClassTarget<'a>,
     pub scope: Scope,
     pub is_final: bool,
+    pub replaceable: bool,
     pub span: Span,
 }
 
@@ -176,6 +179,7 @@ impl<'a> Modifier<'a> {
                     clause,
                     scope,
                     is_final: r.is_final,
+                    replaceable: r.replaceable,
                     span: r.span,
                 });
             }
@@ -194,6 +198,7 @@ impl<'a> Modifier<'a> {
                         },
                         scope,
                         is_final: r.is_final,
+                        replaceable: r.replaceable,
                         span: r.span,
                     });
                 }

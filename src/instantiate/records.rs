@@ -383,9 +383,12 @@ impl<'a> Instantiator<'a> {
                 ),
                 _ => {
                     let kind = InstErrorKind::ShapeMismatch {
-                        what: format!("the record constructor `{}`", self.library.full_name(class)),
+                        what: format!(
+                            "the arguments of the record constructor `{}`",
+                            self.library.full_name(class)
+                        ),
                         left: format!("no value for field `{name}`"),
-                        right: "an argument or a default".into(),
+                        right: "an argument or a default for every field".into(),
                     };
                     self.error(kind, span);
                     return None;

@@ -45,6 +45,7 @@ impl<'a> Instantiator<'a> {
                         target: ClassTarget::Class(own),
                         scope,
                         is_final: prefixes.is_final,
+                        replaceable: prefixes.replaceable,
                         span: element.span,
                     });
                 }
@@ -57,6 +58,7 @@ impl<'a> Instantiator<'a> {
                             clause,
                             scope,
                             is_final: prefixes.is_final,
+                            replaceable: prefixes.replaceable,
                             span: element.span,
                         });
                     }
@@ -81,13 +83,13 @@ impl<'a> Instantiator<'a> {
                 .iter()
                 .position(|o| o.name == redeclared.name);
             if let Some(k) = already {
-                if redeclared.is_final {
-                    let span = self.instance(id).class_overrides[k].span;
-                    let kind = InstErrorKind::FinalRedeclared {
-                        name: redeclared.name.clone(),
-                    };
-                    self.error(kind, span);
-                }
+                let span = self.instance(id).class_overrides[k].span;
+                self.check_redeclared_again(
+                    &redeclared.name,
+                    redeclared.is_final,
+                    redeclared.replaceable,
+                    span,
+                );
                 continue;
             }
             let Some(target) = self.redeclared_target(&redeclared) else {
@@ -194,11 +196,9 @@ impl<'a> Instantiator<'a> {
             return;
         };
         let Some(outer) = all.first() else { return };
-        if let Some(inner) = all.iter().skip(1).find(|r| r.is_final) {
-            let kind = InstErrorKind::FinalRedeclared {
-                name: inner.name.clone(),
-            };
-            self.error(kind, outer.span);
+        if let Some(inner) = all.get(1) {
+            // The next redeclaration further in decides whether this one may replace it.
+            self.check_redeclared_again(&inner.name, inner.is_final, inner.replaceable, outer.span);
             return;
         }
         if !prefixes.replaceable && !prefixes.redeclare {
@@ -214,6 +214,23 @@ impl<'a> Instantiator<'a> {
         };
         if let (Some(new), Some(constraint)) = (new_type, constraint) {
             self.check_compatible(&outer.name, new, constraint, outer.span);
+        }
+    }
+
+    /// A redeclaration further out (at `outer`) of one written further in: allowed only if
+    /// the inner one says `replaceable`, and never if it says `final`.
+    fn check_redeclared_again(
+        &mut self,
+        name: &str,
+        is_final: bool,
+        replaceable: bool,
+        outer: Span,
+    ) {
+        let name = name.to_string();
+        if is_final {
+            self.error(InstErrorKind::FinalRedeclared { name }, outer);
+        } else if !replaceable {
+            self.error(InstErrorKind::NotReplaceable { name }, outer);
         }
     }
 

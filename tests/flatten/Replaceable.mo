@@ -93,4 +93,13 @@ package Replaceable
   model NoSuchComponent
     Holder h(redeclare Stiff tank);
   end NoSuchComponent;
+  model RedeclaredOnce "`redeclare` without `replaceable` ends the chain"
+    Tank tank(redeclare model M = Stiff);
+  end RedeclaredOnce;
+  model RedeclaredTwice
+    extends RedeclaredOnce(tank(redeclare model M = Vol));
+  end RedeclaredTwice;
+  model ReplaceableTwice
+    extends Replaceable2(tank(redeclare model M = Vol));
+  end ReplaceableTwice;
 end Replaceable;
