@@ -90,6 +90,15 @@ impl<'a> Instantiator<'a> {
     /// The disabled component a reference written in instance `start` goes through, if
     /// any: its path.
     pub(crate) fn disabled_in(&self, start: InstanceId, r: &ComponentRef) -> Option<String> {
+        // Most references name no disabled component at all: the walk below, which visits
+        // every element of the arrays on the way, is only for those that might.
+        let may = r
+            .parts
+            .iter()
+            .any(|p| self.disabled.iter().any(|(_, n, _)| *n == p.ident.name));
+        if !may {
+            return None;
+        }
         let mut at = vec![start];
         for part in &r.parts {
             let name = part.ident.name.as_str();
