@@ -442,3 +442,25 @@ fn name_text(r: &ComponentRef) -> String {
         .collect::<Vec<_>>()
         .join(".")
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn matrix() -> Value {
+        let elements = (1..=6).map(Value::Integer).collect();
+        Value::Array(Array::new(vec![2, 3], elements).unwrap())
+    }
+
+    #[test]
+    fn an_element_is_picked_row_major_from_a_whole_array_value() {
+        assert_eq!(picked(matrix(), &[2, 1], &[2, 3]), Ok(Value::Integer(4)));
+        assert_eq!(picked(matrix(), &[1, 3], &[2, 3]), Ok(Value::Integer(3)));
+    }
+
+    #[test]
+    fn a_scalar_applies_to_every_element_and_a_wrong_size_is_reported() {
+        assert_eq!(picked(Value::Integer(7), &[2], &[3]), Ok(Value::Integer(7)));
+        assert_eq!(picked(matrix(), &[1], &[3]), Err(vec![2, 3]));
+    }
+}
