@@ -324,10 +324,14 @@ impl<'a> Instantiator<'a> {
             ExprKind::Call {
                 function: CallTarget::Ref(r),
                 args,
-            } => {
-                let class = self.record_class(scope, r)?;
-                self.constructor_fields(class, args, scope, locals, e.span)
-            }
+            } => match self.record_class(scope, r) {
+                Some(class) => self.constructor_fields(class, args, scope, locals, e.span),
+                None => {
+                    let what = "a function call of record type in an equation between records";
+                    self.unsupported(what, e.span);
+                    None
+                }
+            },
             ExprKind::Array(items) => {
                 let mut out = Vec::new();
                 for (k, item) in items.iter().enumerate() {

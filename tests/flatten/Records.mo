@@ -47,5 +47,8 @@ package Records
       s := State(x, x);
     end make;
     State a = make(1);
+    State b;
+  equation
+    b = make(2);
   end NotARecordValue;
 end Records;
