@@ -256,6 +256,10 @@ fn vector_and_matrix_algebra_expands_to_scalars() {
         text.contains("Real y[2] = A[2,1] * 1 + A[2,2] * 1;"),
         "{text}"
     );
+    assert!(
+        text.contains("Real P[1,2] = A[1,1] * A[1,2] + A[1,2] * A[2,2] + 0;"),
+        "{text}"
+    );
     insta::assert_snapshot!(text);
 }
 

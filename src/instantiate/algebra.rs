@@ -43,6 +43,42 @@ impl<'a> Instantiator<'a> {
         self.fit(multiply(l, r), "the operands of `*`", span)
     }
 
+    /// `A ^ k` for a square matrix and a literal non-negative Integer `k`: `k` products
+    /// (the identity for `k = 0`).
+    pub(crate) fn matrix_power(&mut self, a: Shaped, k: &FlatExpr, span: Span) -> Option<Shaped> {
+        let FlatExpr::Literal(crate::flat::Literal::Integer(k)) = *k else {
+            self.unsupported(
+                "a matrix power `A ^ k` with `k` other than an Integer literal",
+                span,
+            );
+            return None;
+        };
+        if a.dims[0] != a.dims[1] || k < 0 {
+            let kind = InstErrorKind::ShapeMismatch {
+                what: "the operands of `^`".into(),
+                left: a.shape_text(),
+                right: format!("a square matrix to a power from 0, here {k}"),
+            };
+            self.error(kind, span);
+            return None;
+        }
+        let n = a.dims[0];
+        let one =
+            |i: usize| FlatExpr::Literal(crate::flat::Literal::Integer(i64::from(i / n == i % n)));
+        let mut result = Shaped {
+            dims: vec![n, n],
+            elements: (0..n * n).map(one).collect(),
+        };
+        for step in 0..k {
+            result = if step == 0 {
+                a.clone()
+            } else {
+                self.product(result, a.clone(), span)?
+            };
+        }
+        Some(result)
+    }
+
     /// The value of a result that may not fit, recording the error.
     pub(crate) fn fit(
         &mut self,

@@ -162,6 +162,9 @@ impl<'a> Instantiator<'a> {
         if op == BinaryOp::Mul && !l.dims.is_empty() && !r.dims.is_empty() {
             return self.product(l, r, span);
         }
+        if op == BinaryOp::Pow && l.dims.len() == 2 && r.dims.is_empty() {
+            return self.matrix_power(l, &r.elements[0], span);
+        }
         let kind = InstErrorKind::ShapeMismatch {
             what: format!("the operands of `{}`", op.symbol()),
             left: l.shape_text(),

@@ -13,6 +13,7 @@ package Matrix
     Real c[3];
     Real M[2, 3];
     Real w[4];
+    Real P[2, 2] = A ^ 2 + A ^ 0;
   equation
     sum(x) + max(x) + x * x = s;
     x = {1, 2, 3} * time;
