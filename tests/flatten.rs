@@ -357,7 +357,7 @@ fn outer_components_refer_to_the_nearest_inner() {
 
 #[test]
 fn inner_outer_and_stream_errors() {
-    for model in ["NoInner", "Mismatch", "Modified"] {
+    for model in ["NoInner", "Mismatch", "Modified", "OuterConnect"] {
         let rendered =
             flatten("InnerOuter.mo", Some(&format!("InnerOuter.{model}"))).expect_err(model);
         insta::assert_snapshot!(format!("inner_outer_{model}"), rendered);

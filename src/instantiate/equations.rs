@@ -332,6 +332,14 @@ impl<'a> Instantiator<'a> {
         let Some(instance) = scope.instance else {
             return;
         };
+        let through_outer = |r: &ast::ComponentRef| {
+            self.outers
+                .contains_key(&(instance, r.parts[0].ident.name.clone()))
+        };
+        if through_outer(from) || through_outer(to) {
+            self.unsupported("`connect` of a connector of an `outer` component", span);
+            return;
+        }
         if self.disabled_in(instance, from).is_some() || self.disabled_in(instance, to).is_some() {
             // A connection to a disabled conditional component is removed (spec 4.4.5).
             return;
