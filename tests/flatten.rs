@@ -92,6 +92,8 @@ fn rendered_errors() {
         "SizeMismatch",
         "CyclicBinding",
         "FinalModified",
+        "LocallyUnbalanced",
+        "DeepUnbalanced",
     ] {
         let rendered = flatten("Errors.mo", Some(&format!("Errors.{model}"))).expect_err(model);
         insta::assert_snapshot!(format!("error_{model}"), rendered);
@@ -139,7 +141,7 @@ fn redeclarations_are_reported_not_dropped() {
     assert!(
         report
             .render()
-            .contains("error[E0405]: not supported yet: redeclaring a class other than `= Name`"),
+            .contains("error[E0405]: not supported yet: redeclaring a class as a predefined type"),
         "{}",
         report.render()
     );
@@ -215,5 +217,158 @@ fn size_of_a_state_array_is_known_when_compiling() {
         Some(Some(hydrosim::flat::FlatExpr::Literal(
             hydrosim::flat::Literal::Integer(4)
         )))
+    );
+}
+
+#[test]
+fn disabled_conditional_components_and_their_connections_are_removed() {
+    let text = flat_text("Conditional.mo", Some("Conditional.System"));
+    assert!(!text.contains(" r."), "{text}");
+    assert!(!text.contains("rs["), "{text}");
+    assert!(!text.contains("b.r."), "{text}");
+    assert!(text.contains("y = kept.p.i;"), "{text}");
+    insta::assert_snapshot!(text);
+    let enabled = flat_text("Conditional.mo", Some("Conditional.Enabled"));
+    assert!(enabled.contains("rs[2].n.v = b.a.v;"), "{enabled}");
+    assert!(enabled.contains("y = r.p.v;"), "{enabled}");
+    assert!(!enabled.contains("kept."), "{enabled}");
+}
+
+#[test]
+fn conditional_component_errors() {
+    for model in ["Used", "Dynamic", "NotBoolean"] {
+        let rendered =
+            flatten("Conditional.mo", Some(&format!("Conditional.{model}"))).expect_err(model);
+        insta::assert_snapshot!(format!("conditional_{model}"), rendered);
+    }
+}
+
+#[test]
+fn vector_and_matrix_algebra_expands_to_scalars() {
+    let text = flat_text("Matrix.mo", Some("Matrix.Algebra"));
+    assert!(
+        text.contains(
+            "x[1] + x[2] + x[3] + max(max(x[1], x[2]), x[3]) + (x[1] * x[1] + x[2] * x[2] + x[3] * x[3]) = s;"
+        ),
+        "{text}"
+    );
+    assert!(
+        text.contains("Real y[2] = A[2,1] * 1 + A[2,2] * 1;"),
+        "{text}"
+    );
+    assert!(
+        text.contains("Real P[1,2] = A[1,1] * A[1,2] + A[1,2] * A[2,2] + 0;"),
+        "{text}"
+    );
+    insta::assert_snapshot!(text);
+}
+
+#[test]
+fn array_size_errors_give_both_sizes() {
+    for model in ["RowsMisfit", "ProductMisfit", "BindingMisfit"] {
+        let rendered = flatten("Matrix.mo", Some(&format!("Matrix.{model}"))).expect_err(model);
+        insta::assert_snapshot!(format!("matrix_{model}"), rendered);
+    }
+}
+
+#[test]
+fn replaceable_classes_redeclared_in_modifiers_extends_and_elements() {
+    let text = flat_text("Replaceable.mo", Some("Replaceable.InModifier"));
+    assert!(text.contains("parameter Real tank.vol.k = 5;"), "{text}");
+    assert!(
+        text.contains("parameter Real tank.props.rho = 998;"),
+        "{text}"
+    );
+    assert!(
+        text.contains("tank.y = Replaceable.sq(tank.vol.p)"),
+        "{text}"
+    );
+    insta::assert_snapshot!(text);
+    let extends = flat_text("Replaceable.mo", Some("Replaceable.InExtends"));
+    assert!(extends.contains("der(vol.p) = vol.k / vol.V;"), "{extends}");
+    let element = flat_text("Replaceable.mo", Some("Replaceable.AsElement"));
+    assert!(element.contains("parameter Real vol.k = 3;"), "{element}");
+    let again = flat_text("Replaceable.mo", Some("Replaceable.Replaceable2"));
+    assert!(again.contains("parameter Real tank.vol.k = 10;"), "{again}");
+    let twice = flat_text("Replaceable.mo", Some("Replaceable.ReplaceableTwice"));
+    assert!(!twice.contains("tank.vol.k"), "{twice}");
+    let component = flat_text("Replaceable.mo", Some("Replaceable.ComponentElement"));
+    assert!(
+        component.contains("parameter Real vol.k = 7;"),
+        "{component}"
+    );
+}
+
+#[test]
+fn redeclaration_errors() {
+    for model in [
+        "Incompatible",
+        "ComponentIncompatible",
+        "FinalAgain",
+        "NotReplaceable",
+        "NoSuchComponent",
+        "RedeclaredTwice",
+    ] {
+        let rendered =
+            flatten("Replaceable.mo", Some(&format!("Replaceable.{model}"))).expect_err(model);
+        insta::assert_snapshot!(format!("redeclare_{model}"), rendered);
+    }
+}
+
+#[test]
+fn whole_records_in_bindings_and_equations() {
+    let text = flat_text("Records.mo", Some("Records.System"));
+    assert!(
+        text.contains("parameter Real oil.beta = 1600000000.0;"),
+        "{text}"
+    );
+    assert!(
+        text.contains("parameter Real table[2].rho = 900;"),
+        "{text}"
+    );
+    assert!(text.contains("parameter Integer n = 2;"), "{text}");
+    assert!(text.contains("Real mirror.w[2] = port.w[2];"), "{text}");
+    assert!(text.contains("pair[2].q = b.q;"), "{text}");
+    insta::assert_snapshot!(text);
+}
+
+#[test]
+fn record_errors() {
+    for model in ["Misfit", "NotARecordValue"] {
+        let rendered = flatten("Records.mo", Some(&format!("Records.{model}"))).expect_err(model);
+        insta::assert_snapshot!(format!("records_{model}"), rendered);
+    }
+}
+
+#[test]
+fn outer_components_refer_to_the_nearest_inner() {
+    let text = flat_text("InnerOuter.mo", Some("InnerOuter.System"));
+    assert!(
+        text.contains("tank.p[3] = env.p_amb + 3 * env.T;"),
+        "{text}"
+    );
+    assert!(
+        text.contains("group.a.p[1] = group.env.p_amb + 1 * group.env.T;"),
+        "{text}"
+    );
+    assert!(!text.contains("tank.env"), "{text}");
+    insta::assert_snapshot!(text);
+}
+
+#[test]
+fn inner_outer_and_stream_errors() {
+    for model in ["NoInner", "Mismatch", "Modified", "OuterConnect"] {
+        let rendered =
+            flatten("InnerOuter.mo", Some(&format!("InnerOuter.{model}"))).expect_err(model);
+        insta::assert_snapshot!(format!("inner_outer_{model}"), rendered);
+    }
+    let rendered = flatten("Stream.mo", None).expect_err("stream");
+    assert!(
+        rendered.contains("`stream` variables in connections"),
+        "{rendered}"
+    );
+    assert!(
+        rendered.contains("`inStream` of `stream` variables"),
+        "{rendered}"
     );
 }

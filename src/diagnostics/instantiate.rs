@@ -74,13 +74,22 @@ pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
             equations,
             unknowns,
             free,
+            culprits,
         } => {
             let mut notes = vec![format!("{equations} equation(s) for {unknowns} unknown(s)")];
+            notes.extend(culprit_notes(culprits));
             if !free.is_empty() {
                 notes.push(format!("appearing in no equation: {}", free.join(", ")));
             }
+            let mut labels = vec![here("in this model".into())];
+            labels.extend(culprits.iter().take(MAX_CULPRITS).map(|c| {
+                Label::secondary(c.span.file, c.span.range()).with_message(format!(
+                    "`{}`: {} unknown(s), {} equation(s)",
+                    c.path, c.unknowns, c.equations
+                ))
+            }));
             d.with_message("the model is not balanced")
-                .with_labels(vec![here("in this model".into())])
+                .with_labels(labels)
                 .with_notes(notes)
         }
         InstErrorKind::CyclicBindings { cycle } => d
@@ -97,6 +106,72 @@ pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
             .with_labels(vec![here("this modification".into())])
             .with_notes(vec![
                 "a `final` element keeps the value its class gives it".into(),
+            ]),
+        InstErrorKind::DisabledComponent { path, declared } => d
+            .with_message(format!(
+                "`{path}` is a conditional component whose condition is false"
+            ))
+            .with_labels(vec![
+                here("used here".into()),
+                Label::secondary(declared.file, declared.range())
+                    .with_message("declared here, with its condition"),
+            ])
+            .with_notes(vec![
+                "a disabled component exists only in `connect` equations, which are removed \
+                 with it; other uses need the same condition (an if-equation)"
+                    .into(),
+            ]),
+        InstErrorKind::IncompatibleRedeclaration {
+            name,
+            class,
+            constraint,
+            missing,
+        } => d
+            .with_message(format!(
+                "`{class}` cannot replace `{name}`: it has no element `{missing}`"
+            ))
+            .with_labels(vec![here("this redeclaration".into())])
+            .with_notes(vec![format!(
+                "a redeclared class must have every public element of the constraining class \
+                 `{constraint}`"
+            )]),
+        InstErrorKind::FinalRedeclared { name } => d
+            .with_message(format!(
+                "`{name}` was redeclared `final` and cannot be redeclared again"
+            ))
+            .with_labels(vec![here("this redeclaration".into())]),
+        InstErrorKind::NotReplaceable { name } => d
+            .with_message(format!("`{name}` is not replaceable"))
+            .with_labels(vec![here("this redeclaration".into())])
+            .with_notes(vec![
+                "only an element declared `replaceable` can be redeclared".into(),
+            ]),
+        InstErrorKind::MissingInner { name } => d
+            .with_message(format!("no `inner {name}` for this `outer {name}`"))
+            .with_labels(vec![here("declared `outer` here".into())])
+            .with_notes(vec![format!(
+                "an enclosing model must declare `inner ... {name}`, which this component refers to"
+            )]),
+        InstErrorKind::InnerMismatch {
+            name,
+            inner,
+            outer,
+            missing,
+        } => d
+            .with_message(format!(
+                "the `inner {name}` (`{inner}`) does not fit `outer {outer} {name}`: it has no \
+                 element `{missing}`"
+            ))
+            .with_labels(vec![here("declared `outer` here".into())])
+            .with_notes(vec![
+                "the inner component's class must have every public element of the outer one's"
+                    .into(),
+            ]),
+        InstErrorKind::OuterModified { name } => d
+            .with_message(format!("the `outer` component `{name}` cannot be modified"))
+            .with_labels(vec![here("this declaration".into())])
+            .with_notes(vec![
+                "an `outer` component takes its values from the `inner` one; modify that".into(),
             ]),
         // The evaluator found the error, so its code (E03xx) is the one shown: it says what
         // went wrong, where E0412 would only say that something did.
@@ -118,4 +193,35 @@ pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
                 .with_notes(inner.notes)
         }
     }
+}
+
+/// Components named one by one in an unbalanced-model error; the rest are counted.
+const MAX_CULPRITS: usize = 5;
+
+/// One note per component that is not locally balanced (spec 4.7).
+fn culprit_notes(culprits: &[crate::instantiate::Unbalanced]) -> Vec<String> {
+    let mut notes: Vec<String> = culprits
+        .iter()
+        .take(MAX_CULPRITS)
+        .map(|c| {
+            let more = if c.equations > c.unknowns {
+                "more"
+            } else {
+                "fewer"
+            };
+            format!(
+                "component `{}` (class `{}`) has {more} equations than unknowns: {} unknown(s), \
+                 {} equation(s), counting its inputs and the flows of its connectors as given \
+                 from outside",
+                c.path, c.class, c.unknowns, c.equations
+            )
+        })
+        .collect();
+    if culprits.len() > MAX_CULPRITS {
+        notes.push(format!(
+            "and {} more component(s) that are not balanced",
+            culprits.len() - MAX_CULPRITS
+        ));
+    }
+    notes
 }

@@ -12,11 +12,17 @@ pub fn render(files: &SourceMap, diagnostics: &[Diagnostic]) -> String {
         ..Config::default()
     };
     let mut out = String::new();
+    // `check` instantiates every model of a file, so a nested model's error can be found
+    // once alone and once inside its parent: the same text is shown once.
+    let mut shown = std::collections::BTreeSet::new();
     for d in diagnostics {
-        match term::emit_into_string(&config, files, d) {
-            Ok(text) => out.push_str(&text),
+        let text = match term::emit_into_string(&config, files, d) {
+            Ok(text) => text,
             // A label outside its file is a bug upstream; the message still shows.
-            Err(_) => out.push_str(&format!("error: {}\n", d.message)),
+            Err(_) => format!("error: {}\n", d.message),
+        };
+        if shown.insert(text.clone()) {
+            out.push_str(&text);
         }
     }
     out

@@ -55,16 +55,53 @@ pub enum InstErrorKind {
         equations: usize,
         unknowns: usize,
         free: Vec<String>,
+        /// The deepest components whose own counts differ (spec 4.7).
+        culprits: Vec<Unbalanced>,
     },
     /// Parameter bindings that need each other's values: `n = m + 1`, `m = n`.
     CyclicBindings { cycle: Vec<String> },
     /// A modifier changes an element declared or modified `final`.
     FinalModified { name: String },
+    /// A conditional component whose condition is false, used outside `connect`.
+    DisabledComponent { path: String, declared: Span },
+    /// A redeclared class lacks a public element of the constraining class.
+    IncompatibleRedeclaration {
+        name: String,
+        class: String,
+        constraint: String,
+        missing: String,
+    },
+    /// A redeclaration of an element that was redeclared `final` further in.
+    FinalRedeclared { name: String },
+    /// A redeclaration of an element that is not declared `replaceable`.
+    NotReplaceable { name: String },
+    /// An `outer` component with no `inner` of the same name in an enclosing instance.
+    MissingInner { name: String },
+    /// The `inner` component's class lacks a public element of the `outer` one's.
+    InnerMismatch {
+        name: String,
+        inner: String,
+        outer: String,
+        missing: String,
+    },
+    /// A modifier on an `outer` component (its values are the `inner` one's).
+    OuterModified { name: String },
     /// The evaluator failed on a value needed now (`what`: "an array size", ...).
     Evaluation {
         what: String,
         error: crate::eval::EvalError,
     },
+}
+
+/// A component that is not locally balanced: its own unknowns and equations.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Unbalanced {
+    pub path: String,
+    pub class: String,
+    pub unknowns: usize,
+    pub equations: usize,
+    /// The component's declaration.
+    pub span: Span,
 }
 
 impl InstError {
@@ -89,6 +126,13 @@ impl InstError {
             InstErrorKind::Evaluation { .. } => "E0412",
             InstErrorKind::CyclicBindings { .. } => "E0413",
             InstErrorKind::FinalModified { .. } => "E0414",
+            InstErrorKind::DisabledComponent { .. } => "E0415",
+            InstErrorKind::IncompatibleRedeclaration { .. } => "E0416",
+            InstErrorKind::FinalRedeclared { .. } => "E0417",
+            InstErrorKind::NotReplaceable { .. } => "E0418",
+            InstErrorKind::MissingInner { .. } => "E0419",
+            InstErrorKind::InnerMismatch { .. } => "E0420",
+            InstErrorKind::OuterModified { .. } => "E0421",
         }
     }
 }

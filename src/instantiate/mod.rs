@@ -1,25 +1,35 @@
 //! Stage 2, instantiation: a class of the library -> one flat model.
 //!
 //! Reads the loaded [`Library`]. Builds the instance tree (`tree`: extends, components,
-//! modifiers merged outer-over-inner), turns its scalars into flat variables (`emit`), its
-//! equations into flat equations with every name resolved (`equations`, `expr`), and its
-//! `connect` equations into connection-set equations (`connect`). Changes nothing in the
-//! library; errors are collected, not thrown, so one run reports them all.
+//! modifiers merged outer-over-inner; `redeclare`, `conditional`, `inner_outer`, `records`
+//! for redeclarations, conditional components, inner/outer and record values), turns its
+//! scalars into flat variables (`emit`), its equations into flat equations with every name
+//! resolved (`equations`, `expr`, with `algebra` and `array_functions` for arrays), and its
+//! `connect` equations into connection-set equations (`connect`); `balance` checks the
+//! counts. Changes nothing in the library; errors are collected, not thrown, so one run
+//! reports them all.
 
+mod algebra;
+mod array_functions;
+mod balance;
+mod conditional;
 mod connect;
 mod constants;
 mod emit;
 mod equations;
 mod error;
 mod expr;
+mod inner_outer;
 mod lookup;
 mod modifier;
+mod records;
+mod redeclare;
 mod resolve;
 mod structural;
 mod tree;
 mod types;
 
-pub use error::{InstError, InstErrorKind, suggestions};
+pub use error::{InstError, InstErrorKind, Unbalanced, suggestions};
 
 use crate::flat::{FlatModel, VarId};
 use crate::library::{ClassId, Library};
@@ -50,12 +60,32 @@ pub(crate) struct Instantiator<'a> {
     pub(crate) model: FlatModel,
     /// `connect` equations, turned into connection sets after all equations are read.
     pub(crate) pending: Vec<equations::PendingConnect>,
+    /// Every pair of connector variables a `connect` joins, with where it is written (for
+    /// the local balance counts).
+    pub(crate) joins: Vec<connect::Join>,
+    /// How many equations precede the connection equations in the flat model.
+    pub(crate) own_equations: usize,
     /// Components that could not be instantiated (error reported), by enclosing instance.
     pub(crate) broken: Vec<(tree::InstanceId, String)>,
+    /// Conditional components whose condition is false, by enclosing instance, with their
+    /// declaration: `connect` equations that reach them are dropped (spec 4.4.5).
+    pub(crate) disabled: Vec<(tree::InstanceId, String, Span)>,
     /// Parameters whose values fixed the structure (an array size, a for-range...), with the
     /// value used: their bindings are replaced by that value in the flat model.
     pub(crate) structural_values:
         std::cell::RefCell<std::collections::BTreeMap<tree::InstanceId, crate::eval::Value>>,
+    /// Array expressions given as the value of a whole array, translated once: by the
+    /// expression's address and its scope.
+    pub(crate) element_cache: std::collections::BTreeMap<
+        (usize, Option<tree::InstanceId>, ClassId),
+        Option<expr::Shaped>,
+    >,
+    /// Components declared `inner`, by enclosing instance.
+    pub(crate) inners: std::collections::BTreeSet<(tree::InstanceId, String)>,
+    /// Components declared `outer`, by enclosing instance: no instances, names that refer
+    /// to an `inner` further out.
+    pub(crate) outers:
+        std::collections::BTreeMap<(tree::InstanceId, String), inner_outer::Outer<'a>>,
     /// Element names per class, for the modifier check.
     pub(crate) element_names: std::cell::RefCell<std::collections::BTreeMap<ClassId, Vec<String>>>,
 }
@@ -70,8 +100,14 @@ impl<'a> Instantiator<'a> {
             var_of: Vec::new(),
             model: FlatModel::default(),
             pending: Vec::new(),
+            joins: Vec::new(),
+            own_equations: 0,
             broken: Vec::new(),
+            disabled: Vec::new(),
             element_names: Default::default(),
+            element_cache: Default::default(),
+            inners: Default::default(),
+            outers: Default::default(),
             structural_values: Default::default(),
         }
     }
@@ -102,6 +138,7 @@ impl<'a> Instantiator<'a> {
         self.model.name = self.library.full_name(class);
         self.emit_variables();
         self.translate_equations();
+        self.own_equations = self.model.equations.len();
         self.connect_equations();
         self.read_experiment(class);
         if self.errors.is_empty() {

@@ -24,6 +24,26 @@ pub struct Scope {
 pub struct ModValue<'a> {
     pub expr: &'a Expr,
     pub scope: Scope,
+    /// For one element of an array given a whole array expression (`Real y[3] = 2 * x`):
+    /// the element's index in it, and the declared dimensions the index runs over. Empty
+    /// for a value that is the element's own.
+    pub pick: Vec<usize>,
+    pub dims: Vec<usize>,
+    /// For a field of a record given a whole record component (`R r = r0`): the field's
+    /// path in it. Empty otherwise.
+    pub field: Vec<String>,
+}
+
+impl<'a> ModValue<'a> {
+    pub fn new(expr: &'a Expr, scope: Scope) -> ModValue<'a> {
+        ModValue {
+            expr,
+            scope,
+            pick: Vec::new(),
+            dims: Vec::new(),
+            field: Vec::new(),
+        }
+    }
 }
 
 /// A component redeclaration and the scope it was written in (its type and modifiers are
@@ -33,14 +53,35 @@ pub struct Redeclared<'a> {
     pub name: String,
     pub clause: &'a ast::ComponentClause,
     pub scope: Scope,
+    /// `redeclare final`: no redeclaration further out may replace it.
+    pub is_final: bool,
+    /// `redeclare replaceable`: a redeclaration further out may replace it.
+    pub replaceable: bool,
+    pub span: Span,
+}
+
+/// What a class redeclaration puts in place of the replaceable class.
+#[derive(Clone, Debug)]
+pub enum ClassTarget<'a> {
+    /// `redeclare model M = N(k = 2)` in a modification: `N`, looked up in the scope, and
+    /// the modification applied to every component of type `M`.
+    Named {
+        base: &'a ast::Name,
+        modification: Option<&'a ClassModification>,
+    },
+    /// `redeclare model M ... end M;` as an element of a class: that class itself.
+    Class(ClassId),
 }
 
 /// A class redeclaration `redeclare model M = N` and the scope `N` is looked up in.
 #[derive(Clone, Debug)]
 pub struct RedeclaredClass<'a> {
     pub name: String,
-    pub base: &'a ast::Name,
+    pub target: ClassTarget<'a>,
     pub scope: Scope,
+    pub is_final: bool,
+    pub replaceable: bool,
+    pub span: Span,
 }
 
 /// A modification of one element: its value (`= e`), the modifications of its own elements
@@ -74,7 +115,9 @@ impl<'a> Modifier<'a> {
             .map(|a| Modifier::from_arguments(a, scope))
             .unwrap_or_default();
         match m.binding.as_ref().map(|b| &b.value) {
-            Some(ModificationValue::Expr(expr)) => modifier.value = Some(ModValue { expr, scope }),
+            Some(ModificationValue::Expr(expr)) => {
+                modifier.value = Some(ModValue::new(expr, scope))
+            }
             Some(ModificationValue::Break(_)) => modifier.broken = true,
             None => {}
         }
@@ -89,38 +132,7 @@ impl<'a> Modifier<'a> {
             let m = match argument {
                 Argument::Modify(m) => m,
                 Argument::Redeclare(r) => {
-                    match (&r.element, r.redeclare) {
-                        (ast::RedeclaredElement::Component(clause), true) => {
-                            let name = clause.components[0].name.name.clone();
-                            modifier.redeclared.push(Redeclared {
-                                name,
-                                clause,
-                                scope,
-                            });
-                        }
-                        (ast::RedeclaredElement::Class(def), true) => match &def.body {
-                            ast::ClassBody::Short {
-                                base,
-                                modification: None,
-                                subscripts,
-                                ..
-                            } if subscripts.is_empty() => {
-                                let name = def.name.name.clone();
-                                modifier.redeclared_classes.push(RedeclaredClass {
-                                    name,
-                                    base,
-                                    scope,
-                                });
-                            }
-                            _ => modifier
-                                .unsupported
-                                .push(("redeclaring a class other than `= Name`", r.span)),
-                        },
-                        _ => modifier.unsupported.push((
-                            "`replaceable` without `redeclare` in a modification",
-                            r.span,
-                        )),
-                    }
+                    modifier.redeclaration(r, scope);
                     continue;
                 }
                 Argument::Break(_) => {
@@ -150,9 +162,57 @@ impl<'a> Modifier<'a> {
         modifier
     }
 
+    /// `redeclare ...` in a modification, recorded for the element it replaces.
+    fn redeclaration(&mut self, r: &'a ast::ElementRedeclaration, scope: Scope) {
+        if !r.redeclare {
+            self.unsupported.push((
+                "`replaceable` without `redeclare` in a modification",
+                r.span,
+            ));
+            return;
+        }
+        match &r.element {
+            ast::RedeclaredElement::Component(clause) => {
+                let name = clause.components[0].name.name.clone();
+                self.redeclared.push(Redeclared {
+                    name,
+                    clause,
+                    scope,
+                    is_final: r.is_final,
+                    replaceable: r.replaceable,
+                    span: r.span,
+                });
+            }
+            ast::RedeclaredElement::Class(def) => match &def.body {
+                ast::ClassBody::Short {
+                    base,
+                    modification,
+                    subscripts,
+                    ..
+                } if subscripts.is_empty() => {
+                    self.redeclared_classes.push(RedeclaredClass {
+                        name: def.name.name.clone(),
+                        target: ClassTarget::Named {
+                            base,
+                            modification: modification.as_ref(),
+                        },
+                        scope,
+                        is_final: r.is_final,
+                        replaceable: r.replaceable,
+                        span: r.span,
+                    });
+                }
+                _ => self.unsupported.push((
+                    "redeclaring a class other than `= Name(...)` (an enumeration, array dimensions)",
+                    r.span,
+                )),
+            },
+        }
+    }
+
     /// Adds a child modifier, merging with one already there for the same name (the one
     /// already there is outer and wins).
-    fn insert(&mut self, name: &str, child: Modifier<'a>, span: Span) {
+    pub(crate) fn insert(&mut self, name: &str, child: Modifier<'a>, span: Span) {
         match self.children.iter_mut().find(|(n, _, _)| n == name) {
             Some((_, existing, _)) => *existing = std::mem::take(existing).merged_over(child),
             None => self.children.push((name.to_string(), child, span)),
@@ -195,12 +255,13 @@ impl<'a> Modifier<'a> {
         self.value.is_some() || self.broken || !self.children.is_empty()
     }
 
-    /// The redeclaration of component `name`, if any (the outermost; all are taken out).
-    pub fn take_redeclaration(&mut self, name: &str) -> Option<Redeclared<'a>> {
-        let first = self.redeclared.iter().position(|r| r.name == name)?;
-        let found = self.redeclared[first].clone();
-        self.redeclared.retain(|r| r.name != name);
-        Some(found)
+    /// The redeclarations of component `name`, outermost first (all are taken out).
+    pub fn take_redeclarations(&mut self, name: &str) -> Vec<Redeclared<'a>> {
+        let (found, rest) = std::mem::take(&mut self.redeclared)
+            .into_iter()
+            .partition(|r| r.name == name);
+        self.redeclared = rest;
+        found
     }
 
     /// The modifier of element `name`, if any (taken out of the tree).

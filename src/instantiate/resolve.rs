@@ -58,8 +58,12 @@ impl<'a> Instantiator<'a> {
                 .iter()
                 .any(|(b, n)| *b == i && *n == first.ident.name)
         });
-        if !broken {
-            self.unknown_reference(r, scope);
+        match scope.instance {
+            Some(i) if self.is_disabled(i, &first.ident.name) => {
+                self.disabled_used(i, &first.ident.name, first.ident.span)
+            }
+            _ if !broken => self.unknown_reference(r, scope),
+            _ => {}
         }
         None
     }
@@ -102,8 +106,9 @@ impl<'a> Instantiator<'a> {
 
     /// The children of `id` called `name`: the scalar or all elements of the array `name`,
     /// with the array's dimensions.
-    fn children_named(&self, id: InstanceId, name: &str) -> Selection {
-        let Some(ids) = self.instance(id).by_name.get(name) else {
+    pub(crate) fn children_named(&self, id: InstanceId, name: &str) -> Selection {
+        let own = self.instance(id).by_name.get(name);
+        let Some(ids) = own.or_else(|| self.resolve_outer(id, name)) else {
             return Selection {
                 dims: Vec::new(),
                 ids: Vec::new(),
@@ -258,6 +263,10 @@ impl<'a> Instantiator<'a> {
     }
 
     fn unknown_member(&mut self, id: InstanceId, name: &str, span: Span) {
+        if self.is_disabled(id, name) {
+            self.disabled_used(id, name, span);
+            return;
+        }
         let children: Vec<String> = self
             .instance(id)
             .children
@@ -285,6 +294,9 @@ impl<'a> Instantiator<'a> {
         if let Some(known) = self.element_names.borrow().get(&class) {
             return known.clone();
         }
+        // A class met again while its names are being collected is on a cycle of
+        // `extends` (reported as E0409): it contributes nothing the second time.
+        self.element_names.borrow_mut().insert(class, Vec::new());
         let names = self.find_element_names(class);
         self.element_names.borrow_mut().insert(class, names.clone());
         names
@@ -370,12 +382,17 @@ impl<'a> Instantiator<'a> {
                     .collect();
                 name = format!("{name}[{}]", index?.join(","));
             }
-            at = self
+            let own = self
                 .instance(at)
                 .children
                 .iter()
                 .copied()
-                .find(|&c| self.instance(c).name == name)?;
+                .find(|&c| self.instance(c).name == name);
+            at = match own {
+                Some(c) => c,
+                None if part.subscripts.is_empty() => *self.resolve_outer(at, &name)?.first()?,
+                None => return None,
+            };
         }
         Some(at)
     }

@@ -61,30 +61,6 @@ impl<'a> Instantiator<'a> {
         Some(dims)
     }
 
-    /// The condition of a conditional component (a parameter Boolean expression).
-    pub(crate) fn condition_holds(&mut self, condition: &'a Expr, scope: Scope) -> bool {
-        match self.structural(
-            condition,
-            scope,
-            &Locals::default(),
-            "the condition of a conditional component",
-        ) {
-            Some(Value::Boolean(b)) => b,
-            Some(_) => {
-                let reason = "it is not a Boolean".to_string();
-                self.error(
-                    InstErrorKind::NotStructural {
-                        what: "the condition".into(),
-                        reason,
-                    },
-                    condition.span,
-                );
-                false
-            }
-            None => false,
-        }
-    }
-
     /// A subscript's value, with `end` standing for the size of the dimension.
     pub(crate) fn integer_with_end(
         &mut self,
@@ -166,11 +142,13 @@ impl<'a> Instantiator<'a> {
     }
 
     /// The modifier of one array element: an array literal value that is not `each` gives
-    /// element `index` its own entry.
+    /// element `index` (of an array declared with `dims`) its own entry; another array
+    /// expression is picked from when it is translated.
     pub(crate) fn modifier_for_element(
         &self,
         modifier: &Modifier<'a>,
         index: &[usize],
+        dims: &[usize],
     ) -> Modifier<'a> {
         let mut m = modifier.clone();
         if !index.is_empty() {
@@ -178,38 +156,60 @@ impl<'a> Instantiator<'a> {
                 if m.each {
                     Some(v)
                 } else {
-                    element_of(v, index)
+                    element_of(v, index, dims)
                 }
             });
             m.children = m
                 .children
                 .into_iter()
-                .map(|(name, child, span)| (name, self.modifier_for_element(&child, index), span))
+                .map(|(name, child, span)| {
+                    (name, self.modifier_for_element(&child, index, dims), span)
+                })
                 .collect();
         }
         m
     }
 }
 
-/// Element `index` of an array literal value; other values apply to every element.
-fn element_of<'a>(v: ModValue<'a>, index: &[usize]) -> Option<ModValue<'a>> {
-    let mut expr = v.expr;
-    for &i in index {
-        match &expr.kind {
-            ExprKind::Array(items) if i <= items.len() => expr = &items[i - 1],
+/// Element `index` of an array literal value; another value is picked from later (a scalar
+/// one applies to every element).
+fn element_of<'a>(mut v: ModValue<'a>, index: &[usize], dims: &[usize]) -> Option<ModValue<'a>> {
+    if !v.pick.is_empty() {
+        v.pick.extend_from_slice(index);
+        v.dims.extend_from_slice(dims);
+        return Some(v);
+    }
+    for (k, &i) in index.iter().enumerate() {
+        match &v.expr.kind {
+            ExprKind::Array(items) if i <= items.len() => v.expr = &items[i - 1],
             ExprKind::Array(_) => return None,
             _ => {
-                return Some(ModValue {
-                    expr,
-                    scope: v.scope,
-                });
+                v.pick = index[k..].to_vec();
+                v.dims = dims[k..].to_vec();
+                return Some(v);
             }
         }
     }
-    Some(ModValue {
-        expr,
-        scope: v.scope,
-    })
+    Some(v)
+}
+
+/// The element a [`ModValue`] picks from the value of its whole expression: a scalar value
+/// applies to every element.
+pub(crate) fn picked(value: Value, pick: &[usize], dims: &[usize]) -> Result<Value, Vec<usize>> {
+    let Value::Array(array) = value else {
+        return Ok(value);
+    };
+    if pick.is_empty() {
+        return Ok(Value::Array(array));
+    }
+    if array.dims() != dims {
+        return Err(array.dims().to_vec());
+    }
+    let at = pick
+        .iter()
+        .zip(dims)
+        .fold(0, |acc, (i, d)| acc * d + (i - 1));
+    Ok(array.elements()[at].clone())
 }
 
 fn contains_end(e: &Expr) -> bool {
@@ -311,8 +311,21 @@ impl TreeEnv<'_, '_> {
         if let Some(known) = self.inst.structural_values.borrow().get(&id) {
             return Ok(Some(known.clone()));
         }
+        if !value.field.is_empty() {
+            return self.field_of_record(id, value, span);
+        }
         self.stack.borrow_mut().push(id);
-        let result = eval::eval(value.expr, self.scope_id(value.scope), self);
+        let result = eval::eval(value.expr, self.scope_id(value.scope), self).and_then(|v| {
+            picked(v, &value.pick, &value.dims).map_err(|found| EvalError {
+                kind: EvalErrorKind::DeclaredSize {
+                    name: instance.path.clone(),
+                    declared: value.dims.iter().map(|&d| Some(d)).collect(),
+                    found,
+                },
+                span: value.expr.span,
+                calls: Vec::new(),
+            })
+        });
         self.stack.borrow_mut().pop();
         if let Ok(v) = &result {
             self.inst
@@ -321,6 +334,44 @@ impl TreeEnv<'_, '_> {
                 .insert(id, v.clone());
         }
         result.map(Some)
+    }
+}
+
+impl TreeEnv<'_, '_> {
+    /// The value of a field given by a whole record component (`parameter R r = r0`): the
+    /// value of the same field of that component.
+    fn field_of_record(
+        &self,
+        id: InstanceId,
+        value: &ModValue<'_>,
+        span: Span,
+    ) -> Result<Option<Value>, EvalError> {
+        let found = match (&value.expr.kind, value.scope.instance) {
+            (ExprKind::Ref(r), Some(start)) if value.pick.is_empty() => {
+                let record = self.inst.find_scalar(start, r);
+                value.field.iter().fold(record, |at, f| {
+                    at.and_then(|at| {
+                        self.inst
+                            .instance(at)
+                            .children
+                            .iter()
+                            .copied()
+                            .find(|&c| self.inst.instance(c).name == *f)
+                    })
+                })
+            }
+            _ => None,
+        };
+        match found {
+            Some(field) if field != id => self.value_of(field, span),
+            _ => Err(not_constant(
+                &format!(
+                    "the value of `{}` comes from a record that is not known when compiling",
+                    self.inst.instance(id).path
+                ),
+                span,
+            )),
+        }
     }
 }
 
@@ -401,4 +452,26 @@ fn name_text(r: &ComponentRef) -> String {
         .map(|p| p.ident.name.as_str())
         .collect::<Vec<_>>()
         .join(".")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn matrix() -> Value {
+        let elements = (1..=6).map(Value::Integer).collect();
+        Value::Array(Array::new(vec![2, 3], elements).unwrap())
+    }
+
+    #[test]
+    fn an_element_is_picked_row_major_from_a_whole_array_value() {
+        assert_eq!(picked(matrix(), &[2, 1], &[2, 3]), Ok(Value::Integer(4)));
+        assert_eq!(picked(matrix(), &[1, 3], &[2, 3]), Ok(Value::Integer(3)));
+    }
+
+    #[test]
+    fn a_scalar_applies_to_every_element_and_a_wrong_size_is_reported() {
+        assert_eq!(picked(Value::Integer(7), &[2], &[3]), Ok(Value::Integer(7)));
+        assert_eq!(picked(matrix(), &[1], &[3]), Err(vec![2, 3]));
+    }
 }

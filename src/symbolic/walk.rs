@@ -113,7 +113,11 @@ pub fn eval_reference(
             Node::Sub(x, y) => v(*x) - v(*y),
             Node::Mul(x, y) => v(*x) * v(*y),
             Node::Div(x, y) => v(*x) / v(*y),
-            Node::Pow(x, y) => v(*x).powf(v(*y)),
+            // As the tape: a small constant integer exponent by repeated multiplication.
+            Node::Pow(x, y) => match g.as_const(*y) {
+                Some(n) if n == n.trunc() && n.abs() <= 16.0 => v(*x).powi(n as i32),
+                _ => v(*x).powf(v(*y)),
+            },
             Node::Compare(r, _, x, y) => b(relation_holds(*r, v(*x), v(*y))),
             Node::And(x, y) => b(v(*x) != 0.0 && v(*y) != 0.0),
             Node::Or(x, y) => b(v(*x) != 0.0 || v(*y) != 0.0),

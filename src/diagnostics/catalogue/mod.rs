@@ -15,12 +15,13 @@ pub struct Explanation {
 mod evaluation;
 mod front_end;
 mod functions;
+mod instantiation;
 mod library;
 mod names;
 mod simulation;
 
 /// Every entry, in code order, one file per stage: reading and syntax (E0001-E01xx),
-/// libraries (E02xx), evaluation (E03xx, in two files), instantiation (E04xx), then the
+/// libraries (E02xx), evaluation (E03xx, in two files), instantiation (E04xx, in two files), then the
 /// structural analysis' and the simulator's (E05xx).
 pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
     std::sync::LazyLock::new(|| {
@@ -30,6 +31,7 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
             .chain(evaluation::ENTRIES)
             .chain(functions::ENTRIES)
             .chain(names::ENTRIES)
+            .chain(instantiation::ENTRIES)
             .chain(simulation::ENTRIES)
             .collect()
     });

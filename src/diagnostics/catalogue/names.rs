@@ -1,5 +1,5 @@
 //! Catalogue entries of instantiation: names, types, modifiers, shapes and balance
-//! (E0401-E0414) and the size limits (E0430).
+//! (E0401-E0414).
 
 use super::Explanation;
 
@@ -109,12 +109,5 @@ end Restriction;
         explanation: "An element declared `final`, or given a value with `final` in a modification or a type definition, keeps that value; a modifier further out may not change it.",
         example: "model A\n  type Pressure = Real(final unit = \"Pa\");\n  Pressure p(unit = \"bar\");\nequation\n  p = 1e5;\nend A;\n",
         fix: "Remove the modification, or drop `final` where the element is defined.",
-    },
-    Explanation {
-        code: "E0430",
-        title: "an array or a model too large",
-        explanation: "hydrosim expands arrays into scalars and components into instances. One array declaration may have at most 1,000,000 elements and a model at most 5,000,000 instances; beyond that the memory would run out before the model is flattened.",
-        example: "model A \"a pipe cut into a billion segments\"\n  parameter Integer n = 1000000000;\n  Real p[n](each start = 1e5, each fixed = true);\nequation\n  der(p) = -p;\nend A;\n",
-        fix: "Use fewer elements (a wave line through `delay()` instead of a fine discretisation), or split the study into smaller models.",
     },
 ];
