@@ -25,16 +25,6 @@ const EXCEPTIONS: &[(&str, &str)] = &[
          parameter bindings that need each other as E0413",
     ),
     (
-        "E0404",
-        "instantiation does not detect a component whose type is a function yet (it is \
-         instantiated like a record)",
-    ),
-    (
-        "E0408",
-        "instantiation reports `connect` of a component that is not a connector as E0407 \
-         (the shapes do not fit), not as E0408",
-    ),
-    (
         "E0412",
         "no longer shown: evaluation failures are reported with the evaluator's code \
          (E0301-E0340)",

@@ -44,6 +44,10 @@ impl<'a> Instantiator<'a> {
                 continue;
             }
             for (&a, &b) in pending.from.ids.iter().zip(&pending.to.ids) {
+                if let Some(name) = [a, b].into_iter().find_map(|i| self.non_connector(i)) {
+                    self.error(InstErrorKind::NotAConnector { name }, pending.span);
+                    continue;
+                }
                 for (va, vb) in self.matching_leaves(a, b, pending.span) {
                     let join = Join {
                         scope: pending.scope,
@@ -166,6 +170,20 @@ impl<'a> Instantiator<'a> {
                 ..
             }
         ) && !matches!(self.instance(at).kind, InstanceKind::Scalar(_))
+    }
+
+    /// The path of `id` if it is a model, block or record component: `connect` joins
+    /// connectors (and their elements) only.
+    fn non_connector(&self, id: InstanceId) -> Option<String> {
+        let instance = self.instance(id);
+        matches!(
+            instance.kind,
+            InstanceKind::Composite {
+                connector: false,
+                ..
+            }
+        )
+        .then(|| instance.path.clone())
     }
 
     /// The scalar variables of two connectors paired by their names inside the connectors.

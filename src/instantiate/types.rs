@@ -10,6 +10,7 @@ use crate::library::ClassId;
 use crate::syntax::ast::{ClassBody, ClassKind, ComponentClause, EnumLiterals, Span};
 
 use super::Instantiator;
+use super::error::InstErrorKind;
 use super::lookup::TypeRef;
 use super::modifier::{Modifier, Scope};
 use super::tree::{InstanceId, InstanceKind, MAX_DEPTH};
@@ -66,6 +67,11 @@ impl<'a> Instantiator<'a> {
     ) -> Option<InstanceKind> {
         match self.class_in_scope(Some(parent), class, &clause.type_name) {
             Some(TypeRef::Builtin(ty)) => Some(InstanceKind::Scalar(ty)),
+            Some(TypeRef::Class(c)) if self.is_function_or_package(c) => {
+                let name = clause.type_name.dotted();
+                self.error(InstErrorKind::NotAType { name }, clause.type_name.span);
+                None
+            }
             Some(TypeRef::Class(c)) => Some(self.kind_of_class(c, clause)),
             None => {
                 self.unknown_name(
@@ -76,6 +82,16 @@ impl<'a> Instantiator<'a> {
                 None
             }
         }
+    }
+
+    /// Functions and packages cannot be the type of a component (spec 4.6).
+    fn is_function_or_package(&self, class: ClassId) -> bool {
+        self.library.def(class).is_some_and(|d| {
+            matches!(
+                d.kind,
+                ClassKind::Function { .. } | ClassKind::Package | ClassKind::Operator
+            )
+        })
     }
 
     /// A class used as a type: a predefined type behind short type definitions, or a

@@ -29,7 +29,7 @@ pub const ENTRIES: &[Explanation] = &[
         code: "E0404",
         title: "not a type",
         explanation: "A component is declared with a name that denotes a function or something else that is not a type.",
-        example: "",
+        example: "model A\n  function orificeFlow\n    input Real dp;\n    output Real q;\n  algorithm\n    q := 1e-7 * dp;\n  end orificeFlow;\n  orificeFlow q;\nend A;\n",
         fix: "Declare the component with a model, block, connector, record or type.",
     },
     Explanation {
@@ -57,7 +57,7 @@ pub const ENTRIES: &[Explanation] = &[
         code: "E0408",
         title: "not a connector",
         explanation: "`connect` joins connectors (instances of `connector` classes).",
-        example: "",
+        example: "model A\n  connector Port\n    Real p;\n    flow Real q;\n  end Port;\n  model Orifice\n    Port a;\n    Port b;\n  equation\n    a.q + b.q = 0;\n    a.q = 1e-9 * (a.p - b.p);\n  end Orifice;\n  Orifice o1;\n  Orifice o2;\nequation\n  connect(o1, o2.a);\nend A;\n",
         fix: "Connect the component's ports, not the component.",
     },
     Explanation {
@@ -85,7 +85,7 @@ end Restriction;
     Explanation {
         code: "E0411",
         title: "the model is not balanced",
-        explanation: "A model needs as many equations as unknowns (continuous and discrete variables without a binding). The message gives both counts and the variables that appear in no equation.",
+        explanation: "A model needs as many equations as unknowns (continuous and discrete variables without a binding). The message gives both counts, the variables that appear in no equation and, by Modelica's locally balanced rule (spec 4.7), the deepest components whose own equations do not match their own unknowns (counting one equation per flow variable of their connectors and per input, which come from outside).",
         example: "model A\n  Real x;\n  Real y;\nequation\n  der(x) = -x;\nend A;\n",
         fix: "Add the missing equations, or bind the variables that should be parameters.",
     },
