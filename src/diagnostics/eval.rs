@@ -416,3 +416,17 @@ fn declared_size(name: &str, declared: &[Option<usize>], found: &[usize]) -> Wor
         "size does not match the declaration",
     )
 }
+
+/// A user function call that failed (at run time or in a parameter binding): `the call of
+/// `f` failed: <the evaluator's message> [code]`.
+pub fn call_failure_text(call: &crate::flat::CallFailure) -> String {
+    let why = call
+        .error
+        .as_ref()
+        .map_or("its result is not a number".into(), |e| {
+            let d = eval_diagnostic(e);
+            let code = d.code.map(|c| format!(" [{c}]")).unwrap_or_default();
+            format!("{}{code}", d.message)
+        });
+    format!("the call of `{}` failed: {why}", call.function)
+}

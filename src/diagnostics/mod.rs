@@ -15,7 +15,7 @@ mod source_map;
 mod structure;
 mod syntax;
 
-pub use eval::eval_diagnostic;
+pub use eval::{call_failure_text, eval_diagnostic};
 pub use instantiate::instantiate_diagnostic;
 pub use library::library_diagnostic;
 pub use render::render;

@@ -3,9 +3,9 @@
 //! rendered by `diagnostics::run`). For a value that is not finite it re-evaluates the system
 //! at the failing state to find the equation that produced it; nothing else is changed.
 
-use crate::flat::CallFailure;
+use crate::diagnostics::call_failure_text;
 use crate::flat::FlatModel;
-use crate::runtime::{EvalFailure, NonFiniteSite, SimModel};
+use crate::runtime::{DomainViolation, EvalFailure, NonFiniteSite, SimModel};
 use crate::solve::SolveError;
 use crate::structure::{Analysis, equation_text, expr_text};
 use crate::symbolic::{ExprId, Node, reachable};
@@ -55,27 +55,14 @@ pub(super) struct Context<'a> {
 /// user function (whose NaN is often the cause) as a note.
 pub(super) fn describe(error: &SolveError, cx: &Context) -> RunFailure {
     if let Some((t, call)) = &cx.model.call_failure {
-        return RunFailure::new("E0537", *t, call_text(call));
+        return RunFailure::new("E0537", *t, call_failure_text(call));
     }
     let mut f = describe_error(error, cx);
-    let call = cx.model.sys.borrow().functions.failure();
+    let call = cx.model.sys.borrow().model.functions.failure();
     if let Some(call) = call {
-        f.notes.insert(0, call_text(&call));
+        f.notes.insert(0, call_failure_text(&call));
     }
     f
-}
-
-/// `the call of `f` failed: <the evaluator's message> [code]`.
-fn call_text(call: &CallFailure) -> String {
-    let why = call
-        .error
-        .as_ref()
-        .map_or("its result is not a number".into(), |e| {
-            let d = crate::diagnostics::eval_diagnostic(e);
-            let code = d.code.map(|c| format!(" [{c}]")).unwrap_or_default();
-            format!("{}{code}", d.message)
-        });
-    format!("the call of `{}` failed: {why}", call.function)
 }
 
 fn describe_error(error: &SolveError, cx: &Context) -> RunFailure {
@@ -170,7 +157,7 @@ fn evaluation(t: f64, failure: &EvalFailure, cx: &Context) -> RunFailure {
                 "at the last iterate it reads {}",
                 inputs(&roots, cx)
             ));
-            add_domain_notes(&mut f, &roots, t, cx);
+            add_domain_notes(&mut f, &roots, Some(equations[0]), t, cx);
             f
         }
         EvalFailure::Newton { residual, .. } => RunFailure::new(
@@ -244,43 +231,42 @@ fn non_finite_at(t: f64, site: &NonFiniteSite, cx: &Context) -> RunFailure {
         f.at = equation_span(*e, cx).map(|s| (s, "this equation gives NaN or infinity".into()));
     }
     f.notes.push(format!("it reads {}", inputs(&roots, cx)));
-    add_domain_notes(&mut f, &roots, t, cx);
+    add_domain_notes(&mut f, &roots, site.equations.first().copied(), t, cx);
     f
 }
 
-/// `sqrt` of a negative argument and the like: the code becomes E0532 and a note names the
-/// argument, its value and the component.
-fn add_domain_notes(f: &mut RunFailure, roots: &[ExprId], t: f64, cx: &Context) {
+/// `sqrt` of a negative argument and the like: the code becomes E0532, the message names
+/// the call, the argument's value and the component of `equation`; further calls out of
+/// their domain become notes.
+fn add_domain_notes(
+    f: &mut RunFailure,
+    roots: &[ExprId],
+    equation: Option<usize>,
+    t: f64,
+    cx: &Context,
+) {
     let graph = &cx.analysis.dae.graph;
     let found = cx.model.sys.borrow().domain_violations(graph, roots, t);
-    for v in found.iter().skip(1).take(2) {
+    let Some(first) = found.first() else {
+        return;
+    };
+    let component = equation
+        .and_then(|e| cx.analysis.dae.equations.get(e))
+        .filter(|e| !e.origin.component.is_empty())
+        .map(|e| format!(" (in component `{}`)", e.origin.component))
+        .unwrap_or_default();
+    let describe = |v: &DomainViolation| {
         let argument = expr_text(&cx.analysis.dae, cx.flat, v.argument);
-        let call = if v.function == "^" {
-            format!("a power `({argument})^...` of a negative base")
-        } else {
-            format!("`{}({argument})`", v.function)
-        };
-        f.notes.push(format!(
-            "{call} with the argument {} outside its domain{}",
-            v.value,
-            component_of(&f.at, cx)
-        ));
-    }
-    if let Some(first) = found.first() {
-        let argument = expr_text(&cx.analysis.dae, cx.flat, first.argument);
-        let computed = std::mem::replace(
-            &mut f.message,
-            format!(
-                "`{}` called with `{argument}` = {:e}, outside its domain{}",
-                first.function,
-                first.value,
-                component_of(&f.at, cx)
-            ),
-        );
-        f.code = "E0532";
-        f.notes.insert(0, computed);
-        f.notes.push(domain_hint(first.function).into());
-    }
+        format!(
+            "`{}` called with `{argument}` = {:e}, outside its domain{component}",
+            v.function, v.value
+        )
+    };
+    let computed = std::mem::replace(&mut f.message, describe(first));
+    f.code = "E0532";
+    f.notes.insert(0, computed);
+    f.notes.extend(found.iter().skip(1).take(2).map(describe));
+    f.notes.push(domain_hint(first.function).into());
 }
 
 fn domain_hint(function: &str) -> &'static str {
@@ -298,19 +284,6 @@ fn domain_hint(function: &str) -> &'static str {
             "a negative base has a real power only for an integer exponent: use `abs(x)^e` with the sign taken apart"
         }
     }
-}
-
-fn component_of(at: &Option<(Span, String)>, cx: &Context) -> String {
-    let Some((span, _)) = at else {
-        return String::new();
-    };
-    cx.analysis
-        .dae
-        .equations
-        .iter()
-        .find(|e| e.origin.span == *span && !e.origin.component.is_empty())
-        .map(|e| format!(" (in component `{}`)", e.origin.component))
-        .unwrap_or_default()
 }
 
 fn residuals(equations: &[usize], cx: &Context) -> Vec<ExprId> {

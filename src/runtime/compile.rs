@@ -98,7 +98,7 @@ pub struct CompiledModel {
     /// Per tape: (start, interval) of each `sample`.
     pub samples: Vec<Vec<(f64, f64)>>,
     /// The user functions `Node::Call` indexes.
-    pub functions: Vec<crate::flat::FlatFunction>,
+    pub functions: crate::flat::Functions,
 }
 
 /// Whether a node satisfying `pred` is reachable from `root`.
@@ -242,7 +242,7 @@ pub fn compile(
         min_delay,
         delay_times,
         samples,
-        functions: model.functions.clone(),
+        functions: crate::flat::Functions::new(model.functions.clone()),
     })
 }
 

@@ -83,7 +83,7 @@ impl System {
         let mut relations = vec![false; tape.relations().len()];
         let samples = vec![false; tape.samples().len()];
         let mut delay = |_: u32, input: f64, _: f64| input;
-        let mut call = |f: u32, a: &[f64]| self.functions.call(f, a);
+        let mut call = |f: u32, a: &[f64]| self.model.functions.call(f, a);
         let mut ctx = Ctx {
             time: t,
             mode: Mode::Event,

@@ -212,12 +212,12 @@ impl OdeModel for SimModel {
         // be before the input's variables are computed: the second pass sees them all.
         // Calls of trial states may fail and be recovered from; a call that fails at an
         // accepted state is an error of the model.
-        self.sys.borrow().functions.clear_failure();
+        self.sys.borrow().model.functions.clear_failure();
         if self.evaluate_at(t, x) && self.evaluate_at(t, x) {
             self.sys.borrow_mut().delays.record(t);
             self.check_asserts(t);
         }
-        let failed = self.sys.borrow().functions.failure();
+        let failed = self.sys.borrow().model.functions.failure();
         if let (Some(call), None) = (failed, &self.call_failure) {
             self.pending_stop = Some(format!("the call of `{}` failed", call.function));
             self.call_failure = Some((t, call));

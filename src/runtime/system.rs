@@ -7,7 +7,6 @@ use nalgebra::{DMatrix, DVector};
 
 use super::compile::CompiledModel;
 use super::delay::Delays;
-use crate::flat::Functions;
 use crate::symbolic::{Ctx, Mode, Scratch, Tape};
 
 /// Why an evaluation failed.
@@ -26,8 +25,6 @@ pub enum EvalFailure {
 /// Mutable evaluation state: slot values, registers, relation states, sample flags.
 pub struct System {
     pub model: CompiledModel,
-    /// The user functions the equations call.
-    pub functions: Functions,
     pub values: Vec<f64>,
     tangents: Vec<f64>,
     probe: Vec<f64>,
@@ -76,7 +73,6 @@ impl System {
             values[2 * n + slot as usize] = x;
         }
         System {
-            functions: Functions::new(model.functions.clone()),
             discrete_scratch: model.discrete.scratch(),
             discrete_outputs: vec![0.0; model.discrete.outputs()],
             model,
@@ -134,7 +130,6 @@ impl System {
         crossings: Option<&mut [f64]>,
     ) -> Result<(), EvalFailure> {
         let System {
-            functions,
             model,
             values,
             scratch,
@@ -147,7 +142,7 @@ impl System {
         let tape = &model.segments[i].tape;
         let mut delay =
             |k: u32, input: f64, delay_time: f64| delays.value(i, k, input, t, delay_time);
-        let mut call = |f: u32, a: &[f64]| functions.call(f, a);
+        let mut call = |f: u32, a: &[f64]| model.functions.call(f, a);
         let mut ctx = Ctx {
             time: t,
             mode,
@@ -169,7 +164,6 @@ impl System {
     /// (or `self.probe` when `probe`), writing output tangents.
     fn tangent_segment(&mut self, i: usize, t: f64, probe: bool) -> Result<(), EvalFailure> {
         let System {
-            functions,
             model,
             values,
             tangents,
@@ -185,7 +179,7 @@ impl System {
         let tape = &model.segments[i].tape;
         let mut delay =
             |k: u32, input: f64, delay_time: f64| delays.value(i, k, input, t, delay_time);
-        let mut call = |f: u32, a: &[f64]| functions.call(f, a);
+        let mut call = |f: u32, a: &[f64]| model.functions.call(f, a);
         let mut ctx = Ctx {
             time: t,
             mode: Mode::Continuous,
@@ -296,7 +290,6 @@ impl System {
     ) -> Result<(), EvalFailure> {
         let last = self.model.segments.len();
         let System {
-            functions,
             model,
             values,
             discrete_scratch,
@@ -308,7 +301,7 @@ impl System {
         } = self;
         let mut delay =
             |k: u32, input: f64, delay_time: f64| delays.value(last, k, input, t, delay_time);
-        let mut call = |f: u32, a: &[f64]| functions.call(f, a);
+        let mut call = |f: u32, a: &[f64]| model.functions.call(f, a);
         let mut ctx = Ctx {
             time: t,
             mode,
@@ -388,18 +381,13 @@ impl System {
 impl System {
     /// The residuals of the initial equations at the values last evaluated.
     pub fn initial_residuals(&mut self, t: f64, out: &mut [f64]) -> Result<(), EvalFailure> {
-        let System {
-            functions,
-            model,
-            values,
-            ..
-        } = self;
+        let System { model, values, .. } = self;
         let tape = &model.initial;
         let mut scratch = tape.scratch();
         let mut relations = vec![false; tape.relations().len()];
         let samples = vec![false; tape.samples().len()];
         let mut delay = |_: u32, input: f64, _: f64| input;
-        let mut call = |f: u32, a: &[f64]| functions.call(f, a);
+        let mut call = |f: u32, a: &[f64]| model.functions.call(f, a);
         let mut ctx = Ctx {
             time: t,
             mode: Mode::Event,

@@ -18,6 +18,8 @@ pub struct ExprLowering<'m> {
     graph: ExprGraph,
     values: Vec<Option<f64>>,
     crossing: Crossing,
+    /// The model's functions, made callable when a parameter binding first calls one.
+    functions: std::cell::OnceCell<crate::flat::Functions>,
 }
 
 type Lowered = Result<ExprId, StructureError>;
@@ -29,6 +31,7 @@ impl<'m> ExprLowering<'m> {
             graph: ExprGraph::new(),
             values: vec![None; model.variables.len()],
             crossing: Crossing::Event,
+            functions: std::cell::OnceCell::new(),
         }
     }
 
@@ -93,20 +96,17 @@ impl<'m> ExprLowering<'m> {
         if dynamic {
             return Ok(None);
         }
-        let functions = crate::flat::Functions::new(self.model.functions.clone());
+        let functions = self
+            .functions
+            .get_or_init(|| crate::flat::Functions::new(self.model.functions.clone()));
+        functions.clear_failure();
         let call = |f: u32, args: &[f64]| functions.call(f, args);
         let x = crate::symbolic::eval_reference(&self.graph, e, &|_| f64::NAN, &call);
         match functions.failure() {
             None if x.is_finite() => Ok(Some(x)),
             None => Err(parameter_error(name, &format!("its value is {x}"), origin)),
             Some(failed) => {
-                let why = failed
-                    .error
-                    .as_ref()
-                    .map_or("its result is not a number".into(), |e| {
-                        crate::diagnostics::eval_diagnostic(e).message
-                    });
-                let reason = format!("the call of `{}` failed: {why}", failed.function);
+                let reason = crate::diagnostics::call_failure_text(&failed);
                 Err(parameter_error(name, &reason, origin))
             }
         }
