@@ -5,7 +5,7 @@
 
 use crate::diagnostics::call_failure_text;
 use crate::flat::FlatModel;
-use crate::runtime::{DomainViolation, EvalFailure, NonFiniteSite, SimModel};
+use crate::runtime::{DomainViolation, EvalFailure, EventFailure, NonFiniteSite, SimModel};
 use crate::solve::SolveError;
 use crate::structure::{Analysis, equation_text, expr_text};
 use crate::symbolic::{ExprId, Node, reachable};
@@ -49,6 +49,8 @@ pub(super) struct Context<'a> {
     pub model: &'a SimModel,
     pub analysis: &'a Analysis,
     pub flat: &'a FlatModel,
+    /// The method the run used (named in hints).
+    pub method: Option<&'static str>,
 }
 
 /// The integrator's `error` as the user should read it, with the first failed call of a
@@ -72,7 +74,11 @@ fn describe_error(error: &SolveError, cx: &Context) -> RunFailure {
     if let Some((t, failure)) = cx.model.failure.borrow().as_ref() {
         return evaluation(*t, failure, cx);
     }
+    if let Some((t, failure)) = &cx.model.event_failure {
+        return event_failure(*t, failure, cx);
+    }
     match error {
+        SolveError::SolverPanicked { t, message } => solver_panic(*t, message, cx),
         SolveError::Chattering {
             t,
             events,
@@ -128,6 +134,8 @@ fn error_time(error: &SolveError) -> f64 {
         | SolveError::TooManySteps { t, .. }
         | SolveError::Chattering { t, .. }
         | SolveError::Output { t, .. }
+        | SolveError::EventFailed { t }
+        | SolveError::SolverPanicked { t, .. }
         | SolveError::Timeout { t }
         | SolveError::Interrupted { t } => *t,
         SolveError::InvalidOptions { .. } | SolveError::InvalidModel { .. } => f64::NAN,
@@ -165,8 +173,83 @@ fn evaluation(t: f64, failure: &EvalFailure, cx: &Context) -> RunFailure {
             t,
             format!("the initialization did not converge (residual {residual:e})"),
         ),
+        EvalFailure::RelationsCycle { equations, .. } => relations_cycle(t, equations, cx),
         EvalFailure::Internal(m) => RunFailure::new("E0520", t, format!("internal error: {m}")),
     }
+}
+
+/// An event whose iteration never settled: the variables that kept changing.
+fn event_failure(t: f64, failure: &EventFailure, cx: &Context) -> RunFailure {
+    let EventFailure::NotSettled {
+        iterations,
+        changing,
+        reinit,
+    } = failure;
+    let sys = cx.model.sys.borrow();
+    let n = sys.n();
+    let mut names: Vec<String> = changing
+        .iter()
+        .map(|&v| {
+            let v = v as usize;
+            let (now, pre) = (sys.values[v], sys.values[2 * n + v]);
+            format!("`{}` ({pre} -> {now})", cx.flat.variables[v].name)
+        })
+        .collect();
+    if *reinit {
+        names.push("a state set by `reinit`".into());
+    }
+    let mut f = RunFailure::new(
+        "E0538",
+        t,
+        format!(
+            "the event iteration did not settle after {iterations} passes: {} kept changing",
+            names.join(", ")
+        ),
+    );
+    f.notes.push(
+        "a when-clause whose assignment makes its own condition true again (e.g. `when x > 0 then x = pre(x) + 1`) loops; compare with `pre()` values or add a condition that ends it".into(),
+    );
+    f
+}
+
+/// A loop whose relations flip back and forth between the solutions they lead to.
+fn relations_cycle(t: f64, equations: &[usize], cx: &Context) -> RunFailure {
+    let list: Vec<String> = equations.iter().map(|e| quoted_equation(*e, cx)).collect();
+    let mut f = RunFailure::new(
+        "E0540",
+        t,
+        format!(
+            "the relations inside the algebraic loop {} do not settle: solved with one set of their values, the solution gives them other values, and back",
+            list.join(", ")
+        ),
+    );
+    if let Some(e) = equations.first() {
+        f.at = equation_span(*e, cx).map(|s| (s, "in this loop".into()));
+    }
+    f.notes.push(format!(
+        "at the last pass it reads {}",
+        inputs(&residuals(equations, cx), cx)
+    ));
+    f.notes.push(
+        "a switching element whose own flow decides its state (a check valve in series with an orifice) needs a law that is continuous at the switching point, hysteresis, or a small volume between the elements".into(),
+    );
+    f
+}
+
+/// A panic inside the numeric library, caught by the driver.
+fn solver_panic(t: f64, message: &str, cx: &Context) -> RunFailure {
+    let mut f = RunFailure::new(
+        "E0539",
+        t,
+        format!("the integrator failed internally (a panic in the solver library): {message}"),
+    );
+    let method = cx
+        .method
+        .map_or("this method".to_string(), |m| format!("`--method {m}`"));
+    f.notes.push(format!(
+        "this is a defect of hydrosim or its solver, not of the model: please report it; meanwhile try another method than {method} (e.g. `--method bdf`) or a tighter `--tolerance`"
+    ));
+    f
 }
 
 fn chattering(t: f64, events: usize, window: f64, roots: &[usize], cx: &Context) -> RunFailure {

@@ -148,6 +148,7 @@ impl Report {
                     model: &model,
                     analysis: &analysis,
                     flat: &flat,
+                    method: Some(method_name(solver.method)),
                 };
                 (f.stats, Some(failure::describe(&f.error, &cx)))
             }
@@ -205,6 +206,15 @@ impl Report {
             var.binding = Some(FlatExpr::real(*value));
         }
         Some(())
+    }
+}
+
+/// The `--method` spelling of a method.
+pub fn method_name(method: Method) -> &'static str {
+    match method {
+        Method::Bdf => "bdf",
+        Method::Esdirk34 => "esdirk34",
+        Method::TrBdf2 => "tr-bdf2",
     }
 }
 

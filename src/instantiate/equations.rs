@@ -113,13 +113,21 @@ impl<'a> Instantiator<'a> {
             ast::EquationKind::When { branches } => {
                 let mut flat = Vec::new();
                 for (c, body) in branches {
-                    let Some(c) = self.translate_scalar(c, scope, locals) else {
-                        return;
-                    };
                     let mut inner = Vec::new();
                     body.iter()
                         .for_each(|b| self.equation(b, scope, locals, &mut inner));
-                    flat.push((c, inner));
+                    // `when {c1, c2}` acts when any element becomes true: the same as
+                    // `when c1 then .. elsewhen c2 then ..` with the same body (spec 8.3.5)
+                    let elements = match &c.kind {
+                        ast::ExprKind::Array(items) if !items.is_empty() => items.iter().collect(),
+                        _ => vec![c],
+                    };
+                    for element in elements {
+                        let Some(c) = self.translate_scalar(element, scope, locals) else {
+                            return;
+                        };
+                        flat.push((c, inner.clone()));
+                    }
                 }
                 push(out, EquationKind::When { branches: flat });
             }

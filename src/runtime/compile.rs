@@ -32,6 +32,8 @@ pub struct BranchLayout {
     pub condition: u32,
     /// The condition contains `initial()` or `sample()`: it may fire at the start time.
     pub fires_at_start: bool,
+    /// The condition contains `terminal()`: the run's end is an event for it.
+    pub uses_terminal: bool,
     pub actions: Vec<ActionLayout>,
 }
 
@@ -387,9 +389,11 @@ fn discrete_tape(dae: &Dae, sorted: &SortedSystem, n: usize) -> Result<DiscreteP
             let fires_at_start = reaches(dae, branch.condition, |n| {
                 matches!(n, Node::Initial | Node::Sample(..))
             });
+            let uses_terminal = reaches(dae, branch.condition, |n| matches!(n, Node::Terminal));
             branches.push(BranchLayout {
                 condition,
                 fires_at_start,
+                uses_terminal,
                 actions,
             });
         }

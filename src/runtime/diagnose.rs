@@ -89,6 +89,7 @@ impl System {
             mode: Mode::Event,
             relations: &mut relations,
             samples: &samples,
+            bands: &[],
             initial: self.initial,
             terminal: self.terminal,
             delay: &mut delay,

@@ -6,7 +6,7 @@
 //! until no discrete variable changes (event iteration).
 
 use super::compile::ActionLayout;
-use super::model::SimModel;
+use super::model::{EventFailure, SimModel};
 use super::system::System;
 use crate::solve::{EventAction, EventCause};
 use crate::symbolic::Mode;
@@ -78,7 +78,7 @@ pub fn handle(model: &mut SimModel, t: f64, x: &mut [f64], cause: EventCause) ->
                 .map(|s| (s.1, s.2))
                 .collect()
         }
-        EventCause::Initial => Vec::new(),
+        EventCause::Initial | EventCause::Terminal => Vec::new(),
     };
     let flipped: Vec<(usize, usize, bool)> = {
         let sys = model.sys.borrow();
@@ -93,6 +93,7 @@ pub fn handle(model: &mut SimModel, t: f64, x: &mut [f64], cause: EventCause) ->
         let mut sys = model.sys.borrow_mut();
         sys.set_states(x);
         sys.initial = initial;
+        sys.terminal = cause == EventCause::Terminal;
         set_samples(&mut sys, t, true);
         let n = sys.n();
         let (values, pre) = sys.values.split_at_mut(2 * n);
@@ -108,12 +109,17 @@ pub fn handle(model: &mut SimModel, t: f64, x: &mut [f64], cause: EventCause) ->
     let result = sys
         .evaluate(t, Mode::Continuous)
         .and_then(|_| sys.evaluate(t, Mode::Continuous));
-    match result {
-        Ok(()) => sys.delays.record(t),
+    let action = match result {
+        Ok(()) => {
+            sys.delays.record(t);
+            action
+        }
         Err(e) => {
             model.failure.borrow_mut().get_or_insert((t, e));
+            EventAction::Fail
         }
-    }
+    };
+    remember_conditions(&mut sys, &mut model.when_before, t);
     let right_inputs = sys.delays.inputs.clone();
     sys.delays.right_limit = false;
     let delay_times = sys.model.delay_times.clone();
@@ -158,33 +164,65 @@ fn iterate(
     flipped: &[(usize, usize, bool)],
     initial: bool,
 ) -> EventAction {
-    for _ in 0..MAX_EVENT_ITERATIONS {
-        if !evaluate_event(model, t, flipped) {
-            return EventAction::Terminate {
-                message: "evaluation failed at an event".into(),
-            };
+    let mut reinitialised = false;
+    for iteration in 0..MAX_EVENT_ITERATIONS {
+        // The crossing's flips hold for the state where it was located; after a pass that
+        // reinitialised a state, relations are evaluated afresh (with their hysteresis).
+        let flips = if reinitialised { &[] } else { flipped };
+        if !evaluate_event(model, t, flips) {
+            return EventAction::Fail;
         }
-        let (changed, action) = fire_whens(model, t, x, initial);
+        // `initial()` and a sample at the start fire once, in the first pass; later passes
+        // fire only conditions that became true since the pass before.
+        let (reinit, action) = fire_whens(model, t, x, initial && iteration == 0);
         if let Some(action) = action {
             return action;
         }
-        let mut sys = model.sys.borrow_mut();
-        let n = sys.n();
-        let discrete_changed = sys.model.discrete_vars.iter().any(|&v| {
-            let v = v as usize;
-            sys.values[v] != sys.values[2 * n + v]
-        });
-        if !changed && !discrete_changed {
+        reinitialised |= reinit;
+        let changing = changed_discrete(&model.sys.borrow());
+        if !reinit && changing.is_empty() {
             return EventAction::Continue;
         }
+        if iteration + 1 == MAX_EVENT_ITERATIONS {
+            let failure = EventFailure::NotSettled {
+                iterations: MAX_EVENT_ITERATIONS,
+                changing,
+                reinit,
+            };
+            model.event_failure.get_or_insert((t, failure));
+            return EventAction::Fail;
+        }
+        let mut sys = model.sys.borrow_mut();
+        let n = sys.n();
         let (values, pre) = sys.values.split_at_mut(2 * n);
         pre.copy_from_slice(&values[..n]);
         sys.set_states(x);
     }
-    EventAction::Terminate {
-        message: format!(
-            "the event at t = {t} did not settle after {MAX_EVENT_ITERATIONS} iterations"
-        ),
+    EventAction::Continue
+}
+
+/// The discrete variables whose value differs from their `pre` value.
+fn changed_discrete(sys: &System) -> Vec<u32> {
+    let n = sys.n();
+    let differs = |v: usize| {
+        let (now, pre) = (sys.values[v], sys.values[2 * n + v]);
+        now != pre && !(now.is_nan() && pre.is_nan())
+    };
+    let vars = sys.model.discrete_vars.iter().copied();
+    vars.filter(|&v| differs(v as usize)).collect()
+}
+
+/// After an event (samples inactive again): each when-condition's value, the reference
+/// for "became true" at the next event. A `sample` is true only at its instants, so it
+/// must read false here, or its next instant would not count as becoming true.
+fn remember_conditions(sys: &mut System, before: &mut [Vec<bool>], t: f64) {
+    if sys.evaluate_discrete(t, Mode::Continuous, None).is_err() {
+        return;
+    }
+    for (c, branches) in sys.model.whens.iter().enumerate() {
+        for (b, branch) in branches.iter().enumerate() {
+            before[c][b] = sys.discrete_outputs[branch.condition as usize] != 0.0;
+        }
     }
 }
 

@@ -79,6 +79,8 @@ fn solve(
 ) -> Result<(), EvalFailure> {
     let m = free.len() + n_delays;
     let mut z: Vec<f64> = free.iter().map(|s| sys.values[*s as usize]).collect();
+    // Twice: a delay's input may be read before the variables it depends on are computed.
+    sys.evaluate(t, Mode::Event)?;
     sys.evaluate(t, Mode::Event)?;
     z.extend_from_slice(&sys.delays.inputs);
     let mut r = vec![0.0; m];
@@ -100,7 +102,7 @@ fn solve(
             }
             residuals(sys, t, free, &z, n_eq, &mut r)?;
             let new_norm = r.iter().fold(0.0f64, |a, b| a.max(b.abs()));
-            if new_norm < norm || lambda < 1e-4 {
+            if new_norm <= (1.0 - 0.1 * lambda) * norm || lambda < 1e-4 {
                 break;
             }
             lambda *= 0.5;
@@ -133,8 +135,11 @@ fn jacobian(
     let mut j = DMatrix::zeros(m, m);
     let mut zp = z.to_vec();
     let mut rp = vec![0.0; m];
+    // The step is relative to the unknowns' own scale: a delay output that starts at 0 next
+    // to pressures of 1e7 Pa needs a step far above 1e-13.
+    let scale = z.iter().fold(1e-6f64, |a, v| a.max(1e-3 * v.abs()));
     for c in 0..m {
-        let h = 1e-7 * z[c].abs().max(1e-6);
+        let h = 1e-7 * z[c].abs().max(scale);
         zp[c] = z[c] + h;
         residuals(sys, t, free, &zp, n_eq, &mut rp)?;
         for row in 0..m {

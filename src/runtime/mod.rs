@@ -13,5 +13,5 @@ mod system;
 
 pub use compile::{Column, CompiledModel, compile};
 pub use diagnose::{DomainViolation, NonFiniteSite};
-pub use model::SimModel;
+pub use model::{EventFailure, SimModel};
 pub use system::EvalFailure;

@@ -11,9 +11,23 @@ use super::system::{EvalFailure, System};
 use crate::solve::{EventAction, EventCause, OdeModel};
 use crate::symbolic::Mode;
 
+/// Why an event could not be completed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum EventFailure {
+    /// Event iteration went on changing discrete variables (flat variable ids, the ones
+    /// that changed in the last iteration) or reinitialising states.
+    NotSettled {
+        iterations: usize,
+        changing: Vec<u32>,
+        reinit: bool,
+    },
+}
+
 pub struct SimModel {
     pub sys: RefCell<System>,
     pub failure: RefCell<Option<(f64, EvalFailure)>>,
+    /// An event that could not be completed (the run ends with `SolveError::EventFailed`).
+    pub event_failure: Option<(f64, EventFailure)>,
     /// Per when-clause branch: the condition's value after the last event.
     pub when_before: Vec<Vec<bool>>,
     /// Times at which relations on `time` switch, found after each event.
@@ -41,6 +55,7 @@ impl SimModel {
         SimModel {
             sys: RefCell::new(System::new(model)),
             failure: RefCell::new(None),
+            event_failure: None,
             when_before,
             scheduled: Vec::new(),
             arrivals: Vec::new(),
@@ -139,6 +154,10 @@ impl OdeModel for SimModel {
         }
     }
 
+    fn initialization_failed(&self) -> bool {
+        self.failure.borrow().is_some()
+    }
+
     fn rhs(&self, t: f64, x: &[f64], dx: &mut [f64]) {
         if self.evaluate_at(t, x) {
             self.sys.borrow().derivatives(dx);
@@ -201,6 +220,16 @@ impl OdeModel for SimModel {
             return EventAction::Terminate { message };
         }
         super::events::handle(self, t, x, cause)
+    }
+
+    fn acts_at_terminal(&self) -> bool {
+        self.sys
+            .borrow()
+            .model
+            .whens
+            .iter()
+            .flatten()
+            .any(|b| b.uses_terminal)
     }
 
     fn max_step(&self) -> Option<f64> {

@@ -9,6 +9,14 @@ use super::compile::CompiledModel;
 use super::delay::Delays;
 use crate::symbolic::{Ctx, Mode, Scratch, Tape};
 
+/// The hysteresis of event relations (see `symbolic::switches`): 1e-9 relative to their
+/// operands plus 1e-12 absolute; far below any tolerance a run uses, far above rounding
+/// noise. Not applied at the initialization, where relations are exact.
+pub const RELATION_HYSTERESIS: f64 = 1e-9;
+
+/// The most solve/re-evaluate passes of a loop whose residuals contain relations.
+const MAX_RELATION_PASSES: usize = 20;
+
 /// Why an evaluation failed.
 #[derive(Clone, Debug, PartialEq)]
 pub enum EvalFailure {
@@ -17,6 +25,12 @@ pub enum EvalFailure {
         segment: usize,
         equations: Vec<usize>,
         residual: f64,
+    },
+    /// The relations inside an algebraic loop do not settle: solving with one set of
+    /// relation values gives a solution where they take other values, and back (spec 8.6).
+    RelationsCycle {
+        segment: usize,
+        equations: Vec<usize>,
     },
     /// The tape was given arrays of the wrong size (a compiler bug, reported not panicked).
     Internal(String),
@@ -34,6 +48,9 @@ pub struct System {
     pub relations: Vec<Vec<bool>>,
     /// Per tape (segments, then the discrete tape): is each of its samples active now.
     pub samples: Vec<Vec<bool>>,
+    /// Per tape: each relation's relative hysteresis band (0 for relations on time, which
+    /// switch at scheduled instants).
+    bands: Vec<Vec<f64>>,
     pub delays: Delays,
     pub initial: bool,
     pub terminal: bool,
@@ -60,6 +77,20 @@ impl System {
             .map(|t| vec![false; t.samples().len()])
             .collect();
         let delays = Delays::new(&tapes);
+        let bands = model
+            .time_relations
+            .iter()
+            .map(|r| {
+                let band = |o: &Option<f64>| {
+                    if o.is_some() {
+                        0.0
+                    } else {
+                        RELATION_HYSTERESIS
+                    }
+                };
+                r.iter().map(band).collect()
+            })
+            .collect();
         let scratch = model.segments.iter().map(|s| s.tape.scratch()).collect();
         let width = model
             .segments
@@ -82,6 +113,7 @@ impl System {
             scratch,
             relations,
             samples,
+            bands,
             delays,
             initial: false,
             terminal: false,
@@ -135,6 +167,7 @@ impl System {
             scratch,
             relations,
             samples,
+            bands,
             delays,
             outputs,
             ..
@@ -148,6 +181,7 @@ impl System {
             mode,
             relations: &mut relations[i],
             samples: &samples[i],
+            bands: if self.initial { &[] } else { &bands[i] },
             initial: self.initial,
             terminal: self.terminal,
             delay: &mut delay,
@@ -171,6 +205,7 @@ impl System {
             scratch,
             relations,
             samples,
+            bands,
             delays,
             outputs,
             output_tangents,
@@ -185,6 +220,7 @@ impl System {
             mode: Mode::Continuous,
             relations: &mut relations[i],
             samples: &samples[i],
+            bands: if self.initial { &[] } else { &bands[i] },
             initial: self.initial,
             terminal: self.terminal,
             delay: &mut delay,
@@ -236,8 +272,35 @@ impl System {
         })
     }
 
-    /// Solves segment `i` for its tearing variables, starting from their current values.
+    /// Solves segment `i` for its tearing variables. Between events its relations are
+    /// held; at an event (spec 8.6) the block is solved with them fixed, they are evaluated
+    /// again at the solution, and the two alternate until the relations settle.
     pub(super) fn newton(&mut self, i: usize, t: f64, mode: Mode) -> Result<(), EvalFailure> {
+        if mode == Mode::Continuous || self.relations[i].is_empty() {
+            return self.newton_held(i, t, mode);
+        }
+        let mut seen: Vec<Vec<bool>> = Vec::new();
+        for _ in 0..MAX_RELATION_PASSES {
+            self.newton_held(i, t, mode)?;
+            let before = self.relations[i].clone();
+            self.run_segment(i, t, Mode::Event, None)?;
+            if self.relations[i] == before {
+                return Ok(());
+            }
+            if seen.contains(&self.relations[i]) {
+                break;
+            }
+            seen.push(before);
+        }
+        Err(EvalFailure::RelationsCycle {
+            segment: i,
+            equations: self.model.segments[i].equations.clone(),
+        })
+    }
+
+    /// Newton's method on segment `i` with its relations as they are (after the first pass,
+    /// which in event mode sets them from the starting values).
+    fn newton_held(&mut self, i: usize, t: f64, mode: Mode) -> Result<(), EvalFailure> {
         let tear = self.model.segments[i].tear_slots.clone();
         let k = tear.len();
         self.run_segment(i, t, mode, None)?;
@@ -258,7 +321,9 @@ impl System {
                 }
                 self.run_segment(i, t, Mode::Continuous, None)?;
                 let new_norm = self.residual_norm(k);
-                if new_norm < norm || new_norm == 0.0 || lambda < 1e-3 {
+                // Sufficient decrease: a full step that only mirrors the iterate to the other
+                // side of the root (a square-root law: Newton's 2-cycle) must be damped.
+                if new_norm <= (1.0 - 0.1 * lambda) * norm || new_norm == 0.0 || lambda < 1e-3 {
                     norm = new_norm;
                     break;
                 }
@@ -295,6 +360,7 @@ impl System {
             discrete_scratch,
             relations,
             samples,
+            bands,
             delays,
             discrete_outputs,
             ..
@@ -307,6 +373,7 @@ impl System {
             mode,
             relations: &mut relations[last],
             samples: &samples[last],
+            bands: if self.initial { &[] } else { &bands[last] },
             initial: self.initial,
             terminal: self.terminal,
             delay: &mut delay,
@@ -393,6 +460,7 @@ impl System {
             mode: Mode::Event,
             relations: &mut relations,
             samples: &samples,
+            bands: &[],
             initial: true,
             terminal: false,
             delay: &mut delay,

@@ -196,6 +196,10 @@ struct Run<'s, Mo: OdeModel> {
     next_te: Option<f64>,
     /// Root values at the last accepted point: the reference for sign changes.
     g_prev: Vec<f64>,
+    /// The time of `g_prev`.
+    t_prev: f64,
+    /// Root values at the end of the step just taken (no change found), for `g_prev`.
+    g_end: Option<(f64, Vec<f64>)>,
     out: Vec<f64>,
     /// The stop time diffsol currently holds (it forgets it once reached).
     target: Option<f64>,
@@ -231,6 +235,8 @@ impl<'s, Mo: OdeModel> Run<'s, Mo> {
             h_max,
             next_te: None,
             g_prev: vec![0.0; n_roots],
+            t_prev: opts.start,
+            g_end: None,
             out: vec![0.0; n_out],
             target: None,
             done: false,
@@ -259,6 +265,9 @@ impl<'s, Mo: OdeModel> Run<'s, Mo> {
         let t = self.opts.start;
         let mut x = vec![0.0; self.n];
         self.model.borrow().initial_state(t, &mut x);
+        if self.model.borrow().initialization_failed() {
+            return Err(SolveError::EventFailed { t });
+        }
         let action = self
             .model
             .borrow_mut()
@@ -266,15 +275,17 @@ impl<'s, Mo: OdeModel> Run<'s, Mo> {
         check_state(t, &x)?;
         self.check_rhs(t, &x)?;
         self.g_prev = self.roots(t, &x);
+        self.t_prev = t;
         self.next_te = self.model.borrow().next_time_event(t);
         self.grid.advance();
         self.row(t, &x)?;
         self.model.borrow_mut().accepted_step(t, &x);
-        Ok(self.finish_event(t, action).then_some(x))
+        Ok(self.finish_event(t, action)?.then_some(x))
     }
 
     /// The deadline and the interrupt flag, checked between steps; then the progress hook.
     fn between_steps(&self, t: f64) -> Result<(), SolveError> {
+        self.counters.reached.set(t);
         let o = self.opts;
         if o.interrupt
             .as_ref()
@@ -319,24 +330,45 @@ impl<'s, Mo: OdeModel> Run<'s, Mo> {
         check_state(t, x)?;
         self.row(t, x)?;
         self.next_te = self.model.borrow().next_time_event(t);
-        Ok(self.finish_event(t, action))
+        self.finish_event(t, action)
     }
 
-    /// Roots that changed sign (or reached zero) from `g_prev` to `g`.
+    /// At the stop time, after the last row: the model's terminal event, if it has one,
+    /// and a row with what it changed.
+    fn terminal(&mut self, t: f64, mut x: Vec<f64>) -> Result<(), SolveError> {
+        if self.done || !self.model.borrow().acts_at_terminal() {
+            return Ok(());
+        }
+        let action = self
+            .model
+            .borrow_mut()
+            .event(t, &mut x, EventCause::Terminal);
+        self.row(t, &x)?;
+        self.finish_event(t, action)?;
+        self.done = true;
+        Ok(())
+    }
+
+    /// Roots that changed sign (or reached zero) from `g_prev` to `g`; roots that only
+    /// left exactly zero are not among them (their relations are re-evaluated, not flipped).
     fn fired(&self, g: &[f64]) -> Vec<usize> {
         let changed = |i: &usize| self.g_prev[*i] * g[*i] < 0.0;
         let on_zero = |i: &usize| g[*i] == 0.0 && self.g_prev[*i] != 0.0;
         (0..g.len()).filter(|i| changed(i) || on_zero(i)).collect()
     }
 
-    /// Records a Terminate; returns whether to go on.
-    fn finish_event(&mut self, t: f64, action: EventAction) -> bool {
+    /// Records a Terminate; returns whether to go on. A failed event ends the run.
+    fn finish_event(&mut self, t: f64, action: EventAction) -> Result<bool, SolveError> {
         self.stats.end_time = t;
-        if let EventAction::Terminate { message } = action {
-            self.stats.terminated = Some(message);
-            self.done = true;
+        match action {
+            EventAction::Continue => {}
+            EventAction::Terminate { message } => {
+                self.stats.terminated = Some(message);
+                self.done = true;
+            }
+            EventAction::Fail => return Err(SolveError::EventFailed { t }),
         }
-        !self.done
+        Ok(!self.done)
     }
 
     fn row(&mut self, t: f64, x: &[f64]) -> Result<(), SolveError> {
@@ -388,4 +420,5 @@ fn check_state(t: f64, x: &[f64]) -> Result<(), SolveError> {
 }
 
 mod algebraic;
+mod crossing;
 mod stepping;

@@ -34,6 +34,8 @@ pub(crate) struct Counters {
     pub jvp: Cell<usize>,
     pub jac: Cell<usize>,
     pub roots: Cell<usize>,
+    /// The last time the driver reached (for a failure that leaves no other trace).
+    pub reached: Cell<f64>,
     /// Cleared after every accepted step: a NaN in a rejected Newton trial is harmless.
     pub non_finite: RefCell<Option<NonFiniteRecord>>,
 }
@@ -236,9 +238,12 @@ impl<Mo: OdeModel, M: Matrix<T = f64>> OdeEquations for ModelEqn<Mo, M> {
     fn mass(&self) -> Option<<Self as OdeEquationsRef<'_>>::Mass> {
         None
     }
-    /// No root op at all without roots: diffsol's root finder indexes element 0.
+    /// No root op for diffsol: the driver locates crossings itself (`driver::crossing`).
+    /// diffsol's root finder stops at any function resting at exactly zero inside a step
+    /// (a stuck velocity `v = 0`), so a real crossing later in the same step was lost, and
+    /// it unwraps an interpolation that the one-step methods can refuse (a panic).
     fn root(&self) -> Option<RootOp<'_, Mo, M>> {
-        (self.n_roots > 0).then_some(RootOp { eqn: self })
+        None
     }
     fn out(&self) -> Option<<Self as OdeEquationsRef<'_>>::Out> {
         None

@@ -38,6 +38,10 @@ pub enum SolveError {
         window: f64,
         roots: Vec<usize>,
     },
+    /// The model could not complete the event at `t` ([`EventAction::Fail`](super::EventAction)).
+    EventFailed { t: f64 },
+    /// A dependency (the diffsol solver) panicked at `t`; `message` is the panic's text.
+    SolverPanicked { t: f64, message: String },
     /// The result sink failed.
     Output { t: f64, error: io::Error },
     /// [`SolverOptions::deadline`](super::SolverOptions::deadline) passed; `t` is the time
@@ -80,6 +84,10 @@ impl fmt::Display for SolveError {
                 "chattering: {events} events within {window:e} s before t = {t} \
                  (zero-crossing functions {roots:?})"
             ),
+            Self::EventFailed { t } => write!(f, "the event at t = {t} could not be completed"),
+            Self::SolverPanicked { t, message } => {
+                write!(f, "the solver panicked at t = {t}: {message}")
+            }
             Self::Output { t, error } => write!(f, "writing results at t = {t}: {error}"),
             Self::Timeout { t } => write!(f, "at t = {t}: the wall-clock time limit was reached"),
             Self::Interrupted { t } => write!(f, "at t = {t}: interrupted"),

@@ -57,7 +57,7 @@ impl OutputGrid {
     /// Skips grid points at `t` (within `tol`): the event rows there stand for them.
     pub fn skip_at(&mut self, t: f64) {
         while let Some(g) = self.peek() {
-            if (g - t).abs() > self.tol || g >= self.stop {
+            if (g - t).abs() > self.tol {
                 break;
             }
             self.advance();

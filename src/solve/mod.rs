@@ -30,6 +30,7 @@ mod driver;
 mod equations;
 mod error;
 mod grid;
+mod guard;
 #[cfg(test)]
 mod tests;
 
@@ -52,6 +53,9 @@ pub enum EventCause {
     Time,
     /// Zero-crossing functions that changed sign (or reached zero) at this instant.
     State { roots: Vec<usize> },
+    /// The run reached its stop time (`terminal()` becomes true); only called when
+    /// [`OdeModel::acts_at_terminal`] says so. A row after it shows what it changed.
+    Terminal,
 }
 
 /// What the model wants after an event.
@@ -62,6 +66,9 @@ pub enum EventAction {
     Terminate {
         message: String,
     },
+    /// The event could not be completed (its iteration did not settle, an evaluation
+    /// failed): the run ends with [`SolveError::EventFailed`]; the model keeps the details.
+    Fail,
 }
 
 /// A model as the integrator sees it: states, zero-crossing functions, time events, outputs.
@@ -75,6 +82,11 @@ pub trait OdeModel {
     fn n_roots(&self) -> usize;
     /// The state at the start time, before the initial event.
     fn initial_state(&self, t: f64, x: &mut [f64]);
+    /// Whether [`initial_state`](Self::initial_state) failed (the model keeps why): the run
+    /// ends at the start with [`SolveError::EventFailed`].
+    fn initialization_failed(&self) -> bool {
+        false
+    }
     fn rhs(&self, t: f64, x: &[f64], dx: &mut [f64]);
     /// `(d rhs/dx) v`, exact.
     fn jvp(&self, t: f64, x: &[f64], v: &[f64], jv: &mut [f64]);
@@ -86,6 +98,10 @@ pub trait OdeModel {
     /// Handles an event: may change `x` (reinit) and the discrete state. It must do its own
     /// event iteration; the driver takes the root signs after it as the new reference.
     fn event(&mut self, t: f64, x: &mut [f64], cause: EventCause) -> EventAction;
+    /// Whether the model acts when the run ends (a `when terminal()` clause).
+    fn acts_at_terminal(&self) -> bool {
+        false
+    }
     /// A bound on the step size, e.g. the smallest delay time.
     fn max_step(&self) -> Option<f64> {
         None

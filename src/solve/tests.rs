@@ -42,7 +42,7 @@ impl OdeModel for Switcher {
         match cause {
             EventCause::Time => self.level = 1.0 - self.level,
             EventCause::State { .. } => self.crossings += 1,
-            EventCause::Initial => {}
+            EventCause::Initial | EventCause::Terminal => {}
         }
         self.causes.push((t, cause));
         EventAction::Continue
@@ -73,13 +73,20 @@ fn zero_state_model_steps_over_grid_and_time_events() {
     let opts = SolverOptions::new(0.0, 1.0, 0.1);
     let stats = integrate_shared(model.clone(), &opts, &mut sink).unwrap();
     let m = model.borrow();
-    // time events at 0.25, 0.5, 0.75 (not at stop); the root crossed after 0.33 is seen at 0.4
+    // time events at 0.25, 0.5, 0.75 and at stop; the root crossing at 0.33 is located there
+    // (the system is evaluated between visits: no state to interpolate)
     let times: Vec<f64> = m.causes.iter().map(|c| c.0).collect();
-    assert_eq!(times, vec![0.0, 0.25, 0.4, 0.5, 0.75]);
+    assert_eq!(times.len(), 6, "{times:?}");
+    assert_eq!(times[..2], [0.0, 0.25]);
+    assert!(
+        (times[2] - 0.33).abs() < 1e-11 && times[2] >= 0.33,
+        "{times:?}"
+    );
+    assert_eq!(times[3..], [0.5, 0.75, 1.0]);
     assert_eq!(m.causes[2].1, EventCause::State { roots: vec![0] });
-    assert_eq!((stats.time_events, stats.state_events), (3, 1));
-    // 11 grid rows, two rows per event, minus the grid rows 0.4 and 0.5 the events stand for
-    assert_eq!(sink.rows.len(), 11 + 2 * 4 - 2);
+    assert_eq!((stats.time_events, stats.state_events), (4, 1));
+    // 11 grid rows, two rows per event, minus the grid rows 0.5 and 1.0 the events stand for
+    assert_eq!(sink.rows.len(), 11 + 2 * 5 - 2);
     assert_eq!(stats.rows, sink.rows.len());
     assert_eq!(sink.rows.last().unwrap().0, 1.0);
     assert_eq!(stats.end_time, 1.0);
@@ -91,8 +98,10 @@ fn zero_state_model_steps_over_grid_and_time_events() {
             .collect::<Vec<_>>()
     };
     assert_eq!(at(0.25), vec![vec![0.0, 0.0], vec![1.0, 0.0]]);
-    assert_eq!(at(0.4), vec![vec![1.0, 0.0], vec![1.0, 1.0]]);
-    assert_eq!(at(1.0), vec![vec![1.0, 1.0]]);
+    assert_eq!(at(times[2]), vec![vec![1.0, 0.0], vec![1.0, 1.0]]);
+    assert_eq!(at(0.4), vec![vec![1.0, 1.0]]);
+    // the level flips at stop too: left and right limit
+    assert_eq!(at(1.0), vec![vec![1.0, 1.0], vec![0.0, 1.0]]);
     // the step hook: in time order, at every visit
     assert!(m.steps.windows(2).all(|w| w[0] <= w[1]), "{:?}", m.steps);
     assert!(m.steps.contains(&0.25) && m.steps.contains(&0.9));

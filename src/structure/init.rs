@@ -35,7 +35,13 @@ pub fn initialization(
     let state_set: BTreeSet<VarId> = sorted.states.iter().copied().collect();
     for (v, role) in dae.roles.iter().enumerate() {
         let id = VarId(v as u32);
-        if *role == Role::Unknown && dae.fixed[v] && !state_set.contains(&id) {
+        // A discrete unknown (Boolean, Integer, `discrete`) with `fixed = true` fixes its
+        // `pre` value (spec 8.6: `pre(v) = v.start`), which is a parameter of the
+        // initialization, not an equation for `v`: its own equation determines `v`.
+        let var = model.variable(id);
+        let discrete = var.variability == crate::flat::Variability::Discrete
+            || var.ty != crate::flat::ScalarType::Real;
+        if *role == Role::Unknown && dae.fixed[v] && !state_set.contains(&id) && !discrete {
             let (x, start) = (
                 dae.graph.var(id),
                 dae.graph.constant(dae.start[v].unwrap_or(0.0)),

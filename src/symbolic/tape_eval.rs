@@ -8,6 +8,7 @@
 use std::f64::consts::LN_10;
 
 use super::graph::{apply_fn1, apply_fn2, relation_holds};
+use super::node::Relation;
 use super::node::{Fn1, Fn2};
 use super::tape::{Op, Tape};
 
@@ -21,6 +22,36 @@ pub enum Mode {
     Event,
 }
 
+/// The value of an event relation at an event, with hysteresis: a relation that holds now
+/// stops holding only when it is violated by more than `band`, and one that does not hold
+/// starts to hold only when it holds by more than `band` (as OpenModelica and Dymola do).
+/// Without it, a state that rests on a switching surface (a pressure held at the cracking
+/// pressure of a check valve) switches the relation back and forth on rounding noise alone.
+/// `band = 0` is the exact relation; `==` and `<>` are always exact.
+pub fn switches(rel: Relation, x: f64, y: f64, band: f64, held: bool) -> bool {
+    let margin = match rel {
+        Relation::Gt | Relation::Ge => x - y,
+        Relation::Lt | Relation::Le => y - x,
+        Relation::Eq | Relation::Ne => return relation_holds(rel, x, y),
+    };
+    if band <= 0.0 || !band.is_finite() {
+        return relation_holds(rel, x, y);
+    }
+    if held { margin > -band } else { margin > band }
+}
+
+/// The zero-crossing function of a relation with hysteresis, in the orientation of
+/// `d = lhs - rhs` (so that relations on time keep their slope): zero where the relation
+/// would switch from its value `held`.
+pub fn crossing(rel: Relation, d: f64, band: f64, held: bool) -> f64 {
+    let rising = matches!(rel, Relation::Gt | Relation::Ge);
+    // switching up (to true) for `>` means d = +band, down means d = -band; mirrored for `<`
+    match (rising, held) {
+        (true, false) | (false, true) => d - band,
+        (true, true) | (false, false) => d + band,
+    }
+}
+
 /// What an evaluation needs besides the input slots.
 pub struct Ctx<'a> {
     pub time: f64,
@@ -29,6 +60,9 @@ pub struct Ctx<'a> {
     pub relations: &'a mut [bool],
     /// One per [`Tape::samples`] entry: true only at the sample's instants.
     pub samples: &'a [bool],
+    /// Per relation (or empty: none): the hysteresis band relative to the operands'
+    /// magnitude. See [`switches`].
+    pub bands: &'a [f64],
     pub initial: bool,
     pub terminal: bool,
     /// `(delay index, current input, delay time) -> delayed value`; the engine keeps history.
@@ -184,12 +218,19 @@ impl Tape {
             Op::PowI(a, n) => g(a).powi(n),
             Op::Cmp(rel, a, b) => b2f(relation_holds(rel, g(a), g(b))),
             Op::Event(rel, k, a, b) => {
-                if let Some(c) = crossings {
-                    c[k as usize] = g(a) - g(b);
-                }
                 let k = k as usize;
+                let (x, y) = (g(a), g(b));
+                // relative to the operands, with a floor of 1e-3 * h absolute for relations
+                // near zero (a velocity that rounding leaves at -4e-17 after `reinit(v, 0)`)
+                let band = ctx
+                    .bands
+                    .get(k)
+                    .map_or(0.0, |h| h * (x.abs().max(y.abs()) + 1e-3));
                 if ctx.mode == Mode::Event {
-                    ctx.relations[k] = relation_holds(rel, g(a), g(b));
+                    ctx.relations[k] = switches(rel, x, y, band, ctx.relations[k]);
+                }
+                if let Some(c) = crossings {
+                    c[k] = crossing(rel, x - y, band, ctx.relations[k]);
                 }
                 b2f(ctx.relations[k])
             }

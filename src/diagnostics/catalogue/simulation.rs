@@ -202,4 +202,25 @@ end Volume;
         example: "model A\n  function logArea\n    input Real y;\n    output Real a;\n  algorithm\n    a := log(y);\n  end logArea;\n  Real b;\nequation\n  b = logArea(1 - 2 * time);\nend A;\n",
         fix: "Keep the function's arguments in its domain (the message shows the failing operation), or guard inside the function.",
     },
+    Explanation {
+        code: "E0538",
+        title: "an event did not settle",
+        explanation: "At an event, the when-clauses and discrete equations are evaluated again and again until no discrete variable changes (event iteration, spec 8.6). Here they kept changing for 100 passes: a when-clause whose assignment makes its own condition true again, or two clauses that switch each other. The message names the variables that were still changing, with their last two values. hydrosim never stops such an event quietly with the values of the last pass.",
+        example: "model A \"x > 0 stays true after x is incremented, so the clause fires on every pass\"\n  Integer x(start = 1, fixed = true);\n  Boolean on;\nequation\n  on = x > 0;\n  when on or pre(x) > 0 and x <> pre(x) then\n    x = pre(x) + 1;\n  end when;\nend A;\n",
+        fix: "Make the clause's condition independent of the value it assigns (compare with `pre()` values, or use a `sample` or a relation on a continuous variable), or add a condition that ends the chain.",
+    },
+    Explanation {
+        code: "E0539",
+        title: "the integrator failed internally",
+        explanation: "The numerical library behind hydrosim's integrators (diffsol) panicked while stepping. This is a defect of hydrosim or of the library, not of the model; the run stops with the results computed so far and the method and time are named, so that the defect can be reported.",
+        example: "",
+        fix: "Try another method (`--method bdf`, `--method esdirk34`, `--method tr-bdf2`) or a tighter `--tolerance`, and report the model.",
+    },
+    Explanation {
+        code: "E0540",
+        title: "relations in an algebraic loop do not settle",
+        explanation: "An algebraic loop (equations solved together, with no state between them) contains relations, e.g. a check valve `if dp > 0 then ... else 0` in series with an orifice. At an event the loop is solved with the relations fixed, the relations are evaluated at the solution, and this repeats until they no longer change (spec 8.6). Here the passes cycle: each set of relation values leads to a solution where the relations take another set.",
+        example: "model A \"the loop has no solution: each branch's solution lies in the other branch\"\n  Real y;\nequation\n  y = if y > 0 then -1 - time else 1 + time;\nend A;\n",
+        fix: "Check that the loop has a solution for every input (the law continuous at the switching point), or put a small volume (a state) between the switching elements, or give the switch hysteresis.",
+    },
 ];

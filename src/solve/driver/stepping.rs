@@ -4,7 +4,7 @@
 
 use super::*;
 
-type Eqn<Mo, M> = ModelEqn<Mo, M>;
+pub(super) type Eqn<Mo, M> = ModelEqn<Mo, M>;
 
 impl<Mo: OdeModel> Run<'_, Mo> {
     /// Runs the loop and copies diffsol's statistics, whatever the outcome.
@@ -14,7 +14,15 @@ impl<Mo: OdeModel> Run<'_, Mo> {
         S: OdeSolverMethod<'a, Eqn<Mo, M>>,
         Eqn<Mo, M>: 'a,
     {
-        let result = self.drive(&mut solver);
+        // A panic inside diffsol (e.g. its root finder unwrapping an interpolation) must
+        // not end the process: it becomes a failure at the last time reached.
+        let result =
+            super::super::guard::guarded(|| self.drive(&mut solver)).unwrap_or_else(|message| {
+                Err(SolveError::SolverPanicked {
+                    t: self.counters.reached.get(),
+                    message,
+                })
+            });
         let s = solver.get_statistics();
         self.stats.steps = s.number_of_steps;
         self.stats.rejected_steps = s.number_of_error_test_failures;
@@ -33,16 +41,18 @@ impl<Mo: OdeModel> Run<'_, Mo> {
     {
         while !self.done {
             let t = solver.state().t;
-            if t >= self.opts.stop - self.grid.tol {
-                return self.emit_grid(solver, self.opts.stop, false);
-            }
-            self.between_steps(t)?;
-            // a time event due now (e.g. two switchings at one instant): no step in between
+            // a time event due now (two switchings at one instant, or one at the stop
+            // time, which is processed like any other): no step in between
             if self.next_te.is_some_and(|te| te <= t + self.grid.tol) {
                 let x = solver.state().y.clone_as_vec();
                 self.event(solver, t, x, EventCause::Time)?;
                 continue;
             }
+            if t >= self.opts.stop - self.grid.tol {
+                self.emit_grid(solver, self.opts.stop, false)?;
+                return self.terminal(t, solver.state().y.clone_as_vec());
+            }
+            self.between_steps(t)?;
             let target = self.next_target(t);
             if self.target != Some(target) {
                 let set = solver.set_stop_time(target);
@@ -52,10 +62,13 @@ impl<Mo: OdeModel> Run<'_, Mo> {
             let reason = solver.step();
             let reason = reason.map_err(|e| self.step_error(solver, e))?;
             self.after_step(solver)?;
+            if self.crossing_in_step(solver)? {
+                continue;
+            }
             match reason {
-                OdeSolverStopReason::InternalTimestep => self.accepted(solver, false)?,
                 OdeSolverStopReason::TstopReached => self.at_stop_time(solver)?,
-                OdeSolverStopReason::RootFound(tr, _) => self.root_found(solver, tr)?,
+                // diffsol is given no root function: crossings are found above
+                _ => self.accepted(solver, false)?,
             }
         }
         Ok(())
@@ -154,7 +167,7 @@ impl<Mo: OdeModel> Run<'_, Mo> {
         Ok(())
     }
 
-    fn interpolate<'a, M, S>(&self, solver: &S, t: f64) -> Result<Vec<f64>, SolveError>
+    pub(super) fn interpolate<'a, M, S>(&self, solver: &S, t: f64) -> Result<Vec<f64>, SolveError>
     where
         M: Matrix<T = f64>,
         S: OdeSolverMethod<'a, Eqn<Mo, M>>,
@@ -177,7 +190,11 @@ impl<Mo: OdeModel> Run<'_, Mo> {
         self.emit_grid(solver, t, event_here)?;
         let x = solver.state().y.clone_as_vec();
         self.model.borrow_mut().accepted_step(t, &x);
-        self.g_prev = self.roots(t, &x);
+        self.g_prev = match self.g_end.take() {
+            Some((te, g)) if te == t => g,
+            _ => self.roots(t, &x),
+        };
+        self.t_prev = t;
         Ok(())
     }
 
@@ -191,7 +208,7 @@ impl<Mo: OdeModel> Run<'_, Mo> {
         self.target = None;
         let t = solver.state().t;
         let tol = self.grid.tol;
-        let is_event = t < self.opts.stop - tol && self.next_te.is_some_and(|te| te <= t + tol);
+        let is_event = self.next_te.is_some_and(|te| te <= t + tol);
         self.accepted(solver, is_event)?;
         if is_event {
             let x = solver.state().y.clone_as_vec();
@@ -200,8 +217,32 @@ impl<Mo: OdeModel> Run<'_, Mo> {
         Ok(())
     }
 
-    /// diffsol found a zero crossing at `tr` inside the last step. Which roots changed sign
-    /// is worked out here: diffsol names only one, and not reliably when several cross.
+    /// Whether a root changed in the step just taken; if so, the event at the first change
+    /// is handled (the solver rewound there) and the step's end is not accepted.
+    fn crossing_in_step<'a, M, S>(&mut self, solver: &mut S) -> Result<bool, SolveError>
+    where
+        M: Matrix<T = f64>,
+        S: OdeSolverMethod<'a, Eqn<Mo, M>>,
+        Eqn<Mo, M>: 'a,
+    {
+        if self.g_prev.is_empty() {
+            return Ok(false);
+        }
+        let t1 = solver.state().t;
+        let x1 = solver.state().y.clone_as_vec();
+        let g1 = self.roots(t1, &x1);
+        let changing = self.changed_roots(&g1);
+        if changing.is_empty() {
+            self.g_end = Some((t1, g1));
+            return Ok(false);
+        }
+        let tr = self.bracket_crossing(solver, self.t_prev, t1, g1, changing)?;
+        self.root_found(solver, tr)?;
+        Ok(true)
+    }
+
+    /// A root changed at `tr` inside the last step: rows up to it, the solver rewound to it,
+    /// the event there.
     fn root_found<'a, M, S>(&mut self, solver: &mut S, tr: f64) -> Result<(), SolveError>
     where
         M: Matrix<T = f64>,
@@ -209,10 +250,6 @@ impl<Mo: OdeModel> Run<'_, Mo> {
         Eqn<Mo, M>: 'a,
     {
         let (tr, x, fired) = self.locate_crossing(solver, tr)?;
-        if fired.is_empty() {
-            // a function resting at exactly zero is reported every step: not a crossing
-            return self.accepted(solver, false);
-        }
         self.emit_grid(solver, tr, true)?;
         if let Err(e) = solver.state_mut_back(tr) {
             return Err(self.step_error(solver, e));
@@ -223,8 +260,9 @@ impl<Mo: OdeModel> Run<'_, Mo> {
 
     /// The event instant at or just after `tr` where every crossed root is strictly past
     /// zero, the state there, and the roots that changed sign since the last accepted point.
-    /// diffsol may land exactly on g = 0; the model would then see its relation unchanged,
-    /// and diffsol would miss the next crossing (it ignores a sign change from exactly 0).
+    /// The search may land exactly on g = 0; the model would then see its relation unchanged,
+    /// and the next crossing (a sign change starting from exactly 0) would look like a
+    /// departure from zero.
     fn locate_crossing<'a, M, S>(
         &self,
         solver: &S,
@@ -279,6 +317,8 @@ impl<Mo: OdeModel> Run<'_, Mo> {
     {
         let dx = self.check_rhs(t, x)?;
         self.g_prev = self.roots(t, x);
+        self.t_prev = t;
+        self.g_end = None;
         let problem = solver.problem();
         let order = if self.opts.method == Method::Bdf {
             1
