@@ -41,6 +41,20 @@ fn simulate_with(target: &str, opts: &SimulateOptions) -> Results {
         .simulate(flat, opts, &mut csv)
         .unwrap_or_else(|| panic!("{}", report.render()));
     assert!(outcome.failure.is_none(), "{target}: {:?}", outcome.failure);
+    // A run the model (or the event iteration: "did not settle") ended early has no failure
+    // but is not a result: it must have reached its stop time, and so must its last row.
+    let stop = outcome.options.stop;
+    assert!(
+        outcome.stats.terminated.is_none(),
+        "{target}: terminated at t = {}: {:?}",
+        outcome.stats.end_time,
+        outcome.stats.terminated
+    );
+    assert_eq!(
+        outcome.stats.end_time, stop,
+        "{target}: the run ended at t = {}, before its stop time {stop}",
+        outcome.stats.end_time
+    );
     let text = String::from_utf8(csv).expect("utf-8");
     let mut lines = text.lines();
     let names = lines
@@ -49,9 +63,15 @@ fn simulate_with(target: &str, opts: &SimulateOptions) -> Results {
         .split(',')
         .map(str::to_string)
         .collect();
-    let rows = lines
+    let rows: Vec<Vec<f64>> = lines
         .map(|l| l.split(',').map(|x| x.parse().expect("number")).collect())
         .collect();
+    let last = rows.last().map(|r| r[0]);
+    assert_eq!(
+        last,
+        Some(stop),
+        "{target}: the last row is not at the stop time"
+    );
     Results { names, rows }
 }
 
@@ -129,9 +149,15 @@ fn gas_spring_and_mass_oscillate_at_the_linearised_natural_frequency() {
         (f - f_expected).abs() / f_expected < 0.005,
         "f = {f} Hz, linearised {f_expected} Hz"
     );
+    // The push v(0) = v_0 from the holding position: x = v_0/w sin(w t) in the linearised
+    // model (the pressure swing, about 0.4 % of p, keeps it linear). The frequency above comes
+    // from v alone; x is the integral of v and must have the amplitude that goes with it.
+    let v_0 = 0.01;
+    let amplitude = r.column("x").iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    let expected = v_0 / (2.0 * pi * f_expected);
     assert!(
-        (f_expected - 15.9).abs() < 0.1,
-        "rigs.md says 15.9 Hz, formula gives {f_expected}"
+        (amplitude - expected).abs() / expected < 0.01,
+        "x amplitude {amplitude} m, v_0/w = {expected} m"
     );
 }
 
@@ -184,12 +210,48 @@ fn pwm_valve_switches_exactly_and_follows_the_piecewise_exponential() {
         }
         switching.push(on + duty * period);
     }
+    // Each event instant is two rows, left and right limit; at every one the valve flips
+    // (a row pair where nothing changes would be an event the model does not have).
     let events = r.event_times();
     assert_eq!(events.len(), switching.len(), "events {events:?}");
+    let (t, t_on, u) = (r.time(), r.column("tOn"), r.column("u"));
     for (got, want) in events.iter().zip(&switching) {
         assert!(
             (got - want).abs() < 1e-9,
             "switch at {got}, expected {want}"
+        );
+        let i = t.iter().position(|x| x == got).unwrap();
+        assert_ne!(u[i], u[i + 1], "the valve does not switch at {got}");
+    }
+    // The sample instants k period: tOn = time there, so tOn jumps from (k-1) period to
+    // k period and the valve opens; duty period later it closes with tOn unchanged.
+    assert_eq!((t_on[0], u[0]), (0.0, 1.0), "at the start");
+    for k in 1..10 {
+        let on = k as f64 * period;
+        let i = t
+            .windows(2)
+            .position(|w| w[0] == w[1] && (w[0] - on).abs() < 1e-9)
+            .unwrap_or_else(|| panic!("no event at the sample instant {on}"));
+        assert!(
+            (t_on[i] - (on - period)).abs() < 1e-9 && (t_on[i + 1] - on).abs() < 1e-9,
+            "sample {k} at {}: tOn {} -> {}, expected {} -> {on}",
+            t[i],
+            t_on[i],
+            t_on[i + 1],
+            on - period
+        );
+        assert_eq!((u[i], u[i + 1]), (0.0, 1.0), "the valve opens at {on}");
+        let off = on + duty * period;
+        let j = t
+            .windows(2)
+            .position(|w| w[0] == w[1] && (w[0] - off).abs() < 1e-9)
+            .unwrap_or_else(|| panic!("no event at the closing instant {off}"));
+        assert_eq!((u[j], u[j + 1]), (1.0, 0.0), "the valve closes at {off}");
+        assert!(
+            (t_on[j] - on).abs() < 1e-9 && t_on[j + 1] == t_on[j],
+            "tOn at the closing {off}: {} -> {}",
+            t_on[j],
+            t_on[j + 1]
         );
     }
     // Exact solution: p' = b u - a p, piecewise exponential between the switching instants.
@@ -225,6 +287,41 @@ fn pwm_valve_switches_exactly_and_follows_the_piecewise_exponential() {
     assert!(
         worst < 1e-5,
         "max relative deviation from the exact solution {worst}"
+    );
+}
+
+#[test]
+#[ignore = "fails until the event fixes land: pre() in a when at the initial instant loops \
+            (\"the event at t = 0 did not settle\"), and sample() fires only once"]
+fn a_sample_clock_alone_fires_at_every_instant() {
+    let r = simulate("tests/simulate/SampleCounter.mo");
+    let period = 0.1;
+    let (t, n, t_last, x) = (r.time(), r.column("n"), r.column("tLast"), r.column("x"));
+    // The initial instant is the sample k = 0: n = 1, tLast = 0 from the first row on.
+    assert_eq!((n[0], t_last[0]), (1.0, 0.0), "at the start");
+    for k in 1..10 {
+        let at = k as f64 * period;
+        let i = t
+            .windows(2)
+            .position(|w| w[0] == w[1] && (w[0] - at).abs() < 1e-9)
+            .unwrap_or_else(|| panic!("no event at the sample instant {at}"));
+        assert_eq!(
+            (n[i], n[i + 1]),
+            (k as f64, k as f64 + 1.0),
+            "n at the sample {at}"
+        );
+        assert!(
+            (t_last[i + 1] - at).abs() < 1e-9,
+            "tLast after the sample {at}: {}",
+            t_last[i + 1]
+        );
+    }
+    // der(x) = n, n = k + 1 on [k period, (k + 1) period): x(1) = period (1 + 2 + ... + 10).
+    let x_end = period * (1..=10).sum::<i32>() as f64;
+    assert!(
+        (x.last().unwrap() - x_end).abs() < 1e-6,
+        "x(1) = {}, expected {x_end}",
+        x.last().unwrap()
     );
 }
 
@@ -284,13 +381,47 @@ fn set_overrides_a_parameter_and_dependent_parameters_follow() {
 }
 
 #[test]
-fn vars_selects_columns_and_the_output_is_deterministic() {
+fn vars_selects_the_columns_and_their_values() {
+    let opts = SimulateOptions {
+        vars: vec!["p*".into()],
+        ..SimulateOptions::default()
+    };
+    let selected = simulate_with("tests/simulate/WaterHammer.mo", &opts);
+    assert_eq!(selected.names, ["time", "p_A", "p_B"]);
+    // The selected columns are the full run's columns of those names, row by row (the
+    // selection changes what is written, not what is computed).
+    let full = simulate("tests/simulate/WaterHammer.mo");
+    assert!(full.names.len() > 3, "{:?}", full.names);
+    for name in ["time", "p_A", "p_B"] {
+        assert_eq!(selected.column(name), full.column(name), "column {name}");
+    }
+    // And they hold the physics: the valve end p_B surges by rho c v0 above p0, the
+    // reservoir end p_A stays at p0.
+    let (rho, c, v0, p0) = (870.0, 1200.0, 1.0, 50e5);
+    let surge = selected
+        .column("p_B")
+        .iter()
+        .copied()
+        .fold(f64::MIN, f64::max)
+        - p0;
+    assert!(
+        (surge - rho * c * v0).abs() / (rho * c * v0) < 0.005,
+        "surge {surge} Pa in the selected p_B"
+    );
+    let reservoir = selected
+        .column("p_A")
+        .iter()
+        .fold(0.0f64, |w, p| w.max((p - p0).abs()));
+    assert!(reservoir < 1e-6 * p0, "p_A leaves p0 by {reservoir} Pa");
+}
+
+#[test]
+fn two_runs_of_the_same_model_write_identical_rows() {
     let opts = SimulateOptions {
         vars: vec!["p*".into()],
         ..SimulateOptions::default()
     };
     let a = simulate_with("tests/simulate/WaterHammer.mo", &opts);
-    assert_eq!(a.names, ["time", "p_A", "p_B"]);
     let b = simulate_with("tests/simulate/WaterHammer.mo", &opts);
     assert_eq!(a.rows, b.rows);
 }
@@ -298,8 +429,9 @@ fn vars_selects_columns_and_the_output_is_deterministic() {
 #[test]
 fn hose_inertance_on_a_rigid_piston_moves_with_the_transformed_mass() {
     let r = simulate("tests/simulate/HoseOnPiston.mo");
-    let (p, a1, k, m, l): (f64, f64, f64, f64, f64) =
-        (50e5, 8.042477193189871e-4, 1e5, 20.0, 1.42e8);
+    // A1 = pi/4 d^2 with the piston diameter d = 32 mm, as in the model.
+    let a1 = std::f64::consts::PI / 4.0 * 0.032f64.powi(2);
+    let (p, k, m, l): (f64, f64, f64, f64) = (50e5, 1e5, 20.0, 1.42e8);
     let w = (k / (m + l * a1 * a1)).sqrt();
     let stroke = p * a1 / k;
     let (t, x) = (r.time(), r.column("x"));

@@ -4,7 +4,8 @@
 // x(t) = (p A1/k)(1 - cos(w t)), w = sqrt(k/(m + L A1^2)).
 model HoseOnPiston
   parameter Real p = 50e5 "Supply pressure, applied at t = 0";
-  parameter Real A1 = 8.042477193189871e-4 "Piston area";
+  parameter Real d = 0.032 "Piston diameter";
+  parameter Real A1 = 3.141592653589793 / 4 * d ^ 2 "Piston area";
   parameter Real k = 1e5 "Spring rate";
   parameter Real m = 20 "Moving mass";
   parameter Real L = 1.42e8 "Hose inertance rho*l/A";
