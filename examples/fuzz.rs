@@ -71,6 +71,8 @@ struct Counts {
     parsed: u64,
     flattened: u64,
     simulated: u64,
+    /// Simulations that reached their stop time (not failed, not ended early).
+    ran_through: u64,
     crashes: Vec<PathBuf>,
 }
 
@@ -124,6 +126,7 @@ fn run(args: &Args, epoch: Instant, heartbeat: &AtomicU64) -> Counts {
                 counts.parsed += u64::from(sig.stage >= 1);
                 counts.flattened += u64::from(sig.stage >= 2);
                 counts.simulated += u64::from(sig.stage >= 3);
+                counts.ran_through += u64::from(sig.stage >= 4);
                 if seen.insert(sig) && pool.len() < POOL {
                     pool.push(input);
                 }
@@ -157,7 +160,9 @@ fn next_input(pool: &[String], rng: &mut Rng) -> String {
     text
 }
 
-/// Parse; when it parses, flatten and simulate 10 ms. Stage 1 parsed, 2 flattened, 3 ran.
+/// Parse; when it parses, flatten and simulate 10 ms. Stage 1 parsed, 2 flattened, 3 the run
+/// started, 4 it reached its stop time (a run that failed, or ended early with no failure,
+/// such as at an event that did not settle, stays at 3).
 fn execute(input: &str, scratch: &Path) -> Signature {
     let _ = std::fs::write(scratch, input);
     let mut report = Report::new();
@@ -173,8 +178,15 @@ fn execute(input: &str, scratch: &Path) -> Signature {
                 deadline: Some(Instant::now() + Duration::from_secs(2)),
                 ..SimulateOptions::default()
             };
-            if report.simulate(flat, &opts, &mut std::io::sink()).is_some() {
+            if let Some(outcome) = report.simulate(flat, &opts, &mut std::io::sink()) {
                 stage = 3;
+                let stats = &outcome.stats;
+                let through = outcome.failure.is_none()
+                    && stats.terminated.is_none()
+                    && stats.end_time == outcome.options.stop;
+                if through {
+                    stage = 4;
+                }
             }
         }
     }
@@ -238,13 +250,14 @@ fn watch_for_hangs(epoch: Instant, heartbeat: Arc<AtomicU64>, dir: PathBuf) {
 
 fn report(c: &Counts, wall: Duration) {
     println!(
-        "fuzz: {} executions in {:.1} s ({:.0}/s): {} parsed, {} flattened, {} simulated",
+        "fuzz: {} executions in {:.1} s ({:.0}/s): {} parsed, {} flattened, {} simulated ({} to their stop time)",
         c.executions,
         wall.as_secs_f64(),
         c.executions as f64 / wall.as_secs_f64().max(1e-9),
         c.parsed,
         c.flattened,
-        c.simulated
+        c.simulated,
+        c.ran_through
     );
     if c.crashes.is_empty() {
         println!("fuzz: no panic, no hang");

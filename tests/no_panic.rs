@@ -6,6 +6,7 @@
 //! temporary files.
 
 use hydrosim::driver::Report;
+use std::collections::BTreeMap;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::process::Command;
 use std::sync::mpsc;
@@ -190,8 +191,16 @@ fn simulatable() -> Vec<(String, String)> {
 /// How far a mutant got.
 #[derive(Debug, PartialEq)]
 enum Reached {
+    /// Did not flatten (a model error).
     Flatten,
+    /// Flattened, but the run did not start (a structural or option error).
     Simulate,
+    /// Started and stopped early with a run failure (an error code).
+    Failed,
+    /// Stopped early with no failure: terminated by the model or the event iteration ("did
+    /// not settle"), or ended before its stop time. Not a simulation that ran.
+    EndedEarly(String),
+    /// Reached its stop time.
     Ran,
 }
 
@@ -210,10 +219,18 @@ fn simulate_in_process(path: &std::path::Path) -> std::thread::Result<Reached> {
         let mut csv = Vec::new();
         let outcome = report.simulate(flat, &opts, &mut csv);
         let _ = report.render();
-        if outcome.is_some() {
-            Reached::Ran
-        } else {
-            Reached::Simulate
+        match outcome {
+            None => Reached::Simulate,
+            Some(o) if o.failure.is_some() => Reached::Failed,
+            Some(o) if o.stats.terminated.is_some() || o.stats.end_time < o.options.stop => {
+                Reached::EndedEarly(format!(
+                    "ended at t = {} of {}: {}",
+                    o.stats.end_time,
+                    o.options.stop,
+                    o.stats.terminated.unwrap_or_default()
+                ))
+            }
+            Some(_) => Reached::Ran,
         }
     }))
 }
@@ -234,16 +251,22 @@ fn simulate_bounded(path: std::path::PathBuf, text: &str, bound: Duration) -> Re
     }
 }
 
-#[test]
-fn hundreds_of_model_mutants_flatten_and_simulate_without_panic() {
+/// Mutants of every simulatable model, `per_file` each, through flatten and a short run:
+/// how many reached each stage, and the texts of those that ended early without a failure.
+/// `tag` keeps the scratch directories of tests running at once apart.
+fn simulate_mutants(
+    tag: &str,
+    per_file: usize,
+) -> (BTreeMap<&'static str, usize>, Vec<(String, String)>) {
     let files = simulatable();
     assert!(files.len() >= 5, "too few models: {files:?}");
-    let dir = std::env::temp_dir().join(format!("hydrosim-sim-mutants-{}", std::process::id()));
+    let dir =
+        std::env::temp_dir().join(format!("hydrosim-sim-mutants-{tag}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let mut rng = Rng(0xD1B5_4A32_D192_ED03);
-    let per_file = 600 / files.len() + 1;
     let started = Instant::now();
-    let mut ran = 0;
+    let mut counts = BTreeMap::new();
+    let mut early = Vec::new();
     for (name, text) in &files {
         let mut mutant = text.clone();
         for k in 0..per_file {
@@ -256,14 +279,49 @@ fn hundreds_of_model_mutants_flatten_and_simulate_without_panic() {
             let path = dir.join(name);
             std::fs::write(&path, &mutant).unwrap();
             let reached = simulate_bounded(path, &mutant, Duration::from_secs(30));
-            ran += usize::from(reached == Reached::Ran);
+            let stage = match reached {
+                Reached::Flatten => "flatten",
+                Reached::Simulate => "simulate",
+                Reached::Failed => "failed",
+                Reached::EndedEarly(why) => {
+                    early.push((format!("{name}: {why}"), mutant.clone()));
+                    "ended early"
+                }
+                Reached::Ran => "ran",
+            };
+            *counts.entry(stage).or_default() += 1;
         }
     }
     std::fs::remove_dir_all(&dir).ok();
     println!(
-        "{} mutants, {ran} simulated, in {:?}",
+        "{} mutants in {:?}: {counts:?}",
         per_file * files.len(),
         started.elapsed()
     );
-    assert!(ran >= 200, "only {ran} mutants reached a simulation");
+    (counts, early)
+}
+
+/// Mutants per simulatable model (18 models: 720 mutants).
+const PER_FILE: usize = 40;
+
+#[test]
+fn hundreds_of_model_mutants_flatten_and_simulate_without_panic() {
+    let (counts, _) = simulate_mutants("ran", PER_FILE);
+    // Only runs that reached their stop time count: a run ended at t = 0 by an event that
+    // did not settle is no simulation.
+    let ran = counts.get("ran").copied().unwrap_or(0);
+    assert!(ran >= 200, "only {ran} mutants reached their stop time");
+}
+
+#[test]
+#[ignore = "fails until the event fixes land: an event that does not settle ends the run \
+            with no failure (SampleCounter's pre() in a when at t = 0)"]
+fn no_mutant_run_ends_early_without_a_failure() {
+    let (_, early) = simulate_mutants("early", PER_FILE);
+    if let Some((why, text)) = early.first() {
+        panic!(
+            "{} runs ended early with no failure; the first, {why}:\n-----\n{text}\n-----",
+            early.len()
+        );
+    }
 }
