@@ -120,7 +120,7 @@ impl OdeModel for Oscillator {
 }
 
 #[test]
-fn harmonic_oscillator_keeps_amplitude_over_20_periods() {
+fn harmonic_oscillator_keeps_amplitude_frequency_and_phase_over_20_periods() {
     let w = 2.0 * std::f64::consts::PI;
     for method in METHODS {
         let mut sink = MemorySink::default();
@@ -135,6 +135,40 @@ fn harmonic_oscillator_keeps_amplitude_over_20_periods() {
             stats.steps
         );
         assert!(worst < 0.01, "{method:?}: amplitude drift {worst:e}");
+        // The amplitude alone passes a solution at the wrong frequency or phase: the analytic
+        // solution is x = cos(w t), v = -w sin(w t), row by row over the 20 periods.
+        let deviation = sink
+            .rows
+            .iter()
+            .map(|(t, v)| {
+                (v[0] - (w * t).cos())
+                    .abs()
+                    .max((v[1] / w + (w * t).sin()).abs())
+            })
+            .fold(0.0, f64::max);
+        println!("oscillator {method:?}: max deviation from cos(w t) {deviation:e}");
+        assert!(
+            deviation < 0.01,
+            "{method:?}: max deviation from cos(w t), -sin(w t) {deviation:e}"
+        );
+        // Frequency: the upward zero crossings of x are at (k + 3/4) periods (period 1 s).
+        let rows = &sink.rows;
+        let crossings: Vec<f64> = (1..rows.len())
+            .filter(|&i| rows[i - 1].1[0] < 0.0 && rows[i].1[0] >= 0.0)
+            .map(|i| {
+                let ((t0, a), (t1, b)) =
+                    ((rows[i - 1].0, rows[i - 1].1[0]), (rows[i].0, rows[i].1[0]));
+                t0 + (t1 - t0) * (-a) / (b - a)
+            })
+            .collect();
+        assert_eq!(crossings.len(), 20, "{method:?}: {crossings:?}");
+        for (k, c) in crossings.iter().enumerate() {
+            assert!(
+                (c - (k as f64 + 0.75)).abs() < 1e-3,
+                "{method:?}: upward crossing {k} at {c}, analytic {}",
+                k as f64 + 0.75
+            );
+        }
     }
 }
 
@@ -712,12 +746,31 @@ fn invalid_options_are_rejected() {
     assert!(matches!(failure.error, SolveError::InvalidOptions { .. }));
 }
 
-/// Not an assertion: the cost of each method on the PWM volume over 1 s.
+/// The PWM volume over 1 s (199 switching instants inside the run): each method keeps the
+/// accuracy of the short run over all of them, and takes each as one time event. Prints the
+/// cost (the timed comparison is `cargo bench --bench simulate`).
 #[test]
-fn measure_methods_on_pwm() {
+fn pwm_over_one_second_stays_exact_for_each_method() {
+    let stop = 1.0;
     for method in METHODS {
+        let model = Pwm::new(stop);
+        let inner = model
+            .schedule
+            .iter()
+            .filter(|&&t| t > 0.0 && t < stop)
+            .count();
+        let exact = Pwm::new(stop);
         let mut sink = MemorySink::default();
-        let stats = integrate(Pwm::new(1.0), &opts(method, 1.0, 0.001), &mut sink).unwrap();
+        let stats = integrate(model, &opts(method, stop, 0.001), &mut sink).unwrap();
+        assert_eq!(stats.end_time, stop, "{method:?}");
+        assert_eq!(stats.time_events, inner, "{method:?}");
+        assert_eq!(event_instants(&sink.rows).len(), inner, "{method:?}");
+        let worst = sink
+            .rows
+            .iter()
+            .map(|(t, v)| (v[0] - exact.exact(*t)).abs() / 100.0)
+            .fold(0.0, f64::max);
+        assert!(worst < 5e-5, "{method:?}: max relative error {worst:e}");
         println!(
             "PWM 1 s {method:?}: steps {} rejected {} rhs {} jvp {} jac {} setups {} wall {:?}",
             stats.steps,
@@ -728,5 +781,6 @@ fn measure_methods_on_pwm() {
             stats.linear_setups,
             stats.wall
         );
+        println!("PWM 1 s {method:?}: max relative error {worst:e}");
     }
 }
