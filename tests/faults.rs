@@ -1,7 +1,7 @@
 //! Numerical faults are reported, never crashed on, and keep the results computed so far:
 //! `sqrt` of a negative argument names the call and the component, an infinite value names
 //! the equation and the values it read, and an accumulator driven below its pre-charge runs
-//! through (with its volume balance checked against the integral of its capacity).
+//! through (with its volume balance checked against the closed-form integral of its capacity).
 
 use hydrosim::driver::{LibraryOptions, Report, RunFailure, SimulateOptions};
 
@@ -76,57 +76,46 @@ fn an_infinite_flow_names_the_equation_the_variable_and_what_it_read() {
         failure.notes.iter().any(|n| n.contains("opening = 0")),
         "{rendered}"
     );
-    // The rows up to the closing are kept: p(t) = 1e5 exp(-k t) before it.
+    // The rows up to the closing are kept: p(t) = 1e5 exp(-k t) before it, with k = 2 1/s
+    // (a decay to 1/e by the closing, so that a p that does not move is far outside the
+    // tolerance: 1e-5 of p0 is 1 Pa of the 63 kPa drop).
     let (time, p) = (column(&csv, "time"), column(&csv, "p"));
     let last = time.len() - 1;
     assert!(time[last] >= 0.49, "{csv}");
-    let exact = 1e5 * (-1e-6 * time[last]).exp();
-    assert!((p[last] - exact).abs() < 1e-6 * exact);
-}
-
-/// The model's capacity C(p) (tests/faults/AccumulatorDrain.mo).
-fn capacity(p: f64) -> f64 {
-    let (e, v_a, v_h, p0, kappa) = (1.4e9, 0.04e-3, 10e-6, 40e5, 1.4);
-    if p > p0 {
-        let v_g = v_a * (p0 / p).powf(1.0 / kappa);
-        v_g / (kappa * p) + (v_a - v_g + v_h) / e
-    } else {
-        v_h / e
+    for (t, p) in time.iter().zip(&p) {
+        let exact = 1e5 * (-2.0 * t).exp();
+        assert!((p - exact).abs() < 1e-5 * 1e5, "p({t}) = {p} vs {exact}");
     }
 }
 
-/// The integral of C(p) dp from `a` to `b` by Simpson's rule on each side of p_0G.
-fn stored_volume(a: f64, b: f64) -> f64 {
-    let simpson = |lo: f64, hi: f64| {
-        let n = 20_000;
-        let h = (hi - lo) / n as f64;
-        let sum: f64 = (0..=n)
-            .map(|i| {
-                let w = if i == 0 || i == n {
-                    1.0
-                } else if i % 2 == 1 {
-                    4.0
-                } else {
-                    2.0
-                };
-                w * capacity(lo + i as f64 * h)
-            })
-            .sum();
-        sum * h / 3.0
-    };
-    simpson(a, 40e5) + simpson(40e5, b)
+/// The volume the node stores between the tank pressure and `p`, the integral of the
+/// model's capacity C(p) (tests/faults/AccumulatorDrain.mo) in closed form: above the
+/// pre-charge C = V_G/(kappa p) + (V_A - V_G + V_h)/E with V_G = V_A (p_0G/p)^(1/kappa), so
+/// that dV_G/dp = -V_G/(kappa p) and the integral of V_G dp is V_G p/(1 - 1/kappa); below it
+/// C = V_h/E.
+fn stored(p: f64) -> f64 {
+    let (e, v_a, v_h, p0, kappa) = (1.4e9, 0.04e-3, 10e-6, 40e5, 1.4f64);
+    let below = |p: f64| v_h * p / e;
+    if p <= p0 {
+        return below(p);
+    }
+    let v_g = |p: f64| v_a * (p0 / p).powf(1.0 / kappa);
+    let above = |p: f64| -v_g(p) + ((v_a + v_h) * p - v_g(p) * p / (1.0 - 1.0 / kappa)) / e;
+    below(p0) + above(p) - above(p0)
 }
 
 #[test]
 fn an_accumulator_drained_below_its_pre_charge_runs_through_and_keeps_its_volume_balance() {
     let (failure, csv, rendered) = run("tests/faults/AccumulatorDrain.mo");
     assert!(failure.is_none(), "{rendered}");
-    let (p, v_g, v_out) = (
+    let (time, p, v_g, v_out) = (
+        column(&csv, "time"),
         column(&csv, "p"),
         column(&csv, "V_G"),
         column(&csv, "V_out"),
     );
     let end = p.len() - 1;
+    assert_eq!(time[end], 0.2, "the run reaches its stop time");
     // Drained to the tank, never below it, every value finite.
     assert!((p[end] - 1e5).abs() < 1.0, "p ends at {}", p[end]);
     assert!(p.iter().all(|x| x.is_finite() && *x > 1e5 - 1.0));
@@ -134,15 +123,24 @@ fn an_accumulator_drained_below_its_pre_charge_runs_through_and_keeps_its_volume
         v_g[end], 0.04e-3,
         "below the pre-charge the gas fills the accumulator"
     );
-    // Everything that left is what the capacity stored between the two pressures: the gas
-    // expansion V_A (1 - (p_0G/p)^(1/kappa)) plus the oil's compression.
-    let expected = stored_volume(p[end], 63.4e5);
+    // Everything that left is what the capacity stored between the start pressure and p,
+    // at every row (through the pre-charge, where C jumps).
+    let (p_start, total) = (63.4e5, stored(63.4e5) - stored(p[end]));
+    for i in 0..=end {
+        let expected = stored(p_start) - stored(p[i]);
+        assert!(
+            (v_out[i] - expected).abs() < 1e-4 * total,
+            "t = {}: drained {} vs {expected}",
+            time[i],
+            v_out[i]
+        );
+    }
+    // Most of it is the gas expansion V_A (1 - (p_0G/p)^(1/kappa)); the oil's compression
+    // adds under 1 %.
     let gas_only = 0.04e-3 * (1.0 - (40.0_f64 / 63.4).powf(1.0 / 1.4));
-    assert!(expected > gas_only && expected < 1.01 * gas_only);
-    let error = (v_out[end] - expected).abs() / expected;
     assert!(
-        error < 1e-4,
-        "drained {} vs {expected}: {error:e}",
+        v_out[end] > gas_only && v_out[end] < 1.01 * gas_only,
+        "drained {} vs the gas expansion {gas_only}",
         v_out[end]
     );
 }

@@ -2,7 +2,7 @@
 // event the flow is infinite. The error must name the equation, the variable and the values
 // it read.
 model ClosingValve
-  parameter Real k = 1e-6 "m3/(s.Pa)";
+  parameter Real k = 2 "rate, 1/s: p decays to 1/e by the closing";
   Real opening "relative opening";
   Real p(start = 1e5, fixed = true) "Pa";
   Real q "m3/s";
