@@ -1,7 +1,7 @@
 //! The sorted system (`hydrosim flatten --emit blt`) as snapshots: states, aliases, blocks,
 //! torn loops; and structural errors that name the culprit.
 
-use hydrosim::driver::{LibraryOptions, Report};
+use hydrosim::driver::{LibraryOptions, Report, SimulateOptions};
 
 fn blt(target: &str) -> String {
     blt_of(target, None)
@@ -78,4 +78,64 @@ fn reinit_of_an_alias_of_a_state_is_allowed_and_of_a_non_state_is_e0507() {
     let text = blt(path.to_str().unwrap());
     let _ = std::fs::remove_dir_all(&dir);
     assert!(text.starts_with("error[E0507]: `reinit` of `q`"), "{text}");
+}
+
+/// `reinit(up, 0.8 * pre(v))` with `up = -v` sets v = -0.8 pre(v): the ball dropped from
+/// h = 1 m hits at t1 = sqrt(2 h / g) with v = -g t1 and leaves with 0.8 g t1; at the stop
+/// time 1 s (before the second impact at t1 + 2 * 0.8 t1) h = v1 (t - t1) - g/2 (t - t1)^2.
+#[test]
+fn reinit_of_the_alias_reverses_the_state_at_the_impact() {
+    let mut report = Report::new();
+    let flat = report.flatten(
+        "tests/structure/ReinitAlias.mo",
+        None,
+        &LibraryOptions::default(),
+    );
+    let flat = flat.unwrap_or_else(|| panic!("{}", report.render()));
+    let mut csv = Vec::new();
+    let outcome = report
+        .simulate(flat, &SimulateOptions::default(), &mut csv)
+        .unwrap_or_else(|| panic!("{}", report.render()));
+    assert!(outcome.failure.is_none(), "{}", report.render());
+    assert_eq!(
+        outcome.stats.end_time, 1.0,
+        "{:?}",
+        outcome.stats.terminated
+    );
+    let text = String::from_utf8(csv).unwrap();
+    let mut lines = text.lines();
+    let names: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    let col = |name: &str| names.iter().position(|n| *n == name).unwrap();
+    let (it, ih, iv) = (col("time"), col("h"), col("v"));
+    let g = 9.81f64;
+    let t1 = (2.0 / g).sqrt();
+    // Impacts: events at which v jumps from falling to rising (h rising back through 0 just
+    // after is an event too, where nothing changes).
+    let impacts: Vec<usize> = (1..rows.len())
+        .filter(|&i| rows[i][it] == rows[i - 1][it] && rows[i - 1][iv] < 0.0 && rows[i][iv] > 0.0)
+        .collect();
+    assert_eq!(impacts.len(), 1, "one impact before t = 1 s: {impacts:?}");
+    let i = impacts[0];
+    assert!(
+        (rows[i][it] - t1).abs() < 1e-6,
+        "impact at {}, t1 = {t1}",
+        rows[i][it]
+    );
+    let (before, after) = (rows[i - 1][iv], rows[i][iv]);
+    assert!(
+        (before + g * t1).abs() < 1e-4,
+        "v before the impact {before}"
+    );
+    assert!(
+        (after + 0.8 * before).abs() < 1e-9,
+        "v after the impact {after}, -0.8 pre(v) = {}",
+        -0.8 * before
+    );
+    let (t, h) = (rows.last().unwrap()[it], rows.last().unwrap()[ih]);
+    let v1 = 0.8 * g * t1;
+    let exact = v1 * (t - t1) - g / 2.0 * (t - t1).powi(2);
+    assert!((h - exact).abs() < 1e-4, "h({t}) = {h}, expected {exact}");
 }
