@@ -130,7 +130,155 @@ fn render_example(code: &str, text: &str) -> String {
             report.simulate(flat, &SimulateOptions::default(), &mut std::io::sink());
         }
     }
-    scratch.shown(&report.render())
+    let shown = scratch.shown(&report.render());
+    if code >= RUN_FAILURES {
+        redact_run_values(&shown)
+    } else {
+        shown
+    }
+}
+
+/// The first code of a failure during the run (E0530-E0539).
+const RUN_FAILURES: &str = "E0530";
+
+/// A run failure's text with the numbers the run produced (the instant, a step size, a
+/// residual, the values the equation read) replaced by `[value]`: they depend on the
+/// integrator's steps, so a snapshot would only store what one run gave. The instants are
+/// asserted against their analytic values in `run_failures_stop_at_the_analytic_instant`.
+/// Source lines (`8 |   q = k * p / opening;`) are kept as they are.
+fn redact_run_values(text: &str) -> String {
+    let mut out = String::new();
+    for line in text.lines() {
+        let gutter = line.trim_start().split_once(" |").map(|(n, _)| n);
+        let source_line = line.trim_start().starts_with('|')
+            || gutter.is_some_and(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()));
+        if source_line {
+            out.push_str(line);
+        } else {
+            out.push_str(&redact_line(line));
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// `line` with each number after `= `, `step size ` or `residual ` replaced.
+fn redact_line(line: &str) -> String {
+    const AFTER: [&str; 3] = ["= ", "step size ", "residual "];
+    let mut out = String::new();
+    let mut rest = line;
+    while !rest.is_empty() {
+        let len = if AFTER.iter().any(|a| out.ends_with(a)) {
+            number_len(rest)
+        } else {
+            0
+        };
+        if len > 0 {
+            out.push_str("[value]");
+            rest = &rest[len..];
+        } else {
+            let c = rest.chars().next().unwrap();
+            out.push(c);
+            rest = &rest[c.len_utf8()..];
+        }
+    }
+    out
+}
+
+/// The length of the decimal number `text` starts with (`-1.5e-3`), 0 if none.
+fn number_len(text: &str) -> usize {
+    let b = text.as_bytes();
+    let digits = |mut i: usize| {
+        while i < b.len() && b[i].is_ascii_digit() {
+            i += 1;
+        }
+        i
+    };
+    let start = usize::from(b.first() == Some(&b'-'));
+    let mut i = digits(start);
+    if i == start {
+        return 0;
+    }
+    if b.get(i) == Some(&b'.') {
+        i = digits(i + 1);
+    }
+    if matches!(b.get(i), Some(b'e' | b'E')) {
+        let sign = usize::from(matches!(b.get(i + 1), Some(b'-' | b'+')));
+        let end = digits(i + 1 + sign);
+        if end > i + 1 + sign {
+            i = end;
+        }
+    }
+    i
+}
+
+#[test]
+fn redaction_replaces_run_values_and_keeps_source_lines() {
+    let text = "error[E0532]: the simulation failed at t = 0.0042: `sqrt` called with `p - 200000` = -5.8e-11, outside\n  |\n9 |   q = k * sqrt(p - pT);\n  = it reads p = 199999.9, x = 1\n  = the results up to t = 0.5 are kept (step size 1.8e-16, residual 1e0)\n";
+    assert_eq!(
+        redact_run_values(text),
+        "error[E0532]: the simulation failed at t = [value]: `sqrt` called with `p - 200000` = [value], outside\n  |\n9 |   q = k * sqrt(p - pT);\n  = it reads p = [value], x = [value]\n  = the results up to t = [value] are kept (step size [value], residual [value])\n"
+    );
+}
+
+/// The catalogue example of `code` run as `hydrosim simulate` runs it: its failure.
+fn run_failure_of_example(code: &str) -> hydrosim::driver::RunFailure {
+    let entry = CATALOGUE.iter().find(|e| e.code == code).unwrap();
+    let scratch = Scratch::new(&format!("{code}-instant"));
+    let path = scratch.write(&format!("{code}.mo"), entry.example.as_bytes());
+    let mut report = Report::new();
+    let flat = report
+        .flatten(path.to_str().unwrap(), None, &LibraryOptions::default())
+        .unwrap_or_else(|| panic!("{}", report.render()));
+    let outcome = report
+        .simulate(flat, &SimulateOptions::default(), &mut std::io::sink())
+        .unwrap_or_else(|| panic!("{}", report.render()));
+    let failure = outcome
+        .failure
+        .unwrap_or_else(|| panic!("{code}: the example ran through"));
+    assert_eq!(failure.code, code, "{failure}");
+    failure
+}
+
+#[test]
+fn run_failures_stop_at_the_analytic_instant() {
+    // E0530: x' = x^2, x(0) = 1 gives x = 1/(1 - t), unbounded at t = 1; the integrator
+    // gives up just before it (within 1e-4, where x = 1e4).
+    let t = run_failure_of_example("E0530").t;
+    assert!(t < 1.0 && 1.0 - t < 1e-4, "E0530 at t = {t}, blow-up at 1");
+    // E0531: the opening becomes 0 at the time event t = 0.5.
+    let t = run_failure_of_example("E0531").t;
+    assert!((t - 0.5).abs() < 1e-12, "E0531 at t = {t}, closing at 0.5");
+    // E0532: V/beta p' = -k sqrt(p - pT), so sqrt(p - pT) = sqrt(p0 - pT) - a t with
+    // a = k beta / (2 V): the argument reaches zero at t* = sqrt(p0 - pT) / a. It touches
+    // zero with zero slope, so it turns negative at a step just past t* (within 1 %).
+    let (v, beta, k, p_t, p0) = (1e-3, 1.5e9, 1e-7, 2e5, 3e5f64);
+    let t_star = (p0 - p_t).sqrt() / (k * beta / (2.0 * v));
+    let t = run_failure_of_example("E0532").t;
+    assert!(
+        t >= t_star * (1.0 - 1e-6) && t < 1.01 * t_star,
+        "E0532 at t = {t}, the argument reaches 0 at {t_star}"
+    );
+    // E0533: y*y = -x has no real solution from the start, x(0) = 1.
+    let t = run_failure_of_example("E0533").t;
+    assert_eq!(t, 0.0, "E0533 at t = {t}");
+    // E0534: p' = 1e5 from 0.5e5 reaches p_set = 1e5 at t = 0.5, where the relay chatters:
+    // 101 events within the window of 1e-6 of the run (1 s).
+    let t = run_failure_of_example("E0534").t;
+    assert!(
+        (0.5..0.5 + 1e-6).contains(&t),
+        "E0534 at t = {t}, switching at 0.5"
+    );
+    // E0535: p = 1e5 + 1e5 t reaches p_max = 2e5 at t = 1.
+    let t = run_failure_of_example("E0535").t;
+    assert!((t - 1.0).abs() < 1e-9, "E0535 at t = {t}, crossing at 1");
+    // E0537: log(1 - 2 t) has no value from t = 0.5; the first accepted step there fails
+    // (steps are at most an output interval, 1/500 of the run).
+    let t = run_failure_of_example("E0537").t;
+    assert!(
+        (0.5..0.5 + 0.002).contains(&t),
+        "E0537 at t = {t}, log(0) at 0.5"
+    );
 }
 
 #[test]
