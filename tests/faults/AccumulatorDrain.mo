@@ -10,7 +10,7 @@ model AccumulatorDrain
   parameter Real p_0G = 40e5 "gas pre-charge, Pa";
   parameter Real kappa = 1.4 "polytropic exponent";
   parameter Real p_T = 1e5 "tank pressure, Pa";
-  parameter Real k = 2.357e-7 "orifice: 10 l/min at 5 bar, m3/(s.Pa^0.5)";
+  parameter Real k = 10e-3 / 60 / sqrt(5e5) "orifice: 10 l/min at 5 bar, m3/(s.Pa^0.5)";
   parameter Real dp_lam = 1e4 "pressure drop below which the orifice is laminar, Pa";
   Real p(start = 63.4e5, fixed = true) "pressure at node A, Pa";
   Real V_G "gas volume, m3";
