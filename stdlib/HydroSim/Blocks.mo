@@ -1,0 +1,167 @@
+within HydroSim;
+package Blocks "Continuous signal blocks: sources, gains, filters, controllers"
+  block Constant "Constant signal"
+    extends Interfaces.SO;
+    parameter Real k = 1 "Value of the output";
+  equation
+    y = k;
+    annotation(Documentation(info = "<html><p>y = k.</p></html>"));
+  end Constant;
+
+  block Step "Step at a given time"
+    extends Interfaces.SO;
+    parameter Real height = 1 "Height of the step";
+    parameter Real offset = 0 "Output before the step";
+    parameter Units.Time startTime = 0 "Time of the step";
+  equation
+    y = offset + (if time < startTime then 0 else height);
+    annotation(Documentation(info = "<html><p>y = offset for t &lt; startTime, offset + height afterwards (a time event).</p></html>"));
+  end Step;
+
+  block Ramp "Ramp from offset to offset + height over duration"
+    extends Interfaces.SO;
+    parameter Real height = 1 "Height of the ramp";
+    parameter Units.Time duration(min = 0) = 1 "Duration of the ramp";
+    parameter Real offset = 0 "Output before the ramp";
+    parameter Units.Time startTime = 0 "Start of the ramp";
+  equation
+    y = offset + (if time < startTime then 0 else if time < startTime + duration then height * (time - startTime) / duration else height);
+    annotation(Documentation(info = "<html><p>y rises linearly by height between startTime and startTime + duration (time events at both ends).</p></html>"));
+  end Ramp;
+
+  block Sine "Sine wave"
+    extends Interfaces.SO;
+    parameter Real amplitude = 1 "Amplitude";
+    parameter Units.Frequency f = 1 "Frequency";
+    parameter Units.Angle phase = 0 "Phase at startTime";
+    parameter Real offset = 0 "Offset";
+    parameter Units.Time startTime = 0 "Start time (before it: offset)";
+  equation
+    y = offset + (if time < startTime then 0 else amplitude * sin(2 * 3.141592653589793 * f * (time - startTime) + phase));
+    annotation(Documentation(info = "<html><p>y = offset + amplitude sin(2 pi f (t - startTime) + phase) from startTime on.</p></html>"));
+  end Sine;
+
+  block Gain "Constant gain"
+    extends Interfaces.SISO;
+    parameter Real k = 1 "Gain";
+  equation
+    y = k * u;
+    annotation(Documentation(info = "<html><p>y = k u.</p></html>"));
+  end Gain;
+
+  block Add "Weighted sum of two inputs"
+    extends Interfaces.SI2SO;
+    parameter Real k1 = 1 "Weight of u1";
+    parameter Real k2 = 1 "Weight of u2";
+  equation
+    y = k1 * u1 + k2 * u2;
+    annotation(Documentation(info = "<html><p>y = k1 u1 + k2 u2.</p></html>"));
+  end Add;
+
+  block Feedback "Control error: reference minus feedback"
+    Interfaces.RealInput u1 "Reference";
+    Interfaces.RealInput u2 "Feedback (measured value)";
+    Interfaces.RealOutput y "u1 - u2";
+  equation
+    y = u1 - u2;
+    annotation(Documentation(info = "<html><p>y = u1 - u2.</p></html>"));
+  end Feedback;
+
+  block Limiter "Saturation between uMin and uMax"
+    extends Interfaces.SISO;
+    parameter Real uMax = 1 "Upper limit";
+    parameter Real uMin = -uMax "Lower limit";
+  equation
+    assert(uMax >= uMin, "Limiter: uMax must not be below uMin");
+    y = noEvent(max(uMin, min(uMax, u)));
+    annotation(Documentation(info = "<html><p>y = clamp(u, uMin, uMax), continuous, no events.</p></html>"));
+  end Limiter;
+
+  block DeadZone "Dead zone: zero output inside [uMin, uMax]"
+    extends Interfaces.SISO;
+    parameter Real uMax = 0.05 "Upper end of the dead zone";
+    parameter Real uMin = -uMax "Lower end of the dead zone";
+  equation
+    y = noEvent(max(0, u - uMax) + min(0, u - uMin));
+    annotation(Documentation(info = "<html><p>y = u - uMax above the zone, u - uMin below it, 0 inside.</p></html>"));
+  end DeadZone;
+
+  block PT1 "First-order lag"
+    extends Interfaces.SISO;
+    parameter Real k = 1 "Static gain";
+    parameter Units.Time T = 0.01 "Time constant";
+    parameter Real y_start = 0 "Initial output";
+  initial equation
+    y = y_start;
+  equation
+    T * der(y) = k * u - y;
+    annotation(Documentation(info = "<html><p>T dy/dt + y = k u; step response k (1 - exp(-t/T)).</p></html>"));
+  end PT1;
+
+  block PT2 "Second-order lag (natural frequency, damping ratio)"
+    extends Interfaces.SISO;
+    parameter Real k = 1 "Static gain";
+    parameter Units.Frequency f_c = 30 "Natural (cut-off) frequency (HPD valve spool: 30 Hz)";
+    parameter Units.DampingRatio D = 0.7 "Damping ratio (assumed 0.7)";
+    parameter Real y_start = 0 "Initial output";
+    final parameter Units.AngularVelocity w = 2 * 3.141592653589793 * f_c "Natural angular frequency";
+    Real yd(start = 0, fixed = true) "der(y)";
+  initial equation
+    y = y_start;
+  equation
+    der(y) = yd;
+    der(yd) = w * w * (k * u - y) - 2 * D * w * yd;
+    annotation(Documentation(info = "<html>
+<p>y'' + 2 D w y' + w^2 y = w^2 k u with w = 2 pi f_c. For 0 &lt; D &lt; 1 the unit step
+response overshoots by exp(-pi D / sqrt(1 - D^2)) (4.6 % for D = 0.7), its first peak at
+t = pi/(w sqrt(1 - D^2)). Starts at rest at y_start.</p>
+</html>"));
+  end PT2;
+
+  block PI "PI controller with output limits and anti-windup"
+    extends Interfaces.SISO;
+    parameter Real k = 1 "Proportional gain";
+    parameter Units.Time T_i = 0.1 "Integral time constant";
+    parameter Real yMax = 1 "Upper output limit";
+    parameter Real yMin = -yMax "Lower output limit";
+    parameter Units.Time T_t = T_i "Anti-windup (back-calculation) time constant";
+    parameter Real x_start = 0 "Initial integrator state";
+    Real x(start = x_start, fixed = true) "Integrator state";
+    Real y_unlimited "Controller output before the limits";
+  equation
+    y_unlimited = k * (u + x);
+    y = noEvent(max(yMin, min(yMax, y_unlimited)));
+    der(x) = u / T_i + (y - y_unlimited) / (k * T_t);
+    annotation(Documentation(info = "<html>
+<p>y = clamp(k (u + x), yMin, yMax) with dx/dt = u/T_i + (y - y_unlimited)/(k T_t): a PI
+controller k (1 + 1/(T_i s)) within the limits; while saturated the back-calculation term
+bleeds the integrator with the time constant T_t so it does not wind up.</p>
+</html>"));
+  end PI;
+
+  block P "Proportional controller with output limits"
+    extends Interfaces.SISO;
+    parameter Real k = 1 "Gain";
+    parameter Real yMax = 1 "Upper output limit";
+    parameter Real yMin = -yMax "Lower output limit";
+  equation
+    y = noEvent(max(yMin, min(yMax, k * u)));
+    annotation(Documentation(info = "<html><p>y = clamp(k u, yMin, yMax): the position controller of the rigs (clamp to [-1, 1]).</p></html>"));
+  end P;
+
+  block Integrator "Integrator"
+    extends Interfaces.SISO;
+    parameter Real k = 1 "Gain";
+    parameter Real y_start = 0 "Initial output";
+  initial equation
+    y = y_start;
+  equation
+    der(y) = k * u;
+    annotation(Documentation(info = "<html><p>dy/dt = k u.</p></html>"));
+  end Integrator;
+
+  annotation(Documentation(info = "<html>
+<p>Continuous blocks. Limits are continuous (max/min without events). Discrete blocks (PWM,
+sampled controllers, tables) follow with the event work.</p>
+</html>"));
+end Blocks;

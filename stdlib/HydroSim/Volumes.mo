@@ -1,0 +1,87 @@
+within HydroSim;
+package Volumes "Compressible oil volumes and gas-loaded accumulators"
+  partial model PartialPressureState "Pressure state of a node: initialization, effective bulk modulus, cavitation indicator"
+    parameter Fluids.Oil oil "Oil properties";
+    parameter Units.Pressure p_start = 1e5 "Initial pressure (used when fixPressure and not steadyState)";
+    parameter Boolean fixPressure = true "Start at p = p_start; false: another volume at the same node sets the pressure";
+    parameter Boolean steadyState = false "Start at steady state der(p) = 0 (overrides fixPressure)";
+    Units.Pressure p(start = p_start, fixed = fixPressure and not steadyState) "Absolute pressure of the oil";
+    Units.BulkModulus E_eff "Effective bulk modulus of the oil at p";
+    Units.PerUnit cavitation "Cavitation indicator: 1 while p < oil.p_cav, else 0";
+  initial equation
+    if steadyState then
+      der(p) = 0;
+    end if;
+  equation
+    E_eff = Fluids.effectiveBulkModulus(p, oil.E, oil.alpha, oil.p_ref, oil.n_air, oil.p_min);
+    cavitation = noEvent(if p < oil.p_cav then 1 else 0);
+    annotation(Documentation(info = "<html>
+<p>The pressure p is a state. Initialization: p = p_start (default), der(p) = 0
+(<code>steadyState = true</code>), or nothing (<code>fixPressure = false</code>) when several
+capacitive components share one node: their pressures are then one variable and exactly one
+of them may set it. E_eff is the oil modulus with entrained air
+(<code>Fluids.effectiveBulkModulus</code>), which keeps p above zero when the oil carries air.
+The indicator <code>cavitation</code> is 1 while p &lt; oil.p_cav, so results show where the
+pressure came near zero.</p>
+</html>"));
+  end PartialPressureState;
+
+  model Volume "Constant volume of compressible oil"
+    extends PartialPressureState;
+    parameter Units.Volume V = 1e-5 "Oil volume (default 10 cm3)";
+    Interfaces.HydraulicPort port "Connection (connect as many lines as needed)";
+    Units.HydraulicCapacitance C "Hydraulic capacitance V/E_eff";
+  equation
+    port.p = p;
+    C = V / E_eff;
+    C * der(p) = port.q;
+    annotation(Documentation(info = "<html>
+<p>Mass balance of a rigid volume of oil: (V/E_eff) dp/dt = q, the sum of the flows into the
+port. With oil.alpha = 0, E_eff = E (1.4e9 Pa by default), and the time constant of a
+volume charged through a laminar conductance G is V/(E G). Assumptions: uniform pressure,
+rigid walls, isothermal. A very small V makes the system stiff (0.5 cm3 at 1.4e9 Pa is a
+capacitance of 3.6e-16 m3/Pa).</p>
+</html>"));
+  end Volume;
+
+  model PistonAccumulator "Gas-loaded piston accumulator, polytropic gas (paper eq. (1)), with its port oil volume"
+    extends PartialPressureState(p_start = 40e5);
+    parameter Units.Volume V_A = 0.04e-3 "Total accumulator volume (paper: 0.04 l)";
+    parameter Units.Pressure p_0G = 40e5 "Gas pre-charge pressure (assumed 40 bar)";
+    parameter Real kappa(unit = "1", min = 1) = 1.4 "Polytropic exponent of the gas (assumed 1.4)";
+    parameter Units.Volume V_oil = 1e-6 "Oil volume outside the gas chamber: port, fittings, hose (> 0; rigs: 10 cm3)";
+    Interfaces.HydraulicPort port "Oil connection";
+    Units.Volume V_G "Gas volume";
+    Units.Volume V_stored "Oil volume stored in the accumulator, V_A - V_G";
+    Units.HydraulicCapacitance C "Total capacitance: gas, oil in the accumulator and V_oil";
+    Units.PerUnit empty "1 while p <= p_0G (piston on its stop, no oil stored), else 0";
+  equation
+    port.p = p;
+    V_G = noEvent(if p > p_0G then V_A * (p_0G / p) ^ (1 / kappa) else V_A);
+    V_stored = V_A - V_G;
+    empty = noEvent(if p > p_0G then 0 else 1);
+    C = noEvent(if p > p_0G then V_G / (kappa * p) + (V_A - V_G) / E_eff else 0) + V_oil / E_eff;
+    C * der(p) = port.q;
+    annotation(Documentation(info = "<html>
+<p>The gas (pre-charged to p_0G at the full volume V_A) follows the polytropic law
+p V_G^kappa = p_0G V_A^kappa once the oil pressure exceeds p_0G, so
+V_G = V_A (p_0G/p)^(1/kappa). The oil in the accumulator, V_A - V_G, and in the port volume
+V_oil is compressible. The capacitance is</p>
+<pre>  C = V_G/(kappa p) + (V_A - V_G)/E + V_oil/E,      p &gt; p_0G
+  C = V_oil/E,                                      p &le; p_0G (empty)</pre>
+<p>and C dp/dt = q. Above the pre-charge the accumulator part equals the paper's eq. (1)
+denominator, V_A (1 + (E/(kappa p) - 1)(p_0G/p)^(1/kappa)) / E. Below the pre-charge the
+piston rests on its stop, the accumulator holds no oil and only V_oil remains (the formula
+of eq. (1) must not be used there); V_oil must therefore be positive. The capacitance jumps
+at p = p_0G from V_oil/E to V_A/(kappa p_0G) + V_oil/E (no event is generated; the step
+control resolves it). Assumptions: massless frictionless piston, polytropic gas with a
+constant exponent (1 isothermal for slow, 1.4 adiabatic for fast processes), uniform
+pressure. Defaults: HBC rig (paper V_A = 0.04 l; p_0G = 40 bar and kappa = 1.4 assumed).</p>
+</html>"));
+  end PistonAccumulator;
+
+  annotation(Documentation(info = "<html>
+<p>Capacitive components: each owns the pressure of its node as a state. Several may share a
+node if all but one set <code>fixPressure = false</code>.</p>
+</html>"));
+end Volumes;
