@@ -1,0 +1,230 @@
+within HydroSim;
+package Examples "Small circuits, one or more per package, each compared with an analytic solution in the tests"
+  model OrificeCharacteristics "Turbulent, laminar orifice and fitting swept through -10 .. +10 bar"
+    Blocks.Ramp ramp(offset = 0, height = 20e5, duration = 1) "Pressure at port_a: 0 .. 20 bar";
+    Sources.PressureSignal source "Swept pressure";
+    Sources.PressureSource back(p = 10e5) "Pressure at port_b: 10 bar";
+    Restrictions.TurbulentOrifice turbulent(Q_N = 10 / 60000, dp_N = 5e5, dp_tr = 5e3) "10 l/min at 5 bar";
+    Restrictions.LaminarOrifice laminar(Q_N = 1 / 60000, dp_N = 10e5) "1 l/min at 10 bar";
+    Restrictions.Fitting bend(d = 3e-3, zeta = 0.3) "Bend in the 3 mm pipe";
+  equation
+    connect(ramp.y, source.p_in);
+    connect(source.port, turbulent.port_a);
+    connect(turbulent.port_b, back.port);
+    connect(source.port, laminar.port_a);
+    connect(laminar.port_b, back.port);
+    connect(source.port, bend.port_a);
+    connect(bend.port_b, back.port);
+    annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>Every restriction sits between a pressure ramping from 0 to 20 bar and 10 bar, so the
+pressure drop sweeps from -10 to +10 bar in one second and the flows are the static laws:
+q = K sign(dp) sqrt(|dp|) (turbulent, fitting) outside the transition band, q = G dp.</p>
+</html>"));
+  end OrificeCharacteristics;
+
+  model VolumeCharging "Volume charged through a laminar orifice: first-order exponential"
+    Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
+    Restrictions.LaminarOrifice throttle(Q_N = 1 / 60000, dp_N = 100e5) "Laminar throttle";
+    Volumes.Volume volume(V = 1e-4, p_start = 1e5) "Volume 0.1 l, starts at 1 bar";
+    Restrictions.LaminarOrifice throttle2(Q_N = 1 / 60000, dp_N = 100e5) "Second throttle";
+    Volumes.Volume steady(V = 1e-4, steadyState = true) "Volume that starts at steady state";
+  equation
+    connect(supply.port, throttle.port_a);
+    connect(throttle.port_b, volume.port);
+    connect(supply.port, throttle2.port_a);
+    connect(throttle2.port_b, steady.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.5, Interval = 1e-3, Tolerance = 1e-8), Documentation(info = "<html>
+<p>(V/E) dp/dt = G (p_S - p): p(t) = p_S + (p_0 - p_S) exp(-t/tau), tau = V/(E G)
+= 1e-4 / (1.4e9 * 1.667e-12) = 0.0429 s. The second volume starts at steady state, i.e. at
+p_S, and stays there.</p>
+</html>"));
+  end VolumeCharging;
+
+  model AccumulatorCharging "Piston accumulator filled by a constant flow from below its pre-charge"
+    Sources.FlowSource pump(q = 2e-6) "0.12 l/min into the accumulator";
+    Volumes.PistonAccumulator accumulator(V_A = 0.04e-3, p_0G = 40e5, kappa = 1.4, V_oil = 1e-6, p_start = 20e5) "HBC accumulator, starts empty at 20 bar";
+  equation
+    connect(pump.port, accumulator.port);
+    annotation(experiment(StartTime = 0, StopTime = 8, Interval = 1e-3, Tolerance = 1e-9), Documentation(info = "<html>
+<p>Below the pre-charge only the port volume V_oil takes oil: the pressure rises at
+q E / V_oil and reaches p_0G after V_oil (p_0G - p_start)/(E q) = 0.71 ms. Then the gas is
+compressed: with the stored oil volume V(t) the gas follows p V_G^kappa = p_0G V_A^kappa.</p>
+</html>"));
+  end AccumulatorCharging;
+
+  model PipeStartUp "Inertance pipe switched onto a pressure difference: the flow builds up with L/R"
+    Sources.PressureSource supply(p = 50e5) "50 bar";
+    Lines.InertancePipe pipe(l = 1.15, d = 3e-3) "HBC inertance pipe";
+    Sources.Tank tank(p = 1e5) "Tank at 1 bar";
+    Sources.PressureSource supply2(p = 50e5) "50 bar";
+    Lines.SegmentedLine line(n = 4, l = 1.15, d = 3e-3, p_start = 1e5) "Same pipe as 4 segments";
+    Sources.Tank tank2(p = 1e5) "Tank at 1 bar";
+  equation
+    connect(supply.port, pipe.port_a);
+    connect(pipe.port_b, tank.port);
+    connect(supply2.port, line.port_a);
+    connect(line.port_b, tank2.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.3, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>L dq/dt = dp - R q: q(t) = dp/R (1 - exp(-t R/L)); L/R = 18.8 ms for the HBC pipe. The
+segmented line reaches the same steady flow dp/R.</p>
+</html>"));
+  end PipeStartUp;
+
+  model CylinderLift "Dead load lifted by the paper's cylinder through a throttle, up to the end stop"
+    Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
+    Restrictions.TurbulentOrifice throttle(Q_N = 2 / 60000, dp_N = 5e5) "Metering throttle 2 l/min at 5 bar";
+    Cylinders.CylinderRigidAnnulus cylinder(p_A_start = 100e5 * (0.032 ^ 2 - 0.020 ^ 2) / 0.032 ^ 2 + 20 * 9.81 / (3.141592653589793 / 4 * 0.032 ^ 2), V_0A = 1e-6) "Cylinder, annulus on the supply";
+    Mechanics.Mass load(m = 20, g = 9.81, s_start = 0) "Dead load";
+    Mechanics.Damper friction(d = 200) "Viscous friction (paper)";
+    Mechanics.Fixed ground "Housing";
+  equation
+    connect(supply.port, throttle.port_a);
+    connect(throttle.port_b, cylinder.port_A);
+    connect(cylinder.port_B, supply.port);
+    connect(cylinder.flange, load.flange_a);
+    connect(load.flange_b, friction.flange_b);
+    connect(friction.flange_a, ground.flange);
+    annotation(experiment(StartTime = 0, StopTime = 3, Interval = 1e-3, Tolerance = 1e-8), Documentation(info = "<html>
+<p>The load starts at rest on the lower stop with p_A at the holding pressure
+(p_S A_2 + m g)/A_1. Supply pressure on both sides makes it rise at the steady velocity where
+A_1 v = K sqrt(p_S - p_A) and p_A A_1 = p_S A_2 + m g + d v, until the upper stop at 0.2 m
+holds it with the force (p_S (A_1 - A_2) - m g).</p>
+</html>"));
+  end CylinderLift;
+
+  model CylinderTwoChambers "Differential cylinder metered in and out, moving a horizontal damped load"
+    Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
+    Sources.Tank tank(p = 1e5) "Tank 1 bar";
+    Restrictions.TurbulentOrifice meterIn(Q_N = 2 / 60000, dp_N = 5e5) "P -> A";
+    Restrictions.TurbulentOrifice meterOut(Q_N = 2 / 60000, dp_N = 5e5) "B -> T";
+    Cylinders.DifferentialCylinder cylinder(x(start = 0.05), p_A_start = 1e5, p_B_start = 1e5) "Cylinder of the rigs";
+    Mechanics.Mass load(m = 20, g = 0, s_start = 0.05) "Horizontal load";
+    Mechanics.Damper friction(d = 2000) "Viscous friction";
+    Mechanics.Fixed ground "Housing";
+  equation
+    connect(supply.port, meterIn.port_a);
+    connect(meterIn.port_b, cylinder.port_A);
+    connect(cylinder.port_B, meterOut.port_a);
+    connect(meterOut.port_b, tank.port);
+    connect(cylinder.flange, load.flange_a);
+    connect(load.flange_b, friction.flange_b);
+    connect(friction.flange_a, ground.flange);
+    annotation(experiment(StartTime = 0, StopTime = 0.5, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>Steady extension at the velocity v where A_1 v = K sqrt(p_S - p_A),
+A_2 v = K sqrt(p_B - p_T) and p_A A_1 - p_B A_2 = d v.</p>
+</html>"));
+  end CylinderTwoChambers;
+
+  model MassSpring "Mass hanging on a spring under gravity: oscillation about the static deflection"
+    Mechanics.Fixed ceiling "Fixed point";
+    Mechanics.Spring spring(c = 1e4, s_rel0 = 0) "Spring";
+    Mechanics.Mass mass(m = 1, g = 9.81, s_start = 0) "Mass";
+  equation
+    connect(ceiling.flange, spring.flange_a);
+    connect(spring.flange_b, mass.flange_a);
+    annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-4, Tolerance = 1e-9), Documentation(info = "<html>
+<p>s(t) = -(m g/c)(1 - cos(w t)), w = sqrt(c/m) = 100 rad/s.</p>
+</html>"));
+  end MassSpring;
+
+  model FilterSteps "PT1, PT2 and PI step responses"
+    Blocks.Step step(height = 1, startTime = 0.1) "Unit step at 0.1 s";
+    Blocks.PT1 pt1(k = 2, T = 0.05) "First-order lag";
+    Blocks.PT2 pt2(k = 1, f_c = 30, D = 0.7) "Spool dynamics of the HPD valve";
+    Blocks.PI pi(k = 2, T_i = 0.1, yMax = 5) "PI controller, limited to 5";
+    Blocks.Limiter limiter(uMax = 0.5) "Limiter";
+  equation
+    connect(step.y, pt1.u);
+    connect(step.y, pt2.u);
+    connect(step.y, pi.u);
+    connect(step.y, limiter.u);
+    annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-4, Tolerance = 1e-9), Documentation(info = "<html>
+<p>PT1: k (1 - exp(-t/T)). PT2: overshoot exp(-pi D/sqrt(1 - D^2)) = 4.60 % at
+t = pi/(w sqrt(1 - D^2)). PI: y = k (1 + t/T_i) until it reaches 5 at t = 0.15 s after the
+step; the back-calculation then holds the integrator at yMax/k.</p>
+</html>"));
+  end FilterSteps;
+
+  model PumpAndMotor "Pump at constant speed against a supply; motor accelerating an inertia"
+    Mechanics.ConstantSpeed drive(w = 157.07963267948966) "1500 rev/min";
+    PumpsMotors.FixedPump pump(D = 10e-6 / (2 * 3.141592653589793), eta_v = 0.95, eta_hm = 0.9) "10 cm3/rev";
+    Sources.Tank tank(p = 1e5) "Suction";
+    Sources.PressureSource supply(p = 100e5) "Delivery at 100 bar";
+    Sources.PressureSource supply2(p = 100e5) "Motor supply";
+    Sources.Tank tank2(p = 1e5) "Motor return";
+    PumpsMotors.FixedMotor motor(D = 10e-6 / (2 * 3.141592653589793), eta_v = 0.9, eta_hm = 0.85) "10 cm3/rev";
+    Mechanics.Inertia inertia(J = 0.1) "Flywheel";
+  equation
+    connect(drive.flange, pump.flange);
+    connect(tank.port, pump.port_S);
+    connect(pump.port_P, supply.port);
+    connect(supply2.port, motor.port_A);
+    connect(motor.port_B, tank2.port);
+    connect(motor.flange, inertia.flange_a);
+    annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-3, Tolerance = 1e-8), Documentation(info = "<html>
+<p>Pump: q = eta_v D w, tau = D dp / eta_hm. Motor: J dw/dt = eta_hm D dp, so
+w = eta_hm D dp t / J and q = D w / eta_v.</p>
+</html>"));
+  end PumpAndMotor;
+
+  model EnergyOfARamp "Energy meter on a laminar throttle fed by a pressure ramp"
+    Blocks.Ramp ramp(offset = 1e5, height = 100e5, duration = 1) "1 .. 101 bar";
+    Sources.PressureSignal source "Ramped supply";
+    Sensors.EnergyMeter meter "Energy delivered";
+    Sensors.PowerSensor power "Power delivered";
+    Restrictions.LaminarOrifice throttle(Q_N = 1 / 60000, dp_N = 100e5) "Load";
+    Sources.Tank tank(p = 1e5) "Tank 1 bar";
+  equation
+    connect(ramp.y, source.p_in);
+    connect(source.port, meter.port_a);
+    connect(meter.port_b, power.port_a);
+    connect(power.port_b, throttle.port_a);
+    connect(throttle.port_b, tank.port);
+    annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-3, Tolerance = 1e-9), Documentation(info = "<html>
+<p>p = p_T + r t, q = G r t: W(t) = G (p_T r t^2/2 + r^2 t^3/3).</p>
+</html>"));
+  end EnergyOfARamp;
+
+  model SwitchingValveStep "Switching valve opened by a step command, feeding a volume with a laminar load"
+    Blocks.Step command(height = 1, startTime = 0.01) "Open at 10 ms";
+    Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
+    Valves.SwitchingValve valve "HBC switching valve: 10 l/min at 5 bar, 1 ms, 50 % overlap";
+    Volumes.Volume volume(V = 1e-5, p_start = 1e5) "Volume 10 cm3";
+    Restrictions.LaminarOrifice load(Q_N = 5 / 60000, dp_N = 50e5) "Laminar load 5 l/min at 50 bar";
+    Sources.Tank tank(p = 1e5) "Tank 1 bar";
+  equation
+    connect(command.y, valve.command);
+    connect(supply.port, valve.port_a);
+    connect(valve.port_b, volume.port);
+    connect(volume.port, load.port_a);
+    connect(load.port_b, tank.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.05, Interval = 1e-5, Tolerance = 1e-8), Documentation(info = "<html>
+<p>The stroke ramps from 0 to 1 in 1 ms after the command; the metering opens only after
+half of it (0.5 ms). Steady state: Q_N sqrt((p_S - p)/dp_N) = G (p - p_T).</p>
+</html>"));
+  end SwitchingValveStep;
+
+  model CheckValveVolume "Check valve between a sinusoidal pressure and a volume drained by a throttle"
+    Blocks.Sine sine(amplitude = 50e5, f = 5, offset = 50e5) "0 .. 100 bar at 5 Hz";
+    Sources.PressureSignal source "Pulsating supply";
+    Valves.CheckValve check "Check valve 20 l/min at 5 bar, no cracking pressure";
+    Volumes.Volume volume(V = 1e-5, p_start = 1e5) "Volume 10 cm3";
+    Restrictions.LaminarOrifice drain(Q_N = 1 / 60000, dp_N = 50e5) "Drain 1 l/min at 50 bar";
+    Sources.Tank tank(p = 1e5) "Tank";
+  equation
+    connect(sine.y, source.p_in);
+    connect(source.port, check.port_a);
+    connect(check.port_b, volume.port);
+    connect(volume.port, drain.port_a);
+    connect(drain.port_b, tank.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.4, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>The volume is pumped up to near the peak pressure and held there by the check valve, which
+never lets oil flow back while the source pressure falls.</p>
+</html>"));
+  end CheckValveVolume;
+
+  annotation(Documentation(info = "<html>
+<p>Each example is simulated by <code>tests/hydro_library.rs</code> and compared with its
+analytic solution given in its documentation.</p>
+</html>"));
+end Examples;

@@ -1,0 +1,807 @@
+//! The component library `HydroSim` (stdlib/HydroSim) against physics.
+//!
+//! Every expected number here is derived in the test from the component's physical law or
+//! from an analytic solution of the example circuit (the derivation is written next to it),
+//! never taken from an earlier run. Every run must reach its stop time. The last test
+//! instantiates every class of the library, which is what `hydrosim check` does, including
+//! the locally balanced check.
+
+use std::f64::consts::PI;
+
+use hydrosim::driver::{LibraryOptions, Report, SimulateOptions};
+
+/// Oil of the rigs (shared/rigs.md), the defaults of `HydroSim.Fluids.Oil`.
+const RHO: f64 = 870.0;
+const NU: f64 = 15e-6;
+const E_OIL: f64 = 1.4e9;
+
+struct Results {
+    names: Vec<String>,
+    rows: Vec<Vec<f64>>,
+}
+
+impl Results {
+    fn column(&self, name: &str) -> Vec<f64> {
+        let i = self
+            .names
+            .iter()
+            .position(|n| n == name)
+            .unwrap_or_else(|| panic!("no column {name}: {:?}", self.names));
+        self.rows.iter().map(|r| r[i]).collect()
+    }
+
+    fn time(&self) -> Vec<f64> {
+        self.column("time")
+    }
+
+    fn last(&self, name: &str) -> f64 {
+        *self.column(name).last().unwrap()
+    }
+
+    /// The row whose time is closest to `t`.
+    fn row_at(&self, t: f64) -> usize {
+        let time = self.time();
+        (0..time.len())
+            .min_by(|&a, &b| (time[a] - t).abs().total_cmp(&(time[b] - t).abs()))
+            .unwrap()
+    }
+
+    fn at(&self, name: &str, t: f64) -> f64 {
+        self.column(name)[self.row_at(t)]
+    }
+}
+
+/// Flattens `class` from the embedded library, simulates it and checks that the run reached
+/// `stop` (no failure, the solver's end time and the last row both at `stop`).
+fn simulate_with(class: &str, stop: f64, opts: &SimulateOptions) -> Results {
+    let mut report = Report::new();
+    let flat = report.flatten(class, None, &LibraryOptions::default());
+    let flat = flat.unwrap_or_else(|| panic!("{}", report.render()));
+    let mut csv = Vec::new();
+    let outcome = report
+        .simulate(flat, opts, &mut csv)
+        .unwrap_or_else(|| panic!("{}", report.render()));
+    assert!(outcome.failure.is_none(), "{class}: {:?}", outcome.failure);
+    assert!(
+        (outcome.stats.end_time - stop).abs() <= 1e-12 * stop.max(1.0),
+        "{class} stopped at {} instead of {stop}",
+        outcome.stats.end_time
+    );
+    let text = String::from_utf8(csv).expect("utf-8");
+    let mut lines = text.lines();
+    let names = lines
+        .next()
+        .expect("header")
+        .split(',')
+        .map(str::to_string)
+        .collect();
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().expect("number")).collect())
+        .collect();
+    let r = Results { names, rows };
+    let t_last = *r.time().last().expect("rows");
+    assert!(
+        (t_last - stop).abs() <= 1e-12 * stop.max(1.0),
+        "{class}: last row at {t_last}, stop time {stop}"
+    );
+    r
+}
+
+fn simulate(class: &str, stop: f64) -> Results {
+    simulate_with(class, stop, &SimulateOptions::default())
+}
+
+/// Bisection for the root of `f` in [lo, hi], f(lo) > 0 > f(hi) or the reverse.
+fn bisect(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
+    let f_lo = f(lo);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if (f(mid) > 0.0) == (f_lo > 0.0) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+fn rel(got: f64, want: f64) -> f64 {
+    (got - want).abs() / want.abs()
+}
+
+#[test]
+fn turbulent_orifice_follows_the_square_root_law_and_has_a_finite_slope_at_zero() {
+    let r = simulate("HydroSim.Examples.OrificeCharacteristics", 1.0);
+    // q = K sign(dp) sqrt(|dp|), K = Q_N / sqrt(dp_N), Q_N = 10 l/min, dp_N = 5 bar.
+    let k = 10.0 / 60000.0 / 5e5f64.sqrt();
+    let dp_tr = 5e3f64;
+    let (dp, q) = (r.column("turbulent.dp"), r.column("turbulent.q"));
+    // dp sweeps -10 .. +10 bar linearly: dp(t) = 20e5 t - 10e5.
+    for want_dp in [-8e5, 2e5, 9e5] {
+        let t = (want_dp + 10e5) / 20e5;
+        let i = r.row_at(t);
+        assert!(
+            (dp[i] - want_dp).abs() < 1.0,
+            "dp at t = {t}: {} (swept source)",
+            dp[i]
+        );
+        let want = k * dp[i].signum() * dp[i].abs().sqrt();
+        assert!(
+            rel(q[i], want) < 1e-9,
+            "dp = {} Pa: q = {} m3/s, square-root law {want}",
+            dp[i],
+            q[i]
+        );
+    }
+    // Slope at dp = 0: the C1 cubic y = sqrt(dp_tr) x (5 - x^2)/4 has dq/ddp = 1.25 K/sqrt(dp_tr).
+    let i0 = (0..dp.len())
+        .min_by(|&a, &b| dp[a].abs().total_cmp(&dp[b].abs()))
+        .unwrap();
+    assert!(dp[i0].abs() < 1.0, "no row at dp = 0: {}", dp[i0]);
+    let slope = (q[i0 + 1] - q[i0 - 1]) / (dp[i0 + 1] - dp[i0 - 1]);
+    let want_slope = 1.25 * k / dp_tr.sqrt();
+    // The secant over +-200 Pa (x = 0.04) is (5 - x^2)/4 / (5/4) = 0.99968 of the tangent.
+    assert!(
+        rel(slope, want_slope) < 1e-3,
+        "slope at dp = 0: {slope}, C1 regularisation {want_slope}"
+    );
+    assert!(q[i0].abs() < 1e-12, "q(dp = 0) = {}", q[i0]);
+    // Continuity with the root at the edge of the band: the largest step of q between rows
+    // stays that of the steepest part (no jump at |dp| = dp_tr).
+    let worst_jump = q
+        .windows(2)
+        .map(|w| (w[1] - w[0]).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        worst_jump <= want_slope * 200.0 * 1.0001,
+        "largest step of q between rows {worst_jump}"
+    );
+    // Laminar orifice: q = G dp, G = 1 l/min / 10 bar.
+    let g = 1.0 / 60000.0 / 10e5;
+    let (dpl, ql) = (r.column("laminar.dp"), r.column("laminar.q"));
+    for i in [100, 5000, 9000] {
+        assert!(
+            (ql[i] - g * dpl[i]).abs() < 1e-12 * (g * 10e5),
+            "laminar at dp = {}: {} vs {}",
+            dpl[i],
+            ql[i],
+            g * dpl[i]
+        );
+    }
+    // Fitting: dp = zeta rho/2 (q/A)^2 -> q = A sqrt(2 dp/(zeta rho)) at dp = +10 bar (last row).
+    let a = PI / 4.0 * 3e-3f64.powi(2);
+    let want_bend = a * (2.0 * 10e5 / (0.3 * RHO)).sqrt();
+    assert!(
+        rel(r.last("bend.q"), want_bend) < 1e-9,
+        "bend q = {}, loss law {want_bend}",
+        r.last("bend.q")
+    );
+}
+
+#[test]
+fn volume_charges_exponentially_and_can_start_at_steady_state() {
+    let r = simulate("HydroSim.Examples.VolumeCharging", 0.5);
+    // (V/E) dp/dt = G (p_S - p): tau = V/(E G), G = 1 l/min / 100 bar.
+    let (v, g, p_s, p_0) = (1e-4, 1.0 / 60000.0 / 100e5, 100e5, 1e5);
+    let tau = v / (E_OIL * g);
+    let (t, p) = (r.time(), r.column("volume.p"));
+    let worst = t
+        .iter()
+        .zip(&p)
+        .map(|(t, p)| (p - (p_s + (p_0 - p_s) * (-t / tau).exp())).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        worst < 1e-6 * p_s,
+        "max deviation from the exponential {worst} Pa"
+    );
+    // Steady state at the start: no flow, so p = p_S throughout.
+    let steady = r.column("steady.p");
+    assert!(
+        steady.iter().all(|p| (p - p_s).abs() < 1e-6 * p_s),
+        "steady volume left p_S: {:?}",
+        steady.first()
+    );
+}
+
+/// Accumulator capacitance of the documentation (oil + gas, paper eq. (1)) plus the port volume.
+fn accumulator_capacitance(p: f64, v_a: f64, p_0g: f64, kappa: f64, v_oil: f64) -> f64 {
+    let gas = if p > p_0g {
+        let v_g = v_a * (p_0g / p).powf(1.0 / kappa);
+        v_g / (kappa * p) + (v_a - v_g) / E_OIL
+    } else {
+        0.0
+    };
+    gas + v_oil / E_OIL
+}
+
+#[test]
+fn accumulator_gas_follows_the_polytropic_law_and_has_the_right_capacitance() {
+    let (q, v_a, p_0g, kappa, v_oil, p_start) = (2e-6, 0.04e-3f64, 40e5, 1.4f64, 1e-6, 20e5);
+    let r = simulate("HydroSim.Examples.AccumulatorCharging", 8.0);
+    let (t, p) = (r.time(), r.column("accumulator.p"));
+    // Volume balance: the oil that entered, q t, fills the port volume V_oil (compressed by
+    // (p - p_start)/E) and the accumulator: stored oil V_A - V_G, itself compressed. The
+    // compression of the stored oil, integral of (V_A - V_G)/E dp from p_0G, is below 1 % of
+    // the stored volume; it is integrated with the trapezoidal rule along the simulated
+    // pressures using the gas volume of the previous row (first order in a 1 % term).
+    let const_want = p_0g * v_a.powf(kappa);
+    let mut compression = 0.0;
+    let mut v_g_prev = v_a;
+    let mut checked = 0;
+    for i in 1..t.len() {
+        if p[i] <= p_0g {
+            continue;
+        }
+        let p_lo = p[i - 1].max(p_0g);
+        compression += (v_a - v_g_prev) / E_OIL * (p[i] - p_lo);
+        let stored = q * t[i] - v_oil * (p[i] - p_start) / E_OIL - compression;
+        let v_g = v_a - stored;
+        v_g_prev = v_g;
+        if t[i] >= 0.5 && i % 500 == 0 {
+            let c = p[i] * v_g.powf(kappa);
+            assert!(
+                rel(c, const_want) < 1e-4,
+                "t = {}: p V_G^kappa = {c}, p_0G V_A^kappa = {const_want}",
+                t[i]
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 10, "{checked} points checked");
+    // The compression covers p from 42 to 80 bar, so the check is a real one.
+    assert!(p[t.len() - 1] > 75e5, "final pressure {}", p[t.len() - 1]);
+    // Capacitance: q = C(p) dp/dt, measured by central differences at 2, 4, 6 s.
+    for tc in [2.0, 4.0, 6.0] {
+        let i = r.row_at(tc);
+        let dpdt = (p[i + 1] - p[i - 1]) / (t[i + 1] - t[i - 1]);
+        let c_meas = q / dpdt;
+        let c_want = accumulator_capacitance(p[i], v_a, p_0g, kappa, v_oil);
+        assert!(
+            rel(c_meas, c_want) < 1e-4,
+            "t = {tc}: C = {c_meas} m3/Pa, V_G/(kappa p) + (V_A - V_G)/E + V_oil/E = {c_want}"
+        );
+    }
+}
+
+#[test]
+fn empty_accumulator_below_its_pre_charge_has_only_the_port_volume() {
+    let (q, p_0g, v_oil, p_start) = (2e-6, 40e5, 1e-6, 20e5);
+    let opts = SimulateOptions {
+        stop: Some(2e-3),
+        interval: Some(1e-6),
+        ..SimulateOptions::default()
+    };
+    let r = simulate_with("HydroSim.Examples.AccumulatorCharging", 2e-3, &opts);
+    // Below p_0G: (V_oil/E) dp/dt = q, a straight line reaching p_0G at t1.
+    let t1 = v_oil * (p_0g - p_start) / (E_OIL * q);
+    let (t, p) = (r.time(), r.column("accumulator.p"));
+    for i in 0..t.len() {
+        if t[i] < 0.95 * t1 {
+            let want = p_start + q * E_OIL / v_oil * t[i];
+            assert!(
+                (p[i] - want).abs() < 1e-6 * p_0g,
+                "t = {}: p = {}, port volume only {want}",
+                t[i],
+                p[i]
+            );
+        }
+    }
+    let i = (1..t.len())
+        .find(|&i| p[i] > p_0g)
+        .expect("never reached p_0G");
+    let crossing = t[i - 1] + (t[i] - t[i - 1]) * (p_0g - p[i - 1]) / (p[i] - p[i - 1]);
+    assert!(
+        rel(crossing, t1) < 1e-3,
+        "reached the pre-charge at {crossing} s, V_oil (p_0G - p_0)/(E q) = {t1} s"
+    );
+    // Above it the accumulator takes the flow: the slope drops by the capacitance ratio.
+    let i = r.row_at(1.5e-3);
+    let slope = (p[i + 1] - p[i - 1]) / (t[i + 1] - t[i - 1]);
+    let c = accumulator_capacitance(p[i], 0.04e-3, p_0g, 1.4, v_oil);
+    assert!(
+        rel(slope, q / c) < 1e-3,
+        "dp/dt above the pre-charge {slope}, q/C = {}",
+        q / c
+    );
+    assert_eq!(r.at("accumulator.empty", 0.5e-3), 1.0);
+    assert_eq!(r.at("accumulator.empty", 1.5e-3), 0.0);
+}
+
+#[test]
+fn inertance_pipe_flow_builds_up_with_l_over_r_and_the_segmented_line_agrees() {
+    let r = simulate("HydroSim.Examples.PipeStartUp", 0.3);
+    let (l, d, dp) = (1.15, 3e-3f64, 49e5);
+    let a = PI / 4.0 * d * d;
+    let inertance = RHO * l / a;
+    let resistance = 128.0 * RHO * NU * l / (PI * d.powi(4));
+    assert!(
+        rel(inertance, 1.42e8) < 0.01,
+        "rigs.md: L = 1.42e8, here {inertance}"
+    );
+    let (t, q) = (r.time(), r.column("pipe.q"));
+    let q_inf = dp / resistance;
+    let worst = t
+        .iter()
+        .zip(&q)
+        .map(|(t, q)| (q - q_inf * (1.0 - (-t * resistance / inertance).exp())).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        worst < 1e-5 * q_inf,
+        "max deviation from q_inf (1 - exp(-t R/L)): {worst}"
+    );
+    // Initial acceleration dq/dt = dp / L.
+    let q1 = r.at("pipe.q", 1e-4);
+    assert!(
+        rel(q1 / 1e-4, dp / inertance) < 0.01,
+        "initial dq/dt {}, dp/L {}",
+        q1 / 1e-4,
+        dp / inertance
+    );
+    // The 4-segment line has the same total resistance; after 16 L/R it carries dp/R at both
+    // ends (the remaining transient exp(-16) ~ 1e-7).
+    for name in ["line.port_a.q", "line.port_b.q"] {
+        let q_end = r.last(name).abs();
+        assert!(rel(q_end, q_inf) < 1e-4, "{name} = {q_end}, dp/R = {q_inf}");
+    }
+}
+
+fn areas() -> (f64, f64) {
+    let (d_p, d_r) = (0.032f64, 0.020f64);
+    (PI / 4.0 * d_p * d_p, PI / 4.0 * (d_p * d_p - d_r * d_r))
+}
+
+#[test]
+fn cylinder_lifts_the_load_at_the_force_balance_velocity_and_rests_on_the_end_stop() {
+    let r = simulate("HydroSim.Examples.CylinderLift", 3.0);
+    let (a1, a2) = areas();
+    let (m, g, d_v, p_s, stroke, c_stop) = (20.0, 9.81, 200.0, 100e5, 0.2, 1e8);
+    let k = 2.0 / 60000.0 / 5e5f64.sqrt();
+    // Steady lift: p_A A_1 = p_S A_2 + m g + d v (force balance) and A_1 v = K sqrt(p_S - p_A).
+    let p_a = |v: f64| (p_s * a2 + m * g + d_v * v) / a1;
+    let v_ss = bisect(|v| a1 * v - k * (p_s - p_a(v)).max(0.0).sqrt(), 0.0, 1.0);
+    for t in [0.5, 1.0, 1.5] {
+        let v = r.at("load.v", t);
+        assert!(
+            rel(v, v_ss) < 1e-6,
+            "t = {t}: v = {v}, force balance {v_ss}"
+        );
+        let p = r.at("cylinder.p_A", t);
+        assert!(
+            rel(p, p_a(v_ss)) < 1e-6,
+            "t = {t}: p_A = {p}, {}",
+            p_a(v_ss)
+        );
+    }
+    // Upper end stop: at rest p_A = p_S, the stop holds F = -(p_S (A_1 - A_2) - m g).
+    let f_stop = -(p_s * (a1 - a2) - m * g);
+    assert!(
+        rel(r.last("cylinder.F_stop"), f_stop) < 1e-6,
+        "stop force {}, force balance {f_stop}",
+        r.last("cylinder.F_stop")
+    );
+    let penetration = r.last("cylinder.x") - stroke;
+    assert!(
+        rel(penetration, -f_stop / c_stop) < 1e-6,
+        "penetration {penetration}, F/c {}",
+        -f_stop / c_stop
+    );
+    assert!(
+        r.last("load.v").abs() < 1e-9,
+        "v at rest {}",
+        r.last("load.v")
+    );
+    // The stops only push: never a negative force at the lower one, never positive at the top.
+    let (x, f) = (r.column("cylinder.x"), r.column("cylinder.F_stop"));
+    for i in 0..x.len() {
+        assert!(
+            (x[i] < stroke / 2.0 && f[i] >= 0.0) || (x[i] >= stroke / 2.0 && f[i] <= 0.0),
+            "stop pulls: x = {}, F_stop = {}",
+            x[i],
+            f[i]
+        );
+    }
+}
+
+#[test]
+fn differential_cylinder_meters_in_and_out_at_the_analytic_velocity() {
+    let r = simulate("HydroSim.Examples.CylinderTwoChambers", 0.5);
+    let (a1, a2) = areas();
+    let (p_s, p_t, d_v) = (100e5, 1e5, 2000.0);
+    let k = 2.0 / 60000.0 / 5e5f64.sqrt();
+    // A_1 v = K sqrt(p_S - p_A), A_2 v = K sqrt(p_B - p_T), p_A A_1 - p_B A_2 = d v.
+    let p_a = |v: f64| p_s - (a1 * v / k).powi(2);
+    let p_b = |v: f64| p_t + (a2 * v / k).powi(2);
+    let v_ss = bisect(|v| p_a(v) * a1 - p_b(v) * a2 - d_v * v, 0.0, 1.0);
+    let v = r.last("load.v");
+    assert!(rel(v, v_ss) < 1e-6, "v = {v}, analytic {v_ss}");
+    assert!(rel(r.last("cylinder.p_A"), p_a(v_ss)) < 1e-6);
+    assert!(rel(r.last("cylinder.p_B"), p_b(v_ss)) < 1e-6);
+    // Still inside the stroke, so this is the free motion.
+    let x = r.last("cylinder.x");
+    assert!(x > 0.06 && x < 0.2, "x = {x}");
+}
+
+#[test]
+fn mass_on_a_spring_oscillates_about_the_static_deflection() {
+    let r = simulate("HydroSim.Examples.MassSpring", 1.0);
+    let (m, c, g) = (1.0f64, 1e4, 9.81);
+    let (w, s_static) = ((c / m).sqrt(), m * g / c);
+    let worst = r
+        .time()
+        .iter()
+        .zip(r.column("mass.s"))
+        .map(|(t, s)| (s + s_static * (1.0 - (w * t).cos())).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        worst < 1e-4 * s_static,
+        "max deviation {worst} m, static deflection {s_static} m"
+    );
+}
+
+#[test]
+fn pt2_overshoot_pt1_and_pi_anti_windup_match_the_analytic_step_responses() {
+    let r = simulate("HydroSim.Examples.FilterSteps", 1.0);
+    let (t, y) = (r.time(), r.column("pt2.y"));
+    let (d, w, t0) = (0.7f64, 2.0 * PI * 30.0, 0.1);
+    let overshoot = (-PI * d / (1.0 - d * d).sqrt()).exp();
+    let t_peak = PI / (w * (1.0 - d * d).sqrt());
+    let i = (0..t.len()).max_by(|&a, &b| y[a].total_cmp(&y[b])).unwrap();
+    assert!(
+        ((y[i] - 1.0) - overshoot).abs() < 1e-4,
+        "overshoot {}, exp(-pi D/sqrt(1 - D^2)) = {overshoot}",
+        y[i] - 1.0
+    );
+    assert!(
+        ((t[i] - t0) - t_peak).abs() <= 1e-4,
+        "peak after {} s, pi/(w sqrt(1 - D^2)) = {t_peak}",
+        t[i] - t0
+    );
+    // PT1: k (1 - exp(-(t - t0)/T)).
+    let worst = t
+        .iter()
+        .zip(r.column("pt1.y"))
+        .filter(|(t, _)| **t > t0)
+        .map(|(t, y)| (y - 2.0 * (1.0 - (-(t - t0) / 0.05).exp())).abs())
+        .fold(0.0, f64::max);
+    assert!(worst < 1e-5, "PT1 max error {worst}");
+    // PI, k = 2, T_i = 0.1, unit error: y = k (1 + (t - t0)/T_i) until y = 5 at t0 + 0.15.
+    let y_pi = r.at("pi.y", t0 + 0.1);
+    assert!((y_pi - 4.0).abs() < 1e-6, "PI at t0 + T_i: {y_pi}");
+    assert!(
+        (r.at("pi.y", t0 + 0.3) - 5.0).abs() < 1e-12,
+        "PI not limited"
+    );
+    // Back-calculation with T_t = T_i: dx/dt = u/T_i + (yMax - k (u + x))/(k T_t) = 0 at
+    // x = yMax/k = 2.5, so the unlimited output settles at k u + yMax = 7, not winding up.
+    assert!(
+        (r.last("pi.x") - 2.5).abs() < 1e-3,
+        "integrator {}",
+        r.last("pi.x")
+    );
+    assert!(r.column("pi.y_unlimited").iter().all(|y| *y < 7.0 + 1e-9));
+    assert_eq!(r.last("limiter.y"), 0.5);
+}
+
+#[test]
+fn pump_delivers_displacement_times_speed_times_efficiency_and_the_motor_accelerates() {
+    let r = simulate("HydroSim.Examples.PumpAndMotor", 1.0);
+    let d = 10e-6 / (2.0 * PI);
+    let w = 1500.0 * 2.0 * PI / 60.0;
+    let dp = 99e5;
+    let q_want = 0.95 * d * w;
+    assert!(
+        rel(r.last("pump.q"), q_want) < 1e-12,
+        "pump q = {}, eta_v D w = {q_want}",
+        r.last("pump.q")
+    );
+    // The supply takes the pump's flow.
+    assert!(rel(r.last("supply.port.q"), q_want) < 1e-12);
+    let tau_want = d * dp / 0.9;
+    assert!(
+        rel(r.last("pump.tau"), tau_want) < 1e-12,
+        "pump torque {}, D dp / eta_hm = {tau_want}",
+        r.last("pump.tau")
+    );
+    // Motor on J = 0.1: w(t) = eta_hm D dp t / J, q = D w / eta_v.
+    let w_motor = 0.85 * d * dp * 1.0 / 0.1;
+    assert!(
+        rel(r.last("inertia.w"), w_motor) < 1e-6,
+        "motor speed {}, {w_motor}",
+        r.last("inertia.w")
+    );
+    assert!(rel(r.last("motor.q"), d * w_motor / 0.9) < 1e-6);
+}
+
+#[test]
+fn energy_meter_integrates_p_times_q() {
+    let r = simulate("HydroSim.Examples.EnergyOfARamp", 1.0);
+    // p = p_T + r t into a laminar throttle to p_T: q = G r t, P = (p_T + r t) G r t,
+    // W(t) = G (p_T r t^2/2 + r^2 t^3/3).
+    let (g, rate, p_t) = (1.0 / 60000.0 / 100e5, 100e5, 1e5);
+    let w = |t: f64| g * (p_t * rate * t * t / 2.0 + rate * rate * t.powi(3) / 3.0);
+    for t in [0.25, 0.5, 1.0] {
+        let got = r.at("meter.W", t);
+        assert!(rel(got, w(t)) < 1e-6, "W({t}) = {got}, analytic {}", w(t));
+    }
+    let p_end = (p_t + rate) * g * rate;
+    assert!(rel(r.last("power.P"), p_end) < 1e-9);
+}
+
+#[test]
+fn switching_valve_ramps_its_stroke_opens_after_the_overlap_and_meters_by_the_root_law() {
+    let r = simulate("HydroSim.Examples.SwitchingValveStep", 0.05);
+    let (t0, t_sw, overlap) = (0.01, 1e-3, 0.5);
+    // Linear stroke ramp s = (t - t0)/t_sw; no opening below the overlap.
+    for frac in [0.1, 0.25, 0.45, 0.75, 0.95] {
+        let t = t0 + frac * t_sw;
+        let s = r.at("valve.s", t);
+        assert!((s - frac).abs() < 1e-6, "s({t}) = {s}, ramp {frac}");
+        let a = r.at("valve.a", t);
+        let a_want = ((frac - overlap) / (1.0 - overlap)).max(0.0);
+        assert!((a - a_want).abs() < 2e-6, "a({t}) = {a}, {a_want}");
+    }
+    assert_eq!(
+        r.at("valve.q", t0 + 0.45 * t_sw),
+        0.0,
+        "opened in the overlap"
+    );
+    // Steady state: Q_N sqrt((p_S - p)/dp_N) = G (p - p_T).
+    let (q_n, dp_n, g, p_s, p_t) = (10.0 / 60000.0, 5e5, 5.0 / 60000.0 / 50e5, 100e5, 1e5);
+    let p = bisect(
+        |p| q_n * ((p_s - p) / dp_n).sqrt() - g * (p - p_t),
+        p_t,
+        p_s,
+    );
+    assert!(
+        rel(r.last("volume.p"), p) < 1e-6,
+        "p = {}, steady {p}",
+        r.last("volume.p")
+    );
+}
+
+#[test]
+fn check_valve_never_flows_backwards_and_meters_by_the_root_law_when_open() {
+    let r = simulate("HydroSim.Examples.CheckValveVolume", 0.4);
+    let (dp, q) = (r.column("check.dp"), r.column("check.q"));
+    let k = 20.0 / 60000.0 / 5e5f64.sqrt();
+    let (p_crack, dp_open, dp_tr) = (0.0, 0.1e5, 0.01 * 5e5);
+    // The documented law: a = x^2 (3 - 2x), x = clamp((dp - p_crack)/dp_open, 0, 1), and the
+    // C1-regularised root (exact root above dp_tr, cubic sqrt(dp_tr) x (5 - x^2)/4 below).
+    let root = |dp: f64| {
+        if dp.abs() >= dp_tr {
+            dp.signum() * dp.abs().sqrt()
+        } else {
+            let x = dp / dp_tr;
+            dp_tr.sqrt() * x * (5.0 - x * x) / 4.0
+        }
+    };
+    let (mut closed, mut partly, mut open) = (0, 0, 0);
+    for i in 0..dp.len() {
+        if dp[i] <= p_crack {
+            assert_eq!(q[i], 0.0, "backward flow {} at dp = {}", q[i], dp[i]);
+            closed += 1;
+        } else {
+            let x = ((dp[i] - p_crack) / dp_open).min(1.0);
+            let want = x * x * (3.0 - 2.0 * x) * k * root(dp[i]);
+            assert!(
+                rel(q[i], want) < 1e-9,
+                "dp = {}: q = {}, check-valve law {want}",
+                dp[i],
+                q[i]
+            );
+            if x < 1.0 { partly += 1 } else { open += 1 }
+        }
+    }
+    assert!(
+        closed > 100 && partly > 100 && open >= 1,
+        "closed rows {closed}, partly open {partly}, fully open {open}"
+    );
+    // Pumped up close to the 100 bar peak, then only the drain lowers the pressure.
+    let p_max = r
+        .column("volume.p")
+        .iter()
+        .copied()
+        .fold(f64::MIN, f64::max);
+    assert!(p_max > 95e5, "peak {p_max}");
+}
+
+/// A class of the library: its full name and the names of its Real inputs.
+struct LibraryClass {
+    name: String,
+    inputs: Vec<String>,
+}
+
+/// Every non-partial model and block declared in the files of stdlib/HydroSim, with its
+/// Real inputs (declared as `Interfaces.RealInput x` or inherited from SISO / SI2SO).
+fn library_classes() -> Vec<LibraryClass> {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("stdlib/HydroSim");
+    let mut classes = Vec::new();
+    let mut files: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "mo"))
+        .collect();
+    files.sort();
+    for path in files {
+        let package = path.file_stem().unwrap().to_str().unwrap().to_string();
+        if package == "package" {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
+        let mut current: Option<LibraryClass> = None;
+        for line in text.lines() {
+            // Classes of a package file are declared at two spaces of indentation, their
+            // elements at four.
+            if let Some(rest) = line.strip_prefix("  ")
+                && !rest.starts_with(' ')
+            {
+                let mut words = rest.split_whitespace();
+                let kind = words.next().unwrap_or_default();
+                if matches!(kind, "model" | "block") {
+                    let name = words.next().unwrap();
+                    current = Some(LibraryClass {
+                        name: format!("HydroSim.{package}.{name}"),
+                        inputs: Vec::new(),
+                    });
+                } else if kind == "end"
+                    && let Some(class) = current.take()
+                {
+                    classes.push(class);
+                }
+                continue;
+            }
+            let Some(class) = current.as_mut() else {
+                continue;
+            };
+            let t = line.trim_start();
+            if t.starts_with("extends Interfaces.SISO") {
+                class.inputs.push("u".into());
+            } else if t.starts_with("extends Interfaces.SI2SO") {
+                class.inputs.extend(["u1".into(), "u2".into()]);
+            } else if let Some(rest) = t.strip_prefix("Interfaces.RealInput ") {
+                let name: String = rest
+                    .chars()
+                    .take_while(|c| c.is_alphanumeric() || *c == '_')
+                    .collect();
+                class.inputs.push(name);
+            }
+        }
+    }
+    classes
+}
+
+/// Instantiates `model W  CLASS c(inputs = 0); end W;` and returns the errors that are not
+/// the expected global imbalance of an open component: every instantiation error except an
+/// E0411 whose list of not locally balanced components is empty. (A component alone has free
+/// connector potentials, e.g. an unconnected port pressure, so the wrapper is not globally
+/// balanced; spec 4.7 asks for local balance, which hydrosim reports per component.)
+fn local_balance_errors(
+    library: &mut hydrosim::library::Library,
+    report: &mut Report,
+    class: &str,
+    inputs: &[String],
+) -> Vec<String> {
+    use hydrosim::instantiate::{InstErrorKind, instantiate};
+    let bindings: Vec<String> = inputs.iter().map(|i| format!("{i} = 0")).collect();
+    let modifier = if bindings.is_empty() {
+        String::new()
+    } else {
+        format!("({})", bindings.join(", "))
+    };
+    let wrapper = format!("model W\n  {class} c{modifier};\nend W;\n");
+    let ids = library.load_source(&format!("<check {class}>"), &wrapper, &mut report.sources);
+    assert_eq!(ids.len(), 1, "{wrapper}");
+    match instantiate(library, ids[0]) {
+        Ok(_) => Vec::new(),
+        Err(errors) => errors
+            .iter()
+            .filter(|e| !matches!(&e.kind, InstErrorKind::Unbalanced { culprits, .. } if culprits.is_empty()))
+            .map(|e| format!("{}: {:?}", e.code(), e.kind))
+            .collect(),
+    }
+}
+
+#[test]
+fn every_library_class_instantiates_and_is_locally_balanced() {
+    use hydrosim::library::{Library, LibraryPath};
+    let classes = library_classes();
+    assert!(classes.len() >= 50, "only {} classes found", classes.len());
+    let mut report = Report::new();
+    let mut library = Library::new(LibraryPath::new(&[], None));
+    assert!(library.load_top("HydroSim", &mut report.sources).is_some());
+    // The check must be able to fail: a block with an equation too few is caught.
+    let bad =
+        "block Bad\n  input Real u;\n  output Real y;\n  Real z;\nequation\n  y = u;\nend Bad;\n";
+    library.load_source("<bad>", bad, &mut report.sources);
+    assert!(!local_balance_errors(&mut library, &mut report, "Bad", &["u".into()]).is_empty());
+    let mut failures = Vec::new();
+    for class in &classes {
+        // Instantiated by name, as `hydrosim flatten` and `hydrosim check` do.
+        let mut by_name = Report::new();
+        by_name.flatten(&class.name, None, &LibraryOptions::default());
+        let unexpected: Vec<_> = by_name
+            .diagnostics
+            .iter()
+            .filter(|d| d.code.as_deref() != Some("E0411"))
+            .collect();
+        if !unexpected.is_empty() {
+            failures.push(format!("{}:\n{}", class.name, by_name.render()));
+        }
+        let errors = local_balance_errors(&mut library, &mut report, &class.name, &class.inputs);
+        if !errors.is_empty() {
+            failures.push(format!(
+                "{} (inputs {:?}): {errors:?}",
+                class.name, class.inputs
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    // The examples are closed circuits: they must be globally balanced as well.
+    for class in classes
+        .iter()
+        .filter(|c| c.name.starts_with("HydroSim.Examples."))
+    {
+        let mut r = Report::new();
+        assert!(
+            r.flatten(&class.name, None, &LibraryOptions::default())
+                .is_some(),
+            "{}",
+            r.render()
+        );
+    }
+}
+
+#[test]
+fn every_class_and_parameter_has_a_description_and_every_class_documentation() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("stdlib/HydroSim");
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "mo") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
+        for (n, line) in text.lines().enumerate() {
+            let t = line.trim_start();
+            let is_class = [
+                "model ",
+                "block ",
+                "record ",
+                "function ",
+                "connector ",
+                "package ",
+            ]
+            .iter()
+            .any(|k| t.starts_with(k) || t.starts_with(&format!("partial {k}")));
+            let is_param = t.starts_with("parameter ") || t.starts_with("final parameter ");
+            if (is_class || is_param) && !t.contains('"') {
+                panic!("{}:{}: no description string: {t}", path.display(), n + 1);
+            }
+        }
+        // Every long class definition ends with a Documentation annotation before its `end`.
+        let classes = text
+            .lines()
+            .filter(|l| {
+                let t = l.trim_start();
+                [
+                    "model ",
+                    "block ",
+                    "record ",
+                    "function ",
+                    "package ",
+                    "partial model ",
+                    "partial block ",
+                ]
+                .iter()
+                .any(|k| t.starts_with(k))
+                    || (t.starts_with("connector ") && !t.contains('='))
+            })
+            .count();
+        let docs = text.matches("Documentation(info").count();
+        assert_eq!(
+            docs,
+            classes,
+            "{}: {docs} Documentation annotations for {classes} classes",
+            path.display()
+        );
+    }
+}
