@@ -605,6 +605,145 @@ fn check_valve_never_flows_backwards_and_meters_by_the_root_law_when_open() {
     assert!(p_max > 95e5, "peak {p_max}");
 }
 
+/// The smoothstep opening of the check and relief valves: x^2 (3 - 2x), x clamped to [0, 1].
+fn smoothstep(x: f64) -> f64 {
+    let x = x.clamp(0.0, 1.0);
+    x * x * (3.0 - 2.0 * x)
+}
+
+#[test]
+fn relief_valves_crack_at_the_set_pressure_and_pass_the_pump_flow() {
+    let r = simulate("HydroSim.Examples.ReliefValveVolume", 0.5);
+    let (q, v, p_t, p_set, band) = (10.0 / 60000.0, 1e-4, 1e5, 100e5, 5e5);
+    let k = 20.0 / 60000.0 / 5e5f64.sqrt();
+    // Closed until dp = p_set: the volume fills at q E / V from 1 bar (relative dp from tank).
+    let t_crack = (p_set + p_t - 1e5) * v / (E_OIL * q);
+    let t = r.time();
+    let p = r.column("volume.p");
+    for i in 0..t.len() {
+        if t[i] < 0.99 * t_crack {
+            let want = 1e5 + q * E_OIL / v * t[i];
+            assert!(
+                (p[i] - want).abs() < 1e-6 * p_set,
+                "t = {}: p = {}, closed valve {want}",
+                t[i],
+                p[i]
+            );
+        }
+    }
+    // Steady state: the valve passes the pump flow, smoothstep((p - p_T - p_set)/band) K sqrt(p - p_T) = q.
+    let p_ss = bisect(
+        |p| smoothstep((p - p_t - p_set) / band) * k * (p - p_t).sqrt() - q,
+        p_set + p_t + 1.0,
+        p_set + p_t + band,
+    );
+    for name in ["volume.p", "volume2.p"] {
+        assert!(
+            rel(r.last(name), p_ss) < 1e-6,
+            "{name} = {}, steady {p_ss}",
+            r.last(name)
+        );
+    }
+    // The lagging valve opens late, so it overshoots the static one.
+    let peak2 = r
+        .column("volume2.p")
+        .iter()
+        .copied()
+        .fold(f64::MIN, f64::max);
+    let peak1 = p.iter().copied().fold(f64::MIN, f64::max);
+    assert!(
+        peak2 > p_ss + 1e5 && peak1 < p_ss + 1e3,
+        "peaks {peak1} {peak2}, steady {p_ss}"
+    );
+}
+
+#[test]
+fn proportional_valve_leaks_at_rest_and_meters_at_half_stroke() {
+    let g = 0.2 / 60000.0 / 100e5;
+    let (p_s, p_t, v) = (100e5, 8e5, 1e-5);
+    let r = simulate("HydroSim.Examples.ProportionalValveRest", 0.2);
+    // Two equal leaks: (V/E) dp/dt = G (p_S - p) - G (p - p_T), p -> (p_S + p_T)/2 with
+    // tau = V/(2 G E).
+    let (p_inf, tau) = ((p_s + p_t) / 2.0, v / (2.0 * g * E_OIL));
+    let worst = r
+        .time()
+        .iter()
+        .zip(r.column("chamber.p"))
+        .map(|(t, p)| (p - (p_inf + (1e5 - p_inf) * (-t / tau).exp())).abs())
+        .fold(0.0, f64::max);
+    assert!(worst < 1e-6 * p_s, "max deviation {worst} Pa");
+    // Consumption at rest: G (p_S - p_T)/2 out of the supply.
+    let q_rest = g * (p_s - p_t) / 2.0;
+    assert!(
+        rel(-r.last("supply.port.q"), q_rest) < 1e-6,
+        "supply flow at rest {}, G (p_S - p_T)/2 = {q_rest}",
+        -r.last("supply.port.q")
+    );
+    let r = simulate("HydroSim.Examples.ProportionalValveMetering", 0.3);
+    let k = 10.0 / 60000.0 / 5e5f64.sqrt();
+    let g_load = 5.0 / 60000.0 / 50e5;
+    let p_ss = bisect(
+        |p| 0.5 * k * (p_s - p).sqrt() + g * (p_s - p) - g * (p - p_t) - g_load * (p - p_t),
+        p_t,
+        p_s,
+    );
+    assert!(
+        rel(r.last("chamber.p"), p_ss) < 1e-6,
+        "p_A = {}, steady {p_ss}",
+        r.last("chamber.p")
+    );
+    assert!((r.last("valve.y") - 0.5).abs() < 1e-6);
+}
+
+/// Documented effective bulk modulus of oil with free air (HydroSim.Fluids).
+fn effective_bulk_modulus(p: f64, alpha: f64) -> f64 {
+    let (p_ref, n) = (1e5, 1.4f64);
+    let x = alpha * (p_ref / p).powf(1.0 / n);
+    ((1.0 - alpha) + x) / ((1.0 - alpha) / E_OIL + x / (n * p))
+}
+
+#[test]
+fn entrained_air_keeps_the_absolute_pressure_positive() {
+    let r = simulate("HydroSim.Examples.EntrainedAir", 0.3);
+    let (v, q, alpha, p0) = (1e-5, 1e-6, 0.005, 10e5f64);
+    let (t, p) = (r.time(), r.column("volume.p"));
+    // Pure oil would reach p = 0 at V p0/(E q) = 7.1 ms; with air p stays positive.
+    assert!(
+        p.iter().all(|p| *p > 0.0),
+        "min p {}",
+        p.iter().copied().fold(f64::MAX, f64::min)
+    );
+    assert!(r.last("volume.p") < 1e4, "p(end) = {}", r.last("volume.p"));
+    // dp/dt = -E_eff(p) q / V, so the time to fall from p0 to p is the integral of
+    // V / (q E_eff(p')) over [p, p0] (Simpson's rule, 2000 panels in log p).
+    let time_to = |p: f64| {
+        let n = 2000;
+        let (a, b) = (p.ln(), p0.ln());
+        let h = (b - a) / n as f64;
+        let f = |u: f64| {
+            let p = u.exp();
+            v / (q * effective_bulk_modulus(p, alpha)) * p
+        };
+        let mut sum = f(a) + f(b);
+        for i in 1..n {
+            sum += f(a + i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 };
+        }
+        sum * h / 3.0
+    };
+    for tc in [0.005, 0.02, 0.1, 0.25] {
+        let i = r.row_at(tc);
+        let want = time_to(p[i]);
+        assert!(
+            (want - t[i]).abs() < 1e-4 * t[i],
+            "p = {} reached at {} s, quadrature of the air law {want} s",
+            p[i],
+            t[i]
+        );
+    }
+    assert_eq!(r.at("volume.cavitation", 0.005), 0.0);
+    assert_eq!(r.last("volume.cavitation"), 1.0);
+}
+
 /// A class of the library: its full name and the names of its Real inputs.
 struct LibraryClass {
     name: String,

@@ -223,6 +223,79 @@ never lets oil flow back while the source pressure falls.</p>
 </html>"));
   end CheckValveVolume;
 
+  model ReliefValveVolume "Constant flow into a volume protected by a static and a dynamic relief valve"
+    Sources.FlowSource pump(q = 10 / 60000) "10 l/min";
+    Volumes.Volume volume(V = 1e-4, p_start = 1e5) "Volume 0.1 l";
+    Valves.ReliefValve relief(p_set = 100e5, dp_band = 5e5, Q_N = 20 / 60000, dp_N = 5e5) "Static relief valve 100 bar";
+    Sources.Tank tank(p = 1e5) "Tank";
+    Sources.FlowSource pump2(q = 10 / 60000) "10 l/min";
+    Volumes.Volume volume2(V = 1e-4, p_start = 1e5) "Volume 0.1 l";
+    Valves.ReliefValveDynamic relief2(p_set = 100e5, dp_band = 5e5, Q_N = 20 / 60000, dp_N = 5e5, T = 2e-3) "Relief valve with a 2 ms lag";
+    Sources.Tank tank2(p = 1e5) "Tank";
+  equation
+    connect(pump.port, volume.port);
+    connect(volume.port, relief.port_a);
+    connect(relief.port_b, tank.port);
+    connect(pump2.port, volume2.port);
+    connect(volume2.port, relief2.port_a);
+    connect(relief2.port_b, tank2.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.5, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>The pump fills the volume at q E/V = 2.3e9 Pa/s until the valve cracks at 100 bar (after
+4.2 ms); the pressure then settles where the valve passes the whole flow:
+q = a(p) K sqrt(p - p_T), a the smoothstep over the band. The dynamic valve overshoots
+first and settles at the same pressure.</p>
+</html>"));
+  end ReliefValveVolume;
+
+  model ProportionalValveRest "3/3 proportional valve at rest with port A blocked: leakage only"
+    Blocks.Constant command(k = 0) "Spool at rest";
+    Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
+    Sources.Tank tank(p = 8e5) "Tank 8 bar";
+    Valves.ProportionalValve33 valve "HPD valve";
+    Volumes.Volume chamber(V = 1e-5, p_start = 1e5) "Blocked consumer volume";
+  equation
+    connect(command.y, valve.command);
+    connect(supply.port, valve.port_P);
+    connect(valve.port_T, tank.port);
+    connect(valve.port_A, chamber.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.2, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>Both edges leak with G = 0.2 l/min / 100 bar: p_A tends to (p_S + p_T)/2 = 54 bar with the
+time constant V/(2 G E) = 10.7 ms, and the valve then takes G (p_S - p_T)/2 = 0.092 l/min
+from the supply: the energy the HPD consumes at rest.</p>
+</html>"));
+  end ProportionalValveRest;
+
+  model ProportionalValveMetering "3/3 proportional valve at half stroke feeding a laminar load"
+    Blocks.Constant command(k = 0.5) "Half stroke P -> A";
+    Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
+    Sources.Tank tank(p = 8e5) "Tank 8 bar";
+    Valves.ProportionalValve33 valve "HPD valve";
+    Volumes.Volume chamber(V = 1e-5, p_start = 8e5) "Consumer volume";
+    Restrictions.LaminarOrifice load(Q_N = 5 / 60000, dp_N = 50e5) "Laminar load to the tank";
+  equation
+    connect(command.y, valve.command);
+    connect(supply.port, valve.port_P);
+    connect(valve.port_T, tank.port);
+    connect(valve.port_A, chamber.port);
+    connect(chamber.port, load.port_a);
+    connect(load.port_b, tank.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.3, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>Steady state: 0.5 K sqrt(p_S - p) + G_leak (p_S - p) = G_leak (p - p_T) + G_load (p - p_T).</p>
+</html>"));
+  end ProportionalValveMetering;
+
+  model EntrainedAir "Oil drawn out of a closed volume: free air keeps the absolute pressure positive"
+    Volumes.Volume volume(V = 1e-5, p_start = 10e5, oil(alpha = 0.005)) "10 cm3 with 0.5 % free air at 1 bar";
+    Sources.FlowSource suction(q = -1e-6) "Draws 0.06 l/min out of the volume";
+  equation
+    connect(suction.port, volume.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.3, Interval = 1e-4, Tolerance = 1e-9), Documentation(info = "<html>
+<p>Without air the pressure would fall at q E/V = 1.4e8 Pa/s and pass zero after 7 ms. With
+0.5 % free air the modulus falls with the pressure, E_eff tends to n p, and p decays towards
+zero without reaching it; the cavitation indicator marks the volume below oil.p_cav.</p>
+</html>"));
+  end EntrainedAir;
+
   annotation(Documentation(info = "<html>
 <p>Each example is simulated by <code>tests/hydro_library.rs</code> and compared with its
 analytic solution given in its documentation.</p>

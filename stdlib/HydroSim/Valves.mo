@@ -57,8 +57,102 @@ flow is only the leakage G_leak dp. Place it next to a volume.</p>
 </html>"));
   end CheckValve;
 
+
+  model ReliefValve "Pressure relief valve: static, opens over a pressure band above the set pressure"
+    extends Interfaces.PartialTwoPort;
+    parameter Units.PressureDifference p_set = 100e5 "Set (cracking) pressure difference port_a - port_b";
+    parameter Units.PressureDifference dp_band = 5e5 "Pressure rise above p_set to full opening";
+    parameter Units.VolumeFlowRate Q_N = 20 / 60000 "Flow at full opening and dp_N";
+    parameter Units.PressureDifference dp_N = 5e5 "Pressure drop at Q_N (full opening)";
+    parameter Units.PressureDifference dp_tr = 0.01 * dp_N "Transition pressure of the regularisation";
+    final parameter Real K(unit = "m3/(s.Pa(1/2))") = Q_N / sqrt(dp_N) "Flow coefficient at full opening";
+    Units.PerUnit x "Normalised pressure above the set pressure, clamped to [0, 1]";
+    Units.PerUnit a "Opening: smoothstep x^2 (3 - 2 x)";
+  equation
+    assert(dp_band > 0, "ReliefValve: dp_band must be positive");
+    x = noEvent(max(0, min(1, (dp - p_set) / dp_band)));
+    a = x * x * (3 - 2 * x);
+    q = a * K * Restrictions.regRoot(dp, dp_tr);
+    annotation(Documentation(info = "<html>
+<p>Direct-acting relief valve without dynamics: closed for dp &le; p_set, opening with the C1
+smoothstep a = x^2 (3 - 2x), x = (dp - p_set)/dp_band, fully open above p_set + dp_band,
+q = a Q_N sqrt(dp/dp_N). The pressure override of the valve is dp_band at the full flow; a
+steeper characteristic (small dp_band) is stiffer for the solver. Place it next to a
+volume.</p>
+</html>"));
+  end ReliefValve;
+
+  model ReliefValveDynamic "Pressure relief valve with first-order opening dynamics"
+    extends Interfaces.PartialTwoPort;
+    parameter Units.PressureDifference p_set = 100e5 "Set (cracking) pressure difference port_a - port_b";
+    parameter Units.PressureDifference dp_band = 5e5 "Pressure rise above p_set to full static opening";
+    parameter Units.VolumeFlowRate Q_N = 20 / 60000 "Flow at full opening and dp_N";
+    parameter Units.PressureDifference dp_N = 5e5 "Pressure drop at Q_N (full opening)";
+    parameter Units.PressureDifference dp_tr = 0.01 * dp_N "Transition pressure of the regularisation";
+    parameter Units.Time T = 2e-3 "Time constant of the opening (assumed)";
+    final parameter Real K(unit = "m3/(s.Pa(1/2))") = Q_N / sqrt(dp_N) "Flow coefficient at full opening";
+    Units.PerUnit x "Normalised pressure above the set pressure, clamped to [0, 1]";
+    Units.PerUnit a_static "Static opening x^2 (3 - 2 x)";
+    Units.PerUnit a(start = 0, fixed = true) "Opening, lagging a_static";
+  equation
+    assert(dp_band > 0, "ReliefValveDynamic: dp_band must be positive");
+    assert(T > 0, "ReliefValveDynamic: T must be positive");
+    x = noEvent(max(0, min(1, (dp - p_set) / dp_band)));
+    a_static = x * x * (3 - 2 * x);
+    T * der(a) = a_static - a;
+    q = a * K * Restrictions.regRoot(dp, dp_tr);
+    annotation(Documentation(info = "<html>
+<p>As <code>ReliefValve</code>, with the opening a following the static opening through a
+first-order lag, T da/dt = a_static - a (poppet inertia and damping lumped into T). It
+starts closed. In steady state it equals the static valve.</p>
+</html>"));
+  end ReliefValveDynamic;
+
+  model ProportionalValve33 "3/3 proportional valve, zero-lapped, PT2 spool, laminar leakage (the HPD valve)"
+    parameter Units.VolumeFlowRate Q_N = 10 / 60000 "Flow per metering edge at full stroke and dp_N (assumed 10 l/min)";
+    parameter Units.PressureDifference dp_N = 5e5 "Pressure drop per edge at Q_N (5 bar)";
+    parameter Units.PressureDifference dp_tr = 0.01 * dp_N "Transition pressure of the regularisation";
+    parameter Units.Frequency f_c = 30 "Natural frequency of the spool (paper: 30 Hz)";
+    parameter Units.DampingRatio D = 0.7 "Damping ratio of the spool (assumed)";
+    parameter Units.VolumeFlowRate Q_leak = 0.2 / 60000 "Laminar leakage per edge at dp_leak (assumed 0.2 l/min)";
+    parameter Units.PressureDifference dp_leak = 100e5 "Pressure drop of the leakage figure (100 bar)";
+    final parameter Real K(unit = "m3/(s.Pa(1/2))") = Q_N / sqrt(dp_N) "Flow coefficient per edge at full stroke";
+    final parameter Units.HydraulicConductance G_leak = Q_leak / dp_leak "Leakage conductance per edge";
+    final parameter Units.AngularVelocity w = 2 * 3.141592653589793 * f_c "Natural angular frequency of the spool";
+    Interfaces.RealInput command(unit = "1") "Spool command in [-1, 1]: > 0 meters P -> A, < 0 meters A -> T";
+    Interfaces.HydraulicPort port_P "Supply";
+    Interfaces.HydraulicPort port_T "Tank";
+    Interfaces.HydraulicPort port_A "Consumer";
+    Units.PerUnit y(start = 0, fixed = true) "Spool position (relative)";
+    Real yd(unit = "1/s", start = 0, fixed = true) "Spool velocity der(y)";
+    Units.PerUnit a_PA "Opening of the edge P -> A, clamp(y, 0, 1)";
+    Units.PerUnit a_AT "Opening of the edge A -> T, clamp(-y, 0, 1)";
+    Units.VolumeFlowRate q_PA "Flow P -> A (metering and leakage)";
+    Units.VolumeFlowRate q_AT "Flow A -> T (metering and leakage)";
+  equation
+    der(y) = yd;
+    der(yd) = w * w * (noEvent(max(-1, min(1, command))) - y) - 2 * D * w * yd;
+    a_PA = noEvent(max(0, min(1, y)));
+    a_AT = noEvent(max(0, min(1, -y)));
+    q_PA = a_PA * K * Restrictions.regRoot(port_P.p - port_A.p, dp_tr) + G_leak * (port_P.p - port_A.p);
+    q_AT = a_AT * K * Restrictions.regRoot(port_A.p - port_T.p, dp_tr) + G_leak * (port_A.p - port_T.p);
+    port_P.q = q_PA;
+    port_T.q = -q_AT;
+    port_A.q = q_AT - q_PA;
+    annotation(Documentation(info = "<html>
+<p>The valve of the hydraulic proportional drive (shared/rigs.md). The spool follows the
+clamped command through a PT2, y'' + 2 D w y' + w^2 y = w^2 clamp(u, -1, 1), f_c = 30 Hz,
+D = 0.7. Zero-lapped metering edges: q_PA = K clamp(y, 0, 1) sqrt(p_P - p_A) and
+q_AT = K clamp(-y, 0, 1) sqrt(p_A - p_T), signed and regularised below dp_tr, K from
+Q_N at dp_N per edge at full stroke. Each edge leaks laminarly, G_leak = 0.2 l/min / 100 bar:
+at rest (y = 0) with port A blocked p_A settles at (p_P + p_T)/2 and the valve takes
+G_leak (p_P - p_T)/2 from the supply. Place it next to volumes on A.</p>
+</html>"));
+  end ProportionalValve33;
+
   annotation(Documentation(info = "<html>
-<p>Valves written without events: the switching valve with a continuous command and the
-static check valve. Relief, reducing, flow control and directional valves follow.</p>
+<p>Valves written without events: the switching valve with a continuous command, the
+static check valve, relief valves (static and first-order) and the 3/3 proportional valve.
+Reducing, flow control and 4/3 directional valves follow.</p>
 </html>"));
 end Valves;
