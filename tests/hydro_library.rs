@@ -605,6 +605,73 @@ fn check_valve_never_flows_backwards_and_meters_by_the_root_law_when_open() {
     assert!(p_max > 95e5, "peak {p_max}");
 }
 
+#[test]
+fn cylinder_and_accumulator_share_a_node_and_oscillate_at_the_gas_spring_frequency() {
+    let r = simulate("HydroSim.Examples.GasSpringCylinder", 1.0);
+    let (t, v) = (r.time(), r.column("load.v"));
+    let crossings: Vec<f64> = (1..t.len())
+        .filter(|&i| v[i - 1] < 0.0 && v[i] >= 0.0)
+        .map(|i| t[i - 1] + (t[i] - t[i - 1]) * (-v[i - 1]) / (v[i] - v[i - 1]))
+        .collect();
+    assert!(crossings.len() >= 10, "{} periods", crossings.len());
+    let f = (crossings.len() - 1) as f64 / (crossings[crossings.len() - 1] - crossings[0]);
+    // Linearised about p_hold: C = V_G/(kappa p) + (V_A - V_G)/E + (V_oil + V_0A + A_1 x)/E.
+    let (a1, a2) = areas();
+    let (m, g, p_s, v_a, p_0g, kappa) = (20.0, 9.81, 100e5, 0.04e-3, 40e5, 1.4f64);
+    let p = (p_s * a2 + m * g) / a1;
+    let v_g = v_a * (p_0g / p).powf(1.0 / kappa);
+    let c = v_g / (kappa * p) + (v_a - v_g) / E_OIL + (10e-6 + 1e-6 + a1 * 0.1) / E_OIL;
+    let f_want = (a1 * a1 / (m * c)).sqrt() / (2.0 * PI);
+    assert!(rel(f, f_want) < 0.005, "f = {f} Hz, linearised {f_want} Hz");
+    assert!(
+        rel(r.column("cylinder.p_A")[0], p) < 1e-12,
+        "p_A(0) = p_hold"
+    );
+    assert!(
+        rel(r.column("accumulator.p")[0], p) < 1e-12,
+        "one node pressure"
+    );
+}
+
+#[test]
+fn smooth_stribeck_friction_gives_the_viscous_terminal_velocity() {
+    let r = simulate("HydroSim.Examples.FrictionSlide", 1.0);
+    // F = d_v v + d_c + (r_H - d_c) exp(-(v/v_0)^2): 500 = 200 v + 100 at v = 2 m/s. Once the
+    // Stribeck term has gone (v >> v_0, within the first ~0.03 s) m dv/dt = 400 - 200 v, so
+    // the remaining gap after 1 s is below 2 exp(-0.97 * 10) = 1.2e-4 m/s.
+    let v = r.last("load.v");
+    assert!((v - 2.0).abs() < 2e-4, "v = {v}, terminal 2 m/s");
+    assert!(v < 2.0, "overshoot {v}");
+}
+
+#[test]
+fn sensors_read_flow_pressure_power_position_velocity_and_force() {
+    let r = simulate("HydroSim.Examples.SensorCheck", 0.2);
+    let (g, p_s, p_t) = (1.0 / 60000.0 / 10e5, 50e5, 1e5);
+    let q = g * (p_s - p_t);
+    assert!(rel(r.last("flowMeter.q_out"), q) < 1e-12);
+    assert!(rel(r.last("dp.dp"), p_s - p_t) < 1e-12);
+    assert!(rel(r.last("p_in.p"), p_s) < 1e-12);
+    assert!(rel(r.last("power.P"), p_s * q) < 1e-12);
+    // Mass on a spring from s = 10 mm at rest: s = 0.01 cos(w t), v = -0.01 w sin(w t),
+    // w = sqrt(c/m) = 100 rad/s; the force sensor reads the cut force -c s.
+    let (t, s, v, f) = (
+        r.time(),
+        r.column("position.s"),
+        r.column("velocity.v"),
+        r.column("force.f"),
+    );
+    for i in 0..t.len() {
+        assert!(
+            (s[i] - 0.01 * (100.0 * t[i]).cos()).abs() < 1e-6,
+            "s({})",
+            t[i]
+        );
+        assert!((v[i] + (100.0 * t[i]).sin()).abs() < 1e-4, "v({})", t[i]);
+        assert!((f[i] + 1e4 * s[i]).abs() < 1e-9, "f({})", t[i]);
+    }
+}
+
 /// The smoothstep opening of the check and relief valves: x^2 (3 - 2x), x clamped to [0, 1].
 fn smoothstep(x: f64) -> f64 {
     let x = x.clamp(0.0, 1.0);

@@ -296,6 +296,74 @@ zero without reaching it; the cavitation indicator marks the volume below oil.p_
 </html>"));
   end EntrainedAir;
 
+  model GasSpringCylinder "Dead load on the paper's cylinder with the HBC accumulator at the piston chamber: gas spring and mass"
+    parameter Units.Pressure p_S = 100e5 "Supply pressure on the annulus";
+    parameter Units.Pressure p_hold = (p_S * cylinder.A_2 + load.m * 9.81) / cylinder.A_1 "Pressure that holds the load (63.4 bar)";
+    Sources.PressureSource supply(p = p_S) "Annulus supply";
+    Cylinders.CylinderRigidAnnulus cylinder(p_A_start = p_hold, V_0A = 1e-6) "Cylinder of the rigs, piston chamber sets the node pressure";
+    Volumes.PistonAccumulator accumulator(V_A = 0.04e-3, p_0G = 40e5, kappa = 1.4, V_oil = 10e-6, fixPressure = false) "HBC accumulator with 10 cm3 of hose volume";
+    Mechanics.Mass load(m = 20, g = 9.81, s_start = 0.1, v_start = 0.01) "Dead load at mid-stroke, pushed at 10 mm/s";
+  equation
+    connect(cylinder.port_B, supply.port);
+    connect(cylinder.port_A, accumulator.port);
+    connect(cylinder.flange, load.flange_a);
+    annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-4, Tolerance = 1e-9), Documentation(info = "<html>
+<p>The piston chamber and the accumulator share one node: the cylinder sets its initial
+pressure, the accumulator has <code>fixPressure = false</code>. Linearised about the holding
+pressure the load oscillates at f = (1/2 pi) sqrt(A_1^2/(m C)) with
+C = V_G/(kappa p) + (V_A - V_G)/E + (V_oil + V_0A + A_1 x)/E (compare
+<code>Examples.GasSpringMass</code>, 15.9 Hz without the oil volumes).</p>
+</html>"));
+  end GasSpringCylinder;
+
+  model FrictionSlide "Load pushed over the smooth Stribeck friction of paper eq. (3)"
+    Mechanics.ConstantForce push(f = 500) "Push above the breakaway force";
+    Mechanics.Mass load(m = 20, g = 0) "Horizontal load";
+    Mechanics.StribeckFriction friction "Paper friction d_v = 200 N s/m, d_c = 100 N, r_H = 400 N, v_0 = 0.01 m/s";
+    Mechanics.Fixed ground "Housing";
+  equation
+    connect(push.flange, load.flange_a);
+    connect(load.flange_b, friction.flange_b);
+    connect(friction.flange_a, ground.flange);
+    annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-3, Tolerance = 1e-8), Documentation(info = "<html>
+<p>At the terminal velocity F = d_v v + d_c + (r_H - d_c) exp(-(v/v_0)^2) (tanh(v/v_reg) = 1
+there): v = (500 - 100)/200 = 2 m/s, the Stribeck term having vanished.</p>
+</html>"));
+  end FrictionSlide;
+
+  model SensorCheck "Every sensor on a throttled flow and a spring-loaded mass"
+    Sources.PressureSource supply(p = 50e5) "Supply 50 bar";
+    Sensors.FlowSensor flowMeter "Flow into the throttle";
+    Sensors.PowerSensor power "Power into the throttle";
+    Restrictions.LaminarOrifice throttle(Q_N = 1 / 60000, dp_N = 10e5) "1 l/min at 10 bar";
+    Sensors.DifferentialPressureSensor dp "Across the throttle";
+    Sensors.PressureSensor p_in "Inlet pressure";
+    Sources.Tank tank(p = 1e5) "Tank";
+    Mechanics.Fixed wall "Wall";
+    Mechanics.Spring spring(c = 1e4) "Spring";
+    Sensors.ForceSensor force "Force in the link between spring and mass";
+    Mechanics.Mass mass(m = 1, s_start = 0.01) "Mass displaced by 10 mm";
+    Sensors.PositionSensor position "Position of the mass";
+    Sensors.VelocitySensor velocity "Velocity of the mass";
+  equation
+    connect(supply.port, flowMeter.port_a);
+    connect(flowMeter.port_b, power.port_a);
+    connect(power.port_b, throttle.port_a);
+    connect(throttle.port_b, tank.port);
+    connect(dp.port_a, throttle.port_a);
+    connect(dp.port_b, throttle.port_b);
+    connect(p_in.port, throttle.port_a);
+    connect(wall.flange, spring.flange_a);
+    connect(spring.flange_b, force.flange_a);
+    connect(force.flange_b, mass.flange_a);
+    connect(position.flange, mass.flange_b);
+    connect(velocity.flange, mass.flange_b);
+    annotation(experiment(StartTime = 0, StopTime = 0.2, Interval = 1e-4, Tolerance = 1e-9), Documentation(info = "<html>
+<p>Hydraulics: q = G dp with dp = 49 bar, P = p q. Mechanics: s = 0.01 cos(w t),
+w = sqrt(c/m) = 100 rad/s; the force sensor reads the spring force acting on the mass.</p>
+</html>"));
+  end SensorCheck;
+
   annotation(Documentation(info = "<html>
 <p>Each example is simulated by <code>tests/hydro_library.rs</code> and compared with its
 analytic solution given in its documentation.</p>
