@@ -416,6 +416,9 @@ fn differential_cylinder_meters_in_and_out_at_the_analytic_velocity() {
     assert!(rel(v, v_ss) < 1e-6, "v = {v}, analytic {v_ss}");
     assert!(rel(r.last("cylinder.p_A"), p_a(v_ss)) < 1e-6);
     assert!(rel(r.last("cylinder.p_B"), p_b(v_ss)) < 1e-6);
+    // Both chambers start at their p_start.
+    assert_eq!(r.column("cylinder.p_A")[0], 1e5);
+    assert_eq!(r.column("cylinder.p_B")[0], 1e5);
     // Still inside the stroke, so this is the free motion.
     let x = r.last("cylinder.x");
     assert!(x > 0.06 && x < 0.2, "x = {x}");
@@ -670,6 +673,110 @@ fn sensors_read_flow_pressure_power_position_velocity_and_force() {
         assert!((v[i] + (100.0 * t[i]).sin()).abs() < 1e-4, "v({})", t[i]);
         assert!((f[i] + 1e4 * s[i]).abs() < 1e-9, "f({})", t[i]);
     }
+}
+
+#[test]
+fn blocked_differential_cylinder_oscillates_at_the_hydraulic_stiffness_frequency() {
+    let r = simulate("HydroSim.Examples.BlockedCylinder", 0.2);
+    let (t, v) = (r.time(), r.column("load.v"));
+    let crossings: Vec<f64> = (1..t.len())
+        .filter(|&i| v[i - 1] < 0.0 && v[i] >= 0.0)
+        .map(|i| t[i - 1] + (t[i] - t[i - 1]) * (-v[i - 1]) / (v[i] - v[i - 1]))
+        .collect();
+    assert!(crossings.len() >= 10, "{} periods", crossings.len());
+    let f = (crossings.len() - 1) as f64 / (crossings[crossings.len() - 1] - crossings[0]);
+    // k = E (A_1^2/V_A + A_2^2/V_B), V_A = V_0A + A_1 x, V_B = V_0B + A_2 (L - x), x = 0.1 m.
+    let (a1, a2) = areas();
+    let (v_a, v_b) = (5e-6 + a1 * 0.1, 5e-6 + a2 * 0.1);
+    let k = E_OIL * (a1 * a1 / v_a + a2 * a2 / v_b);
+    let f_want = (k / 20.0).sqrt() / (2.0 * PI);
+    assert!(
+        rel(f, f_want) < 0.002,
+        "f = {f} Hz, sqrt(k/m)/2pi = {f_want} Hz"
+    );
+    // Force equilibrium at the start: p_A A_1 = p_B A_2.
+    let (p_a, p_b) = (r.column("cylinder.p_A")[0], r.column("cylinder.p_B")[0]);
+    assert!((p_a * a1 - p_b * a2).abs() < 1e-9 * p_a * a1);
+}
+
+#[test]
+fn directional_valve_meters_and_its_centre_positions_connect_the_right_ports() {
+    let r = simulate("HydroSim.Examples.DirectionalValveCircuits", 0.2);
+    let k = 10.0 / 60000.0 / 5e5f64.sqrt();
+    let (g, p_s, p_t) = (2.0 / 60000.0 / 50e5, 100e5, 1e5);
+    // Closed centre at s = 0.5: 0.5 K sqrt(p_S - p_A) = G (p_A - p_T), G (p_S - p_B) = 0.5 K sqrt(p_B - p_T).
+    let p_a = bisect(|p| 0.5 * k * (p_s - p).sqrt() - g * (p - p_t), p_t, p_s);
+    let p_b = bisect(|p| g * (p_s - p) - 0.5 * k * (p - p_t).sqrt(), p_t, p_s);
+    assert!(
+        rel(r.last("vA.p"), p_a) < 1e-6,
+        "p_A = {}, {p_a}",
+        r.last("vA.p")
+    );
+    assert!(
+        rel(r.last("vB.p"), p_b) < 1e-6,
+        "p_B = {}, {p_b}",
+        r.last("vB.p")
+    );
+    // Open centre at rest: A and B between equal edges to P and T.
+    for name in ["oA.p", "oB.p"] {
+        assert!(
+            rel(r.last(name), (p_s + p_t) / 2.0) < 1e-6,
+            "{name} = {}",
+            r.last(name)
+        );
+    }
+    // Tandem centre at rest: the pump flow Q returns through P -> T, p_P = p_T + (Q/K_c)^2,
+    // and A, B stay at their blocked pressures.
+    let q = 5.0 / 60000.0;
+    let p_p = p_t + (q / k).powi(2);
+    assert!(
+        rel(r.last("vP.p"), p_p) < 1e-6,
+        "p_P = {}, {p_p}",
+        r.last("vP.p")
+    );
+    assert_eq!(r.last("tA.p"), 30e5);
+    assert_eq!(r.last("tB.p"), 20e5);
+}
+
+#[test]
+fn reducing_valve_holds_its_set_pressure_and_flow_control_holds_its_flow() {
+    let r = simulate("HydroSim.Examples.PressureAndFlowControl", 1.0);
+    let (p_s, p_t, p_set, band) = (100e5, 1e5, 50e5, 2e5);
+    let k = 20.0 / 60000.0 / 5e5f64.sqrt();
+    let g = 5.0 / 60000.0 / 50e5;
+    // a((p_set - p)/band) K sqrt(p_S - p) = G (p - p_T), p within the band below p_set.
+    let p = bisect(
+        |p| smoothstep((p_set - p) / band) * k * (p_s - p).sqrt() - g * (p - p_t),
+        p_set - band,
+        p_set,
+    );
+    assert!(
+        rel(r.last("reduced.p"), p) < 1e-6,
+        "p = {}, {p}",
+        r.last("reduced.p")
+    );
+    // Flow control: q = Q_set min(1, sqrt(dp/dp_min)); the back pressure ramps from 1 to 99 bar.
+    let (q_set, dp_min) = (2.0 / 60000.0, 5e5);
+    let (dp, q) = (r.column("flowControl.dp"), r.column("flowControl.q"));
+    let (mut held, mut orifice) = (0, 0);
+    for i in 0..dp.len() {
+        let want = q_set * (dp[i] / dp_min).sqrt().min(1.0);
+        assert!(
+            rel(q[i], want) < 1e-9,
+            "dp = {}: q = {}, {want}",
+            dp[i],
+            q[i]
+        );
+        if dp[i] > dp_min {
+            held += 1
+        } else {
+            orifice += 1
+        }
+    }
+    assert!(
+        held > 1000 && orifice > 100,
+        "{held} held, {orifice} orifice rows"
+    );
 }
 
 /// The smoothstep opening of the check and relief valves: x^2 (3 - 2x), x clamped to [0, 1].

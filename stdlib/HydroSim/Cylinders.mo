@@ -57,7 +57,7 @@ while it leaves it quickly. The piston mass belongs to the load (connect a
   end PartialCylinder;
 
   model DifferentialCylinder "Differential cylinder with two compressible chambers"
-    extends PartialCylinder;
+    extends PartialCylinder(p_B(start = p_B_start, fixed = fixPressure_B and not steadyState_B));
     parameter Units.Volume V_0B = 1e-6 "Dead volume of chamber B at x = stroke";
     parameter Units.Pressure p_B_start = 1e5 "Initial pressure of chamber B";
     parameter Boolean fixPressure_B = true "Start chamber B at p_B_start";
@@ -65,9 +65,6 @@ while it leaves it quickly. The piston mass belongs to the load (connect a
     Units.BulkModulus E_B "Effective bulk modulus in chamber B";
     Units.PerUnit cavitation_B "1 while p_B < oil.p_cav, else 0";
   initial equation
-    if fixPressure_B and not steadyState_B then
-      p_B = p_B_start;
-    end if;
     if steadyState_B then
       der(p_B) = 0;
     end if;

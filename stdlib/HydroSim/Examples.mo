@@ -364,6 +364,90 @@ w = sqrt(c/m) = 100 rad/s; the force sensor reads the spring force acting on the
 </html>"));
   end SensorCheck;
 
+  model BlockedCylinder "Differential cylinder with both ports blocked: the oil columns are a spring"
+    parameter Units.Pressure p_A0 = 50e5 "Initial pressure in chamber A";
+    Cylinders.DifferentialCylinder cylinder(p_A_start = p_A0, p_B_start = p_A0 * cylinder.A_1 / cylinder.A_2, V_0A = 5e-6, V_0B = 5e-6) "Both ports left unconnected (no flow)";
+    Mechanics.Mass load(m = 20, g = 0, s_start = 0.1, v_start = 0.01) "Horizontal load at mid-stroke";
+  equation
+    connect(cylinder.flange, load.flange_a);
+    annotation(experiment(StartTime = 0, StopTime = 0.2, Interval = 1e-5, Tolerance = 1e-9), Documentation(info = "<html>
+<p>The chambers start in force equilibrium, p_B = p_A A_1/A_2. With no flow the load rides on
+the two oil springs, hydraulic stiffness k = E (A_1^2/V_A + A_2^2/V_B) with the chamber
+volumes V_A = V_0A + A_1 x, V_B = V_0B + A_2 (L - x): f = (1/2 pi) sqrt(k/m).</p>
+</html>"));
+  end BlockedCylinder;
+
+  model DirectionalValveCircuits "4/3 valve: metering at half stroke (closed centre), open and tandem centre at rest"
+    Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
+    Sources.Tank tank(p = 1e5) "Tank 1 bar";
+    Blocks.Constant half(k = 0.5) "Half stroke";
+    Valves.DirectionalValve43 closedCentre(centre = Valves.Centre.closed) "Closed centre at s = 0.5";
+    Volumes.Volume vA(V = 1e-5, p_start = 1e5) "Volume at A";
+    Volumes.Volume vB(V = 1e-5, p_start = 1e5) "Volume at B";
+    Restrictions.LaminarOrifice loadA(Q_N = 2 / 60000, dp_N = 50e5) "A -> tank";
+    Restrictions.LaminarOrifice loadB(Q_N = 2 / 60000, dp_N = 50e5) "supply -> B";
+    Blocks.Constant rest(k = 0) "Spool centred";
+    Valves.DirectionalValve43 openCentre(centre = Valves.Centre.open) "Open centre at rest";
+    Volumes.Volume oA(V = 1e-5, p_start = 1e5) "Volume at A";
+    Volumes.Volume oB(V = 1e-5, p_start = 1e5) "Volume at B";
+    Sources.FlowSource pump(q = 5 / 60000) "Pump 5 l/min";
+    Volumes.Volume vP(V = 1e-5, p_start = 1e5) "Pump line volume";
+    Valves.DirectionalValve43 tandemCentre(centre = Valves.Centre.tandem) "Tandem centre at rest: pump unloaded";
+    Volumes.Volume tA(V = 1e-5, p_start = 30e5) "Blocked volume at A";
+    Volumes.Volume tB(V = 1e-5, p_start = 20e5) "Blocked volume at B";
+  equation
+    connect(half.y, closedCentre.command);
+    connect(supply.port, closedCentre.port_P);
+    connect(closedCentre.port_T, tank.port);
+    connect(closedCentre.port_A, vA.port);
+    connect(vA.port, loadA.port_a);
+    connect(loadA.port_b, tank.port);
+    connect(closedCentre.port_B, vB.port);
+    connect(supply.port, loadB.port_a);
+    connect(loadB.port_b, vB.port);
+    connect(rest.y, openCentre.command);
+    connect(supply.port, openCentre.port_P);
+    connect(openCentre.port_T, tank.port);
+    connect(openCentre.port_A, oA.port);
+    connect(openCentre.port_B, oB.port);
+    connect(rest.y, tandemCentre.command);
+    connect(pump.port, vP.port);
+    connect(vP.port, tandemCentre.port_P);
+    connect(tandemCentre.port_T, tank.port);
+    connect(tandemCentre.port_A, tA.port);
+    connect(tandemCentre.port_B, tB.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.2, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>Closed centre at s = 0.5: 0.5 K sqrt(p_S - p_A) = G (p_A - p_T) and
+G (p_S - p_B) = 0.5 K sqrt(p_B - p_T). Open centre at rest: A and B sit between equal
+edges to P and T, p = (p_S + p_T)/2. Tandem centre at rest: the pump flow returns to the
+tank, Q = K_c sqrt(p_P - p_T), while A and B stay blocked.</p>
+</html>"));
+  end DirectionalValveCircuits;
+
+  model PressureAndFlowControl "Reducing valve feeding a laminar load; flow control valve against a rising pressure"
+    Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
+    Valves.PressureReducingValve reducer(p_set = 50e5, dp_band = 2e5) "Reduces to 50 bar";
+    Volumes.Volume reduced(V = 1e-5, p_start = 1e5) "Reduced-pressure line";
+    Restrictions.LaminarOrifice consumer(Q_N = 5 / 60000, dp_N = 50e5) "Consumer 5 l/min at 50 bar";
+    Sources.Tank tank(p = 1e5) "Tank";
+    Blocks.Ramp back(offset = 1e5, height = 98e5, duration = 1) "Back pressure 1 .. 99 bar";
+    Sources.PressureSignal load "Ramped back pressure";
+    Valves.FlowControlValve flowControl(Q_set = 2 / 60000, dp_min = 5e5) "2 l/min above 5 bar";
+  equation
+    connect(supply.port, reducer.port_a);
+    connect(reducer.port_b, reduced.port);
+    connect(reduced.port, consumer.port_a);
+    connect(consumer.port_b, tank.port);
+    connect(back.y, load.p_in);
+    connect(supply.port, flowControl.port_a);
+    connect(flowControl.port_b, load.port);
+    annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>Reducer steady state: a(p) K sqrt(p_S - p) = G (p - p_T), a the smoothstep of
+(p_set - p)/dp_band. Flow control: q = Q_set while p_S - p_load &gt; dp_min, then
+Q_set sqrt(dp/dp_min).</p>
+</html>"));
+  end PressureAndFlowControl;
+
   annotation(Documentation(info = "<html>
 <p>Each example is simulated by <code>tests/hydro_library.rs</code> and compared with its
 analytic solution given in its documentation.</p>

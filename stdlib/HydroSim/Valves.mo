@@ -150,9 +150,103 @@ G_leak (p_P - p_T)/2 from the supply. Place it next to volumes on A.</p>
 </html>"));
   end ProportionalValve33;
 
+  type Centre = enumeration(closed "All ports blocked in the centre position", open "All ports connected in the centre position", tandem "P connected to T, A and B blocked in the centre position") "Centre position of a 4/3 directional valve";
+
+  model DirectionalValve43 "4/3 directional valve, zero-lapped metering edges, closed, open or tandem centre"
+    parameter Centre centre = Centre.closed "Connections in the centre position";
+    parameter Units.VolumeFlowRate Q_N = 10 / 60000 "Flow per metering edge at full stroke and dp_N";
+    parameter Units.PressureDifference dp_N = 5e5 "Pressure drop per edge at Q_N";
+    parameter Units.VolumeFlowRate Q_centre = Q_N "Flow of each centre connection at dp_N, spool centred";
+    parameter Units.PerUnit s_centre(min = 0.01) = 0.1 "Spool travel over which the centre connections close";
+    parameter Units.PressureDifference dp_tr = 0.01 * dp_N "Transition pressure of the regularisation";
+    final parameter Real K(unit = "m3/(s.Pa(1/2))") = Q_N / sqrt(dp_N) "Flow coefficient per edge at full stroke";
+    final parameter Real K_c(unit = "m3/(s.Pa(1/2))") = Q_centre / sqrt(dp_N) "Flow coefficient of a centre connection";
+    Interfaces.RealInput command(unit = "1") "Spool position in [-1, 1]: > 0 P -> A and B -> T, < 0 P -> B and A -> T";
+    Interfaces.HydraulicPort port_P "Supply";
+    Interfaces.HydraulicPort port_T "Tank";
+    Interfaces.HydraulicPort port_A "Consumer A";
+    Interfaces.HydraulicPort port_B "Consumer B";
+    Units.PerUnit s "Spool position used, clamp(command, -1, 1)";
+    Units.PerUnit a_c "Opening of the centre connections, max(0, 1 - |s|/s_centre)";
+    Units.VolumeFlowRate q_PA "Flow P -> A";
+    Units.VolumeFlowRate q_PB "Flow P -> B";
+    Units.VolumeFlowRate q_AT "Flow A -> T";
+    Units.VolumeFlowRate q_BT "Flow B -> T";
+    Units.VolumeFlowRate q_PT "Flow P -> T (tandem centre)";
+  protected
+    parameter Real k_open = if centre == Centre.open then 1 else 0 "1 for the open centre";
+    parameter Real k_tandem = if centre == Centre.tandem then 1 else 0 "1 for the tandem centre";
+  equation
+    s = noEvent(max(-1, min(1, command)));
+    a_c = noEvent(max(0, 1 - abs(s) / s_centre));
+    q_PA = (noEvent(max(0, s)) * K + k_open * a_c * K_c) * Restrictions.regRoot(port_P.p - port_A.p, dp_tr);
+    q_BT = (noEvent(max(0, s)) * K + k_open * a_c * K_c) * Restrictions.regRoot(port_B.p - port_T.p, dp_tr);
+    q_PB = (noEvent(max(0, -s)) * K + k_open * a_c * K_c) * Restrictions.regRoot(port_P.p - port_B.p, dp_tr);
+    q_AT = (noEvent(max(0, -s)) * K + k_open * a_c * K_c) * Restrictions.regRoot(port_A.p - port_T.p, dp_tr);
+    q_PT = k_tandem * a_c * K_c * Restrictions.regRoot(port_P.p - port_T.p, dp_tr);
+    port_P.q = q_PA + q_PB + q_PT;
+    port_T.q = -(q_AT + q_BT + q_PT);
+    port_A.q = q_AT - q_PA;
+    port_B.q = q_BT - q_PB;
+    annotation(Documentation(info = "<html>
+<p>Four zero-lapped metering edges with the opening proportional to the spool position s:
+for s &gt; 0 P -> A and B -> T open with s K, for s &lt; 0 P -> B and A -> T with -s K, each
+q = a K sign(dp) sqrt(|dp|) (regularised below dp_tr). Centre position
+(<code>centre</code>): closed - nothing else; open - all four edges also open with
+a_c K_c, a_c = max(0, 1 - |s|/s_centre), so at s = 0 P, T, A and B are connected; tandem -
+P -> T open with a_c K_c (pump unloading), A and B blocked. The spool position is the
+(clamped) input: put a <code>Blocks.PT2</code> before it for spool dynamics. Place it next
+to volumes on all ports that are not pressure sources.</p>
+</html>"));
+  end DirectionalValve43;
+
+  model PressureReducingValve "Pressure reducing valve (2-way): keeps the outlet pressure at p_set"
+    extends Interfaces.PartialTwoPort;
+    parameter Units.Pressure p_set = 50e5 "Outlet pressure at which the valve closes (absolute)";
+    parameter Units.PressureDifference dp_band = 2e5 "Fall of the outlet pressure below p_set to full opening";
+    parameter Units.VolumeFlowRate Q_N = 20 / 60000 "Flow at full opening and dp_N";
+    parameter Units.PressureDifference dp_N = 5e5 "Pressure drop at Q_N (full opening)";
+    parameter Units.PressureDifference dp_tr = 0.01 * dp_N "Transition pressure of the regularisation";
+    final parameter Real K(unit = "m3/(s.Pa(1/2))") = Q_N / sqrt(dp_N) "Flow coefficient at full opening";
+    Units.PerUnit x "Normalised pressure deficit (p_set - p_b)/dp_band, clamped to [0, 1]";
+    Units.PerUnit a "Opening: smoothstep x^2 (3 - 2 x)";
+  equation
+    assert(dp_band > 0, "PressureReducingValve: dp_band must be positive");
+    x = noEvent(max(0, min(1, (p_set - port_b.p) / dp_band)));
+    a = x * x * (3 - 2 * x);
+    q = a * K * Restrictions.regRoot(dp, dp_tr);
+    annotation(Documentation(info = "<html>
+<p>Static direct-acting reducing valve from port_a (inlet) to port_b (reduced outlet): fully
+open while p_b &le; p_set - dp_band, closing smoothly (smoothstep) as p_b rises to p_set,
+closed above. q = a Q_N sqrt(dp/dp_N), regularised. The controlled pressure droops by up to
+dp_band with the flow. Place a volume at port_b.</p>
+</html>"));
+  end PressureReducingValve;
+
+  model FlowControlValve "2-way flow control valve, pressure-compensated"
+    extends Interfaces.PartialTwoPort;
+    parameter Units.VolumeFlowRate Q_set = 2 / 60000 "Controlled flow (2 l/min)";
+    parameter Units.PressureDifference dp_min = 5e5 "Pressure drop needed to reach Q_set (compensator fully open below it)";
+    parameter Units.PressureDifference dp_tr = 0.01 * dp_min "Transition pressure of the regularisation";
+    Units.PerUnit r "Flow of the fully open valve relative to Q_set, regRoot(dp)/sqrt(dp_min)";
+  equation
+    r = Restrictions.regRoot(dp, dp_tr) / sqrt(dp_min);
+    q = Q_set * noEvent(min(1, r));
+    annotation(Documentation(info = "<html>
+<p>A metering orifice with a pressure compensator: above dp_min the compensator keeps the
+drop across the metering orifice constant, so q = Q_set independent of dp; below dp_min the
+compensator is wide open and the valve is an orifice, q = Q_set sqrt(dp/dp_min). The
+characteristic q(dp) is continuous (a kink at dp_min). Backwards (dp &lt; 0) it is the open
+orifice, q = Q_set sign(dp) sqrt(|dp|/dp_min). Static: compensator dynamics are left out.
+Place a volume on at least one side.</p>
+</html>"));
+  end FlowControlValve;
+
   annotation(Documentation(info = "<html>
 <p>Valves written without events: the switching valve with a continuous command, the
-static check valve, relief valves (static and first-order) and the 3/3 proportional valve.
-Reducing, flow control and 4/3 directional valves follow.</p>
+static check valve, relief valves (static and first-order), the 3/3 proportional valve, the
+4/3 directional valve (closed, open, tandem centre), the pressure reducing and the
+pressure-compensated flow control valve. Check valves with hysteresis or plate dynamics follow
+with the event work.</p>
 </html>"));
 end Valves;
