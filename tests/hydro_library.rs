@@ -779,6 +779,61 @@ fn reducing_valve_holds_its_set_pressure_and_flow_control_holds_its_flow() {
     );
 }
 
+#[test]
+fn segmented_line_takes_the_oil_of_its_compliance() {
+    let r = simulate("HydroSim.Examples.LineCompliance", 0.5);
+    // Every inner node and the end volume rise from 1 to 50 bar: the oil taken in is
+    // (A l + V_end) (p_S - p_0)/E (the n - 1 inner nodes share A l).
+    let a = PI / 4.0 * 3e-3f64.powi(2);
+    let want = (a * 1.15 + 1e-6) * 49e5 / E_OIL;
+    let got = r.last("volumeIn.y");
+    assert!(
+        rel(got, want) < 1e-5,
+        "oil taken {got} m3, (A l + V_end) dp/E = {want} m3"
+    );
+    // The closed end rings above the supply pressure before it settles (a wave reflected at a
+    // closed end doubles the step).
+    let peak = r
+        .column("endVolume.p")
+        .iter()
+        .copied()
+        .fold(f64::MIN, f64::max);
+    assert!(peak > 90e5, "peak at the closed end {peak}");
+    assert!(rel(r.last("endVolume.p"), 50e5) < 1e-5);
+}
+
+#[test]
+fn pid_gives_the_filtered_derivative_kick_and_the_table_interpolates() {
+    let r = simulate("HydroSim.Examples.ControllerSteps", 4.0);
+    let (k, t_i, t_d, n, t0) = (2.0, 0.5, 0.02, 5.0, 0.1);
+    let (t, y) = (r.time(), r.column("pid.y"));
+    for i in 0..t.len() {
+        // Rows after the step (the event at t0 appears twice: its left limit comes first).
+        if t[i] > t0 {
+            let tau = t[i] - t0;
+            let want = k * (1.0 + tau / t_i + n * (-tau * n / t_d).exp());
+            assert!(
+                (y[i] - want).abs() < 1e-6 * want,
+                "y({}) = {}, {want}",
+                t[i],
+                y[i]
+            );
+        } else if t[i] < t0 {
+            assert_eq!(y[i], 0.0);
+        }
+    }
+    // Table rows (0, 0), (1, 2), (2, 2), (3, -1), held outside.
+    let table = |t: f64| match t {
+        t if t <= 1.0 => 2.0 * t,
+        t if t <= 2.0 => 2.0,
+        t if t <= 3.0 => 2.0 - 3.0 * (t - 2.0),
+        _ => -1.0,
+    };
+    for (t, y) in t.iter().zip(r.column("table.y")) {
+        assert!((y - table(*t)).abs() < 1e-12, "table({t}) = {y}");
+    }
+}
+
 /// The smoothstep opening of the check and relief valves: x^2 (3 - 2x), x clamped to [0, 1].
 fn smoothstep(x: f64) -> f64 {
     let x = x.clamp(0.0, 1.0);

@@ -160,8 +160,59 @@ bleeds the integrator with the time constant T_t so it does not wind up.</p>
     annotation(Documentation(info = "<html><p>dy/dt = k u.</p></html>"));
   end Integrator;
 
+  block PID "PID controller with output limits, anti-windup and a filtered derivative"
+    extends Interfaces.SISO;
+    parameter Real k = 1 "Proportional gain";
+    parameter Units.Time T_i = 0.1 "Integral time constant";
+    parameter Units.Time T_d = 0.01 "Derivative time constant";
+    parameter Real N(min = 1) = 10 "Derivative filter: the derivative acts up to N/T_d";
+    parameter Real yMax = 1 "Upper output limit";
+    parameter Real yMin = -yMax "Lower output limit";
+    parameter Units.Time T_t = T_i "Anti-windup (back-calculation) time constant";
+    Real x(start = 0, fixed = true) "Integrator state";
+    Real z "State of the derivative filter (the input lagged by T_d/N)";
+    Real d "Filtered derivative part T_d s/(1 + s T_d/N) u";
+    Real y_unlimited "Controller output before the limits";
+  initial equation
+    z = u;
+  equation
+    der(z) = (u - z) * N / T_d;
+    d = N * (u - z);
+    y_unlimited = k * (u + x + d);
+    y = noEvent(max(yMin, min(yMax, y_unlimited)));
+    der(x) = u / T_i + (y - y_unlimited) / (k * T_t);
+    annotation(Documentation(info = "<html>
+<p>y = clamp(k (u + x + d), yMin, yMax) with the integral part dx/dt = u/T_i plus the
+back-calculation term (y - y_unlimited)/(k T_t) against wind-up (see <code>PI</code>), and
+the derivative filtered to d = T_d s/(1 + s T_d/N) u, realised as d = N (u - z),
+dz/dt = (u - z) N/T_d. The filter starts at steady state (z = u): a later step of u by 1
+gives the derivative kick d = N exp(-t N/T_d).</p>
+</html>"));
+  end PID;
+
+  block TimeTable "Piecewise linear function of time from a table"
+    extends Interfaces.SO;
+    parameter Integer n(min = 2) = 2 "Number of table rows";
+    parameter Real table[n, 2] = [0, 0; 1, 1] "Rows (time, value), times strictly ascending";
+    parameter Units.Time startTime = 0 "Time shift: the table time 0 is at startTime";
+  protected
+    Real c[n - 1] "Contribution of each table segment";
+  equation
+    for i in 1:n - 1 loop
+      c[i] = (table[i + 1, 2] - table[i, 2]) / (table[i + 1, 1] - table[i, 1]) * (noEvent(max(table[i, 1], min(table[i + 1, 1], time - startTime))) - table[i, 1]);
+    end for;
+    y = table[1, 2] + sum(c);
+    annotation(Documentation(info = "<html>
+<p>y(t) interpolates the rows (t_i, y_i) linearly and holds the first and last values
+outside the table: y = y_1 + sum over the segments of the slope times the part of the
+segment already passed, clamp(t - startTime, t_i, t_i+1) - t_i. Continuous, no events (the
+kinks are left to the step control). The number of rows n must be given with the table
+(hydrosim does not yet size <code>table[:, 2]</code> from its binding).</p>
+</html>"));
+  end TimeTable;
+
   annotation(Documentation(info = "<html>
 <p>Continuous blocks. Limits are continuous (max/min without events). Discrete blocks (PWM,
-sampled controllers, tables) follow with the event work.</p>
+sampled controllers, trapezoid) follow with the event work.</p>
 </html>"));
 end Blocks;

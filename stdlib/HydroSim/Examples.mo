@@ -448,6 +448,37 @@ Q_set sqrt(dp/dp_min).</p>
 </html>"));
   end PressureAndFlowControl;
 
+  model LineCompliance "Closed-end segmented line charged from a pressure source: the oil it takes"
+    Sources.PressureSource supply(p = 50e5) "50 bar";
+    Sensors.FlowSensor flowMeter "Flow into the line";
+    Blocks.Integrator volumeIn(k = 1) "Oil volume taken in";
+    Lines.SegmentedLine line(n = 6, l = 1.15, d = 3e-3, p_start = 1e5) "HBC pipe as 6 segments";
+    Volumes.Volume endVolume(V = 1e-6, p_start = 1e5) "Dead volume of the closed end, 1 cm3";
+  equation
+    connect(line.port_b, endVolume.port);
+    connect(supply.port, flowMeter.port_a);
+    connect(flowMeter.port_b, line.port_a);
+    connect(flowMeter.q_out, volumeIn.u);
+    annotation(experiment(StartTime = 0, StopTime = 0.5, Interval = 1e-4, Tolerance = 1e-9), Documentation(info = "<html>
+<p>Port b is closed by a dead volume of 1 cm3 (an inertive end cannot be left open: its flow
+would be a state fixed at zero). The line rings and its laminar friction damps the waves;
+finally every node is at 50 bar and the line and the end volume have taken the oil
+(A l + V_end) (p_S - p_0)/E.</p>
+</html>"));
+  end LineCompliance;
+
+  model ControllerSteps "PID step response with the derivative kick, and a table source"
+    Blocks.Step step(height = 1, startTime = 0.1) "Unit step at 0.1 s";
+    Blocks.PID pid(k = 2, T_i = 0.5, T_d = 0.02, N = 5, yMax = 100) "PID, limits out of reach";
+    Blocks.TimeTable table(n = 4, table = [0, 0; 1, 2; 2, 2; 3, -1]) "Ramp, hold, ramp down";
+  equation
+    connect(step.y, pid.u);
+    annotation(experiment(StartTime = 0, StopTime = 4, Interval = 1e-3, Tolerance = 1e-9), Documentation(info = "<html>
+<p>PID: y = k (1 + (t - t0)/T_i + N exp(-(t - t0) N/T_d)) after the step at t0. Table: the
+straight lines through its rows.</p>
+</html>"));
+  end ControllerSteps;
+
   annotation(Documentation(info = "<html>
 <p>Each example is simulated by <code>tests/hydro_library.rs</code> and compared with its
 analytic solution given in its documentation.</p>

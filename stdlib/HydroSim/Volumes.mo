@@ -80,6 +80,17 @@ pressure. Defaults: HBC rig (paper V_A = 0.04 l; p_0G = 40 bar and kappa = 1.4 a
 </html>"));
   end PistonAccumulator;
 
+  model BladderAccumulator "Gas-loaded bladder accumulator, polytropic gas, with its port oil volume"
+    extends PistonAccumulator(V_A = 0.16e-3, p_0G = 40e5, kappa = 1.4);
+    annotation(Documentation(info = "<html>
+<p>The same gas and oil law as <code>PistonAccumulator</code>: above the pre-charge
+p V_G^kappa = p_0G V_A^kappa, below it the bladder lies against the poppet valve and the
+accumulator is empty, leaving only V_oil. A bladder has no piston friction or mass, which
+the piston model neglects as well, so the two differ only in their defaults (here
+0.16 l). Choose kappa near 1 for slow (isothermal) and 1.4 for fast (adiabatic) cycles.</p>
+</html>"));
+  end BladderAccumulator;
+
   annotation(Documentation(info = "<html>
 <p>Capacitive components: each owns the pressure of its node as a state. Several may share a
 node if all but one set <code>fixPressure = false</code>.</p>
