@@ -337,6 +337,20 @@ fn inertance_pipe_flow_builds_up_with_l_over_r_and_the_segmented_line_agrees() {
         q1 / 1e-4,
         dp / inertance
     );
+    // Blasius friction: dp = 0.3164 Re^-0.25 (l/d) rho v^2/2 with Re = v d/nu gives
+    // v^1.75 = 2 dp d / (0.3164 l rho) (d/nu)^0.25.
+    let v_turb = (2.0 * dp * d / (0.3164 * l * RHO) * (d / NU).powf(0.25)).powf(1.0 / 1.75);
+    let re = v_turb * d / NU;
+    assert!(
+        re > 1188.0 && re < 1e5,
+        "Re = {re} outside the Blasius range"
+    );
+    assert!(
+        rel(r.last("turbulentPipe.q"), v_turb * a) < 1e-6,
+        "turbulent q = {}, Blasius {}",
+        r.last("turbulentPipe.q"),
+        v_turb * a
+    );
     // The 4-segment line has the same total resistance; after 16 L/R it carries dp/R at both
     // ends (the remaining transient exp(-16) ~ 1e-7).
     for name in ["line.port_a.q", "line.port_b.q"] {

@@ -59,14 +59,20 @@ compressed: with the stored oil volume V(t) the gas follows p V_G^kappa = p_0G V
     Sources.PressureSource supply2(p = 50e5) "50 bar";
     Lines.SegmentedLine line(n = 4, l = 1.15, d = 3e-3, p_start = 1e5) "Same pipe as 4 segments";
     Sources.Tank tank2(p = 1e5) "Tank at 1 bar";
+    Sources.PressureSource supply3(p = 50e5) "50 bar";
+    Lines.InertancePipe turbulentPipe(l = 1.15, d = 3e-3, turbulent = true) "Same pipe with Blasius friction";
+    Sources.Tank tank3(p = 1e5) "Tank at 1 bar";
   equation
     connect(supply.port, pipe.port_a);
     connect(pipe.port_b, tank.port);
     connect(supply2.port, line.port_a);
     connect(line.port_b, tank2.port);
+    connect(supply3.port, turbulentPipe.port_a);
+    connect(turbulentPipe.port_b, tank3.port);
     annotation(experiment(StartTime = 0, StopTime = 0.3, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
 <p>L dq/dt = dp - R q: q(t) = dp/R (1 - exp(-t R/L)); L/R = 18.8 ms for the HBC pipe. The
-segmented line reaches the same steady flow dp/R.</p>
+segmented line reaches the same steady flow dp/R. With Blasius friction the steady mean
+velocity solves dp = 0.3164 Re^-0.25 (l/d) rho v^2/2.</p>
 </html>"));
   end PipeStartUp;
 

@@ -1,27 +1,38 @@
 within HydroSim;
 package Lines "Pipes and hoses: lumped inertance and segmented lines"
-  model InertancePipe "Rigid pipe: fluid inertia and laminar friction (no compliance)"
+  model InertancePipe "Rigid pipe: fluid inertia and laminar (optionally Blasius turbulent) friction, no compliance"
     extends Interfaces.PartialTwoPort(q(start = q_start, fixed = true));
     parameter Units.Length l = 1.15 "Pipe length (paper: 1.15 m)";
     parameter Units.Diameter d = 3e-3 "Inner diameter (paper: 3 mm)";
     parameter Units.VolumeFlowRate q_start = 0 "Initial flow";
+    parameter Boolean turbulent = false "Use the Blasius friction factor where it exceeds the laminar one (Re above 1188)";
     parameter Fluids.Oil oil "Oil properties";
     final parameter Units.Area A = 3.141592653589793 / 4 * d ^ 2 "Cross-section";
     final parameter Units.Inertance L = oil.rho * l / A "Inertance rho l / A";
     final parameter Units.HydraulicResistance R = 128 * oil.rho * oil.nu * l / (3.141592653589793 * d ^ 4) "Laminar (Hagen-Poiseuille) resistance 128 mu l/(pi d^4)";
+    final parameter Real Re_c(unit = "1") = (64 / 0.3164) ^ (4 / 3) "Reynolds number where the Blasius and laminar friction factors meet (1188)";
     Real Re(unit = "1") "Reynolds number |v| d / nu of the mean velocity";
+    Real f_turb(unit = "1") "Friction relative to laminar: lambda/lambda_laminar = max(1, 0.3164 Re^0.75/64) when turbulent";
+    Units.PressureDifference dp_f "Friction pressure drop";
   equation
-    L * der(q) = dp - R * q;
     Re = abs(q) / A * d / oil.nu;
+    f_turb = noEvent(if turbulent and Re > Re_c then 0.3164 * Re ^ 0.75 / 64 else 1);
+    dp_f = R * q * f_turb;
+    L * der(q) = dp - dp_f;
     annotation(Documentation(info = "<html>
-<p>Momentum balance of the oil column of a rigid pipe: L dq/dt = p_a - p_b - R q, with the
-inertance L = rho l / A and the Hagen-Poiseuille resistance R = 128 mu l/(pi d^4),
-mu = rho nu. For the HBC inertance pipe (1.15 m, 3 mm, rigs oil) L = 1.42e8 kg/m4 and
-R = 7.55e9 Pa s/m3, so L/R = 18.8 ms. Assumptions: incompressible oil in the pipe (the compliance belongs to
-the volumes at its ends, so connect it between two capacitive components), fully developed
-laminar friction at every instant (no frequency-dependent friction). Valid while the
-Reynolds number <code>Re</code> stays below ~2300 and the frequencies of interest are well
-below the first organ-pipe mode c/(2 l) (about 550 Hz for the HBC pipe).</p>
+<p>Momentum balance of the oil column of a rigid pipe: L dq/dt = p_a - p_b - dp_f, with the
+inertance L = rho l / A and the friction dp_f = R q f_turb, R = 128 mu l/(pi d^4) the
+Hagen-Poiseuille resistance (mu = rho nu). For the HBC inertance pipe (1.15 m, 3 mm, rigs
+oil) L = 1.42e8 kg/m4 and R = 7.55e9 Pa s/m3, so L/R = 18.8 ms.</p>
+<p>Laminar (default): f_turb = 1. With <code>turbulent = true</code> the Darcy factor is the
+larger of 64/Re and Blasius 0.3164 Re^-0.25, i.e. f_turb = max(1, 0.3164 Re^0.75/64); they
+meet at Re_c = (64/0.3164)^(4/3) = 1188, so dp_f is continuous (its slope jumps there).
+Blasius is valid for smooth pipes up to Re ~ 1e5; the transition region 2000-4000 is not
+modelled separately. The rigs' ripple peaks reach Re ~ 3300.</p>
+<p>Assumptions: incompressible oil in the pipe (the compliance belongs to the volumes at its
+ends, so connect it between two capacitive components), quasi-steady friction (no
+frequency-dependent friction). Valid for frequencies well below the first organ-pipe mode
+c/(2 l) (about 550 Hz for the HBC pipe); above, use <code>SegmentedLine</code>.</p>
 </html>"));
   end InertancePipe;
 
