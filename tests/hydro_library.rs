@@ -848,6 +848,49 @@ fn pid_gives_the_filtered_derivative_kick_and_the_table_interpolates() {
     }
 }
 
+#[test]
+fn check_valve_plate_follows_the_pt2_step_response_up_to_its_stroke_limiter() {
+    let r = simulate("HydroSim.Examples.CheckValvePlateStep", 5e-3);
+    let (w, d, t0) = (2.0 * PI * 1000.0, 0.7f64, 1e-3);
+    let w_d = w * (1.0 - d * d).sqrt();
+    let pt2 = |t: f64| {
+        1.0 - (-d * w * t).exp() * ((w_d * t).cos() + d / (1.0 - d * d).sqrt() * (w_d * t).sin())
+    };
+    let (t, x) = (r.time(), r.column("check.x"));
+    let mut reached = None;
+    for i in 0..t.len() {
+        if t[i] <= t0 {
+            assert_eq!(x[i], 0.0, "plate lifted before the step at {}", t[i]);
+        } else if reached.is_none() {
+            if x[i] >= 1.0 {
+                reached = Some(t[i] - t0);
+            } else {
+                assert!(
+                    (x[i] - pt2(t[i] - t0)).abs() < 1e-6,
+                    "x({}) = {}, PT2 {}",
+                    t[i],
+                    x[i],
+                    pt2(t[i] - t0)
+                );
+            }
+        }
+    }
+    // The PT2 first reaches 1 where tan(w_d t) = -sqrt(1 - D^2)/D, i.e. at
+    // t = (pi - atan(sqrt(1 - D^2)/D))/w_d.
+    let t_reach = (PI - ((1.0 - d * d).sqrt() / d).atan()) / w_d;
+    let reached = reached.expect("the plate never reached its limiter");
+    assert!(
+        (reached - t_reach).abs() <= 1.5e-6,
+        "limiter reached after {reached} s, PT2 {t_reach} s"
+    );
+    // The limiter only lets it in by a fraction of a per cent and then holds it fully open.
+    let x_max = x.iter().copied().fold(f64::MIN, f64::max);
+    assert!(x_max < 1.001, "plate went {x_max} into the limiter");
+    assert!((r.last("check.x") - 1.0).abs() < 1e-6);
+    let k = 20.0 / 60000.0 / 5e5f64.sqrt();
+    assert!(rel(r.last("check.q"), k * 49e5f64.sqrt()) < 1e-6);
+}
+
 /// The smoothstep opening of the check and relief valves: x^2 (3 - 2x), x clamped to [0, 1].
 fn smoothstep(x: f64) -> f64 {
     let x = x.clamp(0.0, 1.0);

@@ -485,6 +485,22 @@ straight lines through its rows.</p>
 </html>"));
   end ControllerSteps;
 
+  model CheckValvePlateStep "Check valve plate opened by a pressure step between two sources"
+    Blocks.Step pressure(offset = 1e5, height = 49e5, startTime = 1e-3) "1 bar, 50 bar from 1 ms on";
+    Sources.PressureSignal source "Stepped inlet pressure";
+    Valves.CheckValvePlate check "Plate check valve 20 l/min at 5 bar, 1 kHz, D = 0.7";
+    Sources.Tank tank(p = 1e5) "Outlet 1 bar";
+  equation
+    connect(pressure.y, source.p_in);
+    connect(source.port, check.port_a);
+    connect(check.port_b, tank.port);
+    annotation(experiment(StartTime = 0, StopTime = 5e-3, Interval = 1e-6, Tolerance = 1e-9), Documentation(info = "<html>
+<p>After the step the static opening is 1 and the plate follows the PT2 step response
+x = 1 - exp(-D w t)(cos(w_d t) + D/sqrt(1 - D^2) sin(w_d t)) until it reaches the stroke
+limiter, which then holds it at 1.</p>
+</html>"));
+  end CheckValvePlateStep;
+
   annotation(Documentation(info = "<html>
 <p>Each example is simulated by <code>tests/hydro_library.rs</code> and compared with its
 analytic solution given in its documentation.</p>

@@ -58,6 +58,49 @@ flow is only the leakage G_leak dp. Place it next to a volume.</p>
   end CheckValve;
 
 
+  model CheckValvePlate "Check valve with plate dynamics: the opening follows the static one as a mass-spring-damper on stops"
+    extends Interfaces.PartialTwoPort;
+    parameter Units.VolumeFlowRate Q_N = 20 / 60000 "Nominal flow at full opening and dp_N (paper: 20 l/min)";
+    parameter Units.PressureDifference dp_N = 5e5 "Pressure drop at Q_N (paper: 5 bar)";
+    parameter Units.PressureDifference p_crack = 0 "Cracking pressure (assumed 0)";
+    parameter Units.PressureDifference dp_open = 0.1e5 "Pressure rise above p_crack to full static opening";
+    parameter Units.PressureDifference dp_tr = 0.01 * dp_N "Transition pressure of the regularisation";
+    parameter Units.Frequency f_0 = 1000 "Natural frequency of the plate on its spring (assumed; about 0.3 ms rise)";
+    parameter Units.DampingRatio D = 0.7 "Damping ratio of the plate (assumed)";
+    parameter Real k_stop(unit = "1") = 1e4 "Stiffness of the seat and the stroke limiter relative to the plate spring";
+    final parameter Real K(unit = "m3/(s.Pa(1/2))") = Q_N / sqrt(dp_N) "Flow coefficient at full opening";
+    final parameter Units.AngularVelocity w = 2 * 3.141592653589793 * f_0 "Natural angular frequency of the plate";
+    Units.PerUnit x_s "Static opening: smoothstep of (dp - p_crack)/dp_open";
+    Units.PerUnit x(start = 0, fixed = true) "Plate lift relative to the full stroke (0 on the seat)";
+    Real xd(unit = "1/s", start = 0, fixed = true) "Plate velocity der(x)";
+    Real stop(unit = "1/s2") "Acceleration from the seat and the stroke limiter (pushes only)";
+    Units.PerUnit a "Opening used by the flow law, clamp(x, 0, 1)";
+  protected
+    Units.PerUnit z "Normalised pressure above cracking";
+  equation
+    assert(dp_open > 0, "CheckValvePlate: dp_open must be positive");
+    z = noEvent(max(0, min(1, (dp - p_crack) / dp_open)));
+    x_s = z * z * (3 - 2 * z);
+    stop = noEvent(if x < 0 then max(0, -k_stop * w * w * x - 2 * sqrt(k_stop) * w * xd) else 0) + noEvent(if x > 1 then min(0, -k_stop * w * w * (x - 1) - 2 * sqrt(k_stop) * w * xd) else 0);
+    der(x) = xd;
+    der(xd) = w * w * (x_s - x) - 2 * D * w * xd + stop;
+    a = noEvent(max(0, min(1, x)));
+    q = a * K * Restrictions.regRoot(dp, dp_tr);
+    annotation(Documentation(info = "<html>
+<p>The plate of the HBC check valves as a mass on a spring, normalised to its stroke: the
+pressure force minus the spring preload drives it towards the static opening x_s (the
+smoothstep of <code>CheckValve</code>),</p>
+<pre>  x'' + 2 D w x' + w^2 x = w^2 x_s(dp) + stop,   w = 2 pi f_0</pre>
+<p>The seat (x = 0) and the stroke limiter (x = 1) are stiff spring-dampers (k_stop times
+the plate spring, critically damped) that only push the plate back. The flow uses the
+opening a = clamp(x, 0, 1): q = a Q_N sqrt(dp/dp_N), regularised. With f_0 = 1 kHz and
+D = 0.7 a pressure step lifts the plate to half its stroke in 0.22 ms and onto the limiter
+in 0.52 ms, the order of the ~0.3 ms response assumed in rigs.md for the trend of paper
+Fig. 5. Assumptions: flow forces are contained in x_s (no separate jet force), no
+hysteresis. Continuous, no events; place it next to a volume or between sources.</p>
+</html>"));
+  end CheckValvePlate;
+
   model ReliefValve "Pressure relief valve: static, opens over a pressure band above the set pressure"
     extends Interfaces.PartialTwoPort;
     parameter Units.PressureDifference p_set = 100e5 "Set (cracking) pressure difference port_a - port_b";
@@ -244,9 +287,9 @@ Place a volume on at least one side.</p>
 
   annotation(Documentation(info = "<html>
 <p>Valves written without events: the switching valve with a continuous command, the
-static check valve, relief valves (static and first-order), the 3/3 proportional valve, the
+static check valve and the check valve with plate dynamics, relief valves (static and first-order), the 3/3 proportional valve, the
 4/3 directional valve (closed, open, tandem centre), the pressure reducing and the
-pressure-compensated flow control valve. Check valves with hysteresis or plate dynamics follow
-with the event work.</p>
+pressure-compensated flow control valve. Check valves with hysteresis follow with the event
+work.</p>
 </html>"));
 end Valves;
