@@ -146,6 +146,35 @@ fn turbulent_orifice_follows_the_square_root_law_and_has_a_finite_slope_at_zero(
         "slope at dp = 0: {slope}, C1 regularisation {want_slope}"
     );
     assert!(q[i0].abs() < 1e-12, "q(dp = 0) = {}", q[i0]);
+    // Inside the band the documented cubic K sqrt(dp_tr) x (5 - x^2)/4, x = dp/dp_tr, which
+    // stays below the root by at most 0.201 K sqrt(dp_tr); outside it the exact root.
+    let mut inside = 0;
+    for i in 0..dp.len() {
+        let x = dp[i] / dp_tr;
+        let root = k * dp[i].signum() * dp[i].abs().sqrt();
+        if x.abs() < 1.0 {
+            let cubic = k * dp_tr.sqrt() * x * (5.0 - x * x) / 4.0;
+            assert!(
+                (q[i] - cubic).abs() < 1e-12 * k * dp_tr.sqrt(),
+                "dp = {}",
+                dp[i]
+            );
+            assert!(
+                (root - q[i]).abs() <= 0.2011 * k * dp_tr.sqrt(),
+                "dp = {}",
+                dp[i]
+            );
+            inside += 1;
+        } else {
+            assert!(
+                rel(q[i], root) < 1e-12,
+                "dp = {}: q = {}, root {root}",
+                dp[i],
+                q[i]
+            );
+        }
+    }
+    assert!(inside >= 40, "{inside} rows inside the band");
     // Continuity with the root at the edge of the band: the largest step of q between rows
     // stays that of the steepest part (no jump at |dp| = dp_tr).
     let worst_jump = q

@@ -20,8 +20,8 @@ Inside it the odd cubic</p>
 <p>which meets the root with equal value and equal slope at |dp| = dp_tr (continuously
 differentiable, C1), rises monotonically, and has the finite slope
 dy/ddp = 5/(4 sqrt(dp_tr)) at dp = 0, where the root itself has an infinite one. Inside
-the band it deviates from the root by at most 0.25 sqrt(dp_tr) times a factor below one
-(at x = 1 exactly zero). Requires dp_tr &gt; 0.</p>
+the band the cubic lies below the root, by at most 0.201 sqrt(dp_tr) (at |dp| = 0.165
+dp_tr); at |dp| = dp_tr the two agree. Requires dp_tr &gt; 0.</p>
 </html>"));
   end regRoot;
 
