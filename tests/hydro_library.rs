@@ -920,6 +920,41 @@ fn check_valve_plate_follows_the_pt2_step_response_up_to_its_stroke_limiter() {
     assert!(rel(r.last("check.q"), k * 49e5f64.sqrt()) < 1e-6);
 }
 
+#[test]
+fn proportional_drive_holds_the_load_with_the_leakage_offset_of_the_p_controller() {
+    let r = simulate("HydroSim.Examples.ProportionalDrive", 3.0);
+    let (a1, a2) = areas();
+    let (p_s, p_t, m, g, k_p) = (100e5, 8e5, 20.0, 9.81, 20.0);
+    let p_hold = (p_s * a2 + m * g) / a1;
+    let k = 10.0 / 60000.0 / 5e5f64.sqrt();
+    let g_leak = 0.2 / 60000.0 / 100e5;
+    // At rest: K y sqrt(p_S - p_hold) + G (p_S - p_hold) = G (p_hold - p_T), and y = K_P e.
+    let y_ss = g_leak * (2.0 * p_hold - p_s - p_t) / (k * (p_s - p_hold).sqrt());
+    let e_ss = y_ss / k_p;
+    let e = 0.11 - r.last("load.s");
+    // The smooth friction is a damper of slope ~r_H/v_reg = 4e6 N s/m near rest, so after 3 s
+    // the load still creeps at ~2e-7 m/s; measured: error 6.935e-5 m vs 6.930e-5 m (8e-4).
+    assert!(
+        rel(e, e_ss) < 2e-3,
+        "position error {e} m, leakage offset y_ss/K_P = {e_ss} m"
+    );
+    assert!(
+        rel(r.last("cylinder.p_A"), p_hold) < 5e-4,
+        "p_A = {}",
+        r.last("cylinder.p_A")
+    );
+    // The valve takes G (p_hold - p_T) from the supply at rest (what the A -> T edge leaks).
+    let q_rest = g_leak * (p_hold - p_t);
+    assert!(
+        rel(r.last("valve.port_P.q"), q_rest) < 5e-4,
+        "supply flow at rest {}, G (p_hold - p_T) = {q_rest}",
+        r.last("valve.port_P.q")
+    );
+    // A P loop this slow (velocity gain ~11 1/s, spool 30 Hz) does not overshoot the reference.
+    let x_max = r.column("load.s").iter().copied().fold(f64::MIN, f64::max);
+    assert!(x_max < 0.11, "overshoot to {x_max}");
+}
+
 /// The smoothstep opening of the check and relief valves: x^2 (3 - 2x), x clamped to [0, 1].
 fn smoothstep(x: f64) -> f64 {
     let x = x.clamp(0.0, 1.0);

@@ -501,6 +501,48 @@ limiter, which then holds it at 1.</p>
 </html>"));
   end CheckValvePlateStep;
 
+  model ProportionalDrive "The HPD rig without stick-slip: P position control of the dead load through the 3/3 valve"
+    parameter Units.Pressure p_S = 100e5 "Supply pressure (paper)";
+    parameter Units.Pressure p_T = 8e5 "Tank pressure (paper)";
+    parameter Real K_P(unit = "1/m") = 20 "Position gain: spool stroke per metre of error (not the tuned rig gain)";
+    parameter Units.Pressure p_hold = (p_S * cylinder.A_2 + load.m * 9.81) / cylinder.A_1 "Holding pressure (63.4 bar)";
+    Sources.PressureSource supply(p = p_S) "Supply";
+    Sources.Tank tank(p = p_T) "Tank line";
+    Valves.ProportionalValve33 valve "HPD valve: 10 l/min at 5 bar per edge, 30 Hz spool, 0.2 l/min leakage";
+    Volumes.Volume hose(V = 50e-6, fixPressure = false) "Hose and port volume V_h = 50 cm3 (assumed)";
+    Cylinders.CylinderRigidAnnulus cylinder(p_A_start = p_hold, V_0A = 1e-6) "Cylinder of the rigs, annulus on the supply";
+    Mechanics.Mass load(m = 20, g = 9.81, s_start = 0.1) "Dead load at mid-stroke";
+    Mechanics.StribeckFriction friction "Smooth friction of paper eq. (3) (no stick-slip)";
+    Mechanics.Fixed ground "Housing";
+    Sensors.PositionSensor position "Piston position";
+    Blocks.Step reference(offset = 0.1, height = 0.01, startTime = 0.1) "x_ref: 0.1 m, + 10 mm at 0.1 s";
+    Blocks.Feedback error "x_ref - x";
+    Blocks.P controller(k = K_P, yMax = 1) "Spool command clamp(K_P (x_ref - x), -1, 1)";
+    Sensors.EnergyMeter energy "Energy taken from the supply by the valve";
+  equation
+    connect(supply.port, energy.port_a);
+    connect(energy.port_b, valve.port_P);
+    connect(valve.port_T, tank.port);
+    connect(valve.port_A, hose.port);
+    connect(hose.port, cylinder.port_A);
+    connect(cylinder.port_B, supply.port);
+    connect(cylinder.flange, load.flange_a);
+    connect(load.flange_b, friction.flange_b);
+    connect(friction.flange_a, ground.flange);
+    connect(position.flange, load.flange_a);
+    connect(reference.y, error.u1);
+    connect(position.s, error.u2);
+    connect(error.y, controller.u);
+    connect(controller.y, valve.command);
+    annotation(experiment(StartTime = 0, StopTime = 3, Interval = 1e-3, Tolerance = 1e-8), Documentation(info = "<html>
+<p>The hydraulic proportional drive of shared/rigs.md with the smooth part of the friction
+(so a load at rest feels no friction force). At rest the spool must stay slightly open,
+y_ss K sqrt(p_S - p_A) + G (p_S - p_A) = G (p_A - p_T) with p_A = p_hold, to make up for
+the leakage of the A -> T edge; the P controller needs the position error y_ss/K_P for it.
+The valve then takes G (p_hold - p_T) from the supply.</p>
+</html>"));
+  end ProportionalDrive;
+
   annotation(Documentation(info = "<html>
 <p>Each example is simulated by <code>tests/hydro_library.rs</code> and compared with its
 analytic solution given in its documentation.</p>
