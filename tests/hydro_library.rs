@@ -955,6 +955,25 @@ fn proportional_drive_holds_the_load_with_the_leakage_offset_of_the_p_controller
     assert!(x_max < 0.11, "overshoot to {x_max}");
 }
 
+#[test]
+fn one_oil_record_passed_to_the_components_sets_their_properties() {
+    let r = simulate("HydroSim.Examples.CircuitOil", 0.01);
+    // p = p_0 + E q t / V with the circuit's E = 1.0e9 (not the default 1.4e9).
+    let (e, q, v) = (1.0e9, 1e-6, 1e-5);
+    for (t, p) in r.time().iter().zip(r.column("volume.p")) {
+        let want = 1e5 + e * q * t / v;
+        assert!((p - want).abs() < 1e-6 * want, "p({t}) = {p}, {want}");
+    }
+    // Pipe started from rest: dq/dt = dp/L at t = 0 with L = rho l / A, rho = 850.
+    let l = 850.0 * 1.15 / (PI / 4.0 * 3e-3f64.powi(2));
+    let dqdt = r.at("pipe.q", 1e-4) / 1e-4;
+    assert!(
+        rel(dqdt, 19e5 / l) < 0.01,
+        "dq/dt = {dqdt}, dp/L = {}",
+        19e5 / l
+    );
+}
+
 /// The smoothstep opening of the check and relief valves: x^2 (3 - 2x), x clamped to [0, 1].
 fn smoothstep(x: f64) -> f64 {
     let x = x.clamp(0.0, 1.0);

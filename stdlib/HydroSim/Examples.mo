@@ -543,6 +543,24 @@ The valve then takes G (p_hold - p_T) from the supply.</p>
 </html>"));
   end ProportionalDrive;
 
+  model CircuitOil "One oil record for the whole circuit, passed to the components"
+    parameter Fluids.Oil oil(E = 1.0e9, rho = 850) "Circuit oil: a softer, lighter oil than the default";
+    Sources.FlowSource pump(q = 1e-6) "0.06 l/min";
+    Volumes.Volume volume(V = 1e-5, p_start = 1e5, oil = oil) "10 cm3 of the circuit oil";
+    Sources.PressureSource supply(p = 20e5) "20 bar";
+    Lines.InertancePipe pipe(oil = oil) "HBC pipe with the circuit oil";
+    Sources.Tank tank(p = 1e5) "Tank";
+  equation
+    connect(pump.port, volume.port);
+    connect(supply.port, pipe.port_a);
+    connect(pipe.port_b, tank.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.01, Interval = 1e-4, Tolerance = 1e-9), Documentation(info = "<html>
+<p>Declare one <code>Fluids.Oil</code> at the top and bind it, <code>oil = oil</code>, in every
+component. Here p = p_0 + E q t / V with E = 1.0e9 Pa, and the pipe inertance is
+rho l / A with rho = 850 kg/m3.</p>
+</html>"));
+  end CircuitOil;
+
   annotation(Documentation(info = "<html>
 <p>Each example is simulated by <code>tests/hydro_library.rs</code> and compared with its
 analytic solution given in its documentation.</p>
