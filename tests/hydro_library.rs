@@ -974,6 +974,49 @@ fn one_oil_record_passed_to_the_components_sets_their_properties() {
     );
 }
 
+#[test]
+fn signal_blocks_variable_pump_and_flow_signal_follow_their_closed_forms() {
+    let r = simulate("HydroSim.Examples.SignalBlocks", 1.0);
+    let w = 4.0 * PI;
+    let u = |t: f64| 0.2 + (w * t + 0.5).sin();
+    // 2 integral of u from 0: 0.4 t + 2 (cos(0.5) - cos(w t + 0.5))/w.
+    let integral = |t: f64| 0.4 * t + 2.0 * ((0.5f64).cos() - (w * t + 0.5).cos()) / w;
+    let dead = |x: f64| (x - 0.5).max(0.0) + (x + 0.5).min(0.0);
+    let cols = [
+        "sine.y",
+        "gain.y",
+        "add.y",
+        "deadZone.y",
+        "integrator.y",
+        "pump.q",
+        "volume.p",
+    ];
+    let c: Vec<Vec<f64>> = cols.iter().map(|n| r.column(n)).collect();
+    for (i, t) in r.time().iter().enumerate() {
+        let t = *t;
+        assert!((c[0][i] - u(t)).abs() < 1e-12, "sine({t})");
+        assert!((c[1][i] - 3.0 * u(t)).abs() < 1e-12, "gain({t})");
+        assert!((c[2][i] - (2.0 * u(t) - 1.0)).abs() < 1e-12, "add({t})");
+        assert!((c[3][i] - dead(u(t))).abs() < 1e-12, "dead zone({t})");
+        assert!(
+            (c[4][i] - integral(t)).abs() < 1e-6,
+            "integrator({t}) = {}, {}",
+            c[4][i],
+            integral(t)
+        );
+        // Variable pump: q = eta_v e D_max w with e = t (ramp over 1 s).
+        assert!(
+            (c[5][i] - 0.9 * t * 2e-6 * 100.0).abs() < 1e-15,
+            "pump q({t})"
+        );
+        // Flow signal 1e-6 m3/s into 10 cm3: p = 1e5 + E 1e-6 t / V.
+        let p = 1e5 + E_OIL * 1e-6 * t / 1e-5;
+        assert!((c[6][i] - p).abs() < 1e-6 * p, "volume p({t})");
+    }
+    // Pump torque e D_max dp / eta_hm at e = 1.
+    assert!(rel(r.last("pump.tau"), 2e-6 * 50e5 / 0.8) < 1e-12);
+}
+
 /// The smoothstep opening of the check and relief valves: x^2 (3 - 2x), x clamped to [0, 1].
 fn smoothstep(x: f64) -> f64 {
     let x = x.clamp(0.0, 1.0);

@@ -561,6 +561,41 @@ rho l / A with rho = 850 kg/m3.</p>
 </html>"));
   end CircuitOil;
 
+  model SignalBlocks "Sine through gain, add, dead zone and integrator; a variable pump and a flow signal"
+    Blocks.Sine sine(amplitude = 1, f = 2, phase = 0.5, offset = 0.2) "Sine 2 Hz";
+    Blocks.Constant one(k = 1) "Constant 1";
+    Blocks.Gain gain(k = 3) "Gain 3";
+    Blocks.Add add(k1 = 2, k2 = -1) "2 sine - 1";
+    Blocks.DeadZone deadZone(uMax = 0.5) "Dead zone +-0.5";
+    Blocks.Integrator integrator(k = 2) "Integral of 2 sine";
+    Blocks.Ramp displacement(offset = 0, height = 1, duration = 1) "Displacement fraction 0 .. 1";
+    Mechanics.ConstantSpeed drive(w = 100) "100 rad/s";
+    PumpsMotors.VariablePump pump(D_max = 2e-6, eta_v = 0.9, eta_hm = 0.8) "Variable pump";
+    Sources.Tank tank(p = 1e5) "Suction";
+    Sources.PressureSource load(p = 51e5) "Delivery 51 bar";
+    Sources.FlowSignal injector "Flow from the gain output, in 1e-6 m3/s";
+    Blocks.Gain scale(k = 1e-6) "Scale to m3/s";
+    Volumes.Volume volume(V = 1e-5, p_start = 1e5) "Fed by the flow signal";
+  equation
+    connect(sine.y, gain.u);
+    connect(sine.y, add.u1);
+    connect(one.y, add.u2);
+    connect(sine.y, deadZone.u);
+    connect(sine.y, integrator.u);
+    connect(displacement.y, pump.epsilon);
+    connect(drive.flange, pump.flange);
+    connect(tank.port, pump.port_S);
+    connect(pump.port_P, load.port);
+    connect(one.y, scale.u);
+    connect(scale.y, injector.q_in);
+    connect(injector.port, volume.port);
+    annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-3, Tolerance = 1e-10), Documentation(info = "<html>
+<p>Every output is a closed-form function of time: u = 0.2 + sin(4 pi t + 0.5), 3 u,
+2 u - 1, the dead zone of u, 2 integral of u; the pump delivers 0.9 e D_max w with e = t;
+the volume rises at E 1e-6 / V.</p>
+</html>"));
+  end SignalBlocks;
+
   annotation(Documentation(info = "<html>
 <p>Each example is simulated by <code>tests/hydro_library.rs</code> and compared with its
 analytic solution given in its documentation.</p>
