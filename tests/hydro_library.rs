@@ -1017,6 +1017,57 @@ fn signal_blocks_variable_pump_and_flow_signal_follow_their_closed_forms() {
     assert!(rel(r.last("pump.tau"), 2e-6 * 50e5 / 0.8) < 1e-12);
 }
 
+#[test]
+fn cushioned_cylinder_brakes_the_piston_before_the_stop() {
+    let r = simulate("HydroSim.Examples.CushionedRetraction", 2.0);
+    let (a1, a2) = areas();
+    let (p_s, p_t, d_v) = (100e5, 1e5, 500.0);
+    let k_o = 20.0 / 60000.0 / 5e5f64.sqrt();
+    let k_c = 0.5 / 60000.0 / 5e5f64.sqrt();
+    // Quasi-static retraction at speed u: p_A = p_T + (A_1 u/K_A)^2 (outflow through the
+    // cushion), p_B = p_S - (A_2 u/K_o)^2 (inflow through the check valve), and
+    // p_B A_2 - p_A A_1 = d u.
+    let speed = |k_a: f64| {
+        bisect(
+            |u| (p_s - (a2 * u / k_o).powi(2)) * a2 - (p_t + (a1 * u / k_a).powi(2)) * a1 - d_v * u,
+            0.0,
+            10.0,
+        )
+    };
+    let (x, v) = (r.column("load.s"), r.column("load.v"));
+    let near = |target: f64| {
+        (0..x.len())
+            .min_by(|&a, &b| (x[a] - target).abs().total_cmp(&(x[b] - target).abs()))
+            .unwrap()
+    };
+    // Outside the cushion (x > l_c = 20 mm): the open port, K_A = K_o.
+    let i = near(0.04);
+    let free = speed(k_o);
+    assert!(
+        rel(-v[i], free) < 1e-6,
+        "free retraction {} m/s, quasi-static {free}",
+        -v[i]
+    );
+    // At x = 0.5 mm: K_A = K_c + (K_o - K_c) x/l_c. The braking there is slow enough that
+    // the inertia of the 2 kg load is ~0.1 % of the forces (measured 0.11 %).
+    let i = near(0.0005);
+    let k_a = k_c + (k_o - k_c) * x[i] / 0.02;
+    let cushioned = speed(k_a);
+    assert!(
+        rel(-v[i], cushioned) < 5e-3,
+        "cushioned {} m/s, quasi-static {cushioned}",
+        -v[i]
+    );
+    assert!(-v[i] < 0.1 * free, "not braked: {} m/s", -v[i]);
+    // At rest on the stop: F_stop = p_S A_2 - p_T A_1 (no flow, so the port pressures).
+    let f_stop = p_s * a2 - p_t * a1;
+    assert!(
+        rel(r.last("cylinder.F_stop"), f_stop) < 1e-6,
+        "stop force {}",
+        r.last("cylinder.F_stop")
+    );
+}
+
 /// The smoothstep opening of the check and relief valves: x^2 (3 - 2x), x clamped to [0, 1].
 fn smoothstep(x: f64) -> f64 {
     let x = x.clamp(0.0, 1.0);

@@ -92,6 +92,70 @@ the supply is then counted). Chamber A is compressible as in <code>PartialCylind
 </html>"));
   end CylinderRigidAnnulus;
 
+  model CushionedCylinder "Differential cylinder with end-of-stroke cushioning throttles at both ports"
+    parameter Units.Diameter d_P = 0.032 "Piston diameter (paper: 32 mm)";
+    parameter Units.Diameter d_R = 0.020 "Rod diameter (paper: 20 mm)";
+    parameter Units.Length stroke = 0.2 "Stroke: x from 0 (retracted) to stroke";
+    parameter Units.Volume V_0A = 1e-6 "Dead volume of chamber A at x = 0";
+    parameter Units.Volume V_0B = 1e-6 "Dead volume of chamber B at x = stroke";
+    parameter Units.Length l_c = 0.02 "Cushion length at each end";
+    parameter Units.VolumeFlowRate Q_open = 20 / 60000 "Port flow at dp_N outside the cushion (and through the inflow check valve)";
+    parameter Units.VolumeFlowRate Q_cushion = 0.5 / 60000 "Outflow at dp_N at the very end of the stroke (cushion throttle)";
+    parameter Units.PressureDifference dp_N = 5e5 "Pressure drop of Q_open and Q_cushion";
+    parameter Units.PressureDifference dp_tr = 0.01 * dp_N "Transition pressure of the regularisation";
+    parameter Units.HydraulicConductance G_leak = 0 "Laminar leakage conductance from chamber A to B";
+    parameter Units.TranslationalSpringConstant c_stop = 1e8 "Stiffness of the end stops";
+    parameter Units.TranslationalDampingConstant d_stop = 1e5 "Damping of the end stops";
+    parameter Fluids.Oil oil "Oil properties";
+    parameter Units.Pressure p_A_start = 1e5 "Initial pressure of chamber A";
+    parameter Units.Pressure p_B_start = 1e5 "Initial pressure of chamber B";
+    final parameter Units.Area A_1 = 3.141592653589793 / 4 * d_P ^ 2 "Piston area";
+    final parameter Units.Area A_2 = 3.141592653589793 / 4 * (d_P ^ 2 - d_R ^ 2) "Annulus area";
+    final parameter Real K_o(unit = "m3/(s.Pa(1/2))") = Q_open / sqrt(dp_N) "Flow coefficient of a port outside the cushion";
+    final parameter Real K_c(unit = "m3/(s.Pa(1/2))") = Q_cushion / sqrt(dp_N) "Flow coefficient of the cushion throttle";
+    Interfaces.HydraulicPort port_A "Piston chamber port";
+    Interfaces.HydraulicPort port_B "Annulus chamber port";
+    Interfaces.Flange flange "Rod end; flange.s is the piston position x";
+    Units.Position x "Piston position";
+    Units.Velocity v "Piston velocity";
+    Units.Pressure p_A(start = p_A_start, fixed = true) "Pressure in chamber A";
+    Units.Pressure p_B(start = p_B_start, fixed = true) "Pressure in chamber B";
+    Units.BulkModulus E_A "Effective bulk modulus in chamber A";
+    Units.BulkModulus E_B "Effective bulk modulus in chamber B";
+    Real K_A(unit = "m3/(s.Pa(1/2))") "Flow coefficient of port A now";
+    Real K_B(unit = "m3/(s.Pa(1/2))") "Flow coefficient of port B now";
+    Units.VolumeFlowRate q_leak "Leakage from chamber A to chamber B";
+    Units.Force F_stop "Force of the end stops on the piston (pushes only)";
+    Units.Force F "Total force of the cylinder on the rod, in +x";
+  equation
+    x = flange.s;
+    v = der(x);
+    E_A = Fluids.effectiveBulkModulus(p_A, oil.E, oil.alpha, oil.p_ref, oil.n_air, oil.p_min);
+    E_B = Fluids.effectiveBulkModulus(p_B, oil.E, oil.alpha, oil.p_ref, oil.n_air, oil.p_min);
+    K_A = noEvent(if port_A.p > p_A then K_o else K_c + (K_o - K_c) * max(0, min(1, x / l_c)));
+    K_B = noEvent(if port_B.p > p_B then K_o else K_c + (K_o - K_c) * max(0, min(1, (stroke - x) / l_c)));
+    port_A.q = K_A * Restrictions.regRoot(port_A.p - p_A, dp_tr);
+    port_B.q = K_B * Restrictions.regRoot(port_B.p - p_B, dp_tr);
+    q_leak = G_leak * (p_A - p_B);
+    (V_0A + A_1 * x) / E_A * der(p_A) = port_A.q - A_1 * v - q_leak;
+    (V_0B + A_2 * (stroke - x)) / E_B * der(p_B) = port_B.q + A_2 * v + q_leak;
+    F_stop = noEvent(if x < 0 then max(0, -c_stop * x - d_stop * v) else 0) + noEvent(if x > stroke then min(0, -c_stop * (x - stroke) - d_stop * v) else 0);
+    F = p_A * A_1 - p_B * A_2 + F_stop;
+    flange.f = -F;
+    annotation(Documentation(info = "<html>
+<p>As <code>DifferentialCylinder</code> (chamber volumes V_0 + A x, push-only end stops), but
+each port reaches its chamber through a cushion: the outflow passes an orifice
+q = K sign(dp) sqrt(|dp|) (regularised) whose coefficient falls linearly from K_o (Q_open
+at dp_N) to K_c (Q_cushion at dp_N) over the last l_c of the stroke towards that port's
+end, K_A = K_c + (K_o - K_c) clamp(x/l_c, 0, 1) and K_B likewise with stroke - x. The
+inflow into a chamber bypasses the cushion through an ideal check valve (K_o), so the
+piston starts out of the end freely. The pressure built in the trapped chamber brakes the
+piston before it reaches the stop. The ports are therefore resistive: connect them to
+pressure sources or volumes. Assumptions: linear cushion opening (a tapered spear), ideal
+bypass check valve, no separate cushion volume.</p>
+</html>"));
+  end CushionedCylinder;
+
   annotation(Documentation(info = "<html>
 <p>Cylinders are capacitive at their compressible chambers; a volume or accumulator connected
 at the same port must set <code>fixPressure = false</code> (or the cylinder

@@ -596,6 +596,26 @@ the volume rises at E 1e-6 / V.</p>
 </html>"));
   end SignalBlocks;
 
+  model CushionedRetraction "Cylinder retracting into its cushion under the supply pressure on the annulus"
+    Sources.PressureSource supply(p = 100e5) "Supply on the annulus";
+    Sources.Tank tank(p = 1e5) "Piston chamber to the tank";
+    Cylinders.CushionedCylinder cylinder(p_A_start = 1e5, p_B_start = 100e5, l_c = 0.02) "Cushioned cylinder";
+    Mechanics.Mass load(m = 2, g = 0, s_start = 0.06) "Light horizontal load";
+    Mechanics.Damper friction(d = 500) "Viscous friction";
+    Mechanics.Fixed ground "Housing";
+  equation
+    connect(supply.port, cylinder.port_B);
+    connect(cylinder.port_A, tank.port);
+    connect(cylinder.flange, load.flange_a);
+    connect(load.flange_b, friction.flange_b);
+    connect(friction.flange_a, ground.flange);
+    annotation(experiment(StartTime = 0, StopTime = 2, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>Quasi-statically, with the chamber A outflow A_1 |v| = K_A(x) sqrt(p_A - p_T), the inflow
+A_2 |v| = K_o sqrt(p_S - p_B) and the force balance p_B A_2 - p_A A_1 = d |v|, the
+piston retracts fast outside the cushion and slowly at its end, where K_A = K_c.</p>
+</html>"));
+  end CushionedRetraction;
+
   annotation(Documentation(info = "<html>
 <p>Each example is simulated by <code>tests/hydro_library.rs</code> and compared with its
 analytic solution given in its documentation.</p>
