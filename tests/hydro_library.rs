@@ -1354,7 +1354,7 @@ fn every_library_class_instantiates_and_is_locally_balanced() {
 }
 
 #[test]
-fn every_class_and_parameter_has_a_description_and_every_class_documentation() {
+fn every_class_and_parameter_has_a_description_units_and_every_class_documentation() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("stdlib/HydroSim");
     for entry in std::fs::read_dir(&dir).unwrap() {
         let path = entry.unwrap().path();
@@ -1377,6 +1377,16 @@ fn every_class_and_parameter_has_a_description_and_every_class_documentation() {
             let is_param = t.starts_with("parameter ") || t.starts_with("final parameter ");
             if (is_class || is_param) && !t.contains('"') {
                 panic!("{}:{}: no description string: {t}", path.display(), n + 1);
+            }
+            // Units on every quantity: a plain `Real` declaration must carry a unit (the
+            // physical ones use the Units types). Blocks are exempt: their signals are
+            // generic, dimensionless by default.
+            let declares_real = ["Real ", "parameter Real ", "final parameter Real "]
+                .iter()
+                .any(|k| t.starts_with(k));
+            let in_blocks = path.file_name().is_some_and(|f| f == "Blocks.mo");
+            if declares_real && !in_blocks && !t.contains("unit =") {
+                panic!("{}:{}: a Real without a unit: {t}", path.display(), n + 1);
             }
         }
         // Every long class definition ends with a Documentation annotation before its `end`.

@@ -29,7 +29,7 @@ choice for the rigs is alpha = 0.005 at 1 bar.</p>
     output Units.BulkModulus E_eff "Effective bulk modulus";
   protected
     Units.Pressure pc "Guarded pressure";
-    Real x_air "Air volume per unit mixture volume at p_ref";
+    Real x_air(unit = "1") "Air volume per unit mixture volume at p_ref";
   algorithm
     if alpha <= 0 then
       E_eff := E;

@@ -5,7 +5,7 @@ package Restrictions "Orifices, throttles and fitting losses"
     input Units.PressureDifference dp_tr "Transition pressure (> 0)";
     output Real y(unit = "Pa(1/2)") "Regularised signed root";
   protected
-    Real x "dp / dp_tr";
+    Real x(unit = "1") "dp / dp_tr";
   algorithm
     if abs(dp) >= dp_tr then
       y := sign(dp) * sqrt(abs(dp));

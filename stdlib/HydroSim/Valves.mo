@@ -217,8 +217,8 @@ G_leak (p_P - p_T)/2 from the supply. Place it next to volumes on A.</p>
     Units.VolumeFlowRate q_BT "Flow B -> T";
     Units.VolumeFlowRate q_PT "Flow P -> T (tandem centre)";
   protected
-    parameter Real k_open = if centre == Centre.open then 1 else 0 "1 for the open centre";
-    parameter Real k_tandem = if centre == Centre.tandem then 1 else 0 "1 for the tandem centre";
+    parameter Real k_open(unit = "1") = if centre == Centre.open then 1 else 0 "1 for the open centre";
+    parameter Real k_tandem(unit = "1") = if centre == Centre.tandem then 1 else 0 "1 for the tandem centre";
   equation
     s = noEvent(max(-1, min(1, command)));
     a_c = noEvent(max(0, 1 - abs(s) / s_centre));
