@@ -380,6 +380,13 @@ fn inertance_pipe_flow_builds_up_with_l_over_r_and_the_segmented_line_agrees() {
         r.last("turbulentPipe.q"),
         v_turb * a
     );
+    // The segmented line with Blasius friction reaches the same turbulent flow.
+    assert!(
+        rel(r.last("turbulentLine.port_a.q"), v_turb * a) < 1e-5,
+        "turbulent line q = {}, Blasius {}",
+        r.last("turbulentLine.port_a.q"),
+        v_turb * a
+    );
     // The 4-segment line has the same total resistance; after 16 L/R it carries dp/R at both
     // ends (the remaining transient exp(-16) ~ 1e-7).
     for name in ["line.port_a.q", "line.port_b.q"] {

@@ -62,7 +62,12 @@ compressed: with the stored oil volume V(t) the gas follows p V_G^kappa = p_0G V
     Sources.PressureSource supply3(p = 50e5) "50 bar";
     Lines.InertancePipe turbulentPipe(l = 1.15, d = 3e-3, turbulent = true) "Same pipe with Blasius friction";
     Sources.Tank tank3(p = 1e5) "Tank at 1 bar";
+    Sources.PressureSource supply4(p = 50e5) "50 bar";
+    Lines.SegmentedLine turbulentLine(n = 4, l = 1.15, d = 3e-3, p_start = 1e5, turbulent = true) "Segmented pipe with Blasius friction";
+    Sources.Tank tank4(p = 1e5) "Tank at 1 bar";
   equation
+    connect(supply4.port, turbulentLine.port_a);
+    connect(turbulentLine.port_b, tank4.port);
     connect(supply.port, pipe.port_a);
     connect(pipe.port_b, tank.port);
     connect(supply2.port, line.port_a);

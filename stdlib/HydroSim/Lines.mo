@@ -44,19 +44,27 @@ c/(2 l) (about 550 Hz for the HBC pipe); above, use <code>SegmentedLine</code>.<
     parameter Units.Diameter d = 3e-3 "Inner diameter";
     parameter Units.Pressure p_start = 1e5 "Initial pressure of the inner nodes";
     parameter Units.VolumeFlowRate q_start = 0 "Initial flow in every segment";
+    parameter Boolean turbulent = false "Use the Blasius friction factor where it exceeds the laminar one (Re above 1188)";
     parameter Fluids.Oil oil "Oil properties";
     final parameter Units.Area A = 3.141592653589793 / 4 * d ^ 2 "Cross-section";
     final parameter Units.Inertance L_seg = oil.rho * l / n / A "Inertance of one segment";
     final parameter Units.HydraulicResistance R_seg = 128 * oil.rho * oil.nu * (l / n) / (3.141592653589793 * d ^ 4) "Laminar resistance of one segment";
     final parameter Units.Volume V_node = A * l / (n - 1) "Oil volume of one inner node (the whole line volume over n - 1 nodes)";
+    final parameter Real Re_c(unit = "1") = (64 / 0.3164) ^ (4 / 3) "Reynolds number where the Blasius and laminar friction factors meet (1188)";
     Units.VolumeFlowRate q_seg[n](each start = q_start, each fixed = true) "Flow in each segment, a to b";
     Units.Pressure p_node[n - 1](each start = p_start, each fixed = true) "Pressure of each inner node";
+    Real Re[n](each unit = "1") "Reynolds number of each segment";
+    Units.PressureDifference dp_f[n] "Friction pressure drop of each segment";
   equation
-    L_seg * der(q_seg[1]) = port_a.p - p_node[1] - R_seg * q_seg[1];
-    for i in 2:n - 1 loop
-      L_seg * der(q_seg[i]) = p_node[i - 1] - p_node[i] - R_seg * q_seg[i];
+    for i in 1:n loop
+      Re[i] = abs(q_seg[i]) / A * d / oil.nu;
+      dp_f[i] = R_seg * q_seg[i] * noEvent(if turbulent and Re[i] > Re_c then 0.3164 * Re[i] ^ 0.75 / 64 else 1);
     end for;
-    L_seg * der(q_seg[n]) = p_node[n - 1] - port_b.p - R_seg * q_seg[n];
+    L_seg * der(q_seg[1]) = port_a.p - p_node[1] - dp_f[1];
+    for i in 2:n - 1 loop
+      L_seg * der(q_seg[i]) = p_node[i - 1] - p_node[i] - dp_f[i];
+    end for;
+    L_seg * der(q_seg[n]) = p_node[n - 1] - port_b.p - dp_f[n];
     for i in 1:n - 1 loop
       V_node / Fluids.effectiveBulkModulus(p_node[i], oil.E, oil.alpha, oil.p_ref, oil.n_air, oil.p_min) * der(p_node[i]) = q_seg[i] - q_seg[i + 1];
     end for;
@@ -64,7 +72,8 @@ c/(2 l) (about 550 Hz for the HBC pipe); above, use <code>SegmentedLine</code>.<
     port_b.q = -q_seg[n];
     annotation(Documentation(info = "<html>
 <p>A line of length l split into n segments of length l/n, each with inertance
-rho (l/n)/A and laminar resistance 128 mu (l/n)/(pi d^4); between segments n - 1 nodes share
+rho (l/n)/A and the friction of <code>InertancePipe</code> (laminar resistance
+128 mu (l/n)/(pi d^4), with <code>turbulent = true</code> the Blasius factor where larger); between segments n - 1 nodes share
 the whole line volume A l, each V = A l/(n - 1), with dp/dt = E_eff/V (q_in - q_out). Both
 ends are inertive, so the line connects two capacitive components exactly as
 <code>InertancePipe</code> does (the flow at port_b is that of the last segment, and the
