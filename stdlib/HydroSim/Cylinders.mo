@@ -53,6 +53,10 @@ only pushing the piston back into the stroke: F_stop = max(0, -c x - d v) at the
 min(0, -c (x - L) - d v) at the upper stop. It never pulls the piston into the stop, even
 while it leaves it quickly. The piston mass belongs to the load (connect a
 <code>Mechanics.Mass</code>).</p>
+<p>Assumptions: uniform pressure in each chamber, rigid walls, no seal friction (add a
+friction element on the flange), laminar leakage. Valid within the stroke and a stop
+penetration small against the dead volumes, V_0A/A_1 (1.2 mm for the defaults); the
+dead volumes must be positive.</p>
 </html>"));
   end PartialCylinder;
 

@@ -32,6 +32,7 @@ pressure came near zero.</p>
     Interfaces.HydraulicPort port "Connection (connect as many lines as needed)";
     Units.HydraulicCapacitance C "Hydraulic capacitance V/E_eff";
   equation
+    assert(V > 0, "Volume: the oil volume V must be positive");
     port.p = p;
     C = V / E_eff;
     C * der(p) = port.q;
@@ -56,6 +57,7 @@ capacitance of 3.6e-16 m3/Pa).</p>
     Units.HydraulicCapacitance C "Total capacitance: gas, oil in the accumulator and V_oil";
     Units.PerUnit empty "1 while p <= p_0G (piston on its stop, no oil stored), else 0";
   equation
+    assert(V_oil > 0, "PistonAccumulator: V_oil must be positive (it is the only capacitance below the pre-charge)");
     port.p = p;
     V_G = noEvent(if p > p_0G then V_A * (p_0G / p) ^ (1 / kappa) else V_A);
     V_stored = V_A - V_G;
