@@ -547,8 +547,9 @@ fn pump_delivers_displacement_times_speed_times_efficiency_and_the_motor_acceler
         "pump q = {}, eta_v D w = {q_want}",
         r.last("pump.q")
     );
-    // The supply takes the pump's flow.
-    assert!(rel(r.last("supply.port.q"), q_want) < 1e-12);
+    // The supply takes the flows of both pumps (the second one turns at 100 rad/s).
+    let q_both = q_want + 0.95 * d * 100.0;
+    assert!(rel(r.last("supply.port.q"), q_both) < 1e-12);
     let tau_want = d * dp / 0.9;
     assert!(
         rel(r.last("pump.tau"), tau_want) < 1e-12,
@@ -563,6 +564,17 @@ fn pump_delivers_displacement_times_speed_times_efficiency_and_the_motor_acceler
         r.last("inertia.w")
     );
     assert!(rel(r.last("motor.q"), d * w_motor / 0.9) < 1e-6);
+    // Variable motor at e = 0.5: w = eta_hm e D dp t / J, q = e D w / eta_v.
+    let w_var = 0.85 * 0.5 * d * dp * 1.0 / 0.1;
+    assert!(
+        rel(r.last("inertia2.w"), w_var) < 1e-6,
+        "variable motor speed {}, {w_var}",
+        r.last("inertia2.w")
+    );
+    assert!(rel(r.last("variableMotor.q"), 0.5 * d * w_var / 0.9) < 1e-6);
+    // Pump driven through a speed signal of 100 rad/s.
+    assert!(rel(r.last("pump2.q"), 0.95 * d * 100.0) < 1e-12);
+    assert!(rel(r.last("pump2.w"), 100.0) < 1e-12);
 }
 
 #[test]

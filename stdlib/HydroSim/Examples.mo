@@ -156,7 +156,7 @@ step; the back-calculation then holds the integrator at yMax/k.</p>
 </html>"));
   end FilterSteps;
 
-  model PumpAndMotor "Pump at constant speed against a supply; motor accelerating an inertia"
+  model PumpAndMotor "Pumps at constant and signal speed against a supply; fixed and variable motors accelerating inertias"
     Mechanics.ConstantSpeed drive(w = 157.07963267948966) "1500 rev/min";
     PumpsMotors.FixedPump pump(D = 10e-6 / (2 * 3.141592653589793), eta_v = 0.95, eta_hm = 0.9) "10 cm3/rev";
     Sources.Tank tank(p = 1e5) "Suction";
@@ -165,7 +165,21 @@ step; the back-calculation then holds the integrator at yMax/k.</p>
     Sources.Tank tank2(p = 1e5) "Motor return";
     PumpsMotors.FixedMotor motor(D = 10e-6 / (2 * 3.141592653589793), eta_v = 0.9, eta_hm = 0.85) "10 cm3/rev";
     Mechanics.Inertia inertia(J = 0.1) "Flywheel";
+    Blocks.Constant half(k = 0.5) "Half displacement";
+    PumpsMotors.VariableMotor variableMotor(D_max = 10e-6 / (2 * 3.141592653589793), eta_v = 0.9, eta_hm = 0.85) "10 cm3/rev at full displacement";
+    Mechanics.Inertia inertia2(J = 0.1) "Flywheel of the variable motor";
+    Blocks.Constant speed(k = 100) "100 rad/s";
+    Mechanics.SpeedSource speedDrive "Speed given as a signal";
+    PumpsMotors.FixedPump pump2(D = 10e-6 / (2 * 3.141592653589793), eta_v = 0.95, eta_hm = 0.9) "Pump at a signal speed";
   equation
+    connect(half.y, variableMotor.epsilon);
+    connect(supply2.port, variableMotor.port_A);
+    connect(variableMotor.port_B, tank2.port);
+    connect(variableMotor.flange, inertia2.flange_a);
+    connect(speed.y, speedDrive.w_ref);
+    connect(speedDrive.flange, pump2.flange);
+    connect(tank.port, pump2.port_S);
+    connect(pump2.port_P, supply.port);
     connect(drive.flange, pump.flange);
     connect(tank.port, pump.port_S);
     connect(pump.port_P, supply.port);
@@ -173,8 +187,9 @@ step; the back-calculation then holds the integrator at yMax/k.</p>
     connect(motor.port_B, tank2.port);
     connect(motor.flange, inertia.flange_a);
     annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-3, Tolerance = 1e-8), Documentation(info = "<html>
-<p>Pump: q = eta_v D w, tau = D dp / eta_hm. Motor: J dw/dt = eta_hm D dp, so
-w = eta_hm D dp t / J and q = D w / eta_v.</p>
+<p>Pump: q = eta_v D w, tau = D dp / eta_hm (a second pump runs at a speed signal of
+100 rad/s into the same supply). Motor: J dw/dt = eta_hm D dp, so w = eta_hm D dp t / J and
+q = D w / eta_v; the variable motor at half displacement accelerates at half that rate.</p>
 </html>"));
   end PumpAndMotor;
 

@@ -74,6 +74,33 @@ Constant efficiencies; valid in motoring operation (w &gt; 0, p_A &gt; p_B).</p>
 </html>"));
   end FixedMotor;
 
+  model VariableMotor "Variable displacement motor: displacement fraction as a signal"
+    parameter Units.Displacement D_max = 1e-6 / (2 * 3.141592653589793) "Maximum displacement per radian (default 1 cm3/rev)";
+    parameter Units.Efficiency eta_v = 0.95 "Volumetric efficiency";
+    parameter Units.Efficiency eta_hm = 0.9 "Hydro-mechanical efficiency";
+    Interfaces.RealInput epsilon(unit = "1") "Displacement fraction (clamped to [0, 1])";
+    Interfaces.HydraulicPort port_A "Inlet (high pressure)";
+    Interfaces.HydraulicPort port_B "Outlet";
+    Interfaces.RotFlange flange "Output shaft";
+    Units.AngularVelocity w "Shaft speed";
+    Units.VolumeFlowRate q "Flow taken in, e D_max w / eta_v";
+    Units.Torque tau "Output torque eta_hm e D_max (p_A - p_B)";
+    Units.PerUnit e "Displacement fraction used";
+  equation
+    e = noEvent(max(0, min(1, epsilon)));
+    w = der(flange.phi);
+    q = e * D_max * w / eta_v;
+    port_A.q = q;
+    port_B.q = -q;
+    tau = eta_hm * e * D_max * (port_A.p - port_B.p);
+    flange.tau = -tau;
+    annotation(Documentation(info = "<html>
+<p>As <code>FixedMotor</code> with the displacement e D_max, e = clamp(epsilon, 0, 1):
+q = e D_max w / eta_v, tau = eta_hm e D_max (p_A - p_B). At e = 0 it takes no flow and gives
+no torque. Valid in motoring operation (w &gt; 0, p_A &gt; p_B).</p>
+</html>"));
+  end VariableMotor;
+
   annotation(Documentation(info = "<html>
 <p>Ideal displacement machines with constant volumetric and hydro-mechanical efficiency,
 driven by (or driving) a rotational flange; drive them at a given speed with
