@@ -1087,6 +1087,30 @@ fn cushioned_cylinder_brakes_the_piston_before_the_stop() {
     );
 }
 
+#[test]
+fn cylinder_chambers_can_start_at_steady_state() {
+    let r = simulate("HydroSim.Examples.CylinderSteadyStart", 0.01);
+    let (a1, a2) = areas();
+    let (p_s, p_t, m) = (100e5, 1e5, 20.0);
+    // At rest der(p) = 0 means no throttle flow: p_A = p_S, p_B = p_T.
+    assert!(
+        rel(r.column("cylinder.p_A")[0], p_s) < 1e-9,
+        "p_A(0) = {}",
+        r.column("cylinder.p_A")[0]
+    );
+    assert!(
+        rel(r.column("cylinder.p_B")[0], p_t) < 1e-9,
+        "p_B(0) = {}",
+        r.column("cylinder.p_B")[0]
+    );
+    let a0 = r.column("load.a")[0];
+    let want = (p_s * a1 - p_t * a2) / m;
+    assert!(
+        rel(a0, want) < 1e-9,
+        "a(0) = {a0}, (p_S A_1 - p_T A_2)/m = {want}"
+    );
+}
+
 /// The smoothstep opening of the check and relief valves: x^2 (3 - 2x), x clamped to [0, 1].
 fn smoothstep(x: f64) -> f64 {
     let x = x.clamp(0.0, 1.0);

@@ -636,6 +636,26 @@ piston retracts fast outside the cushion and slowly at its end, where K_A = K_c.
 </html>"));
   end CushionedRetraction;
 
+  model CylinderSteadyStart "Differential cylinder whose chambers start at steady state"
+    Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
+    Sources.Tank tank(p = 1e5) "Tank 1 bar";
+    Restrictions.TurbulentOrifice meterIn(Q_N = 2 / 60000, dp_N = 5e5) "P -> A";
+    Restrictions.TurbulentOrifice meterOut(Q_N = 2 / 60000, dp_N = 5e5) "B -> T";
+    Cylinders.DifferentialCylinder cylinder(steadyState_A = true, steadyState_B = true) "Chambers start with der(p) = 0";
+    Mechanics.Mass load(m = 20, g = 0, s_start = 0.05) "Horizontal load at rest";
+  equation
+    connect(supply.port, meterIn.port_a);
+    connect(meterIn.port_b, cylinder.port_A);
+    connect(cylinder.port_B, meterOut.port_a);
+    connect(meterOut.port_b, tank.port);
+    connect(cylinder.flange, load.flange_a);
+    annotation(experiment(StartTime = 0, StopTime = 0.01, Interval = 1e-5, Tolerance = 1e-9), Documentation(info = "<html>
+<p>With the load at rest, der(p) = 0 in both chambers means no flow through the throttles:
+the chambers start at p_A = p_S and p_B = p_T, and the load starts to accelerate at
+(p_S A_1 - p_T A_2)/m.</p>
+</html>"));
+  end CylinderSteadyStart;
+
   annotation(Documentation(info = "<html>
 <p>Each example is simulated by <code>tests/hydro_library.rs</code> and compared with its
 analytic solution given in its documentation.</p>
