@@ -1,0 +1,663 @@
+within HydroSim;
+package Examples "Small circuits, one or more per package, each compared with an analytic solution in the tests"
+  model OrificeCharacteristics "Turbulent, laminar orifice and fitting swept through -10 .. +10 bar"
+    Blocks.Ramp ramp(offset = 0, height = 20e5, duration = 1) "Pressure at port_a: 0 .. 20 bar";
+    Sources.PressureSignal source "Swept pressure";
+    Sources.PressureSource back(p = 10e5) "Pressure at port_b: 10 bar";
+    Restrictions.TurbulentOrifice turbulent(Q_N = 10 / 60000, dp_N = 5e5, dp_tr = 5e3) "10 l/min at 5 bar";
+    Restrictions.LaminarOrifice laminar(Q_N = 1 / 60000, dp_N = 10e5) "1 l/min at 10 bar";
+    Restrictions.Fitting bend(d = 3e-3, zeta = 0.3) "Bend in the 3 mm pipe";
+  equation
+    connect(ramp.y, source.p_in);
+    connect(source.port, turbulent.port_a);
+    connect(turbulent.port_b, back.port);
+    connect(source.port, laminar.port_a);
+    connect(laminar.port_b, back.port);
+    connect(source.port, bend.port_a);
+    connect(bend.port_b, back.port);
+    annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>Every restriction sits between a pressure ramping from 0 to 20 bar and 10 bar, so the
+pressure drop sweeps from -10 to +10 bar in one second and the flows are the static laws:
+q = K sign(dp) sqrt(|dp|) (turbulent, fitting) outside the transition band, q = G dp.</p>
+</html>"));
+  end OrificeCharacteristics;
+
+  model VolumeCharging "Volume charged through a laminar orifice: first-order exponential"
+    Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
+    Restrictions.LaminarOrifice throttle(Q_N = 1 / 60000, dp_N = 100e5) "Laminar throttle";
+    Volumes.Volume volume(V = 1e-4, p_start = 1e5) "Volume 0.1 l, starts at 1 bar";
+    Restrictions.LaminarOrifice throttle2(Q_N = 1 / 60000, dp_N = 100e5) "Second throttle";
+    Volumes.Volume steady(V = 1e-4, steadyState = true) "Volume that starts at steady state";
+  equation
+    connect(supply.port, throttle.port_a);
+    connect(throttle.port_b, volume.port);
+    connect(supply.port, throttle2.port_a);
+    connect(throttle2.port_b, steady.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.5, Interval = 1e-3, Tolerance = 1e-8), Documentation(info = "<html>
+<p>(V/E) dp/dt = G (p_S - p): p(t) = p_S + (p_0 - p_S) exp(-t/tau), tau = V/(E G)
+= 1e-4 / (1.4e9 * 1.667e-12) = 0.0429 s. The second volume starts at steady state, i.e. at
+p_S, and stays there.</p>
+</html>"));
+  end VolumeCharging;
+
+  model AccumulatorCharging "Piston accumulator filled by a constant flow from below its pre-charge"
+    Sources.FlowSource pump(q = 2e-6) "0.12 l/min into the accumulator";
+    Volumes.PistonAccumulator accumulator(V_A = 0.04e-3, p_0G = 40e5, kappa = 1.4, V_oil = 1e-6, p_start = 20e5) "HBC accumulator, starts empty at 20 bar";
+  equation
+    connect(pump.port, accumulator.port);
+    annotation(experiment(StartTime = 0, StopTime = 8, Interval = 1e-3, Tolerance = 1e-9), Documentation(info = "<html>
+<p>Below the pre-charge only the port volume V_oil takes oil: the pressure rises at
+q E / V_oil and reaches p_0G after V_oil (p_0G - p_start)/(E q) = 0.71 ms. Then the gas is
+compressed: with the stored oil volume V(t) the gas follows p V_G^kappa = p_0G V_A^kappa.</p>
+</html>"));
+  end AccumulatorCharging;
+
+  model PipeStartUp "Inertance pipe switched onto a pressure difference: the flow builds up with L/R"
+    Sources.PressureSource supply(p = 50e5) "50 bar";
+    Lines.InertancePipe pipe(l = 1.15, d = 3e-3) "HBC inertance pipe";
+    Sources.Tank tank(p = 1e5) "Tank at 1 bar";
+    Sources.PressureSource supply2(p = 50e5) "50 bar";
+    Lines.SegmentedLine line(n = 4, l = 1.15, d = 3e-3, p_start = 1e5) "Same pipe as 4 segments";
+    Sources.Tank tank2(p = 1e5) "Tank at 1 bar";
+    Sources.PressureSource supply3(p = 50e5) "50 bar";
+    Lines.InertancePipe turbulentPipe(l = 1.15, d = 3e-3, turbulent = true) "Same pipe with Blasius friction";
+    Sources.Tank tank3(p = 1e5) "Tank at 1 bar";
+    Sources.PressureSource supply4(p = 50e5) "50 bar";
+    Lines.SegmentedLine turbulentLine(n = 4, l = 1.15, d = 3e-3, p_start = 1e5, turbulent = true) "Segmented pipe with Blasius friction";
+    Sources.Tank tank4(p = 1e5) "Tank at 1 bar";
+  equation
+    connect(supply4.port, turbulentLine.port_a);
+    connect(turbulentLine.port_b, tank4.port);
+    connect(supply.port, pipe.port_a);
+    connect(pipe.port_b, tank.port);
+    connect(supply2.port, line.port_a);
+    connect(line.port_b, tank2.port);
+    connect(supply3.port, turbulentPipe.port_a);
+    connect(turbulentPipe.port_b, tank3.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.3, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>L dq/dt = dp - R q: q(t) = dp/R (1 - exp(-t R/L)); L/R = 18.8 ms for the HBC pipe. The
+segmented line reaches the same steady flow dp/R. With Blasius friction the steady mean
+velocity solves dp = 0.3164 Re^-0.25 (l/d) rho v^2/2.</p>
+</html>"));
+  end PipeStartUp;
+
+  model CylinderLift "Dead load lifted by the paper's cylinder through a throttle, up to the end stop"
+    Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
+    Restrictions.TurbulentOrifice throttle(Q_N = 2 / 60000, dp_N = 5e5) "Metering throttle 2 l/min at 5 bar";
+    Cylinders.CylinderRigidAnnulus cylinder(p_A_start = 100e5 * (0.032 ^ 2 - 0.020 ^ 2) / 0.032 ^ 2 + 20 * 9.81 / (3.141592653589793 / 4 * 0.032 ^ 2), V_0A = 1e-6) "Cylinder, annulus on the supply";
+    Mechanics.Mass load(m = 20, g = 9.81, s_start = 0) "Dead load";
+    Mechanics.Damper friction(d = 200) "Viscous friction (paper)";
+    Mechanics.Fixed ground "Housing";
+  equation
+    connect(supply.port, throttle.port_a);
+    connect(throttle.port_b, cylinder.port_A);
+    connect(cylinder.port_B, supply.port);
+    connect(cylinder.flange, load.flange_a);
+    connect(load.flange_b, friction.flange_b);
+    connect(friction.flange_a, ground.flange);
+    annotation(experiment(StartTime = 0, StopTime = 3, Interval = 1e-3, Tolerance = 1e-8), Documentation(info = "<html>
+<p>The load starts at rest on the lower stop with p_A at the holding pressure
+(p_S A_2 + m g)/A_1. Supply pressure on both sides makes it rise at the steady velocity where
+A_1 v = K sqrt(p_S - p_A) and p_A A_1 = p_S A_2 + m g + d v, until the upper stop at 0.2 m
+holds it with the force (p_S (A_1 - A_2) - m g).</p>
+</html>"));
+  end CylinderLift;
+
+  model CylinderTwoChambers "Differential cylinder metered in and out, moving a horizontal damped load"
+    Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
+    Sources.Tank tank(p = 1e5) "Tank 1 bar";
+    Restrictions.TurbulentOrifice meterIn(Q_N = 2 / 60000, dp_N = 5e5) "P -> A";
+    Restrictions.TurbulentOrifice meterOut(Q_N = 2 / 60000, dp_N = 5e5) "B -> T";
+    Cylinders.DifferentialCylinder cylinder(x(start = 0.05), p_A_start = 1e5, p_B_start = 1e5) "Cylinder of the rigs";
+    Mechanics.Mass load(m = 20, g = 0, s_start = 0.05) "Horizontal load";
+    Mechanics.Damper friction(d = 2000) "Viscous friction";
+    Mechanics.Fixed ground "Housing";
+  equation
+    connect(supply.port, meterIn.port_a);
+    connect(meterIn.port_b, cylinder.port_A);
+    connect(cylinder.port_B, meterOut.port_a);
+    connect(meterOut.port_b, tank.port);
+    connect(cylinder.flange, load.flange_a);
+    connect(load.flange_b, friction.flange_b);
+    connect(friction.flange_a, ground.flange);
+    annotation(experiment(StartTime = 0, StopTime = 0.5, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>Steady extension at the velocity v where A_1 v = K sqrt(p_S - p_A),
+A_2 v = K sqrt(p_B - p_T) and p_A A_1 - p_B A_2 = d v.</p>
+</html>"));
+  end CylinderTwoChambers;
+
+  model MassSpring "Mass hanging on a spring under gravity: oscillation about the static deflection"
+    Mechanics.Fixed ceiling "Fixed point";
+    Mechanics.Spring spring(c = 1e4, s_rel0 = 0) "Spring";
+    Mechanics.Mass mass(m = 1, g = 9.81, s_start = 0) "Mass";
+  equation
+    connect(ceiling.flange, spring.flange_a);
+    connect(spring.flange_b, mass.flange_a);
+    annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-4, Tolerance = 1e-9), Documentation(info = "<html>
+<p>s(t) = -(m g/c)(1 - cos(w t)), w = sqrt(c/m) = 100 rad/s.</p>
+</html>"));
+  end MassSpring;
+
+  model FilterSteps "PT1, PT2 and PI step responses"
+    Blocks.Step step(height = 1, startTime = 0.1) "Unit step at 0.1 s";
+    Blocks.PT1 pt1(k = 2, T = 0.05) "First-order lag";
+    Blocks.PT2 pt2(k = 1, f_c = 30, D = 0.7) "Spool dynamics of the HPD valve";
+    Blocks.PI pi(k = 2, T_i = 0.1, yMax = 5) "PI controller, limited to 5";
+    Blocks.Limiter limiter(uMax = 0.5) "Limiter";
+  equation
+    connect(step.y, pt1.u);
+    connect(step.y, pt2.u);
+    connect(step.y, pi.u);
+    connect(step.y, limiter.u);
+    annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-4, Tolerance = 1e-9), Documentation(info = "<html>
+<p>PT1: k (1 - exp(-t/T)). PT2: overshoot exp(-pi D/sqrt(1 - D^2)) = 4.60 % at
+t = pi/(w sqrt(1 - D^2)). PI: y = k (1 + t/T_i) until it reaches 5 at t = 0.15 s after the
+step; the back-calculation then holds the integrator at yMax/k.</p>
+</html>"));
+  end FilterSteps;
+
+  model PumpAndMotor "Pumps at constant and signal speed against a supply; fixed and variable motors accelerating inertias"
+    Mechanics.ConstantSpeed drive(w = 157.07963267948966) "1500 rev/min";
+    PumpsMotors.FixedPump pump(D = 10e-6 / (2 * 3.141592653589793), eta_v = 0.95, eta_hm = 0.9) "10 cm3/rev";
+    Sources.Tank tank(p = 1e5) "Suction";
+    Sources.PressureSource supply(p = 100e5) "Delivery at 100 bar";
+    Sources.PressureSource supply2(p = 100e5) "Motor supply";
+    Sources.Tank tank2(p = 1e5) "Motor return";
+    PumpsMotors.FixedMotor motor(D = 10e-6 / (2 * 3.141592653589793), eta_v = 0.9, eta_hm = 0.85) "10 cm3/rev";
+    Mechanics.Inertia inertia(J = 0.1) "Flywheel";
+    Blocks.Constant half(k = 0.5) "Half displacement";
+    PumpsMotors.VariableMotor variableMotor(D_max = 10e-6 / (2 * 3.141592653589793), eta_v = 0.9, eta_hm = 0.85) "10 cm3/rev at full displacement";
+    Mechanics.Inertia inertia2(J = 0.1) "Flywheel of the variable motor";
+    Blocks.Constant speed(k = 100) "100 rad/s";
+    Mechanics.SpeedSource speedDrive "Speed given as a signal";
+    PumpsMotors.FixedPump pump2(D = 10e-6 / (2 * 3.141592653589793), eta_v = 0.95, eta_hm = 0.9) "Pump at a signal speed";
+  equation
+    connect(half.y, variableMotor.epsilon);
+    connect(supply2.port, variableMotor.port_A);
+    connect(variableMotor.port_B, tank2.port);
+    connect(variableMotor.flange, inertia2.flange_a);
+    connect(speed.y, speedDrive.w_ref);
+    connect(speedDrive.flange, pump2.flange);
+    connect(tank.port, pump2.port_S);
+    connect(pump2.port_P, supply.port);
+    connect(drive.flange, pump.flange);
+    connect(tank.port, pump.port_S);
+    connect(pump.port_P, supply.port);
+    connect(supply2.port, motor.port_A);
+    connect(motor.port_B, tank2.port);
+    connect(motor.flange, inertia.flange_a);
+    annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-3, Tolerance = 1e-8), Documentation(info = "<html>
+<p>Pump: q = eta_v D w, tau = D dp / eta_hm (a second pump runs at a speed signal of
+100 rad/s into the same supply). Motor: J dw/dt = eta_hm D dp, so w = eta_hm D dp t / J and
+q = D w / eta_v; the variable motor at half displacement accelerates at half that rate.</p>
+</html>"));
+  end PumpAndMotor;
+
+  model EnergyOfARamp "Energy meter on a laminar throttle fed by a pressure ramp"
+    Blocks.Ramp ramp(offset = 1e5, height = 100e5, duration = 1) "1 .. 101 bar";
+    Sources.PressureSignal source "Ramped supply";
+    Sensors.EnergyMeter meter "Energy delivered";
+    Sensors.PowerSensor power "Power delivered";
+    Restrictions.LaminarOrifice throttle(Q_N = 1 / 60000, dp_N = 100e5) "Load";
+    Sources.Tank tank(p = 1e5) "Tank 1 bar";
+  equation
+    connect(ramp.y, source.p_in);
+    connect(source.port, meter.port_a);
+    connect(meter.port_b, power.port_a);
+    connect(power.port_b, throttle.port_a);
+    connect(throttle.port_b, tank.port);
+    annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-3, Tolerance = 1e-9), Documentation(info = "<html>
+<p>p = p_T + r t, q = G r t: W(t) = G (p_T r t^2/2 + r^2 t^3/3).</p>
+</html>"));
+  end EnergyOfARamp;
+
+  model SwitchingValveStep "Switching valve opened by a step command, feeding a volume with a laminar load"
+    Blocks.Step command(height = 1, startTime = 0.01) "Open at 10 ms";
+    Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
+    Valves.SwitchingValve valve "HBC switching valve: 10 l/min at 5 bar, 1 ms, 50 % overlap";
+    Volumes.Volume volume(V = 1e-5, p_start = 1e5) "Volume 10 cm3";
+    Restrictions.LaminarOrifice load(Q_N = 5 / 60000, dp_N = 50e5) "Laminar load 5 l/min at 50 bar";
+    Sources.Tank tank(p = 1e5) "Tank 1 bar";
+  equation
+    connect(command.y, valve.command);
+    connect(supply.port, valve.port_a);
+    connect(valve.port_b, volume.port);
+    connect(volume.port, load.port_a);
+    connect(load.port_b, tank.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.05, Interval = 1e-5, Tolerance = 1e-8), Documentation(info = "<html>
+<p>The stroke ramps from 0 to 1 in 1 ms after the command; the metering opens only after
+half of it (0.5 ms). Steady state: Q_N sqrt((p_S - p)/dp_N) = G (p - p_T).</p>
+</html>"));
+  end SwitchingValveStep;
+
+  model CheckValveVolume "Check valve between a sinusoidal pressure and a volume drained by a throttle"
+    Blocks.Sine sine(amplitude = 50e5, f = 5, offset = 50e5) "0 .. 100 bar at 5 Hz";
+    Sources.PressureSignal source "Pulsating supply";
+    Valves.CheckValve check "Check valve 20 l/min at 5 bar, no cracking pressure";
+    Volumes.Volume volume(V = 1e-5, p_start = 1e5) "Volume 10 cm3";
+    Restrictions.LaminarOrifice drain(Q_N = 1 / 60000, dp_N = 50e5) "Drain 1 l/min at 50 bar";
+    Sources.Tank tank(p = 1e5) "Tank";
+  equation
+    connect(sine.y, source.p_in);
+    connect(source.port, check.port_a);
+    connect(check.port_b, volume.port);
+    connect(volume.port, drain.port_a);
+    connect(drain.port_b, tank.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.4, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>The volume is pumped up to near the peak pressure and held there by the check valve, which
+never lets oil flow back while the source pressure falls.</p>
+</html>"));
+  end CheckValveVolume;
+
+  model ReliefValveVolume "Constant flow into a volume protected by a static and a dynamic relief valve"
+    Sources.FlowSource pump(q = 10 / 60000) "10 l/min";
+    Volumes.Volume volume(V = 1e-4, p_start = 1e5) "Volume 0.1 l";
+    Valves.ReliefValve relief(p_set = 100e5, dp_band = 5e5, Q_N = 20 / 60000, dp_N = 5e5) "Static relief valve 100 bar";
+    Sources.Tank tank(p = 1e5) "Tank";
+    Sources.FlowSource pump2(q = 10 / 60000) "10 l/min";
+    Volumes.Volume volume2(V = 1e-4, p_start = 1e5) "Volume 0.1 l";
+    Valves.ReliefValveDynamic relief2(p_set = 100e5, dp_band = 5e5, Q_N = 20 / 60000, dp_N = 5e5, T = 2e-3) "Relief valve with a 2 ms lag";
+    Sources.Tank tank2(p = 1e5) "Tank";
+  equation
+    connect(pump.port, volume.port);
+    connect(volume.port, relief.port_a);
+    connect(relief.port_b, tank.port);
+    connect(pump2.port, volume2.port);
+    connect(volume2.port, relief2.port_a);
+    connect(relief2.port_b, tank2.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.5, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>The pump fills the volume at q E/V = 2.3e9 Pa/s until the valve cracks at 100 bar (after
+4.2 ms); the pressure then settles where the valve passes the whole flow:
+q = a(p) K sqrt(p - p_T), a the smoothstep over the band. The dynamic valve overshoots
+first and settles at the same pressure.</p>
+</html>"));
+  end ReliefValveVolume;
+
+  model ProportionalValveRest "3/3 proportional valve at rest with port A blocked: leakage only"
+    Blocks.Constant command(k = 0) "Spool at rest";
+    Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
+    Sources.Tank tank(p = 8e5) "Tank 8 bar";
+    Valves.ProportionalValve33 valve "HPD valve";
+    Volumes.Volume chamber(V = 1e-5, p_start = 1e5) "Blocked consumer volume";
+  equation
+    connect(command.y, valve.command);
+    connect(supply.port, valve.port_P);
+    connect(valve.port_T, tank.port);
+    connect(valve.port_A, chamber.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.2, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>Both edges leak with G = 0.2 l/min / 100 bar: p_A tends to (p_S + p_T)/2 = 54 bar with the
+time constant V/(2 G E) = 10.7 ms, and the valve then takes G (p_S - p_T)/2 = 0.092 l/min
+from the supply: the energy the HPD consumes at rest.</p>
+</html>"));
+  end ProportionalValveRest;
+
+  model ProportionalValveMetering "3/3 proportional valve at half stroke feeding a laminar load"
+    Blocks.Constant command(k = 0.5) "Half stroke P -> A";
+    Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
+    Sources.Tank tank(p = 8e5) "Tank 8 bar";
+    Valves.ProportionalValve33 valve "HPD valve";
+    Volumes.Volume chamber(V = 1e-5, p_start = 8e5) "Consumer volume";
+    Restrictions.LaminarOrifice load(Q_N = 5 / 60000, dp_N = 50e5) "Laminar load to the tank";
+  equation
+    connect(command.y, valve.command);
+    connect(supply.port, valve.port_P);
+    connect(valve.port_T, tank.port);
+    connect(valve.port_A, chamber.port);
+    connect(chamber.port, load.port_a);
+    connect(load.port_b, tank.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.3, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>Steady state: 0.5 K sqrt(p_S - p) + G_leak (p_S - p) = G_leak (p - p_T) + G_load (p - p_T).</p>
+</html>"));
+  end ProportionalValveMetering;
+
+  model EntrainedAir "Oil drawn out of a closed volume: free air keeps the absolute pressure positive"
+    Volumes.Volume volume(V = 1e-5, p_start = 10e5, oil(alpha = 0.005)) "10 cm3 with 0.5 % free air at 1 bar";
+    Sources.FlowSource suction(q = -1e-6) "Draws 0.06 l/min out of the volume";
+  equation
+    connect(suction.port, volume.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.3, Interval = 1e-4, Tolerance = 1e-9), Documentation(info = "<html>
+<p>Without air the pressure would fall at q E/V = 1.4e8 Pa/s and pass zero after 7 ms. With
+0.5 % free air the modulus falls with the pressure, E_eff tends to n p, and p decays towards
+zero without reaching it; the cavitation indicator marks the volume below oil.p_cav.</p>
+</html>"));
+  end EntrainedAir;
+
+  model GasSpringCylinder "Dead load on the paper's cylinder with the HBC accumulator at the piston chamber: gas spring and mass"
+    parameter Units.Pressure p_S = 100e5 "Supply pressure on the annulus";
+    parameter Units.Pressure p_hold = (p_S * cylinder.A_2 + load.m * 9.81) / cylinder.A_1 "Pressure that holds the load (63.4 bar)";
+    Sources.PressureSource supply(p = p_S) "Annulus supply";
+    Cylinders.CylinderRigidAnnulus cylinder(p_A_start = p_hold, V_0A = 1e-6) "Cylinder of the rigs, piston chamber sets the node pressure";
+    Volumes.PistonAccumulator accumulator(V_A = 0.04e-3, p_0G = 40e5, kappa = 1.4, V_oil = 10e-6, fixPressure = false) "HBC accumulator with 10 cm3 of hose volume";
+    Mechanics.Mass load(m = 20, g = 9.81, s_start = 0.1, v_start = 0.01) "Dead load at mid-stroke, pushed at 10 mm/s";
+  equation
+    connect(cylinder.port_B, supply.port);
+    connect(cylinder.port_A, accumulator.port);
+    connect(cylinder.flange, load.flange_a);
+    annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-4, Tolerance = 1e-9), Documentation(info = "<html>
+<p>The piston chamber and the accumulator share one node: the cylinder sets its initial
+pressure, the accumulator has <code>fixPressure = false</code>. Linearised about the holding
+pressure the load oscillates at f = (1/2 pi) sqrt(A_1^2/(m C)) with
+C = V_G/(kappa p) + (V_A - V_G)/E + (V_oil + V_0A + A_1 x)/E (compare
+<code>Examples.GasSpringMass</code>, 15.9 Hz without the oil volumes).</p>
+</html>"));
+  end GasSpringCylinder;
+
+  model FrictionSlide "Load pushed over the smooth Stribeck friction of paper eq. (3)"
+    Mechanics.ConstantForce push(f = 500) "Push above the breakaway force";
+    Mechanics.Mass load(m = 20, g = 0) "Horizontal load";
+    Mechanics.StribeckFriction friction "Paper friction d_v = 200 N s/m, d_c = 100 N, r_H = 400 N, v_0 = 0.01 m/s";
+    Mechanics.Fixed ground "Housing";
+  equation
+    connect(push.flange, load.flange_a);
+    connect(load.flange_b, friction.flange_b);
+    connect(friction.flange_a, ground.flange);
+    annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-3, Tolerance = 1e-8), Documentation(info = "<html>
+<p>At the terminal velocity F = d_v v + d_c + (r_H - d_c) exp(-(v/v_0)^2) (tanh(v/v_reg) = 1
+there): v = (500 - 100)/200 = 2 m/s, the Stribeck term having vanished.</p>
+</html>"));
+  end FrictionSlide;
+
+  model SensorCheck "Every sensor on a throttled flow and a spring-loaded mass"
+    Sources.PressureSource supply(p = 50e5) "Supply 50 bar";
+    Sensors.FlowSensor flowMeter "Flow into the throttle";
+    Sensors.PowerSensor power "Power into the throttle";
+    Restrictions.LaminarOrifice throttle(Q_N = 1 / 60000, dp_N = 10e5) "1 l/min at 10 bar";
+    Sensors.DifferentialPressureSensor dp "Across the throttle";
+    Sensors.PressureSensor p_in "Inlet pressure";
+    Sources.Tank tank(p = 1e5) "Tank";
+    Mechanics.Fixed wall "Wall";
+    Mechanics.Spring spring(c = 1e4) "Spring";
+    Sensors.ForceSensor force "Force in the link between spring and mass";
+    Mechanics.Mass mass(m = 1, s_start = 0.01) "Mass displaced by 10 mm";
+    Sensors.PositionSensor position "Position of the mass";
+    Sensors.VelocitySensor velocity "Velocity of the mass";
+  equation
+    connect(supply.port, flowMeter.port_a);
+    connect(flowMeter.port_b, power.port_a);
+    connect(power.port_b, throttle.port_a);
+    connect(throttle.port_b, tank.port);
+    connect(dp.port_a, throttle.port_a);
+    connect(dp.port_b, throttle.port_b);
+    connect(p_in.port, throttle.port_a);
+    connect(wall.flange, spring.flange_a);
+    connect(spring.flange_b, force.flange_a);
+    connect(force.flange_b, mass.flange_a);
+    connect(position.flange, mass.flange_b);
+    connect(velocity.flange, mass.flange_b);
+    annotation(experiment(StartTime = 0, StopTime = 0.2, Interval = 1e-4, Tolerance = 1e-9), Documentation(info = "<html>
+<p>Hydraulics: q = G dp with dp = 49 bar, P = p q. Mechanics: s = 0.01 cos(w t),
+w = sqrt(c/m) = 100 rad/s; the force sensor reads the spring force acting on the mass.</p>
+</html>"));
+  end SensorCheck;
+
+  model BlockedCylinder "Differential cylinder with both ports blocked: the oil columns are a spring"
+    parameter Units.Pressure p_A0 = 50e5 "Initial pressure in chamber A";
+    Cylinders.DifferentialCylinder cylinder(p_A_start = p_A0, p_B_start = p_A0 * cylinder.A_1 / cylinder.A_2, V_0A = 5e-6, V_0B = 5e-6) "Both ports left unconnected (no flow)";
+    Mechanics.Mass load(m = 20, g = 0, s_start = 0.1, v_start = 0.01) "Horizontal load at mid-stroke";
+  equation
+    connect(cylinder.flange, load.flange_a);
+    annotation(experiment(StartTime = 0, StopTime = 0.2, Interval = 1e-5, Tolerance = 1e-9), Documentation(info = "<html>
+<p>The chambers start in force equilibrium, p_B = p_A A_1/A_2. With no flow the load rides on
+the two oil springs, hydraulic stiffness k = E (A_1^2/V_A + A_2^2/V_B) with the chamber
+volumes V_A = V_0A + A_1 x, V_B = V_0B + A_2 (L - x): f = (1/2 pi) sqrt(k/m).</p>
+</html>"));
+  end BlockedCylinder;
+
+  model DirectionalValveCircuits "4/3 valve: metering at half stroke (closed centre), open and tandem centre at rest"
+    Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
+    Sources.Tank tank(p = 1e5) "Tank 1 bar";
+    Blocks.Constant half(k = 0.5) "Half stroke";
+    Valves.DirectionalValve43 closedCentre(centre = Valves.Centre.closed) "Closed centre at s = 0.5";
+    Volumes.Volume vA(V = 1e-5, p_start = 1e5) "Volume at A";
+    Volumes.Volume vB(V = 1e-5, p_start = 1e5) "Volume at B";
+    Restrictions.LaminarOrifice loadA(Q_N = 2 / 60000, dp_N = 50e5) "A -> tank";
+    Restrictions.LaminarOrifice loadB(Q_N = 2 / 60000, dp_N = 50e5) "supply -> B";
+    Blocks.Constant rest(k = 0) "Spool centred";
+    Valves.DirectionalValve43 openCentre(centre = Valves.Centre.open) "Open centre at rest";
+    Volumes.Volume oA(V = 1e-5, p_start = 1e5) "Volume at A";
+    Volumes.Volume oB(V = 1e-5, p_start = 1e5) "Volume at B";
+    Sources.FlowSource pump(q = 5 / 60000) "Pump 5 l/min";
+    Volumes.Volume vP(V = 1e-5, p_start = 1e5) "Pump line volume";
+    Valves.DirectionalValve43 tandemCentre(centre = Valves.Centre.tandem) "Tandem centre at rest: pump unloaded";
+    Volumes.Volume tA(V = 1e-5, p_start = 30e5) "Blocked volume at A";
+    Volumes.Volume tB(V = 1e-5, p_start = 20e5) "Blocked volume at B";
+  equation
+    connect(half.y, closedCentre.command);
+    connect(supply.port, closedCentre.port_P);
+    connect(closedCentre.port_T, tank.port);
+    connect(closedCentre.port_A, vA.port);
+    connect(vA.port, loadA.port_a);
+    connect(loadA.port_b, tank.port);
+    connect(closedCentre.port_B, vB.port);
+    connect(supply.port, loadB.port_a);
+    connect(loadB.port_b, vB.port);
+    connect(rest.y, openCentre.command);
+    connect(supply.port, openCentre.port_P);
+    connect(openCentre.port_T, tank.port);
+    connect(openCentre.port_A, oA.port);
+    connect(openCentre.port_B, oB.port);
+    connect(rest.y, tandemCentre.command);
+    connect(pump.port, vP.port);
+    connect(vP.port, tandemCentre.port_P);
+    connect(tandemCentre.port_T, tank.port);
+    connect(tandemCentre.port_A, tA.port);
+    connect(tandemCentre.port_B, tB.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.2, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>Closed centre at s = 0.5: 0.5 K sqrt(p_S - p_A) = G (p_A - p_T) and
+G (p_S - p_B) = 0.5 K sqrt(p_B - p_T). Open centre at rest: A and B sit between equal
+edges to P and T, p = (p_S + p_T)/2. Tandem centre at rest: the pump flow returns to the
+tank, Q = K_c sqrt(p_P - p_T), while A and B stay blocked.</p>
+</html>"));
+  end DirectionalValveCircuits;
+
+  model PressureAndFlowControl "Reducing valve feeding a laminar load; flow control valve against a rising pressure"
+    Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
+    Valves.PressureReducingValve reducer(p_set = 50e5, dp_band = 2e5) "Reduces to 50 bar";
+    Volumes.Volume reduced(V = 1e-5, p_start = 1e5) "Reduced-pressure line";
+    Restrictions.LaminarOrifice consumer(Q_N = 5 / 60000, dp_N = 50e5) "Consumer 5 l/min at 50 bar";
+    Sources.Tank tank(p = 1e5) "Tank";
+    Blocks.Ramp back(offset = 1e5, height = 98e5, duration = 1) "Back pressure 1 .. 99 bar";
+    Sources.PressureSignal load "Ramped back pressure";
+    Valves.FlowControlValve flowControl(Q_set = 2 / 60000, dp_min = 5e5) "2 l/min above 5 bar";
+  equation
+    connect(supply.port, reducer.port_a);
+    connect(reducer.port_b, reduced.port);
+    connect(reduced.port, consumer.port_a);
+    connect(consumer.port_b, tank.port);
+    connect(back.y, load.p_in);
+    connect(supply.port, flowControl.port_a);
+    connect(flowControl.port_b, load.port);
+    annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>Reducer steady state: a(p) K sqrt(p_S - p) = G (p - p_T), a the smoothstep of
+(p_set - p)/dp_band. Flow control: q = Q_set while p_S - p_load &gt; dp_min, then
+Q_set sqrt(dp/dp_min).</p>
+</html>"));
+  end PressureAndFlowControl;
+
+  model LineCompliance "Closed-end segmented line charged from a pressure source: the oil it takes"
+    Sources.PressureSource supply(p = 50e5) "50 bar";
+    Sensors.FlowSensor flowMeter "Flow into the line";
+    Blocks.Integrator volumeIn(k = 1) "Oil volume taken in";
+    Lines.SegmentedLine line(n = 6, l = 1.15, d = 3e-3, p_start = 1e5) "HBC pipe as 6 segments";
+    Volumes.Volume endVolume(V = 1e-6, p_start = 1e5) "Dead volume of the closed end, 1 cm3";
+  equation
+    connect(line.port_b, endVolume.port);
+    connect(supply.port, flowMeter.port_a);
+    connect(flowMeter.port_b, line.port_a);
+    connect(flowMeter.q_out, volumeIn.u);
+    annotation(experiment(StartTime = 0, StopTime = 0.5, Interval = 1e-4, Tolerance = 1e-9), Documentation(info = "<html>
+<p>Port b is closed by a dead volume of 1 cm3 (an inertive end cannot be left open: its flow
+would be a state fixed at zero). The line rings and its laminar friction damps the waves;
+finally every node is at 50 bar and the line and the end volume have taken the oil
+(A l + V_end) (p_S - p_0)/E.</p>
+</html>"));
+  end LineCompliance;
+
+  model ControllerSteps "PID step response with the derivative kick, and a table source"
+    Blocks.Step step(height = 1, startTime = 0.1) "Unit step at 0.1 s";
+    Blocks.PID pid(k = 2, T_i = 0.5, T_d = 0.02, N = 5, yMax = 100) "PID, limits out of reach";
+    Blocks.TimeTable table(n = 4, table = [0, 0; 1, 2; 2, 2; 3, -1]) "Ramp, hold, ramp down";
+  equation
+    connect(step.y, pid.u);
+    annotation(experiment(StartTime = 0, StopTime = 4, Interval = 1e-3, Tolerance = 1e-9), Documentation(info = "<html>
+<p>PID: y = k (1 + (t - t0)/T_i + N exp(-(t - t0) N/T_d)) after the step at t0. Table: the
+straight lines through its rows.</p>
+</html>"));
+  end ControllerSteps;
+
+  model CheckValvePlateStep "Check valve plate opened by a pressure step between two sources"
+    Blocks.Step pressure(offset = 1e5, height = 49e5, startTime = 1e-3) "1 bar, 50 bar from 1 ms on";
+    Sources.PressureSignal source "Stepped inlet pressure";
+    Valves.CheckValvePlate check "Plate check valve 20 l/min at 5 bar, 1 kHz, D = 0.7";
+    Sources.Tank tank(p = 1e5) "Outlet 1 bar";
+  equation
+    connect(pressure.y, source.p_in);
+    connect(source.port, check.port_a);
+    connect(check.port_b, tank.port);
+    annotation(experiment(StartTime = 0, StopTime = 5e-3, Interval = 1e-6, Tolerance = 1e-9), Documentation(info = "<html>
+<p>After the step the static opening is 1 and the plate follows the PT2 step response
+x = 1 - exp(-D w t)(cos(w_d t) + D/sqrt(1 - D^2) sin(w_d t)) until it reaches the stroke
+limiter, which then holds it at 1.</p>
+</html>"));
+  end CheckValvePlateStep;
+
+  model ProportionalDrive "The HPD rig without stick-slip: P position control of the dead load through the 3/3 valve"
+    parameter Units.Pressure p_S = 100e5 "Supply pressure (paper)";
+    parameter Units.Pressure p_T = 8e5 "Tank pressure (paper)";
+    parameter Real K_P(unit = "1/m") = 20 "Position gain: spool stroke per metre of error (not the tuned rig gain)";
+    parameter Units.Pressure p_hold = (p_S * cylinder.A_2 + load.m * 9.81) / cylinder.A_1 "Holding pressure (63.4 bar)";
+    Sources.PressureSource supply(p = p_S) "Supply";
+    Sources.Tank tank(p = p_T) "Tank line";
+    Valves.ProportionalValve33 valve "HPD valve: 10 l/min at 5 bar per edge, 30 Hz spool, 0.2 l/min leakage";
+    Volumes.Volume hose(V = 50e-6, fixPressure = false) "Hose and port volume V_h = 50 cm3 (assumed)";
+    Cylinders.CylinderRigidAnnulus cylinder(p_A_start = p_hold, V_0A = 1e-6) "Cylinder of the rigs, annulus on the supply";
+    Mechanics.Mass load(m = 20, g = 9.81, s_start = 0.1) "Dead load at mid-stroke";
+    Mechanics.StribeckFriction friction "Smooth friction of paper eq. (3) (no stick-slip)";
+    Mechanics.Fixed ground "Housing";
+    Sensors.PositionSensor position "Piston position";
+    Blocks.Step reference(offset = 0.1, height = 0.01, startTime = 0.1) "x_ref: 0.1 m, + 10 mm at 0.1 s";
+    Blocks.Feedback error "x_ref - x";
+    Blocks.P controller(k = K_P, yMax = 1) "Spool command clamp(K_P (x_ref - x), -1, 1)";
+    Sensors.EnergyMeter energy "Energy taken from the supply by the valve";
+  equation
+    connect(supply.port, energy.port_a);
+    connect(energy.port_b, valve.port_P);
+    connect(valve.port_T, tank.port);
+    connect(valve.port_A, hose.port);
+    connect(hose.port, cylinder.port_A);
+    connect(cylinder.port_B, supply.port);
+    connect(cylinder.flange, load.flange_a);
+    connect(load.flange_b, friction.flange_b);
+    connect(friction.flange_a, ground.flange);
+    connect(position.flange, load.flange_a);
+    connect(reference.y, error.u1);
+    connect(position.s, error.u2);
+    connect(error.y, controller.u);
+    connect(controller.y, valve.command);
+    annotation(experiment(StartTime = 0, StopTime = 3, Interval = 1e-3, Tolerance = 1e-8), Documentation(info = "<html>
+<p>The hydraulic proportional drive of shared/rigs.md with the smooth part of the friction
+(so a load at rest feels no friction force). At rest the spool must stay slightly open,
+y_ss K sqrt(p_S - p_A) + G (p_S - p_A) = G (p_A - p_T) with p_A = p_hold, to make up for
+the leakage of the A -> T edge; the P controller needs the position error y_ss/K_P for it.
+The valve then takes G (p_hold - p_T) from the supply.</p>
+</html>"));
+  end ProportionalDrive;
+
+  model CircuitOil "One oil record for the whole circuit, passed to the components"
+    parameter Fluids.Oil oil(E = 1.0e9, rho = 850) "Circuit oil: a softer, lighter oil than the default";
+    Sources.FlowSource pump(q = 1e-6) "0.06 l/min";
+    Volumes.Volume volume(V = 1e-5, p_start = 1e5, oil = oil) "10 cm3 of the circuit oil";
+    Sources.PressureSource supply(p = 20e5) "20 bar";
+    Lines.InertancePipe pipe(oil = oil) "HBC pipe with the circuit oil";
+    Sources.Tank tank(p = 1e5) "Tank";
+  equation
+    connect(pump.port, volume.port);
+    connect(supply.port, pipe.port_a);
+    connect(pipe.port_b, tank.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.01, Interval = 1e-4, Tolerance = 1e-9), Documentation(info = "<html>
+<p>Declare one <code>Fluids.Oil</code> at the top and bind it, <code>oil = oil</code>, in every
+component. Here p = p_0 + E q t / V with E = 1.0e9 Pa, and the pipe inertance is
+rho l / A with rho = 850 kg/m3.</p>
+</html>"));
+  end CircuitOil;
+
+  model SignalBlocks "Sine through gain, add, dead zone and integrator; a variable pump and a flow signal"
+    Blocks.Sine sine(amplitude = 1, f = 2, phase = 0.5, offset = 0.2) "Sine 2 Hz";
+    Blocks.Constant one(k = 1) "Constant 1";
+    Blocks.Gain gain(k = 3) "Gain 3";
+    Blocks.Add add(k1 = 2, k2 = -1) "2 sine - 1";
+    Blocks.DeadZone deadZone(uMax = 0.5) "Dead zone +-0.5";
+    Blocks.Integrator integrator(k = 2) "Integral of 2 sine";
+    Blocks.Ramp displacement(offset = 0, height = 1, duration = 1) "Displacement fraction 0 .. 1";
+    Mechanics.ConstantSpeed drive(w = 100) "100 rad/s";
+    PumpsMotors.VariablePump pump(D_max = 2e-6, eta_v = 0.9, eta_hm = 0.8) "Variable pump";
+    Sources.Tank tank(p = 1e5) "Suction";
+    Sources.PressureSource load(p = 51e5) "Delivery 51 bar";
+    Sources.FlowSignal injector "Flow from the gain output, in 1e-6 m3/s";
+    Blocks.Gain scale(k = 1e-6) "Scale to m3/s";
+    Volumes.Volume volume(V = 1e-5, p_start = 1e5) "Fed by the flow signal";
+  equation
+    connect(sine.y, gain.u);
+    connect(sine.y, add.u1);
+    connect(one.y, add.u2);
+    connect(sine.y, deadZone.u);
+    connect(sine.y, integrator.u);
+    connect(displacement.y, pump.epsilon);
+    connect(drive.flange, pump.flange);
+    connect(tank.port, pump.port_S);
+    connect(pump.port_P, load.port);
+    connect(one.y, scale.u);
+    connect(scale.y, injector.q_in);
+    connect(injector.port, volume.port);
+    annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-3, Tolerance = 1e-10), Documentation(info = "<html>
+<p>Every output is a closed-form function of time: u = 0.2 + sin(4 pi t + 0.5), 3 u,
+2 u - 1, the dead zone of u, 2 integral of u; the pump delivers 0.9 e D_max w with e = t;
+the volume rises at E 1e-6 / V.</p>
+</html>"));
+  end SignalBlocks;
+
+  model CushionedRetraction "Cylinder retracting into its cushion under the supply pressure on the annulus"
+    Sources.PressureSource supply(p = 100e5) "Supply on the annulus";
+    Sources.Tank tank(p = 1e5) "Piston chamber to the tank";
+    Cylinders.CushionedCylinder cylinder(p_A_start = 1e5, p_B_start = 100e5, l_c = 0.02) "Cushioned cylinder";
+    Mechanics.Mass load(m = 2, g = 0, s_start = 0.06) "Light horizontal load";
+    Mechanics.Damper friction(d = 500) "Viscous friction";
+    Mechanics.Fixed ground "Housing";
+  equation
+    connect(supply.port, cylinder.port_B);
+    connect(cylinder.port_A, tank.port);
+    connect(cylinder.flange, load.flange_a);
+    connect(load.flange_b, friction.flange_b);
+    connect(friction.flange_a, ground.flange);
+    annotation(experiment(StartTime = 0, StopTime = 2, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>Quasi-statically, with the chamber A outflow A_1 |v| = K_A(x) sqrt(p_A - p_T), the inflow
+A_2 |v| = K_o sqrt(p_S - p_B) and the force balance p_B A_2 - p_A A_1 = d |v|, the
+piston retracts fast outside the cushion and slowly at its end, where K_A = K_c.</p>
+</html>"));
+  end CushionedRetraction;
+
+  model CylinderSteadyStart "Differential cylinder whose chambers start at steady state"
+    Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
+    Sources.Tank tank(p = 1e5) "Tank 1 bar";
+    Restrictions.TurbulentOrifice meterIn(Q_N = 2 / 60000, dp_N = 5e5) "P -> A";
+    Restrictions.TurbulentOrifice meterOut(Q_N = 2 / 60000, dp_N = 5e5) "B -> T";
+    Cylinders.DifferentialCylinder cylinder(steadyState_A = true, steadyState_B = true) "Chambers start with der(p) = 0";
+    Mechanics.Mass load(m = 20, g = 0, s_start = 0.05) "Horizontal load at rest";
+  equation
+    connect(supply.port, meterIn.port_a);
+    connect(meterIn.port_b, cylinder.port_A);
+    connect(cylinder.port_B, meterOut.port_a);
+    connect(meterOut.port_b, tank.port);
+    connect(cylinder.flange, load.flange_a);
+    annotation(experiment(StartTime = 0, StopTime = 0.01, Interval = 1e-5, Tolerance = 1e-9), Documentation(info = "<html>
+<p>With the load at rest, der(p) = 0 in both chambers means no flow through the throttles:
+the chambers start at p_A = p_S and p_B = p_T, and the load starts to accelerate at
+(p_S A_1 - p_T A_2)/m.</p>
+</html>"));
+  end CylinderSteadyStart;
+
+  annotation(Documentation(info = "<html>
+<p>Each example is simulated by <code>tests/hydro_library.rs</code> and compared with its
+analytic solution given in its documentation.</p>
+</html>"));
+end Examples;

@@ -1,0 +1,295 @@
+within HydroSim;
+package Valves "Switching and check valves (continuous formulations)"
+  model SwitchingValve "2/2 switching valve: stroke ramp of the switching time, overlap, square-root law"
+    extends Interfaces.PartialTwoPort;
+    parameter Units.VolumeFlowRate Q_N = 10 / 60000 "Nominal flow at full opening and dp_N (paper: 10 l/min)";
+    parameter Units.PressureDifference dp_N = 5e5 "Pressure drop at Q_N (paper: 5 bar)";
+    parameter Units.PressureDifference dp_tr = 0.01 * dp_N "Transition pressure of the regularisation";
+    parameter Units.Time t_sw = 1e-3 "Switching time: duration of the full stroke ramp (assumed 1 ms)";
+    parameter Units.PerUnit overlap(min = 0, max = 0.99) = 0.5 "Stroke overlap: no opening below this stroke (paper: 50 %)";
+    parameter Units.Time T_track = 0.01 * t_sw "Tracking time constant near the commanded stroke (ends the ramp smoothly)";
+    parameter Units.PerUnit s_start = 0 "Initial stroke";
+    final parameter Real K(unit = "m3/(s.Pa(1/2))") = Q_N / sqrt(dp_N) "Flow coefficient at full opening";
+    Interfaces.RealInput command(unit = "1") "Commanded stroke: 0 closed, 1 open (clamped to [0, 1])";
+    Units.PerUnit s(start = s_start, fixed = true) "Spool stroke in [0, 1]";
+    Units.PerUnit a "Metering opening max(0, (s - overlap)/(1 - overlap))";
+  equation
+    assert(dp_tr > 0, "SwitchingValve: the transition pressure dp_tr must be positive");
+    der(s) = noEvent(max(-1 / t_sw, min(1 / t_sw, (max(0, min(1, command)) - s) / T_track)));
+    a = noEvent(max(0, (s - overlap) / (1 - overlap)));
+    q = a * K * Restrictions.regRoot(dp, dp_tr);
+    annotation(Documentation(info = "<html>
+<p>The valve of the HBC (shared/rigs.md). The spool stroke s follows the command with a
+linear ramp of slope 1/t_sw (a full stroke takes t_sw), written as the saturated tracking law
+ds/dt = clamp((u - s)/T_track, -1/t_sw, 1/t_sw), u = clamp(command, 0, 1): the ramp holds
+until s is within T_track/t_sw (1 %) of u and then settles exponentially with T_track. The
+overlap hides the first part of the stroke: a = max(0, (s - overlap)/(1 - overlap)), so with
+50 % overlap a command shorter than t_sw/2 never opens the valve. Flow: the square-root law
+from the nominal point, q = a Q_N sqrt(dp/dp_N), signed and regularised below dp_tr
+(<code>Restrictions.regRoot</code>). Continuous formulation: the command may be any Real
+signal; a PWM command needs the event-capable blocks. Place the valve next to a volume.</p>
+</html>"));
+  end SwitchingValve;
+
+  model CheckValve "Check valve: cracking pressure, smooth opening over a pressure band, square-root law"
+    extends Interfaces.PartialTwoPort;
+    parameter Units.VolumeFlowRate Q_N = 20 / 60000 "Nominal flow at full opening and dp_N (paper: 20 l/min)";
+    parameter Units.PressureDifference dp_N = 5e5 "Pressure drop at Q_N (paper: 5 bar)";
+    parameter Units.PressureDifference p_crack = 0 "Cracking pressure (assumed 0)";
+    parameter Units.PressureDifference dp_open = 0.1e5 "Pressure rise above p_crack to full opening";
+    parameter Units.PressureDifference dp_tr = 0.01 * dp_N "Transition pressure of the regularisation";
+    parameter Units.HydraulicConductance G_leak = 0 "Laminar leakage conductance (both directions)";
+    final parameter Real K(unit = "m3/(s.Pa(1/2))") = Q_N / sqrt(dp_N) "Flow coefficient at full opening";
+    Units.PerUnit x "Normalised pressure above cracking, (dp - p_crack)/dp_open, clamped to [0, 1]";
+    Units.PerUnit a "Opening: smoothstep x^2 (3 - 2 x)";
+  equation
+    assert(dp_open > 0, "CheckValve: dp_open must be positive");
+    assert(dp_tr > 0, "CheckValve: the transition pressure dp_tr must be positive");
+    x = noEvent(max(0, min(1, (dp - p_crack) / dp_open)));
+    a = x * x * (3 - 2 * x);
+    q = a * K * Restrictions.regRoot(dp, dp_tr) + G_leak * dp;
+    annotation(Documentation(info = "<html>
+<p>Flow from port_a to port_b only: closed for dp = p_a - p_b &le; p_crack, opening with the
+C1 smoothstep a = x^2 (3 - 2x), x = (dp - p_crack)/dp_open, and fully open above
+p_crack + dp_open, where q = Q_N sqrt(dp/dp_N) (regularised below dp_tr). A static valve
+without plate dynamics and without hysteresis (those need events or a plate mass); backward
+flow is only the leakage G_leak dp. Place it next to a volume.</p>
+</html>"));
+  end CheckValve;
+
+
+  model CheckValvePlate "Check valve with plate dynamics: the opening follows the static one as a mass-spring-damper on stops"
+    extends Interfaces.PartialTwoPort;
+    parameter Units.VolumeFlowRate Q_N = 20 / 60000 "Nominal flow at full opening and dp_N (paper: 20 l/min)";
+    parameter Units.PressureDifference dp_N = 5e5 "Pressure drop at Q_N (paper: 5 bar)";
+    parameter Units.PressureDifference p_crack = 0 "Cracking pressure (assumed 0)";
+    parameter Units.PressureDifference dp_open = 0.1e5 "Pressure rise above p_crack to full static opening";
+    parameter Units.PressureDifference dp_tr = 0.01 * dp_N "Transition pressure of the regularisation";
+    parameter Units.Frequency f_0 = 1000 "Natural frequency of the plate on its spring (assumed; about 0.3 ms rise)";
+    parameter Units.DampingRatio D = 0.7 "Damping ratio of the plate (assumed)";
+    parameter Real k_stop(unit = "1") = 1e4 "Stiffness of the seat and the stroke limiter relative to the plate spring";
+    final parameter Real K(unit = "m3/(s.Pa(1/2))") = Q_N / sqrt(dp_N) "Flow coefficient at full opening";
+    final parameter Units.AngularVelocity w = 2 * 3.141592653589793 * f_0 "Natural angular frequency of the plate";
+    Units.PerUnit x_s "Static opening: smoothstep of (dp - p_crack)/dp_open";
+    Units.PerUnit x(start = 0, fixed = true) "Plate lift relative to the full stroke (0 on the seat)";
+    Real xd(unit = "1/s", start = 0, fixed = true) "Plate velocity der(x)";
+    Real stop(unit = "1/s2") "Acceleration from the seat and the stroke limiter (pushes only)";
+    Units.PerUnit a "Opening used by the flow law, clamp(x, 0, 1)";
+  protected
+    Units.PerUnit z "Normalised pressure above cracking";
+  equation
+    assert(dp_open > 0, "CheckValvePlate: dp_open must be positive");
+    z = noEvent(max(0, min(1, (dp - p_crack) / dp_open)));
+    x_s = z * z * (3 - 2 * z);
+    stop = noEvent(if x < 0 then max(0, -k_stop * w * w * x - 2 * sqrt(k_stop) * w * xd) else 0) + noEvent(if x > 1 then min(0, -k_stop * w * w * (x - 1) - 2 * sqrt(k_stop) * w * xd) else 0);
+    der(x) = xd;
+    der(xd) = w * w * (x_s - x) - 2 * D * w * xd + stop;
+    a = noEvent(max(0, min(1, x)));
+    q = a * K * Restrictions.regRoot(dp, dp_tr);
+    annotation(Documentation(info = "<html>
+<p>The plate of the HBC check valves as a mass on a spring, normalised to its stroke: the
+pressure force minus the spring preload drives it towards the static opening x_s (the
+smoothstep of <code>CheckValve</code>),</p>
+<pre>  x'' + 2 D w x' + w^2 x = w^2 x_s(dp) + stop,   w = 2 pi f_0</pre>
+<p>The seat (x = 0) and the stroke limiter (x = 1) are stiff spring-dampers (k_stop times
+the plate spring, critically damped) that only push the plate back. The flow uses the
+opening a = clamp(x, 0, 1): q = a Q_N sqrt(dp/dp_N), regularised. With f_0 = 1 kHz and
+D = 0.7 a pressure step lifts the plate to half its stroke in 0.22 ms and onto the limiter
+in 0.52 ms, the order of the ~0.3 ms response assumed in rigs.md for the trend of paper
+Fig. 5. Assumptions: flow forces are contained in x_s (no separate jet force), no
+hysteresis. Continuous, no events; place it next to a volume or between sources.</p>
+</html>"));
+  end CheckValvePlate;
+
+  model ReliefValve "Pressure relief valve: static, opens over a pressure band above the set pressure"
+    extends Interfaces.PartialTwoPort;
+    parameter Units.PressureDifference p_set = 100e5 "Set (cracking) pressure difference port_a - port_b";
+    parameter Units.PressureDifference dp_band = 5e5 "Pressure rise above p_set to full opening";
+    parameter Units.VolumeFlowRate Q_N = 20 / 60000 "Flow at full opening and dp_N";
+    parameter Units.PressureDifference dp_N = 5e5 "Pressure drop at Q_N (full opening)";
+    parameter Units.PressureDifference dp_tr = 0.01 * dp_N "Transition pressure of the regularisation";
+    final parameter Real K(unit = "m3/(s.Pa(1/2))") = Q_N / sqrt(dp_N) "Flow coefficient at full opening";
+    Units.PerUnit x "Normalised pressure above the set pressure, clamped to [0, 1]";
+    Units.PerUnit a "Opening: smoothstep x^2 (3 - 2 x)";
+  equation
+    assert(dp_band > 0, "ReliefValve: dp_band must be positive");
+    x = noEvent(max(0, min(1, (dp - p_set) / dp_band)));
+    a = x * x * (3 - 2 * x);
+    q = a * K * Restrictions.regRoot(dp, dp_tr);
+    annotation(Documentation(info = "<html>
+<p>Direct-acting relief valve without dynamics: closed for dp &le; p_set, opening with the C1
+smoothstep a = x^2 (3 - 2x), x = (dp - p_set)/dp_band, fully open above p_set + dp_band,
+q = a Q_N sqrt(dp/dp_N). The pressure override of the valve is dp_band at the full flow; a
+steeper characteristic (small dp_band) is stiffer for the solver. Place it next to a
+volume.</p>
+</html>"));
+  end ReliefValve;
+
+  model ReliefValveDynamic "Pressure relief valve with first-order opening dynamics"
+    extends Interfaces.PartialTwoPort;
+    parameter Units.PressureDifference p_set = 100e5 "Set (cracking) pressure difference port_a - port_b";
+    parameter Units.PressureDifference dp_band = 5e5 "Pressure rise above p_set to full static opening";
+    parameter Units.VolumeFlowRate Q_N = 20 / 60000 "Flow at full opening and dp_N";
+    parameter Units.PressureDifference dp_N = 5e5 "Pressure drop at Q_N (full opening)";
+    parameter Units.PressureDifference dp_tr = 0.01 * dp_N "Transition pressure of the regularisation";
+    parameter Units.Time T = 2e-3 "Time constant of the opening (assumed)";
+    final parameter Real K(unit = "m3/(s.Pa(1/2))") = Q_N / sqrt(dp_N) "Flow coefficient at full opening";
+    Units.PerUnit x "Normalised pressure above the set pressure, clamped to [0, 1]";
+    Units.PerUnit a_static "Static opening x^2 (3 - 2 x)";
+    Units.PerUnit a(start = 0, fixed = true) "Opening, lagging a_static";
+  equation
+    assert(dp_band > 0, "ReliefValveDynamic: dp_band must be positive");
+    assert(T > 0, "ReliefValveDynamic: T must be positive");
+    x = noEvent(max(0, min(1, (dp - p_set) / dp_band)));
+    a_static = x * x * (3 - 2 * x);
+    T * der(a) = a_static - a;
+    q = a * K * Restrictions.regRoot(dp, dp_tr);
+    annotation(Documentation(info = "<html>
+<p>As <code>ReliefValve</code>, with the opening a following the static opening through a
+first-order lag, T da/dt = a_static - a (poppet inertia and damping lumped into T). It
+starts closed. In steady state it equals the static valve.</p>
+</html>"));
+  end ReliefValveDynamic;
+
+  model ProportionalValve33 "3/3 proportional valve, zero-lapped, PT2 spool, laminar leakage (the HPD valve)"
+    parameter Units.VolumeFlowRate Q_N = 10 / 60000 "Flow per metering edge at full stroke and dp_N (assumed 10 l/min)";
+    parameter Units.PressureDifference dp_N = 5e5 "Pressure drop per edge at Q_N (5 bar)";
+    parameter Units.PressureDifference dp_tr = 0.01 * dp_N "Transition pressure of the regularisation";
+    parameter Units.Frequency f_c = 30 "Natural frequency of the spool (paper: 30 Hz)";
+    parameter Units.DampingRatio D = 0.7 "Damping ratio of the spool (assumed)";
+    parameter Units.VolumeFlowRate Q_leak = 0.2 / 60000 "Laminar leakage per edge at dp_leak (assumed 0.2 l/min)";
+    parameter Units.PressureDifference dp_leak = 100e5 "Pressure drop of the leakage figure (100 bar)";
+    final parameter Real K(unit = "m3/(s.Pa(1/2))") = Q_N / sqrt(dp_N) "Flow coefficient per edge at full stroke";
+    final parameter Units.HydraulicConductance G_leak = Q_leak / dp_leak "Leakage conductance per edge";
+    final parameter Units.AngularVelocity w = 2 * 3.141592653589793 * f_c "Natural angular frequency of the spool";
+    Interfaces.RealInput command(unit = "1") "Spool command in [-1, 1]: > 0 meters P -> A, < 0 meters A -> T";
+    Interfaces.HydraulicPort port_P "Supply";
+    Interfaces.HydraulicPort port_T "Tank";
+    Interfaces.HydraulicPort port_A "Consumer";
+    Units.PerUnit y(start = 0, fixed = true) "Spool position (relative)";
+    Real yd(unit = "1/s", start = 0, fixed = true) "Spool velocity der(y)";
+    Units.PerUnit a_PA "Opening of the edge P -> A, clamp(y, 0, 1)";
+    Units.PerUnit a_AT "Opening of the edge A -> T, clamp(-y, 0, 1)";
+    Units.VolumeFlowRate q_PA "Flow P -> A (metering and leakage)";
+    Units.VolumeFlowRate q_AT "Flow A -> T (metering and leakage)";
+  equation
+    der(y) = yd;
+    der(yd) = w * w * (noEvent(max(-1, min(1, command))) - y) - 2 * D * w * yd;
+    a_PA = noEvent(max(0, min(1, y)));
+    a_AT = noEvent(max(0, min(1, -y)));
+    q_PA = a_PA * K * Restrictions.regRoot(port_P.p - port_A.p, dp_tr) + G_leak * (port_P.p - port_A.p);
+    q_AT = a_AT * K * Restrictions.regRoot(port_A.p - port_T.p, dp_tr) + G_leak * (port_A.p - port_T.p);
+    port_P.q = q_PA;
+    port_T.q = -q_AT;
+    port_A.q = q_AT - q_PA;
+    annotation(Documentation(info = "<html>
+<p>The valve of the hydraulic proportional drive (shared/rigs.md). The spool follows the
+clamped command through a PT2, y'' + 2 D w y' + w^2 y = w^2 clamp(u, -1, 1), f_c = 30 Hz,
+D = 0.7. Zero-lapped metering edges: q_PA = K clamp(y, 0, 1) sqrt(p_P - p_A) and
+q_AT = K clamp(-y, 0, 1) sqrt(p_A - p_T), signed and regularised below dp_tr, K from
+Q_N at dp_N per edge at full stroke. Each edge leaks laminarly, G_leak = 0.2 l/min / 100 bar:
+at rest (y = 0) with port A blocked p_A settles at (p_P + p_T)/2 and the valve takes
+G_leak (p_P - p_T)/2 from the supply. Place it next to volumes on A.</p>
+</html>"));
+  end ProportionalValve33;
+
+  type Centre = enumeration(closed "All ports blocked in the centre position", open "All ports connected in the centre position", tandem "P connected to T, A and B blocked in the centre position") "Centre position of a 4/3 directional valve";
+
+  model DirectionalValve43 "4/3 directional valve, zero-lapped metering edges, closed, open or tandem centre"
+    parameter Centre centre = Centre.closed "Connections in the centre position";
+    parameter Units.VolumeFlowRate Q_N = 10 / 60000 "Flow per metering edge at full stroke and dp_N";
+    parameter Units.PressureDifference dp_N = 5e5 "Pressure drop per edge at Q_N";
+    parameter Units.VolumeFlowRate Q_centre = Q_N "Flow of each centre connection at dp_N, spool centred";
+    parameter Units.PerUnit s_centre(min = 0.01) = 0.1 "Spool travel over which the centre connections close";
+    parameter Units.PressureDifference dp_tr = 0.01 * dp_N "Transition pressure of the regularisation";
+    final parameter Real K(unit = "m3/(s.Pa(1/2))") = Q_N / sqrt(dp_N) "Flow coefficient per edge at full stroke";
+    final parameter Real K_c(unit = "m3/(s.Pa(1/2))") = Q_centre / sqrt(dp_N) "Flow coefficient of a centre connection";
+    Interfaces.RealInput command(unit = "1") "Spool position in [-1, 1]: > 0 P -> A and B -> T, < 0 P -> B and A -> T";
+    Interfaces.HydraulicPort port_P "Supply";
+    Interfaces.HydraulicPort port_T "Tank";
+    Interfaces.HydraulicPort port_A "Consumer A";
+    Interfaces.HydraulicPort port_B "Consumer B";
+    Units.PerUnit s "Spool position used, clamp(command, -1, 1)";
+    Units.PerUnit a_c "Opening of the centre connections, max(0, 1 - |s|/s_centre)";
+    Units.VolumeFlowRate q_PA "Flow P -> A";
+    Units.VolumeFlowRate q_PB "Flow P -> B";
+    Units.VolumeFlowRate q_AT "Flow A -> T";
+    Units.VolumeFlowRate q_BT "Flow B -> T";
+    Units.VolumeFlowRate q_PT "Flow P -> T (tandem centre)";
+  protected
+    parameter Real k_open(unit = "1") = if centre == Centre.open then 1 else 0 "1 for the open centre";
+    parameter Real k_tandem(unit = "1") = if centre == Centre.tandem then 1 else 0 "1 for the tandem centre";
+  equation
+    s = noEvent(max(-1, min(1, command)));
+    a_c = noEvent(max(0, 1 - abs(s) / s_centre));
+    q_PA = (noEvent(max(0, s)) * K + k_open * a_c * K_c) * Restrictions.regRoot(port_P.p - port_A.p, dp_tr);
+    q_BT = (noEvent(max(0, s)) * K + k_open * a_c * K_c) * Restrictions.regRoot(port_B.p - port_T.p, dp_tr);
+    q_PB = (noEvent(max(0, -s)) * K + k_open * a_c * K_c) * Restrictions.regRoot(port_P.p - port_B.p, dp_tr);
+    q_AT = (noEvent(max(0, -s)) * K + k_open * a_c * K_c) * Restrictions.regRoot(port_A.p - port_T.p, dp_tr);
+    q_PT = k_tandem * a_c * K_c * Restrictions.regRoot(port_P.p - port_T.p, dp_tr);
+    port_P.q = q_PA + q_PB + q_PT;
+    port_T.q = -(q_AT + q_BT + q_PT);
+    port_A.q = q_AT - q_PA;
+    port_B.q = q_BT - q_PB;
+    annotation(Documentation(info = "<html>
+<p>Four zero-lapped metering edges with the opening proportional to the spool position s:
+for s &gt; 0 P -> A and B -> T open with s K, for s &lt; 0 P -> B and A -> T with -s K, each
+q = a K sign(dp) sqrt(|dp|) (regularised below dp_tr). Centre position
+(<code>centre</code>): closed - nothing else; open - all four edges also open with
+a_c K_c, a_c = max(0, 1 - |s|/s_centre), so at s = 0 P, T, A and B are connected; tandem -
+P -> T open with a_c K_c (pump unloading), A and B blocked. The spool position is the
+(clamped) input: put a <code>Blocks.PT2</code> before it for spool dynamics. Place it next
+to volumes on all ports that are not pressure sources.</p>
+</html>"));
+  end DirectionalValve43;
+
+  model PressureReducingValve "Pressure reducing valve (2-way): keeps the outlet pressure at p_set"
+    extends Interfaces.PartialTwoPort;
+    parameter Units.Pressure p_set = 50e5 "Outlet pressure at which the valve closes (absolute)";
+    parameter Units.PressureDifference dp_band = 2e5 "Fall of the outlet pressure below p_set to full opening";
+    parameter Units.VolumeFlowRate Q_N = 20 / 60000 "Flow at full opening and dp_N";
+    parameter Units.PressureDifference dp_N = 5e5 "Pressure drop at Q_N (full opening)";
+    parameter Units.PressureDifference dp_tr = 0.01 * dp_N "Transition pressure of the regularisation";
+    final parameter Real K(unit = "m3/(s.Pa(1/2))") = Q_N / sqrt(dp_N) "Flow coefficient at full opening";
+    Units.PerUnit x "Normalised pressure deficit (p_set - p_b)/dp_band, clamped to [0, 1]";
+    Units.PerUnit a "Opening: smoothstep x^2 (3 - 2 x)";
+  equation
+    assert(dp_band > 0, "PressureReducingValve: dp_band must be positive");
+    x = noEvent(max(0, min(1, (p_set - port_b.p) / dp_band)));
+    a = x * x * (3 - 2 * x);
+    q = a * K * Restrictions.regRoot(dp, dp_tr);
+    annotation(Documentation(info = "<html>
+<p>Static direct-acting reducing valve from port_a (inlet) to port_b (reduced outlet): fully
+open while p_b &le; p_set - dp_band, closing smoothly (smoothstep) as p_b rises to p_set,
+closed above. q = a Q_N sqrt(dp/dp_N), regularised. The controlled pressure droops by up to
+dp_band with the flow. Place a volume at port_b.</p>
+</html>"));
+  end PressureReducingValve;
+
+  model FlowControlValve "2-way flow control valve, pressure-compensated"
+    extends Interfaces.PartialTwoPort;
+    parameter Units.VolumeFlowRate Q_set = 2 / 60000 "Controlled flow (2 l/min)";
+    parameter Units.PressureDifference dp_min = 5e5 "Pressure drop needed to reach Q_set (compensator fully open below it)";
+    parameter Units.PressureDifference dp_tr = 0.01 * dp_min "Transition pressure of the regularisation";
+    Units.PerUnit r "Flow of the fully open valve relative to Q_set, regRoot(dp)/sqrt(dp_min)";
+  equation
+    r = Restrictions.regRoot(dp, dp_tr) / sqrt(dp_min);
+    q = Q_set * noEvent(min(1, r));
+    annotation(Documentation(info = "<html>
+<p>A metering orifice with a pressure compensator: above dp_min the compensator keeps the
+drop across the metering orifice constant, so q = Q_set independent of dp; below dp_min the
+compensator is wide open and the valve is an orifice, q = Q_set sqrt(dp/dp_min). The
+characteristic q(dp) is continuous (a kink at dp_min). Backwards (dp &lt; 0) it is the open
+orifice, q = Q_set sign(dp) sqrt(|dp|/dp_min). Static: compensator dynamics are left out.
+Place a volume on at least one side.</p>
+</html>"));
+  end FlowControlValve;
+
+  annotation(Documentation(info = "<html>
+<p>Valves written without events: the switching valve with a continuous command, the
+static check valve and the check valve with plate dynamics, relief valves (static and first-order), the 3/3 proportional valve, the
+4/3 directional valve (closed, open, tandem centre), the pressure reducing and the
+pressure-compensated flow control valve. Check valves with hysteresis follow with the event
+work.</p>
+</html>"));
+end Valves;
