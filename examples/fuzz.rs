@@ -20,7 +20,8 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-use hydrosim::driver::{LibraryOptions, Report, SimulateOptions};
+use hydrosim::driver::{LibraryOptions, Report, SimulateOptions, method_name};
+use hydrosim::solve::Method;
 
 #[path = "../tests/common/mutate.rs"]
 mod mutate;
@@ -73,6 +74,8 @@ struct Counts {
     simulated: u64,
     /// Simulations that reached their stop time (not failed, not ended early).
     ran_through: u64,
+    /// Executions per method (bdf, esdirk34, tr-bdf2).
+    per_method: [u64; 3],
     crashes: Vec<PathBuf>,
 }
 
@@ -117,8 +120,11 @@ fn run(args: &Args, epoch: Instant, heartbeat: &AtomicU64) -> Counts {
     let scratch = args.artifacts.join("current.mo");
     while started.elapsed() < Duration::from_secs(args.seconds) && !pool.is_empty() {
         let input = next_input(&pool, &mut rng);
+        // every integration method, so the one-step paths are fuzzed too
+        let method = METHODS[rng.below(METHODS.len())];
+        counts.per_method[rng_index(method)] += 1;
         heartbeat.store(epoch.elapsed().as_millis() as u64 + 1, Ordering::SeqCst);
-        let outcome = catch_unwind(AssertUnwindSafe(|| execute(&input, &scratch)));
+        let outcome = catch_unwind(AssertUnwindSafe(|| execute(&input, &scratch, method)));
         heartbeat.store(0, Ordering::SeqCst);
         counts.executions += 1;
         match outcome {
@@ -131,11 +137,20 @@ fn run(args: &Args, epoch: Instant, heartbeat: &AtomicU64) -> Counts {
                     pool.push(input);
                 }
             }
-            Err(_) => counts.crashes.push(save_crash(&args.artifacts, &input)),
+            Err(_) => {
+                let input = format!("// --method {}\n{input}", method_name(method));
+                counts.crashes.push(save_crash(&args.artifacts, &input))
+            }
         }
     }
     println!("fuzz: {} distinct signatures", seen.len());
     counts
+}
+
+const METHODS: [Method; 3] = [Method::Bdf, Method::Esdirk34, Method::TrBdf2];
+
+fn rng_index(method: Method) -> usize {
+    METHODS.iter().position(|m| *m == method).unwrap_or(0)
 }
 
 /// A mutant of a pool entry: one to four stacked edits, sometimes spliced with a piece of
@@ -163,7 +178,7 @@ fn next_input(pool: &[String], rng: &mut Rng) -> String {
 /// Parse; when it parses, flatten and simulate 10 ms. Stage 1 parsed, 2 flattened, 3 the run
 /// started, 4 it reached its stop time (a run that failed, or ended early with no failure,
 /// such as at an event that did not settle, stays at 3).
-fn execute(input: &str, scratch: &Path) -> Signature {
+fn execute(input: &str, scratch: &Path, method: Method) -> Signature {
     let _ = std::fs::write(scratch, input);
     let mut report = Report::new();
     let mut stage = 0;
@@ -175,6 +190,7 @@ fn execute(input: &str, scratch: &Path) -> Signature {
             stage = 2;
             let opts = SimulateOptions {
                 stop: Some(0.01),
+                method,
                 deadline: Some(Instant::now() + Duration::from_secs(2)),
                 ..SimulateOptions::default()
             };
@@ -259,6 +275,8 @@ fn report(c: &Counts, wall: Duration) {
         c.simulated,
         c.ran_through
     );
+    let [bdf, esdirk, trbdf] = c.per_method;
+    println!("fuzz: methods: bdf {bdf}, esdirk34 {esdirk}, tr-bdf2 {trbdf}");
     if c.crashes.is_empty() {
         println!("fuzz: no panic, no hang");
     } else {

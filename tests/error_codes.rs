@@ -34,6 +34,11 @@ const EXCEPTIONS: &[(&str, &str)] = &[
         "an internal compiler error: compiling the sorted equations to tapes failed, a bug \
          in hydrosim that no known model produces",
     ),
+    (
+        "E0539",
+        "a panic inside the solver library: no known model produces one; the guard is tested \
+         with a model whose right-hand side panics (src/solve/tests.rs)",
+    ),
 ];
 
 /// The codes this file must snapshot: all of the catalogue's.
@@ -269,9 +274,15 @@ fn run_failures_stop_at_the_analytic_instant() {
         (0.5..0.5 + 1e-6).contains(&t),
         "E0534 at t = {t}, switching at 0.5"
     );
-    // E0535: p = 1e5 + 1e5 t reaches p_max = 2e5 at t = 1.
+    // E0535: p = 1e5 + 1e5 t reaches p_max = 2e5 at t = 1; the relation `p < p_max` switches
+    // past its hysteresis band, 1e-9 * (2e5 + 1e-3) Pa, which p crosses 2e-9 s later.
     let t = run_failure_of_example("E0535").t;
-    assert!((t - 1.0).abs() < 1e-9, "E0535 at t = {t}, crossing at 1");
+    let band = 1e-9 * (2e5 + 1e-3);
+    let t_star = 1.0 + band / 1e5;
+    assert!(
+        (t - t_star).abs() < 1e-9,
+        "E0535 at t = {t}, crossing at {t_star}"
+    );
     // E0537: log(1 - 2 t) has no value from t = 0.5; the first accepted step there fails
     // (steps are at most an output interval, 1/500 of the run).
     let t = run_failure_of_example("E0537").t;

@@ -364,11 +364,12 @@ fn pwm_switching_instants_and_trajectory_are_exact() {
         let mut sink = MemorySink::default();
         let stats = integrate(model, &opts(method, stop, 0.001), &mut sink).unwrap();
         let instants = event_instants(&sink.rows);
-        // every switching time strictly inside (0, stop) is an event with two rows
+        // every switching time after the start, the one at stop included, is an event with
+        // two rows
         let inner: Vec<f64> = schedule
             .iter()
             .copied()
-            .filter(|&t| t > 0.0 && t < stop)
+            .filter(|&t| t > 0.0 && t <= stop + 1e-12)
             .collect();
         assert_eq!(instants.len(), inner.len(), "{method:?}: {instants:?}");
         for (got, want) in instants.iter().zip(&inner) {
@@ -746,7 +747,8 @@ fn invalid_options_are_rejected() {
     assert!(matches!(failure.error, SolveError::InvalidOptions { .. }));
 }
 
-/// The PWM volume over 1 s (199 switching instants inside the run): each method keeps the
+/// The PWM volume over 1 s (200 switching instants after the start, the last at stop):
+/// each method keeps the
 /// accuracy of the short run over all of them, and takes each as one time event. Prints the
 /// cost (the timed comparison is `cargo bench --bench simulate`).
 #[test]
@@ -757,7 +759,7 @@ fn pwm_over_one_second_stays_exact_for_each_method() {
         let inner = model
             .schedule
             .iter()
-            .filter(|&&t| t > 0.0 && t < stop)
+            .filter(|&&t| t > 0.0 && t <= stop + 1e-12)
             .count();
         let exact = Pwm::new(stop);
         let mut sink = MemorySink::default();

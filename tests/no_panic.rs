@@ -13,6 +13,16 @@ use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 use hydrosim::driver::{LibraryOptions, SimulateOptions};
+use hydrosim::solve::Method;
+
+const METHODS: [Method; 3] = [Method::Bdf, Method::Esdirk34, Method::TrBdf2];
+
+/// A stable number from a path (the mutant's file name carries its index).
+fn path_hash(path: &std::path::Path) -> usize {
+    let name = path.to_string_lossy();
+    name.bytes()
+        .fold(0usize, |h, b| h.wrapping_mul(31).wrapping_add(b as usize))
+}
 
 #[path = "common/mutate.rs"]
 mod mutate;
@@ -205,7 +215,7 @@ enum Reached {
 }
 
 /// Flattens and simulates `path` for 10 ms of model time, catching panics.
-fn simulate_in_process(path: &std::path::Path) -> std::thread::Result<Reached> {
+fn simulate_in_process(path: &std::path::Path, method: Method) -> std::thread::Result<Reached> {
     catch_unwind(AssertUnwindSafe(|| {
         let mut report = Report::new();
         let target = path.to_string_lossy();
@@ -214,6 +224,7 @@ fn simulate_in_process(path: &std::path::Path) -> std::thread::Result<Reached> {
         };
         let opts = SimulateOptions {
             stop: Some(0.01),
+            method,
             ..SimulateOptions::default()
         };
         let mut csv = Vec::new();
@@ -239,7 +250,9 @@ fn simulate_in_process(path: &std::path::Path) -> std::thread::Result<Reached> {
 fn simulate_bounded(path: std::path::PathBuf, text: &str, bound: Duration) -> Reached {
     let (send, receive) = mpsc::channel();
     let worker = std::thread::spawn(move || {
-        let _ = send.send(simulate_in_process(&path));
+        // every method in turn, chosen by the mutant's text, so the one-step paths run too
+        let method = METHODS[path_hash(&path) % METHODS.len()];
+        let _ = send.send(simulate_in_process(&path, method));
     });
     match receive.recv_timeout(bound) {
         Ok(Ok(reached)) => {
@@ -314,8 +327,6 @@ fn hundreds_of_model_mutants_flatten_and_simulate_without_panic() {
 }
 
 #[test]
-#[ignore = "fails until the event fixes land: an event that does not settle ends the run \
-            with no failure (SampleCounter's pre() in a when at t = 0)"]
 fn no_mutant_run_ends_early_without_a_failure() {
     let (_, early) = simulate_mutants("early", PER_FILE);
     if let Some((why, text)) = early.first() {

@@ -210,6 +210,8 @@ fn pwm_valve_switches_exactly_and_follows_the_piecewise_exponential() {
         }
         switching.push(on + duty * period);
     }
+    // the sample at the stop time is an event too (it opens the valve for no time)
+    switching.push(10.0 * period);
     // Each event instant is two rows, left and right limit; at every one the valve flips
     // (a row pair where nothing changes would be an event the model does not have).
     let events = r.event_times();
@@ -291,8 +293,6 @@ fn pwm_valve_switches_exactly_and_follows_the_piecewise_exponential() {
 }
 
 #[test]
-#[ignore = "fails until the event fixes land: pre() in a when at the initial instant loops \
-            (\"the event at t = 0 did not settle\"), and sample() fires only once"]
 fn a_sample_clock_alone_fires_at_every_instant() {
     let r = simulate("tests/simulate/SampleCounter.mo");
     let period = 0.1;

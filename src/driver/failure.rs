@@ -207,7 +207,7 @@ fn event_failure(t: f64, failure: &EventFailure, cx: &Context) -> RunFailure {
         ),
     );
     f.notes.push(
-        "a when-clause whose assignment makes its own condition true again (e.g. `when x > 0 then x = pre(x) + 1`) loops; compare with `pre()` values or add a condition that ends it".into(),
+        "when-clauses whose assignments make their own or each other's conditions become true again (two branches that undo each other) loop; make the conditions exclusive or give the switch hysteresis".into(),
     );
     f
 }

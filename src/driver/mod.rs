@@ -301,4 +301,4 @@ fn collect_models(library: &Library, class: ClassId, out: &mut Vec<ClassId>) {
 mod failure;
 mod simulate;
 pub use failure::RunFailure;
-pub use simulate::{SimulateOptions, SimulationOutcome};
+pub use simulate::{SimulateOptions, SimulationOutcome, method_name};

@@ -240,7 +240,11 @@ fn solver_options(flat: &FlatModel, opts: &SimulateOptions) -> SolverOptions {
     // Chattering: 100 events within a millionth of the run (a 100 Hz PWM valve has two per
     // hundredth of a second; a relay that switches its own input has them picoseconds apart).
     solver.max_events_in_window = 100;
-    solver.event_window = Some(1e-6 * (stop - start).abs());
+    // At least a microsecond (capped at a thousandth of the run): the hysteresis of the
+    // relations spaces a relay's events by a few nanoseconds, which in a short run is more
+    // than a millionth of it.
+    let span = (stop - start).abs();
+    solver.event_window = Some((1e-6 * span).max(1e-6f64.min(1e-3 * span)));
     solver.deadline = opts.deadline;
     solver.interrupt = opts.interrupt.clone();
     solver.progress = opts.progress.clone();

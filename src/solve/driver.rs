@@ -276,7 +276,7 @@ impl<'s, Mo: OdeModel> Run<'s, Mo> {
         self.check_rhs(t, &x)?;
         self.g_prev = self.roots(t, &x);
         self.t_prev = t;
-        self.next_te = self.model.borrow().next_time_event(t);
+        self.next_te = self.next_time_event_after(t);
         self.grid.advance();
         self.row(t, &x)?;
         self.model.borrow_mut().accepted_step(t, &x);
@@ -329,8 +329,15 @@ impl<'s, Mo: OdeModel> Run<'s, Mo> {
         let action = self.model.borrow_mut().event(t, x, cause);
         check_state(t, x)?;
         self.row(t, x)?;
-        self.next_te = self.model.borrow().next_time_event(t);
+        self.next_te = self.next_time_event_after(t);
         self.finish_event(t, action)
+    }
+
+    /// The model's next time event after the instant `t` just handled: one that rounding
+    /// puts within the grid tolerance of `t` (a delay arrival computed as `t0 + 4T`) is the
+    /// same instant, already handled, and would be handled again forever.
+    fn next_time_event_after(&self, t: f64) -> Option<f64> {
+        self.model.borrow().next_time_event(t + self.grid.tol)
     }
 
     /// At the stop time, after the last row: the model's terminal event, if it has one,

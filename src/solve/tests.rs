@@ -345,3 +345,72 @@ fn a_delay_line_without_states_runs_through_the_language() {
     assert!((p(0.003) - (p0 + zq)).abs() < 1.0, "{}", p(0.003));
     assert!((p(0.0045) - (p0 - zq)).abs() < 1.0, "{}", p(0.0045));
 }
+
+/// An oscillator whose right-hand side panics from `t = 0.5` on: a panic inside the solver's
+/// step (as a defect of diffsol would), for the guard.
+struct PanicsAtHalf;
+
+impl OdeModel for PanicsAtHalf {
+    fn n_states(&self) -> usize {
+        2
+    }
+    fn n_roots(&self) -> usize {
+        0
+    }
+    fn initial_state(&self, t: f64, x: &mut [f64]) {
+        Oscillator.initial_state(t, x)
+    }
+    fn rhs(&self, t: f64, x: &[f64], dx: &mut [f64]) {
+        assert!(t < 0.5, "a defect inside the step at t = {t}");
+        Oscillator.rhs(t, x, dx)
+    }
+    fn jvp(&self, t: f64, x: &[f64], v: &[f64], jv: &mut [f64]) {
+        Oscillator.jvp(t, x, v, jv)
+    }
+    fn jacobian_sparsity(&self) -> Vec<(usize, usize)> {
+        Oscillator.jacobian_sparsity()
+    }
+    fn roots(&self, _t: f64, _x: &[f64], _g: &mut [f64]) {}
+    fn next_time_event(&self, _after: f64) -> Option<f64> {
+        None
+    }
+    fn event(&mut self, _t: f64, _x: &mut [f64], _c: EventCause) -> EventAction {
+        EventAction::Continue
+    }
+    fn n_outputs(&self) -> usize {
+        1
+    }
+    fn outputs(&self, t: f64, x: &[f64], out: &mut [f64]) {
+        Oscillator.outputs(t, x, out)
+    }
+}
+
+#[test]
+fn a_panic_inside_a_step_is_a_failure_with_the_time_and_the_rows_so_far() {
+    for method in [Method::Bdf, Method::Esdirk34, Method::TrBdf2] {
+        let mut sink = MemorySink::default();
+        let opts = SolverOptions {
+            method,
+            ..SolverOptions::new(0.0, 1.0, 0.1)
+        };
+        let failure = integrate(PanicsAtHalf, &opts, &mut sink).unwrap_err();
+        let SolveError::SolverPanicked { t, message } = &failure.error else {
+            panic!("{method:?}: {failure}");
+        };
+        assert!(
+            message.starts_with("a defect inside the step at t = "),
+            "{message}"
+        );
+        assert!(
+            message.contains("src/solve/tests.rs"),
+            "the place: {message}"
+        );
+        assert!((0.2..0.5).contains(t), "{method:?}: reached {t}");
+        // the rows up to the panic are kept: 0, 0.1, 0.2 and more, none past it
+        let times: Vec<f64> = sink.rows.iter().map(|r| r.0).collect();
+        assert!(
+            times.len() >= 3 && times.iter().all(|t| *t < 0.5),
+            "{method:?}: {times:?}"
+        );
+    }
+}

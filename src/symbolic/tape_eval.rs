@@ -22,27 +22,15 @@ pub enum Mode {
     Event,
 }
 
-/// The value of an event relation at an event, with hysteresis: a relation that holds now
-/// stops holding only when it is violated by more than `band`, and one that does not hold
-/// starts to hold only when it holds by more than `band` (as OpenModelica and Dymola do).
-/// Without it, a state that rests on a switching surface (a pressure held at the cracking
-/// pressure of a check valve) switches the relation back and forth on rounding noise alone.
-/// `band = 0` is the exact relation; `==` and `<>` are always exact.
-pub fn switches(rel: Relation, x: f64, y: f64, band: f64, held: bool) -> bool {
-    let margin = match rel {
-        Relation::Gt | Relation::Ge => x - y,
-        Relation::Lt | Relation::Le => y - x,
-        Relation::Eq | Relation::Ne => return relation_holds(rel, x, y),
-    };
-    if band <= 0.0 || !band.is_finite() {
-        return relation_holds(rel, x, y);
-    }
-    if held { margin > -band } else { margin > band }
-}
-
 /// The zero-crossing function of a relation with hysteresis, in the orientation of
 /// `d = lhs - rhs` (so that relations on time keep their slope): zero where the relation
-/// would switch from its value `held`.
+/// switches from its value `held`, `band` past the exact switching point. A relation that
+/// holds stops holding only when violated by more than `band`, one that does not hold
+/// starts only when it holds by more than `band` (as OpenModelica and Dymola do). Without
+/// it, a state resting on a switching surface (a pressure held at the cracking pressure of
+/// a check valve, a velocity left at -4e-17 by rounding after `reinit(v, 0)`) switches the
+/// relation back and forth on rounding noise alone. At events relations are exact: the
+/// event is located where the relation holds by `band`, so the exact value agrees.
 pub fn crossing(rel: Relation, d: f64, band: f64, held: bool) -> f64 {
     let rising = matches!(rel, Relation::Gt | Relation::Ge);
     // switching up (to true) for `>` means d = +band, down means d = -band; mirrored for `<`
@@ -61,7 +49,7 @@ pub struct Ctx<'a> {
     /// One per [`Tape::samples`] entry: true only at the sample's instants.
     pub samples: &'a [bool],
     /// Per relation (or empty: none): the hysteresis band relative to the operands'
-    /// magnitude. See [`switches`].
+    /// magnitude. See [`crossing`].
     pub bands: &'a [f64],
     pub initial: bool,
     pub terminal: bool,
@@ -227,7 +215,7 @@ impl Tape {
                     .get(k)
                     .map_or(0.0, |h| h * (x.abs().max(y.abs()) + 1e-3));
                 if ctx.mode == Mode::Event {
-                    ctx.relations[k] = switches(rel, x, y, band, ctx.relations[k]);
+                    ctx.relations[k] = relation_holds(rel, x, y);
                 }
                 if let Some(c) = crossings {
                     c[k] = crossing(rel, x - y, band, ctx.relations[k]);

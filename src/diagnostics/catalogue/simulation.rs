@@ -206,7 +206,7 @@ end Volume;
         code: "E0538",
         title: "an event did not settle",
         explanation: "At an event, the when-clauses and discrete equations are evaluated again and again until no discrete variable changes (event iteration, spec 8.6). Here they kept changing for 100 passes: a when-clause whose assignment makes its own condition true again, or two clauses that switch each other. The message names the variables that were still changing, with their last two values. hydrosim never stops such an event quietly with the values of the last pass.",
-        example: "model A \"x > 0 stays true after x is incremented, so the clause fires on every pass\"\n  Integer x(start = 1, fixed = true);\n  Boolean on;\nequation\n  on = x > 0;\n  when on or pre(x) > 0 and x <> pre(x) then\n    x = pre(x) + 1;\n  end when;\nend A;\n",
+        example: "model A \"two branches that switch each other back: the event at t = 0.5 never settles\"\n  Boolean b(start = false, fixed = true);\nequation\n  when time > 0.5 and not pre(b) then\n    b = true;\n  elsewhen time > 0.5 and pre(b) then\n    b = false;\n  end when;\nend A;\n",
         fix: "Make the clause's condition independent of the value it assigns (compare with `pre()` values, or use a `sample` or a relation on a continuous variable), or add a condition that ends the chain.",
     },
     Explanation {
