@@ -173,6 +173,34 @@ pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
             .with_notes(vec![
                 "an `outer` component takes its values from the `inner` one; modify that".into(),
             ]),
+        InstErrorKind::ProtectedAccess { name, class } => d
+            .with_message(format!("`{name}` is protected in `{class}`"))
+            .with_labels(vec![here("used from outside that class".into())])
+            .with_notes(vec![
+                "protected elements are visible only inside their class and the classes that \
+                 extend it (spec 4.1)"
+                    .into(),
+            ]),
+        InstErrorKind::WrongArgument {
+            function,
+            expected,
+            found,
+        } => d
+            .with_message(format!("`{function}` expects {expected}, not {found}"))
+            .with_labels(vec![here("this call".into())]),
+        InstErrorKind::PredefinedWithComponents { class, base } => d
+            .with_message(format!(
+                "`{class}` extends the predefined type `{base}` and declares components"
+            ))
+            .with_labels(vec![here("used as a type here".into())])
+            .with_notes(vec![
+                "a class extending `Real`, `Integer`, `Boolean` or `String` is that type with \
+                 other attributes; it may hold functions and constants, not components (spec 4.9)"
+                    .into(),
+            ]),
+        InstErrorKind::NotAFunction { name } => d
+            .with_message(format!("`{name}` is called but is not a function"))
+            .with_labels(vec![here("a function name is expected here".into())]),
         // The evaluator found the error, so its code (E03xx) is the one shown: it says what
         // went wrong, where E0412 would only say that something did.
         InstErrorKind::Evaluation { what, error } => {

@@ -58,6 +58,8 @@ pub enum BuiltinCall {
     Floor,
     Integer,
     SemiLinear,
+    /// `Integer(e)`: the ordinal of an enumeration value (spec 4.9.5.2).
+    Ordinal,
 }
 
 impl BuiltinCall {
@@ -98,6 +100,7 @@ impl BuiltinCall {
         ("floor", BuiltinCall::Floor),
         ("integer", BuiltinCall::Integer),
         ("semiLinear", BuiltinCall::SemiLinear),
+        ("Integer", BuiltinCall::Ordinal),
     ];
 
     /// The built-in called `name` in Modelica source, if there is one.

@@ -130,6 +130,39 @@ impl<'a> Instantiator<'a> {
             .find_map(|b| self.inherited_constant(b, name, depth + 1))
     }
 
+    /// `E.literal` as a value for the evaluator: a literal of an enumeration type visible
+    /// from `class` (for `instance`), or of a predefined enumeration.
+    pub(crate) fn enumeration_value(
+        &self,
+        instance: Option<super::tree::InstanceId>,
+        class: ClassId,
+        r: &ComponentRef,
+    ) -> Option<crate::eval::Value> {
+        let (last, packages) = r.parts.split_last()?;
+        if packages.is_empty() || r.parts.iter().any(|p| !p.subscripts.is_empty()) {
+            return None;
+        }
+        let literal = match enumeration_literal(r) {
+            Some(l) => l,
+            None => match self.class_in_scope(instance, class, &r.as_name(packages.len()))? {
+                TypeRef::Class(c) => self.enumeration_member(c, &last.ident.name)?,
+                TypeRef::Builtin(_) => return None,
+            },
+        };
+        match literal {
+            FlatExpr::Literal(Literal::Enum {
+                type_name,
+                literal,
+                index,
+            }) => Some(crate::eval::Value::Enum {
+                type_name,
+                index,
+                literal,
+            }),
+            _ => None,
+        }
+    }
+
     /// `E.literal` for an enumeration type `E`.
     fn enumeration_member(&self, class: ClassId, literal: &str) -> Option<FlatExpr> {
         use crate::syntax::ast::{ClassBody, EnumLiterals};

@@ -86,6 +86,18 @@ pub enum InstErrorKind {
     },
     /// A modifier on an `outer` component (its values are the `inner` one's).
     OuterModified { name: String },
+    /// A protected element named by dot notation from outside its class (spec 4.1).
+    ProtectedAccess { name: String, class: String },
+    /// A conversion (`Integer(e)`, `String(x)`) given an argument of the wrong kind.
+    WrongArgument {
+        function: String,
+        expected: String,
+        found: String,
+    },
+    /// A class extending a predefined type that declares components (spec 4.9).
+    PredefinedWithComponents { class: String, base: String },
+    /// A call of a name that is a component, not a function (spec 5.3.2).
+    NotAFunction { name: String },
     /// The evaluator failed on a value needed now (`what`: "an array size", ...).
     Evaluation {
         what: String,
@@ -133,6 +145,10 @@ impl InstError {
             InstErrorKind::MissingInner { .. } => "E0419",
             InstErrorKind::InnerMismatch { .. } => "E0420",
             InstErrorKind::OuterModified { .. } => "E0421",
+            InstErrorKind::ProtectedAccess { .. } => "E0422",
+            InstErrorKind::WrongArgument { .. } => "E0423",
+            InstErrorKind::PredefinedWithComponents { .. } => "E0424",
+            InstErrorKind::NotAFunction { .. } => "E0425",
         }
     }
 }

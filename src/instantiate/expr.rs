@@ -84,6 +84,9 @@ impl<'a> Instantiator<'a> {
             ExprKind::String(s) => scalar(FlatExpr::Literal(Literal::String(s.raw.clone()))),
             ExprKind::Bool(b) => scalar(FlatExpr::Literal(Literal::Boolean(*b))),
             ExprKind::Ref(r) => self.reference(r, scope, locals),
+            ExprKind::Call { function, .. } if self.is_conversion(function, "String", scope) => {
+                self.string_conversion(e, scope, locals)
+            }
             ExprKind::Call { function, args } => self.call(function, args, scope, locals, e.span),
             ExprKind::Unary { op, operand } => {
                 let inner = self.translate(operand, scope, locals)?;
@@ -137,6 +140,9 @@ impl<'a> Instantiator<'a> {
     }
 
     fn binary(&mut self, op: BinaryOp, l: Shaped, r: Shaped, span: Span) -> Option<Shaped> {
+        if let Some(folded) = super::conversions::fold_strings(op, &l, &r) {
+            return Some(folded);
+        }
         let same_shape = l.dims == r.dims;
         let elementwise = is_elementwise(op) || matches!(op, BinaryOp::Add | BinaryOp::Sub);
         if same_shape && (l.dims.is_empty() || elementwise) {
@@ -254,6 +260,9 @@ impl<'a> Instantiator<'a> {
             return self.array_function(&name, args, scope, locals, span);
         }
         let positional = self.positional(args, scope, locals, span)?;
+        if self.is_conversion(target, "Integer", scope) {
+            return self.integer_conversion(positional, span);
+        }
         match name.as_str() {
             "sum" | "product" => return self.reduce(&name, positional, span),
             "min" | "max" if positional.len() == 1 => return self.reduce(&name, positional, span),
@@ -406,12 +415,19 @@ impl<'a> Instantiator<'a> {
             return None;
         };
         let dotted = r.as_name(r.parts.len());
-        let class = match self.class_in_scope(scope.instance, scope.class, &dotted) {
-            Some(super::lookup::TypeRef::Class(c)) => c,
-            _ => {
-                self.unknown_name(name, Some(scope.class), r.span);
+        let class = match self.function_through_component(scope.instance, r) {
+            Some(Ok(c)) => c,
+            Some(Err(kind)) => {
+                self.error(kind, r.span);
                 return None;
             }
+            None => match self.class_in_scope(scope.instance, scope.class, &dotted) {
+                Some(super::lookup::TypeRef::Class(c)) => c,
+                _ => {
+                    self.unknown_name(name, Some(scope.class), r.span);
+                    return None;
+                }
+            },
         };
         if scope
             .instance

@@ -3,6 +3,25 @@
 //! each enclosing class outwards (stopping at an `encapsulated` one), then at the top level
 //! of the library path; the predefined types come last.
 //!
+//! The lookup contract, rule by rule (issue 19), and where each is implemented:
+//! - Simple names (spec 5.3.1): [`Lookup::class`] -> `first`: the scope chain from the
+//!   class of the text outwards, each class with its own and inherited member classes and
+//!   its imports, then the top level, then `Real`, `Integer`, `Boolean`, `String`.
+//! - Composite names `A.B.C` (spec 5.3.2): the first part as above, the rest members of the
+//!   class found, own or inherited (`member`); a member declared `protected` is not reached
+//!   from outside (spec 4.1): only from text inside its class or a class extending it
+//!   (`rest`, `is_within`; E0422 through [`Lookup::protected_on_path`]).
+//! - Base classes of `extends` (spec 5.6.1): [`Lookup::base_class`]: first the class's own
+//!   local classes and imports, not the elements its `extends` bring, then the enclosing
+//!   classes. So `model M  model Base ... end Base;  extends Base; end M;` finds `M.Base`,
+//!   and a base found only through another `extends` is unknown (E0402).
+//! - Long classes extending a predefined type (spec 4.9): `type T extends Real(...); ...
+//!   end T;` is a Real (`predefined_base`; the `types` module applies its modifiers and
+//!   refuses components in it, E0424).
+//! - Not here: names through components (`a.f(x)`, spec 5.3.2) are in `function_lookup`;
+//!   the conversions `String(...)` and `Integer(e)` (spec 3.7.1, 4.9.5) in `conversions`;
+//!   component names and `outer` ones (spec 5.4) in `resolve` and `inner_outer`.
+//!
 //! Reads the loaded [`Library`] and the AST of its classes; changes nothing.
 
 use std::cell::{Cell, RefCell};
@@ -10,7 +29,9 @@ use std::collections::BTreeMap;
 
 use crate::flat::ScalarType;
 use crate::library::{ClassId, Library};
-use crate::syntax::ast::{ClassBody, ClassDef, ElementKind, Import, ImportKind, Name, Section};
+use crate::syntax::ast::{
+    ClassBody, ClassDef, ElementKind, Extends, Import, ImportKind, Name, Section,
+};
 
 /// What a type name denotes.
 #[derive(Clone, Debug, PartialEq)]
@@ -75,15 +96,115 @@ impl<'a> Lookup<'a> {
         } else {
             self.first(from, parts[0])
         }?;
+        self.rest(from, first, &parts[1..])
+    }
+
+    /// The name after `extends` in class `class` (spec 5.6.1): looked up in `class` itself
+    /// without the elements its own `extends` bring (its local classes and imports count),
+    /// then in the enclosing classes as usual.
+    pub fn base_class(&self, class: ClassId, name: &Name) -> Option<TypeRef> {
+        if name.global {
+            return self.class(None, name);
+        }
+        let parts: Vec<&str> = name.parts.iter().map(|p| p.name.as_str()).collect();
+        let local = self
+            .own_member(class, parts[0])
+            .or_else(|| self.imported(class, parts[0]));
+        let first = match local {
+            Some(c) => TypeRef::Class(c),
+            None if self.library.def(class).is_some_and(|d| d.encapsulated) => {
+                self.top(parts[0])?
+            }
+            None => self.first(self.library.class(class).parent, parts[0])?,
+        };
+        self.rest(Some(class), first, &parts[1..])
+    }
+
+    /// The classes named by the parts after the first: members of the class before, which
+    /// must not be protected unless the name is written inside that class (spec 4.1).
+    fn rest(&self, from: Option<ClassId>, first: TypeRef, parts: &[&str]) -> Option<TypeRef> {
         let mut at = match first {
             TypeRef::Class(c) => c,
-            builtin if parts.len() == 1 => return Some(builtin),
+            builtin if parts.is_empty() => return Some(builtin),
+            TypeRef::Builtin(_) => return None,
+        };
+        for part in parts {
+            let next = self.member(at, part)?;
+            if self.is_protected(next) && !self.is_within(from, at) {
+                return None;
+            }
+            at = next;
+        }
+        Some(TypeRef::Class(at))
+    }
+
+    /// The protected class a dotted name reaches from outside (spec 4.1), with the class
+    /// it is a member of: why a name that exists does not resolve from `from`.
+    pub fn protected_on_path(
+        &self,
+        from: Option<ClassId>,
+        dotted: &str,
+    ) -> Option<(String, String)> {
+        let parts: Vec<&str> = dotted.split('.').collect();
+        let mut at = match self.first(from, parts[0])? {
+            TypeRef::Class(c) => c,
             TypeRef::Builtin(_) => return None,
         };
         for part in &parts[1..] {
-            at = self.member(at, part)?;
+            let next = self.member(at, part)?;
+            if self.is_protected(next) && !self.is_within(from, at) {
+                return Some((part.to_string(), self.library.full_name(at)));
+            }
+            at = next;
         }
-        Some(TypeRef::Class(at))
+        None
+    }
+
+    /// Whether class `id` is declared in a protected section of the class that holds it.
+    pub fn is_protected(&self, id: ClassId) -> bool {
+        let name = &self.library.class(id).name;
+        let Some(owner) = self
+            .library
+            .class(id)
+            .parent
+            .and_then(|p| self.library.def(p))
+        else {
+            return false;
+        };
+        elements(owner).into_iter().any(|(e, protected)| {
+            protected
+                && matches!(&e.kind, ElementKind::Class { class, .. } if &class.name.name == name)
+        })
+    }
+
+    /// Whether the text of class `from` lies inside class `owner` (or a class extending
+    /// it, where its protected elements are inherited, spec 4.1).
+    fn is_within(&self, from: Option<ClassId>, owner: ClassId) -> bool {
+        let mut scope = from;
+        while let Some(c) = scope {
+            if c == owner || self.inherits(c, owner) {
+                return true;
+            }
+            scope = self.library.class(c).parent;
+        }
+        false
+    }
+
+    /// Whether `class` extends `base`, directly or through others.
+    fn inherits(&self, class: ClassId, base: ClassId) -> bool {
+        let Some(def) = self.library.def(class) else {
+            return false;
+        };
+        if self.depth.get() > MAX_LOOKUP_DEPTH {
+            return false;
+        }
+        self.depth.set(self.depth.get() + 1);
+        let found = self
+            .bases(class, def)
+            .into_iter()
+            .any(|b| b == base || self.inherits(b, base));
+        self.depth.set(self.depth.get() - 1);
+        found
     }
 
     /// The first identifier of a name: the scope chain from `from` outwards.
@@ -110,14 +231,18 @@ impl<'a> Lookup<'a> {
         }
     }
 
-    /// A member class of `class`, its own or inherited through `extends`.
-    pub fn member(&self, class: ClassId, ident: &str) -> Option<ClassId> {
-        let own = self
-            .library
+    /// A class declared in `class` itself (not inherited).
+    fn own_member(&self, class: ClassId, ident: &str) -> Option<ClassId> {
+        self.library
             .members(class)
             .iter()
             .copied()
-            .find(|&m| self.library.class(m).name == ident);
+            .find(|&m| self.library.class(m).name == ident)
+    }
+
+    /// A member class of `class`, its own or inherited through `extends`.
+    pub fn member(&self, class: ClassId, ident: &str) -> Option<ClassId> {
+        let own = self.own_member(class, ident);
         if own.is_some() || self.depth.get() > MAX_LOOKUP_DEPTH {
             return own;
         }
@@ -129,6 +254,24 @@ impl<'a> Lookup<'a> {
             .find_map(|base| self.member(base, ident));
         self.depth.set(self.depth.get() - 1);
         found
+    }
+
+    /// The predefined type a long class extends, with its `extends` clause: `type Angle
+    /// extends Real(unit = "rad"); ... end Angle;` is a Real (spec 4.9).
+    pub fn predefined_base(&self, class: ClassId) -> Option<(ScalarType, &'a Extends)> {
+        let def = self.library.def(class)?;
+        if !matches!(def.body, ClassBody::Long { .. }) {
+            return None;
+        }
+        elements(def)
+            .into_iter()
+            .find_map(|(element, _)| match &element.kind {
+                ElementKind::Extends(e) => match self.base_class(class, &e.base) {
+                    Some(TypeRef::Builtin(ty)) => Some((ty, e)),
+                    _ => None,
+                },
+                _ => None,
+            })
     }
 
     /// The classes that `class` extends (those that resolve).
@@ -145,8 +288,7 @@ impl<'a> Lookup<'a> {
         let mut out = Vec::new();
         for (element, _) in elements(def) {
             if let ElementKind::Extends(e) = &element.kind {
-                let from = self.library.class(class).parent;
-                if let Some(TypeRef::Class(b)) = self.class(from.or(Some(class)), &e.base)
+                if let Some(TypeRef::Class(b)) = self.base_class(class, &e.base)
                     && b != class
                 {
                     out.push(b);

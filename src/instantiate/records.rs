@@ -152,8 +152,7 @@ impl<'a> Instantiator<'a> {
                     out.extend(clause.components.iter().map(|d| (d.name.name.clone(), d)))
                 }
                 ElementKind::Extends(e) => {
-                    let from = self.library.class(class).parent.or(Some(class));
-                    if let Some(TypeRef::Class(b)) = self.lookup.class(from, &e.base) {
+                    if let Some(TypeRef::Class(b)) = self.lookup.base_class(class, &e.base) {
                         self.collect_fields(b, depth + 1, out);
                     }
                 }

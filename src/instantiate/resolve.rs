@@ -321,7 +321,11 @@ impl<'a> Instantiator<'a> {
                 names.extend(self.element_names(base));
             }
         }
-        if matches!(def.body, crate::syntax::ast::ClassBody::Short { .. }) || names.is_empty() {
+        let predefined = self.lookup.predefined_base(class).is_some();
+        if matches!(def.body, crate::syntax::ast::ClassBody::Short { .. })
+            || names.is_empty()
+            || predefined
+        {
             names.extend(ATTRIBUTES.iter().map(|a| a.to_string()));
         }
         names

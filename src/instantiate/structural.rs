@@ -98,6 +98,22 @@ impl<'a> Instantiator<'a> {
         }
     }
 
+    /// Evaluates `e` now without recording anything (a cycle is an error like another).
+    pub(crate) fn evaluate_quietly(
+        &self,
+        e: &Expr,
+        scope: Scope,
+        locals: &Locals,
+    ) -> Result<Value, eval::EvalError> {
+        let env = TreeEnv {
+            inst: self,
+            locals,
+            stack: RefCell::new(Vec::new()),
+            cycle: RefCell::new(None),
+        };
+        eval::eval(e, env.scope_id(scope), &env)
+    }
+
     /// Evaluates `e` now; an error is recorded and gives `None`.
     pub(crate) fn structural(
         &mut self,
@@ -385,12 +401,11 @@ impl Env for TreeEnv<'_, '_> {
         {
             return Ok(Some(Value::Integer(i)));
         }
-        let (instance, _) = self.scope_of(scope);
-        let Some(start) = instance else {
-            return Ok(None);
-        };
-        let Some((dims, ids)) = self.inst.find_value_instances(start, name) else {
-            return Ok(None);
+        let (instance, class) = self.scope_of(scope);
+        let found = instance.and_then(|start| self.inst.find_value_instances(start, name));
+        let Some((dims, ids)) = found else {
+            let literal = class.and_then(|c| self.inst.enumeration_value(instance, c, name));
+            return Ok(literal);
         };
         if ids
             .iter()
@@ -415,6 +430,12 @@ impl Env for TreeEnv<'_, '_> {
     }
 
     fn function(&self, scope: ScopeId, name: &ComponentRef) -> Option<(&ClassDef, ScopeId)> {
+        let (instance, _) = self.scope_of(scope);
+        match self.inst.function_through_component(instance, name) {
+            Some(Ok(c)) => return Some((self.inst.library.def(c)?, ScopeId(c.0 | CLASS_SCOPE))),
+            Some(Err(_)) => return None,
+            None => {}
+        }
         self.class(scope, &name.as_name(name.parts.len()))
     }
 

@@ -198,8 +198,8 @@ impl<'a> Instantiator<'a> {
                         .as_ref()
                         .map(|m| Modifier::from_arguments(m, scope))
                         .unwrap_or_default();
-                    let from = self.library.class(class).parent.or(Some(class));
-                    match self.lookup.class(from, &e.base) {
+                    let from = Some(class);
+                    match self.lookup.base_class(class, &e.base) {
                         Some(TypeRef::Class(base)) => {
                             // The instance's own modifier applies to inherited elements too.
                             let merged = std::mem::take(modifier).merged_over(own);
@@ -527,6 +527,10 @@ impl<'a> Instantiator<'a> {
     }
 
     pub(crate) fn unknown_name(&mut self, name: &str, from: Option<ClassId>, span: Span) {
+        if let Some((name, class)) = self.lookup.protected_on_path(from, name) {
+            self.error(InstErrorKind::ProtectedAccess { name, class }, span);
+            return;
+        }
         let visible = self.lookup.visible_names(from);
         let suggestions = suggestions(name, visible.iter().map(String::as_str));
         self.errors.push(InstError::new(

@@ -72,6 +72,11 @@ impl<'a> Instantiator<'a> {
                 self.error(InstErrorKind::NotAType { name }, clause.type_name.span);
                 None
             }
+            Some(TypeRef::Class(c))
+                if self.predefined_with_components(c, clause.type_name.span) =>
+            {
+                None
+            }
             Some(TypeRef::Class(c)) => Some(self.kind_of_class(c, clause)),
             None => {
                 self.unknown_name(
@@ -82,6 +87,28 @@ impl<'a> Instantiator<'a> {
                 None
             }
         }
+    }
+
+    /// A class extending a predefined type that also declares components (reported): it
+    /// is a value of that type and has no room for them (spec 4.9).
+    fn predefined_with_components(&mut self, class: ClassId, span: Span) -> bool {
+        let Some((ty, _)) = self.lookup.predefined_base(class) else {
+            return false;
+        };
+        let Some(def) = self.library.def(class) else {
+            return false;
+        };
+        let has_components = super::lookup::elements(def)
+            .iter()
+            .any(|(e, _)| matches!(e.kind, crate::syntax::ast::ElementKind::Component { .. }));
+        if has_components {
+            let kind = InstErrorKind::PredefinedWithComponents {
+                class: self.library.full_name(class),
+                base: format!("{ty:?}"),
+            };
+            self.error(kind, span);
+        }
+        has_components
     }
 
     /// Functions and packages cannot be the type of a component (spec 4.6).
@@ -110,6 +137,9 @@ impl<'a> Instantiator<'a> {
                 let name = self.library.full_name(at);
                 let literals = list.iter().map(|l| l.name.name.clone()).collect();
                 return InstanceKind::Scalar(ScalarType::Enumeration { name, literals });
+            }
+            if let Some((ty, _)) = self.lookup.predefined_base(at) {
+                return InstanceKind::Scalar(ty);
             }
             let ClassBody::Short { base, .. } = &def.body else {
                 break;
@@ -147,6 +177,16 @@ impl<'a> Instantiator<'a> {
             let Some(def) = self.library.def(at) else {
                 break;
             };
+            if let Some((_, extends)) = self.lookup.predefined_base(at) {
+                let scope = Scope {
+                    instance: None,
+                    class: at,
+                };
+                if let Some(m) = &extends.modification {
+                    merged = merged.merged_over(Modifier::from_arguments(m, scope));
+                }
+                break;
+            }
             let ClassBody::Short {
                 base,
                 modification,

@@ -289,6 +289,8 @@ impl<'m> ExprLowering<'m> {
                 result
             }
             (B::Smooth, [_, a]) | (B::Homotopy, [a, _]) => self.lower(a, origin),
+            // An enumeration value is lowered as its ordinal already.
+            (B::Ordinal, [a]) => self.lower(a, origin),
             _ => self.numeric_builtin(b, args, origin),
         }
     }

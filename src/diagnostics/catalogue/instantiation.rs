@@ -1,5 +1,5 @@
 //! Catalogue entries of instantiation: conditional components, redeclarations, inner/outer
-//! (E0415-E0421) and the size limits (E0430).
+//! (E0415-E0425) and the size limits (E0430).
 
 use super::Explanation;
 
@@ -78,6 +78,44 @@ pub const ENTRIES: &[Explanation] = &[
         example: "model A\n  model Env\n    parameter Real T = 293;\n  end Env;\n  model Part\n    \
                   outer Env env(T = 300);\n  end Part;\n  inner Env env;\n  Part part;\nend A;\n",
         fix: "Modify the `inner` component instead.",
+    },
+    Explanation {
+        code: "E0422",
+        title: "protected element used from outside",
+        explanation: "An element declared in a `protected` section is visible inside its class and \
+                      in the classes that extend it, but cannot be reached by dot notation from \
+                      anywhere else (spec 4.1): `A.B` where `B` is a protected class of `A`.",
+        example: "model A\n  package Lib\n  protected\n    model Helper\n      Real y = 1;\n    \
+                  end Helper;\n  end Lib;\n  Lib.Helper h;\nend A;\n",
+        fix: "Declare the element public, or use it from a class that extends its class.",
+    },
+    Explanation {
+        code: "E0423",
+        title: "wrong argument of a conversion",
+        explanation: "`Integer(e)` gives the ordinal of an enumeration value (spec 4.9.5.2); \
+                      `String(x)` the text of a Real, Integer, Boolean or enumeration value \
+                      (spec 3.7.1). `Integer` of a Real is `integer(x)` (or `floor`), not a \
+                      conversion.",
+        example: "model A\n  Real x = 2.5;\n  Integer k;\nequation\n  k = Integer(x);\nend A;\n",
+        fix: "Pass an enumeration value to `Integer`, or use `integer(x)` for a Real.",
+    },
+    Explanation {
+        code: "E0424",
+        title: "class extending a predefined type declares components",
+        explanation: "A class that extends `Real`, `Integer`, `Boolean` or `String` (`type Angle \
+                      extends Real(unit = \"rad\"); end Angle;`) is a value of that type: it may \
+                      hold functions such as `equalityConstraint` and constants, but no \
+                      components (spec 4.9).",
+        example: "model A\n  type Bad\n    extends Real;\n    Real extra;\n  end Bad;\n  Bad b = 1;\nend A;\n",
+        fix: "Make it a record or model with a `Real` component instead.",
+    },
+    Explanation {
+        code: "E0425",
+        title: "not a function",
+        explanation: "A call `a.f(x)` looks `f` up in the class of component `a` (spec 5.3.2); the \
+                      name found there is a component, not a function.",
+        example: "model A\n  model Part\n    parameter Real k = 2;\n  end Part;\n  Part p;\n  Real y = p.k(1);\nend A;\n",
+        fix: "Call a function of the class, or use the component without parentheses.",
     },
     Explanation {
         code: "E0430",

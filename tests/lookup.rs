@@ -1,0 +1,250 @@
+//! Name lookup (issue 19): each valid model in `tests/lookup/` simulates, its Modelica
+//! `assert`s hold (a failed one stops the run, which fails the test) and its values are
+//! checked here against the spec's; each invalid twin is refused with its error code.
+
+use hydrosim::driver::{LibraryOptions, Report, SimulateOptions};
+
+/// The result columns of a run of `model` in `tests/lookup/<file>`.
+struct Results {
+    names: Vec<String>,
+    rows: Vec<Vec<f64>>,
+}
+
+impl Results {
+    fn column(&self, name: &str) -> Vec<f64> {
+        let i = self
+            .names
+            .iter()
+            .position(|n| n == name)
+            .unwrap_or_else(|| panic!("no column {name}: {:?}", self.names));
+        self.rows.iter().map(|r| r[i]).collect()
+    }
+
+    /// The value of `name` in the last row.
+    fn last(&self, name: &str) -> f64 {
+        *self.column(name).last().expect("rows")
+    }
+}
+
+fn path(file: &str) -> String {
+    format!("tests/lookup/{file}")
+}
+
+/// Simulates `model` of `file`; panics with the rendered errors if it does not run to
+/// its end.
+fn simulate(file: &str, model: &str) -> Results {
+    let mut report = Report::new();
+    let flat = report.flatten(&path(file), Some(model), &LibraryOptions::default());
+    let flat = flat.unwrap_or_else(|| panic!("{model}: {}", report.render()));
+    let mut csv = Vec::new();
+    let outcome = report
+        .simulate(flat, &SimulateOptions::default(), &mut csv)
+        .unwrap_or_else(|| panic!("{model}: {}", report.render()));
+    assert!(
+        outcome.failure.is_none(),
+        "{model}: {:?}\n{}",
+        outcome.failure,
+        report.render()
+    );
+    let text = String::from_utf8(csv).expect("utf-8");
+    let mut lines = text.lines();
+    let names = lines.next().expect("header").split(',').map(String::from);
+    let rows = lines
+        .map(|l| l.split(',').map(|x| x.parse().expect("number")).collect())
+        .collect();
+    Results {
+        names: names.collect(),
+        rows,
+    }
+}
+
+/// The error codes `model` of `file` is refused with (flattening, else simulating).
+fn refused(file: &str, model: &str) -> Vec<String> {
+    let mut report = Report::new();
+    let flat = report.flatten(&path(file), Some(model), &LibraryOptions::default());
+    if let Some(flat) = flat.filter(|_| !report.has_errors()) {
+        let mut sink = std::io::sink();
+        report.simulate(flat, &SimulateOptions::default(), &mut sink);
+    }
+    let rendered = report.render();
+    let codes: Vec<String> = rendered
+        .lines()
+        .filter_map(|l| l.strip_prefix("error["))
+        .filter_map(|l| l.split(']').next())
+        .map(String::from)
+        .collect();
+    assert!(!codes.is_empty(), "{model} was accepted:\n{rendered}");
+    codes
+}
+
+fn first_code(file: &str, model: &str) -> String {
+    refused(file, model).remove(0)
+}
+
+// Item 1: `extends` of local classes (spec 5.6.1), protected classes (spec 4.1).
+
+#[test]
+fn extends_of_a_class_declared_in_the_same_class() {
+    let r = simulate("LocalClasses.mo", "LocalClasses.ExtendsLocal");
+    assert_eq!(r.last("x"), 2.0);
+}
+
+#[test]
+fn local_two_pin_and_capacitor_side_by_side_discharge_through_the_resistor() {
+    let r = simulate("LocalClasses.mo", "LocalClasses.Circuit");
+    // v' = -v / (R C) with R C = 1 s: v = exp(-t).
+    let (t, v) = (r.column("time"), r.column("c.v"));
+    for (t, v) in t.iter().zip(&v) {
+        assert!((v - (-t).exp()).abs() < 1e-4, "t = {t}: v = {v}");
+    }
+    assert_eq!(*t.last().unwrap(), 1.0);
+}
+
+#[test]
+fn replaceable_local_class_and_its_redeclaration() {
+    assert_eq!(
+        simulate("LocalClasses.mo", "LocalClasses.Replaceable").last("part.y"),
+        1.0
+    );
+    assert_eq!(
+        simulate("LocalClasses.mo", "LocalClasses.Redeclared").last("part.y"),
+        5.0
+    );
+}
+
+#[test]
+fn protected_local_class_of_a_base_is_visible_in_the_inheriting_class() {
+    let r = simulate("LocalClasses.mo", "LocalClasses.InheritsProtected");
+    assert_eq!(r.last("b.z"), 3.0);
+}
+
+#[test]
+fn protected_class_reached_from_outside_is_refused() {
+    assert_eq!(
+        first_code("LocalClasses.mo", "LocalClasses.ProtectedFromOutside"),
+        "E0422"
+    );
+}
+
+#[test]
+fn a_base_found_only_through_another_extends_is_unknown() {
+    // Spec 5.6.1: elements that come in through `extends` are not used to find a base.
+    assert_eq!(
+        first_code("LocalClasses.mo", "LocalClasses.ExtendsOwnComponentClass"),
+        "E0402"
+    );
+}
+
+// Item 2: a long type extending a predefined type (spec 4.9).
+
+#[test]
+fn long_type_extending_real_is_a_real_with_its_attributes() {
+    let r = simulate("PredefinedBase.mo", "PredefinedBase.Use");
+    // der(theta) = w = 3 from theta(0) = 0.5.
+    assert!((r.last("theta") - 3.5).abs() < 1e-6);
+    assert_eq!(r.last("l"), 2.0);
+    let mut report = Report::new();
+    let flat = report
+        .flatten(
+            &path("PredefinedBase.mo"),
+            Some("PredefinedBase.Use"),
+            &LibraryOptions::default(),
+        )
+        .unwrap();
+    let text = hydrosim::flat::print(&flat);
+    assert!(text.contains("unit = \"rad\""), "{text}");
+    assert!(text.contains("quantity = \"Length\""), "{text}");
+}
+
+#[test]
+fn a_type_extending_real_with_components_is_refused() {
+    assert_eq!(
+        first_code("PredefinedBase.mo", "PredefinedBase.UseBad"),
+        "E0424"
+    );
+}
+
+// Item 3: conversions (spec 3.7.1, 4.9.5).
+
+#[test]
+fn string_and_integer_conversions_give_the_spec_texts() {
+    // Each text is checked by an assert in the model: a wrong one stops the run.
+    simulate("Conversions.mo", "Conversions.Strings");
+}
+
+#[test]
+fn a_wrong_expected_text_fails_the_run() {
+    // The twin of the test above: the asserts are really evaluated.
+    assert_eq!(
+        first_code("Conversions.mo", "Conversions.WrongText"),
+        "E0535"
+    );
+}
+
+#[test]
+fn integer_of_an_enumeration_parameter_is_its_ordinal() {
+    let r = simulate("Conversions.mo", "Conversions.IntegerOfEnum");
+    // e = E.three: y = 3 * time.
+    assert!((r.last("y") - 3.0).abs() < 1e-12);
+}
+
+#[test]
+fn conversions_with_wrong_arguments_are_refused() {
+    assert_eq!(
+        first_code("Conversions.mo", "Conversions.BadArgument"),
+        "E0319"
+    );
+    assert_eq!(
+        first_code("Conversions.mo", "Conversions.NotAnEnumeration"),
+        "E0423"
+    );
+    // Valid Modelica that hydrosim does not handle: reported as such.
+    assert_eq!(
+        first_code("Conversions.mo", "Conversions.NotConstant"),
+        "E0405"
+    );
+}
+
+// Item 6: functions through components and classes (spec 5.3.2).
+
+#[test]
+fn functions_called_through_a_component_and_through_classes() {
+    let r = simulate("FunctionPaths.mo", "FunctionPaths.Use");
+    let t = r.column("time");
+    let y1 = r.column("y1");
+    let y2 = r.column("y2");
+    for i in 0..t.len() {
+        assert!((y1[i] - 3.0 * t[i]).abs() < 1e-12);
+        assert!((y2[i] - (t[i] + 10.0)).abs() < 1e-12);
+    }
+    assert_eq!(r.last("y3"), 12.0);
+}
+
+#[test]
+fn protected_functions_and_components_called_as_functions_are_refused() {
+    let file = "FunctionPaths.mo";
+    assert_eq!(first_code(file, "FunctionPaths.ProtectedFunction"), "E0422");
+    assert_eq!(
+        first_code(file, "FunctionPaths.ProtectedClassPath"),
+        "E0422"
+    );
+    assert_eq!(first_code(file, "FunctionPaths.NotAFunction"), "E0425");
+}
+
+// Item 4: nested inner/outer (spec 5.4).
+
+#[test]
+fn outer_names_resolve_through_several_levels_of_inner() {
+    let r = simulate("InnerOuterNested.mo", "InnerOuterNested.Top");
+    assert_eq!(r.last("a.ij"), 210.0);
+    assert_eq!(r.last("a.b.k"), 210.0);
+    assert_eq!(r.last("a.b.aj"), 200.0);
+    assert_eq!(r.last("mass.f"), 20.0);
+    assert_eq!(r.last("mass.t"), 300.0);
+}
+
+#[test]
+fn an_outer_without_its_inner_further_out_is_refused() {
+    let codes = refused("InnerOuterNested.mo", "InnerOuterNested.NoOuterI");
+    assert_eq!(codes, ["E0419", "E0419"]);
+}
