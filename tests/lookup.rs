@@ -241,10 +241,22 @@ fn outer_names_resolve_through_several_levels_of_inner() {
     assert_eq!(r.last("a.b.aj"), 200.0);
     assert_eq!(r.last("mass.f"), 20.0);
     assert_eq!(r.last("mass.t"), 300.0);
+    // `inner Env.Settings settings(n = 3)` comes after `inner A a` in Top, but `a.b` needs
+    // its `n` for an array size: the inner is built first.
+    let sized: Vec<&String> = r.names.iter().filter(|n| n.starts_with("a.b.u[")).collect();
+    assert_eq!(sized, ["a.b.u[1]", "a.b.u[2]", "a.b.u[3]"]);
+    assert_eq!(r.last("a.b.u[3]"), 3.0);
+    assert_eq!(r.last("a.b.g2"), 20.0);
 }
 
 #[test]
 fn an_outer_without_its_inner_further_out_is_refused() {
+    // `outer i` in `a` and in `a.b`, `outer settings` in `a.b`: no inner for them.
     let codes = refused("InnerOuterNested.mo", "InnerOuterNested.NoOuterI");
-    assert_eq!(codes, ["E0419", "E0419"]);
+    assert_eq!(codes[0], "E0419");
+    assert_eq!(
+        codes.iter().filter(|c| *c == "E0419").count(),
+        3,
+        "{codes:?}"
+    );
 }

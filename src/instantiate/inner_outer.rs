@@ -3,16 +3,21 @@
 //! Name lookup (`resolve`) asks here when a name is not a child of the instance. `inner`
 //! components are instantiated before the other elements of their class, so an `inner`
 //! must exist, with every public element of the `outer`'s class, when its `outer` is
-//! declared. Modifiers on an `outer` are errors.
+//! declared; among themselves, an `inner` whose class holds (at any depth) an `outer` of
+//! another `inner` of the same class comes after it, so `inner A a; inner Env env;` works
+//! when `A` has `outer Env env` somewhere inside (declaration order otherwise, and for
+//! cycles). Modifiers on an `outer` are errors.
 //!
 //! Reads the instance tree; records the `inner` and `outer` declarations and errors.
 
+use std::collections::BTreeSet;
+
 use crate::library::ClassId;
-use crate::syntax::ast::{ComponentClause, Span};
+use crate::syntax::ast::{ClassBody, ComponentClause, Element, ElementKind, Span};
 
 use super::Instantiator;
 use super::error::InstErrorKind;
-use super::lookup::TypeRef;
+use super::lookup::{TypeRef, elements};
 use super::modifier::Modifier;
 use super::tree::{InstanceId, InstanceKind};
 
@@ -118,5 +123,90 @@ impl<'a> Instantiator<'a> {
         };
         self.error(kind, outer.span);
         false
+    }
+}
+
+/// How deep `outer_names` follows component classes.
+const MAX_OUTER_DEPTH: usize = 32;
+
+impl<'a> Instantiator<'a> {
+    /// The `inner` elements of `class` in the order to instantiate them: each after the
+    /// `inner`s of the same class that its class refers to by `outer`.
+    pub(crate) fn order_inners(
+        &self,
+        class: ClassId,
+        mut left: Vec<(&'a Element, bool)>,
+    ) -> Vec<(&'a Element, bool)> {
+        let mut needs: Vec<BTreeSet<String>> = left
+            .iter()
+            .map(|(e, _)| self.element_outers(class, e, 0))
+            .collect();
+        let mut ordered = Vec::with_capacity(left.len());
+        while !left.is_empty() {
+            let names: Vec<Vec<&str>> = left.iter().map(|(e, _)| declared_names(e)).collect();
+            let ready = (0..left.len()).find(|&i| {
+                (0..left.len()).all(|j| j == i || names[j].iter().all(|n| !needs[i].contains(*n)))
+            });
+            let pick = ready.unwrap_or(0);
+            ordered.push(left.remove(pick));
+            needs.remove(pick);
+        }
+        ordered
+    }
+
+    /// The `outer` names a component element of `class` holds inside its type.
+    fn element_outers(&self, class: ClassId, element: &Element, depth: usize) -> BTreeSet<String> {
+        let ElementKind::Component { clause, .. } = &element.kind else {
+            return BTreeSet::new();
+        };
+        match self.lookup.class(Some(class), &clause.type_name) {
+            Some(TypeRef::Class(c)) => self.class_outers(c, depth + 1),
+            _ => BTreeSet::new(),
+        }
+    }
+
+    /// The names declared `outer` in `class`, its bases and its components' classes.
+    fn class_outers(&self, class: ClassId, depth: usize) -> BTreeSet<String> {
+        if let Some(known) = self.outer_names.borrow().get(&class) {
+            return known.clone();
+        }
+        if depth > MAX_OUTER_DEPTH {
+            return BTreeSet::new();
+        }
+        // A class met again while its names are gathered (a cycle) adds nothing.
+        self.outer_names.borrow_mut().insert(class, BTreeSet::new());
+        let mut out = BTreeSet::new();
+        if let Some(def) = self.library.def(class) {
+            if matches!(def.body, ClassBody::Long { .. }) {
+                for (element, _) in elements(def) {
+                    match &element.kind {
+                        ElementKind::Component { prefixes, .. } if prefixes.outer => {
+                            out.extend(declared_names(element).into_iter().map(String::from));
+                        }
+                        ElementKind::Component { .. } => {
+                            out.extend(self.element_outers(class, element, depth))
+                        }
+                        _ => {}
+                    }
+                }
+            }
+            for base in self.lookup.bases(class, def) {
+                out.extend(self.class_outers(base, depth + 1));
+            }
+        }
+        self.outer_names.borrow_mut().insert(class, out.clone());
+        out
+    }
+}
+
+/// The component names an element declares.
+fn declared_names(element: &Element) -> Vec<&str> {
+    match &element.kind {
+        ElementKind::Component { clause, .. } => clause
+            .components
+            .iter()
+            .map(|d| d.name.name.as_str())
+            .collect(),
+        _ => Vec::new(),
     }
 }

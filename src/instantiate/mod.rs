@@ -88,6 +88,10 @@ pub(crate) struct Instantiator<'a> {
     /// to an `inner` further out.
     pub(crate) outers:
         std::collections::BTreeMap<(tree::InstanceId, String), inner_outer::Outer<'a>>,
+    /// The names declared `outer` in each class or the classes of its components, for the
+    /// order of `inner` components.
+    pub(crate) outer_names:
+        std::cell::RefCell<std::collections::BTreeMap<ClassId, std::collections::BTreeSet<String>>>,
     /// Element names per class, for the modifier check.
     pub(crate) element_names: std::cell::RefCell<std::collections::BTreeMap<ClassId, Vec<String>>>,
 }
@@ -110,6 +114,7 @@ impl<'a> Instantiator<'a> {
             element_cache: Default::default(),
             inners: Default::default(),
             outers: Default::default(),
+            outer_names: Default::default(),
             structural_values: Default::default(),
         }
     }

@@ -186,6 +186,7 @@ impl<'a> Instantiator<'a> {
         let inner_first = |e: &&Element| matches!(&e.kind, ElementKind::Component { prefixes, .. } if prefixes.inner && !prefixes.outer);
         let all = elements(def);
         let (inner, rest): (Vec<_>, Vec<_>) = all.into_iter().partition(|(e, _)| inner_first(e));
+        let inner = self.order_inners(class, inner);
         for (element, _protected) in inner.into_iter().chain(rest) {
             match &element.kind {
                 ElementKind::Extends(e) => {

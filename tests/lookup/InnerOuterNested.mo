@@ -5,6 +5,13 @@ package InnerOuterNested
     model Settings
       parameter Real g = 9.81;
       parameter Real T = 293;
+      parameter Integer n = 1;
+      function twice
+        input Real x;
+        output Real y;
+      algorithm
+        y := 2 * x;
+      end twice;
     end Settings;
   end Env;
   model A
@@ -17,8 +24,15 @@ package InnerOuterNested
     outer constant Integer i;
     outer constant Integer j;
     outer A a;
+    outer Env.Settings settings "declared in Top after `inner A a`";
     Integer k = i + j;
     Integer aj = a.j;
+    Real u[settings.n];
+    Real g2 = settings.twice(settings.g);
+  equation
+    for m in 1:settings.n loop
+      u[m] = m;
+    end for;
   end B;
   model Mass
     outer Env.Settings settings;
@@ -30,7 +44,7 @@ package InnerOuterNested
   model Top
     inner constant Integer i = 10;
     inner A a(j = 200);
-    inner Env.Settings settings(g = 10);
+    inner Env.Settings settings(g = 10, n = 3);
     inner Env.Settings settings2(T = 300);
     Mass mass;
   equation
@@ -39,6 +53,8 @@ package InnerOuterNested
     assert(a.b.aj == 200, "b's outer a is Top.a");
     assert(mass.f == 20, "the settings from the package class");
     assert(mass.t == 300, "the second settings");
+    assert(a.b.u[3] == 3, "the array sized by the outer settings");
+    assert(a.b.g2 == 20, "a function called through the outer component");
   end Top;
   model NoOuterI
     inner A a;
