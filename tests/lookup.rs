@@ -260,3 +260,40 @@ fn an_outer_without_its_inner_further_out_is_refused() {
         "{codes:?}"
     );
 }
+
+// Item 5: overconstrained connectors on a tree-shaped graph (spec 9.4).
+
+#[test]
+fn the_root_and_branches_of_a_tree_of_overdetermined_connectors() {
+    let r = simulate("Overconstrained.mo", "Overconstrained.Tree");
+    // The source is the definite root; the load's potential root is not taken.
+    assert_eq!(r.last("source.isRoot"), 1.0);
+    assert_eq!(r.last("load.isRoot"), 0.0);
+    // line.a is connected to the root, line.b one branch further.
+    assert_eq!(r.last("line.aRooted"), 1.0);
+    // theta = w t everywhere (w = 2); V = 10 over R = 1 + 4: i = 2, the load at 8 V.
+    for name in ["source.p.theta", "line.b.theta", "load.p.theta"] {
+        assert!((r.last(name) - 2.0).abs() < 1e-9, "{name}");
+    }
+    assert!((r.last("load.p.i") - 2.0).abs() < 1e-9);
+    assert!((r.last("load.p.v") - 8.0).abs() < 1e-9);
+}
+
+#[test]
+fn rooted_follows_the_direction_of_the_root_and_a_lone_potential_root_is_the_root() {
+    let r = simulate("Overconstrained.mo", "Overconstrained.Reversed");
+    assert_eq!(r.last("line.aRooted"), 0.0);
+    let r = simulate("Overconstrained.mo", "Overconstrained.LoadOnly");
+    assert_eq!(r.last("load.isRoot"), 1.0);
+    // The root branch of the if-equation sets the angle.
+    assert_eq!(r.last("load.p.theta"), 0.0);
+}
+
+#[test]
+fn two_roots_no_root_and_loops_are_refused() {
+    let file = "Overconstrained.mo";
+    assert_eq!(first_code(file, "Overconstrained.TwoRoots"), "E0426");
+    assert_eq!(first_code(file, "Overconstrained.NoRoot"), "E0426");
+    // A loop needs equalityConstraint, which hydrosim does not apply yet.
+    assert_eq!(first_code(file, "Overconstrained.Loop"), "E0405");
+}

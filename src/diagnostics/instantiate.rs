@@ -201,6 +201,14 @@ pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
         InstErrorKind::NotAFunction { name } => d
             .with_message(format!("`{name}` is called but is not a function"))
             .with_labels(vec![here("a function name is expected here".into())]),
+        InstErrorKind::Overconstrained { what } => d
+            .with_message(format!("overdetermined connectors: {what}"))
+            .with_labels(vec![here("here".into())])
+            .with_notes(vec![
+                "each connected set of overdetermined connectors needs exactly one root: one \
+                 `Connections.root`, or `Connections.potentialRoot`s to choose from (spec 9.4)"
+                    .into(),
+            ]),
         // The evaluator found the error, so its code (E03xx) is the one shown: it says what
         // went wrong, where E0412 would only say that something did.
         InstErrorKind::Evaluation { what, error } => {

@@ -64,7 +64,7 @@ impl<'a> Instantiator<'a> {
                 let kind = InstErrorKind::WrongArgument {
                     function: "String".into(),
                     expected: "a Real, Integer, Boolean or enumeration value".into(),
-                    found: other.type_text().into(),
+                    found: other.type_text(),
                 };
                 self.error(kind, e.span);
                 None

@@ -242,7 +242,11 @@ impl<'a> Instantiator<'a> {
         locals: &Locals,
     ) -> Option<&'a [Equation]> {
         for (c, body) in branches {
-            match self.quiet_structural(c, scope, locals)? {
+            let known = match self.quiet_structural(c, scope, locals) {
+                Some(v) => v,
+                None => self.graph_condition(c, scope, locals)?,
+            };
+            match known {
                 Value::Boolean(true) => return Some(body),
                 Value::Boolean(false) => continue,
                 _ => return None,
@@ -310,6 +314,10 @@ impl<'a> Instantiator<'a> {
                     v,
                     self.translate_scalar(value, scope, locals)?,
                 ))
+            }
+            (["Connections", "branch" | "root" | "potentialRoot"], _) => {
+                self.connections_equation(function, args, scope, span);
+                None
             }
             _ => {
                 self.unsupported(

@@ -98,6 +98,8 @@ pub enum InstErrorKind {
     PredefinedWithComponents { class: String, base: String },
     /// A call of a name that is a component, not a function (spec 5.3.2).
     NotAFunction { name: String },
+    /// The virtual connection graph of overdetermined connectors is wrong (spec 9.4).
+    Overconstrained { what: String },
     /// The evaluator failed on a value needed now (`what`: "an array size", ...).
     Evaluation {
         what: String,
@@ -149,6 +151,7 @@ impl InstError {
             InstErrorKind::WrongArgument { .. } => "E0423",
             InstErrorKind::PredefinedWithComponents { .. } => "E0424",
             InstErrorKind::NotAFunction { .. } => "E0425",
+            InstErrorKind::Overconstrained { .. } => "E0426",
         }
     }
 }

@@ -249,6 +249,11 @@ impl<'a> Instantiator<'a> {
                 .collect::<Vec<_>>()
                 .join("."),
         };
+        if let CallTarget::Ref(r) = target
+            && let Some(op) = super::overconstrained::operator(r)
+        {
+            return self.connections_query(op, args, scope, span);
+        }
         if name == "homotopy" {
             return self.homotopy(args, scope, locals, span);
         }

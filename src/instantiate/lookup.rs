@@ -287,12 +287,11 @@ impl<'a> Lookup<'a> {
     fn find_bases(&self, class: ClassId, def: &ClassDef) -> Vec<ClassId> {
         let mut out = Vec::new();
         for (element, _) in elements(def) {
-            if let ElementKind::Extends(e) = &element.kind {
-                if let Some(TypeRef::Class(b)) = self.base_class(class, &e.base)
-                    && b != class
-                {
-                    out.push(b);
-                }
+            if let ElementKind::Extends(e) = &element.kind
+                && let Some(TypeRef::Class(b)) = self.base_class(class, &e.base)
+                && b != class
+            {
+                out.push(b);
             }
         }
         if let ClassBody::Short { base, .. } = &def.body

@@ -24,6 +24,7 @@ mod function_lookup;
 mod inner_outer;
 mod lookup;
 mod modifier;
+mod overconstrained;
 mod records;
 mod redeclare;
 mod resolve;
@@ -92,6 +93,8 @@ pub(crate) struct Instantiator<'a> {
     /// order of `inner` components.
     pub(crate) outer_names:
         std::cell::RefCell<std::collections::BTreeMap<ClassId, std::collections::BTreeSet<String>>>,
+    /// The virtual connection graph of overdetermined connectors (built on first use).
+    pub(crate) graph: Option<overconstrained::Graph>,
     /// Element names per class, for the modifier check.
     pub(crate) element_names: std::cell::RefCell<std::collections::BTreeMap<ClassId, Vec<String>>>,
 }
@@ -115,6 +118,7 @@ impl<'a> Instantiator<'a> {
             inners: Default::default(),
             outers: Default::default(),
             outer_names: Default::default(),
+            graph: None,
             structural_values: Default::default(),
         }
     }

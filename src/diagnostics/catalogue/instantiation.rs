@@ -1,5 +1,5 @@
 //! Catalogue entries of instantiation: conditional components, redeclarations, inner/outer
-//! (E0415-E0425) and the size limits (E0430).
+//! (E0415-E0426) and the size limits (E0430).
 
 use super::Explanation;
 
@@ -116,6 +116,24 @@ pub const ENTRIES: &[Explanation] = &[
                       name found there is a component, not a function.",
         example: "model A\n  model Part\n    parameter Real k = 2;\n  end Part;\n  Part p;\n  Real y = p.k(1);\nend A;\n",
         fix: "Call a function of the class, or use the component without parentheses.",
+    },
+    Explanation {
+        code: "E0426",
+        title: "wrong graph of overdetermined connectors",
+        explanation: "Connectors holding an overdetermined type or record (one that declares \
+                      `equalityConstraint`, such as a reference angle or an orientation) form a \
+                      graph: `connect` and `Connections.branch` are its edges. Each connected part \
+                      needs exactly one root: one `Connections.root`, or one or more \
+                      `Connections.potentialRoot` of which the lowest priority is taken (spec \
+                      9.4). `Connections.rooted(a)` needs `a` in a `Connections.branch`.",
+        example: "model A\n  type Angle\n    extends Real;\n    function equalityConstraint\n      \
+                  input Angle a;\n      input Angle b;\n      output Real residue[0];\n    \
+                  algorithm\n    end equalityConstraint;\n  end Angle;\n  connector Plug\n    \
+                  Real v;\n    flow Real i;\n    Angle theta;\n  end Plug;\n  model Source\n    \
+                  Plug p;\n  equation\n    Connections.root(p.theta);\n    p.theta = 0;\n    \
+                  p.v = 1;\n  end Source;\n  Source s1;\n  Source s2;\nequation\n  \
+                  connect(s1.p, s2.p);\nend A;\n",
+        fix: "Keep one `Connections.root` per connected set; make the others `potentialRoot`.",
     },
     Explanation {
         code: "E0430",
