@@ -205,6 +205,29 @@ fn conversions_with_wrong_arguments_are_refused() {
     );
 }
 
+#[test]
+fn assert_messages_with_string_conversions() {
+    let r = simulate("Conversions.mo", "Conversions.Messages");
+    assert_eq!(r.last("x"), 1.0);
+    let mut report = Report::new();
+    let options = LibraryOptions::default();
+    let model = Some("Conversions.FailingMessage");
+    let flat = report
+        .flatten(&path("Conversions.mo"), model, &options)
+        .unwrap();
+    let mut csv = Vec::new();
+    let outcome = report
+        .simulate(flat, &SimulateOptions::default(), &mut csv)
+        .unwrap();
+    assert!(outcome.failure.is_some());
+    let rendered = report.render();
+    // The constant part is computed, the value of the simulation shown as written.
+    let message =
+        r#"assertion failed: "x = " + String(x, significantDigits = 3) + " for n = " + String(n)"#;
+    assert!(rendered.contains(message), "{rendered}");
+    assert!(rendered.contains("E0535"), "{rendered}");
+}
+
 // Item 6: functions through components and classes (spec 5.3.2).
 
 #[test]

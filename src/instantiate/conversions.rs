@@ -4,12 +4,16 @@
 //! and `==`, `<>`, `<`... and `+` of two string literals are folded. `String` and `Integer`
 //! name these conversions only where no component or class of that name is visible.
 //!
+//! The message of an `assert` or `terminate` is computed now when it can be (`"n = " +
+//! String(n)` of a parameter `n`); one that converts a value of the simulation with
+//! `String` is kept as the text written (the report shows the expression, not its value).
+//!
 //! Reads the instance tree (for the evaluator's values); produces flat expressions or
 //! records errors.
 
 use crate::eval::Value;
 use crate::flat::{FlatExpr, Literal, ScalarType};
-use crate::syntax::ast::{BinaryOp, CallTarget, Expr, Span};
+use crate::syntax::ast::{BinaryOp, CallTarget, Expr, ExprKind, Span};
 
 use super::Instantiator;
 use super::error::InstErrorKind;
@@ -70,6 +74,27 @@ impl<'a> Instantiator<'a> {
                 None
             }
         }
+    }
+
+    /// The message of an `assert` or `terminate`: its value when known now, the text as
+    /// written when it converts values of the simulation to strings, else translated.
+    pub(crate) fn message(
+        &mut self,
+        e: &'a Expr,
+        scope: Scope,
+        locals: &Locals,
+    ) -> Option<FlatExpr> {
+        if !calls_string(e) {
+            return self.translate_scalar(e, scope, locals);
+        }
+        let text = match self.evaluate_quietly(e, scope, locals) {
+            Ok(Value::String(s)) => s,
+            Err(error) if matches!(error.kind, crate::eval::EvalErrorKind::NotConstant { .. }) => {
+                crate::syntax::printer::print_expr(e)
+            }
+            _ => return self.translate_scalar(e, scope, locals),
+        };
+        Some(FlatExpr::Literal(Literal::String(escape(&text))))
     }
 
     /// `Integer(e)`: the ordinal (1, 2, ...) of an enumeration value (spec 4.9.5.2).
@@ -164,4 +189,20 @@ fn single(s: &Shaped) -> Option<&FlatExpr> {
 /// A string value written back as the text of a literal (`"` and `\` escaped).
 fn escape(s: &str) -> String {
     s.replace('\\', "\\\\").replace('"', "\\\"")
+}
+
+/// Whether `e` calls `String` anywhere (in a concatenation of messages).
+fn calls_string(e: &Expr) -> bool {
+    match &e.kind {
+        ExprKind::Call {
+            function: CallTarget::Ref(r),
+            ..
+        } => r.parts.len() == 1 && r.parts[0].ident.name == "String",
+        ExprKind::Binary { lhs, rhs, .. } => calls_string(lhs) || calls_string(rhs),
+        ExprKind::If {
+            branches,
+            otherwise,
+        } => branches.iter().any(|(_, v)| calls_string(v)) || calls_string(otherwise),
+        _ => false,
+    }
 }

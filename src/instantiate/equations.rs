@@ -290,7 +290,7 @@ impl<'a> Instantiator<'a> {
         match (name.as_slice(), exprs.as_slice()) {
             (["assert"], [condition, message, rest @ ..]) => {
                 let condition = self.translate_scalar(condition, scope, locals)?;
-                let message = self.translate_scalar(message, scope, locals)?;
+                let message = self.message(message, scope, locals)?;
                 let warning = rest.first().is_some_and(|l| is_warning(l))
                     || args.named.iter().any(|n| {
                         n.name.name == "level"
@@ -303,7 +303,7 @@ impl<'a> Instantiator<'a> {
                 })
             }
             (["terminate"], [message]) => Some(EquationKind::Terminate(
-                self.translate_scalar(message, scope, locals)?,
+                self.message(message, scope, locals)?,
             )),
             (["reinit"], [target, value]) => {
                 let FlatExpr::Var(v) = self.translate_scalar(target, scope, locals)? else {

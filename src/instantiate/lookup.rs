@@ -18,9 +18,16 @@
 //! - Long classes extending a predefined type (spec 4.9): `type T extends Real(...); ...
 //!   end T;` is a Real (`predefined_base`; the `types` module applies its modifiers and
 //!   refuses components in it, E0424).
-//! - Not here: names through components (`a.f(x)`, spec 5.3.2) are in `function_lookup`;
-//!   the conversions `String(...)` and `Integer(e)` (spec 3.7.1, 4.9.5) in `conversions`;
-//!   component names and `outer` ones (spec 5.4) in `resolve` and `inner_outer`.
+//! - Not here, each with its own contract at the top of its module:
+//!   - function names through components, `a.f(x)`, `a.B.C.f(x)` (spec 5.3.2), public
+//!     members only (spec 4.1): `function_lookup` (E0422, E0425);
+//!   - the conversions `String(...)` and `Integer(e)` (spec 3.7.1, 4.9.5), the names
+//!     meaning them only where no class of that name is visible: `conversions` (E0423);
+//!   - component names (spec 5.3.1) in `resolve`; `outer` names (spec 5.4), resolved to the
+//!     nearest enclosing `inner` at any depth, the `inner`s of a class built in the order
+//!     their `outer`s need: `inner_outer` (E0419-E0421);
+//!   - `Connections.branch/root/potentialRoot/isRoot/rooted` (spec 9.4), for tree-shaped
+//!     graphs of overdetermined connectors: `overconstrained` (E0426).
 //!
 //! Reads the loaded [`Library`] and the AST of its classes; changes nothing.
 
@@ -73,6 +80,8 @@ pub struct Lookup<'a> {
     /// The bases of each class asked about: a class with 10,000 components is read once.
     bases: RefCell<BTreeMap<ClassId, Vec<ClassId>>>,
     imports: RefCell<BTreeMap<ClassId, Vec<&'a Import>>>,
+    /// The predefined type each class asked about extends, if any.
+    predefined: RefCell<BTreeMap<ClassId, Option<(ScalarType, &'a Extends)>>>,
 }
 
 /// Deepest chain of inherited-member lookups followed.
@@ -85,6 +94,7 @@ impl<'a> Lookup<'a> {
             depth: Cell::new(0),
             bases: RefCell::new(BTreeMap::new()),
             imports: RefCell::new(BTreeMap::new()),
+            predefined: RefCell::new(BTreeMap::new()),
         }
     }
 
@@ -259,6 +269,15 @@ impl<'a> Lookup<'a> {
     /// The predefined type a long class extends, with its `extends` clause: `type Angle
     /// extends Real(unit = "rad"); ... end Angle;` is a Real (spec 4.9).
     pub fn predefined_base(&self, class: ClassId) -> Option<(ScalarType, &'a Extends)> {
+        if let Some(known) = self.predefined.borrow().get(&class) {
+            return known.clone();
+        }
+        let found = self.find_predefined_base(class);
+        self.predefined.borrow_mut().insert(class, found.clone());
+        found
+    }
+
+    fn find_predefined_base(&self, class: ClassId) -> Option<(ScalarType, &'a Extends)> {
         let def = self.library.def(class)?;
         if !matches!(def.body, ClassBody::Long { .. }) {
             return None;

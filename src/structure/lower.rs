@@ -314,11 +314,11 @@ fn when_action(l: &mut ExprLowering, eq: &Equation) -> Result<WhenAction, Struct
     })
 }
 
-/// The text of an assert or terminate message: the string itself if it is a literal, else
-/// the expression as written.
+/// The text of an assert or terminate message: the string itself (escapes undone) if it is
+/// a literal, else the expression as written.
 fn message_text(model: &FlatModel, message: &FlatExpr) -> String {
     match message {
-        FlatExpr::Literal(Literal::String(s)) => s.clone(),
+        FlatExpr::Literal(Literal::String(s)) => crate::eval::unescape(s),
         other => crate::flat::print_expr(model, other),
     }
 }

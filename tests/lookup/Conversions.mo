@@ -39,6 +39,21 @@ package Conversions
   equation
     k = Integer(x);
   end NotAnEnumeration;
+  model Messages
+    parameter Integer n = 3;
+    Real x = time;
+  equation
+    assert(x < 10, "x = " + String(x) + " is too large");
+    assert(n == 3, "n = " + String(n));
+    annotation(experiment(StopTime = 1));
+  end Messages;
+  model FailingMessage
+    parameter Integer n = 3;
+    Real x = time;
+  equation
+    assert(x < 0.5, "x = " + String(x, significantDigits = 3) + " for n = " + String(n));
+    annotation(experiment(StopTime = 1));
+  end FailingMessage;
   model NotConstant
     Real x = time;
   equation
