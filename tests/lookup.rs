@@ -317,6 +317,8 @@ fn two_roots_no_root_and_loops_are_refused() {
     let file = "Overconstrained.mo";
     assert_eq!(first_code(file, "Overconstrained.TwoRoots"), "E0426");
     assert_eq!(first_code(file, "Overconstrained.NoRoot"), "E0426");
+    assert_eq!(first_code(file, "Overconstrained.NotAnOperator"), "E0402");
+    assert_eq!(first_code(file, "Overconstrained.NotAComponent"), "E0423");
     // A loop needs equalityConstraint, which hydrosim does not apply yet.
     assert_eq!(first_code(file, "Overconstrained.Loop"), "E0405");
 }

@@ -319,6 +319,14 @@ impl<'a> Instantiator<'a> {
                 self.connections_equation(function, args, scope, span);
                 None
             }
+            (["Connections", op], _) => {
+                let kind = InstErrorKind::UnknownName {
+                    name: format!("Connections.{op}"),
+                    suggestions: super::error::suggestions(op, ["branch", "root", "potentialRoot"]),
+                };
+                self.error(kind, span);
+                None
+            }
             _ => {
                 self.unsupported(
                     &format!("the call equation `{}(...)`", name.join(".")),

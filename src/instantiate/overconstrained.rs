@@ -421,9 +421,17 @@ impl<'a> Instantiator<'a> {
                     }),
                 ],
             ) => self.node_of(r, scope)?,
+            ("isRoot" | "rooted", _) => {
+                self.error(wrong_argument(op, "one component"), span);
+                return None;
+            }
             _ => {
-                let what = format!("`Connections.{op}` with these arguments in an expression");
-                self.unsupported(&what, span);
+                let name = format!("Connections.{op}");
+                let kind = InstErrorKind::UnknownName {
+                    name,
+                    suggestions: super::error::suggestions(op, ["isRoot", "rooted"]),
+                };
+                self.error(kind, span);
                 return None;
             }
         };
@@ -460,8 +468,13 @@ impl<'a> Instantiator<'a> {
             .take(wanted)
             .collect();
         if refs.len() < wanted {
-            let what = "`Connections` operators of something that is not a component".to_string();
-            self.unsupported(&what, span);
+            let op = operator(function).unwrap_or_default();
+            let expected = if wanted == 2 {
+                "two components"
+            } else {
+                "a component"
+            };
+            self.error(wrong_argument(op, expected), span);
             return;
         }
         for r in refs {
@@ -500,5 +513,13 @@ impl<'a> Instantiator<'a> {
             }
             _ => None,
         }
+    }
+}
+
+fn wrong_argument(op: &str, expected: &str) -> InstErrorKind {
+    InstErrorKind::WrongArgument {
+        function: format!("Connections.{op}"),
+        expected: expected.to_string(),
+        found: "other arguments".into(),
     }
 }

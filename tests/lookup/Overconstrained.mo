@@ -79,6 +79,15 @@ package Overconstrained
     connect(l1.b, l2.b);
     connect(l2.b, load.p);
   end Loop;
+  model NotAnOperator
+    Source source;
+  equation
+    Connections.join(source.p.theta);
+  end NotAnOperator;
+  model NotAComponent
+    Source source;
+    Boolean b = Connections.isRoot(1);
+  end NotAComponent;
   model NoRoot
     Line line;
   end NoRoot;

@@ -91,11 +91,12 @@ pub const ENTRIES: &[Explanation] = &[
     },
     Explanation {
         code: "E0423",
-        title: "wrong argument of a conversion",
+        title: "wrong argument of a conversion or a `Connections` operator",
         explanation: "`Integer(e)` gives the ordinal of an enumeration value (spec 4.9.5.2); \
                       `String(x)` the text of a Real, Integer, Boolean or enumeration value \
                       (spec 3.7.1). `Integer` of a Real is `integer(x)` (or `floor`), not a \
-                      conversion.",
+                      conversion. The `Connections` operators take components: \
+                      `Connections.branch(a.R, b.R)`, `Connections.root(a.R)` (spec 9.4).",
         example: "model A\n  Real x = 2.5;\n  Integer k;\nequation\n  k = Integer(x);\nend A;\n",
         fix: "Pass an enumeration value to `Integer`, or use `integer(x)` for a Real.",
     },
