@@ -244,6 +244,17 @@ fn functions_called_through_a_component_and_through_classes() {
 }
 
 #[test]
+fn a_function_called_through_an_array_element() {
+    let r = simulate("FunctionPaths.mo", "FunctionPaths.ThroughArrayElement");
+    assert_eq!(r.last("y"), 12.0);
+    // Through the whole array: which element's class is meant is not said.
+    assert_eq!(
+        first_code("FunctionPaths.mo", "FunctionPaths.ThroughWholeArray"),
+        "E0407"
+    );
+}
+
+#[test]
 fn protected_functions_and_components_called_as_functions_are_refused() {
     let file = "FunctionPaths.mo";
     assert_eq!(first_code(file, "FunctionPaths.ProtectedFunction"), "E0422");

@@ -1,5 +1,6 @@
-//! Function names that go through components (spec 5.3.2): in `a.f(x)` and `a.b.P.f(x)`
-//! the leading identifiers are components of the instance (scalar ones), and the rest is
+//! Function names that go through components (spec 5.3.2): in `a.f(x)`, `a[2].f(x)` and
+//! `a.b.P.f(x)` the leading identifiers are components of the instance (scalars, or array
+//! elements picked by literal subscripts; a whole array is E0407), and the rest is
 //! looked up among the classes of the last component's class: its redeclared classes
 //! first, then its own and inherited member classes, which must be public (spec 4.1).
 //! The result must be a function.
@@ -8,7 +9,7 @@
 //! record the errors).
 
 use crate::library::ClassId;
-use crate::syntax::ast::{ClassKind, ComponentRef};
+use crate::syntax::ast::{ClassKind, ComponentRef, RefPart};
 
 use super::Instantiator;
 use super::error::InstErrorKind;
@@ -25,19 +26,18 @@ impl<'a> Instantiator<'a> {
         if r.global || r.parts.len() < 2 {
             return None;
         }
-        let first = self.children_named(instance?, &r.parts[0].ident.name);
-        let &[mut at] = first.ids.as_slice() else {
-            return None;
+        let mut at = match self.step(instance?, &r.parts[0])? {
+            Some(id) => id,
+            None => return Some(Err(array_component(&r.parts[0].ident.name))),
         };
         let name = dotted(r);
         let not_a_function = || Some(Err(InstErrorKind::NotAFunction { name: name.clone() }));
         let mut rest = &r.parts[1..];
         while let Some((part, tail)) = rest.split_first() {
-            let children = self.children_named(at, &part.ident.name);
-            match children.ids.as_slice() {
-                [] => break,
-                [one] if part.subscripts.is_empty() => at = *one,
-                _ => return not_a_function(),
+            match self.step(at, part) {
+                None => break,
+                Some(Some(id)) => at = id,
+                Some(None) => return Some(Err(array_component(&part.ident.name))),
             }
             rest = tail;
         }
@@ -83,6 +83,28 @@ impl<'a> Instantiator<'a> {
         }
     }
 
+    /// The component `part` names among the children of `at`: `None` if it is not one,
+    /// `Some(None)` if it is an array not subscripted down to one element (literal
+    /// subscripts only).
+    fn step(&self, at: InstanceId, part: &RefPart) -> Option<Option<InstanceId>> {
+        let children = self.children_named(at, &part.ident.name);
+        if children.ids.is_empty() {
+            return None;
+        }
+        if part.subscripts.is_empty() {
+            return Some(match children.ids.as_slice() {
+                [one] if children.dims.is_empty() => Some(*one),
+                _ => None,
+            });
+        }
+        let one = ComponentRef {
+            global: false,
+            parts: vec![part.clone()],
+            span: part.ident.span,
+        };
+        Some(self.find_scalar(at, &one))
+    }
+
     /// The error for class `found`, a member `name` of `owner`, if it is protected.
     fn protected(&self, found: ClassId, owner: ClassId, name: &str) -> Option<InstErrorKind> {
         self.lookup
@@ -98,6 +120,15 @@ impl<'a> Instantiator<'a> {
             name: name.to_string(),
             suggestions: Vec::new(),
         }
+    }
+}
+
+/// A function called through an array component: the component must be one element.
+fn array_component(name: &str) -> InstErrorKind {
+    InstErrorKind::ShapeMismatch {
+        what: format!("`{name}`, the component a function is called through"),
+        left: "one element".into(),
+        right: "an array (give literal subscripts)".into(),
     }
 }
 

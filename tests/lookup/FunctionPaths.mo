@@ -46,6 +46,16 @@ package FunctionPaths
     assert(abs(y3 - 12) < 1e-12, "h.B.C.f");
     annotation(experiment(StopTime = 1));
   end Use;
+  model ThroughArrayElement
+    Part parts[2](k = {1, 2});
+    Real y = parts[2].f(4);
+  equation
+    assert(y == 12, "parts[2].f");
+  end ThroughArrayElement;
+  model ThroughWholeArray
+    Part parts[2];
+    Real y = parts.f(4);
+  end ThroughWholeArray;
   model ProtectedFunction
     Part a;
     Real y = a.g(1);
