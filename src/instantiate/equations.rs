@@ -250,7 +250,11 @@ impl<'a> Instantiator<'a> {
         locals: &Locals,
     ) -> Option<&'a [Equation]> {
         for (c, body) in branches {
-            match self.quiet_structural(c, scope, locals)? {
+            let known = match self.quiet_structural(c, scope, locals) {
+                Some(v) => v,
+                None => self.graph_condition(c, scope, locals)?,
+            };
+            match known {
                 Value::Boolean(true) => return Some(body),
                 Value::Boolean(false) => continue,
                 _ => return None,
@@ -294,7 +298,7 @@ impl<'a> Instantiator<'a> {
         match (name.as_slice(), exprs.as_slice()) {
             (["assert"], [condition, message, rest @ ..]) => {
                 let condition = self.translate_scalar(condition, scope, locals)?;
-                let message = self.translate_scalar(message, scope, locals)?;
+                let message = self.message(message, scope, locals)?;
                 let warning = rest.first().is_some_and(|l| is_warning(l))
                     || args.named.iter().any(|n| {
                         n.name.name == "level"
@@ -307,7 +311,7 @@ impl<'a> Instantiator<'a> {
                 })
             }
             (["terminate"], [message]) => Some(EquationKind::Terminate(
-                self.translate_scalar(message, scope, locals)?,
+                self.message(message, scope, locals)?,
             )),
             (["reinit"], [target, value]) => {
                 let FlatExpr::Var(v) = self.translate_scalar(target, scope, locals)? else {
@@ -318,6 +322,18 @@ impl<'a> Instantiator<'a> {
                     v,
                     self.translate_scalar(value, scope, locals)?,
                 ))
+            }
+            (["Connections", "branch" | "root" | "potentialRoot"], _) => {
+                self.connections_equation(function, args, scope, span);
+                None
+            }
+            (["Connections", op], _) => {
+                let kind = InstErrorKind::UnknownName {
+                    name: format!("Connections.{op}"),
+                    suggestions: super::error::suggestions(op, ["branch", "root", "potentialRoot"]),
+                };
+                self.error(kind, span);
+                None
             }
             _ => {
                 self.unsupported(

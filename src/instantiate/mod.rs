@@ -15,13 +15,16 @@ mod balance;
 mod conditional;
 mod connect;
 mod constants;
+mod conversions;
 mod emit;
 mod equations;
 mod error;
 mod expr;
+mod function_lookup;
 mod inner_outer;
 mod lookup;
 mod modifier;
+mod overconstrained;
 mod records;
 mod redeclare;
 mod resolve;
@@ -86,6 +89,12 @@ pub(crate) struct Instantiator<'a> {
     /// to an `inner` further out.
     pub(crate) outers:
         std::collections::BTreeMap<(tree::InstanceId, String), inner_outer::Outer<'a>>,
+    /// The names declared `outer` in each class or the classes of its components, for the
+    /// order of `inner` components.
+    pub(crate) outer_names:
+        std::cell::RefCell<std::collections::BTreeMap<ClassId, std::collections::BTreeSet<String>>>,
+    /// The virtual connection graph of overdetermined connectors (built on first use).
+    pub(crate) graph: Option<overconstrained::Graph>,
     /// Element names per class, for the modifier check.
     pub(crate) element_names: std::cell::RefCell<std::collections::BTreeMap<ClassId, Vec<String>>>,
 }
@@ -108,6 +117,8 @@ impl<'a> Instantiator<'a> {
             element_cache: Default::default(),
             inners: Default::default(),
             outers: Default::default(),
+            outer_names: Default::default(),
+            graph: None,
             structural_values: Default::default(),
         }
     }

@@ -186,6 +186,7 @@ impl<'a> Instantiator<'a> {
         let inner_first = |e: &&Element| matches!(&e.kind, ElementKind::Component { prefixes, .. } if prefixes.inner && !prefixes.outer);
         let all = elements(def);
         let (inner, rest): (Vec<_>, Vec<_>) = all.into_iter().partition(|(e, _)| inner_first(e));
+        let inner = self.order_inners(class, inner);
         for (element, _protected) in inner.into_iter().chain(rest) {
             match &element.kind {
                 ElementKind::Extends(e) => {
@@ -198,8 +199,8 @@ impl<'a> Instantiator<'a> {
                         .as_ref()
                         .map(|m| Modifier::from_arguments(m, scope))
                         .unwrap_or_default();
-                    let from = self.library.class(class).parent.or(Some(class));
-                    match self.lookup.class(from, &e.base) {
+                    let from = Some(class);
+                    match self.lookup.base_class(class, &e.base) {
                         Some(TypeRef::Class(base)) => {
                             // The instance's own modifier applies to inherited elements too.
                             let merged = std::mem::take(modifier).merged_over(own);
@@ -527,6 +528,10 @@ impl<'a> Instantiator<'a> {
     }
 
     pub(crate) fn unknown_name(&mut self, name: &str, from: Option<ClassId>, span: Span) {
+        if let Some((name, class)) = self.lookup.protected_on_path(from, name) {
+            self.error(InstErrorKind::ProtectedAccess { name, class }, span);
+            return;
+        }
         let visible = self.lookup.visible_names(from);
         let suggestions = suggestions(name, visible.iter().map(String::as_str));
         self.errors.push(InstError::new(

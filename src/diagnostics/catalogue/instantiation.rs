@@ -1,5 +1,5 @@
 //! Catalogue entries of instantiation: conditional components, redeclarations, inner/outer
-//! (E0415-E0421) and the size limits (E0430).
+//! (E0415-E0426) and the size limits (E0430).
 
 use super::Explanation;
 
@@ -78,6 +78,63 @@ pub const ENTRIES: &[Explanation] = &[
         example: "model A\n  model Env\n    parameter Real T = 293;\n  end Env;\n  model Part\n    \
                   outer Env env(T = 300);\n  end Part;\n  inner Env env;\n  Part part;\nend A;\n",
         fix: "Modify the `inner` component instead.",
+    },
+    Explanation {
+        code: "E0422",
+        title: "protected element used from outside",
+        explanation: "An element declared in a `protected` section is visible inside its class and \
+                      in the classes that extend it, but cannot be reached by dot notation from \
+                      anywhere else (spec 4.1): `A.B` where `B` is a protected class of `A`.",
+        example: "model A\n  package Lib\n  protected\n    model Helper\n      Real y = 1;\n    \
+                  end Helper;\n  end Lib;\n  Lib.Helper h;\nend A;\n",
+        fix: "Declare the element public, or use it from a class that extends its class.",
+    },
+    Explanation {
+        code: "E0423",
+        title: "wrong argument of a conversion or a `Connections` operator",
+        explanation: "`Integer(e)` gives the ordinal of an enumeration value (spec 4.9.5.2); \
+                      `String(x)` the text of a Real, Integer, Boolean or enumeration value \
+                      (spec 3.7.1). `Integer` of a Real is `integer(x)` (or `floor`), not a \
+                      conversion. The `Connections` operators take components: \
+                      `Connections.branch(a.R, b.R)`, `Connections.root(a.R)` (spec 9.4).",
+        example: "model A\n  Real x = 2.5;\n  Integer k;\nequation\n  k = Integer(x);\nend A;\n",
+        fix: "Pass an enumeration value to `Integer`, or use `integer(x)` for a Real.",
+    },
+    Explanation {
+        code: "E0424",
+        title: "class extending a predefined type declares components",
+        explanation: "A class that extends `Real`, `Integer`, `Boolean` or `String` (`type Angle \
+                      extends Real(unit = \"rad\"); end Angle;`) is a value of that type: it may \
+                      hold functions such as `equalityConstraint` and constants, but no \
+                      components (spec 4.9).",
+        example: "model A\n  type Bad\n    extends Real;\n    Real extra;\n  end Bad;\n  Bad b = 1;\nend A;\n",
+        fix: "Make it a record or model with a `Real` component instead.",
+    },
+    Explanation {
+        code: "E0425",
+        title: "not a function",
+        explanation: "A call `a.f(x)` looks `f` up in the class of component `a` (spec 5.3.2); the \
+                      name found there is a component, not a function.",
+        example: "model A\n  model Part\n    parameter Real k = 2;\n  end Part;\n  Part p;\n  Real y = p.k(1);\nend A;\n",
+        fix: "Call a function of the class, or use the component without parentheses.",
+    },
+    Explanation {
+        code: "E0426",
+        title: "wrong graph of overdetermined connectors",
+        explanation: "Connectors holding an overdetermined type or record (one that declares \
+                      `equalityConstraint`, such as a reference angle or an orientation) form a \
+                      graph: `connect` and `Connections.branch` are its edges. Each connected part \
+                      needs exactly one root: one `Connections.root`, or one or more \
+                      `Connections.potentialRoot` of which the lowest priority is taken (spec \
+                      9.4). `Connections.rooted(a)` needs `a` in a `Connections.branch`.",
+        example: "model A\n  type Angle\n    extends Real;\n    function equalityConstraint\n      \
+                  input Angle a;\n      input Angle b;\n      output Real residue[0];\n    \
+                  algorithm\n    end equalityConstraint;\n  end Angle;\n  connector Plug\n    \
+                  Real v;\n    flow Real i;\n    Angle theta;\n  end Plug;\n  model Source\n    \
+                  Plug p;\n  equation\n    Connections.root(p.theta);\n    p.theta = 0;\n    \
+                  p.v = 1;\n  end Source;\n  Source s1;\n  Source s2;\nequation\n  \
+                  connect(s1.p, s2.p);\nend A;\n",
+        fix: "Keep one `Connections.root` per connected set; make the others `potentialRoot`.",
     },
     Explanation {
         code: "E0430",
