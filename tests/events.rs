@@ -494,3 +494,36 @@ fn an_event_that_never_settles_is_an_error_naming_the_variable() {
 fn a_loop_whose_relations_cycle_is_an_error() {
     assert_fails("NoLoopSolution", "E0540", 0.0);
 }
+
+/// The plain HBC rig of the events issue (../shared/repro/HBCSine.mo: signed 100 Hz PWM on
+/// two switching valves with stroke ramps, the 0.5 cm^3 node with check valves, the line by
+/// delay(), the accumulator of eq. (1), stick-slip by when/elsewhen/reinit, a P-controller on
+/// a 0.33 Hz sine) over its 3 s: it must stay physical. It diverged 1.5 ms after the first
+/// valve opening (p0 = -5.9e9 Pa, the piston at 936 km, exit 0) before the event fixes.
+/// One method only: the run takes tens of seconds.
+#[test]
+fn the_plain_hbc_rig_tracks_its_sine_and_stays_physical() {
+    let r = run_with("HBCSine", Method::Bdf, &[]);
+    let p_s = 100e5;
+    for name in ["p0", "pA", "pL"] {
+        for (t, p) in r.series(name) {
+            assert!((0.0..=2.0 * p_s).contains(&p), "{name}({t}) = {p} Pa");
+        }
+    }
+    for (t, x) in r.series("x") {
+        assert!((x - 0.1).abs() < 0.1, "x({t}) = {x} m");
+    }
+    // the PWM samples every 10 ms: 300 periods, 301 instants with the start and the stop
+    let periods = r.changes("tOn").len();
+    assert_eq!(periods, 300, "samples after the start");
+    // it tracks: the position follows 0.1 + 0.05 sin(2 pi 0.33 t) within 2 cm after 0.5 s
+    // (a P-controller with stick-slip: measured 13.3 mm with BDF at Tolerance 1e-6)
+    let worst = r
+        .series("x")
+        .iter()
+        .zip(r.series("xref"))
+        .filter(|((t, _), _)| *t > 0.5)
+        .map(|((_, x), (_, xref))| (x - xref).abs())
+        .fold(0.0, f64::max);
+    assert!(worst < 0.02, "tracking error {worst} m");
+}

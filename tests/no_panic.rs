@@ -222,9 +222,13 @@ fn simulate_in_process(path: &std::path::Path, method: Method) -> std::thread::R
         let Some(flat) = report.flatten(&target, None, &LibraryOptions::default()) else {
             return Reached::Flatten;
         };
+        // A deadline, as the command line's --timeout: a slow run (ESDIRK34 creeping to a
+        // square-root singularity takes its 1e7 steps in about a minute) is a failure with
+        // a code (E0536), not a hang; a run that does not come back at all still is one.
         let opts = SimulateOptions {
             stop: Some(0.01),
             method,
+            deadline: Some(std::time::Instant::now() + std::time::Duration::from_secs(10)),
             ..SimulateOptions::default()
         };
         let mut csv = Vec::new();

@@ -29,19 +29,28 @@ pub fn next_instant(start: f64, interval: f64, after: f64) -> Option<f64> {
     Some(t)
 }
 
-fn is_instant(start: f64, interval: f64, t: f64) -> bool {
+/// The `k` of the instant `start + k*interval` that `t` is, if it is one.
+fn instant_index(start: f64, interval: f64, t: f64) -> Option<i64> {
     if interval.is_nan() || interval <= 0.0 {
-        return false;
+        return None;
     }
     let k = ((t - start) / interval).round();
-    k >= 0.0 && (start + k * interval - t).abs() <= 1e-9 * interval
+    (k >= 0.0 && (start + k * interval - t).abs() <= 1e-9 * interval).then_some(k as i64)
 }
 
-fn set_samples(sys: &mut System, t: f64, active: bool) {
+/// Marks the samples whose instant `t` is (when `active`). An instant fires once: a state
+/// event a picosecond after a sample's own time event (a relation on `time - tOn`) is within
+/// the instant's tolerance, but the instant is already taken (`fired` holds the last
+/// instant index of each sample).
+fn set_samples(sys: &mut System, fired: &mut [Vec<i64>], t: f64, active: bool) {
     for (tape, flags) in sys.samples.iter_mut().enumerate() {
         for (k, flag) in flags.iter_mut().enumerate() {
             let (s, i) = sys.model.samples[tape][k];
-            *flag = active && is_instant(s, i, t);
+            let index = instant_index(s, i, t);
+            *flag = active && index.is_some_and(|n| n > fired[tape][k]);
+            if *flag {
+                fired[tape][k] = index.unwrap_or(-1);
+            }
         }
     }
 }
@@ -94,14 +103,14 @@ pub fn handle(model: &mut SimModel, t: f64, x: &mut [f64], cause: EventCause) ->
         sys.set_states(x);
         sys.initial = initial;
         sys.terminal = cause == EventCause::Terminal;
-        set_samples(&mut sys, t, true);
+        set_samples(&mut sys, &mut model.samples_fired, t, true);
         let n = sys.n();
         let (values, pre) = sys.values.split_at_mut(2 * n);
         pre.copy_from_slice(&values[..n]);
     }
     let action = iterate(model, t, x, &flipped, initial);
     let mut sys = model.sys.borrow_mut();
-    set_samples(&mut sys, t, false);
+    set_samples(&mut sys, &mut model.samples_fired, t, false);
     sys.initial = false;
     sys.set_states(x);
     // Twice, so the delays see their inputs' right-limit values; recorded, so a jump at an

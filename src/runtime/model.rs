@@ -28,6 +28,8 @@ pub struct SimModel {
     pub failure: RefCell<Option<(f64, EvalFailure)>>,
     /// An event that could not be completed (the run ends with `SolveError::EventFailed`).
     pub event_failure: Option<(f64, EventFailure)>,
+    /// Per tape and sample: the index `k` of the last instant that fired (-1: none yet).
+    pub samples_fired: Vec<Vec<i64>>,
     /// Per when-clause branch: the condition's value after the last event.
     pub when_before: Vec<Vec<bool>>,
     /// Times at which relations on `time` switch, found after each event.
@@ -52,7 +54,9 @@ pub struct SimModel {
 impl SimModel {
     pub fn new(model: CompiledModel, start: f64) -> SimModel {
         let when_before = model.whens.iter().map(|c| vec![false; c.len()]).collect();
+        let samples_fired = model.samples.iter().map(|s| vec![-1; s.len()]).collect();
         SimModel {
+            samples_fired,
             sys: RefCell::new(System::new(model)),
             failure: RefCell::new(None),
             event_failure: None,
