@@ -49,6 +49,26 @@ impl Results {
     fn at(&self, name: &str, t: f64) -> f64 {
         self.column(name)[self.row_at(t)]
     }
+
+    /// The values of `name` in every row at `t` (within 1e-12 s): one at a grid point, the
+    /// left and the right limit at an event.
+    fn all_at(&self, name: &str, t: f64) -> Vec<f64> {
+        let (time, v) = (self.time(), self.column(name));
+        (0..time.len())
+            .filter(|&i| (time[i] - t).abs() <= 1e-12)
+            .map(|i| v[i])
+            .collect()
+    }
+
+    /// The instants at which `name` changes value from one row to the next, with the value
+    /// after the change.
+    fn changes(&self, name: &str) -> Vec<(f64, f64)> {
+        let (time, v) = (self.time(), self.column(name));
+        (1..time.len())
+            .filter(|&i| v[i] != v[i - 1])
+            .map(|i| (time[i], v[i]))
+            .collect()
+    }
 }
 
 /// Flattens `class` from the embedded library, simulates it and checks that the run reached
@@ -620,6 +640,188 @@ fn switching_valve_ramps_its_stroke_opens_after_the_overlap_and_meters_by_the_ro
     assert!(
         rel(r.last("volume.p"), p) < 1e-6,
         "p = {}, steady {p}",
+        r.last("volume.p")
+    );
+}
+
+/// The expected edges of a command: (instant, value after it), from a list of
+/// (start, end) on-intervals; intervals that touch merge (no edge between them).
+fn edges(on: &[(f64, f64)]) -> Vec<(f64, f64)> {
+    let mut e: Vec<(f64, f64)> = Vec::new();
+    for &(a, b) in on {
+        if let Some(last) = e.last()
+            && last.1 == 0.0
+            && (last.0 - a).abs() <= 1e-12
+        {
+            e.pop();
+        } else {
+            e.push((a, 1.0));
+        }
+        e.push((b, 0.0));
+    }
+    e
+}
+
+fn assert_edges(got: &[(f64, f64)], want: &[(f64, f64)], what: &str) {
+    assert_eq!(
+        got.len(),
+        want.len(),
+        "{what}: edges {got:?}, expected {want:?}"
+    );
+    for (g, w) in got.iter().zip(want) {
+        assert!(
+            (g.0 - w.0).abs() <= 1e-12 && g.1 == w.1,
+            "{what}: edge {g:?}, expected {w:?}"
+        );
+    }
+}
+
+#[test]
+fn pwm_switches_at_the_exact_instants_and_its_duty_average_is_the_sampled_kappa() {
+    let r = simulate("HydroSim.Examples.PWMCommands", 0.2);
+    let t_p = 0.01;
+    // The ramp -0.95 + 2 t/0.2 sampled at t_k = k T and held for the period.
+    let kappa = |k: usize| -0.95 + 2.0 * (k as f64 * t_p) / 0.2;
+    let (mut p_signed, mut t_signed, mut p_compl, mut t_compl) = (vec![], vec![], vec![], vec![]);
+    // Periods 0..19, and the period starting at the stop time 0.2 (kappa 1.05, clamped to 1):
+    // its rising edge is the last row.
+    for k in 0..=20 {
+        let (t0, kap) = (k as f64 * t_p, kappa(k).min(1.0));
+        let t1 = t0 + kap.abs() * t_p;
+        if kap > 0.0 {
+            p_signed.push((t0, t1));
+            p_compl.push((t0, t1));
+            t_compl.push((t1, t0 + t_p));
+        } else {
+            t_signed.push((t0, t1));
+            t_compl.push((t0, t0 + t_p));
+        }
+    }
+    // The last period is cut by the stop time: no falling edge at 0.21.
+    let cut = |mut e: Vec<(f64, f64)>| {
+        e.retain(|x| x.0 <= 0.2 + 1e-12);
+        e
+    };
+    // An edge at the start time is the value of the first row, not a change.
+    let check = |name: &str, on: &[(f64, f64)]| {
+        let mut want = cut(edges(on));
+        let first = r.column(name)[0];
+        if want[0].0 == 0.0 {
+            assert_eq!(want.remove(0).1, first, "{name} at the start");
+        } else {
+            assert_eq!(first, 0.0, "{name} at the start");
+        }
+        assert_edges(&r.changes(name), &want, name);
+    };
+    // kappa_0 = -0.95: signed T and complementary T (kappa clamped to 0) open at the start.
+    check("signed.onP", &p_signed);
+    check("signed.onT", &t_signed);
+    check("complementary.onP", &p_compl);
+    check("complementary.onT", &t_compl);
+    assert_eq!(r.column("complementary.onT")[0], 1.0, "T open at the start");
+    // The Real commands equal the Boolean ones.
+    for (y, on) in [
+        ("signed.yP", "signed.onP"),
+        ("complementary.yT", "complementary.onT"),
+    ] {
+        assert_eq!(r.column(y), r.column(on), "{y}");
+    }
+    // kappa = 0 in the signed mode: both valves stay closed the whole run.
+    assert!(
+        r.column("rest.onP")
+            .iter()
+            .chain(&r.column("rest.onT"))
+            .all(|&v| v == 0.0)
+    );
+    // Duty average per period: the on-time integrated over period k is |kappa_k| T for the
+    // signed command of the sign of kappa_k; in the complementary mode max(kappa_k, 0) T for P
+    // and the rest of the period for T.
+    for k in 0..20 {
+        let (t0, t1) = (k as f64 * t_p, (k + 1) as f64 * t_p);
+        let kap = kappa(k);
+        let duty = |name: &str| {
+            let (a, b) = (r.all_at(name, t0), r.all_at(name, t1));
+            (b[0] - a[a.len() - 1]) / t_p
+        };
+        let cases = [
+            ("onP_signed.y", kap.max(0.0)),
+            ("onT_signed.y", (-kap).max(0.0)),
+            ("onP_compl.y", kap.max(0.0)),
+            ("onT_compl.y", 1.0 - kap.max(0.0)),
+        ];
+        for (name, want) in cases {
+            let got = duty(name);
+            assert!(
+                (got - want).abs() < 1e-9,
+                "period {k}: duty of {name} = {got}, kappa_k = {kap}, expected {want}"
+            );
+        }
+    }
+    // Over the 20 periods: sum of the positive kappa_k = 0.05 + 0.15 + ... + 0.95 = 5, times T.
+    for (name, want) in [
+        ("onP_signed.y", 0.05),
+        ("onT_signed.y", 0.05),
+        ("onP_compl.y", 0.05),
+        ("onT_compl.y", 0.15),
+    ] {
+        let got = r.all_at(name, 0.2)[0];
+        assert!(
+            (got - want).abs() < 1e-9,
+            "{name}(0.2) = {got}, expected {want}"
+        );
+    }
+}
+
+#[test]
+fn pwm_drives_the_switching_valve_through_its_stroke_ramp_and_overlap() {
+    let r = simulate("HydroSim.Examples.PWMValve", 0.05);
+    let (t_p, kappa, t_sw, overlap) = (0.01, 0.3, 1e-3, 0.5);
+    for k in 1..5 {
+        let (t0, t1) = (k as f64 * t_p, k as f64 * t_p + kappa * t_p);
+        // Rising ramp s = (t - t0)/t_sw after the command edge, falling ramp 1 - (t - t1)/t_sw
+        // after the off edge (the ramp ends where the tracking law takes over, at 1 %
+        // from the target).
+        for frac in [0.1, 0.3, 0.45, 0.55, 0.7, 0.9] {
+            for (t, s_want) in [(t0 + frac * t_sw, frac), (t1 + frac * t_sw, 1.0 - frac)] {
+                let s = r.at("valve.s", t);
+                assert!((s - s_want).abs() < 1e-6, "s({t}) = {s}, ramp {s_want}");
+                let a = r.at("valve.a", t);
+                let a_want = ((s_want - overlap) / (1.0 - overlap)).max(0.0);
+                assert!((a - a_want).abs() < 2e-6, "a({t}) = {a}, expected {a_want}");
+                if a_want == 0.0 {
+                    assert_eq!(r.at("valve.q", t), 0.0, "flow at {t} inside the overlap");
+                }
+            }
+        }
+        // Fully open in between, closed after the falling ramp until the next period.
+        let a_mid = r.at("valve.a", t0 + 2e-3);
+        assert!((a_mid - 1.0).abs() < 1e-6, "a({}) = {a_mid}", t0 + 2e-3);
+        for t in [t1 + 1.5e-3, t1 + 4e-3, t0 + t_p] {
+            assert_eq!(r.at("valve.a", t), 0.0, "a({t})");
+        }
+        // Closed: the volume discharges through the laminar load with V/(G E).
+        let (g, v, p_t) = (5.0 / 60000.0 / 50e5, 1e-4, 1e5);
+        let (ta, tb) = (t1 + 1.5e-3, t0 + t_p);
+        let ratio = (r.at("volume.p", tb) - p_t) / (r.at("volume.p", ta) - p_t);
+        let want = (-g * E_OIL / v * (tb - ta)).exp();
+        assert!(
+            rel(ratio, want) < 1e-6,
+            "discharge ratio {ratio}, exp {want}"
+        );
+    }
+    // kappa = 0.04: a 0.4 ms command moves the stroke to 0.4 only, below the overlap: the
+    // valve never opens.
+    let opts = SimulateOptions {
+        sets: vec![("duty.k".into(), 0.04)],
+        ..SimulateOptions::default()
+    };
+    let r = simulate_with("HydroSim.Examples.PWMValve", 0.05, &opts);
+    let s_max = r.column("valve.s").iter().cloned().fold(0.0, f64::max);
+    assert!((s_max - 0.4).abs() < 1e-6, "largest stroke {s_max}");
+    assert!(r.column("valve.q").iter().all(|&q| q == 0.0));
+    assert!(
+        rel(r.last("volume.p"), 1e5) < 1e-12,
+        "p = {}",
         r.last("volume.p")
     );
 }

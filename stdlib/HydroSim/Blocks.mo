@@ -211,6 +211,50 @@ kinks are left to the step control). The number of rows n must be given with the
 </html>"));
   end TimeTable;
 
+  block PWM "Pulse-width modulation of a signed duty ratio: open commands for the P and the T valve of the HBC"
+    parameter Units.Frequency f_S = 100 "Switching frequency (paper: 100 Hz)";
+    parameter Boolean complementary = false "false: signed mode (P for kappa > 0, T for kappa < 0); true: complementary mode (P for kappa T, T for the rest)";
+    parameter Units.Time startTime = 0 "Start of the first period";
+    final parameter Units.Time T = 1 / f_S "Switching period";
+    Interfaces.RealInput kappa "Duty ratio, sampled at the start of each period: [-1, 1] signed, [0, 1] complementary (clamped)";
+    Interfaces.BooleanOutput onP "Command of the P valve (supply to node): true = open";
+    Interfaces.BooleanOutput onT "Command of the T valve (node to tank): true = open";
+    Interfaces.RealOutput yP "onP as a Real stroke command, 1 open, 0 closed";
+    Interfaces.RealOutput yT "onT as a Real stroke command, 1 open, 0 closed";
+    discrete Real kappa_s(start = 0, fixed = true) "Duty ratio held over the current period (clamped)";
+    discrete Units.Time tOn(start = startTime, fixed = true) "Start of the current period";
+    Boolean started "true from startTime on";
+  equation
+    assert(f_S > 0, "PWM: the switching frequency f_S must be positive");
+    when sample(startTime, T) then
+      kappa_s = if complementary then max(0, min(1, kappa)) else max(-1, min(1, kappa));
+      tOn = time;
+    end when;
+    started = time >= startTime;
+    onP = started and kappa_s > 0 and time - tOn < kappa_s * T;
+    onT = started and (if complementary then not onP else kappa_s < 0 and time - tOn < -kappa_s * T);
+    yP = if onP then 1 else 0;
+    yT = if onT then 1 else 0;
+    annotation(Documentation(info = "<html>
+<p>The valve actuation of the HBC (shared/rigs.md, paper 4.1). The duty ratio is sampled at
+the start of each period, t_k = startTime + k T, T = 1/f_S, and held for the period
+(<code>when sample(startTime, T)</code>); with tau = t - t_k the time into the period:</p>
+<ul>
+<li>signed mode (<code>complementary = false</code>, kappa clamped to [-1, 1]): kappa &gt; 0
+opens P for tau &lt; kappa T, T stays closed; kappa &lt; 0 opens T for tau &lt; |kappa| T, P
+stays closed; kappa = 0 closes both (no energy at rest);</li>
+<li>complementary mode (<code>complementary = true</code>, kappa clamped to [0, 1]): P open
+for tau &lt; kappa T, T open for the rest of the period (synchronous buck; it never
+rests).</li>
+</ul>
+<p>The edges are scheduled time events at t_k and t_k + |kappa| T exactly. Boolean outputs
+onP, onT and the same as Real 0/1 commands yP, yT for <code>Valves.SwitchingValve</code>
+(which adds the stroke ramp and the overlap). A change of the input within a period acts at
+the next period. Before startTime both commands are closed. The duty average over a period
+is kappa exactly (of the commands; the valve openings are shorter by the overlap).</p>
+</html>"));
+  end PWM;
+
   annotation(Documentation(info = "<html>
 <p>Continuous blocks. Limits are continuous (max/min without events). Discrete blocks (PWM,
 sampled controllers, trapezoid) follow with the event work.</p>

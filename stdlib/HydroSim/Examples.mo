@@ -656,6 +656,56 @@ the chambers start at p_A = p_S and p_B = p_T, and the load starts to accelerate
 </html>"));
   end CylinderSteadyStart;
 
+  model PWMCommands "PWM generators in the signed and the complementary mode, driven by a ramp of the duty ratio"
+    Blocks.Ramp ramp(offset = -0.95, height = 2, duration = 0.2) "Duty ratio -0.95 .. 1.05 over 20 periods";
+    Blocks.PWM signed(f_S = 100) "Signed mode, 100 Hz";
+    Blocks.PWM complementary(f_S = 100, complementary = true) "Complementary mode, 100 Hz";
+    Blocks.Constant zero(k = 0) "Duty ratio 0";
+    Blocks.PWM rest(f_S = 100) "Signed mode at kappa = 0: both valves closed";
+    Blocks.Integrator onP_signed "Time the signed P command is on";
+    Blocks.Integrator onT_signed "Time the signed T command is on";
+    Blocks.Integrator onP_compl "Time the complementary P command is on";
+    Blocks.Integrator onT_compl "Time the complementary T command is on";
+  equation
+    connect(ramp.y, signed.kappa);
+    connect(ramp.y, complementary.kappa);
+    connect(zero.y, rest.kappa);
+    connect(signed.yP, onP_signed.u);
+    connect(signed.yT, onT_signed.u);
+    connect(complementary.yP, onP_compl.u);
+    connect(complementary.yT, onT_compl.u);
+    annotation(experiment(StartTime = 0, StopTime = 0.2, Interval = 1e-3, Tolerance = 1e-8), Documentation(info = "<html>
+<p>The ramp gives kappa_k = -0.95 + 0.1 k at the start of period k = 0 .. 19 (T = 10 ms).
+Signed mode: T open for |kappa_k| T in the periods with kappa_k &lt; 0, P open for kappa_k T
+in the others. Complementary mode (kappa clamped to [0, 1]): P open for kappa_k T, T for the
+rest of each period. The integrators give the time each command is on: per period the duty
+ratio times T.</p>
+</html>"));
+  end PWMCommands;
+
+  model PWMValve "PWM-driven switching valve filling a volume drained through a laminar orifice"
+    Blocks.Constant duty(k = 0.3) "Duty ratio 0.3";
+    Blocks.PWM pwm(f_S = 100) "Signed mode, 100 Hz";
+    Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
+    Valves.SwitchingValve valve "HBC switching valve: 10 l/min at 5 bar, 1 ms, 50 % overlap";
+    Volumes.Volume volume(V = 1e-4, p_start = 1e5) "Volume 0.1 l";
+    Restrictions.LaminarOrifice load(Q_N = 5 / 60000, dp_N = 50e5) "Laminar load 5 l/min at 50 bar";
+    Sources.Tank tank(p = 1e5) "Tank 1 bar";
+  equation
+    connect(duty.y, pwm.kappa);
+    connect(pwm.yP, valve.command);
+    connect(supply.port, valve.port_a);
+    connect(valve.port_b, volume.port);
+    connect(volume.port, load.port_a);
+    connect(load.port_b, tank.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.05, Interval = 1e-5, Tolerance = 1e-8), Documentation(info = "<html>
+<p>In each period the command is on for kappa T = 3 ms: the stroke ramps up over t_sw = 1 ms
+and back down 3 ms later; the valve meters only above the 50 % overlap, from 0.5 ms to
+3.5 ms into the period. While it is closed the volume discharges through the load,
+p - p_T = (p_1 - p_T) exp(-G E (t - t_1)/V).</p>
+</html>"));
+  end PWMValve;
+
   annotation(Documentation(info = "<html>
 <p>Each example is simulated by <code>tests/hydro_library.rs</code> and compared with its
 analytic solution given in its documentation.</p>
