@@ -826,6 +826,186 @@ fn pwm_drives_the_switching_valve_through_its_stroke_ramp_and_overlap() {
     );
 }
 
+/// Checks the stick phases of a `MassWithStickSlip` named `mass`: in every row where it is
+/// stuck the velocity is exactly 0, the position does not move from the row before, and the
+/// friction force is the driving force, within +-r_H.
+fn assert_stuck_rows(r: &Results, mass: &str, r_h: f64) -> usize {
+    let col = |n: &str| r.column(&format!("{mass}.{n}"));
+    let (stuck, v, s, f_f, f_load) = (col("stuck"), col("v"), col("s"), col("f_F"), col("f_load"));
+    let mut rows = 0;
+    for i in 1..stuck.len() {
+        if stuck[i] == 1.0 && stuck[i - 1] == 1.0 {
+            assert_eq!(v[i], 0.0, "{mass}: v at row {i} while stuck");
+            assert_eq!(s[i], s[i - 1], "{mass}: s moved at row {i} while stuck");
+            assert_eq!(
+                f_f[i], f_load[i],
+                "{mass}: friction is not the load at row {i}"
+            );
+            assert!(
+                f_load[i].abs() <= r_h * (1.0 + 1e-8),
+                "{mass}: stuck under {}",
+                f_load[i]
+            );
+            rows += 1;
+        }
+    }
+    rows
+}
+
+/// Mass m from rest, stuck, under A sin(w t) with a constant Coulomb level c = r_H and no
+/// viscous friction: breakaway at sin(w t_b) = c/A, then m v' = A sin(w t) - c, so
+/// v = A/(m w) (cos w t_b - cos w t) - c/m (t - t_b) and
+/// x = A/(m w) (cos(w t_b) (t - t_b) - (sin w t - sin w t_b)/w) - c/(2m) (t - t_b)^2.
+struct CoulombSlip {
+    m: f64,
+    a: f64,
+    w: f64,
+    c: f64,
+}
+
+impl CoulombSlip {
+    fn t_b(&self) -> f64 {
+        (self.c / self.a).asin() / self.w
+    }
+    fn v(&self, t: f64) -> f64 {
+        let tb = self.t_b();
+        self.a / (self.m * self.w) * ((self.w * tb).cos() - (self.w * t).cos())
+            - self.c / self.m * (t - tb)
+    }
+    fn x(&self, t: f64) -> f64 {
+        let (tb, w) = (self.t_b(), self.w);
+        let k = self.a / (self.m * w);
+        k * ((w * tb).cos() * (t - tb) - ((w * t).sin() - (w * tb).sin()) / w)
+            - self.c / (2.0 * self.m) * (t - tb).powi(2)
+    }
+}
+
+#[test]
+fn stick_slip_mass_holds_below_the_stiction_force_and_breaks_away_above_it() {
+    let r = simulate("HydroSim.Examples.StickSlipSine", 2.0);
+    let (r_h, f) = (400.0, 1.0);
+    // 0.9 r_H: stuck the whole run, x and v exactly 0, the friction force is the load.
+    for n in ["held.s", "held.v"] {
+        assert!(r.column(n).iter().all(|&x| x == 0.0), "{n} moved");
+    }
+    assert!(r.column("held.stuck").iter().all(|&b| b == 1.0));
+    assert_eq!(r.column("held.f_F"), r.column("below.y"));
+    let peak = r.column("held.f_F").iter().cloned().fold(0.0, f64::max);
+    assert!(
+        (peak - 0.9 * r_h).abs() < 1e-3 * r_h,
+        "largest holding force {peak}"
+    );
+    // 1.1 r_H: breakaway where 1.1 r_H sin(2 pi f t) = r_H, forward at t_b, backward half a
+    // period later, each period; it sticks again in between (|load| <= r_H when v returns to 0).
+    let t_b = (1.0f64 / 1.1).asin() / (2.0 * PI * f);
+    let modes = r.changes("slides.mode");
+    let breakaways: Vec<_> = modes.iter().filter(|m| m.1 != 0.0).collect();
+    // Four breakaways and three re-sticks (the fourth slip lasts past the stop time).
+    assert_eq!(modes.len(), 7, "mode changes {modes:?}");
+    assert_eq!(breakaways.len(), 4);
+    for (k, b) in breakaways.iter().enumerate() {
+        let want = t_b + k as f64 * 0.5 / f;
+        assert!(
+            (b.0 - want).abs() < 1e-9,
+            "breakaway {k} at {}, exact {want}",
+            b.0
+        );
+        assert_eq!(
+            b.1,
+            if k % 2 == 0 { 1.0 } else { -1.0 },
+            "direction of breakaway {k}"
+        );
+    }
+    // Nothing moves before the first breakaway.
+    let first = r.row_at(t_b) - 1;
+    assert!(r.column("slides.s")[..first].iter().all(|&x| x == 0.0));
+    // The stick band: stuck rows between the slips (and before the first one).
+    let rows = assert_stuck_rows(&r, "slides", r_h);
+    assert!(rows > 500, "{rows} stuck rows");
+    // The load is mirrored after half a period, so the backward slip undoes the forward
+    // one: back at x = 0 (to the integration error) after each period.
+    let x_slip = r.at("slides.s", 0.6);
+    assert!(x_slip > 0.1, "forward slip {x_slip}");
+    // (stuck again on [1.044, 1.18] and on [1.544, 1.68])
+    let x = r.at("slides.s", 1.1);
+    assert!(
+        x.abs() < 1e-5 * x_slip,
+        "x(1.1) = {x}, forward slip {x_slip}"
+    );
+    let x = r.at("slides.s", 1.6);
+    assert!(
+        (x - x_slip).abs() < 1e-5 * x_slip,
+        "x(1.6) = {x}, forward slip {x_slip}"
+    );
+}
+
+#[test]
+fn stick_slip_mass_under_constant_coulomb_friction_follows_the_exact_piecewise_solution() {
+    // d_v = 0 and d_c = r_H = 400 N: slipping against a constant force.
+    let opts = SimulateOptions {
+        sets: vec![("slides.d_v".into(), 0.0), ("slides.d_c".into(), 400.0)],
+        ..SimulateOptions::default()
+    };
+    let r = simulate_with("HydroSim.Examples.StickSlipSine", 2.0, &opts);
+    let slip = CoulombSlip {
+        m: 20.0,
+        a: 440.0,
+        w: 2.0 * PI,
+        c: 400.0,
+    };
+    let t_b = slip.t_b();
+    let t_s = bisect(|t| slip.v(t), t_b + 0.05, t_b + 0.5);
+    assert!(slip.v(t_b + 0.05) > 0.0 && slip.v(t_b + 0.5) < 0.0);
+    let x_slip = slip.x(t_s);
+    // Stuck at t_s: the load 440 sin(2 pi t_s) must lie in the band for the mass to stay.
+    assert!((440.0 * (2.0 * PI * t_s).sin()).abs() <= 400.0);
+    let modes = r.changes("slides.mode");
+    assert_eq!(modes.len(), 8, "mode changes {modes:?}");
+    for k in 0..4 {
+        let half = k as f64 * 0.5;
+        let dir = if k % 2 == 0 { 1.0 } else { -1.0 };
+        let (b, s) = (modes[2 * k], modes[2 * k + 1]);
+        assert!(
+            (b.0 - (t_b + half)).abs() < 1e-9 && b.1 == dir,
+            "breakaway {b:?}"
+        );
+        assert!(
+            (s.0 - (t_s + half)).abs() < 1e-6 && s.1 == 0.0,
+            "re-stick {s:?}, exact {}",
+            t_s + half
+        );
+    }
+    // The forward slip against the closed form (measured: 8e-9 m with Tolerance 1e-8).
+    let (time, x) = (r.time(), r.column("slides.s"));
+    let mut n = 0;
+    for i in 0..time.len() {
+        if time[i] > t_b && time[i] < t_s {
+            let want = slip.x(time[i]);
+            assert!(
+                (x[i] - want).abs() < 1e-7,
+                "x({}) = {}, exact {want}",
+                time[i],
+                x[i]
+            );
+            n += 1;
+        }
+    }
+    assert!(n > 150, "{n} rows in the slip");
+    // Held at the slip distance, then slid back by the mirrored slip.
+    for t in [0.5, 0.68] {
+        assert!(
+            (r.at("slides.s", t) - x_slip).abs() < 1e-7,
+            "x({t}), exact {x_slip}"
+        );
+    }
+    assert!(
+        r.at("slides.s", 1.0).abs() < 1e-7,
+        "x(1) = {}",
+        r.at("slides.s", 1.0)
+    );
+    assert!(assert_stuck_rows(&r, "slides", 400.0) > 500);
+}
+
 #[test]
 fn check_valve_never_flows_backwards_and_meters_by_the_root_law_when_open() {
     let r = simulate("HydroSim.Examples.CheckValveVolume", 0.4);

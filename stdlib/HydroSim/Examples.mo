@@ -706,6 +706,30 @@ p - p_T = (p_1 - p_T) exp(-G E (t - t_1)/V).</p>
 </html>"));
   end PWMValve;
 
+  model StickSlipSine "Masses with stick-slip friction under sinusoidal forces of 0.9 and 1.1 times the stiction force"
+    parameter Units.Force r_H = 400 "Stiction force of both masses (paper)";
+    parameter Units.Frequency f = 1 "Frequency of the forces";
+    Blocks.Sine below(amplitude = 0.9 * r_H, f = f) "0.9 r_H: never breaks away";
+    Blocks.Sine above(amplitude = 1.1 * r_H, f = f) "1.1 r_H: breaks away twice per period";
+    Mechanics.Force pushBelow "Force on the first mass";
+    Mechanics.Force pushAbove "Force on the second mass";
+    Mechanics.MassWithStickSlip held(r_H = r_H) "Paper friction, load below the stiction force";
+    Mechanics.MassWithStickSlip slides(r_H = r_H) "Paper friction, load above the stiction force";
+  equation
+    connect(below.y, pushBelow.f);
+    connect(above.y, pushAbove.f);
+    connect(pushBelow.flange, held.flange_b);
+    connect(pushAbove.flange, slides.flange_b);
+    annotation(experiment(StartTime = 0, StopTime = 2, Interval = 1e-3, Tolerance = 1e-8), Documentation(info = "<html>
+<p>Two 20 kg masses with the paper's friction (d_v = 200 N s/m, d_c = 100 N, r_H = 400 N,
+v_0 = 0.01 m/s), starting stuck, under F = A sin(2 pi f t). With A = 0.9 r_H the first never
+moves (x = 0 exactly, the friction equals the load). With A = 1.1 r_H the second breaks
+away where A sin(2 pi f t) = r_H, at t_b = asin(1/1.1)/(2 pi f), slips, sticks again when
+its velocity returns to zero, and slips back half a period later. With r_H = d_c and
+d_v = 0 (set them) the slip is under a constant force and has a closed form.</p>
+</html>"));
+  end StickSlipSine;
+
   annotation(Documentation(info = "<html>
 <p>Each example is simulated by <code>tests/hydro_library.rs</code> and compared with its
 analytic solution given in its documentation.</p>

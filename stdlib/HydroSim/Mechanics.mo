@@ -1,5 +1,5 @@
 within HydroSim;
-package Mechanics "Translational and rotational mechanics: masses, springs, dampers, sources, smooth friction"
+package Mechanics "Translational and rotational mechanics: masses, springs, dampers, sources, smooth and stick-slip friction"
   model Mass "Sliding mass with gravity along -s"
     parameter Units.Mass m = 20 "Mass (paper: dead load 20 kg)";
     parameter Units.Acceleration g = 0 "Gravity acting in the -s direction (9.81 for a load lifted in +s, 0 for a horizontal axis)";
@@ -93,6 +93,77 @@ friction element. Valid for |v| well above v_reg.</p>
 </html>"));
   end StribeckFriction;
 
+  model MassWithStickSlip "Sliding mass with the stick-slip friction of paper eq. (3): true stiction while stuck (events)"
+    parameter Units.Mass m = 20 "Mass (paper: dead load 20 kg)";
+    parameter Units.Acceleration g = 0 "Gravity acting in the -s direction (9.81 for a load lifted in +s, 0 for a horizontal axis)";
+    parameter Units.Position s_start = 0 "Initial position";
+    parameter Units.Velocity v_start = 0 "Initial velocity (0: starts stuck)";
+    parameter Units.TranslationalDampingConstant d_v = 200 "Viscous friction coefficient (paper)";
+    parameter Units.Force d_c = 100 "Coulomb friction force (paper)";
+    parameter Units.Force r_H = 400 "Stiction (breakaway) force, r_H >= d_c (paper)";
+    parameter Units.Velocity v_0 = 0.01 "Stribeck velocity (assumed)";
+    Interfaces.Flange_a flange_a "Left flange";
+    Interfaces.Flange_b flange_b "Right flange";
+    Units.Position s(start = s_start, fixed = true) "Position of the mass";
+    Units.Velocity v(start = v_start, fixed = true) "Velocity der(s)";
+    Units.Acceleration a "Acceleration der(v)";
+    Units.Force f_load "Driving force: f_a + f_b - m g, all forces on the mass except friction";
+    Units.Force f_F "Friction force on the mass, acting in -s (the holding force f_load while stuck)";
+    discrete Integer mode(start = if v_start > 0 then 1 else if v_start < 0 then -1 else 0, fixed = true) "0 stuck, +1 slipping forward, -1 slipping backward";
+    Boolean stuck "true while the mass sticks (mode = 0)";
+  equation
+    assert(r_H >= d_c and d_c >= 0, "MassWithStickSlip: needs r_H >= d_c >= 0");
+    assert(v_0 > 0, "MassWithStickSlip: the Stribeck velocity v_0 must be positive");
+    flange_a.s = s;
+    flange_b.s = s;
+    v = der(s);
+    a = der(v);
+    f_load = flange_a.f + flange_b.f - m * g;
+    f_F = if mode == 0 then f_load else d_v * v + mode * (d_c + (r_H - d_c) * exp(-(v / v_0) ^ 2));
+    m * a = f_load - f_F;
+    stuck = mode == 0;
+    when pre(mode) == 0 and f_load > r_H then
+      mode = 1;
+    elsewhen pre(mode) == 0 and f_load < -r_H then
+      mode = -1;
+    elsewhen pre(mode) == 1 and v < 0 then
+      mode = 0;
+      reinit(v, 0);
+    elsewhen pre(mode) == -1 and v > 0 then
+      mode = 0;
+      reinit(v, 0);
+    end when;
+    annotation(Documentation(info = "<html>
+<p>Newton's law of a rigid body of zero length, m dv/dt = f_load - F_F with the driving
+force f_load = f_a + f_b - m g (gravity towards -s, as <code>Mass</code>), and the friction
+of paper eq. (3) as a change of the mechanical degree of freedom:</p>
+<ul>
+<li>slipping (mode = &plusmn;1, the sign of v): F_F = d_v v + mode (d_c + (r_H - d_c)
+exp(-(v/v_0)^2)), the viscous, Coulomb and Stribeck terms;</li>
+<li>stuck (mode = 0): F_F = f_load, so dv/dt = 0 and v stays exactly 0: the friction
+balances the load;</li>
+<li>breakaway: while stuck, when f_load rises above r_H (or falls below -r_H) the mass slips
+in that direction; at v = 0 the Stribeck term gives F_F = r_H, so the motion starts
+continuously;</li>
+<li>re-stick: while slipping, when v crosses 0 the velocity is reset to 0 exactly
+(<code>reinit</code>) and the mass sticks; if then |f_load| &gt; r_H it breaks away again at
+the same instant, in the direction of the load (event iteration).</li>
+</ul>
+<p>The sign of the slip is the mode, not sign(v), so the law is smooth within a mode and the
+zero crossing of v is the event that ends it. Why a mass with friction and not a separate
+friction element between two flanges: while stuck the friction force is the constraint force
+that keeps the acceleration at zero. A separate element would have to set the acceleration of
+the mass, i.e. the second derivative of the flange position, which needs index reduction of
+the flange position to its second derivative (hydrosim: E0501), and it could not reset the
+velocity state of the mass at re-stick. This is why the Modelica Standard Library has
+MassWithStopAndFriction as well. Connect the driving components (cylinder, force, spring) to
+either flange; the friction acts against the housing. Defaults: the paper's drive (20 kg,
+d_v = 200 N s/m, d_c = 100 N, r_H = 400 N; v_0 = 0.01 m/s assumed). Valid for r_H &ge; d_c;
+with r_H = d_c the slip law is constant Coulomb plus viscous friction. Starts stuck when
+v_start = 0.</p>
+</html>"));
+  end MassWithStickSlip;
+
   model Inertia "Rotating body"
     parameter Units.MomentOfInertia J = 1e-3 "Moment of inertia";
     parameter Units.AngularVelocity w_start = 0 "Initial angular velocity";
@@ -149,7 +220,8 @@ without differentiating the input. It delivers whatever torque the load needs.</
 
   annotation(Documentation(info = "<html>
 <p>One-dimensional mechanics with the sign rules of the Modelica Standard Library. The
-stick-slip friction of the paper (events) is not here yet; <code>StribeckFriction</code> is
-its smooth part.</p>
+stick-slip friction of the paper is <code>MassWithStickSlip</code> (a mass with true stiction,
+by events); <code>StribeckFriction</code> is its smooth part, a separate element without
+stiction.</p>
 </html>"));
 end Mechanics;
