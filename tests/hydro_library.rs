@@ -1006,6 +1006,87 @@ fn stick_slip_mass_under_constant_coulomb_friction_follows_the_exact_piecewise_s
     assert!(assert_stuck_rows(&r, "slides", 400.0) > 500);
 }
 
+/// Asserts `name` = `want` (relative 1e-9) in every row strictly inside (t0, t1), and that
+/// there are rows there.
+fn assert_plateau(r: &Results, name: &str, t0: f64, t1: f64, want: f64) {
+    let (time, v) = (r.time(), r.column(name));
+    let mut n = 0;
+    for i in 0..time.len() {
+        if time[i] > t0 + 1e-12 && time[i] < t1 - 1e-12 {
+            assert!(
+                (v[i] - want).abs() <= 1e-9 * want.abs(),
+                "{name}({}) = {}, expected {want} on ({t0}, {t1})",
+                time[i],
+                v[i]
+            );
+            n += 1;
+        }
+    }
+    assert!(n > 10, "{name}: {n} rows on ({t0}, {t1})");
+}
+
+#[test]
+fn tlm_line_gives_the_joukowsky_surge_and_its_return_after_two_travel_times() {
+    let r = simulate("HydroSim.Examples.WaterHammer", 0.01);
+    // HBC pipe: l = 1.15 m, d = 3 mm; c = sqrt(E/rho), T = l/c, Z = rho c/A.
+    let (l, d) = (1.15, 3e-3);
+    let area = PI / 4.0 * d * d;
+    let c = (E_OIL / RHO).sqrt();
+    let (t, z) = (l / c, RHO * c / area);
+    let (p_s, p_t, t_c): (f64, f64, f64) = (50e5, 1e5, 2e-3);
+    let k = 0.75 / 60000.0 / 49e5f64.sqrt();
+    // Lossless: p_b = p_S while flowing, so q_0 = K sqrt(p_S - p_T); the Joukowsky surge at
+    // the closed valve is rho c v_0 = Z q_0; reflected at the supply with the opposite sign
+    // it returns after 2T: a square wave p_S +- Z q_0 of period 4T.
+    let q0 = k * (p_s - p_t).sqrt();
+    let dp_j = RHO * c * (q0 / area);
+    assert!(rel(dp_j, z * q0) < 1e-12);
+    assert_plateau(&r, "lossless.port_b.p", 0.0, t_c, p_s);
+    assert_plateau(&r, "lossless.port_a.q", 0.0, t_c + t, q0);
+    for j in 0..4 {
+        let t0 = t_c + 2.0 * j as f64 * t;
+        let sign = if j % 2 == 0 { 1.0 } else { -1.0 };
+        assert_plateau(&r, "lossless.port_b.p", t0, t0 + 2.0 * t, p_s + sign * dp_j);
+        // The source sees the wave T later: its flow reverses, -q_0 on (t_c + T, t_c + 3T).
+        assert_plateau(
+            &r,
+            "lossless.port_a.q",
+            t0 + t,
+            (t0 + 3.0 * t).min(0.01),
+            -sign * q0,
+        );
+        // The delayed jumps are events at exactly t_c + (2j + 1) T and t_c + 2 (j + 1) T.
+        for te in [t0 + t, t0 + 2.0 * t] {
+            assert!(!r.all_at("time", te).is_empty(), "no event row at {te}");
+        }
+    }
+    // With laminar friction R = 128 mu l/(pi d^4) lumped as R/2 at each end: steady flow with
+    // p_a - p_b = R q_0 and q_0 = K sqrt(p_b - p_T); after the closure
+    // p_b = p_S + (Z - R/2) q_0 for 2T, then each reflection scales the wave by
+    // -(Z - R/2)/(Z + R/2).
+    let res = 128.0 * RHO * NU * l / (PI * d.powi(4));
+    let q0f = bisect(|q| k * (p_s - res * q - p_t).sqrt() - q, 0.0, 2.0 * q0);
+    assert_plateau(&r, "lossy.port_a.q", 0.0, t_c + t, q0f);
+    assert_plateau(&r, "lossy.port_b.p", 0.0, t_c, p_s - res * q0f);
+    let (zm, zp) = (z - res / 2.0, z + res / 2.0);
+    assert_plateau(&r, "lossy.port_b.p", t_c, t_c + 2.0 * t, p_s + zm * q0f);
+    assert_plateau(&r, "lossy.port_a.q", t_c + t, t_c + 3.0 * t, -zm / zp * q0f);
+    assert_plateau(
+        &r,
+        "lossy.port_b.p",
+        t_c + 2.0 * t,
+        t_c + 4.0 * t,
+        p_s - zm * zm / zp * q0f,
+    );
+    // A line between two volumes at equal pressure stays at rest: no flow from nothing.
+    for n in ["atRest.port_a.q", "atRest.port_b.q"] {
+        assert!(r.column(n).iter().all(|&q| q == 0.0), "{n} is not zero");
+    }
+    for n in ["left.p", "right.p"] {
+        assert!(r.column(n).iter().all(|&p| p == 60e5), "{n} moved");
+    }
+}
+
 #[test]
 fn check_valve_never_flows_backwards_and_meters_by_the_root_law_when_open() {
     let r = simulate("HydroSim.Examples.CheckValveVolume", 0.4);

@@ -730,6 +730,39 @@ d_v = 0 (set them) the slip is under a constant force and has a closed form.</p>
 </html>"));
   end StickSlipSine;
 
+  model WaterHammer "Valve closing fast at the end of transmission lines fed by a stiff supply: Joukowsky surge and its return"
+    Sources.PressureSource supply(p = 50e5) "Supply 50 bar";
+    Lines.TLMLine lossless(friction = false) "HBC pipe, lossless";
+    Lines.TLMLine lossy "HBC pipe with laminar friction";
+    Blocks.Step closing(offset = 1, height = -1, startTime = 2e-3) "Valve closes at once at t = 2 ms";
+    Restrictions.VariableOrifice valve(Q_N = 0.75 / 60000, dp_N = 49e5) "0.75 l/min at 49 bar";
+    Restrictions.VariableOrifice valve2(Q_N = 0.75 / 60000, dp_N = 49e5) "0.75 l/min at 49 bar";
+    Sources.Tank tank(p = 1e5) "Tank 1 bar";
+    Volumes.Volume left(V = 1e-5, p_start = 60e5) "10 cm3 at 60 bar";
+    Lines.TLMLine atRest "HBC pipe between two volumes at equal pressure";
+    Volumes.Volume right(V = 1e-5, p_start = 60e5) "10 cm3 at 60 bar";
+  equation
+    connect(supply.port, lossless.port_a);
+    connect(lossless.port_b, valve.port_a);
+    connect(valve.port_b, tank.port);
+    connect(supply.port, lossy.port_a);
+    connect(lossy.port_b, valve2.port_a);
+    connect(valve2.port_b, tank.port);
+    connect(closing.y, valve.opening);
+    connect(closing.y, valve2.opening);
+    connect(left.port, atRest.port_a);
+    connect(atRest.port_b, right.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.01, Interval = 1e-5, Tolerance = 1e-8), Documentation(info = "<html>
+<p>The lossless line starts with the valve flow q_0 = Q_N (the valve sees 49 bar). Closing
+in 0.1 ms, much faster than 2T = 1.81 ms, it raises the valve pressure to
+p_S + Z q_0 (Joukowsky, rho c v_0); the wave reaches the supply after T, is reflected with
+the opposite sign and brings the valve pressure to p_S - Z q_0 at 2T after the closure:
+a square wave of period 4T. The lossy line starts in steady flow with p_a - p_b = R q_0 and
+its surge is (Z - R/2) q_0 above the supply. The third line joins two volumes at equal
+pressure and stays at rest.</p>
+</html>"));
+  end WaterHammer;
+
   annotation(Documentation(info = "<html>
 <p>Each example is simulated by <code>tests/hydro_library.rs</code> and compared with its
 analytic solution given in its documentation.</p>

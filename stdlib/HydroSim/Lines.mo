@@ -1,5 +1,5 @@
 within HydroSim;
-package Lines "Pipes and hoses: lumped inertance and segmented lines"
+package Lines "Pipes and hoses: lumped inertance, segmented and transmission lines"
   model InertancePipe "Rigid pipe: fluid inertia and laminar (optionally Blasius turbulent) friction, no compliance"
     extends Interfaces.PartialTwoPort(q(start = q_start, fixed = true));
     parameter Units.Length l = 1.15 "Pipe length (paper: 1.15 m)";
@@ -85,9 +85,61 @@ pressures change.</p>
 </html>"));
   end SegmentedLine;
 
+  model TLMLine "Transmission line by the method of characteristics: wave delay l/c, characteristic impedance, lumped laminar friction"
+    Interfaces.HydraulicPort_a port_a "End a";
+    Interfaces.HydraulicPort_b port_b "End b";
+    parameter Units.Length l = 1.15 "Line length (paper: 1.15 m)";
+    parameter Units.Diameter d = 3e-3 "Inner diameter (paper: 3 mm)";
+    parameter Boolean friction = true "Lumped laminar (Hagen-Poiseuille) friction, half at each end; false: lossless";
+    parameter Fluids.Oil oil "Oil properties (E of the air-free oil sets the wave speed)";
+    final parameter Units.Area A = 3.141592653589793 / 4 * d ^ 2 "Cross-section";
+    final parameter Units.Velocity c = sqrt(oil.E / oil.rho) "Wave speed sqrt(E/rho) (rigid wall)";
+    final parameter Units.Time T = l / c "Wave travel time l/c";
+    final parameter Units.HydraulicResistance Z = oil.rho * c / A "Characteristic impedance rho c/A";
+    final parameter Units.HydraulicResistance R = if friction then 128 * oil.rho * oil.nu * l / (3.141592653589793 * d ^ 4) else 0 "Lumped laminar resistance 128 mu l/(pi d^4) (0 when lossless)";
+    Units.Pressure c_a "Characteristic arriving at end a: the wave sent from b a time T ago";
+    Units.Pressure c_b "Characteristic arriving at end b: the wave sent from a a time T ago";
+  equation
+    assert(l > 0 and d > 0, "TLMLine: l and d must be positive");
+    c_a = delay(port_b.p + (Z - R / 2) * port_b.q, T);
+    c_b = delay(port_a.p + (Z - R / 2) * port_a.q, T);
+    port_a.p - (Z + R / 2) * port_a.q = c_a;
+    port_b.p - (Z + R / 2) * port_b.q = c_b;
+    annotation(Documentation(info = "<html>
+<p>One-dimensional linear wave propagation in a rigid pipe, solved exactly by the method of
+characteristics (the transmission line element of Hopsan / Krus): along x - c t the quantity
+p + Z u is constant, along x + c t the quantity p - Z u, with the wave speed
+c = sqrt(E/rho), the characteristic impedance Z = rho c/A and u the volume flow in +x. With
+the port flows positive into the line (q_a = u at a, q_b = -u at b) and the travel time
+T = l/c this is, with <code>delay()</code>,</p>
+<pre>  p_a - (Z + R/2) q_a = delay(p_b + (Z - R/2) q_b, T)
+  p_b - (Z + R/2) q_b = delay(p_a + (Z - R/2) q_a, T)</pre>
+<p>R is the laminar resistance 128 mu l/(pi d^4) of the whole line, lumped as R/2 in series
+at each end of a lossless line (R = 0 with <code>friction = false</code>). In steady flow
+q_a = -q_b = q the equations give p_a - p_b = R q, the Hagen-Poiseuille drop. A valve
+closing fast at end b raises its pressure by the Joukowsky surge Z q_0 (lossless; with
+friction (Z - R/2) q_0 above the supply, i.e. Z q_0 + R q_0/2 above the flowing pressure),
+which travels to a and back in 2T: the water hammer period is 4T against a stiff supply.
+For the HBC pipe (1.15 m, 3 mm, rigs oil): c = 1269 m/s, T = 0.906 ms, Z = 1.56e11 Pa s/m3,
+R = 7.55e9 Pa s/m3.</p>
+<p>Both ends are resistive (p = c + Z q): the line can end at a pressure source, a volume, a
+valve or an orifice, and it takes the place of <code>InertancePipe</code> or
+<code>SegmentedLine</code> with the same ports. Start: before t0 + T <code>delay()</code>
+returns the value at the start, so the line starts in steady state with the flow the ends
+set (at rest when the end pressures are equal). A lossless line between two volumes leaves
+that flow undetermined at the start (p_a = p_b for any q): give it friction or a
+restriction at one end.</p>
+<p>Assumptions: linear acoustics (small pressure changes against E, Mach number small),
+rigid wall, air-free oil modulus, friction lumped and quasi-steady (no frequency-dependent
+friction, no distributed attenuation of the wave fronts); valid while R is small against Z
+(R/Z = 0.05 for the HBC pipe) and the flow is laminar. Cavitation inside the line is not
+modelled.</p>
+</html>"));
+  end TLMLine;
+
   annotation(Documentation(info = "<html>
-<p>Line models with one two-port interface: a lumped inertance pipe and a chain of n
-segments. (The transmission line by the method of characteristics follows with the event
-and delay work.)</p>
+<p>Line models with one two-port interface: a lumped inertance pipe, a chain of n
+segments, and the transmission line by the method of characteristics with
+<code>delay()</code> (<code>TLMLine</code>).</p>
 </html>"));
 end Lines;
