@@ -1087,6 +1087,79 @@ fn tlm_line_gives_the_joukowsky_surge_and_its_return_after_two_travel_times() {
     }
 }
 
+/// The switching instants of a relay on `f`: starting off, on at the first time f rises
+/// above `on`, off at the first time after that it falls below `off` (scan at 1e-6 s, then
+/// bisection).
+fn relay_instants(f: impl Fn(f64) -> f64, on: f64, off: f64, stop: f64) -> Vec<(f64, f64)> {
+    let (mut out, mut state, h) = (Vec::new(), false, 1e-6);
+    let n = (stop / h) as usize;
+    for i in 0..n {
+        let (a, b) = (i as f64 * h, (i + 1) as f64 * h);
+        let level = if state { off } else { on };
+        let crossed = if state { f(b) < level } else { f(b) > level };
+        if crossed {
+            let t = bisect(|t| f(t) - level, a, b);
+            state = !state;
+            out.push((t, if state { 1.0 } else { 0.0 }));
+        }
+    }
+    out
+}
+
+#[test]
+fn check_valve_with_hysteresis_does_not_chatter_under_a_ripple_around_its_cracking_pressure() {
+    // dp = p_in - p_T = 1 bar + 1 bar sin(pi t - pi/2) + 0.05 bar sin(2 pi 200 t)
+    let dp = |t: f64| 1e5 + 1e5 * (PI * t - PI / 2.0).sin() + 0.05e5 * (2.0 * PI * 200.0 * t).sin();
+    let k = 1.0 / 60000.0 / 1e5f64.sqrt();
+    let r = simulate("HydroSim.Examples.CheckValveRipple", 4.0);
+    // Opens where dp first exceeds 1 bar, closes where it first falls below 0.8 bar: twice
+    // per 2 s period, the ripple (0.1 bar peak to peak) is inside the hysteresis.
+    let want = relay_instants(dp, 1e5, 0.8e5, 4.0);
+    assert_eq!(want.len(), 4, "{want:?}");
+    let got = r.changes("check.open");
+    assert_eq!(got.len(), 4, "switches {got:?}, expected {want:?}");
+    for (g, w) in got.iter().zip(&want) {
+        assert!(
+            (g.0 - w.0).abs() < 1e-9 && g.1 == w.1,
+            "switch {g:?}, expected {w:?}"
+        );
+    }
+    // Open: the root law K sqrt(dp) (dp >= 0.8 bar, far above dp_tr); closed: no flow.
+    let (open, q, dpc) = (
+        r.column("check.open"),
+        r.column("check.q"),
+        r.column("check.dp"),
+    );
+    for i in 0..q.len() {
+        let want_q = if open[i] == 1.0 {
+            k * dpc[i].sqrt()
+        } else {
+            0.0
+        };
+        assert!(
+            (q[i] - want_q).abs() <= 1e-12 * k * 2e5f64.sqrt(),
+            "q = {} at row {i}",
+            q[i]
+        );
+    }
+    // Without hysteresis the same valve switches at every crossing of 1 bar: it chatters.
+    let opts = SimulateOptions {
+        sets: vec![("check.dp_hyst".into(), 0.0)],
+        ..SimulateOptions::default()
+    };
+    let r = simulate_with("HydroSim.Examples.CheckValveRipple", 4.0, &opts);
+    let want = relay_instants(dp, 1e5, 1e5, 4.0);
+    assert!(want.len() > 40, "{} crossings", want.len());
+    let got = r.changes("check.open");
+    assert_eq!(got.len(), want.len(), "switches without hysteresis");
+    for (g, w) in got.iter().zip(&want) {
+        assert!(
+            (g.0 - w.0).abs() < 1e-9 && g.1 == w.1,
+            "switch {g:?}, expected {w:?}"
+        );
+    }
+}
+
 #[test]
 fn check_valve_never_flows_backwards_and_meters_by_the_root_law_when_open() {
     let r = simulate("HydroSim.Examples.CheckValveVolume", 0.4);

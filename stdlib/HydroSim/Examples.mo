@@ -763,6 +763,28 @@ pressure and stays at rest.</p>
 </html>"));
   end WaterHammer;
 
+  model CheckValveRipple "Check valve with hysteresis under a slowly varying pressure with a ripple around its cracking pressure"
+    Blocks.Sine slow(amplitude = 1e5, f = 0.5, phase = -3.141592653589793 / 2, offset = 1e5 + 1e5) "Tank pressure plus cracking pressure +- 1 bar at 0.5 Hz, starting at its minimum";
+    Blocks.Sine ripple(amplitude = 0.05e5, f = 200) "Ripple +- 0.05 bar at 200 Hz";
+    Blocks.Add sum "Upstream pressure";
+    Sources.PressureSignal source "Upstream pressure";
+    Valves.CheckValveHysteresis check(p_crack = 1e5, dp_hyst = 0.2e5, Q_N = 1 / 60000, dp_N = 1e5) "Opens at 1 bar, closes at 0.8 bar";
+    Sources.Tank tank(p = 1e5) "Tank 1 bar";
+  equation
+    connect(slow.y, sum.u1);
+    connect(ripple.y, sum.u2);
+    connect(sum.y, source.p_in);
+    connect(source.port, check.port_a);
+    connect(check.port_b, tank.port);
+    annotation(experiment(StartTime = 0, StopTime = 4, Interval = 1e-3, Tolerance = 1e-8), Documentation(info = "<html>
+<p>dp = 1 bar - 1 bar cos(pi t) + 0.05 bar sin(2 pi 200 t). The ripple (0.1 bar peak to
+peak) is smaller than the hysteresis (0.2 bar): the valve opens once and closes once per
+period of 2 s, where dp first rises above 1 bar and first falls below 0.8 bar. With
+dp_hyst = 0 it switches at every crossing of 1 bar by the ripple, a dozen times per
+passage.</p>
+</html>"));
+  end CheckValveRipple;
+
   annotation(Documentation(info = "<html>
 <p>Each example is simulated by <code>tests/hydro_library.rs</code> and compared with its
 analytic solution given in its documentation.</p>

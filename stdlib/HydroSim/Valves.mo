@@ -1,5 +1,5 @@
 within HydroSim;
-package Valves "Switching and check valves (continuous formulations)"
+package Valves "Switching, check, relief, proportional and directional valves"
   model SwitchingValve "2/2 switching valve: stroke ramp of the switching time, overlap, square-root law"
     extends Interfaces.PartialTwoPort;
     parameter Units.VolumeFlowRate Q_N = 10 / 60000 "Nominal flow at full opening and dp_N (paper: 10 l/min)";
@@ -57,6 +57,41 @@ flow is only the leakage G_leak dp. Place it next to a volume.</p>
 </html>"));
   end CheckValve;
 
+
+  model CheckValveHysteresis "Check valve that snaps open at the cracking pressure and closes below it by a hysteresis (events)"
+    extends Interfaces.PartialTwoPort;
+    parameter Units.VolumeFlowRate Q_N = 20 / 60000 "Nominal flow when open at dp_N (paper: 20 l/min)";
+    parameter Units.PressureDifference dp_N = 5e5 "Pressure drop at Q_N (paper: 5 bar)";
+    parameter Units.PressureDifference p_crack = 0.5e5 "Cracking pressure: opens when dp rises above it";
+    parameter Units.PressureDifference dp_hyst(min = 0) = 0.2e5 "Hysteresis: closes when dp falls below p_crack - dp_hyst";
+    parameter Units.PressureDifference dp_tr = 0.01 * dp_N "Transition pressure of the regularisation";
+    parameter Units.HydraulicConductance G_leak = 0 "Laminar leakage conductance (both directions)";
+    parameter Boolean open_start = false "Open at the start";
+    final parameter Real K(unit = "m3/(s.Pa(1/2))") = Q_N / sqrt(dp_N) "Flow coefficient when open";
+    Boolean open(start = open_start, fixed = true) "true while the valve is open";
+  equation
+    assert(dp_hyst >= 0, "CheckValveHysteresis: dp_hyst must not be negative");
+    assert(dp_tr > 0, "CheckValveHysteresis: the transition pressure dp_tr must be positive");
+    when dp > p_crack then
+      open = true;
+    elsewhen dp < p_crack - dp_hyst then
+      open = false;
+    end when;
+    q = (if open then K * Restrictions.regRoot(dp, dp_tr) else 0) + G_leak * dp;
+    annotation(Documentation(info = "<html>
+<p>A poppet check valve as a two-state switch with hysteresis (a relay): it opens when
+dp = p_a - p_b rises above p_crack and closes when dp falls below p_crack - dp_hyst (both
+state events, <code>when</code>/<code>elsewhen</code>). Open, it passes
+q = Q_N sqrt(dp/dp_N) (signed, regularised below dp_tr, so between p_crack - dp_hyst and 0 it
+lets oil flow back, as a plate that has not yet reseated); closed, only the leakage
+G_leak dp. The flow jumps by K sqrt(p_crack) when it opens: place it next to a volume, or
+between sources. Starts closed (<code>open_start</code>). Between p_crack - dp_hyst and
+p_crack the valve keeps its state, so a pressure that wanders around the cracking pressure
+by less than dp_hyst does not make it chatter, unlike a switch without hysteresis
+(dp_hyst = 0). Assumptions: no plate dynamics (see <code>CheckValvePlate</code>), full
+opening at once.</p>
+</html>"));
+  end CheckValveHysteresis;
 
   model CheckValvePlate "Check valve with plate dynamics: the opening follows the static one as a mass-spring-damper on stops"
     extends Interfaces.PartialTwoPort;
