@@ -1026,6 +1026,59 @@ fn assert_plateau(r: &Results, name: &str, t0: f64, t1: f64, want: f64) {
 }
 
 #[test]
+fn stick_slip_mass_reverses_at_once_above_the_stiction_force_and_stays_stuck_below_it() {
+    let r = simulate("HydroSim.Examples.StickSlipReversal", 0.05);
+    let (m, c, v0) = (20.0, 400.0, -0.5);
+    for (name, f) in [("reverses", 500.0), ("stops", 300.0)] {
+        // Sliding backwards: m v' = F + c, v = v0 + (F + c) t / m, zero at t_0.
+        let t0 = -v0 * m / (f + c);
+        let x0 = v0 * t0 + 0.5 * (f + c) / m * t0 * t0;
+        let modes = r.changes(&format!("{name}.mode"));
+        let (s, v) = (
+            r.column(&format!("{name}.s")),
+            r.column(&format!("{name}.v")),
+        );
+        let time = r.time();
+        let exact = |t: f64| {
+            if t <= t0 {
+                (v0 * t + 0.5 * (f + c) / m * t * t, v0 + (f + c) / m * t)
+            } else if f > c {
+                let dt = t - t0;
+                (x0 + 0.5 * (f - c) / m * dt * dt, (f - c) / m * dt)
+            } else {
+                (x0, 0.0)
+            }
+        };
+        // Within the run's Tolerance = 1e-8 (absolute at these magnitudes); measured 1.8e-9
+        // at worst.
+        for i in 0..time.len() {
+            let (xw, vw) = exact(time[i]);
+            assert!(
+                (s[i] - xw).abs() < 1e-8 && (v[i] - vw).abs() < 1e-8,
+                "{name}: s({t}) = {}, v = {}, exact {xw}, {vw}",
+                s[i],
+                v[i],
+                t = time[i]
+            );
+        }
+        assert!(
+            (modes[0].0 - t0).abs() < 1e-9,
+            "{name}: v = 0 at {:?}, exact {t0}",
+            modes[0]
+        );
+        if f > c {
+            // Stuck and broken away again within the event at t_0: mode -1 -> 1.
+            assert_eq!(modes.len(), 1, "{name}: {modes:?}");
+            assert_eq!(modes[0].1, 1.0);
+            assert!(r.column("reverses.stuck").iter().all(|&b| b == 0.0));
+        } else {
+            assert_eq!(modes, vec![(modes[0].0, 0.0)], "{name}");
+            assert!(assert_stuck_rows(&r, name, c) > 300);
+        }
+    }
+}
+
+#[test]
 fn tlm_line_gives_the_joukowsky_surge_and_its_return_after_two_travel_times() {
     let r = simulate("HydroSim.Examples.WaterHammer", 0.01);
     // HBC pipe: l = 1.15 m, d = 3 mm; c = sqrt(E/rho), T = l/c, Z = rho c/A.

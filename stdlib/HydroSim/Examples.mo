@@ -730,6 +730,22 @@ d_v = 0 (set them) the slip is under a constant force and has a closed form.</p>
 </html>"));
   end StickSlipSine;
 
+  model StickSlipReversal "Masses sliding backwards against constant forces above and below the stiction force"
+    Mechanics.ConstantForce strong(f = 500) "500 N, above the stiction force";
+    Mechanics.MassWithStickSlip reverses(v_start = -0.5, d_v = 0, d_c = 400, r_H = 400) "Coulomb friction 400 N, starts at -0.5 m/s";
+    Mechanics.ConstantForce weak(f = 300) "300 N, below the stiction force";
+    Mechanics.MassWithStickSlip stops(v_start = -0.5, d_v = 0, d_c = 400, r_H = 400) "Coulomb friction 400 N, starts at -0.5 m/s";
+  equation
+    connect(strong.flange, reverses.flange_b);
+    connect(weak.flange, stops.flange_b);
+    annotation(experiment(StartTime = 0, StopTime = 0.05, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>20 kg sliding at -0.5 m/s against a constant force F and Coulomb friction of 400 N that
+acts in +s while it slides backwards: m v' = F + 400 until v = 0 at t_0 = 0.5 m/(F + 400).
+With F = 500 N above the stiction force the mass sticks and breaks away forward at the same
+instant, m v' = F - 400 afterwards; with F = 300 N it stays stuck.</p>
+</html>"));
+  end StickSlipReversal;
+
   model WaterHammer "Valve closing fast at the end of transmission lines fed by a stiff supply: Joukowsky surge and its return"
     Sources.PressureSource supply(p = 50e5) "Supply 50 bar";
     Lines.TLMLine lossless(friction = false) "HBC pipe, lossless";
