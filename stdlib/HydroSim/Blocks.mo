@@ -1,5 +1,5 @@
 within HydroSim;
-package Blocks "Continuous signal blocks: sources, gains, filters, controllers"
+package Blocks "Signal blocks: sources, gains, filters, controllers, PWM"
   block Constant "Constant signal"
     extends Interfaces.SO;
     parameter Real k = 1 "Value of the output";
@@ -256,7 +256,8 @@ is kappa exactly (of the commands; the valve openings are shorter by the overlap
   end PWM;
 
   annotation(Documentation(info = "<html>
-<p>Continuous blocks. Limits are continuous (max/min without events). Discrete blocks (PWM,
-sampled controllers, trapezoid) follow with the event work.</p>
+<p>Continuous blocks and the PWM generator of the HBC (<code>PWM</code>, sampled by
+<code>when sample()</code>, edges as time events). Limits are continuous (max/min without
+events). Not yet here: sampled controllers and a trapezoid source.</p>
 </html>"));
 end Blocks;

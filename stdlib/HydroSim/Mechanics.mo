@@ -88,8 +88,8 @@ lifted. Starts at s_start, v_start.</p>
 replaced by tanh(v/v_reg). Connect it between the moving body (flange_b) and the housing
 (flange_a); v = v_rel. This is <em>not</em> stick-slip: near v = 0 it is a steep viscous
 damper of slope about r_H/v_reg, so a load creeps instead of sticking. True stiction (a
-change of the mechanical degree of freedom) needs events and comes with the event-capable
-friction element. Valid for |v| well above v_reg.</p>
+change of the mechanical degree of freedom) needs events: use
+<code>MassWithStickSlip</code>. Valid for |v| well above v_reg.</p>
 </html>"));
   end StribeckFriction;
 

@@ -27,7 +27,8 @@ overlap hides the first part of the stroke: a = max(0, (s - overlap)/(1 - overla
 50 % overlap a command shorter than t_sw/2 never opens the valve. Flow: the square-root law
 from the nominal point, q = a Q_N sqrt(dp/dp_N), signed and regularised below dp_tr
 (<code>Restrictions.regRoot</code>). Continuous formulation: the command may be any Real
-signal; a PWM command needs the event-capable blocks. Place the valve next to a volume.</p>
+signal; for PWM connect <code>Blocks.PWM</code> (yP or yT). Place the valve next to a
+volume.</p>
 </html>"));
   end SwitchingValve;
 
@@ -52,7 +53,8 @@ signal; a PWM command needs the event-capable blocks. Place the valve next to a 
 <p>Flow from port_a to port_b only: closed for dp = p_a - p_b &le; p_crack, opening with the
 C1 smoothstep a = x^2 (3 - 2x), x = (dp - p_crack)/dp_open, and fully open above
 p_crack + dp_open, where q = Q_N sqrt(dp/dp_N) (regularised below dp_tr). A static valve
-without plate dynamics and without hysteresis (those need events or a plate mass); backward
+without plate dynamics and without hysteresis (see <code>CheckValvePlate</code> and
+<code>CheckValveHysteresis</code>); backward
 flow is only the leakage G_leak dp. Place it next to a volume.</p>
 </html>"));
   end CheckValve;
