@@ -1079,6 +1079,57 @@ fn stick_slip_mass_reverses_at_once_above_the_stiction_force_and_stays_stuck_bel
 }
 
 #[test]
+fn cylinder_load_with_stick_slip_friction_breaks_away_when_the_chamber_pressure_overcomes_stiction()
+{
+    let r = simulate("HydroSim.Examples.CylinderBreakaway", 0.3);
+    let (a1, a2) = areas();
+    let (p_s, m, g, r_h, d_v, d_c, v_0) = (100e5, 20.0, 9.81, 400.0, 200.0, 100.0, 0.01);
+    let k = 2.0 / 60000.0 / 5e5f64.sqrt();
+    let vol = 1e-6 + a1 * 0.1;
+    // Stuck, the chamber volume is constant: (V/E) dp/dt = K sqrt(p_S - p), so
+    // u = sqrt(p_S - p) falls linearly, u = u_0 - E K t/(2 V), from the holding pressure
+    // p_0 = (p_S A_2 + m g)/A_1 to the breakaway pressure p_b = p_0 + r_H/A_1.
+    let p0 = (p_s * a2 + m * g) / a1;
+    let pb = p0 + r_h / a1;
+    let rate = E_OIL * k / (2.0 * vol);
+    let t_b = ((p_s - p0).sqrt() - (p_s - pb).sqrt()) / rate;
+    let modes = r.changes("load.mode");
+    assert_eq!(modes.len(), 1, "{modes:?}");
+    assert!(
+        (modes[0].0 - t_b).abs() < 1e-9 && modes[0].1 == 1.0,
+        "breakaway {:?}, exact {t_b}",
+        modes[0]
+    );
+    let (time, p_a, x) = (r.time(), r.column("cylinder.p_A"), r.column("load.s"));
+    let mut n = 0;
+    for i in 0..time.len() {
+        if time[i] < t_b - 1e-12 {
+            assert_eq!(x[i], 0.1, "x({}) while stuck", time[i]);
+            let u = (p_s - p0).sqrt() - rate * time[i];
+            let want = p_s - u * u;
+            assert!(
+                rel(p_a[i], want) < 1e-8,
+                "p_A({}) = {}, exact {want}",
+                time[i],
+                p_a[i]
+            );
+            n += 1;
+        }
+    }
+    assert!(n > 30, "{n} rows stuck");
+    // Lifted at the steady velocity of A_1 v = K sqrt(p_S - p_A) with
+    // p_A A_1 = p_S A_2 + m g + d_v v + d_c + (r_H - d_c) exp(-(v/v_0)^2).
+    let f_f = |v: f64| d_v * v + d_c + (r_h - d_c) * (-(v / v_0) * (v / v_0)).exp();
+    let v_ss = bisect(
+        |v| a1 * v - k * (p_s - (p_s * a2 + m * g + f_f(v)) / a1).sqrt(),
+        1e-3,
+        1.0,
+    );
+    let v_end = r.last("load.v");
+    assert!(rel(v_end, v_ss) < 1e-6, "v = {v_end}, steady {v_ss}");
+}
+
+#[test]
 fn tlm_line_gives_the_joukowsky_surge_and_its_return_after_two_travel_times() {
     let r = simulate("HydroSim.Examples.WaterHammer", 0.01);
     // HBC pipe: l = 1.15 m, d = 3 mm; c = sqrt(E/rho), T = l/c, Z = rho c/A.

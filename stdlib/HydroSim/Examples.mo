@@ -746,6 +746,26 @@ instant, m v' = F - 400 afterwards; with F = 300 N it stays stuck.</p>
 </html>"));
   end StickSlipReversal;
 
+  model CylinderBreakaway "The paper's cylinder and dead load with stick-slip friction: the chamber pressure builds up until the load breaks away"
+    Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
+    Restrictions.TurbulentOrifice throttle(Q_N = 2 / 60000, dp_N = 5e5) "Metering throttle 2 l/min at 5 bar";
+    Cylinders.CylinderRigidAnnulus cylinder(p_A_start = (100e5 * 3.141592653589793 / 4 * (0.032 ^ 2 - 0.020 ^ 2) + 20 * 9.81) / (3.141592653589793 / 4 * 0.032 ^ 2), V_0A = 1e-6) "Cylinder, annulus on the supply, chamber A at the holding pressure";
+    Mechanics.MassWithStickSlip load(m = 20, g = 9.81, s_start = 0.1) "Dead load with the paper's friction, stuck at mid-stroke";
+  equation
+    connect(supply.port, throttle.port_a);
+    connect(throttle.port_b, cylinder.port_A);
+    connect(cylinder.port_B, supply.port);
+    connect(cylinder.flange, load.flange_a);
+    annotation(experiment(StartTime = 0, StopTime = 0.3, Interval = 1e-5, Tolerance = 1e-8), Documentation(info = "<html>
+<p>The load starts stuck at x = 0.1 m with p_A at the holding pressure (p_S A_2 + m g)/A_1,
+so the friction holds nothing. While it is stuck the chamber volume V = V_0A + A_1 x is
+constant and (V/E) dp_A/dt = K sqrt(p_S - p_A): sqrt(p_S - p_A) falls linearly at E K/(2 V).
+The load breaks away when p_A A_1 - p_S A_2 - m g reaches r_H = 400 N and is then lifted,
+settling at the velocity where A_1 v = K sqrt(p_S - p_A) and
+p_A A_1 = p_S A_2 + m g + F_F(v).</p>
+</html>"));
+  end CylinderBreakaway;
+
   model WaterHammer "Valve closing fast at the end of transmission lines fed by a stiff supply: Joukowsky surge and its return"
     Sources.PressureSource supply(p = 50e5) "Supply 50 bar";
     Lines.TLMLine lossless(friction = false) "HBC pipe, lossless";
