@@ -726,6 +726,21 @@ fn pwm_switches_at_the_exact_instants_and_its_duty_average_is_the_sampled_kappa(
     ] {
         assert_eq!(r.column(y), r.column(on), "{y}");
     }
+    // kappa = +-1: one command on in every row, the other off (no glitch at k T).
+    for (on, off) in [
+        ("fullP.onP", "fullP.onT"),
+        ("fullT.onT", "fullT.onP"),
+        ("fullCompl.onP", "fullCompl.onT"),
+    ] {
+        assert!(
+            r.column(on).iter().all(|&v| v == 1.0),
+            "{on} is not always on"
+        );
+        assert!(
+            r.column(off).iter().all(|&v| v == 0.0),
+            "{off} is not always off"
+        );
+    }
     // kappa = 0 in the signed mode: both valves stay closed the whole run.
     assert!(
         r.column("rest.onP")

@@ -224,15 +224,20 @@ kinks are left to the step control). The number of rows n must be given with the
     discrete Real kappa_s(start = 0, fixed = true) "Duty ratio held over the current period (clamped)";
     discrete Units.Time tOn(start = startTime, fixed = true) "Start of the current period";
     Boolean started "true from startTime on";
+  protected
+    Real kappa_c "The input clamped to the range of the mode";
+    discrete Units.Time d_on(start = 0, fixed = true) "On-time of the commanded valve in this period (2 T stands for the whole period)";
   equation
     assert(f_S > 0, "PWM: the switching frequency f_S must be positive");
     when sample(startTime, T) then
-      kappa_s = if complementary then max(0, min(1, kappa)) else max(-1, min(1, kappa));
+      kappa_s = kappa_c;
       tOn = time;
+      d_on = if abs(kappa_c) > 1 - 1e-9 then 2 * T else abs(kappa_c) * T;
     end when;
+    kappa_c = noEvent(if complementary then max(0, min(1, kappa)) else max(-1, min(1, kappa)));
     started = time >= startTime;
-    onP = started and kappa_s > 0 and time - tOn < kappa_s * T;
-    onT = started and (if complementary then not onP else kappa_s < 0 and time - tOn < -kappa_s * T);
+    onP = started and kappa_s > 0 and time - tOn < d_on;
+    onT = started and (if complementary then not onP else kappa_s < 0 and time - tOn < d_on);
     yP = if onP then 1 else 0;
     yT = if onT then 1 else 0;
     annotation(Documentation(info = "<html>
@@ -251,7 +256,11 @@ rests).</li>
 onP, onT and the same as Real 0/1 commands yP, yT for <code>Valves.SwitchingValve</code>
 (which adds the stroke ramp and the overlap). A change of the input within a period acts at
 the next period. Before startTime both commands are closed. The duty average over a period
-is kappa exactly (of the commands; the valve openings are shorter by the overlap).</p>
+is kappa exactly (of the commands; the valve openings are shorter by the overlap).
+|kappa| within 1e-9 of 1 keeps the command on for the whole period: its on-time is then
+written as 2 T, so that the end of the pulse never falls on the next sampling instant
+(hydrosim keeps a relation on time - tOn that is scheduled to switch at the instant where
+tOn changes at the wrong value for the following period).</p>
 </html>"));
   end PWM;
 

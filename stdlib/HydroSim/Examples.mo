@@ -662,6 +662,11 @@ the chambers start at p_A = p_S and p_B = p_T, and the load starts to accelerate
     Blocks.PWM complementary(f_S = 100, complementary = true) "Complementary mode, 100 Hz";
     Blocks.Constant zero(k = 0) "Duty ratio 0";
     Blocks.PWM rest(f_S = 100) "Signed mode at kappa = 0: both valves closed";
+    Blocks.Constant one(k = 1) "Duty ratio 1";
+    Blocks.Constant minusOne(k = -1) "Duty ratio -1";
+    Blocks.PWM fullP(f_S = 100) "Signed mode at kappa = 1: P open all the time";
+    Blocks.PWM fullT(f_S = 100) "Signed mode at kappa = -1: T open all the time";
+    Blocks.PWM fullCompl(f_S = 100, complementary = true) "Complementary mode at kappa = 1: P open all the time";
     Blocks.Integrator onP_signed "Time the signed P command is on";
     Blocks.Integrator onT_signed "Time the signed T command is on";
     Blocks.Integrator onP_compl "Time the complementary P command is on";
@@ -670,6 +675,9 @@ the chambers start at p_A = p_S and p_B = p_T, and the load starts to accelerate
     connect(ramp.y, signed.kappa);
     connect(ramp.y, complementary.kappa);
     connect(zero.y, rest.kappa);
+    connect(one.y, fullP.kappa);
+    connect(minusOne.y, fullT.kappa);
+    connect(one.y, fullCompl.kappa);
     connect(signed.yP, onP_signed.u);
     connect(signed.yT, onT_signed.u);
     connect(complementary.yP, onP_compl.u);
@@ -679,7 +687,8 @@ the chambers start at p_A = p_S and p_B = p_T, and the load starts to accelerate
 Signed mode: T open for |kappa_k| T in the periods with kappa_k &lt; 0, P open for kappa_k T
 in the others. Complementary mode (kappa clamped to [0, 1]): P open for kappa_k T, T for the
 rest of each period. The integrators give the time each command is on: per period the duty
-ratio times T.</p>
+ratio times T. At kappa = 0 the signed mode closes both valves; at kappa = +-1 one valve
+stays open the whole run.</p>
 </html>"));
   end PWMCommands;
 
