@@ -9,6 +9,10 @@
 use std::f64::consts::PI;
 
 use hydrosim::driver::{LibraryOptions, Report, SimulateOptions};
+use hydrosim::solve::Method;
+
+/// The integration methods; the event-based examples are run with each.
+const METHODS: [Method; 3] = [Method::Bdf, Method::Esdirk34, Method::TrBdf2];
 
 /// Oil of the rigs (shared/rigs.md), the defaults of `HydroSim.Fluids.Oil`.
 const RHO: f64 = 870.0;
@@ -678,7 +682,16 @@ fn assert_edges(got: &[(f64, f64)], want: &[(f64, f64)], what: &str) {
 
 #[test]
 fn pwm_switches_at_the_exact_instants_and_its_duty_average_is_the_sampled_kappa() {
-    let r = simulate("HydroSim.Examples.PWMCommands", 0.2);
+    for method in METHODS {
+        let opts = SimulateOptions {
+            method,
+            ..SimulateOptions::default()
+        };
+        pwm_checks(&simulate_with("HydroSim.Examples.PWMCommands", 0.2, &opts));
+    }
+}
+
+fn pwm_checks(r: &Results) {
     let t_p = 0.01;
     // The ramp -0.95 + 2 t/0.2 sampled at t_k = k T and held for the period.
     let kappa = |k: usize| -0.95 + 2.0 * (k as f64 * t_p) / 0.2;
@@ -844,14 +857,23 @@ fn pwm_drives_the_switching_valve_through_its_stroke_ramp_and_overlap() {
 /// Checks the stick phases of a `MassWithStickSlip` named `mass`: in every row where it is
 /// stuck the velocity is exactly 0, the position does not move from the row before, and the
 /// friction force is the driving force, within +-r_H.
-fn assert_stuck_rows(r: &Results, mass: &str, r_h: f64) -> usize {
+fn assert_stuck_rows(r: &Results, mass: &str, r_h: f64, method: Method) -> usize {
     let col = |n: &str| r.column(&format!("{mass}.{n}"));
     let (stuck, v, s, f_f, f_load) = (col("stuck"), col("v"), col("s"), col("f_F"), col("f_load"));
     let mut rows = 0;
     for i in 1..stuck.len() {
         if stuck[i] == 1.0 && stuck[i - 1] == 1.0 {
             assert_eq!(v[i], 0.0, "{mass}: v at row {i} while stuck");
-            assert_eq!(s[i], s[i - 1], "{mass}: s moved at row {i} while stuck");
+            // v = 0 makes der(s) = 0 exactly; the dense output of ESDIRK34 between its steps
+            // still rounds s by an ulp (measured 5.6e-17 m at s = 0.29 m), BDF and TR-BDF2
+            // keep it bit for bit.
+            let ulps = if method == Method::Esdirk34 { 4.0 } else { 0.0 };
+            assert!(
+                (s[i] - s[i - 1]).abs() <= ulps * f64::EPSILON * s[i].abs(),
+                "{mass}: s moved at row {i} while stuck ({method:?}): {} -> {}",
+                s[i - 1],
+                s[i]
+            );
             assert_eq!(
                 f_f[i], f_load[i],
                 "{mass}: friction is not the load at row {i}"
@@ -897,7 +919,17 @@ impl CoulombSlip {
 
 #[test]
 fn stick_slip_mass_holds_below_the_stiction_force_and_breaks_away_above_it() {
-    let r = simulate("HydroSim.Examples.StickSlipSine", 2.0);
+    for method in METHODS {
+        let opts = SimulateOptions {
+            method,
+            ..SimulateOptions::default()
+        };
+        let r = simulate_with("HydroSim.Examples.StickSlipSine", 2.0, &opts);
+        stick_slip_sine_checks(&r, method);
+    }
+}
+
+fn stick_slip_sine_checks(r: &Results, method: Method) {
     let (r_h, f) = (400.0, 1.0);
     // 0.9 r_H: stuck the whole run, x and v exactly 0, the friction force is the load.
     for n in ["held.s", "held.v"] {
@@ -935,7 +967,7 @@ fn stick_slip_mass_holds_below_the_stiction_force_and_breaks_away_above_it() {
     let first = r.row_at(t_b) - 1;
     assert!(r.column("slides.s")[..first].iter().all(|&x| x == 0.0));
     // The stick band: stuck rows between the slips (and before the first one).
-    let rows = assert_stuck_rows(&r, "slides", r_h);
+    let rows = assert_stuck_rows(r, "slides", r_h, method);
     assert!(rows > 500, "{rows} stuck rows");
     // The load is mirrored after half a period, so the backward slip undoes the forward
     // one: back at x = 0 (to the integration error) after each period.
@@ -1018,7 +1050,7 @@ fn stick_slip_mass_under_constant_coulomb_friction_follows_the_exact_piecewise_s
         "x(1) = {}",
         r.at("slides.s", 1.0)
     );
-    assert!(assert_stuck_rows(&r, "slides", 400.0) > 500);
+    assert!(assert_stuck_rows(&r, "slides", 400.0, Method::Bdf) > 500);
 }
 
 /// Asserts `name` = `want` (relative 1e-9) in every row strictly inside (t0, t1), and that
@@ -1088,7 +1120,7 @@ fn stick_slip_mass_reverses_at_once_above_the_stiction_force_and_stays_stuck_bel
             assert!(r.column("reverses.stuck").iter().all(|&b| b == 0.0));
         } else {
             assert_eq!(modes, vec![(modes[0].0, 0.0)], "{name}");
-            assert!(assert_stuck_rows(&r, name, c) > 300);
+            assert!(assert_stuck_rows(&r, name, c, Method::Bdf) > 300);
         }
     }
 }
@@ -1146,7 +1178,17 @@ fn cylinder_load_with_stick_slip_friction_breaks_away_when_the_chamber_pressure_
 
 #[test]
 fn tlm_line_gives_the_joukowsky_surge_and_its_return_after_two_travel_times() {
-    let r = simulate("HydroSim.Examples.WaterHammer", 0.01);
+    for method in METHODS {
+        let opts = SimulateOptions {
+            method,
+            ..SimulateOptions::default()
+        };
+        let r = simulate_with("HydroSim.Examples.WaterHammer", 0.01, &opts);
+        water_hammer_checks(&r, method);
+    }
+}
+
+fn water_hammer_checks(r: &Results, method: Method) {
     // HBC pipe: l = 1.15 m, d = 3 mm; c = sqrt(E/rho), T = l/c, Z = rho c/A.
     let (l, d) = (1.15, 3e-3);
     let area = PI / 4.0 * d * d;
@@ -1198,11 +1240,26 @@ fn tlm_line_gives_the_joukowsky_surge_and_its_return_after_two_travel_times() {
         p_s - zm * zm / zp * q0f,
     );
     // A line between two volumes at equal pressure stays at rest: no flow from nothing.
+    // Exactly with BDF and TR-BDF2; ESDIRK34's stages leave round-off (measured: flows of
+    // 6e-21 m3/s, 1e-16 of q_0, and pressures 1 ulp off).
+    let (q_tol, p_ulps) = if method == Method::Esdirk34 {
+        (1e-13 * q0, 4.0)
+    } else {
+        (0.0, 0.0)
+    };
     for n in ["atRest.port_a.q", "atRest.port_b.q"] {
-        assert!(r.column(n).iter().all(|&q| q == 0.0), "{n} is not zero");
+        let worst = r.column(n).iter().fold(0.0, |m: f64, q| m.max(q.abs()));
+        assert!(worst <= q_tol, "{n} = {worst} at rest ({method:?})");
     }
     for n in ["left.p", "right.p"] {
-        assert!(r.column(n).iter().all(|&p| p == 60e5), "{n} moved");
+        let worst = r
+            .column(n)
+            .iter()
+            .fold(0.0, |m: f64, p| m.max((p - 60e5).abs()));
+        assert!(
+            worst <= p_ulps * f64::EPSILON * 60e5,
+            "{n} moved by {worst} ({method:?})"
+        );
     }
 }
 
