@@ -129,6 +129,11 @@ returns the value at the start, so the line starts in steady state with the flow
 set (at rest when the end pressures are equal). A lossless line between two volumes leaves
 that flow undetermined at the start (p_a = p_b for any q): give it friction or a
 restriction at one end.</p>
+<p>Numerics: a jump of a wave (a valve closed by a step, an event) leaves the line exactly T
+later, as an event. A continuous change is stored at the solver's accepted steps and
+interpolated linearly, and the steps are only bounded by T, so a fast continuous front is
+smeared: a closure ramp of 0.1 ms in the HBC pipe came back after 2T spread over about
+0.26 ms and starting 0.07 ms early. Close valves by a step when the wave front matters.</p>
 <p>Assumptions: linear acoustics (small pressure changes against E, Mach number small),
 rigid wall, air-free oil modulus, friction lumped and quasi-steady (no frequency-dependent
 friction, no distributed attenuation of the wave fronts); valid while R is small against Z
