@@ -9,6 +9,10 @@
 use std::f64::consts::PI;
 
 use hydrosim::driver::{LibraryOptions, Report, SimulateOptions};
+use hydrosim::solve::Method;
+
+/// The integration methods; the event-based examples are run with each.
+const METHODS: [Method; 3] = [Method::Bdf, Method::Esdirk34, Method::TrBdf2];
 
 /// Oil of the rigs (shared/rigs.md), the defaults of `HydroSim.Fluids.Oil`.
 const RHO: f64 = 870.0;
@@ -48,6 +52,26 @@ impl Results {
 
     fn at(&self, name: &str, t: f64) -> f64 {
         self.column(name)[self.row_at(t)]
+    }
+
+    /// The values of `name` in every row at `t` (within 1e-12 s): one at a grid point, the
+    /// left and the right limit at an event.
+    fn all_at(&self, name: &str, t: f64) -> Vec<f64> {
+        let (time, v) = (self.time(), self.column(name));
+        (0..time.len())
+            .filter(|&i| (time[i] - t).abs() <= 1e-12)
+            .map(|i| v[i])
+            .collect()
+    }
+
+    /// The instants at which `name` changes value from one row to the next, with the value
+    /// after the change.
+    fn changes(&self, name: &str) -> Vec<(f64, f64)> {
+        let (time, v) = (self.time(), self.column(name));
+        (1..time.len())
+            .filter(|&i| v[i] != v[i - 1])
+            .map(|i| (time[i], v[i]))
+            .collect()
     }
 }
 
@@ -622,6 +646,694 @@ fn switching_valve_ramps_its_stroke_opens_after_the_overlap_and_meters_by_the_ro
         "p = {}, steady {p}",
         r.last("volume.p")
     );
+}
+
+/// The expected edges of a command: (instant, value after it), from a list of
+/// (start, end) on-intervals; intervals that touch merge (no edge between them).
+fn edges(on: &[(f64, f64)]) -> Vec<(f64, f64)> {
+    let mut e: Vec<(f64, f64)> = Vec::new();
+    for &(a, b) in on {
+        if let Some(last) = e.last()
+            && last.1 == 0.0
+            && (last.0 - a).abs() <= 1e-12
+        {
+            e.pop();
+        } else {
+            e.push((a, 1.0));
+        }
+        e.push((b, 0.0));
+    }
+    e
+}
+
+fn assert_edges(got: &[(f64, f64)], want: &[(f64, f64)], what: &str) {
+    assert_eq!(
+        got.len(),
+        want.len(),
+        "{what}: edges {got:?}, expected {want:?}"
+    );
+    for (g, w) in got.iter().zip(want) {
+        assert!(
+            (g.0 - w.0).abs() <= 1e-12 && g.1 == w.1,
+            "{what}: edge {g:?}, expected {w:?}"
+        );
+    }
+}
+
+#[test]
+fn pwm_switches_at_the_exact_instants_and_its_duty_average_is_the_sampled_kappa() {
+    for method in METHODS {
+        let opts = SimulateOptions {
+            method,
+            ..SimulateOptions::default()
+        };
+        pwm_checks(&simulate_with("HydroSim.Examples.PWMCommands", 0.2, &opts));
+    }
+}
+
+fn pwm_checks(r: &Results) {
+    let t_p = 0.01;
+    // The ramp -0.95 + 2 t/0.2 sampled at t_k = k T and held for the period.
+    let kappa = |k: usize| -0.95 + 2.0 * (k as f64 * t_p) / 0.2;
+    let (mut p_signed, mut t_signed, mut p_compl, mut t_compl) = (vec![], vec![], vec![], vec![]);
+    // Periods 0..19, and the period starting at the stop time 0.2 (kappa 1.05, clamped to 1):
+    // its rising edge is the last row.
+    for k in 0..=20 {
+        let (t0, kap) = (k as f64 * t_p, kappa(k).min(1.0));
+        let t1 = t0 + kap.abs() * t_p;
+        if kap > 0.0 {
+            p_signed.push((t0, t1));
+            p_compl.push((t0, t1));
+            t_compl.push((t1, t0 + t_p));
+        } else {
+            t_signed.push((t0, t1));
+            t_compl.push((t0, t0 + t_p));
+        }
+    }
+    // The last period is cut by the stop time: no falling edge at 0.21.
+    let cut = |mut e: Vec<(f64, f64)>| {
+        e.retain(|x| x.0 <= 0.2 + 1e-12);
+        e
+    };
+    // An edge at the start time is the value of the first row, not a change.
+    let check = |name: &str, on: &[(f64, f64)]| {
+        let mut want = cut(edges(on));
+        let first = r.column(name)[0];
+        if want[0].0 == 0.0 {
+            assert_eq!(want.remove(0).1, first, "{name} at the start");
+        } else {
+            assert_eq!(first, 0.0, "{name} at the start");
+        }
+        assert_edges(&r.changes(name), &want, name);
+    };
+    // kappa_0 = -0.95: signed T and complementary T (kappa clamped to 0) open at the start.
+    check("signed.onP", &p_signed);
+    check("signed.onT", &t_signed);
+    check("complementary.onP", &p_compl);
+    check("complementary.onT", &t_compl);
+    assert_eq!(r.column("complementary.onT")[0], 1.0, "T open at the start");
+    // The Real commands equal the Boolean ones.
+    for (y, on) in [
+        ("signed.yP", "signed.onP"),
+        ("complementary.yT", "complementary.onT"),
+    ] {
+        assert_eq!(r.column(y), r.column(on), "{y}");
+    }
+    // kappa = +-1: one command on in every row, the other off (no glitch at k T).
+    for (on, off) in [
+        ("fullP.onP", "fullP.onT"),
+        ("fullT.onT", "fullT.onP"),
+        ("fullCompl.onP", "fullCompl.onT"),
+    ] {
+        assert!(
+            r.column(on).iter().all(|&v| v == 1.0),
+            "{on} is not always on"
+        );
+        assert!(
+            r.column(off).iter().all(|&v| v == 0.0),
+            "{off} is not always off"
+        );
+    }
+    // kappa = 0 in the signed mode: both valves stay closed the whole run.
+    assert!(
+        r.column("rest.onP")
+            .iter()
+            .chain(&r.column("rest.onT"))
+            .all(|&v| v == 0.0)
+    );
+    // Duty average per period: the on-time integrated over period k is |kappa_k| T for the
+    // signed command of the sign of kappa_k; in the complementary mode max(kappa_k, 0) T for P
+    // and the rest of the period for T.
+    for k in 0..20 {
+        let (t0, t1) = (k as f64 * t_p, (k + 1) as f64 * t_p);
+        let kap = kappa(k);
+        let duty = |name: &str| {
+            let (a, b) = (r.all_at(name, t0), r.all_at(name, t1));
+            (b[0] - a[a.len() - 1]) / t_p
+        };
+        let cases = [
+            ("onP_signed.y", kap.max(0.0)),
+            ("onT_signed.y", (-kap).max(0.0)),
+            ("onP_compl.y", kap.max(0.0)),
+            ("onT_compl.y", 1.0 - kap.max(0.0)),
+        ];
+        for (name, want) in cases {
+            let got = duty(name);
+            assert!(
+                (got - want).abs() < 1e-9,
+                "period {k}: duty of {name} = {got}, kappa_k = {kap}, expected {want}"
+            );
+        }
+    }
+    // Over the 20 periods: sum of the positive kappa_k = 0.05 + 0.15 + ... + 0.95 = 5, times T.
+    for (name, want) in [
+        ("onP_signed.y", 0.05),
+        ("onT_signed.y", 0.05),
+        ("onP_compl.y", 0.05),
+        ("onT_compl.y", 0.15),
+    ] {
+        let got = r.all_at(name, 0.2)[0];
+        assert!(
+            (got - want).abs() < 1e-9,
+            "{name}(0.2) = {got}, expected {want}"
+        );
+    }
+}
+
+#[test]
+fn pwm_drives_the_switching_valve_through_its_stroke_ramp_and_overlap() {
+    let r = simulate("HydroSim.Examples.PWMValve", 0.05);
+    let (t_p, kappa, t_sw, overlap) = (0.01, 0.3, 1e-3, 0.5);
+    for k in 1..5 {
+        let (t0, t1) = (k as f64 * t_p, k as f64 * t_p + kappa * t_p);
+        // Rising ramp s = (t - t0)/t_sw after the command edge, falling ramp 1 - (t - t1)/t_sw
+        // after the off edge (the ramp ends where the tracking law takes over, at 1 %
+        // from the target).
+        for frac in [0.1, 0.3, 0.45, 0.55, 0.7, 0.9] {
+            for (t, s_want) in [(t0 + frac * t_sw, frac), (t1 + frac * t_sw, 1.0 - frac)] {
+                let s = r.at("valve.s", t);
+                assert!((s - s_want).abs() < 1e-6, "s({t}) = {s}, ramp {s_want}");
+                let a = r.at("valve.a", t);
+                let a_want = ((s_want - overlap) / (1.0 - overlap)).max(0.0);
+                assert!((a - a_want).abs() < 2e-6, "a({t}) = {a}, expected {a_want}");
+                if a_want == 0.0 {
+                    assert_eq!(r.at("valve.q", t), 0.0, "flow at {t} inside the overlap");
+                }
+            }
+        }
+        // Fully open in between, closed after the falling ramp until the next period.
+        let a_mid = r.at("valve.a", t0 + 2e-3);
+        assert!((a_mid - 1.0).abs() < 1e-6, "a({}) = {a_mid}", t0 + 2e-3);
+        for t in [t1 + 1.5e-3, t1 + 4e-3, t0 + t_p] {
+            assert_eq!(r.at("valve.a", t), 0.0, "a({t})");
+        }
+        // Closed: the volume discharges through the laminar load with V/(G E).
+        let (g, v, p_t) = (5.0 / 60000.0 / 50e5, 1e-4, 1e5);
+        let (ta, tb) = (t1 + 1.5e-3, t0 + t_p);
+        let ratio = (r.at("volume.p", tb) - p_t) / (r.at("volume.p", ta) - p_t);
+        let want = (-g * E_OIL / v * (tb - ta)).exp();
+        assert!(
+            rel(ratio, want) < 1e-6,
+            "discharge ratio {ratio}, exp {want}"
+        );
+    }
+    // kappa = 0.04: a 0.4 ms command moves the stroke to 0.4 only, below the overlap: the
+    // valve never opens.
+    let opts = SimulateOptions {
+        sets: vec![("duty.k".into(), 0.04)],
+        ..SimulateOptions::default()
+    };
+    let r = simulate_with("HydroSim.Examples.PWMValve", 0.05, &opts);
+    let s_max = r.column("valve.s").iter().cloned().fold(0.0, f64::max);
+    assert!((s_max - 0.4).abs() < 1e-6, "largest stroke {s_max}");
+    assert!(r.column("valve.q").iter().all(|&q| q == 0.0));
+    assert!(
+        rel(r.last("volume.p"), 1e5) < 1e-12,
+        "p = {}",
+        r.last("volume.p")
+    );
+}
+
+/// Checks the stick phases of a `MassWithStickSlip` named `mass`: in every row where it is
+/// stuck the velocity is exactly 0, the position does not move from the row before, and the
+/// friction force is the driving force, within +-r_H.
+fn assert_stuck_rows(r: &Results, mass: &str, r_h: f64, method: Method) -> usize {
+    let col = |n: &str| r.column(&format!("{mass}.{n}"));
+    let (stuck, v, s, f_f, f_load) = (col("stuck"), col("v"), col("s"), col("f_F"), col("f_load"));
+    let mut rows = 0;
+    for i in 1..stuck.len() {
+        if stuck[i] == 1.0 && stuck[i - 1] == 1.0 {
+            assert_eq!(v[i], 0.0, "{mass}: v at row {i} while stuck");
+            // v = 0 makes der(s) = 0 exactly; the dense output of ESDIRK34 between its steps
+            // still rounds s by an ulp (measured 5.6e-17 m at s = 0.29 m), BDF and TR-BDF2
+            // keep it bit for bit.
+            let ulps = if method == Method::Esdirk34 { 4.0 } else { 0.0 };
+            assert!(
+                (s[i] - s[i - 1]).abs() <= ulps * f64::EPSILON * s[i].abs(),
+                "{mass}: s moved at row {i} while stuck ({method:?}): {} -> {}",
+                s[i - 1],
+                s[i]
+            );
+            assert_eq!(
+                f_f[i], f_load[i],
+                "{mass}: friction is not the load at row {i}"
+            );
+            assert!(
+                f_load[i].abs() <= r_h * (1.0 + 1e-8),
+                "{mass}: stuck under {}",
+                f_load[i]
+            );
+            rows += 1;
+        }
+    }
+    rows
+}
+
+/// Mass m from rest, stuck, under A sin(w t) with a constant Coulomb level c = r_H and no
+/// viscous friction: breakaway at sin(w t_b) = c/A, then m v' = A sin(w t) - c, so
+/// v = A/(m w) (cos w t_b - cos w t) - c/m (t - t_b) and
+/// x = A/(m w) (cos(w t_b) (t - t_b) - (sin w t - sin w t_b)/w) - c/(2m) (t - t_b)^2.
+struct CoulombSlip {
+    m: f64,
+    a: f64,
+    w: f64,
+    c: f64,
+}
+
+impl CoulombSlip {
+    fn t_b(&self) -> f64 {
+        (self.c / self.a).asin() / self.w
+    }
+    fn v(&self, t: f64) -> f64 {
+        let tb = self.t_b();
+        self.a / (self.m * self.w) * ((self.w * tb).cos() - (self.w * t).cos())
+            - self.c / self.m * (t - tb)
+    }
+    fn x(&self, t: f64) -> f64 {
+        let (tb, w) = (self.t_b(), self.w);
+        let k = self.a / (self.m * w);
+        k * ((w * tb).cos() * (t - tb) - ((w * t).sin() - (w * tb).sin()) / w)
+            - self.c / (2.0 * self.m) * (t - tb).powi(2)
+    }
+}
+
+#[test]
+fn stick_slip_mass_holds_below_the_stiction_force_and_breaks_away_above_it() {
+    for method in METHODS {
+        let opts = SimulateOptions {
+            method,
+            ..SimulateOptions::default()
+        };
+        let r = simulate_with("HydroSim.Examples.StickSlipSine", 2.0, &opts);
+        stick_slip_sine_checks(&r, method);
+    }
+}
+
+fn stick_slip_sine_checks(r: &Results, method: Method) {
+    let (r_h, f) = (400.0, 1.0);
+    // 0.9 r_H: stuck the whole run, x and v exactly 0, the friction force is the load.
+    for n in ["held.s", "held.v"] {
+        assert!(r.column(n).iter().all(|&x| x == 0.0), "{n} moved");
+    }
+    assert!(r.column("held.stuck").iter().all(|&b| b == 1.0));
+    assert_eq!(r.column("held.f_F"), r.column("below.y"));
+    let peak = r.column("held.f_F").iter().cloned().fold(0.0, f64::max);
+    assert!(
+        (peak - 0.9 * r_h).abs() < 1e-3 * r_h,
+        "largest holding force {peak}"
+    );
+    // 1.1 r_H: breakaway where 1.1 r_H sin(2 pi f t) = r_H, forward at t_b, backward half a
+    // period later, each period; it sticks again in between (|load| <= r_H when v returns to 0).
+    let t_b = (1.0f64 / 1.1).asin() / (2.0 * PI * f);
+    let modes = r.changes("slides.mode");
+    let breakaways: Vec<_> = modes.iter().filter(|m| m.1 != 0.0).collect();
+    // Four breakaways and three re-sticks (the fourth slip lasts past the stop time).
+    assert_eq!(modes.len(), 7, "mode changes {modes:?}");
+    assert_eq!(breakaways.len(), 4);
+    for (k, b) in breakaways.iter().enumerate() {
+        let want = t_b + k as f64 * 0.5 / f;
+        assert!(
+            (b.0 - want).abs() < 1e-9,
+            "breakaway {k} at {}, exact {want}",
+            b.0
+        );
+        assert_eq!(
+            b.1,
+            if k % 2 == 0 { 1.0 } else { -1.0 },
+            "direction of breakaway {k}"
+        );
+    }
+    // Nothing moves before the first breakaway.
+    let first = r.row_at(t_b) - 1;
+    assert!(r.column("slides.s")[..first].iter().all(|&x| x == 0.0));
+    // The stick band: stuck rows between the slips (and before the first one).
+    let rows = assert_stuck_rows(r, "slides", r_h, method);
+    assert!(rows > 500, "{rows} stuck rows");
+    // The load is mirrored after half a period, so the backward slip undoes the forward
+    // one: back at x = 0 (to the integration error) after each period.
+    let x_slip = r.at("slides.s", 0.6);
+    assert!(x_slip > 0.1, "forward slip {x_slip}");
+    // (stuck again on [1.044, 1.18] and on [1.544, 1.68])
+    let x = r.at("slides.s", 1.1);
+    assert!(
+        x.abs() < 1e-5 * x_slip,
+        "x(1.1) = {x}, forward slip {x_slip}"
+    );
+    let x = r.at("slides.s", 1.6);
+    assert!(
+        (x - x_slip).abs() < 1e-5 * x_slip,
+        "x(1.6) = {x}, forward slip {x_slip}"
+    );
+}
+
+#[test]
+fn stick_slip_mass_under_constant_coulomb_friction_follows_the_exact_piecewise_solution() {
+    // d_v = 0 and d_c = r_H = 400 N: slipping against a constant force.
+    let opts = SimulateOptions {
+        sets: vec![("slides.d_v".into(), 0.0), ("slides.d_c".into(), 400.0)],
+        ..SimulateOptions::default()
+    };
+    let r = simulate_with("HydroSim.Examples.StickSlipSine", 2.0, &opts);
+    let slip = CoulombSlip {
+        m: 20.0,
+        a: 440.0,
+        w: 2.0 * PI,
+        c: 400.0,
+    };
+    let t_b = slip.t_b();
+    let t_s = bisect(|t| slip.v(t), t_b + 0.05, t_b + 0.5);
+    assert!(slip.v(t_b + 0.05) > 0.0 && slip.v(t_b + 0.5) < 0.0);
+    let x_slip = slip.x(t_s);
+    // Stuck at t_s: the load 440 sin(2 pi t_s) must lie in the band for the mass to stay.
+    assert!((440.0 * (2.0 * PI * t_s).sin()).abs() <= 400.0);
+    let modes = r.changes("slides.mode");
+    assert_eq!(modes.len(), 8, "mode changes {modes:?}");
+    for k in 0..4 {
+        let half = k as f64 * 0.5;
+        let dir = if k % 2 == 0 { 1.0 } else { -1.0 };
+        let (b, s) = (modes[2 * k], modes[2 * k + 1]);
+        assert!(
+            (b.0 - (t_b + half)).abs() < 1e-9 && b.1 == dir,
+            "breakaway {b:?}"
+        );
+        assert!(
+            (s.0 - (t_s + half)).abs() < 1e-6 && s.1 == 0.0,
+            "re-stick {s:?}, exact {}",
+            t_s + half
+        );
+    }
+    // The forward slip against the closed form (measured: 8e-9 m with Tolerance 1e-8).
+    let (time, x) = (r.time(), r.column("slides.s"));
+    let mut n = 0;
+    for i in 0..time.len() {
+        if time[i] > t_b && time[i] < t_s {
+            let want = slip.x(time[i]);
+            assert!(
+                (x[i] - want).abs() < 1e-7,
+                "x({}) = {}, exact {want}",
+                time[i],
+                x[i]
+            );
+            n += 1;
+        }
+    }
+    assert!(n > 150, "{n} rows in the slip");
+    // Held at the slip distance, then slid back by the mirrored slip.
+    for t in [0.5, 0.68] {
+        assert!(
+            (r.at("slides.s", t) - x_slip).abs() < 1e-7,
+            "x({t}), exact {x_slip}"
+        );
+    }
+    assert!(
+        r.at("slides.s", 1.0).abs() < 1e-7,
+        "x(1) = {}",
+        r.at("slides.s", 1.0)
+    );
+    assert!(assert_stuck_rows(&r, "slides", 400.0, Method::Bdf) > 500);
+}
+
+/// Asserts `name` = `want` (relative 1e-9) in every row strictly inside (t0, t1), and that
+/// there are rows there.
+fn assert_plateau(r: &Results, name: &str, t0: f64, t1: f64, want: f64) {
+    let (time, v) = (r.time(), r.column(name));
+    let mut n = 0;
+    for i in 0..time.len() {
+        if time[i] > t0 + 1e-12 && time[i] < t1 - 1e-12 {
+            assert!(
+                (v[i] - want).abs() <= 1e-9 * want.abs(),
+                "{name}({}) = {}, expected {want} on ({t0}, {t1})",
+                time[i],
+                v[i]
+            );
+            n += 1;
+        }
+    }
+    assert!(n > 10, "{name}: {n} rows on ({t0}, {t1})");
+}
+
+#[test]
+fn stick_slip_mass_reverses_at_once_above_the_stiction_force_and_stays_stuck_below_it() {
+    let r = simulate("HydroSim.Examples.StickSlipReversal", 0.05);
+    let (m, c, v0) = (20.0, 400.0, -0.5);
+    for (name, f) in [("reverses", 500.0), ("stops", 300.0)] {
+        // Sliding backwards: m v' = F + c, v = v0 + (F + c) t / m, zero at t_0.
+        let t0 = -v0 * m / (f + c);
+        let x0 = v0 * t0 + 0.5 * (f + c) / m * t0 * t0;
+        let modes = r.changes(&format!("{name}.mode"));
+        let (s, v) = (
+            r.column(&format!("{name}.s")),
+            r.column(&format!("{name}.v")),
+        );
+        let time = r.time();
+        let exact = |t: f64| {
+            if t <= t0 {
+                (v0 * t + 0.5 * (f + c) / m * t * t, v0 + (f + c) / m * t)
+            } else if f > c {
+                let dt = t - t0;
+                (x0 + 0.5 * (f - c) / m * dt * dt, (f - c) / m * dt)
+            } else {
+                (x0, 0.0)
+            }
+        };
+        // Within the run's Tolerance = 1e-8 (absolute at these magnitudes); measured 1.8e-9
+        // at worst.
+        for i in 0..time.len() {
+            let (xw, vw) = exact(time[i]);
+            assert!(
+                (s[i] - xw).abs() < 1e-8 && (v[i] - vw).abs() < 1e-8,
+                "{name}: s({t}) = {}, v = {}, exact {xw}, {vw}",
+                s[i],
+                v[i],
+                t = time[i]
+            );
+        }
+        assert!(
+            (modes[0].0 - t0).abs() < 1e-9,
+            "{name}: v = 0 at {:?}, exact {t0}",
+            modes[0]
+        );
+        if f > c {
+            // Stuck and broken away again within the event at t_0: mode -1 -> 1.
+            assert_eq!(modes.len(), 1, "{name}: {modes:?}");
+            assert_eq!(modes[0].1, 1.0);
+            assert!(r.column("reverses.stuck").iter().all(|&b| b == 0.0));
+        } else {
+            assert_eq!(modes, vec![(modes[0].0, 0.0)], "{name}");
+            assert!(assert_stuck_rows(&r, name, c, Method::Bdf) > 300);
+        }
+    }
+}
+
+#[test]
+fn cylinder_load_with_stick_slip_friction_breaks_away_when_the_chamber_pressure_overcomes_stiction()
+{
+    let r = simulate("HydroSim.Examples.CylinderBreakaway", 0.3);
+    let (a1, a2) = areas();
+    let (p_s, m, g, r_h, d_v, d_c, v_0) = (100e5, 20.0, 9.81, 400.0, 200.0, 100.0, 0.01);
+    let k = 2.0 / 60000.0 / 5e5f64.sqrt();
+    let vol = 1e-6 + a1 * 0.1;
+    // Stuck, the chamber volume is constant: (V/E) dp/dt = K sqrt(p_S - p), so
+    // u = sqrt(p_S - p) falls linearly, u = u_0 - E K t/(2 V), from the holding pressure
+    // p_0 = (p_S A_2 + m g)/A_1 to the breakaway pressure p_b = p_0 + r_H/A_1.
+    let p0 = (p_s * a2 + m * g) / a1;
+    let pb = p0 + r_h / a1;
+    let rate = E_OIL * k / (2.0 * vol);
+    let t_b = ((p_s - p0).sqrt() - (p_s - pb).sqrt()) / rate;
+    let modes = r.changes("load.mode");
+    assert_eq!(modes.len(), 1, "{modes:?}");
+    assert!(
+        (modes[0].0 - t_b).abs() < 1e-9 && modes[0].1 == 1.0,
+        "breakaway {:?}, exact {t_b}",
+        modes[0]
+    );
+    let (time, p_a, x) = (r.time(), r.column("cylinder.p_A"), r.column("load.s"));
+    let mut n = 0;
+    for i in 0..time.len() {
+        if time[i] < t_b - 1e-12 {
+            assert_eq!(x[i], 0.1, "x({}) while stuck", time[i]);
+            let u = (p_s - p0).sqrt() - rate * time[i];
+            let want = p_s - u * u;
+            assert!(
+                rel(p_a[i], want) < 1e-8,
+                "p_A({}) = {}, exact {want}",
+                time[i],
+                p_a[i]
+            );
+            n += 1;
+        }
+    }
+    assert!(n > 30, "{n} rows stuck");
+    // Lifted at the steady velocity of A_1 v = K sqrt(p_S - p_A) with
+    // p_A A_1 = p_S A_2 + m g + d_v v + d_c + (r_H - d_c) exp(-(v/v_0)^2).
+    let f_f = |v: f64| d_v * v + d_c + (r_h - d_c) * (-(v / v_0) * (v / v_0)).exp();
+    let v_ss = bisect(
+        |v| a1 * v - k * (p_s - (p_s * a2 + m * g + f_f(v)) / a1).sqrt(),
+        1e-3,
+        1.0,
+    );
+    let v_end = r.last("load.v");
+    assert!(rel(v_end, v_ss) < 1e-6, "v = {v_end}, steady {v_ss}");
+}
+
+#[test]
+fn tlm_line_gives_the_joukowsky_surge_and_its_return_after_two_travel_times() {
+    for method in METHODS {
+        let opts = SimulateOptions {
+            method,
+            ..SimulateOptions::default()
+        };
+        let r = simulate_with("HydroSim.Examples.WaterHammer", 0.01, &opts);
+        water_hammer_checks(&r, method);
+    }
+}
+
+fn water_hammer_checks(r: &Results, method: Method) {
+    // HBC pipe: l = 1.15 m, d = 3 mm; c = sqrt(E/rho), T = l/c, Z = rho c/A.
+    let (l, d) = (1.15, 3e-3);
+    let area = PI / 4.0 * d * d;
+    let c = (E_OIL / RHO).sqrt();
+    let (t, z) = (l / c, RHO * c / area);
+    let (p_s, p_t, t_c): (f64, f64, f64) = (50e5, 1e5, 2e-3);
+    let k = 0.75 / 60000.0 / 49e5f64.sqrt();
+    // Lossless: p_b = p_S while flowing, so q_0 = K sqrt(p_S - p_T); the Joukowsky surge at
+    // the closed valve is rho c v_0 = Z q_0; reflected at the supply with the opposite sign
+    // it returns after 2T: a square wave p_S +- Z q_0 of period 4T.
+    let q0 = k * (p_s - p_t).sqrt();
+    let dp_j = RHO * c * (q0 / area);
+    assert!(rel(dp_j, z * q0) < 1e-12);
+    assert_plateau(&r, "lossless.port_b.p", 0.0, t_c, p_s);
+    assert_plateau(&r, "lossless.port_a.q", 0.0, t_c + t, q0);
+    for j in 0..4 {
+        let t0 = t_c + 2.0 * j as f64 * t;
+        let sign = if j % 2 == 0 { 1.0 } else { -1.0 };
+        assert_plateau(&r, "lossless.port_b.p", t0, t0 + 2.0 * t, p_s + sign * dp_j);
+        // The source sees the wave T later: its flow reverses, -q_0 on (t_c + T, t_c + 3T).
+        assert_plateau(
+            &r,
+            "lossless.port_a.q",
+            t0 + t,
+            (t0 + 3.0 * t).min(0.01),
+            -sign * q0,
+        );
+        // The delayed jumps are events at exactly t_c + (2j + 1) T and t_c + 2 (j + 1) T.
+        for te in [t0 + t, t0 + 2.0 * t] {
+            assert!(!r.all_at("time", te).is_empty(), "no event row at {te}");
+        }
+    }
+    // With laminar friction R = 128 mu l/(pi d^4) lumped as R/2 at each end: steady flow with
+    // p_a - p_b = R q_0 and q_0 = K sqrt(p_b - p_T); after the closure
+    // p_b = p_S + (Z - R/2) q_0 for 2T, then each reflection scales the wave by
+    // -(Z - R/2)/(Z + R/2).
+    let res = 128.0 * RHO * NU * l / (PI * d.powi(4));
+    let q0f = bisect(|q| k * (p_s - res * q - p_t).sqrt() - q, 0.0, 2.0 * q0);
+    assert_plateau(&r, "lossy.port_a.q", 0.0, t_c + t, q0f);
+    assert_plateau(&r, "lossy.port_b.p", 0.0, t_c, p_s - res * q0f);
+    let (zm, zp) = (z - res / 2.0, z + res / 2.0);
+    assert_plateau(&r, "lossy.port_b.p", t_c, t_c + 2.0 * t, p_s + zm * q0f);
+    assert_plateau(&r, "lossy.port_a.q", t_c + t, t_c + 3.0 * t, -zm / zp * q0f);
+    assert_plateau(
+        &r,
+        "lossy.port_b.p",
+        t_c + 2.0 * t,
+        t_c + 4.0 * t,
+        p_s - zm * zm / zp * q0f,
+    );
+    // A line between two volumes at equal pressure stays at rest: no flow from nothing.
+    // Exactly with BDF and TR-BDF2; ESDIRK34's stages leave round-off (measured: flows of
+    // 6e-21 m3/s, 1e-16 of q_0, and pressures 1 ulp off).
+    let (q_tol, p_ulps) = if method == Method::Esdirk34 {
+        (1e-13 * q0, 4.0)
+    } else {
+        (0.0, 0.0)
+    };
+    for n in ["atRest.port_a.q", "atRest.port_b.q"] {
+        let worst = r.column(n).iter().fold(0.0, |m: f64, q| m.max(q.abs()));
+        assert!(worst <= q_tol, "{n} = {worst} at rest ({method:?})");
+    }
+    for n in ["left.p", "right.p"] {
+        let worst = r
+            .column(n)
+            .iter()
+            .fold(0.0, |m: f64, p| m.max((p - 60e5).abs()));
+        assert!(
+            worst <= p_ulps * f64::EPSILON * 60e5,
+            "{n} moved by {worst} ({method:?})"
+        );
+    }
+}
+
+/// The switching instants of a relay on `f`: starting off, on at the first time f rises
+/// above `on`, off at the first time after that it falls below `off` (scan at 1e-6 s, then
+/// bisection).
+fn relay_instants(f: impl Fn(f64) -> f64, on: f64, off: f64, stop: f64) -> Vec<(f64, f64)> {
+    let (mut out, mut state, h) = (Vec::new(), false, 1e-6);
+    let n = (stop / h) as usize;
+    for i in 0..n {
+        let (a, b) = (i as f64 * h, (i + 1) as f64 * h);
+        let level = if state { off } else { on };
+        let crossed = if state { f(b) < level } else { f(b) > level };
+        if crossed {
+            let t = bisect(|t| f(t) - level, a, b);
+            state = !state;
+            out.push((t, if state { 1.0 } else { 0.0 }));
+        }
+    }
+    out
+}
+
+#[test]
+fn check_valve_with_hysteresis_does_not_chatter_under_a_ripple_around_its_cracking_pressure() {
+    // dp = p_in - p_T = 1 bar + 1 bar sin(pi t - pi/2) + 0.05 bar sin(2 pi 200 t)
+    let dp = |t: f64| 1e5 + 1e5 * (PI * t - PI / 2.0).sin() + 0.05e5 * (2.0 * PI * 200.0 * t).sin();
+    let k = 1.0 / 60000.0 / 1e5f64.sqrt();
+    let r = simulate("HydroSim.Examples.CheckValveRipple", 4.0);
+    // Opens where dp first exceeds 1 bar, closes where it first falls below 0.8 bar: twice
+    // per 2 s period, the ripple (0.1 bar peak to peak) is inside the hysteresis.
+    let want = relay_instants(dp, 1e5, 0.8e5, 4.0);
+    assert_eq!(want.len(), 4, "{want:?}");
+    let got = r.changes("check.open");
+    assert_eq!(got.len(), 4, "switches {got:?}, expected {want:?}");
+    for (g, w) in got.iter().zip(&want) {
+        assert!(
+            (g.0 - w.0).abs() < 1e-9 && g.1 == w.1,
+            "switch {g:?}, expected {w:?}"
+        );
+    }
+    // Open: the root law K sqrt(dp) (dp >= 0.8 bar, far above dp_tr); closed: no flow.
+    let (open, q, dpc) = (
+        r.column("check.open"),
+        r.column("check.q"),
+        r.column("check.dp"),
+    );
+    for i in 0..q.len() {
+        let want_q = if open[i] == 1.0 {
+            k * dpc[i].sqrt()
+        } else {
+            0.0
+        };
+        assert!(
+            (q[i] - want_q).abs() <= 1e-12 * k * 2e5f64.sqrt(),
+            "q = {} at row {i}",
+            q[i]
+        );
+    }
+    // Without hysteresis the same valve switches at every crossing of 1 bar: it chatters.
+    let opts = SimulateOptions {
+        sets: vec![("check.dp_hyst".into(), 0.0)],
+        ..SimulateOptions::default()
+    };
+    let r = simulate_with("HydroSim.Examples.CheckValveRipple", 4.0, &opts);
+    let want = relay_instants(dp, 1e5, 1e5, 4.0);
+    assert!(want.len() > 40, "{} crossings", want.len());
+    let got = r.changes("check.open");
+    assert_eq!(got.len(), want.len(), "switches without hysteresis");
+    for (g, w) in got.iter().zip(&want) {
+        assert!(
+            (g.0 - w.0).abs() < 1e-9 && g.1 == w.1,
+            "switch {g:?}, expected {w:?}"
+        );
+    }
 }
 
 #[test]

@@ -656,6 +656,180 @@ the chambers start at p_A = p_S and p_B = p_T, and the load starts to accelerate
 </html>"));
   end CylinderSteadyStart;
 
+  model PWMCommands "PWM generators in the signed and the complementary mode, driven by a ramp of the duty ratio"
+    Blocks.Ramp ramp(offset = -0.95, height = 2, duration = 0.2) "Duty ratio -0.95 .. 1.05 over 20 periods";
+    Blocks.PWM signed(f_S = 100) "Signed mode, 100 Hz";
+    Blocks.PWM complementary(f_S = 100, complementary = true) "Complementary mode, 100 Hz";
+    Blocks.Constant zero(k = 0) "Duty ratio 0";
+    Blocks.PWM rest(f_S = 100) "Signed mode at kappa = 0: both valves closed";
+    Blocks.Constant one(k = 1) "Duty ratio 1";
+    Blocks.Constant minusOne(k = -1) "Duty ratio -1";
+    Blocks.PWM fullP(f_S = 100) "Signed mode at kappa = 1: P open all the time";
+    Blocks.PWM fullT(f_S = 100) "Signed mode at kappa = -1: T open all the time";
+    Blocks.PWM fullCompl(f_S = 100, complementary = true) "Complementary mode at kappa = 1: P open all the time";
+    Blocks.Integrator onP_signed "Time the signed P command is on";
+    Blocks.Integrator onT_signed "Time the signed T command is on";
+    Blocks.Integrator onP_compl "Time the complementary P command is on";
+    Blocks.Integrator onT_compl "Time the complementary T command is on";
+  equation
+    connect(ramp.y, signed.kappa);
+    connect(ramp.y, complementary.kappa);
+    connect(zero.y, rest.kappa);
+    connect(one.y, fullP.kappa);
+    connect(minusOne.y, fullT.kappa);
+    connect(one.y, fullCompl.kappa);
+    connect(signed.yP, onP_signed.u);
+    connect(signed.yT, onT_signed.u);
+    connect(complementary.yP, onP_compl.u);
+    connect(complementary.yT, onT_compl.u);
+    annotation(experiment(StartTime = 0, StopTime = 0.2, Interval = 1e-3, Tolerance = 1e-8), Documentation(info = "<html>
+<p>The ramp gives kappa_k = -0.95 + 0.1 k at the start of period k = 0 .. 19 (T = 10 ms).
+Signed mode: T open for |kappa_k| T in the periods with kappa_k &lt; 0, P open for kappa_k T
+in the others. Complementary mode (kappa clamped to [0, 1]): P open for kappa_k T, T for the
+rest of each period. The integrators give the time each command is on: per period the duty
+ratio times T. At kappa = 0 the signed mode closes both valves; at kappa = +-1 one valve
+stays open the whole run.</p>
+</html>"));
+  end PWMCommands;
+
+  model PWMValve "PWM-driven switching valve filling a volume drained through a laminar orifice"
+    Blocks.Constant duty(k = 0.3) "Duty ratio 0.3";
+    Blocks.PWM pwm(f_S = 100) "Signed mode, 100 Hz";
+    Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
+    Valves.SwitchingValve valve "HBC switching valve: 10 l/min at 5 bar, 1 ms, 50 % overlap";
+    Volumes.Volume volume(V = 1e-4, p_start = 1e5) "Volume 0.1 l";
+    Restrictions.LaminarOrifice load(Q_N = 5 / 60000, dp_N = 50e5) "Laminar load 5 l/min at 50 bar";
+    Sources.Tank tank(p = 1e5) "Tank 1 bar";
+  equation
+    connect(duty.y, pwm.kappa);
+    connect(pwm.yP, valve.command);
+    connect(supply.port, valve.port_a);
+    connect(valve.port_b, volume.port);
+    connect(volume.port, load.port_a);
+    connect(load.port_b, tank.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.05, Interval = 1e-5, Tolerance = 1e-8), Documentation(info = "<html>
+<p>In each period the command is on for kappa T = 3 ms: the stroke ramps up over t_sw = 1 ms
+and back down 3 ms later; the valve meters only above the 50 % overlap, from 0.5 ms to
+3.5 ms into the period. While it is closed the volume discharges through the load,
+p - p_T = (p_1 - p_T) exp(-G E (t - t_1)/V).</p>
+</html>"));
+  end PWMValve;
+
+  model StickSlipSine "Masses with stick-slip friction under sinusoidal forces of 0.9 and 1.1 times the stiction force"
+    parameter Units.Force r_H = 400 "Stiction force of both masses (paper)";
+    parameter Units.Frequency f = 1 "Frequency of the forces";
+    Blocks.Sine below(amplitude = 0.9 * r_H, f = f) "0.9 r_H: never breaks away";
+    Blocks.Sine above(amplitude = 1.1 * r_H, f = f) "1.1 r_H: breaks away twice per period";
+    Mechanics.Force pushBelow "Force on the first mass";
+    Mechanics.Force pushAbove "Force on the second mass";
+    Mechanics.MassWithStickSlip held(r_H = r_H) "Paper friction, load below the stiction force";
+    Mechanics.MassWithStickSlip slides(r_H = r_H) "Paper friction, load above the stiction force";
+  equation
+    connect(below.y, pushBelow.f);
+    connect(above.y, pushAbove.f);
+    connect(pushBelow.flange, held.flange_b);
+    connect(pushAbove.flange, slides.flange_b);
+    annotation(experiment(StartTime = 0, StopTime = 2, Interval = 1e-3, Tolerance = 1e-8), Documentation(info = "<html>
+<p>Two 20 kg masses with the paper's friction (d_v = 200 N s/m, d_c = 100 N, r_H = 400 N,
+v_0 = 0.01 m/s), starting stuck, under F = A sin(2 pi f t). With A = 0.9 r_H the first never
+moves (x = 0 exactly, the friction equals the load). With A = 1.1 r_H the second breaks
+away where A sin(2 pi f t) = r_H, at t_b = asin(1/1.1)/(2 pi f), slips, sticks again when
+its velocity returns to zero, and slips back half a period later. With r_H = d_c and
+d_v = 0 (set them) the slip is under a constant force and has a closed form.</p>
+</html>"));
+  end StickSlipSine;
+
+  model StickSlipReversal "Masses sliding backwards against constant forces above and below the stiction force"
+    Mechanics.ConstantForce strong(f = 500) "500 N, above the stiction force";
+    Mechanics.MassWithStickSlip reverses(v_start = -0.5, d_v = 0, d_c = 400, r_H = 400) "Coulomb friction 400 N, starts at -0.5 m/s";
+    Mechanics.ConstantForce weak(f = 300) "300 N, below the stiction force";
+    Mechanics.MassWithStickSlip stops(v_start = -0.5, d_v = 0, d_c = 400, r_H = 400) "Coulomb friction 400 N, starts at -0.5 m/s";
+  equation
+    connect(strong.flange, reverses.flange_b);
+    connect(weak.flange, stops.flange_b);
+    annotation(experiment(StartTime = 0, StopTime = 0.05, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>20 kg sliding at -0.5 m/s against a constant force F and Coulomb friction of 400 N that
+acts in +s while it slides backwards: m v' = F + 400 until v = 0 at t_0 = 0.5 m/(F + 400).
+With F = 500 N above the stiction force the mass sticks and breaks away forward at the same
+instant, m v' = F - 400 afterwards; with F = 300 N it stays stuck.</p>
+</html>"));
+  end StickSlipReversal;
+
+  model CylinderBreakaway "The paper's cylinder and dead load with stick-slip friction: the chamber pressure builds up until the load breaks away"
+    Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
+    Restrictions.TurbulentOrifice throttle(Q_N = 2 / 60000, dp_N = 5e5) "Metering throttle 2 l/min at 5 bar";
+    Cylinders.CylinderRigidAnnulus cylinder(p_A_start = (100e5 * 3.141592653589793 / 4 * (0.032 ^ 2 - 0.020 ^ 2) + 20 * 9.81) / (3.141592653589793 / 4 * 0.032 ^ 2), V_0A = 1e-6) "Cylinder, annulus on the supply, chamber A at the holding pressure";
+    Mechanics.MassWithStickSlip load(m = 20, g = 9.81, s_start = 0.1) "Dead load with the paper's friction, stuck at mid-stroke";
+  equation
+    connect(supply.port, throttle.port_a);
+    connect(throttle.port_b, cylinder.port_A);
+    connect(cylinder.port_B, supply.port);
+    connect(cylinder.flange, load.flange_a);
+    annotation(experiment(StartTime = 0, StopTime = 0.3, Interval = 1e-5, Tolerance = 1e-8), Documentation(info = "<html>
+<p>The load starts stuck at x = 0.1 m with p_A at the holding pressure (p_S A_2 + m g)/A_1,
+so the friction holds nothing. While it is stuck the chamber volume V = V_0A + A_1 x is
+constant and (V/E) dp_A/dt = K sqrt(p_S - p_A): sqrt(p_S - p_A) falls linearly at E K/(2 V).
+The load breaks away when p_A A_1 - p_S A_2 - m g reaches r_H = 400 N and is then lifted,
+settling at the velocity where A_1 v = K sqrt(p_S - p_A) and
+p_A A_1 = p_S A_2 + m g + F_F(v).</p>
+</html>"));
+  end CylinderBreakaway;
+
+  model WaterHammer "Valve closing fast at the end of transmission lines fed by a stiff supply: Joukowsky surge and its return"
+    Sources.PressureSource supply(p = 50e5) "Supply 50 bar";
+    Lines.TLMLine lossless(friction = false) "HBC pipe, lossless";
+    Lines.TLMLine lossy "HBC pipe with laminar friction";
+    Blocks.Step closing(offset = 1, height = -1, startTime = 2e-3) "Valve closes at once at t = 2 ms";
+    Restrictions.VariableOrifice valve(Q_N = 0.75 / 60000, dp_N = 49e5) "0.75 l/min at 49 bar";
+    Restrictions.VariableOrifice valve2(Q_N = 0.75 / 60000, dp_N = 49e5) "0.75 l/min at 49 bar";
+    Sources.Tank tank(p = 1e5) "Tank 1 bar";
+    Volumes.Volume left(V = 1e-5, p_start = 60e5) "10 cm3 at 60 bar";
+    Lines.TLMLine atRest "HBC pipe between two volumes at equal pressure";
+    Volumes.Volume right(V = 1e-5, p_start = 60e5) "10 cm3 at 60 bar";
+  equation
+    connect(supply.port, lossless.port_a);
+    connect(lossless.port_b, valve.port_a);
+    connect(valve.port_b, tank.port);
+    connect(supply.port, lossy.port_a);
+    connect(lossy.port_b, valve2.port_a);
+    connect(valve2.port_b, tank.port);
+    connect(closing.y, valve.opening);
+    connect(closing.y, valve2.opening);
+    connect(left.port, atRest.port_a);
+    connect(atRest.port_b, right.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.01, Interval = 1e-5, Tolerance = 1e-8), Documentation(info = "<html>
+<p>The lossless line starts with the valve flow q_0 = Q_N (the valve sees 49 bar). Closing
+in 0.1 ms, much faster than 2T = 1.81 ms, it raises the valve pressure to
+p_S + Z q_0 (Joukowsky, rho c v_0); the wave reaches the supply after T, is reflected with
+the opposite sign and brings the valve pressure to p_S - Z q_0 at 2T after the closure:
+a square wave of period 4T. The lossy line starts in steady flow with p_a - p_b = R q_0 and
+its surge is (Z - R/2) q_0 above the supply. The third line joins two volumes at equal
+pressure and stays at rest.</p>
+</html>"));
+  end WaterHammer;
+
+  model CheckValveRipple "Check valve with hysteresis under a slowly varying pressure with a ripple around its cracking pressure"
+    Blocks.Sine slow(amplitude = 1e5, f = 0.5, phase = -3.141592653589793 / 2, offset = 1e5 + 1e5) "Tank pressure plus cracking pressure +- 1 bar at 0.5 Hz, starting at its minimum";
+    Blocks.Sine ripple(amplitude = 0.05e5, f = 200) "Ripple +- 0.05 bar at 200 Hz";
+    Blocks.Add sum "Upstream pressure";
+    Sources.PressureSignal source "Upstream pressure";
+    Valves.CheckValveHysteresis check(p_crack = 1e5, dp_hyst = 0.2e5, Q_N = 1 / 60000, dp_N = 1e5) "Opens at 1 bar, closes at 0.8 bar";
+    Sources.Tank tank(p = 1e5) "Tank 1 bar";
+  equation
+    connect(slow.y, sum.u1);
+    connect(ripple.y, sum.u2);
+    connect(sum.y, source.p_in);
+    connect(source.port, check.port_a);
+    connect(check.port_b, tank.port);
+    annotation(experiment(StartTime = 0, StopTime = 4, Interval = 1e-3, Tolerance = 1e-8), Documentation(info = "<html>
+<p>dp = 1 bar - 1 bar cos(pi t) + 0.05 bar sin(2 pi 200 t). The ripple (0.1 bar peak to
+peak) is smaller than the hysteresis (0.2 bar): the valve opens once and closes once per
+period of 2 s, where dp first rises above 1 bar and first falls below 0.8 bar. With
+dp_hyst = 0 it switches at every crossing of 1 bar by the ripple, a dozen times per
+passage.</p>
+</html>"));
+  end CheckValveRipple;
+
   annotation(Documentation(info = "<html>
 <p>Each example is simulated by <code>tests/hydro_library.rs</code> and compared with its
 analytic solution given in its documentation.</p>
