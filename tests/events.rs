@@ -527,3 +527,39 @@ fn the_plain_hbc_rig_tracks_its_sine_and_stays_physical() {
         .fold(0.0, f64::max);
     assert!(worst < 0.02, "tracking error {worst} m");
 }
+
+#[test]
+fn a_relation_on_time_minus_a_sampled_time_switches_with_the_sample_at_one_instant() {
+    each_method("SampleAndRelation", |r| {
+        // the window ends exactly where the next sample restarts it: `on` never drops
+        assert!(
+            r.changes("on").is_empty(),
+            "on: {:?} ({:?})",
+            r.changes("on"),
+            r.method
+        );
+        let w = r.last("w");
+        assert!((w - 0.5).abs() < 1e-10, "w(0.5) = {w}");
+    });
+}
+
+#[test]
+fn the_equations_of_a_when_branch_hold_together_in_any_order() {
+    each_method("WhenEquations", |r| {
+        for k in 0..=3 {
+            let t = k as f64 * 0.1;
+            let u = 1.0 + t;
+            let (a, b, c) = (r.at(t, "a"), r.at(t, "b"), r.at(t, "c"));
+            let (a, b, c) = (*a.last().unwrap(), *b.last().unwrap(), *c.last().unwrap());
+            assert!(
+                (a - u).abs() < 1e-12 && (b - 2.0 * u).abs() < 1e-12,
+                "{t}: {a} {b}"
+            );
+            assert!(
+                (c - 3.0 * u).abs() < 1e-12,
+                "c at {t}: {c} ({:?})",
+                r.method
+            );
+        }
+    });
+}

@@ -177,8 +177,12 @@ fn iterate(
     for iteration in 0..MAX_EVENT_ITERATIONS {
         // The crossing's flips hold for the state where it was located; after a pass that
         // reinitialised a state, relations are evaluated afresh (with their hysteresis).
-        let flips = if reinitialised { &[] } else { flipped };
-        if !evaluate_event(model, t, flips) {
+        let flips = match (reinitialised, iteration) {
+            (true, _) => Vec::new(),
+            (false, 0) => flipped.to_vec(),
+            (false, _) => flips_still_due(model, t, flipped),
+        };
+        if !evaluate_event(model, t, &flips) {
             return EventAction::Fail;
         }
         // `initial()` and a sample at the start fire once, in the first pass; later passes
@@ -208,6 +212,44 @@ fn iterate(
         sys.set_states(x);
     }
     EventAction::Continue
+}
+
+/// The flips of a later pass: a relation on time scheduled for now keeps its switched
+/// value while its crossing function is still zero (up to rounding), but one whose discrete
+/// operands changed in the pass before is evaluated as it now is: `time - tOn < d` at a sample
+/// that sets `tOn = time` holds again at once. Relations located by a crossing keep theirs.
+fn flips_still_due(
+    model: &SimModel,
+    t: f64,
+    flipped: &[(usize, usize, bool)],
+) -> Vec<(usize, usize, bool)> {
+    let mut sys = model.sys.borrow_mut();
+    let mut g = vec![0.0; sys.n_relations()];
+    if sys.crossings(t, &mut g).is_err() {
+        return flipped.to_vec();
+    }
+    let offsets: Vec<usize> = sys
+        .relations
+        .iter()
+        .scan(0, |o, r| {
+            let start = *o;
+            *o += r.len();
+            Some(start)
+        })
+        .collect();
+    let on_time = |tape: usize, k: usize| {
+        sys.model
+            .time_relations
+            .get(tape)
+            .and_then(|r| r.get(k))
+            .is_some_and(Option::is_some)
+    };
+    let at_switch = |tape: usize, k: usize| g[offsets[tape] + k].abs() <= 1e-9 * t.abs().max(1.0);
+    flipped
+        .iter()
+        .copied()
+        .filter(|&(tape, k, _)| !on_time(tape, k) || at_switch(tape, k))
+        .collect()
 }
 
 /// The discrete variables whose value differs from their `pre` value.
@@ -261,6 +303,7 @@ fn fire_whens(
                 continue;
             }
             acted = true;
+            settle_assignments(&mut sys, &branch.actions, t);
             for action in &branch.actions {
                 match action {
                     ActionLayout::Assign { slot, output } => {
@@ -306,6 +349,30 @@ fn fire_whens(
         sys.set_states(x);
     }
     (reinit, None)
+}
+
+/// The equations of one when-branch hold together (they are equations, not statements in
+/// order): `b = 2*a; a = u;` gives `b = 2*u`. Assigning and re-evaluating the discrete tape
+/// as often as the branch has assignments settles any acyclic dependency among them.
+fn settle_assignments(sys: &mut System, actions: &[ActionLayout], t: f64) {
+    let assigns: Vec<(u32, u32)> = actions
+        .iter()
+        .filter_map(|a| match a {
+            ActionLayout::Assign { slot, output } => Some((*slot, *output)),
+            _ => None,
+        })
+        .collect();
+    for _ in 1..assigns.len() {
+        let mut changed = false;
+        for &(slot, output) in &assigns {
+            let value = sys.discrete_outputs[output as usize];
+            changed |= sys.values[slot as usize].to_bits() != value.to_bits();
+            sys.values[slot as usize] = value;
+        }
+        if !changed || sys.evaluate_discrete(t, Mode::Event, None).is_err() {
+            return;
+        }
+    }
 }
 
 /// The delays' inputs at the left limit of an event.
