@@ -19,29 +19,11 @@ const RHO: f64 = 870.0;
 const NU: f64 = 15e-6;
 const E_OIL: f64 = 1.4e9;
 
-struct Results {
-    names: Vec<String>,
-    rows: Vec<Vec<f64>>,
-}
+#[path = "common/results.rs"]
+mod results;
+use results::Results;
 
 impl Results {
-    fn column(&self, name: &str) -> Vec<f64> {
-        let i = self
-            .names
-            .iter()
-            .position(|n| n == name)
-            .unwrap_or_else(|| panic!("no column {name}: {:?}", self.names));
-        self.rows.iter().map(|r| r[i]).collect()
-    }
-
-    fn time(&self) -> Vec<f64> {
-        self.column("time")
-    }
-
-    fn last(&self, name: &str) -> f64 {
-        *self.column(name).last().unwrap()
-    }
-
     /// The row whose time is closest to `t`.
     fn row_at(&self, t: f64) -> usize {
         let time = self.time();

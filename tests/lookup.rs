@@ -4,27 +4,9 @@
 
 use hydrosim::driver::{LibraryOptions, Report, SimulateOptions};
 
-/// The result columns of a run of `model` in `tests/lookup/<file>`.
-struct Results {
-    names: Vec<String>,
-    rows: Vec<Vec<f64>>,
-}
-
-impl Results {
-    fn column(&self, name: &str) -> Vec<f64> {
-        let i = self
-            .names
-            .iter()
-            .position(|n| n == name)
-            .unwrap_or_else(|| panic!("no column {name}: {:?}", self.names));
-        self.rows.iter().map(|r| r[i]).collect()
-    }
-
-    /// The value of `name` in the last row.
-    fn last(&self, name: &str) -> f64 {
-        *self.column(name).last().expect("rows")
-    }
-}
+#[path = "common/results.rs"]
+mod results;
+use results::Results;
 
 fn path(file: &str) -> String {
     format!("tests/lookup/{file}")

@@ -3,25 +3,11 @@
 
 use hydrosim::driver::{LibraryOptions, Report, SimulateOptions};
 
-struct Results {
-    names: Vec<String>,
-    rows: Vec<Vec<f64>>,
-}
+#[path = "common/results.rs"]
+mod results;
+use results::Results;
 
 impl Results {
-    fn column(&self, name: &str) -> Vec<f64> {
-        let i = self
-            .names
-            .iter()
-            .position(|n| n == name)
-            .unwrap_or_else(|| panic!("no column {name}: {:?}", self.names));
-        self.rows.iter().map(|r| r[i]).collect()
-    }
-
-    fn time(&self) -> Vec<f64> {
-        self.column("time")
-    }
-
     /// Times that appear twice in a row: the left and right limits of an event.
     fn event_times(&self) -> Vec<f64> {
         let t = self.time();

@@ -1,0 +1,31 @@
+//! The result table of a run as the integration tests read it: the CSV header's names and
+//! the rows, by column. Shared by the test files that simulate (included with `#[path]`);
+//! each adds the views it needs in its own `impl` block.
+
+#![allow(dead_code)]
+
+pub struct Results {
+    pub names: Vec<String>,
+    pub rows: Vec<Vec<f64>>,
+}
+
+impl Results {
+    /// Every value of column `name`, row by row.
+    pub fn column(&self, name: &str) -> Vec<f64> {
+        let i = self
+            .names
+            .iter()
+            .position(|n| n == name)
+            .unwrap_or_else(|| panic!("no column {name}: {:?}", self.names));
+        self.rows.iter().map(|r| r[i]).collect()
+    }
+
+    pub fn time(&self) -> Vec<f64> {
+        self.column("time")
+    }
+
+    /// The value of `name` in the last row.
+    pub fn last(&self, name: &str) -> f64 {
+        *self.column(name).last().expect("rows")
+    }
+}
