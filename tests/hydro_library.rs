@@ -1184,15 +1184,15 @@ fn water_hammer_checks(r: &Results, method: Method) {
     let q0 = k * (p_s - p_t).sqrt();
     let dp_j = RHO * c * (q0 / area);
     assert!(rel(dp_j, z * q0) < 1e-12);
-    assert_plateau(&r, "lossless.port_b.p", 0.0, t_c, p_s);
-    assert_plateau(&r, "lossless.port_a.q", 0.0, t_c + t, q0);
+    assert_plateau(r, "lossless.port_b.p", 0.0, t_c, p_s);
+    assert_plateau(r, "lossless.port_a.q", 0.0, t_c + t, q0);
     for j in 0..4 {
         let t0 = t_c + 2.0 * j as f64 * t;
         let sign = if j % 2 == 0 { 1.0 } else { -1.0 };
-        assert_plateau(&r, "lossless.port_b.p", t0, t0 + 2.0 * t, p_s + sign * dp_j);
+        assert_plateau(r, "lossless.port_b.p", t0, t0 + 2.0 * t, p_s + sign * dp_j);
         // The source sees the wave T later: its flow reverses, -q_0 on (t_c + T, t_c + 3T).
         assert_plateau(
-            &r,
+            r,
             "lossless.port_a.q",
             t0 + t,
             (t0 + 3.0 * t).min(0.01),
@@ -1209,13 +1209,13 @@ fn water_hammer_checks(r: &Results, method: Method) {
     // -(Z - R/2)/(Z + R/2).
     let res = 128.0 * RHO * NU * l / (PI * d.powi(4));
     let q0f = bisect(|q| k * (p_s - res * q - p_t).sqrt() - q, 0.0, 2.0 * q0);
-    assert_plateau(&r, "lossy.port_a.q", 0.0, t_c + t, q0f);
-    assert_plateau(&r, "lossy.port_b.p", 0.0, t_c, p_s - res * q0f);
+    assert_plateau(r, "lossy.port_a.q", 0.0, t_c + t, q0f);
+    assert_plateau(r, "lossy.port_b.p", 0.0, t_c, p_s - res * q0f);
     let (zm, zp) = (z - res / 2.0, z + res / 2.0);
-    assert_plateau(&r, "lossy.port_b.p", t_c, t_c + 2.0 * t, p_s + zm * q0f);
-    assert_plateau(&r, "lossy.port_a.q", t_c + t, t_c + 3.0 * t, -zm / zp * q0f);
+    assert_plateau(r, "lossy.port_b.p", t_c, t_c + 2.0 * t, p_s + zm * q0f);
+    assert_plateau(r, "lossy.port_a.q", t_c + t, t_c + 3.0 * t, -zm / zp * q0f);
     assert_plateau(
-        &r,
+        r,
         "lossy.port_b.p",
         t_c + 2.0 * t,
         t_c + 4.0 * t,
