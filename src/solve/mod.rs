@@ -11,16 +11,17 @@
 //! well within 1 % over 20 periods with every method at these settings.
 //!
 //! Event semantics: an event instant writes two rows (left limit, right limit) and stands
-//! for a grid point at the same time. A root event is placed where every crossed function is
-//! strictly past zero (the model sees its relation flipped); a function crossing back (a ball
-//! rising through h = 0 after the bounce) is another event, for the model to ignore. Time
-//! events at `stop` are not processed. Known gap: a reinit that puts a root function at
-//! exactly 0 hides its next crossing (diffsol ignores a sign change starting from 0).
+//! for a grid point at the same time. Time events are landed on exactly (the stop time
+//! included); state events are located by the driver (`driver::crossing`), where a root
+//! changes sign, arrives at zero or leaves zero, and placed where every crossed function is
+//! strictly past zero (the model sees its relation flipped). diffsol's own root finder is not
+//! used. The whole algorithm, with the model's side, is in docs/events.md.
 //!
 //! Models without states (purely algebraic circuits driven by time events or delays) run
 //! without diffsol: the driver visits every grid point, time event and max-step waypoint in
-//! turn. Their zero-crossing functions are evaluated at the visited times only, so a sign
-//! change is an event at the first visited time past it (approximate, within one interval).
+//! turn, and a root that changed between two visits is located between them (the system can
+//! be evaluated at any time). A panic inside the loop (a defect of diffsol) is caught and
+//! becomes [`SolveError::SolverPanicked`].
 //!
 //! Run control: [`SolverOptions::deadline`] and [`SolverOptions::interrupt`] are checked
 //! between steps (a run ends with [`SolveError::Timeout`] / [`SolveError::Interrupted`], the
