@@ -563,3 +563,20 @@ fn the_equations_of_a_when_branch_hold_together_in_any_order() {
         }
     });
 }
+
+#[test]
+fn a_jump_through_a_delay_arrives_exactly_one_delay_time_later() {
+    each_method("DelayJump", |r| {
+        let arrival = r.changes("y");
+        assert_instants(&arrival, &[0.15], 1e-12, "y", r);
+        // x = max(0, t - 0.15): nothing of the jump is integrated before it arrives
+        let x = r.at(arrival[0], "x");
+        assert!(
+            x.iter().all(|x| x.abs() < 1e-12),
+            "x at the arrival: {x:?} ({:?})",
+            r.method
+        );
+        let x_end = r.last("x");
+        assert!((x_end - 0.15).abs() < 1e-9, "x(0.3) = {x_end}");
+    });
+}

@@ -18,6 +18,10 @@ pub struct Delays {
     /// it: set while an event computes its right limit, so a jump comes out of the line at
     /// exactly one delay time later.
     pub right_limit: bool,
+    /// The last event instant: evaluations at it (the restart after the event) take the
+    /// right limit of a jump arriving there, evaluations before it (the step that ends on
+    /// it) the left limit, whatever rounding did to `t - T`.
+    pub event_time: f64,
 }
 
 impl Delays {
@@ -34,6 +38,7 @@ impl Delays {
             inputs: vec![0.0; total],
             fixed_outputs: None,
             right_limit: false,
+            event_time: f64::NEG_INFINITY,
         }
     }
 
@@ -63,16 +68,29 @@ impl Delays {
         if tq <= t0 {
             return v0;
         }
-        let right = self.right_limit;
-        let i = h.partition_point(|(ti, _)| if right { *ti <= tq } else { *ti < tq });
+        // A jump recorded at tj arrives at tj + T, an instant the solver lands on; t - T
+        // there is tj only up to rounding, so records within `tol` of tq count as at tq.
+        let tol = 1e-12 * (t.abs() + delay_time);
+        let right = self.right_limit || (t - self.event_time).abs() <= tol;
+        let i = h.partition_point(|(ti, _)| {
+            if right {
+                *ti <= tq + tol
+            } else {
+                *ti < tq - tol
+            }
+        });
         if i >= h.len() {
             return h[h.len() - 1].1;
         }
+        if i == 0 {
+            return v0;
+        }
         let ((ta, va), (tb, vb)) = (h[i - 1], h[i]);
         if tb <= ta {
-            return vb;
+            return if right { vb } else { va };
         }
-        va + (vb - va) * (tq - ta) / (tb - ta)
+        let fraction = ((tq - ta) / (tb - ta)).clamp(0.0, 1.0);
+        va + (vb - va) * fraction
     }
 
     /// Appends the current inputs at time `t` (non-decreasing).
@@ -98,6 +116,7 @@ mod tests {
             inputs: vec![0.0],
             fixed_outputs: None,
             right_limit: false,
+            event_time: f64::NEG_INFINITY,
         };
         // Empty history: the current input (the initial loop).
         assert_eq!(d.value(0, 0, 5.0, 0.0, 1.0), 5.0);
@@ -117,6 +136,7 @@ mod tests {
             inputs: vec![1.0],
             fixed_outputs: None,
             right_limit: false,
+            event_time: f64::NEG_INFINITY,
         };
         d.record(0.0);
         d.record(1.0);

@@ -98,6 +98,7 @@ pub fn handle(model: &mut SimModel, t: f64, x: &mut [f64], cause: EventCause) ->
     };
     let left_inputs = delay_inputs_now(model, t, x);
     model.sys.borrow_mut().delays.right_limit = true;
+    model.sys.borrow_mut().delays.event_time = t;
     {
         let mut sys = model.sys.borrow_mut();
         sys.set_states(x);
