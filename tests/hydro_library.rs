@@ -57,6 +57,17 @@ impl Results {
     }
 }
 
+/// Runs `check` on `class` simulated to `stop` with every method.
+fn each_method(class: &str, stop: f64, check: impl Fn(&Results, Method)) {
+    for method in METHODS {
+        let opts = SimulateOptions {
+            method,
+            ..SimulateOptions::default()
+        };
+        check(&simulate_with(class, stop, &opts), method);
+    }
+}
+
 /// Flattens `class` from the embedded library, simulates it and checks that the run reached
 /// `stop` (no failure, the solver's end time and the last row both at `stop`).
 fn simulate_with(class: &str, stop: f64, opts: &SimulateOptions) -> Results {
@@ -73,18 +84,7 @@ fn simulate_with(class: &str, stop: f64, opts: &SimulateOptions) -> Results {
         "{class} stopped at {} instead of {stop}",
         outcome.stats.end_time
     );
-    let text = String::from_utf8(csv).expect("utf-8");
-    let mut lines = text.lines();
-    let names = lines
-        .next()
-        .expect("header")
-        .split(',')
-        .map(str::to_string)
-        .collect();
-    let rows: Vec<Vec<f64>> = lines
-        .map(|l| l.split(',').map(|x| x.parse().expect("number")).collect())
-        .collect();
-    let r = Results { names, rows };
+    let r = Results::from_csv(&String::from_utf8(csv).expect("utf-8"));
     let t_last = *r.time().last().expect("rows");
     assert!(
         (t_last - stop).abs() <= 1e-12 * stop.max(1.0),
@@ -664,13 +664,7 @@ fn assert_edges(got: &[(f64, f64)], want: &[(f64, f64)], what: &str) {
 
 #[test]
 fn pwm_switches_at_the_exact_instants_and_its_duty_average_is_the_sampled_kappa() {
-    for method in METHODS {
-        let opts = SimulateOptions {
-            method,
-            ..SimulateOptions::default()
-        };
-        pwm_checks(&simulate_with("HydroSim.Examples.PWMCommands", 0.2, &opts));
-    }
+    each_method("HydroSim.Examples.PWMCommands", 0.2, |r, _| pwm_checks(r));
 }
 
 fn pwm_checks(r: &Results) {
@@ -901,14 +895,11 @@ impl CoulombSlip {
 
 #[test]
 fn stick_slip_mass_holds_below_the_stiction_force_and_breaks_away_above_it() {
-    for method in METHODS {
-        let opts = SimulateOptions {
-            method,
-            ..SimulateOptions::default()
-        };
-        let r = simulate_with("HydroSim.Examples.StickSlipSine", 2.0, &opts);
-        stick_slip_sine_checks(&r, method);
-    }
+    each_method(
+        "HydroSim.Examples.StickSlipSine",
+        2.0,
+        stick_slip_sine_checks,
+    );
 }
 
 fn stick_slip_sine_checks(r: &Results, method: Method) {
@@ -1160,14 +1151,7 @@ fn cylinder_load_with_stick_slip_friction_breaks_away_when_the_chamber_pressure_
 
 #[test]
 fn tlm_line_gives_the_joukowsky_surge_and_its_return_after_two_travel_times() {
-    for method in METHODS {
-        let opts = SimulateOptions {
-            method,
-            ..SimulateOptions::default()
-        };
-        let r = simulate_with("HydroSim.Examples.WaterHammer", 0.01, &opts);
-        water_hammer_checks(&r, method);
-    }
+    each_method("HydroSim.Examples.WaterHammer", 0.01, water_hammer_checks);
 }
 
 fn water_hammer_checks(r: &Results, method: Method) {

@@ -41,24 +41,14 @@ fn simulate_with(target: &str, opts: &SimulateOptions) -> Results {
         "{target}: the run ended at t = {}, before its stop time {stop}",
         outcome.stats.end_time
     );
-    let text = String::from_utf8(csv).expect("utf-8");
-    let mut lines = text.lines();
-    let names = lines
-        .next()
-        .expect("header")
-        .split(',')
-        .map(str::to_string)
-        .collect();
-    let rows: Vec<Vec<f64>> = lines
-        .map(|l| l.split(',').map(|x| x.parse().expect("number")).collect())
-        .collect();
-    let last = rows.last().map(|r| r[0]);
+    let r = Results::from_csv(&String::from_utf8(csv).expect("utf-8"));
+    let last = r.rows.last().map(|r| r[0]);
     assert_eq!(
         last,
         Some(stop),
         "{target}: the last row is not at the stop time"
     );
-    Results { names, rows }
+    r
 }
 
 fn simulate(target: &str) -> Results {

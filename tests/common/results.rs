@@ -10,6 +10,17 @@ pub struct Results {
 }
 
 impl Results {
+    /// The table of a CSV as hydrosim writes it: a header of names, then rows of numbers.
+    pub fn from_csv(text: &str) -> Results {
+        let mut lines = text.lines();
+        let header = lines.next().expect("header");
+        let names = header.split(',').map(str::to_string).collect();
+        let rows = lines
+            .map(|l| l.split(',').map(|x| x.parse().expect("number")).collect())
+            .collect();
+        Results { names, rows }
+    }
+
     /// Every value of column `name`, row by row.
     pub fn column(&self, name: &str) -> Vec<f64> {
         let i = self
