@@ -1348,16 +1348,22 @@ fn check_valve_never_flows_backwards_and_meters_by_the_root_law_when_open() {
     assert!(p_max > 95e5, "peak {p_max}");
 }
 
-#[test]
-fn cylinder_and_accumulator_share_a_node_and_oscillate_at_the_gas_spring_frequency() {
-    let r = simulate("HydroSim.Examples.GasSpringCylinder", 1.0);
-    let (t, v) = (r.time(), r.column("load.v"));
+/// The frequency of `name` from its upward zero crossings (interpolated between rows),
+/// over at least ten periods.
+fn oscillation_frequency(r: &Results, name: &str) -> f64 {
+    let (t, v) = (r.time(), r.column(name));
     let crossings: Vec<f64> = (1..t.len())
         .filter(|&i| v[i - 1] < 0.0 && v[i] >= 0.0)
         .map(|i| t[i - 1] + (t[i] - t[i - 1]) * (-v[i - 1]) / (v[i] - v[i - 1]))
         .collect();
     assert!(crossings.len() >= 10, "{} periods", crossings.len());
-    let f = (crossings.len() - 1) as f64 / (crossings[crossings.len() - 1] - crossings[0]);
+    (crossings.len() - 1) as f64 / (crossings[crossings.len() - 1] - crossings[0])
+}
+
+#[test]
+fn cylinder_and_accumulator_share_a_node_and_oscillate_at_the_gas_spring_frequency() {
+    let r = simulate("HydroSim.Examples.GasSpringCylinder", 1.0);
+    let f = oscillation_frequency(&r, "load.v");
     // Linearised about p_hold: C = V_G/(kappa p) + (V_A - V_G)/E + (V_oil + V_0A + A_1 x)/E.
     let (a1, a2) = areas();
     let (m, g, p_s, v_a, p_0g, kappa) = (20.0, 9.81, 100e5, 0.04e-3, 40e5, 1.4f64);
@@ -1418,13 +1424,7 @@ fn sensors_read_flow_pressure_power_position_velocity_and_force() {
 #[test]
 fn blocked_differential_cylinder_oscillates_at_the_hydraulic_stiffness_frequency() {
     let r = simulate("HydroSim.Examples.BlockedCylinder", 0.2);
-    let (t, v) = (r.time(), r.column("load.v"));
-    let crossings: Vec<f64> = (1..t.len())
-        .filter(|&i| v[i - 1] < 0.0 && v[i] >= 0.0)
-        .map(|i| t[i - 1] + (t[i] - t[i - 1]) * (-v[i - 1]) / (v[i] - v[i - 1]))
-        .collect();
-    assert!(crossings.len() >= 10, "{} periods", crossings.len());
-    let f = (crossings.len() - 1) as f64 / (crossings[crossings.len() - 1] - crossings[0]);
+    let f = oscillation_frequency(&r, "load.v");
     // k = E (A_1^2/V_A + A_2^2/V_B), V_A = V_0A + A_1 x, V_B = V_0B + A_2 (L - x), x = 0.1 m.
     let (a1, a2) = areas();
     let (v_a, v_b) = (5e-6 + a1 * 0.1, 5e-6 + a2 * 0.1);
