@@ -67,6 +67,11 @@ fn root_location(sys: &System, root: usize) -> Option<(usize, usize)> {
     None
 }
 
+/// The global root index of relation `k` of `tape` (the inverse of [`root_location`]).
+fn root_index(sys: &System, tape: usize, k: usize) -> usize {
+    sys.relations[..tape].iter().map(Vec::len).sum::<usize>() + k
+}
+
 pub fn handle(model: &mut SimModel, t: f64, x: &mut [f64], cause: EventCause) -> EventAction {
     let initial = cause == EventCause::Initial;
     let fired: Vec<(usize, usize)> = match &cause {
@@ -177,7 +182,7 @@ fn iterate(
     let mut reinitialised = false;
     for iteration in 0..MAX_EVENT_ITERATIONS {
         // The crossing's flips hold for the state where it was located; after a pass that
-        // reinitialised a state, relations are evaluated afresh (with their hysteresis).
+        // reinitialised a state, relations are evaluated afresh (exactly, as at any event).
         let flips = match (reinitialised, iteration) {
             (true, _) => Vec::new(),
             (false, 0) => flipped.to_vec(),
@@ -229,15 +234,6 @@ fn flips_still_due(
     if sys.crossings(t, &mut g).is_err() {
         return flipped.to_vec();
     }
-    let offsets: Vec<usize> = sys
-        .relations
-        .iter()
-        .scan(0, |o, r| {
-            let start = *o;
-            *o += r.len();
-            Some(start)
-        })
-        .collect();
     let on_time = |tape: usize, k: usize| {
         sys.model
             .time_relations
@@ -245,7 +241,8 @@ fn flips_still_due(
             .and_then(|r| r.get(k))
             .is_some_and(Option::is_some)
     };
-    let at_switch = |tape: usize, k: usize| g[offsets[tape] + k].abs() <= 1e-9 * t.abs().max(1.0);
+    let at_switch =
+        |tape: usize, k: usize| g[root_index(&sys, tape, k)].abs() <= 1e-9 * t.abs().max(1.0);
     flipped
         .iter()
         .copied()

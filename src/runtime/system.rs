@@ -9,7 +9,7 @@ use super::compile::CompiledModel;
 use super::delay::Delays;
 use crate::symbolic::{Ctx, Mode, Scratch, Tape};
 
-/// The hysteresis of event relations (see `symbolic::switches`): 1e-9 relative to their
+/// The hysteresis of event relations (see `symbolic::crossing`): 1e-9 relative to their
 /// operands plus 1e-12 absolute; far below any tolerance a run uses, far above rounding
 /// noise. Not applied at the initialization, where relations are exact.
 pub const RELATION_HYSTERESIS: f64 = 1e-9;

@@ -208,16 +208,18 @@ impl Tape {
             Op::Event(rel, k, a, b) => {
                 let k = k as usize;
                 let (x, y) = (g(a), g(b));
-                // relative to the operands, with a floor of 1e-3 * h absolute for relations
-                // near zero (a velocity that rounding leaves at -4e-17 after `reinit(v, 0)`)
-                let band = ctx
-                    .bands
-                    .get(k)
-                    .map_or(0.0, |h| h * (x.abs().max(y.abs()) + 1e-3));
                 if ctx.mode == Mode::Event {
                     ctx.relations[k] = relation_holds(rel, x, y);
                 }
+                // only when crossing functions are asked for: not on the residual hot path
                 if let Some(c) = crossings {
+                    // relative to the operands, with a floor of 1e-3 * h absolute for
+                    // relations near zero (a velocity rounding leaves at -4e-17 after
+                    // `reinit(v, 0)`)
+                    let band = ctx
+                        .bands
+                        .get(k)
+                        .map_or(0.0, |h| h * (x.abs().max(y.abs()) + 1e-3));
                     c[k] = crossing(rel, x - y, band, ctx.relations[k]);
                 }
                 b2f(ctx.relations[k])
