@@ -4,15 +4,22 @@
 //! through (with its volume balance checked against the closed-form integral of its capacity).
 
 use hydrosim::driver::{LibraryOptions, Report, RunFailure, SimulateOptions};
+use hydrosim::solve::Method;
+
+const METHODS: [Method; 3] = [Method::Bdf, Method::Esdirk34, Method::TrBdf2];
 
 /// Simulates `file`; returns the failure (if any), the CSV text and the rendered report.
 fn run(file: &str) -> (Option<RunFailure>, String, String) {
+    run_with(file, &SimulateOptions::default())
+}
+
+fn run_with(file: &str, options: &SimulateOptions) -> (Option<RunFailure>, String, String) {
     let mut report = Report::new();
     let flat = report.flatten(file, None, &LibraryOptions::default());
     let flat = flat.unwrap_or_else(|| panic!("{}", report.render()));
     let mut csv = Vec::new();
     let outcome = report
-        .simulate(flat, &SimulateOptions::default(), &mut csv)
+        .simulate(flat, options, &mut csv)
         .unwrap_or_else(|| panic!("{}", report.render()));
     let csv = String::from_utf8(csv).expect("utf-8");
     (outcome.failure, csv, report.render())
@@ -143,4 +150,60 @@ fn an_accumulator_drained_below_its_pre_charge_runs_through_and_keeps_its_volume
         "drained {} vs the gas expansion {gas_only}",
         v_out[end]
     );
+}
+
+#[test]
+fn a_run_that_leaves_the_max_of_a_variable_stops_at_the_first_row_outside() {
+    // x = e^t with max = 10 and a slack of 1e-3 * 10: the first row past t = ln(10.01).
+    let leaves = 10.01_f64.ln();
+    for method in METHODS {
+        let options = SimulateOptions {
+            method,
+            stop: Some(5.0),
+            interval: Some(0.01),
+            ..SimulateOptions::default()
+        };
+        let (failure, csv, rendered) = run_with("tests/faults/Runaway.mo", &options);
+        let failure = failure.unwrap_or_else(|| panic!("{method:?}: the growth must stop: {csv}"));
+        assert_eq!(failure.code, "E0541", "{method:?}: {rendered}");
+        assert!(failure.message.contains("`x` = "), "{rendered}");
+        assert!(failure.message.contains("max = 10"), "{rendered}");
+        assert!(rendered.contains("Runaway.mo:2:"), "{rendered}");
+        assert!(
+            failure.t > leaves && failure.t < leaves + 0.01 + 1e-9,
+            "{method:?}: stopped at {} (leaves at {leaves})",
+            failure.t
+        );
+        let (time, x) = (column(&csv, "time"), column(&csv, "x"));
+        let last = time.len() - 1;
+        assert_eq!(
+            time[last], failure.t,
+            "{method:?}: the row outside is the last"
+        );
+        assert!(x[last] > 10.01, "{method:?}: {}", x[last]);
+        assert!(x[..last].iter().all(|v| *v <= 10.01), "{method:?}");
+        assert!(
+            (x[last] - failure.t.exp()).abs() < 1e-4 * x[last],
+            "{method:?}: x({}) = {}",
+            failure.t,
+            x[last]
+        );
+    }
+}
+
+#[test]
+fn a_decay_onto_its_min_runs_through() {
+    for method in METHODS {
+        let options = SimulateOptions {
+            method,
+            ..SimulateOptions::default()
+        };
+        let (failure, csv, rendered) = run_with("tests/faults/DecayToBound.mo", &options);
+        assert!(failure.is_none(), "{method:?}: {rendered}");
+        let (time, x) = (column(&csv, "time"), column(&csv, "x"));
+        assert_eq!(*time.last().unwrap(), 1.0, "{method:?}");
+        // e^-50 = 2e-22: within the absolute tolerance of 0, never below -1e-3.
+        assert!(x.last().unwrap().abs() < 1e-5, "{method:?}: {:?}", x.last());
+        assert!(x.iter().all(|v| *v > -1e-3), "{method:?}");
+    }
 }

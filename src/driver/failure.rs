@@ -79,6 +79,13 @@ fn describe_error(error: &SolveError, cx: &Context) -> RunFailure {
     }
     match error {
         SolveError::SolverPanicked { t, message } => solver_panic(*t, message, cx),
+        SolveError::OutOfRange {
+            t,
+            column,
+            value,
+            min,
+            max,
+        } => out_of_range(*t, *column, *value, (*min, *max), cx),
         SolveError::Chattering {
             t,
             events,
@@ -134,6 +141,7 @@ fn error_time(error: &SolveError) -> f64 {
         | SolveError::TooManySteps { t, .. }
         | SolveError::Chattering { t, .. }
         | SolveError::Output { t, .. }
+        | SolveError::OutOfRange { t, .. }
         | SolveError::EventFailed { t }
         | SolveError::SolverPanicked { t, .. }
         | SolveError::Timeout { t }
@@ -234,6 +242,59 @@ fn relations_cycle(t: f64, equations: &[usize], cx: &Context) -> RunFailure {
         "a switching element whose own flow decides its state (a check valve in series with an orifice) needs a law that is continuous at the switching point, hysteresis, or a small volume between the elements".into(),
     );
     f
+}
+
+/// A result left the `min`/`max` range of its variable: the run diverged or the model left
+/// the domain its author declared.
+fn out_of_range(t: f64, column: usize, value: f64, range: (f64, f64), cx: &Context) -> RunFailure {
+    let sys = cx.model.sys.borrow();
+    let name = sys.model.names.get(column).cloned().unwrap_or_default();
+    let bound = |b: f64| {
+        if b.is_finite() {
+            format!("{b}")
+        } else {
+            "none".into()
+        }
+    };
+    let (side, limit) = if value < range.0 {
+        ("min", range.0)
+    } else {
+        ("max", range.1)
+    };
+    let mut f = RunFailure::new(
+        "E0541",
+        t,
+        format!(
+            "`{name}` = {} left its range ({side} = {limit}): the run diverged or left the model's domain",
+            readable(value)
+        ),
+    );
+    let declared = cx.flat.variables.iter().find(|v| v.name == name);
+    if let Some(span) = declared
+        .map(|v| v.origin.span)
+        .filter(|s| s.range().end > 0)
+    {
+        let label = format!(
+            "`{name}` has min = {}, max = {}",
+            bound(range.0),
+            bound(range.1)
+        );
+        f.at = Some((span, label));
+    }
+    f.notes.push(
+        "a value far outside its declared range usually means the integration diverged: try a tighter `--tolerance` or another `--method`, or check the component's parameters".into(),
+    );
+    f
+}
+
+/// `value` in plain notation where that is short, else in exponent notation.
+fn readable(value: f64) -> String {
+    let magnitude = value.abs();
+    if magnitude == 0.0 || (1e-3..1e6).contains(&magnitude) {
+        format!("{value}")
+    } else {
+        format!("{value:e}")
+    }
 }
 
 /// A panic inside the numeric library, caught by the driver.

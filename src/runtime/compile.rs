@@ -57,6 +57,17 @@ pub enum ActionLayout {
     },
 }
 
+/// The allowed range of a result column, from its variable's `min` and `max`. `slack` is
+/// 1e-3 of the larger of the bound's magnitude and the variable's nominal value: rounding
+/// and the solver's error stay far inside it, a diverging run does not.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ColumnRange {
+    pub column: u32,
+    pub min: f64,
+    pub max: f64,
+    pub slack: f64,
+}
+
 /// A result column: a slot, a negated slot, or a constant.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Column {
@@ -77,6 +88,8 @@ pub struct CompiledModel {
     pub asserts: Vec<(u32, String, bool)>,
     pub names: Vec<String>,
     pub columns: Vec<Column>,
+    /// The `min`/`max` range of each result column that has one (see [`ColumnRange`]).
+    pub ranges: Vec<ColumnRange>,
     /// Per flat variable: start value (0 if none), fixed, nominal.
     pub start: Vec<f64>,
     pub fixed: Vec<bool>,
@@ -162,6 +175,7 @@ pub fn compile(
     let segments = segments(dae, sorted, n)?;
     let (discrete, whens, asserts) = discrete_tape(dae, sorted, n)?;
     let (names, columns) = columns(model, dae, aliases);
+    let ranges = column_ranges(model, dae);
     let start = dae.start.iter().map(|s| s.unwrap_or(0.0)).collect();
     let nominal = dae
         .nominal
@@ -233,6 +247,7 @@ pub fn compile(
         asserts,
         names,
         columns,
+        ranges,
         start,
         fixed: dae.fixed.clone(),
         nominal,
@@ -419,6 +434,30 @@ fn discrete_tape(dae: &Dae, sorted: &SortedSystem, n: usize) -> Result<DiscreteP
 
 /// Every non-parameter flat variable is a column, in flat order; aliases read what they
 /// alias.
+/// The ranges of the result columns, in the order of [`columns`].
+fn column_ranges(model: &FlatModel, dae: &Dae) -> Vec<ColumnRange> {
+    let results = (0..model.variables.len()).filter(|v| dae.roles[*v] != Role::Parameter);
+    results
+        .enumerate()
+        .filter(|(_, v)| dae.min[*v].is_some() || dae.max[*v].is_some())
+        .map(|(column, v)| {
+            let (min, max) = (dae.min[v], dae.max[v]);
+            let scale = [min, max, dae.nominal[v]]
+                .into_iter()
+                .flatten()
+                .map(f64::abs)
+                .filter(|b| b.is_finite())
+                .fold(0.0, f64::max);
+            ColumnRange {
+                column: column as u32,
+                min: min.unwrap_or(f64::NEG_INFINITY),
+                max: max.unwrap_or(f64::INFINITY),
+                slack: 1e-3 * if scale > 0.0 { scale } else { 1.0 },
+            }
+        })
+        .collect()
+}
+
 fn columns(model: &FlatModel, dae: &Dae, aliases: &[Alias]) -> (Vec<String>, Vec<Column>) {
     let mut alias_of = vec![None; model.variables.len()];
     for a in aliases {

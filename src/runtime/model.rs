@@ -8,7 +8,7 @@ use std::cell::RefCell;
 
 use super::compile::{Column, CompiledModel};
 use super::system::{EvalFailure, System};
-use crate::solve::{EventAction, EventCause, OdeModel};
+use crate::solve::{EventAction, EventCause, OdeModel, OutputRange};
 use crate::symbolic::Mode;
 
 /// Why an event could not be completed.
@@ -267,6 +267,17 @@ impl OdeModel for SimModel {
 
     fn n_outputs(&self) -> usize {
         self.sys.borrow().model.columns.len()
+    }
+
+    fn output_ranges(&self) -> Vec<OutputRange> {
+        let sys = self.sys.borrow();
+        let range = |r: &super::compile::ColumnRange| OutputRange {
+            column: r.column as usize,
+            min: r.min,
+            max: r.max,
+            slack: r.slack,
+        };
+        sys.model.ranges.iter().map(range).collect()
     }
 
     fn outputs(&self, t: f64, x: &[f64], out: &mut [f64]) {

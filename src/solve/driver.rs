@@ -19,8 +19,8 @@ use diffsol::{
 use super::equations::{Counters, ModelEqn};
 use super::grid::{ChatterGuard, OutputGrid};
 use super::{
-    EventAction, EventCause, LinearAlgebra, Method, OdeModel, ResultSink, SolveError, SolveFailure,
-    SolverOptions, Stats,
+    EventAction, EventCause, LinearAlgebra, Method, OdeModel, OutputRange, ResultSink, SolveError,
+    SolveFailure, SolverOptions, Stats,
 };
 
 pub(crate) fn run<Mo: OdeModel>(
@@ -40,6 +40,10 @@ pub(crate) fn run<Mo: OdeModel>(
         LinearAlgebra::Sparse => run_with::<Mo, Sparse>(&model, &counters, opts, sink, &mut stats),
         _ => run_with::<Mo, Dense>(&model, &counters, opts, sink, &mut stats),
     };
+    if let Err(SolveError::OutOfRange { t, .. }) = &result {
+        // The solver may have stepped past the row that left the range; the results end there.
+        stats.end_time = *t;
+    }
     stats.rhs_evals = counters.rhs.get();
     stats.jvp_evals = counters.jvp.get();
     stats.jac_evals = counters.jac.get();
@@ -201,6 +205,8 @@ struct Run<'s, Mo: OdeModel> {
     /// Root values at the end of the step just taken (no change found), for `g_prev`.
     g_end: Option<(f64, Vec<f64>)>,
     out: Vec<f64>,
+    /// The `min`/`max` ranges every row is checked against.
+    ranges: Vec<OutputRange>,
     /// The stop time diffsol currently holds (it forgets it once reached).
     target: Option<f64>,
     done: bool,
@@ -214,9 +220,16 @@ impl<'s, Mo: OdeModel> Run<'s, Mo> {
         sink: &'s mut dyn ResultSink,
         stats: &'s mut Stats,
     ) -> Result<Self, SolveError> {
-        let (n, n_roots, n_out, h_max) = {
+        let (n, n_roots, n_out, h_max, ranges) = {
             let m = model.borrow();
-            (m.n_states(), m.n_roots(), m.n_outputs(), m.max_step())
+            let ranges = m.output_ranges();
+            (
+                m.n_states(),
+                m.n_roots(),
+                m.n_outputs(),
+                m.max_step(),
+                ranges,
+            )
         };
         if let Some(h) = h_max.filter(|h| h.is_nan() || *h <= 0.0) {
             let message = format!("max_step {h} is not positive");
@@ -238,6 +251,7 @@ impl<'s, Mo: OdeModel> Run<'s, Mo> {
             t_prev: opts.start,
             g_end: None,
             out: vec![0.0; n_out],
+            ranges,
             target: None,
             done: false,
         })
@@ -384,7 +398,26 @@ impl<'s, Mo: OdeModel> Run<'s, Mo> {
             .row(t, &self.out)
             .map_err(|error| SolveError::Output { t, error })?;
         self.stats.rows += 1;
-        Ok(())
+        self.check_ranges(t)
+    }
+
+    /// The row just written stays inside every `min`/`max` range (beyond its slack, the run
+    /// has left the model's domain: usually it diverged).
+    fn check_ranges(&self, t: f64) -> Result<(), SolveError> {
+        let outside = self
+            .ranges
+            .iter()
+            .find(|r| r.violated_by(self.out[r.column]));
+        match outside {
+            None => Ok(()),
+            Some(r) => Err(SolveError::OutOfRange {
+                t,
+                column: r.column,
+                value: self.out[r.column],
+                min: r.min,
+                max: r.max,
+            }),
+        }
     }
 
     fn roots(&self, t: f64, x: &[f64]) -> Vec<f64> {

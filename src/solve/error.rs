@@ -42,6 +42,15 @@ pub enum SolveError {
     EventFailed { t: f64 },
     /// A dependency (the diffsol solver) panicked at `t`; `message` is the panic's text.
     SolverPanicked { t: f64, message: String },
+    /// Result column `column` left its `min`/`max` range: `value` at `t` (the row was
+    /// written). Usually a diverging run.
+    OutOfRange {
+        t: f64,
+        column: usize,
+        value: f64,
+        min: f64,
+        max: f64,
+    },
     /// The result sink failed.
     Output { t: f64, error: io::Error },
     /// [`SolverOptions::deadline`](super::SolverOptions::deadline) passed; `t` is the time
@@ -85,6 +94,16 @@ impl fmt::Display for SolveError {
                  (zero-crossing functions {roots:?})"
             ),
             Self::EventFailed { t } => write!(f, "the event at t = {t} could not be completed"),
+            Self::OutOfRange {
+                t,
+                column,
+                value,
+                min,
+                max,
+            } => write!(
+                f,
+                "result column {column} = {value:e} left its range [{min:e}, {max:e}] at t = {t}"
+            ),
             Self::SolverPanicked { t, message } => {
                 write!(f, "the solver panicked at t = {t}: {message}")
             }

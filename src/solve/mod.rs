@@ -116,6 +116,29 @@ pub trait OdeModel {
     fn n_outputs(&self) -> usize;
     /// Values of the result columns.
     fn outputs(&self, t: f64, x: &[f64], out: &mut [f64]);
+    /// The ranges the result columns must stay in (`min`/`max` attributes). Every row is
+    /// checked: a value outside ends the run with [`SolveError::OutOfRange`].
+    fn output_ranges(&self) -> Vec<OutputRange> {
+        Vec::new()
+    }
+}
+
+/// The allowed range of one result column, with the slack rounding and the solver's
+/// tolerance may use up before a value counts as outside.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OutputRange {
+    pub column: usize,
+    pub min: f64,
+    pub max: f64,
+    pub slack: f64,
+}
+
+impl OutputRange {
+    /// Whether `value` lies outside the range by more than the slack (NaN is left to the
+    /// finiteness checks).
+    pub fn violated_by(&self, value: f64) -> bool {
+        value < self.min - self.slack || value > self.max + self.slack
+    }
 }
 
 /// Receives result rows: every grid point, and each event instant twice (left, right limit).

@@ -65,6 +65,10 @@ pub struct Dae {
     pub start: Vec<Option<f64>>,
     pub fixed: Vec<bool>,
     pub nominal: Vec<Option<f64>>,
+    /// Per flat variable: the `min` and `max` attributes where they are parameter
+    /// expressions; the run checks every result row against them.
+    pub min: Vec<Option<f64>>,
+    pub max: Vec<Option<f64>>,
     pub state_select: Vec<StateSelect>,
     pub equations: Vec<Residual>,
     pub initial: Vec<Residual>,
@@ -81,6 +85,8 @@ impl Dae {
             start: vec![None; model.variables.len()],
             fixed: vec![false; model.variables.len()],
             nominal: vec![None; model.variables.len()],
+            min: vec![None; model.variables.len()],
+            max: vec![None; model.variables.len()],
             state_select: vec![StateSelect::Default; model.variables.len()],
             equations: Vec::new(),
             initial: Vec::new(),

@@ -69,7 +69,7 @@ fn binding_equations(model: &FlatModel, dae: &Dae) -> Vec<Equation> {
         .collect()
 }
 
-/// `start`, `fixed`, `nominal` and `stateSelect` of every non-parameter variable; start
+/// `start`, `fixed`, `nominal`, `min`, `max` and `stateSelect` of every non-parameter variable; start
 /// and nominal values must be parameter expressions.
 fn lower_attributes(
     l: &mut ExprLowering,
@@ -83,6 +83,8 @@ fn lower_attributes(
         let a = &var.attributes;
         dae.start[i] = constant_attribute(l, a.start.as_ref(), "start", var)?;
         dae.nominal[i] = constant_attribute(l, a.nominal.as_ref(), "nominal", var)?;
+        dae.min[i] = range_bound(l, a.min.as_ref(), var);
+        dae.max[i] = range_bound(l, a.max.as_ref(), var);
         // Modelica: discrete variables default to fixed = true, continuous ones to false.
         dae.fixed[i] = a
             .fixed
@@ -90,6 +92,17 @@ fn lower_attributes(
         dae.state_select[i] = a.state_select.unwrap_or(crate::flat::StateSelect::Default);
     }
     Ok(())
+}
+
+/// A `min` or `max` that is a parameter expression; any other bound is not checked (the
+/// check is a safety net against diverging runs, not a part of the model's equations).
+fn range_bound(
+    l: &mut ExprLowering,
+    e: Option<&FlatExpr>,
+    var: &crate::flat::Variable,
+) -> Option<f64> {
+    let lowered = l.lower(e?, &var.origin).ok()?;
+    l.graph().as_const(lowered).filter(|b| !b.is_nan())
 }
 
 fn constant_attribute(

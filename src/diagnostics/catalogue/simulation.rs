@@ -223,4 +223,11 @@ end Volume;
         example: "model A \"the loop has no solution: each branch's solution lies in the other branch\"\n  Real y;\nequation\n  y = if y > 0 then -1 - time else 1 + time;\nend A;\n",
         fix: "Check that the loop has a solution for every input (the law continuous at the switching point), or put a small volume (a state) between the switching elements, or give the switch hysteresis.",
     },
+    Explanation {
+        code: "E0541",
+        title: "a variable left its `min`/`max` range",
+        explanation: "Every result row is checked against the `min` and `max` attributes of its variables (spec 4.9: the value must stay within them), with a slack of 1e-3 of the bound's magnitude or the variable's nominal value, so that rounding and the solver's tolerance never trigger it. A value outside means the run diverged (an unstable integration, a wrong sign in the model) or the model left the domain its author declared (a negative absolute pressure, a volume below zero). The run stops there with the rows computed so far, including the row that left the range.",
+        example: "model A \"an unstable growth that leaves the declared range just after t = log(2)\"\n  Real x(start = 1, fixed = true, max = 2);\nequation\n  der(x) = x;\nend A;\n",
+        fix: "If the model should not reach such values, look for the instability (try a tighter `--tolerance`, another `--method`, check the parameters); if it may, widen or remove the bound.",
+    },
 ];
