@@ -7,6 +7,7 @@
 //! stages for the command line and the tests.
 
 pub mod diagnostics;
+pub mod docgen;
 pub mod driver;
 pub mod eval;
 pub mod flat;

@@ -68,6 +68,19 @@ enum Command {
         #[arg(long)]
         all: bool,
     },
+    /// Write the Markdown documentation of a package (`hydrosim doc HydroSim -o docs/library.md`).
+    Doc {
+        /// The package, e.g. `HydroSim`.
+        package: String,
+        /// The file to write (default: standard output).
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        /// List the missing descriptions, units and documentation; exit 1 when any.
+        #[arg(long)]
+        check: bool,
+        #[command(flatten)]
+        library: LibraryArgs,
+    },
     /// Parse one file and print it.
     Parse {
         file: PathBuf,
@@ -120,6 +133,12 @@ fn main() -> ExitCode {
             library,
         } => flatten(&target, model.as_deref(), emit, &library),
         Command::Simulate { args, library } => cli_simulate::simulate(&args, &library.options()),
+        Command::Doc {
+            package,
+            output,
+            check,
+            library,
+        } => hydrosim::docgen::cli::run(&package, output.as_deref(), check, &library.options()),
     };
     ExitCode::from(code)
 }
