@@ -2138,3 +2138,184 @@ fn every_class_and_parameter_has_a_description_units_and_every_class_documentati
         );
     }
 }
+
+#[test]
+fn trapezoid_and_table_trajectories_have_their_corners_and_areas() {
+    // Trapezoid: offset 1, amplitude 2, rising 0.1, width 0.2, falling 0.1, period 0.5,
+    // two periods from 0.1 s. Table: (0, 0), (0.2, 0.1), (0.5, 0.1), (0.7, 0) from 0.1 s.
+    let trapezoid = |t: f64| {
+        let tau = (t - 0.1) % 0.5;
+        if !(0.1..1.1).contains(&t) {
+            1.0
+        } else if tau < 0.1 {
+            1.0 + 2.0 * tau / 0.1
+        } else if tau < 0.3 {
+            3.0
+        } else if tau < 0.4 {
+            1.0 + 2.0 * (0.4 - tau) / 0.1
+        } else {
+            1.0
+        }
+    };
+    let path = |t: f64| {
+        let tau = t - 0.1;
+        if tau <= 0.0 {
+            0.0
+        } else if tau < 0.2 {
+            0.5 * tau
+        } else if tau < 0.5 {
+            0.1
+        } else if tau < 0.7 {
+            0.1 - 0.5 * (tau - 0.5)
+        } else {
+            0.0
+        }
+    };
+    each_method("HydroSim.Examples.TrajectorySources", 1.5, |r, method| {
+        for t in [
+            0.05, 0.15, 0.25, 0.35, 0.45, 0.55, 0.62, 0.75, 0.83, 1.0, 1.3,
+        ] {
+            let y = r.at("trapezoid.y", t);
+            assert!((y - trapezoid(t)).abs() < 1e-9, "{method:?} t = {t}: {y}");
+            let s = r.at("path.y", t);
+            assert!((s - path(t)).abs() < 1e-9, "{method:?} t = {t}: {s}");
+        }
+        // The area: t plus amplitude (width + (rising + falling)/2) = 0.6 per trapezoid.
+        let area = r.last("area.y");
+        assert!(
+            (area - (1.5 + 2.0 * 0.6)).abs() < 1e-6,
+            "{method:?}: {area}"
+        );
+        // The velocity jumps exactly at the corners and integrates to the position.
+        let changes: Vec<f64> = r.changes("path.dy").iter().map(|c| c.0).collect();
+        for corner in [0.1, 0.3, 0.6, 0.8] {
+            assert!(
+                changes.iter().any(|&t| (t - corner).abs() < 1e-9),
+                "{method:?}: dy changes at {changes:?}, not at {corner}"
+            );
+        }
+        for t in [0.2, 0.5, 0.7, 1.2] {
+            let (stroke, s) = (r.at("stroke.y", t), r.at("path.y", t));
+            assert!(
+                (stroke - s).abs() < 1e-6,
+                "{method:?} t = {t}: {stroke} vs {s}"
+            );
+        }
+    });
+}
+
+#[test]
+fn sampled_controllers_follow_their_difference_equations() {
+    let r = simulate("HydroSim.Examples.SampledControl", 1.0);
+    let t_s = 0.01;
+    // An integrator under sampled P control: x_j = 1 - (1 - k T_s)^j at t_j, linear between.
+    for (plant, k) in [("plant.y", 20.0_f64), ("plant2.y", 150.0)] {
+        for j in 0..30 {
+            let want = 1.0 - (1.0 - k * t_s).powi(j);
+            let got = r.at(plant, j as f64 * t_s);
+            assert!(
+                (got - want).abs() < 1e-7,
+                "{plant} j = {j}: {got} vs {want}"
+            );
+        }
+        let (x1, x2) = (1.0 - (1.0 - k * t_s), 1.0 - (1.0 - k * t_s).powi(2));
+        let mid = r.at(plant, 1.5 * t_s);
+        assert!(
+            (mid - 0.5 * (x1 + x2)).abs() < 1e-7,
+            "{plant} between samples: {mid}"
+        );
+    }
+    // Sampled PI, k = 2, T_i = T_t = 0.1, limit 1; e = 0.1, then -0.1 from 0.605 s. The
+    // recurrence of its documentation, iterated here, gives the held output of each period.
+    let (k, t_i, t_t) = (2.0, 0.1, 0.1);
+    let mut x: f64 = 0.0;
+    for j in 0..99 {
+        let t_j = j as f64 * t_s;
+        let e = if t_j < 0.605 { 0.1 } else { -0.1 };
+        let y_unlimited = k * (e + x);
+        let y = y_unlimited.clamp(-1.0, 1.0);
+        x += t_s / t_i * e + t_s / t_t * (y - y_unlimited) / k;
+        let got = r.at("pi.y", t_j + 0.5 * t_s);
+        assert!((got - y).abs() < 1e-9, "pi j = {j}: {got} vs {y}");
+        if j <= 40 {
+            // Within the limits: the staircase 0.2 (1 + 0.1 j).
+            assert!((y - 0.2 * (1.0 + 0.1 * j as f64)).abs() < 1e-12);
+        }
+    }
+    // Out of the limit at the first sample after the error changed sign (no windup).
+    assert!(r.at("pi.y", 0.615) < 1.0 && r.at("pi.y", 0.605) == 1.0);
+}
+
+#[test]
+fn position_source_excites_a_spring_mass_at_the_analytic_amplitude() {
+    // m x'' + c x = c A sin(w t) from rest: x = A c/(c - m w^2)(sin w t - w/w0 sin w0 t).
+    let (m, c, a, w) = (10.0, 1e4, 0.01, 4.0 * PI);
+    let w0 = f64::sqrt(c / m);
+    let r = simulate("HydroSim.Examples.PositionDrive", 1.0);
+    for t in [0.1, 0.25, 0.5, 0.75, 1.0] {
+        let want = a * c / (c - m * w * w) * ((w * t).sin() - w / w0 * (w0 * t).sin());
+        let got = r.at("mass.s", t);
+        // Undamped: the phase error of the solver (tolerance 1e-9) accumulates over the
+        // five periods, about 1e-6 of the amplitude at the end.
+        assert!((got - want).abs() < 1e-5 * a, "t = {t}: {got} vs {want}");
+        // The source follows its signal exactly and carries the spring force.
+        assert!((r.at("source.flange.s", t) - a * (w * t).sin()).abs() < 1e-12);
+    }
+}
+
+/// Flattens and simulates the model `class` of a file holding `text`; the report's
+/// diagnostics when it does not run.
+fn simulate_text(text: &str, class: &str, stop: f64) -> Result<Results, String> {
+    let dir = std::env::temp_dir().join(format!("hydrosim-lib-{class}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join(format!("{class}.mo"));
+    std::fs::write(&file, text).unwrap();
+    let mut report = Report::new();
+    let path = file.to_str().unwrap();
+    let flat = report.flatten(path, Some(class), &LibraryOptions::default());
+    let opts = SimulateOptions {
+        stop: Some(stop),
+        ..SimulateOptions::default()
+    };
+    let mut csv = Vec::new();
+    let outcome = flat.and_then(|f| report.simulate(f, &opts, &mut csv));
+    let _ = std::fs::remove_dir_all(dir);
+    match outcome {
+        Some(o) if o.failure.is_none() => Ok(Results::from_csv(&String::from_utf8(csv).unwrap())),
+        _ => Err(report.render()),
+    }
+}
+
+#[test]
+fn a_position_imposed_on_a_mass_is_reported_as_index_3_not_a_panic() {
+    let text = "model PositionOnMass\n  HydroSim.Blocks.Sine motion(amplitude = 0.01);\n  \
+                HydroSim.Mechanics.Position source;\n  HydroSim.Mechanics.Mass mass;\n\
+                equation\n  connect(motion.y, source.s_ref);\n  \
+                connect(source.flange, mass.flange_a);\nend PositionOnMass;\n";
+    let error = simulate_text(text, "PositionOnMass", 0.1)
+        .err()
+        .expect("index 3");
+    assert!(error.contains("E0501"), "{error}");
+}
+
+#[test]
+fn controllers_add_their_offset_before_the_limits() {
+    // P: y = clamp(offset + k u); PI from x = 0: y = offset + k (u + u t/T_i) for u constant.
+    let text = "model Offsets\n  HydroSim.Blocks.Constant u(k = 0.5);\n  \
+                HydroSim.Blocks.P p(k = 2, offset = 0.25, yMax = 10);\n  \
+                HydroSim.Blocks.P clamped(k = 2, offset = 0.75, yMax = 1.5);\n  \
+                HydroSim.Blocks.PI pi(k = 2, T_i = 0.5, offset = -1, yMax = 10);\n\
+                equation\n  connect(u.y, p.u);\n  connect(u.y, clamped.u);\n  connect(u.y, pi.u);\n\
+                end Offsets;\n";
+    let r = simulate_text(text, "Offsets", 1.0).unwrap_or_else(|e| panic!("{e}"));
+    assert!((r.last("p.y") - 1.25).abs() < 1e-12);
+    assert!((r.last("clamped.y") - 1.5).abs() < 1e-12);
+    for t in [0.0, 0.5, 1.0] {
+        let want = -1.0 + 2.0 * (0.5 + 0.5 * t / 0.5);
+        assert!(
+            (r.at("pi.y", t) - want).abs() < 1e-6,
+            "t = {t}: {}",
+            r.at("pi.y", t)
+        );
+    }
+}

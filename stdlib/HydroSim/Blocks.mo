@@ -1,5 +1,5 @@
 within HydroSim;
-package Blocks "Signal blocks: sources, gains, filters, controllers, PWM"
+package Blocks "Signal blocks: sources, trajectories, gains, filters, continuous and sampled controllers, PWM"
   block Constant "Constant signal"
     extends Interfaces.SO;
     parameter Real k = 1 "Value of the output";
@@ -126,14 +126,15 @@ t = pi/(w sqrt(1 - D^2)). Starts at rest at y_start.</p>
     parameter Real yMin = -yMax "Lower output limit";
     parameter Units.Time T_t = T_i "Anti-windup (back-calculation) time constant";
     parameter Real x_start = 0 "Initial integrator state";
+    parameter Real offset = 0 "Output offset added before the limits (the output at zero error and zero integral)";
     Real x(start = x_start, fixed = true) "Integrator state";
     Real y_unlimited "Controller output before the limits";
   equation
-    y_unlimited = k * (u + x);
+    y_unlimited = offset + k * (u + x);
     y = noEvent(max(yMin, min(yMax, y_unlimited)));
     der(x) = u / T_i + (y - y_unlimited) / (k * T_t);
     annotation(Documentation(info = "<html>
-<p>y = clamp(k (u + x), yMin, yMax) with dx/dt = u/T_i + (y - y_unlimited)/(k T_t): a PI
+<p>y = clamp(offset + k (u + x), yMin, yMax) with dx/dt = u/T_i + (y - y_unlimited)/(k T_t): a PI
 controller k (1 + 1/(T_i s)) within the limits; while saturated the back-calculation term
 bleeds the integrator with the time constant T_t so it does not wind up.</p>
 </html>"));
@@ -144,9 +145,10 @@ bleeds the integrator with the time constant T_t so it does not wind up.</p>
     parameter Real k = 1 "Gain";
     parameter Real yMax = 1 "Upper output limit";
     parameter Real yMin = -yMax "Lower output limit";
+    parameter Real offset = 0 "Output offset added before the limits (the output at zero error)";
   equation
-    y = noEvent(max(yMin, min(yMax, k * u)));
-    annotation(Documentation(info = "<html><p>y = clamp(k u, yMin, yMax): the position controller of the rigs (clamp to [-1, 1]).</p></html>"));
+    y = noEvent(max(yMin, min(yMax, offset + k * u)));
+    annotation(Documentation(info = "<html><p>y = clamp(offset + k u, yMin, yMax): the position controller of the rigs (clamp to [-1, 1], offset 0).</p></html>"));
   end P;
 
   block Integrator "Integrator"
@@ -169,6 +171,7 @@ bleeds the integrator with the time constant T_t so it does not wind up.</p>
     parameter Real yMax = 1 "Upper output limit";
     parameter Real yMin = -yMax "Lower output limit";
     parameter Units.Time T_t = T_i "Anti-windup (back-calculation) time constant";
+    parameter Real offset = 0 "Output offset added before the limits";
     Real x(start = 0, fixed = true) "Integrator state";
     Real z "State of the derivative filter (the input lagged by T_d/N)";
     Real d "Filtered derivative part T_d s/(1 + s T_d/N) u";
@@ -178,11 +181,11 @@ bleeds the integrator with the time constant T_t so it does not wind up.</p>
   equation
     der(z) = (u - z) * N / T_d;
     d = N * (u - z);
-    y_unlimited = k * (u + x + d);
+    y_unlimited = offset + k * (u + x + d);
     y = noEvent(max(yMin, min(yMax, y_unlimited)));
     der(x) = u / T_i + (y - y_unlimited) / (k * T_t);
     annotation(Documentation(info = "<html>
-<p>y = clamp(k (u + x + d), yMin, yMax) with the integral part dx/dt = u/T_i plus the
+<p>y = clamp(offset + k (u + x + d), yMin, yMax) with the integral part dx/dt = u/T_i plus the
 back-calculation term (y - y_unlimited)/(k T_t) against wind-up (see <code>PI</code>), and
 the derivative filtered to d = T_d s/(1 + s T_d/N) u, realised as d = N (u - z),
 dz/dt = (u - z) N/T_d. The filter starts at steady state (z = u): a later step of u by 1
@@ -264,9 +267,136 @@ tOn changes at the wrong value for the following period).</p>
 </html>"));
   end PWM;
 
+  block Trapezoid "Trapezoid trajectory: rise, plateau, fall and rest, repeated every period"
+    extends Interfaces.SO;
+    parameter Real amplitude = 1 "Height of the plateau above offset";
+    parameter Units.Time rising(min = 0) = 0.1 "Rise time (0: a jump)";
+    parameter Units.Time width(min = 0) = 0.3 "Duration of the plateau";
+    parameter Units.Time falling(min = 0) = 0.1 "Fall time (0: a jump)";
+    parameter Units.Time period(min = 0) = 1 "Period, at least rising + width + falling";
+    parameter Integer nperiod = -1 "Number of periods (-1: no end)";
+    parameter Real offset = 0 "Output outside the trapezoids";
+    parameter Units.Time startTime = 0 "Start of the first period";
+    discrete Units.Time T0(start = startTime, fixed = true) "Start of the current period";
+    discrete Integer count(start = 0, fixed = true) "Number of periods started";
+  protected
+    Units.Time tau "Time into the current period";
+    Boolean active "A trapezoid is running: after startTime and within nperiod";
+  equation
+    assert(period > 0 and rising + width + falling <= period, "Trapezoid: needs period > 0 and rising + width + falling <= period");
+    when sample(startTime, period) then
+      T0 = time;
+      count = pre(count) + 1;
+    end when;
+    tau = time - T0;
+    active = time >= startTime and (nperiod < 0 or count <= nperiod);
+    y = offset + (if not active then 0 else if tau < rising then amplitude * tau / max(rising, 1e-300) else if tau < rising + width then amplitude else if tau < rising + width + falling then amplitude * (rising + width + falling - tau) / max(falling, 1e-300) else 0);
+    annotation(Documentation(info = "<html>
+<p>From startTime on, every period starts a trapezoid: with tau the time into the period,
+y = offset + amplitude tau/rising while tau &lt; rising, offset + amplitude on the plateau
+until rising + width, falling linearly to offset until rising + width + falling, and offset
+for the rest of the period. After nperiod periods (nperiod &ge; 0) the output stays at
+offset. The period starts are sampled (<code>when sample(startTime, period)</code>) and the
+corners are time events, so a solver lands on each corner exactly. The area of one
+trapezoid above offset is amplitude (width + (rising + falling)/2): a velocity profile
+gives that stroke.</p>
+</html>"));
+  end Trapezoid;
+
+  block TableTrajectory "Position trajectory through table points, with its velocity (corners as events)"
+    parameter Integer n(min = 2) = 3 "Number of table rows";
+    parameter Real table[n, 2] = [0, 0; 1, 1; 2, 1] "Rows (time, position), times strictly ascending";
+    parameter Units.Time startTime = 0 "Time shift: the table time 0 is at startTime";
+    Interfaces.RealOutput y "Position: the table interpolated linearly, held outside it";
+    Interfaces.RealOutput dy "Velocity: the slope of the current segment, 0 outside the table";
+  protected
+    Units.Time tau "Table time, time - startTime";
+    Real c[n - 1] "Contribution of each segment to y";
+    Real v[n - 1] "Contribution of each segment to dy";
+  equation
+    tau = time - startTime;
+    for i in 1:n - 1 loop
+      c[i] = (table[i + 1, 2] - table[i, 2]) / (table[i + 1, 1] - table[i, 1]) * (max(table[i, 1], min(table[i + 1, 1], tau)) - table[i, 1]);
+      v[i] = if tau >= table[i, 1] and tau < table[i + 1, 1] then (table[i + 1, 2] - table[i, 2]) / (table[i + 1, 1] - table[i, 1]) else 0;
+    end for;
+    y = table[1, 2] + sum(c);
+    dy = sum(v);
+    annotation(Documentation(info = "<html>
+<p>A trajectory given by its points (t_i, y_i): y interpolates them linearly (the first and
+last values are held outside the table) and dy is its derivative, the slope
+(y_i+1 - y_i)/(t_i+1 - t_i) of the segment t_i &le; t - startTime &lt; t_i+1 and 0 outside.
+Unlike <code>TimeTable</code> the segment changes are events (relations without
+<code>noEvent</code>), so the solver stops at every corner and dy jumps exactly there;
+dy drives a velocity-controlled axis, y is its position reference. The number of rows n
+must be given with the table (hydrosim does not yet size <code>table[:, 2]</code> from its
+binding).</p>
+</html>"));
+  end TableTrajectory;
+
+  block SampledP "Sampled (discrete-time) P controller: the error sampled every T_s, the output held"
+    extends Interfaces.SISO;
+    parameter Real k = 1 "Gain";
+    parameter Units.Time T_s(min = 0) = 1e-3 "Sample period";
+    parameter Units.Time startTime = 0 "First sampling instant";
+    parameter Real yMax = 1 "Upper output limit";
+    parameter Real yMin = -yMax "Lower output limit";
+    parameter Real offset = 0 "Output offset added before the limits";
+    parameter Real y_start = 0 "Output before the first sample";
+    discrete Real y_s(start = y_start, fixed = true) "Output held over the current sample period";
+  equation
+    assert(T_s > 0, "SampledP: the sample period T_s must be positive");
+    when sample(startTime, T_s) then
+      y_s = max(yMin, min(yMax, offset + k * u));
+    end when;
+    y = y_s;
+    annotation(Documentation(info = "<html>
+<p>At t_j = startTime + j T_s the input is sampled and y_j = clamp(offset + k u(t_j), yMin,
+yMax) is held until t_j+1 (zero-order hold); before startTime y = y_start. A plant
+dx/dt = y under y = k (r - x) then follows the difference equation
+x_j+1 = x_j + k T_s (r - x_j), x_j = r (1 - (1 - k T_s)^j) from x_0 = 0: stable for
+k T_s &lt; 2, oscillating for k T_s &gt; 1.</p>
+</html>"));
+  end SampledP;
+
+  block SampledPI "Sampled (discrete-time) PI controller with output limits and anti-windup"
+    extends Interfaces.SISO;
+    parameter Real k = 1 "Proportional gain";
+    parameter Units.Time T_i = 0.1 "Integral time constant";
+    parameter Units.Time T_s(min = 0) = 1e-3 "Sample period";
+    parameter Units.Time startTime = 0 "First sampling instant";
+    parameter Real yMax = 1 "Upper output limit";
+    parameter Real yMin = -yMax "Lower output limit";
+    parameter Units.Time T_t = T_i "Anti-windup (back-calculation) time constant";
+    parameter Real offset = 0 "Output offset added before the limits";
+    parameter Real x_start = 0 "Initial integrator state";
+    parameter Real y_start = 0 "Output before the first sample";
+    discrete Real x(start = x_start, fixed = true) "Integrator state (forward Euler)";
+    discrete Real y_unlimited(start = y_start, fixed = true) "Output before the limits at the last sample";
+    discrete Real y_s(start = y_start, fixed = true) "Output held over the current sample period";
+  equation
+    assert(T_s > 0 and T_i > 0 and T_t > 0, "SampledPI: T_s, T_i and T_t must be positive");
+    when sample(startTime, T_s) then
+      y_unlimited = offset + k * (u + pre(x));
+      y_s = max(yMin, min(yMax, y_unlimited));
+      x = pre(x) + T_s / T_i * u + T_s / T_t * (y_s - y_unlimited) / k;
+    end when;
+    y = y_s;
+    annotation(Documentation(info = "<html>
+<p>The discrete form of <code>PI</code> with the forward-Euler integrator: at
+t_j = startTime + j T_s, with e_j = u(t_j),</p>
+<pre>  y_j = clamp(offset + k (e_j + x_j), yMin, yMax)
+  x_j+1 = x_j + T_s/T_i e_j + T_s/T_t (y_j - (offset + k (e_j + x_j)))/k</pre>
+<p>and y_j held until t_j+1. Within the limits a constant error e gives the staircase
+y_j = offset + k e (1 + j T_s/T_i) from x_0 = 0; at a limit the back-calculation term stops
+the integrator from winding up. Before
+startTime y = y_start.</p>
+</html>"));
+  end SampledPI;
+
   annotation(Documentation(info = "<html>
 <p>Continuous blocks and the PWM generator of the HBC (<code>PWM</code>, sampled by
 <code>when sample()</code>, edges as time events). Limits are continuous (max/min without
-events). Not yet here: sampled controllers and a trapezoid source.</p>
+events). The trapezoid and table trajectories have their corners as events; the sampled P
+and PI controllers sample by <code>when sample()</code> and hold their output.</p>
 </html>"));
 end Blocks;

@@ -830,6 +830,67 @@ passage.</p>
 </html>"));
   end CheckValveRipple;
 
+  model TrajectorySources "A repeated trapezoid and a table trajectory with their integrals"
+    Blocks.Trapezoid trapezoid(amplitude = 2, rising = 0.1, width = 0.2, falling = 0.1, period = 0.5, nperiod = 2, offset = 1, startTime = 0.1) "Two trapezoids of height 2 on an offset of 1";
+    Blocks.Integrator area "Integral of the trapezoid output";
+    Blocks.TableTrajectory path(n = 4, table = [0, 0; 0.2, 0.1; 0.5, 0.1; 0.7, 0], startTime = 0.1) "Out by 0.1 m in 0.2 s, hold, back in 0.2 s";
+    Blocks.Integrator stroke "Integral of the trajectory's velocity: must equal its position";
+  equation
+    connect(trapezoid.y, area.u);
+    connect(path.dy, stroke.u);
+    annotation(experiment(StartTime = 0, StopTime = 1.5, Interval = 1e-3, Tolerance = 1e-9), Documentation(info = "<html>
+<p>The trapezoid rises from 1 to 3 over 0.1 s, holds for 0.2 s and falls over 0.1 s,
+starting at 0.1 s and 0.6 s; from 1.1 s on it stays at 1. Its integral at t is t plus
+2 (0.2 + 0.1) = 0.6 per finished trapezoid. The table trajectory's velocity is 0.5 m/s
+from 0.1 s to 0.3 s, 0 until 0.6 s and -0.5 m/s until 0.8 s; its integral equals the
+position.</p>
+</html>"));
+  end TrajectorySources;
+
+  model SampledControl "Sampled P control of an integrator and a sampled PI controller into its limit"
+    Blocks.Constant reference(k = 1) "Reference r = 1";
+    Blocks.Feedback error "r - x";
+    Blocks.SampledP slow(k = 20, T_s = 0.01, yMax = 100) "k T_s = 0.2: monotonic";
+    Blocks.Integrator plant "dx/dt = command of the slow loop";
+    Blocks.Feedback error2 "r - x2";
+    Blocks.SampledP fast(k = 150, T_s = 0.01, yMax = 1000) "k T_s = 1.5: alternating, decaying";
+    Blocks.Integrator plant2 "dx2/dt = command of the fast loop";
+    Blocks.Step e(height = -0.2, offset = 0.1, startTime = 0.605) "Constant error 0.1, -0.1 from 0.605 s";
+    Blocks.SampledPI pi(k = 2, T_i = 0.1, T_s = 0.01, yMax = 1) "PI into its upper limit and out of it";
+  equation
+    connect(reference.y, error.u1);
+    connect(plant.y, error.u2);
+    connect(error.y, slow.u);
+    connect(slow.y, plant.u);
+    connect(reference.y, error2.u1);
+    connect(plant2.y, error2.u2);
+    connect(error2.y, fast.u);
+    connect(fast.y, plant2.u);
+    connect(e.y, pi.u);
+    annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-3, Tolerance = 1e-9), Documentation(info = "<html>
+<p>An integrator under sampled P control moves linearly between the samples and follows
+x_j = 1 - (1 - k T_s)^j at t_j = j T_s: (0.8)^j for the slow loop, (-0.5)^j for the fast
+one. The sampled PI controller sees e = 0.1: y_j = 0.2 (1 + 0.1 j) up to the limit 1 at
+j = 40; after the error turns to -0.1 its output leaves the limit at the next sample, since
+the back-calculation kept the integrator from winding up.</p>
+</html>"));
+  end SampledControl;
+
+  model PositionDrive "Base excitation: a position source moves a spring that carries a mass"
+    Blocks.Sine motion(amplitude = 0.01, f = 2) "s_ref = 10 mm sin(4 pi t)";
+    Mechanics.Position source "Prescribed position of the spring's end";
+    Mechanics.Spring spring(c = 1e4) "Spring 1e4 N/m";
+    Mechanics.Mass mass(m = 10) "Mass 10 kg, at rest at 0";
+  equation
+    connect(motion.y, source.s_ref);
+    connect(source.flange, spring.flange_a);
+    connect(spring.flange_b, mass.flange_a);
+    annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-3, Tolerance = 1e-9), Documentation(info = "<html>
+<p>m x'' + c x = c A sin(w t) from rest: x = A c/(c - m w^2) (sin(w t) - (w/w_0) sin(w_0 t)),
+w_0 = sqrt(c/m) = 31.6 rad/s, w = 4 pi rad/s. The source delivers the spring force.</p>
+</html>"));
+  end PositionDrive;
+
   annotation(Documentation(info = "<html>
 <p>Each example is simulated by <code>tests/hydro_library.rs</code> and compared with its
 analytic solution given in its documentation.</p>

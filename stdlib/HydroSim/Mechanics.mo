@@ -218,6 +218,22 @@ without differentiating the input. It delivers whatever torque the load needs.</
     annotation(Documentation(info = "<html><p>flange.phi = phi0.</p></html>"));
   end FixedRot;
 
+  model Position "Position given by a signal: the flange follows s_ref exactly"
+    Interfaces.RealInput s_ref(unit = "m") "Imposed position of the flange";
+    Interfaces.Flange_b flange "Driven flange";
+  equation
+    flange.s = s_ref;
+    annotation(Documentation(info = "<html>
+<p>An ideal position source: flange.s = s_ref for any force; it delivers whatever force the
+load needs. Drive compliant elements with it (a spring, a spring-damper, a friction element,
+a cylinder rod through a spring): a base excitation. Connected straight to a
+<code>Mass</code>, the prescribed position fixes the mass's position state and its
+acceleration becomes the second derivative of s_ref: a system of differential index 3,
+which hydrosim reports as <code>E0501</code> (index reduction beyond index 2 is not done
+yet). Put a stiff spring-damper between source and mass in that case.</p>
+</html>"));
+  end Position;
+
   annotation(Documentation(info = "<html>
 <p>One-dimensional mechanics with the sign rules of the Modelica Standard Library. The
 stick-slip friction of the paper is <code>MassWithStickSlip</code> (a mass with true stiction,
