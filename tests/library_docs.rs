@@ -154,3 +154,28 @@ fn the_doc_command_checks_and_fails_on_missing_documentation() {
     let (code, stderr) = hydrosim(&["doc", "NoSuchPackage"], None);
     assert_eq!(code, 1, "{stderr}");
 }
+
+#[test]
+fn the_readme_comparison_table_has_the_generated_component_counts() {
+    let doc = document_named("HydroSim", &LibraryOptions::default()).unwrap();
+    let readme = std::fs::read_to_string(crate_dir().join("stdlib/README.md")).unwrap();
+    let table = readme
+        .split("### Compared with OpenHydraulics and Hopsan")
+        .nth(1)
+        .expect("the comparison section");
+    let mut rows = 0;
+    for package in &doc.packages[1..] {
+        let (components, _) = package.counts();
+        if components == 0 {
+            continue;
+        }
+        let name = package.doc.full_name.trim_start_matches("HydroSim.");
+        let row = format!("| `{name}` | {components} |");
+        assert!(
+            table.contains(&row),
+            "stdlib/README.md lacks the row `{row}`"
+        );
+        rows += 1;
+    }
+    assert!(rows >= 10, "{rows} packages with components");
+}

@@ -5,12 +5,13 @@
 //!
 //! Reads a loaded [`Library`] (the `--lib` roots and the embedded library); produces a
 //! [`LibraryDoc`], its Markdown text and its [`Problem`]s. Writes a file only in [`cli`], when
-//! asked to. `model` reads one class, `inherit` adds what its `extends` give, `units`
+//! asked to. `model` reads one class (`equations` prints its equations), `inherit` adds what its `extends` give, `units`
 //! follows type definitions to units, `html` turns the documentation HTML into Markdown,
 //! `render` lays out the text and `check` judges each class.
 
 mod check;
 pub mod cli;
+mod equations;
 mod html;
 mod inherit;
 mod model;

@@ -26,6 +26,8 @@ pub struct ClassDoc {
     pub description: Option<String>,
     /// The raw HTML of `Documentation(info = ...)`.
     pub info: Option<String>,
+    /// Its own equation and algorithm sections as Modelica text.
+    pub equations: Option<String>,
     /// Base classes as written.
     pub extends: Vec<String>,
     pub parameters: Vec<Member>,
@@ -70,6 +72,7 @@ pub fn class_doc(library: &Library, id: ClassId) -> Option<ClassDoc> {
         short: short_text(def),
         description: text_of(class_description(def)),
         info: composition(def).and_then(|c| info_of(c.annotation.as_ref())),
+        equations: super::equations::equations_text(def),
         extends: Vec::new(),
         parameters: Vec::new(),
         connectors: Vec::new(),

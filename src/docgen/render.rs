@@ -1,6 +1,6 @@
 //! The Markdown text of a [`LibraryDoc`]: a header with the component count per package,
 //! then one section a package with a table of its short definitions and one subsection a
-//! class (description, documentation, connectors, parameters). Pure function of the doc.
+//! class (description, documentation, equations, connectors, parameters). Pure function of the doc.
 
 use std::fmt::Write as _;
 
@@ -107,6 +107,9 @@ fn class_section(out: &mut String, doc: &LibraryDoc, class: &ClassDoc) {
         let _ = writeln!(out, "Extends {}.\n", bases.join(", "));
     }
     push_paragraph(out, class.info.as_deref().map(to_markdown).as_deref());
+    if let Some(equations) = &class.equations {
+        let _ = writeln!(out, "Equations:\n\n```modelica\n{equations}\n```\n");
+    }
     let connectors: Vec<&Member> = class.connectors.iter().collect();
     if !connectors.is_empty() {
         let title = match class.kind.as_str() {
