@@ -57,7 +57,8 @@ fn tag_markdown(name: &str, closing: bool) -> &'static str {
 }
 
 /// Text between tags: verbatim with entities decoded inside code, otherwise with the
-/// characters Markdown would take as markup escaped.
+/// characters Markdown would take for emphasis or code escaped (`|` only matters in tables,
+/// which documentation text never enters).
 fn push_text(out: &mut String, text: &str, literal: bool) {
     if literal {
         out.push_str(&decode_entities(text));
@@ -65,7 +66,7 @@ fn push_text(out: &mut String, text: &str, literal: bool) {
     }
     for c in text.chars() {
         match c {
-            '*' | '`' | '|' | '[' | ']' => {
+            '*' | '`' => {
                 out.push('\\');
                 out.push(c);
             }
