@@ -179,3 +179,27 @@ fn the_readme_comparison_table_has_the_generated_component_counts() {
     }
     assert!(rows >= 10, "{rows} packages with components");
 }
+
+#[test]
+fn bad_input_to_the_doc_command_is_an_error_not_a_panic() {
+    // A class that is not a package.
+    let (code, stderr) = hydrosim(&["doc", "HydroSim.Blocks.PT2"], None);
+    assert_eq!(code, 1, "{stderr}");
+    assert!(stderr.contains("is not a package"), "{stderr}");
+    // A file that cannot be written.
+    let (code, stderr) = hydrosim(&["doc", "HydroSim", "-o", "/nonexistent/dir/x.md"], None);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(stderr.contains("cannot write"), "{stderr}");
+    // A package that does not parse: its syntax error, rendered.
+    let dir = std::env::temp_dir().join(format!("hydrosim-docs-broken-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("Broken.mo"),
+        "package Broken\n  model M\n    Real x\n  end M;\nend Broken;\n",
+    )
+    .unwrap();
+    let (code, stderr) = hydrosim(&["doc", "Broken"], Some(&dir));
+    assert_eq!(code, 1, "{stderr}");
+    assert!(stderr.contains("error[E01"), "{stderr}");
+    let _ = std::fs::remove_dir_all(dir);
+}
