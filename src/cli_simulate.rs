@@ -67,6 +67,8 @@ pub struct SimulateArgs {
     /// Wall-clock limit in s: the run stops there, keeping the rows so far (exit code 1).
     #[arg(long, value_name = "SECONDS", value_parser = controls::parse_timeout)]
     pub timeout: Option<std::time::Duration>,
+    #[command(flatten)]
+    pub plot: hydrosim::plot::cli::SimulatePlotArgs,
 }
 
 fn parse_set(text: &str) -> Result<(String, f64), String> {
@@ -87,7 +89,8 @@ pub fn simulate(args: &SimulateArgs, library: &LibraryOptions) -> u8 {
         eprint!("{}", report.render());
         return 1;
     };
-    let mut out: Box<dyn Write> = match &args.out {
+    let plot = args.plot.start(&flat, args.out.as_deref());
+    let out: Box<dyn Write> = match &args.out {
         Some(path) => match File::create(path) {
             Ok(f) => Box::new(BufWriter::new(f)),
             Err(e) => {
@@ -97,6 +100,7 @@ pub fn simulate(args: &SimulateArgs, library: &LibraryOptions) -> u8 {
         },
         None => Box::new(BufWriter::new(io::stdout().lock())),
     };
+    let mut out = plot.tee(out);
     let options = SimulateOptions {
         start: args.start,
         stop: args.stop,
@@ -114,7 +118,9 @@ pub fn simulate(args: &SimulateArgs, library: &LibraryOptions) -> u8 {
     let outcome = report.simulate(flat, &options, &mut out);
     let _ = out.flush();
     eprint!("{}", report.render());
-    let Some(outcome) = outcome else { return 1 };
+    let Some(outcome) = outcome else {
+        return plot.finish(1);
+    };
     for m in &outcome.messages {
         eprintln!("warning: {m}");
     }
@@ -122,7 +128,7 @@ pub fn simulate(args: &SimulateArgs, library: &LibraryOptions) -> u8 {
         print_stats(&outcome, flatten_wall);
     }
     // A failure was rendered with the other diagnostics above.
-    u8::from(outcome.failure.is_some())
+    plot.finish(u8::from(outcome.failure.is_some()))
 }
 
 fn print_stats(o: &SimulationOutcome, flatten_wall: std::time::Duration) {

@@ -45,6 +45,18 @@ enum Command {
         #[command(flatten)]
         library: LibraryArgs,
     },
+    /// Simulate a model over a grid of parameter values, in parallel; one CSV row per point.
+    Sweep {
+        #[command(flatten)]
+        args: hydrosim::sweep::cli::SweepArgs,
+        #[command(flatten)]
+        library: LibraryArgs,
+    },
+    /// Draw results (of `simulate` or `sweep`) as a PNG or SVG figure.
+    Plot {
+        #[command(flatten)]
+        args: hydrosim::plot::cli::PlotArgs,
+    },
     /// Instantiate a model and print it as one flat Modelica model.
     Flatten {
         /// A `.mo` file, or the full name of a class on the library path
@@ -120,6 +132,8 @@ fn main() -> ExitCode {
             library,
         } => flatten(&target, model.as_deref(), emit, &library),
         Command::Simulate { args, library } => cli_simulate::simulate(&args, &library.options()),
+        Command::Sweep { args, library } => hydrosim::sweep::cli::sweep(&args, &library.options()),
+        Command::Plot { args } => hydrosim::plot::cli::plot(&args),
     };
     ExitCode::from(code)
 }

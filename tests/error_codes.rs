@@ -15,6 +15,8 @@ use hydrosim::driver::{LibraryOptions, Report, SimulateOptions};
 const SPECIAL: &[&str] = &[
     "E0001", "E0111", "E0112", "E0201", "E0202", "E0203", "E0204", "E0205", "E0206", "E0207",
     "E0208", "E0209", "E0210", "E0211", "E0212", "E0401", "E0521", "E0522", "E0523", "E0536",
+    // Sweep and plot errors: produced and snapshotted by tests/sweep.rs and tests/plot.rs.
+    "E0601", "E0602", "E0603", "E0604", "E0605", "E0610", "E0611", "E0612",
 ];
 
 /// Codes in the catalogue that no input produces, and why.

@@ -14,6 +14,7 @@ mod run;
 mod source_map;
 mod structure;
 mod syntax;
+mod tools;
 
 pub use eval::{call_failure_text, eval_diagnostic};
 pub use instantiate::instantiate_diagnostic;
@@ -23,6 +24,7 @@ pub use run::run_failure_diagnostic;
 pub use source_map::SourceMap;
 pub use structure::structure_diagnostic;
 pub use syntax::syntax_diagnostic;
+pub use tools::{ToolError, render_tool_error, tool_diagnostic};
 
 /// A diagnostic ready to render; labels point into files of a [`SourceMap`].
 pub type Diagnostic = codespan_reporting::diagnostic::Diagnostic<crate::syntax::ast::FileId>;

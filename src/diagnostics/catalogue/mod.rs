@@ -19,10 +19,11 @@ mod instantiation;
 mod library;
 mod names;
 mod simulation;
+mod tools;
 
 /// Every entry, in code order, one file per stage: reading and syntax (E0001-E01xx),
 /// libraries (E02xx), evaluation (E03xx, in two files), instantiation (E04xx, in two files), then the
-/// structural analysis' and the simulator's (E05xx).
+/// structural analysis' and the simulator's (E05xx), then the tools' (sweep, plot: E06xx).
 pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
     std::sync::LazyLock::new(|| {
         front_end::ENTRIES
@@ -33,6 +34,7 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
             .chain(names::ENTRIES)
             .chain(instantiation::ENTRIES)
             .chain(simulation::ENTRIES)
+            .chain(tools::ENTRIES)
             .collect()
     });
 
@@ -63,6 +65,7 @@ const STAGES: &[(&str, &str)] = &[
     ("E03", "Values computed when compiling (E03xx)"),
     ("E04", "Instantiation (E04xx)"),
     ("E05", "Structural analysis and simulation (E05xx)"),
+    ("E06", "Sweeps and plots (E06xx)"),
 ];
 
 fn stage_heading(code: &str) -> Option<&'static str> {
