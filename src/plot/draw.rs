@@ -107,7 +107,9 @@ fn panel_chart<DB: DrawingBackend>(
     colour: &mut usize,
 ) -> Drawn<DB> {
     let points = || panel.series.iter().flat_map(|s| s.points.iter());
-    let (x0, x1) = padded(points().map(|p| p.0), 0.0);
+    // Marked points get room at the ends, so the first and last marks are whole.
+    let x_pad = if figure.markers { 0.02 } else { 0.0 };
+    let (x0, x1) = padded(points().map(|p| p.0), x_pad);
     let (y0, y1) = padded(points().map(|p| p.1), 0.05);
     let mut chart = ChartBuilder::on(area)
         .margin(12)
@@ -140,11 +142,35 @@ fn panel_chart<DB: DrawingBackend>(
     }
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
+        .position(legend_corner(panel, (x0, x1), (y0, y1)))
         .label_font(("sans-serif", 15))
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .draw()
+}
+
+/// The corner of the panel with the fewest points near it, for the legend.
+fn legend_corner(panel: &Panel, (x0, x1): (f64, f64), (y0, y1): (f64, f64)) -> SeriesLabelPosition {
+    let corners = [
+        (SeriesLabelPosition::UpperRight, true, true),
+        (SeriesLabelPosition::UpperLeft, false, true),
+        (SeriesLabelPosition::LowerRight, true, false),
+        (SeriesLabelPosition::LowerLeft, false, false),
+    ];
+    let near = |right: bool, upper: bool| {
+        let points = panel.series.iter().flat_map(|s| s.points.iter());
+        points
+            .filter(|(x, y)| {
+                let (fx, fy) = ((x - x0) / (x1 - x0), (y - y0) / (y1 - y0));
+                (if right { fx > 0.6 } else { fx < 0.4 })
+                    && (if upper { fy > 0.6 } else { fy < 0.4 })
+            })
+            .count()
+    };
+    // The first of the least crowded corners (upper right when all are equal).
+    let counts: Vec<usize> = corners.iter().map(|&(_, r, u)| near(r, u)).collect();
+    let best = (0..corners.len()).min_by_key(|&i| counts[i]).unwrap_or(0);
+    corners[best].0.clone()
 }
 
 /// Tick labels of one axis, all in one form: plain numbers, or for an axis reaching 1e5 or
