@@ -99,7 +99,7 @@ fn table(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
         .split(',')
         .map(str::to_string)
         .collect();
-    let rows = lines.map(|l| split_row(l)).collect();
+    let rows = lines.map(split_row).collect();
     (header, rows)
 }
 

@@ -133,7 +133,9 @@ fn curves(
     by: Option<&(usize, String)>,
 ) -> Vec<Series> {
     let var = &table.names[vi];
-    let mut groups: Vec<(Option<f64>, Vec<(f64, f64)>)> = Vec::new();
+    // (value of the `by` column, points), in order of first appearance.
+    type Group = (Option<f64>, Vec<(f64, f64)>);
+    let mut groups: Vec<Group> = Vec::new();
     for (r, row) in table.rows.iter().enumerate() {
         let (Some(x), Some(y)) = (row[xi], row[vi]) else {
             continue;
