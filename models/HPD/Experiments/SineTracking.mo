@@ -1,0 +1,13 @@
+within HPD.Experiments;
+model SineTracking "HPD with the P-controller on a 0.33 Hz sinusoid about mid-stroke (paper Fig. 13)"
+  extends PartialDrive;
+  parameter HydroSim.Units.Length amplitude = 0.05 "Amplitude of the reference (assumed 50 mm)";
+  parameter HydroSim.Units.Frequency f = 0.33 "Frequency of the reference (paper: 0.33 Hz)";
+  HydroSim.Blocks.Sine reference(amplitude = amplitude, f = f, offset = x_start) "x_ref = x_start + amplitude sin(2 pi f t)";
+equation
+  connect(reference.y, x_ref);
+  annotation(experiment(StartTime = 0, StopTime = 6.0606, Interval = 1e-3, Tolerance = 1e-5), Documentation(info = "<html>
+<p>Two periods of the paper's sinusoidal trajectory b (3.03 s each) with the HPD: the
+comparison for the HBC velocity oscillations of Fig. 13.</p>
+</html>"));
+end SineTracking;
