@@ -1098,6 +1098,30 @@ fn stick_slip_mass_reverses_at_once_above_the_stiction_force_and_stays_stuck_bel
     }
 }
 
+/// A mass at rest with a load above r_H from the very start slips at once (the breakaway
+/// condition is already true at t = 0, so only `when initial()` can start the slip). Analytic:
+/// m a(0+) = F - r_H (the Stribeck term is r_H at v = 0) and the friction stays between d_c
+/// and r_H + d_v v, which bounds v(1 ms); the terminal velocity is (F - d_c)/d_v, reached with the time constant m/d_v = 0.1 s.
+#[test]
+fn stick_slip_mass_loaded_above_stiction_from_the_start_slips_at_once() {
+    each_method("tests/rigs/BreakawayAtStart.mo", 1.0, |r, method| {
+        let (f, m, d_v, d_c, r_h) = (500.0, 20.0, 200.0, 100.0, 400.0);
+        let v_early = r.at("load.v", 1e-3);
+        // Friction between d_c and r_H + d_v v while it speeds up from rest.
+        let (lower, upper) = ((f - r_h - d_v * 0.01) / m * 1e-3, (f - d_c) / m * 1e-3);
+        assert!(
+            v_early > lower && v_early < upper,
+            "{method:?}: v(1 ms) = {v_early}, expected in [{lower}, {upper}]"
+        );
+        let v_end = r.last("load.v");
+        let terminal = (f - d_c) / d_v;
+        assert!(
+            rel(v_end, terminal) < 1e-3,
+            "{method:?}: v(1 s) = {v_end}, terminal {terminal}"
+        );
+    });
+}
+
 #[test]
 fn cylinder_load_with_stick_slip_friction_breaks_away_when_the_chamber_pressure_overcomes_stiction()
 {

@@ -122,7 +122,9 @@ change of the mechanical degree of freedom) needs events: use
     f_F = if mode == 0 then f_load else d_v * v + mode * (d_c + (r_H - d_c) * exp(-(v / v_0) ^ 2));
     m * a = f_load - f_F;
     stuck = mode == 0;
-    when pre(mode) == 0 and f_load > r_H then
+    when initial() then
+      mode = if pre(mode) <> 0 then pre(mode) else if f_load > r_H then 1 else if f_load < -r_H then -1 else 0;
+    elsewhen pre(mode) == 0 and f_load > r_H then
       mode = 1;
     elsewhen pre(mode) == 0 and f_load < -r_H then
       mode = -1;
@@ -148,6 +150,10 @@ continuously;</li>
 <li>re-stick: while slipping, when v crosses 0 the velocity is reset to 0 exactly
 (<code>reinit</code>) and the mass sticks; if then |f_load| &gt; r_H it breaks away again at
 the same instant, in the direction of the load (event iteration).</li>
+<li>at the start (<code>when initial()</code>) a mass that starts at rest with
+|f_load| &gt; r_H slips at once in the direction of the load; without this branch the
+breakaway condition, already true at the start, would never become true and the mass would
+stay stuck for good.</li>
 </ul>
 <p>The sign of the slip is the mode, not sign(v), so the law is smooth within a mode and the
 zero crossing of v is the event that ends it. Why a mass with friction and not a separate

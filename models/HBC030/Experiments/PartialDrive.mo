@@ -4,7 +4,7 @@ partial model PartialDrive "The HBC linear drive of paper Fig. 10 with the P-con
   parameter HydroSim.Fluids.Oil oil "Oil of the whole rig";
   parameter Units.Pressure p_S = 100e5 "Supply pressure (paper: 100 bar)";
   parameter Units.Pressure p_T = 8e5 "Tank pressure (paper: 8 bar, pressure relief valve)";
-  parameter Real K_P(unit = "1/m") = 50 "P-gain: duty ratio per metre of position error (found by GainStep, see docs/rigs.md)";
+  parameter Real K_P(unit = "1/m") = 100 "P-gain: duty ratio per metre of position error (found by GainStep, see docs/rigs.md)";
   parameter Units.Position x_start = 0.1 "Initial position of the load";
   parameter Units.Pressure p_hold = (p_S * drive.cylinder.A_2 + drive.m * drive.g) / drive.cylinder.A_1 "Holding pressure (63.4 bar)";
   HydroSim.Sources.PressureSource supply(p = p_S) "Constant-pressure supply";

@@ -4,7 +4,7 @@ partial model PartialDrive "HPD of paper Fig. 11 with the P-controller; the refe
   parameter HydroSim.Fluids.Oil oil "Oil of the whole rig";
   parameter Units.Pressure p_S = 100e5 "Supply pressure (paper: 100 bar)";
   parameter Units.Pressure p_T = 8e5 "Tank pressure (paper: 8 bar)";
-  parameter Real K_P(unit = "1/m") = 50 "P-gain: spool stroke per metre of position error (found by GainStep, see docs/rigs.md)";
+  parameter Real K_P(unit = "1/m") = 80 "P-gain: spool stroke per metre of position error (found by GainStep, see docs/rigs.md)";
   parameter Units.Position x_start = 0.1 "Initial position of the load";
   parameter Units.Volume V_h = 50e-6 "Hose volume between valve and piston chamber (assumed 50 cm3)";
   parameter Units.VolumeFlowRate Q_N = 10 / 60000 "Valve flow per metering edge at full stroke and 5 bar (assumed 10 l/min)";
