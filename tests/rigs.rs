@@ -192,19 +192,23 @@ fn assert_gain_found(class: &str, step: f64) {
 
 /// Convergence: each HPD experiment and the first 0.3 s of the HBC sine (cut for CI), BDF at
 /// the experiment's tolerance against BDF at a tenth of it, on the quantities docs/rigs.md
-/// reports: supply energy to 1e-3, the mean chamber pressure to 2e-3 (a fifth of the 1 % it is
-/// claimed to). Pointwise positions are printed, not asserted: on the stick-slip limit cycle a breakaway a little earlier shifts the motion, and
+/// reports: supply energy to 1e-3 (HPD; 1e-2 for the HBC cut, see below), the mean chamber
+/// pressure to 2e-3 (a fifth of the 1 % it is claimed to). Pointwise positions are printed, not asserted: on the stick-slip limit cycle a breakaway a little earlier shifts the motion, and
 /// even BDF at 1e-7 and 1e-8 differ by 0.13 mm on the HPD sine (docs/rigs.md).
 #[test]
 fn experiments_agree_with_a_tenth_of_the_tolerance() {
+    // (class, stop for CI, energy tolerance). The HBC's energy at the cut instant follows the
+    // load position (p_S A_2 dx goes back to the supply), and the breakaway instant moves
+    // with the tolerance: 70 um and 6.7e-3 between 1e-5 and 1e-6 at 0.3 s, measured before
+    // this bound of 1e-2 was set; the note's HBC/HPD energy ratios (0.3) need far less.
     let cases = [
-        ("HPD.Experiments.RampTracking", None),
-        ("HPD.Experiments.SineTracking", None),
-        ("HPD.Experiments.Holding", None),
-        ("HPD.Experiments.GainStep", None),
-        ("HBC030.Experiments.SineTracking", Some(0.3)),
+        ("HPD.Experiments.RampTracking", None, 1e-3),
+        ("HPD.Experiments.SineTracking", None, 1e-3),
+        ("HPD.Experiments.Holding", None, 1e-3),
+        ("HPD.Experiments.GainStep", None, 1e-3),
+        ("HBC030.Experiments.SineTracking", Some(0.3), 1e-2),
     ];
-    for (class, stop) in cases {
+    for (class, stop, energy_tol) in cases {
         let (a, b) = tenth_pair(class, stop, Method::Bdf);
         let d = compare(&a.r, &b.r);
         eprintln!(
@@ -219,7 +223,7 @@ fn experiments_agree_with_a_tenth_of_the_tolerance() {
             d.p_a_mean_rel
         );
         assert!(
-            d.energy_rel < 1e-3,
+            d.energy_rel < energy_tol,
             "{class}: energies differ by {}",
             d.energy_rel
         );
@@ -298,12 +302,8 @@ fn sweep_forward_efficiency() {
 #[test]
 #[ignore = "sweep: recuperation efficiency characteristic (docs/rigs.md), long"]
 fn sweep_recuperation_efficiency() {
-    let mut points = Vec::new();
-    for duty in [-0.25, -0.5, -0.75] {
-        for q in [5.0] {
-            points.push((duty, q / 60000.0));
-        }
-    }
+    // The throttle passes 5 l/min at 10 bar; the duty ratio sets the flow.
+    let points: Vec<(f64, f64)> = [-0.25, -0.5, -0.75].map(|d| (d, 5.0 / 60000.0)).to_vec();
     par_map(&points, |(duty, q)| recuperation_point(*duty, *q));
 }
 
