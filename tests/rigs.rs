@@ -169,8 +169,10 @@ fn hpd_default_gain_is_the_last_before_the_loop_oscillates() {
     assert_gain_found("HPD.Experiments.GainStep", HPD_GAIN_STEP);
 }
 
-/// Two HBC gain tests of 3 s each (about a minute of CPU).
+/// Two HBC gain tests of 3 s each: 360,000 steps at the default gain, about three minutes of
+/// CPU together (15 min wall each on the loaded build machine), so not in CI.
 #[test]
+#[ignore = "long: two 3 s HBC runs; run with --ignored (passed, see docs/rigs.md)"]
 fn hbc_default_gain_is_the_last_before_the_loop_oscillates() {
     assert_gain_found("HBC030.Experiments.GainStep", HBC_GAIN_STEP);
 }
