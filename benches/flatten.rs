@@ -11,7 +11,7 @@ mod common;
 
 use common::{TempModel, best_of, circuit};
 
-use hydrosim::driver::{LibraryOptions, Report};
+use hydrosim::pipeline::{LibraryOptions, Report};
 
 fn main() {
     let pairs: usize = std::env::var("PAIRS")

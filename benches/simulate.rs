@@ -20,7 +20,7 @@ use std::time::Duration;
 mod common;
 
 use common::{TempModel, best_of, chain, ms};
-use hydrosim::driver::{Report, SimulateOptions};
+use hydrosim::pipeline::{Report, SimulateOptions};
 use hydrosim::runtime::{SimModel, compile};
 use hydrosim::solve::{Method, OdeModel, Stats};
 

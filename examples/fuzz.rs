@@ -20,7 +20,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-use hydrosim::driver::{LibraryOptions, Report, SimulateOptions, method_name};
+use hydrosim::pipeline::{LibraryOptions, Report, SimulateOptions, method_name};
 use hydrosim::solve::Method;
 
 #[path = "../tests/common/mutate.rs"]

@@ -7,12 +7,12 @@
 //! stages for the command line and the tests.
 
 pub mod diagnostics;
-pub mod driver;
 pub mod eval;
 pub mod flat;
 pub mod instantiate;
 pub mod library;
 pub mod output;
+pub mod pipeline;
 pub mod runtime;
 pub mod solve;
 pub mod structure;

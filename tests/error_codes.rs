@@ -9,7 +9,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use hydrosim::diagnostics::catalogue::CATALOGUE;
-use hydrosim::driver::{LibraryOptions, Report, SimulateOptions};
+use hydrosim::pipeline::{LibraryOptions, Report, SimulateOptions};
 
 /// Codes produced by the special cases of this file, not by a catalogue example.
 const SPECIAL: &[&str] = &[
@@ -227,7 +227,7 @@ fn redaction_replaces_run_values_and_keeps_source_lines() {
 }
 
 /// The catalogue example of `code` run as `hydrosim simulate` runs it: its failure.
-fn run_failure_of_example(code: &str) -> hydrosim::driver::RunFailure {
+fn run_failure_of_example(code: &str) -> hydrosim::pipeline::RunFailure {
     let entry = CATALOGUE.iter().find(|e| e.code == code).unwrap();
     let scratch = Scratch::new(&format!("{code}-instant"));
     let path = scratch.write(&format!("{code}.mo"), entry.example.as_bytes());

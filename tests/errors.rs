@@ -1,7 +1,7 @@
 //! Rendered syntax errors: one insta snapshot per broken input in `tests/syntax/errors/`,
 //! plus exact checks of what the issue asks for (line, caret, the word `;`, several errors).
 
-use hydrosim::driver::Report;
+use hydrosim::pipeline::Report;
 use std::path::Path;
 
 /// Renders the diagnostics of one file as `hydrosim check` prints them.
@@ -109,7 +109,7 @@ fn every_catalogue_example_produces_its_own_code() {
         let mut report = Report::new();
         let path = dir.join("example.mo");
         std::fs::write(&path, entry.example).unwrap();
-        let options = hydrosim::driver::LibraryOptions::default();
+        let options = hydrosim::pipeline::LibraryOptions::default();
         if entry.code < "E0300" {
             let parsed = report.parse_source("example.mo", entry.example);
             assert!(parsed.is_none(), "{} example parses", entry.code);

@@ -3,7 +3,7 @@
 //! integration method. A case fails when its construct breaks: each asserts the values the
 //! construct produces, not only that the run ended.
 
-use hydrosim::driver::{LibraryOptions, Report, SimulateOptions};
+use hydrosim::pipeline::{LibraryOptions, Report, SimulateOptions};
 use hydrosim::solve::Method;
 use std::f64::consts::PI;
 

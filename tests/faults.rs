@@ -3,7 +3,7 @@
 //! the equation and the values it read, and an accumulator driven below its pre-charge runs
 //! through (with its volume balance checked against the closed-form integral of its capacity).
 
-use hydrosim::driver::{LibraryOptions, Report, RunFailure, SimulateOptions};
+use hydrosim::pipeline::{LibraryOptions, Report, RunFailure, SimulateOptions};
 
 /// Simulates `file`; returns the failure (if any), the CSV text and the rendered report.
 fn run(file: &str) -> (Option<RunFailure>, String, String) {

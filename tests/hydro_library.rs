@@ -8,7 +8,7 @@
 
 use std::f64::consts::PI;
 
-use hydrosim::driver::{LibraryOptions, Report, SimulateOptions};
+use hydrosim::pipeline::{LibraryOptions, Report, SimulateOptions};
 use hydrosim::solve::Method;
 
 /// The integration methods; the event-based examples are run with each.

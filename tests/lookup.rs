@@ -2,7 +2,7 @@
 //! `assert`s hold (a failed one stops the run, which fails the test) and its values are
 //! checked here against the spec's; each invalid twin is refused with its error code.
 
-use hydrosim::driver::{LibraryOptions, Report, SimulateOptions};
+use hydrosim::pipeline::{LibraryOptions, Report, SimulateOptions};
 
 #[path = "common/results.rs"]
 mod results;

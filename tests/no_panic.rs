@@ -5,14 +5,14 @@
 //! and a short simulation, each on a worker thread with a wall-clock bound. Writes only
 //! temporary files.
 
-use hydrosim::driver::Report;
+use hydrosim::pipeline::Report;
 use std::collections::BTreeMap;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::process::Command;
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
-use hydrosim::driver::{LibraryOptions, SimulateOptions};
+use hydrosim::pipeline::{LibraryOptions, SimulateOptions};
 use hydrosim::solve::Method;
 
 const METHODS: [Method; 3] = [Method::Bdf, Method::Esdirk34, Method::TrBdf2];
@@ -35,7 +35,7 @@ fn check_file_in_process(path: &std::path::Path, text: &str) -> usize {
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         let mut report = Report::new();
         let models = report
-            .check_file(path, &hydrosim::driver::LibraryOptions::default())
+            .check_file(path, &hydrosim::pipeline::LibraryOptions::default())
             .unwrap_or(0);
         let _ = report.render();
         models

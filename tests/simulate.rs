@@ -1,7 +1,7 @@
 //! Simulations against physics: every expected number here comes from an analytic solution
 //! (or a hand-derived steady state), never from an earlier run.
 
-use hydrosim::driver::{LibraryOptions, Report, SimulateOptions};
+use hydrosim::pipeline::{LibraryOptions, Report, SimulateOptions};
 
 #[path = "common/results.rs"]
 mod results;

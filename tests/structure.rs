@@ -1,7 +1,7 @@
 //! The sorted system (`hydrosim flatten --emit blt`) as snapshots: states, aliases, blocks,
 //! torn loops; and structural errors that name the culprit.
 
-use hydrosim::driver::{LibraryOptions, Report, SimulateOptions};
+use hydrosim::pipeline::{LibraryOptions, Report, SimulateOptions};
 
 fn blt(target: &str) -> String {
     blt_of(target, None)

@@ -7,7 +7,7 @@
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
-use hydrosim::driver::{LibraryOptions, Report, SimulateOptions};
+use hydrosim::pipeline::{LibraryOptions, Report, SimulateOptions};
 use libfuzzer_sys::fuzz_target;
 
 fn scratch() -> &'static PathBuf {

@@ -5,10 +5,10 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use hydrosim::diagnostics::catalogue;
-use hydrosim::driver::{LibraryOptions, Report};
+use hydrosim::pipeline::{LibraryOptions, Report};
 use hydrosim::syntax::printer;
 
-mod cli_simulate;
+mod simulate;
 
 /// Exit code for a clean run.
 const OK: u8 = 0;
@@ -41,7 +41,7 @@ enum Command {
     /// Simulate a model and write its results as CSV.
     Simulate {
         #[command(flatten)]
-        args: cli_simulate::SimulateArgs,
+        args: simulate::SimulateArgs,
         #[command(flatten)]
         library: LibraryArgs,
     },
@@ -119,7 +119,7 @@ fn main() -> ExitCode {
             emit,
             library,
         } => flatten(&target, model.as_deref(), emit, &library),
-        Command::Simulate { args, library } => cli_simulate::simulate(&args, &library.options()),
+        Command::Simulate { args, library } => simulate::simulate(&args, &library.options()),
     };
     ExitCode::from(code)
 }
@@ -165,7 +165,7 @@ fn flatten(target: &str, model: Option<&str>, emit: FlatEmit, library: &LibraryA
     let flat = report.flatten(target, model, &library.options());
     let text = match (&flat, emit) {
         (Some(model), FlatEmit::Flat) => Some(hydrosim::flat::print(model)),
-        (Some(model), FlatEmit::Blt) => cli_simulate::blt(&mut report, model),
+        (Some(model), FlatEmit::Blt) => simulate::blt(&mut report, model),
         (None, _) => None,
     };
     eprint!("{}", report.render());

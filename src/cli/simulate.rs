@@ -8,7 +8,7 @@ use std::io::{self, BufWriter, Write};
 use std::path::PathBuf;
 
 use clap::ValueEnum;
-use hydrosim::driver::{LibraryOptions, Report, SimulateOptions, SimulationOutcome};
+use hydrosim::pipeline::{LibraryOptions, Report, SimulateOptions, SimulationOutcome};
 use hydrosim::solve::Method;
 
 #[derive(Clone, Copy, ValueEnum)]

@@ -11,16 +11,15 @@ mod instantiate;
 mod library;
 mod render;
 mod run;
-mod source_map;
 mod structure;
 mod syntax;
 
+pub use crate::syntax::SourceMap;
 pub use eval::{call_failure_text, eval_diagnostic};
 pub use instantiate::instantiate_diagnostic;
 pub use library::library_diagnostic;
 pub use render::render;
 pub use run::run_failure_diagnostic;
-pub use source_map::SourceMap;
 pub use structure::structure_diagnostic;
 pub use syntax::syntax_diagnostic;
 

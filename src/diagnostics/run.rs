@@ -4,7 +4,7 @@
 
 use codespan_reporting::diagnostic::{Diagnostic, Label};
 
-use crate::driver::RunFailure;
+use crate::pipeline::RunFailure;
 use crate::syntax::ast::FileId;
 
 pub fn run_failure_diagnostic(f: &RunFailure, kept_until: f64) -> Diagnostic<FileId> {

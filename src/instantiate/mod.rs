@@ -3,7 +3,7 @@
 //! Reads the loaded [`Library`]. Builds the instance tree (`tree`: extends, components,
 //! modifiers merged outer-over-inner; `redeclare`, `conditional`, `inner_outer`, `records`
 //! for redeclarations, conditional components, inner/outer and record values), turns its
-//! scalars into flat variables (`emit`), its equations into flat equations with every name
+//! scalars into flat variables (`flat_variables`), its equations into flat equations with every name
 //! resolved (`equations`, `expr`, with `algebra` and `array_functions` for arrays), and its
 //! `connect` equations into connection-set equations (`connect`); `balance` checks the
 //! counts. Changes nothing in the library; errors are collected, not thrown, so one run
@@ -16,10 +16,10 @@ mod conditional;
 mod connect;
 mod constants;
 mod conversions;
-mod emit;
 mod equations;
 mod error;
 mod expr;
+mod flat_variables;
 mod function_lookup;
 mod inner_outer;
 mod lookup;

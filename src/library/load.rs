@@ -10,7 +10,7 @@ use super::error::LibraryError;
 use super::order::{OrderProblem, arrange, parse_order};
 use super::store::{ClassId, Store, component_names};
 use super::tree::{RelPath, Tree, child};
-use crate::diagnostics::SourceMap;
+use crate::syntax::SourceMap;
 use crate::syntax::{self, ast::FileId};
 
 /// Where loaded things go: shared by package trees and single files.

@@ -25,7 +25,7 @@ pub use error::{LibraryError, RootOrigin, Within};
 pub use path::{EMBEDDED_TREES, LibraryPath, Root, RootSource};
 pub use store::{ClassId, LoadedClass};
 
-use crate::diagnostics::SourceMap;
+use crate::syntax::SourceMap;
 use crate::syntax::ast::{ClassDef, FileId};
 use load::{Loader, Sink, classes_in};
 use store::Store;

@@ -6,7 +6,7 @@ mod compile;
 mod delay;
 mod diagnose;
 mod events;
-mod init;
+mod initialize;
 mod model;
 mod sparsity;
 mod system;

@@ -150,7 +150,7 @@ impl OdeModel for SimModel {
 
     fn initial_state(&self, t: f64, x: &mut [f64]) {
         let mut sys = self.sys.borrow_mut();
-        if let Err(e) = super::init::initialize(&mut sys, t) {
+        if let Err(e) = super::initialize::initialize(&mut sys, t) {
             self.failure.borrow_mut().get_or_insert((t, e));
         }
         for (i, &v) in sys.model.states.iter().enumerate() {

@@ -4,9 +4,9 @@ pub mod graph;
 
 mod alias;
 mod analyse;
+mod blt_print;
 mod causalize;
 mod dae;
-mod emit;
 mod error;
 mod expr;
 mod index;
@@ -17,9 +17,9 @@ mod unknowns;
 
 pub use alias::{Alias, AliasValue, eliminate_aliases};
 pub use analyse::{Analysis, analyse};
+pub use blt_print::emit_blt;
 pub use causalize::{SolvedBlock, SortedSystem, TornSystem, causalize};
 pub use dae::{AssertCheck, Dae, Residual, Role, WhenAction, WhenBranch, WhenClause};
-pub use emit::emit_blt;
 pub use error::{Culprit, StructureError, StructureErrorKind};
 pub use init::InitSystem;
 pub use lower::lower;

@@ -9,7 +9,7 @@
 use std::collections::HashMap;
 use std::fmt;
 
-use super::graph::ExprGraph;
+use super::expr_graph::ExprGraph;
 use super::node::{Crossing, ExprId, Fn1, Fn2, Node, Relation};
 use super::walk::reachable;
 use crate::flat::VarId;

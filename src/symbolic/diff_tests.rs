@@ -4,7 +4,7 @@
 use proptest::prelude::*;
 
 use super::diff::{DiffError, diff, diff_time, diff_time_with};
-use super::graph::ExprGraph;
+use super::expr_graph::ExprGraph;
 use super::node::{Fn1, Fn2, Node};
 use super::print::to_text;
 use super::testgen::{self, NVARS, close};

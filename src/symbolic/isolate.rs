@@ -8,7 +8,7 @@
 //! derivative says nothing about how the value changes.
 
 use super::diff::diff_leaf;
-use super::graph::ExprGraph;
+use super::expr_graph::ExprGraph;
 use super::node::{ExprId, Fn1, Fn2, Node};
 use super::walk::{contains, reachable, substitute};
 use crate::flat::VarId;

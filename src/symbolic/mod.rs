@@ -7,11 +7,11 @@
 mod diff;
 #[cfg(test)]
 mod diff_tests;
-mod graph;
+mod expr_graph;
+mod isolate;
 mod node;
 mod print;
 mod rebuild;
-mod solve;
 mod tape;
 mod tape_eval;
 #[cfg(test)]
@@ -21,10 +21,10 @@ mod testgen;
 mod walk;
 
 pub use diff::{DiffError, diff, diff_leaf, diff_time, diff_time_with};
-pub use graph::{ExprGraph, apply_fn1, apply_fn2, relation_holds};
+pub use expr_graph::{ExprGraph, apply_fn1, apply_fn2, relation_holds};
+pub use isolate::{Solvability, solve_for, solve_for_node};
 pub use node::{Const, Crossing, ExprId, Fn1, Fn2, Node, Relation};
 pub use print::{to_text, to_text_with};
-pub use solve::{Solvability, solve_for, solve_for_node};
 pub use tape::{DelayInfo, RelationInfo, SampleInfo, Step, Tape, TapeError};
 pub use tape_eval::{Ctx, EvalError, Mode, Scratch};
 pub use walk::{contains, eval_reference, reachable, rebuild, substitute};

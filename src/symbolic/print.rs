@@ -4,7 +4,7 @@
 //! Shared subexpressions are printed at every use (the text is a tree); printing uses an
 //! explicit stack, so deep expressions need no recursion.
 
-use super::graph::ExprGraph;
+use super::expr_graph::ExprGraph;
 use super::node::{Crossing, ExprId, Fn1, Fn2, Node, Relation};
 use crate::flat::VarId;
 

@@ -2,7 +2,7 @@
 //! rewriting whole expressions by a map on their leaves. Reads and extends the graph;
 //! existing nodes never change.
 
-use super::graph::ExprGraph;
+use super::expr_graph::ExprGraph;
 use super::node::{ExprId, Node};
 
 impl ExprGraph {

@@ -12,7 +12,7 @@ use std::collections::{BTreeSet, HashMap};
 use std::fmt;
 use std::sync::atomic::{AtomicU64, Ordering};
 
-use super::graph::ExprGraph;
+use super::expr_graph::ExprGraph;
 use super::node::{Crossing, ExprId, Fn1, Fn2, Node, Relation};
 
 /// One step of a tape program, run in order.

@@ -7,7 +7,7 @@
 
 use std::f64::consts::LN_10;
 
-use super::graph::{apply_fn1, apply_fn2, relation_holds};
+use super::expr_graph::{apply_fn1, apply_fn2, relation_holds};
 use super::node::Relation;
 use super::node::{Fn1, Fn2};
 use super::tape::{Op, Tape};

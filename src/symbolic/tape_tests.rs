@@ -5,7 +5,7 @@
 use proptest::prelude::*;
 
 use super::diff::diff;
-use super::graph::ExprGraph;
+use super::expr_graph::ExprGraph;
 use super::node::{Crossing, ExprId, Node, Relation};
 use super::tape::{Step, Tape, TapeError};
 use super::tape_eval::{Ctx, Mode, Scratch};

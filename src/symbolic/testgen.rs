@@ -1,7 +1,7 @@
 //! Test support: random expressions built from a small "program" of operations, and the
 //! leaf values and user function the tests evaluate them with. Test builds only.
 
-use super::graph::ExprGraph;
+use super::expr_graph::ExprGraph;
 use super::node::{Crossing, ExprId, Fn1, Fn2, Node, Relation};
 use crate::flat::VarId;
 

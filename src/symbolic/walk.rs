@@ -5,7 +5,7 @@
 
 use std::collections::HashSet;
 
-use super::graph::{ExprGraph, apply_fn1, apply_fn2, relation_holds};
+use super::expr_graph::{ExprGraph, apply_fn1, apply_fn2, relation_holds};
 use super::node::{ExprId, Node};
 
 /// Every node reachable from `roots`, ascending by id. Operands have smaller ids than their

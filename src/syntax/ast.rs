@@ -14,7 +14,7 @@ mod expr;
 
 pub use expr::*;
 
-/// Index of a source file in the [`crate::diagnostics::SourceMap`].
+/// Index of a source file in the [`crate::syntax::SourceMap`].
 pub type FileId = u32;
 
 /// A byte range in one source file.

@@ -5,12 +5,14 @@
 
 pub mod ast;
 mod build;
-mod diagnose;
 mod error;
 mod grammar;
 pub mod parser;
 pub mod printer;
+mod recovery;
+mod source_map;
 pub(crate) mod tokens;
 
 pub use error::{Construct, Expected, Found, SyntaxError, SyntaxErrorKind};
 pub use parser::{parse, parse_expression};
+pub use source_map::SourceMap;

@@ -1,7 +1,7 @@
 //! Entry points of the syntax stage: text -> AST, with error recovery.
 //!
 //! Reads one file's text. pest parses it; on success `build` makes the AST. On failure the
-//! error is diagnosed (`diagnose`), the text is repaired in a copy of the same length (a
+//! error is diagnosed (`recovery::diagnose`), the text is repaired in a copy of the same length (a
 //! missing `;` inserted, or the broken statement blanked out) and parsed again, so several
 //! independent errors are reported together. Offsets never move, so every span points into
 //! the original text.
@@ -12,9 +12,9 @@ use std::sync::Mutex;
 
 use super::ast::{Expr, FileId, Span, StoredDefinition};
 use super::build::Builder;
-use super::diagnose::{Repair, diagnose};
 use super::error::{SyntaxError, SyntaxErrorKind};
 use super::grammar::{ModelicaParser, Rule};
+use super::recovery::{Repair, diagnose};
 
 /// At most this many errors are reported for one file; after that recovery stops.
 const MAX_ERRORS: usize = 20;
