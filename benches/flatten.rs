@@ -11,7 +11,8 @@ mod common;
 
 use common::{TempModel, best_of, circuit};
 
-use hydrosim::pipeline::{LibraryOptions, Report};
+use hydrosim::diagnostics::Report;
+use hydrosim::pipeline::LibraryOptions;
 
 fn main() {
     let pairs: usize = std::env::var("PAIRS")

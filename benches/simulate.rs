@@ -20,7 +20,8 @@ use std::time::Duration;
 mod common;
 
 use common::{TempModel, best_of, chain, ms};
-use hydrosim::pipeline::{Report, SimulateOptions};
+use hydrosim::diagnostics::Report;
+use hydrosim::pipeline::SimulateOptions;
 use hydrosim::runtime::{SimModel, compile};
 use hydrosim::solve::{Method, OdeModel, Stats};
 
@@ -57,8 +58,8 @@ fn main() {
 fn sim_model(pairs: usize) -> SimModel {
     let file = TempModel::new("Gen.mo", &chain(pairs, 1));
     let flat = file.flatten(Some("Gen.Circuit"));
-    let mut a = hydrosim::structure::analyse(&flat).unwrap();
-    let compiled = compile(&flat, &mut a.dae, &a.sorted, &a.aliases, &a.init).unwrap();
+    let a = hydrosim::structure::analyse(&flat).unwrap();
+    let compiled = compile(&flat, &a).unwrap();
     SimModel::new(compiled, 0.0)
 }
 

@@ -215,13 +215,9 @@ fn equation_unknown_pairs(dae: &Dae) -> Vec<(ExprId, ExprId)> {
 
 fn compile_stage(flat: &FlatModel, a: &Analysis, runs: usize) -> (CompiledModel, Vec<Row>) {
     let mut compiled = None;
-    let time = best_of_with(
-        runs,
-        || a.dae.clone(),
-        |mut d: Dae| {
-            compiled = Some(compile(flat, &mut d, &a.sorted, &a.aliases, &a.init).unwrap());
-        },
-    );
+    let time = best_of(runs, || {
+        compiled = Some(compile(flat, a).unwrap());
+    });
     let compiled = compiled.unwrap();
     let reference_time = best_of(runs, || drop(black_box(compiled.clone())));
     let row = Row {

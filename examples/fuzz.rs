@@ -20,7 +20,8 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-use hydrosim::pipeline::{LibraryOptions, Report, SimulateOptions, method_name};
+use hydrosim::diagnostics::Report;
+use hydrosim::pipeline::{LibraryOptions, SimulateOptions, method_name};
 use hydrosim::solve::Method;
 
 #[path = "../tests/common/mutate.rs"]

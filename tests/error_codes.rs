@@ -8,8 +8,9 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+use hydrosim::diagnostics::Report;
 use hydrosim::diagnostics::catalogue::CATALOGUE;
-use hydrosim::pipeline::{LibraryOptions, Report, SimulateOptions};
+use hydrosim::pipeline::{LibraryOptions, SimulateOptions};
 
 /// Codes produced by the special cases of this file, not by a catalogue example.
 const SPECIAL: &[&str] = &[
@@ -241,7 +242,7 @@ fn run_failure_of_example(code: &str) -> hydrosim::pipeline::RunFailure {
     let failure = outcome
         .failure
         .unwrap_or_else(|| panic!("{code}: the example ran through"));
-    assert_eq!(failure.code, code, "{failure}");
+    assert_eq!(failure.code(), code, "{failure:?}");
     failure
 }
 
@@ -592,6 +593,6 @@ fn e0536_a_run_stopped_by_its_wall_clock_limit() {
         ..SimulateOptions::default()
     };
     let outcome = report.simulate(flat, &opts, &mut std::io::sink()).unwrap();
-    assert_eq!(outcome.failure.map(|f| f.code), Some("E0536"));
+    assert_eq!(outcome.failure.map(|f| f.code()), Some("E0536"));
     snapshot("E0536", &scratch.shown(&report.render()));
 }

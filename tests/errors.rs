@@ -1,7 +1,7 @@
 //! Rendered syntax errors: one insta snapshot per broken input in `tests/syntax/errors/`,
 //! plus exact checks of what the issue asks for (line, caret, the word `;`, several errors).
 
-use hydrosim::pipeline::Report;
+use hydrosim::diagnostics::Report;
 use std::path::Path;
 
 /// Renders the diagnostics of one file as `hydrosim check` prints them.
@@ -135,7 +135,7 @@ fn every_catalogue_example_produces_its_own_code() {
                 let failure = outcome
                     .failure
                     .unwrap_or_else(|| panic!("{}: the run must fail", entry.code));
-                assert_eq!(failure.code, entry.code, "{failure}");
+                assert_eq!(failure.code(), entry.code, "{failure:?}");
             } else {
                 let flat = flat.unwrap_or_else(|| panic!("{}: {}", entry.code, report.render()));
                 assert!(

@@ -3,7 +3,8 @@
 //! integration method. A case fails when its construct breaks: each asserts the values the
 //! construct produces, not only that the run ended.
 
-use hydrosim::pipeline::{LibraryOptions, Report, SimulateOptions};
+use hydrosim::diagnostics::Report;
+use hydrosim::pipeline::{LibraryOptions, SimulateOptions};
 use hydrosim::solve::Method;
 use std::f64::consts::PI;
 
@@ -470,7 +471,7 @@ fn assert_fails(case: &str, code: &str, t: f64) {
         };
         let outcome = report.simulate(flat, &opts, &mut Vec::new()).expect("runs");
         let failure = outcome.failure.expect("the run must fail");
-        assert_eq!(failure.code, code, "{case}: {failure}");
+        assert_eq!(failure.code(), code, "{case}: {failure:?}");
         assert!(
             (failure.t - t).abs() < 1e-9,
             "{case}: failed at {}",
@@ -486,7 +487,8 @@ fn an_event_that_never_settles_is_an_error_naming_the_variable() {
     let mut report = Report::new();
     let flat = report.flatten(&path("NotSettling"), None, &LibraryOptions::default());
     let outcome = report.simulate(flat.unwrap(), &SimulateOptions::default(), &mut Vec::new());
-    let message = outcome.unwrap().failure.unwrap().message;
+    let failure = outcome.unwrap().failure.unwrap();
+    let message = hydrosim::diagnostics::run_failure_text(&failure).message;
     assert!(message.contains("`b`"), "{message}");
 }
 

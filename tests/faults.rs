@@ -3,10 +3,19 @@
 //! the equation and the values it read, and an accumulator driven below its pre-charge runs
 //! through (with its volume balance checked against the closed-form integral of its capacity).
 
-use hydrosim::pipeline::{LibraryOptions, Report, RunFailure, SimulateOptions};
+use hydrosim::diagnostics::{Report, run_failure_text};
+use hydrosim::pipeline::{LibraryOptions, SimulateOptions};
+
+/// A run's failure: its time and its words.
+struct Failure {
+    t: f64,
+    code: &'static str,
+    message: String,
+    notes: Vec<String>,
+}
 
 /// Simulates `file`; returns the failure (if any), the CSV text and the rendered report.
-fn run(file: &str) -> (Option<RunFailure>, String, String) {
+fn run(file: &str) -> (Option<Failure>, String, String) {
     let mut report = Report::new();
     let flat = report.flatten(file, None, &LibraryOptions::default());
     let flat = flat.unwrap_or_else(|| panic!("{}", report.render()));
@@ -15,7 +24,16 @@ fn run(file: &str) -> (Option<RunFailure>, String, String) {
         .simulate(flat, &SimulateOptions::default(), &mut csv)
         .unwrap_or_else(|| panic!("{}", report.render()));
     let csv = String::from_utf8(csv).expect("utf-8");
-    (outcome.failure, csv, report.render())
+    let failure = outcome.failure.map(|f| {
+        let text = run_failure_text(&f);
+        Failure {
+            t: f.t,
+            code: text.code,
+            message: text.message,
+            notes: text.notes,
+        }
+    });
+    (failure, csv, report.render())
 }
 
 fn column(csv: &str, name: &str) -> Vec<f64> {

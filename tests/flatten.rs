@@ -1,8 +1,9 @@
 //! Instantiation and flattening: insta snapshots of `hydrosim flatten` for small circuits,
 //! exact checks of the connection-set equations, and rendered errors.
 
+use hydrosim::diagnostics::Report;
 use hydrosim::flat::{EquationKind, FlatModel};
-use hydrosim::pipeline::{LibraryOptions, Report};
+use hydrosim::pipeline::LibraryOptions;
 
 fn flatten(file: &str, model: Option<&str>) -> Result<FlatModel, String> {
     let mut report = Report::new();

@@ -8,7 +8,8 @@
 
 use std::f64::consts::PI;
 
-use hydrosim::pipeline::{LibraryOptions, Report, SimulateOptions};
+use hydrosim::diagnostics::Report;
+use hydrosim::pipeline::{LibraryOptions, SimulateOptions};
 use hydrosim::solve::Method;
 
 /// The integration methods; the event-based examples are run with each.

@@ -2,7 +2,8 @@
 //! `assert`s hold (a failed one stops the run, which fails the test) and its values are
 //! checked here against the spec's; each invalid twin is refused with its error code.
 
-use hydrosim::pipeline::{LibraryOptions, Report, SimulateOptions};
+use hydrosim::diagnostics::Report;
+use hydrosim::pipeline::{LibraryOptions, SimulateOptions};
 
 #[path = "common/results.rs"]
 mod results;

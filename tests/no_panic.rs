@@ -5,7 +5,7 @@
 //! and a short simulation, each on a worker thread with a wall-clock bound. Writes only
 //! temporary files.
 
-use hydrosim::pipeline::Report;
+use hydrosim::diagnostics::Report;
 use std::collections::BTreeMap;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::process::Command;

@@ -1,7 +1,8 @@
 //! Simulations against physics: every expected number here comes from an analytic solution
 //! (or a hand-derived steady state), never from an earlier run.
 
-use hydrosim::pipeline::{LibraryOptions, Report, SimulateOptions};
+use hydrosim::diagnostics::Report;
+use hydrosim::pipeline::{LibraryOptions, SimulateOptions};
 
 #[path = "common/results.rs"]
 mod results;
@@ -456,11 +457,15 @@ fn a_failed_assert_stops_the_run_at_the_crossing_and_keeps_the_rows() {
     let outcome = report
         .simulate(flat, &SimulateOptions::default(), &mut csv)
         .unwrap();
-    let failure = outcome.failure.expect("the assert must stop the run");
-    assert_eq!(failure.code, "E0535", "{failure}");
+    let failure = outcome
+        .failure
+        .as_ref()
+        .map(hydrosim::diagnostics::run_failure_text)
+        .expect("the assert must stop the run");
+    assert_eq!(failure.code, "E0535", "{failure:?}");
     assert!(
         failure.message.contains("pressure above p_max"),
-        "{failure}"
+        "{failure:?}"
     );
     // p = 1e5 + 1e5 t reaches p_max = 2e5 at t = 1.
     assert!(
@@ -485,11 +490,15 @@ fn a_relay_that_switches_its_own_input_is_reported_as_chattering() {
     let outcome = report
         .simulate(flat, &SimulateOptions::default(), &mut std::io::sink())
         .unwrap();
-    let failure = outcome.failure.expect("chattering must stop the run");
-    assert_eq!(failure.code, "E0534", "{failure}");
+    let failure = outcome
+        .failure
+        .as_ref()
+        .map(hydrosim::diagnostics::run_failure_text)
+        .expect("chattering must stop the run");
+    assert_eq!(failure.code, "E0534", "{failure:?}");
     assert!(
         failure.message.contains("chattering") && failure.message.contains("`p < 100000`"),
-        "{failure}"
+        "{failure:?}"
     );
     assert!(
         (outcome.stats.end_time - 0.5).abs() < 1e-6,

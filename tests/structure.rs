@@ -1,7 +1,8 @@
 //! The sorted system (`hydrosim flatten --emit blt`) as snapshots: states, aliases, blocks,
 //! torn loops; and structural errors that name the culprit.
 
-use hydrosim::pipeline::{LibraryOptions, Report, SimulateOptions};
+use hydrosim::diagnostics::Report;
+use hydrosim::pipeline::{LibraryOptions, SimulateOptions};
 
 fn blt(target: &str) -> String {
     blt_of(target, None)

@@ -6,8 +6,9 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
+use hydrosim::diagnostics::Report;
 use hydrosim::flat::FlatModel;
-use hydrosim::pipeline::{LibraryOptions, Report};
+use hydrosim::pipeline::LibraryOptions;
 
 /// The best of `runs` timed runs of `f`: the least disturbed by the rest of the machine.
 pub fn best_of(runs: usize, mut f: impl FnMut()) -> Duration {

@@ -2,7 +2,7 @@
 //! Reads only the input; changes nothing.
 #![no_main]
 
-use hydrosim::pipeline::Report;
+use hydrosim::diagnostics::Report;
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {

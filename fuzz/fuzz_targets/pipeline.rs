@@ -7,7 +7,8 @@
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
-use hydrosim::pipeline::{LibraryOptions, Report, SimulateOptions};
+use hydrosim::diagnostics::Report;
+use hydrosim::pipeline::{LibraryOptions, SimulateOptions};
 use libfuzzer_sys::fuzz_target;
 
 fn scratch() -> &'static PathBuf {

@@ -4,8 +4,9 @@ use clap::{Parser, Subcommand, ValueEnum};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+use hydrosim::diagnostics::Report;
 use hydrosim::diagnostics::catalogue;
-use hydrosim::pipeline::{LibraryOptions, Report};
+use hydrosim::pipeline::LibraryOptions;
 use hydrosim::syntax::printer;
 
 mod simulate;

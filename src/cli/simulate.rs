@@ -8,7 +8,8 @@ use std::io::{self, BufWriter, Write};
 use std::path::PathBuf;
 
 use clap::ValueEnum;
-use hydrosim::pipeline::{LibraryOptions, Report, SimulateOptions, SimulationOutcome};
+use hydrosim::diagnostics::Report;
+use hydrosim::pipeline::{LibraryOptions, SimulateOptions, SimulationOutcome};
 use hydrosim::solve::Method;
 
 #[derive(Clone, Copy, ValueEnum)]

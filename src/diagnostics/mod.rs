@@ -1,15 +1,19 @@
 //! The one place that turns errors into words for people.
 //!
-//! Every stage reports plain data (`syntax::SyntaxError`, ...). This module owns the source
-//! texts ([`SourceMap`]), converts each stage's errors into codespan diagnostics (one
-//! submodule per stage) and renders them as `file:line:col`, the source line, a caret and a
-//! message.
+//! Every stage reports plain data (`syntax::SyntaxError`, ..., `pipeline::Error`,
+//! `pipeline::RunFailure`). This module converts each stage's errors into codespan
+//! diagnostics (one submodule per stage), renders them against the source texts
+//! ([`SourceMap`], kept by `syntax`) as `file:line:col`, the source line, a caret and a
+//! message, and collects them for a run in [`Report`]. It is the last stage before the
+//! command line: nothing but `cli` imports it.
 
 pub mod catalogue;
 mod eval;
 mod instantiate;
 mod library;
+mod pipeline;
 mod render;
+mod report;
 mod run;
 mod structure;
 mod syntax;
@@ -18,8 +22,10 @@ pub use crate::syntax::SourceMap;
 pub use eval::{call_failure_text, eval_diagnostic};
 pub use instantiate::instantiate_diagnostic;
 pub use library::library_diagnostic;
+pub use pipeline::pipeline_diagnostic;
 pub use render::render;
-pub use run::run_failure_diagnostic;
+pub use report::Report;
+pub use run::{RunFailureText, run_failure_diagnostic, run_failure_text};
 pub use structure::structure_diagnostic;
 pub use syntax::syntax_diagnostic;
 

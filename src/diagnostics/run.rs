@@ -1,27 +1,284 @@
-//! Words for a run that stopped early. Reads a [`RunFailure`] (plain data from the driver);
-//! produces a diagnostic with the time in the message, a label at the equation at fault when
-//! there is one, the failure's notes and a last note that the results so far are kept.
+//! Words for a run that stopped early. Reads a [`RunFailure`] (plain data gathered by the
+//! pipeline); produces its code, message, label and notes ([`RunFailureText`]) and from them
+//! a diagnostic with the time in the message, a label at the equation at fault when there is
+//! one, the failure's notes and a last note that the results so far are kept.
 
 use codespan_reporting::diagnostic::{Diagnostic, Label};
 
-use crate::pipeline::RunFailure;
-use crate::syntax::ast::FileId;
+use super::call_failure_text;
+use crate::pipeline::{
+    Changed, Culprits, Domain, DomainCall, EquationRef, RunFailure, RunFailureKind,
+};
+use crate::syntax::ast::{FileId, Span};
+
+/// A run failure in words.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunFailureText {
+    pub code: &'static str,
+    pub message: String,
+    /// The equation at fault, with what to say under its source line.
+    pub at: Option<(Span, String)>,
+    pub notes: Vec<String>,
+}
 
 pub fn run_failure_diagnostic(f: &RunFailure, kept_until: f64) -> Diagnostic<FileId> {
+    let text = run_failure_text(f);
     let message = if f.t.is_nan() {
-        format!("the simulation failed: {}", f.message)
+        format!("the simulation failed: {}", text.message)
     } else {
-        format!("the simulation failed at t = {}: {}", f.t, f.message)
+        format!("the simulation failed at t = {}: {}", f.t, text.message)
     };
-    let labels =
-        f.at.iter()
-            .map(|(span, text)| Label::primary(span.file, span.range()).with_message(text.clone()))
-            .collect();
-    let mut notes = f.notes.clone();
+    let labels = text
+        .at
+        .iter()
+        .map(|(span, text)| Label::primary(span.file, span.range()).with_message(text.clone()))
+        .collect();
+    let mut notes = text.notes;
     notes.push(format!("the results up to t = {kept_until} are kept"));
     Diagnostic::error()
-        .with_code(f.code)
+        .with_code(text.code)
         .with_message(message)
         .with_labels(labels)
         .with_notes(notes)
+}
+
+/// The failure's code, message, label and notes (the failed call of a user function first).
+pub fn run_failure_text(f: &RunFailure) -> RunFailureText {
+    let mut text = kind_text(&f.kind, f.t);
+    if let Some(call) = &f.failed_call {
+        text.notes.insert(0, call_failure_text(call));
+    }
+    text.code = f.code();
+    text
+}
+
+fn plain(message: String) -> RunFailureText {
+    RunFailureText {
+        code: "",
+        message,
+        at: None,
+        notes: Vec::new(),
+    }
+}
+
+fn kind_text(kind: &RunFailureKind, t: f64) -> RunFailureText {
+    use RunFailureKind as K;
+    match kind {
+        K::CallFailed(call) => plain(call_failure_text(call)),
+        K::Assertion { message } => plain(format!("assertion failed: {message}")),
+        K::Timeout => plain("the wall-clock time limit (--timeout) was reached".into()),
+        K::Interrupted => plain("interrupted".into()),
+        K::Output { error } => plain(format!("writing results failed: {error}")),
+        K::StepFailed { h, message } => plain(format!(
+            "the integrator could not take a step (step size {h:e}): {message}; the \
+             solution may grow without bound here, or a value may jump without an event"
+        )),
+        K::TooManySteps { steps } => plain(format!(
+            "the integrator took the maximum number of steps ({steps})"
+        )),
+        K::EventFailed => plain(format!("the event at t = {t} could not be completed")),
+        K::InvalidOptions { message } => plain(format!("invalid solver options: {message}")),
+        K::InvalidModel { message } => plain(format!("invalid model: {message}")),
+        K::Newton {
+            residual,
+            culprits,
+            domain,
+        } => newton(*residual, culprits, domain),
+        K::InitNewton { residual } => plain(format!(
+            "the initialization did not converge (residual {residual:e})"
+        )),
+        K::Internal { message } => plain(format!("internal error: {message}")),
+        K::NotSettled {
+            iterations,
+            changing,
+            reinit,
+        } => not_settled(*iterations, changing, *reinit),
+        K::RelationsCycle { culprits } => relations_cycle(culprits),
+        K::SolverPanic { message, method } => solver_panic(message, *method),
+        K::Chattering {
+            events,
+            window,
+            relations,
+        } => chattering(*events, *window, relations),
+        K::StateNotFinite { state } => plain(format!(
+            "the state `{state}` is not finite (NaN or infinite) after an event"
+        )),
+        K::DerivativeNotFinite { state } => plain(format!(
+            "the derivative of `{state}` is not finite (NaN or infinite)"
+        )),
+        K::NonFinite {
+            value,
+            culprits,
+            domain,
+        } => non_finite(value.as_ref(), culprits, domain),
+    }
+}
+
+fn newton(residual: f64, culprits: &Culprits, domain: &Domain) -> RunFailureText {
+    let mut f = plain(format!(
+        "Newton's method did not converge (residual {residual:e}) on {}",
+        equation_list(&culprits.equations)
+    ));
+    f.at = culprits.at.map(|s| (s, "in this equation".into()));
+    f.notes.push(format!(
+        "at the last iterate it reads {}",
+        inputs(&culprits.reads)
+    ));
+    add_domain_notes(&mut f, domain);
+    f
+}
+
+fn not_settled(iterations: usize, changing: &[Changed], reinit: bool) -> RunFailureText {
+    let mut names: Vec<String> = changing
+        .iter()
+        .map(|c| format!("`{}` ({} -> {})", c.name, c.pre, c.now))
+        .collect();
+    if reinit {
+        names.push("a state set by `reinit`".into());
+    }
+    let mut f = plain(format!(
+        "the event iteration did not settle after {iterations} passes: {} kept changing",
+        names.join(", ")
+    ));
+    f.notes.push(
+        "when-clauses whose assignments make their own or each other's conditions become true again (two branches that undo each other) loop; make the conditions exclusive or give the switch hysteresis".into(),
+    );
+    f
+}
+
+fn relations_cycle(culprits: &Culprits) -> RunFailureText {
+    let mut f = plain(format!(
+        "the relations inside the algebraic loop {} do not settle: solved with one set of their values, the solution gives them other values, and back",
+        equation_list(&culprits.equations)
+    ));
+    f.at = culprits.at.map(|s| (s, "in this loop".into()));
+    f.notes.push(format!(
+        "at the last pass it reads {}",
+        inputs(&culprits.reads)
+    ));
+    f.notes.push(
+        "a switching element whose own flow decides its state (a check valve in series with an orifice) needs a law that is continuous at the switching point, hysteresis, or a small volume between the elements".into(),
+    );
+    f
+}
+
+/// A panic inside the numeric library, caught by the solver.
+fn solver_panic(message: &str, method: Option<&str>) -> RunFailureText {
+    let mut f = plain(format!(
+        "the integrator failed internally (a panic in the solver library): {message}"
+    ));
+    let method = method.map_or("this method".to_string(), |m| format!("`--method {m}`"));
+    f.notes.push(format!(
+        "this is a defect of hydrosim or its solver, not of the model: please report it; meanwhile try another method than {method} (e.g. `--method bdf`) or a tighter `--tolerance`"
+    ));
+    f
+}
+
+fn chattering(events: usize, window: f64, relations: &[String]) -> RunFailureText {
+    let relations: Vec<String> = relations.iter().map(|r| format!("`{r}`")).collect();
+    let mut f = plain(format!(
+        "chattering, {events} events within {window:e} s, switching {}",
+        relations.join(", ")
+    ));
+    f.notes
+        .push("add hysteresis or dynamics to the component that switches".into());
+    f
+}
+
+fn non_finite(
+    value: Option<&(String, f64)>,
+    culprits: &Culprits,
+    domain: &Domain,
+) -> RunFailureText {
+    let what = match value {
+        Some((name, value)) => format!("`{name}` = {value}"),
+        None => "a block's unknowns".into(),
+    };
+    let mut f = plain(format!(
+        "{what} is not finite, computed from {}",
+        equation_list(&culprits.equations)
+    ));
+    f.at = culprits
+        .at
+        .map(|s| (s, "this equation gives NaN or infinity".into()));
+    f.notes
+        .push(format!("it reads {}", inputs(&culprits.reads)));
+    add_domain_notes(&mut f, domain);
+    f
+}
+
+/// `sqrt` of a negative argument and the like: the message names the call, the argument's
+/// value and the component; the message it replaces becomes the first note, further calls
+/// out of their domain the next ones, then a hint.
+fn add_domain_notes(f: &mut RunFailureText, domain: &Domain) {
+    let Some(first) = domain.calls.first() else {
+        return;
+    };
+    let component = if domain.component.is_empty() {
+        String::new()
+    } else {
+        format!(" (in component `{}`)", domain.component)
+    };
+    let describe = |c: &DomainCall| {
+        format!(
+            "`{}` called with `{}` = {:e}, outside its domain{component}",
+            c.function, c.argument, c.value
+        )
+    };
+    let computed = std::mem::replace(&mut f.message, describe(first));
+    f.notes.insert(0, computed);
+    f.notes
+        .extend(domain.calls.iter().skip(1).take(2).map(describe));
+    f.notes.push(domain_hint(first.function).into());
+}
+
+fn domain_hint(function: &str) -> &'static str {
+    match function {
+        "sqrt" => {
+            "guard the argument: `sqrt(max(x, 0))`, or `sign(x)*sqrt(abs(x))` for a flow in both directions (a regularised root near 0 keeps the Jacobian finite)"
+        }
+        "log" | "log10" => {
+            "the argument must stay positive: check the sign of what it reads, or bound it with `max(x, small)`"
+        }
+        "asin" | "acos" => {
+            "the argument must stay within [-1, 1]: bound it with `min(max(x, -1), 1)`"
+        }
+        _ => {
+            "a negative base has a real power only for an integer exponent: use `abs(x)^e` with the sign taken apart"
+        }
+    }
+}
+
+/// "`a = b` (in pipe), `c = d`".
+fn equation_list(equations: &[EquationRef]) -> String {
+    let quoted: Vec<String> = equations
+        .iter()
+        .map(|e| {
+            if e.component.is_empty() {
+                format!("`{}`", e.text)
+            } else {
+                format!("`{}` (in {})", e.text, e.component)
+            }
+        })
+        .collect();
+    quoted.join(", ")
+}
+
+/// The variables read and their values, e.g. `p1 = 1e5, p2 = 2e5`: sorted, at most 12.
+fn inputs(reads: &[(String, f64)]) -> String {
+    let mut read: Vec<String> = reads
+        .iter()
+        .map(|(name, value)| format!("{name} = {value}"))
+        .collect();
+    read.sort();
+    if read.len() > 12 {
+        let more = read.len() - 12;
+        read.truncate(12);
+        read.push(format!("and {more} more"));
+    }
+    if read.is_empty() {
+        "no variables".into()
+    } else {
+        read.join(", ")
+    }
 }

@@ -6,7 +6,7 @@
 
 use codespan_reporting::diagnostic::{Diagnostic, Label};
 
-use crate::structure::{Culprit, StructureError, StructureErrorKind as Kind};
+use crate::structure::{Culprit, ParameterProblem, StructureError, StructureErrorKind as Kind};
 use crate::syntax::ast::FileId;
 
 pub fn structure_diagnostic(e: &StructureError) -> Diagnostic<FileId> {
@@ -62,8 +62,11 @@ fn words(kind: &Kind) -> (String, String, Vec<String>) {
             format!("`{name}` is a String, which an equation cannot solve for"),
             "used here",
         ),
-        Kind::ParameterValue { name, reason } => simple(
-            format!("the value of parameter `{name}` cannot be computed: {reason}"),
+        Kind::ParameterValue { name, problem } => simple(
+            format!(
+                "the value of parameter `{name}` cannot be computed: {}",
+                parameter_problem(problem)
+            ),
             "declared here",
         ),
         Kind::IfBranchSizes { counts } => simple(
@@ -147,5 +150,16 @@ fn count(n: usize, noun: &str) -> String {
         format!("1 {noun}")
     } else {
         format!("{n} {noun}s")
+    }
+}
+
+/// Why a parameter has no value, as the end of a sentence.
+fn parameter_problem(problem: &ParameterProblem) -> String {
+    match problem {
+        ParameterProblem::NotConstant => "its binding is not constant".into(),
+        ParameterProblem::NotFinite(x) => format!("its value is {x}"),
+        ParameterProblem::CallFailed(call) => super::call_failure_text(call),
+        ParameterProblem::DependsOnItself => "its binding depends on itself".into(),
+        ParameterProblem::NoValue => "it has no value".into(),
     }
 }

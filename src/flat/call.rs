@@ -16,7 +16,7 @@ use crate::syntax::ast::{ClassDef, ComponentRef};
 
 /// A call that failed: the function's full name and the evaluator's error (or `None` if
 /// the result was not a number).
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct CallFailure {
     pub function: String,
     pub error: Option<EvalError>,

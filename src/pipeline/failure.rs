@@ -1,10 +1,11 @@
-//! Why a run stopped early, in the model's words: reads the integrator's error, the model's
-//! remembered evaluation failure and the analysis, and produces a [`RunFailure`] (plain data,
-//! rendered by `diagnostics::run`). For a value that is not finite it re-evaluates the system
-//! at the failing state to find the equation that produced it; nothing else is changed.
+//! Why a run stopped early, as plain data: reads the integrator's error, the model's
+//! remembered evaluation failure and the analysis, and gathers a [`RunFailure`] — the time,
+//! the kind of failure, the equations at fault as model text, the variables they read with
+//! their values, the calls out of their domain. `diagnostics::run` words it. For a value that
+//! is not finite it re-evaluates the system at the failing state to find the equation that
+//! produced it; nothing else is changed.
 
-use crate::diagnostics::call_failure_text;
-use crate::flat::FlatModel;
+use crate::flat::{CallFailure, FlatModel};
 use crate::runtime::{DomainViolation, EvalFailure, EventFailure, NonFiniteSite, SimModel};
 use crate::solve::SolveError;
 use crate::structure::{Analysis, equation_text, expr_text};
@@ -12,34 +13,179 @@ use crate::symbolic::{ExprId, Node, reachable};
 use crate::syntax::ast::Span;
 
 /// A run that stopped before its stop time. The results up to `t` were written.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct RunFailure {
-    pub code: &'static str,
     pub t: f64,
-    pub message: String,
-    /// The equation at fault, with what to say under its source line.
-    pub at: Option<(Span, String)>,
-    pub notes: Vec<String>,
+    pub kind: RunFailureKind,
+    /// The first failed call of a user function (whose NaN is often the cause).
+    pub failed_call: Option<CallFailure>,
 }
 
-impl std::fmt::Display for RunFailure {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "at t = {}: {}", self.t, self.message)?;
-        for note in &self.notes {
-            write!(f, "; {note}")?;
-        }
-        Ok(())
-    }
+/// An equation named in a failure: its text and the component it belongs to (or "").
+#[derive(Clone, Debug, PartialEq)]
+pub struct EquationRef {
+    pub text: String,
+    pub component: String,
+}
+
+/// The equations at fault, the source span of the first (when it has one) and the
+/// variables their residuals read, with their values at the failure.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Culprits {
+    pub equations: Vec<EquationRef>,
+    pub at: Option<Span>,
+    pub reads: Vec<(String, f64)>,
+}
+
+/// An elementary function called outside its domain: its argument as model text.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DomainCall {
+    pub function: &'static str,
+    pub argument: String,
+    pub value: f64,
+}
+
+/// The domain violations behind a failure and the component of the equation at fault
+/// (or ""); empty `calls` when there are none.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Domain {
+    pub calls: Vec<DomainCall>,
+    pub component: String,
+}
+
+/// A discrete variable that kept changing in an event iteration.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Changed {
+    pub name: String,
+    pub pre: f64,
+    pub now: f64,
+}
+
+/// What stopped the run.
+#[derive(Clone, Debug)]
+pub enum RunFailureKind {
+    /// A user function's call failed (E0537).
+    CallFailed(CallFailure),
+    /// A failed `assert` (or `terminate` with an error), with the model's message (E0535).
+    Assertion {
+        message: String,
+    },
+    /// `--timeout` reached (E0536).
+    Timeout,
+    /// Ctrl-C (E0536).
+    Interrupted,
+    /// Writing results failed; the operating system's text (E0522).
+    Output {
+        error: String,
+    },
+    /// The integrator could not take a step of size `h`; the solver's text (E0530).
+    StepFailed {
+        h: f64,
+        message: String,
+    },
+    /// The maximum number of steps was reached (E0530).
+    TooManySteps {
+        steps: usize,
+    },
+    /// An event could not be completed (E0530).
+    EventFailed,
+    /// The solver rejected the options or the model (E0530); the solver's text.
+    InvalidOptions {
+        message: String,
+    },
+    InvalidModel {
+        message: String,
+    },
+    /// Newton's method did not converge on a block (E0533, E0532 with domain violations).
+    Newton {
+        residual: f64,
+        culprits: Culprits,
+        domain: Domain,
+    },
+    /// The initialization did not converge (E0533).
+    InitNewton {
+        residual: f64,
+    },
+    /// A compiler bug reported by the runtime (E0520).
+    Internal {
+        message: String,
+    },
+    /// An event iteration that did not settle (E0538).
+    NotSettled {
+        iterations: usize,
+        changing: Vec<Changed>,
+        reinit: bool,
+    },
+    /// The relations of an algebraic loop flip back and forth (E0540).
+    RelationsCycle {
+        culprits: Culprits,
+    },
+    /// A panic inside the solver library; the method the run used (E0539).
+    SolverPanic {
+        message: String,
+        method: Option<&'static str>,
+    },
+    /// Too many events in a short window, switching these relations (model text) (E0534).
+    Chattering {
+        events: usize,
+        window: f64,
+        relations: Vec<String>,
+    },
+    /// A state not finite after an event (E0531).
+    StateNotFinite {
+        state: String,
+    },
+    /// A derivative not finite, the equation not found (E0531).
+    DerivativeNotFinite {
+        state: String,
+    },
+    /// A value not finite, found at its equation: the assigned variable and its value, or
+    /// `None` for a block's unknowns (E0531, E0532 with domain violations).
+    NonFinite {
+        value: Option<(String, f64)>,
+        culprits: Culprits,
+        domain: Domain,
+    },
 }
 
 impl RunFailure {
-    fn new(code: &'static str, t: f64, message: String) -> RunFailure {
+    fn new(t: f64, kind: RunFailureKind) -> RunFailure {
         RunFailure {
-            code,
             t,
-            message,
-            at: None,
-            notes: Vec::new(),
+            kind,
+            failed_call: None,
+        }
+    }
+
+    /// The error code of the failure.
+    pub fn code(&self) -> &'static str {
+        use RunFailureKind as K;
+        let domain = |d: &Domain, otherwise| {
+            if d.calls.is_empty() {
+                otherwise
+            } else {
+                "E0532"
+            }
+        };
+        match &self.kind {
+            K::CallFailed(_) => "E0537",
+            K::Assertion { .. } => "E0535",
+            K::Timeout | K::Interrupted => "E0536",
+            K::Output { .. } => "E0522",
+            K::StepFailed { .. }
+            | K::TooManySteps { .. }
+            | K::EventFailed
+            | K::InvalidOptions { .. }
+            | K::InvalidModel { .. } => "E0530",
+            K::Newton { domain: d, .. } => domain(d, "E0533"),
+            K::InitNewton { .. } => "E0533",
+            K::Internal { .. } => "E0520",
+            K::NotSettled { .. } => "E0538",
+            K::RelationsCycle { .. } => "E0540",
+            K::SolverPanic { .. } => "E0539",
+            K::Chattering { .. } => "E0534",
+            K::StateNotFinite { .. } | K::DerivativeNotFinite { .. } => "E0531",
+            K::NonFinite { domain: d, .. } => domain(d, "E0531"),
         }
     }
 }
@@ -53,68 +199,64 @@ pub(super) struct Context<'a> {
     pub method: Option<&'static str>,
 }
 
-/// The integrator's `error` as the user should read it, with the first failed call of a
-/// user function (whose NaN is often the cause) as a note.
+/// The integrator's `error` in the model's terms, with the first failed call of a user
+/// function (whose NaN is often the cause) attached.
 pub(super) fn describe(error: &SolveError, cx: &Context) -> RunFailure {
     if let Some((t, call)) = &cx.model.call_failure {
-        return RunFailure::new("E0537", *t, call_failure_text(call));
+        return RunFailure::new(*t, RunFailureKind::CallFailed(call.clone()));
     }
     let mut f = describe_error(error, cx);
-    let call = cx.model.sys.borrow().model.functions.failure();
-    if let Some(call) = call {
-        f.notes.insert(0, call_failure_text(&call));
-    }
+    f.failed_call = cx.model.sys.borrow().model.functions.failure();
     f
 }
 
 fn describe_error(error: &SolveError, cx: &Context) -> RunFailure {
+    use RunFailureKind as K;
     if let (true, Some(message)) = (cx.model.assert_failed, cx.model.pending_stop.as_ref()) {
         return assertion(error_time(error), message);
     }
     if let Some((t, failure)) = cx.model.failure.borrow().as_ref() {
-        return evaluation(*t, failure, cx);
+        return RunFailure::new(*t, evaluation(*t, failure, cx));
     }
     if let Some((t, failure)) = &cx.model.event_failure {
-        return event_failure(*t, failure, cx);
+        return RunFailure::new(*t, event_failure(failure, cx));
     }
-    match error {
-        SolveError::SolverPanicked { t, message } => solver_panic(*t, message, cx),
+    let t = error_time(error);
+    let kind = match error {
+        SolveError::SolverPanicked { message, .. } => K::SolverPanic {
+            message: message.clone(),
+            method: cx.method,
+        },
         SolveError::Chattering {
-            t,
             events,
             window,
             roots,
-        } => chattering(*t, *events, *window, roots, cx),
+            ..
+        } => chattering(*events, *window, roots, cx),
         SolveError::NonFinite {
-            t,
-            index,
-            x,
-            in_rhs,
-        } => non_finite(*t, *index, x, *in_rhs, cx),
-        SolveError::Timeout { t } => RunFailure::new(
-            "E0536",
-            *t,
-            "the wall-clock time limit (--timeout) was reached".into(),
-        ),
-        SolveError::Interrupted { t } => RunFailure::new("E0536", *t, "interrupted".into()),
-        SolveError::Output { t, error } => {
-            RunFailure::new("E0522", *t, format!("writing results failed: {error}"))
+            x, index, in_rhs, ..
+        } => {
+            return non_finite(t, *index, x, *in_rhs, cx);
         }
-        SolveError::StepFailed { t, h, message, .. } => RunFailure::new(
-            "E0530",
-            *t,
-            format!(
-                "the integrator could not take a step (step size {h:e}): {message}; the \
-                 solution may grow without bound here, or a value may jump without an event"
-            ),
-        ),
-        SolveError::TooManySteps { t, steps } => RunFailure::new(
-            "E0530",
-            *t,
-            format!("the integrator took the maximum number of steps ({steps})"),
-        ),
-        other => RunFailure::new("E0530", error_time(other), other.to_string()),
-    }
+        SolveError::Timeout { .. } => K::Timeout,
+        SolveError::Interrupted { .. } => K::Interrupted,
+        SolveError::Output { error, .. } => K::Output {
+            error: error.to_string(),
+        },
+        SolveError::StepFailed { h, message, .. } => K::StepFailed {
+            h: *h,
+            message: message.clone(),
+        },
+        SolveError::TooManySteps { steps, .. } => K::TooManySteps { steps: *steps },
+        SolveError::EventFailed { .. } => K::EventFailed,
+        SolveError::InvalidOptions { message } => K::InvalidOptions {
+            message: message.clone(),
+        },
+        SolveError::InvalidModel { message } => K::InvalidModel {
+            message: message.clone(),
+        },
+    };
+    RunFailure::new(t, kind)
 }
 
 /// A failed `assert` (or `terminate` with an error) that stopped the run.
@@ -124,7 +266,12 @@ pub(super) fn assertion(t: f64, message: &str) -> RunFailure {
         .strip_prefix("assertion failed at t = ")
         .and_then(|rest| rest.split_once(": "))
         .map_or(message, |(_, m)| m);
-    RunFailure::new("E0535", t, format!("assertion failed: {own}"))
+    RunFailure::new(
+        t,
+        RunFailureKind::Assertion {
+            message: own.to_string(),
+        },
+    )
 }
 
 fn error_time(error: &SolveError) -> f64 {
@@ -142,44 +289,33 @@ fn error_time(error: &SolveError) -> f64 {
     }
 }
 
-/// A block that Newton's method could not solve.
-fn evaluation(t: f64, failure: &EvalFailure, cx: &Context) -> RunFailure {
+/// A block that Newton's method could not solve, or a loop whose relations cycle.
+fn evaluation(t: f64, failure: &EvalFailure, cx: &Context) -> RunFailureKind {
     match failure {
         EvalFailure::Newton {
             equations,
             residual,
             ..
         } if !equations.is_empty() => {
-            let list: Vec<String> = equations.iter().map(|e| quoted_equation(*e, cx)).collect();
-            let mut f = RunFailure::new(
-                "E0533",
-                t,
-                format!(
-                    "Newton's method did not converge (residual {residual:e}) on {}",
-                    list.join(", ")
-                ),
-            );
-            f.at = equation_span(equations[0], cx).map(|s| (s, "in this equation".into()));
             let roots = residuals(equations, cx);
-            f.notes.push(format!(
-                "at the last iterate it reads {}",
-                inputs(&roots, cx)
-            ));
-            add_domain_notes(&mut f, &roots, Some(equations[0]), t, cx);
-            f
+            RunFailureKind::Newton {
+                residual: *residual,
+                culprits: culprits(equations, &roots, cx),
+                domain: domain(&roots, Some(equations[0]), t, cx),
+            }
         }
-        EvalFailure::Newton { residual, .. } => RunFailure::new(
-            "E0533",
-            t,
-            format!("the initialization did not converge (residual {residual:e})"),
-        ),
-        EvalFailure::RelationsCycle { equations, .. } => relations_cycle(t, equations, cx),
-        EvalFailure::Internal(m) => RunFailure::new("E0520", t, format!("internal error: {m}")),
+        EvalFailure::Newton { residual, .. } => RunFailureKind::InitNewton {
+            residual: *residual,
+        },
+        EvalFailure::RelationsCycle { equations, .. } => RunFailureKind::RelationsCycle {
+            culprits: culprits(equations, &residuals(equations, cx), cx),
+        },
+        EvalFailure::Internal(m) => RunFailureKind::Internal { message: m.clone() },
     }
 }
 
 /// An event whose iteration never settled: the variables that kept changing.
-fn event_failure(t: f64, failure: &EventFailure, cx: &Context) -> RunFailure {
+fn event_failure(failure: &EventFailure, cx: &Context) -> RunFailureKind {
     let EventFailure::NotSettled {
         iterations,
         changing,
@@ -187,185 +323,92 @@ fn event_failure(t: f64, failure: &EventFailure, cx: &Context) -> RunFailure {
     } = failure;
     let sys = cx.model.sys.borrow();
     let n = sys.n();
-    let mut names: Vec<String> = changing
+    let changing = changing
         .iter()
-        .map(|&v| {
-            let v = v as usize;
-            let (now, pre) = (sys.values[v], sys.values[2 * n + v]);
-            format!("`{}` ({pre} -> {now})", cx.flat.variables[v].name)
+        .map(|&v| Changed {
+            name: cx.flat.variables[v as usize].name.clone(),
+            pre: sys.values[2 * n + v as usize],
+            now: sys.values[v as usize],
         })
         .collect();
-    if *reinit {
-        names.push("a state set by `reinit`".into());
+    RunFailureKind::NotSettled {
+        iterations: *iterations,
+        changing,
+        reinit: *reinit,
     }
-    let mut f = RunFailure::new(
-        "E0538",
-        t,
-        format!(
-            "the event iteration did not settle after {iterations} passes: {} kept changing",
-            names.join(", ")
-        ),
-    );
-    f.notes.push(
-        "when-clauses whose assignments make their own or each other's conditions become true again (two branches that undo each other) loop; make the conditions exclusive or give the switch hysteresis".into(),
-    );
-    f
 }
 
-/// A loop whose relations flip back and forth between the solutions they lead to.
-fn relations_cycle(t: f64, equations: &[usize], cx: &Context) -> RunFailure {
-    let list: Vec<String> = equations.iter().map(|e| quoted_equation(*e, cx)).collect();
-    let mut f = RunFailure::new(
-        "E0540",
-        t,
-        format!(
-            "the relations inside the algebraic loop {} do not settle: solved with one set of their values, the solution gives them other values, and back",
-            list.join(", ")
-        ),
-    );
-    if let Some(e) = equations.first() {
-        f.at = equation_span(*e, cx).map(|s| (s, "in this loop".into()));
-    }
-    f.notes.push(format!(
-        "at the last pass it reads {}",
-        inputs(&residuals(equations, cx), cx)
-    ));
-    f.notes.push(
-        "a switching element whose own flow decides its state (a check valve in series with an orifice) needs a law that is continuous at the switching point, hysteresis, or a small volume between the elements".into(),
-    );
-    f
-}
-
-/// A panic inside the numeric library, caught by the driver.
-fn solver_panic(t: f64, message: &str, cx: &Context) -> RunFailure {
-    let mut f = RunFailure::new(
-        "E0539",
-        t,
-        format!("the integrator failed internally (a panic in the solver library): {message}"),
-    );
-    let method = cx
-        .method
-        .map_or("this method".to_string(), |m| format!("`--method {m}`"));
-    f.notes.push(format!(
-        "this is a defect of hydrosim or its solver, not of the model: please report it; meanwhile try another method than {method} (e.g. `--method bdf`) or a tighter `--tolerance`"
-    ));
-    f
-}
-
-fn chattering(t: f64, events: usize, window: f64, roots: &[usize], cx: &Context) -> RunFailure {
-    let relations: Vec<String> = roots
+fn chattering(events: usize, window: f64, roots: &[usize], cx: &Context) -> RunFailureKind {
+    let relations = roots
         .iter()
         .filter_map(|r| cx.model.relation_of_root(*r))
-        .map(|e| format!("`{}`", expr_text(&cx.analysis.dae, cx.flat, e)))
+        .map(|e| expr_text(&cx.analysis.dae, cx.flat, e))
         .collect();
-    let mut f = RunFailure::new(
-        "E0534",
-        t,
-        format!(
-            "chattering, {events} events within {window:e} s, switching {}",
-            relations.join(", ")
-        ),
-    );
-    f.notes
-        .push("add hysteresis or dynamics to the component that switches".into());
-    f
+    RunFailureKind::Chattering {
+        events,
+        window,
+        relations,
+    }
 }
 
 /// NaN or infinity in the derivatives (or, after an event, in the state).
 fn non_finite(t: f64, index: usize, x: &[f64], in_rhs: bool, cx: &Context) -> RunFailure {
     let state = state_name(index, cx);
     if !in_rhs {
-        return RunFailure::new(
-            "E0531",
-            t,
-            format!("the state `{state}` is not finite (NaN or infinite) after an event"),
-        );
+        return RunFailure::new(t, RunFailureKind::StateNotFinite { state });
     }
     let site = cx.model.sys.borrow_mut().locate_non_finite(t, x);
-    let Some(site) = site else {
-        return RunFailure::new(
-            "E0531",
-            t,
-            format!("the derivative of `{state}` is not finite (NaN or infinite)"),
-        );
+    let kind = match site {
+        Some(site) => non_finite_at(t, &site, cx),
+        None => RunFailureKind::DerivativeNotFinite { state },
     };
-    non_finite_at(t, &site, cx)
+    RunFailure::new(t, kind)
 }
 
-fn non_finite_at(t: f64, site: &NonFiniteSite, cx: &Context) -> RunFailure {
-    let (roots, what) = match site.assignment {
+fn non_finite_at(t: f64, site: &NonFiniteSite, cx: &Context) -> RunFailureKind {
+    let (roots, value) = match site.assignment {
         Some((slot, expr)) => {
             let value = cx.model.sys.borrow().values[slot as usize];
-            (vec![expr], format!("`{}` = {value}", slot_name(slot, cx)))
+            (vec![expr], Some((slot_name(slot, cx), value)))
         }
-        None => (residuals(&site.equations, cx), "a block's unknowns".into()),
+        None => (residuals(&site.equations, cx), None),
     };
-    let list: Vec<String> = site
-        .equations
-        .iter()
-        .map(|e| quoted_equation(*e, cx))
-        .collect();
-    let mut f = RunFailure::new(
-        "E0531",
-        t,
-        format!("{what} is not finite, computed from {}", list.join(", ")),
-    );
-    if let Some(e) = site.equations.first() {
-        f.at = equation_span(*e, cx).map(|s| (s, "this equation gives NaN or infinity".into()));
+    RunFailureKind::NonFinite {
+        value,
+        culprits: culprits(&site.equations, &roots, cx),
+        domain: domain(&roots, site.equations.first().copied(), t, cx),
     }
-    f.notes.push(format!("it reads {}", inputs(&roots, cx)));
-    add_domain_notes(&mut f, &roots, site.equations.first().copied(), t, cx);
-    f
 }
 
-/// `sqrt` of a negative argument and the like: the code becomes E0532, the message names
-/// the call, the argument's value and the component of `equation`; further calls out of
-/// their domain become notes.
-fn add_domain_notes(
-    f: &mut RunFailure,
-    roots: &[ExprId],
-    equation: Option<usize>,
-    t: f64,
-    cx: &Context,
-) {
+/// The equations, the span of the first, and what `roots` read.
+fn culprits(equations: &[usize], roots: &[ExprId], cx: &Context) -> Culprits {
+    Culprits {
+        equations: equations.iter().map(|e| equation_ref(*e, cx)).collect(),
+        at: equations.first().and_then(|e| equation_span(*e, cx)),
+        reads: inputs(roots, cx),
+    }
+}
+
+/// `sqrt` of a negative argument and the like, read from `roots` at `t`, with the
+/// component of `equation`.
+fn domain(roots: &[ExprId], equation: Option<usize>, t: f64, cx: &Context) -> Domain {
     let graph = &cx.analysis.dae.graph;
     let found = cx.model.sys.borrow().domain_violations(graph, roots, t);
-    let Some(first) = found.first() else {
-        return;
-    };
+    if found.is_empty() {
+        return Domain::default();
+    }
     let component = equation
         .and_then(|e| cx.analysis.dae.equations.get(e))
-        .filter(|e| !e.origin.component.is_empty())
-        .map(|e| format!(" (in component `{}`)", e.origin.component))
+        .map(|e| e.origin.component.clone())
         .unwrap_or_default();
-    let describe = |v: &DomainViolation| {
-        let argument = expr_text(&cx.analysis.dae, cx.flat, v.argument);
-        format!(
-            "`{}` called with `{argument}` = {:e}, outside its domain{component}",
-            v.function, v.value
-        )
+    let call = |v: &DomainViolation| DomainCall {
+        function: v.function,
+        argument: expr_text(&cx.analysis.dae, cx.flat, v.argument),
+        value: v.value,
     };
-    let computed = std::mem::replace(&mut f.message, describe(first));
-    f.code = "E0532";
-    f.notes.insert(0, computed);
-    f.notes.extend(found.iter().skip(1).take(2).map(describe));
-    f.notes.push(domain_hint(first.function).into());
-}
-
-fn domain_hint(function: &str) -> &'static str {
-    match function {
-        "sqrt" => {
-            "guard the argument: `sqrt(max(x, 0))`, or `sign(x)*sqrt(abs(x))` for a flow in both directions (a regularised root near 0 keeps the Jacobian finite)"
-        }
-        "log" | "log10" => {
-            "the argument must stay positive: check the sign of what it reads, or bound it with `max(x, small)`"
-        }
-        "asin" | "acos" => {
-            "the argument must stay within [-1, 1]: bound it with `min(max(x, -1), 1)`"
-        }
-        _ => {
-            "a negative base has a real power only for an integer exponent: use `abs(x)^e` with the sign taken apart"
-        }
+    Domain {
+        calls: found.iter().map(call).collect(),
+        component,
     }
 }
 
@@ -376,17 +419,12 @@ fn residuals(equations: &[usize], cx: &Context) -> Vec<ExprId> {
         .collect()
 }
 
-fn quoted_equation(e: usize, cx: &Context) -> String {
+fn equation_ref(e: usize, cx: &Context) -> EquationRef {
     let eq = &cx.analysis.dae.equations[e];
-    let place = if eq.origin.component.is_empty() {
-        String::new()
-    } else {
-        format!(" (in {})", eq.origin.component)
-    };
-    format!(
-        "`{}`{place}",
-        equation_text(&cx.analysis.dae, cx.flat, eq.expr)
-    )
+    EquationRef {
+        text: equation_text(&cx.analysis.dae, cx.flat, eq.expr),
+        component: eq.origin.component.clone(),
+    }
 }
 
 fn equation_span(e: usize, cx: &Context) -> Option<Span> {
@@ -394,32 +432,21 @@ fn equation_span(e: usize, cx: &Context) -> Option<Span> {
     (span.range().end > 0).then_some(span)
 }
 
-/// The variables `roots` read and their values now, e.g. `p1 = 1e5, p2 = 2e5`.
-fn inputs(roots: &[ExprId], cx: &Context) -> String {
+/// The variables `roots` read and their values now.
+fn inputs(roots: &[ExprId], cx: &Context) -> Vec<(String, f64)> {
     let sys = cx.model.sys.borrow();
     let graph = &cx.analysis.dae.graph;
-    let mut read: Vec<String> = reachable(graph, roots)
+    reachable(graph, roots)
         .into_iter()
         .filter_map(|id| match graph.node(id) {
             Node::Var(v) => Some(*v),
             _ => None,
         })
         .map(|v| {
-            let name = &cx.flat.variables[v.0 as usize].name;
-            format!("{name} = {}", sys.values[v.0 as usize])
+            let name = cx.flat.variables[v.0 as usize].name.clone();
+            (name, sys.values[v.0 as usize])
         })
-        .collect();
-    read.sort();
-    if read.len() > 12 {
-        let more = read.len() - 12;
-        read.truncate(12);
-        read.push(format!("and {more} more"));
-    }
-    if read.is_empty() {
-        "no variables".into()
-    } else {
-        read.join(", ")
-    }
+        .collect()
 }
 
 fn state_name(index: usize, cx: &Context) -> String {

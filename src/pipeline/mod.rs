@@ -1,17 +1,34 @@
-//! The pipeline as the command line and the tests run it: read files, parse (and, as later
-//! stages land, instantiate and check), and collect diagnostics.
+//! The pipeline in one place, one function a stage, each taking the previous stage's result:
 //!
-//! Reads files or texts; changes nothing on disk. Errors come back as diagnostics in a
-//! [`SourceMap`], ready for `diagnostics::render`.
+//! `parse` (text -> AST) -> `load` (a file or class name -> the class to run) ->
+//! `instantiate` (-> [`FlatModel`]) -> `analyse` (-> [`Analysis`]) -> `compile` (->
+//! [`CompiledModel`]) -> `solve` (integrates, streaming rows to `write`'s CSV sink).
+//! [`flatten`] is load then instantiate, [`simulate`] everything after it; `check` runs
+//! [`load_models`] then instantiate on each.
+//!
+//! Reads files and texts; writes only to the writer it is given. Errors are plain data
+//! ([`Error`]), collected in the order found; `diagnostics` words them (its `Report` runs
+//! these functions for the command line and the tests).
+//!
+//! [`Analysis`]: crate::structure::Analysis
+//! [`CompiledModel`]: crate::runtime::CompiledModel
 
-use codespan_reporting::diagnostic::{Diagnostic, Label};
 use std::path::Path;
 
-use crate::diagnostics::{self, SourceMap};
 use crate::flat::FlatModel;
 use crate::instantiate::{self, InstError, InstErrorKind};
-use crate::library::{ClassId, Library, LibraryPath};
-use crate::syntax::{self, ast::StoredDefinition};
+use crate::library::{ClassId, Library, LibraryError, LibraryPath};
+use crate::structure::StructureError;
+use crate::symbolic::TapeError;
+use crate::syntax::{self, SourceMap, SyntaxError, ast::FileId, ast::StoredDefinition};
+
+mod failure;
+mod simulate;
+pub use failure::{Changed, Culprits, Domain, DomainCall, EquationRef, RunFailure, RunFailureKind};
+pub use simulate::{
+    SimulateOptions, SimulationOutcome, analyse, compile, method_name, set_parameters, simulate,
+    solver_options,
+};
 
 /// A file could not be read at all: a usage error, not a model error.
 #[derive(Debug)]
@@ -20,73 +37,50 @@ pub struct ReadError {
     pub reason: String,
 }
 
-/// Diagnostics of one run, and the sources they point into.
-#[derive(Default)]
-pub struct Report {
-    pub sources: SourceMap,
-    pub diagnostics: Vec<diagnostics::Diagnostic>,
-}
-
-impl Report {
-    pub fn new() -> Report {
-        Report::default()
-    }
-
-    pub fn has_errors(&self) -> bool {
-        !self.diagnostics.is_empty()
-    }
-
-    /// All diagnostics as text.
-    pub fn render(&self) -> String {
-        diagnostics::render(&self.sources, &self.diagnostics)
-    }
-
-    /// Parses one text; its errors join the report. Returns the AST when it parsed.
-    pub fn parse_source(&mut self, name: &str, text: &str) -> Option<StoredDefinition> {
-        let id = self.sources.add(name, text);
-        match syntax::parse(self.sources.text(id), id) {
-            Ok(def) => Some(def),
-            Err(errors) => {
-                self.diagnostics
-                    .extend(errors.iter().map(diagnostics::syntax_diagnostic));
-                None
-            }
-        }
-    }
-
-    /// Reads and parses one file. Text that is not UTF-8 is a model error located at the
-    /// first bad byte; a file that cannot be read is a [`ReadError`].
-    pub fn parse_file(&mut self, path: &Path) -> Result<Option<StoredDefinition>, ReadError> {
-        let bytes = std::fs::read(path).map_err(|e| ReadError {
-            path: path.display().to_string(),
-            reason: e.to_string(),
-        })?;
-        let name = path.display().to_string();
-        match String::from_utf8(bytes) {
-            Ok(text) => Ok(self.parse_source(&name, &text)),
-            Err(e) => {
-                let bad = e.utf8_error().valid_up_to();
-                let text = String::from_utf8_lossy(e.as_bytes()).into_owned();
-                let shown = text[..bad].len();
-                let id = self.sources.add(name, text);
-                self.diagnostics.push(not_utf8(id, shown));
-                Ok(None)
-            }
-        }
-    }
-}
-
-fn not_utf8(id: syntax::ast::FileId, at: usize) -> diagnostics::Diagnostic {
-    Diagnostic::error()
-        .with_code("E0001")
-        .with_message("the file is not UTF-8 text")
-        .with_labels(vec![
-            Label::primary(id, at..at).with_message("first byte that is not UTF-8"),
-        ])
-        .with_notes(vec![
-            "Modelica files are stored as UTF-8; convert the file, e.g. `iconv -f latin1 -t utf-8`"
-                .into(),
-        ])
+/// An error of some stage, plain data; `diagnostics::pipeline_diagnostic` words it.
+#[derive(Debug)]
+pub enum Error {
+    Syntax(SyntaxError),
+    /// The file is not UTF-8; `at` is the offset of the first bad byte (E0001).
+    NotUtf8 {
+        file: FileId,
+        at: usize,
+    },
+    Library(LibraryError),
+    Instantiate(InstError),
+    /// A file defines several classes and none was chosen (E0401).
+    SeveralClasses {
+        target: String,
+        classes: Vec<String>,
+    },
+    Structure(StructureError),
+    /// The sorted system could not be compiled to tapes (E0520).
+    Compile(TapeError),
+    /// The output grid asks for more rows than `limit` (E0524).
+    TooManyRows {
+        interval: f64,
+        start: f64,
+        stop: f64,
+        rows: f64,
+        limit: f64,
+    },
+    /// `--vars` patterns that match no variable (E0521).
+    UnmatchedVars {
+        patterns: Vec<String>,
+    },
+    /// The results cannot be written; the operating system's text (E0522).
+    CannotWrite {
+        error: String,
+    },
+    /// `--set` of a name that is no parameter of the model, with close names (E0523).
+    UnknownParameter {
+        name: String,
+        suggestions: Vec<String>,
+    },
+    /// `--set` of a variable that is not a parameter (E0523).
+    NotParameter {
+        name: String,
+    },
 }
 
 /// Where models come from: `--lib` roots and `MODELICAPATH`, before the embedded library.
@@ -96,192 +90,170 @@ pub struct LibraryOptions {
     pub modelicapath: Option<std::ffi::OsString>,
 }
 
-/// How often instantiation is retried after loading top-level packages it found it needs.
-const MAX_LOAD_ROUNDS: usize = 16;
+/// Stage 1: parses one text, kept in `sources`.
+pub fn parse(
+    sources: &mut SourceMap,
+    name: &str,
+    text: &str,
+) -> Result<StoredDefinition, Vec<Error>> {
+    let id = sources.add(name, text);
+    syntax::parse(sources.text(id), id)
+        .map_err(|errors| errors.into_iter().map(Error::Syntax).collect())
+}
 
-impl Report {
-    /// Loads `target` (a `.mo` file, or a class name on the library path), picks the model
-    /// (`model` chooses among several classes of a file) and instantiates it.
-    pub fn flatten(
-        &mut self,
-        target: &str,
-        model: Option<&str>,
-        options: &LibraryOptions,
-    ) -> Option<FlatModel> {
-        let mut library = Library::new(LibraryPath::new(
-            &options.lib_dirs,
-            options.modelicapath.as_deref(),
-        ));
-        let class = self.pick_model(&mut library, target, model);
-        self.library_errors(&mut library);
-        self.instantiate_loading(&mut library, class?)
-    }
+/// Reads and parses one file. Text that is not UTF-8 is a model error located at the first
+/// bad byte; a file that cannot be read is a [`ReadError`].
+pub fn parse_file(
+    sources: &mut SourceMap,
+    path: &Path,
+) -> Result<Result<StoredDefinition, Vec<Error>>, ReadError> {
+    let bytes = std::fs::read(path).map_err(|e| ReadError {
+        path: path.display().to_string(),
+        reason: e.to_string(),
+    })?;
+    let name = path.display().to_string();
+    Ok(match String::from_utf8(bytes) {
+        Ok(text) => parse(sources, &name, &text),
+        Err(e) => {
+            let bad = e.utf8_error().valid_up_to();
+            let text = String::from_utf8_lossy(e.as_bytes()).into_owned();
+            let at = text[..bad].len();
+            let file = sources.add(name, text);
+            Err(vec![Error::NotUtf8 { file, at }])
+        }
+    })
+}
 
-    fn pick_model(
-        &mut self,
-        library: &mut Library,
-        target: &str,
-        model: Option<&str>,
-    ) -> Option<ClassId> {
-        let path = Path::new(target);
-        let classes = if path.extension().is_some_and(|e| e == "mo") || path.is_file() {
-            match library.load_file(path, &mut self.sources) {
-                Ok(classes) => classes,
-                Err(e) => {
-                    self.diagnostics.push(diagnostics::library_diagnostic(&e));
-                    return None;
-                }
+/// The library on the path of `options`, nothing loaded yet.
+pub fn library(options: &LibraryOptions) -> Library {
+    Library::new(LibraryPath::new(
+        &options.lib_dirs,
+        options.modelicapath.as_deref(),
+    ))
+}
+
+/// Loads `target` (a `.mo` file, or a class name on the library path), picks the model
+/// (`model` chooses among several classes of a file) and instantiates it.
+pub fn flatten(
+    sources: &mut SourceMap,
+    errors: &mut Vec<Error>,
+    target: &str,
+    model: Option<&str>,
+    options: &LibraryOptions,
+) -> Option<FlatModel> {
+    let mut library = library(options);
+    let class = load(&mut library, sources, errors, target, model);
+    library_errors(&mut library, errors);
+    instantiate(&mut library, sources, errors, class?)
+}
+
+/// Stage 2: the class `target` names, loaded with the files it needs.
+pub fn load(
+    library: &mut Library,
+    sources: &mut SourceMap,
+    errors: &mut Vec<Error>,
+    target: &str,
+    model: Option<&str>,
+) -> Option<ClassId> {
+    let path = Path::new(target);
+    let classes = if path.extension().is_some_and(|e| e == "mo") || path.is_file() {
+        match library.load_file(path, sources) {
+            Ok(classes) => classes,
+            Err(e) => {
+                errors.push(Error::Library(e));
+                return None;
             }
-        } else {
-            Vec::new()
-        };
-        let wanted = model.or(if classes.is_empty() {
-            Some(target)
-        } else {
-            None
-        });
-        match wanted {
-            Some(name) => self.class_named(library, &classes, name),
-            None if classes.len() == 1 => Some(classes[0]),
-            None => {
-                let names: Vec<String> = classes.iter().map(|&c| library.full_name(c)).collect();
-                let message = format!(
-                    "`{target}` defines {} classes: {}; choose one with --model",
-                    names.len(),
-                    names.join(", ")
-                );
-                self.diagnostics
-                    .push(Diagnostic::error().with_code("E0401").with_message(message));
-                None
-            }
         }
-    }
-
-    fn class_named(
-        &mut self,
-        library: &mut Library,
-        classes: &[ClassId],
-        name: &str,
-    ) -> Option<ClassId> {
-        let in_file = classes
-            .iter()
-            .copied()
-            .find(|&c| library.full_name(c) == name || library.class(c).name == name);
-        if let Some(c) = in_file.or_else(|| library.resolve(name, &mut self.sources)) {
-            return Some(c);
-        }
-        let mut known: Vec<String> = classes.iter().map(|&c| library.full_name(c)).collect();
-        known.extend(library.top_level_names().map(str::to_string));
-        // `P.Q.Typo`: the members of the longest prefix that exists are the candidates.
-        if let Some((prefix, _)) = name.rsplit_once('.')
-            && let Some(package) = library.resolve(prefix, &mut self.sources)
-        {
-            known.extend(
-                library
-                    .members(package)
-                    .iter()
-                    .map(|&m| library.full_name(m)),
-            );
-        }
-        let suggestions = instantiate::suggestions(name, known.iter().map(String::as_str));
-        // What went wrong while looking (a missing root, a broken package file) is the
-        // cause, so it comes first.
-        self.library_errors(library);
-        let error = InstError::new(
-            InstErrorKind::UnknownClass {
-                name: name.to_string(),
-                suggestions,
-            },
-            Default::default(),
-        );
-        self.diagnostics
-            .push(diagnostics::instantiate_diagnostic(&error));
+    } else {
+        Vec::new()
+    };
+    let wanted = model.or(if classes.is_empty() {
+        Some(target)
+    } else {
         None
-    }
-
-    /// Loads the top-level packages that unknown names start with; whether any was new.
-    fn load_missing(&mut self, library: &mut Library, errors: &[InstError]) -> bool {
-        let mut loaded = false;
-        for e in errors {
-            let InstErrorKind::UnknownName { name, .. } = &e.kind else {
-                continue;
-            };
-            let first = name
-                .trim_start_matches('.')
-                .split('.')
-                .next()
-                .unwrap_or_default();
-            let offered = library.top_level_names().any(|n| n == first);
-            if offered && library.find_id(first).is_none() {
-                loaded |= library.load_top(first, &mut self.sources).is_some();
-            }
+    });
+    match wanted {
+        Some(name) => class_named(library, sources, errors, &classes, name),
+        None if classes.len() == 1 => Some(classes[0]),
+        None => {
+            let classes = classes.iter().map(|&c| library.full_name(c)).collect();
+            let target = target.to_string();
+            errors.push(Error::SeveralClasses { target, classes });
+            None
         }
-        loaded
-    }
-
-    fn library_errors(&mut self, library: &mut Library) {
-        self.diagnostics.extend(
-            library
-                .take_errors()
-                .iter()
-                .map(diagnostics::library_diagnostic),
-        );
     }
 }
 
-impl Report {
-    /// Checks one file: parses it and instantiates every model and block in it that is not
-    /// partial (packages are searched). Returns how many models were instantiated.
-    pub fn check_file(
-        &mut self,
-        path: &Path,
-        options: &LibraryOptions,
-    ) -> Result<usize, ReadError> {
-        let mut library = Library::new(LibraryPath::new(
-            &options.lib_dirs,
-            options.modelicapath.as_deref(),
-        ));
-        let classes = match library.load_file(path, &mut self.sources) {
-            Ok(classes) => classes,
-            Err(crate::library::LibraryError::Unreadable { path, reason }) => {
-                return Err(ReadError { path, reason });
-            }
-            Err(other) => {
-                self.diagnostics
-                    .push(diagnostics::library_diagnostic(&other));
-                return Ok(0);
-            }
-        };
-        let mut models = Vec::new();
-        for class in classes {
-            collect_models(&library, class, &mut models);
-        }
-        self.library_errors(&mut library);
-        if self.has_errors() {
-            return Ok(0);
-        }
-        for &model in &models {
-            self.instantiate_loading(&mut library, model);
-        }
-        Ok(models.len())
+/// The class `name` among the file's `classes` or on the library path; else an unknown
+/// class with the names closest to it.
+fn class_named(
+    library: &mut Library,
+    sources: &mut SourceMap,
+    errors: &mut Vec<Error>,
+    classes: &[ClassId],
+    name: &str,
+) -> Option<ClassId> {
+    let in_file = classes
+        .iter()
+        .copied()
+        .find(|&c| library.full_name(c) == name || library.class(c).name == name);
+    if let Some(c) = in_file.or_else(|| library.resolve(name, sources)) {
+        return Some(c);
     }
+    let mut known: Vec<String> = classes.iter().map(|&c| library.full_name(c)).collect();
+    known.extend(library.top_level_names().map(str::to_string));
+    // `P.Q.Typo`: the members of the longest prefix that exists are the candidates.
+    if let Some((prefix, _)) = name.rsplit_once('.')
+        && let Some(package) = library.resolve(prefix, sources)
+    {
+        known.extend(
+            library
+                .members(package)
+                .iter()
+                .map(|&m| library.full_name(m)),
+        );
+    }
+    let suggestions = instantiate::suggestions(name, known.iter().map(String::as_str));
+    // What went wrong while looking (a missing root, a broken package file) is the
+    // cause, so it comes first.
+    library_errors(library, errors);
+    let kind = InstErrorKind::UnknownClass {
+        name: name.to_string(),
+        suggestions,
+    };
+    errors.push(Error::Instantiate(InstError::new(kind, Default::default())));
+    None
+}
 
-    /// Instantiates `class`, loading the top-level packages it turns out to need.
-    fn instantiate_loading(&mut self, library: &mut Library, class: ClassId) -> Option<FlatModel> {
-        for _ in 0..MAX_LOAD_ROUNDS {
-            match instantiate::instantiate(library, class) {
-                Ok(flat) => return Some(flat),
-                Err(errors) if !self.load_missing(library, &errors) => {
-                    self.diagnostics
-                        .extend(errors.iter().map(diagnostics::instantiate_diagnostic));
-                    self.library_errors(library);
-                    return None;
-                }
-                Err(_) => {}
-            }
+/// The library's errors so far join `errors`.
+fn library_errors(library: &mut Library, errors: &mut Vec<Error>) {
+    errors.extend(library.take_errors().into_iter().map(Error::Library));
+}
+
+/// Stage 2 for `check`: loads one file and lists every model and block in it that is not
+/// partial (nested classes included). A file that cannot be read is a [`ReadError`]; one
+/// that does not load gives no models and its error.
+pub fn load_models(
+    sources: &mut SourceMap,
+    errors: &mut Vec<Error>,
+    path: &Path,
+    options: &LibraryOptions,
+) -> Result<(Library, Vec<ClassId>), ReadError> {
+    let mut library = library(options);
+    let classes = match library.load_file(path, sources) {
+        Ok(classes) => classes,
+        Err(LibraryError::Unreadable { path, reason }) => return Err(ReadError { path, reason }),
+        Err(other) => {
+            errors.push(Error::Library(other));
+            return Ok((library, Vec::new()));
         }
-        None
+    };
+    let mut models = Vec::new();
+    for class in classes {
+        collect_models(&library, class, &mut models);
     }
+    library_errors(&mut library, errors);
+    Ok((library, models))
 }
 
 /// The models and blocks (not partial) in a class and its nested classes.
@@ -298,7 +270,46 @@ fn collect_models(library: &Library, class: ClassId, out: &mut Vec<ClassId>) {
     }
 }
 
-mod failure;
-mod simulate;
-pub use failure::RunFailure;
-pub use simulate::{SimulateOptions, SimulationOutcome, method_name};
+/// How often instantiation is retried after loading top-level packages it found it needs.
+const MAX_LOAD_ROUNDS: usize = 16;
+
+/// Stage 3: instantiates `class`, loading the top-level packages it turns out to need.
+pub fn instantiate(
+    library: &mut Library,
+    sources: &mut SourceMap,
+    errors: &mut Vec<Error>,
+    class: ClassId,
+) -> Option<FlatModel> {
+    for _ in 0..MAX_LOAD_ROUNDS {
+        match instantiate::instantiate(library, class) {
+            Ok(flat) => return Some(flat),
+            Err(found) if !load_missing(library, sources, &found) => {
+                errors.extend(found.into_iter().map(Error::Instantiate));
+                library_errors(library, errors);
+                return None;
+            }
+            Err(_) => {}
+        }
+    }
+    None
+}
+
+/// Loads the top-level packages that unknown names start with; whether any was new.
+fn load_missing(library: &mut Library, sources: &mut SourceMap, errors: &[InstError]) -> bool {
+    let mut loaded = false;
+    for e in errors {
+        let InstErrorKind::UnknownName { name, .. } = &e.kind else {
+            continue;
+        };
+        let first = name
+            .trim_start_matches('.')
+            .split('.')
+            .next()
+            .unwrap_or_default();
+        let offered = library.top_level_names().any(|n| n == first);
+        if offered && library.find_id(first).is_none() {
+            loaded |= library.load_top(first, sources).is_some();
+        }
+    }
+    loaded
+}

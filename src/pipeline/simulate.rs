@@ -1,7 +1,7 @@
-//! `hydrosim simulate` as a library call: parameter overrides, structural analysis,
-//! compilation, integration with results streamed to a writer, and a failure report that
-//! names the time, the equations and the variables involved. Reads the flat model;
-//! writes only to the writer it is given.
+//! The stages after instantiation, as `hydrosim simulate` runs them: parameter overrides,
+//! structural analysis, compilation, the solver options, integration with results streamed
+//! to a CSV writer, and the failure of a run that stopped early (plain data, see
+//! `failure`). Reads the flat model; writes only to the writer it is given.
 
 use std::cell::RefCell;
 use std::io::Write;
@@ -10,16 +10,13 @@ use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
-use codespan_reporting::diagnostic::Diagnostic;
-
-use super::Report;
+use super::Error;
 use super::failure::{self, RunFailure};
-use crate::diagnostics;
 use crate::flat::{FlatExpr, FlatModel, Variability};
 use crate::output::{CsvSink, select_columns};
-use crate::runtime::{SimModel, compile};
+use crate::runtime::{CompiledModel, SimModel};
 use crate::solve::{self, Method, Progress, SolverOptions, Stats};
-use crate::structure::{Analysis, analyse};
+use crate::structure::Analysis;
 
 /// What the command line may override; `None` takes the model's `experiment` annotation.
 #[derive(Clone, Debug)]
@@ -72,141 +69,128 @@ pub struct SimulationOutcome {
     pub options: SolverOptions,
 }
 
-impl Report {
-    /// Runs the structural analysis; its error becomes a diagnostic.
-    pub fn analyse(&mut self, flat: &FlatModel) -> Option<Analysis> {
-        match analyse(flat) {
-            Ok(a) => Some(a),
-            Err(e) => {
-                self.diagnostics.push(diagnostics::structure_diagnostic(&e));
-                None
-            }
-        }
-    }
+/// Simulates `flat`, writing CSV to `out`: set parameters -> analyse -> compile -> solve
+/// (-> write). A model error stops it; a run that fails part-way is an outcome with
+/// `failure` set.
+pub fn simulate(
+    mut flat: FlatModel,
+    opts: &SimulateOptions,
+    out: &mut dyn Write,
+) -> Result<SimulationOutcome, Error> {
+    set_parameters(&mut flat, &opts.sets)?;
+    let clock = Instant::now();
+    let analysis = analyse(&flat)?;
+    let analyse_wall = clock.elapsed();
+    let clock = Instant::now();
+    let compiled = compile(&flat, &analysis)?;
+    let compile_wall = clock.elapsed();
+    let solver = solver_options(&flat, opts)?;
+    let mut outcome = solve(&flat, &analysis, compiled, solver, &opts.vars, out)?;
+    outcome.analyse_wall = analyse_wall;
+    outcome.compile_wall = compile_wall;
+    Ok(outcome)
+}
 
-    /// Simulates `flat`, writing CSV to `out`. Model errors become diagnostics (and
-    /// `None`); a run that fails part-way is an outcome with `failure` set.
-    pub fn simulate(
-        &mut self,
-        mut flat: FlatModel,
-        opts: &SimulateOptions,
-        out: &mut dyn Write,
-    ) -> Option<SimulationOutcome> {
-        self.apply_sets(&mut flat, &opts.sets)?;
-        let clock = std::time::Instant::now();
-        let mut analysis = self.analyse(&flat)?;
-        let analyse_wall = clock.elapsed();
-        let clock = std::time::Instant::now();
-        let compiled = match compile(
-            &flat,
-            &mut analysis.dae,
-            &analysis.sorted,
-            &analysis.aliases,
-            &analysis.init,
-        ) {
-            Ok(c) => c,
-            Err(e) => {
-                return self.fail_plain("E0520", format!("the model could not be compiled: {e}"));
-            }
-        };
-        let compile_wall = clock.elapsed();
-        let mut solver = solver_options(&flat, opts);
-        let rows = (solver.stop - solver.start) / solver.interval;
-        if rows > MAX_GRID_ROWS {
-            let message = format!(
-                "the output interval {:e} s over {} .. {} s gives {rows:.3e} result rows; the limit is {MAX_GRID_ROWS:e}",
-                solver.interval, solver.start, solver.stop
-            );
-            return self.fail_plain("E0524", message);
-        }
-        // The model stops the run through the same flag as Ctrl-C (a failed assert).
-        let stop = solver
-            .interrupt
-            .get_or_insert_with(Default::default)
-            .clone();
-        let mut model = SimModel::new(compiled, solver.start);
-        model.stop_flag = Some(stop);
-        let names = model.column_names();
-        let (columns, unmatched) = select_columns(&names, &opts.vars);
-        if !unmatched.is_empty() {
-            let message = format!("--vars: no variable matches {}", unmatched.join(", "));
-            return self.fail_plain("E0521", message);
-        }
-        let ncolumns = columns.len();
-        let mut sink = match CsvSink::new(out, &names, columns) {
-            Ok(s) => s,
-            Err(e) => return self.fail_plain("E0522", format!("cannot write results: {e}")),
-        };
-        let model = Rc::new(RefCell::new(model));
-        let result = solve::integrate_shared(model.clone(), &solver, &mut sink);
-        let _ = sink.flush();
-        let model = model.borrow();
-        let (stats, mut failure) = match result {
-            Ok(stats) => (stats, None),
-            Err(f) => {
-                let cx = failure::Context {
-                    model: &model,
-                    analysis: &analysis,
-                    flat: &flat,
-                    method: Some(method_name(solver.method)),
-                };
-                (f.stats, Some(failure::describe(&f.error, &cx)))
-            }
-        };
-        if failure.is_none() && model.assert_failed {
-            let message = stats.terminated.clone().unwrap_or_default();
-            failure = Some(failure::assertion(stats.end_time, &message));
-        }
-        if let Some(f) = &failure {
-            self.diagnostics
-                .push(diagnostics::run_failure_diagnostic(f, stats.end_time));
-        }
-        Some(SimulationOutcome {
-            stats,
-            analyse_wall,
-            compile_wall,
-            failure,
-            messages: model.messages.clone(),
-            columns: ncolumns,
-            options: solver,
-        })
-    }
+/// Stage 4: the structural analysis.
+pub fn analyse(flat: &FlatModel) -> Result<Analysis, Error> {
+    crate::structure::analyse(flat).map_err(Error::Structure)
+}
 
-    fn fail_plain<T>(&mut self, code: &str, message: String) -> Option<T> {
-        self.diagnostics
-            .push(Diagnostic::error().with_code(code).with_message(message));
-        None
-    }
+/// Stage 5: the sorted system compiled to tapes.
+pub fn compile(flat: &FlatModel, analysis: &Analysis) -> Result<CompiledModel, Error> {
+    crate::runtime::compile(flat, analysis).map_err(Error::Compile)
+}
 
-    /// `--set name=value`: the parameter's binding becomes the value; parameters computed
-    /// from it follow (structural parameters were fixed during instantiation).
-    fn apply_sets(&mut self, flat: &mut FlatModel, sets: &[(String, f64)]) -> Option<()> {
-        for (name, value) in sets {
-            let Some(id) = flat.find(name) else {
-                let names = flat
-                    .variables
-                    .iter()
-                    .filter(|v| v.variability == Variability::Parameter)
-                    .map(|v| v.name.as_str());
-                let hint = crate::instantiate::suggestions(name, names);
-                let hint = if hint.is_empty() {
-                    String::new()
-                } else {
-                    format!(" (did you mean {}?)", hint.join(", "))
-                };
-                return self.fail_plain(
-                    "E0523",
-                    format!("--set: the model has no parameter `{name}`{hint}"),
-                );
+/// Stage 6: integrates `compiled` with `solver`, the columns `vars` selects streamed to
+/// `out` (stage 7, [`write`]). What stopped a run early is described from the model as it
+/// was then.
+pub fn solve(
+    flat: &FlatModel,
+    analysis: &Analysis,
+    compiled: CompiledModel,
+    mut solver: SolverOptions,
+    vars: &[String],
+    out: &mut dyn Write,
+) -> Result<SimulationOutcome, Error> {
+    // The model stops the run through the same flag as Ctrl-C (a failed assert).
+    let stop = solver
+        .interrupt
+        .get_or_insert_with(Default::default)
+        .clone();
+    let mut model = SimModel::new(compiled, solver.start);
+    model.stop_flag = Some(stop);
+    let (mut sink, columns) = write(out, &model.column_names(), vars)?;
+    let model = Rc::new(RefCell::new(model));
+    let result = solve::integrate_shared(model.clone(), &solver, &mut sink);
+    let _ = sink.flush();
+    let model = model.borrow();
+    let (stats, mut failure) = match result {
+        Ok(stats) => (stats, None),
+        Err(f) => {
+            let cx = failure::Context {
+                model: &model,
+                analysis,
+                flat,
+                method: Some(method_name(solver.method)),
             };
-            let var = &mut flat.variables[id.0 as usize];
-            if var.variability != Variability::Parameter {
-                return self.fail_plain("E0523", format!("--set: `{name}` is not a parameter"));
-            }
-            var.binding = Some(FlatExpr::real(*value));
+            (f.stats, Some(failure::describe(&f.error, &cx)))
         }
-        Some(())
+    };
+    if failure.is_none() && model.assert_failed {
+        let message = stats.terminated.clone().unwrap_or_default();
+        failure = Some(failure::assertion(stats.end_time, &message));
     }
+    Ok(SimulationOutcome {
+        stats,
+        analyse_wall: Default::default(),
+        compile_wall: Default::default(),
+        failure,
+        messages: model.messages.clone(),
+        columns,
+        options: solver,
+    })
+}
+
+/// Stage 7: the CSV sink for the columns `vars` selects among `names`, and how many.
+pub fn write<'w>(
+    out: &'w mut dyn Write,
+    names: &[String],
+    vars: &[String],
+) -> Result<(CsvSink<&'w mut dyn Write>, usize), Error> {
+    let (columns, unmatched) = select_columns(names, vars);
+    if !unmatched.is_empty() {
+        return Err(Error::UnmatchedVars {
+            patterns: unmatched,
+        });
+    }
+    let ncolumns = columns.len();
+    let sink = CsvSink::new(out, names, columns).map_err(|e| Error::CannotWrite {
+        error: e.to_string(),
+    })?;
+    Ok((sink, ncolumns))
+}
+
+/// `--set name=value`: the parameter's binding becomes the value; parameters computed
+/// from it follow (structural parameters were fixed during instantiation).
+pub fn set_parameters(flat: &mut FlatModel, sets: &[(String, f64)]) -> Result<(), Error> {
+    for (name, value) in sets {
+        let Some(id) = flat.find(name) else {
+            let names = flat
+                .variables
+                .iter()
+                .filter(|v| v.variability == Variability::Parameter)
+                .map(|v| v.name.as_str());
+            let suggestions = crate::instantiate::suggestions(name, names);
+            let name = name.clone();
+            return Err(Error::UnknownParameter { name, suggestions });
+        };
+        let var = &mut flat.variables[id.0 as usize];
+        if var.variability != Variability::Parameter {
+            return Err(Error::NotParameter { name: name.clone() });
+        }
+        var.binding = Some(FlatExpr::real(*value));
+    }
+    Ok(())
 }
 
 /// The `--method` spelling of a method.
@@ -223,8 +207,8 @@ pub fn method_name(method: Method) -> &'static str {
 const MAX_GRID_ROWS: f64 = 1e7;
 
 /// Command line first, then the `experiment` annotation, then defaults (0 to 1 s, 500
-/// intervals, tolerance 1e-6).
-fn solver_options(flat: &FlatModel, opts: &SimulateOptions) -> SolverOptions {
+/// intervals, tolerance 1e-6); an output grid of more than [`MAX_GRID_ROWS`] is an error.
+pub fn solver_options(flat: &FlatModel, opts: &SimulateOptions) -> Result<SolverOptions, Error> {
     let e = &flat.experiment;
     let start = opts.start.or(e.start_time).unwrap_or(0.0);
     let stop = opts.stop.or(e.stop_time).unwrap_or(start + 1.0);
@@ -232,6 +216,17 @@ fn solver_options(flat: &FlatModel, opts: &SimulateOptions) -> SolverOptions {
         .interval
         .or(e.interval)
         .unwrap_or((stop - start) / 500.0);
+    let rows = (stop - start) / interval;
+    if rows > MAX_GRID_ROWS {
+        let limit = MAX_GRID_ROWS;
+        return Err(Error::TooManyRows {
+            interval,
+            start,
+            stop,
+            rows,
+            limit,
+        });
+    }
     let mut solver = SolverOptions::new(start, stop, interval);
     let tolerance = opts.tolerance.or(e.tolerance).unwrap_or(1e-6);
     solver.rtol = tolerance;
@@ -248,5 +243,5 @@ fn solver_options(flat: &FlatModel, opts: &SimulateOptions) -> SolverOptions {
     solver.deadline = opts.deadline;
     solver.interrupt = opts.interrupt.clone();
     solver.progress = opts.progress.clone();
-    solver
+    Ok(solver)
 }

@@ -1,4 +1,5 @@
-//! Compiling the sorted system into tapes: reads the DAE and the sorted system, writes a
+//! Compiling the sorted system into tapes: reads the analysis (DAE, sorted system, aliases,
+//! initialization; a copy of its graph takes the derivatives it needs), writes a
 //! [`CompiledModel`] — runs of explicit blocks as one tape each, every implicit or torn
 //! block as a tape of its inner assignments and residuals (solved by Newton at run time),
 //! and one "discrete" tape for when-conditions, their assigned values and asserts.
@@ -8,10 +9,10 @@
 
 use crate::flat::{FlatModel, VarId};
 use crate::structure::{
-    Alias, AliasValue, Dae, InitSystem, Role, SolvedBlock, SortedSystem, TornSystem, Unknown,
+    Alias, AliasValue, Analysis, Dae, Role, SolvedBlock, SortedSystem, TornSystem, Unknown,
     WhenAction,
 };
-use crate::symbolic::{ExprId, Node, Step, Tape, TapeError};
+use crate::symbolic::{ExprGraph, ExprId, Node, Step, Tape, TapeError};
 
 /// One evaluation unit of the continuous system.
 #[derive(Clone, Debug)]
@@ -112,7 +113,12 @@ fn reaches(dae: &Dae, root: ExprId, pred: impl Fn(&Node) -> bool) -> bool {
 
 /// See [`CompiledModel::time_relations`]: the crossing function `lhs - rhs` must be
 /// `c*time + (parameters and discrete variables)` with a constant `c != 0`; returns `c`.
-fn time_relation(dae: &mut Dae, info: &crate::symbolic::RelationInfo) -> Option<f64> {
+/// `scratch` is the copy of the graph the derivative is built in.
+fn time_relation(
+    dae: &Dae,
+    scratch: &mut Option<ExprGraph>,
+    info: &crate::symbolic::RelationInfo,
+) -> Option<f64> {
     let continuous = |dae: &Dae, e: ExprId| {
         reaches(dae, e, |n| match n {
             Node::Var(v) | Node::Der(v) => dae.roles[v.0 as usize] == Role::Unknown,
@@ -127,12 +133,11 @@ fn time_relation(dae: &mut Dae, info: &crate::symbolic::RelationInfo) -> Option<
     {
         return None;
     }
-    let g = dae.graph.sub(info.lhs, info.rhs);
-    let time = dae.graph.time();
-    let slope = crate::symbolic::diff_leaf(&mut dae.graph, g, time).ok()?;
-    dae.graph
-        .as_const(slope)
-        .filter(|c| *c != 0.0 && c.is_finite())
+    let graph = scratch.get_or_insert_with(|| dae.graph.clone());
+    let g = graph.sub(info.lhs, info.rhs);
+    let time = graph.time();
+    let slope = crate::symbolic::diff_leaf(graph, g, time).ok()?;
+    graph.as_const(slope).filter(|c| *c != 0.0 && c.is_finite())
 }
 
 pub fn slot_of(n: usize) -> impl Fn(&Node) -> Option<u32> {
@@ -151,13 +156,10 @@ fn unknown_slot(n: usize, u: Unknown) -> u32 {
     }
 }
 
-pub fn compile(
-    model: &FlatModel,
-    dae: &mut Dae,
-    sorted: &SortedSystem,
-    aliases: &[Alias],
-    init: &InitSystem,
-) -> Result<CompiledModel, TapeError> {
+/// The sorted system of `analysis` compiled to tapes, with what the runtime needs besides.
+pub fn compile(model: &FlatModel, analysis: &Analysis) -> Result<CompiledModel, TapeError> {
+    let (dae, sorted) = (&analysis.dae, &analysis.sorted);
+    let (aliases, init) = (&analysis.aliases, &analysis.init);
     let n = model.variables.len();
     let segments = segments(dae, sorted, n)?;
     let (discrete, whens, asserts) = discrete_tape(dae, sorted, n)?;
@@ -190,16 +192,17 @@ pub fn compile(
         .map(|s| &s.tape)
         .chain([&discrete])
         .collect();
+    // Slopes are found by differentiating in a copy of the graph, made when first needed.
+    let mut scratch = None;
     let time_relations = tapes
         .iter()
         .map(|t| {
             t.relations()
                 .iter()
-                .map(|r| time_relation(dae, r))
+                .map(|r| time_relation(dae, &mut scratch, r))
                 .collect()
         })
         .collect();
-    let dae = &*dae;
     let constant = |e: ExprId| dae.graph.as_const(e);
     let min_delay = tapes
         .iter()

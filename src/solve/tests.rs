@@ -320,7 +320,8 @@ fn csv_column(text: &str, name: &str) -> Vec<f64> {
 
 #[test]
 fn a_delay_line_without_states_runs_through_the_language() {
-    use crate::pipeline::{LibraryOptions, Report, SimulateOptions};
+    use crate::diagnostics::Report;
+    use crate::pipeline::{LibraryOptions, SimulateOptions};
     let dir = std::env::temp_dir().join(format!("hydrosim-nostates-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("LineNoStates.mo");

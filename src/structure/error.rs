@@ -1,6 +1,6 @@
 //! Errors of the structural analysis: plain data, rendered by `diagnostics::structure`.
 
-use crate::flat::Origin;
+use crate::flat::{CallFailure, Origin};
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct StructureError {
@@ -22,8 +22,11 @@ pub enum StructureErrorKind {
     Unsupported { construct: String },
     /// A String variable read by an equation the simulator must solve.
     StringInEquation { name: String },
-    /// A parameter whose value could not be computed.
-    ParameterValue { name: String, reason: String },
+    /// A parameter whose value could not be computed, and why.
+    ParameterValue {
+        name: String,
+        problem: ParameterProblem,
+    },
     /// The branches of an if-equation with a time-varying condition have different numbers
     /// of equations.
     IfBranchSizes { counts: Vec<usize> },
@@ -47,6 +50,21 @@ pub enum StructureErrorKind {
         free: Vec<Culprit>,
         over: Vec<Culprit>,
     },
+}
+
+/// Why a parameter's value could not be computed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ParameterProblem {
+    /// The binding reads something time-varying.
+    NotConstant,
+    /// The binding evaluates to NaN or infinity.
+    NotFinite(f64),
+    /// A user function called by the binding failed.
+    CallFailed(CallFailure),
+    /// The binding depends on itself.
+    DependsOnItself,
+    /// Neither binding nor start value.
+    NoValue,
 }
 
 impl StructureError {

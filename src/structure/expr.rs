@@ -6,7 +6,7 @@
 use petgraph::algo::toposort;
 use petgraph::graph::DiGraph;
 
-use super::error::{StructureError, StructureErrorKind as Kind};
+use super::error::{ParameterProblem, StructureError, StructureErrorKind as Kind};
 use crate::flat::{
     BuiltinCall, FlatExpr, FlatModel, Literal, Origin, ScalarType, VarId, Variability,
 };
@@ -73,7 +73,7 @@ impl<'m> ExprLowering<'m> {
                 None => {
                     return Err(parameter_error(
                         &var.name,
-                        "its binding is not constant",
+                        ParameterProblem::NotConstant,
                         &var.origin,
                     ));
                 }
@@ -104,11 +104,16 @@ impl<'m> ExprLowering<'m> {
         let x = crate::symbolic::eval_reference(&self.graph, e, &|_| f64::NAN, &call);
         match functions.failure() {
             None if x.is_finite() => Ok(Some(x)),
-            None => Err(parameter_error(name, &format!("its value is {x}"), origin)),
-            Some(failed) => {
-                let reason = crate::diagnostics::call_failure_text(&failed);
-                Err(parameter_error(name, &reason, origin))
-            }
+            None => Err(parameter_error(
+                name,
+                ParameterProblem::NotFinite(x),
+                origin,
+            )),
+            Some(failed) => Err(parameter_error(
+                name,
+                ParameterProblem::CallFailed(failed),
+                origin,
+            )),
         }
     }
 
@@ -134,7 +139,7 @@ impl<'m> ExprLowering<'m> {
         }
         let order = toposort(&deps, None).map_err(|cycle| {
             let var = &vars[deps[cycle.node_id()]];
-            parameter_error(&var.name, "its binding depends on itself", &var.origin)
+            parameter_error(&var.name, ParameterProblem::DependsOnItself, &var.origin)
         })?;
         Ok(order
             .into_iter()
@@ -215,7 +220,11 @@ impl<'m> ExprLowering<'m> {
             var.variability,
             Variability::Parameter | Variability::Constant
         ) {
-            return Err(parameter_error(&var.name, "it has no value", origin));
+            return Err(parameter_error(
+                &var.name,
+                ParameterProblem::NoValue,
+                origin,
+            ));
         }
         Ok(self.graph.var(v))
     }
@@ -360,11 +369,11 @@ fn fn2(b: BuiltinCall) -> Option<Fn2> {
     })
 }
 
-fn parameter_error(name: &str, reason: &str, origin: &Origin) -> StructureError {
+fn parameter_error(name: &str, problem: ParameterProblem, origin: &Origin) -> StructureError {
     StructureError::new(
         Kind::ParameterValue {
             name: name.to_string(),
-            reason: reason.to_string(),
+            problem,
         },
         origin.clone(),
     )

@@ -20,7 +20,7 @@ pub use analyse::{Analysis, analyse};
 pub use blt_print::emit_blt;
 pub use causalize::{SolvedBlock, SortedSystem, TornSystem, causalize};
 pub use dae::{AssertCheck, Dae, Residual, Role, WhenAction, WhenBranch, WhenClause};
-pub use error::{Culprit, StructureError, StructureErrorKind};
+pub use error::{Culprit, ParameterProblem, StructureError, StructureErrorKind};
 pub use init::InitSystem;
 pub use lower::lower;
 pub use text::{equation_text, expr_text};
