@@ -1,15 +1,17 @@
 //! hydrosim: an equation-based modelling language in Modelica syntax, with a compiler and
 //! simulator made for fluid power.
 //!
-//! The stages, in the order data flows through them (docs/architecture.md has the page):
+//! The modules, in the order data flows through them; each imports only from those before
+//! it (`tests/architecture.rs` checks it, docs/architecture.md is the one-page map):
 //! `syntax` (text -> AST; `SourceMap` keeps the texts) -> `library` (files and the library
-//! path -> classes) -> `instantiate` (a class -> a `flat` model; `eval` runs functions and
-//! constant expressions for it) -> `structure` (-> the sorted system, over `symbolic`
-//! expression graphs) -> `runtime` (-> tapes run for the integrator) -> `solve` (the
-//! integrator) -> `output` (CSV). `pipeline` runs them in that order as plain functions;
-//! each stage has its own error type, plain data. `diagnostics` is the one place that
-//! words them for people, and the binary's command line lives in `src/cli/`. No module
-//! imports from a later stage (tests/architecture.rs checks it).
+//! path -> classes) -> `eval` (the evaluator for constant expressions and functions) ->
+//! `flat` (the flat model) -> `instantiate` (a class -> a flat model) -> `symbolic`
+//! (expression graphs, derivatives, tapes) -> `structure` (flat model -> sorted system) ->
+//! `solve` (the integrator, behind a model trait) -> `runtime` (the sorted system as tapes,
+//! implementing that trait) -> `output` (CSV) -> `pipeline` (the stages as plain functions:
+//! parse -> load -> instantiate -> analyse -> compile -> solve -> write) -> `diagnostics`
+//! (the one place that words errors; `Report`). Each stage has its own error type, plain
+//! data. The binary's command line is `src/cli/`.
 
 pub mod diagnostics;
 pub mod eval;
