@@ -53,6 +53,12 @@ pub fn pipeline_diagnostic(e: &Error) -> Diagnostic {
                 format!("--set: the model has no parameter `{name}`{hint}"),
             )
         }
+        Error::StructuralParameter { name, fixed } => plain(
+            "E0523",
+            format!(
+                "--set: `{name}` is a structural parameter: its value fixed {fixed} when the model was instantiated, so a new value cannot take effect in a run; change its value in the model (a binding or a modifier) instead"
+            ),
+        ),
         Error::NotParameter { name } => {
             plain("E0523", format!("--set: `{name}` is not a parameter"))
         }

@@ -159,6 +159,10 @@ pub struct FlatModel {
     pub equations: Vec<Equation>,
     pub initial_equations: Vec<Equation>,
     pub experiment: Experiment,
+    /// Parameters whose value fixed the structure when the model was instantiated, with
+    /// what they fixed ("an array size", "a condition", ...): a new value for a run cannot
+    /// change them.
+    pub structural: std::collections::BTreeMap<VarId, String>,
 }
 
 impl FlatModel {

@@ -241,8 +241,24 @@ impl<'a> Instantiator<'a> {
         })
     }
 
-    /// The branch taken when every condition up to it is known now.
+    /// The branch taken when every condition up to it is known now; the parameters the
+    /// conditions read count as structural only when it is.
     fn decided_branch(
+        &mut self,
+        branches: &'a [(ast::Expr, Vec<Equation>)],
+        otherwise: Option<&'a [Equation]>,
+        scope: Scope,
+        locals: &Locals,
+    ) -> Option<&'a [Equation]> {
+        let before = self.structural_uses.clone();
+        let branch = self.decide_branch(branches, otherwise, scope, locals);
+        if branch.is_none() {
+            self.structural_uses = before;
+        }
+        branch
+    }
+
+    fn decide_branch(
         &mut self,
         branches: &'a [(ast::Expr, Vec<Equation>)],
         otherwise: Option<&'a [Equation]>,

@@ -77,6 +77,9 @@ pub(crate) struct Instantiator<'a> {
     /// value used: their bindings are replaced by that value in the flat model.
     pub(crate) structural_values:
         std::cell::RefCell<std::collections::BTreeMap<tree::InstanceId, crate::eval::Value>>,
+    /// Parameters an evaluation of structure read (an array size, a condition...), with
+    /// what it fixed: they become [`FlatModel::structural`].
+    pub(crate) structural_uses: std::collections::BTreeMap<tree::InstanceId, String>,
     /// Array expressions given as the value of a whole array, translated once: by the
     /// expression's address and its scope.
     pub(crate) element_cache: std::collections::BTreeMap<
@@ -120,6 +123,7 @@ impl<'a> Instantiator<'a> {
             outer_names: Default::default(),
             graph: None,
             structural_values: Default::default(),
+            structural_uses: Default::default(),
         }
     }
 
@@ -155,7 +159,17 @@ impl<'a> Instantiator<'a> {
         if self.errors.is_empty() {
             self.check_balance(span);
         }
+        self.record_structural();
         std::mem::take(&mut self.model)
+    }
+
+    /// The flat variables of the parameters that fixed the structure, with what they fixed.
+    fn record_structural(&mut self) {
+        for (id, what) in &self.structural_uses {
+            if let Some(Some(v)) = self.var_of.get(id.0 as usize) {
+                self.model.structural.insert(*v, what.clone());
+            }
+        }
     }
 
     /// Records an error once: the same error at the same place (a cycle met from several

@@ -110,6 +110,7 @@ impl<'a> Instantiator<'a> {
             locals,
             stack: RefCell::new(Vec::new()),
             cycle: RefCell::new(None),
+            reads: RefCell::new(Vec::new()),
         };
         eval::eval(e, env.scope_id(scope), &env)
     }
@@ -122,18 +123,26 @@ impl<'a> Instantiator<'a> {
         locals: &Locals,
         what: &str,
     ) -> Option<Value> {
-        let (result, cycle) = {
+        let (result, cycle, reads) = {
             let env = TreeEnv {
                 inst: self,
                 locals,
                 stack: RefCell::new(Vec::new()),
                 cycle: RefCell::new(None),
+                reads: RefCell::new(Vec::new()),
             };
             let result = eval::eval(e, env.scope_id(scope), &env);
-            (result, env.cycle.into_inner())
+            (result, env.cycle.into_inner(), env.reads.into_inner())
         };
         match result {
-            Ok(v) => Some(v),
+            Ok(v) => {
+                for id in reads {
+                    self.structural_uses
+                        .entry(id)
+                        .or_insert_with(|| what.to_string());
+                }
+                Some(v)
+            }
             Err(_) if cycle.is_some() => {
                 let cycle = cycle.unwrap_or_default();
                 self.error(InstErrorKind::CyclicBindings { cycle }, e.span);
@@ -272,6 +281,8 @@ struct TreeEnv<'i, 'a> {
     stack: RefCell<Vec<InstanceId>>,
     /// The first cycle of bindings met, by name, closed (`n -> m -> n`).
     cycle: RefCell<Option<Vec<String>>>,
+    /// The parameters and constants whose values the evaluation read.
+    reads: RefCell<Vec<InstanceId>>,
 }
 
 impl TreeEnv<'_, '_> {
@@ -291,9 +302,18 @@ impl TreeEnv<'_, '_> {
         }
     }
 
+    /// The value of a scalar parameter or constant instance, remembered as read.
+    fn value_of(&self, id: InstanceId, span: Span) -> Result<Option<Value>, EvalError> {
+        let value = self.binding_value(id, span);
+        if value.is_ok() {
+            self.reads.borrow_mut().push(id);
+        }
+        value
+    }
+
     /// The value of a scalar parameter or constant instance: its binding, evaluated where it
     /// was written.
-    fn value_of(&self, id: InstanceId, span: Span) -> Result<Option<Value>, EvalError> {
+    fn binding_value(&self, id: InstanceId, span: Span) -> Result<Option<Value>, EvalError> {
         let instance = self.inst.instance(id);
         let constant = matches!(
             instance.prefix.variability,

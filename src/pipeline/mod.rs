@@ -81,6 +81,11 @@ pub enum Error {
     NotParameter {
         name: String,
     },
+    /// `--set` of a parameter whose value fixed the structure, and what it fixed (E0523).
+    StructuralParameter {
+        name: String,
+        fixed: String,
+    },
 }
 
 /// Where models come from: `--lib` roots and `MODELICAPATH`, before the embedded library.

@@ -171,7 +171,8 @@ pub fn write<'w>(
 }
 
 /// `--set name=value`: the parameter's binding becomes the value; parameters computed
-/// from it follow (structural parameters were fixed during instantiation).
+/// from it follow. A structural parameter (its value fixed an array size, a condition, ...
+/// during instantiation) is an error: the value would change nothing it fixed.
 pub fn set_parameters(flat: &mut FlatModel, sets: &[(String, f64)]) -> Result<(), Error> {
     for (name, value) in sets {
         let Some(id) = flat.find(name) else {
@@ -187,6 +188,10 @@ pub fn set_parameters(flat: &mut FlatModel, sets: &[(String, f64)]) -> Result<()
         let var = &mut flat.variables[id.0 as usize];
         if var.variability != Variability::Parameter {
             return Err(Error::NotParameter { name: name.clone() });
+        }
+        if let Some(fixed) = flat.structural.get(&id) {
+            let (name, fixed) = (name.clone(), fixed.clone());
+            return Err(Error::StructuralParameter { name, fixed });
         }
         var.binding = Some(FlatExpr::real(*value));
     }

@@ -135,9 +135,9 @@ end Volume;
     Explanation {
         code: "E0523",
         title: "--set names no parameter",
-        explanation: "`--set name=value` overrides a parameter of the simulated model; the name must be a parameter's flat name.",
+        explanation: "`--set name=value` overrides a parameter of the simulated model; the name must be a parameter's flat name. A structural parameter, one whose value fixed an array size, the branch of an if-equation, a for-range or another part of the model's structure when it was instantiated, cannot be set this way: the model built from its old value would stay as it was.",
         example: "",
-        fix: "Use a name from `hydrosim flatten` (the message suggests close ones).",
+        fix: "Use a name from `hydrosim flatten` (the message suggests close ones); give a structural parameter its new value in the model (its binding, or a modifier in a model that extends it).",
     },
     Explanation {
         code: "E0524",
