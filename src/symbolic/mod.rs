@@ -27,4 +27,4 @@ pub use node::{Const, Crossing, ExprId, Fn1, Fn2, Node, Relation};
 pub use print::{to_text, to_text_with};
 pub use tape::{DelayInfo, RelationInfo, SampleInfo, Step, Tape, TapeError};
 pub use tape_eval::{Ctx, EvalError, Mode, Scratch};
-pub use walk::{contains, eval_reference, reachable, rebuild, substitute};
+pub use walk::{contains, eval_reference, reachable, substitute};

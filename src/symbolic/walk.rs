@@ -1,7 +1,8 @@
 //! Traversal helpers shared by differentiation, solving, printing and the tape compiler:
-//! the nodes reachable from some roots in id (topological) order, rebuilding a node with
-//! new operands through the simplifying constructors, and an iterative reference evaluator.
-//! Reads the graph; `rebuild` and `substitute` may add nodes to it.
+//! the nodes reachable from some roots in id (topological) order, substitution, and an
+//! iterative reference evaluator. Rebuilding a node with new operands is the one
+//! [`ExprGraph::rebuild`] (in `rebuild.rs`, with `rewrite`). Reads the graph; `substitute`
+//! may add nodes to it.
 
 use std::collections::HashSet;
 
@@ -28,37 +29,6 @@ pub fn reachable(g: &ExprGraph, roots: &[ExprId]) -> Vec<ExprId> {
     out
 }
 
-/// The node `node` with each operand replaced by `map(operand)`, built through the
-/// simplifying constructors (nodes without one are interned as they are).
-pub fn rebuild(g: &mut ExprGraph, node: &Node, map: &dyn Fn(ExprId) -> ExprId) -> ExprId {
-    let m = map;
-    match node {
-        Node::Const(_)
-        | Node::Var(_)
-        | Node::Der(_)
-        | Node::Pre(_)
-        | Node::Time
-        | Node::Initial
-        | Node::Terminal => g.intern(node.clone()),
-        Node::Neg(a) => g.neg(m(*a)),
-        Node::Add(a, b) => g.add(m(*a), m(*b)),
-        Node::Sub(a, b) => g.sub(m(*a), m(*b)),
-        Node::Mul(a, b) => g.mul(m(*a), m(*b)),
-        Node::Div(a, b) => g.div(m(*a), m(*b)),
-        Node::Pow(a, b) => g.pow(m(*a), m(*b)),
-        Node::Compare(r, c, a, b) => g.compare(*r, *c, m(*a), m(*b)),
-        Node::And(a, b) => g.and(m(*a), m(*b)),
-        Node::Or(a, b) => g.or(m(*a), m(*b)),
-        Node::Not(a) => g.not(m(*a)),
-        Node::If(c, a, b) => g.if_(m(*c), m(*a), m(*b)),
-        Node::Fn1(f, a) => g.fn1(*f, m(*a)),
-        Node::Fn2(f, a, b) => g.fn2(*f, m(*a), m(*b)),
-        Node::Delay(e, t, tmax) => g.intern(Node::Delay(m(*e), m(*t), m(*tmax))),
-        Node::Sample(a, b) => g.intern(Node::Sample(m(*a), m(*b))),
-        Node::Call(f, args) => g.intern(Node::Call(*f, args.iter().map(|a| m(*a)).collect())),
-    }
-}
-
 /// `e` with every occurrence of the node `target` replaced by `with`, simplified on the way
 /// (so substituting `x := 0` into `a*x + b` gives `b`). Iterative, in id order.
 pub fn substitute(g: &mut ExprGraph, e: ExprId, target: ExprId, with: ExprId) -> ExprId {
@@ -69,8 +39,12 @@ pub fn substitute(g: &mut ExprGraph, e: ExprId, target: ExprId, with: ExprId) ->
             with
         } else {
             let node = g.node(id).clone();
-            let lookup = |o: ExprId| map.get(&o).copied().unwrap_or(o);
-            rebuild(g, &node, &lookup)
+            let ops: Vec<ExprId> = node
+                .operands()
+                .iter()
+                .map(|o| map.get(o).copied().unwrap_or(*o))
+                .collect();
+            g.rebuild(&node, &ops)
         };
         map.insert(id, new);
     }
