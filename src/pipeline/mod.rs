@@ -47,7 +47,7 @@ pub enum Error {
         at: usize,
     },
     Library(LibraryError),
-    Instantiate(InstError),
+    Instantiate(Box<InstError>),
     /// A file defines several classes and none was chosen (E0401).
     SeveralClasses {
         target: String,
@@ -226,7 +226,8 @@ fn class_named(
         name: name.to_string(),
         suggestions,
     };
-    errors.push(Error::Instantiate(InstError::new(kind, Default::default())));
+    let error = InstError::new(kind, Default::default());
+    errors.push(Error::Instantiate(Box::new(error)));
     None
 }
 
@@ -289,7 +290,7 @@ pub fn instantiate(
         match instantiate::instantiate(library, class) {
             Ok(flat) => return Some(flat),
             Err(found) if !load_missing(library, sources, &found) => {
-                errors.extend(found.into_iter().map(Error::Instantiate));
+                errors.extend(found.into_iter().map(|e| Error::Instantiate(Box::new(e))));
                 library_errors(library, errors);
                 return None;
             }

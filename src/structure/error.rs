@@ -60,7 +60,7 @@ pub enum ParameterProblem {
     /// The binding evaluates to NaN or infinity.
     NotFinite(f64),
     /// A user function called by the binding failed.
-    CallFailed(CallFailure),
+    CallFailed(Box<CallFailure>),
     /// The binding depends on itself.
     DependsOnItself,
     /// Neither binding nor start value.

@@ -111,7 +111,7 @@ impl<'m> ExprLowering<'m> {
             )),
             Some(failed) => Err(parameter_error(
                 name,
-                ParameterProblem::CallFailed(failed),
+                ParameterProblem::CallFailed(Box::new(failed)),
                 origin,
             )),
         }
