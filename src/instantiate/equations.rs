@@ -250,10 +250,10 @@ impl<'a> Instantiator<'a> {
         scope: Scope,
         locals: &Locals,
     ) -> Option<&'a [Equation]> {
-        let before = self.structural_uses.clone();
+        let before = self.structural_uses.len();
         let branch = self.decide_branch(branches, otherwise, scope, locals);
         if branch.is_none() {
-            self.structural_uses = before;
+            self.structural_uses.truncate(before);
         }
         branch
     }

@@ -78,8 +78,9 @@ pub(crate) struct Instantiator<'a> {
     pub(crate) structural_values:
         std::cell::RefCell<std::collections::BTreeMap<tree::InstanceId, crate::eval::Value>>,
     /// Parameters an evaluation of structure read (an array size, a condition...), with
-    /// what it fixed: they become [`FlatModel::structural`].
-    pub(crate) structural_uses: std::collections::BTreeMap<tree::InstanceId, String>,
+    /// what it fixed, in the order read (a log, so undoing is a truncation): the first
+    /// entry of each becomes [`FlatModel::structural`].
+    pub(crate) structural_uses: Vec<(tree::InstanceId, String)>,
     /// Array expressions given as the value of a whole array, translated once: by the
     /// expression's address and its scope.
     pub(crate) element_cache: std::collections::BTreeMap<
@@ -167,7 +168,10 @@ impl<'a> Instantiator<'a> {
     fn record_structural(&mut self) {
         for (id, what) in &self.structural_uses {
             if let Some(Some(v)) = self.var_of.get(id.0 as usize) {
-                self.model.structural.insert(*v, what.clone());
+                self.model
+                    .structural
+                    .entry(*v)
+                    .or_insert_with(|| what.clone());
             }
         }
     }

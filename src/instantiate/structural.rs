@@ -136,11 +136,8 @@ impl<'a> Instantiator<'a> {
         };
         match result {
             Ok(v) => {
-                for id in reads {
-                    self.structural_uses
-                        .entry(id)
-                        .or_insert_with(|| what.to_string());
-                }
+                let uses = reads.into_iter().map(|id| (id, what.to_string()));
+                self.structural_uses.extend(uses);
                 Some(v)
             }
             Err(_) if cycle.is_some() => {
