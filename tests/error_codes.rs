@@ -8,8 +8,9 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+use hydrosim::diagnostics::Report;
 use hydrosim::diagnostics::catalogue::CATALOGUE;
-use hydrosim::driver::{LibraryOptions, Report, SimulateOptions};
+use hydrosim::pipeline::{LibraryOptions, SimulateOptions};
 
 /// Codes produced by the special cases of this file, not by a catalogue example.
 const SPECIAL: &[&str] = &[
@@ -229,7 +230,7 @@ fn redaction_replaces_run_values_and_keeps_source_lines() {
 }
 
 /// The catalogue example of `code` run as `hydrosim simulate` runs it: its failure.
-fn run_failure_of_example(code: &str) -> hydrosim::driver::RunFailure {
+fn run_failure_of_example(code: &str) -> hydrosim::pipeline::RunFailure {
     let entry = CATALOGUE.iter().find(|e| e.code == code).unwrap();
     let scratch = Scratch::new(&format!("{code}-instant"));
     let path = scratch.write(&format!("{code}.mo"), entry.example.as_bytes());
@@ -243,7 +244,7 @@ fn run_failure_of_example(code: &str) -> hydrosim::driver::RunFailure {
     let failure = outcome
         .failure
         .unwrap_or_else(|| panic!("{code}: the example ran through"));
-    assert_eq!(failure.code, code, "{failure}");
+    assert_eq!(failure.code(), code, "{failure:?}");
     failure
 }
 
@@ -594,6 +595,6 @@ fn e0536_a_run_stopped_by_its_wall_clock_limit() {
         ..SimulateOptions::default()
     };
     let outcome = report.simulate(flat, &opts, &mut std::io::sink()).unwrap();
-    assert_eq!(outcome.failure.map(|f| f.code), Some("E0536"));
+    assert_eq!(outcome.failure.map(|f| f.code()), Some("E0536"));
     snapshot("E0536", &scratch.shown(&report.render()));
 }

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use hydrosim::docgen::{Unit, document_named};
-use hydrosim::driver::LibraryOptions;
+use hydrosim::pipeline::LibraryOptions;
 
 fn crate_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))

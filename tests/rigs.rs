@@ -7,7 +7,8 @@
 //! The long HBC runs are cut with a shorter stop time (named in each test); the sweeps that
 //! produce the numbers of docs/rigs.md are `#[ignore]`d tests in tests/rigs/sweeps.rs.
 
-use hydrosim::driver::{LibraryOptions, Report};
+use hydrosim::diagnostics::Report;
+use hydrosim::pipeline::LibraryOptions;
 use hydrosim::solve::Method;
 use std::f64::consts::PI;
 

@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use super::document_named;
-use crate::driver::LibraryOptions;
+use crate::pipeline::LibraryOptions;
 
 /// Runs `hydrosim doc`; returns the exit code: 0 clean, 1 when the package cannot be
 /// documented or (`check`) lacks something, 2 when the output file cannot be written.

@@ -24,8 +24,9 @@ pub use model::{ClassDoc, Member};
 pub use units::Unit;
 
 use crate::diagnostics;
-use crate::driver::{LibraryOptions, Report};
+use crate::diagnostics::Report;
 use crate::library::{ClassId, Library, LibraryPath};
+use crate::pipeline::LibraryOptions;
 use crate::syntax::ast::ClassKind;
 
 /// A package and the classes directly in it (packages inside it come as their own entry).

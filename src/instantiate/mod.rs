@@ -3,7 +3,7 @@
 //! Reads the loaded [`Library`]. Builds the instance tree (`tree`: extends, components,
 //! modifiers merged outer-over-inner; `redeclare`, `conditional`, `inner_outer`, `records`
 //! for redeclarations, conditional components, inner/outer and record values), turns its
-//! scalars into flat variables (`emit`), its equations into flat equations with every name
+//! scalars into flat variables (`flat_variables`), its equations into flat equations with every name
 //! resolved (`equations`, `expr`, with `algebra` and `array_functions` for arrays), and its
 //! `connect` equations into connection-set equations (`connect`); `balance` checks the
 //! counts. Changes nothing in the library; errors are collected, not thrown, so one run
@@ -16,10 +16,10 @@ mod conditional;
 mod connect;
 mod constants;
 mod conversions;
-mod emit;
 mod equations;
 mod error;
 mod expr;
+mod flat_variables;
 mod function_lookup;
 mod inner_outer;
 mod lookup;
@@ -77,6 +77,10 @@ pub(crate) struct Instantiator<'a> {
     /// value used: their bindings are replaced by that value in the flat model.
     pub(crate) structural_values:
         std::cell::RefCell<std::collections::BTreeMap<tree::InstanceId, crate::eval::Value>>,
+    /// Parameters an evaluation of structure read (an array size, a condition...), with
+    /// what it fixed, in the order read (a log, so undoing is a truncation): the first
+    /// entry of each becomes [`FlatModel::structural`].
+    pub(crate) structural_uses: Vec<(tree::InstanceId, String)>,
     /// Array expressions given as the value of a whole array, translated once: by the
     /// expression's address and its scope.
     pub(crate) element_cache: std::collections::BTreeMap<
@@ -120,6 +124,7 @@ impl<'a> Instantiator<'a> {
             outer_names: Default::default(),
             graph: None,
             structural_values: Default::default(),
+            structural_uses: Default::default(),
         }
     }
 
@@ -155,7 +160,20 @@ impl<'a> Instantiator<'a> {
         if self.errors.is_empty() {
             self.check_balance(span);
         }
+        self.record_structural();
         std::mem::take(&mut self.model)
+    }
+
+    /// The flat variables of the parameters that fixed the structure, with what they fixed.
+    fn record_structural(&mut self) {
+        for (id, what) in &self.structural_uses {
+            if let Some(Some(v)) = self.var_of.get(id.0 as usize) {
+                self.model
+                    .structural
+                    .entry(*v)
+                    .or_insert_with(|| what.clone());
+            }
+        }
     }
 
     /// Records an error once: the same error at the same place (a cycle met from several

@@ -48,6 +48,27 @@ fn quote(name: &str) -> String {
     }
 }
 
+/// The fields of a CSV line as [`CsvSink`] writes them (the header's names, a row's cells); names with a comma or a quote are quoted (`"a[1,2]"`).
+pub fn split_header(line: &str) -> Vec<String> {
+    let mut names = Vec::new();
+    let mut current = String::new();
+    let mut quoted = false;
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            '"' if quoted && chars.peek() == Some(&'"') => {
+                current.push('"');
+                chars.next();
+            }
+            '"' => quoted = !quoted,
+            ',' if !quoted => names.push(std::mem::take(&mut current)),
+            _ => current.push(c),
+        }
+    }
+    names.push(current);
+    names
+}
+
 impl<W: Write> ResultSink for CsvSink<W> {
     fn row(&mut self, t: f64, values: &[f64]) -> io::Result<()> {
         use std::fmt::Write as _;

@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use crate::diagnostics::ToolError;
-use crate::sweep::split_header;
+use crate::output::split_header;
 
 /// The columns by name; a cell that is not a number (text, empty) is `None`.
 #[derive(Clone, Debug, PartialEq)]

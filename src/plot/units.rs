@@ -105,7 +105,7 @@ impl Units {
     pub fn from_csv(text: &str) -> Units {
         let mut units = Units::default();
         for line in text.lines().skip(1) {
-            let fields = crate::sweep::split_header(line);
+            let fields = crate::output::split_header(line);
             if let [name, unit, role] = &fields[..]
                 && let Some(role) = Role::from_word(role)
             {

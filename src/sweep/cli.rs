@@ -10,8 +10,9 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use super::run::{Plan, RunOptions};
 use super::{check_axes, check_measures, grid, parse_axis, parse_measure, run_points, table};
+use crate::diagnostics::Report;
 use crate::diagnostics::{ToolError, render_tool_error};
-use crate::driver::{LibraryOptions, Report};
+use crate::pipeline::LibraryOptions;
 use crate::solve::Method;
 
 #[derive(clap::Args, Debug)]

@@ -12,7 +12,7 @@ pub mod run;
 pub mod table;
 pub mod window;
 
+pub use crate::output::split_header;
 pub use grid::{Axis, grid, parse_axis};
 pub use measure::{Kind, Measure, parse_measure};
 pub use run::{Plan, PointResult, RunOptions, check_axes, check_measures, run_points};
-pub use window::split_header;

@@ -13,9 +13,10 @@ use rayon::prelude::*;
 use super::grid::Axis;
 use super::measure::Measure;
 use super::window::WindowReader;
+use crate::diagnostics::Report;
 use crate::diagnostics::{SourceMap, ToolError};
-use crate::driver::{Report, SimulateOptions};
 use crate::flat::{Equation, EquationKind, FlatExpr, FlatModel, VarId, Variability};
+use crate::pipeline::SimulateOptions;
 use crate::solve::Method;
 
 /// Everything the points share.

@@ -4,6 +4,7 @@
 //! minimum, maximum and final value. A window that starts between two rows starts at the
 //! linear interpolation. Reads the rows; changes nothing.
 
+use crate::output::split_header;
 use std::io;
 
 use super::measure::Kind;
@@ -128,27 +129,6 @@ impl WindowReader {
             self.stats[k].add(self.from, t, v);
         }
     }
-}
-
-/// The names of a CSV header; names with a comma or a quote are quoted (`"a[1,2]"`).
-pub fn split_header(line: &str) -> Vec<String> {
-    let mut names = Vec::new();
-    let mut current = String::new();
-    let mut quoted = false;
-    let mut chars = line.chars().peekable();
-    while let Some(c) = chars.next() {
-        match c {
-            '"' if quoted && chars.peek() == Some(&'"') => {
-                current.push('"');
-                chars.next();
-            }
-            '"' => quoted = !quoted,
-            ',' if !quoted => names.push(std::mem::take(&mut current)),
-            _ => current.push(c),
-        }
-    }
-    names.push(current);
-    names
 }
 
 impl io::Write for WindowReader {

@@ -8,9 +8,10 @@ use std::f64::consts::PI;
 use std::fmt;
 use std::time::Instant;
 
-use hydrosim::driver::{LibraryOptions, Report, SimulateOptions};
+use hydrosim::diagnostics::Report;
 use hydrosim::flat::{FlatExpr, Literal};
 use hydrosim::output::matches_glob;
+use hydrosim::pipeline::{LibraryOptions, SimulateOptions};
 use hydrosim::solve::Method;
 
 use super::results::Results;
