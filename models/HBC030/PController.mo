@@ -8,7 +8,7 @@ block PController "Position P-controller of paper Fig. 12: y = clamp(y_0 + K_P (
   HydroSim.Interfaces.RealInput x_ref(unit = "m") "Reference position";
   HydroSim.Interfaces.RealInput x(unit = "m") "Measured position";
   HydroSim.Interfaces.RealOutput y(unit = "1") "Duty ratio (HBC) or spool command (HPD)";
-  Units.Distance e "Position error x_ref - x";
+  Units.Length e "Position error x_ref - x (signed)";
 equation
   e = x_ref - x;
   y = noEvent(max(yMin, min(yMax, y_0 + K_P * e)));
