@@ -42,7 +42,11 @@ impl Functions {
         let Some(def) = self.defs.get(f as usize) else {
             return f64::NAN;
         };
-        let values = args.iter().map(|x| Value::Real(*x)).collect();
+        let values = args
+            .iter()
+            .zip(input_types(&def.definition).chain(std::iter::repeat("Real")))
+            .map(|(x, ty)| argument(*x, ty))
+            .collect();
         let outcome = eval::call_function(&def.definition, ScopeId(f), values, Vec::new(), self);
         match outcome.map(|outputs| outputs.into_iter().next()) {
             Ok(Some(Value::Real(x))) => x,
@@ -93,6 +97,45 @@ impl Functions {
             }
             scope.pop()?;
         }
+    }
+}
+
+/// The type names of the function's inputs, in order (`Integer`, `Boolean`, or anything else).
+fn input_types(def: &ClassDef) -> impl Iterator<Item = &str> {
+    use crate::syntax::ast::{Causality, ElementKind, Section};
+    let composition = def.composition();
+    let public = composition.into_iter().flat_map(|c| {
+        let sections = c.sections.iter().filter_map(|s| match s {
+            Section::Public(list) => Some(list.iter()),
+            _ => None,
+        });
+        c.elements.iter().chain(sections.flatten())
+    });
+    public
+        .filter_map(|e| match &e.kind {
+            ElementKind::Component { clause, .. }
+                if clause.prefix.causality == Some(Causality::Input) =>
+            {
+                let ty = clause
+                    .type_name
+                    .parts
+                    .last()
+                    .map_or("", |p| p.name.as_str());
+                Some(std::iter::repeat_n(ty, clause.components.len()))
+            }
+            _ => None,
+        })
+        .flatten()
+}
+
+/// A number of the flat model (every value is a Real there) as the value an input of type
+/// `ty` takes: an Integer or Boolean input gets an Integer or Boolean (spec 12.4.1 allows no
+/// Real there), so `f(3)` and `f(n)` call a function with `input Integer n` as written.
+fn argument(x: f64, ty: &str) -> Value {
+    match ty {
+        "Integer" if x.fract() == 0.0 && x.abs() < 9.0e15 => Value::Integer(x as i64),
+        "Boolean" => Value::Boolean(x != 0.0),
+        _ => Value::Real(x),
     }
 }
 

@@ -40,6 +40,10 @@ impl<'a> Instantiator<'a> {
     /// `l * r` where neither is a scalar: a scalar product, matrix-vector, vector-matrix or
     /// matrix-matrix product.
     pub(crate) fn product(&mut self, l: Shaped, r: Shaped, span: Span) -> Option<Shaped> {
+        // A matrix-matrix product writes n * p sums of m terms each.
+        if let ([n, m], [_, p]) = (l.dims.as_slice(), r.dims.as_slice()) {
+            self.within_size_limit(&[*n, *m, *p], "this matrix product", span)?;
+        }
         self.fit(multiply(l, r), "the operands of `*`", span)
     }
 

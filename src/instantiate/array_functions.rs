@@ -66,7 +66,11 @@ impl<'a> Instantiator<'a> {
             ("diagonal", [a]) => diagonal(a),
             ("cross", [a, b]) => cross(a, b),
             ("skew", [a]) => skew(a),
-            ("outerProduct", [a, b]) => outer_product(a, b),
+            ("outerProduct", [a, b]) => {
+                let dims = [a.elements.len(), b.elements.len()];
+                self.within_size_limit(&dims, "the array built by `outerProduct`", span)?;
+                outer_product(a, b)
+            }
             ("symmetric", [a]) => symmetric(a),
             ("scalar", [a]) => scalar(a),
             ("vector", [a]) => to_vector(a),
@@ -86,6 +90,7 @@ impl<'a> Instantiator<'a> {
         span: Span,
     ) -> Option<Shaped> {
         let what = format!("a size in `{name}`");
+        let limited = format!("the array built by `{name}`");
         let size = |inst: &mut Self, e: &Expr| -> Option<usize> {
             let n = inst.structural_integer(e, scope, locals, &what)?;
             if n < 0 {
@@ -102,19 +107,28 @@ impl<'a> Instantiator<'a> {
         match (name, exprs) {
             ("fill", [value, sizes @ ..]) if !sizes.is_empty() => {
                 let value = self.translate_scalar(value, scope, locals)?;
-                let dims = sizes.iter().map(|e| size(self, e)).collect::<Option<_>>()?;
+                let dims: Vec<usize> =
+                    sizes.iter().map(|e| size(self, e)).collect::<Option<_>>()?;
+                self.within_size_limit(&dims, &limited, span)?;
                 Some(filled(value, dims))
             }
             ("zeros" | "ones", sizes) if !sizes.is_empty() => {
-                let dims = sizes.iter().map(|e| size(self, e)).collect::<Option<_>>()?;
+                let dims: Vec<usize> =
+                    sizes.iter().map(|e| size(self, e)).collect::<Option<_>>()?;
+                self.within_size_limit(&dims, &limited, span)?;
                 let one = i64::from(name == "ones");
                 Some(filled(FlatExpr::Literal(Literal::Integer(one)), dims))
             }
-            ("identity", [n]) => Some(identity(size(self, n)?)),
+            ("identity", [n]) => {
+                let n = size(self, n)?;
+                self.within_size_limit(&[n, n], &limited, span)?;
+                Some(identity(n))
+            }
             ("linspace", [x1, x2, n]) => {
                 let x1 = self.translate_scalar(x1, scope, locals)?;
                 let x2 = self.translate_scalar(x2, scope, locals)?;
                 let n = size(self, n)?;
+                self.within_size_limit(&[n], &limited, span)?;
                 Some(linspace(x1, x2, n))
             }
             ("cat", [k, parts @ ..]) if !parts.is_empty() => {
@@ -187,6 +201,7 @@ impl<'a> Instantiator<'a> {
 
     /// A range `a:b` or `a:s:b`, evaluated when compiling.
     pub(crate) fn range(&mut self, e: &'a Expr, scope: Scope, locals: &Locals) -> Option<Shaped> {
+        self.range_within_limit(e, scope, locals)?;
         let value = self.structural(e, scope, locals, "a range")?;
         let Value::Array(array) = value else {
             return None;

@@ -204,22 +204,27 @@ fn constant_binding<'d>(def: &'d crate::syntax::ast::ClassDef, name: &str) -> Op
     None
 }
 
+/// The predefined enumeration types (spec 4.9.7 `StateSelect`, 8.3.7 `AssertionLevel`)
+/// with their literals in order.
+pub(crate) const PREDEFINED_ENUMERATIONS: &[(&str, &[&str])] = &[
+    (
+        "StateSelect",
+        &["never", "avoid", "default", "prefer", "always"],
+    ),
+    ("AssertionLevel", &["error", "warning"]),
+];
+
 /// `StateSelect.prefer`, `AssertionLevel.warning`: literals of predefined enumerations.
 pub(crate) fn enumeration_literal(r: &ComponentRef) -> Option<FlatExpr> {
     let [ty, literal] = r.parts.as_slice() else {
         return None;
     };
-    let (type_name, literals): (&str, &[&str]) = match ty.ident.name.as_str() {
-        "StateSelect" => (
-            "StateSelect",
-            &["never", "avoid", "default", "prefer", "always"],
-        ),
-        "AssertionLevel" => ("AssertionLevel", &["error", "warning"]),
-        _ => return None,
-    };
+    let (type_name, literals) = PREDEFINED_ENUMERATIONS
+        .iter()
+        .find(|(name, _)| *name == ty.ident.name)?;
     let index = literals.iter().position(|l| *l == literal.ident.name)?;
     Some(FlatExpr::Literal(Literal::Enum {
-        type_name: type_name.into(),
+        type_name: type_name.to_string(),
         literal: literal.ident.name.clone(),
         index: index as u32 + 1,
     }))

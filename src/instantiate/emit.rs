@@ -105,7 +105,7 @@ impl<'a> Instantiator<'a> {
                 "unit" => attributes.unit = text,
                 "displayUnit" => attributes.display_unit = text,
                 "fixed" => attributes.fixed = self.boolean(value.expr, value.scope),
-                "stateSelect" => attributes.state_select = state_select(value.expr),
+                "stateSelect" => attributes.state_select = self.state_select(value),
                 "min" | "max" | "start" | "nominal" => {
                     let e = self.element_value(value);
                     match name.as_str() {
@@ -207,11 +207,31 @@ fn string_literal(e: &ast::Expr) -> Option<String> {
     }
 }
 
-fn state_select(e: &ast::Expr) -> Option<StateSelect> {
-    let ExprKind::Ref(r) = &e.kind else {
-        return None;
-    };
-    let literal = r.parts.last()?.ident.name.as_str();
+impl<'a> Instantiator<'a> {
+    /// The value of a `stateSelect` modifier: a literal `StateSelect.prefer`, or a parameter
+    /// expression of type `StateSelect` (`stateSelect = stateSelect` in the Standard
+    /// Library's components), evaluated now.
+    fn state_select(&mut self, value: &ModValue<'a>) -> Option<StateSelect> {
+        let locals = Locals::default();
+        let what = "the `stateSelect` attribute";
+        match self.structural(value.expr, value.scope, &locals, what)? {
+            crate::eval::Value::Enum {
+                type_name, literal, ..
+            } if type_name == "StateSelect" => state_select(&literal),
+            other => {
+                let kind = super::InstErrorKind::WrongArgument {
+                    function: "stateSelect".into(),
+                    expected: "a `StateSelect` value".into(),
+                    found: other.type_text(),
+                };
+                self.error(kind, value.expr.span);
+                None
+            }
+        }
+    }
+}
+
+fn state_select(literal: &str) -> Option<StateSelect> {
     Some(match literal {
         "never" => StateSelect::Never,
         "avoid" => StateSelect::Avoid,

@@ -162,12 +162,29 @@ impl<'a> Instantiator<'a> {
             );
             return;
         };
+        if self.range_within_limit(range, scope, locals).is_none() {
+            return;
+        }
         let Some(values) = self.integer_values(range, scope, locals) else {
             return;
         };
+        // Nested loops multiply: count the equations written, not the ranges; stop at the
+        // first size error (this loop's or a nested one's).
+        let (before, errors) = (out.len(), self.errors.len());
         for v in values {
             let inner = locals.with(&first.name.name, v);
             self.for_equation(rest, body, scope, &inner, out);
+            let written = out.len() - before;
+            if written > super::structural::MAX_DECLARED_ELEMENTS {
+                let what = "the equations of this for-loop";
+                self.within_size_limit(&[written], what, range.span);
+            }
+            let too_large =
+                |e: &super::error::InstError| matches!(e.kind, InstErrorKind::TooLarge { .. });
+            if self.errors[errors..].iter().any(too_large) {
+                out.truncate(before);
+                return;
+            }
         }
     }
 
@@ -299,11 +316,16 @@ impl<'a> Instantiator<'a> {
             (["assert"], [condition, message, rest @ ..]) => {
                 let condition = self.translate_scalar(condition, scope, locals)?;
                 let message = self.message(message, scope, locals)?;
-                let warning = rest.first().is_some_and(|l| is_warning(l))
-                    || args.named.iter().any(|n| {
-                        n.name.name == "level"
-                            && matches!(&n.value, FunctionArg::Expr(e) if is_warning(e))
-                    });
+                let named = args.named.iter().find(|n| n.name.name == "level");
+                let level = match (rest.first(), named.map(|n| &n.value)) {
+                    (Some(l), _) => Some(*l),
+                    (None, Some(FunctionArg::Expr(l))) => Some(l),
+                    _ => None,
+                };
+                let warning = match level {
+                    Some(l) => self.assertion_warning(l, scope, locals)?,
+                    None => false,
+                };
                 Some(EquationKind::Assert {
                     condition,
                     message,
@@ -426,8 +448,31 @@ impl<'a> Instantiator<'a> {
     }
 }
 
-fn is_warning(e: &ast::Expr) -> bool {
-    matches!(&e.kind, ExprKind::Ref(r) if r.parts.last().is_some_and(|p| p.ident.name == "warning"))
+impl<'a> Instantiator<'a> {
+    /// Whether the `level` of an `assert` (spec 8.3.7), a parameter expression of type
+    /// `AssertionLevel`, is `AssertionLevel.warning`.
+    fn assertion_warning(
+        &mut self,
+        level: &'a ast::Expr,
+        scope: Scope,
+        locals: &Locals,
+    ) -> Option<bool> {
+        let value = self.structural(level, scope, locals, "the level of `assert`")?;
+        match value {
+            Value::Enum {
+                type_name, literal, ..
+            } if type_name == "AssertionLevel" => Some(literal == "warning"),
+            other => {
+                let kind = InstErrorKind::WrongArgument {
+                    function: "assert".into(),
+                    expected: "an `AssertionLevel` as its level".into(),
+                    found: other.type_text(),
+                };
+                self.error(kind, level.span);
+                None
+            }
+        }
+    }
 }
 
 fn number(e: &ast::Expr) -> Option<f64> {

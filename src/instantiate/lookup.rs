@@ -6,7 +6,8 @@
 //! The lookup contract, rule by rule (issue 19), and where each is implemented:
 //! - Simple names (spec 5.3.1): [`Lookup::class`] -> `first`: the scope chain from the
 //!   class of the text outwards, each class with its own and inherited member classes and
-//!   its imports, then the top level, then `Real`, `Integer`, `Boolean`, `String`.
+//!   its imports, then the top level, then `Real`, `Integer`, `Boolean`, `String` and the
+//!   predefined enumerations `StateSelect`, `AssertionLevel` (spec 4.9.7, 8.3.7).
 //! - Composite names `A.B.C` (spec 5.3.2): the first part as above, the rest members of the
 //!   class found, own or inherited (`member`); a member declared `protected` is not reached
 //!   from outside (spec 4.1): only from text inside its class or a class extending it
@@ -69,7 +70,15 @@ pub fn builtin(name: &str) -> Option<ScalarType> {
         "Integer" => ScalarType::Integer,
         "Boolean" => ScalarType::Boolean,
         "String" => ScalarType::String,
-        _ => return None,
+        _ => {
+            let (name, literals) = super::constants::PREDEFINED_ENUMERATIONS
+                .iter()
+                .find(|(n, _)| *n == name)?;
+            ScalarType::Enumeration {
+                name: name.to_string(),
+                literals: literals.iter().map(|l| l.to_string()).collect(),
+            }
+        }
     })
 }
 

@@ -51,14 +51,67 @@ impl<'a> Instantiator<'a> {
             }
             dims.push(n as usize);
         }
+        self.within_size_limit(&dims, "this array declaration", span)?;
+        Some(dims)
+    }
+
+    /// The element count of an array of sizes `dims` that instantiation is about to
+    /// allocate (a declaration, `fill`, a range, a product, a comprehension, the equations
+    /// of a for-loop): E0430 above [`MAX_DECLARED_ELEMENTS`], before anything is allocated.
+    pub(crate) fn within_size_limit(
+        &mut self,
+        dims: &[usize],
+        what: &str,
+        span: Span,
+    ) -> Option<usize> {
         let size = dims.iter().fold(1u128, |p, d| p.saturating_mul(*d as u128));
         if size > MAX_DECLARED_ELEMENTS as u128 {
-            let what = "this array declaration".to_string();
+            let what = what.to_string();
             let limit = MAX_DECLARED_ELEMENTS;
             self.error(InstErrorKind::TooLarge { what, size, limit }, span);
             return None;
         }
-        Some(dims)
+        Some(size as usize)
+    }
+
+    /// A range `a:b` or `a:s:b` whose element count is within the size limit (its bounds
+    /// are evaluated first, so `1:1000000000` is refused before the vector is built).
+    /// Anything else passes; the evaluator reports bounds that are not numbers.
+    pub(crate) fn range_within_limit(
+        &mut self,
+        e: &'a Expr,
+        scope: Scope,
+        locals: &Locals,
+    ) -> Option<()> {
+        let ExprKind::Range { start, step, stop } = &e.kind else {
+            return Some(());
+        };
+        let number =
+            |inst: &mut Self, x: &Expr| match inst.structural(x, scope, locals, "a range")? {
+                Value::Integer(i) => Some(i as f64),
+                Value::Real(r) => Some(r),
+                _ => None,
+            };
+        let (Some(a), Some(b)) = (number(self, start), number(self, stop)) else {
+            return Some(());
+        };
+        let s = match step {
+            Some(step) => number(self, step).unwrap_or(0.0),
+            None => 1.0,
+        };
+        let count = ((b - a) / s).floor() + 1.0;
+        if s != 0.0 && !(count <= MAX_DECLARED_ELEMENTS as f64) {
+            let size = if count.is_finite() {
+                count as u128
+            } else {
+                u128::MAX
+            };
+            let limit = MAX_DECLARED_ELEMENTS;
+            let what = "this range".to_string();
+            self.error(InstErrorKind::TooLarge { what, size, limit }, e.span);
+            return None;
+        }
+        Some(())
     }
 
     /// A subscript's value, with `end` standing for the size of the dimension.

@@ -1,0 +1,170 @@
+//! Modelica fidelity (issue 11): small models whose values are computed by hand from the
+//! spec, each valid one next to an invalid twin refused with its code. The models are in
+//! `tests/fidelity/`; each test runs the `hydrosim` binary as a user would (`simulate`,
+//! `check`, `flatten`) and reads its CSV or its error codes.
+
+use std::process::Command;
+
+#[path = "common/results.rs"]
+mod results;
+use results::Results;
+
+struct Run {
+    ok: bool,
+    stdout: String,
+    stderr: String,
+}
+
+fn hydrosim(args: &[&str]) -> Run {
+    let out = Command::new(env!("CARGO_BIN_EXE_hydrosim"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("hydrosim runs");
+    Run {
+        ok: out.status.success(),
+        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+    }
+}
+
+fn path(file: &str) -> String {
+    format!("tests/fidelity/{file}")
+}
+
+/// The results of `model` of `file` simulated to its stop time (exit 0, no error).
+fn simulate(file: &str, model: &str) -> (Results, String) {
+    let run = hydrosim(&["simulate", &path(file), "--model", model]);
+    assert!(run.ok, "{file} {model} failed:\n{}", run.stderr);
+    assert!(!run.stderr.contains("error["), "{}", run.stderr);
+    (Results::from_csv(&run.stdout), run.stderr)
+}
+
+/// The error codes `hydrosim flatten` reports for `model` of `file` (it must fail).
+fn error_codes(file: &str, model: &str) -> Vec<String> {
+    let run = hydrosim(&["flatten", &path(file), "--model", model]);
+    assert!(!run.ok, "{file} {model} was accepted:\n{}", run.stdout);
+    codes(&run.stderr)
+}
+
+fn codes(stderr: &str) -> Vec<String> {
+    stderr
+        .match_indices("error[E")
+        .map(|(i, _)| stderr[i + 6..i + 11].to_string())
+        .collect()
+}
+
+fn close(actual: f64, expected: f64, tolerance: f64) {
+    assert!(
+        (actual - expected).abs() <= tolerance,
+        "{actual} is not within {tolerance} of {expected}"
+    );
+}
+
+#[test]
+fn pwm_with_a_discrete_on_time_has_its_duty_as_average() {
+    let (r, _) = simulate("Pwm.mo", "Pwm");
+    // 10 periods of 0.1 s, each on for 0.03 s: the integral of u over 1 s is 0.3.
+    close(r.last("avg"), 0.3, 1e-9);
+    assert_eq!(*r.time().last().unwrap(), 1.0);
+    // Mid-period samples: on in the first 30 % of each period, off after.
+    for (t, on) in r.time().iter().zip(r.column("on")) {
+        let phase = (t * 10.0).fract();
+        if (0.005..0.295).contains(&phase) {
+            assert_eq!(on, 1.0, "t = {t}");
+        } else if (0.305..0.995).contains(&phase) {
+            assert_eq!(on, 0.0, "t = {t}");
+        }
+    }
+}
+
+#[test]
+fn assertion_level_warning_warns_and_does_not_stop() {
+    let (r, stderr) = simulate("PredefinedEnumerations.mo", "Warning");
+    assert_eq!(*r.time().last().unwrap(), 1.0);
+    close(r.last("x"), (-1.0f64).exp(), 1e-4);
+    // x = exp(-t) < 0.5 from t = ln 2 on: warnings, and only from then.
+    assert!(
+        stderr.contains("warning: assertion failed at t = 0.69"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("at t = 0.5"), "{stderr}");
+}
+
+#[test]
+fn assertion_level_error_stops_the_run_at_ln_2() {
+    let run = hydrosim(&[
+        "simulate",
+        &path("PredefinedEnumerations.mo"),
+        "--model",
+        "Error",
+    ]);
+    assert!(run.stderr.contains("error[E0535]"), "{}", run.stderr);
+    let r = Results::from_csv(&run.stdout);
+    close(*r.time().last().unwrap(), 2f64.ln(), 1e-4);
+}
+
+#[test]
+fn state_select_from_a_parameter_reaches_the_flat_model() {
+    let run = hydrosim(&[
+        "flatten",
+        &path("PredefinedEnumerations.mo"),
+        "--model",
+        "Warning",
+    ]);
+    assert!(run.ok, "{}", run.stderr);
+    assert!(
+        run.stdout
+            .contains("Real x(start = 1, fixed = true, stateSelect = StateSelect.prefer)"),
+        "{}",
+        run.stdout
+    );
+    assert!(
+        run.stdout.contains("parameter StateSelect s"),
+        "{}",
+        run.stdout
+    );
+}
+
+#[test]
+fn predefined_enumerations_refuse_wrong_values() {
+    let file = "PredefinedEnumerations.mo";
+    assert_eq!(error_codes(file, "BadLevel"), ["E0423"]);
+    assert_eq!(error_codes(file, "BadStateSelect"), ["E0423"]);
+    assert_eq!(error_codes(file, "UnknownLiteral"), ["E0301"]);
+}
+
+#[test]
+fn small_array_constructors_have_their_values() {
+    let (r, _) = simulate("SizeLimit.mo", "Small");
+    for i in 1..=3 {
+        assert_eq!(r.last(&format!("x[{i}]")), 2.0);
+    }
+    assert_eq!(r.last("y"), 10.0);
+    assert_eq!(r.last("z"), 4.0);
+    assert_eq!(r.last("w"), 3.0);
+    assert_eq!(r.last("v"), 2.5);
+    assert_eq!(r.last("q[1]"), 6.0);
+    assert_eq!(r.last("q[2]"), 12.0);
+}
+
+#[test]
+fn arrays_built_from_model_data_go_through_the_size_limit() {
+    let file = "SizeLimit.mo";
+    assert_eq!(error_codes(file, "Fill"), ["E0430", "E0430"]);
+    assert_eq!(error_codes(file, "Constructors"), ["E0430"; 7]);
+    assert_eq!(error_codes(file, "ForLoop"), ["E0430"]);
+    assert_eq!(error_codes(file, "Products"), ["E0430", "E0430"]);
+}
+
+#[test]
+fn integer_and_boolean_inputs_of_functions_called_from_the_flat_model() {
+    let (r, _) = simulate("IntegerInputs.mo", "IntegerInputs");
+    assert_eq!(r.last("pq"), 26.0);
+    for (t, y) in r.time().iter().zip(r.column("y")) {
+        // Away from the events at multiples of 0.1 s.
+        if ((10.0 * t) - (10.0 * t).round()).abs() > 1e-6 {
+            assert_eq!(y, (10.0 * t).floor() + 1.0, "t = {t}");
+        }
+    }
+}
