@@ -168,3 +168,50 @@ fn integer_and_boolean_inputs_of_functions_called_from_the_flat_model() {
         }
     }
 }
+
+#[test]
+fn merging_of_modifications_follows_the_example_of_spec_7_2_3() {
+    let (r, _) = simulate("Values.mo", "Merging");
+    assert_eq!(r.last("sum"), 335.0);
+    let run = hydrosim(&["flatten", &path("Values.mo"), "--model", "Merging"]);
+    assert!(
+        run.stdout.contains("parameter Real x5.a = x3.a;"),
+        "{}",
+        run.stdout
+    );
+}
+
+#[test]
+fn a_record_value_modifier_overrides_inner_field_values_over_levels() {
+    let (r, _) = simulate("Values.mo", "RecordModifier");
+    assert_eq!(r.last("y"), 3020.0);
+    assert_eq!(r.last("m.x5.a"), 30.0);
+    assert_eq!(r.last("m.x5.b"), 20.0);
+}
+
+#[test]
+fn imports_of_a_class_come_before_the_enclosing_scopes() {
+    let (r, _) = simulate("Values.mo", "Lookup.ImportFirst");
+    assert_eq!(r.last("y"), 32.0);
+    assert_eq!(r.last("x[2]"), 3.0);
+    let (r, _) = simulate("Values.mo", "Lookup.Enclosing");
+    assert_eq!(r.last("y"), 54.0);
+    let (r, _) = simulate("Values.mo", "Lookup.Qualified");
+    assert_eq!(r.last("y"), 2.0);
+}
+
+#[test]
+fn short_class_modifiers_are_looked_up_around_the_short_class() {
+    let (r, _) = simulate("Values.mo", "Short.M");
+    assert_eq!(r.last("d.y"), 7.0);
+}
+
+#[test]
+fn delay_in_an_assert_agrees_with_the_same_delay_in_an_equation() {
+    let (r, _) = simulate("Values.mo", "DelayInAssert");
+    for (t, z) in r.time().iter().zip(r.column("z")) {
+        let expected = if *t <= 2.5 { 1.0 } else { t - 2.5 + 1.0 };
+        close(z, expected, 1e-6);
+    }
+    assert_eq!(*r.time().last().unwrap(), 4.0);
+}

@@ -27,10 +27,7 @@ impl<'a> Instantiator<'a> {
         let names: Vec<&str> = r.parts.iter().map(|p| p.ident.name.as_str()).collect();
         let (last, packages) = names.split_last()?;
         let class = if packages.is_empty() {
-            match self.enclosing_with_constant(scope.class, last) {
-                Some(c) => c,
-                None => self.imported_constant_owner(scope.class, last)?,
-            }
+            self.constant_owner(scope.class, last)?
         } else {
             let name = r.as_name(packages.len());
             match self.class_in_scope(scope.instance, scope.class, &name)? {
@@ -52,48 +49,77 @@ impl<'a> Instantiator<'a> {
         )
     }
 
-    /// The package that `import P.name;` (or `import P.*;`) in `from` or an enclosing class
-    /// brings constant `name` from.
-    fn imported_constant_owner(&self, from: ClassId, name: &str) -> Option<ClassId> {
-        use crate::syntax::ast::ImportKind;
-        let mut at = Some(from);
-        while let Some(c) = at {
-            for (element, _) in self.library.def(c).map(elements).unwrap_or_default() {
-                let ElementKind::Import(import) = &element.kind else {
-                    continue;
-                };
-                let package = match &import.kind {
-                    ImportKind::Qualified(n) if n.parts.last().is_some_and(|p| p.name == name) => {
-                        Name {
-                            global: n.global,
-                            parts: n.parts[..n.parts.len() - 1].to_vec(),
-                            span: n.span,
-                        }
-                    }
-                    ImportKind::Multiple { name: n, idents }
-                        if idents.iter().any(|i| i.name == name) =>
-                    {
-                        n.clone()
-                    }
-                    ImportKind::Unqualified(n) => n.clone(),
-                    _ => continue,
-                };
-                if package.parts.is_empty() {
-                    continue;
-                }
-                if let Some(TypeRef::Class(p)) = self.lookup.class(Some(c), &package)
-                    && self.inherited_constant(p, name, 0).is_some()
-                {
-                    return Some(p);
-                }
-            }
-            at = self.library.class(c).parent;
+    /// The binding of the package constant `r` (`c`, `P.c`) written in `class` (for
+    /// `instance`), with the class declaring it; for the evaluator.
+    pub(crate) fn package_constant_binding(
+        &self,
+        instance: Option<super::tree::InstanceId>,
+        class: ClassId,
+        r: &ComponentRef,
+    ) -> Option<(ClassId, &'a Expr)> {
+        if r.parts.iter().any(|p| !p.subscripts.is_empty()) {
+            return None;
         }
-        None
+        let (last, packages) = r.parts.split_last()?;
+        let owner = if packages.is_empty() {
+            self.constant_owner(class, &last.ident.name)?
+        } else {
+            match self.class_in_scope(instance, class, &r.as_name(packages.len()))? {
+                TypeRef::Class(c) => c,
+                TypeRef::Builtin(_) => return None,
+            }
+        };
+        self.inherited_constant(owner, &last.ident.name, 0)
     }
 
-    /// The innermost class around `from` (itself included) that declares constant `name`.
-    fn enclosing_with_constant(&self, from: ClassId, name: &str) -> Option<ClassId> {
+    /// The package that an `import P.name;` (or `import P.*;`) of class `c` itself brings
+    /// constant `name` from.
+    fn imported_constant_in(&self, c: ClassId, name: &str) -> Option<ClassId> {
+        use crate::syntax::ast::ImportKind;
+        let imports: Vec<&crate::syntax::ast::Import> = self
+            .library
+            .def(c)
+            .map(elements)
+            .unwrap_or_default()
+            .into_iter()
+            .filter_map(|(e, _)| match &e.kind {
+                ElementKind::Import(import) => Some(import),
+                _ => None,
+            })
+            .collect();
+        // Qualified imports name `name` itself and come first; unqualified ones after.
+        let qualified = imports.iter().filter_map(|import| match &import.kind {
+            ImportKind::Qualified(n) if n.parts.last().is_some_and(|p| p.name == name) => {
+                Some(Name {
+                    global: n.global,
+                    parts: n.parts[..n.parts.len() - 1].to_vec(),
+                    span: n.span,
+                })
+            }
+            ImportKind::Multiple { name: n, idents } if idents.iter().any(|i| i.name == name) => {
+                Some(n.clone())
+            }
+            _ => None,
+        });
+        let unqualified = imports.iter().filter_map(|import| match &import.kind {
+            ImportKind::Unqualified(n) => Some(n.clone()),
+            _ => None,
+        });
+        qualified
+            .collect::<Vec<_>>()
+            .into_iter()
+            .chain(unqualified)
+            .filter(|package| !package.parts.is_empty())
+            .find_map(|package| match self.lookup.class(Some(c), &package) {
+                Some(TypeRef::Class(p)) if self.inherited_constant(p, name, 0).is_some() => Some(p),
+                _ => None,
+            })
+    }
+
+    /// The class whose constant `name` a simple name written in `from` denotes (spec 5.3.1):
+    /// in each class from `from` outwards, its own constant, then its imports (spec 13.2.1:
+    /// an import of an inner class hides a constant of an enclosing one).
+    fn constant_owner(&self, from: ClassId, name: &str) -> Option<ClassId> {
         let mut at = Some(from);
         while let Some(c) = at {
             if self
@@ -103,6 +129,9 @@ impl<'a> Instantiator<'a> {
                 .is_some()
             {
                 return Some(c);
+            }
+            if let Some(p) = self.imported_constant_in(c, name) {
+                return Some(p);
             }
             at = self.library.class(c).parent;
         }

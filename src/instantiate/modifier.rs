@@ -221,6 +221,10 @@ impl<'a> Modifier<'a> {
 
     /// `self` (outer) merged over `inner`: outer values win, children merge by name.
     pub fn merged_over(mut self, inner: Modifier<'a>) -> Modifier<'a> {
+        // A value for an entire non-simple component overrides the value modifiers of all
+        // its components (spec 7.2.3: `extends C3(x5 = x3)` over `C1 x5(a = 5)` gives
+        // `x5.a = x3.a`); attributes of the components (`start`, ...) stay.
+        let whole_value = self.value.is_some();
         if self.value.is_none() && !self.broken {
             self.value = inner.value;
             self.broken = inner.broken;
@@ -230,6 +234,11 @@ impl<'a> Modifier<'a> {
         self.redeclared.extend(inner.redeclared);
         self.redeclared_classes.extend(inner.redeclared_classes);
         for (name, child, span) in inner.children {
+            let child = if whole_value && !is_attribute(&name) {
+                child.without_values()
+            } else {
+                child
+            };
             match self.children.iter_mut().find(|(n, _, _)| *n == name) {
                 Some((_, outer, outer_span)) => {
                     if child.is_final && outer.value.is_some() {
@@ -247,6 +256,19 @@ impl<'a> Modifier<'a> {
             .flat_map(|(_, c, _)| std::mem::take(&mut c.final_violations))
             .collect();
         self.final_violations.extend(nested);
+        self
+    }
+
+    /// The modifier with its value and the values of its components removed, their
+    /// attributes kept: what is left of an inner modifier under an outer whole value.
+    fn without_values(mut self) -> Modifier<'a> {
+        self.value = None;
+        self.broken = false;
+        for (name, child, _) in &mut self.children {
+            if !is_attribute(name) {
+                *child = std::mem::take(child).without_values();
+            }
+        }
         self
     }
 
@@ -269,4 +291,10 @@ impl<'a> Modifier<'a> {
         let at = self.children.iter().position(|(n, _, _)| n == name)?;
         Some(self.children.remove(at).1)
     }
+}
+
+/// Whether `name` is an attribute of a predefined type (a modifier of a scalar's `start`,
+/// not of a record's field).
+fn is_attribute(name: &str) -> bool {
+    super::resolve::ATTRIBUTES.contains(&name)
 }

@@ -4,7 +4,7 @@
 //! instance tree: a parameter's value is its binding, evaluated in the scope it was written
 //! in, and a binding that needs itself is reported as a cycle.
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 
 use crate::eval::{self, Array, Env, EvalError, EvalErrorKind, ScopeId, Value};
 use crate::library::ClassId;
@@ -163,6 +163,7 @@ impl<'a> Instantiator<'a> {
             locals,
             stack: RefCell::new(Vec::new()),
             cycle: RefCell::new(None),
+            constants: Cell::new(0),
         };
         eval::eval(e, env.scope_id(scope), &env)
     }
@@ -181,6 +182,7 @@ impl<'a> Instantiator<'a> {
                 locals,
                 stack: RefCell::new(Vec::new()),
                 cycle: RefCell::new(None),
+                constants: Cell::new(0),
             };
             let result = eval::eval(e, env.scope_id(scope), &env);
             (result, env.cycle.into_inner())
@@ -325,9 +327,37 @@ struct TreeEnv<'i, 'a> {
     stack: RefCell<Vec<InstanceId>>,
     /// The first cycle of bindings met, by name, closed (`n -> m -> n`).
     cycle: RefCell<Option<Vec<String>>>,
+    /// Package constants being evaluated (`constant Integer n = m; constant Integer m = n;`
+    /// must end).
+    constants: Cell<usize>,
 }
 
 impl TreeEnv<'_, '_> {
+    /// A constant of an enclosing or imported package (`n`, `P.n`): its binding evaluated
+    /// in the package that declares it (`Real x[P.n]` needs its value now).
+    fn package_constant(
+        &self,
+        instance: Option<InstanceId>,
+        class: Option<ClassId>,
+        name: &ComponentRef,
+    ) -> Result<Option<Value>, EvalError> {
+        let Some(found) = class.and_then(|c| self.inst.package_constant_binding(instance, c, name))
+        else {
+            return Ok(None);
+        };
+        let (owner, binding) = found;
+        if self.constants.get() > 64 {
+            return Err(not_constant(
+                "a package constant whose binding needs itself",
+                name.span,
+            ));
+        }
+        self.constants.set(self.constants.get() + 1);
+        let value = eval::eval(binding, ScopeId(owner.0 | CLASS_SCOPE), self);
+        self.constants.set(self.constants.get() - 1);
+        value.map(Some)
+    }
+
     fn scope_id(&self, scope: Scope) -> ScopeId {
         match scope.instance {
             Some(i) => ScopeId(i.0),
@@ -458,7 +488,10 @@ impl Env for TreeEnv<'_, '_> {
         let found = instance.and_then(|start| self.inst.find_value_instances(start, name));
         let Some((dims, ids)) = found else {
             let literal = class.and_then(|c| self.inst.enumeration_value(instance, c, name));
-            return Ok(literal);
+            if literal.is_some() {
+                return Ok(literal);
+            }
+            return self.package_constant(instance, class, name);
         };
         if ids
             .iter()

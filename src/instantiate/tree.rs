@@ -138,10 +138,7 @@ impl<'a> Instantiator<'a> {
             base, modification, ..
         } = &def.body
         {
-            let scope = Scope {
-                instance: Some(id),
-                class,
-            };
+            let scope = self.short_class_scope(id, class);
             let own = modification
                 .as_ref()
                 .map(|m| Modifier::from_arguments(m, scope))
@@ -169,6 +166,31 @@ impl<'a> Instantiator<'a> {
         chain.pop();
         self.collect_equations(id, class, def);
         self.report_unused(class, &modifier);
+    }
+
+    /// Where the modifiers of a short class definition `model D = B(p = q)` are looked up
+    /// (spec 4.5.1: it opens no scope of its own): the class around `D`, and, when that is
+    /// not a package, the instance holding the component of type `D`.
+    fn short_class_scope(&self, id: InstanceId, class: ClassId) -> Scope {
+        let Some(enclosing) = self.library.class(class).parent else {
+            return Scope {
+                instance: None,
+                class,
+            };
+        };
+        let package = self
+            .library
+            .def(enclosing)
+            .is_some_and(|d| d.kind == ClassKind::Package);
+        let instance = if package {
+            None
+        } else {
+            self.instance(id).parent
+        };
+        Scope {
+            instance,
+            class: enclosing,
+        }
     }
 
     fn fill_elements(

@@ -38,6 +38,9 @@ pub fn initialize(sys: &mut System, t: f64) -> Result<(), EvalFailure> {
     let result = solve(sys, t, &free, n_eq, n_delays);
     sys.delays.fixed_outputs = None;
     result?;
+    // The discrete tape's delays (in asserts, when-conditions) read their inputs too, so
+    // that their history starts at the input's start value, as the equations' do.
+    sys.evaluate_discrete(t, Mode::Event, None)?;
     sys.delays.record(t);
     Ok(())
 }
