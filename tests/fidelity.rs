@@ -215,3 +215,57 @@ fn delay_in_an_assert_agrees_with_the_same_delay_in_an_equation() {
     }
     assert_eq!(*r.time().last().unwrap(), 4.0);
 }
+
+#[test]
+fn a_file_within_the_embedded_library_finds_its_packages() {
+    let run = hydrosim(&["check", &path("within/WithinLibrary.mo")]);
+    assert!(run.ok, "{}{}", run.stdout, run.stderr);
+    let run = hydrosim(&["simulate", &path("within/WithinLibrary.mo")]);
+    assert!(run.ok, "{}", run.stderr);
+    let r = Results::from_csv(&run.stdout);
+    assert_eq!(*r.time().last().unwrap(), 0.1);
+}
+
+#[test]
+fn an_import_of_an_embedded_library_package_resolves() {
+    let (r, _) = simulate("Library.mo", "ImportLibrary");
+    assert_eq!(*r.time().last().unwrap(), 0.1);
+}
+
+#[test]
+fn short_connectors_with_a_causality_count_as_inputs() {
+    let (r, _) = simulate("Library.mo", "Signals.Use");
+    for (t, y) in r.time().iter().zip(r.column("g.y")) {
+        close(y, 2.0 * t, 1e-12);
+    }
+    assert_eq!(error_codes("Library.mo", "Signals.BadUse"), ["E0411"]);
+}
+
+#[test]
+fn array_sizes_from_bindings_reductions_and_comprehensions() {
+    // Without the matrix w: the CSV quotes the names of matrix elements (`"w[1,2]"`).
+    let vars = "y,s,p,m,v*,w13,w21,x*,total";
+    let run = hydrosim(&[
+        "simulate",
+        &path("Library.mo"),
+        "--model",
+        "Arrays",
+        "--vars",
+        vars,
+    ]);
+    assert!(run.ok, "{}", run.stderr);
+    let r = Results::from_csv(&run.stdout);
+    assert_eq!(r.last("y"), 8.0);
+    assert_eq!(r.last("s"), 3.0);
+    assert_eq!(r.last("p"), 15.0);
+    assert_eq!(r.last("m"), 2.0);
+    assert_eq!(
+        [r.last("v[1]"), r.last("v[2]"), r.last("v[3]")],
+        [1.0, 4.0, 9.0]
+    );
+    // w[j, i] = i + 10 j.
+    assert_eq!(r.last("w13"), 13.0);
+    assert_eq!(r.last("w21"), 21.0);
+    assert_eq!(r.last("total"), 72.0);
+    assert_eq!(error_codes("Library.mo", "UnknownSize"), ["E0405"]);
+}

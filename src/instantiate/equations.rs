@@ -189,7 +189,7 @@ impl<'a> Instantiator<'a> {
     }
 
     /// The values of a for-range: an Integer vector known at compile time.
-    fn integer_values(
+    pub(crate) fn integer_values(
         &mut self,
         range: &ast::Expr,
         scope: Scope,

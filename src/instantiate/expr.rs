@@ -5,7 +5,9 @@
 //! expressions (a scalar, or an array of scalars with its dimensions).
 
 use crate::flat::{BuiltinCall, FlatExpr, Literal};
-use crate::syntax::ast::{BinaryOp, CallTarget, Expr, ExprKind, FunctionArg, FunctionArgs, Span};
+use crate::syntax::ast::{
+    BinaryOp, CallTarget, Expr, ExprKind, ForIndex, FunctionArg, FunctionArgs, Span,
+};
 
 use super::Instantiator;
 use super::array_functions::ARRAY_FUNCTIONS;
@@ -104,10 +106,15 @@ impl<'a> Instantiator<'a> {
             ExprKind::Array(items) => self.array(items, scope, locals, e.span),
             ExprKind::Matrix(rows) => self.matrix(rows, scope, locals, e.span),
             ExprKind::Range { .. } => self.range(e, scope, locals),
-            ExprKind::Tuple(_)
-            | ExprKind::Index { .. }
-            | ExprKind::ArrayComprehension { .. }
-            | ExprKind::End => self.not_here(construct_name(&e.kind), e.span),
+            // `{e for i in r, j in s}` is `{{e for i in r} for j in s}` (spec 10.4.2.1):
+            // the last index outermost.
+            ExprKind::ArrayComprehension { body, indices } => {
+                let outermost_first: Vec<&'a ForIndex> = indices.iter().rev().collect();
+                self.comprehension(body, &outermost_first, scope, locals, e.span)
+            }
+            ExprKind::Tuple(_) | ExprKind::Index { .. } | ExprKind::End => {
+                self.not_here(construct_name(&e.kind), e.span)
+            }
         }
     }
 
@@ -235,8 +242,8 @@ impl<'a> Instantiator<'a> {
         locals: &Locals,
         span: Span,
     ) -> Option<Shaped> {
-        if args.comprehension.is_some() {
-            return self.not_here("reductions (`... for i in ...`) in equations", span);
+        if let Some(indices) = &args.comprehension {
+            return self.reduction(target, args, indices, scope, locals, span);
         }
         let name = match target {
             CallTarget::Der => "der".to_string(),
@@ -277,6 +284,72 @@ impl<'a> Instantiator<'a> {
             return self.builtin(builtin, positional, span);
         }
         self.user_call(target, &name, positional, scope, span)
+    }
+
+    /// `sum(e for i in r)`, also `product`, `min`, `max` (spec 10.3.4.1): the reduction of
+    /// the vector of `e` over the indices.
+    fn reduction(
+        &mut self,
+        target: &'a CallTarget,
+        args: &'a FunctionArgs,
+        indices: &'a [ForIndex],
+        scope: Scope,
+        locals: &Locals,
+        span: Span,
+    ) -> Option<Shaped> {
+        let name = match target {
+            CallTarget::Ref(r) if r.parts.len() == 1 => r.parts[0].ident.name.as_str(),
+            _ => "",
+        };
+        let body = match args.positional.as_slice() {
+            [FunctionArg::Expr(body)] if matches!(name, "sum" | "product" | "min" | "max") => body,
+            _ => return self.not_here("reductions other than sum, product, min, max", span),
+        };
+        let indices: Vec<&'a ForIndex> = indices.iter().collect();
+        let values = self.comprehension(body, &indices, scope, locals, span)?;
+        if values.dims.len() != indices.len() {
+            return self.not_here("reductions of array-valued expressions", span);
+        }
+        let flat = Shaped {
+            dims: vec![values.elements.len()],
+            elements: values.elements,
+        };
+        self.reduce(name, vec![flat], span)
+    }
+
+    /// The values of `body` for every value of the indices, the first index outermost:
+    /// an array of one more dimension per index.
+    pub(crate) fn comprehension(
+        &mut self,
+        body: &'a Expr,
+        indices: &[&'a ForIndex],
+        scope: Scope,
+        locals: &Locals,
+        span: Span,
+    ) -> Option<Shaped> {
+        let Some((first, rest)) = indices.split_first() else {
+            return self.translate(body, scope, locals);
+        };
+        let Some(range) = &first.range else {
+            return self.not_here("iterators without `in` (range deduced from use)", span);
+        };
+        self.range_within_limit(range, scope, locals)?;
+        let values = self.integer_values(range, scope, locals)?;
+        let mut parts = Vec::new();
+        for v in values {
+            let inner = locals.with(&first.name.name, v);
+            parts.push(self.comprehension(body, rest, scope, &inner, span)?);
+        }
+        let inner_dims = parts.first().map(|p| p.dims.clone()).unwrap_or_default();
+        if parts.iter().any(|p| p.dims != inner_dims) {
+            return self.not_here("comprehensions whose elements differ in size", span);
+        }
+        let dims = [vec![parts.len()], inner_dims].concat();
+        self.within_size_limit(&dims, "this array comprehension", span)?;
+        Some(Shaped {
+            dims,
+            elements: parts.into_iter().flat_map(|p| p.elements).collect(),
+        })
     }
 
     fn positional(
@@ -490,7 +563,6 @@ fn construct_name(kind: &ExprKind) -> &'static str {
     match kind {
         ExprKind::Tuple(_) => "a tuple outside a multi-output call",
         ExprKind::Index { .. } => "subscripts on a parenthesised expression",
-        ExprKind::ArrayComprehension { .. } => "array comprehensions in equations",
         _ => "`end` outside a subscript",
     }
 }

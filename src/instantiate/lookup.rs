@@ -234,13 +234,27 @@ impl<'a> Lookup<'a> {
                 return Some(TypeRef::Class(found));
             }
             let encapsulated = self.library.def(c).is_some_and(|d| d.encapsulated);
-            scope = if encapsulated {
-                None
-            } else {
-                self.library.class(c).parent
+            scope = match self.library.class(c).parent {
+                _ if encapsulated => None,
+                Some(parent) => Some(parent),
+                None => return self.within(c, ident).or_else(|| self.top(ident)),
             };
         }
         self.top(ident)
+    }
+
+    /// `ident` in the packages a file's `within P.Q;` places its class in (spec 13.2.2.2):
+    /// `P.Q`, then `P`, before the top level.
+    fn within(&self, class: ClassId, ident: &str) -> Option<TypeRef> {
+        let within = self.library.class(class).within.as_deref()?;
+        let parts: Vec<&str> = within.split('.').collect();
+        (1..=parts.len()).rev().find_map(|n| {
+            let package = self.library.find_id(&parts[..n].join("."))?;
+            let found = self
+                .member(package, ident)
+                .or_else(|| self.imported(package, ident))?;
+            Some(TypeRef::Class(found))
+        })
     }
 
     fn top(&self, ident: &str) -> Option<TypeRef> {
@@ -353,6 +367,35 @@ impl<'a> Lookup<'a> {
             if let Some(TypeRef::Class(c)) = target {
                 return Some(c);
             }
+        }
+        None
+    }
+
+    /// `B.C` written where `import A.B;` (or `import B = A.B;`) is in scope: `A.B.C`.
+    pub(crate) fn through_import(&self, from: Option<ClassId>, name: &str) -> Option<String> {
+        let (first, rest) = match name.split_once('.') {
+            Some((first, rest)) => (first, Some(rest)),
+            None => (name, None),
+        };
+        let mut scope = from;
+        while let Some(c) = scope {
+            let target = self
+                .imports_of(c)
+                .into_iter()
+                .find_map(|import| match &import.kind {
+                    ImportKind::Renaming { alias, name } if alias.name == first => Some(name),
+                    ImportKind::Qualified(name)
+                        if name.parts.last().is_some_and(|p| p.name == first) =>
+                    {
+                        Some(name)
+                    }
+                    _ => None,
+                });
+            if let Some(target) = target {
+                let full = target.dotted();
+                return Some(rest.map_or(full.clone(), |r| format!("{full}.{r}")));
+            }
+            scope = self.library.class(c).parent;
         }
         None
     }

@@ -24,18 +24,28 @@ pub(crate) const MAX_DECLARED_ELEMENTS: usize = 1_000_000;
 const CLASS_SCOPE: u32 = 1 << 31;
 
 impl<'a> Instantiator<'a> {
-    /// The dimensions given by declaration subscripts, each a non-negative Integer.
+    /// The dimensions given by declaration subscripts, each a non-negative Integer; a `:`
+    /// takes the size of the binding's value in that dimension (spec 10.1:
+    /// `parameter Real table[:, 2] = [0, 1; 1, 3]`).
     pub(crate) fn dimensions(
         &mut self,
         subscripts: &[&'a Subscript],
+        binding: Option<&ModValue<'a>>,
         scope: Scope,
         span: Span,
     ) -> Option<Vec<usize>> {
         let mut dims = Vec::new();
-        for s in subscripts {
+        for (k, s) in subscripts.iter().enumerate() {
             let Subscript::Expr(e) = s else {
-                self.unsupported("array dimensions `:` given by the binding", span);
-                return None;
+                let Some(size) = self.size_from_binding(binding, k) else {
+                    self.unsupported(
+                        "array dimensions `:` without a binding known when compiling",
+                        span,
+                    );
+                    return None;
+                };
+                dims.push(size);
+                continue;
             };
             let n = self.structural_integer(e, scope, &Locals::default(), "an array size")?;
             if n < 0 {
@@ -53,6 +63,15 @@ impl<'a> Instantiator<'a> {
         }
         self.within_size_limit(&dims, "this array declaration", span)?;
         Some(dims)
+    }
+
+    /// Size `k` (from 0) of the value of a declaration's binding, evaluated now.
+    fn size_from_binding(&self, binding: Option<&ModValue<'a>>, k: usize) -> Option<usize> {
+        let binding = binding.filter(|b| b.pick.is_empty() && b.field.is_empty())?;
+        match self.evaluate_quietly(binding.expr, binding.scope, &Locals::default()) {
+            Ok(Value::Array(a)) => a.dims().get(k).copied(),
+            _ => None,
+        }
     }
 
     /// The element count of an array of sizes `dims` that instantiation is about to

@@ -414,6 +414,7 @@ impl<'a> Instantiator<'a> {
         };
         let dims = self.dimensions(
             &subscripts,
+            modifier.value.as_ref(),
             Scope {
                 instance: Some(parent),
                 class,
@@ -434,7 +435,11 @@ impl<'a> Instantiator<'a> {
             self.broken.push((parent, decl.name.name.clone()));
             return;
         }
-        let prefix = self.effective_prefix(parent, clause.prefix);
+        let mut prefix = self.effective_prefix(parent, clause.prefix);
+        // `connector RealInput = input Real;`: the short class's causality (spec 4.5.1).
+        if prefix.causality.is_none() {
+            prefix.causality = self.short_class_causality(parent, class, clause);
+        }
         let description = decl
             .description
             .strings
@@ -556,11 +561,14 @@ impl<'a> Instantiator<'a> {
         }
         let visible = self.lookup.visible_names(from);
         let suggestions = suggestions(name, visible.iter().map(String::as_str));
+        // `import A.B; ... B.C`: named by the import's full name, so a library `A` that is
+        // not loaded yet is loaded and the lookup tried again.
+        let name = self
+            .lookup
+            .through_import(from, name)
+            .unwrap_or(name.to_string());
         self.errors.push(InstError::new(
-            InstErrorKind::UnknownName {
-                name: name.to_string(),
-                suggestions,
-            },
+            InstErrorKind::UnknownName { name, suggestions },
             span,
         ));
     }

@@ -111,6 +111,37 @@ impl<'a> Instantiator<'a> {
         has_components
     }
 
+    /// The causality a chain of short class definitions gives the type of `clause`
+    /// (`connector RealInput = input Real;`), the outermost first.
+    pub(crate) fn short_class_causality(
+        &self,
+        parent: InstanceId,
+        class: ClassId,
+        clause: &ComponentClause,
+    ) -> Option<crate::syntax::ast::Causality> {
+        let Some(TypeRef::Class(mut at)) =
+            self.class_in_scope(Some(parent), class, &clause.type_name)
+        else {
+            return None;
+        };
+        for _ in 0..MAX_DEPTH {
+            let ClassBody::Short {
+                causality, base, ..
+            } = &self.library.def(at)?.body
+            else {
+                return None;
+            };
+            if causality.is_some() {
+                return *causality;
+            }
+            match self.lookup.class(self.library.class(at).parent, base)? {
+                TypeRef::Class(next) => at = next,
+                TypeRef::Builtin(_) => return None,
+            }
+        }
+        None
+    }
+
     /// Functions and packages cannot be the type of a component (spec 4.6).
     fn is_function_or_package(&self, class: ClassId) -> bool {
         self.library.def(class).is_some_and(|d| {

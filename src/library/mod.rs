@@ -201,6 +201,10 @@ impl Library {
             ids.push(id);
         }
         self.user.extend(&ids);
+        // `within P.Q;`: names in the file are looked up in P.Q and P, so P is loaded.
+        if let Some(top) = within.as_deref().and_then(|w| w.split('.').next()) {
+            self.load_top(top, sources);
+        }
         ids
     }
 
