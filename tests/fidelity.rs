@@ -238,7 +238,15 @@ fn short_connectors_with_a_causality_count_as_inputs() {
     for (t, y) in r.time().iter().zip(r.column("g.y")) {
         close(y, 2.0 * t, 1e-12);
     }
-    assert_eq!(error_codes("Library.mo", "Signals.BadUse"), ["E0411"]);
+    // BadGain alone: u (an input through its connector), y and z unknown; its equation and
+    // the input given from outside: 2 equations (the input was not counted: 1).
+    let run = hydrosim(&["flatten", &path("Library.mo"), "--model", "Signals.BadUse"]);
+    assert_eq!(codes(&run.stderr), ["E0411"]);
+    assert!(
+        run.stderr.contains("`g`: 3 unknown(s), 2 equation(s)"),
+        "{}",
+        run.stderr
+    );
 }
 
 #[test]

@@ -105,12 +105,12 @@ impl<'a> Instantiator<'a> {
         let ExprKind::Range { start, step, stop } = &e.kind else {
             return Some(());
         };
-        let number =
-            |inst: &mut Self, x: &Expr| match inst.structural(x, scope, locals, "a range")? {
-                Value::Integer(i) => Some(i as f64),
-                Value::Real(r) => Some(r),
-                _ => None,
-            };
+        // Quietly: bounds that cannot be evaluated are reported where the range is.
+        let number = |inst: &Self, x: &Expr| match inst.evaluate_quietly(x, scope, locals) {
+            Ok(Value::Integer(i)) => Some(i as f64),
+            Ok(Value::Real(r)) => Some(r),
+            _ => None,
+        };
         let (Some(a), Some(b)) = (number(self, start), number(self, stop)) else {
             return Some(());
         };
