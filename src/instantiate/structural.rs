@@ -119,7 +119,7 @@ impl<'a> Instantiator<'a> {
             None => 1.0,
         };
         let count = ((b - a) / s).floor() + 1.0;
-        if s != 0.0 && !(count <= MAX_DECLARED_ELEMENTS as f64) {
+        if s != 0.0 && (count.is_nan() || count > MAX_DECLARED_ELEMENTS as f64) {
             let size = if count.is_finite() {
                 count as u128
             } else {
