@@ -6,7 +6,8 @@
 //! The lookup contract, rule by rule (issue 19), and where each is implemented:
 //! - Simple names (spec 5.3.1): [`Lookup::class`] -> `first`: the scope chain from the
 //!   class of the text outwards, each class with its own and inherited member classes and
-//!   its imports, then the top level, then `Real`, `Integer`, `Boolean`, `String`.
+//!   its imports, then the top level, then `Real`, `Integer`, `Boolean`, `String` and the
+//!   predefined enumerations `StateSelect`, `AssertionLevel` (spec 4.9.7, 8.3.7).
 //! - Composite names `A.B.C` (spec 5.3.2): the first part as above, the rest members of the
 //!   class found, own or inherited (`member`); a member declared `protected` is not reached
 //!   from outside (spec 4.1): only from text inside its class or a class extending it
@@ -69,7 +70,15 @@ pub fn builtin(name: &str) -> Option<ScalarType> {
         "Integer" => ScalarType::Integer,
         "Boolean" => ScalarType::Boolean,
         "String" => ScalarType::String,
-        _ => return None,
+        _ => {
+            let (name, literals) = super::constants::PREDEFINED_ENUMERATIONS
+                .iter()
+                .find(|(n, _)| *n == name)?;
+            ScalarType::Enumeration {
+                name: name.to_string(),
+                literals: literals.iter().map(|l| l.to_string()).collect(),
+            }
+        }
     })
 }
 
@@ -225,13 +234,27 @@ impl<'a> Lookup<'a> {
                 return Some(TypeRef::Class(found));
             }
             let encapsulated = self.library.def(c).is_some_and(|d| d.encapsulated);
-            scope = if encapsulated {
-                None
-            } else {
-                self.library.class(c).parent
+            scope = match self.library.class(c).parent {
+                _ if encapsulated => None,
+                Some(parent) => Some(parent),
+                None => return self.within(c, ident).or_else(|| self.top(ident)),
             };
         }
         self.top(ident)
+    }
+
+    /// `ident` in the packages a file's `within P.Q;` places its class in (spec 13.2.2.2):
+    /// `P.Q`, then `P`, before the top level.
+    fn within(&self, class: ClassId, ident: &str) -> Option<TypeRef> {
+        let within = self.library.class(class).within.as_deref()?;
+        let parts: Vec<&str> = within.split('.').collect();
+        (1..=parts.len()).rev().find_map(|n| {
+            let package = self.library.find_id(&parts[..n].join("."))?;
+            let found = self
+                .member(package, ident)
+                .or_else(|| self.imported(package, ident))?;
+            Some(TypeRef::Class(found))
+        })
     }
 
     fn top(&self, ident: &str) -> Option<TypeRef> {
@@ -344,6 +367,35 @@ impl<'a> Lookup<'a> {
             if let Some(TypeRef::Class(c)) = target {
                 return Some(c);
             }
+        }
+        None
+    }
+
+    /// `B.C` written where `import A.B;` (or `import B = A.B;`) is in scope: `A.B.C`.
+    pub(crate) fn through_import(&self, from: Option<ClassId>, name: &str) -> Option<String> {
+        let (first, rest) = match name.split_once('.') {
+            Some((first, rest)) => (first, Some(rest)),
+            None => (name, None),
+        };
+        let mut scope = from;
+        while let Some(c) = scope {
+            let target = self
+                .imports_of(c)
+                .into_iter()
+                .find_map(|import| match &import.kind {
+                    ImportKind::Renaming { alias, name } if alias.name == first => Some(name),
+                    ImportKind::Qualified(name)
+                        if name.parts.last().is_some_and(|p| p.name == first) =>
+                    {
+                        Some(name)
+                    }
+                    _ => None,
+                });
+            if let Some(target) = target {
+                let full = target.dotted();
+                return Some(rest.map_or(full.clone(), |r| format!("{full}.{r}")));
+            }
+            scope = self.library.class(c).parent;
         }
         None
     }

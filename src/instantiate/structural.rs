@@ -4,7 +4,7 @@
 //! instance tree: a parameter's value is its binding, evaluated in the scope it was written
 //! in, and a binding that needs itself is reported as a cycle.
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 
 use crate::eval::{self, Array, Env, EvalError, EvalErrorKind, ScopeId, Value};
 use crate::library::ClassId;
@@ -24,18 +24,28 @@ pub(crate) const MAX_DECLARED_ELEMENTS: usize = 1_000_000;
 const CLASS_SCOPE: u32 = 1 << 31;
 
 impl<'a> Instantiator<'a> {
-    /// The dimensions given by declaration subscripts, each a non-negative Integer.
+    /// The dimensions given by declaration subscripts, each a non-negative Integer; a `:`
+    /// takes the size of the binding's value in that dimension (spec 10.1:
+    /// `parameter Real table[:, 2] = [0, 1; 1, 3]`).
     pub(crate) fn dimensions(
         &mut self,
         subscripts: &[&'a Subscript],
+        binding: Option<&ModValue<'a>>,
         scope: Scope,
         span: Span,
     ) -> Option<Vec<usize>> {
         let mut dims = Vec::new();
-        for s in subscripts {
+        for (k, s) in subscripts.iter().enumerate() {
             let Subscript::Expr(e) = s else {
-                self.unsupported("array dimensions `:` given by the binding", span);
-                return None;
+                let Some(size) = self.size_from_binding(binding, k) else {
+                    self.unsupported(
+                        "array dimensions `:` without a binding known when compiling",
+                        span,
+                    );
+                    return None;
+                };
+                dims.push(size);
+                continue;
             };
             let n = self.structural_integer(e, scope, &Locals::default(), "an array size")?;
             if n < 0 {
@@ -51,14 +61,76 @@ impl<'a> Instantiator<'a> {
             }
             dims.push(n as usize);
         }
+        self.within_size_limit(&dims, "this array declaration", span)?;
+        Some(dims)
+    }
+
+    /// Size `k` (from 0) of the value of a declaration's binding, evaluated now.
+    fn size_from_binding(&self, binding: Option<&ModValue<'a>>, k: usize) -> Option<usize> {
+        let binding = binding.filter(|b| b.pick.is_empty() && b.field.is_empty())?;
+        match self.evaluate_quietly(binding.expr, binding.scope, &Locals::default()) {
+            Ok(Value::Array(a)) => a.dims().get(k).copied(),
+            _ => None,
+        }
+    }
+
+    /// The element count of an array of sizes `dims` that instantiation is about to
+    /// allocate (a declaration, `fill`, a range, a product, a comprehension, the equations
+    /// of a for-loop): E0430 above [`MAX_DECLARED_ELEMENTS`], before anything is allocated.
+    pub(crate) fn within_size_limit(
+        &mut self,
+        dims: &[usize],
+        what: &str,
+        span: Span,
+    ) -> Option<usize> {
         let size = dims.iter().fold(1u128, |p, d| p.saturating_mul(*d as u128));
         if size > MAX_DECLARED_ELEMENTS as u128 {
-            let what = "this array declaration".to_string();
+            let what = what.to_string();
             let limit = MAX_DECLARED_ELEMENTS;
             self.error(InstErrorKind::TooLarge { what, size, limit }, span);
             return None;
         }
-        Some(dims)
+        Some(size as usize)
+    }
+
+    /// A range `a:b` or `a:s:b` whose element count is within the size limit (its bounds
+    /// are evaluated first, so `1:1000000000` is refused before the vector is built).
+    /// Anything else passes; the evaluator reports bounds that are not numbers.
+    pub(crate) fn range_within_limit(
+        &mut self,
+        e: &'a Expr,
+        scope: Scope,
+        locals: &Locals,
+    ) -> Option<()> {
+        let ExprKind::Range { start, step, stop } = &e.kind else {
+            return Some(());
+        };
+        // Quietly: bounds that cannot be evaluated are reported where the range is.
+        let number = |inst: &Self, x: &Expr| match inst.evaluate_quietly(x, scope, locals) {
+            Ok(Value::Integer(i)) => Some(i as f64),
+            Ok(Value::Real(r)) => Some(r),
+            _ => None,
+        };
+        let (Some(a), Some(b)) = (number(self, start), number(self, stop)) else {
+            return Some(());
+        };
+        let s = match step {
+            Some(step) => number(self, step).unwrap_or(0.0),
+            None => 1.0,
+        };
+        let count = ((b - a) / s).floor() + 1.0;
+        if s != 0.0 && (count.is_nan() || count > MAX_DECLARED_ELEMENTS as f64) {
+            let size = if count.is_finite() {
+                count as u128
+            } else {
+                u128::MAX
+            };
+            let limit = MAX_DECLARED_ELEMENTS;
+            let what = "this range".to_string();
+            self.error(InstErrorKind::TooLarge { what, size, limit }, e.span);
+            return None;
+        }
+        Some(())
     }
 
     /// A subscript's value, with `end` standing for the size of the dimension.
@@ -111,6 +183,7 @@ impl<'a> Instantiator<'a> {
             stack: RefCell::new(Vec::new()),
             cycle: RefCell::new(None),
             reads: RefCell::new(Vec::new()),
+            constants: Cell::new(0),
         };
         eval::eval(e, env.scope_id(scope), &env)
     }
@@ -130,6 +203,7 @@ impl<'a> Instantiator<'a> {
                 stack: RefCell::new(Vec::new()),
                 cycle: RefCell::new(None),
                 reads: RefCell::new(Vec::new()),
+                constants: Cell::new(0),
             };
             let result = eval::eval(e, env.scope_id(scope), &env);
             (result, env.cycle.into_inner(), env.reads.into_inner())
@@ -280,9 +354,37 @@ struct TreeEnv<'i, 'a> {
     cycle: RefCell<Option<Vec<String>>>,
     /// The parameters and constants whose values the evaluation read.
     reads: RefCell<Vec<InstanceId>>,
+    /// Package constants being evaluated (`constant Integer n = m; constant Integer m = n;`
+    /// must end).
+    constants: Cell<usize>,
 }
 
 impl TreeEnv<'_, '_> {
+    /// A constant of an enclosing or imported package (`n`, `P.n`): its binding evaluated
+    /// in the package that declares it (`Real x[P.n]` needs its value now).
+    fn package_constant(
+        &self,
+        instance: Option<InstanceId>,
+        class: Option<ClassId>,
+        name: &ComponentRef,
+    ) -> Result<Option<Value>, EvalError> {
+        let Some(found) = class.and_then(|c| self.inst.package_constant_binding(instance, c, name))
+        else {
+            return Ok(None);
+        };
+        let (owner, binding) = found;
+        if self.constants.get() > 64 {
+            return Err(not_constant(
+                "a package constant whose binding needs itself",
+                name.span,
+            ));
+        }
+        self.constants.set(self.constants.get() + 1);
+        let value = eval::eval(binding, ScopeId(owner.0 | CLASS_SCOPE), self);
+        self.constants.set(self.constants.get() - 1);
+        value.map(Some)
+    }
+
     fn scope_id(&self, scope: Scope) -> ScopeId {
         match scope.instance {
             Some(i) => ScopeId(i.0),
@@ -422,7 +524,10 @@ impl Env for TreeEnv<'_, '_> {
         let found = instance.and_then(|start| self.inst.find_value_instances(start, name));
         let Some((dims, ids)) = found else {
             let literal = class.and_then(|c| self.inst.enumeration_value(instance, c, name));
-            return Ok(literal);
+            if literal.is_some() {
+                return Ok(literal);
+            }
+            return self.package_constant(instance, class, name);
         };
         if ids
             .iter()

@@ -138,10 +138,7 @@ impl<'a> Instantiator<'a> {
             base, modification, ..
         } = &def.body
         {
-            let scope = Scope {
-                instance: Some(id),
-                class,
-            };
+            let scope = self.short_class_scope(id, class);
             let own = modification
                 .as_ref()
                 .map(|m| Modifier::from_arguments(m, scope))
@@ -169,6 +166,31 @@ impl<'a> Instantiator<'a> {
         chain.pop();
         self.collect_equations(id, class, def);
         self.report_unused(class, &modifier);
+    }
+
+    /// Where the modifiers of a short class definition `model D = B(p = q)` are looked up
+    /// (spec 4.5.1: it opens no scope of its own): the class around `D`, and, when that is
+    /// not a package, the instance holding the component of type `D`.
+    fn short_class_scope(&self, id: InstanceId, class: ClassId) -> Scope {
+        let Some(enclosing) = self.library.class(class).parent else {
+            return Scope {
+                instance: None,
+                class,
+            };
+        };
+        let package = self
+            .library
+            .def(enclosing)
+            .is_some_and(|d| d.kind == ClassKind::Package);
+        let instance = if package {
+            None
+        } else {
+            self.instance(id).parent
+        };
+        Scope {
+            instance,
+            class: enclosing,
+        }
     }
 
     fn fill_elements(
@@ -392,6 +414,7 @@ impl<'a> Instantiator<'a> {
         };
         let dims = self.dimensions(
             &subscripts,
+            modifier.value.as_ref(),
             Scope {
                 instance: Some(parent),
                 class,
@@ -412,7 +435,11 @@ impl<'a> Instantiator<'a> {
             self.broken.push((parent, decl.name.name.clone()));
             return;
         }
-        let prefix = self.effective_prefix(parent, clause.prefix);
+        let mut prefix = self.effective_prefix(parent, clause.prefix);
+        // `connector RealInput = input Real;`: the short class's causality (spec 4.5.1).
+        if prefix.causality.is_none() {
+            prefix.causality = self.short_class_causality(parent, class, clause);
+        }
         let description = decl
             .description
             .strings
@@ -534,11 +561,14 @@ impl<'a> Instantiator<'a> {
         }
         let visible = self.lookup.visible_names(from);
         let suggestions = suggestions(name, visible.iter().map(String::as_str));
+        // `import A.B; ... B.C`: named by the import's full name, so a library `A` that is
+        // not loaded yet is loaded and the lookup tried again.
+        let name = self
+            .lookup
+            .through_import(from, name)
+            .unwrap_or(name.to_string());
         self.errors.push(InstError::new(
-            InstErrorKind::UnknownName {
-                name: name.to_string(),
-                suggestions,
-            },
+            InstErrorKind::UnknownName { name, suggestions },
             span,
         ));
     }

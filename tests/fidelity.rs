@@ -1,0 +1,279 @@
+//! Modelica fidelity (issue 11): small models whose values are computed by hand from the
+//! spec, each valid one next to an invalid twin refused with its code. The models are in
+//! `tests/fidelity/`; each test runs the `hydrosim` binary as a user would (`simulate`,
+//! `check`, `flatten`) and reads its CSV or its error codes.
+
+use std::process::Command;
+
+#[path = "common/results.rs"]
+mod results;
+use results::Results;
+
+struct Run {
+    ok: bool,
+    stdout: String,
+    stderr: String,
+}
+
+fn hydrosim(args: &[&str]) -> Run {
+    let out = Command::new(env!("CARGO_BIN_EXE_hydrosim"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("hydrosim runs");
+    Run {
+        ok: out.status.success(),
+        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+    }
+}
+
+fn path(file: &str) -> String {
+    format!("tests/fidelity/{file}")
+}
+
+/// The results of `model` of `file` simulated to its stop time (exit 0, no error).
+fn simulate(file: &str, model: &str) -> (Results, String) {
+    let run = hydrosim(&["simulate", &path(file), "--model", model]);
+    assert!(run.ok, "{file} {model} failed:\n{}", run.stderr);
+    assert!(!run.stderr.contains("error["), "{}", run.stderr);
+    (Results::from_csv(&run.stdout), run.stderr)
+}
+
+/// The error codes `hydrosim flatten` reports for `model` of `file` (it must fail).
+fn error_codes(file: &str, model: &str) -> Vec<String> {
+    let run = hydrosim(&["flatten", &path(file), "--model", model]);
+    assert!(!run.ok, "{file} {model} was accepted:\n{}", run.stdout);
+    codes(&run.stderr)
+}
+
+fn codes(stderr: &str) -> Vec<String> {
+    stderr
+        .match_indices("error[E")
+        .map(|(i, _)| stderr[i + 6..i + 11].to_string())
+        .collect()
+}
+
+fn close(actual: f64, expected: f64, tolerance: f64) {
+    assert!(
+        (actual - expected).abs() <= tolerance,
+        "{actual} is not within {tolerance} of {expected}"
+    );
+}
+
+#[test]
+fn pwm_with_a_discrete_on_time_has_its_duty_as_average() {
+    let (r, _) = simulate("Pwm.mo", "Pwm");
+    // 10 periods of 0.1 s, each on for 0.03 s: the integral of u over 1 s is 0.3.
+    close(r.last("avg"), 0.3, 1e-9);
+    assert_eq!(*r.time().last().unwrap(), 1.0);
+    // Mid-period samples: on in the first 30 % of each period, off after.
+    for (t, on) in r.time().iter().zip(r.column("on")) {
+        let phase = (t * 10.0).fract();
+        if (0.005..0.295).contains(&phase) {
+            assert_eq!(on, 1.0, "t = {t}");
+        } else if (0.305..0.995).contains(&phase) {
+            assert_eq!(on, 0.0, "t = {t}");
+        }
+    }
+}
+
+#[test]
+fn assertion_level_warning_warns_and_does_not_stop() {
+    let (r, stderr) = simulate("PredefinedEnumerations.mo", "Warning");
+    assert_eq!(*r.time().last().unwrap(), 1.0);
+    close(r.last("x"), (-1.0f64).exp(), 1e-4);
+    // x = exp(-t) < 0.5 from t = ln 2 on: warnings, and only from then.
+    assert!(
+        stderr.contains("warning: assertion failed at t = 0.69"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("at t = 0.5"), "{stderr}");
+}
+
+#[test]
+fn assertion_level_error_stops_the_run_at_ln_2() {
+    let run = hydrosim(&[
+        "simulate",
+        &path("PredefinedEnumerations.mo"),
+        "--model",
+        "Error",
+    ]);
+    assert!(run.stderr.contains("error[E0535]"), "{}", run.stderr);
+    let r = Results::from_csv(&run.stdout);
+    close(*r.time().last().unwrap(), 2f64.ln(), 1e-4);
+}
+
+#[test]
+fn state_select_from_a_parameter_reaches_the_flat_model() {
+    let run = hydrosim(&[
+        "flatten",
+        &path("PredefinedEnumerations.mo"),
+        "--model",
+        "Warning",
+    ]);
+    assert!(run.ok, "{}", run.stderr);
+    assert!(
+        run.stdout
+            .contains("Real x(start = 1, fixed = true, stateSelect = StateSelect.prefer)"),
+        "{}",
+        run.stdout
+    );
+    assert!(
+        run.stdout.contains("parameter StateSelect s"),
+        "{}",
+        run.stdout
+    );
+}
+
+#[test]
+fn predefined_enumerations_refuse_wrong_values() {
+    let file = "PredefinedEnumerations.mo";
+    assert_eq!(error_codes(file, "BadLevel"), ["E0423"]);
+    assert_eq!(error_codes(file, "BadStateSelect"), ["E0423"]);
+    assert_eq!(error_codes(file, "UnknownLiteral"), ["E0301"]);
+}
+
+#[test]
+fn small_array_constructors_have_their_values() {
+    let (r, _) = simulate("SizeLimit.mo", "Small");
+    for i in 1..=3 {
+        assert_eq!(r.last(&format!("x[{i}]")), 2.0);
+    }
+    assert_eq!(r.last("y"), 10.0);
+    assert_eq!(r.last("z"), 4.0);
+    assert_eq!(r.last("w"), 3.0);
+    assert_eq!(r.last("v"), 2.5);
+    assert_eq!(r.last("q[1]"), 6.0);
+    assert_eq!(r.last("q[2]"), 12.0);
+}
+
+#[test]
+fn arrays_built_from_model_data_go_through_the_size_limit() {
+    let file = "SizeLimit.mo";
+    assert_eq!(error_codes(file, "Fill"), ["E0430", "E0430"]);
+    assert_eq!(error_codes(file, "Constructors"), ["E0430"; 7]);
+    assert_eq!(error_codes(file, "ForLoop"), ["E0430"]);
+    assert_eq!(error_codes(file, "Products"), ["E0430", "E0430"]);
+}
+
+#[test]
+fn integer_and_boolean_inputs_of_functions_called_from_the_flat_model() {
+    let (r, _) = simulate("IntegerInputs.mo", "IntegerInputs");
+    assert_eq!(r.last("pq"), 26.0);
+    for (t, y) in r.time().iter().zip(r.column("y")) {
+        // Away from the events at multiples of 0.1 s.
+        if ((10.0 * t) - (10.0 * t).round()).abs() > 1e-6 {
+            assert_eq!(y, (10.0 * t).floor() + 1.0, "t = {t}");
+        }
+    }
+}
+
+#[test]
+fn merging_of_modifications_follows_the_example_of_spec_7_2_3() {
+    let (r, _) = simulate("Values.mo", "Merging");
+    assert_eq!(r.last("sum"), 335.0);
+    let run = hydrosim(&["flatten", &path("Values.mo"), "--model", "Merging"]);
+    assert!(
+        run.stdout.contains("parameter Real x5.a = x3.a;"),
+        "{}",
+        run.stdout
+    );
+}
+
+#[test]
+fn a_record_value_modifier_overrides_inner_field_values_over_levels() {
+    let (r, _) = simulate("Values.mo", "RecordModifier");
+    assert_eq!(r.last("y"), 3020.0);
+    assert_eq!(r.last("m.x5.a"), 30.0);
+    assert_eq!(r.last("m.x5.b"), 20.0);
+}
+
+#[test]
+fn imports_of_a_class_come_before_the_enclosing_scopes() {
+    let (r, _) = simulate("Values.mo", "Lookup.ImportFirst");
+    assert_eq!(r.last("y"), 32.0);
+    assert_eq!(r.last("x[2]"), 3.0);
+    let (r, _) = simulate("Values.mo", "Lookup.Enclosing");
+    assert_eq!(r.last("y"), 54.0);
+    let (r, _) = simulate("Values.mo", "Lookup.Qualified");
+    assert_eq!(r.last("y"), 2.0);
+}
+
+#[test]
+fn short_class_modifiers_are_looked_up_around_the_short_class() {
+    let (r, _) = simulate("Values.mo", "Short.M");
+    assert_eq!(r.last("d.y"), 7.0);
+}
+
+#[test]
+fn delay_in_an_assert_agrees_with_the_same_delay_in_an_equation() {
+    let (r, _) = simulate("Values.mo", "DelayInAssert");
+    for (t, z) in r.time().iter().zip(r.column("z")) {
+        let expected = if *t <= 2.5 { 1.0 } else { t - 2.5 + 1.0 };
+        close(z, expected, 1e-6);
+    }
+    assert_eq!(*r.time().last().unwrap(), 4.0);
+}
+
+#[test]
+fn a_file_within_the_embedded_library_finds_its_packages() {
+    let run = hydrosim(&["check", &path("within/WithinLibrary.mo")]);
+    assert!(run.ok, "{}{}", run.stdout, run.stderr);
+    let run = hydrosim(&["simulate", &path("within/WithinLibrary.mo")]);
+    assert!(run.ok, "{}", run.stderr);
+    let r = Results::from_csv(&run.stdout);
+    assert_eq!(*r.time().last().unwrap(), 0.1);
+}
+
+#[test]
+fn an_import_of_an_embedded_library_package_resolves() {
+    let (r, _) = simulate("Library.mo", "ImportLibrary");
+    assert_eq!(*r.time().last().unwrap(), 0.1);
+}
+
+#[test]
+fn short_connectors_with_a_causality_count_as_inputs() {
+    let (r, _) = simulate("Library.mo", "Signals.Use");
+    for (t, y) in r.time().iter().zip(r.column("g.y")) {
+        close(y, 2.0 * t, 1e-12);
+    }
+    // BadGain alone: u (an input through its connector), y and z unknown; its equation and
+    // the input given from outside: 2 equations (the input was not counted: 1).
+    let run = hydrosim(&["flatten", &path("Library.mo"), "--model", "Signals.BadUse"]);
+    assert_eq!(codes(&run.stderr), ["E0411"]);
+    assert!(
+        run.stderr.contains("`g`: 3 unknown(s), 2 equation(s)"),
+        "{}",
+        run.stderr
+    );
+}
+
+#[test]
+fn array_sizes_from_bindings_reductions_and_comprehensions() {
+    // Without the matrix w: the CSV quotes the names of matrix elements (`"w[1,2]"`).
+    let vars = "y,s,p,m,v*,w13,w21,x*,total";
+    let run = hydrosim(&[
+        "simulate",
+        &path("Library.mo"),
+        "--model",
+        "Arrays",
+        "--vars",
+        vars,
+    ]);
+    assert!(run.ok, "{}", run.stderr);
+    let r = Results::from_csv(&run.stdout);
+    assert_eq!(r.last("y"), 8.0);
+    assert_eq!(r.last("s"), 3.0);
+    assert_eq!(r.last("p"), 15.0);
+    assert_eq!(r.last("m"), 2.0);
+    assert_eq!(
+        [r.last("v[1]"), r.last("v[2]"), r.last("v[3]")],
+        [1.0, 4.0, 9.0]
+    );
+    // w[j, i] = i + 10 j.
+    assert_eq!(r.last("w13"), 13.0);
+    assert_eq!(r.last("w21"), 21.0);
+    assert_eq!(r.last("total"), 72.0);
+    assert_eq!(error_codes("Library.mo", "UnknownSize"), ["E0405"]);
+}
