@@ -277,3 +277,59 @@ fn array_sizes_from_bindings_reductions_and_comprehensions() {
     assert_eq!(r.last("total"), 72.0);
     assert_eq!(error_codes("Library.mo", "UnknownSize"), ["E0405"]);
 }
+
+#[test]
+fn the_inputs_of_the_checked_class_itself_are_given() {
+    let file = path("TopLevelInputs.mo");
+    for model in [
+        "TopLevelInputs.Gain",
+        "TopLevelInputs.GainOnConnector",
+        "TopLevelInputs.Used",
+    ] {
+        let run = hydrosim(&["flatten", &file, "--model", model]);
+        assert!(run.ok, "{model}: {}", run.stderr);
+    }
+    assert_eq!(
+        error_codes("TopLevelInputs.mo", "TopLevelInputs.MissingOutput"),
+        ["E0411"]
+    );
+    // Simulated on its own, an input nobody gives is named as undetermined.
+    let run = hydrosim(&[
+        "simulate",
+        &file,
+        "--model",
+        "TopLevelInputs.Gain",
+        "--stop",
+        "0.01",
+    ]);
+    assert!(
+        !run.ok && run.stderr.contains("error[E0508]"),
+        "{}",
+        run.stderr
+    );
+    assert!(run.stderr.contains("under-determined: u"), "{}", run.stderr);
+    let (r, _) = simulate("TopLevelInputs.mo", "TopLevelInputs.Used");
+    let (t, y) = (r.column("time"), r.column("g.y"));
+    assert!(t.iter().zip(&y).all(|(t, y)| (y - 2.0 * t).abs() < 1e-12));
+}
+
+#[test]
+fn every_package_of_the_library_checks_clean() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("stdlib/HydroSim");
+    let mut files: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "mo"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 15, "{files:?}");
+    for f in files {
+        let run = hydrosim(&["check", f.to_str().unwrap()]);
+        assert!(run.ok, "{}: {}", f.display(), run.stderr);
+        assert!(
+            run.stderr.contains("no errors") || run.stdout.contains("no errors"),
+            "{}",
+            run.stderr
+        );
+    }
+}

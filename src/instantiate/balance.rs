@@ -48,6 +48,12 @@ impl<'a> Instantiator<'a> {
                 ) && v.binding.is_none()
             })
             .collect();
+        // The top-level inputs are given by whoever uses the class (spec 4.7: a block with
+        // an input is balanced with the equations for its outputs alone).
+        let given = self.top_level_inputs();
+        let unknown: Vec<bool> = (0..unknown.len())
+            .map(|k| unknown[k] && !given[k])
+            .collect();
         let unknowns = unknown.iter().filter(|&&u| u).count();
         let equations: usize = self.model.equations.iter().map(|e| count(&e.kind)).sum();
         if equations == unknowns {
@@ -69,6 +75,33 @@ impl<'a> Instantiator<'a> {
             culprits,
         };
         self.error(kind, span);
+    }
+
+    /// Per flat variable: whether it is a top-level input, an `input` component of the class
+    /// itself or an `input` inside one of its own connectors (the same rule as the local
+    /// counts at the root).
+    fn top_level_inputs(&self) -> Vec<bool> {
+        let mut given = vec![false; self.model.variables.len()];
+        for (k, var) in self.var_of.iter().enumerate() {
+            let Some(v) = *var else { continue };
+            let id = InstanceId(k as u32);
+            let (mut child, mut input) = (id, false);
+            while let Some(parent) = self.instance(child).parent {
+                input |= self.instance(child).prefix.causality == Some(Causality::Input);
+                if self.instance(parent).parent.is_none() {
+                    let own_connector = matches!(
+                        self.instance(child).kind,
+                        InstanceKind::Composite {
+                            connector: true,
+                            ..
+                        }
+                    );
+                    given[v.0 as usize] = input && (own_connector || child == id);
+                }
+                child = parent;
+            }
+        }
+        given
     }
 
     /// The deepest components of model or block classes whose own counts differ.
