@@ -28,11 +28,3 @@ pub mod structure;
 pub mod sweep;
 pub mod symbolic;
 pub mod syntax;
-
-/// The earlier name of [`pipeline`] (and of [`diagnostics::Report`]'s home), kept so that
-/// code written against it still builds; new code uses those paths.
-#[doc(hidden)]
-pub mod driver {
-    pub use crate::diagnostics::Report;
-    pub use crate::pipeline::*;
-}
