@@ -39,8 +39,9 @@ impl<W: Write> CsvSink<W> {
     }
 }
 
-/// Names with a comma or quote are quoted (`a[1,2]`).
-fn quote(name: &str) -> String {
+/// A CSV field: quoted when it holds a comma or a quote (`"a[1,2]"`); [`split_header`]
+/// reads it back.
+pub fn quote(name: &str) -> String {
     if name.contains([',', '"']) {
         format!("\"{}\"", name.replace('"', "\"\""))
     } else {

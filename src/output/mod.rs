@@ -4,5 +4,5 @@
 mod csv;
 mod select;
 
-pub use csv::{CsvSink, split_header};
+pub use csv::{CsvSink, quote, split_header};
 pub use select::{matches_glob, select_columns};

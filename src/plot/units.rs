@@ -8,6 +8,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use crate::flat::{FlatModel, Variability};
+use crate::output::quote;
 
 /// What a column of a results table is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -130,14 +131,6 @@ impl Units {
 pub fn sidecar_path(results: &Path) -> PathBuf {
     let stem = results.file_stem().unwrap_or_default().to_string_lossy();
     results.with_file_name(format!("{stem}.units.csv"))
-}
-
-fn quote(text: &str) -> String {
-    if text.contains([',', '"']) {
-        format!("\"{}\"", text.replace('"', "\"\""))
-    } else {
-        text.to_string()
-    }
 }
 
 #[cfg(test)]

@@ -5,6 +5,7 @@
 
 use super::measure::{Kind, Measure};
 use super::run::{Plan, PointResult};
+use crate::output::quote;
 use crate::plot::units::{Role, Units};
 
 /// The CSV text of the sweep.
@@ -79,14 +80,6 @@ fn integrated(unit: &str) -> String {
         rate.to_string()
     } else {
         format!("{unit}.s")
-    }
-}
-
-fn quote(text: &str) -> String {
-    if text.contains([',', '"']) {
-        format!("\"{}\"", text.replace('"', "\"\""))
-    } else {
-        text.to_string()
     }
 }
 
