@@ -89,13 +89,7 @@ impl<'a> Instantiator<'a> {
             while let Some(parent) = self.instance(child).parent {
                 input |= self.instance(child).prefix.causality == Some(Causality::Input);
                 if self.instance(parent).parent.is_none() {
-                    let own_connector = matches!(
-                        self.instance(child).kind,
-                        InstanceKind::Composite {
-                            connector: true,
-                            ..
-                        }
-                    );
+                    let own_connector = self.is_connector(child);
                     given[v.0 as usize] = input && (own_connector || child == id);
                 }
                 child = parent;
@@ -184,13 +178,7 @@ impl<'a> Instantiator<'a> {
                 input |= self.instance(child).prefix.causality == Some(Causality::Input);
                 let entry = &mut local[a.0 as usize];
                 entry.unknowns += usize::from(is_unknown);
-                let own_connector = matches!(
-                    self.instance(child).kind,
-                    InstanceKind::Composite {
-                        connector: true,
-                        ..
-                    }
-                );
+                let own_connector = self.is_connector(child);
                 if (own_connector && flow) || ((own_connector || child == id) && input) {
                     entry.equations += usize::from(is_unknown);
                 } else if flow {
@@ -201,6 +189,16 @@ impl<'a> Instantiator<'a> {
             }
         }
         local
+    }
+
+    fn is_connector(&self, id: InstanceId) -> bool {
+        matches!(
+            self.instance(id).kind,
+            InstanceKind::Composite {
+                connector: true,
+                ..
+            }
+        )
     }
 
     fn for_self_and_ancestors(&self, id: InstanceId, mut f: impl FnMut(InstanceId)) {
