@@ -500,24 +500,73 @@ fn a_loop_whose_relations_cycle_is_an_error() {
 /// The plain HBC rig of the events issue (../shared/repro/HBCSine.mo: signed 100 Hz PWM on
 /// two switching valves with stroke ramps, the 0.5 cm^3 node with check valves, the line by
 /// delay(), the accumulator of eq. (1), stick-slip by when/elsewhen/reinit, a P-controller on
-/// a 0.33 Hz sine) over its 3 s: it must stay physical. It diverged 1.5 ms after the first
-/// valve opening (p0 = -5.9e9 Pa, the piston at 936 km, exit 0) before the event fixes.
-/// One method only: the run takes tens of seconds.
+/// a 0.33 Hz sine) over its 3 s, with every method: each must stay physical and track, and
+/// the three must agree with each other (the issue's bound: p_A within 1 bar, x within 1 mm
+/// at every output point after 0.1 s). It diverged 1.5 ms after the first valve opening
+/// (p0 = -5.9e9 Pa, the piston at 936 km, exit 0) before the event fixes; ESDIRK34 drifted
+/// 3.3 bar from BDF while the delay history was interpolated without the inputs' slopes.
+/// Tens of seconds per method.
 #[test]
-fn the_plain_hbc_rig_tracks_its_sine_and_stays_physical() {
-    let r = run_with("HBCSine", Method::Bdf, &[]);
+fn the_plain_hbc_rig_tracks_its_sine_stays_physical_and_agrees_across_methods() {
+    let runs: Vec<Run> = METHODS
+        .iter()
+        .map(|m| run_with("HBCSine", *m, &[]))
+        .collect();
+    for r in &runs {
+        plain_hbc_rig_is_physical_and_tracks(r);
+    }
+    // the first row within 1e-9 s of a grid point (an event there moves its row)
+    let first = |r: &Run, t: f64, name: &str| {
+        let c = r.col(name);
+        r.rows
+            .iter()
+            .find(|row| (row.0 - t).abs() < 1e-9)
+            .map(|row| row.1[c])
+    };
+    for r in &runs[1..] {
+        let (mut dp, mut dx) = (0.0_f64, 0.0_f64);
+        for k in 100..=3000 {
+            let t = k as f64 * 1e-3;
+            for (name, worst) in [("pA", &mut dp), ("x", &mut dx)] {
+                let (a, b) = (first(&runs[0], t, name), first(r, t, name));
+                let (a, b) = (a.expect("a BDF row"), b.expect("a row"));
+                *worst = worst.max((a - b).abs());
+            }
+        }
+        // measured: ESDIRK34 0.16 bar, 0.07 mm; TR-BDF2 0.10 bar, 0.05 mm (BDF at 1e-6
+        // against BDF at 1e-8: 0.023 bar, 0.010 mm)
+        assert!(
+            dp < 1e5,
+            "{:?} against BDF: p_A differs by {} bar",
+            r.method,
+            dp / 1e5
+        );
+        assert!(
+            dx < 1e-3,
+            "{:?} against BDF: x differs by {} mm",
+            r.method,
+            dx * 1e3
+        );
+    }
+}
+
+fn plain_hbc_rig_is_physical_and_tracks(r: &Run) {
     let p_s = 100e5;
     for name in ["p0", "pA", "pL"] {
         for (t, p) in r.series(name) {
-            assert!((0.0..=2.0 * p_s).contains(&p), "{name}({t}) = {p} Pa");
+            assert!(
+                (0.0..=2.0 * p_s).contains(&p),
+                "{name}({t}) = {p} Pa ({:?})",
+                r.method
+            );
         }
     }
     for (t, x) in r.series("x") {
-        assert!((x - 0.1).abs() < 0.1, "x({t}) = {x} m");
+        assert!((x - 0.1).abs() < 0.1, "x({t}) = {x} m ({:?})", r.method);
     }
     // the PWM samples every 10 ms: 300 periods, 301 instants with the start and the stop
     let periods = r.changes("tOn").len();
-    assert_eq!(periods, 300, "samples after the start");
+    assert_eq!(periods, 300, "samples after the start ({:?})", r.method);
     // it tracks: the position follows 0.1 + 0.05 sin(2 pi 0.33 t) within 2 cm after 0.5 s
     // (a P-controller with stick-slip: measured 13.3 mm with BDF at Tolerance 1e-6)
     let worst = r
@@ -527,7 +576,30 @@ fn the_plain_hbc_rig_tracks_its_sine_and_stays_physical() {
         .filter(|((t, _), _)| *t > 0.5)
         .map(|((_, x), (_, xref))| (x - xref).abs())
         .fold(0.0, f64::max);
-    assert!(worst < 0.02, "tracking error {worst} m");
+    assert!(worst < 0.02, "tracking error {worst} m ({:?})", r.method);
+}
+
+/// A delay line's history is interpolated to the integrators' own order (cubic Hermite
+/// with the inputs' exact slopes): the line gives back the oscillator state `a` of one delay
+/// time earlier, as the same run reported it then, and `sin(w (t - T))` for a sine of time
+/// (its slope comes through the time tangent). With the monotone (PCHIP) interpolation of
+/// the records alone, the error was 1.4e-4 (BDF), 5.1e-5 (ESDIRK34), 2.7e-6 (TR-BDF2) at
+/// Tolerance 1e-8; measured now: at most 3.7e-9.
+#[test]
+fn a_delay_line_gives_back_its_input_one_delay_time_later() {
+    each_method("DelayedSine", |r| {
+        let (w, delay) = (2.0 * PI, 0.3);
+        let (mut state, mut sine) = (0.0_f64, 0.0_f64);
+        for k in 30..=300 {
+            let t = k as f64 * 0.01;
+            let y = r.at(t, "y")[0];
+            let earlier = r.at(t - delay, "a")[0];
+            state = state.max((y - earlier).abs());
+            sine = sine.max((r.at(t, "ys")[0] - (w * (t - delay)).sin()).abs());
+        }
+        assert!(state < 1e-7, "{:?}: y - a(t - T) up to {state}", r.method);
+        assert!(sine < 1e-7, "{:?}: ys - sin up to {sine}", r.method);
+    });
 }
 
 #[test]

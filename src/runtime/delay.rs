@@ -1,22 +1,40 @@
-//! Histories of `delay(expr, T)`: reads the inputs the tapes pass while evaluating, keeps
-//! one (time, value) list per delay, recorded at accepted steps, and answers `expr(t - T)`
-//! by monotone cubic (PCHIP) interpolation: once continuously differentiable between the
-//! records, never overshooting them, exact for straight lines. Linear interpolation would
-//! put a kink at every past step into the delayed signal, which a higher-order integrator
-//! sees as an error and answers with smaller steps, which put more kinks into the history
-//! (a wave line ran 10x more steps than the same circuit without it). A jump recorded at an
-//! event (two records at one time) stays a jump: no slope reaches across it. Before the start time plus T the answer is the input at the
-//! start time (Modelica spec 3.7.4.1). During initialization the outputs can be fixed from
-//! outside, so the initial algebraic loop through delays can be solved by Newton.
+//! Histories of `delay(expr, T)`: reads the inputs (and, at accepted steps, their time
+//! derivatives) the tapes pass while evaluating, keeps one (time, value, slope) list per
+//! delay, recorded at accepted steps and events, and answers `expr(t - T)` and its slope by
+//! cubic Hermite interpolation. With the exact slope at both records the interpolant is
+//! fourth-order accurate, like the integrators' own steps: the error of the delayed signal is
+//! not seen by the solver's error estimate (both of its solutions read the same history), so
+//! a coarser interpolant made the one-step methods, whose steps are longer, drift from BDF on
+//! a wave line (ESDIRK34 at 1e-6: 3.3 bar on the HBC rig, 0.03 bar with these slopes). Where
+//! a record has no slope (it could not be computed), the monotone (PCHIP) estimate from the
+//! neighbouring records stands in. Linear interpolation would put a kink at every past step
+//! into the delayed signal, which a higher-order integrator answers with smaller steps (a
+//! wave line ran 10x more steps than the same circuit without it). A jump recorded at an
+//! event (two records at one time) stays a jump: no slope reaches across it. Before the
+//! start time plus T the answer is the input at the start time (Modelica spec 3.7.4.1).
+//! During initialization the outputs can be fixed from outside, so the initial algebraic
+//! loop through delays can be solved by Newton.
 
 use crate::symbolic::Tape;
+
+/// One recorded input: its time, value and time derivative (NaN where not known).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Record {
+    t: f64,
+    v: f64,
+    slope: f64,
+}
 
 pub struct Delays {
     /// Global index of the first delay of each tape.
     offsets: Vec<usize>,
-    history: Vec<Vec<(f64, f64)>>,
+    history: Vec<Vec<Record>>,
     /// The input each delay saw in the last evaluation.
     pub inputs: Vec<f64>,
+    /// The time derivative of each input, valid at `slopes_at` only (any evaluation after
+    /// they were taken makes them stale).
+    input_slopes: Vec<f64>,
+    slopes_at: f64,
     /// During initialization: the outputs to return.
     pub fixed_outputs: Option<Vec<f64>>,
     /// At a jump recorded in the history (two entries at one time), answer the value after
@@ -27,6 +45,18 @@ pub struct Delays {
     /// right limit of a jump arriving there, evaluations before it (the step that ends on
     /// it) the left limit, whatever rounding did to `t - T`.
     pub event_time: f64,
+}
+
+/// Where `t - T` falls in a delay's history.
+enum At {
+    /// No history yet, or no delay: the current input.
+    Input,
+    /// Before the first record or after the last: a constant.
+    Held(f64),
+    /// On a recorded jump: the record of the side asked for.
+    Record(usize),
+    /// Between records `a` and `a + 1`.
+    Between(usize, f64),
 }
 
 impl Delays {
@@ -41,6 +71,8 @@ impl Delays {
             offsets,
             history: vec![Vec::new(); total],
             inputs: vec![0.0; total],
+            input_slopes: vec![f64::NAN; total],
+            slopes_at: f64::NAN,
             fixed_outputs: None,
             right_limit: false,
             event_time: f64::NEG_INFINITY,
@@ -59,81 +91,140 @@ impl Delays {
     pub fn value(&mut self, tape: usize, k: u32, input: f64, t: f64, delay_time: f64) -> f64 {
         let g = self.offsets[tape] + k as usize;
         self.inputs[g] = input;
+        self.slopes_at = f64::NAN;
         if let Some(fixed) = &self.fixed_outputs {
             return fixed[g];
         }
-        if delay_time <= 0.0 {
-            return input; // delay(x, 0) = x
+        let h = &self.history[g];
+        match self.locate(g, t, delay_time) {
+            At::Input => input,
+            At::Held(v) => v,
+            At::Record(r) => h[r].v,
+            At::Between(a, tq) => hermite(h, a, tq),
+        }
+    }
+
+    /// The time derivative of the delayed value for delay `k` of tape `tape` at time `t`
+    /// (for a constant delay time); `d_input` is the time derivative of its input now.
+    pub fn slope(&mut self, tape: usize, k: u32, d_input: f64, t: f64, delay_time: f64) -> f64 {
+        let g = self.offsets[tape] + k as usize;
+        self.input_slopes[g] = d_input;
+        if self.fixed_outputs.is_some() {
+            return 0.0;
         }
         let h = &self.history[g];
-        let Some(&(t0, v0)) = h.first() else {
-            return input;
+        match self.locate(g, t, delay_time) {
+            At::Input => d_input,
+            At::Held(_) => 0.0,
+            At::Record(r) => slope(h, r),
+            At::Between(a, tq) => hermite_slope(h, a, tq),
+        }
+    }
+
+    /// The input slopes just computed (by [`Delays::slope`]) belong to time `t`.
+    pub fn slopes_taken_at(&mut self, t: f64) {
+        self.slopes_at = t;
+    }
+
+    fn locate(&self, g: usize, t: f64, delay_time: f64) -> At {
+        let h = &self.history[g];
+        let Some(first) = h.first() else {
+            return At::Input;
         };
-        let tq = t - delay_time.max(0.0);
-        if tq <= t0 {
-            return v0;
+        if delay_time <= 0.0 {
+            return At::Input; // delay(x, 0) = x
+        }
+        let tq = t - delay_time;
+        if tq <= first.t {
+            return At::Held(first.v);
         }
         // A jump recorded at tj arrives at tj + T, an instant the solver lands on; t - T
         // there is tj only up to rounding, so records within `tol` of tq count as at tq.
         let tol = 1e-12 * (t.abs() + delay_time);
         let right = self.right_limit || (t - self.event_time).abs() <= tol;
-        let i = h.partition_point(|(ti, _)| {
+        let i = h.partition_point(|r| {
             if right {
-                *ti <= tq + tol
+                r.t <= tq + tol
             } else {
-                *ti < tq - tol
+                r.t < tq - tol
             }
         });
         if i >= h.len() {
-            return h[h.len() - 1].1;
+            return At::Held(h[h.len() - 1].v);
         }
         if i == 0 {
-            return v0;
+            return At::Held(first.v);
         }
-        let ((ta, va), (tb, vb)) = (h[i - 1], h[i]);
-        if tb <= ta {
-            return if right { vb } else { va };
+        if h[i].t <= h[i - 1].t {
+            return At::Record(if right { i } else { i - 1 });
         }
-        hermite(h, i - 1, tq)
+        At::Between(i - 1, tq)
     }
 
-    /// Appends the current inputs at time `t` (non-decreasing).
+    /// Appends the current inputs at time `t` (non-decreasing), with their slopes if they
+    /// were taken at this state.
     pub fn record(&mut self, t: f64) {
-        for (h, &x) in self.history.iter_mut().zip(&self.inputs) {
-            if h.last().is_some_and(|(tl, _)| *tl > t) {
+        let slopes_known = self.slopes_at == t;
+        for (g, h) in self.history.iter_mut().enumerate() {
+            if h.last().is_some_and(|r| r.t > t) {
                 continue;
             }
-            h.push((t, x));
+            let slope = if slopes_known {
+                self.input_slopes[g]
+            } else {
+                f64::NAN
+            };
+            h.push(Record {
+                t,
+                v: self.inputs[g],
+                slope,
+            });
         }
     }
 }
 
 /// The cubic Hermite interpolant of the records `h[a]` and `h[a + 1]` (a gap of positive
 /// length) at `tq`, with the slopes of [`slope`].
-fn hermite(h: &[(f64, f64)], a: usize, tq: f64) -> f64 {
-    let ((ta, va), (tb, vb)) = (h[a], h[a + 1]);
-    let length = tb - ta;
-    let s = ((tq - ta) / length).clamp(0.0, 1.0);
+fn hermite(h: &[Record], a: usize, tq: f64) -> f64 {
+    let (ra, rb) = (h[a], h[a + 1]);
+    let length = rb.t - ra.t;
+    let s = ((tq - ra.t) / length).clamp(0.0, 1.0);
     let (ma, mb) = (slope(h, a), slope(h, a + 1));
     let (s2, s3) = (s * s, s * s * s);
     // Written as va + ... so that a constant history gives back exactly its value.
-    va + (3.0 * s2 - 2.0 * s3) * (vb - va) + length * ((s3 - 2.0 * s2 + s) * ma + (s3 - s2) * mb)
+    ra.v + (3.0 * s2 - 2.0 * s3) * (rb.v - ra.v)
+        + length * ((s3 - 2.0 * s2 + s) * ma + (s3 - s2) * mb)
 }
 
-/// The slope at record `k` (Fritsch-Butland, as in PCHIP): the weighted harmonic mean of the
-/// secants on either side, 0 where they differ in sign (an extremum stays at the record),
-/// the one secant where the other side is a jump or the end of the history.
-fn slope(h: &[(f64, f64)], k: usize) -> f64 {
-    let (tk, vk) = h[k];
+/// The time derivative of [`hermite`] at `tq`.
+fn hermite_slope(h: &[Record], a: usize, tq: f64) -> f64 {
+    let (ra, rb) = (h[a], h[a + 1]);
+    let length = rb.t - ra.t;
+    let s = ((tq - ra.t) / length).clamp(0.0, 1.0);
+    let (ma, mb) = (slope(h, a), slope(h, a + 1));
+    6.0 * (s - s * s) * (rb.v - ra.v) / length
+        + (3.0 * s * s - 4.0 * s + 1.0) * ma
+        + (3.0 * s * s - 2.0 * s) * mb
+}
+
+/// The slope at record `k`: the recorded one, or where none was (Fritsch-Butland, as in
+/// PCHIP) the weighted harmonic mean of the secants on either side, 0 where they differ in
+/// sign (an extremum stays at the record), the one secant where the other side is a jump
+/// or the end of the history.
+fn slope(h: &[Record], k: usize) -> f64 {
+    let rk = h[k];
+    if rk.slope.is_finite() {
+        return rk.slope;
+    }
     let left = k
         .checked_sub(1)
         .map(|j| h[j])
-        .filter(|(t, _)| *t < tk)
-        .map(|(t, v)| (tk - t, (vk - v) / (tk - t)));
+        .filter(|r| r.t < rk.t)
+        .map(|r| (rk.t - r.t, (rk.v - r.v) / (rk.t - r.t)));
     let right = h
         .get(k + 1)
-        .filter(|(t, _)| *t > tk)
-        .map(|(t, v)| (t - tk, (v - vk) / (t - tk)));
+        .filter(|r| r.t > rk.t)
+        .map(|r| (r.t - rk.t, (r.v - rk.v) / (r.t - rk.t)));
     match (left, right) {
         (Some((h0, d0)), Some((h1, d1))) => {
             if d0 * d1 <= 0.0 {
@@ -153,14 +244,7 @@ mod tests {
 
     #[test]
     fn interpolates_between_records_and_holds_the_start_value() {
-        let mut d = Delays {
-            offsets: vec![0],
-            history: vec![Vec::new()],
-            inputs: vec![0.0],
-            fixed_outputs: None,
-            right_limit: false,
-            event_time: f64::NEG_INFINITY,
-        };
+        let mut d = one_delay(&[], 0.0);
         // Empty history: the current input (the initial loop).
         assert_eq!(d.value(0, 0, 5.0, 0.0, 1.0), 5.0);
         d.record(0.0);
@@ -173,14 +257,7 @@ mod tests {
 
     #[test]
     fn a_recorded_jump_has_a_left_and_a_right_value() {
-        let mut d = Delays {
-            offsets: vec![0],
-            history: vec![Vec::new()],
-            inputs: vec![1.0],
-            fixed_outputs: None,
-            right_limit: false,
-            event_time: f64::NEG_INFINITY,
-        };
+        let mut d = one_delay(&[], 1.0);
         d.record(0.0);
         d.record(1.0);
         d.inputs[0] = 2.0;
@@ -192,15 +269,27 @@ mod tests {
         assert_eq!(d.value(0, 0, 0.0, 1.5 + 1e-9, 0.5), 2.0);
     }
 
-    fn history(points: &[(f64, f64)]) -> Delays {
+    /// One delay with `points` recorded (without slopes) and `input` as its last input.
+    fn one_delay(points: &[(f64, f64)], input: f64) -> Delays {
+        let history = points.iter().map(|&(t, v)| Record {
+            t,
+            v,
+            slope: f64::NAN,
+        });
         Delays {
             offsets: vec![0],
-            history: vec![points.to_vec()],
-            inputs: vec![0.0],
+            history: vec![history.collect()],
+            inputs: vec![input],
+            input_slopes: vec![f64::NAN],
+            slopes_at: f64::NAN,
             fixed_outputs: None,
             right_limit: false,
             event_time: f64::NEG_INFINITY,
         }
+    }
+
+    fn history(points: &[(f64, f64)]) -> Delays {
+        one_delay(points, 0.0)
     }
 
     #[test]
@@ -256,5 +345,56 @@ mod tests {
             let v = d.value(0, 0, 0.0, tq + 1.5, 1.0);
             assert_eq!(v, 5.0, "right of the jump at {}", tq + 0.5);
         }
+    }
+
+    /// sin recorded with its exact slope every `step` (unevenly): the largest error of
+    /// the delayed value and of its slope over 0.1 .. 1.3.
+    fn sine_errors(step: f64) -> (f64, f64) {
+        let mut d = one_delay(&[], 0.0);
+        let mut t = 0.0_f64;
+        let mut i = 0;
+        while t < 2.0 {
+            d.inputs[0] = t.sin();
+            d.slope(0, 0, t.cos(), t, 1.0);
+            d.slopes_taken_at(t);
+            d.record(t);
+            i += 1;
+            t += step * (1.0 + 0.4 * ((i * 7 % 3) as f64 - 1.0));
+        }
+        let (mut value, mut slope) = (0.0_f64, 0.0_f64);
+        for j in 0..600 {
+            let tq = 0.1 + 0.002 * j as f64;
+            value = value.max((d.value(0, 0, 0.0, tq + 1.0, 1.0) - tq.sin()).abs());
+            slope = slope.max((d.slope(0, 0, 0.0, tq + 1.0, 1.0) - tq.cos()).abs());
+        }
+        (value, slope)
+    }
+
+    #[test]
+    fn with_exact_slopes_the_history_is_fourth_order_through_an_extremum() {
+        // Through the maximum of sin at pi/2, where PCHIP flattens to second order.
+        let (coarse, coarse_slope) = sine_errors(0.04);
+        let (fine, fine_slope) = sine_errors(0.02);
+        assert!(coarse < 3e-7, "value error {coarse} at step 0.04");
+        assert!(coarse / fine > 12.0, "order: {coarse} -> {fine}");
+        assert!(
+            coarse_slope / fine_slope > 6.0,
+            "slope: {coarse_slope} -> {fine_slope}"
+        );
+        assert!(coarse_slope < 3e-5, "slope error {coarse_slope}");
+    }
+
+    #[test]
+    fn a_slope_taken_before_a_later_evaluation_is_not_recorded() {
+        let mut d = one_delay(&[], 1.0);
+        d.slope(0, 0, 5.0, 0.0, 1.0);
+        d.slopes_taken_at(0.0);
+        d.value(0, 0, 2.0, 0.0, 1.0); // e.g. the right limit of an event at the same time
+        d.record(0.0);
+        assert!(d.history[0][0].slope.is_nan());
+        d.slope(0, 0, 5.0, 0.0, 1.0);
+        d.slopes_taken_at(0.0);
+        d.record(0.0);
+        assert_eq!(d.history[0][1].slope, 5.0);
     }
 }

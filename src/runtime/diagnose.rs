@@ -94,6 +94,7 @@ impl System {
             terminal: self.terminal,
             delay: &mut delay,
             call: &mut call,
+            delay_slope: None,
         };
         let mut scratch = tape.scratch();
         tape.eval(&mut scratch, &mut values, &mut outputs, &mut ctx)

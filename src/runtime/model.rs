@@ -247,7 +247,7 @@ impl OdeModel for SimModel {
         // accepted state is an error of the model.
         self.sys.borrow().model.functions.clear_failure();
         if self.evaluate_at(t, x) && self.evaluate_at(t, x) {
-            self.sys.borrow_mut().delays.record(t);
+            self.sys.borrow_mut().record_delays(t);
             self.check_asserts(t);
         }
         let failed = self.sys.borrow().model.functions.failure();

@@ -186,6 +186,7 @@ impl System {
             terminal: self.terminal,
             delay: &mut delay,
             call: &mut call,
+            delay_slope: None,
         };
         let result = match crossings {
             Some(g) => tape.eval_crossings(&mut scratch[i], values, outputs, g, &mut ctx),
@@ -195,8 +196,15 @@ impl System {
     }
 
     /// Forward-mode tangents of segment `i` with the tangents currently in `self.tangents`
-    /// (or `self.probe` when `probe`), writing output tangents.
-    fn tangent_segment(&mut self, i: usize, t: f64, probe: bool) -> Result<(), EvalFailure> {
+    /// (or `self.probe` when `probe`), writing output tangents. `along_time`: the tangent
+    /// is the time derivative (time has tangent 1, a delay the slope of its history).
+    fn tangent_segment(
+        &mut self,
+        i: usize,
+        t: f64,
+        probe: bool,
+        along_time: bool,
+    ) -> Result<(), EvalFailure> {
         let System {
             model,
             values,
@@ -212,8 +220,14 @@ impl System {
             ..
         } = self;
         let tape = &model.segments[i].tape;
-        let mut delay =
-            |k: u32, input: f64, delay_time: f64| delays.value(i, k, input, t, delay_time);
+        let delays = std::cell::RefCell::new(delays);
+        let mut delay = |k: u32, input: f64, delay_time: f64| {
+            delays.borrow_mut().value(i, k, input, t, delay_time)
+        };
+        let mut slope = |k: u32, d_input: f64, delay_time: f64, d_delay_time: f64| {
+            let slope = delays.borrow_mut().slope(i, k, d_input, t, delay_time);
+            slope * (1.0 - d_delay_time)
+        };
         let mut call = |f: u32, a: &[f64]| model.functions.call(f, a);
         let mut ctx = Ctx {
             time: t,
@@ -225,6 +239,7 @@ impl System {
             terminal: self.terminal,
             delay: &mut delay,
             call: &mut call,
+            delay_slope: if along_time { Some(&mut slope) } else { None },
         };
         let tangents = if probe { p } else { tangents };
         tape.eval_tangent(
@@ -245,7 +260,7 @@ impl System {
         for col in 0..k {
             let slot = self.model.segments[i].tear_slots[col] as usize;
             self.probe[slot] = 1.0;
-            let result = self.tangent_segment(i, t, true);
+            let result = self.tangent_segment(i, t, true, false);
             // `probe` stays all zero between passes: clear only what this pass wrote (the
             // seed and the segment's assigned slots), not all 3n slots, in the hot path.
             self.probe[slot] = 0.0;
@@ -378,6 +393,7 @@ impl System {
             terminal: self.terminal,
             delay: &mut delay,
             call: &mut call,
+            delay_slope: None,
         };
         let result = match crossings {
             Some(g) => model.discrete.eval_crossings(
@@ -410,19 +426,59 @@ impl System {
     /// `(d der(x)/dx) v` at the values last evaluated.
     pub fn jvp(&mut self, t: f64, v: &[f64], jv: &mut [f64]) -> Result<(), EvalFailure> {
         let n = self.n();
+        self.seed_states(v);
+        self.propagate_tangents(t, false)?;
+        for (i, &s) in self.model.states.iter().enumerate() {
+            jv[i] = self.tangents[n + s as usize];
+        }
+        Ok(())
+    }
+
+    /// The time derivatives of the delays' inputs at the values last evaluated (the states'
+    /// seed is their derivative), left in `delays` for the next record. Twice, as the
+    /// evaluation: a delay's input may be computed after the delay in sorted order.
+    pub fn delay_input_slopes(&mut self, t: f64) -> Result<(), EvalFailure> {
+        let n = self.n();
+        let dx: Vec<f64> = (self.model.states.iter())
+            .map(|&s| self.values[n + s as usize])
+            .collect();
+        // Seeded once: the second pass must see the tangents the first one computed.
+        self.seed_states(&dx);
+        for _ in 0..2 {
+            self.propagate_tangents(t, true)?;
+        }
+        self.delays.slopes_taken_at(t);
+        Ok(())
+    }
+
+    /// Records the delays' inputs at the values last evaluated at `t`, with their slopes
+    /// (without them, by the monotone estimate, if the slopes cannot be computed).
+    pub fn record_delays(&mut self, t: f64) {
+        if self.delays.is_empty() {
+            return;
+        }
+        let _ = self.delay_input_slopes(t);
+        self.delays.record(t);
+    }
+
+    fn seed_states(&mut self, v: &[f64]) {
         self.tangents.iter_mut().for_each(|x| *x = 0.0);
         for (i, &s) in self.model.states.iter().enumerate() {
             self.tangents[s as usize] = v[i];
         }
+    }
+
+    /// Tangents of every segment from the seeded ones, through the torn blocks by the
+    /// implicit function theorem: r(z, y) = 0 => dz = -J_z^{-1} (dr/dy dy).
+    fn propagate_tangents(&mut self, t: f64, along_time: bool) -> Result<(), EvalFailure> {
         for i in 0..self.model.segments.len() {
             let tear = self.model.segments[i].tear_slots.clone();
             if tear.is_empty() {
-                self.tangent_segment(i, t, false)?;
+                self.tangent_segment(i, t, false, along_time)?;
                 continue;
             }
-            // Implicit function theorem: r(z, y) = 0 => dz = -J_z^{-1} (dr/dy dy).
             tear.iter().for_each(|s| self.tangents[*s as usize] = 0.0);
-            self.tangent_segment(i, t, false)?;
+            self.tangent_segment(i, t, false, along_time)?;
             let rhs = DVector::from_column_slice(&self.output_tangents[..tear.len()]);
             let j = self.block_jacobian(i, t)?;
             let dz = j
@@ -432,10 +488,7 @@ impl System {
             for (c, s) in tear.iter().enumerate() {
                 self.tangents[*s as usize] = -dz[c];
             }
-            self.tangent_segment(i, t, false)?;
-        }
-        for (i, &s) in self.model.states.iter().enumerate() {
-            jv[i] = self.tangents[n + s as usize];
+            self.tangent_segment(i, t, false, along_time)?;
         }
         Ok(())
     }
@@ -465,6 +518,7 @@ impl System {
             terminal: false,
             delay: &mut delay,
             call: &mut call,
+            delay_slope: None,
         };
         tape.eval(&mut scratch, values, out, &mut ctx)
             .map_err(|e| EvalFailure::Internal(e.to_string()))

@@ -57,6 +57,11 @@ pub struct Ctx<'a> {
     pub delay: &'a mut dyn FnMut(u32, f64, f64) -> f64,
     /// `(function index, arguments) -> result` for user functions.
     pub call: &'a mut dyn FnMut(u32, &[f64]) -> f64,
+    /// Set for a tangent along time (the seed of the states is their derivative): `time`
+    /// has tangent 1 and a delay's tangent is the slope of its history,
+    /// `(delay index, input tangent, delay time, delay time tangent) -> output tangent`.
+    /// `None` for tangents along the states only (Jacobians).
+    pub delay_slope: Option<&'a mut dyn FnMut(u32, f64, f64, f64) -> f64>,
 }
 
 /// Register storage for evaluating a tape, reused across evaluations so that evaluating
@@ -251,7 +256,8 @@ impl Tape {
     /// input slots; assigned slots receive their tangents) to `output_tangents`. Exact rules
     /// for every instruction except user functions, which use a central difference (the one
     /// approximation); relations and piecewise-constant functions have tangent 0, a delay 0
-    /// unless its delay time is 0 at run time, an `if` the tangent of the selected branch.
+    /// unless its delay time is 0 at run time (along time: the slope its history gives,
+    /// [`Ctx::delay_slope`]), an `if` the tangent of the selected branch.
     pub fn eval_tangent(
         &self,
         s: &mut Scratch,
@@ -321,7 +327,12 @@ impl Tape {
             }
             Op::F1(f, a) if t(a) != 0.0 => fn1_tangent(f, g(a), v, t(a)),
             Op::F2(f, a, b) if t(a) != 0.0 || t(b) != 0.0 => fn2_tangent(f, g(a), g(b), t(a), t(b)),
-            Op::Delay(_, x, dt) if g(dt) == 0.0 => t(x),
+            Op::Time if ctx.delay_slope.is_some() => 1.0,
+            Op::Delay(k, x, dt) => match ctx.delay_slope.as_mut() {
+                Some(slope) => slope(k, t(x), g(dt), t(dt)),
+                None if g(dt) == 0.0 => t(x),
+                None => 0.0,
+            },
             Op::Call(f, start, len) => {
                 let regs = &self.call_args[start as usize..(start + len) as usize];
                 call_tangent(f, regs, r, d, args, ctx)

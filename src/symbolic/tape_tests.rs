@@ -30,6 +30,7 @@ fn with_ctx<R>(tape: &Tape, time: f64, mode: Mode, f: impl FnOnce(&mut Ctx) -> R
         terminal: false,
         delay: &mut delay,
         call: &mut call,
+        delay_slope: None,
     };
     f(&mut ctx)
 }
@@ -156,6 +157,7 @@ fn relations_hold_between_events() {
             terminal: false,
             delay: &mut delay,
             call: &mut call,
+            delay_slope: None,
         };
         let (mut out, mut cross) = ([0.0], [0.0]);
         let mut s = Scratch::default();
