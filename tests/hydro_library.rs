@@ -2312,15 +2312,28 @@ fn simulate_text(text: &str, class: &str, stop: f64) -> Result<Results, String> 
 }
 
 #[test]
-fn a_position_imposed_on_a_mass_is_reported_as_index_3_not_a_panic() {
+fn a_position_imposed_on_a_mass_takes_the_force_of_newtons_law() {
+    // Index 3, reduced: s = A sin(w t) is imposed, so the source pushes with
+    // f = m (s'' + g) = m (g - A w^2 sin(w t)). The mass's fixed start values are released:
+    // the source determines them.
     let text = "model PositionOnMass\n  HydroSim.Blocks.Sine motion(amplitude = 0.01);\n  \
-                HydroSim.Mechanics.Position source;\n  HydroSim.Mechanics.Mass mass;\n\
+                HydroSim.Mechanics.Position source;\n  \
+                HydroSim.Mechanics.Mass mass(g = 9.81, s(fixed = false), v(fixed = false));\n\
                 equation\n  connect(motion.y, source.s_ref);\n  \
                 connect(source.flange, mass.flange_a);\nend PositionOnMass;\n";
-    let error = simulate_text(text, "PositionOnMass", 0.1)
-        .err()
-        .expect("index 3");
-    assert!(error.contains("E0501"), "{error}");
+    let r = simulate_text(text, "PositionOnMass", 1.0).unwrap_or_else(|e| panic!("{e}"));
+    let (a, w, m, g) = (0.01, 2.0 * PI, 20.0, 9.81);
+    let (t, f) = (r.time(), r.column("mass.flange_a.f"));
+    for i in 0..t.len() {
+        let want = m * (g - a * w * w * (w * t[i]).sin());
+        assert!(
+            (f[i] - want).abs() < 1e-9 * m * g,
+            "t = {}: {} vs {want}",
+            t[i],
+            f[i]
+        );
+        assert!((r.column("source.flange.f")[i] + f[i]).abs() < 1e-12);
+    }
 }
 
 #[test]

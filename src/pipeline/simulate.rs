@@ -80,6 +80,9 @@ pub fn simulate(
     set_parameters(&mut flat, &opts.sets)?;
     let clock = Instant::now();
     let analysis = analyse(&flat)?;
+    // Index reduction may add derivative variables (`der(x)`): they are results too.
+    flat.variables
+        .extend(analysis.sorted.auxiliary.iter().cloned());
     let analyse_wall = clock.elapsed();
     let clock = Instant::now();
     let compiled = compile(&flat, &analysis)?;

@@ -21,6 +21,7 @@ pub fn analyse(model: &FlatModel) -> Result<Analysis, StructureError> {
     let mut dae = lower(model)?;
     let aliases = eliminate_aliases(&mut dae, model)?;
     let sorted = causalize(&mut dae, model)?;
+    let model = &with_auxiliary(model, &sorted.auxiliary);
     reinit_targets_are_states(&dae, &sorted, model)?;
     let init = initialization(&mut dae, &sorted, model)?;
     Ok(Analysis {
@@ -29,6 +30,20 @@ pub fn analyse(model: &FlatModel) -> Result<Analysis, StructureError> {
         sorted,
         init,
     })
+}
+
+/// `model` with the derivative variables index reduction added; a copy only when there
+/// are some.
+pub fn with_auxiliary<'m>(
+    model: &'m FlatModel,
+    auxiliary: &[crate::flat::Variable],
+) -> std::borrow::Cow<'m, FlatModel> {
+    if auxiliary.is_empty() {
+        return std::borrow::Cow::Borrowed(model);
+    }
+    let mut extended = model.clone();
+    extended.variables.extend(auxiliary.iter().cloned());
+    std::borrow::Cow::Owned(extended)
 }
 
 /// `reinit(v, e)` sets a state at an event; of any other variable it would do nothing, so it

@@ -11,6 +11,7 @@ use super::text::{equation_text, expr_text};
 use crate::flat::FlatModel;
 
 pub fn emit_blt(a: &Analysis, model: &FlatModel) -> String {
+    let model = &*super::analyse::with_auxiliary(model, &a.sorted.auxiliary);
     let name = |v: crate::flat::VarId| model.variable(v).name.clone();
     let mut out = String::new();
     let states: Vec<String> = a.sorted.states.iter().map(|v| name(*v)).collect();

@@ -47,6 +47,10 @@ pub struct SortedSystem {
     /// The continuous states, in the order of the state vector.
     pub states: Vec<crate::flat::VarId>,
     pub blocks: Vec<SolvedBlock>,
+    /// The derivative variables index reduction added (`der(x)` where `der(der(x))` is
+    /// needed), with ids after the model's variables: the model extended by them
+    /// ([`super::with_auxiliary`]) names every variable of the system.
+    pub auxiliary: Vec<crate::flat::Variable>,
 }
 
 /// Sorts the continuous equations of `dae`.
@@ -62,23 +66,30 @@ pub fn causalize(dae: &mut Dae, model: &FlatModel) -> Result<SortedSystem, Struc
     let mut solutions = Solutions::new();
     let mut incidence = incidence(dae, &unknowns, &mut solutions);
     let mut matching = graph::maximum_matching(&incidence);
+    let mut auxiliary = Vec::new();
     if !is_regular(&incidence, &matching) {
         if let Some(reduced) = reduce_index(dae, model, &flags)? {
             unknowns = Unknowns::from_list(dae, reduced.unknowns);
             states = reduced.states;
+            auxiliary = reduced.auxiliary;
             solutions.clear();
             incidence = self::incidence(dae, &unknowns, &mut solutions);
             matching = graph::maximum_matching(&incidence);
         }
         if !is_regular(&incidence, &matching) {
-            return Err(singular(dae, model, &unknowns, &incidence, &matching));
+            let model = super::with_auxiliary(model, &auxiliary);
+            return Err(singular(dae, &model, &unknowns, &incidence, &matching));
         }
     }
     let mut blocks = Vec::new();
     for block in graph::blt(&incidence, &matching) {
         blocks.push(solve_block(dae, &unknowns, &incidence, &block, &solutions));
     }
-    Ok(SortedSystem { states, blocks })
+    Ok(SortedSystem {
+        states,
+        blocks,
+        auxiliary,
+    })
 }
 
 fn is_regular(incidence: &Incidence, matching: &Matching) -> bool {

@@ -7,6 +7,7 @@ mod analyse;
 mod blt_print;
 mod causalize;
 mod dae;
+mod derivatives;
 mod error;
 mod expr;
 mod index;
@@ -16,6 +17,7 @@ mod text;
 mod unknowns;
 
 pub use alias::{Alias, AliasValue, eliminate_aliases};
+pub use analyse::with_auxiliary;
 pub use analyse::{Analysis, analyse};
 pub use blt_print::emit_blt;
 pub use causalize::{SolvedBlock, SortedSystem, TornSystem, causalize};
