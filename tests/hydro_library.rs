@@ -2337,6 +2337,44 @@ fn a_position_imposed_on_a_mass_takes_the_force_of_newtons_law() {
 }
 
 #[test]
+fn a_stick_slip_mass_driven_by_a_position_source_takes_the_friction_of_its_velocity() {
+    // s = A sin(w t) imposed on a vertical load (g = 9.81) with the paper's friction: the
+    // mass slides at v = A w cos(w t), the friction is the slip law of that velocity,
+    // F_F = d_v v + sign(v) (d_c + (r_H - d_c) exp(-(v/v_0)^2)), reversing at v = 0, and the
+    // source pushes with f = m (s'' + g) + F_F.
+    let text = "model PositionOnStickSlip\n  HydroSim.Blocks.Sine motion(amplitude = 0.01);\n  \
+                HydroSim.Mechanics.Position source;\n  \
+                HydroSim.Mechanics.MassWithStickSlip mass(g = 9.81, prescribedMotion = true);\n\
+                equation\n  connect(motion.y, source.s_ref);\n  \
+                connect(source.flange, mass.flange_a);\nend PositionOnStickSlip;\n";
+    let r = simulate_text(text, "PositionOnStickSlip", 2.0).unwrap_or_else(|e| panic!("{e}"));
+    let (a, w, m, g) = (0.01, 2.0 * PI, 20.0, 9.81);
+    let (d_v, d_c, r_h, v_0) = (200.0, 100.0, 400.0, 0.01);
+    let (t, f, mode) = (r.time(), r.column("mass.flange_a.f"), r.column("mass.mode"));
+    let mut reversals = 0;
+    for i in 0..t.len() {
+        let v = a * w * (w * t[i]).cos();
+        let acc = -a * w * w * (w * t[i]).sin();
+        if v.abs() > 1e-9 {
+            assert_eq!(mode[i], v.signum(), "t = {}: mode", t[i]);
+        } else {
+            reversals += 1;
+        }
+        // At a reversal the event rows carry the mode before and after it.
+        let friction = d_v * v + mode[i] * (d_c + (r_h - d_c) * (-(v / v_0).powi(2)).exp());
+        let want = m * (acc + g) + friction;
+        assert!(
+            (f[i] - want).abs() < 1e-9 * r_h,
+            "t = {}: {} vs {want}",
+            t[i],
+            f[i]
+        );
+    }
+    // v = 0 at t = 0.25, 0.75, 1.25, 1.75: two event rows each.
+    assert_eq!(reversals, 8, "{reversals} rows at a reversal");
+}
+
+#[test]
 fn controllers_add_their_offset_before_the_limits() {
     // P: y = clamp(offset + k u); PI from x = 0: y = offset + k (u + u t/T_i) for u constant.
     let text = "model Offsets\n  HydroSim.Blocks.Constant u(k = 0.5);\n  \

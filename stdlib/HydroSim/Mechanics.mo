@@ -102,10 +102,11 @@ change of the mechanical degree of freedom) needs events: use
     parameter Units.Force d_c = 100 "Coulomb friction force (paper)";
     parameter Units.Force r_H = 400 "Stiction (breakaway) force, r_H >= d_c (paper)";
     parameter Units.Velocity v_0 = 0.01 "Stribeck velocity (assumed)";
+    parameter Boolean prescribedMotion = false "true when a position source drives the mass: the velocity is given, the friction follows it";
     Interfaces.Flange_a flange_a "Left flange";
     Interfaces.Flange_b flange_b "Right flange";
-    Units.Position s(start = s_start, fixed = true) "Position of the mass";
-    Units.Velocity v(start = v_start, fixed = true) "Velocity der(s)";
+    Units.Position s(start = s_start, fixed = not prescribedMotion) "Position of the mass";
+    Units.Velocity v(start = v_start, fixed = not prescribedMotion) "Velocity der(s)";
     Units.Acceleration a "Acceleration der(v)";
     Units.Force f_load "Driving force: f_a + f_b - m g, all forces on the mass except friction";
     Units.Force f_F "Friction force on the mass, acting in -s (the holding force f_load while stuck)";
@@ -119,22 +120,32 @@ change of the mechanical degree of freedom) needs events: use
     v = der(s);
     a = der(v);
     f_load = flange_a.f + flange_b.f - m * g;
-    f_F = if mode == 0 then f_load else d_v * v + mode * (d_c + (r_H - d_c) * exp(-(v / v_0) ^ 2));
+    f_F = if mode == 0 and not prescribedMotion then f_load else d_v * v + mode * (d_c + (r_H - d_c) * exp(-(v / v_0) ^ 2));
     m * a = f_load - f_F;
     stuck = mode == 0;
-    when initial() then
-      mode = if pre(mode) <> 0 then pre(mode) else if f_load > r_H then 1 else if f_load < -r_H then -1 else 0;
-    elsewhen pre(mode) == 0 and f_load > r_H then
-      mode = 1;
-    elsewhen pre(mode) == 0 and f_load < -r_H then
-      mode = -1;
-    elsewhen pre(mode) == 1 and v < 0 then
-      mode = 0;
-      reinit(v, 0);
-    elsewhen pre(mode) == -1 and v > 0 then
-      mode = 0;
-      reinit(v, 0);
-    end when;
+    if prescribedMotion then
+      when initial() then
+        mode = if v > 0 then 1 else if v < 0 then -1 else 0;
+      elsewhen v > 0 then
+        mode = 1;
+      elsewhen v < 0 then
+        mode = -1;
+      end when;
+    else
+      when initial() then
+        mode = if pre(mode) <> 0 then pre(mode) else if f_load > r_H then 1 else if f_load < -r_H then -1 else 0;
+      elsewhen pre(mode) == 0 and f_load > r_H then
+        mode = 1;
+      elsewhen pre(mode) == 0 and f_load < -r_H then
+        mode = -1;
+      elsewhen pre(mode) == 1 and v < 0 then
+        mode = 0;
+        reinit(v, 0);
+      elsewhen pre(mode) == -1 and v > 0 then
+        mode = 0;
+        reinit(v, 0);
+      end when;
+    end if;
     annotation(Documentation(info = "<html>
 <p>Newton's law of a rigid body of zero length, m dv/dt = f_load - F_F with the driving
 force f_load = f_a + f_b - m g (gravity towards -s, as <code>Mass</code>), and the friction
@@ -158,15 +169,26 @@ stay stuck for good.</li>
 <p>The sign of the slip is the mode, not sign(v), so the law is smooth within a mode and the
 zero crossing of v is the event that ends it. Why a mass with friction and not a separate
 friction element between two flanges: while stuck the friction force is the constraint force
-that keeps the acceleration at zero. A separate element would have to set the acceleration of
-the mass, i.e. the second derivative of the flange position, which needs index reduction of
-the flange position to its second derivative (hydrosim: E0501), and it could not reset the
-velocity state of the mass at re-stick. This is why the Modelica Standard Library has
+that keeps the acceleration at zero, and re-sticking resets the velocity state of the mass,
+which a separate element cannot do. This is why the Modelica Standard Library has
 MassWithStopAndFriction as well. Connect the driving components (cylinder, force, spring) to
 either flange; the friction acts against the housing. Defaults: the paper's drive (20 kg,
 d_v = 200 N s/m, d_c = 100 N, r_H = 400 N; v_0 = 0.01 m/s assumed). Valid for r_H &ge; d_c;
 with r_H = d_c the slip law is constant Coulomb plus viscous friction. Starts stuck when
 v_start = 0.</p>
+<p>Driven by a prescribed motion (a <code>Position</code> source on a flange), set
+<code>prescribedMotion = true</code>. The velocity is then the derivative of the prescribed
+position (index reduction), not a state: it cannot be reset, and a stuck mode with the
+acceleration held at zero would contradict the prescribed acceleration (the system would be
+singular). So the mode is the direction of the prescribed velocity (events at its zero
+crossings), the friction is the slip law of that velocity, F_F = d_v v + mode (d_c +
+(r_H - d_c) exp(-(v/v_0)^2)), jumping from r_H to -r_H when the motion reverses, and the
+source's force is the result: f = m (dv/dt + g) + F_F. The start values of s and v are then
+not fixed (the source determines them). If the prescribed motion stops (v = 0 over an
+interval), the friction keeps its value of the last direction of motion, &plusmn;r_H: how a
+held rigid mass shares its load between source and friction is not determined by rigid-body
+mechanics. With a prescribed force (a <code>Force</code> source) leave it false: stick and
+slip are as above.</p>
 </html>"));
   end MassWithStickSlip;
 
@@ -231,12 +253,15 @@ without differentiating the input. It delivers whatever torque the load needs.</
     flange.s = s_ref;
     annotation(Documentation(info = "<html>
 <p>An ideal position source: flange.s = s_ref for any force; it delivers whatever force the
-load needs. Drive compliant elements with it (a spring, a spring-damper, a friction element,
-a cylinder rod through a spring): a base excitation. Connected straight to a
-<code>Mass</code>, the prescribed position fixes the mass's position state and its
-acceleration becomes the second derivative of s_ref: a system of differential index 3,
-which hydrosim reports as <code>E0501</code> (index reduction beyond index 2 is not done
-yet). Put a stiff spring-damper between source and mass in that case.</p>
+load needs. Drive compliant elements with it (a spring, a spring-damper, a cylinder rod
+through a spring): a base excitation. Connected straight to a <code>Mass</code>, the
+prescribed position fixes the mass's position and its acceleration is the second derivative
+of s_ref (a system of differential index 3, which index reduction differentiates twice): the
+force is f = m (d&sup2;s_ref/dt&sup2; + g). The position and velocity of the mass are then
+given by the source, so release their start values: <code>Mass mass(s(fixed = false),
+v(fixed = false))</code> (otherwise E0510 names them as conditions too many). On a
+<code>MassWithStickSlip</code> set <code>prescribedMotion = true</code>. s_ref must be
+twice differentiable (a sine, not a step or a table).</p>
 </html>"));
   end Position;
 
