@@ -43,6 +43,17 @@ fn hose_on_piston_is_reduced_to_index_one_with_a_dummy_derivative() {
 }
 
 #[test]
+fn a_position_source_on_a_mass_is_reduced_from_index_three_with_der_s_as_a_variable() {
+    // The position is given, so nothing is a state; the mass's acceleration is the second
+    // derivative of the sine, through the variable `der(mass.s)` and its defining equation.
+    let text = blt("tests/structure/PositionOnMass.mo");
+    assert!(text.starts_with("states (0)"), "{text}");
+    assert!(text.contains("der(der(mass.s))"), "{text}");
+    assert!(text.contains("der(mass.s) := der(mass.s)"), "{text}");
+    insta::assert_snapshot!(text);
+}
+
+#[test]
 fn bouncing_ball_has_two_states_and_no_loops() {
     insta::assert_snapshot!(blt("tests/simulate/BouncingBall.mo"));
 }
