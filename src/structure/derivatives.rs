@@ -1,10 +1,12 @@
 //! Derivative chains after Pantelides: reads the structural variables of index reduction
-//! (each a flat variable and how often it is differentiated) and, where a variable is
-//! needed beyond its first derivative, adds auxiliary unknowns to the DAE: `der(x)` as a
-//! variable of its own (named `der(x)` in results and messages), `der(der(x))` after it,
-//! and so on, each with the equation that defines it (`der(x) = der(x)`-variable). The
-//! expression graph has `der` of a variable only; with these variables `der(der(x))` is
-//! `der` of the variable `der(x)`. Changes the DAE's variables, equations and expressions.
+//! (each a flat variable and how often it is differentiated) and, where a variable `x` is
+//! needed beyond its first derivative (index 3 and higher), adds auxiliary unknowns to the
+//! DAE: the variable `der(x)` (so named in results and messages), `der(der(x))` after it if
+//! needed, and so on, each with its defining equation `der(x) - [der(x)] = 0`. The
+//! expression graph has `der` of a variable only; with these variables the second
+//! derivative is `der` of the variable `der(x)`. Changes the DAE's variables (appended after
+//! the model's), its equations (appended) and its expressions (`der(x)` rewritten to the
+//! variable).
 
 use std::collections::BTreeMap;
 
