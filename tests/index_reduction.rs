@@ -215,3 +215,21 @@ fn a_constraint_through_a_user_function_is_refused_with_the_differentiation_coun
     );
     assert!(error.contains("FunC.mo:14:3"), "{error}");
 }
+
+#[test]
+fn a_prescribed_position_with_its_jerk_is_index_four_and_gives_the_third_derivative() {
+    // s = sin(2t) given; v, a, j its first three derivatives: d/dt applied three times to
+    // the position equation, with der(s) and der(der(s)) as variables.
+    let text = "model Jerk\n  Real s;\n  Real v;\n  Real a;\n  Real j;\nequation\n  \
+                s = sin(2 * time);\n  v = der(s);\n  a = der(v);\n  j = der(a);\nend Jerk;\n";
+    let r = run(text, "Jerk", 1.0, 0.01, 1e-6).unwrap_or_else(|e| panic!("{e}"));
+    let t = r.time();
+    let (v, a, j) = (r.column("v"), r.column("a"), r.column("j"));
+    for i in 0..t.len() {
+        let w = 2.0 * t[i];
+        assert!((v[i] - 2.0 * w.cos()).abs() < 1e-12, "v at {}", t[i]);
+        assert!((a[i] + 4.0 * w.sin()).abs() < 1e-12, "a at {}", t[i]);
+        assert!((j[i] + 8.0 * w.cos()).abs() < 1e-12, "j at {}", t[i]);
+    }
+    assert_eq!(r.column("der(der(s))"), a);
+}
