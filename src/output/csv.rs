@@ -1,5 +1,6 @@
 //! CSV results: a header `time,<names>` and one row per grid point or event side, numbers
-//! printed in Rust's shortest round-trip form (the same input gives the same bytes).
+//! in their shortest round-trip form by ryu (reading one back gives the same bits; the same
+//! input gives the same bytes), `NaN`, `inf` and `-inf` as Rust writes them.
 
 use std::io::{self, Write};
 
@@ -11,6 +12,7 @@ pub struct CsvSink<W: Write> {
     rows: usize,
     /// One line, reused: formatting a row allocates nothing.
     line: String,
+    numbers: ryu::Buffer,
 }
 
 impl<W: Write> CsvSink<W> {
@@ -27,6 +29,7 @@ impl<W: Write> CsvSink<W> {
             columns,
             rows: 0,
             line: String::new(),
+            numbers: ryu::Buffer::new(),
         })
     }
 
@@ -72,15 +75,78 @@ pub fn split_header(line: &str) -> Vec<String> {
 
 impl<W: Write> ResultSink for CsvSink<W> {
     fn row(&mut self, t: f64, values: &[f64]) -> io::Result<()> {
-        use std::fmt::Write as _;
         self.line.clear();
-        let _ = write!(self.line, "{t:?}");
+        push_number(&mut self.line, &mut self.numbers, t);
         for &c in &self.columns {
-            let _ = write!(self.line, ",{:?}", values[c]);
+            self.line.push(',');
+            push_number(&mut self.line, &mut self.numbers, values[c]);
         }
         self.line.push('\n');
         self.out.write_all(self.line.as_bytes())?;
         self.rows += 1;
         Ok(())
+    }
+}
+
+fn push_number(line: &mut String, numbers: &mut ryu::Buffer, x: f64) {
+    if x.is_finite() {
+        line.push_str(numbers.format_finite(x));
+    } else {
+        use std::fmt::Write as _;
+        let _ = write!(line, "{x:?}");
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(values: &[f64]) -> String {
+        let mut out = Vec::new();
+        let names: Vec<String> = (0..values.len()).map(|i| format!("v{i}")).collect();
+        let mut sink = CsvSink::new(&mut out, &names, (0..values.len()).collect()).unwrap();
+        sink.row(0.5, values).unwrap();
+        String::from_utf8(out)
+            .unwrap()
+            .lines()
+            .nth(1)
+            .unwrap()
+            .to_string()
+    }
+
+    #[test]
+    fn every_number_reads_back_to_the_same_bits() {
+        let values = [
+            0.0,
+            -0.0,
+            1.0,
+            0.1,
+            -2.5e-7,
+            6337704.686208046,
+            1e15,
+            1e16,
+            1e300,
+            f64::MIN_POSITIVE,
+            5e-324,
+            f64::MAX,
+            -f64::MAX,
+            1.0 / 3.0,
+        ];
+        let line = row(&values);
+        let cells: Vec<&str> = line.split(',').collect();
+        assert_eq!(cells[0], "0.5");
+        for (cell, x) in cells[1..].iter().zip(values) {
+            let back: f64 = cell.parse().unwrap();
+            assert_eq!(back.to_bits(), x.to_bits(), "{cell} for {x:?}");
+        }
+    }
+
+    #[test]
+    fn non_finite_values_are_written_as_rust_reads_them() {
+        let line = row(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY]);
+        assert_eq!(line, "0.5,NaN,inf,-inf");
+        for cell in line.split(',') {
+            assert!(cell.parse::<f64>().is_ok(), "{cell}");
+        }
     }
 }
