@@ -300,6 +300,61 @@ fn accumulator_gas_follows_the_polytropic_law_and_has_the_right_capacitance() {
 }
 
 #[test]
+fn piston_accumulator_fills_to_its_gas_side_stop_and_then_has_only_the_oil_stiffness() {
+    // 1 l/min into V_A = 0.04 l pre-charged to 40 bar, starting at 50 bar, gas-side stop at
+    // V_G_min = V_A/2: full at p_full = p_0G 2^kappa. The time to full is the oil taken in,
+    // the integral of C(p) from 50 bar to p_full divided by q; afterwards
+    // dp/dt = q E/(V_A - V_G_min + V_oil).
+    let text = "model Full\n  HydroSim.Sources.FlowSource pump(q = 1 / 60000);\n  \
+                HydroSim.Volumes.PistonAccumulator acc(V_A = 0.04e-3, p_0G = 40e5, kappa = 1.4, \
+                V_oil = 1e-6, V_G_min = 0.02e-3, p_start = 50e5);\nequation\n  \
+                connect(pump.port, acc.port);\n  \
+                annotation(experiment(Interval = 1e-4, Tolerance = 1e-9));\nend Full;\n";
+    let r = simulate_text(text, "Full", 0.9).unwrap_or_else(|e| panic!("{e}"));
+    let (q, v_a, p_0g, kappa, v_oil, v_min) = (1.0 / 60000.0, 0.04e-3, 40e5, 1.4, 1e-6, 0.02e-3);
+    let p_full = p_0g * (v_a / v_min as f64).powf(kappa);
+    // Simpson's rule over the capacitance of the gas branch (smooth between 50 bar and p_full).
+    let n = 2000;
+    let h = (p_full - 50e5) / n as f64;
+    let c = |p: f64| accumulator_capacitance(p, v_a, p_0g, kappa, v_oil);
+    let integral: f64 = (0..=n)
+        .map(|i| {
+            let w = if i == 0 || i == n {
+                1.0
+            } else if i % 2 == 1 {
+                4.0
+            } else {
+                2.0
+            };
+            w * c(50e5 + i as f64 * h)
+        })
+        .sum::<f64>()
+        * h
+        / 3.0;
+    let t_full = integral / q;
+    let (time, full, p) = (r.time(), r.column("acc.full"), r.column("acc.p"));
+    let first = (0..time.len())
+        .find(|&i| full[i] == 1.0)
+        .expect("never full");
+    assert!(
+        (time[first] - t_full).abs() <= 2e-4,
+        "full at {} s, analytic {t_full} s",
+        time[first]
+    );
+    assert!(rel(p[first - 1], p_full) < 1e-3 && p[first - 1] < p_full && p[first] >= p_full);
+    // Full: the gas volume stays at the stop and the oil alone is compressed.
+    let slope = q * E_OIL / (v_a - v_min + v_oil);
+    let (i1, i2) = (r.row_at(t_full + 0.01), time.len() - 1);
+    let measured = (p[i2] - p[i1]) / (time[i2] - time[i1]);
+    assert!(
+        rel(measured, slope) < 1e-6,
+        "dp/dt = {measured} Pa/s when full, q E/(V_A - V_G_min + V_oil) = {slope}"
+    );
+    assert_eq!(r.last("acc.V_G"), v_min);
+    assert_eq!(r.last("acc.full"), 1.0);
+}
+
+#[test]
 fn empty_accumulator_below_its_pre_charge_has_only_the_port_volume() {
     let (q, p_0g, v_oil, p_start) = (2e-6, 40e5, 1e-6, 20e5);
     let opts = SimulateOptions {

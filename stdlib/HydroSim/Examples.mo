@@ -273,6 +273,82 @@ first and settles at the same pressure.</p>
 </html>"));
   end ReliefValveVolume;
 
+  model ReliefValvePoppetRamp "Slow flow ramp into a volume protected by the poppet relief valve: the pressure override"
+    Blocks.Ramp ramp(height = 20 / 60000, duration = 2) "Pump flow 0 -> 20 l/min over 2 s";
+    Sources.FlowSignal pump "Pump";
+    Volumes.Volume volume(V = 1e-4, p_start = 1e5) "Volume 0.1 l";
+    Valves.ReliefValvePoppet relief "Poppet relief valve, cracking at 100 bar (defaults)";
+    Sources.Tank tank(p = 1e5) "Tank";
+  equation
+    connect(ramp.y, pump.q_in);
+    connect(pump.port, volume.port);
+    connect(volume.port, relief.port_a);
+    connect(relief.port_b, tank.port);
+    annotation(experiment(StartTime = 0, StopTime = 2, Interval = 1e-3, Tolerance = 1e-8), Documentation(info = "<html>
+<p>The pump flow rises slowly; the volume fills (closed valve, no flow) until dp = p_crack
+= 100 bar after 92 ms, then the poppet lifts and the inlet pressure follows the valve's
+steady characteristic, the lift x = A (dp - p_crack)/(k + K_f dp) with
+q = K_x x sqrt(dp): 105.8 bar at 5 l/min, 111.8 bar at 10 l/min, 124.1 bar at 20 l/min.
+The ramp is slow enough (dq/dt = 10 l/min per s) that the volume's compressibility flow and
+the poppet's lag are below 0.1 % of the override.</p>
+</html>"));
+  end ReliefValvePoppetRamp;
+
+  model ReliefValvePoppetStep "Flow step into a small volume with the poppet relief valve: overshoot, impacts, settling"
+    Sources.FlowSource pump(q = 10 / 60000) "10 l/min from the start";
+    Volumes.Volume volume(V = 1e-5, p_start = 1e5) "Volume 10 cm3";
+    Valves.ReliefValvePoppet relief "Poppet relief valve, cracking at 100 bar (defaults)";
+    Sources.Tank tank(p = 1e5) "Tank";
+  equation
+    connect(pump.port, volume.port);
+    connect(volume.port, relief.port_a);
+    connect(relief.port_b, tank.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.05, Interval = 1e-5, Tolerance = 1e-8), Documentation(info = "<html>
+<p>10 l/min into 10 cm3 raises the pressure at q E/V = 2300 bar/s: the valve cracks after
+0.42 ms, the pressure overshoots while the poppet accelerates, and with the default damping
+(150 N s/m, above the Routh limit of 64.5 N s/m at this flow and volume, see
+<code>Valves.ReliefValvePoppet</code>) the poppet settles at the steady lift of 0.134 mm and
+111.8 bar instead of chattering on its seat.</p>
+</html>"));
+  end ReliefValvePoppetStep;
+
+  model PumpValveCylinder "Pump, poppet relief valve and 4/3 valve lifting a load with a cylinder, up to its end stop"
+    Mechanics.ConstantSpeed motor(w = 157.07963267948966) "Electric motor 1500 rev/min";
+    PumpsMotors.FixedPump pump(D = 5e-6 / (2 * 3.141592653589793), eta_v = 0.95, eta_hm = 0.9) "Pump 5 cm3/rev: 7.1 l/min";
+    Sources.Tank tank(p = 1e5) "Tank 1 bar";
+    Volumes.Volume pumpLine(V = 1e-4, p_start = 1e5) "Pump line 0.1 l";
+    Valves.ReliefValvePoppet relief "Poppet relief valve, cracking at 100 bar (defaults)";
+    Blocks.Constant command(k = 1) "Spool fully shifted: P -> A, B -> T";
+    Valves.DirectionalValve43 valve(Q_N = 10 / 60000, dp_N = 5e5) "4/3 valve, closed centre, 10 l/min at 5 bar per edge";
+    Cylinders.DifferentialCylinder cylinder(stroke = 0.1) "Cylinder 32/20 mm, stroke 100 mm";
+    Mechanics.Mass load(m = 100, g = 9.81) "Load 100 kg lifted in +s";
+    Mechanics.Damper friction(d = 2e4) "Viscous friction of the guide";
+    Mechanics.Fixed ground "Housing";
+  equation
+    connect(motor.flange, pump.flange);
+    connect(tank.port, pump.port_S);
+    connect(pump.port_P, pumpLine.port);
+    connect(pumpLine.port, relief.port_a);
+    connect(relief.port_b, tank.port);
+    connect(pumpLine.port, valve.port_P);
+    connect(valve.port_T, tank.port);
+    connect(command.y, valve.command);
+    connect(valve.port_A, cylinder.port_A);
+    connect(valve.port_B, cylinder.port_B);
+    connect(cylinder.flange, load.flange_a);
+    connect(load.flange_b, friction.flange_b);
+    connect(friction.flange_a, ground.flange);
+    annotation(experiment(StartTime = 0, StopTime = 1.2, Interval = 1e-3, Tolerance = 1e-8), Documentation(info = "<html>
+<p>The pump delivers q_P = eta_v D w = 7.1 l/min. While the cylinder extends, the relief
+valve stays on its seat and all of q_P enters chamber A: v = q_P/A_1 = 0.148 m/s, with
+p_B = p_T + (A_2 v/K)^2 and p_A = (m g + d v + p_B A_2)/A_1 from the force balance and the pump
+pressure p_A + (q_P/K)^2 (K = Q_N/sqrt(dp_N) per edge): about 52 bar (the viscous guide damps the oil-spring oscillation of the load within 0.1 s). At x = stroke
+(after 0.68 s) the end stop holds the piston and the pump flow goes over the relief
+valve, whose inlet pressure then is the steady poppet characteristic at q_P (108.3 bar
+above the tank).</p>
+</html>"));
+  end PumpValveCylinder;
+
   model ProportionalValveRest "3/3 proportional valve at rest with port A blocked: leakage only"
     Blocks.Constant command(k = 0) "Spool at rest";
     Sources.PressureSource supply(p = 100e5) "Supply 100 bar";

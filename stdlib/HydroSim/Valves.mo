@@ -188,6 +188,81 @@ starts closed. In steady state it equals the static valve.</p>
 </html>"));
   end ReliefValveDynamic;
 
+  model ReliefValvePoppet "Direct-acting pressure relief valve with poppet dynamics: mass, spring preload, damping, flow force, push-only stops"
+    extends Interfaces.PartialTwoPort;
+    parameter Units.PressureDifference p_crack = 100e5 "Cracking pressure difference port_a - port_b: spring preload / seat area";
+    parameter Units.Diameter d_seat = 5e-3 "Seat diameter (assumed, small direct-acting valve)";
+    parameter Units.Angle alpha = 0.7853981633974483 "Half angle of the poppet cone (45 deg)";
+    parameter Real C_d(unit = "1", min = 0) = 0.7 "Discharge coefficient of the seat gap (assumed)";
+    parameter Units.TranslationalSpringConstant k = 5e4 "Spring stiffness (assumed 50 N/mm)";
+    parameter Units.Mass m = 5e-3 "Moving mass: poppet plus a third of the spring (assumed 5 g)";
+    parameter Units.TranslationalDampingConstant c = 150 "Viscous damping of the poppet, e.g. a damping piston (assumed)";
+    parameter Units.Distance x_max = 1e-3 "Lift at the stroke limiter (assumed 1 mm)";
+    parameter Real jet(unit = "1", min = 0) = 1 "Factor on the steady flow (jet) force 2 C_d A_open cos(alpha) dp; 0 neglects it";
+    parameter Units.TranslationalSpringConstant c_stop = 1e7 "Stiffness of the seat and the stroke limiter";
+    parameter Units.TranslationalDampingConstant d_stop = 2 * sqrt(c_stop * m) "Damping of the seat and the limiter (default: critical)";
+    parameter Units.PressureDifference dp_tr = 1e4 "Transition pressure of the regularised root (0.1 bar)";
+    parameter Fluids.Oil oil "Oil properties (density)";
+    final parameter Units.Area A = 3.141592653589793 / 4 * d_seat ^ 2 "Seat area pi d^2/4";
+    final parameter Units.Distance x_pre = A * p_crack / k "Spring preload compression: k x_pre = A p_crack";
+    final parameter Real K_x(unit = "m2/(s.Pa(1/2))") = C_d * 3.141592653589793 * d_seat * sin(alpha) * sqrt(2 / oil.rho) "Flow gain per lift: q = K_x x sqrt(dp)";
+    final parameter Real K_f(unit = "m") = jet * 2 * C_d * 3.141592653589793 * d_seat * sin(alpha) * cos(alpha) "Flow force per lift and pressure: F_jet = K_f x dp";
+    Units.Position x(start = 0, fixed = true) "Poppet lift (0 on the seat; slightly negative while pressed into it)";
+    Units.Velocity v(start = 0, fixed = true) "Poppet velocity der(x)";
+    Units.Distance x_open "Lift used by the flow law, clamp(x, 0, x_max)";
+    Units.Force F_jet "Steady flow force, closing";
+    Units.Force F_stop "Force of the seat and the stroke limiter on the poppet (pushes only)";
+  equation
+    assert(k > 0 and m > 0, "ReliefValvePoppet: k and m must be positive");
+    assert(dp_tr > 0, "ReliefValvePoppet: the transition pressure dp_tr must be positive");
+    x_open = noEvent(max(0, min(x_max, x)));
+    F_jet = K_f * x_open * noEvent(max(0, dp));
+    F_stop = noEvent(if x < 0 then max(0, -c_stop * x - d_stop * v) else 0) + noEvent(if x > x_max then min(0, -c_stop * (x - x_max) - d_stop * v) else 0);
+    der(x) = v;
+    m * der(v) = A * dp - k * (x_pre + x) - c * v - F_jet + F_stop;
+    q = K_x * x_open * Restrictions.regRoot(dp, dp_tr);
+    annotation(Documentation(info = "<html>
+<p>A conical poppet of mass m pressed onto its seat (diameter d_seat, area A = pi d^2/4) by
+a spring of stiffness k with the preload compression x_pre = A p_crack / k, so that it lifts
+when the pressure difference dp = p_a - p_b exceeds p_crack. Force balance (x the lift,
+positive opening, in m; forces in N):</p>
+<pre>  m x'' = A dp - k (x_pre + x) - c x' - F_jet + F_stop
+  F_jet = K_f x_o max(dp, 0),   K_f = jet 2 C_d pi d sin(alpha) cos(alpha)
+  q     = K_x x_o regRoot(dp, dp_tr),   K_x = C_d pi d sin(alpha) sqrt(2/rho)
+  x_o   = clamp(x, 0, x_max)</pre>
+<p>The opening area is pi d x sin(alpha) (the seat gap of a cone with half angle alpha,
+valid for x sin(alpha) cos(alpha) much smaller than d); the flow is the regularised
+square-root law of <code>Restrictions.regRoot</code>. F_jet is the steady flow force of the
+jet leaving the gap, 2 C_d A_open cos(alpha) dp, which acts to close the poppet (set
+<code>jet = 0</code> to neglect it). The seat (x = 0) and the stroke limiter (x = x_max)
+are stiff spring-dampers (c_stop, d_stop) that only push the poppet back, as the end stops
+of the cylinders; below cracking the preload presses the poppet into the seat by
+(A p_crack - A dp)/c_stop, which passes no flow (x_o = 0).</p>
+<p>Steady state (pressure override): on the seat for dp &le; p_crack, q = 0; above it,
+below the limiter, the lift is x = A (dp - p_crack)/(k + K_f dp) and the flow
+q = K_x x sqrt(dp). With the defaults (d = 5 mm, k = 50 N/mm, C_d = 0.7, alpha = 45 deg,
+oil 870 kg/m3) the valve cracks at 100 bar and holds 105.8 bar at 5 l/min, 111.8 bar at
+10 l/min and 124.1 bar at 20 l/min (x = 0.25 mm); it reaches the limiter at 285 bar and
+119 l/min. The override is mostly the flow force: with <code>jet = 0</code> it is
+k x/A alone.</p>
+<p>Small signal: held at a constant dp above cracking (the poppet between two pressure
+sources) the poppet is a linear oscillator of stiffness k + K_f dp, natural frequency
+w_0 = sqrt((k + K_f dp)/m) (900 Hz at 100 bar with the defaults) and damping ratio
+c/(2 sqrt((k + K_f dp) m)) (2.6: the default poppet is well damped). On an inlet volume V
+(capacitance C = V/E) fed by a flow the linearised valve and volume,
+(m s^2 + c s + k_e)(C s + K_c) + A_e K_q = 0 with k_e = k + K_f dp, A_e = A - K_f x,
+K_q = K_x sqrt(dp), K_c = K_x x/(2 sqrt(dp)), is stable by the Routh criterion when
+(m K_c + c C)(k_e C + c K_c) &gt; m C (k_e K_c + A_e K_q); otherwise the poppet oscillates
+onto its seat (chatter). The default damping, 150 N s/m, satisfies it for inlet volumes from
+10 cm3 up at every flow (the critical damping there is 101 N s/m, near cracking); smaller
+volumes or less damping need a larger c. Real valves get this damping from a damping piston
+or orifice.</p>
+<p>Assumptions: incompressible flow through the gap, constant C_d, no transient flow force,
+no Coulomb friction, the poppet starts on the seat at rest. The defaults are assumed values
+of a small direct-acting relief valve (NG6 class), not a datasheet.</p>
+</html>"));
+  end ReliefValvePoppet;
+
   model ProportionalValve33 "3/3 proportional valve, zero-lapped, PT2 spool, laminar leakage (the HPD valve)"
     parameter Units.VolumeFlowRate Q_N = 10 / 60000 "Flow per metering edge at full stroke and dp_N (assumed 10 l/min)";
     parameter Units.PressureDifference dp_N = 5e5 "Pressure drop per edge at Q_N (5 bar)";
@@ -324,7 +399,7 @@ Place a volume on at least one side.</p>
 
   annotation(Documentation(info = "<html>
 <p>Valves written without events: the switching valve with a continuous command, the
-static check valve and the check valve with plate dynamics, relief valves (static and first-order), the 3/3 proportional valve, the
+static check valve and the check valve with plate dynamics, relief valves (static, first-order and with poppet dynamics), the 3/3 proportional valve, the
 4/3 directional valve (closed, open, tandem centre), the pressure reducing and the
 pressure-compensated flow control valve. Check valves with hysteresis follow with the event
 work.</p>

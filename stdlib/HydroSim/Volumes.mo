@@ -51,32 +51,42 @@ capacitance of 3.6e-16 m3/Pa).</p>
     parameter Units.Pressure p_0G = 40e5 "Gas pre-charge pressure (assumed 40 bar)";
     parameter Real kappa(unit = "1", min = 1) = 1.4 "Polytropic exponent of the gas (assumed 1.4)";
     parameter Units.Volume V_oil = 1e-6 "Oil volume outside the gas chamber: port, fittings, hose (> 0; rigs: 10 cm3)";
+    parameter Units.Volume V_G_min = 0.1 * V_A "Gas volume with the piston on its gas-side stop: full (assumed 10 % of V_A)";
+    final parameter Units.Pressure p_full = p_0G * (V_A / V_G_min) ^ kappa "Pressure at which the accumulator is full, p_0G (V_A/V_G_min)^kappa";
     Interfaces.HydraulicPort port "Oil connection";
     Units.Volume V_G "Gas volume";
     Units.Volume V_stored "Oil volume stored in the accumulator, V_A - V_G";
     Units.HydraulicCapacitance C "Total capacitance: gas, oil in the accumulator and V_oil";
     Units.PerUnit empty "1 while p <= p_0G (piston on its stop, no oil stored), else 0";
+    Units.PerUnit full "1 while p >= p_full (piston on its gas-side stop, the gas no longer compressed), else 0";
   equation
     assert(V_oil > 0, "PistonAccumulator: V_oil must be positive (it is the only capacitance below the pre-charge)");
+    assert(V_G_min > 0 and V_G_min < V_A, "PistonAccumulator: V_G_min must lie between 0 and V_A");
     port.p = p;
-    V_G = noEvent(if p > p_0G then V_A * (p_0G / p) ^ (1 / kappa) else V_A);
+    V_G = noEvent(if p >= p_full then V_G_min elseif p > p_0G then V_A * (p_0G / p) ^ (1 / kappa) else V_A);
     V_stored = V_A - V_G;
     empty = noEvent(if p > p_0G then 0 else 1);
-    C = noEvent(if p > p_0G then V_G / (kappa * p) + (V_A - V_G) / E_eff else 0) + V_oil / E_eff;
+    full = noEvent(if p >= p_full then 1 else 0);
+    C = noEvent(if p >= p_full then 0 elseif p > p_0G then V_G / (kappa * p) else 0) + (V_A - V_G) / E_eff + V_oil / E_eff;
     C * der(p) = port.q;
     annotation(Documentation(info = "<html>
 <p>The gas (pre-charged to p_0G at the full volume V_A) follows the polytropic law
 p V_G^kappa = p_0G V_A^kappa once the oil pressure exceeds p_0G, so
 V_G = V_A (p_0G/p)^(1/kappa). The oil in the accumulator, V_A - V_G, and in the port volume
 V_oil is compressible. The capacitance is</p>
-<pre>  C = V_G/(kappa p) + (V_A - V_G)/E + V_oil/E,      p &gt; p_0G
+<pre>  C = (V_A - V_G_min)/E + V_oil/E,                  p &ge; p_full (full)
+  C = V_G/(kappa p) + (V_A - V_G)/E + V_oil/E,      p_0G &lt; p &lt; p_full
   C = V_oil/E,                                      p &le; p_0G (empty)</pre>
 <p>and C dp/dt = q. Above the pre-charge the accumulator part equals the paper's eq. (1)
 denominator, V_A (1 + (E/(kappa p) - 1)(p_0G/p)^(1/kappa)) / E. Below the pre-charge the
 piston rests on its stop, the accumulator holds no oil and only V_oil remains (the formula
-of eq. (1) must not be used there); V_oil must therefore be positive. The capacitance jumps
-at p = p_0G from V_oil/E to V_A/(kappa p_0G) + V_oil/E (no event is generated; the step
-control resolves it). Assumptions: massless frictionless piston, polytropic gas with a
+of eq. (1) must not be used there); V_oil must therefore be positive. At the other end the piston
+reaches its gas-side stop when the gas is compressed to V_G_min, at
+p_full = p_0G (V_A/V_G_min)^kappa (1000 bar for the defaults, V_G_min = 0.1 V_A): above it
+the accumulator is full (<code>full</code> = 1), the gas volume stays V_G_min and only the
+oil is compressible, so the pressure rises with the oil stiffness alone. The capacitance jumps
+at p = p_0G from V_oil/E to V_A/(kappa p_0G) + V_oil/E and at p_full down by
+V_G_min/(kappa p_full) (no event is generated; the step control resolves it). Assumptions: massless frictionless piston, polytropic gas with a
 constant exponent (1 isothermal for slow, 1.4 adiabatic for fast processes), uniform
 pressure. Defaults: HBC rig (paper V_A = 0.04 l; p_0G = 40 bar and kappa = 1.4 assumed).</p>
 </html>"));
