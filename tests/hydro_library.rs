@@ -250,6 +250,24 @@ fn accumulator_capacitance(p: f64, v_a: f64, p_0g: f64, kappa: f64, v_oil: f64) 
     gas + v_oil / E_OIL
 }
 
+/// Simpson's rule with 2000 intervals: the oil taken in, integral of C(p) dp, over a range
+/// where C is smooth.
+fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
+    let n = 2000;
+    let h = (b - a) / n as f64;
+    let weight = |i: usize| match i {
+        0 => 1.0,
+        i if i == n => 1.0,
+        i if i % 2 == 1 => 4.0,
+        _ => 2.0,
+    };
+    (0..=n)
+        .map(|i| weight(i) * f(a + i as f64 * h))
+        .sum::<f64>()
+        * h
+        / 3.0
+}
+
 #[test]
 fn accumulator_gas_follows_the_polytropic_law_and_has_the_right_capacitance() {
     let (q, v_a, p_0g, kappa, v_oil, p_start) = (2e-6, 0.04e-3f64, 40e5, 1.4f64, 1e-6, 20e5);
@@ -313,25 +331,8 @@ fn piston_accumulator_fills_to_its_gas_side_stop_and_then_has_only_the_oil_stiff
     let r = simulate_text(text, "Full", 0.9).unwrap_or_else(|e| panic!("{e}"));
     let (q, v_a, p_0g, kappa, v_oil, v_min) = (1.0 / 60000.0, 0.04e-3, 40e5, 1.4, 1e-6, 0.02e-3);
     let p_full = p_0g * (v_a / v_min as f64).powf(kappa);
-    // Simpson's rule over the capacitance of the gas branch (smooth between 50 bar and p_full).
-    let n = 2000;
-    let h = (p_full - 50e5) / n as f64;
     let c = |p: f64| accumulator_capacitance(p, v_a, p_0g, kappa, v_oil);
-    let integral: f64 = (0..=n)
-        .map(|i| {
-            let w = if i == 0 || i == n {
-                1.0
-            } else if i % 2 == 1 {
-                4.0
-            } else {
-                2.0
-            };
-            w * c(50e5 + i as f64 * h)
-        })
-        .sum::<f64>()
-        * h
-        / 3.0;
-    let t_full = integral / q;
+    let t_full = simpson(c, 50e5, p_full) / q;
     let (time, full, p) = (r.time(), r.column("acc.full"), r.column("acc.p"));
     let first = (0..time.len())
         .find(|&i| full[i] == 1.0)
@@ -352,6 +353,32 @@ fn piston_accumulator_fills_to_its_gas_side_stop_and_then_has_only_the_oil_stiff
     );
     assert_eq!(r.last("acc.V_G"), v_min);
     assert_eq!(r.last("acc.full"), 1.0);
+}
+
+#[test]
+fn bladder_accumulator_takes_the_oil_of_its_polytropic_gas_and_capacitance() {
+    // Defaults V_A = 0.16 l, p_0G = 40 bar, kappa = 1.4, V_oil = 1 cm3; 1 l/min from p_0G.
+    let (q, v_a, p_0g, kappa, v_oil) = (1.0 / 60000.0, 0.16e-3, 40e5, 1.4, 1e-6);
+    let r = simulate("HydroSim.Examples.BladderCharging", 4.0);
+    let c = |p: f64| accumulator_capacitance(p, v_a, p_0g, kappa, v_oil);
+    // Oil balance: q t = integral of C from p_0G to p(t), solved for p. (C jumps at p_0G
+    // from the empty branch to the gas one: the rule starts just above it.)
+    let p_lo = p_0g * (1.0 + 1e-12);
+    for t in [1.0, 2.0, 4.0] {
+        let want = bisect(|p| simpson(c, p_lo, p) - q * t, p_lo, 10.0 * p_0g);
+        let got = r.at("accumulator.p", t);
+        assert!(
+            rel(got, want) < 1e-5,
+            "t = {t}: p = {got}, oil balance {want}"
+        );
+        let v_g = v_a * (p_0g / got).powf(1.0 / kappa);
+        assert!(rel(r.at("accumulator.V_G", t), v_g) < 1e-12);
+    }
+    assert!(
+        r.last("accumulator.p") > 2.0 * p_0g,
+        "{}",
+        r.last("accumulator.p")
+    );
 }
 
 #[test]
@@ -595,6 +622,49 @@ fn pt2_overshoot_pt1_and_pi_anti_windup_match_the_analytic_step_responses() {
     );
     assert!(r.column("pi.y_unlimited").iter().all(|y| *y < 7.0 + 1e-9));
     assert_eq!(r.last("limiter.y"), 0.5);
+}
+
+#[test]
+fn spring_damper_releases_the_mass_into_the_analytic_damped_oscillation() {
+    // m x'' + d x' + c x = 0, x(0) = 10 mm, v(0) = 0 (m = 1 kg, c = 1e4 N/m, d = 20 N s/m).
+    let (m, c, d, x0) = (1.0, 1e4, 20.0, 0.01);
+    let r = simulate("HydroSim.Examples.SpringDamperRelease", 0.2);
+    let w0 = (c / m as f64).sqrt();
+    let zeta = d / (2.0 * (c * m as f64).sqrt());
+    let wd = w0 * (1.0 - zeta * zeta).sqrt();
+    let x = |t: f64| {
+        x0 * (-zeta * w0 * t).exp()
+            * ((wd * t).cos() + zeta / (1.0 - zeta * zeta).sqrt() * (wd * t).sin())
+    };
+    let time = r.time();
+    for t in [0.01, 0.037, 0.1, 0.2] {
+        let i = r.row_at(t);
+        let (got, want) = (r.column("body.s")[i], x(time[i]));
+        assert!(
+            (got - want).abs() < 1e-6 * x0,
+            "t = {}: x = {got}, analytic {want}",
+            time[i]
+        );
+    }
+}
+
+#[test]
+fn a_torque_accelerates_the_inertia_and_a_held_motor_takes_no_flow_and_gives_its_stall_torque() {
+    let r = simulate("HydroSim.Examples.TorqueAndHeldMotor", 1.0);
+    // J w' = tau: w = (2/0.01) t, phi = 100 t^2.
+    for t in [0.5, 1.0] {
+        assert!(rel(r.at("flywheel.w", t), 200.0 * t) < 1e-9);
+        assert!(rel(r.at("flywheel.phi", t), 100.0 * t * t) < 1e-9);
+    }
+    // Held shaft: w = 0, so q = D w/eta_v = 0; the housing takes eta_hm D (p_A - p_B).
+    let stall = 0.85 * 10e-6 / (2.0 * PI) * 100e5;
+    assert!(r.column("motor.q").iter().all(|&q| q == 0.0));
+    assert!(rel(r.last("motor.tau"), stall) < 1e-12);
+    assert!(
+        rel(r.last("brake.flange.tau"), stall) < 1e-12,
+        "{}",
+        r.last("brake.flange.tau")
+    );
 }
 
 #[test]
@@ -2152,6 +2222,41 @@ fn every_library_class_instantiates_and_is_locally_balanced() {
             r.render()
         );
     }
+}
+
+#[test]
+fn every_example_is_simulated_by_a_test() {
+    // Each example of HydroSim.Examples is named by a test file (as the class simulated, or
+    // extended by the model a test simulates), so none is left out of CI.
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut tests = String::new();
+    for entry in std::fs::read_dir(root.join("tests")).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "rs") {
+            tests.push_str(&std::fs::read_to_string(&path).unwrap());
+        }
+    }
+    let examples: Vec<_> = library_classes()
+        .into_iter()
+        .filter_map(|c| {
+            c.name
+                .strip_prefix("HydroSim.Examples.")
+                .map(str::to_string)
+        })
+        .collect();
+    assert!(examples.len() >= 40, "{} examples", examples.len());
+    let named = |name: &str| {
+        let full = format!("HydroSim.Examples.{name}");
+        tests.match_indices(&full).any(|(i, _)| {
+            let next = tests[i + full.len()..].chars().next();
+            next.is_none_or(|c| !(c.is_alphanumeric() || c == '_'))
+        })
+    };
+    let missing: Vec<_> = examples.iter().filter(|e| !named(e)).collect();
+    assert!(
+        missing.is_empty(),
+        "examples no test simulates: {missing:?}"
+    );
 }
 
 #[test]

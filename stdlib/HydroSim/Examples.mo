@@ -349,6 +349,53 @@ above the tank).</p>
 </html>"));
   end PumpValveCylinder;
 
+  model SpringDamperRelease "Mass released from a deflected spring-damper: a damped oscillation"
+    Mechanics.Fixed wall "Wall";
+    Mechanics.SpringDamper suspension(c = 1e4, d = 20) "Spring 10 N/mm with a damper 20 N s/m";
+    Mechanics.Mass body(m = 1, s_start = 0.01) "Mass 1 kg released at 10 mm";
+  equation
+    connect(wall.flange, suspension.flange_a);
+    connect(suspension.flange_b, body.flange_a);
+    annotation(experiment(StartTime = 0, StopTime = 0.2, Interval = 1e-4, Tolerance = 1e-9), Documentation(info = "<html>
+<p>m x'' + d x' + c x = 0 from x(0) = 10 mm at rest: w_0 = sqrt(c/m) = 100 rad/s,
+zeta = d/(2 sqrt(c m)) = 0.1, x(t) = x_0 e^(-zeta w_0 t) (cos w_d t + zeta/sqrt(1 - zeta^2)
+sin w_d t), w_d = w_0 sqrt(1 - zeta^2).</p>
+</html>"));
+  end SpringDamperRelease;
+
+  model TorqueAndHeldMotor "A torque accelerating an inertia; a hydraulic motor held by a fixed flange"
+    Blocks.Constant torque(k = 2) "2 N m";
+    Mechanics.Torque drive "Torque source";
+    Mechanics.Inertia flywheel(J = 0.01) "Flywheel 0.01 kg m2";
+    Sources.PressureSource supply(p = 101e5) "101 bar";
+    Sources.Tank tank(p = 1e5) "Tank 1 bar";
+    PumpsMotors.FixedMotor motor(D = 10e-6 / (2 * 3.141592653589793), eta_v = 0.9, eta_hm = 0.85) "Motor 10 cm3/rev";
+    Mechanics.FixedRot brake "Shaft held in the housing";
+  equation
+    connect(torque.y, drive.tau);
+    connect(drive.flange, flywheel.flange_a);
+    connect(supply.port, motor.port_A);
+    connect(motor.port_B, tank.port);
+    connect(motor.flange, brake.flange);
+    annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-3, Tolerance = 1e-9), Documentation(info = "<html>
+<p>The flywheel accelerates at tau/J = 200 rad/s2 from rest (w = 200 t, phi = 100 t^2). The
+held motor turns no shaft, so it takes no flow (q = D w/eta_v = 0), and the housing takes
+its stall torque eta_hm D (p_A - p_B) = 13.5 N m.</p>
+</html>"));
+  end TorqueAndHeldMotor;
+
+  model BladderCharging "Bladder accumulator filled by a constant flow from its pre-charge"
+    Sources.FlowSource pump(q = 1 / 60000) "1 l/min";
+    Volumes.BladderAccumulator accumulator(p_start = 40e5) "Bladder accumulator 0.16 l pre-charged to 40 bar, starts at the pre-charge";
+  equation
+    connect(pump.port, accumulator.port);
+    annotation(experiment(StartTime = 0, StopTime = 4, Interval = 1e-3, Tolerance = 1e-9), Documentation(info = "<html>
+<p>The gas of the bladder (V_A = 0.16 l, p_0G = 40 bar, kappa = 1.4) is compressed by the
+oil taken in, p V_G^kappa = p_0G V_A^kappa, and the pressure rises with the capacitance
+C = V_G/(kappa p) + (V_A - V_G)/E + V_oil/E.</p>
+</html>"));
+  end BladderCharging;
+
   model ProportionalValveRest "3/3 proportional valve at rest with port A blocked: leakage only"
     Blocks.Constant command(k = 0) "Spool at rest";
     Sources.PressureSource supply(p = 100e5) "Supply 100 bar";

@@ -398,10 +398,11 @@ Place a volume on at least one side.</p>
   end FlowControlValve;
 
   annotation(Documentation(info = "<html>
-<p>Valves written without events: the switching valve with a continuous command, the
-static check valve and the check valve with plate dynamics, relief valves (static, first-order and with poppet dynamics), the 3/3 proportional valve, the
-4/3 directional valve (closed, open, tandem centre), the pressure reducing and the
-pressure-compensated flow control valve. Check valves with hysteresis follow with the event
-work.</p>
+<p>The switching valve with a continuous command; the static check valve, the check valve
+with hysteresis (a relay by events) and the check valve with plate dynamics; relief valves
+static, first-order and with poppet dynamics; the 3/3 proportional valve, the 4/3
+directional valve (closed, open, tandem centre), the pressure reducing and the
+pressure-compensated flow control valve. All but <code>CheckValveHysteresis</code> are
+written without events.</p>
 </html>"));
 end Valves;
