@@ -490,6 +490,30 @@ fn areas() -> (f64, f64) {
 }
 
 #[test]
+fn the_three_lines_swap_by_redeclare_and_carry_the_same_steady_flow() {
+    // Each branch: 51 bar, the line (l = 1.15 m, d = 3 mm), a laminar load G = 5 l/min / 50 bar
+    // to a 1 bar tank. Steady: q = (p_S - p_T)/(R + 1/G), R = 128 rho nu l/(pi d^4) for every
+    // line (the TLM line lumps it as R/2 at each end, the segmented one as n R/n).
+    let r_line = 128.0 * RHO * NU * 1.15 / (PI * 3e-3f64.powi(4));
+    let want = 50e5 / (r_line + 50e5 / (5.0 / 60000.0));
+    let single = simulate("HydroSim.Examples.LineBranch", 0.1);
+    assert!(rel(single.last("load.q"), want) < 1e-9);
+    let r = simulate("HydroSim.Examples.LinesInterchanged", 0.3);
+    // The segmented line's inner nodes ring at 1/sqrt(L_seg C_node) = 611 Hz, decaying with
+    // R_seg/L_seg = 53 1/s, gone by 0.3 s to the integration error of its states.
+    for (branch, tol) in [("pipe", 1e-9), ("segmented", 1e-6), ("tlm", 1e-9)] {
+        let q = r.last(&format!("{branch}.load.q"));
+        assert!(
+            rel(q, want) < tol,
+            "{branch}: q = {q}, (p_S - p_T)/(R + 1/G) = {want}"
+        );
+    }
+    // They differ on the way: the transmission line's flow changes in steps of 2 l/c.
+    let (p, t) = (r.at("pipe.load.q", 0.001), r.at("tlm.load.q", 0.001));
+    assert!((p - t).abs() > 0.01 * want, "pipe {p}, tlm {t} at 1 ms");
+}
+
+#[test]
 fn cylinder_lifts_the_load_at_the_force_balance_velocity_and_rests_on_the_end_stop() {
     let r = simulate("HydroSim.Examples.CylinderLift", 3.0);
     let (a1, a2) = areas();

@@ -349,6 +349,35 @@ above the tank).</p>
 </html>"));
   end PumpValveCylinder;
 
+  model LineBranch "Supply, a replaceable line and a laminar load to the tank (the branch of LinesInterchanged)"
+    replaceable Lines.InertancePipe line constrainedby Interfaces.PartialLine "The line: any class of Lines (default the HBC inertance pipe)";
+    Sources.PressureSource supply(p = 51e5) "Supply 51 bar";
+    Restrictions.LaminarOrifice load(Q_N = 5 / 60000, dp_N = 50e5) "Laminar load, 5 l/min at 50 bar";
+    Sources.Tank tank(p = 1e5) "Tank 1 bar";
+  equation
+    connect(supply.port, line.port_a);
+    connect(line.port_b, load.port_a);
+    connect(load.port_b, tank.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.1, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>From rest the flow rises to the steady q = (p_S - p_T)/(R + 1/G): the line's
+Hagen-Poiseuille resistance R = 128 mu l/(pi d^4) = 7.55e9 Pa s/m3 in series with the load,
+G = 5 l/min / 50 bar, so q = 4.44 l/min.</p>
+</html>"));
+  end LineBranch;
+
+  model LinesInterchanged "One branch with each of the three lines, swapped by redeclare: the same steady flow"
+    LineBranch pipe "Inertance pipe (the default line)";
+    LineBranch segmented(redeclare Lines.SegmentedLine line(n = 4)) "The line as 4 segments";
+    LineBranch tlm(redeclare Lines.TLMLine line) "Transmission line with laminar friction";
+    annotation(experiment(StartTime = 0, StopTime = 0.3, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>The three lines of <code>Lines</code> share the interface <code>Interfaces.PartialLine</code>,
+so one circuit takes each by <code>redeclare</code>. They differ in the transient (the
+inertance pipe rises with L/(R + 1/G) = 2.1 ms, the transmission line in steps of its
+round trip 2 l/c = 1.8 ms, the segmented line in between) and agree in the steady flow
+(p_S - p_T)/(R + 1/G).</p>
+</html>"));
+  end LinesInterchanged;
+
   model SpringDamperRelease "Mass released from a deflected spring-damper: a damped oscillation"
     Mechanics.Fixed wall "Wall";
     Mechanics.SpringDamper suspension(c = 1e4, d = 20) "Spring 10 N/mm with a damper 20 N s/m";

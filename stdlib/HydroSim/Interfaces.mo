@@ -55,6 +55,19 @@ An extending class adds one equation relating q and dp.</p>
 </html>"));
   end PartialTwoPort;
 
+  partial model PartialLine "Two hydraulic ports a and b: the interface every line of Lines has"
+    HydraulicPort_a port_a "End a";
+    HydraulicPort_b port_b "End b";
+    annotation(Documentation(info = "<html>
+<p>The constraining class of a replaceable line: <code>Lines.InertancePipe</code>,
+<code>Lines.SegmentedLine</code> and <code>Lines.TLMLine</code> all have exactly these two
+ports (the flows positive into the line), so a circuit declares
+<code>replaceable Lines.InertancePipe line constrainedby Interfaces.PartialLine</code> and a
+variant redeclares it. No equations: how the flows at the two ends relate is the line's
+model.</p>
+</html>"));
+  end PartialLine;
+
   partial model PartialCompliant "Two translational flanges with a force between them"
     Flange_a flange_a "Left flange";
     Flange_b flange_b "Right flange";
@@ -93,6 +106,6 @@ flange_b.f = f, flange_a.f = -f, s_rel = s_b - s_a.</p>
   annotation(Documentation(info = "<html>
 <p>Connectors: hydraulic port (p, flow q into the component), translational flange (s, flow f),
 rotational flange (phi, flow tau), Real and Boolean signals. Partial base classes for
-two-port restrictions, compliant mechanical elements and signal blocks.</p>
+two-port restrictions, lines, compliant mechanical elements and signal blocks.</p>
 </html>"));
 end Interfaces;

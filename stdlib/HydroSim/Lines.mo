@@ -37,8 +37,7 @@ c/(2 l) (about 550 Hz for the HBC pipe); above, use <code>SegmentedLine</code>.<
   end InertancePipe;
 
   model SegmentedLine "Line of n inertance segments and n-1 compressible inner nodes"
-    Interfaces.HydraulicPort_a port_a "End a";
-    Interfaces.HydraulicPort_b port_b "End b";
+    extends Interfaces.PartialLine;
     parameter Integer n(min = 2) = 5 "Number of inertance segments";
     parameter Units.Length l = 1.15 "Line length";
     parameter Units.Diameter d = 3e-3 "Inner diameter";
@@ -86,8 +85,7 @@ pressures change.</p>
   end SegmentedLine;
 
   model TLMLine "Transmission line by the method of characteristics: wave delay l/c, characteristic impedance, lumped laminar friction"
-    Interfaces.HydraulicPort_a port_a "End a";
-    Interfaces.HydraulicPort_b port_b "End b";
+    extends Interfaces.PartialLine;
     parameter Units.Length l = 1.15 "Line length (paper: 1.15 m)";
     parameter Units.Diameter d = 3e-3 "Inner diameter (paper: 3 mm)";
     parameter Boolean friction = true "Lumped laminar (Hagen-Poiseuille) friction, half at each end; false: lossless";
@@ -143,8 +141,10 @@ modelled.</p>
   end TLMLine;
 
   annotation(Documentation(info = "<html>
-<p>Line models with one two-port interface: a lumped inertance pipe, a chain of n
-segments, and the transmission line by the method of characteristics with
-<code>delay()</code> (<code>TLMLine</code>).</p>
+<p>Line models with one two-port interface, <code>Interfaces.PartialLine</code> (port_a,
+port_b): a lumped inertance pipe, a chain of n segments, and the transmission line by the
+method of characteristics with <code>delay()</code> (<code>TLMLine</code>). A circuit
+declares its line <code>replaceable ... constrainedby Interfaces.PartialLine</code> and
+swaps it by <code>redeclare</code> (<code>Examples.LinesInterchanged</code>).</p>
 </html>"));
 end Lines;
