@@ -588,6 +588,34 @@ fn differential_cylinder_meters_in_and_out_at_the_analytic_velocity() {
 }
 
 #[test]
+fn a_mass_on_an_inclined_axis_feels_g_sin_of_the_inclination() {
+    let r = simulate("HydroSim.Examples.MassOnARamp", 1.0);
+    let g_axis = 9.81 * (30.0f64).to_radians().sin();
+    for t in [0.25, 0.5, 1.0] {
+        let slide = -g_axis * t * t / 2.0;
+        assert!(
+            rel(r.at("slider.s", t), slide) < 1e-9,
+            "t = {t}: {}",
+            r.at("slider.s", t)
+        );
+    }
+    // On the spring: s = -(m g_axis/c)(1 - cos w t), checked at every row to the bound of
+    // the vertical MassSpring test (the same solver tolerance on a 0.5 mm deflection).
+    let (c, m) = (1e4, 1.0);
+    let (w, s_static) = ((c / m as f64).sqrt(), m * g_axis / c);
+    let worst = r
+        .time()
+        .iter()
+        .zip(r.column("held.s"))
+        .map(|(t, s)| (s + s_static * (1.0 - (w * t).cos())).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        worst < 1e-4 * s_static,
+        "max deviation {worst} m, static {s_static} m"
+    );
+}
+
+#[test]
 fn mass_on_a_spring_oscillates_about_the_static_deflection() {
     let r = simulate("HydroSim.Examples.MassSpring", 1.0);
     let (m, c, g) = (1.0f64, 1e4, 9.81);
@@ -1614,6 +1642,30 @@ fn blocked_differential_cylinder_oscillates_at_the_hydraulic_stiffness_frequency
 }
 
 #[test]
+fn clamped_cylinder_chambers_equalise_through_the_piston_leakage() {
+    let r = simulate("HydroSim.Examples.CylinderLeakage", 0.5);
+    let (a1, a2) = areas();
+    let (v_a, v_b, g) = (5e-6 + a1 * 0.1, 5e-6 + a2 * 0.1, 1e-12);
+    // V_A/E p_A' = -G (p_A - p_B), V_B/E p_B' = G (p_A - p_B): the difference decays with
+    // G E (1/V_A + 1/V_B), the volume-weighted mean stays.
+    let mean = (v_a * 100e5 + v_b * 1e5) / (v_a + v_b);
+    let rate = g * E_OIL * (1.0 / v_a + 1.0 / v_b);
+    for t in [0.01, 0.05, 0.1] {
+        let diff = 99e5 * (-rate * t).exp();
+        let p_a = mean + v_b / (v_a + v_b) * diff;
+        let p_b = mean - v_a / (v_a + v_b) * diff;
+        for (name, want) in [("cylinder.p_A", p_a), ("cylinder.p_B", p_b)] {
+            assert!(
+                (r.at(name, t) - want).abs() < 1e-6 * 99e5,
+                "t = {t}: {name} = {}, analytic {want}",
+                r.at(name, t)
+            );
+        }
+    }
+    assert!(rel(r.last("cylinder.p_A"), mean) < 1e-6);
+}
+
+#[test]
 fn directional_valve_meters_and_its_centre_positions_connect_the_right_ports() {
     let r = simulate("HydroSim.Examples.DirectionalValveCircuits", 0.2);
     let k = 10.0 / 60000.0 / 5e5f64.sqrt();
@@ -1650,6 +1702,44 @@ fn directional_valve_meters_and_its_centre_positions_connect_the_right_ports() {
     );
     assert_eq!(r.last("tA.p"), 30e5);
     assert_eq!(r.last("tB.p"), 20e5);
+}
+
+#[test]
+fn directional_valve_overlap_is_a_dead_band_and_an_underlap_connects_all_ports_centred() {
+    let r = simulate("HydroSim.Examples.DirectionalValveLap", 0.3);
+    let k = 10.0 / 60000.0 / 5e5f64.sqrt();
+    let (g, p_s, p_t, v) = (2.0 / 60000.0 / 50e5, 100e5, 1e5, 1e-5);
+    // Overlap 0.1 at s = 0.05: every edge closed, A drains through its load alone,
+    // p_A = p_T + (50 bar - p_T) exp(-G E t/V).
+    assert!(r.column("inside.q_PA").iter().all(|&q| q == 0.0));
+    for t in [0.01, 0.05] {
+        let want = p_t + (50e5 - p_t) * (-g * E_OIL * t / v).exp();
+        assert!(
+            (r.at("iA.p", t) - want).abs() < 1e-6 * (50e5 - p_t),
+            "t = {t}: p_A = {}, closed edges {want}",
+            r.at("iA.p", t)
+        );
+    }
+    // Overlap 0.1 at s = 0.5: P -> A open by (0.5 - 0.1)/(1 - 0.1).
+    let a = 0.4 / 0.9;
+    let p_a = bisect(|p| a * k * (p_s - p).sqrt() - g * (p - p_t), p_t, p_s);
+    assert!(
+        rel(r.last("oA.p"), p_a) < 1e-6,
+        "p_A = {}, {p_a}",
+        r.last("oA.p")
+    );
+    // Underlap 0.05 centred: all edges open by 0.05/1.05; blocked A and B sit halfway and
+    // P -> A -> T and P -> B -> T pass a_0 K sqrt((p_S - p_T)/2) each.
+    let a0 = 0.05 / 1.05;
+    for name in ["uA.p", "uB.p"] {
+        assert!(
+            rel(r.last(name), (p_s + p_t) / 2.0) < 1e-9,
+            "{name} = {}",
+            r.last(name)
+        );
+    }
+    let q_centre = 2.0 * a0 * k * ((p_s - p_t) / 2.0).sqrt();
+    assert!(rel(r.last("underlapped.port_P.q"), q_centre) < 1e-9);
 }
 
 #[test]

@@ -138,6 +138,21 @@ A_2 v = K sqrt(p_B - p_T) and p_A A_1 - p_B A_2 = d v.</p>
 </html>"));
   end MassSpring;
 
+  model MassOnARamp "Masses on a frictionless 30 deg ramp: one sliding freely, one held by a spring"
+    Mechanics.Mass slider(m = 2, g = 9.81, inclination = 0.5235987755982988) "2 kg on a 30 deg ramp, released at rest";
+    Mechanics.Fixed anchor "Anchor of the spring up the ramp";
+    Mechanics.Spring spring(c = 1e4) "Spring 10 N/mm along the ramp";
+    Mechanics.Mass held(m = 1, g = 9.81, inclination = 0.5235987755982988) "1 kg on the same ramp, on the spring";
+  equation
+    connect(anchor.flange, spring.flange_a);
+    connect(spring.flange_b, held.flange_a);
+    annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-3, Tolerance = 1e-9), Documentation(info = "<html>
+<p>Along the ramp only g sin(30 deg) = g/2 acts: the slider moves down as
+s = -g sin(alpha) t^2/2, the held mass oscillates about the static deflection
+-m g sin(alpha)/c = -0.49 mm, s = -(m g sin(alpha)/c)(1 - cos(w t)), w = sqrt(c/m).</p>
+</html>"));
+  end MassOnARamp;
+
   model FilterSteps "PT1, PT2 and PI step responses"
     Blocks.Step step(height = 1, startTime = 0.1) "Unit step at 0.1 s";
     Blocks.PT1 pt1(k = 2, T = 0.05) "First-order lag";
@@ -555,6 +570,20 @@ volumes V_A = V_0A + A_1 x, V_B = V_0B + A_2 (L - x): f = (1/2 pi) sqrt(k/m).</p
 </html>"));
   end BlockedCylinder;
 
+  model CylinderLeakage "Differential cylinder held at mid-stroke with blocked ports: the chambers equalise through the piston leakage"
+    Cylinders.DifferentialCylinder cylinder(p_A_start = 100e5, p_B_start = 1e5, V_0A = 5e-6, V_0B = 5e-6, G_leak = 1e-12) "Both ports blocked, leakage 0.06 l/min per 10 bar across the piston";
+    Mechanics.Fixed clamp(s0 = 0.1) "Rod clamped at mid-stroke";
+  equation
+    connect(cylinder.flange, clamp.flange);
+    annotation(experiment(StartTime = 0, StopTime = 0.5, Interval = 1e-4, Tolerance = 1e-9), Documentation(info = "<html>
+<p>With the piston held the chamber volumes V_A = V_0A + A_1 x and V_B = V_0B + A_2 (L - x)
+are constant and the leakage q = G (p_A - p_B) alone moves oil from A to B:
+V_A/E dp_A/dt = -q, V_B/E dp_B/dt = q. The difference decays as
+exp(-G E (1/V_A + 1/V_B) t) (time constant 23.6 ms) towards the volume-weighted mean
+(V_A p_A0 + V_B p_B0)/(V_A + V_B).</p>
+</html>"));
+  end CylinderLeakage;
+
   model DirectionalValveCircuits "4/3 valve: metering at half stroke (closed centre), open and tandem centre at rest"
     Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
     Sources.Tank tank(p = 1e5) "Tank 1 bar";
@@ -601,6 +630,49 @@ edges to P and T, p = (p_S + p_T)/2. Tandem centre at rest: the pump flow return
 tank, Q = K_c sqrt(p_P - p_T), while A and B stay blocked.</p>
 </html>"));
   end DirectionalValveCircuits;
+
+  model DirectionalValveLap "4/3 valve with an overlap inside and outside its dead band, and an underlapped one centred"
+    Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
+    Sources.Tank tank(p = 1e5) "Tank 1 bar";
+    Blocks.Constant small(k = 0.05) "Spool at 5 % stroke, inside the overlap";
+    Blocks.Constant half(k = 0.5) "Half stroke";
+    Blocks.Constant rest(k = 0) "Spool centred";
+    Valves.DirectionalValve43 inside(lap = 0.1) "Overlap 10 % at s = 0.05";
+    Volumes.Volume iA(V = 1e-5, p_start = 50e5) "Volume at A";
+    Restrictions.LaminarOrifice iLoad(Q_N = 2 / 60000, dp_N = 50e5) "A -> tank";
+    Valves.DirectionalValve43 outside(lap = 0.1) "Overlap 10 % at s = 0.5";
+    Volumes.Volume oA(V = 1e-5, p_start = 1e5) "Volume at A";
+    Restrictions.LaminarOrifice oLoad(Q_N = 2 / 60000, dp_N = 50e5) "A -> tank";
+    Valves.DirectionalValve43 underlapped(lap = -0.05) "Underlap 5 % centred";
+    Volumes.Volume uA(V = 1e-5, p_start = 1e5) "Blocked volume at A";
+    Volumes.Volume uB(V = 1e-5, p_start = 1e5) "Blocked volume at B";
+  equation
+    connect(small.y, inside.command);
+    connect(supply.port, inside.port_P);
+    connect(inside.port_T, tank.port);
+    connect(inside.port_A, iA.port);
+    connect(iA.port, iLoad.port_a);
+    connect(iLoad.port_b, tank.port);
+    connect(half.y, outside.command);
+    connect(supply.port, outside.port_P);
+    connect(outside.port_T, tank.port);
+    connect(outside.port_A, oA.port);
+    connect(oA.port, oLoad.port_a);
+    connect(oLoad.port_b, tank.port);
+    connect(rest.y, underlapped.command);
+    connect(supply.port, underlapped.port_P);
+    connect(underlapped.port_T, tank.port);
+    connect(underlapped.port_A, uA.port);
+    connect(underlapped.port_B, uB.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.3, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>Overlap 0.1: at s = 0.05 no edge opens, so volume A drains through its load to the tank
+pressure (time constant V/(G E) = 21 ms from 50 bar); at s = 0.5 P -> A opens by
+(0.5 - 0.1)/0.9 = 0.444, and p_A settles where 0.444 K sqrt(p_S - p_A) = G (p_A - p_T).
+Underlap 0.05, centred: all edges open by 0.05/1.05, so the blocked volumes settle at
+(p_S + p_T)/2 and the valve passes 2 (0.05/1.05) K sqrt((p_S - p_T)/2) from P to T
+(the centre flow of an underlapped spool).</p>
+</html>"));
+  end DirectionalValveLap;
 
   model PressureAndFlowControl "Reducing valve feeding a laminar load; flow control valve against a rising pressure"
     Sources.PressureSource supply(p = 100e5) "Supply 100 bar";

@@ -1,8 +1,9 @@
 within HydroSim;
 package Mechanics "Translational and rotational mechanics: masses, springs, dampers, sources, smooth and stick-slip friction"
-  model Mass "Sliding mass with gravity along -s"
+  model Mass "Sliding mass with gravity along -s, on an axis of any inclination"
     parameter Units.Mass m = 20 "Mass (paper: dead load 20 kg)";
     parameter Units.Acceleration g = 0 "Gravity acting in the -s direction (9.81 for a load lifted in +s, 0 for a horizontal axis)";
+    parameter Units.Angle inclination = 1.5707963267948966 "Angle of the +s axis above the horizontal: gravity along the axis is g sin(inclination) (default 90 deg, vertical)";
     parameter Units.Position s_start = 0 "Initial position";
     parameter Units.Velocity v_start = 0 "Initial velocity";
     Interfaces.Flange_a flange_a "Left flange";
@@ -15,11 +16,14 @@ package Mechanics "Translational and rotational mechanics: masses, springs, damp
     flange_b.s = s;
     v = der(s);
     a = der(v);
-    m * a = flange_a.f + flange_b.f - m * g;
+    m * a = flange_a.f + flange_b.f - m * g * sin(inclination);
     annotation(Documentation(info = "<html>
-<p>Newton's law m dv/dt = f_a + f_b - m g for a rigid body of zero length (both flanges at
-s). Gravity g acts towards -s; with g = 9.81 and s pointing up the mass is a dead load to be
-lifted. Starts at s_start, v_start.</p>
+<p>Newton's law m dv/dt = f_a + f_b - m g sin(inclination) for a rigid body of zero length
+(both flanges at s). Gravity g acts towards -s along an axis inclined by
+<code>inclination</code> above the horizontal: with g = 9.81 and the default 90 deg (s
+pointing up) the mass is a dead load to be lifted; on a ramp of 30 deg the axis takes
+g sin(30 deg) = g/2; a negative inclination points +s downhill. Starts at s_start,
+v_start. Frictionless (add a friction element, or use <code>MassWithStickSlip</code>).</p>
 </html>"));
   end Mass;
 

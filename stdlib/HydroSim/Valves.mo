@@ -307,8 +307,9 @@ G_leak (p_P - p_T)/2 from the supply. Place it next to volumes on A.</p>
 
   type Centre = enumeration(closed "All ports blocked in the centre position", open "All ports connected in the centre position", tandem "P connected to T, A and B blocked in the centre position") "Centre position of a 4/3 directional valve";
 
-  model DirectionalValve43 "4/3 directional valve, zero-lapped metering edges, closed, open or tandem centre"
+  model DirectionalValve43 "4/3 directional valve: metering edges with a lap (zero by default), closed, open or tandem centre"
     parameter Centre centre = Centre.closed "Connections in the centre position";
+    parameter Units.PerUnit lap(min = -0.5, max = 0.5) = 0 "Lap of the metering edges relative to the full stroke: > 0 overlap, < 0 underlap, 0 zero-lapped";
     parameter Units.VolumeFlowRate Q_N = 10 / 60000 "Flow per metering edge at full stroke and dp_N";
     parameter Units.PressureDifference dp_N = 5e5 "Pressure drop per edge at Q_N";
     parameter Units.VolumeFlowRate Q_centre = Q_N "Flow of each centre connection at dp_N, spool centred";
@@ -322,6 +323,8 @@ G_leak (p_P - p_T)/2 from the supply. Place it next to volumes on A.</p>
     Interfaces.HydraulicPort port_A "Consumer A";
     Interfaces.HydraulicPort port_B "Consumer B";
     Units.PerUnit s "Spool position used, clamp(command, -1, 1)";
+    Units.PerUnit a_pos "Opening of the edges P -> A and B -> T, max(0, s - lap)/(1 - lap)";
+    Units.PerUnit a_neg "Opening of the edges P -> B and A -> T, max(0, -s - lap)/(1 - lap)";
     Units.PerUnit a_c "Opening of the centre connections, max(0, 1 - |s|/s_centre)";
     Units.VolumeFlowRate q_PA "Flow P -> A";
     Units.VolumeFlowRate q_PB "Flow P -> B";
@@ -333,20 +336,27 @@ G_leak (p_P - p_T)/2 from the supply. Place it next to volumes on A.</p>
     parameter Real k_tandem(unit = "1") = if centre == Centre.tandem then 1 else 0 "1 for the tandem centre";
   equation
     s = noEvent(max(-1, min(1, command)));
+    assert(lap > -1 and lap < 1, "DirectionalValve43: the lap must lie between -1 and 1");
+    a_pos = noEvent(max(0, s - lap)) / (1 - lap);
+    a_neg = noEvent(max(0, -s - lap)) / (1 - lap);
     a_c = noEvent(max(0, 1 - abs(s) / s_centre));
-    q_PA = (noEvent(max(0, s)) * K + k_open * a_c * K_c) * Restrictions.regRoot(port_P.p - port_A.p, dp_tr);
-    q_BT = (noEvent(max(0, s)) * K + k_open * a_c * K_c) * Restrictions.regRoot(port_B.p - port_T.p, dp_tr);
-    q_PB = (noEvent(max(0, -s)) * K + k_open * a_c * K_c) * Restrictions.regRoot(port_P.p - port_B.p, dp_tr);
-    q_AT = (noEvent(max(0, -s)) * K + k_open * a_c * K_c) * Restrictions.regRoot(port_A.p - port_T.p, dp_tr);
+    q_PA = (a_pos * K + k_open * a_c * K_c) * Restrictions.regRoot(port_P.p - port_A.p, dp_tr);
+    q_BT = (a_pos * K + k_open * a_c * K_c) * Restrictions.regRoot(port_B.p - port_T.p, dp_tr);
+    q_PB = (a_neg * K + k_open * a_c * K_c) * Restrictions.regRoot(port_P.p - port_B.p, dp_tr);
+    q_AT = (a_neg * K + k_open * a_c * K_c) * Restrictions.regRoot(port_A.p - port_T.p, dp_tr);
     q_PT = k_tandem * a_c * K_c * Restrictions.regRoot(port_P.p - port_T.p, dp_tr);
     port_P.q = q_PA + q_PB + q_PT;
     port_T.q = -(q_AT + q_BT + q_PT);
     port_A.q = q_AT - q_PA;
     port_B.q = q_BT - q_PB;
     annotation(Documentation(info = "<html>
-<p>Four zero-lapped metering edges with the opening proportional to the spool position s:
-for s &gt; 0 P -> A and B -> T open with s K, for s &lt; 0 P -> B and A -> T with -s K, each
-q = a K sign(dp) sqrt(|dp|) (regularised below dp_tr). Centre position
+<p>Four metering edges with the opening proportional to the spool travel past the lap:
+P -> A and B -> T open with a_pos = max(0, s - lap)/(1 - lap), P -> B and A -> T with
+a_neg = max(0, -s - lap)/(1 - lap), each q = a K sign(dp) sqrt(|dp|) (regularised below
+dp_tr), so every edge is fully open at |s| = 1. Zero-lapped by default (lap = 0: a_pos =
+max(0, s)); an overlap (lap &gt; 0) keeps all edges closed for |s| &le; lap (a dead band of
+the flow); an underlap (lap &lt; 0) leaves all four open by -lap/(1 - lap) at s = 0, so the
+centred spool passes flow from P through A and B to T. Centre position
 (<code>centre</code>): closed - nothing else; open - all four edges also open with
 a_c K_c, a_c = max(0, 1 - |s|/s_centre), so at s = 0 P, T, A and B are connected; tandem -
 P -> T open with a_c K_c (pump unloading), A and B blocked. The spool position is the
