@@ -2339,7 +2339,7 @@ fn every_library_class_instantiates_and_is_locally_balanced() {
 }
 
 #[test]
-fn every_example_is_simulated_by_a_test() {
+fn every_example_is_simulated_by_a_test_and_every_component_is_in_an_example() {
     // Each example of HydroSim.Examples is named by a test file (as the class simulated, or
     // extended by the model a test simulates), so none is left out of CI.
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -2371,6 +2371,24 @@ fn every_example_is_simulated_by_a_test() {
         missing.is_empty(),
         "examples no test simulates: {missing:?}"
     );
+    // And every component is part of some example, so each one initializes from its
+    // defaults and simulates in a closed circuit.
+    let circuits = std::fs::read_to_string(root.join("stdlib/HydroSim/Examples.mo")).unwrap();
+    let unused: Vec<_> = library_classes()
+        .into_iter()
+        .filter(|c| !c.name.starts_with("HydroSim.Examples."))
+        .filter(|c| {
+            let local = c.name.trim_start_matches("HydroSim.");
+            !circuits.match_indices(local).any(|(i, _)| {
+                let before = circuits[..i].chars().next_back();
+                let after = circuits[i + local.len()..].chars().next();
+                before.is_some_and(|b| !(b.is_alphanumeric() || b == '_' || b == '.'))
+                    && after.is_some_and(|a| a == ' ' || a == '(')
+            })
+        })
+        .map(|c| c.name)
+        .collect();
+    assert!(unused.is_empty(), "components no example uses: {unused:?}");
 }
 
 #[test]
