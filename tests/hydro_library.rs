@@ -329,8 +329,8 @@ fn piston_accumulator_fills_to_its_gas_side_stop_and_then_has_only_the_oil_stiff
                 connect(pump.port, acc.port);\n  \
                 annotation(experiment(Interval = 1e-4, Tolerance = 1e-9));\nend Full;\n";
     let r = simulate_text(text, "Full", 0.9).unwrap_or_else(|e| panic!("{e}"));
-    let (q, v_a, p_0g, kappa, v_oil, v_min) = (1.0 / 60000.0, 0.04e-3, 40e5, 1.4, 1e-6, 0.02e-3);
-    let p_full = p_0g * (v_a / v_min as f64).powf(kappa);
+    let (q, v_a, p_0g, kappa, v_oil, v_min) = (1.0 / 60000.0, 0.04e-3, 40e5, 1.4, 1e-6, 0.02e-3f64);
+    let p_full = p_0g * (v_a / v_min).powf(kappa);
     let c = |p: f64| accumulator_capacitance(p, v_a, p_0g, kappa, v_oil);
     let t_full = simpson(c, 50e5, p_full) / q;
     let (time, full, p) = (r.time(), r.column("acc.full"), r.column("acc.p"));
@@ -601,8 +601,8 @@ fn a_mass_on_an_inclined_axis_feels_g_sin_of_the_inclination() {
     }
     // On the spring: s = -(m g_axis/c)(1 - cos w t), checked at every row to the bound of
     // the vertical MassSpring test (the same solver tolerance on a 0.5 mm deflection).
-    let (c, m) = (1e4, 1.0);
-    let (w, s_static) = ((c / m as f64).sqrt(), m * g_axis / c);
+    let (c, m) = (1e4, 1.0f64);
+    let (w, s_static) = ((c / m).sqrt(), m * g_axis / c);
     let worst = r
         .time()
         .iter()
@@ -679,10 +679,10 @@ fn pt2_overshoot_pt1_and_pi_anti_windup_match_the_analytic_step_responses() {
 #[test]
 fn spring_damper_releases_the_mass_into_the_analytic_damped_oscillation() {
     // m x'' + d x' + c x = 0, x(0) = 10 mm, v(0) = 0 (m = 1 kg, c = 1e4 N/m, d = 20 N s/m).
-    let (m, c, d, x0) = (1.0, 1e4, 20.0, 0.01);
+    let (m, c, d, x0) = (1.0f64, 1e4, 20.0, 0.01);
     let r = simulate("HydroSim.Examples.SpringDamperRelease", 0.2);
-    let w0 = (c / m as f64).sqrt();
-    let zeta = d / (2.0 * (c * m as f64).sqrt());
+    let w0 = (c / m).sqrt();
+    let zeta = d / (2.0 * (c * m).sqrt());
     let wd = w0 * (1.0 - zeta * zeta).sqrt();
     let x = |t: f64| {
         x0 * (-zeta * w0 * t).exp()

@@ -37,7 +37,7 @@ struct Poppet {
 
 impl Poppet {
     fn defaults() -> Poppet {
-        let (d, alpha, c_d, rho) = (5e-3, PI / 4.0, 0.7, 870.0);
+        let (d, alpha, c_d, rho) = (5e-3, PI / 4.0, 0.7, 870.0f64);
         Poppet {
             p_crack: 100e5,
             a: PI / 4.0 * d * d,
@@ -45,7 +45,7 @@ impl Poppet {
             m: 5e-3,
             c: 150.0,
             c_stop: 1e7,
-            k_x: c_d * PI * d * alpha.sin() * (2.0 / rho as f64).sqrt(),
+            k_x: c_d * PI * d * alpha.sin() * (2.0 / rho).sqrt(),
             k_f: 2.0 * c_d * PI * d * alpha.sin() * alpha.cos(),
         }
     }
