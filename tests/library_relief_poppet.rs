@@ -190,6 +190,32 @@ fn poppet_relief_valve_holds_its_setting_under_a_slow_flow_ramp() {
         );
         assert!((r.at("relief.x", t) - v.lift(want)).abs() < 0.01 * v.lift(want));
     }
+    // The static valve on the same ramp: smoothstep((dp - p_set)/dp_band) K sqrt(dp) = q,
+    // K = 20 l/min / sqrt(5 bar), p_set = 100 bar, dp_band = 5 bar.
+    let k = 20.0 / 60000.0 / 5e5f64.sqrt();
+    let smoothstep = |x: f64| {
+        let x = x.clamp(0.0, 1.0);
+        x * x * (3.0 - 2.0 * x)
+    };
+    for t in [0.5, 1.0, 2.0] {
+        let q = 20.0 / 60000.0 * t / 2.0;
+        let (mut lo, mut hi) = (100e5, 105e5);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if smoothstep((mid - 100e5) / 5e5) * k * mid.sqrt() < q {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let got = r.at("volume2.p", t) - P_TANK;
+        assert!(
+            (got - lo).abs() < 0.01 * (lo - 100e5),
+            "static valve, t = {t}: dp = {} bar, characteristic {} bar",
+            got / 1e5,
+            lo / 1e5
+        );
+    }
     // Below cracking no flow at all; above it the flow is the valve's own law.
     let (dp, q) = (r.column("relief.dp"), r.column("relief.q"));
     let closed = (0..dp.len()).filter(|&i| dp[i] < v.p_crack).count();

@@ -288,24 +288,33 @@ first and settles at the same pressure.</p>
 </html>"));
   end ReliefValveVolume;
 
-  model ReliefValvePoppetRamp "Slow flow ramp into a volume protected by the poppet relief valve: the pressure override"
+  model ReliefValvePoppetRamp "Slow flow ramp into volumes protected by the poppet and by the static relief valve: the pressure override"
     Blocks.Ramp ramp(height = 20 / 60000, duration = 2) "Pump flow 0 -> 20 l/min over 2 s";
     Sources.FlowSignal pump "Pump";
     Volumes.Volume volume(V = 1e-4, p_start = 1e5) "Volume 0.1 l";
     Valves.ReliefValvePoppet relief "Poppet relief valve, cracking at 100 bar (defaults)";
     Sources.Tank tank(p = 1e5) "Tank";
+    Sources.FlowSignal pump2 "Second pump, the same ramp";
+    Volumes.Volume volume2(V = 1e-4, p_start = 1e5) "Volume 0.1 l";
+    Valves.ReliefValve staticRelief(p_set = 100e5, dp_band = 5e5, Q_N = 20 / 60000, dp_N = 5e5) "Static relief valve 100 bar";
   equation
     connect(ramp.y, pump.q_in);
     connect(pump.port, volume.port);
     connect(volume.port, relief.port_a);
     connect(relief.port_b, tank.port);
+    connect(ramp.y, pump2.q_in);
+    connect(pump2.port, volume2.port);
+    connect(volume2.port, staticRelief.port_a);
+    connect(staticRelief.port_b, tank.port);
     annotation(experiment(StartTime = 0, StopTime = 2, Interval = 1e-3, Tolerance = 1e-8), Documentation(info = "<html>
 <p>The pump flow rises slowly; the volume fills (closed valve, no flow) until dp = p_crack
 = 100 bar after 92 ms, then the poppet lifts and the inlet pressure follows the valve's
 steady characteristic, the lift x = A (dp - p_crack)/(k + K_f dp) with
 q = K_x x sqrt(dp): 105.8 bar at 5 l/min, 111.8 bar at 10 l/min, 124.1 bar at 20 l/min.
 The ramp is slow enough (dq/dt = 10 l/min per s) that the volume's compressibility flow and
-the poppet's lag are below 0.1 % of the override.</p>
+the poppet's lag are below 0.2 % of the override. The static valve beside it follows its
+smoothstep characteristic q = a((dp - p_set)/dp_band) K sqrt(dp), a far stiffer one (its
+override at 20 l/min is 1.5 bar) that has no dynamics of its own.</p>
 </html>"));
   end ReliefValvePoppetRamp;
 
