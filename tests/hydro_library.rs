@@ -250,6 +250,24 @@ fn accumulator_capacitance(p: f64, v_a: f64, p_0g: f64, kappa: f64, v_oil: f64) 
     gas + v_oil / E_OIL
 }
 
+/// Simpson's rule with 2000 intervals: the oil taken in, integral of C(p) dp, over a range
+/// where C is smooth.
+fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
+    let n = 2000;
+    let h = (b - a) / n as f64;
+    let weight = |i: usize| match i {
+        0 => 1.0,
+        i if i == n => 1.0,
+        i if i % 2 == 1 => 4.0,
+        _ => 2.0,
+    };
+    (0..=n)
+        .map(|i| weight(i) * f(a + i as f64 * h))
+        .sum::<f64>()
+        * h
+        / 3.0
+}
+
 #[test]
 fn accumulator_gas_follows_the_polytropic_law_and_has_the_right_capacitance() {
     let (q, v_a, p_0g, kappa, v_oil, p_start) = (2e-6, 0.04e-3f64, 40e5, 1.4f64, 1e-6, 20e5);
@@ -297,6 +315,70 @@ fn accumulator_gas_follows_the_polytropic_law_and_has_the_right_capacitance() {
             "t = {tc}: C = {c_meas} m3/Pa, V_G/(kappa p) + (V_A - V_G)/E + V_oil/E = {c_want}"
         );
     }
+}
+
+#[test]
+fn piston_accumulator_fills_to_its_gas_side_stop_and_then_has_only_the_oil_stiffness() {
+    // 1 l/min into V_A = 0.04 l pre-charged to 40 bar, starting at 50 bar, gas-side stop at
+    // V_G_min = V_A/2: full at p_full = p_0G 2^kappa. The time to full is the oil taken in,
+    // the integral of C(p) from 50 bar to p_full divided by q; afterwards
+    // dp/dt = q E/(V_A - V_G_min + V_oil).
+    let text = "model Full\n  HydroSim.Sources.FlowSource pump(q = 1 / 60000);\n  \
+                HydroSim.Volumes.PistonAccumulator acc(V_A = 0.04e-3, p_0G = 40e5, kappa = 1.4, \
+                V_oil = 1e-6, V_G_min = 0.02e-3, p_start = 50e5);\nequation\n  \
+                connect(pump.port, acc.port);\n  \
+                annotation(experiment(Interval = 1e-4, Tolerance = 1e-9));\nend Full;\n";
+    let r = simulate_text(text, "Full", 0.9).unwrap_or_else(|e| panic!("{e}"));
+    let (q, v_a, p_0g, kappa, v_oil, v_min) = (1.0 / 60000.0, 0.04e-3, 40e5, 1.4, 1e-6, 0.02e-3f64);
+    let p_full = p_0g * (v_a / v_min).powf(kappa);
+    let c = |p: f64| accumulator_capacitance(p, v_a, p_0g, kappa, v_oil);
+    let t_full = simpson(c, 50e5, p_full) / q;
+    let (time, full, p) = (r.time(), r.column("acc.full"), r.column("acc.p"));
+    let first = (0..time.len())
+        .find(|&i| full[i] == 1.0)
+        .expect("never full");
+    assert!(
+        (time[first] - t_full).abs() <= 2e-4,
+        "full at {} s, analytic {t_full} s",
+        time[first]
+    );
+    assert!(rel(p[first - 1], p_full) < 1e-3 && p[first - 1] < p_full && p[first] >= p_full);
+    // Full: the gas volume stays at the stop and the oil alone is compressed.
+    let slope = q * E_OIL / (v_a - v_min + v_oil);
+    let (i1, i2) = (r.row_at(t_full + 0.01), time.len() - 1);
+    let measured = (p[i2] - p[i1]) / (time[i2] - time[i1]);
+    assert!(
+        rel(measured, slope) < 1e-6,
+        "dp/dt = {measured} Pa/s when full, q E/(V_A - V_G_min + V_oil) = {slope}"
+    );
+    assert_eq!(r.last("acc.V_G"), v_min);
+    assert_eq!(r.last("acc.full"), 1.0);
+}
+
+#[test]
+fn bladder_accumulator_takes_the_oil_of_its_polytropic_gas_and_capacitance() {
+    // Defaults V_A = 0.16 l, p_0G = 40 bar, kappa = 1.4, V_oil = 1 cm3; 1 l/min from p_0G.
+    let (q, v_a, p_0g, kappa, v_oil) = (1.0 / 60000.0, 0.16e-3, 40e5, 1.4, 1e-6);
+    let r = simulate("HydroSim.Examples.BladderCharging", 4.0);
+    let c = |p: f64| accumulator_capacitance(p, v_a, p_0g, kappa, v_oil);
+    // Oil balance: q t = integral of C from p_0G to p(t), solved for p. (C jumps at p_0G
+    // from the empty branch to the gas one: the rule starts just above it.)
+    let p_lo = p_0g * (1.0 + 1e-12);
+    for t in [1.0, 2.0, 4.0] {
+        let want = bisect(|p| simpson(c, p_lo, p) - q * t, p_lo, 10.0 * p_0g);
+        let got = r.at("accumulator.p", t);
+        assert!(
+            rel(got, want) < 1e-5,
+            "t = {t}: p = {got}, oil balance {want}"
+        );
+        let v_g = v_a * (p_0g / got).powf(1.0 / kappa);
+        assert!(rel(r.at("accumulator.V_G", t), v_g) < 1e-12);
+    }
+    assert!(
+        r.last("accumulator.p") > 2.0 * p_0g,
+        "{}",
+        r.last("accumulator.p")
+    );
 }
 
 #[test]
@@ -408,6 +490,30 @@ fn areas() -> (f64, f64) {
 }
 
 #[test]
+fn the_three_lines_swap_by_redeclare_and_carry_the_same_steady_flow() {
+    // Each branch: 51 bar, the line (l = 1.15 m, d = 3 mm), a laminar load G = 5 l/min / 50 bar
+    // to a 1 bar tank. Steady: q = (p_S - p_T)/(R + 1/G), R = 128 rho nu l/(pi d^4) for every
+    // line (the TLM line lumps it as R/2 at each end, the segmented one as n R/n).
+    let r_line = 128.0 * RHO * NU * 1.15 / (PI * 3e-3f64.powi(4));
+    let want = 50e5 / (r_line + 50e5 / (5.0 / 60000.0));
+    let single = simulate("HydroSim.Examples.LineBranch", 0.1);
+    assert!(rel(single.last("load.q"), want) < 1e-9);
+    let r = simulate("HydroSim.Examples.LinesInterchanged", 0.3);
+    // The segmented line's inner nodes ring at 1/sqrt(L_seg C_node) = 611 Hz, decaying with
+    // R_seg/L_seg = 53 1/s, gone by 0.3 s to the integration error of its states.
+    for (branch, tol) in [("pipe", 1e-9), ("segmented", 1e-6), ("tlm", 1e-9)] {
+        let q = r.last(&format!("{branch}.load.q"));
+        assert!(
+            rel(q, want) < tol,
+            "{branch}: q = {q}, (p_S - p_T)/(R + 1/G) = {want}"
+        );
+    }
+    // They differ on the way: the transmission line's flow changes in steps of 2 l/c.
+    let (p, t) = (r.at("pipe.load.q", 0.001), r.at("tlm.load.q", 0.001));
+    assert!((p - t).abs() > 0.01 * want, "pipe {p}, tlm {t} at 1 ms");
+}
+
+#[test]
 fn cylinder_lifts_the_load_at_the_force_balance_velocity_and_rests_on_the_end_stop() {
     let r = simulate("HydroSim.Examples.CylinderLift", 3.0);
     let (a1, a2) = areas();
@@ -482,6 +588,34 @@ fn differential_cylinder_meters_in_and_out_at_the_analytic_velocity() {
 }
 
 #[test]
+fn a_mass_on_an_inclined_axis_feels_g_sin_of_the_inclination() {
+    let r = simulate("HydroSim.Examples.MassOnARamp", 1.0);
+    let g_axis = 9.81 * (30.0f64).to_radians().sin();
+    for t in [0.25, 0.5, 1.0] {
+        let slide = -g_axis * t * t / 2.0;
+        assert!(
+            rel(r.at("slider.s", t), slide) < 1e-9,
+            "t = {t}: {}",
+            r.at("slider.s", t)
+        );
+    }
+    // On the spring: s = -(m g_axis/c)(1 - cos w t), checked at every row to the bound of
+    // the vertical MassSpring test (the same solver tolerance on a 0.5 mm deflection).
+    let (c, m) = (1e4, 1.0f64);
+    let (w, s_static) = ((c / m).sqrt(), m * g_axis / c);
+    let worst = r
+        .time()
+        .iter()
+        .zip(r.column("held.s"))
+        .map(|(t, s)| (s + s_static * (1.0 - (w * t).cos())).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        worst < 1e-4 * s_static,
+        "max deviation {worst} m, static {s_static} m"
+    );
+}
+
+#[test]
 fn mass_on_a_spring_oscillates_about_the_static_deflection() {
     let r = simulate("HydroSim.Examples.MassSpring", 1.0);
     let (m, c, g) = (1.0f64, 1e4, 9.81);
@@ -540,6 +674,49 @@ fn pt2_overshoot_pt1_and_pi_anti_windup_match_the_analytic_step_responses() {
     );
     assert!(r.column("pi.y_unlimited").iter().all(|y| *y < 7.0 + 1e-9));
     assert_eq!(r.last("limiter.y"), 0.5);
+}
+
+#[test]
+fn spring_damper_releases_the_mass_into_the_analytic_damped_oscillation() {
+    // m x'' + d x' + c x = 0, x(0) = 10 mm, v(0) = 0 (m = 1 kg, c = 1e4 N/m, d = 20 N s/m).
+    let (m, c, d, x0) = (1.0f64, 1e4, 20.0, 0.01);
+    let r = simulate("HydroSim.Examples.SpringDamperRelease", 0.2);
+    let w0 = (c / m).sqrt();
+    let zeta = d / (2.0 * (c * m).sqrt());
+    let wd = w0 * (1.0 - zeta * zeta).sqrt();
+    let x = |t: f64| {
+        x0 * (-zeta * w0 * t).exp()
+            * ((wd * t).cos() + zeta / (1.0 - zeta * zeta).sqrt() * (wd * t).sin())
+    };
+    let time = r.time();
+    for t in [0.01, 0.037, 0.1, 0.2] {
+        let i = r.row_at(t);
+        let (got, want) = (r.column("body.s")[i], x(time[i]));
+        assert!(
+            (got - want).abs() < 1e-6 * x0,
+            "t = {}: x = {got}, analytic {want}",
+            time[i]
+        );
+    }
+}
+
+#[test]
+fn a_torque_accelerates_the_inertia_and_a_held_motor_takes_no_flow_and_gives_its_stall_torque() {
+    let r = simulate("HydroSim.Examples.TorqueAndHeldMotor", 1.0);
+    // J w' = tau: w = (2/0.01) t, phi = 100 t^2.
+    for t in [0.5, 1.0] {
+        assert!(rel(r.at("flywheel.w", t), 200.0 * t) < 1e-9);
+        assert!(rel(r.at("flywheel.phi", t), 100.0 * t * t) < 1e-9);
+    }
+    // Held shaft: w = 0, so q = D w/eta_v = 0; the housing takes eta_hm D (p_A - p_B).
+    let stall = 0.85 * 10e-6 / (2.0 * PI) * 100e5;
+    assert!(r.column("motor.q").iter().all(|&q| q == 0.0));
+    assert!(rel(r.last("motor.tau"), stall) < 1e-12);
+    assert!(
+        rel(r.last("brake.flange.tau"), stall) < 1e-12,
+        "{}",
+        r.last("brake.flange.tau")
+    );
 }
 
 #[test]
@@ -1465,6 +1642,30 @@ fn blocked_differential_cylinder_oscillates_at_the_hydraulic_stiffness_frequency
 }
 
 #[test]
+fn clamped_cylinder_chambers_equalise_through_the_piston_leakage() {
+    let r = simulate("HydroSim.Examples.CylinderLeakage", 0.5);
+    let (a1, a2) = areas();
+    let (v_a, v_b, g) = (5e-6 + a1 * 0.1, 5e-6 + a2 * 0.1, 1e-12);
+    // V_A/E p_A' = -G (p_A - p_B), V_B/E p_B' = G (p_A - p_B): the difference decays with
+    // G E (1/V_A + 1/V_B), the volume-weighted mean stays.
+    let mean = (v_a * 100e5 + v_b * 1e5) / (v_a + v_b);
+    let rate = g * E_OIL * (1.0 / v_a + 1.0 / v_b);
+    for t in [0.01, 0.05, 0.1] {
+        let diff = 99e5 * (-rate * t).exp();
+        let p_a = mean + v_b / (v_a + v_b) * diff;
+        let p_b = mean - v_a / (v_a + v_b) * diff;
+        for (name, want) in [("cylinder.p_A", p_a), ("cylinder.p_B", p_b)] {
+            assert!(
+                (r.at(name, t) - want).abs() < 1e-6 * 99e5,
+                "t = {t}: {name} = {}, analytic {want}",
+                r.at(name, t)
+            );
+        }
+    }
+    assert!(rel(r.last("cylinder.p_A"), mean) < 1e-6);
+}
+
+#[test]
 fn directional_valve_meters_and_its_centre_positions_connect_the_right_ports() {
     let r = simulate("HydroSim.Examples.DirectionalValveCircuits", 0.2);
     let k = 10.0 / 60000.0 / 5e5f64.sqrt();
@@ -1501,6 +1702,44 @@ fn directional_valve_meters_and_its_centre_positions_connect_the_right_ports() {
     );
     assert_eq!(r.last("tA.p"), 30e5);
     assert_eq!(r.last("tB.p"), 20e5);
+}
+
+#[test]
+fn directional_valve_overlap_is_a_dead_band_and_an_underlap_connects_all_ports_centred() {
+    let r = simulate("HydroSim.Examples.DirectionalValveLap", 0.3);
+    let k = 10.0 / 60000.0 / 5e5f64.sqrt();
+    let (g, p_s, p_t, v) = (2.0 / 60000.0 / 50e5, 100e5, 1e5, 1e-5);
+    // Overlap 0.1 at s = 0.05: every edge closed, A drains through its load alone,
+    // p_A = p_T + (50 bar - p_T) exp(-G E t/V).
+    assert!(r.column("inside.q_PA").iter().all(|&q| q == 0.0));
+    for t in [0.01, 0.05] {
+        let want = p_t + (50e5 - p_t) * (-g * E_OIL * t / v).exp();
+        assert!(
+            (r.at("iA.p", t) - want).abs() < 1e-6 * (50e5 - p_t),
+            "t = {t}: p_A = {}, closed edges {want}",
+            r.at("iA.p", t)
+        );
+    }
+    // Overlap 0.1 at s = 0.5: P -> A open by (0.5 - 0.1)/(1 - 0.1).
+    let a = 0.4 / 0.9;
+    let p_a = bisect(|p| a * k * (p_s - p).sqrt() - g * (p - p_t), p_t, p_s);
+    assert!(
+        rel(r.last("oA.p"), p_a) < 1e-6,
+        "p_A = {}, {p_a}",
+        r.last("oA.p")
+    );
+    // Underlap 0.05 centred: all edges open by 0.05/1.05; blocked A and B sit halfway and
+    // P -> A -> T and P -> B -> T pass a_0 K sqrt((p_S - p_T)/2) each.
+    let a0 = 0.05 / 1.05;
+    for name in ["uA.p", "uB.p"] {
+        assert!(
+            rel(r.last(name), (p_s + p_t) / 2.0) < 1e-9,
+            "{name} = {}",
+            r.last(name)
+        );
+    }
+    let q_centre = 2.0 * a0 * k * ((p_s - p_t) / 2.0).sqrt();
+    assert!(rel(r.last("underlapped.port_P.q"), q_centre) < 1e-9);
 }
 
 #[test]
@@ -2097,6 +2336,59 @@ fn every_library_class_instantiates_and_is_locally_balanced() {
             r.render()
         );
     }
+}
+
+#[test]
+fn every_example_is_simulated_by_a_test_and_every_component_is_in_an_example() {
+    // Each example of HydroSim.Examples is named by a test file (as the class simulated, or
+    // extended by the model a test simulates), so none is left out of CI.
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut tests = String::new();
+    for entry in std::fs::read_dir(root.join("tests")).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "rs") {
+            tests.push_str(&std::fs::read_to_string(&path).unwrap());
+        }
+    }
+    let examples: Vec<_> = library_classes()
+        .into_iter()
+        .filter_map(|c| {
+            c.name
+                .strip_prefix("HydroSim.Examples.")
+                .map(str::to_string)
+        })
+        .collect();
+    assert!(examples.len() >= 40, "{} examples", examples.len());
+    let named = |name: &str| {
+        let full = format!("HydroSim.Examples.{name}");
+        tests.match_indices(&full).any(|(i, _)| {
+            let next = tests[i + full.len()..].chars().next();
+            next.is_none_or(|c| !(c.is_alphanumeric() || c == '_'))
+        })
+    };
+    let missing: Vec<_> = examples.iter().filter(|e| !named(e)).collect();
+    assert!(
+        missing.is_empty(),
+        "examples no test simulates: {missing:?}"
+    );
+    // And every component is part of some example, so each one initializes from its
+    // defaults and simulates in a closed circuit.
+    let circuits = std::fs::read_to_string(root.join("stdlib/HydroSim/Examples.mo")).unwrap();
+    let unused: Vec<_> = library_classes()
+        .into_iter()
+        .filter(|c| !c.name.starts_with("HydroSim.Examples."))
+        .filter(|c| {
+            let local = c.name.trim_start_matches("HydroSim.");
+            !circuits.match_indices(local).any(|(i, _)| {
+                let before = circuits[..i].chars().next_back();
+                let after = circuits[i + local.len()..].chars().next();
+                before.is_some_and(|b| !(b.is_alphanumeric() || b == '_' || b == '.'))
+                    && after.is_some_and(|a| a == ' ' || a == '(')
+            })
+        })
+        .map(|c| c.name)
+        .collect();
+    assert!(unused.is_empty(), "components no example uses: {unused:?}");
 }
 
 #[test]

@@ -138,6 +138,21 @@ A_2 v = K sqrt(p_B - p_T) and p_A A_1 - p_B A_2 = d v.</p>
 </html>"));
   end MassSpring;
 
+  model MassOnARamp "Masses on a frictionless 30 deg ramp: one sliding freely, one held by a spring"
+    Mechanics.Mass slider(m = 2, g = 9.81, inclination = 0.5235987755982988) "2 kg on a 30 deg ramp, released at rest";
+    Mechanics.Fixed anchor "Anchor of the spring up the ramp";
+    Mechanics.Spring spring(c = 1e4) "Spring 10 N/mm along the ramp";
+    Mechanics.Mass held(m = 1, g = 9.81, inclination = 0.5235987755982988) "1 kg on the same ramp, on the spring";
+  equation
+    connect(anchor.flange, spring.flange_a);
+    connect(spring.flange_b, held.flange_a);
+    annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-3, Tolerance = 1e-9), Documentation(info = "<html>
+<p>Along the ramp only g sin(30 deg) = g/2 acts: the slider moves down as
+s = -g sin(alpha) t^2/2, the held mass oscillates about the static deflection
+-m g sin(alpha)/c = -0.49 mm, s = -(m g sin(alpha)/c)(1 - cos(w t)), w = sqrt(c/m).</p>
+</html>"));
+  end MassOnARamp;
+
   model FilterSteps "PT1, PT2 and PI step responses"
     Blocks.Step step(height = 1, startTime = 0.1) "Unit step at 0.1 s";
     Blocks.PT1 pt1(k = 2, T = 0.05) "First-order lag";
@@ -273,6 +288,167 @@ first and settles at the same pressure.</p>
 </html>"));
   end ReliefValveVolume;
 
+  model ReliefValvePoppetRamp "Slow flow ramp into volumes protected by the poppet and by the static relief valve: the pressure override"
+    Blocks.Ramp ramp(height = 20 / 60000, duration = 2) "Pump flow 0 -> 20 l/min over 2 s";
+    Sources.FlowSignal pump "Pump";
+    Volumes.Volume volume(V = 1e-4, p_start = 1e5) "Volume 0.1 l";
+    Valves.ReliefValvePoppet relief "Poppet relief valve, cracking at 100 bar (defaults)";
+    Sources.Tank tank(p = 1e5) "Tank";
+    Sources.FlowSignal pump2 "Second pump, the same ramp";
+    Volumes.Volume volume2(V = 1e-4, p_start = 1e5) "Volume 0.1 l";
+    Valves.ReliefValve staticRelief(p_set = 100e5, dp_band = 5e5, Q_N = 20 / 60000, dp_N = 5e5) "Static relief valve 100 bar";
+  equation
+    connect(ramp.y, pump.q_in);
+    connect(pump.port, volume.port);
+    connect(volume.port, relief.port_a);
+    connect(relief.port_b, tank.port);
+    connect(ramp.y, pump2.q_in);
+    connect(pump2.port, volume2.port);
+    connect(volume2.port, staticRelief.port_a);
+    connect(staticRelief.port_b, tank.port);
+    annotation(experiment(StartTime = 0, StopTime = 2, Interval = 1e-3, Tolerance = 1e-8), Documentation(info = "<html>
+<p>The pump flow rises slowly; the volume fills (closed valve, no flow) until dp = p_crack
+= 100 bar after 92 ms, then the poppet lifts and the inlet pressure follows the valve's
+steady characteristic, the lift x = A (dp - p_crack)/(k + K_f dp) with
+q = K_x x sqrt(dp): 105.8 bar at 5 l/min, 111.8 bar at 10 l/min, 124.1 bar at 20 l/min.
+The ramp is slow enough (dq/dt = 10 l/min per s) that the volume's compressibility flow and
+the poppet's lag are below 0.2 % of the override. The static valve beside it follows its
+smoothstep characteristic q = a((dp - p_set)/dp_band) K sqrt(dp), a far stiffer one (its
+override at 20 l/min is 1.5 bar) that has no dynamics of its own.</p>
+</html>"));
+  end ReliefValvePoppetRamp;
+
+  model ReliefValvePoppetStep "Flow step into a small volume with the poppet relief valve: overshoot, impacts, settling"
+    Sources.FlowSource pump(q = 10 / 60000) "10 l/min from the start";
+    Volumes.Volume volume(V = 1e-5, p_start = 1e5) "Volume 10 cm3";
+    Valves.ReliefValvePoppet relief "Poppet relief valve, cracking at 100 bar (defaults)";
+    Sources.Tank tank(p = 1e5) "Tank";
+  equation
+    connect(pump.port, volume.port);
+    connect(volume.port, relief.port_a);
+    connect(relief.port_b, tank.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.05, Interval = 1e-5, Tolerance = 1e-8), Documentation(info = "<html>
+<p>10 l/min into 10 cm3 raises the pressure at q E/V = 2300 bar/s: the valve cracks after
+0.42 ms, the pressure overshoots while the poppet accelerates, and with the default damping
+(150 N s/m, above the Routh limit of 64.5 N s/m at this flow and volume, see
+<code>Valves.ReliefValvePoppet</code>) the poppet settles at the steady lift of 0.134 mm and
+111.8 bar instead of chattering on its seat.</p>
+</html>"));
+  end ReliefValvePoppetStep;
+
+  model PumpValveCylinder "Pump, poppet relief valve and 4/3 valve lifting a load with a cylinder, up to its end stop"
+    Mechanics.ConstantSpeed motor(w = 157.07963267948966) "Electric motor 1500 rev/min";
+    PumpsMotors.FixedPump pump(D = 5e-6 / (2 * 3.141592653589793), eta_v = 0.95, eta_hm = 0.9) "Pump 5 cm3/rev: 7.1 l/min";
+    Sources.Tank tank(p = 1e5) "Tank 1 bar";
+    Volumes.Volume pumpLine(V = 1e-4, p_start = 1e5) "Pump line 0.1 l";
+    Valves.ReliefValvePoppet relief "Poppet relief valve, cracking at 100 bar (defaults)";
+    Blocks.Constant command(k = 1) "Spool fully shifted: P -> A, B -> T";
+    Valves.DirectionalValve43 valve(Q_N = 10 / 60000, dp_N = 5e5) "4/3 valve, closed centre, 10 l/min at 5 bar per edge";
+    Cylinders.DifferentialCylinder cylinder(stroke = 0.1) "Cylinder 32/20 mm, stroke 100 mm";
+    Mechanics.Mass load(m = 100, g = 9.81) "Load 100 kg lifted in +s";
+    Mechanics.Damper friction(d = 2e4) "Viscous friction of the guide";
+    Mechanics.Fixed ground "Housing";
+  equation
+    connect(motor.flange, pump.flange);
+    connect(tank.port, pump.port_S);
+    connect(pump.port_P, pumpLine.port);
+    connect(pumpLine.port, relief.port_a);
+    connect(relief.port_b, tank.port);
+    connect(pumpLine.port, valve.port_P);
+    connect(valve.port_T, tank.port);
+    connect(command.y, valve.command);
+    connect(valve.port_A, cylinder.port_A);
+    connect(valve.port_B, cylinder.port_B);
+    connect(cylinder.flange, load.flange_a);
+    connect(load.flange_b, friction.flange_b);
+    connect(friction.flange_a, ground.flange);
+    annotation(experiment(StartTime = 0, StopTime = 1.2, Interval = 1e-3, Tolerance = 1e-8), Documentation(info = "<html>
+<p>The pump delivers q_P = eta_v D w = 7.1 l/min. While the cylinder extends, the relief
+valve stays on its seat and all of q_P enters chamber A: v = q_P/A_1 = 0.148 m/s, with
+p_B = p_T + (A_2 v/K)^2 and p_A = (m g + d v + p_B A_2)/A_1 from the force balance and the pump
+pressure p_A + (q_P/K)^2 (K = Q_N/sqrt(dp_N) per edge): about 52 bar (the viscous guide damps the oil-spring oscillation of the load within 0.1 s). At x = stroke
+(after 0.68 s) the end stop holds the piston and the pump flow goes over the relief
+valve, whose inlet pressure then is the steady poppet characteristic at q_P (108.3 bar
+above the tank).</p>
+</html>"));
+  end PumpValveCylinder;
+
+  model LineBranch "Supply, a replaceable line and a laminar load to the tank (the branch of LinesInterchanged)"
+    replaceable Lines.InertancePipe line constrainedby Interfaces.PartialLine "The line: any class of Lines (default the HBC inertance pipe)";
+    Sources.PressureSource supply(p = 51e5) "Supply 51 bar";
+    Restrictions.LaminarOrifice load(Q_N = 5 / 60000, dp_N = 50e5) "Laminar load, 5 l/min at 50 bar";
+    Sources.Tank tank(p = 1e5) "Tank 1 bar";
+  equation
+    connect(supply.port, line.port_a);
+    connect(line.port_b, load.port_a);
+    connect(load.port_b, tank.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.1, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>From rest the flow rises to the steady q = (p_S - p_T)/(R + 1/G): the line's
+Hagen-Poiseuille resistance R = 128 mu l/(pi d^4) = 7.55e9 Pa s/m3 in series with the load,
+G = 5 l/min / 50 bar, so q = 4.44 l/min.</p>
+</html>"));
+  end LineBranch;
+
+  model LinesInterchanged "One branch with each of the three lines, swapped by redeclare: the same steady flow"
+    LineBranch pipe "Inertance pipe (the default line)";
+    LineBranch segmented(redeclare Lines.SegmentedLine line(n = 4)) "The line as 4 segments";
+    LineBranch tlm(redeclare Lines.TLMLine line) "Transmission line with laminar friction";
+    annotation(experiment(StartTime = 0, StopTime = 0.3, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>The three lines of <code>Lines</code> share the interface <code>Interfaces.PartialLine</code>,
+so one circuit takes each by <code>redeclare</code>. They differ in the transient (the
+inertance pipe rises with L/(R + 1/G) = 2.1 ms, the transmission line in steps of its
+round trip 2 l/c = 1.8 ms, the segmented line in between) and agree in the steady flow
+(p_S - p_T)/(R + 1/G).</p>
+</html>"));
+  end LinesInterchanged;
+
+  model SpringDamperRelease "Mass released from a deflected spring-damper: a damped oscillation"
+    Mechanics.Fixed wall "Wall";
+    Mechanics.SpringDamper suspension(c = 1e4, d = 20) "Spring 10 N/mm with a damper 20 N s/m";
+    Mechanics.Mass body(m = 1, s_start = 0.01) "Mass 1 kg released at 10 mm";
+  equation
+    connect(wall.flange, suspension.flange_a);
+    connect(suspension.flange_b, body.flange_a);
+    annotation(experiment(StartTime = 0, StopTime = 0.2, Interval = 1e-4, Tolerance = 1e-9), Documentation(info = "<html>
+<p>m x'' + d x' + c x = 0 from x(0) = 10 mm at rest: w_0 = sqrt(c/m) = 100 rad/s,
+zeta = d/(2 sqrt(c m)) = 0.1, x(t) = x_0 e^(-zeta w_0 t) (cos w_d t + zeta/sqrt(1 - zeta^2)
+sin w_d t), w_d = w_0 sqrt(1 - zeta^2).</p>
+</html>"));
+  end SpringDamperRelease;
+
+  model TorqueAndHeldMotor "A torque accelerating an inertia; a hydraulic motor held by a fixed flange"
+    Blocks.Constant torque(k = 2) "2 N m";
+    Mechanics.Torque drive "Torque source";
+    Mechanics.Inertia flywheel(J = 0.01) "Flywheel 0.01 kg m2";
+    Sources.PressureSource supply(p = 101e5) "101 bar";
+    Sources.Tank tank(p = 1e5) "Tank 1 bar";
+    PumpsMotors.FixedMotor motor(D = 10e-6 / (2 * 3.141592653589793), eta_v = 0.9, eta_hm = 0.85) "Motor 10 cm3/rev";
+    Mechanics.FixedRot brake "Shaft held in the housing";
+  equation
+    connect(torque.y, drive.tau);
+    connect(drive.flange, flywheel.flange_a);
+    connect(supply.port, motor.port_A);
+    connect(motor.port_B, tank.port);
+    connect(motor.flange, brake.flange);
+    annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-3, Tolerance = 1e-9), Documentation(info = "<html>
+<p>The flywheel accelerates at tau/J = 200 rad/s2 from rest (w = 200 t, phi = 100 t^2). The
+held motor turns no shaft, so it takes no flow (q = D w/eta_v = 0), and the housing takes
+its stall torque eta_hm D (p_A - p_B) = 13.5 N m.</p>
+</html>"));
+  end TorqueAndHeldMotor;
+
+  model BladderCharging "Bladder accumulator filled by a constant flow from its pre-charge"
+    Sources.FlowSource pump(q = 1 / 60000) "1 l/min";
+    Volumes.BladderAccumulator accumulator(p_start = 40e5) "Bladder accumulator 0.16 l pre-charged to 40 bar, starts at the pre-charge";
+  equation
+    connect(pump.port, accumulator.port);
+    annotation(experiment(StartTime = 0, StopTime = 4, Interval = 1e-3, Tolerance = 1e-9), Documentation(info = "<html>
+<p>The gas of the bladder (V_A = 0.16 l, p_0G = 40 bar, kappa = 1.4) is compressed by the
+oil taken in, p V_G^kappa = p_0G V_A^kappa, and the pressure rises with the capacitance
+C = V_G/(kappa p) + (V_A - V_G)/E + V_oil/E.</p>
+</html>"));
+  end BladderCharging;
+
   model ProportionalValveRest "3/3 proportional valve at rest with port A blocked: leakage only"
     Blocks.Constant command(k = 0) "Spool at rest";
     Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
@@ -403,6 +579,20 @@ volumes V_A = V_0A + A_1 x, V_B = V_0B + A_2 (L - x): f = (1/2 pi) sqrt(k/m).</p
 </html>"));
   end BlockedCylinder;
 
+  model CylinderLeakage "Differential cylinder held at mid-stroke with blocked ports: the chambers equalise through the piston leakage"
+    Cylinders.DifferentialCylinder cylinder(p_A_start = 100e5, p_B_start = 1e5, V_0A = 5e-6, V_0B = 5e-6, G_leak = 1e-12) "Both ports blocked, leakage 0.06 l/min per 10 bar across the piston";
+    Mechanics.Fixed clamp(s0 = 0.1) "Rod clamped at mid-stroke";
+  equation
+    connect(cylinder.flange, clamp.flange);
+    annotation(experiment(StartTime = 0, StopTime = 0.5, Interval = 1e-4, Tolerance = 1e-9), Documentation(info = "<html>
+<p>With the piston held the chamber volumes V_A = V_0A + A_1 x and V_B = V_0B + A_2 (L - x)
+are constant and the leakage q = G (p_A - p_B) alone moves oil from A to B:
+V_A/E dp_A/dt = -q, V_B/E dp_B/dt = q. The difference decays as
+exp(-G E (1/V_A + 1/V_B) t) (time constant 23.6 ms) towards the volume-weighted mean
+(V_A p_A0 + V_B p_B0)/(V_A + V_B).</p>
+</html>"));
+  end CylinderLeakage;
+
   model DirectionalValveCircuits "4/3 valve: metering at half stroke (closed centre), open and tandem centre at rest"
     Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
     Sources.Tank tank(p = 1e5) "Tank 1 bar";
@@ -449,6 +639,49 @@ edges to P and T, p = (p_S + p_T)/2. Tandem centre at rest: the pump flow return
 tank, Q = K_c sqrt(p_P - p_T), while A and B stay blocked.</p>
 </html>"));
   end DirectionalValveCircuits;
+
+  model DirectionalValveLap "4/3 valve with an overlap inside and outside its dead band, and an underlapped one centred"
+    Sources.PressureSource supply(p = 100e5) "Supply 100 bar";
+    Sources.Tank tank(p = 1e5) "Tank 1 bar";
+    Blocks.Constant small(k = 0.05) "Spool at 5 % stroke, inside the overlap";
+    Blocks.Constant half(k = 0.5) "Half stroke";
+    Blocks.Constant rest(k = 0) "Spool centred";
+    Valves.DirectionalValve43 inside(lap = 0.1) "Overlap 10 % at s = 0.05";
+    Volumes.Volume iA(V = 1e-5, p_start = 50e5) "Volume at A";
+    Restrictions.LaminarOrifice iLoad(Q_N = 2 / 60000, dp_N = 50e5) "A -> tank";
+    Valves.DirectionalValve43 outside(lap = 0.1) "Overlap 10 % at s = 0.5";
+    Volumes.Volume oA(V = 1e-5, p_start = 1e5) "Volume at A";
+    Restrictions.LaminarOrifice oLoad(Q_N = 2 / 60000, dp_N = 50e5) "A -> tank";
+    Valves.DirectionalValve43 underlapped(lap = -0.05) "Underlap 5 % centred";
+    Volumes.Volume uA(V = 1e-5, p_start = 1e5) "Blocked volume at A";
+    Volumes.Volume uB(V = 1e-5, p_start = 1e5) "Blocked volume at B";
+  equation
+    connect(small.y, inside.command);
+    connect(supply.port, inside.port_P);
+    connect(inside.port_T, tank.port);
+    connect(inside.port_A, iA.port);
+    connect(iA.port, iLoad.port_a);
+    connect(iLoad.port_b, tank.port);
+    connect(half.y, outside.command);
+    connect(supply.port, outside.port_P);
+    connect(outside.port_T, tank.port);
+    connect(outside.port_A, oA.port);
+    connect(oA.port, oLoad.port_a);
+    connect(oLoad.port_b, tank.port);
+    connect(rest.y, underlapped.command);
+    connect(supply.port, underlapped.port_P);
+    connect(underlapped.port_T, tank.port);
+    connect(underlapped.port_A, uA.port);
+    connect(underlapped.port_B, uB.port);
+    annotation(experiment(StartTime = 0, StopTime = 0.3, Interval = 1e-4, Tolerance = 1e-8), Documentation(info = "<html>
+<p>Overlap 0.1: at s = 0.05 no edge opens, so volume A drains through its load to the tank
+pressure (time constant V/(G E) = 21 ms from 50 bar); at s = 0.5 P -> A opens by
+(0.5 - 0.1)/0.9 = 0.444, and p_A settles where 0.444 K sqrt(p_S - p_A) = G (p_A - p_T).
+Underlap 0.05, centred: all edges open by 0.05/1.05, so the blocked volumes settle at
+(p_S + p_T)/2 and the valve passes 2 (0.05/1.05) K sqrt((p_S - p_T)/2) from P to T
+(the centre flow of an underlapped spool).</p>
+</html>"));
+  end DirectionalValveLap;
 
   model PressureAndFlowControl "Reducing valve feeding a laminar load; flow control valve against a rising pressure"
     Sources.PressureSource supply(p = 100e5) "Supply 100 bar";

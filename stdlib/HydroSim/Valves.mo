@@ -188,6 +188,81 @@ starts closed. In steady state it equals the static valve.</p>
 </html>"));
   end ReliefValveDynamic;
 
+  model ReliefValvePoppet "Direct-acting pressure relief valve with poppet dynamics: mass, spring preload, damping, flow force, push-only stops"
+    extends Interfaces.PartialTwoPort;
+    parameter Units.PressureDifference p_crack = 100e5 "Cracking pressure difference port_a - port_b: spring preload / seat area";
+    parameter Units.Diameter d_seat = 5e-3 "Seat diameter (assumed, small direct-acting valve)";
+    parameter Units.Angle alpha = 0.7853981633974483 "Half angle of the poppet cone (45 deg)";
+    parameter Real C_d(unit = "1", min = 0) = 0.7 "Discharge coefficient of the seat gap (assumed)";
+    parameter Units.TranslationalSpringConstant k = 5e4 "Spring stiffness (assumed 50 N/mm)";
+    parameter Units.Mass m = 5e-3 "Moving mass: poppet plus a third of the spring (assumed 5 g)";
+    parameter Units.TranslationalDampingConstant c = 150 "Viscous damping of the poppet, e.g. a damping piston (assumed)";
+    parameter Units.Distance x_max = 1e-3 "Lift at the stroke limiter (assumed 1 mm)";
+    parameter Real jet(unit = "1", min = 0) = 1 "Factor on the steady flow (jet) force 2 C_d A_open cos(alpha) dp; 0 neglects it";
+    parameter Units.TranslationalSpringConstant c_stop = 1e7 "Stiffness of the seat and the stroke limiter";
+    parameter Units.TranslationalDampingConstant d_stop = 2 * sqrt(c_stop * m) "Damping of the seat and the limiter (default: critical)";
+    parameter Units.PressureDifference dp_tr = 1e4 "Transition pressure of the regularised root (0.1 bar)";
+    parameter Fluids.Oil oil "Oil properties (density)";
+    final parameter Units.Area A = 3.141592653589793 / 4 * d_seat ^ 2 "Seat area pi d^2/4";
+    final parameter Units.Distance x_pre = A * p_crack / k "Spring preload compression: k x_pre = A p_crack";
+    final parameter Real K_x(unit = "m2/(s.Pa(1/2))") = C_d * 3.141592653589793 * d_seat * sin(alpha) * sqrt(2 / oil.rho) "Flow gain per lift: q = K_x x sqrt(dp)";
+    final parameter Real K_f(unit = "m") = jet * 2 * C_d * 3.141592653589793 * d_seat * sin(alpha) * cos(alpha) "Flow force per lift and pressure: F_jet = K_f x dp";
+    Units.Position x(start = 0, fixed = true) "Poppet lift (0 on the seat; slightly negative while pressed into it)";
+    Units.Velocity v(start = 0, fixed = true) "Poppet velocity der(x)";
+    Units.Distance x_open "Lift used by the flow law, clamp(x, 0, x_max)";
+    Units.Force F_jet "Steady flow force, closing";
+    Units.Force F_stop "Force of the seat and the stroke limiter on the poppet (pushes only)";
+  equation
+    assert(k > 0 and m > 0, "ReliefValvePoppet: k and m must be positive");
+    assert(dp_tr > 0, "ReliefValvePoppet: the transition pressure dp_tr must be positive");
+    x_open = noEvent(max(0, min(x_max, x)));
+    F_jet = K_f * x_open * noEvent(max(0, dp));
+    F_stop = noEvent(if x < 0 then max(0, -c_stop * x - d_stop * v) else 0) + noEvent(if x > x_max then min(0, -c_stop * (x - x_max) - d_stop * v) else 0);
+    der(x) = v;
+    m * der(v) = A * dp - k * (x_pre + x) - c * v - F_jet + F_stop;
+    q = K_x * x_open * Restrictions.regRoot(dp, dp_tr);
+    annotation(Documentation(info = "<html>
+<p>A conical poppet of mass m pressed onto its seat (diameter d_seat, area A = pi d^2/4) by
+a spring of stiffness k with the preload compression x_pre = A p_crack / k, so that it lifts
+when the pressure difference dp = p_a - p_b exceeds p_crack. Force balance (x the lift,
+positive opening, in m; forces in N):</p>
+<pre>  m x'' = A dp - k (x_pre + x) - c x' - F_jet + F_stop
+  F_jet = K_f x_o max(dp, 0),   K_f = jet 2 C_d pi d sin(alpha) cos(alpha)
+  q     = K_x x_o regRoot(dp, dp_tr),   K_x = C_d pi d sin(alpha) sqrt(2/rho)
+  x_o   = clamp(x, 0, x_max)</pre>
+<p>The opening area is pi d x sin(alpha) (the seat gap of a cone with half angle alpha,
+valid for x sin(alpha) cos(alpha) much smaller than d); the flow is the regularised
+square-root law of <code>Restrictions.regRoot</code>. F_jet is the steady flow force of the
+jet leaving the gap, 2 C_d A_open cos(alpha) dp, which acts to close the poppet (set
+<code>jet = 0</code> to neglect it). The seat (x = 0) and the stroke limiter (x = x_max)
+are stiff spring-dampers (c_stop, d_stop) that only push the poppet back, as the end stops
+of the cylinders; below cracking the preload presses the poppet into the seat by
+(A p_crack - A dp)/c_stop, which passes no flow (x_o = 0).</p>
+<p>Steady state (pressure override): on the seat for dp &le; p_crack, q = 0; above it,
+below the limiter, the lift is x = A (dp - p_crack)/(k + K_f dp) and the flow
+q = K_x x sqrt(dp). With the defaults (d = 5 mm, k = 50 N/mm, C_d = 0.7, alpha = 45 deg,
+oil 870 kg/m3) the valve cracks at 100 bar and holds 105.8 bar at 5 l/min, 111.8 bar at
+10 l/min and 124.1 bar at 20 l/min (x = 0.25 mm); it reaches the limiter at 285 bar and
+119 l/min. The override is mostly the flow force: with <code>jet = 0</code> it is
+k x/A alone.</p>
+<p>Small signal: held at a constant dp above cracking (the poppet between two pressure
+sources) the poppet is a linear oscillator of stiffness k + K_f dp, natural frequency
+w_0 = sqrt((k + K_f dp)/m) (900 Hz at 100 bar with the defaults) and damping ratio
+c/(2 sqrt((k + K_f dp) m)) (2.6: the default poppet is well damped). On an inlet volume V
+(capacitance C = V/E) fed by a flow the linearised valve and volume,
+(m s^2 + c s + k_e)(C s + K_c) + A_e K_q = 0 with k_e = k + K_f dp, A_e = A - K_f x,
+K_q = K_x sqrt(dp), K_c = K_x x/(2 sqrt(dp)), is stable by the Routh criterion when
+(m K_c + c C)(k_e C + c K_c) &gt; m C (k_e K_c + A_e K_q); otherwise the poppet oscillates
+onto its seat (chatter). The default damping, 150 N s/m, satisfies it for inlet volumes from
+10 cm3 up at every flow (the critical damping there is 101 N s/m, near cracking); smaller
+volumes or less damping need a larger c. Real valves get this damping from a damping piston
+or orifice.</p>
+<p>Assumptions: incompressible flow through the gap, constant C_d, no transient flow force,
+no Coulomb friction, the poppet starts on the seat at rest. The defaults are assumed values
+of a small direct-acting relief valve (NG6 class), not a datasheet.</p>
+</html>"));
+  end ReliefValvePoppet;
+
   model ProportionalValve33 "3/3 proportional valve, zero-lapped, PT2 spool, laminar leakage (the HPD valve)"
     parameter Units.VolumeFlowRate Q_N = 10 / 60000 "Flow per metering edge at full stroke and dp_N (assumed 10 l/min)";
     parameter Units.PressureDifference dp_N = 5e5 "Pressure drop per edge at Q_N (5 bar)";
@@ -232,8 +307,9 @@ G_leak (p_P - p_T)/2 from the supply. Place it next to volumes on A.</p>
 
   type Centre = enumeration(closed "All ports blocked in the centre position", open "All ports connected in the centre position", tandem "P connected to T, A and B blocked in the centre position") "Centre position of a 4/3 directional valve";
 
-  model DirectionalValve43 "4/3 directional valve, zero-lapped metering edges, closed, open or tandem centre"
+  model DirectionalValve43 "4/3 directional valve: metering edges with a lap (zero by default), closed, open or tandem centre"
     parameter Centre centre = Centre.closed "Connections in the centre position";
+    parameter Units.PerUnit lap(min = -0.5, max = 0.5) = 0 "Lap of the metering edges relative to the full stroke: > 0 overlap, < 0 underlap, 0 zero-lapped";
     parameter Units.VolumeFlowRate Q_N = 10 / 60000 "Flow per metering edge at full stroke and dp_N";
     parameter Units.PressureDifference dp_N = 5e5 "Pressure drop per edge at Q_N";
     parameter Units.VolumeFlowRate Q_centre = Q_N "Flow of each centre connection at dp_N, spool centred";
@@ -247,6 +323,8 @@ G_leak (p_P - p_T)/2 from the supply. Place it next to volumes on A.</p>
     Interfaces.HydraulicPort port_A "Consumer A";
     Interfaces.HydraulicPort port_B "Consumer B";
     Units.PerUnit s "Spool position used, clamp(command, -1, 1)";
+    Units.PerUnit a_pos "Opening of the edges P -> A and B -> T, max(0, s - lap)/(1 - lap)";
+    Units.PerUnit a_neg "Opening of the edges P -> B and A -> T, max(0, -s - lap)/(1 - lap)";
     Units.PerUnit a_c "Opening of the centre connections, max(0, 1 - |s|/s_centre)";
     Units.VolumeFlowRate q_PA "Flow P -> A";
     Units.VolumeFlowRate q_PB "Flow P -> B";
@@ -258,20 +336,27 @@ G_leak (p_P - p_T)/2 from the supply. Place it next to volumes on A.</p>
     parameter Real k_tandem(unit = "1") = if centre == Centre.tandem then 1 else 0 "1 for the tandem centre";
   equation
     s = noEvent(max(-1, min(1, command)));
+    assert(lap > -1 and lap < 1, "DirectionalValve43: the lap must lie between -1 and 1");
+    a_pos = noEvent(max(0, s - lap)) / (1 - lap);
+    a_neg = noEvent(max(0, -s - lap)) / (1 - lap);
     a_c = noEvent(max(0, 1 - abs(s) / s_centre));
-    q_PA = (noEvent(max(0, s)) * K + k_open * a_c * K_c) * Restrictions.regRoot(port_P.p - port_A.p, dp_tr);
-    q_BT = (noEvent(max(0, s)) * K + k_open * a_c * K_c) * Restrictions.regRoot(port_B.p - port_T.p, dp_tr);
-    q_PB = (noEvent(max(0, -s)) * K + k_open * a_c * K_c) * Restrictions.regRoot(port_P.p - port_B.p, dp_tr);
-    q_AT = (noEvent(max(0, -s)) * K + k_open * a_c * K_c) * Restrictions.regRoot(port_A.p - port_T.p, dp_tr);
+    q_PA = (a_pos * K + k_open * a_c * K_c) * Restrictions.regRoot(port_P.p - port_A.p, dp_tr);
+    q_BT = (a_pos * K + k_open * a_c * K_c) * Restrictions.regRoot(port_B.p - port_T.p, dp_tr);
+    q_PB = (a_neg * K + k_open * a_c * K_c) * Restrictions.regRoot(port_P.p - port_B.p, dp_tr);
+    q_AT = (a_neg * K + k_open * a_c * K_c) * Restrictions.regRoot(port_A.p - port_T.p, dp_tr);
     q_PT = k_tandem * a_c * K_c * Restrictions.regRoot(port_P.p - port_T.p, dp_tr);
     port_P.q = q_PA + q_PB + q_PT;
     port_T.q = -(q_AT + q_BT + q_PT);
     port_A.q = q_AT - q_PA;
     port_B.q = q_BT - q_PB;
     annotation(Documentation(info = "<html>
-<p>Four zero-lapped metering edges with the opening proportional to the spool position s:
-for s &gt; 0 P -> A and B -> T open with s K, for s &lt; 0 P -> B and A -> T with -s K, each
-q = a K sign(dp) sqrt(|dp|) (regularised below dp_tr). Centre position
+<p>Four metering edges with the opening proportional to the spool travel past the lap:
+P -> A and B -> T open with a_pos = max(0, s - lap)/(1 - lap), P -> B and A -> T with
+a_neg = max(0, -s - lap)/(1 - lap), each q = a K sign(dp) sqrt(|dp|) (regularised below
+dp_tr), so every edge is fully open at |s| = 1. Zero-lapped by default (lap = 0: a_pos =
+max(0, s)); an overlap (lap &gt; 0) keeps all edges closed for |s| &le; lap (a dead band of
+the flow); an underlap (lap &lt; 0) leaves all four open by -lap/(1 - lap) at s = 0, so the
+centred spool passes flow from P through A and B to T. Centre position
 (<code>centre</code>): closed - nothing else; open - all four edges also open with
 a_c K_c, a_c = max(0, 1 - |s|/s_centre), so at s = 0 P, T, A and B are connected; tandem -
 P -> T open with a_c K_c (pump unloading), A and B blocked. The spool position is the
@@ -323,10 +408,11 @@ Place a volume on at least one side.</p>
   end FlowControlValve;
 
   annotation(Documentation(info = "<html>
-<p>Valves written without events: the switching valve with a continuous command, the
-static check valve and the check valve with plate dynamics, relief valves (static and first-order), the 3/3 proportional valve, the
-4/3 directional valve (closed, open, tandem centre), the pressure reducing and the
-pressure-compensated flow control valve. Check valves with hysteresis follow with the event
-work.</p>
+<p>The switching valve with a continuous command; the static check valve, the check valve
+with hysteresis (a relay by events) and the check valve with plate dynamics; relief valves
+static, first-order and with poppet dynamics; the 3/3 proportional valve, the 4/3
+directional valve (closed, open, tandem centre), the pressure reducing and the
+pressure-compensated flow control valve. All but <code>CheckValveHysteresis</code> are
+written without events.</p>
 </html>"));
 end Valves;
