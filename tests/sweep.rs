@@ -1,9 +1,13 @@
 //! `hydrosim sweep` end to end, through the binary: grids of models with analytic answers
 //! (an orifice, a first-order lag, a sine), failed points kept with their error, the same
-//! bytes whatever `--jobs`, and bad arguments as errors with codes (snapshotted).
+//! bytes whatever `--jobs`, and bad arguments as errors with codes (snapshotted). `once`:
+//! the model compiled once and re-run with each point's values.
 
 use std::path::PathBuf;
 use std::process::{Command, Output};
+
+#[path = "sweep/once.rs"]
+mod once;
 
 /// A scratch directory; the binary runs inside it, so messages show relative paths.
 struct Scratch(PathBuf);
@@ -269,17 +273,14 @@ fn a_failed_point_is_kept_with_its_error() {
     let failed = &rows[1];
     assert_eq!(text_cell(&header, failed, "status"), "failed");
     assert_eq!(text_cell(&header, failed, "q"), "");
-    // sqrt(2 dp/rho) of a negative constant: the flow is not finite from the start; the
-    // error names its code, the equation and where it is.
+    // sqrt(2 dp/rho) of a negative swept dp (tunable: computed at run time): outside the
+    // domain from the start; the error names its code, the call and the equation's place.
     let error = text_cell(&header, failed, "error");
     assert!(
-        error.starts_with("error[E0531]: the simulation failed at t = 0"),
+        error.starts_with("error[E0532]: the simulation failed at t = 0: `sqrt`"),
         "{error}"
     );
-    assert!(
-        error.contains("der(V)") && error.ends_with("(at Orifice.mo:10:3)"),
-        "{error}"
-    );
+    assert!(error.ends_with("(at Orifice.mo:9:3)"), "{error}");
     for ok in [&rows[0], &rows[2]] {
         assert_eq!(text_cell(&header, ok, "status"), "ok");
         assert_eq!(text_cell(&header, ok, "error"), "");

@@ -24,11 +24,13 @@ use crate::syntax::{self, SourceMap, SyntaxError, ast::FileId, ast::StoredDefini
 
 mod failure;
 mod simulate;
+mod tunable;
 pub use failure::{Changed, Culprits, Domain, DomainCall, EquationRef, RunFailure, RunFailureKind};
 pub use simulate::{
     SimulateOptions, SimulationOutcome, analyse, compile, method_name, set_parameters, simulate,
-    solver_options,
+    solve, solver_options,
 };
+pub use tunable::{TunableModel, compile_tunable, simulate_compiled};
 
 /// A file could not be read at all: a usage error, not a model error.
 #[derive(Debug)]

@@ -115,6 +115,8 @@ pub struct CompiledModel {
     pub samples: Vec<Vec<(f64, f64)>>,
     /// The user functions `Node::Call` indexes.
     pub functions: crate::flat::Functions,
+    /// How the tunable parameters (a sweep's) take new values; see [`CompiledModel::retune`].
+    pub tuning: super::tuning::Tuning,
 }
 
 /// Whether a node satisfying `pred` is reachable from `root`.
@@ -127,10 +129,12 @@ fn reaches(dae: &Dae, root: ExprId, pred: impl Fn(&Node) -> bool) -> bool {
 /// See [`CompiledModel::time_relations`]: the crossing function `lhs - rhs` must be
 /// `c*time + (parameters and discrete variables)` with a constant `c != 0`; returns `c`.
 /// `scratch` is the copy of the graph the derivative is built in.
+/// A slope that reads tunable parameters adds to `untunable`: the compiled one is fixed.
 fn time_relation(
     dae: &Dae,
     scratch: &mut Option<ExprGraph>,
     info: &crate::symbolic::RelationInfo,
+    untunable: &mut Vec<String>,
 ) -> Option<f64> {
     let continuous = |dae: &Dae, e: ExprId| {
         reaches(dae, e, |n| match n {
@@ -150,12 +154,15 @@ fn time_relation(
     let g = graph.sub(info.lhs, info.rhs);
     let time = graph.time();
     let slope = crate::symbolic::diff_leaf(graph, g, time).ok()?;
+    if graph.is_tunable(slope) {
+        untunable.push("the rate of a relation on time reads a swept parameter".into());
+    }
     graph.as_const(slope).filter(|c| *c != 0.0 && c.is_finite())
 }
 
 pub fn slot_of(n: usize) -> impl Fn(&Node) -> Option<u32> {
     move |node| match node {
-        Node::Var(v) => Some(v.0),
+        Node::Var(v) | Node::Param(v) => Some(v.0),
         Node::Der(v) => Some(n as u32 + v.0),
         Node::Pre(v) => Some(2 * n as u32 + v.0),
         _ => None,
@@ -208,12 +215,14 @@ pub fn compile(model: &FlatModel, analysis: &Analysis) -> Result<CompiledModel, 
         .collect();
     // Slopes are found by differentiating in a copy of the graph, made when first needed.
     let mut scratch = None;
+    let mut untunable = dae.untunable.clone();
+    untunable.extend(super::tuning::fixed_uses(&dae.graph, &tapes));
     let time_relations = tapes
         .iter()
         .map(|t| {
             t.relations()
                 .iter()
-                .map(|r| time_relation(dae, &mut scratch, r))
+                .map(|r| time_relation(dae, &mut scratch, r, &mut untunable))
                 .collect()
         })
         .collect();
@@ -263,6 +272,7 @@ pub fn compile(model: &FlatModel, analysis: &Analysis) -> Result<CompiledModel, 
         delay_times,
         samples,
         functions: crate::flat::Functions::new(model.functions.clone()),
+        tuning: super::tuning::tuning(model, dae, untunable)?,
     })
 }
 

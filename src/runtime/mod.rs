@@ -10,8 +10,10 @@ mod initialize;
 mod model;
 mod sparsity;
 mod system;
+mod tuning;
 
 pub use compile::{Column, CompiledModel, compile};
 pub use diagnose::{DomainViolation, NonFiniteSite};
 pub use model::{EventFailure, SimModel};
 pub use system::EvalFailure;
+pub use tuning::{RetuneError, Tuning};

@@ -5,7 +5,7 @@
 //! fixed, nominal and stateSelect attributes; two fixed start values that disagree are an
 //! error. Returns the eliminated variables so results can show them again.
 
-use super::dae::{Dae, Role, WhenAction};
+use super::dae::{Attribute, Dae, Role, TunedAttribute, WhenAction};
 use super::error::{StructureError, StructureErrorKind as Kind};
 use crate::flat::{FlatModel, StateSelect, VarId};
 use crate::symbolic::{ExprGraph, ExprId, Node};
@@ -232,6 +232,23 @@ fn merge_group(
     Ok(out)
 }
 
+/// The attribute of `rep` taken from `member` follows it when it reads tunable parameters
+/// (negated if `flip`); `rep`'s own expression, which it replaced, is dropped.
+fn move_tuned(dae: &mut Dae, (rep, member): (usize, usize), attribute: Attribute, flip: bool) {
+    let (rep, member) = (VarId(rep as u32), VarId(member as u32));
+    dae.tuned_attributes
+        .retain(|t| !(t.var == rep && t.attribute == attribute));
+    let Some(expr) = dae.tuned(member, attribute) else {
+        return;
+    };
+    let expr = if flip { dae.graph.neg(expr) } else { expr };
+    dae.tuned_attributes.push(TunedAttribute {
+        var: rep,
+        attribute,
+        expr,
+    });
+}
+
 fn select_rank(s: StateSelect) -> u8 {
     match s {
         StateSelect::Never => 0,
@@ -267,11 +284,14 @@ fn merge_attributes(
         }
         dae.fixed[rep] = true;
         dae.start[rep] = start;
+        move_tuned(dae, (rep, member), Attribute::Start, flip);
     } else if dae.start[rep].is_none() {
         dae.start[rep] = start;
+        move_tuned(dae, (rep, member), Attribute::Start, flip);
     }
     if dae.nominal[rep].is_none() {
         dae.nominal[rep] = dae.nominal[member].map(f64::abs);
+        move_tuned(dae, (rep, member), Attribute::Nominal, false);
     }
     if select_rank(dae.state_select[member]) > select_rank(dae.state_select[rep]) {
         dae.state_select[rep] = dae.state_select[member];

@@ -7,7 +7,7 @@ use super::dae::Dae;
 use super::dae::WhenAction;
 use super::error::{StructureError, StructureErrorKind};
 use super::init::{InitSystem, initialization};
-use super::lower::lower;
+use super::lower::lower_tunable;
 use crate::flat::FlatModel;
 
 pub struct Analysis {
@@ -18,7 +18,12 @@ pub struct Analysis {
 }
 
 pub fn analyse(model: &FlatModel) -> Result<Analysis, StructureError> {
-    let mut dae = lower(model)?;
+    analyse_tunable(model, &vec![false; model.variables.len()])
+}
+
+/// [`analyse`], the parameters flagged in `tunable` kept as `Param` leaves (a sweep's).
+pub fn analyse_tunable(model: &FlatModel, tunable: &[bool]) -> Result<Analysis, StructureError> {
+    let mut dae = lower_tunable(model, tunable)?;
     let aliases = eliminate_aliases(&mut dae, model)?;
     let sorted = causalize(&mut dae, model)?;
     reinit_targets_are_states(&dae, &sorted, model)?;

@@ -138,6 +138,10 @@ fn explicit_form(
             Node::Mul(c, x) if x == node && g.as_const(c).is_some_and(|c| c != 0.0) => {
                 (g.as_const(c)?, b, false)
             }
+            // A tunable coefficient, as a constant one (divided by at run time).
+            Node::Mul(c, x) if x == node && g.is_tunable(c) => {
+                return tunable_form(dae, unknowns, (u, c, b), stamp, mark);
+            }
             _ => return None,
         },
         _ => return None,
@@ -157,11 +161,30 @@ fn explicit_form(
     Some(Solvability::Linear { value, coefficient })
 }
 
-/// How well an equation can be solved for an unknown: 2 linear with a constant
-/// coefficient, 1 linear, 0 not.
+/// `c*u - b` with `c` a tunable parameter expression: `u = b / c`, as [`explicit_form`]
+/// solves it for a constant `c`.
+fn tunable_form(
+    dae: &mut Dae,
+    unknowns: &Unknowns,
+    (u, coefficient, other): (u32, ExprId, ExprId),
+    stamp: &mut Vec<u32>,
+    mark: u32,
+) -> Option<Solvability> {
+    if unknowns
+        .in_expression(&dae.graph, other, stamp, mark)
+        .contains(&u)
+    {
+        return None;
+    }
+    let value = dae.graph.div(other, coefficient);
+    Some(Solvability::Linear { value, coefficient })
+}
+
+/// How well an equation can be solved for an unknown: 2 linear with a coefficient fixed
+/// during a run (a constant or tunable parameters), 1 linear, 0 not.
 fn rank(dae: &Dae, solution: &Solvability) -> u8 {
     match *solution {
-        Solvability::Linear { coefficient, .. } if dae.graph.as_const(coefficient).is_some() => 2,
+        Solvability::Linear { coefficient, .. } if dae.graph.is_run_constant(coefficient) => 2,
         Solvability::Linear { .. } => 1,
         _ => 0,
     }

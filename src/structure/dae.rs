@@ -54,6 +54,22 @@ pub struct WhenClause {
     pub branches: Vec<WhenBranch>,
 }
 
+/// Which attribute of a variable a [`TunedAttribute`] computes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Attribute {
+    Start,
+    Nominal,
+}
+
+/// A `start` or `nominal` value that reads tunable parameters: `expr` (of constants and
+/// [`Node::Param`](crate::symbolic::Node::Param) leaves) computes it for each run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TunedAttribute {
+    pub var: VarId,
+    pub attribute: Attribute,
+    pub expr: ExprId,
+}
+
 #[derive(Clone, Debug)]
 pub struct Dae {
     pub graph: ExprGraph,
@@ -74,6 +90,16 @@ pub struct Dae {
     pub initial: Vec<Residual>,
     pub whens: Vec<WhenClause>,
     pub asserts: Vec<AssertCheck>,
+    /// Per flat variable: whether it is a tunable parameter, read as a `Param` leaf.
+    pub tunable: Vec<bool>,
+    /// The tunable parameters computed from others, with their bindings (of constants and
+    /// `Param` leaves), in dependency order.
+    pub tuned_bindings: Vec<(VarId, ExprId)>,
+    /// The start and nominal values that read tunable parameters.
+    pub tuned_attributes: Vec<TunedAttribute>,
+    /// Why the model cannot be run again with new tunable values (a use of one that is
+    /// fixed when the model is compiled), empty if it can.
+    pub untunable: Vec<String>,
 }
 
 impl Dae {
@@ -92,11 +118,22 @@ impl Dae {
             initial: Vec::new(),
             whens: Vec::new(),
             asserts: Vec::new(),
+            tunable: vec![false; model.variables.len()],
+            tuned_bindings: Vec::new(),
+            tuned_attributes: Vec::new(),
+            untunable: Vec::new(),
         }
     }
 }
 
 impl Dae {
+    /// The expression computing attribute `a` of `v`, if it reads tunable parameters.
+    pub fn tuned(&self, v: VarId, a: Attribute) -> Option<ExprId> {
+        (self.tuned_attributes.iter())
+            .find(|t| t.var == v && t.attribute == a)
+            .map(|t| t.expr)
+    }
+
     /// Per flat variable: whether `der` of it appears in a continuous equation.
     pub fn state_flags(&self) -> Vec<bool> {
         let roots: Vec<ExprId> = self.equations.iter().map(|r| r.expr).collect();

@@ -1,7 +1,9 @@
 //! Flat expressions into the expression graph: parameters and constants become their
 //! values (computed here, in dependency order), built-in operators become graph nodes, and
-//! relations inside `noEvent` are marked as not generating events. Reads the flat model;
-//! writes only its own graph and value table.
+//! relations inside `noEvent` are marked as not generating events. Tunable parameters (a
+//! sweep's, see `tunable.rs`) are computed too but stay `Param` leaves, and the bindings of
+//! the dependent ones are kept. Reads the flat model; writes only its own graph, value
+//! table and kept bindings.
 
 use petgraph::algo::toposort;
 use petgraph::graph::DiGraph;
@@ -17,6 +19,10 @@ pub struct ExprLowering<'m> {
     model: &'m FlatModel,
     graph: ExprGraph,
     values: Vec<Option<f64>>,
+    /// Per flat variable: lowered as a `Param` leaf rather than its value.
+    tunable: Vec<bool>,
+    /// The tunable parameters whose binding reads another one, in dependency order.
+    bindings: Vec<(VarId, ExprId)>,
     crossing: Crossing,
     /// The model's functions, made callable when a parameter binding first calls one.
     functions: std::cell::OnceCell<crate::flat::Functions>,
@@ -25,11 +31,14 @@ pub struct ExprLowering<'m> {
 type Lowered = Result<ExprId, StructureError>;
 
 impl<'m> ExprLowering<'m> {
-    pub fn new(model: &'m FlatModel) -> ExprLowering<'m> {
+    /// Lowering that keeps the parameters flagged in `tunable` as `Param` leaves.
+    pub fn with_tunable(model: &'m FlatModel, tunable: Vec<bool>) -> ExprLowering<'m> {
         ExprLowering {
             model,
             graph: ExprGraph::new(),
             values: vec![None; model.variables.len()],
+            tunable,
+            bindings: Vec::new(),
             crossing: Crossing::Event,
             functions: std::cell::OnceCell::new(),
         }
@@ -55,6 +64,26 @@ impl<'m> ExprLowering<'m> {
         self.values.clone()
     }
 
+    /// See [`ExprLowering::bindings`] (the field).
+    pub fn tuned_bindings(&self) -> Vec<(VarId, ExprId)> {
+        self.bindings.clone()
+    }
+
+    /// The value of a lowered expression that is fixed during a run: a constant, or one
+    /// that calls functions or reads tunable parameters (evaluated at their current values).
+    /// `None` if it reads anything time-varying.
+    pub fn run_constant(
+        &self,
+        e: ExprId,
+        name: &str,
+        origin: &Origin,
+    ) -> Result<Option<f64>, StructureError> {
+        match self.graph.as_const(e) {
+            Some(x) => Ok(Some(x)),
+            None => self.constant_with_calls(e, name, origin),
+        }
+    }
+
     /// Computes every parameter and constant from its binding (or its start value), in
     /// dependency order.
     pub fn evaluate_parameters(&mut self) -> Result<(), StructureError> {
@@ -64,11 +93,10 @@ impl<'m> ExprLowering<'m> {
                 continue; // reported by `lower` as a parameter without a value
             };
             let lowered = self.lower(expr, &var.origin)?;
-            let value = match self.graph.as_const(lowered) {
-                Some(x) => Some(x),
-                None => self.constant_with_calls(lowered, &var.name, &var.origin)?,
-            };
-            match value {
+            if self.tunable[index] && self.graph.is_tunable(lowered) {
+                self.bindings.push((VarId(index as u32), lowered));
+            }
+            match self.run_constant(lowered, &var.name, &var.origin)? {
                 Some(x) => self.values[index] = Some(x),
                 None => {
                     return Err(parameter_error(
@@ -83,7 +111,8 @@ impl<'m> ExprLowering<'m> {
     }
 
     /// A binding that calls user functions with constant arguments (`A = area(d)`, `d` a
-    /// parameter): the functions are run; `None` if it reads anything time-varying.
+    /// parameter) or reads tunable parameters: the functions are run, the tunable
+    /// parameters read at their values; `None` if it reads anything time-varying.
     fn constant_with_calls(
         &self,
         e: ExprId,
@@ -101,7 +130,11 @@ impl<'m> ExprLowering<'m> {
             .get_or_init(|| crate::flat::Functions::new(self.model.functions.clone()));
         functions.clear_failure();
         let call = |f: u32, args: &[f64]| functions.call(f, args);
-        let x = crate::symbolic::eval_reference(&self.graph, e, &|_| f64::NAN, &call);
+        let leaf = |n: &Node| match n {
+            Node::Param(v) => self.values[v.0 as usize].unwrap_or(f64::NAN),
+            _ => f64::NAN,
+        };
+        let x = crate::symbolic::eval_reference(&self.graph, e, &leaf, &call);
         match functions.failure() {
             None if x.is_finite() => Ok(Some(x)),
             None => Err(parameter_error(
@@ -205,6 +238,9 @@ impl<'m> ExprLowering<'m> {
     }
 
     fn variable(&mut self, v: VarId, origin: &Origin) -> Lowered {
+        if self.tunable[v.0 as usize] && self.values[v.0 as usize].is_some() {
+            return Ok(self.graph.param(v));
+        }
         if let Some(x) = self.values[v.0 as usize] {
             return Ok(self.graph.constant(x));
         }

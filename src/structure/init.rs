@@ -42,10 +42,12 @@ pub fn initialization(
         let discrete = var.variability == crate::flat::Variability::Discrete
             || var.ty != crate::flat::ScalarType::Real;
         if *role == Role::Unknown && dae.fixed[v] && !state_set.contains(&id) && !discrete {
-            let (x, start) = (
-                dae.graph.var(id),
-                dae.graph.constant(dae.start[v].unwrap_or(0.0)),
-            );
+            // A start value that reads tunable parameters stays their expression.
+            let start = match dae.tuned(id, super::dae::Attribute::Start) {
+                Some(expr) => expr,
+                None => dae.graph.constant(dae.start[v].unwrap_or(0.0)),
+            };
+            let x = dae.graph.var(id);
             let origin = model.variable(id).origin.clone();
             equations.push(Residual {
                 expr: dae.graph.sub(x, start),

@@ -2,9 +2,13 @@
 //! computed, every continuous equation as one residual `lhs - rhs` in the expression
 //! graph (if-equations with time-varying conditions become if-expressions per equation),
 //! when-clauses as lists of discrete assignments and reinits, asserts kept for checking.
-//! It changes nothing in the flat model.
+//! With tunable parameters ([`lower_tunable`]) it also writes how their dependents and the
+//! start and nominal values that read them are computed, and why the model cannot take
+//! new values of them (a `min`/`max` that reads one). It changes nothing in the flat model.
 
-use super::dae::{AssertCheck, Dae, Residual, Role, WhenAction, WhenBranch, WhenClause};
+use super::dae::{
+    AssertCheck, Attribute, Dae, Residual, Role, TunedAttribute, WhenAction, WhenBranch, WhenClause,
+};
 use super::error::{StructureError, StructureErrorKind as Kind};
 use super::expr::ExprLowering;
 use crate::flat::{
@@ -13,9 +17,16 @@ use crate::flat::{
 
 /// Lowers `model`. The first error found is returned.
 pub fn lower(model: &FlatModel) -> Result<Dae, StructureError> {
-    let mut lowering = ExprLowering::new(model);
+    lower_tunable(model, &vec![false; model.variables.len()])
+}
+
+/// [`lower`], the parameters flagged in `tunable` kept as `Param` leaves.
+pub fn lower_tunable(model: &FlatModel, tunable: &[bool]) -> Result<Dae, StructureError> {
+    let mut lowering = ExprLowering::with_tunable(model, tunable.to_vec());
     lowering.evaluate_parameters()?;
     let mut dae = Dae::new(model);
+    dae.tunable = tunable.to_vec();
+    dae.tuned_bindings = lowering.tuned_bindings();
     let when_assigned = when_assigned_variables(model);
     for (i, var) in model.variables.iter().enumerate() {
         let id = VarId(i as u32);
@@ -81,10 +92,11 @@ fn lower_attributes(
             continue;
         }
         let a = &var.attributes;
-        dae.start[i] = constant_attribute(l, a.start.as_ref(), "start", var)?;
-        dae.nominal[i] = constant_attribute(l, a.nominal.as_ref(), "nominal", var)?;
-        dae.min[i] = range_bound(l, a.min.as_ref(), var);
-        dae.max[i] = range_bound(l, a.max.as_ref(), var);
+        let id = VarId(i as u32);
+        dae.start[i] = constant_attribute(l, a.start.as_ref(), (id, Attribute::Start), dae)?;
+        dae.nominal[i] = constant_attribute(l, a.nominal.as_ref(), (id, Attribute::Nominal), dae)?;
+        dae.min[i] = range_bound(l, a.min.as_ref(), "min", var, dae);
+        dae.max[i] = range_bound(l, a.max.as_ref(), "max", var, dae);
         // Modelica: discrete variables default to fixed = true, continuous ones to false.
         dae.fixed[i] = a
             .fixed
@@ -96,23 +108,48 @@ fn lower_attributes(
 
 /// A `min` or `max` that is a parameter expression; any other bound is not checked (the
 /// check is a safety net against diverging runs, not a part of the model's equations).
+/// One that reads a tunable parameter makes the model untunable: the compiled ranges are
+/// fixed.
 fn range_bound(
-    l: &mut ExprLowering,
-    e: Option<&FlatExpr>,
-    var: &crate::flat::Variable,
-) -> Option<f64> {
-    let lowered = l.lower(e?, &var.origin).ok()?;
-    l.graph().as_const(lowered).filter(|b| !b.is_nan())
-}
-
-fn constant_attribute(
     l: &mut ExprLowering,
     e: Option<&FlatExpr>,
     what: &str,
     var: &crate::flat::Variable,
+    dae: &mut Dae,
+) -> Option<f64> {
+    let lowered = l.lower(e?, &var.origin).ok()?;
+    if l.graph().is_tunable(lowered) {
+        let reason = format!("the {what} of `{}` reads a swept parameter", var.name);
+        dae.untunable.push(reason);
+    }
+    l.graph().as_const(lowered).filter(|b| !b.is_nan())
+}
+
+/// A `start` or `nominal` value: a parameter expression. One that reads tunable parameters
+/// is computed at their current values and its expression kept in `dae`.
+fn constant_attribute(
+    l: &mut ExprLowering,
+    e: Option<&FlatExpr>,
+    (id, attribute): (VarId, Attribute),
+    dae: &mut Dae,
 ) -> Result<Option<f64>, StructureError> {
     let Some(e) = e else { return Ok(None) };
+    let var = l.model().variable(id);
+    let what = match attribute {
+        Attribute::Start => "start",
+        Attribute::Nominal => "nominal",
+    };
     let lowered = l.lower(e, &var.origin)?;
+    if l.graph().is_tunable(lowered) {
+        let value = l.run_constant(lowered, &var.name, &var.origin)?;
+        let expr = lowered;
+        dae.tuned_attributes.push(TunedAttribute {
+            var: id,
+            attribute,
+            expr,
+        });
+        return Ok(value);
+    }
     match l.graph().as_const(lowered) {
         Some(x) => Ok(Some(x)),
         None => Err(StructureError::new(

@@ -13,15 +13,19 @@ mod index;
 mod init;
 mod lower;
 mod text;
+mod tunable;
 mod unknowns;
 
 pub use alias::{Alias, AliasValue, eliminate_aliases};
-pub use analyse::{Analysis, analyse};
+pub use analyse::{Analysis, analyse, analyse_tunable};
 pub use blt_print::emit_blt;
 pub use causalize::{SolvedBlock, SortedSystem, TornSystem, causalize};
-pub use dae::{AssertCheck, Dae, Residual, Role, WhenAction, WhenBranch, WhenClause};
+pub use dae::{
+    AssertCheck, Attribute, Dae, Residual, Role, TunedAttribute, WhenAction, WhenBranch, WhenClause,
+};
 pub use error::{Culprit, ParameterProblem, StructureError, StructureErrorKind};
 pub use init::InitSystem;
-pub use lower::lower;
+pub use lower::{lower, lower_tunable};
 pub use text::{equation_text, expr_text};
+pub use tunable::tunable_parameters;
 pub use unknowns::Unknown;

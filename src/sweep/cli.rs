@@ -8,11 +8,11 @@ use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
-use super::run::{Plan, RunOptions};
+use super::run::Plan;
 use super::{check_axes, check_measures, grid, parse_axis, parse_measure, run_points, table};
 use crate::diagnostics::Report;
 use crate::diagnostics::{ToolError, render_tool_error};
-use crate::pipeline::LibraryOptions;
+use crate::pipeline::{LibraryOptions, SimulateOptions};
 use crate::solve::Method;
 
 #[derive(clap::Args, Debug)]
@@ -99,12 +99,14 @@ fn plan(
         .collect::<Result<Vec<_>, _>>()?;
     check_axes(&flat, &axes)?;
     check_measures(&flat, &measures)?;
+    let (run, timeout) = run_options(args)?;
     let mut plan = Plan {
         flat,
         sources,
         axes,
         measures,
-        run: run_options(args)?,
+        run,
+        timeout,
         window_from: f64::NEG_INFINITY,
     };
     if let Some(period) = args.periodic {
@@ -113,7 +115,7 @@ fn plan(
     Ok(plan)
 }
 
-fn run_options(args: &SweepArgs) -> Result<RunOptions, ToolError> {
+fn run_options(args: &SweepArgs) -> Result<(SimulateOptions, Option<Duration>), ToolError> {
     let method = match args.method.as_str() {
         "esdirk34" => Method::Esdirk34,
         "tr-bdf2" => Method::TrBdf2,
@@ -131,15 +133,16 @@ fn run_options(args: &SweepArgs) -> Result<RunOptions, ToolError> {
                 ToolError::new("E0605", format!("--timeout {s}: not a duration in s"))
             })?),
         };
-    Ok(RunOptions {
+    let run = SimulateOptions {
         start: args.start,
         stop: args.stop,
         interval: args.interval,
         tolerance: args.tolerance,
         method,
         sets,
-        timeout,
-    })
+        ..SimulateOptions::default()
+    };
+    Ok((run, timeout))
 }
 
 fn parse_set(text: &str) -> Result<(String, f64), ToolError> {
@@ -174,7 +177,7 @@ fn execute(args: &SweepArgs, plan: &Plan) -> Result<(), ToolError> {
     let jobs = args.jobs.map_or_else(default_jobs, usize::from);
     let bar = progress_bar(points.len());
     let clock = Instant::now();
-    let results = run_points(plan, &points, jobs, &|| bar.inc(1));
+    let (results, compilation) = run_points(plan, &points, jobs, &|| bar.inc(1));
     let wall = clock.elapsed().as_secs_f64();
     bar.finish_and_clear();
     let text = table::csv(plan, &results, !args.no_timing);
@@ -194,6 +197,7 @@ fn execute(args: &SweepArgs, plan: &Plan) -> Result<(), ToolError> {
         results.len(),
         results.len() as f64 / wall.max(1e-9)
     );
+    eprintln!("sweep: {}", compilation.describe());
     Ok(())
 }
 

@@ -1,10 +1,12 @@
-//! Running the points of a sweep: the model is flattened once; each point applies its
-//! parameter values to a copy of the flat model (as `--set` does), and is analysed, compiled
-//! and simulated once, in parallel on a rayon pool. The analysis folds parameter values into
-//! the equations (structure/expr.rs), so a compiled model cannot take new values: every
-//! point compiles its own. Parameters that fix the structure were decided during
-//! instantiation and are no longer read by any equation: sweeping one is refused
-//! ([`check_axes`]). Reads the flat model; writes nothing but the results it returns.
+//! Running the points of a sweep, in parallel on a rayon pool. The model is flattened once
+//! and, where the structure allows, analysed and compiled once with the swept parameters
+//! tunable (`once`): each point runs a copy of the compiled model with its own values.
+//! Where it does not (a sample interval, a delay time, a min/max or a time rate that reads a
+//! swept parameter, or the tunable model does not compile), each point applies its values
+//! to a copy of the flat model (as `--set` does) and is analysed, compiled and simulated on
+//! its own. Parameters that fix the structure were decided during instantiation and are
+//! no longer read by any equation: sweeping one is refused (`check`). Reads the flat
+//! model; writes nothing but the results it returns.
 
 use std::time::{Duration, Instant};
 
@@ -12,12 +14,12 @@ use rayon::prelude::*;
 
 use super::grid::Axis;
 use super::measure::Measure;
+use super::once::{Compilation, CompiledOnce};
 use super::window::WindowReader;
 use crate::diagnostics::Report;
-use crate::diagnostics::{SourceMap, ToolError};
-use crate::flat::{Equation, EquationKind, FlatExpr, FlatModel, VarId, Variability};
+use crate::diagnostics::SourceMap;
+use crate::flat::FlatModel;
 use crate::pipeline::SimulateOptions;
-use crate::solve::Method;
 
 /// Everything the points share.
 pub struct Plan {
@@ -26,23 +28,13 @@ pub struct Plan {
     pub sources: SourceMap,
     pub axes: Vec<Axis>,
     pub measures: Vec<Measure>,
-    pub run: RunOptions,
-    /// Statistics are taken from this time on (`NEG_INFINITY`: the whole run).
-    pub window_from: f64,
-}
-
-/// The simulation options every point runs with.
-#[derive(Clone, Debug)]
-pub struct RunOptions {
-    pub start: Option<f64>,
-    pub stop: Option<f64>,
-    pub interval: Option<f64>,
-    pub tolerance: Option<f64>,
-    pub method: Method,
-    /// `--set` values common to all points (a swept value overrides one).
-    pub sets: Vec<(String, f64)>,
+    /// The options every point runs with; `sets` are the values common to all points (a
+    /// swept value overrides one). `vars` and `deadline` are set per point.
+    pub run: SimulateOptions,
     /// Wall-clock limit of one point.
     pub timeout: Option<Duration>,
+    /// Statistics are taken from this time on (`NEG_INFINITY`: the whole run).
+    pub window_from: f64,
 }
 
 /// The outcome of one point.
@@ -76,32 +68,56 @@ impl Plan {
         let stop = self.run.stop.or(e.stop_time).unwrap_or(start + 1.0);
         (start, stop)
     }
+
+    /// The `--set` values of one point: the common ones, then the swept ones.
+    pub fn sets(&self, values: &[f64]) -> Vec<(String, f64)> {
+        let mut sets = self.run.sets.clone();
+        let swept = self.axes.iter().map(|a| a.name.clone());
+        sets.extend(swept.zip(values.iter().copied()));
+        sets
+    }
+
+    /// The options of one point's run, starting now.
+    pub fn point_options(&self, values: &[f64]) -> SimulateOptions {
+        SimulateOptions {
+            sets: self.sets(values),
+            vars: self.needed_variables(),
+            deadline: self.timeout.and_then(|d| Instant::now().checked_add(d)),
+            ..self.run.clone()
+        }
+    }
 }
 
 /// Every point, on `jobs` threads; the results come back in the order of `points`, whatever
-/// the number of threads. `done` is called after each point (the progress bar). If the
-/// threads cannot be started, the points run one after the other.
+/// the number of threads, with how the model was compiled. `done` is called after each
+/// point (the progress bar). If the threads cannot be started, the points run one after
+/// the other.
 pub fn run_points(
     plan: &Plan,
     points: &[Vec<f64>],
     jobs: usize,
     done: &(dyn Fn() + Sync),
-) -> Vec<PointResult> {
+) -> (Vec<PointResult>, Compilation) {
+    let (once, compilation) = CompiledOnce::prepare(plan, points);
     let one = |p: &Vec<f64>| {
-        let result = run_point(plan, p);
+        let result = run_point(plan, once.as_ref(), p);
         done();
         result
     };
-    match rayon::ThreadPoolBuilder::new().num_threads(jobs).build() {
+    let results = match rayon::ThreadPoolBuilder::new().num_threads(jobs).build() {
         Ok(pool) => pool.install(|| points.par_iter().map(one).collect()),
         Err(_) => points.iter().map(one).collect(),
-    }
+    };
+    (results, compilation)
 }
 
 /// One point; a panic inside hydrosim becomes the point's error, so the sweep goes on.
-pub fn run_point(plan: &Plan, values: &[f64]) -> PointResult {
+pub fn run_point(plan: &Plan, once: Option<&CompiledOnce>, values: &[f64]) -> PointResult {
     let clock = Instant::now();
-    let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| simulate(plan, values)));
+    let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| match once {
+        Some(once) => once.simulate(plan, values),
+        None => simulate(plan, values),
+    }));
     let (measures, error) = match outcome {
         Ok(Ok(measures)) => (measures, None),
         Ok(Err(error)) => (Vec::new(), Some(error)),
@@ -123,37 +139,32 @@ pub fn run_point(plan: &Plan, values: &[f64]) -> PointResult {
     }
 }
 
+/// One point analysed, compiled and simulated on its own.
 fn simulate(plan: &Plan, values: &[f64]) -> Result<Vec<f64>, String> {
-    let run = &plan.run;
-    let mut sets = run.sets.clone();
-    sets.extend(
-        plan.axes
-            .iter()
-            .map(|a| a.name.clone())
-            .zip(values.iter().copied()),
-    );
-    let needed = plan.needed_variables();
-    let options = SimulateOptions {
-        start: run.start,
-        stop: run.stop,
-        interval: run.interval,
-        tolerance: run.tolerance,
-        method: run.method,
-        sets,
-        vars: needed.clone(),
-        deadline: run.timeout.and_then(|d| Instant::now().checked_add(d)),
-        ..SimulateOptions::default()
-    };
-    let mut reader = WindowReader::new(plan.window_from, needed.clone());
+    let options = plan.point_options(values);
+    let mut reader = WindowReader::new(plan.window_from, options.vars.clone());
     let mut report = Report::new();
     let outcome = report.simulate(plan.flat.clone(), &options, &mut reader);
     if outcome.is_none_or(|o| o.failure.is_some()) {
-        let rendered = crate::diagnostics::render(&plan.sources, &report.diagnostics);
-        return Err(first_line(&rendered));
+        return Err(first_error(plan, &report));
     }
+    measures(plan, &reader)
+}
+
+/// The first error of a point's report, on one line.
+pub(super) fn first_error(plan: &Plan, report: &Report) -> String {
+    first_line(&crate::diagnostics::render(
+        &plan.sources,
+        &report.diagnostics,
+    ))
+}
+
+/// The measures of a run from the rows `reader` took.
+pub(super) fn measures(plan: &Plan, reader: &WindowReader) -> Result<Vec<f64>, String> {
     if let Some(row) = reader.bad_row() {
         return Err(format!("a result row could not be read (a bug): {row}"));
     }
+    let needed = plan.needed_variables();
     let measures = plan.measures.iter().map(|m| {
         let calls: Vec<f64> = (m.calls.iter())
             .map(|(kind, name)| {
@@ -174,118 +185,4 @@ fn first_line(rendered: &str) -> String {
         Some(place) => format!("{message} (at {place})"),
         None => message,
     }
-}
-
-/// Refuses a swept name that is not a parameter, or a parameter no equation, binding or
-/// attribute reads: one that fixed the structure (an array size, a conditional component,
-/// an if-equation's condition) was decided during instantiation, so every point would
-/// silently be the same model.
-pub fn check_axes(flat: &FlatModel, axes: &[Axis]) -> Result<(), ToolError> {
-    let read = variables_read(flat);
-    for axis in axes {
-        let Some(id) = flat.find(&axis.name) else {
-            let names = (flat.variables.iter())
-                .filter(|v| v.variability == Variability::Parameter)
-                .map(|v| v.name.as_str());
-            let hint = crate::instantiate::suggestions(&axis.name, names);
-            return Err(ToolError::new(
-                "E0602",
-                format!("--param: the model has no parameter `{}`", axis.name),
-            )
-            .with_suggestions(&hint));
-        };
-        if flat.variable(id).variability != Variability::Parameter {
-            let message = format!("--param: `{}` is not a parameter", axis.name);
-            return Err(ToolError::new("E0602", message));
-        }
-        if !read[id.0 as usize] {
-            let message = format!(
-                "--param: no equation reads `{}`: it fixes the structure of the model (or is unused), so sweeping it would repeat one model",
-                axis.name
-            );
-            return Err(ToolError::new("E0602", message).with_note(
-                "a parameter used for an array size, a conditional component or an if-equation's condition is decided when the model is instantiated; give it as a modifier of a model that extends this one",
-            ));
-        }
-    }
-    Ok(())
-}
-
-/// Per flat variable: whether an equation, a binding or an attribute reads it.
-fn variables_read(flat: &FlatModel) -> Vec<bool> {
-    let mut ids = Vec::new();
-    for e in flat.equations.iter().chain(&flat.initial_equations) {
-        equation_reads(e, &mut ids);
-    }
-    for v in &flat.variables {
-        let a = &v.attributes;
-        let exprs = [&v.binding, &a.start, &a.min, &a.max, &a.nominal];
-        exprs
-            .into_iter()
-            .flatten()
-            .for_each(|e| e.variables(&mut ids));
-    }
-    let mut read = vec![false; flat.variables.len()];
-    for VarId(i) in ids {
-        read[i as usize] = true;
-    }
-    read
-}
-
-fn equation_reads(e: &Equation, out: &mut Vec<VarId>) {
-    let branches = |bs: &[(FlatExpr, Vec<Equation>)], out: &mut Vec<VarId>| {
-        for (c, eqs) in bs {
-            c.variables(out);
-            eqs.iter().for_each(|e| equation_reads(e, out));
-        }
-    };
-    match &e.kind {
-        EquationKind::Equal(a, b) => {
-            a.variables(out);
-            b.variables(out);
-        }
-        EquationKind::FlowSum(terms) => out.extend(terms.iter().map(|(_, v)| *v)),
-        EquationKind::If {
-            branches: bs,
-            otherwise,
-        } => {
-            branches(bs, out);
-            otherwise.iter().for_each(|e| equation_reads(e, out));
-        }
-        EquationKind::When { branches: bs } => branches(bs, out),
-        EquationKind::Reinit(v, x) => {
-            out.push(*v);
-            x.variables(out);
-        }
-        EquationKind::Assert {
-            condition, message, ..
-        } => {
-            condition.variables(out);
-            message.variables(out);
-        }
-        EquationKind::Terminate(m) => m.variables(out),
-    }
-}
-
-/// Refuses a measure of a variable that is not a result column.
-pub fn check_measures(flat: &FlatModel, measures: &[Measure]) -> Result<(), ToolError> {
-    for (_, name) in measures.iter().flat_map(|m| &m.calls) {
-        let variable = flat.find(name).map(|id| flat.variable(id));
-        let message = match variable.map(|v| v.variability) {
-            Some(Variability::Continuous | Variability::Discrete) => continue,
-            Some(_) => format!("--measure: `{name}` is a parameter or constant, not a result"),
-            None => format!("--measure: the model has no variable `{name}`"),
-        };
-        let names = (flat.variables.iter())
-            .filter(|v| {
-                matches!(
-                    v.variability,
-                    Variability::Continuous | Variability::Discrete
-                )
-            })
-            .map(|v| v.name.as_str());
-        let hint = crate::instantiate::suggestions(name, names);
-        return Err(ToolError::new("E0604", message).with_suggestions(&hint));
-    }
-    Ok(())
 }

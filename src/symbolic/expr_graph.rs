@@ -15,6 +15,9 @@ use crate::flat::VarId;
 #[derive(Clone, Debug, Default)]
 pub struct ExprGraph {
     nodes: Vec<Node>,
+    /// Per node: whether it reads a tunable parameter ([`Node::Param`]) and otherwise only
+    /// constants and constant operations (see [`ExprGraph::is_tunable`]).
+    tunable: Vec<bool>,
     // Lookup only; ids come from `nodes`, so iteration order never matters.
     index: HashMap<Node, ExprId>,
 }
@@ -42,7 +45,9 @@ impl ExprGraph {
             return *id;
         }
         let id = ExprId(self.nodes.len() as u32);
+        let tunable = self.reads_only_tunable(&node);
         self.nodes.push(node.clone());
+        self.tunable.push(tunable);
         self.index.insert(node, id);
         id
     }
@@ -53,6 +58,34 @@ impl ExprGraph {
 
     pub fn var(&mut self, v: VarId) -> ExprId {
         self.intern(Node::Var(v))
+    }
+
+    /// The tunable parameter `v` (see [`Node::Param`]).
+    pub fn param(&mut self, v: VarId) -> ExprId {
+        self.intern(Node::Param(v))
+    }
+
+    /// Whether `id` is a parameter expression that reads a tunable parameter: a
+    /// [`Node::Param`], or a constant operation whose operands are constants or such
+    /// expressions, at least one of them. Constant during a run, but not a constant node;
+    /// a graph without tunable parameters has none.
+    pub fn is_tunable(&self, id: ExprId) -> bool {
+        self.tunable.get(id.0 as usize).copied().unwrap_or(false)
+    }
+
+    /// A constant, or a parameter expression of tunable parameters: fixed during a run.
+    pub fn is_run_constant(&self, id: ExprId) -> bool {
+        self.as_const(id).is_some() || self.is_tunable(id)
+    }
+
+    fn reads_only_tunable(&self, node: &Node) -> bool {
+        if let Node::Param(_) = node {
+            return true;
+        }
+        let operands = node.operands();
+        node.is_constant_operation()
+            && operands.iter().any(|o| self.is_tunable(*o))
+            && operands.iter().all(|o| self.is_run_constant(*o))
     }
 
     pub fn der(&mut self, v: VarId) -> ExprId {
@@ -175,6 +208,12 @@ impl ExprGraph {
         if let (Some(x), Some(y)) = (self.as_const(a), self.as_const(b)) {
             return self.boolean(relation_holds(r, x, y));
         }
+        // A relation of parameters never changes during a run: no event (spec 3.8.3).
+        let c = if self.is_run_constant(a) && self.is_run_constant(b) {
+            Crossing::NoEvent
+        } else {
+            c
+        };
         self.intern(Node::Compare(r, c, a, b))
     }
 

@@ -87,6 +87,10 @@ pub enum Node {
     Var(VarId),
     /// The time derivative `der(v)` of a flat variable.
     Der(VarId),
+    /// A tunable parameter: constant during a run, but not folded into the expressions
+    /// that read it; the tape loads it from the parameter's own slot, so a compiled model
+    /// can be run again with a new value (a sweep). Its time derivative is 0.
+    Param(VarId),
     /// `pre(v)`: the value of a discrete variable before the current event.
     Pre(VarId),
     Time,
@@ -118,7 +122,8 @@ pub enum Node {
 
 impl Node {
     /// Whether this node's value is fixed by its operands alone: not a variable, `time`, a
-    /// delay, a sample or `initial()`/`terminal()`.
+    /// delay, a sample or `initial()`/`terminal()`. A tunable parameter is (it is constant
+    /// during a run).
     pub fn is_constant_operation(&self) -> bool {
         !matches!(
             self,
@@ -138,6 +143,7 @@ impl Node {
         match self {
             Node::Const(_)
             | Node::Var(_)
+            | Node::Param(_)
             | Node::Der(_)
             | Node::Pre(_)
             | Node::Time

@@ -89,7 +89,7 @@ fn pieces(
     let bin = |a: ExprId, op: &'static str, b: ExprId, l: u8, r: u8| vec![E(a, l), T(op), E(b, r)];
     match g.node(id) {
         Node::Const(c) => vec![Task::Owned(number(c.value()))],
-        Node::Var(v) => vec![Task::Owned(name(*v))],
+        Node::Var(v) | Node::Param(v) => vec![Task::Owned(name(*v))],
         Node::Der(v) => vec![T("der("), Task::Owned(name(*v)), T(")")],
         Node::Pre(v) => vec![T("pre("), Task::Owned(name(*v)), T(")")],
         Node::Time => vec![T("time")],

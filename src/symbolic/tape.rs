@@ -53,7 +53,7 @@ pub struct DelayInfo {
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum TapeError {
-    /// A leaf (`Var`, `Der`, `Pre`) the slot mapping has no slot for.
+    /// A leaf (`Var`, `Param`, `Der`, `Pre`) the slot mapping has no slot for.
     NoSlot(Node),
     /// A step names an expression id not in the graph.
     NoSuchExpr(ExprId),
@@ -123,7 +123,8 @@ pub struct Tape {
 static NEXT_TAPE: AtomicU64 = AtomicU64::new(1);
 
 impl Tape {
-    /// Compiles `steps`. `slot_of` maps each `Var`, `Der` and `Pre` leaf to its input slot.
+    /// Compiles `steps`. `slot_of` maps each `Var`, `Param`, `Der` and `Pre` leaf to its
+    /// input slot.
     pub fn compile(
         g: &ExprGraph,
         steps: &[Step],
@@ -295,7 +296,7 @@ impl<'a> Compiler<'a> {
             return Ok(());
         }
         let slot = match node {
-            Node::Var(_) | Node::Der(_) | Node::Pre(_) => {
+            Node::Var(_) | Node::Param(_) | Node::Der(_) | Node::Pre(_) => {
                 let s = (self.slot_of)(node).ok_or_else(|| TapeError::NoSlot(node.clone()))?;
                 match self.slot_deps.get(&s) {
                     Some(d) => deps.extend(d.iter().copied()),
@@ -338,7 +339,9 @@ impl<'a> Compiler<'a> {
     fn op(&mut self, id: ExprId, node: &Node, slot: Option<u32>) -> Op {
         let r = |e: &ExprId| self.reg[e];
         match node {
-            Node::Var(_) | Node::Der(_) | Node::Pre(_) => Op::Load(slot.unwrap_or(0)),
+            Node::Var(_) | Node::Param(_) | Node::Der(_) | Node::Pre(_) => {
+                Op::Load(slot.unwrap_or(0))
+            }
             // Constants live in preloaded registers and never get here.
             Node::Const(_) | Node::Time => Op::Time,
             Node::Initial => Op::Initial,

@@ -57,7 +57,7 @@ pub fn contains(g: &ExprGraph, e: ExprId, target: ExprId) -> bool {
 }
 
 /// A straightforward evaluator, used as the reference the tape is tested against and for
-/// evaluating parameter expressions. `leaf` gives the value of `Var`, `Der`, `Pre`, `Time`,
+/// evaluating parameter expressions. `leaf` gives the value of `Var`, `Param`, `Der`, `Pre`, `Time`,
 /// `Initial`, `Terminal` and `Sample` nodes; `call` evaluates user functions. Relations are
 /// evaluated literally (no event hysteresis) and `delay(e, T, Tmax)` evaluates to the current
 /// value of `e`, i.e. as if the delay time were zero — the reference has no history.
@@ -76,6 +76,7 @@ pub fn eval_reference(
         let value = match g.node(id) {
             Node::Const(c) => c.value(),
             n @ (Node::Var(_)
+            | Node::Param(_)
             | Node::Der(_)
             | Node::Pre(_)
             | Node::Time
