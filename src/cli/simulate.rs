@@ -7,30 +7,8 @@ use std::fs::File;
 use std::io::{self, BufWriter, Write};
 use std::path::PathBuf;
 
-use clap::ValueEnum;
 use hydrosim::diagnostics::Report;
-use hydrosim::pipeline::{LibraryOptions, SimulateOptions, SimulationOutcome};
-use hydrosim::solve::Method;
-
-#[derive(Clone, Copy, ValueEnum)]
-pub enum MethodArg {
-    /// Variable-order BDF (default).
-    Bdf,
-    /// Singly diagonally implicit Runge-Kutta, order 3/4: cheap restarts after events.
-    Esdirk34,
-    /// TR-BDF2, order 2, one-step.
-    TrBdf2,
-}
-
-impl MethodArg {
-    fn method(self) -> Method {
-        match self {
-            MethodArg::Bdf => Method::Bdf,
-            MethodArg::Esdirk34 => Method::Esdirk34,
-            MethodArg::TrBdf2 => Method::TrBdf2,
-        }
-    }
-}
+use hydrosim::pipeline::{LibraryOptions, RunArgs, SimulateOptions, SimulationOutcome};
 
 #[derive(clap::Args)]
 pub struct SimulateArgs {
@@ -39,23 +17,8 @@ pub struct SimulateArgs {
     /// The class to simulate when the file defines several.
     #[arg(long)]
     pub model: Option<String>,
-    /// Start time in s (default: the model's experiment annotation, else 0).
-    #[arg(long)]
-    pub start: Option<f64>,
-    /// Stop time in s (default: experiment annotation, else start + 1).
-    #[arg(long)]
-    pub stop: Option<f64>,
-    /// Output interval in s (default: experiment annotation, else 1/500 of the run).
-    #[arg(long)]
-    pub interval: Option<f64>,
-    /// Relative and absolute tolerance (default: experiment annotation, else 1e-6).
-    #[arg(long)]
-    pub tolerance: Option<f64>,
-    #[arg(long, value_enum, default_value_t = MethodArg::Bdf)]
-    pub method: MethodArg,
-    /// Override a parameter: `--set m=25` (repeatable).
-    #[arg(long = "set", value_name = "NAME=VALUE", value_parser = parse_set)]
-    pub sets: Vec<(String, f64)>,
+    #[command(flatten)]
+    pub run: RunArgs,
     /// Write the CSV here (default: standard output).
     #[arg(long, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,
@@ -70,15 +33,6 @@ pub struct SimulateArgs {
     pub timeout: Option<std::time::Duration>,
     #[command(flatten)]
     pub plot: hydrosim::plot::cli::SimulatePlotArgs,
-}
-
-fn parse_set(text: &str) -> Result<(String, f64), String> {
-    let (name, value) = text.split_once('=').ok_or("expected NAME=VALUE")?;
-    let value: f64 = value
-        .trim()
-        .parse()
-        .map_err(|_| format!("`{value}` is not a number"))?;
-    Ok((name.trim().to_string(), value))
 }
 
 pub fn simulate(args: &SimulateArgs, library: &LibraryOptions) -> u8 {
@@ -103,18 +57,13 @@ pub fn simulate(args: &SimulateArgs, library: &LibraryOptions) -> u8 {
     };
     let mut out = plot.tee(out);
     let options = SimulateOptions {
-        start: args.start,
-        stop: args.stop,
-        interval: args.interval,
-        tolerance: args.tolerance,
-        method: args.method.method(),
-        sets: args.sets.clone(),
         vars: args.vars.clone(),
         deadline: args
             .timeout
             .and_then(|d| std::time::Instant::now().checked_add(d)),
         interrupt: controls::ctrl_c_flag(),
         progress: controls::progress_bar(),
+        ..args.run.options()
     };
     let outcome = report.simulate(flat, &options, &mut out);
     let _ = out.flush();

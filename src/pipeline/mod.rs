@@ -22,9 +22,11 @@ use crate::structure::StructureError;
 use crate::symbolic::TapeError;
 use crate::syntax::{self, SourceMap, SyntaxError, ast::FileId, ast::StoredDefinition};
 
+mod args;
 mod failure;
 mod simulate;
 mod tunable;
+pub use args::{MethodArg, RunArgs};
 pub use failure::{Changed, Culprits, Domain, DomainCall, EquationRef, RunFailure, RunFailureKind};
 pub use simulate::{
     SimulateOptions, SimulationOutcome, analyse, compile, method_name, set_parameters, simulate,

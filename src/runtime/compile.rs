@@ -184,7 +184,7 @@ pub fn compile(model: &FlatModel, analysis: &Analysis) -> Result<CompiledModel, 
     let segments = segments(dae, sorted, n)?;
     let (discrete, whens, asserts) = discrete_tape(dae, sorted, n)?;
     let (names, columns) = columns(model, dae, aliases);
-    let ranges = column_ranges(model, dae);
+    let ranges = column_ranges(dae);
     let start = dae.start.iter().map(|s| s.unwrap_or(0.0)).collect();
     let nominal = dae
         .nominal
@@ -445,12 +445,15 @@ fn discrete_tape(dae: &Dae, sorted: &SortedSystem, n: usize) -> Result<DiscreteP
     ))
 }
 
-/// Every non-parameter flat variable is a column, in flat order; aliases read what they
-/// alias.
+/// The flat variables that are result columns, in column order: every one that is not a
+/// parameter, in flat order.
+fn result_variables(dae: &Dae) -> impl Iterator<Item = usize> + '_ {
+    (0..dae.roles.len()).filter(|v| dae.roles[*v] != Role::Parameter)
+}
+
 /// The ranges of the result columns, in the order of [`columns`].
-fn column_ranges(model: &FlatModel, dae: &Dae) -> Vec<ColumnRange> {
-    let results = (0..model.variables.len()).filter(|v| dae.roles[*v] != Role::Parameter);
-    results
+fn column_ranges(dae: &Dae) -> Vec<ColumnRange> {
+    result_variables(dae)
         .enumerate()
         .filter(|(_, v)| dae.min[*v].is_some() || dae.max[*v].is_some())
         .map(|(column, v)| {
@@ -471,6 +474,7 @@ fn column_ranges(model: &FlatModel, dae: &Dae) -> Vec<ColumnRange> {
         .collect()
 }
 
+/// The result columns ([`result_variables`]) by name; aliases read what they alias.
 fn columns(model: &FlatModel, dae: &Dae, aliases: &[Alias]) -> (Vec<String>, Vec<Column>) {
     let mut alias_of = vec![None; model.variables.len()];
     for a in aliases {
@@ -478,11 +482,8 @@ fn columns(model: &FlatModel, dae: &Dae, aliases: &[Alias]) -> (Vec<String>, Vec
     }
     let mut names = Vec::new();
     let mut columns = Vec::new();
-    for (v, var) in model.variables.iter().enumerate() {
-        if dae.roles[v] == Role::Parameter {
-            continue;
-        }
-        names.push(var.name.clone());
+    for v in result_variables(dae) {
+        names.push(model.variables[v].name.clone());
         columns.push(match alias_of[v] {
             Some(AliasValue::Const(c)) => Column::Const(c),
             Some(AliasValue::Var { of, negated: false }) => Column::Slot(of.0),

@@ -12,8 +12,7 @@ use super::run::Plan;
 use super::{check_axes, check_measures, grid, parse_axis, parse_measure, run_points, table};
 use crate::diagnostics::Report;
 use crate::diagnostics::{ToolError, render_tool_error};
-use crate::pipeline::{LibraryOptions, SimulateOptions};
-use crate::solve::Method;
+use crate::pipeline::{LibraryOptions, RunArgs, SimulateOptions};
 
 #[derive(clap::Args, Debug)]
 pub struct SweepArgs {
@@ -41,23 +40,10 @@ pub struct SweepArgs {
     /// The table: one CSV row per point.
     #[arg(long, value_name = "FILE.csv")]
     pub out: PathBuf,
-    /// Start time in s (default: the model's experiment annotation, else 0).
-    #[arg(long)]
-    pub start: Option<f64>,
-    /// Stop time in s (default: experiment annotation, else start + 1).
-    #[arg(long)]
-    pub stop: Option<f64>,
-    /// Output interval in s: the rows the measures are taken from.
-    #[arg(long)]
-    pub interval: Option<f64>,
-    /// Relative and absolute tolerance (default: experiment annotation, else 1e-6).
-    #[arg(long)]
-    pub tolerance: Option<f64>,
-    #[arg(long, default_value = "bdf", value_parser = ["bdf", "esdirk34", "tr-bdf2"])]
-    pub method: String,
-    /// A parameter value common to every point: `--set m=25` (repeatable).
-    #[arg(long = "set", value_name = "NAME=VALUE")]
-    pub sets: Vec<String>,
+    /// The settings of every point's run (`--interval`: the rows the measures are taken
+    /// from; `--set`: values common to every point).
+    #[command(flatten)]
+    pub run: RunArgs,
     /// Wall-clock limit of one point in s: a point that takes longer fails.
     #[arg(long, value_name = "SECONDS")]
     pub timeout: Option<f64>,
@@ -115,17 +101,8 @@ fn plan(
     Ok(plan)
 }
 
+/// The options of every point and the time limit of one.
 fn run_options(args: &SweepArgs) -> Result<(SimulateOptions, Option<Duration>), ToolError> {
-    let method = match args.method.as_str() {
-        "esdirk34" => Method::Esdirk34,
-        "tr-bdf2" => Method::TrBdf2,
-        _ => Method::Bdf,
-    };
-    let sets = args
-        .sets
-        .iter()
-        .map(|s| parse_set(s))
-        .collect::<Result<_, _>>()?;
     let timeout =
         match args.timeout {
             None => None,
@@ -133,23 +110,7 @@ fn run_options(args: &SweepArgs) -> Result<(SimulateOptions, Option<Duration>), 
                 ToolError::new("E0605", format!("--timeout {s}: not a duration in s"))
             })?),
         };
-    let run = SimulateOptions {
-        start: args.start,
-        stop: args.stop,
-        interval: args.interval,
-        tolerance: args.tolerance,
-        method,
-        sets,
-        ..SimulateOptions::default()
-    };
-    Ok((run, timeout))
-}
-
-fn parse_set(text: &str) -> Result<(String, f64), ToolError> {
-    let bad = || ToolError::new("E0601", format!("--set `{text}`: expected NAME=VALUE"));
-    let (name, value) = text.split_once('=').ok_or_else(bad)?;
-    let value: f64 = value.trim().parse().map_err(|_| bad())?;
-    Ok((name.trim().to_string(), value))
+    Ok((args.run.options(), timeout))
 }
 
 /// The window of `--periodic T --periods K`: the last K*T seconds of the run.

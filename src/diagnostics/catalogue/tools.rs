@@ -7,15 +7,15 @@ use super::Explanation;
 pub static ENTRIES: &[Explanation] = &[
     Explanation {
         code: "E0601",
-        title: "a --param or --set of `sweep` cannot be read",
-        explanation: "`hydrosim sweep` takes each swept parameter as `--param NAME=START:STOP:N` (N values from START to STOP, both included, evenly spaced) or `--param NAME=V1,V2,...` (the values listed), and fixed values as `--set NAME=VALUE`. The text given is not of that form: a missing `=`, a part that is not a finite number, N that is not a whole number >= 1, or a grid of more than a million points.",
+        title: "a --param of `sweep` cannot be read",
+        explanation: "`hydrosim sweep` takes each swept parameter as `--param NAME=START:STOP:N` (N values from START to STOP, both included, evenly spaced) or `--param NAME=V1,V2,...` (the values listed); fixed values are `--set NAME=VALUE`, as for `simulate`. The text given is not of that form: a missing `=`, a part that is not a finite number, N that is not a whole number >= 1, or a grid of more than a million points.",
         example: "",
         fix: "Write e.g. `--param dp=1e5:2e6:20` or `--param Cd=0.6,0.7`.",
     },
     Explanation {
         code: "E0602",
         title: "a swept name is not a parameter the equations read",
-        explanation: "Each point of a sweep sets the swept parameters of the flat model, as `--set` does, and simulates it. The name must be a parameter of the model, and some equation, binding or attribute must read it. A parameter that fixes the structure of the model (an array size, the condition of a conditional component or of an if-equation) was decided when the model was instantiated and is no longer read by any equation: sweeping it would run the same model at every point, so it is refused.",
+        explanation: "Each point of a sweep gives the swept parameters its values, as `--set` does, and simulates the model (compiled once with those parameters tunable where the structure allows, else once per point). The name must be a parameter of the model, and some equation, binding or attribute must read it. A parameter that fixes the structure of the model (an array size, the condition of a conditional component or of an if-equation) was decided when the model was instantiated and is no longer read by any equation: sweeping it would run the same model at every point, so it is refused.",
         example: "",
         fix: "Use a name from `hydrosim flatten` (the message suggests close ones); for a structural parameter, write one model per value, each extending the model with that value as a modifier.",
     },
