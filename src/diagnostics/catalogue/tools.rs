@@ -15,7 +15,7 @@ pub static ENTRIES: &[Explanation] = &[
     Explanation {
         code: "E0602",
         title: "a swept name is not a parameter the equations read",
-        explanation: "Each point of a sweep gives the swept parameters its values, as `--set` does, and simulates the model (compiled once with those parameters tunable where the structure allows, else once per point). The name must be a parameter of the model, and some equation, binding or attribute must read it. A parameter that fixes the structure of the model (an array size, the condition of a conditional component or of an if-equation) was decided when the model was instantiated and is no longer read by any equation: sweeping it would run the same model at every point, so it is refused.",
+        explanation: "Each point of a sweep gives the swept parameters their values, as `--set` does, and simulates the model (compiled once with those parameters tunable where the structure allows, else once per point). The name must be a parameter of the model, and some equation, binding or attribute must read it. A parameter that fixes the structure of the model (an array size, the condition of a conditional component or of an if-equation) was decided when the model was instantiated and is no longer read by any equation: sweeping it would run the same model at every point, so it is refused.",
         example: "",
         fix: "Use a name from `hydrosim flatten` (the message suggests close ones); for a structural parameter, write one model per value, each extending the model with that value as a modifier.",
     },
