@@ -163,3 +163,67 @@ fn a_swept_sample_interval_falls_back_to_compiling_each_point() {
         assert_eq!(cell(&header, row, "n"), instants, "T = {t}");
     }
 }
+
+/// The CSV of a whole run of `compiled` (a compiled model of `t`), all variables.
+fn run_compiled(
+    t: &hydrosim::pipeline::TunableModel,
+    compiled: hydrosim::runtime::CompiledModel,
+) -> Vec<u8> {
+    let (mut out, options) = (Vec::new(), hydrosim::pipeline::SimulateOptions::default());
+    let flat = &t.flat;
+    hydrosim::pipeline::simulate_compiled(flat, &t.analysis, compiled, &options, &mut out)
+        .expect("runs");
+    out
+}
+
+/// The CSV of `simulate --set` of `sets`, through the library.
+fn run_folded(flat: &hydrosim::flat::FlatModel, sets: &[(&str, f64)]) -> Vec<u8> {
+    let options = hydrosim::pipeline::SimulateOptions {
+        sets: sets.iter().map(|(n, x)| (n.to_string(), *x)).collect(),
+        ..Default::default()
+    };
+    let mut out = Vec::new();
+    hydrosim::pipeline::simulate(flat.clone(), &options, &mut out).expect("runs");
+    out
+}
+
+fn instructions(c: &hydrosim::runtime::CompiledModel) -> Vec<usize> {
+    let segments = c.segments.iter().map(|s| s.tape.len());
+    segments
+        .chain([c.discrete.len(), c.initial.len()])
+        .collect()
+}
+
+#[test]
+fn the_retuned_model_writes_the_bytes_of_the_folded_one() {
+    let s = Scratch::new("bytes");
+    s.write("Tuned.mo", TUNED);
+    let mut report = hydrosim::diagnostics::Report::new();
+    let path = s.path("Tuned.mo").display().to_string();
+    let flat = report
+        .flatten(&path, None, &Default::default())
+        .expect("flattens");
+    // Nothing swept: the tunable compilation is the folded one, tape for tape.
+    let folded = hydrosim::pipeline::compile_tunable(flat.clone(), &[], &[]).expect("compiles");
+    let analysis = hydrosim::pipeline::analyse(&flat).expect("analyses");
+    let plain = hydrosim::pipeline::compile(&flat, &analysis).expect("compiles");
+    assert_eq!(instructions(&folded.compiled), instructions(&plain));
+    assert!(folded.compiled.tuning.tunable.is_empty() && folded.compiled.tuning.tape.is_empty());
+    assert_eq!(
+        run_compiled(&folded, folded.compiled.clone()),
+        run_folded(&flat, &[])
+    );
+    // `u` swept (so k and x0 follow it): compiled at u = 2, run at u = 2 and at u = 5, every
+    // row of every column the same bytes as the model folded at that value.
+    let sets = [("u".to_string(), 2.0)];
+    let tuned = hydrosim::pipeline::compile_tunable(flat.clone(), &sets, &["u".into()]);
+    let tuned = tuned.expect("compiles");
+    assert_eq!(tuned.compiled.tuning.dependents.len(), 2, "k and x0");
+    for u in [2.0, 5.0] {
+        let mut compiled = tuned.compiled.clone();
+        compiled.retune(&[(tuned.swept[0], u)]).expect("retunes");
+        let want = run_folded(&flat, &[("u", u)]);
+        assert!(want.len() > 1000, "a whole run");
+        assert!(run_compiled(&tuned, compiled) == want, "u = {u}");
+    }
+}
