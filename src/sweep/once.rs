@@ -3,8 +3,9 @@
 //! model, sets its values ([`CompiledModel::retune`]) and runs it. The threads share the
 //! flat model and the analysis read-only and clone the compiled model from one template
 //! (behind a lock: its user functions remember their last failure, so it is not `Sync`).
-//! When the compiled model cannot take new values, [`CompiledOnce::prepare`] says why and
-//! the points are compiled one by one. Reads the plan; writes nothing but results.
+//! When the compiled model cannot take new values, [`CompiledOnce::build`] says why
+//! (`groups` then compiles once per value of the parameters it cannot tune, or per point).
+//! Reads the plan; writes nothing but results.
 
 use std::sync::Mutex;
 use std::time::Duration;
@@ -17,54 +18,29 @@ use crate::pipeline::{self, Error, TunableModel};
 use crate::runtime::{CompiledModel, RetuneError};
 use crate::structure::{Analysis, StructureError, StructureErrorKind};
 
-/// How the points' models were compiled, for the sweep's summary.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Compilation {
-    /// Once, with the swept parameters tunable; the wall time of analysing and compiling.
-    Once { wall: Duration },
-    /// Each point on its own, and why.
-    PerPoint { reason: String },
-}
-
-impl Compilation {
-    /// One line for the summary.
-    pub fn describe(&self) -> String {
-        match self {
-            Compilation::Once { wall } => format!(
-                "compiled once ({:.1} ms to analyse and compile), each point re-run with its parameter values",
-                wall.as_secs_f64() * 1e3
-            ),
-            Compilation::PerPoint { reason } => {
-                format!("compiled per point: {reason}")
-            }
-        }
-    }
-}
-
 /// The model compiled once, shared by the points.
 pub struct CompiledOnce {
     flat: FlatModel,
     analysis: Analysis,
+    /// The plan's axes that are tunable here, and their parameters.
+    axes: Vec<usize>,
     swept: Vec<VarId>,
     template: Mutex<CompiledModel>,
+    /// The wall time of analysing and compiling.
+    pub wall: Duration,
 }
 
 impl CompiledOnce {
-    /// Analyses and compiles the model with the swept parameters tunable, at the values of
-    /// the first point; `None` (and why) if the compiled model could not take new values.
-    pub fn prepare(plan: &Plan, points: &[Vec<f64>]) -> (Option<CompiledOnce>, Compilation) {
-        let per_point = |reason: String| (None, Compilation::PerPoint { reason });
-        let Some(first) = points.first() else {
-            return per_point("no points".into());
-        };
-        let swept: Vec<String> = plan.axes.iter().map(|a| a.name.clone()).collect();
-        let model = match pipeline::compile_tunable(plan.flat.clone(), &plan.sets(first), &swept) {
-            Ok(model) => model,
-            Err(e) => return per_point(compile_failure(plan, e)),
-        };
+    /// Analyses and compiles the model with the parameters of `axes` tunable, at `values`
+    /// (a point's, one per axis of the plan); `Err` says why the compiled model could not
+    /// take new values of them.
+    pub fn build(plan: &Plan, axes: &[usize], values: &[f64]) -> Result<CompiledOnce, String> {
+        let swept: Vec<String> = axes.iter().map(|&a| plan.axes[a].name.clone()).collect();
+        let model = pipeline::compile_tunable(plan.flat.clone(), &plan.sets(values), &swept)
+            .map_err(|e| compile_failure(plan, e))?;
         let untunable = &model.compiled.tuning.untunable;
         if !untunable.is_empty() {
-            return per_point(untunable.join("; "));
+            return Err(untunable.join("; "));
         }
         let wall = model.analyse_wall + model.compile_wall;
         let TunableModel {
@@ -74,14 +50,14 @@ impl CompiledOnce {
             swept,
             ..
         } = model;
-        let template = Mutex::new(compiled);
-        let once = CompiledOnce {
+        Ok(CompiledOnce {
             flat,
             analysis,
+            axes: axes.to_vec(),
             swept,
-            template,
-        };
-        (Some(once), Compilation::Once { wall })
+            template: Mutex::new(compiled),
+            wall,
+        })
     }
 
     /// One point: a copy of the compiled model with the point's values, simulated.
@@ -93,7 +69,7 @@ impl CompiledOnce {
         let options = plan.point_options(values);
         let mut report = Report::new();
         let assignments: Vec<_> = (self.swept.iter().copied())
-            .zip(values.iter().copied())
+            .zip(self.axes.iter().map(|&a| values[a]))
             .collect();
         if let Err(e) = compiled.retune(&assignments) {
             report.add(&[self.retune_error(e)]);

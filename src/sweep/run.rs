@@ -2,9 +2,10 @@
 //! and, where the structure allows, analysed and compiled once with the swept parameters
 //! tunable (`once`): each point runs a copy of the compiled model with its own values.
 //! Where it does not (a sample interval, a delay time, a min/max or a time rate that reads a
-//! swept parameter, or the tunable model does not compile), each point applies its values
-//! to a copy of the flat model (as `--set` does) and is analysed, compiled and simulated on
-//! its own. Parameters that fix the structure were decided during instantiation and are
+//! swept parameter, or the tunable model does not compile), the model is compiled once per
+//! value of the parameters it cannot tune (`groups`), or each point applies its values to a
+//! copy of the flat model (as `--set` does) and is analysed, compiled and simulated on its
+//! own. Parameters that fix the structure were decided during instantiation and are
 //! no longer read by any equation: sweeping one is refused (`check`). Reads the flat
 //! model; writes nothing but the results it returns.
 
@@ -13,8 +14,8 @@ use std::time::{Duration, Instant};
 use rayon::prelude::*;
 
 use super::grid::Axis;
+use super::groups::{Compilation, Groups};
 use super::measure::Measure;
-use super::once::{Compilation, CompiledOnce};
 use super::window::WindowReader;
 use crate::diagnostics::Report;
 use crate::diagnostics::SourceMap;
@@ -98,9 +99,9 @@ pub fn run_points(
     jobs: usize,
     done: &(dyn Fn() + Sync),
 ) -> (Vec<PointResult>, Compilation) {
-    let (once, compilation) = CompiledOnce::prepare(plan, points);
+    let (groups, compilation) = Groups::prepare(plan, points);
     let one = |p: &Vec<f64>| {
-        let result = run_point(plan, once.as_ref(), p);
+        let result = run_point(plan, groups.as_ref(), p);
         done();
         result
     };
@@ -112,11 +113,11 @@ pub fn run_points(
 }
 
 /// One point; a panic inside hydrosim becomes the point's error, so the sweep goes on.
-pub fn run_point(plan: &Plan, once: Option<&CompiledOnce>, values: &[f64]) -> PointResult {
+pub fn run_point(plan: &Plan, groups: Option<&Groups>, values: &[f64]) -> PointResult {
     let clock = Instant::now();
-    let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| match once {
-        Some(once) => once.simulate(plan, values),
-        None => simulate(plan, values),
+    let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        let shared = groups.and_then(|g| g.simulate(plan, values));
+        shared.unwrap_or_else(|| simulate(plan, values))
     }));
     let (measures, error) = match outcome {
         Ok(Ok(measures)) => (measures, None),

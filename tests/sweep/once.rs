@@ -2,8 +2,8 @@
 //! numbers as separate `simulate --set` runs (bit for bit: the tape computes the folded
 //! constants with the same operations at run time), a swept parameter read by a dependent
 //! parameter, a start value and an event's threshold, a point whose dependent parameter has
-//! no value, and the fallback to compiling per point when the structure fixes a value (a
-//! sample interval).
+//! no value, and the fallback when the structure fixes a value (a sample interval): a model
+//! per value of that parameter, or per point.
 
 use super::*;
 
@@ -27,15 +27,16 @@ equation
 end Tuned;
 "#;
 
-const SAMPLED: &str = r#"model Sampled "counts the instants of sample(0, T)"
+const SAMPLED: &str = r#"model Sampled "counts the instants of sample(0, T); x grows at rate"
   parameter Real T = 0.1;
+  parameter Real rate = 1;
   discrete Integer n(start = 0, fixed = true);
   Real x(start = 0, fixed = true);
 equation
   when sample(0, T) then
     n = pre(n) + 1;
   end when;
-  der(x) = 1;
+  der(x) = rate;
   annotation(experiment(StopTime = 1, Interval = 0.01));
 end Sampled;
 "#;
@@ -161,6 +162,42 @@ fn a_swept_sample_interval_falls_back_to_compiling_each_point() {
         // Instants 0, T, 2T, ... up to the stop time 1 s, each counted once.
         let instants = (1.0 / t).floor() + 1.0;
         assert_eq!(cell(&header, row, "n"), instants, "T = {t}");
+    }
+}
+
+#[test]
+fn a_sample_interval_swept_with_a_rate_compiles_once_per_interval() {
+    let s = Scratch::new("per-value");
+    s.write("Sampled.mo", SAMPLED);
+    let out = s.run(&[
+        "sweep",
+        "Sampled.mo",
+        "--param",
+        "T=0.3,0.45",
+        "--param",
+        "rate=1:3:3",
+        "--measure",
+        "n=final(n)",
+        "--measure",
+        "x=final(x)",
+        "--out",
+        "nx.csv",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains(
+            "sweep: compiled once per value of `T` (2 models), the other parameters re-run with their values: `T`: the interval of a sample() reads a swept parameter"
+        ),
+        "{}",
+        stderr(&out)
+    );
+    let (header, rows) = table(&s.read("nx.csv"));
+    assert_eq!(rows.len(), 6);
+    for row in &rows {
+        let (t, rate) = (cell(&header, row, "T"), cell(&header, row, "rate"));
+        assert_eq!(cell(&header, row, "n"), (1.0 / t).floor() + 1.0, "T = {t}");
+        // x = rate * t at t = 1 s.
+        assert_close(cell(&header, row, "x"), rate, 1e-9, "final(x)");
     }
 }
 
