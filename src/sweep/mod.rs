@@ -3,8 +3,8 @@
 //! whole run or the last periods of a periodic steady state) written as one CSV row per
 //! point. `grid` reads the axes, `measure` the measures, `check` checks both against the
 //! model, `window` takes the statistics from a run's rows, `run` runs the points (`once`:
-//! on one model compiled with the swept parameters tunable, `groups`: on which one), `table` writes the table,
-//! `cli` is the command.
+//! on one model compiled with the swept parameters tunable, `groups`: which points share
+//! one), `table` writes the table, `cli` is the command.
 //! Reads a model through the driver; writes the table and its units sidecar.
 
 pub mod check;
