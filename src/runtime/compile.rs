@@ -115,6 +115,8 @@ pub struct CompiledModel {
     pub samples: Vec<Vec<(f64, f64)>>,
     /// The user functions `Node::Call` indexes.
     pub functions: crate::flat::Functions,
+    /// How the tunable parameters (a sweep's) take new values; see [`CompiledModel::retune`].
+    pub tuning: super::tuning::Tuning,
 }
 
 /// Whether a node satisfying `pred` is reachable from `root`.
@@ -127,10 +129,12 @@ fn reaches(dae: &Dae, root: ExprId, pred: impl Fn(&Node) -> bool) -> bool {
 /// See [`CompiledModel::time_relations`]: the crossing function `lhs - rhs` must be
 /// `c*time + (parameters and discrete variables)` with a constant `c != 0`; returns `c`.
 /// `scratch` is the copy of the graph the derivative is built in.
+/// A slope that reads tunable parameters adds to `untunable`: the compiled one is fixed.
 fn time_relation(
     dae: &Dae,
     scratch: &mut Option<ExprGraph>,
     info: &crate::symbolic::RelationInfo,
+    untunable: &mut Vec<String>,
 ) -> Option<f64> {
     let continuous = |dae: &Dae, e: ExprId| {
         reaches(dae, e, |n| match n {
@@ -150,12 +154,15 @@ fn time_relation(
     let g = graph.sub(info.lhs, info.rhs);
     let time = graph.time();
     let slope = crate::symbolic::diff_leaf(graph, g, time).ok()?;
+    if graph.is_tunable(slope) {
+        untunable.push("the rate of a relation on time reads a swept parameter".into());
+    }
     graph.as_const(slope).filter(|c| *c != 0.0 && c.is_finite())
 }
 
 pub fn slot_of(n: usize) -> impl Fn(&Node) -> Option<u32> {
     move |node| match node {
-        Node::Var(v) => Some(v.0),
+        Node::Var(v) | Node::Param(v) => Some(v.0),
         Node::Der(v) => Some(n as u32 + v.0),
         Node::Pre(v) => Some(2 * n as u32 + v.0),
         _ => None,
@@ -177,7 +184,7 @@ pub fn compile(model: &FlatModel, analysis: &Analysis) -> Result<CompiledModel, 
     let segments = segments(dae, sorted, n)?;
     let (discrete, whens, asserts) = discrete_tape(dae, sorted, n)?;
     let (names, columns) = columns(model, dae, aliases);
-    let ranges = column_ranges(model, dae);
+    let ranges = column_ranges(dae);
     let start = dae.start.iter().map(|s| s.unwrap_or(0.0)).collect();
     let nominal = dae
         .nominal
@@ -208,12 +215,14 @@ pub fn compile(model: &FlatModel, analysis: &Analysis) -> Result<CompiledModel, 
         .collect();
     // Slopes are found by differentiating in a copy of the graph, made when first needed.
     let mut scratch = None;
+    let mut untunable = dae.untunable.clone();
+    untunable.extend(super::tuning::fixed_uses(&dae.graph, &tapes));
     let time_relations = tapes
         .iter()
         .map(|t| {
             t.relations()
                 .iter()
-                .map(|r| time_relation(dae, &mut scratch, r))
+                .map(|r| time_relation(dae, &mut scratch, r, &mut untunable))
                 .collect()
         })
         .collect();
@@ -263,6 +272,7 @@ pub fn compile(model: &FlatModel, analysis: &Analysis) -> Result<CompiledModel, 
         delay_times,
         samples,
         functions: crate::flat::Functions::new(model.functions.clone()),
+        tuning: super::tuning::tuning(model, dae, untunable)?,
     })
 }
 
@@ -435,12 +445,15 @@ fn discrete_tape(dae: &Dae, sorted: &SortedSystem, n: usize) -> Result<DiscreteP
     ))
 }
 
-/// Every non-parameter flat variable is a column, in flat order; aliases read what they
-/// alias.
+/// The flat variables that are result columns, in column order: every one that is not a
+/// parameter, in flat order.
+fn result_variables(dae: &Dae) -> impl Iterator<Item = usize> + '_ {
+    (0..dae.roles.len()).filter(|v| dae.roles[*v] != Role::Parameter)
+}
+
 /// The ranges of the result columns, in the order of [`columns`].
-fn column_ranges(model: &FlatModel, dae: &Dae) -> Vec<ColumnRange> {
-    let results = (0..model.variables.len()).filter(|v| dae.roles[*v] != Role::Parameter);
-    results
+fn column_ranges(dae: &Dae) -> Vec<ColumnRange> {
+    result_variables(dae)
         .enumerate()
         .filter(|(_, v)| dae.min[*v].is_some() || dae.max[*v].is_some())
         .map(|(column, v)| {
@@ -461,6 +474,7 @@ fn column_ranges(model: &FlatModel, dae: &Dae) -> Vec<ColumnRange> {
         .collect()
 }
 
+/// The result columns ([`result_variables`]) by name; aliases read what they alias.
 fn columns(model: &FlatModel, dae: &Dae, aliases: &[Alias]) -> (Vec<String>, Vec<Column>) {
     let mut alias_of = vec![None; model.variables.len()];
     for a in aliases {
@@ -468,11 +482,8 @@ fn columns(model: &FlatModel, dae: &Dae, aliases: &[Alias]) -> (Vec<String>, Vec
     }
     let mut names = Vec::new();
     let mut columns = Vec::new();
-    for (v, var) in model.variables.iter().enumerate() {
-        if dae.roles[v] == Role::Parameter {
-            continue;
-        }
-        names.push(var.name.clone());
+    for v in result_variables(dae) {
+        names.push(model.variables[v].name.clone());
         columns.push(match alias_of[v] {
             Some(AliasValue::Const(c)) => Column::Const(c),
             Some(AliasValue::Var { of, negated: false }) => Column::Slot(of.0),

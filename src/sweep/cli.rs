@@ -8,12 +8,11 @@ use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
-use super::run::{Plan, RunOptions};
+use super::run::Plan;
 use super::{check_axes, check_measures, grid, parse_axis, parse_measure, run_points, table};
 use crate::diagnostics::Report;
 use crate::diagnostics::{ToolError, render_tool_error};
-use crate::pipeline::LibraryOptions;
-use crate::solve::Method;
+use crate::pipeline::{LibraryOptions, RunArgs, SimulateOptions};
 
 #[derive(clap::Args, Debug)]
 pub struct SweepArgs {
@@ -41,23 +40,10 @@ pub struct SweepArgs {
     /// The table: one CSV row per point.
     #[arg(long, value_name = "FILE.csv")]
     pub out: PathBuf,
-    /// Start time in s (default: the model's experiment annotation, else 0).
-    #[arg(long)]
-    pub start: Option<f64>,
-    /// Stop time in s (default: experiment annotation, else start + 1).
-    #[arg(long)]
-    pub stop: Option<f64>,
-    /// Output interval in s: the rows the measures are taken from.
-    #[arg(long)]
-    pub interval: Option<f64>,
-    /// Relative and absolute tolerance (default: experiment annotation, else 1e-6).
-    #[arg(long)]
-    pub tolerance: Option<f64>,
-    #[arg(long, default_value = "bdf", value_parser = ["bdf", "esdirk34", "tr-bdf2"])]
-    pub method: String,
-    /// A parameter value common to every point: `--set m=25` (repeatable).
-    #[arg(long = "set", value_name = "NAME=VALUE")]
-    pub sets: Vec<String>,
+    /// The settings of every point's run (`--interval`: the rows the measures are taken
+    /// from; `--set`: values common to every point).
+    #[command(flatten)]
+    pub run: RunArgs,
     /// Wall-clock limit of one point in s: a point that takes longer fails.
     #[arg(long, value_name = "SECONDS")]
     pub timeout: Option<f64>,
@@ -99,12 +85,14 @@ fn plan(
         .collect::<Result<Vec<_>, _>>()?;
     check_axes(&flat, &axes)?;
     check_measures(&flat, &measures)?;
+    let (run, timeout) = run_options(args)?;
     let mut plan = Plan {
         flat,
         sources,
         axes,
         measures,
-        run: run_options(args)?,
+        run,
+        timeout,
         window_from: f64::NEG_INFINITY,
     };
     if let Some(period) = args.periodic {
@@ -113,17 +101,8 @@ fn plan(
     Ok(plan)
 }
 
-fn run_options(args: &SweepArgs) -> Result<RunOptions, ToolError> {
-    let method = match args.method.as_str() {
-        "esdirk34" => Method::Esdirk34,
-        "tr-bdf2" => Method::TrBdf2,
-        _ => Method::Bdf,
-    };
-    let sets = args
-        .sets
-        .iter()
-        .map(|s| parse_set(s))
-        .collect::<Result<_, _>>()?;
+/// The options of every point and the time limit of one.
+fn run_options(args: &SweepArgs) -> Result<(SimulateOptions, Option<Duration>), ToolError> {
     let timeout =
         match args.timeout {
             None => None,
@@ -131,22 +110,7 @@ fn run_options(args: &SweepArgs) -> Result<RunOptions, ToolError> {
                 ToolError::new("E0605", format!("--timeout {s}: not a duration in s"))
             })?),
         };
-    Ok(RunOptions {
-        start: args.start,
-        stop: args.stop,
-        interval: args.interval,
-        tolerance: args.tolerance,
-        method,
-        sets,
-        timeout,
-    })
-}
-
-fn parse_set(text: &str) -> Result<(String, f64), ToolError> {
-    let bad = || ToolError::new("E0601", format!("--set `{text}`: expected NAME=VALUE"));
-    let (name, value) = text.split_once('=').ok_or_else(bad)?;
-    let value: f64 = value.trim().parse().map_err(|_| bad())?;
-    Ok((name.trim().to_string(), value))
+    Ok((args.run.options(), timeout))
 }
 
 /// The window of `--periodic T --periods K`: the last K*T seconds of the run.
@@ -174,7 +138,7 @@ fn execute(args: &SweepArgs, plan: &Plan) -> Result<(), ToolError> {
     let jobs = args.jobs.map_or_else(default_jobs, usize::from);
     let bar = progress_bar(points.len());
     let clock = Instant::now();
-    let results = run_points(plan, &points, jobs, &|| bar.inc(1));
+    let (results, compilation) = run_points(plan, &points, jobs, &|| bar.inc(1));
     let wall = clock.elapsed().as_secs_f64();
     bar.finish_and_clear();
     let text = table::csv(plan, &results, !args.no_timing);
@@ -194,6 +158,7 @@ fn execute(args: &SweepArgs, plan: &Plan) -> Result<(), ToolError> {
         results.len(),
         results.len() as f64 / wall.max(1e-9)
     );
+    eprintln!("sweep: {}", compilation.describe());
     Ok(())
 }
 
