@@ -263,32 +263,3 @@ fn bad_inputs_are_errors_with_codes() {
     assert!(String::from_utf8_lossy(&out.stderr).starts_with("error[E0611]"));
     assert!(s.read("t.csv").lines().count() > 100);
 }
-
-#[test]
-fn the_rig_figures_script_runs_and_draws_every_figure() {
-    // docs/rigs/figures.sh with every run cut to 20 ms and the figures written to a scratch
-    // folder: the command docs/rigs.md documents works (the committed figures are full runs).
-    let s = Scratch::new("rig-figures");
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let out = Command::new("sh")
-        .arg(root.join("docs/rigs/figures.sh"))
-        .current_dir(&root)
-        .env("HYDROSIM", env!("CARGO_BIN_EXE_hydrosim"))
-        .env("STOP", "0.02")
-        .env("OUT", &s.0)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    for drive in ["hbc030", "hpd"] {
-        for experiment in ["sinetracking", "ramptracking"] {
-            for what in ["position", "velocity", "pA"] {
-                let name = format!("{drive}-{experiment}-{what}.png");
-                assert_eq!(png_size(&s.bytes(&name)), (900, 450), "{name}");
-            }
-        }
-    }
-}

@@ -4,8 +4,10 @@
 //! pressure, gas-spring frequency, leakage power), never taken from an earlier run. The runs
 //! use the embedded library, so each class also proves that `hydrosim simulate CLASS` finds
 //! it with no path. Each test prints its wall time and real-time factor (`--nocapture`).
-//! The long HBC runs are cut with a shorter stop time (named in each test); the sweeps that
-//! produce the numbers of docs/rigs.md are `#[ignore]`d tests in tests/rigs/sweeps.rs.
+//! The long HBC runs are cut with a shorter stop time (named in each test). docs/rigs.md is
+//! written by docs/rigs/regenerate.sh (`the_regenerate_command_...` runs it in its quick
+//! mode); the `#[ignore]`d tests of tests/rigs/sweeps.rs run the same kind of sweeps through
+//! the library API.
 
 use hydrosim::diagnostics::Report;
 use hydrosim::pipeline::LibraryOptions;
@@ -335,4 +337,126 @@ fn every_experiment_flattens_by_class_name_with_an_experiment_annotation() {
         let flat = flat.unwrap_or_else(|| panic!("{class}: {}", report.render()));
         assert!(flat.experiment.stop_time.is_some(), "{class}: no StopTime");
     }
+}
+
+/// docs/rigs/regenerate.sh, the one command behind docs/rigs.md, in its quick mode (every
+/// run cut short, fewer sweep points) into a scratch folder: it must fill every value of
+/// the template, write every table with a row per experiment or sweep point, and draw every
+/// figure the page shows, each a small PNG. The physics is asserted by the tests above; the
+/// quick numbers mean nothing.
+#[test]
+fn the_regenerate_command_writes_every_table_and_figure() {
+    let root = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let dir = std::env::temp_dir().join(format!("hydrosim-rigs-regen-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let started = std::time::Instant::now();
+    let out = std::process::Command::new("sh")
+        .arg(root.join("docs/rigs/regenerate.sh"))
+        .current_dir(&root)
+        .env("HYDROSIM", env!("CARGO_BIN_EXE_hydrosim"))
+        .env("QUICK", "1")
+        .env("OUT", &dir)
+        .env_remove("KEEP")
+        .env_remove("REUSE")
+        .output()
+        .unwrap();
+    let log = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{log}");
+    eprintln!(
+        "regenerate.sh QUICK=1: {:.1} s wall",
+        started.elapsed().as_secs_f64()
+    );
+    let md = std::fs::read_to_string(dir.join("rigs.md")).unwrap();
+    assert!(!md.contains("{{"), "a value of the template was not filled");
+    assert!(
+        md.contains("QUICK mode"),
+        "the page does not say it is a quick run"
+    );
+    // (the header of a table, its rows): one per experiment, per sweep point, per sweep.
+    let tables = [
+        ("| experiment | stop (s) |", 8),
+        ("| trajectory | HBC (J) |", 3),
+        ("| duty | Q_load (l/min) |", 4),
+        ("| duty | Q_load (l/min at 10 bar) |", 2),
+        ("| sweep | points (failed) |", 3),
+        ("| experiment | BDF tolerance |", 8),
+    ];
+    for (header, rows) in tables {
+        let found = table_rows(&md, header);
+        assert!(!found.is_empty(), "no table `{header}`");
+        for t in &found {
+            assert_eq!(t.len(), rows, "table `{header}`: {t:?}");
+            assert_numbers_in(t);
+        }
+    }
+    // Forward with static and with plate check valves: two tables of the same header.
+    assert_eq!(table_rows(&md, "| duty | Q_load (l/min) |").len(), 2);
+    assert_every_figure_drawn(&md, &dir);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The body rows of every table whose header starts with `header`.
+fn table_rows(md: &str, header: &str) -> Vec<Vec<String>> {
+    let lines: Vec<&str> = md.lines().collect();
+    let mut tables = Vec::new();
+    for (i, line) in lines.iter().enumerate() {
+        if line.starts_with(header) {
+            let body = lines[i + 2..]
+                .iter()
+                .take_while(|l| l.starts_with('|'))
+                .map(|l| l.to_string());
+            tables.push(body.collect());
+        }
+    }
+    tables
+}
+
+/// Every row of a generated table has a number in its second or third cell, and no cell
+/// is empty but for a failed run's (which says so).
+fn assert_numbers_in(rows: &[String]) {
+    for row in rows {
+        let cells: Vec<&str> = row.trim_matches('|').split('|').map(str::trim).collect();
+        let number = |c: &str| {
+            c.split_whitespace()
+                .next()
+                .is_some_and(|w| w.parse::<f64>().is_ok())
+        };
+        assert!(
+            cells.iter().skip(1).take(2).any(|c| number(c)),
+            "no number in `{row}`"
+        );
+        assert!(
+            row.contains("failed") || cells.iter().all(|c| !c.is_empty()),
+            "an empty cell in `{row}`"
+        );
+    }
+}
+
+/// Every `![...](rigs/NAME.png)` of the page is a PNG 900 pixels wide under 100 kB, and
+/// every PNG written is on the page.
+fn assert_every_figure_drawn(md: &str, dir: &std::path::Path) {
+    let shown: Vec<&str> = md
+        .split("](rigs/")
+        .skip(1)
+        .map(|rest| &rest[..rest.find(')').unwrap()])
+        .collect();
+    assert!(shown.len() >= 16, "{} figures on the page", shown.len());
+    for name in &shown {
+        let bytes =
+            std::fs::read(dir.join("rigs").join(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{name} is not a PNG");
+        let width = u32::from_be_bytes([bytes[16], bytes[17], bytes[18], bytes[19]]);
+        assert_eq!(width, 900, "{name}");
+        assert!(bytes.len() < 100_000, "{name}: {} bytes", bytes.len());
+    }
+    let mut written: Vec<String> = std::fs::read_dir(dir.join("rigs"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    written.sort();
+    let mut on_page: Vec<String> = shown.iter().map(|s| s.to_string()).collect();
+    on_page.sort();
+    on_page.dedup();
+    assert_eq!(written, on_page, "figures written and figures on the page");
 }

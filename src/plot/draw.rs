@@ -1,7 +1,8 @@
 //! Drawing a [`Figure`] with plotters, to PNG (bitmap backend) or SVG: panels stacked one
 //! above the other, each with its curves, labelled axes and a legend. Text is drawn with
 //! the DejaVu Sans font embedded in the binary (assets/fonts/), so no system font library
-//! is needed. Reads the figure; writes the image file.
+//! is needed. A PNG is drawn into memory and written by `png.rs` (small files). Reads the
+//! figure; writes the image file.
 
 use std::path::Path;
 
@@ -71,8 +72,12 @@ pub fn draw(figure: &Figure, path: &Path, size: (u32, u32)) -> Result<(), ToolEr
     }
     match format {
         Format::Png => {
-            let root = BitMapBackend::new(path, size).into_drawing_area();
-            render(figure, &root).and_then(|()| root.present().map_err(|e| e.to_string()))
+            let mut rgb = vec![0u8; 3 * size.0 as usize * size.1 as usize];
+            let drawn = {
+                let root = BitMapBackend::with_buffer(&mut rgb, size).into_drawing_area();
+                render(figure, &root).and_then(|()| root.present().map_err(|e| e.to_string()))
+            };
+            drawn.and_then(|()| super::png::write_png(path, size, &rgb))
         }
         Format::Svg => {
             let root = SVGBackend::new(path, size).into_drawing_area();

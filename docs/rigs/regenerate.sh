@@ -1,0 +1,76 @@
+#!/bin/sh
+# Regenerates docs/rigs.md and its figures docs/rigs/*.png: runs every experiment of the rigs
+# (HBC030, HPD), the small-signal test, the steady-state sweeps (forward with static check
+# valves, forward with plate dynamics, recuperation) with `hydrosim sweep`, and every
+# experiment again with a second method at a tenth of the tolerance; then fills the template
+# docs/rigs/rigs.template.md with the numbers and draws the figures with `hydrosim plot`.
+# Run from the repository root:
+#   sh docs/rigs/regenerate.sh          (tens of minutes: the HBC runs dominate)
+# Knobs (environment):
+#   HYDROSIM  the binary (default target/debug/hydrosim)
+#   OUT       the folder written: OUT/rigs.md and OUT/rigs/*.png (default docs)
+#   QUICK=1   every run cut short and fewer sweep points: checks that the command works
+#             (tests/rigs.rs runs it so); the numbers mean nothing then
+#   JOBS      threads of the sweeps (default 2)
+#   SECOND_CUT  a stop time for the HBC experiments' second-method runs (default: their own;
+#             ESDIRK34 at a tenth of the tolerance is the slowest part)
+#   KEEP      a folder that keeps the result tables (default: a temporary folder, removed)
+#   RUN_ONLY  with KEEP: only these parts (experiments second frequency sweeps, or one
+#             sweep: forward plate recuperation), no page
+#   REUSE=1   with KEEP: reuse the tables of an earlier run kept there (only the runs it
+#             lacks are made), e.g. to refill the page after an edit of the template
+# Needs a POSIX sh, awk and /usr/bin/time. Reads models/ through the binary; writes OUT only.
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+bin=${HYDROSIM:-target/debug/hydrosim}
+out=${OUT:-docs}
+quick=${QUICK:-0}
+jobs=${JOBS:-2}
+if [ -n "${KEEP:-}" ]; then
+    work=$KEEP
+    mkdir -p "$work"
+else
+    work=$(mktemp -d)
+    trap 'rm -rf "$work"' EXIT
+fi
+mkdir -p "$out/rigs" "$work/v" "$work/runs"
+. "$here/lib.sh"
+
+# RUN_ONLY: only these runs, into KEEP, and no page (the parts of a run split over
+# several invocations; a last one with REUSE=1 writes the page).
+if [ -n "${RUN_ONLY:-}" ]; then
+    for part in $RUN_ONLY; do
+        case $part in
+            experiments) experiments_stream ;;
+            second) second_method_stream ;;
+            frequency) natural_frequency ;;
+            sweeps) sweeps ;;
+            forward | plate | recuperation) sweeps "$part" ;;
+            *) echo "regenerate: RUN_ONLY: no part \`$part' (experiments second frequency sweeps forward plate recuperation)" >&2; exit 2 ;;
+        esac
+    done
+    exit 0
+fi
+# The load when the runs started (kept with the tables, for REUSE).
+fresh load && cut -d " " -f 1-3 /proc/loadavg > "$work/runs/load" && echo 0 0 0 > "$work/runs/load.time"
+put load "$(cat "$work/runs/load")"
+stage "experiments, the second method, the small-signal test and the sweeps (three streams)"
+experiments_stream > "$work/experiments.log" 2>&1 &
+first=$!
+second_method_stream > "$work/second.log" 2>&1 &
+second=$!
+(natural_frequency; sweeps) > "$work/sweeps.log" 2>&1 &
+third=$!
+wait "$first" || fail "experiments" "$work/experiments.log"
+wait "$second" || fail "second method" "$work/second.log"
+wait "$third" || fail "the small-signal test or a sweep" "$work/sweeps.log"
+sweep_grid
+stage "tables"
+experiment_tables
+comparison_table
+stage "figures"
+figures
+put total_wall "$(total_wall)"
+put mode "$(if [ "$quick" = 1 ]; then echo 'QUICK mode (runs cut short: these numbers mean nothing)'; else echo 'full runs'; fi)"
+fill "$here/rigs.template.md" > "$out/rigs.md"
+stage "wrote $out/rigs.md"
