@@ -24,6 +24,10 @@ calc() { awk "BEGIN { printf \"$1\", $2 }"; }
 
 # The experiments: id, class, vars. The id names the result table and the figures.
 experiments() {
+    all_experiments | awk -v only="${EXPERIMENTS:-}" 'only == "" || index(" " only " ", " " $1 " ")'
+}
+
+all_experiments() {
     cat <<'EOF'
 hbc_ramp HBC030.Experiments.RampTracking x_ref,x,v,p_A,p_0,p_min_nodes,energy.W
 hbc_sine HBC030.Experiments.SineTracking x_ref,x,v,p_A,p_0,p_min_nodes,energy.W
@@ -48,10 +52,18 @@ tolerance_of() {
 # Whether the run ID is to be made: always, but with REUSE=1 (and KEEP) only when KEEP has
 # no timing of it from an earlier run (then its tables are reused).
 fresh() {
+    [ "${PARTIAL:-0}" = 1 ] && return 1
     if [ "${REUSE:-0}" = 1 ] && [ -s "$work/runs/$1.time" ]; then
         echo "regenerate: reusing $1" >&2
         return 1
     fi
+}
+
+# Whether the run ID finished (its timing written); without PARTIAL=1 every run must have.
+has() {
+    [ -s "$work/runs/$1.time" ] && return 0
+    [ "${PARTIAL:-0}" = 1 ] || { echo "regenerate: the run $1 is missing" >&2; exit 1; }
+    return 1
 }
 
 # timed ID ARGS...: `hydrosim ARGS` with wall and CPU time in $work/runs/ID.time.
@@ -102,6 +114,7 @@ natural_frequency() {
             --set drive.d_c=0 --set drive.d_v=0 --set K_P=0 --set "drive.p_A_start=$p0" \
             --vars x,v,p_A,energy.W --out "$work/runs/freq.csv" 2> "$work/runs/freq.stats"
     fi
+    has freq || return 0
     f=$(awk -F, -v what=frequency -v t0=0.05 -f "$here/stats.awk" "$work/runs/freq.csv" | sed -n 's/^frequency=//p')
     put f_measured "$(calc '%.3f' "$f")"
     put f_dev "$(calc '%+.1f' "($f / 15.9 - 1) * 100")"
@@ -125,10 +138,12 @@ band_values() {
 # The steady-state grids (l/min for the throttle's nominal flow), run time and window.
 sweep_grid() {
     if [ "$quick" = 1 ]; then
-        fwd_duty=0.25,0.75 fwd_q=2,5 rec_duty=-0.25,-0.75 rec_q=5 sw_stop=0.04 sw_periods=2
+        fwd_duty=0.25,0.75 fwd_q=2,5 plate_q=2,5 rec_duty=-0.25,-0.75 rec_q=5
+        sw_stop=0.04 sw_periods=2
     else
-        fwd_duty=0.25,0.5,0.75 fwd_q=1,2,3.5,5,7 rec_duty=-0.25,-0.5,-0.75 rec_q=2.5,5,10
-        sw_stop=0.5 sw_periods=10
+        # The plate points are the slowest (the plates' 1 kHz dynamics): fewer flows.
+        fwd_duty=0.25,0.5,0.75 fwd_q=1,2,3.5,5,7 plate_q=1,2,5 rec_duty=-0.25,-0.5,-0.75
+        rec_q=2.5,10 sw_stop=0.5 sw_periods=10
     fi
 }
 
@@ -147,6 +162,7 @@ sweep() {
             --periodic 0.01 --periods "$sw_periods" --jobs "$jobs" "$@" \
             --out "$work/$id.csv" 2> "$work/$id.log" || fail "sweep $id" "$work/$id.log"
     fi
+    has "sweep-$id" || return 0
     line=$(grep '^sweep:' "$work/$id.log" | tail -n 1)
     put "${id}_summary" "$line"
     put "${id}_pps" "$(echo "$line" | sed -n 's/.*: \([0-9.]*\) points\/s.*/\1/p')"
@@ -157,8 +173,8 @@ sweep() {
 }
 
 forward_sweep() {
-    id=$1 class=$2
-    sweep "$id" "HBC030.Experiments.$class" "$fwd_duty" "$fwd_q" \
+    id=$1 class=$2 flows=$3
+    sweep "$id" "HBC030.Experiments.$class" "$fwd_duty" "$flows" \
         --measure 'p_A=mean(p_A)' --measure 'q_A=mean(q_A)' \
         --measure 'eta=final(E_A)/final(E_S)' --measure 'eta_R=final(E_A)/final(E_R)' \
         --measure 'p_min=min(p_0)'
@@ -174,14 +190,18 @@ recuperation_sweep() {
 sweeps() {
     sweep_grid
     case ${1:-all} in
-        forward) forward_sweep forward SteadyStateForward; return ;;
-        plate) forward_sweep plate SteadyStateForwardPlate; return ;;
+        forward) forward_sweep forward SteadyStateForward "$fwd_q"; return ;;
+        plate) forward_sweep plate SteadyStateForwardPlate "$plate_q"; return ;;
         recuperation) recuperation_sweep; return ;;
     esac
-    forward_sweep forward SteadyStateForward
-    forward_sweep plate SteadyStateForwardPlate
+    forward_sweep forward SteadyStateForward "$fwd_q"
+    forward_sweep plate SteadyStateForwardPlate "$plate_q"
     recuperation_sweep
     put sw_stop "$sw_stop"
+    put forward_flows "$(echo "$fwd_q" | sed 's/,/, /g')"
+    put plate_flows "$(echo "$plate_q" | sed 's/,/, /g')"
+    put recuperation_flows "$(echo "$rec_q" | sed 's/,/, /g')"
+    put duties "$(echo "$fwd_duty" | sed 's/,/, /g')"
     put sw_periods "$sw_periods"
     put sw_t0 "$(calc '%g' "$sw_stop - $sw_periods * 0.01")"
     steady_tables
@@ -194,6 +214,12 @@ sweep_awk() {
 }
 
 steady_tables() {
+    for id in forward plate recuperation; do
+        if ! has "sweep-$id"; then
+            # A sweep not run (PARTIAL): an empty table of its header, for plot_tables.
+            echo "point,duty,Q_load,p_A,q_A,eta,eta_R,p_min,status,error" > "$work/$id.csv"
+        fi
+    done
     for id in forward plate; do
         put "${id}_table" "$(sweep_awk "$work/$id.csv" '
             BEGIN { print "| duty | Q_load (l/min) | p_A (bar) | q_A (l/min) | eta HBC | eta resistance control | improvement (points) | p_min (bar) |"
@@ -287,9 +313,14 @@ experiment_tables() {
     put f_rigs "$(calc '%.3f' "$4")"
     put f_oil "$(calc '%.3f' "$5")"
     rows=""
-    for id in $(experiments | awk '{ print $1 }'); do
+    for id in $(all_experiments | awk '{ print $1 }'); do
+        class=$(all_experiments | awk -v id="$id" '$1 == id { print $2 }')
+        if ! has "$id"; then
+            rows="$rows| \`$class\` | not run (PARTIAL) | | | | | | | | |
+"
+            continue
+        fi
         experiment_numbers "$id"
-        class=$(experiments | awk -v id="$id" '$1 == id { print $2 }')
         g() { get "${id}_$1"; }
         node=""
         [ "$(g pmin_node)" = 0 ] && node=" (node 0)"
@@ -314,6 +345,10 @@ ${rows%?}"
 
 energy_table() {
     row() {
+        if ! has "hbc_$2" || ! has "hpd_$2"; then
+            echo "| $1 | not run (PARTIAL) | | | | |"
+            return
+        fi
         a=$(get "hbc_$2_energy_raw") b=$(get "hpd_$2_energy_raw")
         echo "| $1 | $(calc '%.1f' "$a") | $(get "hbc_$2_power") | $(calc '%.1f' "$b") | $(get "hpd_$2_power") | $(calc '%.2f' "$b == 0 ? 0 : $a / $b") |"
     }
@@ -323,6 +358,7 @@ $(row "ramp (0.05 -> 0.15 -> 0.05 m at 70 mm/s)" ramp)
 $(row "sine (0.33 Hz, +-50 mm)" sine)
 $(row "holding still" hold)"
     # The HPD at rest: the supply power over the last second against p_S G (p_A - p_T).
+    has hpd_hold && has hbc_hold && has hbc_comp || return 0
     put hpd_rest_formula "$(calc '%.2f' "100e5 * 0.2 / 60000 / 100e5 * ($(get hpd_hold_pA_end_bar) - 8) * 1e5")"
     put hpd_rest_power "$(calc '%.2f' "$(get hpd_hold_power_last)")"
     put hbc_rest_power "$(calc '%.3g' "$(get hbc_hold_power_last)")"
@@ -331,9 +367,14 @@ $(row "holding still" hold)"
 
 comparison_table() {
     rows=""
-    for id in $(experiments | awk '{ print $1 }'); do
-        class=$(experiments | awk -v id="$id" '$1 == id { print $2 }')
+    for id in $(all_experiments | awk '{ print $1 }'); do
+        class=$(all_experiments | awk -v id="$id" '$1 == id { print $2 }')
         tol=$(tolerance_of "$class")
+        if ! has "$id" || ! has "$id-2"; then
+            rows="$rows| \`$class\` | $tol | not run (PARTIAL) | | | | | |
+"
+            continue
+        fi
         status=$(second_status "$id")
         read -r wall user sys < "$work/runs/$id-2.time"
         if [ "$status" = ok ]; then
@@ -361,38 +402,46 @@ figure_name() {
 figures() {
     mkdir -p "$work/fig"
     for id in hbc_sine hbc_ramp hpd_sine hpd_ramp hbc_hold hpd_hold; do
+        has "$id" || continue
         # The figure's title is its table's file name: the class.
-        class=$(experiments | awk -v id="$id" '$1 == id { print $2 }')
+        class=$(all_experiments | awk -v id="$id" '$1 == id { print $2 }')
         cp "$work/runs/$id.csv" "$work/fig/$class.csv"
         cp "$work/runs/$id.units.csv" "$work/fig/$class.units.csv"
     done
     for id in hbc_sine hbc_ramp hpd_sine hpd_ramp; do
-        class=$(experiments | awk -v id="$id" '$1 == id { print $2 }')
+        has "$id" || continue
+        class=$(all_experiments | awk -v id="$id" '$1 == id { print $2 }')
         csv="$work/fig/$class.csv" name=$(figure_name "$id")
         "$bin" plot "$csv" --vars x_ref,x --size 900x450 -o "$out/rigs/$name-position.png"
         "$bin" plot "$csv" --vars v --size 900x450 -o "$out/rigs/$name-velocity.png"
         "$bin" plot "$csv" --vars p_A --size 900x450 -o "$out/rigs/$name-pA.png"
     done
     for id in hbc_hold hpd_hold; do
-        class=$(experiments | awk -v id="$id" '$1 == id { print $2 }')
+        has "$id" || continue
+        class=$(all_experiments | awk -v id="$id" '$1 == id { print $2 }')
         "$bin" plot "$work/fig/$class.csv" --vars x,p_A,energy.W --size 900x700 \
             -o "$out/rigs/$(figure_name "$id").png"
     done
     # Forward: one figure per duty ratio, the HBC with static and with plate check valves
     # and resistance control over the load flow.
     for duty in $(echo "$fwd_duty" | tr , ' '); do
+        has sweep-forward || has sweep-plate || break
         csv="$work/fig/efficiency forward, duty $duty.csv"
         awk -F, -v d="$duty" 'NR == 1 || $2 == d' "$work/efficiency-forward.csv" > "$csv"
         cp "$work/efficiency-forward.units.csv" "${csv%.csv}.units.csv"
-        "$bin" plot "$csv" --x q_A --vars eta_HBC,eta_HBC_plate,eta_resistance_control \
+        vars=eta_HBC,eta_HBC_plate,eta_resistance_control
+        has sweep-plate || vars=eta_HBC,eta_resistance_control
+        has sweep-forward || vars=eta_HBC_plate
+        "$bin" plot "$csv" --x q_A --vars "$vars" \
             --size 900x450 -o "$out/rigs/efficiency-forward-duty$duty.png"
     done
+    forward_figures
+    has sweep-recuperation || return 0
     csv="$work/fig/efficiency recuperation.csv"
     cp "$work/efficiency-recuperation.csv" "$csv"
     cp "$work/efficiency-recuperation.units.csv" "${csv%.csv}.units.csv"
     "$bin" plot "$csv" --x q_A --by Q_load --vars eta_recuperation --size 900x450 \
         -o "$out/rigs/efficiency-recuperation.png"
-    forward_figures
 }
 
 # The markdown of the forward figures, one per duty ratio.
@@ -404,13 +453,14 @@ forward_figures() {
 
 # The template with every {{KEY}} replaced by the value put; a key never put is an error.
 fill() {
-    awk -v dir="$work/v" '{
+    awk -v dir="$work/v" -v partial="${PARTIAL:-0}" '{
         line = $0; done = ""
         while (match(line, /[{][{][A-Za-z0-9_]+[}][}]/)) {
             key = substr(line, RSTART + 2, RLENGTH - 4); file = dir "/" key; val = ""; n = 0
             while ((getline l < file) > 0) val = val (n++ ? "\n" : "") l
             close(file)
-            if (n == 0) { print "regenerate: no value for {{" key "}}" > "/dev/stderr"; bad = 1 }
+            if (n == 0 && partial) val = "n/a (not run)"
+            else if (n == 0) { print "regenerate: no value for {{" key "}}" > "/dev/stderr"; bad = 1 }
             done = done substr(line, 1, RSTART - 1) val
             line = substr(line, RSTART + RLENGTH)
         }

@@ -17,6 +17,9 @@
 #   KEEP      a folder that keeps the result tables (default: a temporary folder, removed)
 #   RUN_ONLY  with KEEP: only these parts (experiments second frequency sweeps, or one
 #             sweep: forward plate recuperation), no page
+#   EXPERIMENTS  with RUN_ONLY: only these experiments (ids of lib.sh, e.g. "hpd_sine")
+#   PARTIAL=1 with REUSE: write the page from the runs that finished, the rest marked
+#             "not run" (a run cut short by a deadline)
 #   REUSE=1   with KEEP: reuse the tables of an earlier run kept there (only the runs it
 #             lacks are made), e.g. to refill the page after an edit of the template
 # Needs a POSIX sh, awk and /usr/bin/time. Reads models/ through the binary; writes OUT only.
@@ -51,6 +54,8 @@ if [ -n "${RUN_ONLY:-}" ]; then
     done
     exit 0
 fi
+# The values of the page, all computed afresh (KEEP may hold an earlier run's).
+rm -f "$work"/v/*
 # The load when the runs started (kept with the tables, for REUSE).
 fresh load && cut -d " " -f 1-3 /proc/loadavg > "$work/runs/load" && echo 0 0 0 > "$work/runs/load.time"
 put load "$(cat "$work/runs/load")"
