@@ -66,6 +66,11 @@ has() {
     return 1
 }
 
+# The annotated stop time of a class, from its model file.
+stop_of() {
+    sed -n 's/.*StopTime = \([0-9.e+-]*\).*/\1/p' "models/$(echo "$1" | tr . /).mo" | head -n 1
+}
+
 # timed ID ARGS...: `hydrosim ARGS` with wall and CPU time in $work/runs/ID.time.
 timed() {
     timed_file="$work/runs/$1.time"
@@ -90,7 +95,12 @@ second_method_stream() {
         tol=$(calc '%g' "$(tolerance_of "$class") / 10")
         fresh "$id-2" || continue
         cut=$(stop_option)
-        case $id in hbc_*) [ -n "${SECOND_CUT:-}" ] && [ "$quick" != 1 ] && cut="--stop $SECOND_CUT" ;; esac
+        case $id in hbc_*)
+            # The cut only where it shortens the run.
+            if [ -n "${SECOND_CUT:-}" ] && [ "$quick" != 1 ] && awk -v c="$SECOND_CUT" -v s="$(stop_of "$class")" 'BEGIN { exit !(c < s) }'; then
+                cut="--stop $SECOND_CUT"
+            fi ;;
+        esac
         # shellcheck disable=SC2086
         timed "$id-2" simulate "$class" $cut --method esdirk34 --tolerance "$tol" \
             --vars "$vars" --out "$work/runs/$id-2.csv" 2> "$work/runs/$id-2.stats" || true
@@ -165,11 +175,14 @@ sweep() {
     has "sweep-$id" || return 0
     line=$(grep '^sweep:' "$work/$id.log" | tail -n 1)
     put "${id}_summary" "$line"
-    put "${id}_pps" "$(echo "$line" | sed -n 's/.*: \([0-9.]*\) points\/s.*/\1/p')"
+    # Points per second from the summary's points and wall (it prints two decimals only).
+    put "${id}_pps" "$(echo "$line" | sed -n 's/^sweep: \([0-9]*\) points.* in \([0-9.]*\) s.*/\1 \2/p' |
+        awk '{ printf "%.4f", $1 / $2 }')"
     put "${id}_points" "$(echo "$line" | sed -n 's/^sweep: \([0-9]*\) points.*/\1/p')"
     put "${id}_failed" "$(echo "$line" | sed -n 's/.*points (\([0-9]*\) failed).*/\1/p')"
     put "${id}_wall" "$(awk '{ printf "%.0f", $1 }' "$work/runs/sweep-$id.time")"
     put "${id}_cpu" "$(awk '{ printf "%.0f", $2 + $3 }' "$work/runs/sweep-$id.time")"
+    put "${id}_cpu_point" "$(calc '%.1f' "$(get "${id}_cpu") / $(get "${id}_points")")"
 }
 
 forward_sweep() {
@@ -214,31 +227,34 @@ sweep_awk() {
 }
 
 steady_tables() {
+    # The sweeps' tables in $work/t/; a sweep not run (PARTIAL) as a table with no rows.
+    mkdir -p "$work/t"
     for id in forward plate recuperation; do
-        if ! has "sweep-$id"; then
-            # A sweep not run (PARTIAL): an empty table of its header, for plot_tables.
-            echo "point,duty,Q_load,p_A,q_A,eta,eta_R,p_min,status,error" > "$work/$id.csv"
+        if has "sweep-$id"; then
+            cp "$work/$id.csv" "$work/t/$id.csv"
+        else
+            echo "point,duty,Q_load,p_A,q_A,eta,eta_R,p_min,status,error" > "$work/t/$id.csv"
         fi
     done
     for id in forward plate; do
-        put "${id}_table" "$(sweep_awk "$work/$id.csv" '
+        put "${id}_table" "$(sweep_awk "$work/t/$id.csv" '
             BEGIN { print "| duty | Q_load (l/min) | p_A (bar) | q_A (l/min) | eta HBC | eta resistance control | improvement (points) | p_min (bar) |"
                     print "|---|---|---|---|---|---|---|---|" }
             $c["status"] != "ok" { printf "| %s | %.1f | failed: %s |||||\n", $c["duty"], $c["Q_load"] * 60000, $c["error"]; next }
             { d = ($c["eta"] - $c["eta_R"]) * 100
               printf "| %s | %.1f | %.2f | %.3f | %.3f | %.3f | %s%+.1f%s | %.2f |\n", $c["duty"], $c["Q_load"] * 60000,
                   $c["p_A"] / 1e5, $c["q_A"] * 60000, $c["eta"], $c["eta_R"], (d < 0 ? "**" : ""), d, (d < 0 ? "**" : ""), $c["p_min"] / 1e5 }')"
-        put "${id}_above" "$(sweep_awk "$work/$id.csv" '
+        put "${id}_above" "$(sweep_awk "$work/t/$id.csv" '
             $c["status"] == "ok" { n++; if ($c["eta"] > $c["eta_R"]) k++ } END { printf "%d of %d", k, n }')"
-        put "${id}_best" "$(sweep_awk "$work/$id.csv" '
+        put "${id}_best" "$(sweep_awk "$work/t/$id.csv" '
             $c["status"] == "ok" && (!seen || $c["eta"] - $c["eta_R"] > best) { seen = 1; best = $c["eta"] - $c["eta_R"]
                 line = sprintf("%+.1f points (duty %s, %.2f l/min at %.1f bar: %.3f against %.3f)", best * 100, $c["duty"], $c["q_A"] * 60000, $c["p_A"] / 1e5, $c["eta"], $c["eta_R"]) }
-            END { print line }')"
-        put "${id}_below" "$(sweep_awk "$work/$id.csv" '
+            END { print (seen ? line : "n/a") }')"
+        put "${id}_below" "$(sweep_awk "$work/t/$id.csv" '
             $c["status"] == "ok" && $c["eta"] < $c["eta_R"] { printf "%sduty %s at %.2f l/min (%.3f against %.3f)", (n++ ? "; " : ""), $c["duty"], $c["q_A"] * 60000, $c["eta"], $c["eta_R"] }
             END { if (!n) printf "none" }')"
-        put "${id}_pmin" "$(sweep_awk "$work/$id.csv" '
-            $c["status"] == "ok" && (!seen || $c["p_min"] < m) { seen = 1; m = $c["p_min"] } END { printf "%.2f", m / 1e5 }')"
+        put "${id}_pmin" "$(sweep_awk "$work/t/$id.csv" '
+            $c["status"] == "ok" && (!seen || $c["p_min"] < m) { seen = 1; m = $c["p_min"] } END { if (seen) printf "%.2f", m / 1e5; else printf "n/a" }')"
     done
     # Static against plate at the lowest and highest throttle flow of each duty.
     put plate_loss "$(awk -F, 'FNR == 1 { f++; for (i = 1; i <= NF; i++) c[f, $i] = i; next }
@@ -246,17 +262,17 @@ steady_tables() {
             if (f == 1) { if (!($c[f, "duty"] in lo) || $c[f, "Q_load"] < lo[$c[f, "duty"]]) lo[$c[f, "duty"]] = $c[f, "Q_load"]; order[++n] = $c[f, "duty"] } }
         END { for (i = 1; i <= n; i++) { d = order[i]; if (d in done) continue; done[d] = 1; k = d SUBSEP lo[d]
               if ((2, k) in eta) printf "%sduty %s: %.3f -> %.3f at %.2f l/min", (m++ ? "; " : ""), d, eta[1, k], eta[2, k], q[2, k] * 60000 } }' \
-        "$work/forward.csv" "$work/plate.csv")"
-    put recuperation_table "$(sweep_awk "$work/recuperation.csv" '
+        "$work/t/forward.csv" "$work/t/plate.csv")"
+    put recuperation_table "$(sweep_awk "$work/t/recuperation.csv" '
         BEGIN { print "| duty | Q_load (l/min at 10 bar) | p_A (bar) | q_A from the load (l/min) | eta recuperation | p_min (bar) |"
                 print "|---|---|---|---|---|---|" }
         $c["status"] != "ok" { printf "| %s | %.1f | failed: %s ||||\n", $c["duty"], $c["Q_load"] * 60000, $c["error"]; next }
         { printf "| %s | %.1f | %.2f | %.3f | %.3f | %.2f |\n", $c["duty"], $c["Q_load"] * 60000, $c["p_A"] / 1e5, $c["q_A"] * 60000, $c["eta"], $c["p_min"] / 1e5 }')"
-    put recuperation_range "$(sweep_awk "$work/recuperation.csv" '
+    put recuperation_range "$(sweep_awk "$work/t/recuperation.csv" '
         $c["status"] == "ok" { if (!n++ || $c["eta"] < lo) lo = $c["eta"]; if (n == 1 || $c["eta"] > hi) hi = $c["eta"] }
-        END { printf "%.3f .. %.3f", lo, hi }')"
-    put recuperation_pmin "$(sweep_awk "$work/recuperation.csv" '
-        $c["status"] == "ok" && (!seen || $c["p_min"] < m) { seen = 1; m = $c["p_min"] } END { printf "%.2f", m / 1e5 }')"
+        END { if (n) printf "%.3f .. %.3f", lo, hi; else printf "n/a" }')"
+    put recuperation_pmin "$(sweep_awk "$work/t/recuperation.csv" '
+        $c["status"] == "ok" && (!seen || $c["p_min"] < m) { seen = 1; m = $c["p_min"] } END { if (seen) printf "%.2f", m / 1e5; else printf "n/a" }')"
     plot_tables
 }
 
@@ -269,10 +285,10 @@ plot_tables() {
         $c[f, "status"] == "ok" { q = $c[f, "q_A"] * 60000; e = $c[f, "eta"]; r = $c[f, "eta_R"]
             if (f == 1) printf "%d,%s,%.6g,%.6g,,%.6g,ok\n", n++, $c[f, "duty"], q, e, r
             else printf "%d,%s,%.6g,,%.6g,,ok\n", n++, $c[f, "duty"], q, e }' \
-        "$work/forward.csv" "$work/plate.csv" > "$work/efficiency-forward.csv"
+        "$work/t/forward.csv" "$work/t/plate.csv" > "$work/efficiency-forward.csv"
     printf 'name,unit,role\nduty,,parameter\nq_A,l/min,measure\neta_HBC,,measure\neta_HBC_plate,,measure\neta_resistance_control,,measure\n' \
         > "$work/efficiency-forward.units.csv"
-    sweep_awk "$work/recuperation.csv" '
+    sweep_awk "$work/t/recuperation.csv" '
         BEGIN { print "point,Q_load,q_A,eta_recuperation,status" }
         $c["status"] == "ok" { printf "%d,%.6g,%.6g,%.6g,ok\n", n++, $c["Q_load"] * 60000, $c["q_A"] * 60000, $c["eta"] }' \
         > "$work/efficiency-recuperation.csv"
