@@ -377,7 +377,8 @@ fn the_regenerate_command_writes_every_table_and_figure() {
     let tables = [
         ("| experiment | stop (s) |", 8),
         ("| trajectory | HBC (J) |", 3),
-        ("| duty | Q_load (l/min) |", 4),
+        ("| duty | Q_load (l/min) | p_A (bar) | q_A", 4),
+        ("| duty | Q_load (l/min) | p_A (bar), short run |", 1),
         ("| duty | Q_load (l/min at 10 bar) |", 2),
         ("| sweep | points (failed) |", 3),
         ("| experiment | BDF tolerance |", 8),
@@ -391,7 +392,10 @@ fn the_regenerate_command_writes_every_table_and_figure() {
         }
     }
     // Forward with static and with plate check valves: two tables of the same header.
-    assert_eq!(table_rows(&md, "| duty | Q_load (l/min) |").len(), 2);
+    assert_eq!(
+        table_rows(&md, "| duty | Q_load (l/min) | p_A (bar) | q_A").len(),
+        2
+    );
     assert_every_figure_drawn(&md, &dir);
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -149,11 +149,11 @@ band_values() {
 sweep_grid() {
     if [ "$quick" = 1 ]; then
         fwd_duty=0.25,0.75 fwd_q=2,5 plate_q=2,5 rec_duty=-0.25,-0.75 rec_q=5
-        sw_stop=0.04 sw_periods=2
+        settle_duty=0.25 sw_stop=0.04 sw_periods=2
     else
         # The plate points are the slowest (the plates' 1 kHz dynamics): fewer flows.
         fwd_duty=0.25,0.5,0.75 fwd_q=1,2,3.5,5,7 plate_q=1,2,5 rec_duty=-0.25,-0.5,-0.75
-        rec_q=2.5,10 sw_stop=0.5 sw_periods=10
+        rec_q=2.5,10 settle_duty=0.25,0.5 sw_stop=0.5 sw_periods=10
     fi
 }
 
@@ -187,7 +187,7 @@ sweep() {
 
 forward_sweep() {
     id=$1 class=$2 flows=$3
-    sweep "$id" "HBC030.Experiments.$class" "$fwd_duty" "$flows" \
+    sweep "$id" "HBC030.Experiments.$class" "${4:-$fwd_duty}" "$flows" \
         --measure 'p_A=mean(p_A)' --measure 'q_A=mean(q_A)' \
         --measure 'eta=final(E_A)/final(E_S)' --measure 'eta_R=final(E_A)/final(E_R)' \
         --measure 'p_min=min(p_0)'
@@ -199,6 +199,14 @@ recuperation_sweep() {
         --measure 'eta=final(E_S)/final(E_L)' --measure 'p_min=min(p_0)'
 }
 
+# The settling check: the lowest forward flow at the first duty ratios, run twice as long.
+settle_sweep() {
+    short=$sw_stop
+    sw_stop=$(calc '%g' "2 * $sw_stop")
+    forward_sweep settle SteadyStateForward "${fwd_q%%,*}" "$settle_duty"
+    sw_stop=$short
+}
+
 # The three sweeps (or the one PART of them: forward, plate, recuperation) and their tables.
 sweeps() {
     sweep_grid
@@ -206,11 +214,14 @@ sweeps() {
         forward) forward_sweep forward SteadyStateForward "$fwd_q"; return ;;
         plate) forward_sweep plate SteadyStateForwardPlate "$plate_q"; return ;;
         recuperation) recuperation_sweep; return ;;
+        settle) settle_sweep; return ;;
     esac
     forward_sweep forward SteadyStateForward "$fwd_q"
     forward_sweep plate SteadyStateForwardPlate "$plate_q"
     recuperation_sweep
+    settle_sweep
     put sw_stop "$sw_stop"
+    put sw_stop2 "$(calc '%g' "2 * $sw_stop")"
     put forward_flows "$(echo "$fwd_q" | sed 's/,/, /g')"
     put plate_flows "$(echo "$plate_q" | sed 's/,/, /g')"
     put recuperation_flows "$(echo "$rec_q" | sed 's/,/, /g')"
@@ -229,7 +240,7 @@ sweep_awk() {
 steady_tables() {
     # The sweeps' tables in $work/t/; a sweep not run (PARTIAL) as a table with no rows.
     mkdir -p "$work/t"
-    for id in forward plate recuperation; do
+    for id in forward plate recuperation settle; do
         if has "sweep-$id"; then
             cp "$work/$id.csv" "$work/t/$id.csv"
         else
@@ -263,6 +274,15 @@ steady_tables() {
         END { for (i = 1; i <= n; i++) { d = order[i]; if (d in done) continue; done[d] = 1; k = d SUBSEP lo[d]
               if ((2, k) in eta) printf "%sduty %s: %.3f -> %.3f at %.2f l/min", (m++ ? "; " : ""), d, eta[1, k], eta[2, k], q[2, k] * 60000 } }' \
         "$work/t/forward.csv" "$work/t/plate.csv")"
+    # The settling check against the same points of the forward sweep.
+    put settle_table "$(awk -F, 'FNR == 1 { f++; for (i = 1; i <= NF; i++) c[f, $i] = i; next }
+        BEGIN { print "| duty | Q_load (l/min) | p_A (bar), short run | p_A (bar), twice as long | eta HBC, short | eta HBC, twice as long | eta resistance control, short | twice as long |"
+                print "|---|---|---|---|---|---|---|---|" }
+        $c[f, "status"] == "ok" { k = $c[f, "duty"] SUBSEP $c[f, "Q_load"]; p[f, k] = $c[f, "p_A"]; e[f, k] = $c[f, "eta"]; r[f, k] = $c[f, "eta_R"]
+            if (f == 2) { keys[++n] = k; d[n] = $c[f, "duty"]; q[n] = $c[f, "Q_load"] } }
+        END { for (i = 1; i <= n; i++) { k = keys[i]; if (!((1, k) in p)) continue
+              printf "| %s | %.1f | %.2f | %.2f | %.3f | %.3f | %.3f | %.3f |\n", d[i], q[i] * 60000, p[1, k] / 1e5, p[2, k] / 1e5, e[1, k], e[2, k], r[1, k], r[2, k] } }' \
+        "$work/t/forward.csv" "$work/t/settle.csv")"
     put recuperation_table "$(sweep_awk "$work/t/recuperation.csv" '
         BEGIN { print "| duty | Q_load (l/min at 10 bar) | p_A (bar) | q_A from the load (l/min) | eta recuperation | p_min (bar) |"
                 print "|---|---|---|---|---|---|" }

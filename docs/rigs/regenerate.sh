@@ -16,7 +16,7 @@
 #             ESDIRK34 at a tenth of the tolerance is the slowest part)
 #   KEEP      a folder that keeps the result tables (default: a temporary folder, removed)
 #   RUN_ONLY  with KEEP: only these parts (experiments second frequency sweeps, or one
-#             sweep: forward plate recuperation), no page
+#             sweep: forward plate recuperation settle), no page
 #   EXPERIMENTS  with RUN_ONLY: only these experiments (ids of lib.sh, e.g. "hpd_sine")
 #   PARTIAL=1 with REUSE: write the page from the runs that finished, the rest marked
 #             "not run" (a run cut short by a deadline)
@@ -48,8 +48,8 @@ if [ -n "${RUN_ONLY:-}" ]; then
             second) second_method_stream ;;
             frequency) natural_frequency ;;
             sweeps) sweeps ;;
-            forward | plate | recuperation) sweeps "$part" ;;
-            *) echo "regenerate: RUN_ONLY: no part \`$part' (experiments second frequency sweeps forward plate recuperation)" >&2; exit 2 ;;
+            forward | plate | recuperation | settle) sweeps "$part" ;;
+            *) echo "regenerate: RUN_ONLY: no part \`$part' (experiments second frequency sweeps forward plate recuperation settle)" >&2; exit 2 ;;
         esac
     done
     exit 0
