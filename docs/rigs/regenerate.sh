@@ -76,6 +76,10 @@ comparison_table
 stage "figures"
 figures
 put total_wall "$(total_wall)"
-put mode "$(if [ "$quick" = 1 ]; then echo 'QUICK mode (runs cut short: these numbers mean nothing)'; else echo 'full runs'; fi)"
+mode='full runs'
+[ "$quick" = 1 ] && mode='QUICK mode (runs cut short: these numbers mean nothing)'
+[ "${REUSE:-0}" = 1 ] && mode="$mode, the page filled from the tables of runs made earlier (REUSE=1)"
+[ "${PARTIAL:-0}" = 1 ] && mode="$mode, PARTIAL: the runs marked not run are missing"
+put mode "$mode"
 fill "$here/rigs.template.md" > "$out/rigs.md"
 stage "wrote $out/rigs.md"
