@@ -153,7 +153,7 @@ sweep_grid() {
     else
         # The plate points are the slowest (the plates' 1 kHz dynamics): fewer flows.
         fwd_duty=0.25,0.5,0.75 fwd_q=1,2,3.5,5,7 plate_q=1,2,5 rec_duty=-0.25,-0.5,-0.75
-        rec_q=2.5,10 settle_duty=0.25,0.5 sw_stop=0.5 sw_periods=10
+        rec_q=2.5,10 settle_duty=0.25,0.5 sw_stop=${SWEEP_STOP:-0.5} sw_periods=10
     fi
 }
 
