@@ -8,6 +8,7 @@ mod diagnose;
 mod events;
 mod initialize;
 mod model;
+mod slopes;
 mod sparsity;
 mod system;
 mod tuning;

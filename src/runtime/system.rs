@@ -57,6 +57,8 @@ pub struct System {
     outputs: Vec<f64>,
     output_tangents: Vec<f64>,
     pub discrete_outputs: Vec<f64>,
+    /// Per segment: its delays may read slots later segments assign ([`super::slopes`]).
+    rerun_for_delays: Vec<bool>,
 }
 
 impl System {
@@ -104,6 +106,7 @@ impl System {
             values[2 * n + slot as usize] = x;
         }
         System {
+            rerun_for_delays: super::slopes::reads_later_segments(&model.segments),
             discrete_scratch: model.discrete.scratch(),
             discrete_outputs: vec![0.0; model.discrete.outputs()],
             model,
@@ -435,17 +438,21 @@ impl System {
     }
 
     /// The time derivatives of the delays' inputs at the values last evaluated (the states'
-    /// seed is their derivative), left in `delays` for the next record. Twice, as the
-    /// evaluation: a delay's input may be computed after the delay in sorted order.
+    /// seed is their derivative), left in `delays` for the next record.
     pub fn delay_input_slopes(&mut self, t: f64) -> Result<(), EvalFailure> {
         let n = self.n();
         let dx: Vec<f64> = (self.model.states.iter())
             .map(|&s| self.values[n + s as usize])
             .collect();
-        // Seeded once: the second pass must see the tangents the first one computed.
         self.seed_states(&dx);
-        for _ in 0..2 {
-            self.propagate_tangents(t, true)?;
+        self.propagate_tangents(t, true)?;
+        // Every tangent is final now (a delay's output slope comes from its history, not
+        // from its input); a delay that read its input before a later segment computed it
+        // reads it once more.
+        for i in 0..self.model.segments.len() {
+            if self.rerun_for_delays[i] {
+                self.tangent_segment(i, t, false, true)?;
+            }
         }
         self.delays.slopes_taken_at(t);
         Ok(())

@@ -92,6 +92,9 @@ pub(super) enum Op {
     F1(Fn1, u32),
     F2(Fn2, u32, u32),
     Delay(u32, u32, u32),
+    /// Delay `k`'s input (and delay time) once more, at the end of the tape: read at the
+    /// delay, the input may still lack values that later steps of the tape compute.
+    DelayInput(u32, u32, u32),
     /// Function index, start and length of its argument registers in `call_args`.
     Call(u32, u32, u32),
     Store(u32, u32),
@@ -134,7 +137,7 @@ impl Tape {
         for step in steps {
             c.step(*step)?;
         }
-        Ok(c.finish())
+        c.finish()
     }
 
     /// Relations that generate events, by relation index.
@@ -231,10 +234,36 @@ impl<'a> Compiler<'a> {
         }
     }
 
-    fn finish(self) -> Tape {
+    fn finish(mut self) -> Result<Tape, TapeError> {
+        self.delay_inputs()?;
         let mut tape = self.tape;
-        tape.n_regs = self.reg.len();
-        tape
+        tape.n_regs = self.reg.len() + tape.delays.len();
+        Ok(tape)
+    }
+
+    /// Every delay's input read again after the last step, so that the engine records the
+    /// input of the values the whole tape computed (and, along time, its tangent). Their
+    /// destination registers follow every expression's register.
+    fn delay_inputs(&mut self) -> Result<(), TapeError> {
+        let delays = self.tape.delays.clone();
+        let mut reads = Vec::new();
+        for (k, d) in delays.iter().enumerate() {
+            let mut deps = BTreeSet::new();
+            for root in [d.expr, d.delay_time] {
+                for id in self.order(root) {
+                    self.node(id, &mut deps)?;
+                }
+            }
+            reads.push((k as u32, self.reg[&d.expr], self.reg[&d.delay_time]));
+        }
+        let base = self.reg.len() as u32;
+        for (i, (k, rx, rt)) in reads.into_iter().enumerate() {
+            self.tape.code.push(Instr {
+                dst: base + i as u32,
+                op: Op::DelayInput(k, rx, rt),
+            });
+        }
+        Ok(())
     }
 
     fn step(&mut self, step: Step) -> Result<(), TapeError> {

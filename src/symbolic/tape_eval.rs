@@ -241,7 +241,7 @@ impl Tape {
             }
             Op::F1(f, a) => apply_fn1(f, g(a)),
             Op::F2(f, a, b) => apply_fn2(f, g(a), g(b)),
-            Op::Delay(k, x, t) => (ctx.delay)(k, g(x), g(t)),
+            Op::Delay(k, x, t) | Op::DelayInput(k, x, t) => (ctx.delay)(k, g(x), g(t)),
             Op::Call(f, start, len) => {
                 args.clear();
                 let regs = &self.call_args[start as usize..(start + len) as usize];
@@ -328,7 +328,7 @@ impl Tape {
             Op::F1(f, a) if t(a) != 0.0 => fn1_tangent(f, g(a), v, t(a)),
             Op::F2(f, a, b) if t(a) != 0.0 || t(b) != 0.0 => fn2_tangent(f, g(a), g(b), t(a), t(b)),
             Op::Time if ctx.delay_slope.is_some() => 1.0,
-            Op::Delay(k, x, dt) => match ctx.delay_slope.as_mut() {
+            Op::Delay(k, x, dt) | Op::DelayInput(k, x, dt) => match ctx.delay_slope.as_mut() {
                 Some(slope) => slope(k, t(x), g(dt), t(dt)),
                 None if g(dt) == 0.0 => t(x),
                 None => 0.0,
