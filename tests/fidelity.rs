@@ -170,6 +170,21 @@ fn integer_and_boolean_inputs_of_functions_called_from_the_flat_model() {
 }
 
 #[test]
+fn functions_that_extend_icons_and_partial_bases_run_at_run_time() {
+    let (r, _) = simulate("FunctionBases.mo", "FunctionBases.Decay");
+    for (t, y) in r.time().iter().zip(r.column("y")) {
+        close(y, 2.0 * t, 1e-12);
+    }
+    for (t, z) in r.time().iter().zip(r.column("z")) {
+        close(z, 2.0 * t + 1.0, 1e-12);
+    }
+    for (t, s) in r.time().iter().zip(r.column("s")) {
+        close(s, t.sin(), 1e-12);
+    }
+    close(r.last("x"), (-2.0f64).exp(), 1e-4);
+}
+
+#[test]
 fn merging_of_modifications_follows_the_example_of_spec_7_2_3() {
     let (r, _) = simulate("Values.mo", "Merging");
     assert_eq!(r.last("sum"), 335.0);

@@ -389,9 +389,11 @@ impl<'e> Machine<'e> {
         span: Span,
     ) -> Result<Vec<Value>, EvalError> {
         let text = print_component_ref(name);
-        if !name.global
-            && name.parts.len() == 1
-            && let Some(result) = self.builtin(&text, args, span)
+        // A global `.sin(u)` is a top-level function if there is one, else the built-in.
+        let top_level = name.global && self.env.function(self.scope, name).is_some();
+        if !top_level
+            && let [only] = name.parts.as_slice()
+            && let Some(result) = self.builtin(&only.ident.name, args, span)
         {
             return result.map(|v| vec![v]);
         }

@@ -148,7 +148,14 @@ impl Env for Functions {
 
     fn function(&self, scope: ScopeId, name: &ComponentRef) -> Option<(&ClassDef, ScopeId)> {
         let dotted: Vec<&str> = name.parts.iter().map(|p| p.ident.name.as_str()).collect();
-        let i = self.resolve(scope, &dotted.join("."))?;
+        let dotted = dotted.join(".");
+        // `.asin(u)` (spec 5.3.3) skips the enclosing classes: a top-level function or a
+        // built-in one, never `Modelica.Math.asin` calling itself.
+        let i = if name.global {
+            self.defs.iter().position(|d| d.name == dotted)?
+        } else {
+            self.resolve(scope, &dotted)?
+        };
         Some((&self.defs[i].definition, ScopeId(i as u32)))
     }
 }

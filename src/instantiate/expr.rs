@@ -526,7 +526,7 @@ impl<'a> Instantiator<'a> {
         let scalars = self.all_scalars(args, name, span)?;
         let full = self.library.full_name(class);
         if !self.model.functions.iter().any(|f| f.name == full) {
-            let definition = self.library.def(class)?.clone();
+            let definition = self.self_contained_function(class)?;
             self.model.functions.push(crate::flat::FlatFunction {
                 name: full.clone(),
                 definition,

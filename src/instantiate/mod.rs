@@ -20,6 +20,7 @@ mod equations;
 mod error;
 mod expr;
 mod flat_variables;
+mod function_body;
 mod function_lookup;
 mod inner_outer;
 mod lookup;
