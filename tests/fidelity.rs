@@ -348,3 +348,105 @@ fn every_package_of_the_library_checks_clean() {
         );
     }
 }
+
+/// The column `name` of `model` of Algorithms.mo at each output time, with the times.
+fn algorithm_columns(model: &str, name: &str) -> Vec<(f64, f64)> {
+    let (r, _) = simulate("Algorithms.mo", &format!("Algorithms.{model}"));
+    r.time().into_iter().zip(r.column(name)).collect()
+}
+
+#[test]
+fn an_algorithm_chain_of_assignments_gives_the_last_values() {
+    for (t, a) in algorithm_columns("Chain", "a") {
+        assert_eq!(a, 2.0 * t, "t = {t}");
+    }
+    for (t, b) in algorithm_columns("Chain", "b") {
+        assert_eq!(b, 2.0 * t + 1.0, "t = {t}");
+    }
+}
+
+#[test]
+fn an_if_statement_gives_if_expressions_and_keeps_start_values() {
+    // At the event t = 0.5 the results hold both the left and the right limit.
+    let away = |t: f64| (t - 0.5).abs() > 1e-9;
+    for (t, y) in algorithm_columns("IfStatement", "y") {
+        if away(t) {
+            assert_eq!(y, if t > 0.5 { 1.0 } else { 0.0 }, "t = {t}");
+        }
+    }
+    for (t, z) in algorithm_columns("IfStatement", "z") {
+        if away(t) {
+            assert_eq!(z, if t > 0.5 { 2.0 * t } else { 3.0 }, "t = {t}");
+        }
+    }
+}
+
+#[test]
+fn a_for_statement_over_a_constant_range_is_unrolled() {
+    for (t, s) in algorithm_columns("ForLoop", "s") {
+        close(s, 10.0 * t, 1e-12);
+    }
+}
+
+#[test]
+fn a_variable_read_before_and_after_its_reassignment() {
+    for (t, y) in algorithm_columns("BeforeAndAfter", "y") {
+        close(y, t + 1.0, 1e-12);
+    }
+    for (t, z) in algorithm_columns("BeforeAndAfter", "z") {
+        close(z, 2.0 * t + 1.0, 1e-12);
+    }
+    for (_, r) in algorithm_columns("BeforeAndAfter", "r") {
+        assert_eq!(r, 5.0);
+    }
+    for (_, w) in algorithm_columns("BeforeAndAfter", "w") {
+        assert_eq!(w, 2.0);
+    }
+}
+
+#[test]
+fn a_resistor_written_as_an_algorithm_discharges_a_capacitor() {
+    // v(t) = exp(-t / (R C)) with R = 2, C = 0.25.
+    for (t, v) in algorithm_columns("Discharge", "c.v") {
+        close(v, (-2.0 * t).exp(), 1e-4);
+    }
+    for (t, i) in algorithm_columns("Discharge", "r.i") {
+        close(i, (-2.0 * t).exp() / 2.0, 1e-4);
+    }
+}
+
+#[test]
+fn an_algorithm_counts_one_equation_per_assigned_variable() {
+    let run = hydrosim(&[
+        "flatten",
+        &path("Algorithms.mo"),
+        "--model",
+        "Algorithms.Unbalanced",
+    ]);
+    assert_eq!(codes(&run.stderr), ["E0411"]);
+    assert!(
+        run.stderr.contains("2 equation(s) for 3 unknown(s)"),
+        "{}",
+        run.stderr
+    );
+    assert!(
+        run.stderr.contains("appearing in no equation: c"),
+        "{}",
+        run.stderr
+    );
+}
+
+#[test]
+fn a_while_statement_in_a_model_algorithm_is_refused_by_name() {
+    let run = hydrosim(&[
+        "flatten",
+        &path("Algorithms.mo"),
+        "--model",
+        "Algorithms.WhileLoop",
+    ]);
+    assert_eq!(codes(&run.stderr), ["E0405"]);
+    assert!(
+        run.stderr
+            .contains("a while-statement in an algorithm section")
+    );
+}

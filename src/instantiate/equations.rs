@@ -41,6 +41,9 @@ impl<'a> Instantiator<'a> {
                 for e in source.equations {
                     self.equation(e, scope, &Locals::default(), &mut out);
                 }
+                if !source.statements.is_empty() {
+                    self.algorithm(source.statements, scope, &mut out);
+                }
                 for mut eq in out {
                     eq.origin.component = origin_component.clone();
                     if source.initial {

@@ -10,6 +10,7 @@
 //! reports them all.
 
 mod algebra;
+mod algorithm;
 mod array_functions;
 mod balance;
 mod conditional;

@@ -34,6 +34,8 @@ pub enum InstanceKind {
 #[derive(Clone, Debug)]
 pub struct EquationSource<'a> {
     pub equations: &'a [Equation],
+    /// The statements of an algorithm section (then `equations` is empty).
+    pub statements: &'a [crate::syntax::ast::Statement],
     pub initial: bool,
     /// The class they are written in (for name lookup of classes and constants).
     pub class: ClassId,
@@ -297,13 +299,26 @@ impl<'a> Instantiator<'a> {
                 Section::Equations { initial, equations } => {
                     let source = EquationSource {
                         equations,
+                        statements: &[],
                         initial: *initial,
                         class,
                     };
                     self.instances[id.0 as usize].equations.push(source);
                 }
+                Section::Algorithm {
+                    initial: false,
+                    statements,
+                } if !matches!(def.kind, ClassKind::Function { .. }) => {
+                    let source = EquationSource {
+                        equations: &[],
+                        statements,
+                        initial: false,
+                        class,
+                    };
+                    self.instances[id.0 as usize].equations.push(source);
+                }
                 Section::Algorithm { .. } if !matches!(def.kind, ClassKind::Function { .. }) => {
-                    self.unsupported("algorithm sections in models", def.span);
+                    self.unsupported("initial algorithm sections in models", def.span);
                 }
                 _ => {}
             }

@@ -36,7 +36,7 @@ pub const ENTRIES: &[Explanation] = &[
         code: "E0405",
         title: "not supported yet",
         explanation: "The construct is valid Modelica that hydrosim does not handle yet (the message names it). hydrosim reports it rather than misreading the model.",
-        example: "model A\n  Real x;\nalgorithm\n  x := 1;\nend A;\n",
+        example: "model A\n  Real x;\nalgorithm\n  x := 0;\n  while x < 1 loop\n    x := x + 0.5;\n  end while;\nend A;\n",
         fix: "Rewrite the model without the construct for now.",
     },
     Explanation {

@@ -1,0 +1,287 @@
+//! Algorithm sections of models and blocks (spec 11), lowered to equations by symbolic
+//! execution: each assignment rebinds its variable to the expression it computes (the
+//! variables it reads replaced by their current values); an `if` statement gives each
+//! variable it assigns an if-expression; a `for` loop over a constant range is unrolled.
+//! The final value of each assigned variable gives one equation `v = expr` (spec 11.1.2:
+//! an algorithm section counts as one equation per assigned variable). A variable read
+//! before the algorithm assigns it starts from `pre(v)` if it is discrete and from its
+//! `start` value otherwise (spec 11.1.2).
+//!
+//! Statements that do not lower this way (`while`, `when`, `break`, `return`, calls,
+//! several outputs) are refused with E0405 naming the statement.
+//!
+//! Reads the instance tree and the flat variables; appends equations to `out` and errors.
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use crate::flat::{BuiltinCall, EquationKind, FlatExpr, Literal, ScalarType, VarId, Variability};
+use crate::syntax::ast::{Statement, StatementKind};
+
+use super::Instantiator;
+use super::expr::Locals;
+use super::modifier::Scope;
+
+/// The values the statements executed so far gave, and the order of first assignment.
+#[derive(Clone, Default)]
+struct State {
+    values: BTreeMap<VarId, FlatExpr>,
+    order: Vec<VarId>,
+    /// Every variable the section assigns (from a first execution): read before its
+    /// first assignment, one of these has its initial value.
+    assigned: BTreeSet<VarId>,
+}
+
+impl State {
+    fn assign(&mut self, v: VarId, value: FlatExpr) {
+        if self.values.insert(v, value).is_none() {
+            self.order.push(v);
+        }
+    }
+}
+
+impl<'a> Instantiator<'a> {
+    /// The equations of one algorithm section, appended to `out`.
+    pub(crate) fn algorithm(
+        &mut self,
+        statements: &'a [Statement],
+        scope: Scope,
+        out: &mut Vec<crate::flat::Equation>,
+    ) {
+        let locals = Locals::default();
+        // A first execution finds the assigned variables; its errors are the second's.
+        let errors = self.errors.len();
+        let mut first = State::default();
+        let _ = self.statements(statements, scope, &locals, &mut first);
+        self.errors.truncate(errors);
+        let mut state = State {
+            assigned: first.order.into_iter().collect(),
+            ..State::default()
+        };
+        if self
+            .statements(statements, scope, &locals, &mut state)
+            .is_none()
+        {
+            return;
+        }
+        for v in &state.order {
+            let span = statements.first().map(|s| s.span).unwrap_or_default();
+            out.push(crate::flat::Equation {
+                kind: EquationKind::Equal(FlatExpr::Var(*v), state.values[v].clone()),
+                origin: crate::flat::Origin {
+                    component: String::new(),
+                    span,
+                },
+            });
+        }
+    }
+
+    fn statements(
+        &mut self,
+        statements: &'a [Statement],
+        scope: Scope,
+        locals: &Locals,
+        state: &mut State,
+    ) -> Option<()> {
+        for s in statements {
+            self.statement(s, scope, locals, state)?;
+        }
+        Some(())
+    }
+
+    fn statement(
+        &mut self,
+        s: &'a Statement,
+        scope: Scope,
+        locals: &Locals,
+        state: &mut State,
+    ) -> Option<()> {
+        match &s.kind {
+            StatementKind::Assign { target, value } => {
+                self.assignment(target, value, s.span, scope, locals, state)
+            }
+            StatementKind::If {
+                branches,
+                otherwise,
+            } => self.if_statement(branches, otherwise.as_deref(), scope, locals, state),
+            StatementKind::For { indices, body } => {
+                self.for_statement(indices, body, scope, locals, state)
+            }
+            other => {
+                let what = format!(
+                    "{} in an algorithm section of a model",
+                    statement_name(other)
+                );
+                self.unsupported(&what, s.span);
+                None
+            }
+        }
+    }
+
+    fn assignment(
+        &mut self,
+        target: &'a crate::syntax::ast::ComponentRef,
+        value: &'a crate::syntax::ast::Expr,
+        span: crate::syntax::ast::Span,
+        scope: Scope,
+        locals: &Locals,
+        state: &mut State,
+    ) -> Option<()> {
+        let value = self.translate(value, scope, locals)?;
+        let target = self.reference(target, scope, locals)?;
+        if target.dims != value.dims {
+            let what = "an assignment whose two sides have different sizes";
+            self.unsupported(what, span);
+            return None;
+        }
+        let mut assigned = Vec::new();
+        for (t, e) in target.elements.iter().zip(value.elements) {
+            let FlatExpr::Var(v) = t else {
+                self.unsupported("an assignment to something other than a variable", span);
+                return None;
+            };
+            assigned.push((*v, self.current(e, state)));
+        }
+        for (v, e) in assigned {
+            state.assign(v, e);
+        }
+        Some(())
+    }
+}
+
+impl<'a> Instantiator<'a> {
+    fn if_statement(
+        &mut self,
+        branches: &'a [(crate::syntax::ast::Expr, Vec<Statement>)],
+        otherwise: Option<&'a [Statement]>,
+        scope: Scope,
+        locals: &Locals,
+        state: &mut State,
+    ) -> Option<()> {
+        let mut outcomes = Vec::new();
+        for (condition, body) in branches {
+            let c = self.translate_scalar(condition, scope, locals)?;
+            let c = self.current(c, state);
+            let mut inner = state.clone();
+            self.statements(body, scope, locals, &mut inner)?;
+            outcomes.push((c, inner));
+        }
+        let mut rest = state.clone();
+        if let Some(body) = otherwise {
+            self.statements(body, scope, locals, &mut rest)?;
+        }
+        let mut assigned: Vec<VarId> = Vec::new();
+        for s in outcomes.iter().map(|(_, s)| s).chain([&rest]) {
+            for v in &s.order {
+                if !assigned.contains(v) {
+                    assigned.push(*v);
+                }
+            }
+        }
+        for v in assigned {
+            let branches = outcomes
+                .iter()
+                .map(|(c, s)| (c.clone(), self.value_of(v, s)))
+                .collect();
+            let otherwise = Box::new(self.value_of(v, &rest));
+            state.assign(
+                v,
+                FlatExpr::If {
+                    branches,
+                    otherwise,
+                },
+            );
+        }
+        Some(())
+    }
+
+    fn for_statement(
+        &mut self,
+        indices: &'a [crate::syntax::ast::ForIndex],
+        body: &'a [Statement],
+        scope: Scope,
+        locals: &Locals,
+        state: &mut State,
+    ) -> Option<()> {
+        let Some((first, rest)) = indices.split_first() else {
+            return self.statements(body, scope, locals, state);
+        };
+        let Some(range) = &first.range else {
+            let what = "a for-statement whose range is deduced from its body";
+            self.unsupported(what, first.name.span);
+            return None;
+        };
+        self.range_within_limit(range, scope, locals)?;
+        for v in self.integer_values(range, scope, locals)? {
+            let inner = locals.with(&first.name.name, v);
+            self.for_statement(rest, body, scope, &inner, state)?;
+        }
+        Some(())
+    }
+
+    /// The value of `v` after the statements that gave `state`.
+    fn value_of(&self, v: VarId, state: &State) -> FlatExpr {
+        match state.values.get(&v) {
+            Some(e) => e.clone(),
+            None => self.initial_value(v),
+        }
+    }
+
+    /// The value an assigned variable has before its first assignment (spec 11.1.2):
+    /// `pre(v)` for a discrete variable, its `start` value otherwise.
+    fn initial_value(&self, v: VarId) -> FlatExpr {
+        let var = &self.model.variables[v.0 as usize];
+        let discrete = var.variability == Variability::Discrete || var.ty != ScalarType::Real;
+        if discrete {
+            return FlatExpr::Builtin(BuiltinCall::Pre, vec![FlatExpr::Var(v)]);
+        }
+        var.attributes
+            .start
+            .clone()
+            .unwrap_or(FlatExpr::Literal(Literal::Real(0.0)))
+    }
+
+    /// `e` with each variable the algorithm assigns replaced by its current value; the
+    /// arguments of `der`, `pre`, `edge`, `change` and `delay` are left as written.
+    fn current(&self, e: FlatExpr, state: &State) -> FlatExpr {
+        let sub = |e: FlatExpr| self.current(e, state);
+        match e {
+            FlatExpr::Var(v) if state.assigned.contains(&v) => self.value_of(v, state),
+            FlatExpr::Unary(op, a) => FlatExpr::Unary(op, Box::new(sub(*a))),
+            FlatExpr::Binary(op, a, b) => FlatExpr::binary(op, sub(*a), sub(*b)),
+            FlatExpr::If {
+                branches,
+                otherwise,
+            } => FlatExpr::If {
+                branches: branches
+                    .into_iter()
+                    .map(|(c, v)| (sub(c), sub(v)))
+                    .collect(),
+                otherwise: Box::new(sub(*otherwise)),
+            },
+            FlatExpr::Builtin(b, args) if !reads_as_written(b) => {
+                FlatExpr::Builtin(b, args.into_iter().map(sub).collect())
+            }
+            FlatExpr::Call(f, args) => FlatExpr::Call(f, args.into_iter().map(sub).collect()),
+            other => other,
+        }
+    }
+}
+
+fn reads_as_written(b: BuiltinCall) -> bool {
+    use BuiltinCall::*;
+    matches!(b, Der | Pre | Edge | Change | Delay)
+}
+
+fn statement_name(kind: &StatementKind) -> &'static str {
+    match kind {
+        StatementKind::Assign { .. } => "an assignment",
+        StatementKind::Call { .. } => "a call statement",
+        StatementKind::MultiAssign { .. } => "an assignment of several outputs `(a, b) := f(x)`",
+        StatementKind::Break => "`break`",
+        StatementKind::Return => "`return`",
+        StatementKind::If { .. } => "an if-statement",
+        StatementKind::For { .. } => "a for-statement",
+        StatementKind::While { .. } => "a while-statement",
+        StatementKind::When { .. } => "a when-statement",
+    }
+}
