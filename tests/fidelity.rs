@@ -450,3 +450,25 @@ fn a_while_statement_in_a_model_algorithm_is_refused_by_name() {
             .contains("a while-statement in an algorithm section")
     );
 }
+
+#[test]
+fn a_when_statement_in_an_algorithm_is_a_when_equation() {
+    let (r, _) = simulate("Algorithms.mo", "Algorithms.WhenStatement");
+    let rows = r
+        .time()
+        .into_iter()
+        .zip(r.column("n"))
+        .zip(r.column("tLast"));
+    for ((t, n), t_last) in rows {
+        // Away from the ticks at multiples of 0.1 s (both limits are kept there).
+        let ticks = (10.0 * t).floor();
+        if 10.0 * t - (10.0 * t).round() != 0.0 && (10.0 * t - ticks) > 1e-6 {
+            assert_eq!(n, ticks + 1.0, "t = {t}");
+            close(t_last, ticks / 10.0, 1e-9);
+        }
+    }
+    for (t, y) in r.time().into_iter().zip(r.column("y")) {
+        close(y, 2.0 * t, 1e-12);
+    }
+    assert_eq!(r.last("n"), 11.0);
+}

@@ -7,8 +7,10 @@
 //! before the algorithm assigns it starts from `pre(v)` if it is discrete and from its
 //! `start` value otherwise (spec 11.1.2).
 //!
-//! Statements that do not lower this way (`while`, `when`, `break`, `return`, calls,
-//! several outputs) are refused with E0405 naming the statement.
+//! A when-statement at the top of the section becomes a when-equation on the variables
+//! it assigns, which start from `pre(v)` inside it (spec 11.2.7). Statements that do not
+//! lower this way (`while`, `break`, `return`, calls, several outputs, a when-statement
+//! inside another statement) are refused with E0405 naming the statement.
 //!
 //! Reads the instance tree and the flat variables; appends equations to `out` and errors.
 
@@ -29,6 +31,14 @@ struct State {
     /// Every variable the section assigns (from a first execution): read before its
     /// first assignment, one of these has its initial value.
     assigned: BTreeSet<VarId>,
+    /// Variables assigned in when-statements (their own when-equations).
+    when_assigned: BTreeSet<VarId>,
+    /// The when-equations of the when-statements executed so far.
+    whens: Vec<EquationKind>,
+    /// Inside a when-statement: a variable starts from `pre(v)`.
+    in_when: bool,
+    /// How many if- and for-statements enclose the statement (no when-statement there).
+    nested: u32,
 }
 
 impl State {
@@ -55,6 +65,7 @@ impl<'a> Instantiator<'a> {
         self.errors.truncate(errors);
         let mut state = State {
             assigned: first.order.into_iter().collect(),
+            when_assigned: first.when_assigned,
             ..State::default()
         };
         if self
@@ -63,10 +74,12 @@ impl<'a> Instantiator<'a> {
         {
             return;
         }
-        for v in &state.order {
-            let span = statements.first().map(|s| s.span).unwrap_or_default();
+        let span = statements.first().map(|s| s.span).unwrap_or_default();
+        let equal = |v: &VarId| EquationKind::Equal(FlatExpr::Var(*v), state.values[v].clone());
+        let kinds: Vec<EquationKind> = state.order.iter().map(equal).collect();
+        for kind in kinds.into_iter().chain(state.whens) {
             out.push(crate::flat::Equation {
-                kind: EquationKind::Equal(FlatExpr::Var(*v), state.values[v].clone()),
+                kind,
                 origin: crate::flat::Origin {
                     component: String::new(),
                     span,
@@ -102,9 +115,20 @@ impl<'a> Instantiator<'a> {
             StatementKind::If {
                 branches,
                 otherwise,
-            } => self.if_statement(branches, otherwise.as_deref(), scope, locals, state),
+            } => {
+                state.nested += 1;
+                let done = self.if_statement(branches, otherwise.as_deref(), scope, locals, state);
+                state.nested -= 1;
+                done
+            }
             StatementKind::For { indices, body } => {
-                self.for_statement(indices, body, scope, locals, state)
+                state.nested += 1;
+                let done = self.for_statement(indices, body, scope, locals, state);
+                state.nested -= 1;
+                done
+            }
+            StatementKind::When { branches } if state.nested == 0 && !state.in_when => {
+                self.when_statement(branches, scope, locals, state)
             }
             other => {
                 let what = format!(
@@ -218,20 +242,64 @@ impl<'a> Instantiator<'a> {
         Some(())
     }
 
+    /// A when-statement at the top of the section: one when-equation, each branch
+    /// assigning the variables its statements assign (from `pre(v)`, spec 11.2.7).
+    fn when_statement(
+        &mut self,
+        branches: &'a [(crate::syntax::ast::Expr, Vec<Statement>)],
+        scope: Scope,
+        locals: &Locals,
+        state: &mut State,
+    ) -> Option<()> {
+        let mut flat = Vec::new();
+        for (condition, body) in branches {
+            let c = self.translate_scalar(condition, scope, locals)?;
+            let c = self.current(c, state);
+            let mut inner = State {
+                values: state.values.clone(),
+                in_when: true,
+                ..State::default()
+            };
+            inner.assigned = state
+                .assigned
+                .union(&state.when_assigned)
+                .copied()
+                .collect();
+            self.statements(body, scope, locals, &mut inner)?;
+            if inner.order.iter().any(|v| state.assigned.contains(v)) {
+                let what = "a variable assigned both inside and outside a when-statement";
+                self.unsupported(what, condition.span);
+                return None;
+            }
+            let equations = inner
+                .order
+                .iter()
+                .map(|v| crate::flat::Equation {
+                    kind: EquationKind::Equal(FlatExpr::Var(*v), inner.values[v].clone()),
+                    origin: crate::flat::Origin::default(),
+                })
+                .collect();
+            state.when_assigned.extend(inner.order.iter().copied());
+            flat.push((c, equations));
+        }
+        state.whens.push(EquationKind::When { branches: flat });
+        Some(())
+    }
+
     /// The value of `v` after the statements that gave `state`.
     fn value_of(&self, v: VarId, state: &State) -> FlatExpr {
         match state.values.get(&v) {
             Some(e) => e.clone(),
-            None => self.initial_value(v),
+            None => self.initial_value(v, state.in_when),
         }
     }
 
     /// The value an assigned variable has before its first assignment (spec 11.1.2):
     /// `pre(v)` for a discrete variable, its `start` value otherwise.
-    fn initial_value(&self, v: VarId) -> FlatExpr {
+    fn initial_value(&self, v: VarId, in_when: bool) -> FlatExpr {
         let var = &self.model.variables[v.0 as usize];
         let discrete = var.variability == Variability::Discrete || var.ty != ScalarType::Real;
-        if discrete {
+        if discrete || in_when {
             return FlatExpr::Builtin(BuiltinCall::Pre, vec![FlatExpr::Var(v)]);
         }
         var.attributes

@@ -113,4 +113,16 @@ package Algorithms
       x := x + 0.5;
     end while;
   end WhileLoop;
+  model WhenStatement "a counter sampled every 0.1 s and the time of the last tick"
+    discrete Integer n(start = 0, fixed = true) "ticks so far: floor(10 t) + 1";
+    discrete Real tLast(start = -1, fixed = true) "time of the last tick";
+    Real y "2 t, continuous beside the when";
+  algorithm
+    y := 2 * time;
+    when sample(0, 0.1) then
+      n := n + 1;
+      tLast := time;
+    end when;
+    annotation(experiment(StopTime = 1));
+  end WhenStatement;
 end Algorithms;
