@@ -472,3 +472,13 @@ fn a_when_statement_in_an_algorithm_is_a_when_equation() {
     }
     assert_eq!(r.last("n"), 11.0);
 }
+
+#[test]
+fn an_initial_algorithm_gives_initial_equations() {
+    for (t, x) in algorithm_columns("InitialAlgorithm", "x") {
+        close(x, 3.0 * (-t).exp(), 1e-4);
+    }
+    for (_, x0) in algorithm_columns("InitialAlgorithm", "x0") {
+        assert_eq!(x0, 3.0);
+    }
+}

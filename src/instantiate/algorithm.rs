@@ -1,4 +1,5 @@
-//! Algorithm sections of models and blocks (spec 11), lowered to equations by symbolic
+//! Algorithm sections of models and blocks (spec 11; an `initial algorithm` gives
+//! initial equations the same way), lowered to equations by symbolic
 //! execution: each assignment rebinds its variable to the expression it computes (the
 //! variables it reads replaced by their current values); an `if` statement gives each
 //! variable it assigns an if-expression; a `for` loop over a constant range is unrolled.

@@ -306,19 +306,16 @@ impl<'a> Instantiator<'a> {
                     self.instances[id.0 as usize].equations.push(source);
                 }
                 Section::Algorithm {
-                    initial: false,
+                    initial,
                     statements,
                 } if !matches!(def.kind, ClassKind::Function { .. }) => {
                     let source = EquationSource {
                         equations: &[],
                         statements,
-                        initial: false,
+                        initial: *initial,
                         class,
                     };
                     self.instances[id.0 as usize].equations.push(source);
-                }
-                Section::Algorithm { .. } if !matches!(def.kind, ClassKind::Function { .. }) => {
-                    self.unsupported("initial algorithm sections in models", def.span);
                 }
                 _ => {}
             }

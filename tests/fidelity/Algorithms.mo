@@ -125,4 +125,16 @@ package Algorithms
     end when;
     annotation(experiment(StopTime = 1));
   end WhenStatement;
+  model InitialAlgorithm "x(0) from an initial algorithm: x = 3 exp(-t)"
+    Real x;
+    Real x0 "3";
+  initial algorithm
+    x0 := 1;
+    x0 := x0 + 2;
+    x := x0;
+  equation
+    der(x) = -x;
+    der(x0) = 0;
+    annotation(experiment(StopTime = 1));
+  end InitialAlgorithm;
 end Algorithms;
