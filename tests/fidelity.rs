@@ -482,3 +482,20 @@ fn an_initial_algorithm_gives_initial_equations() {
         assert_eq!(x0, 3.0);
     }
 }
+
+#[test]
+fn an_assert_in_an_algorithm_reads_the_values_assigned_before_it() {
+    // y := time; y := 2 y; assert(y <= 1): fails at t = 0.5 (with y = time: never).
+    let file = path("Algorithms.mo");
+    let run = hydrosim(&[
+        "simulate",
+        &file,
+        "--model",
+        "Algorithms.AssertAfterAssignment",
+    ]);
+    assert_eq!(codes(&run.stderr), ["E0535"]);
+    assert!(
+        run.stderr
+            .contains("failed at t = 0.5: assertion failed: y above 1")
+    );
+}

@@ -10,8 +10,9 @@
 //!
 //! A when-statement at the top of the section becomes a when-equation on the variables
 //! it assigns, which start from `pre(v)` inside it (spec 11.2.7). Statements that do not
-//! lower this way (`while`, `break`, `return`, calls, several outputs, a when-statement
-//! inside another statement) are refused with E0405 naming the statement.
+//! lower this way (`while`, `break`, `return`, calls other than a top-level `assert` or
+//! `terminate`, several outputs, a when-statement inside another statement) are refused
+//! with E0405 naming the statement.
 //!
 //! Reads the instance tree and the flat variables; appends equations to `out` and errors.
 
@@ -34,7 +35,8 @@ struct State {
     assigned: BTreeSet<VarId>,
     /// Variables assigned in when-statements (their own when-equations).
     when_assigned: BTreeSet<VarId>,
-    /// The when-equations of the when-statements executed so far.
+    /// The when-equations, asserts and terminates of the statements executed so far
+    /// (at the top of the section).
     whens: Vec<EquationKind>,
     /// Inside a when-statement: a variable starts from `pre(v)`.
     in_when: bool,
@@ -130,6 +132,14 @@ impl<'a> Instantiator<'a> {
             }
             StatementKind::When { branches } if state.nested == 0 && !state.in_when => {
                 self.when_statement(branches, scope, locals, state)
+            }
+            StatementKind::Call { function, args }
+                if state.nested == 0 && !state.in_when && is_assertion(function) =>
+            {
+                let kind = self.call_equation(function, args, scope, locals, s.span)?;
+                let kind = self.current_assertion(kind, state);
+                state.whens.push(kind);
+                Some(())
             }
             other => {
                 let what = format!(
@@ -287,6 +297,23 @@ impl<'a> Instantiator<'a> {
         Some(())
     }
 
+    /// An `assert` or `terminate` with the current values of the variables it reads.
+    fn current_assertion(&self, kind: EquationKind, state: &State) -> EquationKind {
+        match kind {
+            EquationKind::Assert {
+                condition,
+                message,
+                warning,
+            } => EquationKind::Assert {
+                condition: self.current(condition, state),
+                message: self.current(message, state),
+                warning,
+            },
+            EquationKind::Terminate(m) => EquationKind::Terminate(self.current(m, state)),
+            other => other,
+        }
+    }
+
     /// The value of `v` after the statements that gave `state`.
     fn value_of(&self, v: VarId, state: &State) -> FlatExpr {
         match state.values.get(&v) {
@@ -334,6 +361,12 @@ impl<'a> Instantiator<'a> {
             other => other,
         }
     }
+}
+
+/// `assert(...)` and `terminate(...)`: statements that become equations as they are.
+fn is_assertion(function: &crate::syntax::ast::ComponentRef) -> bool {
+    matches!(function.parts.as_slice(), [p] if p.ident.name == "assert" || p.ident.name == "terminate")
+        && !function.global
 }
 
 fn reads_as_written(b: BuiltinCall) -> bool {

@@ -307,7 +307,7 @@ impl<'a> Instantiator<'a> {
         value
     }
 
-    fn call_equation(
+    pub(crate) fn call_equation(
         &mut self,
         function: &'a ast::ComponentRef,
         args: &'a FunctionArgs,

@@ -137,4 +137,12 @@ package Algorithms
     der(x0) = 0;
     annotation(experiment(StopTime = 1));
   end InitialAlgorithm;
+  model AssertAfterAssignment "the assert reads y after y := 2 t: fails when 2 t > 1"
+    Real y;
+  algorithm
+    y := time;
+    y := 2 * y;
+    assert(y <= 1, "y above 1");
+    annotation(experiment(StopTime = 1));
+  end AssertAfterAssignment;
 end Algorithms;
