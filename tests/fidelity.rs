@@ -170,6 +170,21 @@ fn integer_and_boolean_inputs_of_functions_called_from_the_flat_model() {
 }
 
 #[test]
+fn functions_that_extend_icons_and_partial_bases_run_at_run_time() {
+    let (r, _) = simulate("FunctionBases.mo", "FunctionBases.Decay");
+    for (t, y) in r.time().iter().zip(r.column("y")) {
+        close(y, 2.0 * t, 1e-12);
+    }
+    for (t, z) in r.time().iter().zip(r.column("z")) {
+        close(z, 2.0 * t + 1.0, 1e-12);
+    }
+    for (t, s) in r.time().iter().zip(r.column("s")) {
+        close(s, t.sin(), 1e-12);
+    }
+    close(r.last("x"), (-2.0f64).exp(), 1e-4);
+}
+
+#[test]
 fn merging_of_modifications_follows_the_example_of_spec_7_2_3() {
     let (r, _) = simulate("Values.mo", "Merging");
     assert_eq!(r.last("sum"), 335.0);
@@ -332,4 +347,155 @@ fn every_package_of_the_library_checks_clean() {
             run.stderr
         );
     }
+}
+
+/// The column `name` of `model` of Algorithms.mo at each output time, with the times.
+fn algorithm_columns(model: &str, name: &str) -> Vec<(f64, f64)> {
+    let (r, _) = simulate("Algorithms.mo", &format!("Algorithms.{model}"));
+    r.time().into_iter().zip(r.column(name)).collect()
+}
+
+#[test]
+fn an_algorithm_chain_of_assignments_gives_the_last_values() {
+    for (t, a) in algorithm_columns("Chain", "a") {
+        assert_eq!(a, 2.0 * t, "t = {t}");
+    }
+    for (t, b) in algorithm_columns("Chain", "b") {
+        assert_eq!(b, 2.0 * t + 1.0, "t = {t}");
+    }
+}
+
+#[test]
+fn an_if_statement_gives_if_expressions_and_keeps_start_values() {
+    // At the event t = 0.5 the results hold both the left and the right limit.
+    let away = |t: f64| (t - 0.5).abs() > 1e-9;
+    for (t, y) in algorithm_columns("IfStatement", "y") {
+        if away(t) {
+            assert_eq!(y, if t > 0.5 { 1.0 } else { 0.0 }, "t = {t}");
+        }
+    }
+    for (t, z) in algorithm_columns("IfStatement", "z") {
+        if away(t) {
+            assert_eq!(z, if t > 0.5 { 2.0 * t } else { 3.0 }, "t = {t}");
+        }
+    }
+}
+
+#[test]
+fn a_for_statement_over_a_constant_range_is_unrolled() {
+    for (t, s) in algorithm_columns("ForLoop", "s") {
+        close(s, 10.0 * t, 1e-12);
+    }
+}
+
+#[test]
+fn a_variable_read_before_and_after_its_reassignment() {
+    for (t, y) in algorithm_columns("BeforeAndAfter", "y") {
+        close(y, t + 1.0, 1e-12);
+    }
+    for (t, z) in algorithm_columns("BeforeAndAfter", "z") {
+        close(z, 2.0 * t + 1.0, 1e-12);
+    }
+    for (_, r) in algorithm_columns("BeforeAndAfter", "r") {
+        assert_eq!(r, 5.0);
+    }
+    for (_, w) in algorithm_columns("BeforeAndAfter", "w") {
+        assert_eq!(w, 2.0);
+    }
+}
+
+#[test]
+fn a_resistor_written_as_an_algorithm_discharges_a_capacitor() {
+    // v(t) = exp(-t / (R C)) with R = 2, C = 0.25.
+    for (t, v) in algorithm_columns("Discharge", "c.v") {
+        close(v, (-2.0 * t).exp(), 1e-4);
+    }
+    for (t, i) in algorithm_columns("Discharge", "r.i") {
+        close(i, (-2.0 * t).exp() / 2.0, 1e-4);
+    }
+}
+
+#[test]
+fn an_algorithm_counts_one_equation_per_assigned_variable() {
+    let run = hydrosim(&[
+        "flatten",
+        &path("Algorithms.mo"),
+        "--model",
+        "Algorithms.Unbalanced",
+    ]);
+    assert_eq!(codes(&run.stderr), ["E0411"]);
+    assert!(
+        run.stderr.contains("2 equation(s) for 3 unknown(s)"),
+        "{}",
+        run.stderr
+    );
+    assert!(
+        run.stderr.contains("appearing in no equation: c"),
+        "{}",
+        run.stderr
+    );
+}
+
+#[test]
+fn a_while_statement_in_a_model_algorithm_is_refused_by_name() {
+    let run = hydrosim(&[
+        "flatten",
+        &path("Algorithms.mo"),
+        "--model",
+        "Algorithms.WhileLoop",
+    ]);
+    assert_eq!(codes(&run.stderr), ["E0405"]);
+    assert!(
+        run.stderr
+            .contains("a while-statement in an algorithm section")
+    );
+}
+
+#[test]
+fn a_when_statement_in_an_algorithm_is_a_when_equation() {
+    let (r, _) = simulate("Algorithms.mo", "Algorithms.WhenStatement");
+    let rows = r
+        .time()
+        .into_iter()
+        .zip(r.column("n"))
+        .zip(r.column("tLast"));
+    for ((t, n), t_last) in rows {
+        // Away from the ticks at multiples of 0.1 s (both limits are kept there).
+        let ticks = (10.0 * t).floor();
+        if 10.0 * t - (10.0 * t).round() != 0.0 && (10.0 * t - ticks) > 1e-6 {
+            assert_eq!(n, ticks + 1.0, "t = {t}");
+            close(t_last, ticks / 10.0, 1e-9);
+        }
+    }
+    for (t, y) in r.time().into_iter().zip(r.column("y")) {
+        close(y, 2.0 * t, 1e-12);
+    }
+    assert_eq!(r.last("n"), 11.0);
+}
+
+#[test]
+fn an_initial_algorithm_gives_initial_equations() {
+    for (t, x) in algorithm_columns("InitialAlgorithm", "x") {
+        close(x, 3.0 * (-t).exp(), 1e-4);
+    }
+    for (_, x0) in algorithm_columns("InitialAlgorithm", "x0") {
+        assert_eq!(x0, 3.0);
+    }
+}
+
+#[test]
+fn an_assert_in_an_algorithm_reads_the_values_assigned_before_it() {
+    // y := time; y := 2 y; assert(y <= 1): fails at t = 0.5 (with y = time: never).
+    let file = path("Algorithms.mo");
+    let run = hydrosim(&[
+        "simulate",
+        &file,
+        "--model",
+        "Algorithms.AssertAfterAssignment",
+    ]);
+    assert_eq!(codes(&run.stderr), ["E0535"]);
+    assert!(
+        run.stderr
+            .contains("failed at t = 0.5: assertion failed: y above 1")
+    );
 }

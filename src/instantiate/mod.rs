@@ -10,6 +10,7 @@
 //! reports them all.
 
 mod algebra;
+mod algorithm;
 mod array_functions;
 mod balance;
 mod conditional;
@@ -20,6 +21,7 @@ mod equations;
 mod error;
 mod expr;
 mod flat_variables;
+mod function_body;
 mod function_lookup;
 mod inner_outer;
 mod lookup;

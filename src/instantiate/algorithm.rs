@@ -1,0 +1,389 @@
+//! Algorithm sections of models and blocks (spec 11; an `initial algorithm` gives
+//! initial equations the same way), lowered to equations by symbolic
+//! execution: each assignment rebinds its variable to the expression it computes (the
+//! variables it reads replaced by their current values); an `if` statement gives each
+//! variable it assigns an if-expression; a `for` loop over a constant range is unrolled.
+//! The final value of each assigned variable gives one equation `v = expr` (spec 11.1.2:
+//! an algorithm section counts as one equation per assigned variable). A variable read
+//! before the algorithm assigns it starts from `pre(v)` if it is discrete and from its
+//! `start` value otherwise (spec 11.1.2).
+//!
+//! A when-statement at the top of the section becomes a when-equation on the variables
+//! it assigns, which start from `pre(v)` inside it (spec 11.2.7). Statements that do not
+//! lower this way (`while`, `break`, `return`, calls other than a top-level `assert` or
+//! `terminate`, several outputs, a when-statement inside another statement) are refused
+//! with E0405 naming the statement.
+//!
+//! Reads the instance tree and the flat variables; appends equations to `out` and errors.
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use crate::flat::{BuiltinCall, EquationKind, FlatExpr, Literal, ScalarType, VarId, Variability};
+use crate::syntax::ast::{Statement, StatementKind};
+
+use super::Instantiator;
+use super::expr::Locals;
+use super::modifier::Scope;
+
+/// The values the statements executed so far gave, and the order of first assignment.
+#[derive(Clone, Default)]
+struct State {
+    values: BTreeMap<VarId, FlatExpr>,
+    order: Vec<VarId>,
+    /// Every variable the section assigns (from a first execution): read before its
+    /// first assignment, one of these has its initial value.
+    assigned: BTreeSet<VarId>,
+    /// Variables assigned in when-statements (their own when-equations).
+    when_assigned: BTreeSet<VarId>,
+    /// The when-equations, asserts and terminates of the statements executed so far
+    /// (at the top of the section).
+    whens: Vec<EquationKind>,
+    /// Inside a when-statement: a variable starts from `pre(v)`.
+    in_when: bool,
+    /// How many if- and for-statements enclose the statement (no when-statement there).
+    nested: u32,
+}
+
+impl State {
+    fn assign(&mut self, v: VarId, value: FlatExpr) {
+        if self.values.insert(v, value).is_none() {
+            self.order.push(v);
+        }
+    }
+}
+
+impl<'a> Instantiator<'a> {
+    /// The equations of one algorithm section, appended to `out`.
+    pub(crate) fn algorithm(
+        &mut self,
+        statements: &'a [Statement],
+        scope: Scope,
+        out: &mut Vec<crate::flat::Equation>,
+    ) {
+        let locals = Locals::default();
+        // A first execution finds the assigned variables; its errors are the second's.
+        let errors = self.errors.len();
+        let mut first = State::default();
+        let _ = self.statements(statements, scope, &locals, &mut first);
+        self.errors.truncate(errors);
+        let mut state = State {
+            assigned: first.order.into_iter().collect(),
+            when_assigned: first.when_assigned,
+            ..State::default()
+        };
+        if self
+            .statements(statements, scope, &locals, &mut state)
+            .is_none()
+        {
+            return;
+        }
+        let span = statements.first().map(|s| s.span).unwrap_or_default();
+        let equal = |v: &VarId| EquationKind::Equal(FlatExpr::Var(*v), state.values[v].clone());
+        let kinds: Vec<EquationKind> = state.order.iter().map(equal).collect();
+        for kind in kinds.into_iter().chain(state.whens) {
+            out.push(crate::flat::Equation {
+                kind,
+                origin: crate::flat::Origin {
+                    component: String::new(),
+                    span,
+                },
+            });
+        }
+    }
+
+    fn statements(
+        &mut self,
+        statements: &'a [Statement],
+        scope: Scope,
+        locals: &Locals,
+        state: &mut State,
+    ) -> Option<()> {
+        for s in statements {
+            self.statement(s, scope, locals, state)?;
+        }
+        Some(())
+    }
+
+    fn statement(
+        &mut self,
+        s: &'a Statement,
+        scope: Scope,
+        locals: &Locals,
+        state: &mut State,
+    ) -> Option<()> {
+        match &s.kind {
+            StatementKind::Assign { target, value } => {
+                self.assignment(target, value, s.span, scope, locals, state)
+            }
+            StatementKind::If {
+                branches,
+                otherwise,
+            } => {
+                state.nested += 1;
+                let done = self.if_statement(branches, otherwise.as_deref(), scope, locals, state);
+                state.nested -= 1;
+                done
+            }
+            StatementKind::For { indices, body } => {
+                state.nested += 1;
+                let done = self.for_statement(indices, body, scope, locals, state);
+                state.nested -= 1;
+                done
+            }
+            StatementKind::When { branches } if state.nested == 0 && !state.in_when => {
+                self.when_statement(branches, scope, locals, state)
+            }
+            StatementKind::Call { function, args }
+                if state.nested == 0 && !state.in_when && is_assertion(function) =>
+            {
+                let kind = self.call_equation(function, args, scope, locals, s.span)?;
+                let kind = self.current_assertion(kind, state);
+                state.whens.push(kind);
+                Some(())
+            }
+            other => {
+                let what = format!(
+                    "{} in an algorithm section of a model",
+                    statement_name(other)
+                );
+                self.unsupported(&what, s.span);
+                None
+            }
+        }
+    }
+
+    fn assignment(
+        &mut self,
+        target: &'a crate::syntax::ast::ComponentRef,
+        value: &'a crate::syntax::ast::Expr,
+        span: crate::syntax::ast::Span,
+        scope: Scope,
+        locals: &Locals,
+        state: &mut State,
+    ) -> Option<()> {
+        let value = self.translate(value, scope, locals)?;
+        let target = self.reference(target, scope, locals)?;
+        if target.dims != value.dims {
+            let what = "an assignment whose two sides have different sizes";
+            self.unsupported(what, span);
+            return None;
+        }
+        let mut assigned = Vec::new();
+        for (t, e) in target.elements.iter().zip(value.elements) {
+            let FlatExpr::Var(v) = t else {
+                self.unsupported("an assignment to something other than a variable", span);
+                return None;
+            };
+            assigned.push((*v, self.current(e, state)));
+        }
+        for (v, e) in assigned {
+            state.assign(v, e);
+        }
+        Some(())
+    }
+}
+
+impl<'a> Instantiator<'a> {
+    fn if_statement(
+        &mut self,
+        branches: &'a [(crate::syntax::ast::Expr, Vec<Statement>)],
+        otherwise: Option<&'a [Statement]>,
+        scope: Scope,
+        locals: &Locals,
+        state: &mut State,
+    ) -> Option<()> {
+        let mut outcomes = Vec::new();
+        for (condition, body) in branches {
+            let c = self.translate_scalar(condition, scope, locals)?;
+            let c = self.current(c, state);
+            let mut inner = state.clone();
+            self.statements(body, scope, locals, &mut inner)?;
+            outcomes.push((c, inner));
+        }
+        let mut rest = state.clone();
+        if let Some(body) = otherwise {
+            self.statements(body, scope, locals, &mut rest)?;
+        }
+        let mut assigned: Vec<VarId> = Vec::new();
+        for s in outcomes.iter().map(|(_, s)| s).chain([&rest]) {
+            for v in &s.order {
+                if !assigned.contains(v) {
+                    assigned.push(*v);
+                }
+            }
+        }
+        for v in assigned {
+            let branches = outcomes
+                .iter()
+                .map(|(c, s)| (c.clone(), self.value_of(v, s)))
+                .collect();
+            let otherwise = Box::new(self.value_of(v, &rest));
+            state.assign(
+                v,
+                FlatExpr::If {
+                    branches,
+                    otherwise,
+                },
+            );
+        }
+        Some(())
+    }
+
+    fn for_statement(
+        &mut self,
+        indices: &'a [crate::syntax::ast::ForIndex],
+        body: &'a [Statement],
+        scope: Scope,
+        locals: &Locals,
+        state: &mut State,
+    ) -> Option<()> {
+        let Some((first, rest)) = indices.split_first() else {
+            return self.statements(body, scope, locals, state);
+        };
+        let Some(range) = &first.range else {
+            let what = "a for-statement whose range is deduced from its body";
+            self.unsupported(what, first.name.span);
+            return None;
+        };
+        self.range_within_limit(range, scope, locals)?;
+        for v in self.integer_values(range, scope, locals)? {
+            let inner = locals.with(&first.name.name, v);
+            self.for_statement(rest, body, scope, &inner, state)?;
+        }
+        Some(())
+    }
+
+    /// A when-statement at the top of the section: one when-equation, each branch
+    /// assigning the variables its statements assign (from `pre(v)`, spec 11.2.7).
+    fn when_statement(
+        &mut self,
+        branches: &'a [(crate::syntax::ast::Expr, Vec<Statement>)],
+        scope: Scope,
+        locals: &Locals,
+        state: &mut State,
+    ) -> Option<()> {
+        let mut flat = Vec::new();
+        for (condition, body) in branches {
+            let c = self.translate_scalar(condition, scope, locals)?;
+            let c = self.current(c, state);
+            let mut inner = State {
+                values: state.values.clone(),
+                in_when: true,
+                ..State::default()
+            };
+            inner.assigned = state
+                .assigned
+                .union(&state.when_assigned)
+                .copied()
+                .collect();
+            self.statements(body, scope, locals, &mut inner)?;
+            if inner.order.iter().any(|v| state.assigned.contains(v)) {
+                let what = "a variable assigned both inside and outside a when-statement";
+                self.unsupported(what, condition.span);
+                return None;
+            }
+            let equations = inner
+                .order
+                .iter()
+                .map(|v| crate::flat::Equation {
+                    kind: EquationKind::Equal(FlatExpr::Var(*v), inner.values[v].clone()),
+                    origin: crate::flat::Origin::default(),
+                })
+                .collect();
+            state.when_assigned.extend(inner.order.iter().copied());
+            flat.push((c, equations));
+        }
+        state.whens.push(EquationKind::When { branches: flat });
+        Some(())
+    }
+
+    /// An `assert` or `terminate` with the current values of the variables it reads.
+    fn current_assertion(&self, kind: EquationKind, state: &State) -> EquationKind {
+        match kind {
+            EquationKind::Assert {
+                condition,
+                message,
+                warning,
+            } => EquationKind::Assert {
+                condition: self.current(condition, state),
+                message: self.current(message, state),
+                warning,
+            },
+            EquationKind::Terminate(m) => EquationKind::Terminate(self.current(m, state)),
+            other => other,
+        }
+    }
+
+    /// The value of `v` after the statements that gave `state`.
+    fn value_of(&self, v: VarId, state: &State) -> FlatExpr {
+        match state.values.get(&v) {
+            Some(e) => e.clone(),
+            None => self.initial_value(v, state.in_when),
+        }
+    }
+
+    /// The value an assigned variable has before its first assignment (spec 11.1.2):
+    /// `pre(v)` for a discrete variable, its `start` value otherwise.
+    fn initial_value(&self, v: VarId, in_when: bool) -> FlatExpr {
+        let var = &self.model.variables[v.0 as usize];
+        let discrete = var.variability == Variability::Discrete || var.ty != ScalarType::Real;
+        if discrete || in_when {
+            return FlatExpr::Builtin(BuiltinCall::Pre, vec![FlatExpr::Var(v)]);
+        }
+        var.attributes
+            .start
+            .clone()
+            .unwrap_or(FlatExpr::Literal(Literal::Real(0.0)))
+    }
+
+    /// `e` with each variable the algorithm assigns replaced by its current value; the
+    /// arguments of `der`, `pre`, `edge`, `change` and `delay` are left as written.
+    fn current(&self, e: FlatExpr, state: &State) -> FlatExpr {
+        let sub = |e: FlatExpr| self.current(e, state);
+        match e {
+            FlatExpr::Var(v) if state.assigned.contains(&v) => self.value_of(v, state),
+            FlatExpr::Unary(op, a) => FlatExpr::Unary(op, Box::new(sub(*a))),
+            FlatExpr::Binary(op, a, b) => FlatExpr::binary(op, sub(*a), sub(*b)),
+            FlatExpr::If {
+                branches,
+                otherwise,
+            } => FlatExpr::If {
+                branches: branches
+                    .into_iter()
+                    .map(|(c, v)| (sub(c), sub(v)))
+                    .collect(),
+                otherwise: Box::new(sub(*otherwise)),
+            },
+            FlatExpr::Builtin(b, args) if !reads_as_written(b) => {
+                FlatExpr::Builtin(b, args.into_iter().map(sub).collect())
+            }
+            FlatExpr::Call(f, args) => FlatExpr::Call(f, args.into_iter().map(sub).collect()),
+            other => other,
+        }
+    }
+}
+
+/// `assert(...)` and `terminate(...)`: statements that become equations as they are.
+fn is_assertion(function: &crate::syntax::ast::ComponentRef) -> bool {
+    matches!(function.parts.as_slice(), [p] if p.ident.name == "assert" || p.ident.name == "terminate")
+        && !function.global
+}
+
+fn reads_as_written(b: BuiltinCall) -> bool {
+    use BuiltinCall::*;
+    matches!(b, Der | Pre | Edge | Change | Delay)
+}
+
+fn statement_name(kind: &StatementKind) -> &'static str {
+    match kind {
+        StatementKind::Assign { .. } => "an assignment",
+        StatementKind::Call { .. } => "a call statement",
+        StatementKind::MultiAssign { .. } => "an assignment of several outputs `(a, b) := f(x)`",
+        StatementKind::Break => "`break`",
+        StatementKind::Return => "`return`",
+        StatementKind::If { .. } => "an if-statement",
+        StatementKind::For { .. } => "a for-statement",
+        StatementKind::While { .. } => "a while-statement",
+        StatementKind::When { .. } => "a when-statement",
+    }
+}
