@@ -173,7 +173,7 @@ sweep() {
             --out "$work/$id.csv" 2> "$work/$id.log" || fail "sweep $id" "$work/$id.log"
     fi
     has "sweep-$id" || return 0
-    line=$(grep '^sweep:' "$work/$id.log" | tail -n 1)
+    line=$(grep '^sweep: [0-9]* points' "$work/$id.log" | tail -n 1)
     put "${id}_summary" "$line"
     # Points per second from the summary's points and wall (it prints two decimals only).
     put "${id}_pps" "$(echo "$line" | sed -n 's/^sweep: \([0-9]*\) points.* in \([0-9.]*\) s.*/\1 \2/p' |

@@ -57,7 +57,10 @@ pub fn tuning(
     untunable.sort();
     untunable.dedup();
     Ok(Tuning {
-        tunable: (0..n as u32).filter(|v| dae.tunable[*v as usize]).collect(),
+        // the derivative variables of index reduction come after the flagged ones: never tunable
+        tunable: (0..n as u32)
+            .filter(|v| dae.tunable.get(*v as usize).copied().unwrap_or(false))
+            .collect(),
         dependents: dae.tuned_bindings.iter().map(|(v, _)| v.0).collect(),
         tape: Tape::compile(&dae.graph, &steps, &slot_of(n))?,
         outputs,
