@@ -241,12 +241,11 @@ impl OdeModel for SimModel {
     }
 
     fn accepted_step(&mut self, t: f64, x: &[f64]) {
-        // A delay's input is read where the tape meets the delay, which in sorted order may
-        // be before the input's variables are computed: the second pass sees them all.
         // Calls of trial states may fail and be recovered from; a call that fails at an
-        // accepted state is an error of the model.
+        // accepted state is an error of the model. The delays' inputs of this state are
+        // complete after one evaluation ([`System::record_delays`]).
         self.sys.borrow().model.functions.clear_failure();
-        if self.evaluate_at(t, x) && self.evaluate_at(t, x) {
+        if self.evaluate_at(t, x) {
             self.sys.borrow_mut().record_delays(t);
             self.check_asserts(t);
         }

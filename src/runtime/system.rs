@@ -464,6 +464,13 @@ impl System {
         if self.delays.is_empty() {
             return;
         }
+        // One evaluation left every value final; a delay whose input a later segment
+        // computes reads it once more (within a tape, `Op::DelayInput` already did).
+        for i in 0..self.model.segments.len() {
+            if self.rerun_for_delays[i] && self.run_segment(i, t, Mode::Continuous, None).is_err() {
+                break;
+            }
+        }
         let _ = self.delay_input_slopes(t);
         self.delays.record(t);
     }
