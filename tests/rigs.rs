@@ -382,6 +382,8 @@ fn the_regenerate_command_writes_every_table_and_figure() {
         ("| duty | Q_load (l/min at 10 bar) |", 2),
         ("| sweep | points (failed) |", 3),
         ("| experiment | BDF tolerance |", 8),
+        ("| experiment | energy at BDF 1e-8 (J) |", 4),
+        ("| experiment | K_P run (1/m) |", 2),
     ];
     for (header, rows) in tables {
         let found = table_rows(&md, header);

@@ -7,6 +7,10 @@
 #       [t0, t1], the mean supply power over the last second and p_A at the end
 #   awk -F, -v what=frequency -v t0=T0 -f stats.awk run.csv
 #       the frequency of x from its upward crossings of its mid-range after t0
+#   awk -F, -v what=gain -f stats.awk run.csv
+#       the oscillation test of shared/rigs.md over the last 1 s: the standard deviation of v
+#       (over the rows, as tests/rigs/rig.rs takes it), its sign changes, oscillates=1 when
+#       std > 1 mm/s and at least two sign changes
 #   awk -F, -v what=compare -f stats.awk a.csv b.csv
 #       b against a at the rows of a (b interpolated) over the span both cover: max |dx|,
 #       max |dp_A|, the relative difference of the energy at the span's end and of the mean
@@ -106,6 +110,21 @@ function frequency(    k, lo, hi, mid, ups, first, lastup, c) {
     printf "frequency=%.6g\ncrossings=%d\n", (ups - 1) / (lastup - first), ups
 }
 
+function gain(    k, t1, m, s, sd, rev, last, c) {
+    t1 = t[1, n[1]]; m = 0; c = 0; s = 0; rev = 0; last = 0
+    for (k = 1; k <= n[1]; k++) if (t[1, k] >= t1 - 1) { m += v[1, k]; c++ }
+    m /= c
+    for (k = 1; k <= n[1]; k++) if (t[1, k] >= t1 - 1) {
+        s += (v[1, k] - m) ^ 2
+        if (v[1, k] != 0) {
+            if (last != 0 && (v[1, k] > 0 ? 1 : -1) != last) rev++
+            last = v[1, k] > 0 ? 1 : -1
+        }
+    }
+    sd = sqrt(s / c)
+    printf "sd_mm=%.3g\nreversals=%d\noscillates=%d\n", sd * 1e3, rev, (sd > 1e-3 && rev >= 2)
+}
+
 # File 2 against file 1 at the rows of file 1, over the time both cover (file 2 may be a
 # run cut shorter): the energies at the end of that span.
 function compare(    k, dx, dp, ea, eb, h0, h1) {
@@ -131,5 +150,6 @@ END {
     if (what == "experiment") experiment()
     else if (what == "frequency") frequency()
     else if (what == "compare") compare()
+    else if (what == "gain") gain()
     else { print "stats.awk: unknown what=" what > "/dev/stderr"; exit 2 }
 }

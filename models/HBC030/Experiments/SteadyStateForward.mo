@@ -25,6 +25,9 @@ model SteadyStateForward "HBC forward (lifting) mode on a purely resistive load:
   Units.Energy W_A(start = 0, fixed = true) "Energy into the load against p_T: integral of (p_A - p_T) q_A";
   Units.Volume V_A(start = 0, fixed = true) "Volume passed to the load";
   Units.Energy W_R(start = 0, fixed = true) "Energy resistance control would take for the same load flow: integral of (p_S - p_T) q_A";
+  Units.Power power_C = (p_A - p_T) * hbc.accumulator.port.q "Power into the storage of node A (accumulator and hose oil) against p_T";
+  Units.Energy E_C(start = 0, fixed = true) "Energy stored at node A over the window from t_window on: zero over whole periods of the periodic steady state";
+  Real V_C(unit = "m3", nominal = 1e-6, start = 0, fixed = true) "Net volume stored at node A over the window from t_window on (the settling check of docs/rigs/point.sh)";
   Units.Energy E_S(start = 0, fixed = true) "W_S over the window from t_window on";
   Units.Energy E_A(start = 0, fixed = true) "W_A over the window from t_window on";
   Units.Energy E_R(start = 0, fixed = true) "W_R over the window from t_window on";
@@ -39,6 +42,8 @@ equation
   der(V_A) = q_A;
   der(W_R) = power_R;
   der(E_S) = if time >= t_window then power_S else 0;
+  der(E_C) = if time >= t_window then power_C else 0;
+  der(V_C) = if time >= t_window then hbc.accumulator.port.q else 0;
   der(E_A) = if time >= t_window then power_A else 0;
   der(E_R) = if time >= t_window then power_R else 0;
   annotation(experiment(StartTime = 0, StopTime = 0.3, Interval = 1e-4, Tolerance = 1e-5), Documentation(info = "<html>

@@ -25,6 +25,9 @@ model SteadyStateRecuperation "HBC backward (recuperation) mode: a load pressure
   Units.Energy W_S(start = 0, fixed = true) "Energy returned to the supply against p_T: integral of -(p_S - p_T) q_S";
   Units.Energy W_L(start = 0, fixed = true) "Energy taken from the load against p_T: integral of (p_L - p_T) q_A";
   Units.Volume V_A(start = 0, fixed = true) "Volume taken from the load";
+  Units.Power power_C = (p_A - p_T) * hbc.accumulator.port.q "Power into the storage of node A (accumulator and hose oil) against p_T";
+  Units.Energy E_C(start = 0, fixed = true) "Energy stored at node A over the window from t_window on: zero over whole periods of the periodic steady state";
+  Real V_C(unit = "m3", nominal = 1e-6, start = 0, fixed = true) "Net volume stored at node A over the window from t_window on (the settling check of docs/rigs/point.sh)";
   Units.Energy E_S(start = 0, fixed = true) "W_S over the window from t_window on";
   Units.Energy E_L(start = 0, fixed = true) "W_L over the window from t_window on";
 equation
@@ -36,6 +39,8 @@ equation
   der(W_S) = power_S;
   der(W_L) = power_L;
   der(E_S) = if time >= t_window then power_S else 0;
+  der(E_C) = if time >= t_window then power_C else 0;
+  der(V_C) = if time >= t_window then hbc.accumulator.port.q else 0;
   der(E_L) = if time >= t_window then power_L else 0;
   der(V_A) = q_A;
   annotation(experiment(StartTime = 0, StopTime = 0.3, Interval = 1e-4, Tolerance = 1e-5), Documentation(info = "<html>
