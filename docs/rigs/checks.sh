@@ -3,11 +3,11 @@
 # shared/rigs.md, and the convergence ladder of the HPD experiments.
 
 # The gain grids: drive id, class, gains (1/m). The HBC points are 3 s runs of about 90 s
-# of CPU each, so its grid brackets the limit.
+# of CPU each, so its grid is the default and the next gain.
 gain_grids() {
     cat <<'EOF'
 hpd HPD.Experiments.GainStep 50,60,70,80,90,100
-hbc HBC030.Experiments.GainStep 75,100,125
+hbc HBC030.Experiments.GainStep 100,125
 EOF
 }
 

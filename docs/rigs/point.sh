@@ -15,13 +15,13 @@
 #
 # Environment: HYDROSIM (binary), SW_STOP (measured run), SW_PERIODS (switching periods of
 # its window), SW_PILOT (pilot run, default 0.1 s), R_TOL (|r| that ends the iteration,
-# default 2e-3; at most 6 pilots), P_START (skip the iteration: start there). Writes DIR/point.csv (the
+# default 5e-3; at most 5 pilots), P_START (skip the iteration: start there). Writes DIR/point.csv (the
 # one-point `hydrosim sweep` table), DIR/settle (p_start in Pa, pilots run, the last |r|),
 # DIR/log.
 set -eu
 mode=$1 class=$2 duty=$3 q=$4 dir=$5
 bin=${HYDROSIM:?} stop=${SW_STOP:?} periods=${SW_PERIODS:?}
-pilot=${SW_PILOT:-0.1} r_tol=${R_TOL:-2e-3}
+pilot=${SW_PILOT:-0.1} r_tol=${R_TOL:-5e-3}
 mkdir -p "$dir"
 exec 2>> "$dir/log"
 calc() { awk "BEGIN { printf \"$1\", $2 }"; }
@@ -70,7 +70,7 @@ pilot_r() {
         END { printf "%.9g", vc / (va - va0) }' "$dir/pilot.csv"
 }
 
-# The secant iteration on p_start, safeguarded: steps of at most 5 bar, and once a sign
+# The secant iteration on p_start, safeguarded: steps of at most 10 bar, and once a sign
 # change of r is bracketed, the Illinois variant of regula falsi inside the bracket. r > 0:
 # node A still charging, the steady state lies above.
 settle() {
@@ -94,12 +94,12 @@ settle() {
         last_side=$side
         awk -v r="$r" -v b="$best_r" 'BEGIN { exit !((r < 0 ? -r : r) < (b < 0 ? -b : b)) }' && best_p=$p best_r=$r
         awk -v r="$r" -v t="$r_tol" 'BEGIN { exit !(r > t || -r > t) }' || break
-        [ "$n" -lt 6 ] || break
+        [ "$n" -lt 5 ] || break
         if [ -n "$pos" ] && [ -n "$neg" ]; then
             next=$(calc '%.6g' "$pos - $rpos * ($neg - $pos) / ($rneg - $rpos)")
         else
             next=$(awk -v p="$p" -v r="$r" -v s="$slope" -v lo="$lo" -v hi="$hi" 'BEGIN {
-                d = -r / s; if (d > 5e5) d = 5e5; if (d < -5e5) d = -5e5; p += d
+                d = -r / s; if (d > 10e5) d = 10e5; if (d < -10e5) d = -10e5; p += d
                 printf "%.6g", (p < lo ? lo : (p > hi ? hi : p)) }')
         fi
         p_old=$p r_old=$r p=$next

@@ -14,9 +14,9 @@
 #   QUICK=1   every run cut short and fewer sweep points: checks that the command works
 #             (tests/rigs.rs runs it so); the numbers mean nothing then
 #   JOBS      threads of the sweeps (default 2)
-#   SWEEP_STOP  the run time of a steady-state point (default 0.3 s; the settling check
+#   SWEEP_STOP  the run time of a steady-state point (default 0.4 s; the settling check
 #             runs twice that); SW_PILOT the pilot runs that find its start (default 0.2 s);
-#             PLATE_Q the flows of the plate sweep (default 0.5,1,2,5 l/min)
+#             PLATE_Q, FORWARD_Q the flows of the plate and the static sweeps (l/min)
 #   SECOND_CUT  a stop time for the HBC experiments' second-method runs (default: their own;
 #             ESDIRK34 at a tenth of the tolerance is the slowest part)
 #   KEEP      a folder that keeps the result tables (default: a temporary folder, removed)

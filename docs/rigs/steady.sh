@@ -9,10 +9,11 @@ sweep_grid() {
         fwd_duty=0.25,0.75 fwd_q=2,5 plate_q=2,5 rec_duty=-0.25,-0.75 rec_q=5
         settle_duty=0.25 sw_stop=0.04 sw_periods=2 sw_pilot=0.02 r_tol=1
     else
-        # The plate points are the slowest (the plates' 1 kHz dynamics): fewer flows.
-        fwd_duty=0.25,0.5,0.75 fwd_q=1,2,3.5,5,7 plate_q=${PLATE_Q:-0.5,1,2,5} rec_duty=-0.25,-0.5,-0.75
-        rec_q=2.5,10 settle_duty=0.25,0.5 sw_stop=${SWEEP_STOP:-0.3} sw_periods=10
-        sw_pilot=${SW_PILOT:-0.1} r_tol=2e-3
+        # The plate points are the slowest (the plates' 1 kHz dynamics), and the low-flow
+        # cross-over is read from them: their flows reach below the static ones.
+        fwd_duty=0.25,0.5,0.75 fwd_q=${FORWARD_Q:-1,2,5} plate_q=${PLATE_Q:-0.5,1,2} rec_duty=-0.25,-0.5,-0.75
+        rec_q=2.5,10 settle_duty=0.25,0.5 sw_stop=${SWEEP_STOP:-0.4} sw_periods=20
+        sw_pilot=${SW_PILOT:-0.1} r_tol=5e-3
     fi
 }
 
