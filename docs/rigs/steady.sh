@@ -162,9 +162,10 @@ steady_tables() {
                     print "|---|---|---|---|---|---|---|---|---|---|" }
             $c["status"] != "ok" { printf "| %s | %.1f | failed: %s |||||||\n", $c["duty"], $c["Q_load"] * 60000, $c["error"]; next }
             { d = ($c["eta"] - $c["eta_R"]) * 100
-              printf "| %s | %.1f | %.2f | %.3f | %.3f | %.3f | %s%+.1f%s | %.2f | %.2f, %d | %+.1e |\n", $c["duty"], $c["Q_load"] * 60000,
+              u = ($c["stored"] < 0 ? -$c["stored"] : $c["stored"]) >= '"$stored_tol"'
+              printf "| %s | %.1f | %.2f | %.3f | %.3f | %.3f | %s%+.1f%s | %.2f | %.2f, %d | %s%+.1e%s |\n", $c["duty"], $c["Q_load"] * 60000,
                   $c["p_A"] / 1e5, $c["q_A"] * 60000, $c["eta"], $c["eta_R"], (d < 0 ? "**" : ""), d, (d < 0 ? "**" : ""), $c["p_min"] / 1e5,
-                  $c["p_start"] / 1e5, $c["pilots"], $c["stored"] }')"
+                  $c["p_start"] / 1e5, $c["pilots"], (u ? "**" : ""), $c["stored"], (u ? " not settled**" : "") }')"
         put "${id}_above" "$(sweep_awk "$work/t/$id.csv" '
             $c["status"] == "ok" { n++; if ($c["eta"] > $c["eta_R"]) k++ } END { printf "%d of %d", k, n }')"
         put "${id}_best" "$(sweep_awk "$work/t/$id.csv" '
@@ -212,8 +213,9 @@ steady_tables() {
         BEGIN { print "| duty | Q_load (l/min at 10 bar) | p_A (bar) | q_A from the load (l/min) | eta recuperation | p_min (bar) | p_start (bar), pilots | settling: E_C / E_L |"
                 print "|---|---|---|---|---|---|---|---|" }
         $c["status"] != "ok" { printf "| %s | %.1f | failed: %s ||||||\n", $c["duty"], $c["Q_load"] * 60000, $c["error"]; next }
-        { printf "| %s | %.1f | %.2f | %.3f | %.3f | %.2f | %.2f, %d | %+.1e |\n", $c["duty"], $c["Q_load"] * 60000, $c["p_A"] / 1e5, $c["q_A"] * 60000, $c["eta"], $c["p_min"] / 1e5,
-            $c["p_start"] / 1e5, $c["pilots"], $c["stored"] }')"
+        { u = ($c["stored"] < 0 ? -$c["stored"] : $c["stored"]) >= '"$stored_tol"'
+          printf "| %s | %.1f | %.2f | %.3f | %.3f | %.2f | %.2f, %d | %s%+.1e%s |\n", $c["duty"], $c["Q_load"] * 60000, $c["p_A"] / 1e5, $c["q_A"] * 60000, $c["eta"], $c["p_min"] / 1e5,
+            $c["p_start"] / 1e5, $c["pilots"], (u ? "**" : ""), $c["stored"], (u ? " not settled**" : "") }')"
     put recuperation_range "$(sweep_awk "$work/t/recuperation.csv" '
         $c["status"] == "ok" { if (!n++ || $c["eta"] < lo) lo = $c["eta"]; if (n == 1 || $c["eta"] > hi) hi = $c["eta"] }
         END { if (n) printf "%.3f .. %.3f", lo, hi; else printf "n/a" }')"
