@@ -13,6 +13,14 @@
 # its own window reports the same kind of check, E_C/E_S (forward) or E_C/E_L (recuperation),
 # the energy stored at node A over the supply (load) energy of the window.
 #
+# Known limit (measured at duty 0.25): with check-valve plate dynamics r scatters by about
+# +-0.05 between starts 0.01 bar apart (irregular plate motion over 5-period windows), and
+# at 2 l/min it stays near -0.14 for every start from 16 to 38 bar (a start-up transient of
+# the plates longer than the pilot), so the iteration can end far from the steady state;
+# the measured run's E_C/E_S then marks the point not settled. Static valves converge (1 and
+# 5 l/min in 3-5 pilots); at 2 l/min, 40.5 bar, the accumulator's pre-charge kink (40 bar)
+# slows the secant, so 5 pilots end at |r| = 0.019.
+#
 # Environment: HYDROSIM (binary), SW_STOP (measured run), SW_PERIODS (switching periods of
 # its window), SW_PILOT (pilot run, default 0.1 s), R_TOL (|r| that ends the iteration,
 # default 5e-3; at most 5 pilots), P_START (skip the iteration: start there). Writes DIR/point.csv (the
