@@ -1,0 +1,174 @@
+//! The compiled HBC model against the same model written by hand:
+//! `cargo bench --bench hbc_hand` (`STOP=seconds`, default 0.5; `METHOD=bdf|esdirk34|
+//! tr-bdf2`; `RUNS=n`, best of, default 1).
+//!
+//! Both run `HBC030.Experiments.SineTracking` (its tolerance and output interval) on the
+//! same driver (`hydrosim::solve::integrate`), solver, method and tolerances: the shipped
+//! model as compiled by hydrosim (`SimModel`), and `hbc_hand/model.rs`, the same equations
+//! written directly in Rust with an exact Jacobian by dual numbers. Prints for each the
+//! steps and evaluations, the integration wall time and the wall time per right-hand side,
+//! the ratios hydrosim / hand-written, the cost of one right-hand side alone (at the final
+//! state), and the largest differences of p_A and x between the two runs on the output grid
+//! (the models are the same equations; their runs differ by what the tolerance allows).
+
+use std::cell::RefCell;
+use std::collections::BTreeMap;
+use std::hint::black_box;
+use std::rc::Rc;
+use std::time::{Duration, Instant};
+
+#[path = "hbc_hand/dual.rs"]
+mod dual;
+#[path = "hbc_hand/model.rs"]
+mod model;
+
+use hydrosim::diagnostics::Report;
+use hydrosim::pipeline::{self, LibraryOptions, SimulateOptions};
+use hydrosim::runtime::SimModel;
+use hydrosim::solve::{self, Method, OdeModel, ResultSink, SolverOptions, Stats};
+use model::HandHbc;
+
+/// Keeps two columns of every row: (p_A, x) by time (the first row at an instant).
+struct Pick {
+    columns: [usize; 2],
+    rows: BTreeMap<i64, [f64; 2]>,
+}
+
+impl ResultSink for Pick {
+    fn row(&mut self, t: f64, v: &[f64]) -> std::io::Result<()> {
+        let key = (t * 1e9).round() as i64;
+        let [a, b] = self.columns;
+        self.rows.entry(key).or_insert([v[a], v[b]]);
+        Ok(())
+    }
+}
+
+fn env<T: std::str::FromStr>(name: &str, default: T) -> T {
+    std::env::var(name)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
+fn method() -> Method {
+    match std::env::var("METHOD").as_deref() {
+        Ok("esdirk34") => Method::Esdirk34,
+        Ok("tr-bdf2") => Method::TrBdf2,
+        _ => Method::Bdf,
+    }
+}
+
+/// Best of `RUNS` runs of a fresh model; the last model is kept for the RHS timing.
+fn timed<M: OdeModel>(
+    make: impl Fn() -> (M, [usize; 2]),
+    opts: &SolverOptions,
+) -> (Stats, Duration, Pick, Rc<RefCell<M>>) {
+    let mut best = None;
+    for _ in 0..env("RUNS", 1usize) {
+        let (m, columns) = make();
+        let model = Rc::new(RefCell::new(m));
+        let mut sink = Pick {
+            columns,
+            rows: BTreeMap::new(),
+        };
+        let clock = Instant::now();
+        let stats = solve::integrate_shared(model.clone(), opts, &mut sink).expect("the run");
+        let wall = clock.elapsed();
+        if best
+            .as_ref()
+            .is_none_or(|b: &(Stats, Duration, Pick, _)| wall < b.1)
+        {
+            best = Some((stats, wall, sink, model));
+        }
+    }
+    best.unwrap()
+}
+
+/// Nanoseconds per right-hand side at the model's final state.
+fn rhs_ns<M: OdeModel>(model: &M, t: f64, x: &[f64]) -> f64 {
+    let mut dx = vec![0.0; x.len()];
+    let calls = 20_000;
+    let clock = Instant::now();
+    for _ in 0..calls {
+        model.rhs(black_box(t), black_box(x), &mut dx);
+        black_box(&dx);
+    }
+    clock.elapsed().as_secs_f64() * 1e9 / calls as f64
+}
+
+fn line(name: &str, s: &Stats, wall: Duration) {
+    println!(
+        "  {name:<12} steps {:>7} (rejected {:>6}), rhs {:>7}, jvp {:>6}, jac {:>5}, LU {:>6}, \
+         wall {:>9.1} ms, per rhs {:>7.2} us",
+        s.steps,
+        s.rejected_steps,
+        s.rhs_evals,
+        s.jvp_evals,
+        s.jac_evals,
+        s.linear_setups,
+        wall.as_secs_f64() * 1e3,
+        wall.as_secs_f64() * 1e6 / s.rhs_evals as f64
+    );
+}
+
+fn max_diff(a: &Pick, b: &Pick, k: usize) -> (f64, usize) {
+    let mut worst = 0.0f64;
+    let mut n = 0;
+    for (t, va) in &a.rows {
+        if let Some(vb) = b.rows.get(t) {
+            worst = worst.max((va[k] - vb[k]).abs());
+            n += 1;
+        }
+    }
+    (worst, n)
+}
+
+fn main() {
+    let mut report = Report::new();
+    let target = "HBC030.Experiments.SineTracking";
+    let flat = report.flatten(target, None, &LibraryOptions::default());
+    assert!(!report.has_errors(), "{}", report.render());
+    let flat = flat.unwrap();
+    let so = SimulateOptions {
+        stop: Some(env("STOP", 0.5)),
+        method: method(),
+        ..SimulateOptions::default()
+    };
+    let opts = pipeline::solver_options(&flat, &so).unwrap();
+    let compiled = || {
+        let analysis = pipeline::analyse(&flat).unwrap();
+        let m = SimModel::new(pipeline::compile(&flat, &analysis).unwrap(), opts.start);
+        let names = m.column_names();
+        let col = |n: &str| names.iter().position(|c| c == n).expect(n);
+        let columns = [col("drive.cylinder.p_A"), col("drive.load.s")];
+        (m, columns)
+    };
+    let (s_h, w_h, rows_h, m_h) = timed(compiled, &opts);
+    let (s_r, w_r, rows_r, m_r) = timed(|| (HandHbc::new(), [0, 1]), &opts);
+    println!(
+        "{target}, {:?}, 0 .. {} s, rtol {:e}, best of {} runs",
+        opts.method,
+        opts.stop,
+        opts.rtol,
+        env("RUNS", 1usize)
+    );
+    line("hydrosim", &s_h, w_h);
+    line("by hand", &s_r, w_r);
+    let per = |s: &Stats, w: Duration| w.as_secs_f64() / s.rhs_evals as f64;
+    println!(
+        "  ratio hydrosim / by hand: wall {:.1}, wall per rhs {:.1}",
+        w_h.as_secs_f64() / w_r.as_secs_f64(),
+        per(&s_h, w_h) / per(&s_r, w_r)
+    );
+    let x = [0.0, 0.5, 0.1, 60e5, 63.4e5, 0.1, 0.01];
+    let t = opts.stop;
+    let (ns_h, ns_r) = (rhs_ns(&*m_h.borrow(), t, &x), rhs_ns(&*m_r.borrow(), t, &x));
+    println!(
+        "  one rhs alone: hydrosim {ns_h:.0} ns, by hand {ns_r:.0} ns, ratio {:.1}",
+        ns_h / ns_r
+    );
+    for (k, name) in ["p_A", "x"].iter().enumerate() {
+        let (d, n) = max_diff(&rows_h, &rows_r, k);
+        println!("  max |{name}(hydrosim) - {name}(by hand)| over {n} rows: {d:.4e}");
+    }
+}
