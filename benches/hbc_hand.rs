@@ -10,6 +10,12 @@
 //! the ratios hydrosim / hand-written, the cost of one right-hand side alone (at the final
 //! state), and the largest differences of p_A and x between the two runs on the output grid
 //! (the models are the same equations; their runs differ by what the tolerance allows).
+//! The bench fails if they disagree by more than 1 bar or 0.2 mm, or their step counts by
+//! more than 10 %: then the hand-written model is no longer the shipped one.
+//!
+//! `HAND_ONLY=1` runs the hand-written model alone (for quick experiments with the
+//! driver); `HAND_C2=1` gives it C2 check-valve openings (a diagnostic of what the C1
+//! regularisations cost in steps, not the shipped model; the agreement checks are skipped).
 
 use std::cell::RefCell;
 use std::collections::BTreeMap;
@@ -143,8 +149,17 @@ fn main() {
         let columns = [col("drive.cylinder.p_A"), col("drive.load.s")];
         (m, columns)
     };
+    let hand = || {
+        let mut m = HandHbc::new();
+        m.p.c2 = std::env::var("HAND_C2").is_ok();
+        (m, [0, 1])
+    };
+    if std::env::var("HAND_ONLY").is_ok() {
+        let (s_r, w_r, _, _) = timed(hand, &opts);
+        return line("by hand", &s_r, w_r);
+    }
     let (s_h, w_h, rows_h, m_h) = timed(compiled, &opts);
-    let (s_r, w_r, rows_r, m_r) = timed(|| (HandHbc::new(), [0, 1]), &opts);
+    let (s_r, w_r, rows_r, m_r) = timed(hand, &opts);
     println!(
         "{target}, {:?}, 0 .. {} s, rtol {:e}, best of {} runs",
         opts.method,
@@ -167,8 +182,18 @@ fn main() {
         "  one rhs alone: hydrosim {ns_h:.0} ns, by hand {ns_r:.0} ns, ratio {:.1}",
         ns_h / ns_r
     );
+    let mut worst = [0.0; 2];
     for (k, name) in ["p_A", "x"].iter().enumerate() {
         let (d, n) = max_diff(&rows_h, &rows_r, k);
         println!("  max |{name}(hydrosim) - {name}(by hand)| over {n} rows: {d:.4e}");
+        worst[k] = d;
+    }
+    if std::env::var("HAND_C2").is_err() {
+        let steps = s_h.steps as f64 / s_r.steps as f64;
+        assert!(worst[0] < 1e5 && worst[1] < 2e-4, "the two models disagree");
+        assert!(
+            (0.9..1.1).contains(&steps),
+            "step counts differ: {steps:.3}"
+        );
     }
 }

@@ -54,6 +54,9 @@ pub struct Params {
     pub x_start: f64,
     amplitude: f64,
     f: f64,
+    /// A diagnostic variant, not the shipped model: the check valves open by the C2
+    /// smootherstep `x^3 (10 - 15 x + 6 x^2)` instead of the C1 smoothstep (`HAND_C2=1`).
+    pub c2: bool,
 }
 
 impl Params {
@@ -103,6 +106,7 @@ impl Params {
             x_start: 0.1,
             amplitude: 0.05,
             f: 0.33,
+            c2: false,
         }
     }
 
@@ -255,7 +259,12 @@ impl HandHbc {
 
     fn check_valve<T: Num>(&self, dp: T) -> T {
         let x = clamp(dp * (1.0 / self.p.dp_open), 0.0, 1.0);
-        x * x * (T::from(3.0) - x * 2.0) * self.p.k_cv * reg_root(dp, self.p.dp_tr_cv)
+        let a = if self.p.c2 {
+            x * x * x * (T::from(10.0) - x * 15.0 + x * x * 6.0)
+        } else {
+            x * x * (T::from(3.0) - x * 2.0)
+        };
+        a * self.p.k_cv * reg_root(dp, self.p.dp_tr_cv)
     }
 
     fn switching_valve<T: Num>(&self, s: T, dp: T) -> T {
