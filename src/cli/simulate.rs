@@ -100,7 +100,14 @@ fn print_stats(o: &SimulationOutcome, flatten_wall: std::time::Duration) {
         "evaluations: rhs {}, jvp {}, jacobian {}, roots {}",
         s.rhs_evals, s.jvp_evals, s.jac_evals, s.root_evals
     );
-    eprintln!("events: {} time, {} state", s.time_events, s.state_events);
+    eprintln!(
+        "events: {} time, {} state; {} solver restarts",
+        s.time_events, s.state_events, s.restarts
+    );
+    eprintln!(
+        "step size: {:.3e} .. {:.3e} s chosen by the error control",
+        s.h_min, s.h_max
+    );
     let ms = |d: std::time::Duration| d.as_secs_f64() * 1e3;
     eprintln!(
         "wall: flatten {:.3} ms, analyse {:.3} ms, compile {:.3} ms, integrate {:.3} ms (with writing results)",

@@ -276,6 +276,16 @@ pub struct Stats {
     /// Full Jacobian evaluations (each costs one JVP per colour).
     pub jac_evals: usize,
     pub root_evals: usize,
+    /// The shortest and the longest step the error control chose, in seconds: steps that
+    /// end on a time event, the stop time, a max-step waypoint or a crossing (cut short by
+    /// the driver) are left out; 0 when there was none. On a stiff or ringing circuit a
+    /// tiny `h_min` next to a much larger typical step (`(end_time - start) / steps`)
+    /// points at the fast transients the tolerance makes the solver follow.
+    pub h_min: f64,
+    pub h_max: f64,
+    /// Solver restarts after event instants (BDF starts again at order 1, from a fresh
+    /// first step, after each one).
+    pub restarts: usize,
     pub time_events: usize,
     pub state_events: usize,
     pub rows: usize,

@@ -1,6 +1,6 @@
 //! Driver tests that need no analytic solution: models without states (time events, roots
 //! at visited times, through the language too), the deadline, the interrupt flag and the
-//! progress hook. Reads only what the tests build; writes temporary files for the language.
+//! progress hook, the step statistics. Reads only what the tests build; writes temporary files for the language.
 
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -414,4 +414,70 @@ fn a_panic_inside_a_step_is_a_failure_with_the_time_and_the_rows_so_far() {
             "{method:?}: {times:?}"
         );
     }
+}
+
+/// The oscillator with a time event at every whole second and a max step of 0.05 s.
+struct Ticked;
+
+impl OdeModel for Ticked {
+    fn n_states(&self) -> usize {
+        2
+    }
+    fn n_roots(&self) -> usize {
+        0
+    }
+    fn initial_state(&self, t: f64, x: &mut [f64]) {
+        Oscillator.initial_state(t, x)
+    }
+    fn rhs(&self, t: f64, x: &[f64], dx: &mut [f64]) {
+        Oscillator.rhs(t, x, dx)
+    }
+    fn jvp(&self, t: f64, x: &[f64], v: &[f64], jv: &mut [f64]) {
+        Oscillator.jvp(t, x, v, jv)
+    }
+    fn jacobian_sparsity(&self) -> Vec<(usize, usize)> {
+        Oscillator.jacobian_sparsity()
+    }
+    fn roots(&self, _t: f64, _x: &[f64], _g: &mut [f64]) {}
+    fn next_time_event(&self, after: f64) -> Option<f64> {
+        Some(after.floor() + 1.0)
+    }
+    fn event(&mut self, _t: f64, _x: &mut [f64], _c: EventCause) -> EventAction {
+        EventAction::Continue
+    }
+    fn max_step(&self) -> Option<f64> {
+        Some(0.05)
+    }
+    fn n_outputs(&self) -> usize {
+        1
+    }
+    fn outputs(&self, t: f64, x: &[f64], out: &mut [f64]) {
+        Oscillator.outputs(t, x, out)
+    }
+}
+
+#[test]
+fn stats_count_restarts_and_the_range_of_chosen_steps() {
+    for method in [Method::Bdf, Method::Esdirk34, Method::TrBdf2] {
+        let opts = SolverOptions {
+            method,
+            ..SolverOptions::new(0.0, 5.5, 0.5)
+        };
+        let stats = integrate(Ticked, &opts, &mut MemorySink::default()).unwrap();
+        assert_eq!(stats.time_events, 5, "{method:?}");
+        assert_eq!(stats.restarts, 5, "{method:?}");
+        assert!(stats.h_min > 0.0 && stats.h_min <= stats.h_max, "{stats:?}");
+        assert!(stats.h_max <= 0.05 * (1.0 + 1e-12), "{stats:?}");
+        // the steps fit in the run: the shortest one cannot exceed the mean
+        assert!(stats.h_min <= 5.5 / stats.steps as f64, "{stats:?}");
+    }
+    // without events and without a bound, the oscillator's steps grow well past 0.05 s
+    let stats = integrate(
+        Oscillator,
+        &SolverOptions::new(0.0, 5.5, 0.5),
+        &mut MemorySink::default(),
+    );
+    let stats = stats.unwrap();
+    assert_eq!(stats.restarts, 0);
+    assert!(stats.h_max > 0.05, "{stats:?}");
 }

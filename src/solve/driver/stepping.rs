@@ -68,10 +68,22 @@ impl<Mo: OdeModel> Run<'_, Mo> {
             match reason {
                 OdeSolverStopReason::TstopReached => self.at_stop_time(solver)?,
                 // diffsol is given no root function: crossings are found above
-                _ => self.accepted(solver, false)?,
+                _ => {
+                    self.record_step(solver.state().t - self.t_prev);
+                    self.accepted(solver, false)?
+                }
             }
         }
         Ok(())
+    }
+
+    /// A step the error control chose, for [`Stats::h_min`] and [`Stats::h_max`].
+    fn record_step(&mut self, h: f64) {
+        let s = &mut *self.stats;
+        if h > 0.0 {
+            s.h_min = if s.h_min > 0.0 { s.h_min.min(h) } else { h };
+            s.h_max = s.h_max.max(h);
+        }
     }
 
     /// The next time the solver must land on exactly: a time event, stop, or the max step.
@@ -316,6 +328,7 @@ impl<Mo: OdeModel> Run<'_, Mo> {
         Eqn<Mo, M>: 'a,
     {
         let dx = self.check_rhs(t, x)?;
+        self.stats.restarts += 1;
         self.g_prev = self.roots(t, x);
         self.t_prev = t;
         self.g_end = None;
