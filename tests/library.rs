@@ -349,10 +349,11 @@ fn links_leaving_the_root_or_looping_are_skipped_with_an_error() {
     path.push_dir(scratch.0.join("lib"), RootOrigin::Lib);
     let (library, sources) = load_path(path);
     let text = rendered(&library, &sources);
-    // Alias.mo stays inside the root and is followed: its class is named `Real`.
+    // Alias.mo stays inside the root and is followed: its class is named `Real`. The loop
+    // is found when P's directory is listed, before its members' files are read.
     assert_eq!(
         codes(&library),
-        ["E0204", "E0204", "E0208", "E0205"],
+        ["E0204", "E0204", "E0205", "E0208"],
         "{text}"
     );
     assert!(

@@ -30,13 +30,14 @@
 //!   - `Connections.branch/root/potentialRoot/isRoot/rooted` (spec 9.4), for tree-shaped
 //!     graphs of overdetermined connectors: `overconstrained` (E0426).
 //!
-//! Reads the loaded [`Library`] and the AST of its classes; changes nothing.
+//! Reads the [`Library`] and the AST of its classes; a name not met before is asked of the
+//! [`ClassLoader`] once (which may read library files); changes nothing else.
 
 use std::cell::{Cell, RefCell};
 use std::collections::BTreeMap;
 
 use crate::flat::ScalarType;
-use crate::library::{ClassId, Library};
+use crate::library::{ClassId, ClassLoader, Library};
 use crate::syntax::ast::{
     ClassBody, ClassDef, ElementKind, Extends, Import, ImportKind, Name, Section,
 };
@@ -84,6 +85,9 @@ pub fn builtin(name: &str) -> Option<ScalarType> {
 
 pub struct Lookup<'a> {
     pub library: &'a Library,
+    /// Asked for the classes of the library path by full name, each name once (`loaded`).
+    loader: &'a dyn ClassLoader,
+    loaded: RefCell<BTreeMap<String, Option<ClassId>>>,
     /// Nesting of `member` calls: extends cycles must not recurse for ever.
     depth: Cell<usize>,
     /// The bases of each class asked about: a class with 10,000 components is read once.
@@ -97,9 +101,11 @@ pub struct Lookup<'a> {
 const MAX_LOOKUP_DEPTH: usize = 64;
 
 impl<'a> Lookup<'a> {
-    pub fn new(library: &'a Library) -> Lookup<'a> {
+    pub fn new(library: &'a Library, loader: &'a dyn ClassLoader) -> Lookup<'a> {
         Lookup {
             library,
+            loader,
+            loaded: RefCell::default(),
             depth: Cell::new(0),
             bases: RefCell::new(BTreeMap::new()),
             imports: RefCell::new(BTreeMap::new()),
@@ -249,7 +255,7 @@ impl<'a> Lookup<'a> {
         let within = self.library.class(class).within.as_deref()?;
         let parts: Vec<&str> = within.split('.').collect();
         (1..=parts.len()).rev().find_map(|n| {
-            let package = self.library.find_id(&parts[..n].join("."))?;
+            let package = self.load(&parts[..n].join("."))?;
             let found = self
                 .member(package, ident)
                 .or_else(|| self.imported(package, ident))?;
@@ -257,8 +263,21 @@ impl<'a> Lookup<'a> {
         })
     }
 
+    /// The class of the library path (or of a single file) named `qualified`, from the
+    /// loader the first time it is asked for.
+    fn load(&self, qualified: &str) -> Option<ClassId> {
+        if let Some(&known) = self.loaded.borrow().get(qualified) {
+            return known;
+        }
+        let found = self.loader.load_class(qualified);
+        self.loaded
+            .borrow_mut()
+            .insert(qualified.to_string(), found);
+        found
+    }
+
     fn top(&self, ident: &str) -> Option<TypeRef> {
-        match self.library.find_id(ident) {
+        match self.load(ident) {
             Some(c) => Some(TypeRef::Class(c)),
             None => builtin(ident).map(TypeRef::Builtin),
         }

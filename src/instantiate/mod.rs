@@ -1,6 +1,6 @@
 //! Stage 2, instantiation: a class of the library -> one flat model.
 //!
-//! Reads the loaded [`Library`]. Builds the instance tree (`tree`: extends, components,
+//! Reads the [`Library`], which reads the classes asked for. Builds the instance tree (`tree`: extends, components,
 //! modifiers merged outer-over-inner; `redeclare`, `conditional`, `inner_outer`, `records`
 //! for redeclarations, conditional components, inner/outer and record values), turns its
 //! scalars into flat variables (`flat_variables`), its equations into flat equations with every name
@@ -37,16 +37,26 @@ mod types;
 pub use error::{InstError, InstErrorKind, Unbalanced, suggestions};
 
 use crate::flat::{FlatModel, VarId};
-use crate::library::{ClassId, Library};
+use crate::library::{ClassId, ClassLoader, Library};
 use crate::syntax::ast::{Span, TypePrefix};
 
 use lookup::Lookup;
 use modifier::Modifier;
 use tree::{Instance, InstanceKind};
 
-/// Instantiates `class` as the top-level model.
+/// Instantiates `class` as the top-level model; the library reads the classes it needs.
 pub fn instantiate(library: &Library, class: ClassId) -> Result<FlatModel, Vec<InstError>> {
-    let mut inst = Instantiator::new(library);
+    instantiate_with(library, library, class)
+}
+
+/// Instantiates `class`, asking `loader` for each class of the library path it has not met
+/// (by full name, once) and reading the classes it gives through `library`.
+pub fn instantiate_with<'a>(
+    library: &'a Library,
+    loader: &'a dyn ClassLoader,
+    class: ClassId,
+) -> Result<FlatModel, Vec<InstError>> {
+    let mut inst = Instantiator::new(library, loader);
     let model = inst.run(class);
     if inst.errors.is_empty() {
         Ok(model)
@@ -106,10 +116,10 @@ pub(crate) struct Instantiator<'a> {
 }
 
 impl<'a> Instantiator<'a> {
-    fn new(library: &'a Library) -> Instantiator<'a> {
+    fn new(library: &'a Library, loader: &'a dyn ClassLoader) -> Instantiator<'a> {
         Instantiator {
             library,
-            lookup: Lookup::new(library),
+            lookup: Lookup::new(library, loader),
             instances: Vec::new(),
             errors: Vec::new(),
             var_of: Vec::new(),

@@ -573,8 +573,7 @@ impl<'a> Instantiator<'a> {
         }
         let visible = self.lookup.visible_names(from);
         let suggestions = suggestions(name, visible.iter().map(String::as_str));
-        // `import A.B; ... B.C`: named by the import's full name, so a library `A` that is
-        // not loaded yet is loaded and the lookup tried again.
+        // `import A.B; ... B.C`: named by the import's full name, the class that is missing.
         let name = self
             .lookup
             .through_import(from, name)

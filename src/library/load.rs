@@ -1,36 +1,76 @@
-//! Loading a package tree: directories, `package.mo`, `package.order` and `C.mo` files.
+//! Reading a package tree one class at a time: directories, `package.mo`, `package.order`
+//! and `C.mo` files.
 //!
-//! Reads one root through a [`Tree`] (never writes, never runs anything). Produces
-//! [`LoadedClass`](super::LoadedClass) entries in the [`Store`], the texts in the
-//! [`SourceMap`], and a [`LibraryError`] for every problem; a file that fails is reported and
-//! the others load all the same.
+//! Reads one root through a [`Tree`] (never writes, never runs anything) when a class's
+//! content is first asked for: a file class's file, or a package directory's `package.mo`,
+//! listing and `package.order`, its members left unread ([`Origin::File`], [`Origin::Dir`]).
+//! Produces [`Content`] and new entries in the [`Store`], the texts in [`Texts`] (moved into
+//! the caller's `SourceMap` later), and a [`LibraryError`] for every problem; a file that
+//! fails is reported and the others load all the same.
+
+use std::cell::RefCell;
 
 use super::check::{Expect, check_within, pick_class};
 use super::error::LibraryError;
 use super::order::{OrderProblem, arrange, parse_order};
-use super::store::{ClassId, Store, component_names};
+use super::store::{ClassId, Content, Origin, Store, component_names};
 use super::tree::{RelPath, Tree, child};
 use crate::syntax::SourceMap;
 use crate::syntax::{self, ast::FileId};
 
-/// Where loaded things go: shared by package trees and single files.
+/// Texts read since the caller's `SourceMap` last took them; their ids continue its own.
+#[derive(Debug, Default)]
+pub(crate) struct Texts {
+    /// The id of the first pending text.
+    base: FileId,
+    pending: Vec<(String, String)>,
+    /// How many files were read in all.
+    pub read: usize,
+}
+
+impl Texts {
+    fn add(&mut self, name: String, text: String) -> FileId {
+        self.pending.push((name, text));
+        self.read += 1;
+        self.base + (self.pending.len() - 1) as FileId
+    }
+
+    /// A text read since the last [`Texts::flush`].
+    fn text(&self, file: FileId) -> &str {
+        &self.pending[(file - self.base) as usize].1
+    }
+
+    /// Moves the pending texts into `sources`; the next ones continue its ids.
+    pub fn flush(&mut self, sources: &mut SourceMap) {
+        for (name, text) in self.pending.drain(..) {
+            let id = sources.add(name, text);
+            debug_assert_eq!(
+                id, self.base,
+                "the source map grew while texts were pending"
+            );
+            self.base += 1;
+        }
+        self.base = sources.len() as FileId;
+    }
+}
+
+/// Where read things go: shared by package trees and single files.
 pub(crate) struct Sink<'a> {
-    pub store: &'a mut Store,
+    pub store: &'a Store,
+    pub texts: &'a RefCell<Texts>,
     pub errors: &'a mut Vec<LibraryError>,
-    pub sources: &'a mut SourceMap,
 }
 
 impl Sink<'_> {
-    /// Adds a file's text to the source map, lossily when it is not UTF-8 (reported).
-    /// Returns the file and whether the text was UTF-8.
+    /// Adds a file's text, lossily when it is not UTF-8 (reported). Returns the file and
+    /// whether the text was UTF-8.
     pub fn add_text(&mut self, name: String, bytes: &[u8]) -> (FileId, bool) {
         match std::str::from_utf8(bytes) {
-            Ok(text) => (self.sources.add(name, text), true),
+            Ok(text) => (self.texts.borrow_mut().add(name, text.to_string()), true),
             Err(e) => {
                 let at = e.valid_up_to();
-                let file = self
-                    .sources
-                    .add(name, String::from_utf8_lossy(bytes).into_owned());
+                let text = String::from_utf8_lossy(bytes).into_owned();
+                let file = self.texts.borrow_mut().add(name, text);
                 self.errors.push(LibraryError::NotUtf8 { file, at });
                 (file, false)
             }
@@ -44,7 +84,8 @@ impl Sink<'_> {
         if !utf8 {
             return (file, None);
         }
-        match syntax::parse(self.sources.text(file), file) {
+        let parsed = syntax::parse(self.texts.borrow().text(file), file);
+        match parsed {
             Ok(def) => (file, Some(self.store.add_unit(file, def))),
             Err(errors) => {
                 self.errors
@@ -55,7 +96,7 @@ impl Sink<'_> {
     }
 }
 
-/// A member of a package before it is loaded.
+/// A member of a package before it is added.
 enum Member {
     /// Already in the store: a class written inside `package.mo`.
     Loaded(ClassId),
@@ -65,43 +106,35 @@ enum Member {
     Dir,
 }
 
-/// Loads package trees of one root.
-pub(crate) struct Loader<'a> {
-    pub tree: &'a mut Tree,
+/// Reads the classes of one root.
+pub(crate) struct Reader<'a> {
+    pub tree: &'a Tree,
+    pub root: usize,
     pub sink: Sink<'a>,
 }
 
-impl Loader<'_> {
-    /// Loads the top-level class `name`: the directory `name/` or the file `name.mo`.
-    pub fn load_top(&mut self, name: &str, is_dir: bool) -> Option<ClassId> {
-        if is_dir {
-            self.load_dir(&[name.to_string()], name, None)
-        } else {
-            Some(self.load_file(&[format!("{name}.mo")], name, None, false))
+impl Reader<'_> {
+    /// The content of class `id`, read as its origin says.
+    pub fn content(&mut self, id: ClassId) -> Content {
+        match &self.sink.store.class(id).origin {
+            Origin::Written => Content::default(),
+            Origin::File { rel, .. } => self.file_content(id, &rel.clone(), false),
+            Origin::Dir { rel, .. } => self.dir_content(id, &rel.clone()),
         }
     }
 
-    /// Loads the package directory `rel` (named `name`) and everything in it.
-    fn load_dir(&mut self, rel: &RelPath, name: &str, parent: Option<ClassId>) -> Option<ClassId> {
-        if let Err(e) = self.tree.enter(rel) {
-            self.sink.errors.push(e);
-            return None;
-        }
-        let id = self.load_file(&child(rel, "package.mo"), name, parent, true);
-        self.load_members(id, rel);
-        self.tree.leave();
-        Some(id)
+    /// A package directory: its `package.mo`, then its members in order, each added unread.
+    fn dir_content(&mut self, id: ClassId, rel: &RelPath) -> Content {
+        let mut content = self.file_content(id, &child(rel, "package.mo"), true);
+        content.members = self.members(id, rel, &content);
+        content
     }
 
-    /// Loads one file of the tree as the class `name`; a file that fails gives a class
-    /// without a definition, so that what is inside its directory still loads.
-    fn load_file(
-        &mut self,
-        rel: &RelPath,
-        name: &str,
-        parent: Option<ClassId>,
-        package: bool,
-    ) -> ClassId {
+    /// Reads one file of the tree as the class `id`; a file that fails gives no definition,
+    /// so that what is inside its directory still loads.
+    fn file_content(&mut self, id: ClassId, rel: &RelPath, package: bool) -> Content {
+        let store = self.sink.store;
+        let class = store.class(id);
         let path = self.tree.display(rel);
         let (file, unit) = match self.tree.read(rel) {
             Ok(bytes) => {
@@ -113,40 +146,47 @@ impl Loader<'_> {
                 (None, None)
             }
         };
-        let within = parent.map(|p| self.sink.store.full_name(p));
+        let within = class.parent.map(|p| store.full_name(p));
         let expect = Expect {
             path: &path,
             within: within.as_deref(),
-            name,
+            name: &class.name,
             package,
         };
         let index = unit.and_then(|unit| self.check(unit, &expect));
         match (unit, index) {
-            (Some(unit), Some(index)) => {
-                let store = &mut *self.sink.store;
-                store.add_file_class(name, parent, unit, index, path)
-            }
-            _ => self.sink.store.add_broken(name, parent, file, path),
+            (Some(unit), Some(index)) => store.file_class(id, unit, index),
+            _ => Content {
+                file,
+                ..Content::default()
+            },
         }
     }
 
     /// Applies the rules of [`check`](super::check) to a parsed file.
     fn check(&mut self, unit: u32, expect: &Expect) -> Option<usize> {
-        let parsed = &self.sink.store.units[unit as usize];
-        let text = self.sink.sources.text(parsed.file);
+        let parsed = self.sink.store.unit(unit);
+        let texts = self.sink.texts.borrow();
         let errors = &mut *self.sink.errors;
-        errors.extend(check_within(&parsed.def, text, parsed.file, expect));
+        errors.extend(check_within(
+            &parsed.def,
+            texts.text(parsed.file),
+            parsed.file,
+            expect,
+        ));
         pick_class(&parsed.def, parsed.file, expect, errors)
     }
 
-    /// Finds the members of the package `id` in its directory, orders them and loads them.
-    fn load_members(&mut self, id: ClassId, rel: &RelPath) {
-        let mut members: Vec<(String, Member)> =
-            std::mem::take(&mut self.sink.store.class_mut(id).members)
-                .into_iter()
-                .map(|m| (self.sink.store.class(m).name.clone(), Member::Loaded(m)))
-                .collect();
-        let package = self.sink.store.full_name(id);
+    /// Finds the members of the package `id` in its directory and orders them; the classes
+    /// of files and directories are added unread.
+    fn members(&mut self, id: ClassId, rel: &RelPath, content: &Content) -> Vec<ClassId> {
+        let store = self.sink.store;
+        let mut members: Vec<(String, Member)> = content
+            .members
+            .iter()
+            .map(|&m| (store.class(m).name.clone(), Member::Loaded(m)))
+            .collect();
+        let package = store.full_name(id);
         let found = classes_in(self.tree, rel, &package, self.sink.errors);
         for (name, is_dir) in found {
             let member = if is_dir { Member::Dir } else { Member::File };
@@ -154,19 +194,57 @@ impl Loader<'_> {
                 members.push((name, member));
             }
         }
-        let members = self.apply_order(id, rel, members);
-        let mut loaded = Vec::with_capacity(members.len());
+        let members = self.apply_order(id, rel, content, members);
+        let mut added = Vec::with_capacity(members.len());
         for (name, member) in members {
-            let class = match member {
+            added.extend(match member {
                 Member::Loaded(class) => Some(class),
-                Member::File => {
-                    Some(self.load_file(&child(rel, &format!("{name}.mo")), &name, Some(id), false))
-                }
-                Member::Dir => self.load_dir(&child(rel, &name), &name, Some(id)),
-            };
-            loaded.extend(class);
+                Member::File => Some(self.add_file(id, rel, &name)),
+                Member::Dir => self.add_dir(id, rel, &name),
+            });
         }
-        self.sink.store.class_mut(id).members = loaded;
+        added
+    }
+
+    /// Adds `C.mo` of the directory `rel` (of package `parent`), unread.
+    fn add_file(&self, parent: ClassId, rel: &RelPath, name: &str) -> ClassId {
+        let rel = child(rel, &format!("{name}.mo"));
+        let path = self.tree.display(&rel);
+        let root = self.root;
+        let origin = Origin::File { root, rel };
+        self.sink.store.add(name, Some(parent), path, origin)
+    }
+
+    /// Adds `C/` of the directory `rel` (of package `parent`), unread; `None` (reported)
+    /// when a link makes it one of the packages it is inside.
+    fn add_dir(&mut self, parent: ClassId, rel: &RelPath, name: &str) -> Option<ClassId> {
+        let rel = child(rel, name);
+        let real = match self.tree.real_dir(&rel) {
+            Ok(real) => real,
+            Err(e) => {
+                self.sink.errors.push(e);
+                return None;
+            }
+        };
+        let store = self.sink.store;
+        if let Some(real) = &real {
+            let mut at = Some(parent);
+            while let Some(c) = at {
+                if let Origin::Dir { real: Some(r), .. } = &store.class(c).origin
+                    && r == real
+                {
+                    self.sink.errors.push(LibraryError::SymlinkCycle {
+                        path: self.tree.display(&rel),
+                        target: real.display().to_string(),
+                    });
+                    return None;
+                }
+                at = store.class(c).parent;
+            }
+        }
+        let path = self.tree.display(&child(&rel, "package.mo"));
+        let root = self.root;
+        Some(store.add(name, Some(parent), path, Origin::Dir { root, rel, real }))
     }
 
     /// True (and reported) when `name` is already a class written inside `package.mo`.
@@ -198,6 +276,7 @@ impl Loader<'_> {
         &mut self,
         id: ClassId,
         rel: &RelPath,
+        content: &Content,
         members: Vec<(String, Member)>,
     ) -> Vec<(String, Member)> {
         let order = child(rel, "package.order");
@@ -211,11 +290,12 @@ impl Loader<'_> {
                 return members;
             }
         };
-        let Some(file) = self.add_order_text(&order, &bytes) else {
+        let (file, utf8) = self.sink.add_text(self.tree.display(&order), &bytes);
+        if !utf8 {
             return members;
-        };
-        let listed = parse_order(self.sink.sources.text(file), file);
-        let Some(def) = self.sink.store.def(id) else {
+        }
+        let listed = parse_order(self.sink.texts.borrow().text(file), file);
+        let Some(def) = self.sink.store.def_of(content) else {
             // package.mo did not load: its classes and constants are unknown, so a line
             // naming nothing cannot be told from one naming them.
             return arrange(&listed, members, &[]).0;
@@ -227,12 +307,6 @@ impl Loader<'_> {
             self.sink.errors.push(order_error(&package, problem));
         }
         ordered
-    }
-
-    /// Adds `package.order` to the source map; `None` (reported) when it is not UTF-8.
-    fn add_order_text(&mut self, rel: &RelPath, bytes: &[u8]) -> Option<FileId> {
-        let (file, utf8) = self.sink.add_text(self.tree.display(rel), bytes);
-        utf8.then_some(file)
     }
 }
 
@@ -349,34 +423,46 @@ mod tests {
     }
 
     #[test]
-    fn an_in_memory_tree_loads_in_order_with_its_sub_package() {
-        let (mut store, mut errors, mut sources) = (Store::default(), Vec::new(), SourceMap::new());
-        let mut tree = tree();
-        let mut loader = Loader {
-            tree: &mut tree,
+    fn an_in_memory_tree_reads_in_order_and_a_sub_package_only_when_asked() {
+        let (store, texts, mut errors) = (Store::default(), RefCell::default(), Vec::new());
+        let tree = tree();
+        let mut reader = Reader {
+            tree: &tree,
+            root: 0,
             sink: Sink {
-                store: &mut store,
+                store: &store,
+                texts: &texts,
                 errors: &mut errors,
-                sources: &mut sources,
             },
         };
-        let p = loader.load_top("P", true).unwrap();
+        let rel = vec!["P".to_string()];
+        let origin = Origin::Dir {
+            root: 0,
+            rel,
+            real: None,
+        };
+        let p = store.add("P", None, "P/package.mo".into(), origin);
+        store.set_content(p, reader.content(p));
         let names = |id: ClassId| -> Vec<String> {
-            let members = &store.class(id).members;
-            members
-                .iter()
-                .map(|&m| store.class(m).name.clone())
-                .collect()
+            let members = store.members(id).iter();
+            members.map(|&m| store.class(m).name.clone()).collect()
         };
         assert_eq!(names(p), ["B", "In", "A"]);
         let b = store.member(p, "B").unwrap();
+        assert!(store.content(b).is_none(), "B is read when it is used");
+        assert_eq!(texts.borrow().read, 2, "P/package.mo and P/package.order");
+        store.set_content(b, reader.content(b));
         assert_eq!(names(b), ["X"]);
         assert_eq!(store.full_name(store.member(b, "X").unwrap()), "P.B.X");
+        assert_eq!(texts.borrow().read, 3);
         // `In` is written in package.mo and stored as `In.mo`: package.mo's wins.
         let codes: Vec<&str> = errors.iter().map(LibraryError::code).collect();
         assert_eq!(codes, ["E0210", "E0210"]);
+        let mut sources = SourceMap::new();
+        texts.borrow_mut().flush(&mut sources);
+        let inner = store.content(store.member(p, "In").unwrap()).unwrap();
         assert_eq!(
-            sources.name(store.class(store.member(p, "In").unwrap()).file.unwrap()),
+            sources.name(inner.file.unwrap()),
             "<embedded>/lib/P/package.mo"
         );
     }

@@ -1,13 +1,16 @@
-//! Stage 2a, library: finds and loads Modelica classes from package trees (Modelica 3.6,
-//! section 13.4) and single files.
+//! Stage 2a, library: finds and reads Modelica classes from package trees (Modelica 3.6,
+//! section 13.4) and single files, each class when it is first used.
 //!
 //! Reads a [`LibraryPath`] (the `--lib` roots, `MODELICAPATH`, the `stdlib/` and `models/`
 //! trees embedded in the binary) and single `.mo` files. Produces a [`Library`]: an arena of
 //! [`LoadedClass`]es numbered by [`ClassId`], each pointing into its parsed file, plus
-//! [`LibraryError`]s; the texts go into the caller's [`SourceMap`]. A top-level package loads
-//! on first use ([`Library::load_top`], [`Library::resolve`]), with everything inside it.
-//! Loading never writes files and never runs code.
+//! [`LibraryError`]s; the texts go into the caller's [`SourceMap`] ([`Library::sync_sources`]).
+//! A package directory's files are read (and parsed) only when a class in them is asked for
+//! ([`Library::members`], [`Library::def`]), each once; the arena grows behind shared
+//! references, so instantiation reads classes through `&Library` and asks it for new names
+//! ([`ClassLoader`]). Loading never writes files and never runs code.
 
+mod arena;
 mod check;
 mod embedded;
 mod error;
@@ -17,6 +20,7 @@ mod path;
 mod store;
 mod tree;
 
+use std::cell::{OnceCell, Ref, RefCell};
 use std::collections::BTreeMap;
 use std::path::Path;
 
@@ -27,11 +31,18 @@ pub use store::{ClassId, LoadedClass};
 
 use crate::syntax::SourceMap;
 use crate::syntax::ast::{ClassDef, FileId};
-use load::{Loader, Sink, classes_in};
-use store::Store;
+use load::{Reader, Sink, Texts, classes_in};
+use store::{Content, Origin, Store};
 use tree::{Tree, child};
 
-/// A loaded class with a definition: the arena entry, its file and its AST.
+/// What instantiation asks for a class it has not met, by its full name `A.B.C`: the
+/// [`Library`] reads what that needs on first use (the top-level class `A`, then each file
+/// on the way down) and answers from what it has read after that.
+pub trait ClassLoader {
+    fn load_class(&self, qualified: &str) -> Option<ClassId>;
+}
+
+/// A class with a definition: the arena entry, its file and its AST.
 #[derive(Clone, Copy, Debug)]
 pub struct ClassRef<'a> {
     pub id: ClassId,
@@ -40,13 +51,13 @@ pub struct ClassRef<'a> {
     pub def: &'a ClassDef,
 }
 
-/// A top-level name of the library path: where it is, and whether it is loaded.
+/// A top-level name of the library path: where it is, and its class once asked for.
 #[derive(Debug)]
 struct Top {
     root: usize,
     is_dir: bool,
-    /// `None` until loading starts; then what it gave (`None`: a link cycle).
-    loaded: Option<Option<ClassId>>,
+    /// Set on first use; `None` when its directory cannot be opened.
+    loaded: OnceCell<Option<ClassId>>,
 }
 
 /// The classes of a library path and of single files.
@@ -59,12 +70,14 @@ pub struct Library {
     /// Top-level classes of single files, in load order.
     user: Vec<ClassId>,
     store: Store,
-    errors: Vec<LibraryError>,
+    /// Texts read and not yet in the caller's source map.
+    texts: RefCell<Texts>,
+    errors: RefCell<Vec<LibraryError>>,
 }
 
 impl Library {
-    /// Opens the roots and lists their top-level names; loads nothing yet. Missing roots and
-    /// unreadable directories are recorded in [`Library::errors`].
+    /// Opens the roots and lists their top-level names; reads no class yet. Missing roots
+    /// and unreadable directories are recorded in [`Library::errors`].
     pub fn new(path: LibraryPath) -> Library {
         let mut errors = Vec::new();
         let trees = path
@@ -77,7 +90,8 @@ impl Library {
             tops: BTreeMap::new(),
             user: Vec::new(),
             store: Store::default(),
-            errors,
+            texts: RefCell::default(),
+            errors: RefCell::new(errors),
         };
         for index in 0..library.trees.len() {
             library.scan_root(index);
@@ -90,19 +104,20 @@ impl Library {
         let Some(tree) = &self.trees[index] else {
             return;
         };
+        let errors = self.errors.get_mut();
         if tree.is_file(&child(&[], "package.mo")) {
             // Its files are members of that package, not top-level classes: skip them all.
-            self.errors.push(LibraryError::RootIsPackage {
+            errors.push(LibraryError::RootIsPackage {
                 path: tree.display(&[]),
                 origin: tree.origin,
             });
             return;
         }
-        for (name, is_dir) in classes_in(tree, &[], "", &mut self.errors) {
+        for (name, is_dir) in classes_in(tree, &[], "", errors) {
             self.tops.entry(name).or_insert(Top {
                 root: index,
                 is_dir,
-                loaded: None,
+                loaded: OnceCell::new(),
             });
         }
     }
@@ -116,40 +131,57 @@ impl Library {
     pub fn top_level_path(&self, name: &str) -> Option<String> {
         let top = self.tops.get(name)?;
         let tree = self.trees[top.root].as_ref()?;
-        let rel = match top.is_dir {
-            true => child(&child(&[], name), "package.mo"),
-            false => child(&[], &format!("{name}.mo")),
-        };
-        Some(tree.display(&rel))
+        Some(tree.display(&top_rel(name, top.is_dir).1))
     }
 
-    /// Loads the top-level class `name` with everything inside it, once; later calls return
-    /// the same id. `None` when no root has it.
+    /// The top-level class `name`, once; later calls return the same id. `None` when no
+    /// root has it. Its file is read when it is used.
     pub fn load_top(&mut self, name: &str, sources: &mut SourceMap) -> Option<ClassId> {
-        let top = self.tops.get_mut(name)?;
-        if let Some(loaded) = top.loaded {
-            return loaded;
-        }
-        top.loaded = Some(None);
-        let (root, is_dir) = (top.root, top.is_dir);
-        let mut loader = Loader {
-            tree: self.trees[root].as_mut()?,
-            sink: Sink {
-                store: &mut self.store,
-                errors: &mut self.errors,
-                sources,
-            },
-        };
-        let id = loader.load_top(name, is_dir);
-        self.tops.get_mut(name)?.loaded = Some(id);
+        self.sync_sources(sources);
+        let id = self.top(name);
+        self.sync_sources(sources);
         id
     }
 
-    /// Loads every top-level name of the library path, in sorted order.
+    fn top(&self, name: &str) -> Option<ClassId> {
+        let top = self.tops.get(name)?;
+        *top.loaded.get_or_init(|| self.add_top(name, top))
+    }
+
+    /// Adds the top-level class `name`, unread.
+    fn add_top(&self, name: &str, top: &Top) -> Option<ClassId> {
+        let tree = self.trees[top.root].as_ref()?;
+        let (rel, shown) = top_rel(name, top.is_dir);
+        let root = top.root;
+        let origin = match top.is_dir {
+            true => match tree.real_dir(&rel) {
+                Ok(real) => Origin::Dir { root, rel, real },
+                Err(e) => {
+                    self.errors.borrow_mut().push(e);
+                    return None;
+                }
+            },
+            false => Origin::File { root, rel },
+        };
+        Some(self.store.add(name, None, tree.display(&shown), origin))
+    }
+
+    /// Reads every class of the library path, top-level names in sorted order, each package
+    /// before its members.
     pub fn load_all(&mut self, sources: &mut SourceMap) {
+        self.sync_sources(sources);
         let names: Vec<String> = self.tops.keys().cloned().collect();
         for name in names {
-            self.load_top(&name, sources);
+            if let Some(id) = self.top(&name) {
+                self.read_all(id);
+            }
+        }
+        self.sync_sources(sources);
+    }
+
+    fn read_all(&self, id: ClassId) {
+        for &member in self.members(id) {
+            self.read_all(member);
         }
     }
 
@@ -174,55 +206,75 @@ impl Library {
     }
 
     fn load_bytes(&mut self, name: String, bytes: &[u8], sources: &mut SourceMap) -> Vec<ClassId> {
+        self.sync_sources(sources);
+        let ids = self.add_single_file(name, bytes);
+        self.sync_sources(sources);
+        ids
+    }
+
+    fn add_single_file(&mut self, name: String, bytes: &[u8]) -> Vec<ClassId> {
         let mut sink = Sink {
-            store: &mut self.store,
-            errors: &mut self.errors,
-            sources,
+            store: &self.store,
+            texts: &self.texts,
+            errors: self.errors.get_mut(),
         };
         let (_, Some(unit)) = sink.parse(name.clone(), bytes) else {
             return Vec::new();
         };
-        let def = &self.store.units[unit as usize].def;
+        let def = &self.store.unit(unit).def;
         let within = match check::within_of(def) {
             Within::Package(p) => Some(p),
             Within::Absent | Within::TopLevel => None,
         };
-        let names: Vec<String> = def
-            .classes
-            .iter()
-            .map(|c| c.class.name.name.clone())
+        let names = def.classes.iter().map(|c| c.class.name.name.as_str());
+        let ids: Vec<ClassId> = names
+            .enumerate()
+            .map(|(index, class_name)| {
+                let (path, within) = (name.clone(), within.clone());
+                self.store
+                    .add_file_class(class_name, unit, index, path, within)
+            })
             .collect();
-        let mut ids = Vec::with_capacity(names.len());
-        for (index, class_name) in names.iter().enumerate() {
-            let id = self
-                .store
-                .add_file_class(class_name, None, unit, index, name.clone());
-            self.store.class_mut(id).within = within.clone();
-            ids.push(id);
-        }
         self.user.extend(&ids);
         // `within P.Q;`: names in the file are looked up in P.Q and P, so P is loaded.
         if let Some(top) = within.as_deref().and_then(|w| w.split('.').next()) {
-            self.load_top(top, sources);
+            self.top(top);
         }
         ids
     }
 
-    /// Loads the top-level package `A` if needed, then looks up `A.B.C` (see
-    /// [`Library::find_id`]).
-    pub fn resolve(&mut self, dotted: &str, sources: &mut SourceMap) -> Option<ClassId> {
-        let first = dotted.trim_start_matches('.').split('.').next()?;
-        self.load_top(first, sources);
-        self.find_id(dotted)
+    /// Moves the texts read since the last call into `sources`; the texts read after it
+    /// take the ids that follow. Called by every method given the source map; a caller
+    /// that lets classes be read through `&Library` calls it before and after.
+    pub fn sync_sources(&self, sources: &mut SourceMap) {
+        self.texts.borrow_mut().flush(sources);
     }
 
-    /// The loaded class `A.B.C` (a leading `.` is allowed), when it has a definition.
+    /// How many files have been read (package files, `package.order`s, single files).
+    pub fn files_read(&self) -> usize {
+        self.texts.borrow().read
+    }
+
+    /// Loads the top-level package `A` if needed, then looks up `A.B.C` (see
+    /// [`Library::find_id`]) and reads its file.
+    pub fn resolve(&mut self, dotted: &str, sources: &mut SourceMap) -> Option<ClassId> {
+        self.sync_sources(sources);
+        let id = self.load_class(dotted);
+        if let Some(id) = id {
+            self.content(id); // its file is read, and in `sources`
+        }
+        self.sync_sources(sources);
+        id
+    }
+
+    /// The class `A.B.C` (a leading `.` is allowed), when it has a definition.
     pub fn find(&self, dotted: &str) -> Option<ClassRef<'_>> {
         self.class_ref(self.find_id(dotted)?)
     }
 
-    /// The loaded class `A.B.C`, with or without a definition. Classes of single files come
-    /// first (under their `within` name); the library path only holds loaded top-level names.
+    /// The class `A.B.C`, with or without a definition, reading the files on the way down.
+    /// Classes of single files come first (under their `within` name); of the library path
+    /// only top-level names already asked for are searched.
     pub fn find_id(&self, dotted: &str) -> Option<ClassId> {
         let parts: Vec<&str> = dotted.trim_start_matches('.').split('.').collect();
         for &id in &self.user {
@@ -235,39 +287,79 @@ impl Library {
                 return self.descend(id, &parts[depth..]);
             }
         }
-        let top = self.tops.get(parts[0])?.loaded??;
+        let top = (*self.tops.get(parts[0])?.loaded.get()?)?;
         self.descend(top, &parts[1..])
     }
 
     fn descend(&self, mut id: ClassId, parts: &[&str]) -> Option<ClassId> {
         for part in parts {
-            id = self.store.member(id, part)?;
+            id = self.member(id, part)?;
         }
         Some(id)
+    }
+
+    /// The member class `name` of `id`, its own (not inherited).
+    pub fn member(&self, id: ClassId, name: &str) -> Option<ClassId> {
+        self.content(id);
+        self.store.member(id, name)
     }
 
     pub fn class(&self, id: ClassId) -> &LoadedClass {
         self.store.class(id)
     }
 
+    /// What reading the file of `id` gave; read now when it has not been.
+    fn content(&self, id: ClassId) -> &Content {
+        if let Some(content) = self.store.content(id) {
+            return content;
+        }
+        let content = self.read(id);
+        self.store.set_content(id, content);
+        self.store.content(id).expect("content just set")
+    }
+
+    /// Reads the file (or directory) of an unread class.
+    fn read(&self, id: ClassId) -> Content {
+        let (Origin::File { root, .. } | Origin::Dir { root, .. }) = self.class(id).origin else {
+            return Content::default();
+        };
+        let Some(tree) = self.trees[root].as_ref() else {
+            return Content::default();
+        };
+        let mut errors = Vec::new();
+        let sink = Sink {
+            store: &self.store,
+            texts: &self.texts,
+            errors: &mut errors,
+        };
+        let content = Reader { tree, root, sink }.content(id);
+        self.errors.borrow_mut().extend(errors);
+        content
+    }
+
     /// The definition of a class; `None` when its file did not parse or broke a rule.
     pub fn def(&self, id: ClassId) -> Option<&ClassDef> {
+        self.content(id);
         self.store.def(id)
     }
 
+    /// The file that defines a class; `None` when it could not be read.
+    pub fn file(&self, id: ClassId) -> Option<FileId> {
+        self.content(id).file
+    }
+
     pub fn class_ref(&self, id: ClassId) -> Option<ClassRef<'_>> {
-        let class = self.class(id);
         Some(ClassRef {
             id,
-            class,
-            file: class.file?,
+            class: self.class(id),
+            file: self.file(id)?,
             def: self.def(id)?,
         })
     }
 
     /// The member classes of `id`, in order.
     pub fn members(&self, id: ClassId) -> &[ClassId] {
-        &self.class(id).members
+        &self.content(id).members
     }
 
     /// The names of the member classes of `id`, in order.
@@ -286,23 +378,50 @@ impl Library {
         load::qualified(within, &self.store.full_name(id))
     }
 
-    /// The number of classes loaded.
+    /// The number of classes known (read, or listed in a directory that was read).
     pub fn len(&self) -> usize {
-        self.store.classes.len()
+        self.store.len()
     }
 
     pub fn is_empty(&self) -> bool {
-        self.store.classes.is_empty()
+        self.store.len() == 0
     }
 
     /// The problems found so far, in the order found.
-    pub fn errors(&self) -> &[LibraryError] {
-        &self.errors
+    pub fn errors(&self) -> Ref<'_, [LibraryError]> {
+        Ref::map(self.errors.borrow(), Vec::as_slice)
     }
 
     /// The problems found so far; the list starts again empty.
     pub fn take_errors(&mut self) -> Vec<LibraryError> {
-        std::mem::take(&mut self.errors)
+        std::mem::take(self.errors.get_mut())
+    }
+}
+
+impl ClassLoader for Library {
+    /// A class of a single file or one already read, else the top-level class its name
+    /// starts with is added and the name looked up in it.
+    fn load_class(&self, qualified: &str) -> Option<ClassId> {
+        self.find_id(qualified).or_else(|| {
+            let first = qualified.trim_start_matches('.').split('.').next()?;
+            self.top(first)?;
+            self.find_id(qualified)
+        })
+    }
+}
+
+/// The path of a top-level class (`P/` or `P.mo`) and of the file shown for it.
+fn top_rel(name: &str, is_dir: bool) -> (Vec<String>, Vec<String>) {
+    match is_dir {
+        true => {
+            let rel = vec![name.to_string()];
+            let shown = child(&rel, "package.mo");
+            (rel, shown)
+        }
+        false => {
+            let rel = vec![format!("{name}.mo")];
+            (rel.clone(), rel)
+        }
     }
 }
 
@@ -333,7 +452,7 @@ mod tests {
         assert_eq!(library.top_level_path("P").unwrap(), "<embedded>/a/P.mo");
         assert!(library.resolve("P.One", &mut sources).is_some());
         assert!(library.find_id("P.Two").is_none());
-        assert!(library.find_id("R").is_none(), "R is not loaded yet");
+        assert!(library.find_id("R").is_none(), "R is not asked for yet");
         library.load_all(&mut sources);
         assert!(library.find("R").is_some());
         assert!(library.errors().is_empty(), "{:?}", library.errors());

@@ -1,9 +1,15 @@
-//! The arena of loaded classes and the parsed files they live in.
+//! The arena of classes and the parsed files they live in.
 //!
 //! Reads parsed files ([`StoredDefinition`]s, kept once each). Produces [`LoadedClass`]
 //! entries numbered by [`ClassId`], each pointing into its file's AST by an index path, so
-//! no AST is cloned; every class definition nested in a loaded class gets an entry too.
+//! no AST is cloned; every class definition nested in a read class gets an entry too. Both
+//! arenas only grow, through shared references: a class of a package directory is an entry
+//! before its file is read ([`Origin`]), and its [`Content`] is set once when it is.
 
+use std::cell::OnceCell;
+use std::path::PathBuf;
+
+use super::arena::Arena;
 use crate::syntax::ast::{ClassDef, Element, ElementKind, FileId, Section, StoredDefinition};
 
 /// A class in the arena.
@@ -16,18 +22,43 @@ pub struct LoadedClass {
     pub name: String,
     /// The enclosing class; `None` at the top level.
     pub parent: Option<ClassId>,
-    /// Member classes in order (see `order` for packages; nested classes in written order).
-    pub members: Vec<ClassId>,
-    /// The source file that defines it; `None` when the file could not be read.
-    pub file: Option<FileId>,
-    /// That file's path as shown to people.
+    /// The path of the file that defines it, as shown to people.
     pub path: String,
     /// Declared in a `protected` section of its parent.
     pub protected: bool,
     /// The `within` package of a top-level class of a single file (`within X;`), if any.
     pub within: Option<String>,
+    /// Where its content comes from.
+    pub(crate) origin: Origin,
+    /// Set once, when its file has been read.
+    pub(crate) content: OnceCell<Content>,
+}
+
+/// How a class's content is read.
+#[derive(Debug)]
+pub(crate) enum Origin {
+    /// Read with its file: a single file's class, or a class written inside a file.
+    Written,
+    /// `C.mo` of root `root`, read on first use.
+    File { root: usize, rel: Vec<String> },
+    /// The directory `C/` of root `root` with its `package.mo`, read on first use; `real` is
+    /// the directory with links resolved (disk roots only), to refuse a link cycle.
+    Dir {
+        root: usize,
+        rel: Vec<String>,
+        real: Option<PathBuf>,
+    },
+}
+
+/// What reading a class's file gave.
+#[derive(Debug, Default)]
+pub(crate) struct Content {
+    /// The source file that defines it; `None` when the file could not be read.
+    pub file: Option<FileId>,
     /// Where the definition is; `None` when the file did not parse or broke a rule.
-    pub(crate) def: Option<DefLoc>,
+    pub def: Option<DefLoc>,
+    /// Member classes in order (see `order` for packages; nested classes in written order).
+    pub members: Vec<ClassId>,
 }
 
 /// Index path of a class definition: file, top-level class, then one step per nesting.
@@ -55,31 +86,55 @@ pub(crate) struct Unit {
 
 #[derive(Debug, Default)]
 pub(crate) struct Store {
-    pub classes: Vec<LoadedClass>,
-    pub units: Vec<Unit>,
+    classes: Arena<LoadedClass>,
+    units: Arena<Unit>,
 }
 
 impl Store {
     pub fn class(&self, id: ClassId) -> &LoadedClass {
-        &self.classes[id.0 as usize]
+        self.classes.get(id.0 as usize)
     }
 
-    pub fn class_mut(&mut self, id: ClassId) -> &mut LoadedClass {
-        &mut self.classes[id.0 as usize]
+    pub fn len(&self) -> usize {
+        self.classes.len()
     }
 
-    pub fn add_unit(&mut self, file: FileId, def: StoredDefinition) -> u32 {
-        self.units.push(Unit { file, def });
-        (self.units.len() - 1) as u32
+    pub fn unit(&self, unit: u32) -> &Unit {
+        self.units.get(unit as usize)
     }
 
-    /// The definition of a class, when it has one.
+    pub fn add_unit(&self, file: FileId, def: StoredDefinition) -> u32 {
+        self.units.push(Unit { file, def }) as u32
+    }
+
+    /// The content of a class whose file has been read.
+    pub fn content(&self, id: ClassId) -> Option<&Content> {
+        self.class(id).content.get()
+    }
+
+    /// Sets the content of a class once; a second value is dropped.
+    pub fn set_content(&self, id: ClassId, content: Content) {
+        let _ = self.class(id).content.set(content);
+    }
+
+    /// The definition of a class, when its file has been read and gave one.
     pub fn def(&self, id: ClassId) -> Option<&ClassDef> {
-        self.class(id).def.as_ref().map(|loc| self.def_at(loc))
+        let loc = self.content(id)?.def.as_ref()?;
+        Some(self.def_at(loc))
+    }
+
+    /// The member classes of a class whose file has been read.
+    pub fn members(&self, id: ClassId) -> &[ClassId] {
+        self.content(id).map_or(&[], |c| &c.members)
+    }
+
+    /// The definition a content points to, before it is set.
+    pub fn def_of(&self, content: &Content) -> Option<&ClassDef> {
+        content.def.as_ref().map(|loc| self.def_at(loc))
     }
 
     fn def_at(&self, loc: &DefLoc) -> &ClassDef {
-        let mut def = &self.units[loc.unit as usize].def.classes[loc.class as usize].class;
+        let mut def = &self.unit(loc.unit).def.classes[loc.class as usize].class;
         for step in &loc.steps {
             let element = &elements(def, step.section)[step.element as usize];
             let ElementKind::Class { class, .. } = &element.kind else {
@@ -90,62 +145,106 @@ impl Store {
         def
     }
 
-    /// Adds a class with no definition (its file did not load).
-    pub fn add_broken(
-        &mut self,
+    /// Adds a class whose content is read later (or set by the caller).
+    pub fn add(
+        &self,
         name: &str,
         parent: Option<ClassId>,
-        file: Option<FileId>,
         path: String,
+        origin: Origin,
     ) -> ClassId {
-        self.push(new_class(name, parent, file, path))
+        let class = LoadedClass {
+            name: name.to_string(),
+            parent,
+            path,
+            protected: false,
+            within: None,
+            origin,
+            content: OnceCell::new(),
+        };
+        ClassId(self.classes.push(class) as u32)
     }
 
-    /// Adds top-level class `class` of parsed file `unit`, and the classes nested in it.
+    /// Adds top-level class `class` of parsed file `unit` (a single file's, under `within`),
+    /// and the classes nested in it.
     pub fn add_file_class(
-        &mut self,
+        &self,
         name: &str,
-        parent: Option<ClassId>,
         unit: u32,
         class: usize,
         path: String,
+        within: Option<String>,
     ) -> ClassId {
-        let file = Some(self.units[unit as usize].file);
-        let mut loaded = new_class(name, parent, file, path);
-        loaded.def = Some(DefLoc {
-            unit,
-            class: class as u32,
-            steps: Vec::new(),
-        });
-        let id = self.push(loaded);
-        self.add_nested(id);
+        let loaded = LoadedClass {
+            name: name.to_string(),
+            parent: None,
+            path,
+            protected: false,
+            within,
+            origin: Origin::Written,
+            content: OnceCell::new(),
+        };
+        let id = ClassId(self.classes.push(loaded) as u32);
+        self.set_content(id, self.file_class(id, unit, class));
         id
     }
 
-    fn push(&mut self, class: LoadedClass) -> ClassId {
-        self.classes.push(class);
-        ClassId((self.classes.len() - 1) as u32)
+    /// The content of `id` when it is top-level class `class` of parsed file `unit`: the
+    /// classes nested in it are added.
+    pub fn file_class(&self, id: ClassId, unit: u32, class: usize) -> Content {
+        let loc = DefLoc {
+            unit,
+            class: class as u32,
+            steps: Vec::new(),
+        };
+        let file = Some(self.unit(unit).file);
+        let members = self.add_nested(id, &loc, file);
+        Content {
+            file,
+            def: Some(loc),
+            members,
+        }
     }
 
-    /// Registers the classes nested in `id`'s definition, recursively, as its members.
-    fn add_nested(&mut self, id: ClassId) {
-        let Some(loc) = self.class(id).def.clone() else {
-            return;
-        };
-        let children: Vec<(Step, String, bool)> = nested(self.def_at(&loc))
+    /// Adds the classes nested in the definition at `loc` (of class `id`), recursively.
+    fn add_nested(&self, id: ClassId, loc: &DefLoc, file: Option<FileId>) -> Vec<ClassId> {
+        let children: Vec<(Step, String, bool)> = nested(self.def_at(loc))
             .map(|(step, def, protected)| (step, def.name.name.clone(), protected))
             .collect();
+        let mut members = Vec::with_capacity(children.len());
         for (step, name, protected) in children {
-            let parent = self.class(id);
-            let mut child = new_class(&name, Some(id), parent.file, parent.path.clone());
-            child.protected = protected;
+            let path = self.class(id).path.clone();
+            let child = LoadedClass {
+                name,
+                parent: Some(id),
+                path,
+                protected,
+                within: None,
+                origin: Origin::Written,
+                content: OnceCell::new(),
+            };
+            let child = ClassId(self.classes.push(child) as u32);
             let mut steps = loc.steps.clone();
             steps.push(step);
-            child.def = Some(DefLoc { steps, ..loc });
-            let child = self.push(child);
-            self.classes[id.0 as usize].members.push(child);
-            self.add_nested(child);
+            let def = DefLoc { steps, ..*loc };
+            let inner = self.add_nested(child, &def, file);
+            self.set_content(
+                child,
+                Content {
+                    file,
+                    def: Some(def),
+                    members: inner,
+                },
+            );
+            members.push(child);
         }
+        members
+    }
+
+    /// The member class `name` of a class whose file has been read.
+    pub fn member(&self, id: ClassId, name: &str) -> Option<ClassId> {
+        let mut members = self.members(id).iter().copied();
+        members.find(|&m| self.class(m).name == name)
     }
 
     /// `P.Q.C` for the class `C` in `P.Q`.
@@ -158,33 +257,6 @@ impl Store {
         }
         parts.reverse();
         parts.join(".")
-    }
-
-    /// The member class `name` of `id`.
-    pub fn member(&self, id: ClassId, name: &str) -> Option<ClassId> {
-        let members = &self.class(id).members;
-        members
-            .iter()
-            .copied()
-            .find(|&m| self.class(m).name == name)
-    }
-}
-
-fn new_class(
-    name: &str,
-    parent: Option<ClassId>,
-    file: Option<FileId>,
-    path: String,
-) -> LoadedClass {
-    LoadedClass {
-        name: name.to_string(),
-        parent,
-        members: Vec::new(),
-        file,
-        path,
-        protected: false,
-        within: None,
-        def: None,
     }
 }
 
@@ -258,9 +330,9 @@ public
 end P;";
 
     fn store() -> (Store, ClassId) {
-        let mut store = Store::default();
+        let store = Store::default();
         let unit = store.add_unit(0, parse(TEXT, 0).unwrap());
-        let id = store.add_file_class("P", None, unit, 0, "P.mo".into());
+        let id = store.add_file_class("P", unit, 0, "P.mo".into(), None);
         (store, id)
     }
 
@@ -268,13 +340,12 @@ end P;";
     fn nested_classes_become_members_in_written_order_with_their_definitions() {
         let (store, p) = store();
         let names: Vec<&str> = store
-            .class(p)
-            .members
+            .members(p)
             .iter()
             .map(|&m| store.class(m).name.as_str())
             .collect();
         assert_eq!(names, ["A", "T", "B"]);
-        for &m in &store.class(p).members {
+        for &m in store.members(p) {
             assert_eq!(store.def(m).unwrap().name.name, store.class(m).name);
         }
         let t = store.member(p, "T").unwrap();
@@ -289,15 +360,16 @@ end P;";
         let inner = store.member(a, "Inner").unwrap();
         assert_eq!(store.full_name(inner), "P.A.Inner");
         assert_eq!(store.def(inner).unwrap().name.name, "Inner");
-        assert_eq!(store.class(inner).file, Some(0));
+        assert_eq!(store.content(inner).unwrap().file, Some(0));
         assert_eq!(store.member(p, "Inner"), None);
     }
 
     #[test]
     fn components_are_listed_and_broken_classes_have_no_definition() {
-        let (mut store, p) = store();
+        let (store, p) = store();
         assert_eq!(component_names(store.def(p).unwrap()), ["g"]);
-        let broken = store.add_broken("X", Some(p), None, "P/X.mo".into());
+        let broken = store.add("X", Some(p), "P/X.mo".into(), Origin::Written);
+        store.set_content(broken, Content::default());
         assert!(store.def(broken).is_none());
         assert_eq!(store.full_name(broken), "P.X");
     }

@@ -1,8 +1,8 @@
 //! One library root seen as a tree of files: a directory on disk or an embedded file list.
 //!
 //! Reads directory listings and file bytes under the root, and nothing else: a symbolic link
-//! is followed only when it resolves to a place inside the root, and a directory link back
-//! into a directory being loaded is refused. Produces sorted [`Entry`] lists, file contents
+//! is followed only when it resolves to a place inside the root ([`Tree::real_dir`] lets the
+//! reader refuse a directory link back into an enclosing package). Produces sorted [`Entry`] lists, file contents
 //! and [`LibraryError`]s for what cannot be read. Never writes, never runs anything.
 
 use std::borrow::Cow;
@@ -30,8 +30,6 @@ pub(crate) struct Tree {
     pub origin: RootOrigin,
     /// The root directory with links resolved (disk roots only).
     canonical: PathBuf,
-    /// Directories being loaded, links resolved, outermost first (disk roots only).
-    open_dirs: Vec<PathBuf>,
 }
 
 /// `rel` with `name` appended.
@@ -61,7 +59,6 @@ impl Tree {
             source: root.source.clone(),
             origin: root.origin,
             canonical,
-            open_dirs: Vec::new(),
         })
     }
 
@@ -124,29 +121,19 @@ impl Tree {
         }
     }
 
-    /// Marks a directory as being loaded until [`Tree::leave`]. Fails when a link makes it
-    /// one of the directories already being loaded.
-    pub fn enter(&mut self, rel: &RelPath) -> Result<(), LibraryError> {
+    /// A directory with links resolved, to tell a link cycle (disk roots only; `None` for
+    /// an embedded tree).
+    pub fn real_dir(&self, rel: &RelPath) -> Result<Option<PathBuf>, LibraryError> {
         let RootSource::Dir(dir) = &self.source else {
-            return Ok(());
+            return Ok(None);
         };
         let path = disk_path(dir, rel);
-        let real = fs::canonicalize(&path).map_err(|e| LibraryError::Unreadable {
-            path: path.display().to_string(),
-            reason: e.to_string(),
-        })?;
-        if self.open_dirs.contains(&real) {
-            return Err(LibraryError::SymlinkCycle {
+        fs::canonicalize(&path)
+            .map(Some)
+            .map_err(|e| LibraryError::Unreadable {
                 path: path.display().to_string(),
-                target: real.display().to_string(),
-            });
-        }
-        self.open_dirs.push(real);
-        Ok(())
-    }
-
-    pub fn leave(&mut self) {
-        self.open_dirs.pop();
+                reason: e.to_string(),
+            })
     }
 
     fn list_disk(&self, dir: &Path, errors: &mut Vec<LibraryError>) -> Vec<Entry> {

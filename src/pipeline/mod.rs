@@ -24,6 +24,8 @@ use crate::syntax::{self, SourceMap, SyntaxError, ast::FileId, ast::StoredDefini
 
 mod args;
 mod failure;
+#[cfg(test)]
+mod loader_tests;
 mod simulate;
 mod tunable;
 pub use args::{MethodArg, RunArgs};
@@ -280,46 +282,23 @@ fn collect_models(library: &Library, class: ClassId, out: &mut Vec<ClassId>) {
     }
 }
 
-/// How often instantiation is retried after loading top-level packages it found it needs.
-const MAX_LOAD_ROUNDS: usize = 16;
-
-/// Stage 3: instantiates `class`, loading the top-level packages it turns out to need.
+/// Stage 3: instantiates `class`; the library reads the classes it needs as they are asked
+/// for. Problems found reading them (the causes) come before instantiation's errors.
 pub fn instantiate(
     library: &mut Library,
     sources: &mut SourceMap,
     errors: &mut Vec<Error>,
     class: ClassId,
 ) -> Option<FlatModel> {
-    for _ in 0..MAX_LOAD_ROUNDS {
-        match instantiate::instantiate(library, class) {
-            Ok(flat) => return Some(flat),
-            Err(found) if !load_missing(library, sources, &found) => {
-                errors.extend(found.into_iter().map(|e| Error::Instantiate(Box::new(e))));
-                library_errors(library, errors);
-                return None;
-            }
-            Err(_) => {}
+    library.sync_sources(sources);
+    let result = instantiate::instantiate(library, class);
+    library.sync_sources(sources);
+    library_errors(library, errors);
+    match result {
+        Ok(flat) => Some(flat),
+        Err(found) => {
+            errors.extend(found.into_iter().map(|e| Error::Instantiate(Box::new(e))));
+            None
         }
     }
-    None
-}
-
-/// Loads the top-level packages that unknown names start with; whether any was new.
-fn load_missing(library: &mut Library, sources: &mut SourceMap, errors: &[InstError]) -> bool {
-    let mut loaded = false;
-    for e in errors {
-        let InstErrorKind::UnknownName { name, .. } = &e.kind else {
-            continue;
-        };
-        let first = name
-            .trim_start_matches('.')
-            .split('.')
-            .next()
-            .unwrap_or_default();
-        let offered = library.top_level_names().any(|n| n == first);
-        if offered && library.find_id(first).is_none() {
-            loaded |= library.load_top(first, sources).is_some();
-        }
-    }
-    loaded
 }

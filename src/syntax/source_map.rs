@@ -35,6 +35,15 @@ impl SourceMap {
         (self.files.len() - 1) as FileId
     }
 
+    /// The number of texts; the next one added gets this id.
+    pub fn len(&self) -> usize {
+        self.files.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.files.is_empty()
+    }
+
     pub fn text(&self, id: FileId) -> &str {
         &self.files[id as usize].text
     }
