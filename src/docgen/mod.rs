@@ -114,6 +114,9 @@ pub fn document_named(name: &str, options: &LibraryOptions) -> Result<LibraryDoc
         options.modelicapath.as_deref(),
     ));
     let root = library.resolve(name, &mut report.sources);
+    if let Some(root) = root {
+        library.load_within(root, &mut report.sources); // its files' problems come first
+    }
     let errors = library.take_errors();
     report
         .diagnostics

@@ -179,6 +179,14 @@ impl Library {
         self.sync_sources(sources);
     }
 
+    /// Reads every class inside `id` (its file, then each member's, in order), so that the
+    /// problems of all of them are in [`Library::errors`].
+    pub fn load_within(&mut self, id: ClassId, sources: &mut SourceMap) {
+        self.sync_sources(sources);
+        self.read_all(id);
+        self.sync_sources(sources);
+    }
+
     fn read_all(&self, id: ClassId) {
         for &member in self.members(id) {
             self.read_all(member);

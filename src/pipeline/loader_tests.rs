@@ -109,8 +109,10 @@ fn a_package_file_that_is_never_used_is_never_read() {
             "<embedded>/lib/Hydraulics/Volume.mo",
         ]
     );
-    // Reading everything finds the broken file that the run never read.
-    library.load_all(&mut sources);
+    // Reading the whole package (as `hydrosim doc` does) finds the broken file that the
+    // run never read.
+    let hydraulics = library.find_id("Hydraulics").unwrap();
+    library.load_within(hydraulics, &mut sources);
     let codes: Vec<&str> = library.errors().iter().map(|e| e.code()).collect();
     assert_eq!(codes, ["E0101"], "{:?}", library.errors());
 }
