@@ -12,13 +12,11 @@
 
 use std::collections::BTreeMap;
 
-use petgraph::unionfind::UnionFind;
-
 use crate::flat::{Connection, EquationKind, VarId, Variability};
 use crate::syntax::ast::{Causality, ClassKind, Span};
 
 use super::Instantiator;
-use super::connect::Element;
+use super::connection_sets::Element;
 use super::error::{InstErrorKind, Unbalanced};
 use super::tree::{InstanceId, InstanceKind};
 
@@ -27,7 +25,7 @@ use super::tree::{InstanceId, InstanceKind};
 struct Local {
     unknowns: usize,
     equations: usize,
-    /// Joins of `connect`s written in the subtree, by index into `Instantiator::joins`.
+    /// Joins of `connect`s written in the subtree, by position in `Instantiator::connections`.
     joins: Vec<usize>,
     /// Flow variables of the subtree outside the instance's own connectors.
     inner_flows: Vec<VarId>,
@@ -163,7 +161,7 @@ impl<'a> Instantiator<'a> {
                 self.for_self_and_ancestors(i, |a| local[a.0 as usize].equations += n);
             }
         }
-        for (k, join) in self.joins.iter().enumerate() {
+        for (k, join) in self.connections.joins().iter().enumerate() {
             self.for_self_and_ancestors(join.scope, |a| local[a.0 as usize].joins.push(k));
         }
         for (k, var) in self.var_of.iter().enumerate() {
@@ -213,43 +211,32 @@ impl<'a> Instantiator<'a> {
     /// two sets, one sum per set of flows, `f = 0` for inner flows no join reaches from
     /// inside.
     fn connection_count(&self, local: &Local) -> usize {
-        let mut index: BTreeMap<Element, usize> = BTreeMap::new();
-        let mut pairs = Vec::new();
-        for &k in &local.joins {
-            let join = &self.joins[k];
-            let next = index.len();
-            let a = *index.entry(join.a).or_insert(next);
-            let next = index.len();
-            let b = *index.entry(join.b).or_insert(next);
-            pairs.push((a, b));
-        }
-        let mut sets = UnionFind::new(index.len());
-        let mut set_equations = 0;
-        for (a, b) in pairs {
-            sets.union(a, b);
-        }
-        let mut members: BTreeMap<usize, Vec<VarId>> = BTreeMap::new();
-        for (&(v, _), &k) in &index {
-            members.entry(sets.find(k)).or_default().push(v);
-        }
-        for vars in members.values_mut() {
-            if vars
-                .iter()
-                .any(|&v| self.model.variable(v).connection == Connection::Flow)
-            {
-                set_equations += 1;
-            } else {
-                vars.sort();
-                vars.dedup();
-                set_equations += vars.len() - 1;
-            }
-        }
+        let connections = self.connections.among(&local.joins);
+        let set_equations: usize = connections
+            .sets()
+            .into_iter()
+            .map(|set| self.set_count(set.elements))
+            .sum();
         let open = local
             .inner_flows
             .iter()
-            .filter(|&&v| !index.contains_key(&(v, true)))
+            .filter(|&&v| !connections.contains(&(v, true)))
             .count();
         set_equations + open
+    }
+
+    /// One sum for a set of flows, one equation fewer than its variables for potentials.
+    fn set_count(&self, set: Vec<Element>) -> usize {
+        let mut vars: Vec<VarId> = set.into_iter().map(|(v, _)| v).collect();
+        if vars
+            .iter()
+            .any(|&v| self.model.variable(v).connection == Connection::Flow)
+        {
+            return 1;
+        }
+        vars.sort();
+        vars.dedup();
+        vars.len() - 1
     }
 }
 

@@ -2,37 +2,41 @@
 //!
 //! Each connector variable takes part as an inside element (its connector is a component of
 //! a component of the instance where `connect` is written) or an outside one (a connector of
-//! that instance itself). Elements joined by `connect` form connection sets, found with
-//! petgraph's union-find; a set of potentials gives `a = b = ...`, a set of flows gives
-//! `sum(inside) - sum(outside) = 0`. A flow that is in no set as an inside element gets
-//! `f = 0`: connectors left open, top-level connectors included.
+//! that instance itself). Elements joined by `connect` form connection sets
+//! ([`ConnectionSets`], shared with the balance check); a set of potentials gives
+//! `a = b = ...`, a set of flows gives `sum(inside) - sum(outside) = 0`. A flow that is in
+//! no set as an inside element gets `f = 0`: connectors left open, top-level connectors
+//! included.
 //!
-//! Reads the pending connects and the flat variables; adds equations to the flat model.
-
-use std::collections::BTreeMap;
-
-use petgraph::unionfind::UnionFind;
+//! Reads the pending connects and the flat variables; adds equations to the flat model and
+//! keeps the connection sets in `Instantiator::connections`.
 
 use crate::flat::{Connection, Equation, EquationKind, FlatExpr, Origin, VarId};
 
 use super::Instantiator;
+use super::connection_sets::{ConnectionSets, Element, Join};
 use super::error::InstErrorKind;
 use super::tree::{InstanceId, InstanceKind};
 
-/// One participant of a connection set: a variable, taken from inside or outside.
-pub(crate) type Element = (VarId, bool);
-
-/// Two elements a `connect` written in instance `scope` joins.
-pub(crate) struct Join {
-    pub scope: super::tree::InstanceId,
-    pub a: Element,
-    pub b: Element,
-}
-
 impl<'a> Instantiator<'a> {
+    /// The connection sets of every pending `connect` (kept in `self.connections`), their
+    /// equations, and `f = 0` for the open flows.
     pub(crate) fn connect_equations(&mut self) {
-        let mut index: BTreeMap<Element, usize> = BTreeMap::new();
-        let mut joins: Vec<(usize, usize, crate::syntax::ast::Span)> = Vec::new();
+        let connections = ConnectionSets::of(self.pending_joins());
+        for set in connections.sets() {
+            let origin = Origin {
+                component: String::from("connect"),
+                span: set.first_join.span,
+            };
+            self.one_set(&set.elements, origin);
+        }
+        self.open_flows(&connections);
+        self.connections = connections;
+    }
+
+    /// The pairs of connector variables the pending `connect`s join, in the order written.
+    fn pending_joins(&mut self) -> Vec<Join> {
+        let mut joins = Vec::new();
         for pending in std::mem::take(&mut self.pending) {
             if pending.from.ids.len() != pending.to.ids.len() {
                 let kind = InstErrorKind::ShapeMismatch {
@@ -49,61 +53,16 @@ impl<'a> Instantiator<'a> {
                     continue;
                 }
                 for (va, vb) in self.matching_leaves(a, b, pending.span) {
-                    let join = Join {
+                    joins.push(Join {
                         scope: pending.scope,
                         a: (va, self.is_inside(a, pending.scope)),
                         b: (vb, self.is_inside(b, pending.scope)),
-                    };
-                    let ea = intern(&mut index, join.a);
-                    let eb = intern(&mut index, join.b);
-                    self.joins.push(join);
-                    joins.push((ea, eb, pending.span));
+                        span: pending.span,
+                    });
                 }
             }
         }
-        let elements: Vec<Element> = {
-            let mut by_position = vec![(VarId(0), false); index.len()];
-            for (element, &k) in &index {
-                by_position[k] = *element;
-            }
-            by_position
-        };
-        let mut sets = UnionFind::new(elements.len());
-        for (a, b, _) in &joins {
-            sets.union(*a, *b);
-        }
-        self.set_equations(&elements, &mut sets, &joins);
-        self.open_flows(&index);
-    }
-
-    /// Equations of every connection set, in the order of its first `connect`.
-    fn set_equations(
-        &mut self,
-        elements: &[Element],
-        sets: &mut UnionFind<usize>,
-        joins: &[(usize, usize, crate::syntax::ast::Span)],
-    ) {
-        let mut members: BTreeMap<usize, Vec<usize>> = BTreeMap::new();
-        let mut first_span: BTreeMap<usize, crate::syntax::ast::Span> = BTreeMap::new();
-        let mut order: Vec<usize> = Vec::new();
-        for (a, _, span) in joins {
-            let root = sets.find(*a);
-            if let std::collections::btree_map::Entry::Vacant(e) = first_span.entry(root) {
-                e.insert(*span);
-                order.push(root);
-            }
-        }
-        for k in 0..elements.len() {
-            members.entry(sets.find(k)).or_default().push(k);
-        }
-        for root in order {
-            let set: Vec<Element> = members[&root].iter().map(|&k| elements[k]).collect();
-            let origin = Origin {
-                component: String::from("connect"),
-                span: first_span[&root],
-            };
-            self.one_set(&set, origin);
-        }
+        joins
     }
 
     fn one_set(&mut self, set: &[Element], origin: Origin) {
@@ -140,11 +99,11 @@ impl<'a> Instantiator<'a> {
     }
 
     /// `f = 0` for each flow variable of a connector that no `connect` reaches from outside.
-    fn open_flows(&mut self, index: &BTreeMap<Element, usize>) {
+    fn open_flows(&mut self, connections: &ConnectionSets) {
         for k in 0..self.model.variables.len() {
             let v = VarId(k as u32);
             let variable = self.model.variable(v);
-            if variable.connection != Connection::Flow || index.contains_key(&(v, true)) {
+            if variable.connection != Connection::Flow || connections.contains(&(v, true)) {
                 continue;
             }
             let origin = Origin {
@@ -240,9 +199,4 @@ impl<'a> Instantiator<'a> {
                 .collect(),
         }
     }
-}
-
-fn intern(index: &mut BTreeMap<Element, usize>, element: Element) -> usize {
-    let next = index.len();
-    *index.entry(element).or_insert(next)
 }

@@ -5,9 +5,9 @@
 //! for redeclarations, conditional components, inner/outer and record values), turns its
 //! scalars into flat variables (`flat_variables`), its equations into flat equations with every name
 //! resolved (`equations`, `expr`, with `algebra` and `array_functions` for arrays), and its
-//! `connect` equations into connection-set equations (`connect`); `balance` checks the
-//! counts. Changes nothing in the library; errors are collected, not thrown, so one run
-//! reports them all.
+//! `connect` equations into connection-set equations (`connect`, over the
+//! `connection_sets` that `balance` reads too); `balance` checks the counts. Changes nothing
+//! in the library; errors are collected, not thrown, so one run reports them all.
 
 mod algebra;
 mod algorithm;
@@ -15,6 +15,7 @@ mod array_functions;
 mod balance;
 mod conditional;
 mod connect;
+mod connection_sets;
 mod constants;
 mod conversions;
 mod equations;
@@ -65,9 +66,9 @@ pub(crate) struct Instantiator<'a> {
     pub(crate) model: FlatModel,
     /// `connect` equations, turned into connection sets after all equations are read.
     pub(crate) pending: Vec<equations::PendingConnect>,
-    /// Every pair of connector variables a `connect` joins, with where it is written (for
-    /// the local balance counts).
-    pub(crate) joins: Vec<connect::Join>,
+    /// Every pair of connector variables a `connect` joins, with where it is written, and
+    /// the connection sets they form (built once by `connect`, read by `balance`).
+    pub(crate) connections: connection_sets::ConnectionSets,
     /// How many equations precede the connection equations in the flat model.
     pub(crate) own_equations: usize,
     /// Components that could not be instantiated (error reported), by enclosing instance.
@@ -115,7 +116,7 @@ impl<'a> Instantiator<'a> {
             var_of: Vec::new(),
             model: FlatModel::default(),
             pending: Vec::new(),
-            joins: Vec::new(),
+            connections: Default::default(),
             own_equations: 0,
             broken: Vec::new(),
             disabled: Vec::new(),
