@@ -84,18 +84,15 @@ impl System {
         let samples = vec![false; tape.samples().len()];
         let mut delay = |_: u32, input: f64, _: f64| input;
         let mut call = |f: u32, a: &[f64]| self.model.functions.call(f, a);
-        let mut ctx = Ctx {
-            time: t,
-            mode: Mode::Event,
-            relations: &mut relations,
-            samples: &samples,
-            bands: &[],
-            initial: self.initial,
-            terminal: self.terminal,
-            delay: &mut delay,
-            call: &mut call,
-            delay_slope: None,
-        };
+        let mut ctx = Ctx::new(
+            t,
+            Mode::Event,
+            &mut relations,
+            &samples,
+            &mut delay,
+            &mut call,
+        )
+        .with_phase(self.initial, self.terminal);
         let mut scratch = tape.scratch();
         tape.eval(&mut scratch, &mut values, &mut outputs, &mut ctx)
             .ok()?;

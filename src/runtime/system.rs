@@ -179,18 +179,16 @@ impl System {
         let mut delay =
             |k: u32, input: f64, delay_time: f64| delays.value(i, k, input, t, delay_time);
         let mut call = |f: u32, a: &[f64]| model.functions.call(f, a);
-        let mut ctx = Ctx {
-            time: t,
+        let mut ctx = Ctx::new(
+            t,
             mode,
-            relations: &mut relations[i],
-            samples: &samples[i],
-            bands: if self.initial { &[] } else { &bands[i] },
-            initial: self.initial,
-            terminal: self.terminal,
-            delay: &mut delay,
-            call: &mut call,
-            delay_slope: None,
-        };
+            &mut relations[i],
+            &samples[i],
+            &mut delay,
+            &mut call,
+        )
+        .with_phase(self.initial, self.terminal)
+        .with_bands(if self.initial { &[] } else { &bands[i] });
         let result = match crossings {
             Some(g) => tape.eval_crossings(&mut scratch[i], values, outputs, g, &mut ctx),
             None => tape.eval(&mut scratch[i], values, outputs, &mut ctx),
@@ -232,18 +230,17 @@ impl System {
             slope * (1.0 - d_delay_time)
         };
         let mut call = |f: u32, a: &[f64]| model.functions.call(f, a);
-        let mut ctx = Ctx {
-            time: t,
-            mode: Mode::Continuous,
-            relations: &mut relations[i],
-            samples: &samples[i],
-            bands: if self.initial { &[] } else { &bands[i] },
-            initial: self.initial,
-            terminal: self.terminal,
-            delay: &mut delay,
-            call: &mut call,
-            delay_slope: if along_time { Some(&mut slope) } else { None },
-        };
+        let mut ctx = Ctx::new(
+            t,
+            Mode::Continuous,
+            &mut relations[i],
+            &samples[i],
+            &mut delay,
+            &mut call,
+        )
+        .with_phase(self.initial, self.terminal)
+        .with_bands(if self.initial { &[] } else { &bands[i] })
+        .with_delay_slope(if along_time { Some(&mut slope) } else { None });
         let tangents = if probe { p } else { tangents };
         tape.eval_tangent(
             &mut scratch[i],
@@ -386,18 +383,16 @@ impl System {
         let mut delay =
             |k: u32, input: f64, delay_time: f64| delays.value(last, k, input, t, delay_time);
         let mut call = |f: u32, a: &[f64]| model.functions.call(f, a);
-        let mut ctx = Ctx {
-            time: t,
+        let mut ctx = Ctx::new(
+            t,
             mode,
-            relations: &mut relations[last],
-            samples: &samples[last],
-            bands: if self.initial { &[] } else { &bands[last] },
-            initial: self.initial,
-            terminal: self.terminal,
-            delay: &mut delay,
-            call: &mut call,
-            delay_slope: None,
-        };
+            &mut relations[last],
+            &samples[last],
+            &mut delay,
+            &mut call,
+        )
+        .with_phase(self.initial, self.terminal)
+        .with_bands(if self.initial { &[] } else { &bands[last] });
         let result = match crossings {
             Some(g) => model.discrete.eval_crossings(
                 discrete_scratch,
@@ -522,18 +517,15 @@ impl System {
         let samples = vec![false; tape.samples().len()];
         let mut delay = |_: u32, input: f64, _: f64| input;
         let mut call = |f: u32, a: &[f64]| model.functions.call(f, a);
-        let mut ctx = Ctx {
-            time: t,
-            mode: Mode::Event,
-            relations: &mut relations,
-            samples: &samples,
-            bands: &[],
-            initial: true,
-            terminal: false,
-            delay: &mut delay,
-            call: &mut call,
-            delay_slope: None,
-        };
+        let mut ctx = Ctx::new(
+            t,
+            Mode::Event,
+            &mut relations,
+            &samples,
+            &mut delay,
+            &mut call,
+        )
+        .with_phase(true, false);
         tape.eval(&mut scratch, values, out, &mut ctx)
             .map_err(|e| EvalFailure::Internal(e.to_string()))
     }

@@ -148,18 +148,16 @@ impl CompiledModel {
         let samples = vec![false; tape.samples().len()];
         let functions = &self.functions;
         functions.clear_failure();
-        let mut ctx = Ctx {
-            time: f64::NAN,
-            mode: Mode::Event,
-            relations: &mut relations,
-            samples: &samples,
-            bands: &[],
-            initial: true,
-            terminal: false,
-            delay: &mut |_, x, _| x,
-            call: &mut |f, args| functions.call(f, args),
-            delay_slope: None,
-        };
+        let (mut delay, mut call) = (|_, x, _| x, |f, args: &[f64]| functions.call(f, args));
+        let mut ctx = Ctx::new(
+            f64::NAN,
+            Mode::Event,
+            &mut relations,
+            &samples,
+            &mut delay,
+            &mut call,
+        )
+        .with_phase(true, false);
         let mut scratch = tape.scratch();
         // The arrays are sized from the tape, so evaluating cannot fail.
         if tape.eval(&mut scratch, slots, outputs, &mut ctx).is_err() {

@@ -40,7 +40,7 @@ pub fn crossing(rel: Relation, d: f64, band: f64, held: bool) -> f64 {
     }
 }
 
-/// What an evaluation needs besides the input slots.
+/// What an evaluation needs besides the input slots. Built with [`Ctx::new`].
 pub struct Ctx<'a> {
     pub time: f64,
     pub mode: Mode,
@@ -54,14 +54,68 @@ pub struct Ctx<'a> {
     pub initial: bool,
     pub terminal: bool,
     /// `(delay index, current input, delay time) -> delayed value`; the engine keeps history.
-    pub delay: &'a mut dyn FnMut(u32, f64, f64) -> f64,
+    pub delay: Delay<'a>,
     /// `(function index, arguments) -> result` for user functions.
-    pub call: &'a mut dyn FnMut(u32, &[f64]) -> f64,
+    pub call: Call<'a>,
     /// Set for a tangent along time (the seed of the states is their derivative): `time`
     /// has tangent 1 and a delay's tangent is the slope of its history,
     /// `(delay index, input tangent, delay time, delay time tangent) -> output tangent`.
     /// `None` for tangents along the states only (Jacobians).
-    pub delay_slope: Option<&'a mut dyn FnMut(u32, f64, f64, f64) -> f64>,
+    pub delay_slope: Option<DelaySlope<'a>>,
+}
+
+/// A user-function call: `(function index, arguments) -> result`.
+pub type Call<'a> = &'a mut dyn FnMut(u32, &[f64]) -> f64;
+/// A delay: `(delay index, current input, delay time) -> delayed value`.
+pub type Delay<'a> = &'a mut dyn FnMut(u32, f64, f64) -> f64;
+/// A delay's slope along time: `(delay index, input tangent, delay time, delay time
+/// tangent) -> output tangent`.
+pub type DelaySlope<'a> = &'a mut dyn FnMut(u32, f64, f64, f64) -> f64;
+
+/// The one way to build a [`Ctx`]: [`Ctx::new`] and the `with_` steps for what differs.
+impl<'a> Ctx<'a> {
+    /// A context at `time` in `mode`: neither initial nor terminal, relations exact (no
+    /// hysteresis bands), tangents along the states only.
+    pub fn new(
+        time: f64,
+        mode: Mode,
+        relations: &'a mut [bool],
+        samples: &'a [bool],
+        delay: Delay<'a>,
+        call: Call<'a>,
+    ) -> Ctx<'a> {
+        Ctx {
+            time,
+            mode,
+            relations,
+            samples,
+            bands: &[],
+            initial: false,
+            terminal: false,
+            delay,
+            call,
+            delay_slope: None,
+        }
+    }
+
+    /// During initialization (`initial()` true) and/or at the terminal step.
+    pub fn with_phase(mut self, initial: bool, terminal: bool) -> Ctx<'a> {
+        self.initial = initial;
+        self.terminal = terminal;
+        self
+    }
+
+    /// The hysteresis bands of the relations (see [`crossing`]).
+    pub fn with_bands(mut self, bands: &'a [f64]) -> Ctx<'a> {
+        self.bands = bands;
+        self
+    }
+
+    /// Tangents along time, with the delays' slopes from `slope` (`None`: along the states).
+    pub fn with_delay_slope(mut self, slope: Option<DelaySlope<'a>>) -> Ctx<'a> {
+        self.delay_slope = slope;
+        self
+    }
 }
 
 /// Register storage for evaluating a tape, reused across evaluations so that evaluating

@@ -20,18 +20,8 @@ fn with_ctx<R>(tape: &Tape, time: f64, mode: Mode, f: impl FnOnce(&mut Ctx) -> R
     let samples = vec![true; tape.samples().len()];
     let mut delay = |_k: u32, x: f64, _t: f64| x;
     let mut call = |k: u32, a: &[f64]| testgen::user(k, a);
-    let mut ctx = Ctx {
-        time,
-        mode,
-        relations: &mut relations,
-        samples: &samples,
-        bands: &[],
-        initial: true,
-        terminal: false,
-        delay: &mut delay,
-        call: &mut call,
-        delay_slope: None,
-    };
+    let mut ctx = Ctx::new(time, mode, &mut relations, &samples, &mut delay, &mut call)
+        .with_phase(true, false);
     f(&mut ctx)
 }
 
@@ -147,18 +137,7 @@ fn relations_hold_between_events() {
     let mut relations = [false];
     let (mut delay, mut call) = (|_, x, _| x, |_, _: &[f64]| 0.0);
     let mut run = |mode, xv: f64, relations: &mut [bool]| {
-        let mut ctx = Ctx {
-            time: 0.0,
-            mode,
-            relations,
-            samples: &[],
-            bands: &[],
-            initial: false,
-            terminal: false,
-            delay: &mut delay,
-            call: &mut call,
-            delay_slope: None,
-        };
+        let mut ctx = Ctx::new(0.0, mode, relations, &[], &mut delay, &mut call);
         let (mut out, mut cross) = ([0.0], [0.0]);
         let mut s = Scratch::default();
         tape.eval_crossings(&mut s, &mut [xv], &mut out, &mut cross, &mut ctx)
