@@ -1,8 +1,50 @@
-//! Equation and algorithm sections, equations and statements.
+//! Equation and algorithm sections, equations and statements: the parse tree's pairs ->
+//! `ast::Equation`, `ast::Statement`. One builder for both (the `Item` trait); reads the
+//! pairs only.
 
 use super::{Builder, Cursor, P, with_stack};
 use crate::syntax::ast::*;
 use crate::syntax::grammar::Rule;
+
+/// What equations and statements share: a kind, a description and a span, lists of them,
+/// and the `for`, `when` and `if` forms built from lists. The two entry points
+/// ([`Builder::equation_kind`], [`Builder::statement_kind`]) hold only what differs.
+trait Item: Sized {
+    type Kind;
+    fn kind(b: &mut Builder, p: P) -> Self::Kind;
+    fn new(kind: Self::Kind, description: Description, span: Span) -> Self;
+}
+
+impl Item for Equation {
+    type Kind = EquationKind;
+    fn kind(b: &mut Builder, p: P) -> EquationKind {
+        b.equation_kind(p)
+    }
+    fn new(kind: EquationKind, description: Description, span: Span) -> Equation {
+        Equation {
+            kind,
+            description,
+            span,
+        }
+    }
+}
+
+impl Item for Statement {
+    type Kind = StatementKind;
+    fn kind(b: &mut Builder, p: P) -> StatementKind {
+        b.statement_kind(p)
+    }
+    fn new(kind: StatementKind, description: Description, span: Span) -> Statement {
+        Statement {
+            kind,
+            description,
+            span,
+        }
+    }
+}
+
+/// Branches of `if`/`when`: each condition with its list.
+type Branches<T> = Vec<(Expr, Vec<T>)>;
 
 impl Builder {
     pub(crate) fn equation_section(&mut self, p: P) -> Section {
@@ -11,7 +53,7 @@ impl Builder {
         c.flag(Rule::kw_equation);
         Section::Equations {
             initial,
-            equations: self.equation_list(c.next()),
+            equations: self.list(c.next()),
         }
     }
 
@@ -21,29 +63,21 @@ impl Builder {
         c.flag(Rule::kw_algorithm);
         Section::Algorithm {
             initial,
-            statements: self.statement_list(c.next()),
+            statements: self.list(c.next()),
         }
     }
 
-    fn equation_list(&mut self, p: P) -> Vec<Equation> {
-        p.into_inner().map(|e| self.equation(e)).collect()
+    fn list<T: Item>(&mut self, p: P) -> Vec<T> {
+        p.into_inner().map(|e| self.item(e)).collect()
     }
 
-    fn statement_list(&mut self, p: P) -> Vec<Statement> {
-        p.into_inner().map(|s| self.statement(s)).collect()
-    }
-
-    fn equation(&mut self, p: P) -> Equation {
+    /// One equation or statement: its body, then its description.
+    fn item<T: Item>(&mut self, p: P) -> T {
         with_stack(|| {
             let span = self.span(&p);
             let mut c = Cursor::new(p);
-            let body = c.next();
-            let kind = self.equation_kind(body);
-            Equation {
-                kind,
-                description: self.description(c.next()),
-                span,
-            }
+            let kind = T::kind(self, c.next());
+            T::new(kind, self.description(c.next()), span)
         })
     }
 
@@ -59,11 +93,8 @@ impl Builder {
                 }
             }
             Rule::call_equation => {
-                let function = self.component_reference(c.next());
-                EquationKind::Call {
-                    function,
-                    args: self.function_call_args(c.next()),
-                }
+                let (function, args) = self.call(c);
+                EquationKind::Call { function, args }
             }
             Rule::connect_clause => {
                 c.flag(Rule::kw_connect);
@@ -75,37 +106,19 @@ impl Builder {
             }
             Rule::for_equation => {
                 let (indices, body) = self.for_loop(c);
-                EquationKind::For {
-                    indices,
-                    body: self.equation_list(body),
-                }
+                EquationKind::For { indices, body }
             }
-            Rule::when_equation => {
-                let branches = self.branches(c, |b, l| b.equation_list(l));
-                EquationKind::When { branches }
-            }
+            Rule::when_equation => EquationKind::When {
+                branches: self.branches(c).0,
+            },
             _ => {
-                let (branches, otherwise) = self.if_branches(c, |b, l| b.equation_list(l));
+                let (branches, otherwise) = self.branches(c);
                 EquationKind::If {
                     branches,
                     otherwise,
                 }
             }
         }
-    }
-
-    fn statement(&mut self, p: P) -> Statement {
-        with_stack(|| {
-            let span = self.span(&p);
-            let mut c = Cursor::new(p);
-            let body = c.next();
-            let kind = self.statement_kind(body);
-            Statement {
-                kind,
-                description: self.description(c.next()),
-                span,
-            }
-        })
     }
 
     fn statement_kind(&mut self, p: P) -> StatementKind {
@@ -122,27 +135,21 @@ impl Builder {
                 }
             }
             Rule::call_statement => {
-                let function = self.component_reference(c.next());
-                StatementKind::Call {
-                    function,
-                    args: self.function_call_args(c.next()),
-                }
+                let (function, args) = self.call(c);
+                StatementKind::Call { function, args }
             }
             Rule::multi_assignment => {
                 let targets = self.output_slots(c.next());
-                let function = self.component_reference(c.next());
+                let (function, args) = self.call(c);
                 StatementKind::MultiAssign {
                     targets,
                     function,
-                    args: self.function_call_args(c.next()),
+                    args,
                 }
             }
             Rule::for_statement => {
                 let (indices, body) = self.for_loop(c);
-                StatementKind::For {
-                    indices,
-                    body: self.statement_list(body),
-                }
+                StatementKind::For { indices, body }
             }
             Rule::while_statement => {
                 c.flag(Rule::kw_while);
@@ -150,14 +157,14 @@ impl Builder {
                 c.flag(Rule::kw_loop);
                 StatementKind::While {
                     condition,
-                    body: self.statement_list(c.next()),
+                    body: self.list(c.next()),
                 }
             }
             Rule::when_statement => StatementKind::When {
-                branches: self.branches(c, |b, l| b.statement_list(l)),
+                branches: self.branches(c).0,
             },
             _ => {
-                let (branches, otherwise) = self.if_branches(c, |b, l| b.statement_list(l));
+                let (branches, otherwise) = self.branches(c);
                 StatementKind::If {
                     branches,
                     otherwise,
@@ -166,21 +173,23 @@ impl Builder {
         }
     }
 
-    /// `for indices loop <body> end for`: the indices and the body's list pair.
-    fn for_loop<'i>(&mut self, mut c: Cursor<'i>) -> (Vec<ForIndex>, P<'i>) {
+    /// `name(args)`: the function's name and its arguments.
+    fn call(&mut self, mut c: Cursor) -> (ComponentRef, FunctionArgs) {
+        let function = self.component_reference(c.next());
+        (function, self.function_call_args(c.next()))
+    }
+
+    /// `for indices loop <body> end for`: the indices and the body.
+    fn for_loop<T: Item>(&mut self, mut c: Cursor) -> (Vec<ForIndex>, Vec<T>) {
         c.flag(Rule::kw_for);
         let indices = self.for_indices(c.next());
         c.flag(Rule::kw_loop);
-        (indices, c.next())
+        (indices, self.list(c.next()))
     }
 
-    /// `if c then body {elseif c then body} [else body] end if`.
-    #[allow(clippy::type_complexity)]
-    fn if_branches<T>(
-        &mut self,
-        c: Cursor,
-        list: impl Fn(&mut Builder, P) -> Vec<T>,
-    ) -> (Vec<(Expr, Vec<T>)>, Option<Vec<T>>) {
+    /// `if c then body {elseif c then body} [else body] end if`, or `when c then body
+    /// {elsewhen c then body} end when` (no `else`): the branches and the `else` body.
+    fn branches<T: Item>(&mut self, c: Cursor) -> (Branches<T>, Option<Vec<T>>) {
         let mut branches = Vec::new();
         let mut otherwise = None;
         let mut pending: Option<Expr> = None;
@@ -189,17 +198,14 @@ impl Builder {
                 Rule::expression => pending = Some(self.expression(child)),
                 Rule::equation_list | Rule::statement_list => {
                     let condition = pending.take().expect("condition before body");
-                    branches.push((condition, list(self, child)));
+                    branches.push((condition, self.list(child)));
                 }
-                Rule::elseif_equation | Rule::elseif_statement => {
-                    let mut b = Cursor::new(child);
-                    b.flag(Rule::kw_elseif);
-                    let condition = self.expression(b.next());
-                    b.flag(Rule::kw_then);
-                    branches.push((condition, list(self, b.next())));
-                }
+                Rule::elseif_equation
+                | Rule::elseif_statement
+                | Rule::elsewhen_equation
+                | Rule::elsewhen_statement => branches.push(self.later_branch(child)),
                 Rule::else_equation | Rule::else_statement => {
-                    otherwise = Some(list(self, super::class::last_child(child)));
+                    otherwise = Some(self.list(super::class::last_child(child)));
                 }
                 _ => {}
             }
@@ -207,32 +213,15 @@ impl Builder {
         (branches, otherwise)
     }
 
-    /// `when c then body {elsewhen c then body} end when`.
-    fn branches<T>(
-        &mut self,
-        c: Cursor,
-        list: impl Fn(&mut Builder, P) -> Vec<T>,
-    ) -> Vec<(Expr, Vec<T>)> {
-        let mut branches = Vec::new();
-        let mut pending: Option<Expr> = None;
-        for child in c.rest() {
-            match child.as_rule() {
-                Rule::expression => pending = Some(self.expression(child)),
-                Rule::equation_list | Rule::statement_list => {
-                    let condition = pending.take().expect("condition before body");
-                    branches.push((condition, list(self, child)));
-                }
-                Rule::elsewhen_equation | Rule::elsewhen_statement => {
-                    let mut b = Cursor::new(child);
-                    b.flag(Rule::kw_elsewhen);
-                    let condition = self.expression(b.next());
-                    b.flag(Rule::kw_then);
-                    branches.push((condition, list(self, b.next())));
-                }
-                _ => {}
-            }
+    /// `elseif c then body` or `elsewhen c then body`.
+    fn later_branch<T: Item>(&mut self, p: P) -> (Expr, Vec<T>) {
+        let mut b = Cursor::new(p);
+        if !b.flag(Rule::kw_elseif) {
+            b.flag(Rule::kw_elsewhen);
         }
-        branches
+        let condition = self.expression(b.next());
+        b.flag(Rule::kw_then);
+        (condition, self.list(b.next()))
     }
 
     pub(crate) fn for_indices(&mut self, p: P) -> Vec<ForIndex> {
