@@ -1,233 +1,280 @@
-//! Words for instantiation errors.
+//! Words for instantiation errors: the errors grouped by what went wrong (a name, a
+//! modification or declaration, the model's structure, its balance, an evaluation), one
+//! function a group. Reads the error; changes nothing.
 
 use codespan_reporting::diagnostic::{Diagnostic, Label};
 
-use crate::instantiate::{InstError, InstErrorKind};
+use super::words::Words;
+use crate::instantiate::{InstError, InstErrorKind as K, Unbalanced};
 use crate::syntax::ast::FileId;
 
 pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
-    let here = |msg: String| Label::primary(e.span.file, e.span.range()).with_message(msg);
-    let d = Diagnostic::error().with_code(e.code());
-    let did_you_mean = |s: &[String]| -> Vec<String> {
-        match s {
-            [] => Vec::new(),
-            [one] => vec![format!("did you mean `{one}`?")],
-            many => vec![format!(
-                "did you mean one of {}?",
-                many.iter()
-                    .map(|n| format!("`{n}`"))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            )],
-        }
-    };
-    match &e.kind {
-        InstErrorKind::UnknownClass { name, suggestions } => d
-            .with_message(format!("no class `{name}` found"))
-            .with_notes(did_you_mean(suggestions)),
-        InstErrorKind::UnknownName { name, suggestions } => d
-            .with_message(format!("unknown name `{name}`"))
-            .with_labels(vec![here("not found in this scope".into())])
-            .with_notes(did_you_mean(suggestions)),
-        InstErrorKind::UnknownModifier {
-            name,
-            class,
-            suggestions,
-        } => d
-            .with_message(format!("`{class}` has no element `{name}` to modify"))
-            .with_labels(vec![here("this modifier".into())])
-            .with_notes(did_you_mean(suggestions)),
-        InstErrorKind::NotAType { name } => d
-            .with_message(format!("`{name}` is not a type"))
-            .with_labels(vec![here("a class is expected here".into())]),
-        InstErrorKind::Unsupported { construct } => d
-            .with_message(format!("not supported yet: {construct}"))
-            .with_labels(vec![here("here".into())])
-            .with_notes(vec![
-                "this is valid Modelica that hydrosim does not handle yet".into(),
-            ]),
-        InstErrorKind::NotStructural { what, reason } => d
-            .with_message(format!("{what} must be known when compiling: {reason}"))
-            .with_labels(vec![here("evaluated here".into())]),
-        InstErrorKind::ShapeMismatch { what, left, right } => d
-            .with_message(format!("{what} do not fit: {left} against {right}"))
-            .with_labels(vec![here("here".into())]),
-        InstErrorKind::NotAConnector { name } => d
-            .with_message(format!("`{name}` is not a connector"))
-            .with_labels(vec![here("connect joins connectors".into())]),
-        InstErrorKind::CyclicExtends { class } => d
-            .with_message(format!("class `{class}` extends itself"))
-            .with_labels(vec![here("through this".into())]),
-        InstErrorKind::TooDeep { path, limit } => d
-            .with_message(format!(
-                "components nest deeper than {limit} levels at `{path}`"
-            ))
-            .with_labels(vec![here("a class that contains itself?".into())]),
-        InstErrorKind::TooLarge { what, size, limit } => d
-            .with_message(format!("{what} has {size} elements; the limit is {limit}"))
-            .with_labels(vec![here("declared here".into())])
-            .with_notes(vec![
-                "hydrosim expands arrays into scalars; a model this large would exhaust the memory"
-                    .into(),
-            ]),
-        InstErrorKind::Unbalanced {
+    let words = match &e.kind {
+        K::Evaluation { what, error } => return evaluation(e, what, error),
+        K::UnknownClass { .. }
+        | K::UnknownName { .. }
+        | K::UnknownModifier { .. }
+        | K::NotAType { .. }
+        | K::PredefinedWithComponents { .. }
+        | K::NotAFunction { .. }
+        | K::ProtectedAccess { .. }
+        | K::WrongArgument { .. } => name_words(&e.kind),
+        K::FinalModified { .. }
+        | K::IncompatibleRedeclaration { .. }
+        | K::FinalRedeclared { .. }
+        | K::NotReplaceable { .. }
+        | K::MissingInner { .. }
+        | K::InnerMismatch { .. }
+        | K::OuterModified { .. }
+        | K::DisabledComponent { .. } => declaration_words(&e.kind),
+        K::Unsupported { .. }
+        | K::NotStructural { .. }
+        | K::ShapeMismatch { .. }
+        | K::NotAConnector { .. }
+        | K::CyclicExtends { .. }
+        | K::TooDeep { .. }
+        | K::TooLarge { .. }
+        | K::CyclicBindings { .. }
+        | K::Overconstrained { .. } => structure_words(&e.kind),
+        K::Unbalanced {
             equations,
             unknowns,
             free,
             culprits,
-        } => {
-            let mut notes = vec![format!("{equations} equation(s) for {unknowns} unknown(s)")];
-            notes.extend(culprit_notes(culprits));
-            if !free.is_empty() {
-                notes.push(format!("appearing in no equation: {}", free.join(", ")));
-            }
-            let mut labels = vec![here("in this model".into())];
-            labels.extend(culprits.iter().take(MAX_CULPRITS).map(|c| {
-                Label::secondary(c.span.file, c.span.range()).with_message(format!(
-                    "`{}`: {} unknown(s), {} equation(s)",
-                    c.path, c.unknowns, c.equations
-                ))
-            }));
-            d.with_message("the model is not balanced")
-                .with_labels(labels)
-                .with_notes(notes)
+        } => unbalanced_words(*equations, *unknowns, free, culprits),
+    };
+    words.at(e.code(), e.span)
+}
+
+/// A name that is not found, not of the right kind, or not visible.
+fn name_words(kind: &K) -> Words {
+    match kind {
+        K::UnknownClass { name, suggestions } => {
+            Words::new(format!("no class `{name}` found")).notes(did_you_mean(suggestions))
         }
-        InstErrorKind::CyclicBindings { cycle } => d
-            .with_message(format!(
-                "parameter bindings depend on each other: {}",
-                cycle.join(" -> ")
-            ))
-            .with_labels(vec![here("needed here".into())])
-            .with_notes(vec![
-                "give one of them a value that does not depend on the others".into(),
-            ]),
-        InstErrorKind::FinalModified { name } => d
-            .with_message(format!("`{name}` is final and cannot be modified"))
-            .with_labels(vec![here("this modification".into())])
-            .with_notes(vec![
-                "a `final` element keeps the value its class gives it".into(),
-            ]),
-        InstErrorKind::DisabledComponent { path, declared } => d
-            .with_message(format!(
-                "`{path}` is a conditional component whose condition is false"
-            ))
-            .with_labels(vec![
-                here("used here".into()),
-                Label::secondary(declared.file, declared.range())
-                    .with_message("declared here, with its condition"),
-            ])
-            .with_notes(vec![
-                "a disabled component exists only in `connect` equations, which are removed \
-                 with it; other uses need the same condition (an if-equation)"
-                    .into(),
-            ]),
-        InstErrorKind::IncompatibleRedeclaration {
+        K::UnknownName { name, suggestions } => Words::new(format!("unknown name `{name}`"))
+            .label("not found in this scope")
+            .notes(did_you_mean(suggestions)),
+        K::UnknownModifier {
+            name,
+            class,
+            suggestions,
+        } => Words::new(format!("`{class}` has no element `{name}` to modify"))
+            .label("this modifier")
+            .notes(did_you_mean(suggestions)),
+        K::NotAType { name } => {
+            Words::new(format!("`{name}` is not a type")).label("a class is expected here")
+        }
+        K::PredefinedWithComponents { class, base } => Words::new(format!(
+            "`{class}` extends the predefined type `{base}` and declares components"
+        ))
+        .label("used as a type here")
+        .note(
+            "a class extending `Real`, `Integer`, `Boolean` or `String` is that type with \
+             other attributes; it may hold functions and constants, not components (spec 4.9)",
+        ),
+        K::NotAFunction { name } => Words::new(format!("`{name}` is called but is not a function"))
+            .label("a function name is expected here"),
+        K::ProtectedAccess { name, class } => {
+            Words::new(format!("`{name}` is protected in `{class}`"))
+                .label("used from outside that class")
+                .note(
+                    "protected elements are visible only inside their class and the classes \
+                     that extend it (spec 4.1)",
+                )
+        }
+        K::WrongArgument {
+            function,
+            expected,
+            found,
+        } => Words::new(format!("`{function}` expects {expected}, not {found}")).label("this call"),
+        _ => unreachable!("instantiate_diagnostic sends only name errors here"),
+    }
+}
+
+/// A modification, redeclaration or inner/outer declaration that is not allowed.
+fn declaration_words(kind: &K) -> Words {
+    match kind {
+        K::FinalModified { name } => {
+            Words::new(format!("`{name}` is final and cannot be modified"))
+                .label("this modification")
+                .note("a `final` element keeps the value its class gives it")
+        }
+        K::IncompatibleRedeclaration {
             name,
             class,
             constraint,
             missing,
-        } => d
-            .with_message(format!(
-                "`{class}` cannot replace `{name}`: it has no element `{missing}`"
-            ))
-            .with_labels(vec![here("this redeclaration".into())])
-            .with_notes(vec![format!(
-                "a redeclared class must have every public element of the constraining class \
-                 `{constraint}`"
-            )]),
-        InstErrorKind::FinalRedeclared { name } => d
-            .with_message(format!(
-                "`{name}` was redeclared `final` and cannot be redeclared again"
-            ))
-            .with_labels(vec![here("this redeclaration".into())]),
-        InstErrorKind::NotReplaceable { name } => d
-            .with_message(format!("`{name}` is not replaceable"))
-            .with_labels(vec![here("this redeclaration".into())])
-            .with_notes(vec![
-                "only an element declared `replaceable` can be redeclared".into(),
-            ]),
-        InstErrorKind::MissingInner { name } => d
-            .with_message(format!("no `inner {name}` for this `outer {name}`"))
-            .with_labels(vec![here("declared `outer` here".into())])
-            .with_notes(vec![format!(
-                "an enclosing model must declare `inner ... {name}`, which this component refers to"
-            )]),
-        InstErrorKind::InnerMismatch {
+        } => Words::new(format!(
+            "`{class}` cannot replace `{name}`: it has no element `{missing}`"
+        ))
+        .label("this redeclaration")
+        .note(format!(
+            "a redeclared class must have every public element of the constraining class \
+             `{constraint}`"
+        )),
+        K::FinalRedeclared { name } => Words::new(format!(
+            "`{name}` was redeclared `final` and cannot be redeclared again"
+        ))
+        .label("this redeclaration"),
+        K::NotReplaceable { name } => Words::new(format!("`{name}` is not replaceable"))
+            .label("this redeclaration")
+            .note("only an element declared `replaceable` can be redeclared"),
+        K::OuterModified { name } => {
+            Words::new(format!("the `outer` component `{name}` cannot be modified"))
+                .label("this declaration")
+                .note("an `outer` component takes its values from the `inner` one; modify that")
+        }
+        K::MissingInner { .. } | K::InnerMismatch { .. } => inner_words(kind),
+        K::DisabledComponent { path, declared } => Words::new(format!(
+            "`{path}` is a conditional component whose condition is false"
+        ))
+        .label("used here")
+        .secondary(*declared, "declared here, with its condition")
+        .note(
+            "a disabled component exists only in `connect` equations, which are removed \
+             with it; other uses need the same condition (an if-equation)",
+        ),
+        _ => unreachable!("instantiate_diagnostic sends only declaration errors here"),
+    }
+}
+
+/// An `outer` component without a fitting `inner` one.
+fn inner_words(kind: &K) -> Words {
+    match kind {
+        K::MissingInner { name } => Words::new(format!(
+            "no `inner {name}` for this `outer {name}`"
+        ))
+        .label("declared `outer` here")
+        .note(format!(
+            "an enclosing model must declare `inner ... {name}`, which this component refers to"
+        )),
+        K::InnerMismatch {
             name,
             inner,
             outer,
             missing,
-        } => d
-            .with_message(format!(
-                "the `inner {name}` (`{inner}`) does not fit `outer {outer} {name}`: it has no \
-                 element `{missing}`"
-            ))
-            .with_labels(vec![here("declared `outer` here".into())])
-            .with_notes(vec![
-                "the inner component's class must have every public element of the outer one's"
-                    .into(),
-            ]),
-        InstErrorKind::OuterModified { name } => d
-            .with_message(format!("the `outer` component `{name}` cannot be modified"))
-            .with_labels(vec![here("this declaration".into())])
-            .with_notes(vec![
-                "an `outer` component takes its values from the `inner` one; modify that".into(),
-            ]),
-        InstErrorKind::ProtectedAccess { name, class } => d
-            .with_message(format!("`{name}` is protected in `{class}`"))
-            .with_labels(vec![here("used from outside that class".into())])
-            .with_notes(vec![
-                "protected elements are visible only inside their class and the classes that \
-                 extend it (spec 4.1)"
-                    .into(),
-            ]),
-        InstErrorKind::WrongArgument {
-            function,
-            expected,
-            found,
-        } => d
-            .with_message(format!("`{function}` expects {expected}, not {found}"))
-            .with_labels(vec![here("this call".into())]),
-        InstErrorKind::PredefinedWithComponents { class, base } => d
-            .with_message(format!(
-                "`{class}` extends the predefined type `{base}` and declares components"
-            ))
-            .with_labels(vec![here("used as a type here".into())])
-            .with_notes(vec![
-                "a class extending `Real`, `Integer`, `Boolean` or `String` is that type with \
-                 other attributes; it may hold functions and constants, not components (spec 4.9)"
-                    .into(),
-            ]),
-        InstErrorKind::NotAFunction { name } => d
-            .with_message(format!("`{name}` is called but is not a function"))
-            .with_labels(vec![here("a function name is expected here".into())]),
-        InstErrorKind::Overconstrained { what } => d
-            .with_message(format!("overdetermined connectors: {what}"))
-            .with_labels(vec![here("here".into())])
-            .with_notes(vec![
-                "each connected set of overdetermined connectors needs exactly one root: one \
-                 `Connections.root`, or `Connections.potentialRoot`s to choose from (spec 9.4)"
-                    .into(),
-            ]),
-        // The evaluator found the error, so its code (E03xx) is the one shown: it says what
-        // went wrong, where E0412 would only say that something did.
-        InstErrorKind::Evaluation { what, error } => {
-            let inner = super::eval_diagnostic(error);
-            let mut inner_labels = inner.labels.into_iter();
-            let label = inner_labels
-                .next()
-                .map_or_else(|| "evaluated here".to_string(), |l| l.message);
-            let mut labels = vec![here(label)];
-            labels.extend(inner_labels);
-            Diagnostic::error()
-                .with_code(error.code())
-                .with_message(format!(
-                    "{what} must be known when compiling: {}",
-                    inner.message
-                ))
-                .with_labels(labels)
-                .with_notes(inner.notes)
+        } => Words::new(format!(
+            "the `inner {name}` (`{inner}`) does not fit `outer {outer} {name}`: it has no \
+             element `{missing}`"
+        ))
+        .label("declared `outer` here")
+        .note("the inner component's class must have every public element of the outer one's"),
+        _ => unreachable!("declaration_words sends only inner/outer errors here"),
+    }
+}
+
+/// The instance tree or its equations cannot be built as written.
+fn structure_words(kind: &K) -> Words {
+    match kind {
+        K::Unsupported { construct } => Words::new(format!("not supported yet: {construct}"))
+            .label("here")
+            .note("this is valid Modelica that hydrosim does not handle yet"),
+        K::NotStructural { what, reason } => {
+            Words::new(format!("{what} must be known when compiling: {reason}"))
+                .label("evaluated here")
         }
+        K::ShapeMismatch { what, left, right } => {
+            Words::new(format!("{what} do not fit: {left} against {right}")).label("here")
+        }
+        K::NotAConnector { name } => {
+            Words::new(format!("`{name}` is not a connector")).label("connect joins connectors")
+        }
+        K::CyclicExtends { class } => {
+            Words::new(format!("class `{class}` extends itself")).label("through this")
+        }
+        K::TooDeep { .. } | K::TooLarge { .. } => size_words(kind),
+        K::CyclicBindings { cycle } => Words::new(format!(
+            "parameter bindings depend on each other: {}",
+            cycle.join(" -> ")
+        ))
+        .label("needed here")
+        .note("give one of them a value that does not depend on the others"),
+        K::Overconstrained { what } => Words::new(format!("overdetermined connectors: {what}"))
+            .label("here")
+            .note(
+                "each connected set of overdetermined connectors needs exactly one root: one \
+                 `Connections.root`, or `Connections.potentialRoot`s to choose from (spec 9.4)",
+            ),
+        _ => unreachable!("instantiate_diagnostic sends only structure errors here"),
+    }
+}
+
+/// A model too deep or too large to expand.
+fn size_words(kind: &K) -> Words {
+    match kind {
+        K::TooDeep { path, limit } => Words::new(format!(
+            "components nest deeper than {limit} levels at `{path}`"
+        ))
+        .label("a class that contains itself?"),
+        K::TooLarge { what, size, limit } => {
+            Words::new(format!("{what} has {size} elements; the limit is {limit}"))
+                .label("declared here")
+                .note(
+                    "hydrosim expands arrays into scalars; a model this large would exhaust the \
+                     memory",
+                )
+        }
+        _ => unreachable!("structure_words sends only size errors here"),
+    }
+}
+
+/// Equations against unknowns, with the components that are not balanced on their own.
+fn unbalanced_words(
+    equations: usize,
+    unknowns: usize,
+    free: &[String],
+    culprits: &[Unbalanced],
+) -> Words {
+    let mut words = Words::new("the model is not balanced")
+        .label("in this model")
+        .note(format!("{equations} equation(s) for {unknowns} unknown(s)"))
+        .notes(culprit_notes(culprits));
+    if !free.is_empty() {
+        words = words.note(format!("appearing in no equation: {}", free.join(", ")));
+    }
+    for c in culprits.iter().take(MAX_CULPRITS) {
+        let text = format!(
+            "`{}`: {} unknown(s), {} equation(s)",
+            c.path, c.unknowns, c.equations
+        );
+        words = words.secondary(c.span, text);
+    }
+    words
+}
+
+/// The evaluator found the error, so its code (E03xx) is the one shown: it says what went
+/// wrong, where E0412 would only say that something did.
+fn evaluation(e: &InstError, what: &str, error: &crate::eval::EvalError) -> Diagnostic<FileId> {
+    let inner = super::eval_diagnostic(error);
+    let mut inner_labels = inner.labels.into_iter();
+    let label = inner_labels
+        .next()
+        .map_or_else(|| "evaluated here".to_string(), |l| l.message);
+    let mut labels = vec![Label::primary(e.span.file, e.span.range()).with_message(label)];
+    labels.extend(inner_labels);
+    Diagnostic::error()
+        .with_code(error.code())
+        .with_message(format!(
+            "{what} must be known when compiling: {}",
+            inner.message
+        ))
+        .with_labels(labels)
+        .with_notes(inner.notes)
+}
+
+/// "did you mean ...?" for the close names, if any.
+fn did_you_mean(suggestions: &[String]) -> Vec<String> {
+    match suggestions {
+        [] => Vec::new(),
+        [one] => vec![format!("did you mean `{one}`?")],
+        many => vec![format!(
+            "did you mean one of {}?",
+            many.iter()
+                .map(|n| format!("`{n}`"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )],
     }
 }
 
@@ -235,7 +282,7 @@ pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
 const MAX_CULPRITS: usize = 5;
 
 /// One note per component that is not locally balanced (spec 4.7).
-fn culprit_notes(culprits: &[crate::instantiate::Unbalanced]) -> Vec<String> {
+fn culprit_notes(culprits: &[Unbalanced]) -> Vec<String> {
     let mut notes: Vec<String> = culprits
         .iter()
         .take(MAX_CULPRITS)

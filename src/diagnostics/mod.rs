@@ -18,6 +18,7 @@ mod run;
 mod structure;
 mod syntax;
 mod tools;
+mod words;
 
 pub use crate::syntax::SourceMap;
 pub use eval::{call_failure_text, eval_diagnostic};

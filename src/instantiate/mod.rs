@@ -6,8 +6,9 @@
 //! scalars into flat variables (`flat_variables`), its equations into flat equations with every name
 //! resolved (`equations`, `expr`, with `algebra` and `array_functions` for arrays), and its
 //! `connect` equations into connection-set equations (`connect`, over the
-//! `connection_sets` that `balance` reads too); `balance` checks the counts. Changes nothing
-//! in the library; errors are collected, not thrown, so one run reports them all.
+//! `connection_sets` that `balance` reads too); `balance` checks the counts. One component
+//! declaration becomes its instances in `declaration`. Changes nothing in the library;
+//! errors are collected, not thrown, so one run reports them all.
 
 mod algebra;
 mod algorithm;
@@ -18,6 +19,7 @@ mod connect;
 mod connection_sets;
 mod constants;
 mod conversions;
+mod declaration;
 mod equations;
 mod error;
 mod expr;

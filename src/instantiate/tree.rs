@@ -11,7 +11,7 @@ use crate::flat::ScalarType;
 use crate::library::ClassId;
 use crate::syntax::ast::{
     ClassBody, ClassDef, ClassKind, ComponentClause, ComponentDecl, Element, ElementKind, Equation,
-    Section, Span, Subscript, TypePrefix, Variability,
+    Section, Span, TypePrefix, Variability,
 };
 
 use super::Instantiator;
@@ -107,7 +107,7 @@ impl<'a> Instantiator<'a> {
         &self.instances[id.0 as usize]
     }
 
-    fn depth(&self, mut id: InstanceId) -> usize {
+    pub(crate) fn depth(&self, mut id: InstanceId) -> usize {
         let mut depth = 0;
         while let Some(p) = self.instance(id).parent {
             depth += 1;
@@ -398,107 +398,7 @@ impl<'a> Instantiator<'a> {
         self.component(id, class, redeclared.clause, decl, outer.merged_over(own));
     }
 
-    fn component(
-        &mut self,
-        parent: InstanceId,
-        class: ClassId,
-        clause: &'a ComponentClause,
-        decl: &'a ComponentDecl,
-        modifier: Modifier<'a>,
-    ) {
-        if self.depth(parent) >= MAX_DEPTH {
-            let path = self.instance(parent).path.clone();
-            self.error(
-                InstErrorKind::TooDeep {
-                    path,
-                    limit: MAX_DEPTH,
-                },
-                decl.span,
-            );
-            return;
-        }
-        let subscripts: Vec<&Subscript> =
-            clause.subscripts.iter().chain(&decl.subscripts).collect();
-        let kind = self.type_of(parent, class, clause);
-        let modifier = match self.override_modifier(parent, &clause.type_name) {
-            Some(redeclared) => modifier.merged_over(redeclared),
-            None => modifier,
-        };
-        let dims = self.dimensions(
-            &subscripts,
-            modifier.value.as_ref(),
-            Scope {
-                instance: Some(parent),
-                class,
-            },
-            decl.span,
-        );
-        let (Some(kind), Some(dims)) = (kind, dims) else {
-            // Already reported; uses of the component would only repeat it.
-            self.broken.push((parent, decl.name.name.clone()));
-            return;
-        };
-        let elements = dims.iter().product::<usize>() as u128;
-        if self.instances.len() as u128 + elements > MAX_INSTANCES as u128 {
-            let what = "the model".to_string();
-            let size = self.instances.len() as u128 + elements;
-            let limit = MAX_INSTANCES;
-            self.error(InstErrorKind::TooLarge { what, size, limit }, decl.span);
-            self.broken.push((parent, decl.name.name.clone()));
-            return;
-        }
-        let mut prefix = self.effective_prefix(parent, clause.prefix);
-        // `connector RealInput = input Real;`: the short class's causality (spec 4.5.1).
-        if prefix.causality.is_none() {
-            prefix.causality = self.short_class_causality(parent, class, clause);
-        }
-        let description = decl
-            .description
-            .strings
-            .iter()
-            .map(|s| s.raw.as_str())
-            .collect::<String>();
-        for index in indices(&dims) {
-            let name = format!("{}{}", decl.name.name, subscript_text(&index));
-            let path = self.child_path(parent, &name);
-            let element_modifier = self.modifier_for_element(&modifier, &index, &dims);
-            let instance = Instance {
-                name,
-                path,
-                parent: Some(parent),
-                kind: kind.clone(),
-                prefix,
-                modifier: Modifier::default(),
-                children: Vec::new(),
-                by_name: BTreeMap::new(),
-                equations: Vec::new(),
-                class_overrides: Vec::new(),
-                description: description.clone(),
-                span: decl.span,
-                declared_in: Some(class),
-            };
-            let element_modifier = match kind {
-                InstanceKind::Scalar(_) => element_modifier
-                    .merged_over(self.type_modifier(parent, class, clause, decl.span)),
-                InstanceKind::Composite { class, .. } => {
-                    let mut m = element_modifier;
-                    self.spread_record_value(class, &mut m);
-                    m
-                }
-            };
-            let child = self.add_instance(instance);
-            match kind {
-                InstanceKind::Composite { class, .. } => {
-                    self.fill(child, class, element_modifier, &mut Vec::new())
-                }
-                InstanceKind::Scalar(_) => {
-                    self.instances[child.0 as usize].modifier = element_modifier
-                }
-            }
-        }
-    }
-
-    fn effective_prefix(&self, parent: InstanceId, own: TypePrefix) -> TypePrefix {
+    pub(crate) fn effective_prefix(&self, parent: InstanceId, own: TypePrefix) -> TypePrefix {
         let outer = self.instance(parent).prefix;
         TypePrefix {
             connection: own.connection.or(outer.connection),
@@ -515,7 +415,7 @@ impl<'a> Instantiator<'a> {
         }
     }
 
-    fn child_path(&self, parent: InstanceId, name: &str) -> String {
+    pub(crate) fn child_path(&self, parent: InstanceId, name: &str) -> String {
         let p = &self.instance(parent).path;
         if p.is_empty() {
             name.to_string()

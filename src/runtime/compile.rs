@@ -9,8 +9,8 @@
 
 use crate::flat::{FlatModel, VarId};
 use crate::structure::{
-    Alias, AliasValue, Analysis, Dae, Role, SolvedBlock, SortedSystem, TornSystem, Unknown,
-    WhenAction,
+    Alias, AliasValue, Analysis, Dae, InitSystem, Role, SolvedBlock, SortedSystem, TornSystem,
+    Unknown, WhenAction,
 };
 use crate::symbolic::{ExprGraph, ExprId, Node, Step, Tape, TapeError};
 
@@ -179,77 +179,24 @@ fn unknown_slot(n: usize, u: Unknown) -> u32 {
 /// The sorted system of `analysis` compiled to tapes, with what the runtime needs besides.
 pub fn compile(model: &FlatModel, analysis: &Analysis) -> Result<CompiledModel, TapeError> {
     let (dae, sorted) = (&analysis.dae, &analysis.sorted);
-    let (aliases, init) = (&analysis.aliases, &analysis.init);
     let n = model.variables.len();
     let segments = segments(dae, sorted, n)?;
     let (discrete, whens, asserts) = discrete_tape(dae, sorted, n)?;
-    let (names, columns) = columns(model, dae, aliases);
-    let ranges = column_ranges(dae);
-    let start = dae.start.iter().map(|s| s.unwrap_or(0.0)).collect();
-    let nominal = dae
-        .nominal
-        .iter()
-        .map(|s| s.map_or(1.0, f64::abs).max(1e-300))
-        .collect();
-    let parameters = (0..n)
-        .filter_map(|v| dae.values[v].map(|x| (v as u32, x)))
-        .collect();
-    let discrete_vars = (0..n)
-        .filter(|v| dae.roles[*v] == Role::Discrete)
-        .map(|v| v as u32)
-        .collect();
-    let init_steps: Vec<Step> = init
-        .equations
-        .iter()
-        .enumerate()
-        .map(|(i, r)| Step::Output {
-            index: i as u32,
-            expr: r.expr,
-        })
-        .collect();
-    let initial = Tape::compile(&dae.graph, &init_steps, &slot_of(n))?;
+    let (names, columns) = columns(model, dae, &analysis.aliases);
+    let initial = initial_tape(dae, &analysis.init, n)?;
     let tapes: Vec<&Tape> = segments
         .iter()
         .map(|s| &s.tape)
         .chain([&discrete])
         .collect();
-    // Slopes are found by differentiating in a copy of the graph, made when first needed.
-    let mut scratch = None;
     let mut untunable = dae.untunable.clone();
     untunable.extend(super::tuning::fixed_uses(&dae.graph, &tapes));
-    let time_relations = tapes
-        .iter()
-        .map(|t| {
-            t.relations()
-                .iter()
-                .map(|r| time_relation(dae, &mut scratch, r, &mut untunable))
-                .collect()
-        })
-        .collect();
-    let constant = |e: ExprId| dae.graph.as_const(e);
-    let min_delay = tapes
-        .iter()
-        .flat_map(|t| t.delays().iter().filter_map(|d| constant(d.delay_time)))
-        .filter(|t| *t > 0.0)
-        .reduce(f64::min);
-    let delay_times = tapes
-        .iter()
-        .flat_map(|t| t.delays().iter().map(|d| constant(d.delay_time)))
-        .collect();
-    let samples = tapes
-        .iter()
-        .map(|t| {
-            t.samples()
-                .iter()
-                .map(|s| {
-                    (
-                        constant(s.start).unwrap_or(f64::NAN),
-                        constant(s.interval).unwrap_or(f64::NAN),
-                    )
-                })
-                .collect()
-        })
-        .collect();
+    let time_relations = time_relations(dae, &tapes, &mut untunable);
+    let Timing {
+        min_delay,
+        delay_times,
+        samples,
+    } = timing(dae, &tapes);
     Ok(CompiledModel {
         n_vars: n,
         states: sorted.states.iter().map(|v| v.0).collect(),
@@ -259,14 +206,14 @@ pub fn compile(model: &FlatModel, analysis: &Analysis) -> Result<CompiledModel, 
         asserts,
         names,
         columns,
-        ranges,
-        start,
+        ranges: column_ranges(dae),
+        start: dae.start.iter().map(|s| s.unwrap_or(0.0)).collect(),
         fixed: dae.fixed.clone(),
-        nominal,
-        parameters,
-        discrete_vars,
+        nominal: nominals(dae),
+        parameters: parameter_values(dae, n),
+        discrete_vars: discrete_vars(dae, n),
         initial,
-        init_unknowns: init.free_states.iter().map(|v| v.0).collect(),
+        init_unknowns: analysis.init.free_states.iter().map(|v| v.0).collect(),
         time_relations,
         min_delay,
         delay_times,
@@ -274,6 +221,100 @@ pub fn compile(model: &FlatModel, analysis: &Analysis) -> Result<CompiledModel, 
         functions: crate::flat::Functions::new(model.functions.clone()),
         tuning: super::tuning::tuning(model, dae, untunable)?,
     })
+}
+
+/// The tape of the initial equations' residuals, one output each.
+fn initial_tape(dae: &Dae, init: &InitSystem, n: usize) -> Result<Tape, TapeError> {
+    let steps: Vec<Step> = init
+        .equations
+        .iter()
+        .enumerate()
+        .map(|(i, r)| Step::Output {
+            index: i as u32,
+            expr: r.expr,
+        })
+        .collect();
+    Tape::compile(&dae.graph, &steps, &slot_of(n))
+}
+
+/// Per variable, its nominal magnitude (1 without one; never zero).
+fn nominals(dae: &Dae) -> Vec<f64> {
+    dae.nominal
+        .iter()
+        .map(|s| s.map_or(1.0, f64::abs).max(1e-300))
+        .collect()
+}
+
+/// The variables with a value known before the run (parameters), with that value.
+fn parameter_values(dae: &Dae, n: usize) -> Vec<(u32, f64)> {
+    (0..n)
+        .filter_map(|v| dae.values[v].map(|x| (v as u32, x)))
+        .collect()
+}
+
+fn discrete_vars(dae: &Dae, n: usize) -> Vec<u32> {
+    (0..n)
+        .filter(|v| dae.roles[*v] == Role::Discrete)
+        .map(|v| v as u32)
+        .collect()
+}
+
+/// Per tape, per relation: its rate along time, if it is a relation on time alone (see
+/// [`time_relation`]). Slopes are found by differentiating in a copy of the graph, made
+/// when first needed.
+fn time_relations(
+    dae: &Dae,
+    tapes: &[&Tape],
+    untunable: &mut Vec<String>,
+) -> Vec<Vec<Option<f64>>> {
+    let mut scratch = None;
+    tapes
+        .iter()
+        .map(|t| {
+            t.relations()
+                .iter()
+                .map(|r| time_relation(dae, &mut scratch, r, untunable))
+                .collect()
+        })
+        .collect()
+}
+
+/// The delays' and samples' times, where constant.
+struct Timing {
+    min_delay: Option<f64>,
+    delay_times: Vec<Option<f64>>,
+    samples: Vec<Vec<(f64, f64)>>,
+}
+
+fn timing(dae: &Dae, tapes: &[&Tape]) -> Timing {
+    let constant = |e: ExprId| dae.graph.as_const(e);
+    let delay_times: Vec<Option<f64>> = tapes
+        .iter()
+        .flat_map(|t| t.delays().iter().map(|d| constant(d.delay_time)))
+        .collect();
+    let min_delay = delay_times
+        .iter()
+        .flatten()
+        .copied()
+        .filter(|t| *t > 0.0)
+        .reduce(f64::min);
+    let samples = tapes
+        .iter()
+        .map(|t| {
+            t.samples()
+                .iter()
+                .map(|s| {
+                    let at = |e| constant(e).unwrap_or(f64::NAN);
+                    (at(s.start), at(s.interval))
+                })
+                .collect()
+        })
+        .collect();
+    Timing {
+        min_delay,
+        delay_times,
+        samples,
+    }
 }
 
 fn segments(dae: &Dae, sorted: &SortedSystem, n: usize) -> Result<Vec<Segment>, TapeError> {

@@ -1,0 +1,178 @@
+//! One component declaration -> its instances: the type, the array dimensions, the
+//! prefixes and the modifier of each element, checked against the depth and size limits
+//! (an error recorded instead of instances when a limit is passed or the type or size
+//! cannot be found). Called by the instance tree (`tree`) for each declaration.
+//!
+//! Reads the library through the instantiator's lookups; adds instances to the arena.
+
+use std::collections::BTreeMap;
+
+use crate::library::ClassId;
+use crate::syntax::ast::{ComponentClause, ComponentDecl, Subscript, TypePrefix};
+
+use super::Instantiator;
+use super::error::InstErrorKind;
+use super::modifier::{Modifier, Scope};
+use super::tree::{
+    Instance, InstanceId, InstanceKind, MAX_DEPTH, MAX_INSTANCES, indices, subscript_text,
+};
+
+/// A declaration resolved: what each of its elements is made from.
+struct Declared<'a, 'd> {
+    parent: InstanceId,
+    /// The class the declaration is written in.
+    class: ClassId,
+    clause: &'a ComponentClause,
+    decl: &'a ComponentDecl,
+    kind: InstanceKind,
+    dims: Vec<usize>,
+    prefix: TypePrefix,
+    description: &'d str,
+    modifier: Modifier<'a>,
+}
+
+impl<'a> Instantiator<'a> {
+    /// The instances of `decl` (one per array element) under `parent`, with `modifier`.
+    pub(crate) fn component(
+        &mut self,
+        parent: InstanceId,
+        class: ClassId,
+        clause: &'a ComponentClause,
+        decl: &'a ComponentDecl,
+        modifier: Modifier<'a>,
+    ) {
+        if self.too_deep(parent, decl) {
+            return;
+        }
+        let Some((kind, dims, modifier)) = self.shape(parent, class, clause, decl, modifier) else {
+            // Already reported; uses of the component would only repeat it.
+            self.broken.push((parent, decl.name.name.clone()));
+            return;
+        };
+        if self.too_large(&dims, decl) {
+            self.broken.push((parent, decl.name.name.clone()));
+            return;
+        }
+        let description: String = decl
+            .description
+            .strings
+            .iter()
+            .map(|s| s.raw.as_str())
+            .collect();
+        let declared = Declared {
+            parent,
+            class,
+            clause,
+            decl,
+            kind,
+            prefix: self.component_prefix(parent, class, clause),
+            dims,
+            description: &description,
+            modifier,
+        };
+        for index in indices(&declared.dims) {
+            self.array_element(&declared, &index);
+        }
+    }
+
+    /// Whether `parent` is nested as deep as allowed (then reported at `decl`).
+    fn too_deep(&mut self, parent: InstanceId, decl: &ComponentDecl) -> bool {
+        if self.depth(parent) < MAX_DEPTH {
+            return false;
+        }
+        let path = self.instance(parent).path.clone();
+        let limit = MAX_DEPTH;
+        self.error(InstErrorKind::TooDeep { path, limit }, decl.span);
+        true
+    }
+
+    /// The declaration's type, dimensions and modifier (a class override's modifier merged
+    /// in); `None` when the type or a dimension cannot be found (reported).
+    fn shape(
+        &mut self,
+        parent: InstanceId,
+        class: ClassId,
+        clause: &'a ComponentClause,
+        decl: &'a ComponentDecl,
+        modifier: Modifier<'a>,
+    ) -> Option<(InstanceKind, Vec<usize>, Modifier<'a>)> {
+        let subscripts: Vec<&Subscript> =
+            clause.subscripts.iter().chain(&decl.subscripts).collect();
+        let kind = self.type_of(parent, class, clause);
+        let modifier = match self.override_modifier(parent, &clause.type_name) {
+            Some(redeclared) => modifier.merged_over(redeclared),
+            None => modifier,
+        };
+        let scope = Scope {
+            instance: Some(parent),
+            class,
+        };
+        let dims = self.dimensions(&subscripts, modifier.value.as_ref(), scope, decl.span);
+        Some((kind?, dims?, modifier))
+    }
+
+    /// Whether the declaration's elements would pass the instance limit (then reported).
+    fn too_large(&mut self, dims: &[usize], decl: &ComponentDecl) -> bool {
+        let elements = dims.iter().product::<usize>() as u128;
+        let size = self.instances.len() as u128 + elements;
+        if size <= MAX_INSTANCES as u128 {
+            return false;
+        }
+        let what = "the model".to_string();
+        let limit = MAX_INSTANCES;
+        self.error(InstErrorKind::TooLarge { what, size, limit }, decl.span);
+        true
+    }
+
+    /// The prefixes of the declaration combined with its parent's; without a causality of
+    /// its own, the short class's (`connector RealInput = input Real;`, spec 4.5.1).
+    fn component_prefix(
+        &self,
+        parent: InstanceId,
+        class: ClassId,
+        clause: &'a ComponentClause,
+    ) -> TypePrefix {
+        let mut prefix = self.effective_prefix(parent, clause.prefix);
+        if prefix.causality.is_none() {
+            prefix.causality = self.short_class_causality(parent, class, clause);
+        }
+        prefix
+    }
+
+    /// One element of the declaration (`index` empty for a scalar component): its instance,
+    /// with its share of the modifier; a composite one filled with its class's contents.
+    fn array_element(&mut self, d: &Declared<'a, '_>, index: &[usize]) {
+        let name = format!("{}{}", d.decl.name.name, subscript_text(index));
+        let path = self.child_path(d.parent, &name);
+        let element_modifier = self.modifier_for_element(&d.modifier, index, &d.dims);
+        let instance = Instance {
+            name,
+            path,
+            parent: Some(d.parent),
+            kind: d.kind.clone(),
+            prefix: d.prefix,
+            modifier: Modifier::default(),
+            children: Vec::new(),
+            by_name: BTreeMap::new(),
+            equations: Vec::new(),
+            class_overrides: Vec::new(),
+            description: d.description.to_string(),
+            span: d.decl.span,
+            declared_in: Some(d.class),
+        };
+        match d.kind {
+            InstanceKind::Scalar(_) => {
+                let type_modifier = self.type_modifier(d.parent, d.class, d.clause, d.decl.span);
+                let child = self.add_instance(instance);
+                self.instances[child.0 as usize].modifier =
+                    element_modifier.merged_over(type_modifier);
+            }
+            InstanceKind::Composite { class, .. } => {
+                let mut m = element_modifier;
+                self.spread_record_value(class, &mut m);
+                let child = self.add_instance(instance);
+                self.fill(child, class, m, &mut Vec::new());
+            }
+        }
+    }
+}
