@@ -12,50 +12,27 @@ use hydrosim::pipeline::{LibraryOptions, SimulateOptions};
 
 #[path = "common/results.rs"]
 mod results;
+#[path = "common/run.rs"]
+mod run;
 use results::Results;
 
 /// Simulates `text` (a file of one class) to `stop` with output `interval` and `tolerance`.
 fn run(text: &str, class: &str, stop: f64, interval: f64, tol: f64) -> Result<Results, String> {
-    let dir = std::env::temp_dir().join(format!("hydrosim-index-{class}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let file = dir.join(format!("{class}.mo"));
-    std::fs::write(&file, text).unwrap();
-    let mut report = Report::new();
-    let flat = report.flatten(
-        file.to_str().unwrap(),
-        Some(class),
-        &LibraryOptions::default(),
-    );
     let opts = SimulateOptions {
         stop: Some(stop),
         interval: Some(interval),
         tolerance: Some(tol),
         ..SimulateOptions::default()
     };
-    let mut csv = Vec::new();
-    let outcome = flat.and_then(|f| report.simulate(f, &opts, &mut csv));
-    let _ = std::fs::remove_dir_all(dir);
-    match outcome {
-        Some(o) if o.failure.is_none() => Ok(Results::from_csv(&String::from_utf8(csv).unwrap())),
-        _ => Err(report.render()),
-    }
+    run::try_run_text(text, class, &opts)
 }
 
 /// `flatten --emit blt` of `text`, or the rendered errors.
 fn blt(text: &str, class: &str) -> String {
-    let dir =
-        std::env::temp_dir().join(format!("hydrosim-index-blt-{class}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let file = dir.join(format!("{class}.mo"));
-    std::fs::write(&file, text).unwrap();
+    let file = run::ModelFile::new(text, class);
     let mut report = Report::new();
-    let flat = report.flatten(
-        file.to_str().unwrap(),
-        Some(class),
-        &LibraryOptions::default(),
-    );
+    let flat = report.flatten(&file.path, Some(class), &LibraryOptions::default());
     let flat = flat.unwrap_or_else(|| panic!("{}", report.render()));
-    let _ = std::fs::remove_dir_all(dir);
     match report.analyse(&flat) {
         Some(a) => hydrosim::structure::emit_blt(&a, &flat),
         None => report.render(),

@@ -13,6 +13,8 @@ use hydrosim::pipeline::{LibraryOptions, SimulateOptions};
 
 #[path = "common/results.rs"]
 mod results;
+#[path = "common/run.rs"]
+mod run;
 use results::Results;
 
 /// Bulk modulus of the default oil (`Fluids.Oil`).
@@ -136,39 +138,14 @@ impl Results {
 /// Flattens the model `class` (from `text` when given, else from the embedded library),
 /// simulates it to `stop` and checks that the run got there.
 fn simulate(text: Option<&str>, class: &str, stop: f64) -> Results {
-    let dir = std::env::temp_dir().join(format!("hydrosim-poppet-{class}-{}", std::process::id()));
-    let mut report = Report::new();
-    let flat = match text {
+    let opts = run::stop_at(stop);
+    match text {
         Some(text) => {
-            std::fs::create_dir_all(&dir).unwrap();
-            let file = dir.join(format!("{class}.mo"));
-            std::fs::write(&file, text).unwrap();
-            report.flatten(
-                file.to_str().unwrap(),
-                Some(class),
-                &LibraryOptions::default(),
-            )
+            let file = run::ModelFile::new(text, class);
+            run::run_to(&file.path, Some(class), &opts, stop)
         }
-        None => report.flatten(class, None, &LibraryOptions::default()),
-    };
-    let _ = std::fs::remove_dir_all(&dir);
-    let flat = flat.unwrap_or_else(|| panic!("{}", report.render()));
-    let opts = SimulateOptions {
-        stop: Some(stop),
-        ..SimulateOptions::default()
-    };
-    let mut csv = Vec::new();
-    let outcome = report
-        .simulate(flat, &opts, &mut csv)
-        .unwrap_or_else(|| panic!("{}", report.render()));
-    assert!(outcome.failure.is_none(), "{class}: {:?}", outcome.failure);
-    let r = Results::from_csv(&String::from_utf8(csv).unwrap());
-    let t_last = *r.time().last().expect("rows");
-    assert!(
-        (t_last - stop).abs() <= 1e-12 * stop.max(1.0),
-        "{class} ended at {t_last}"
-    );
-    r
+        None => run::run_to(class, None, &opts, stop),
+    }
 }
 
 #[test]

@@ -7,6 +7,8 @@ use hydrosim::pipeline::{LibraryOptions, SimulateOptions};
 
 #[path = "common/results.rs"]
 mod results;
+#[path = "common/run.rs"]
+mod run;
 use results::Results;
 
 fn path(file: &str) -> String {
@@ -16,29 +18,9 @@ fn path(file: &str) -> String {
 /// Simulates `model` of `file`; panics with the rendered errors if it does not run to
 /// its end.
 fn simulate(file: &str, model: &str) -> Results {
-    let mut report = Report::new();
-    let flat = report.flatten(&path(file), Some(model), &LibraryOptions::default());
-    let flat = flat.unwrap_or_else(|| panic!("{model}: {}", report.render()));
-    let mut csv = Vec::new();
-    let outcome = report
-        .simulate(flat, &SimulateOptions::default(), &mut csv)
-        .unwrap_or_else(|| panic!("{model}: {}", report.render()));
-    assert!(
-        outcome.failure.is_none(),
-        "{model}: {:?}\n{}",
-        outcome.failure,
-        report.render()
-    );
-    let text = String::from_utf8(csv).expect("utf-8");
-    let mut lines = text.lines();
-    let names = lines.next().expect("header").split(',').map(String::from);
-    let rows = lines
-        .map(|l| l.split(',').map(|x| x.parse().expect("number")).collect())
-        .collect();
-    Results {
-        names: names.collect(),
-        rows,
-    }
+    run::try_run(&path(file), Some(model), &SimulateOptions::default())
+        .unwrap_or_else(|e| panic!("{model}: {e}"))
+        .results
 }
 
 /// The error codes `model` of `file` is refused with (flattening, else simulating).
