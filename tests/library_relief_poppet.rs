@@ -8,9 +8,6 @@
 
 use std::f64::consts::PI;
 
-use hydrosim::diagnostics::Report;
-use hydrosim::pipeline::{LibraryOptions, SimulateOptions};
-
 #[path = "common/results.rs"]
 mod results;
 #[path = "common/run.rs"]

@@ -62,11 +62,6 @@ fn inertance_pipe_flow_builds_up_with_l_over_r_and_the_segmented_line_agrees() {
     }
 }
 
-fn areas() -> (f64, f64) {
-    let (d_p, d_r) = (0.032f64, 0.020f64);
-    (PI / 4.0 * d_p * d_p, PI / 4.0 * (d_p * d_p - d_r * d_r))
-}
-
 #[test]
 fn the_three_lines_swap_by_redeclare_and_carry_the_same_steady_flow() {
     // Each branch: 51 bar, the line (l = 1.15 m, d = 3 mm), a laminar load G = 5 l/min / 50 bar

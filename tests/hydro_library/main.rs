@@ -99,6 +99,31 @@ fn simulate_text(text: &str, class: &str, stop: f64) -> Result<Results, String> 
     run::try_run_text(text, class, &run::stop_at(stop))
 }
 
+/// The piston and annulus areas of the cylinders of the examples (bore 32 mm, rod 20 mm).
+fn areas() -> (f64, f64) {
+    let (d_p, d_r) = (0.032f64, 0.020f64);
+    (PI / 4.0 * d_p * d_p, PI / 4.0 * (d_p * d_p - d_r * d_r))
+}
+
+/// Asserts `name` = `want` (relative 1e-9) in every row strictly inside (t0, t1), and that
+/// there are rows there.
+fn assert_plateau(r: &Results, name: &str, t0: f64, t1: f64, want: f64) {
+    let (time, v) = (r.time(), r.column(name));
+    let mut n = 0;
+    for i in 0..time.len() {
+        if time[i] > t0 + 1e-12 && time[i] < t1 - 1e-12 {
+            assert!(
+                (v[i] - want).abs() <= 1e-9 * want.abs(),
+                "{name}({}) = {}, expected {want} on ({t0}, {t1})",
+                time[i],
+                v[i]
+            );
+            n += 1;
+        }
+    }
+    assert!(n > 10, "{name}: {n} rows on ({t0}, {t1})");
+}
+
 /// Bisection for the root of `f` in [lo, hi], f(lo) > 0 > f(hi) or the reverse.
 fn bisect(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
     let f_lo = f(lo);

@@ -269,25 +269,6 @@ fn stick_slip_mass_under_constant_coulomb_friction_follows_the_exact_piecewise_s
     assert!(assert_stuck_rows(&r, "slides", 400.0, Method::Bdf) > 500);
 }
 
-/// Asserts `name` = `want` (relative 1e-9) in every row strictly inside (t0, t1), and that
-/// there are rows there.
-fn assert_plateau(r: &Results, name: &str, t0: f64, t1: f64, want: f64) {
-    let (time, v) = (r.time(), r.column(name));
-    let mut n = 0;
-    for i in 0..time.len() {
-        if time[i] > t0 + 1e-12 && time[i] < t1 - 1e-12 {
-            assert!(
-                (v[i] - want).abs() <= 1e-9 * want.abs(),
-                "{name}({}) = {}, expected {want} on ({t0}, {t1})",
-                time[i],
-                v[i]
-            );
-            n += 1;
-        }
-    }
-    assert!(n > 10, "{name}: {n} rows on ({t0}, {t1})");
-}
-
 #[test]
 fn stick_slip_mass_reverses_at_once_above_the_stiction_force_and_stays_stuck_below_it() {
     let r = simulate("HydroSim.Examples.StickSlipReversal", 0.05);
