@@ -499,3 +499,60 @@ fn an_assert_in_an_algorithm_reads_the_values_assigned_before_it() {
             .contains("failed at t = 0.5: assertion failed: y above 1")
     );
 }
+
+/// `model` of DiscreteInit.mo simulated to 0.25 s with rows every 0.01 s.
+fn discrete_init(model: &str) -> Results {
+    let model = format!("DiscreteInit.{model}");
+    let file = path("DiscreteInit.mo");
+    let args = ["simulate", &file, "--model", &model, "--stop", "0.25"];
+    let run = hydrosim(&[&args[..], &["--interval", "0.01"]].concat());
+    assert!(run.ok, "{model} failed:\n{}", run.stderr);
+    Results::from_csv(&run.stdout)
+}
+
+/// The values of `names` in the first row, and in the first row after `t` (right limit).
+fn rows_at(r: &Results, names: &[&str], t: f64) -> (Vec<f64>, Vec<f64>) {
+    let after = r.time().iter().rposition(|x| *x == t).expect("a row at t");
+    let first: Vec<f64> = names.iter().map(|n| r.column(n)[0]).collect();
+    let later: Vec<f64> = names.iter().map(|n| r.column(n)[after]).collect();
+    (first, later)
+}
+
+#[test]
+fn a_discrete_on_time_fixed_by_start_or_set_by_an_initial_equation_starts_the_pwm() {
+    // tOn = -0.08 at t = 0: time - tOn = 0.08 is past duty/f = 0.03, so `on` is false
+    // (with tOn = 0 it would be true). The first sample at 0.1 s sets tOn = 0.1: on.
+    for model in ["PwmStart", "PwmInitialEquation", "PwmDefault"] {
+        let r = discrete_init(model);
+        let (first, after) = rows_at(&r, &["tOn", "on", "u"], 0.1);
+        assert_eq!(first, [-0.08, 0.0, 0.0], "{model} at t = 0");
+        assert_eq!(after, [0.1, 1.0, 1.0], "{model} after the first sample");
+        let at = |t: f64| r.time().iter().position(|x| (x - t).abs() < 1e-9).unwrap();
+        assert_eq!(r.column("on")[at(0.12)], 1.0, "{model}");
+        assert_eq!(r.column("on")[at(0.14)], 0.0, "{model}");
+    }
+}
+
+#[test]
+fn a_discrete_variable_both_fixed_and_set_by_an_initial_equation_is_refused() {
+    let file = path("DiscreteInit.mo");
+    let model = "DiscreteInit.PwmOverdetermined";
+    let run = hydrosim(&["simulate", &file, "--model", model]);
+    assert_eq!(codes(&run.stderr), ["E0510"]);
+    assert!(
+        run.stderr.contains("1 equation for 0 unknowns"),
+        "{}",
+        run.stderr
+    );
+}
+
+#[test]
+fn an_initial_algorithm_sets_discrete_reals_integers_and_booleans() {
+    // count = integer((0 + 0.35)/0.1) = 3, T_start = -0.35 + 3 * 0.1, flag = 3 > 2; the
+    // sample at 0.1 s gives count = 4, T_start = 0.1, flag = not true.
+    let r = discrete_init("InitialAlgorithm");
+    let (first, after) = rows_at(&r, &["count", "T_start", "flag"], 0.1);
+    assert_eq!(first, [3.0, -0.35 + 3.0 * 0.1, 1.0]);
+    assert_eq!(after, [4.0, 0.1, 0.0]);
+    close(r.last("x"), (-0.25f64).exp(), 1e-5);
+}

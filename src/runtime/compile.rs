@@ -101,7 +101,7 @@ pub struct CompiledModel {
     pub discrete_vars: Vec<u32>,
     /// The initialization's residuals, as outputs.
     pub initial: Tape,
-    /// The states the initialization solves for.
+    /// The states, then the discrete variables, the initialization solves for.
     pub init_unknowns: Vec<u32>,
     /// Per tape (segments, then discrete): for each relation whose crossing function is
     /// `c*time + (parameters and discrete variables)`, `Some(c)`: it switches at a time known
@@ -266,7 +266,9 @@ pub fn compile(model: &FlatModel, analysis: &Analysis) -> Result<CompiledModel, 
         parameters,
         discrete_vars,
         initial,
-        init_unknowns: init.free_states.iter().map(|v| v.0).collect(),
+        init_unknowns: (init.free_states.iter().chain(&init.discrete))
+            .map(|v| v.0)
+            .collect(),
         time_relations,
         min_delay,
         delay_times,

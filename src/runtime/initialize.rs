@@ -1,9 +1,10 @@
 //! Initialization: reads the compiled model's start values, `fixed` flags and initial
 //! equations; writes consistent values of every slot at the start time. Unknowns are the
-//! states without `fixed = true` and the outputs of delays (which at the start time equal
-//! their inputs: an algebraic loop through the delay lines); equations are the initial
-//! equations and `delay output = input`. Solved by damped Newton with a finite-difference
-//! Jacobian (a one-off, small system).
+//! states and discrete variables the structural analysis matched to the initial equations
+//! (`init_unknowns`; a discrete one's `pre` value stays its start value) and the outputs of
+//! delays (which at the start time equal their inputs: an algebraic loop through the delay
+//! lines); equations are the initial equations and `delay output = input`. Solved by damped
+//! Newton with a finite-difference Jacobian (a one-off, small system).
 
 use nalgebra::{DMatrix, DVector};
 
@@ -26,14 +27,7 @@ pub fn initialize(sys: &mut System, t: f64) -> Result<(), EvalFailure> {
     }
     sys.initial = true;
     let n_eq = sys.model.initial.outputs();
-    let free: Vec<u32> = sys
-        .model
-        .states
-        .iter()
-        .copied()
-        .filter(|s| !sys.model.fixed[*s as usize])
-        .take(n_eq)
-        .collect();
+    let free: Vec<u32> = sys.model.init_unknowns.iter().copied().take(n_eq).collect();
     let n_delays = sys.delays.len();
     let result = solve(sys, t, &free, n_eq, n_delays);
     sys.delays.fixed_outputs = None;

@@ -38,11 +38,17 @@ pub fn emit_blt(a: &Analysis, model: &FlatModel) -> String {
     let names =
         |list: &[crate::flat::VarId]| list.iter().map(|v| name(*v)).collect::<Vec<_>>().join(", ");
     let init = &a.init;
+    let solved: Vec<_> = init
+        .free_states
+        .iter()
+        .chain(&init.discrete)
+        .copied()
+        .collect();
     let _ = writeln!(
         out,
         "initialization: solves for ({}): {}",
-        init.free_states.len(),
-        names(&init.free_states)
+        solved.len(),
+        names(&solved)
     );
     let _ = writeln!(
         out,

@@ -1,15 +1,23 @@
-//! The initialization problem: reads the sorted system, the initial equations and the
-//! `fixed`/`start` attributes; writes the [`InitSystem`] — its equations (the initial
-//! equations, then `v = start` for every algebraic unknown with `fixed = true`), the
-//! states it solves for, and the free states no equation determines (they keep their start
-//! value, as other Modelica tools do). Equations that determine nothing new are an error
-//! (E0510) naming them. Structure only: which state each equation can determine is found
-//! by matching equations to the states they depend on through the sorted blocks.
+//! The initialization problem: reads the sorted system, the initial equations, the
+//! when-clauses and the `fixed`/`start` attributes; writes the [`InitSystem`] — its
+//! equations (the initial equations, then `v = start` for every algebraic unknown with
+//! `fixed = true`), the states and discrete variables it solves for, and the free states
+//! no equation determines (they keep their start value, as other Modelica tools do).
+//! Equations that determine nothing new are an error (E0510) naming them. Structure only:
+//! which unknown each equation can determine is found by matching equations to the
+//! unknowns they depend on through the sorted blocks.
+//!
+//! Discrete variables (spec 8.6): a variable assigned in when-clauses keeps its `pre`
+//! value during the initialization (its when-equations are not active then, so they read
+//! `v = pre(v)`). With `fixed = true` that value is its start value, a parameter of the
+//! initialization; without, `v` is an unknown of it that an initial equation (or an
+//! initial algorithm) may determine, else it also starts at its start value. One assigned
+//! in a when-clause on `initial()` is computed by that clause instead.
 
 use std::collections::BTreeSet;
 
 use super::causalize::{SolvedBlock, SortedSystem};
-use super::dae::{Dae, Residual, Role};
+use super::dae::{Dae, Residual, Role, WhenAction};
 use super::error::{Culprit, StructureError, StructureErrorKind as Kind};
 use super::graph::{Incidence, maximum_matching};
 use super::unknowns::Unknown;
@@ -24,6 +32,9 @@ pub struct InitSystem {
     /// States without `fixed = true` that no initial equation determines: they start at
     /// their start value.
     pub defaulted: Vec<VarId>,
+    /// The discrete variables (assigned in when-clauses, not `fixed`) that initial
+    /// equations determine. `pre(v)` stays their start value while they are solved for.
+    pub discrete: Vec<VarId>,
 }
 
 pub fn initialization(
@@ -55,7 +66,7 @@ pub fn initialization(
             });
         }
     }
-    let free: Vec<VarId> = sorted
+    let states: Vec<VarId> = sorted
         .states
         .iter()
         .copied()
@@ -65,14 +76,17 @@ pub fn initialization(
         return Ok(InitSystem {
             equations,
             free_states: Vec::new(),
-            defaulted: free,
+            defaulted: states,
+            discrete: Vec::new(),
         });
     }
     let mut walk = Walk {
         stamp: vec![0; dae.graph.len()],
         mark: 0,
     };
-    let deps = state_dependencies(dae, sorted, &mut walk);
+    let discrete = free_discrete(dae, &mut walk);
+    let free: Vec<VarId> = states.iter().chain(&discrete).copied().collect();
+    let deps = dependencies(dae, sorted, &free, &mut walk);
     let mut inc = Incidence::new(free.len());
     for eq in &equations {
         let states = walk.dependencies(dae, eq.expr, &deps);
@@ -89,27 +103,51 @@ pub fn initialization(
     if !unmatched.is_empty() {
         return Err(over_determined(dae, model, &equations, &unmatched, &free));
     }
-    let (mut solved, mut defaulted) = (Vec::new(), Vec::new());
-    for (i, s) in free.iter().enumerate() {
-        if matching.var_to_eq[i].is_some() {
-            solved.push(*s)
-        } else {
-            defaulted.push(*s)
-        }
-    }
+    let matched = |i: usize| matching.var_to_eq[i].is_some();
+    let (solved, defaulted) = (0..states.len()).partition::<Vec<_>, _>(|i| matched(*i));
     Ok(InitSystem {
         equations,
-        free_states: solved,
-        defaulted,
+        free_states: solved.into_iter().map(|i| states[i]).collect(),
+        defaulted: defaulted.into_iter().map(|i| states[i]).collect(),
+        discrete: (states.len()..free.len())
+            .filter(|i| matched(*i))
+            .map(|i| free[i])
+            .collect(),
     })
 }
 
+/// The discrete variables that are unknowns of the initialization: assigned in
+/// when-clauses, without `fixed = true`, and not assigned by a clause on `initial()`
+/// (which is active at the initialization and computes them).
+fn free_discrete(dae: &Dae, walk: &mut Walk) -> Vec<VarId> {
+    let mut at_initial = BTreeSet::new();
+    for branch in dae.whens.iter().flat_map(|c| &c.branches) {
+        if walk.reads_initial(dae, branch.condition) {
+            at_initial.extend(branch.actions.iter().filter_map(|a| match a {
+                WhenAction::Assign(v, ..) => Some(*v),
+                _ => None,
+            }));
+        }
+    }
+    (0..dae.roles.len())
+        .map(|v| VarId(v as u32))
+        .filter(|v| dae.roles[v.0 as usize] == Role::Discrete && !dae.fixed[v.0 as usize])
+        .filter(|v| !at_initial.contains(v))
+        .collect()
+}
+
 /// For every flat variable computed by the sorted system (and every `der(x)`): the
-/// states it depends on. Index `v` for values, `n + v` for derivatives.
-fn state_dependencies(dae: &Dae, sorted: &SortedSystem, walk: &mut Walk) -> Vec<BTreeSet<VarId>> {
+/// unknowns of the initialization (`free`) it depends on. Index `v` for values, `n + v`
+/// for derivatives.
+fn dependencies(
+    dae: &Dae,
+    sorted: &SortedSystem,
+    free: &[VarId],
+    walk: &mut Walk,
+) -> Vec<BTreeSet<VarId>> {
     let n = dae.roles.len();
     let mut deps = vec![BTreeSet::new(); 2 * n];
-    for s in &sorted.states {
+    for s in free {
         deps[s.0 as usize].insert(*s);
     }
     let slot = |u: &Unknown| match u {
@@ -172,6 +210,23 @@ impl Walk {
             }
         }
         out
+    }
+
+    /// Whether `e` reads `initial()`.
+    fn reads_initial(&mut self, dae: &Dae, e: ExprId) -> bool {
+        self.mark += 1;
+        self.stamp.resize(dae.graph.len(), 0);
+        let mut stack = vec![e];
+        while let Some(id) = stack.pop() {
+            if std::mem::replace(&mut self.stamp[id.0 as usize], self.mark) == self.mark {
+                continue;
+            }
+            match dae.graph.node(id) {
+                Node::Initial => return true,
+                node => stack.extend(node.operands()),
+            }
+        }
+        false
     }
 }
 

@@ -97,10 +97,9 @@ fn lower_attributes(
         dae.nominal[i] = constant_attribute(l, a.nominal.as_ref(), (id, Attribute::Nominal), dae)?;
         dae.min[i] = range_bound(l, a.min.as_ref(), "min", var, dae);
         dae.max[i] = range_bound(l, a.max.as_ref(), "max", var, dae);
-        // Modelica: discrete variables default to fixed = true, continuous ones to false.
-        dae.fixed[i] = a
-            .fixed
-            .unwrap_or(var.variability == Variability::Discrete || dae.roles[i] == Role::Discrete);
+        // Modelica (spec 4.9): `fixed` defaults to false for every variable; a discrete one
+        // without it is an unknown of the initialization that defaults to its start value.
+        dae.fixed[i] = a.fixed.unwrap_or(false);
         dae.state_select[i] = a.state_select.unwrap_or(crate::flat::StateSelect::Default);
     }
     Ok(())
