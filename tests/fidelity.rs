@@ -556,3 +556,46 @@ fn an_initial_algorithm_sets_discrete_reals_integers_and_booleans() {
     assert_eq!(after, [4.0, 0.1, 0.0]);
     close(r.last("x"), (-0.25f64).exp(), 1e-5);
 }
+
+#[test]
+fn a_parameter_with_fixed_false_is_determined_by_the_initialization_and_stays() {
+    // T_final = (373.15 + 273.15) / 2 at t = 0, then constant; T1 - T_final = 50 e^(-2t).
+    let r = discrete_init("FreeParameter");
+    for (t, (t_final, t1)) in r
+        .time()
+        .into_iter()
+        .zip(r.column("T_final").into_iter().zip(r.column("T1")))
+    {
+        assert_eq!(t_final, 323.15, "t = {t}");
+        close(t1 - 323.15, 50.0 * (-2.0 * t).exp(), 1e-4);
+    }
+}
+
+#[test]
+fn asserts_inside_an_if_statement_are_checked_when_their_branch_is_taken() {
+    let file = path("Algorithms.mo");
+    let run = |p: &str| {
+        let set = format!("p={p}");
+        hydrosim(&[
+            "simulate",
+            &file,
+            "--model",
+            "Algorithms.AssertInIf",
+            "--set",
+            &set,
+        ])
+    };
+    // p = 2 and p = 0.2: the branch taken holds (the other one's assert would fail).
+    for p in ["2", "0.2"] {
+        let r = run(p);
+        assert!(r.ok, "p = {p}: {}", r.stderr);
+    }
+    for (p, message) in [
+        ("1.2", "p between 1 and 1.5"),
+        ("0.7", "p between 0.5 and 1"),
+    ] {
+        let r = run(p);
+        assert_eq!(codes(&r.stderr), ["E0535"], "p = {p}");
+        assert!(r.stderr.contains(message), "p = {p}: {}", r.stderr);
+    }
+}

@@ -10,9 +10,10 @@
 //!
 //! A when-statement at the top of the section becomes a when-equation on the variables
 //! it assigns, which start from `pre(v)` inside it (spec 11.2.7). Statements that do not
-//! lower this way (`while`, `break`, `return`, calls other than a top-level `assert` or
+//! lower this way (`while`, `break`, `return`, calls other than `assert` or a top-level
 //! `terminate`, several outputs, a when-statement inside another statement) are refused
-//! with E0405 naming the statement.
+//! with E0405 naming the statement. An `assert` inside an if-statement is checked when
+//! its branch is taken.
 //!
 //! Reads the instance tree and the flat variables; appends equations to `out` and errors.
 
@@ -134,7 +135,9 @@ impl<'a> Instantiator<'a> {
                 self.when_statement(branches, scope, locals, state)
             }
             StatementKind::Call { function, args }
-                if state.nested == 0 && !state.in_when && is_assertion(function) =>
+                if !state.in_when
+                    && is_assertion(function)
+                    && (state.nested == 0 || is_assert(function)) =>
             {
                 let kind = self.call_equation(function, args, scope, locals, s.span)?;
                 let kind = self.current_assertion(kind, state);
@@ -192,6 +195,7 @@ impl<'a> Instantiator<'a> {
         locals: &Locals,
         state: &mut State,
     ) -> Option<()> {
+        let base = state.whens.len();
         let mut outcomes = Vec::new();
         for (condition, body) in branches {
             let c = self.translate_scalar(condition, scope, locals)?;
@@ -204,6 +208,15 @@ impl<'a> Instantiator<'a> {
         if let Some(body) = otherwise {
             self.statements(body, scope, locals, &mut rest)?;
         }
+        let mut earlier = Vec::new();
+        for (c, inner) in &outcomes {
+            let guard = branch_taken(&earlier, Some(c));
+            state.whens.extend(guarded(&inner.whens[base..], &guard));
+            earlier.push(c.clone());
+        }
+        state
+            .whens
+            .extend(guarded(&rest.whens[base..], &branch_taken(&earlier, None)));
         let mut assigned: Vec<VarId> = Vec::new();
         for s in outcomes.iter().map(|(_, s)| s).chain([&rest]) {
             for v in &s.order {
@@ -361,6 +374,50 @@ impl<'a> Instantiator<'a> {
             other => other,
         }
     }
+}
+
+/// Whether the branch of an if-statement with condition `c` (the else-branch if `None`) is
+/// the one taken, the conditions of the branches before it being `earlier`.
+fn branch_taken(earlier: &[FlatExpr], c: Option<&FlatExpr>) -> FlatExpr {
+    let boolean = |b| FlatExpr::Literal(Literal::Boolean(b));
+    let mut branches: Vec<(FlatExpr, FlatExpr)> = earlier
+        .iter()
+        .map(|e| (e.clone(), boolean(false)))
+        .collect();
+    branches.extend(c.map(|c| (c.clone(), boolean(true))));
+    let otherwise = Box::new(boolean(c.is_none()));
+    FlatExpr::If {
+        branches,
+        otherwise,
+    }
+}
+
+/// The asserts of a branch of an if-statement, checked only when the branch is taken:
+/// `assert(guard implies condition)` (spec 11.2.7 reads the if-statement as executed).
+fn guarded(asserts: &[EquationKind], guard: &FlatExpr) -> Vec<EquationKind> {
+    let boolean = |b| FlatExpr::Literal(Literal::Boolean(b));
+    asserts
+        .iter()
+        .map(|kind| match kind {
+            EquationKind::Assert {
+                condition,
+                message,
+                warning,
+            } => EquationKind::Assert {
+                condition: FlatExpr::If {
+                    branches: vec![(guard.clone(), condition.clone())],
+                    otherwise: Box::new(boolean(true)),
+                },
+                message: message.clone(),
+                warning: *warning,
+            },
+            other => other.clone(),
+        })
+        .collect()
+}
+
+fn is_assert(function: &crate::syntax::ast::ComponentRef) -> bool {
+    matches!(function.parts.as_slice(), [p] if p.ident.name == "assert") && !function.global
 }
 
 /// `assert(...)` and `terminate(...)`: statements that become equations as they are.

@@ -89,6 +89,9 @@ impl<'m> ExprLowering<'m> {
     pub fn evaluate_parameters(&mut self) -> Result<(), StructureError> {
         for index in self.parameter_order()? {
             let var = &self.model.variables[index];
+            if var.binding.is_none() && var.attributes.fixed == Some(false) {
+                continue; // an unknown of the initialization (spec 8.6), see `lower`
+            }
             let Some(expr) = var.binding.as_ref().or(var.attributes.start.as_ref()) else {
                 continue; // reported by `lower` as a parameter without a value
             };
@@ -252,10 +255,12 @@ impl<'m> ExprLowering<'m> {
                 origin.clone(),
             ));
         }
+        let free = var.binding.is_none() && var.attributes.fixed == Some(false);
         if matches!(
             var.variability,
             Variability::Parameter | Variability::Constant
-        ) {
+        ) && !free
+        {
             return Err(parameter_error(
                 &var.name,
                 ParameterProblem::NoValue,

@@ -33,12 +33,12 @@ pub fn lower_tunable(model: &FlatModel, tunable: &[bool]) -> Result<Dae, Structu
         dae.roles[i] = if lowering.value(id).is_some() || var.ty == crate::flat::ScalarType::String
         {
             Role::Parameter
-        } else if when_assigned.contains(&id) {
+        } else if when_assigned.contains(&id) || free_parameter(var) {
             Role::Discrete
         } else {
             Role::Unknown
         };
-        if var.variability == Variability::Parameter && dae.roles[i] != Role::Parameter {
+        if var.variability == Variability::Parameter && dae.roles[i] == Role::Unknown {
             return Err(StructureError::new(
                 Kind::Unsupported {
                     construct: format!("parameter `{}` without a value (fixed = false)", var.name),
@@ -60,6 +60,15 @@ pub fn lower_tunable(model: &FlatModel, tunable: &[bool]) -> Result<Dae, Structu
     dae.values = lowering.values();
     dae.graph = lowering.into_graph();
     Ok(dae)
+}
+
+/// A parameter with `fixed = false` and no binding (spec 8.6): an unknown of the
+/// initialization that initial equations determine, constant during the run — as a
+/// discrete variable that no when-clause assigns.
+fn free_parameter(var: &crate::flat::Variable) -> bool {
+    var.variability == Variability::Parameter
+        && var.binding.is_none()
+        && var.attributes.fixed == Some(false)
 }
 
 /// The declaration equations of unknowns: `Real q = k * dp;` is the equation `q = k * dp`

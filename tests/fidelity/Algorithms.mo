@@ -145,4 +145,17 @@ package Algorithms
     assert(y <= 1, "y above 1");
     annotation(experiment(StopTime = 1));
   end AssertAfterAssignment;
+  model AssertInIf "asserts inside an if-statement of an initial algorithm: checked when their branch is taken"
+    parameter Real p = 2;
+    Real x;
+  initial algorithm
+    if p > 1 then
+      assert(p > 1.5, "p between 1 and 1.5");
+    else
+      assert(p < 0.5, "p between 0.5 and 1");
+    end if;
+  equation
+    x = p * time;
+    annotation(experiment(StopTime = 0.1));
+  end AssertInIf;
 end Algorithms;

@@ -60,4 +60,22 @@ package DiscreteInit
     der(x) = -x;
   end InitialAlgorithm;
 
+
+  // A parameter with fixed = false is an unknown of the initialization, constant after
+  // it (spec 8.6), as Modelica.Thermal.HeatTransfer.Examples.TwoMasses uses one.
+  model FreeParameter
+    parameter Real T_final(fixed = false, start = 1);
+    Real T1(start = 373.15, fixed = true);
+    Real T2(start = 273.15, fixed = true);
+  initial equation
+    T_final = (T1 + T2) / 2;
+  equation
+    der(T1) = T2 - T1;
+    der(T2) = T1 - T2;
+  end FreeParameter;
+
+  model FreeParameterRead "a parameter bound to a free one cannot be computed"
+    extends FreeParameter;
+    parameter Real twice = 2 * T_final;
+  end FreeParameterRead;
 end DiscreteInit;

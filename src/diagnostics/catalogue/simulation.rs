@@ -6,7 +6,7 @@ pub const ENTRIES: &[Explanation] = &[
     Explanation {
         code: "E0501",
         title: "not supported by the simulator yet",
-        explanation: "The model is valid Modelica, but it uses a construct the structural analysis or the simulator does not handle yet (the message names it), for example a parameter with `fixed = false`, a start value that depends on a variable, or an index above 2.",
+        explanation: "The model is valid Modelica, but it uses a construct the structural analysis or the simulator does not handle yet (the message names it), for example a parameter without a value, a start value that depends on a variable, or an index above 2.",
         example: "model A\n  Real x(start = 1, fixed = true);\n  Real y(start = x);\nequation\n  der(x) = -x;\n  y = 2 * x;\nend A;\n",
         fix: "Rewrite the construct as the message suggests (a start value from parameters, a parameter with a binding), or tell us which model needs it.",
     },

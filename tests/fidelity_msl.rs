@@ -1,0 +1,152 @@
+//! The Modelica Standard Library as a corpus (issue 11): examples of its Translational,
+//! Rotational, Analog and HeatTransfer packages simulated by the `hydrosim` binary and
+//! compared with the physics, and (ignored, minutes long) the count of all their examples
+//! that run to their StopTime. The library's files are never in this repository: the tests
+//! find it through `MODELICAPATH` and skip with a message when it is not there.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+#[path = "common/results.rs"]
+mod results;
+use results::Results;
+
+/// The `MODELICAPATH` root that holds `Modelica/package.mo`, if any.
+fn msl_root() -> Option<PathBuf> {
+    let path = std::env::var_os("MODELICAPATH")?;
+    let root = std::env::split_paths(&path).find(|p| p.join("Modelica/package.mo").is_file());
+    if root.is_none() {
+        eprintln!("skipped: no Modelica/package.mo on MODELICAPATH");
+    }
+    root
+}
+
+struct Run {
+    ok: bool,
+    stdout: String,
+    stderr: String,
+}
+
+fn simulate(root: &Path, class: &str, extra: &[&str]) -> Run {
+    let out = Command::new(env!("CARGO_BIN_EXE_hydrosim"))
+        .args([&["simulate", class][..], extra].concat())
+        .env("MODELICAPATH", root)
+        .output()
+        .expect("hydrosim runs");
+    Run {
+        ok: out.status.success(),
+        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+    }
+}
+
+fn results(root: &Path, class: &str, vars: &str) -> Results {
+    let run = simulate(root, class, &["--vars", vars]);
+    assert!(run.ok, "{class} failed:\n{}", run.stderr);
+    Results::from_csv(&run.stdout)
+}
+
+/// The largest difference between column `name` (minus `offset`) and `exact(t)`.
+fn max_error(r: &Results, name: &str, offset: f64, exact: impl Fn(f64) -> f64) -> f64 {
+    let rows = r.time().into_iter().zip(r.column(name));
+    rows.map(|(t, x)| (x - offset - exact(t)).abs())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn the_translational_oscillator_follows_the_forced_spring_mass_solution() {
+    let Some(root) = msl_root() else { return };
+    let class = "Modelica.Mechanics.Translational.Examples.Oscillator";
+    let r = results(&root, class, "mass1.s,mass2.s");
+    assert_eq!(*r.time().last().unwrap(), 1.0);
+    // m = 1 kg, c = 1e4 N/m (w0 = 100 rad/s), F = sin(w t) with f = 15.9155 Hz, at rest
+    // at the spring's free length (s = -0.5 m). Undamped mass1:
+    // x = (sin(w t) - (w/w0) sin(w0 t)) / (w0^2 - w^2), growing to 4.3e-3 m at 1 s.
+    let (w0, w) = (100.0f64, 2.0 * std::f64::consts::PI * 15.9155);
+    let undamped = |t: f64| ((w * t).sin() - w / w0 * (w0 * t).sin()) / (w0 * w0 - w * w);
+    let e1 = max_error(&r, "mass1.s", -0.5, undamped);
+    assert!(e1 < 2e-5, "mass1 is {e1} off the exact motion");
+    // mass2 with a damper d = 10 N s/m: the steady state X = 1 / (c - m w^2 + i d w) plus
+    // the decaying free motion (a = d / 2m, wd = sqrt(w0^2 - a^2)) that starts it at rest.
+    let (k, d) = (1e4 - w * w, 10.0 * w);
+    let (re, im) = (k / (k * k + d * d), -d / (k * k + d * d));
+    let a = 5.0f64;
+    let wd = (w0 * w0 - a * a).sqrt();
+    let (xp0, vp0) = (im, w * re);
+    let (ca, cb) = (-xp0, (-vp0 - a * xp0) / wd);
+    let damped = |t: f64| {
+        let steady = re * (w * t).sin() + im * (w * t).cos();
+        steady + (-a * t).exp() * (ca * (wd * t).cos() + cb * (wd * t).sin())
+    };
+    let e2 = max_error(&r, "mass2.s", -0.5, damped);
+    assert!(e2 < 2e-6, "mass2 is {e2} off the exact motion");
+}
+
+/// The class names of the `.mo` files under `dir` (recursively) that hold an `experiment`
+/// annotation, sorted: the examples of a package's `Examples`.
+fn examples_under(root: &Path, dir: &Path, out: &mut Vec<String>) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    let mut paths: Vec<PathBuf> = entries.filter_map(|e| Some(e.ok()?.path())).collect();
+    paths.sort();
+    for p in paths {
+        if p.is_dir() {
+            examples_under(root, &p, out);
+        } else if p.extension().is_some_and(|e| e == "mo")
+            && std::fs::read_to_string(&p).is_ok_and(|t| t.contains("experiment("))
+        {
+            let relative = p
+                .strip_prefix(root)
+                .expect("under the root")
+                .with_extension("");
+            let parts: Vec<String> = relative
+                .components()
+                .map(|c| c.as_os_str().to_string_lossy().into_owned())
+                .filter(|c| c != "package")
+                .collect();
+            out.push(parts.join("."));
+        }
+    }
+}
+
+const PACKAGES: [&str; 4] = [
+    "Modelica/Mechanics/Translational",
+    "Modelica/Mechanics/Rotational",
+    "Modelica/Electrical/Analog",
+    "Modelica/Thermal/HeatTransfer",
+];
+
+/// Prints each example with the first error of those that do not run to their StopTime
+/// and the count; minutes long: `cargo test --test fidelity_msl -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn the_examples_of_four_packages_that_simulate_to_their_stop_time() {
+    let Some(root) = msl_root() else { return };
+    let mut examples = Vec::new();
+    for package in PACKAGES {
+        examples_under(&root, &root.join(package).join("Examples"), &mut examples);
+    }
+    let out = std::env::temp_dir().join(format!("fidelity_msl_{}.csv", std::process::id()));
+    let out_arg = out.to_string_lossy().into_owned();
+    let mut passed = 0;
+    for class in &examples {
+        let run = simulate(&root, class, &["--timeout", "120", "--out", &out_arg]);
+        let _ = std::fs::remove_file(&out);
+        let first_error = run.stderr.lines().find(|l| l.starts_with("error["));
+        match (run.ok, first_error) {
+            (true, None) => passed += 1,
+            (_, error) => println!("FAILS {class}: {}", error.unwrap_or(&run.stderr)),
+        }
+    }
+    println!(
+        "{passed} of {} examples simulate to their StopTime",
+        examples.len()
+    );
+    assert_eq!(
+        examples.len(),
+        93,
+        "the examples of MSL 4.x in the four packages"
+    );
+    assert!(passed >= 50, "fewer examples run than at the last count");
+}
