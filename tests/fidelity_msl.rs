@@ -148,5 +148,8 @@ fn the_examples_of_four_packages_that_simulate_to_their_stop_time() {
         93,
         "the examples of MSL 4.x in the four packages"
     );
-    assert!(passed >= 50, "fewer examples run than at the last count");
+    assert!(
+        passed >= 53,
+        "fewer examples run than at the last count (53 at bb2c934)"
+    );
 }
