@@ -8,7 +8,8 @@
 //! `flat` (the flat model) -> `instantiate` (a class -> a flat model) -> `symbolic`
 //! (expression graphs, derivatives, tapes) -> `structure` (flat model -> sorted system) ->
 //! `solve` (the integrator, behind a model trait) -> `runtime` (the sorted system as tapes,
-//! implementing that trait) -> `output` (CSV) -> `pipeline` (the stages as plain functions:
+//! implementing that trait) -> `jit` (the tapes compiled to native code, `--backend jit`)
+//! -> `output` (CSV) -> `pipeline` (the stages as plain functions:
 //! parse -> load -> instantiate -> analyse -> compile -> solve -> write) -> `diagnostics`
 //! (the one place that words errors; `Report`). Each stage has its own error type, plain
 //! data. The binary's command line is `src/cli/`.
@@ -18,6 +19,7 @@ pub mod docgen;
 pub mod eval;
 pub mod flat;
 pub mod instantiate;
+pub mod jit;
 pub mod library;
 pub mod output;
 pub mod pipeline;

@@ -18,6 +18,7 @@ const STAGES: &[&str] = &[
     "structure",
     "solve",
     "runtime",
+    "jit",
     "output",
     "pipeline",
     "diagnostics",

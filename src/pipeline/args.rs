@@ -1,5 +1,5 @@
 //! The run settings `simulate` and `sweep` share on the command line (start, stop,
-//! interval, tolerance, method, `--set`), as one clap argument group that becomes
+//! interval, tolerance, method, backend, `--set`), as one clap argument group that becomes
 //! [`SimulateOptions`]. Reads the arguments only.
 
 use super::simulate::SimulateOptions;
@@ -26,6 +26,15 @@ impl MethodArg {
     }
 }
 
+/// `--backend`.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+pub enum BackendArg {
+    /// The tape interpreter: portable, the reference.
+    Tape,
+    /// The tapes compiled to native code by Cranelift (default: faster).
+    Jit,
+}
+
 #[derive(clap::Args, Clone, Debug)]
 pub struct RunArgs {
     /// Start time in s (default: the model's experiment annotation, else 0).
@@ -42,6 +51,9 @@ pub struct RunArgs {
     pub tolerance: Option<f64>,
     #[arg(long, value_enum, default_value_t = MethodArg::Bdf)]
     pub method: MethodArg,
+    /// How the equations are evaluated (the same results either way).
+    #[arg(long, value_enum, default_value_t = BackendArg::Jit)]
+    pub backend: BackendArg,
     /// Override a parameter: `--set m=25` (repeatable; in a sweep, for every point).
     #[arg(long = "set", value_name = "NAME=VALUE", value_parser = parse_set)]
     pub sets: Vec<(String, f64)>,
@@ -56,6 +68,10 @@ impl RunArgs {
             interval: self.interval,
             tolerance: self.tolerance,
             method: self.method.method(),
+            backend: match self.backend {
+                BackendArg::Tape => crate::jit::Backend::Tape,
+                BackendArg::Jit => crate::jit::Backend::Jit,
+            },
             sets: self.sets.clone(),
             ..SimulateOptions::default()
         }

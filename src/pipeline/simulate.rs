@@ -26,6 +26,8 @@ pub struct SimulateOptions {
     pub interval: Option<f64>,
     pub tolerance: Option<f64>,
     pub method: Method,
+    /// `--backend`: how the tapes are evaluated.
+    pub backend: crate::jit::Backend,
     /// `--set name=value` for parameters.
     pub sets: Vec<(String, f64)>,
     /// `--vars` glob patterns; empty = every variable.
@@ -46,6 +48,7 @@ impl Default for SimulateOptions {
             interval: None,
             tolerance: None,
             method: Method::Bdf,
+            backend: crate::jit::Backend::default(),
             sets: Vec::new(),
             vars: Vec::new(),
             deadline: None,
@@ -85,10 +88,12 @@ pub fn simulate(
         .extend(analysis.sorted.auxiliary.iter().cloned());
     let analyse_wall = clock.elapsed();
     let clock = Instant::now();
-    let compiled = compile(&flat, &analysis)?;
+    let mut compiled = compile(&flat, &analysis)?;
+    let notes = crate::jit::select(&mut compiled, opts.backend);
     let compile_wall = clock.elapsed();
     let solver = solver_options(&flat, opts)?;
     let mut outcome = solve(&flat, &analysis, compiled, solver, &opts.vars, out)?;
+    outcome.messages.splice(0..0, notes);
     outcome.analyse_wall = analyse_wall;
     outcome.compile_wall = compile_wall;
     Ok(outcome)

@@ -58,10 +58,14 @@ pub fn compile_tunable(
 pub fn simulate_compiled(
     flat: &FlatModel,
     analysis: &Analysis,
-    compiled: CompiledModel,
+    mut compiled: CompiledModel,
     opts: &SimulateOptions,
     out: &mut dyn Write,
 ) -> Result<SimulationOutcome, Error> {
+    // compiled once per tape: the copies of one model share their native code
+    let notes = crate::jit::select(&mut compiled, opts.backend);
     let solver = solver_options(flat, opts)?;
-    solve(flat, analysis, compiled, solver, &opts.vars, out)
+    let mut outcome = solve(flat, analysis, compiled, solver, &opts.vars, out)?;
+    outcome.messages.splice(0..0, notes);
+    Ok(outcome)
 }

@@ -10,10 +10,12 @@
 
 use std::collections::{BTreeSet, HashMap};
 use std::fmt;
+use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use super::expr_graph::ExprGraph;
 use super::node::{Crossing, ExprId, Fn1, Fn2, Node, Relation};
+use super::tape_eval::NativeTape;
 
 /// One step of a tape program, run in order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -68,9 +70,10 @@ impl fmt::Display for TapeError {
     }
 }
 
-/// Register operands; `k` indices refer to the relation/sample/delay lists.
+/// Register operands; `k` indices refer to the relation/sample/delay lists. Public for
+/// the native backend (`jit`), which compiles the same instructions.
 #[derive(Clone, Copy, Debug)]
-pub(super) enum Op {
+pub enum Op {
     Load(u32),
     Time,
     Initial,
@@ -102,7 +105,7 @@ pub(super) enum Op {
 }
 
 #[derive(Clone, Copy, Debug)]
-pub(super) struct Instr {
+pub struct Instr {
     pub dst: u32,
     pub op: Op,
 }
@@ -121,6 +124,8 @@ pub struct Tape {
     samples: Vec<SampleInfo>,
     delays: Vec<DelayInfo>,
     deps: Vec<Vec<u32>>,
+    /// Native code for this tape (the `jit` backend): when set, evaluation runs it.
+    pub(super) native: Option<Arc<dyn NativeTape>>,
 }
 
 static NEXT_TAPE: AtomicU64 = AtomicU64::new(1);
@@ -177,6 +182,26 @@ impl Tape {
     pub fn outputs(&self) -> usize {
         self.n_outputs
     }
+
+    /// The program, for the native backend: instructions, the argument registers of
+    /// calls, the constant registers with their values, and the number of registers.
+    pub fn program(&self) -> (&[Instr], &[u32], &[(u32, f64)], usize) {
+        (&self.code, &self.call_args, &self.consts, self.n_regs)
+    }
+
+    /// Identifies the tape across clones (a compiled model copied per sweep point).
+    pub fn id(&self) -> u64 {
+        self.id
+    }
+
+    /// Runs `native` in place of the interpreter from now on (`None`: the interpreter).
+    pub fn set_native(&mut self, native: Option<Arc<dyn NativeTape>>) {
+        self.native = native;
+    }
+
+    pub fn is_native(&self) -> bool {
+        self.native.is_some()
+    }
 }
 
 /// The operands a node's value depends on at run time: a sample's value comes from the
@@ -218,6 +243,7 @@ impl<'a> Compiler<'a> {
             samples: Vec::new(),
             delays: Vec::new(),
             deps: Vec::new(),
+            native: None,
         };
         Compiler {
             g,

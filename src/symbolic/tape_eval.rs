@@ -64,6 +64,27 @@ pub struct Ctx<'a> {
     pub delay_slope: Option<&'a mut dyn FnMut(u32, f64, f64, f64) -> f64>,
 }
 
+/// Native code for one tape (the `jit` backend), run by [`Tape::eval`] and its siblings
+/// in place of the interpreter, over the same arrays (their sizes already checked) and
+/// with the same results.
+pub trait NativeTape: Send + Sync + std::fmt::Debug {
+    fn eval(
+        &self,
+        values: &mut [f64],
+        outputs: &mut [f64],
+        crossings: Option<&mut [f64]>,
+        ctx: &mut Ctx,
+    );
+    fn eval_tangent(
+        &self,
+        values: &mut [f64],
+        tangents: &mut [f64],
+        outputs: &mut [f64],
+        output_tangents: &mut [f64],
+        ctx: &mut Ctx,
+    );
+}
+
 /// Register storage for evaluating a tape, reused across evaluations so that evaluating
 /// allocates nothing. Made for one tape; given another, it reinitialises itself.
 #[derive(Clone, Debug, Default)]
@@ -136,6 +157,10 @@ impl Tape {
         ctx: &mut Ctx,
     ) -> Result<(), EvalError> {
         self.check(values.len(), outputs.len(), ctx)?;
+        if let Some(native) = &self.native {
+            native.eval(values, outputs, None, ctx);
+            return Ok(());
+        }
         self.prepare(s);
         self.run(s, values, outputs, None, ctx);
         Ok(())
@@ -154,6 +179,10 @@ impl Tape {
     ) -> Result<(), EvalError> {
         self.check(values.len(), outputs.len(), ctx)?;
         need("crossings", self.relations().len(), crossings.len())?;
+        if let Some(native) = &self.native {
+            native.eval(values, outputs, Some(crossings), ctx);
+            return Ok(());
+        }
         self.prepare(s);
         self.run(s, values, outputs, Some(crossings), ctx);
         Ok(())
@@ -270,6 +299,10 @@ impl Tape {
         self.check(values.len(), outputs.len(), ctx)?;
         need("tangents", self.n_slots, tangents.len())?;
         need("output tangents", self.n_outputs, output_tangents.len())?;
+        if let Some(native) = &self.native {
+            native.eval_tangent(values, tangents, outputs, output_tangents, ctx);
+            return Ok(());
+        }
         self.prepare(s);
         let Scratch {
             regs, dregs, args, ..
@@ -344,7 +377,7 @@ impl Tape {
 
 /// `(a^b)' = b*a^(b-1)*a' + a^b*ln(a)*b'`, each term only if its tangent is nonzero (a
 /// constant exponent of a nonpositive base stays finite), as in `diff`.
-fn pow_tangent(a: f64, b: f64, v: f64, da: f64, db: f64) -> f64 {
+pub fn pow_tangent(a: f64, b: f64, v: f64, da: f64, db: f64) -> f64 {
     let mut out = 0.0;
     if da != 0.0 {
         out += b * a.powf(b - 1.0) * da;
@@ -355,7 +388,7 @@ fn pow_tangent(a: f64, b: f64, v: f64, da: f64, db: f64) -> f64 {
     out
 }
 
-fn fn1_tangent(f: Fn1, x: f64, v: f64, dx: f64) -> f64 {
+pub fn fn1_tangent(f: Fn1, x: f64, v: f64, dx: f64) -> f64 {
     match f {
         Fn1::Abs => {
             if x >= 0.0 {
@@ -381,7 +414,7 @@ fn fn1_tangent(f: Fn1, x: f64, v: f64, dx: f64) -> f64 {
     }
 }
 
-fn fn2_tangent(f: Fn2, a: f64, b: f64, da: f64, db: f64) -> f64 {
+pub fn fn2_tangent(f: Fn2, a: f64, b: f64, da: f64, db: f64) -> f64 {
     match f {
         Fn2::Atan2 => (b * da - a * db) / (a * a + b * b),
         Fn2::Min => {

@@ -1,0 +1,92 @@
+//! The native backend (`--backend jit`): every tape of a compiled model (the segments'
+//! right-hand sides and torn-block residuals, the discrete tape with its zero-crossings and
+//! asserts, the initial equations) compiled by Cranelift to machine code over the same slot
+//! arrays the interpreter uses, and attached to the tape ([`Tape::set_native`]), which then
+//! runs it in place of the interpreter. The interpreter stays the portable fallback and the
+//! oracle: the native code computes the same IEEE operations in the same order (Cranelift
+//! neither fuses multiply-adds nor reassociates), and everything not inline calls the
+//! interpreter's own functions (`env`), so both agree bit for bit (`tests/jit.rs`).
+//!
+//! Shape, chosen by measurement (benches/simulate.rs, docs in the module `codegen`): one
+//! function per tape and per kind (values; values with tangents), registers as SSA values.
+//! Per tape because a tape is already one block of the BLT (or all explicit ones), the unit
+//! the engine evaluates; splitting it further only adds calls and spills of registers to
+//! memory, and compiling the whole 10,000-state chain as one function stays well under the
+//! cost of analysing it. Reads the compiled model; writes only its tapes' native code.
+
+mod codegen;
+mod env;
+mod native;
+
+use std::collections::BTreeMap;
+use std::sync::{Arc, Mutex, Weak};
+
+pub use native::{NativeCode, compile_tapes};
+
+use crate::runtime::CompiledModel;
+use crate::symbolic::{NativeTape, Tape};
+
+/// How tapes are evaluated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Backend {
+    /// The interpreter (`symbolic::tape_eval`).
+    Tape,
+    /// Native code compiled by Cranelift (the default: faster, see `docs/performance.md`).
+    #[default]
+    Jit,
+}
+
+/// Native code already compiled, by tape id: the copies of one compiled model a sweep runs
+/// (the same tapes, cloned) share it.
+static COMPILED: Mutex<BTreeMap<u64, Weak<NativeCode>>> = Mutex::new(BTreeMap::new());
+
+/// Attaches native code of `backend` to every tape of `model` (or, for [`Backend::Tape`],
+/// removes it). Returns a note for each tape left to the interpreter, naming why.
+pub fn select(model: &mut CompiledModel, backend: Backend) -> Vec<String> {
+    let mut tapes: Vec<(String, &mut Tape)> = (model.segments.iter_mut().enumerate())
+        .map(|(i, s)| (format!("segment {i}"), &mut s.tape))
+        .collect();
+    tapes.push(("the discrete tape".to_string(), &mut model.discrete));
+    tapes.push(("the initial equations".to_string(), &mut model.initial));
+    if backend == Backend::Tape {
+        tapes.iter_mut().for_each(|(_, t)| t.set_native(None));
+        return Vec::new();
+    }
+    attach(tapes)
+}
+
+fn attach(mut tapes: Vec<(String, &mut Tape)>) -> Vec<String> {
+    let mut cache = COMPILED.lock().unwrap_or_else(|e| e.into_inner());
+    cache.retain(|_, w| w.strong_count() > 0);
+    let mut missing = Vec::new();
+    for (i, (_, tape)) in tapes.iter_mut().enumerate() {
+        match cache.get(&tape.id()).and_then(Weak::upgrade) {
+            Some(code) => tape.set_native(Some(code as Arc<dyn NativeTape>)),
+            None if !tape.is_native() => missing.push(i),
+            None => {}
+        }
+    }
+    let batch: Vec<&Tape> = missing.iter().map(|&i| &*tapes[i].1).collect();
+    let mut notes = Vec::new();
+    match compile_tapes(&batch) {
+        Ok(results) => {
+            for (&i, result) in missing.iter().zip(results) {
+                let (name, tape) = &mut tapes[i];
+                match result {
+                    Ok(code) => {
+                        cache.insert(tape.id(), Arc::downgrade(&code));
+                        tape.set_native(Some(code as Arc<dyn NativeTape>));
+                    }
+                    Err(why) => notes.push(format!(
+                        "--backend jit: {name} runs on the tape interpreter: {}",
+                        why.0
+                    )),
+                }
+            }
+        }
+        Err(e) => notes.push(format!(
+            "--backend jit: the tape interpreter runs every tape: {e}"
+        )),
+    }
+    notes
+}
