@@ -2,10 +2,11 @@
 //! default 3).
 //!
 //! (a) The cost of one right-hand-side evaluation (and one Jacobian-vector product) of the
-//! compiled orifice/volume chain of `flatten.rs` at 10, 100, 1,000 and 5,000 volumes, in
-//! ns per call and per state, next to a reference measured in the same run: the same
-//! right-hand side written by hand in Rust.
-//! (b) Full runs through `Report::simulate` with each method (BDF, ESDIRK34, TR-BDF2): a
+//! compiled orifice/volume chain of `flatten.rs` at 10, 100, 1,000 and 10,000 volumes, in
+//! ns per call, with each backend (the tape interpreter, the Cranelift JIT, whose compile
+//! time is shown), next to a reference measured in the same run: the same right-hand side
+//! written by hand in Rust. Both backends' derivatives are checked equal bit for bit.
+//! (b) Full runs through `Report::simulate` (default backend) with each method (BDF, ESDIRK34, TR-BDF2): a
 //! 100 Hz PWM-fed volume for 1 s (200 switching instants), and the 100-volume chain filling
 //! from the supply for 20 ms. Prints steps, evaluations, events, wall time and the error
 //! against the exact solution (the PWM volume's piecewise exponential; the chain's steady
@@ -21,6 +22,7 @@ mod common;
 
 use common::{TempModel, best_of, chain, ms};
 use hydrosim::diagnostics::Report;
+use hydrosim::jit::Backend;
 use hydrosim::pipeline::SimulateOptions;
 use hydrosim::runtime::{SimModel, compile};
 use hydrosim::solve::{Method, OdeModel, Stats};
@@ -40,10 +42,18 @@ fn main() {
         runs()
     );
     println!(
-        "  {:>7} {:>11} {:>9} {:>11} {:>9} {:>12} {:>7}",
-        "volumes", "rhs ns", "ns/state", "jvp ns", "ns/state", "by hand ns", "ratio"
+        "  {:>7} {:>10} {:>10} {:>10} {:>10} {:>10} {:>8} {:>8} {:>9}",
+        "volumes",
+        "rhs tape",
+        "rhs jit",
+        "jvp tape",
+        "jvp jit",
+        "by hand",
+        "tape/hand",
+        "jit/hand",
+        "jit ms"
     );
-    for pairs in [10, 100, 1_000, 5_000] {
+    for pairs in [10, 100, 1_000, 10_000] {
         rhs_row(pairs);
     }
     println!(
@@ -54,13 +64,43 @@ fn main() {
     chain_table(100);
 }
 
-/// The compiled chain as the integrator sees it.
-fn sim_model(pairs: usize) -> SimModel {
+/// The compiled chain as the integrator sees it, with the time `backend` took to compile.
+fn sim_model(pairs: usize, backend: Backend) -> (SimModel, Duration) {
     let file = TempModel::new("Gen.mo", &chain(pairs, 1));
     let flat = file.flatten(Some("Gen.Circuit"));
     let a = hydrosim::structure::analyse(&flat).unwrap();
-    let compiled = compile(&flat, &a).unwrap();
-    SimModel::new(compiled, 0.0)
+    let mut compiled = compile(&flat, &a).unwrap();
+    let started = std::time::Instant::now();
+    let notes = hydrosim::jit::select(&mut compiled, backend);
+    assert!(notes.is_empty(), "{notes:?}");
+    (SimModel::new(compiled, 0.0), started.elapsed())
+}
+
+/// Per call of `rhs` and `jvp` in ns, and the derivatives, of the chain on `backend`.
+fn rhs_cost(pairs: usize, backend: Backend) -> (f64, f64, Vec<f64>, Vec<f64>, Duration) {
+    let (model, jit) = sim_model(pairs, backend);
+    let n = model.n_states();
+    let x = start(&model);
+    let (mut dx, v) = (vec![0.0; n], vec![1.0; n]);
+    let rhs = per_call(n, || model.rhs(0.0, black_box(&x), black_box(&mut dx)));
+    model.rhs(0.0, &x, &mut dx);
+    let jvp = per_call(n, || {
+        model.jvp(0.0, black_box(&x), black_box(&v), black_box(&mut dx))
+    });
+    let mut jv = vec![0.0; n];
+    model.jvp(0.0, &x, &v, &mut jv);
+    model.rhs(0.0, &x, &mut dx);
+    (rhs, jvp, dx, jv, jit)
+}
+
+/// The chain's initial state, each pressure raised by 1e3 Pa times its index.
+fn start(model: &SimModel) -> Vec<f64> {
+    let mut x = vec![0.0; model.n_states()];
+    model.initial_state(0.0, &mut x);
+    x.iter_mut()
+        .enumerate()
+        .for_each(|(i, p)| *p += 1e3 * i as f64);
+    x
 }
 
 /// Nanoseconds per call of `f`, over enough calls for about 10^7 state updates.
@@ -71,20 +111,14 @@ fn per_call(n: usize, mut f: impl FnMut()) -> f64 {
 }
 
 fn rhs_row(pairs: usize) {
-    let model = sim_model(pairs);
-    let n = model.n_states();
-    let mut x = vec![0.0; n];
-    model.initial_state(0.0, &mut x);
-    x.iter_mut()
-        .enumerate()
-        .for_each(|(i, p)| *p += 1e3 * i as f64);
-    let (mut dx, v) = (vec![0.0; n], vec![1.0; n]);
-    let rhs = per_call(n, || model.rhs(0.0, black_box(&x), black_box(&mut dx)));
-    let mut by_model = dx.clone();
-    model.rhs(0.0, &x, &mut by_model);
-    let jvp = per_call(n, || {
-        model.jvp(0.0, black_box(&x), black_box(&v), black_box(&mut dx))
-    });
+    let (tape, tape_jvp, by_model, jv_tape, _) = rhs_cost(pairs, Backend::Tape);
+    let (jit, jit_jvp, by_jit, jv_jit, compile) = rhs_cost(pairs, Backend::Jit);
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&by_model), bits(&by_jit), "the backends' rhs differ");
+    assert_eq!(bits(&jv_tape), bits(&jv_jit), "the backends' jvp differ");
+    let n = by_model.len();
+    let x = start(&sim_model(pairs, Backend::Tape).0);
+    let mut dx = vec![0.0; n];
     let by_hand = per_call(n, || chain_rhs(black_box(&x), black_box(&mut dx)));
     chain_rhs(&x, &mut dx);
     let worst = dx
@@ -96,12 +130,11 @@ fn rhs_row(pairs: usize) {
         worst < 1e-9,
         "hand-written rhs disagrees with the model by {worst:e}"
     );
-    let per = |t: f64| t / n as f64;
     println!(
-        "  {n:>7} {rhs:>11.0} {:>9.1} {jvp:>11.0} {:>9.1} {by_hand:>12.0} {:>7.1}",
-        per(rhs),
-        per(jvp),
-        rhs / by_hand
+        "  {n:>7} {tape:>10.0} {jit:>10.0} {tape_jvp:>10.0} {jit_jvp:>10.0} {by_hand:>10.0} {:>8.1} {:>8.2} {:>9.1}",
+        tape / by_hand,
+        jit / by_hand,
+        ms(compile)
     );
 }
 

@@ -17,6 +17,8 @@
 mod codegen;
 mod env;
 mod native;
+#[cfg(test)]
+mod tests;
 
 use std::collections::BTreeMap;
 use std::sync::{Arc, Mutex, Weak};

@@ -17,7 +17,7 @@ mod tape_eval;
 #[cfg(test)]
 mod tape_tests;
 #[cfg(test)]
-mod testgen;
+pub(crate) mod testgen;
 mod walk;
 
 pub use diff::{DiffError, diff, diff_leaf, diff_time, diff_time_with};

@@ -1,0 +1,151 @@
+//! The native code against its oracle, the tape interpreter, on random programs over every
+//! node kind (relations with and without events, logic, `if`, piecewise and transcendental
+//! functions, delays, samples, user calls, assignments that invalidate cached registers):
+//! values, outputs, crossing functions, relation states and tangents, bit for bit. Test
+//! builds only.
+
+use std::sync::Arc;
+
+use proptest::prelude::*;
+
+use super::compile_tapes;
+use crate::symbolic::testgen::{self, NVARS};
+use crate::symbolic::{Ctx, ExprGraph, ExprId, Mode, NativeTape, Step, Tape};
+
+/// Every node an output, and every fifth one assigned to a variable's slot instead, so
+/// later steps see the new value (and recompute what read the old one).
+fn steps_of(ids: &[ExprId]) -> Vec<Step> {
+    let step = |(i, e): (usize, &ExprId)| match i % 5 {
+        4 => Step::Assign {
+            slot: (i as u32 / 5) % NVARS,
+            expr: *e,
+        },
+        _ => Step::Output {
+            index: i as u32,
+            expr: *e,
+        },
+    };
+    ids.iter().enumerate().map(step).collect()
+}
+
+/// What one evaluation left behind.
+#[derive(Debug, PartialEq)]
+struct Result {
+    values: Vec<u64>,
+    outputs: Vec<u64>,
+    crossings: Vec<u64>,
+    relations: Vec<bool>,
+}
+
+fn bits(x: &[f64]) -> Vec<u64> {
+    x.iter().map(|v| v.to_bits()).collect()
+}
+
+/// Evaluates `tape` (with `tangents`: forward mode along them) in `mode`; delays return
+/// their input scaled, calls `testgen::user`, samples alternate.
+fn run(tape: &Tape, xs: &[f64], mode: Mode, held: bool, tangents: Option<&[f64]>) -> Result {
+    let n = tape.relations().len();
+    let mut relations: Vec<bool> = (0..n).map(|k| held && k % 2 == 0).collect();
+    let samples: Vec<bool> = (0..tape.samples().len()).map(|k| k % 2 == 0).collect();
+    let bands = vec![1e-9; n];
+    let mut delay = |k: u32, x: f64, t: f64| 0.5 * x + t * k as f64;
+    let mut call = |k: u32, a: &[f64]| testgen::user(k, a);
+    let mut slope = |k: u32, dx: f64, t: f64, dt: f64| dx * (1.0 - dt) + t * k as f64;
+    let mut ctx = Ctx {
+        time: xs[6],
+        mode,
+        relations: &mut relations,
+        samples: &samples,
+        bands: &bands,
+        initial: held,
+        terminal: !held,
+        delay: &mut delay,
+        call: &mut call,
+        delay_slope: if held { Some(&mut slope) } else { None },
+    };
+    let mut values = xs[..6].to_vec();
+    let mut outputs = vec![0.0; tape.outputs()];
+    let mut crossings = vec![0.0; n];
+    let mut s = tape.scratch();
+    match tangents {
+        Some(seed) => {
+            let mut t = seed.to_vec();
+            let mut dout = vec![0.0; tape.outputs()];
+            tape.eval_tangent(
+                &mut s,
+                &mut values,
+                &mut t,
+                &mut outputs,
+                &mut dout,
+                &mut ctx,
+            )
+            .unwrap();
+            values.extend(t);
+            outputs.extend(dout);
+        }
+        None => tape
+            .eval_crossings(&mut s, &mut values, &mut outputs, &mut crossings, &mut ctx)
+            .unwrap(),
+    }
+    Result {
+        values: bits(&values),
+        outputs: bits(&outputs),
+        crossings: bits(&crossings),
+        relations,
+    }
+}
+
+fn op() -> impl Strategy<Value = testgen::Op> {
+    (
+        any::<u8>(),
+        any::<u16>(),
+        any::<u16>(),
+        any::<u16>(),
+        -2.0..2.0f64,
+    )
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    #[test]
+    fn native_code_computes_the_interpreters_bits(
+        prog in prop::collection::vec(op(), 1..60),
+        xs in prop::array::uniform7(-2.0..2.0f64),
+        seed in prop::array::uniform6(-1.0..1.0f64),
+        smooth in any::<bool>(),
+    ) {
+        let mut g = ExprGraph::new();
+        let ids = testgen::build(&mut g, &prog, smooth);
+        let tape = Tape::compile(&g, &steps_of(&ids), &testgen::slot_of).unwrap();
+        let code = compile_tapes(&[&tape]).unwrap().remove(0).unwrap();
+        let mut native = tape.clone();
+        native.set_native(Some(code as Arc<dyn NativeTape>));
+        for (mode, held, tangents) in [
+            (Mode::Event, false, None),
+            (Mode::Continuous, true, None),
+            (Mode::Continuous, false, Some(&seed[..])),
+            (Mode::Continuous, true, Some(&seed[..])),
+        ] {
+            let want = run(&tape, &xs, mode, held, tangents);
+            let got = run(&native, &xs, mode, held, tangents);
+            prop_assert_eq!(got, want, "{:?} held {} tangents {:?}", mode, held, tangents);
+        }
+    }
+}
+
+/// A tape with no instructions at all compiles and runs (the discrete tape of a model
+/// without discrete parts).
+#[test]
+fn an_empty_tape_runs_natively() {
+    let g = ExprGraph::new();
+    let tape = Tape::compile(&g, &[], &testgen::slot_of).unwrap();
+    let code = compile_tapes(&[&tape]).unwrap().remove(0).unwrap();
+    let mut native = tape.clone();
+    native.set_native(Some(code as Arc<dyn NativeTape>));
+    let xs = [0.0; 7];
+    assert_eq!(
+        run(&native, &xs, Mode::Event, false, None),
+        run(&tape, &xs, Mode::Event, false, None)
+    );
+}
