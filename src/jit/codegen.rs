@@ -38,15 +38,24 @@ pub fn signature(kind: Kind, ptr: Type, cc: CallConv) -> Signature {
 #[derive(Clone, Debug)]
 pub struct Unsupported(pub String);
 
+/// What a register holds while the function is built. Constants are materialised at each
+/// use, not once at the entry: a value defined at the entry and used throughout a large
+/// tape would be live across all of it, which costs the register allocator (superlinearly)
+/// and the code spills.
+#[derive(Clone, Copy)]
+enum Reg {
+    Unset,
+    Const(f64),
+    Value(Value),
+}
+
 struct Emitter<'f> {
     b: FunctionBuilder<'f>,
     ptr: Type,
     cc: CallConv,
     params: Vec<Value>,
-    regs: Vec<Option<Value>>,
+    regs: Vec<Reg>,
     dregs: Vec<Option<Value>>,
-    zero: Value,
-    one: Value,
     sigs: Vec<(&'static str, SigRef)>,
     args: Option<StackSlot>,
 }
@@ -67,27 +76,22 @@ pub fn build(
     b.switch_to_block(entry);
     b.seal_block(entry);
     let params = b.block_params(entry).to_vec();
-    let (code, call_args, consts, n_regs) = tape.program();
-    let zero = b.ins().f64const(0.0);
-    let one = b.ins().f64const(1.0);
+    let program = tape.program();
     let mut e = Emitter {
         b,
         ptr,
         cc,
         params,
-        regs: vec![None; n_regs],
-        dregs: vec![None; n_regs],
-        zero,
-        one,
+        regs: vec![Reg::Unset; program.registers],
+        dregs: vec![None; program.registers],
         sigs: Vec::new(),
         args: None,
     };
-    for &(r, c) in consts {
-        let v = e.b.ins().f64const(c);
-        e.set(r, v, Some(zero))?;
+    for &(r, c) in program.consts {
+        *e.regs.get_mut(r as usize).ok_or_else(|| bad_register(r))? = Reg::Const(c);
     }
-    for ins in code {
-        e.instr(kind, ins.dst, ins.op, call_args)?;
+    for ins in program.code {
+        e.instr(kind, ins.dst, ins.op, program.call_args)?;
     }
     e.b.ins().return_(&[]);
     e.b.finalize(config);
@@ -96,29 +100,34 @@ pub fn build(
 
 impl Emitter<'_> {
     fn set(&mut self, r: u32, v: Value, dv: Option<Value>) -> Result<(), Unsupported> {
-        let slot = self
-            .regs
-            .get_mut(r as usize)
-            .ok_or_else(|| bad_register(r))?;
-        *slot = Some(v);
+        let slot = (self.regs.get_mut(r as usize)).ok_or_else(|| bad_register(r))?;
+        *slot = Reg::Value(v);
         self.dregs[r as usize] = dv;
         Ok(())
     }
 
-    fn r(&self, r: u32) -> Result<Value, Unsupported> {
-        self.regs
-            .get(r as usize)
-            .copied()
-            .flatten()
-            .ok_or_else(|| bad_register(r))
+    fn r(&mut self, r: u32) -> Result<Value, Unsupported> {
+        match self.regs.get(r as usize) {
+            Some(Reg::Value(v)) => Ok(*v),
+            Some(Reg::Const(c)) => Ok(self.b.ins().f64const(*c)),
+            _ => Err(bad_register(r)),
+        }
     }
 
-    fn t(&self, r: u32) -> Result<Value, Unsupported> {
-        self.dregs
-            .get(r as usize)
-            .copied()
-            .flatten()
-            .ok_or_else(|| bad_register(r))
+    /// A register's tangent (a constant's is 0).
+    fn t(&mut self, r: u32) -> Result<Value, Unsupported> {
+        match self.regs.get(r as usize) {
+            Some(Reg::Const(_)) => Ok(self.zero()),
+            _ => (self.dregs.get(r as usize).copied().flatten()).ok_or_else(|| bad_register(r)),
+        }
+    }
+
+    fn zero(&mut self) -> Value {
+        self.b.ins().f64const(0.0)
+    }
+
+    fn one(&mut self) -> Value {
+        self.b.ins().f64const(1.0)
     }
 
     fn instr(
@@ -132,15 +141,27 @@ impl Emitter<'_> {
         let (values, outputs) = (self.params[1], self.params[if tangent { 3 } else { 2 }]);
         match op {
             Op::Store(slot, src) => {
-                self.store(self.r(src)?, values, slot);
+                {
+                    let v = self.r(src)?;
+                    self.store(v, values, slot);
+                }
                 if tangent {
-                    self.store(self.t(src)?, self.params[2], slot);
+                    {
+                        let v = self.t(src)?;
+                        self.store(v, self.params[2], slot);
+                    }
                 }
             }
             Op::Out(i, src) => {
-                self.store(self.r(src)?, outputs, i);
+                {
+                    let v = self.r(src)?;
+                    self.store(v, outputs, i);
+                }
                 if tangent {
-                    self.store(self.t(src)?, self.params[4], i);
+                    {
+                        let v = self.t(src)?;
+                        self.store(v, self.params[4], i);
+                    }
                 }
             }
             Op::Load(slot) if tangent => {
@@ -181,11 +202,13 @@ impl Emitter<'_> {
 
     /// 1.0 if `cond` (an i8 truth value) else 0.0.
     fn b2f(&mut self, cond: Value) -> Value {
-        self.b.ins().select(cond, self.one, self.zero)
+        let (one, zero) = (self.one(), self.zero());
+        self.b.ins().select(cond, one, zero)
     }
 
     fn nonzero(&mut self, x: Value) -> Value {
-        self.b.ins().fcmp(FloatCC::NotEqual, x, self.zero)
+        let zero = self.zero();
+        self.b.ins().fcmp(FloatCC::NotEqual, x, zero)
     }
 
     /// The value of an instruction other than a store or an output.
@@ -237,7 +260,8 @@ impl Emitter<'_> {
             }
             Op::Not(a) => {
                 let a = self.r(a)?;
-                let c = self.b.ins().fcmp(FloatCC::Equal, a, self.zero);
+                let zero = self.zero();
+                let c = self.b.ins().fcmp(FloatCC::Equal, a, zero);
                 self.b2f(c)
             }
             Op::If(c, a, b) => {
@@ -261,7 +285,7 @@ impl Emitter<'_> {
                 self.call("delay", env::delay as *const () as usize, &args)
             }
             Op::Call(f, start, len) => self.user_call(f, start, len, call_args)?,
-            Op::Store(..) | Op::Out(..) => self.zero,
+            Op::Store(..) | Op::Out(..) => self.zero(),
         })
     }
 
@@ -292,11 +316,13 @@ impl Emitter<'_> {
             Fn1::Ceil => self.b.ins().ceil(x),
             Fn1::Floor | Fn1::Integer => self.b.ins().floor(x),
             Fn1::Sign => {
-                let pos = self.b.ins().fcmp(FloatCC::GreaterThan, x, self.zero);
-                let neg = self.b.ins().fcmp(FloatCC::LessThan, x, self.zero);
+                let zero = self.zero();
+                let pos = self.b.ins().fcmp(FloatCC::GreaterThan, x, zero);
+                let neg = self.b.ins().fcmp(FloatCC::LessThan, x, zero);
                 let minus = self.b.ins().f64const(-1.0);
-                let low = self.b.ins().select(neg, minus, self.zero);
-                self.b.ins().select(pos, self.one, low)
+                let low = self.b.ins().select(neg, minus, zero);
+                let one = self.one();
+                self.b.ins().select(pos, one, low)
             }
             _ => {
                 let f = self.b.ins().iconst(types::I32, code_of(&FN1, &f) as i64);
@@ -437,7 +463,7 @@ impl Emitter<'_> {
                 let args = [self.params[0], f, addr, dargs, n];
                 self.call("call_t", env::call_t as *const () as usize, &args)
             }
-            _ => self.zero,
+            _ => self.zero(),
         })
     }
 }

@@ -7,12 +7,18 @@
 //! neither fuses multiply-adds nor reassociates), and everything not inline calls the
 //! interpreter's own functions (`env`), so both agree bit for bit (`tests/jit.rs`).
 //!
-//! Shape, chosen by measurement (benches/simulate.rs, docs in the module `codegen`): one
-//! function per tape and per kind (values; values with tangents), registers as SSA values.
+//! Shape, chosen by measurement (benches/simulate.rs, the orifice/volume chain): one
+//! function per tape and kind (values; values with tangents), registers as SSA values.
 //! Per tape because a tape is already one block of the BLT (or all explicit ones), the unit
-//! the engine evaluates; splitting it further only adds calls and spills of registers to
-//! memory, and compiling the whole 10,000-state chain as one function stays well under the
-//! cost of analysing it. Reads the compiled model; writes only its tapes' native code.
+//! the engine evaluates; splitting it further would add calls and spill registers to memory
+//! at every cut. The RHS per call, measured on 2 shared cores (load 10-25, so absolute
+//! numbers vary 2x between runs; the ratios are within one run): tape/JIT 6-8x at 100 to
+//! 10,000 volumes, JIT/hand-written 2.3x at 100 and 5x at 10,000 volumes (the rest is the
+//! engine around the tape: the state copied into 3n slots, the segments' loop). The cost is
+//! the compile time, about linear in the tape: 78 ms at 100 volumes, 0.65 s at 1,000, 4.7 s
+//! at 10,000 (opt_level none with constants materialised at their uses: 2-3x less than
+//! opt_level speed with constants at the entry, for equal run time within the noise).
+//! Reads the compiled model; writes only its tapes' native code.
 
 mod codegen;
 mod env;

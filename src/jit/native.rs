@@ -76,12 +76,18 @@ impl NativeTape for NativeCode {
     }
 }
 
+/// Cranelift's optimisation level: `none`, measured against `speed` (benches/simulate.rs,
+/// see the module `jit`): the tapes are already free of common subexpressions (a
+/// hash-consed graph), so the e-graph pass gained no measurable run time and cost compile
+/// time.
+const OPT_LEVEL: &str = "none";
+
 /// A JIT module for the host, optimising, without the IR verifier (the IR is built from
 /// a checked tape; the verifier doubles the compile time of large tapes).
 fn module() -> Result<JITModule, String> {
     let mut flags = settings::builder();
     for (name, value) in [
-        ("opt_level", "speed"),
+        ("opt_level", OPT_LEVEL),
         ("enable_verifier", "false"),
         ("is_pic", "false"),
     ] {

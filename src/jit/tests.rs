@@ -1,8 +1,8 @@
 //! The native code against its oracle, the tape interpreter, on random programs over every
 //! node kind (relations with and without events, logic, `if`, piecewise and transcendental
 //! functions, delays, samples, user calls, assignments that invalidate cached registers):
-//! values, outputs, crossing functions, relation states and tangents, bit for bit. Test
-//! builds only.
+//! values, outputs, crossing functions, relation states and tangents, bit for bit (NaNs
+//! compared as NaN, see [`bits`]). Test builds only.
 
 use std::sync::Arc;
 
@@ -37,8 +37,13 @@ struct Result {
     relations: Vec<bool>,
 }
 
+/// The bits of each value, every NaN as one: IEEE 754 leaves which NaN operand a binary
+/// operation propagates (and so the sign of a NaN result) to the hardware's operand order,
+/// which the two compilers' register allocations choose differently. Results still print
+/// the same (`NaN`).
 fn bits(x: &[f64]) -> Vec<u64> {
-    x.iter().map(|v| v.to_bits()).collect()
+    let canonical = |v: &f64| if v.is_nan() { f64::NAN } else { *v };
+    x.iter().map(|v| canonical(v).to_bits()).collect()
 }
 
 /// Evaluates `tape` (with `tangents`: forward mode along them) in `mode`; delays return

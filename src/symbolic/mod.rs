@@ -25,7 +25,7 @@ pub use expr_graph::{ExprGraph, apply_fn1, apply_fn2, relation_holds};
 pub use isolate::{Solvability, solve_for, solve_for_node};
 pub use node::{Const, Crossing, ExprId, Fn1, Fn2, Node, Relation};
 pub use print::{to_text, to_text_with};
-pub use tape::{DelayInfo, Instr, Op, RelationInfo, SampleInfo, Step, Tape, TapeError};
+pub use tape::{DelayInfo, Instr, Op, Program, RelationInfo, SampleInfo, Step, Tape, TapeError};
 pub use tape_eval::{
     Ctx, EvalError, Mode, NativeTape, Scratch, crossing, fn1_tangent, fn2_tangent, pow_tangent,
 };

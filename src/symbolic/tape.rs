@@ -110,6 +110,15 @@ pub struct Instr {
     pub op: Op,
 }
 
+/// A tape's program as the native backend reads it ([`Tape::program`]).
+pub struct Program<'a> {
+    pub code: &'a [Instr],
+    pub call_args: &'a [u32],
+    /// Registers holding constants, with their values.
+    pub consts: &'a [(u32, f64)],
+    pub registers: usize,
+}
+
 /// A compiled set of steps. Evaluate with [`Tape::eval`] / [`Tape::eval_tangent`].
 #[derive(Clone, Debug)]
 pub struct Tape {
@@ -185,8 +194,13 @@ impl Tape {
 
     /// The program, for the native backend: instructions, the argument registers of
     /// calls, the constant registers with their values, and the number of registers.
-    pub fn program(&self) -> (&[Instr], &[u32], &[(u32, f64)], usize) {
-        (&self.code, &self.call_args, &self.consts, self.n_regs)
+    pub fn program(&self) -> Program<'_> {
+        Program {
+            code: &self.code,
+            call_args: &self.call_args,
+            consts: &self.consts,
+            registers: self.n_regs,
+        }
     }
 
     /// Identifies the tape across clones (a compiled model copied per sweep point).
