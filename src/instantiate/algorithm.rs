@@ -338,7 +338,7 @@ impl<'a> Instantiator<'a> {
     /// The value an assigned variable has before its first assignment (spec 11.1.2):
     /// `pre(v)` for a discrete variable, its `start` value otherwise.
     fn initial_value(&self, v: VarId, in_when: bool) -> FlatExpr {
-        let var = &self.model.variables[v.0 as usize];
+        let var = &self.flat.model.variables[v.0 as usize];
         let discrete = var.variability == Variability::Discrete || var.ty != ScalarType::Real;
         if discrete || in_when {
             return FlatExpr::Builtin(BuiltinCall::Pre, vec![FlatExpr::Var(v)]);

@@ -36,6 +36,7 @@ impl<'a> Instantiator<'a> {
     /// unknown; each scalar equation counts one (an if-equation counts its first branch).
     pub(crate) fn check_balance(&mut self, span: Span) {
         let unknown: Vec<bool> = self
+            .flat
             .model
             .variables
             .iter()
@@ -53,17 +54,23 @@ impl<'a> Instantiator<'a> {
             .map(|k| unknown[k] && !given[k])
             .collect();
         let unknowns = unknown.iter().filter(|&&u| u).count();
-        let equations: usize = self.model.equations.iter().map(|e| count(&e.kind)).sum();
+        let equations: usize = self
+            .flat
+            .model
+            .equations
+            .iter()
+            .map(|e| count(&e.kind))
+            .sum();
         if equations == unknowns {
             return;
         }
-        let mut used = vec![false; self.model.variables.len()];
-        for e in &self.model.equations {
+        let mut used = vec![false; self.flat.model.variables.len()];
+        for e in &self.flat.model.equations {
             mark(&e.kind, &mut used);
         }
         let free = (0..unknown.len())
             .filter(|&k| unknown[k] && !used[k])
-            .map(|k| self.model.variables[k].name.clone())
+            .map(|k| self.flat.model.variables[k].name.clone())
             .collect();
         let culprits = self.unbalanced_components(&unknown);
         let kind = InstErrorKind::Unbalanced {
@@ -79,8 +86,8 @@ impl<'a> Instantiator<'a> {
     /// itself or an `input` inside one of its own connectors (the same rule as the local
     /// counts at the root).
     fn top_level_inputs(&self) -> Vec<bool> {
-        let mut given = vec![false; self.model.variables.len()];
-        for (k, var) in self.var_of.iter().enumerate() {
+        let mut given = vec![false; self.flat.model.variables.len()];
+        for (k, var) in self.tree.var_of.iter().enumerate() {
             let Some(v) = *var else { continue };
             let id = InstanceId(k as u32);
             let (mut child, mut input) = (id, false);
@@ -99,23 +106,23 @@ impl<'a> Instantiator<'a> {
     /// The deepest components of model or block classes whose own counts differ.
     fn unbalanced_components(&self, unknown: &[bool]) -> Vec<Unbalanced> {
         let mut local = self.local_counts(unknown);
-        let mut wrong = vec![false; self.instances.len()];
-        for k in 1..self.instances.len() {
+        let mut wrong = vec![false; self.tree.instances.len()];
+        for k in 1..self.tree.instances.len() {
             let id = InstanceId(k as u32);
             if self.counted(id) {
                 local[k].equations += self.connection_count(&local[k]);
                 wrong[k] = local[k].unknowns != local[k].equations;
             }
         }
-        let mut above_wrong = vec![false; self.instances.len()];
-        for k in (0..self.instances.len()).filter(|&k| wrong[k]) {
+        let mut above_wrong = vec![false; self.tree.instances.len()];
+        for k in (0..self.tree.instances.len()).filter(|&k| wrong[k]) {
             let mut at = self.instance(InstanceId(k as u32)).parent;
             while let Some(p) = at {
                 above_wrong[p.0 as usize] = true;
                 at = self.instance(p).parent;
             }
         }
-        (0..self.instances.len())
+        (0..self.tree.instances.len())
             .filter(|&k| wrong[k] && !above_wrong[k])
             .map(|k| {
                 let instance = self.instance(InstanceId(k as u32));
@@ -151,24 +158,24 @@ impl<'a> Instantiator<'a> {
     /// Unknowns, written equations, interface equations, joins and inner flows of every
     /// instance's subtree.
     fn local_counts(&self, unknown: &[bool]) -> Vec<Local> {
-        let mut local = vec![Local::default(); self.instances.len()];
-        let by_path: BTreeMap<&str, InstanceId> = (0..self.instances.len())
-            .map(|k| (self.instances[k].path.as_str(), InstanceId(k as u32)))
+        let mut local = vec![Local::default(); self.tree.instances.len()];
+        let by_path: BTreeMap<&str, InstanceId> = (0..self.tree.instances.len())
+            .map(|k| (self.tree.instances[k].path.as_str(), InstanceId(k as u32)))
             .collect();
-        for e in &self.model.equations[..self.own_equations] {
+        for e in &self.flat.model.equations[..self.flat.own_equations] {
             if let Some(&i) = by_path.get(e.origin.component.as_str()) {
                 let n = count(&e.kind);
                 self.for_self_and_ancestors(i, |a| local[a.0 as usize].equations += n);
             }
         }
-        for (k, join) in self.connections.joins().iter().enumerate() {
+        for (k, join) in self.wiring.sets.joins().iter().enumerate() {
             self.for_self_and_ancestors(join.scope, |a| local[a.0 as usize].joins.push(k));
         }
-        for (k, var) in self.var_of.iter().enumerate() {
+        for (k, var) in self.tree.var_of.iter().enumerate() {
             let Some(v) = *var else { continue };
             let id = InstanceId(k as u32);
             let is_unknown = unknown[v.0 as usize];
-            let flow = self.model.variable(v).connection == Connection::Flow;
+            let flow = self.flat.model.variable(v).connection == Connection::Flow;
             let mut input = false;
             let mut child = id;
             let mut at = self.instance(id).parent;
@@ -211,7 +218,7 @@ impl<'a> Instantiator<'a> {
     /// two sets, one sum per set of flows, `f = 0` for inner flows no join reaches from
     /// inside.
     fn connection_count(&self, local: &Local) -> usize {
-        let connections = self.connections.among(&local.joins);
+        let connections = self.wiring.sets.among(&local.joins);
         let set_equations: usize = connections
             .sets()
             .into_iter()
@@ -230,7 +237,7 @@ impl<'a> Instantiator<'a> {
         let mut vars: Vec<VarId> = set.into_iter().map(|(v, _)| v).collect();
         if vars
             .iter()
-            .any(|&v| self.model.variable(v).connection == Connection::Flow)
+            .any(|&v| self.flat.model.variable(v).connection == Connection::Flow)
         {
             return 1;
         }

@@ -31,12 +31,13 @@ impl<'a> Instantiator<'a> {
         match self.condition_value(condition, scope) {
             Some(true) => true,
             Some(false) => {
-                self.disabled
+                self.tree
+                    .disabled
                     .push((parent, decl.name.name.clone(), decl.span));
                 false
             }
             None => {
-                self.broken.push((parent, decl.name.name.clone()));
+                self.tree.broken.push((parent, decl.name.name.clone()));
                 false
             }
         }
@@ -92,10 +93,12 @@ impl<'a> Instantiator<'a> {
     pub(crate) fn disabled_in(&self, start: InstanceId, r: &ComponentRef) -> Option<String> {
         // Most references name no disabled component at all: the walk below, which visits
         // every element of the arrays on the way, is only for those that might.
-        let may = r
-            .parts
-            .iter()
-            .any(|p| self.disabled.iter().any(|(_, n, _)| *n == p.ident.name));
+        let may = r.parts.iter().any(|p| {
+            self.tree
+                .disabled
+                .iter()
+                .any(|(_, n, _)| *n == p.ident.name)
+        });
         if !may {
             return None;
         }
@@ -123,7 +126,8 @@ impl<'a> Instantiator<'a> {
     }
 
     pub(crate) fn is_disabled(&self, parent: InstanceId, name: &str) -> bool {
-        self.disabled
+        self.tree
+            .disabled
             .iter()
             .any(|(p, n, _)| *p == parent && n == name)
     }
@@ -136,6 +140,7 @@ impl<'a> Instantiator<'a> {
         span: crate::syntax::ast::Span,
     ) {
         let declared = self
+            .tree
             .disabled
             .iter()
             .find(|(p, n, _)| *p == parent && n == name)

@@ -19,7 +19,7 @@ use super::error::InstErrorKind;
 use super::tree::{InstanceId, InstanceKind};
 
 impl<'a> Instantiator<'a> {
-    /// The connection sets of every pending `connect` (kept in `self.connections`), their
+    /// The connection sets of every pending `connect` (kept in `self.wiring.sets`), their
     /// equations, and `f = 0` for the open flows.
     pub(crate) fn connect_equations(&mut self) {
         let connections = ConnectionSets::of(self.pending_joins());
@@ -31,13 +31,13 @@ impl<'a> Instantiator<'a> {
             self.one_set(&set.elements, origin);
         }
         self.open_flows(&connections);
-        self.connections = connections;
+        self.wiring.sets = connections;
     }
 
     /// The pairs of connector variables the pending `connect`s join, in the order written.
     fn pending_joins(&mut self) -> Vec<Join> {
         let mut joins = Vec::new();
-        for pending in std::mem::take(&mut self.pending) {
+        for pending in std::mem::take(&mut self.wiring.pending) {
             if pending.from.ids.len() != pending.to.ids.len() {
                 let kind = InstErrorKind::ShapeMismatch {
                     what: "the two sides of `connect`".into(),
@@ -68,20 +68,20 @@ impl<'a> Instantiator<'a> {
     fn one_set(&mut self, set: &[Element], origin: Origin) {
         if set
             .iter()
-            .any(|(v, _)| self.model.variable(*v).connection == Connection::Stream)
+            .any(|(v, _)| self.flat.model.variable(*v).connection == Connection::Stream)
         {
             self.unsupported("`stream` variables in connections", origin.span);
             return;
         }
         let flow = set
             .iter()
-            .any(|(v, _)| self.model.variable(*v).connection == Connection::Flow);
+            .any(|(v, _)| self.flat.model.variable(*v).connection == Connection::Flow);
         if flow {
             let terms = set
                 .iter()
                 .map(|(v, inside)| (if *inside { 1.0 } else { -1.0 }, *v))
                 .collect();
-            self.model.equations.push(Equation {
+            self.flat.model.equations.push(Equation {
                 kind: EquationKind::FlowSum(terms),
                 origin,
             });
@@ -91,7 +91,7 @@ impl<'a> Instantiator<'a> {
         vars.dedup();
         for pair in vars.windows(2) {
             let kind = EquationKind::Equal(FlatExpr::Var(pair[0]), FlatExpr::Var(pair[1]));
-            self.model.equations.push(Equation {
+            self.flat.model.equations.push(Equation {
                 kind,
                 origin: origin.clone(),
             });
@@ -100,9 +100,9 @@ impl<'a> Instantiator<'a> {
 
     /// `f = 0` for each flow variable of a connector that no `connect` reaches from outside.
     fn open_flows(&mut self, connections: &ConnectionSets) {
-        for k in 0..self.model.variables.len() {
+        for k in 0..self.flat.model.variables.len() {
             let v = VarId(k as u32);
-            let variable = self.model.variable(v);
+            let variable = self.flat.model.variable(v);
             if variable.connection != Connection::Flow || connections.contains(&(v, true)) {
                 continue;
             }
@@ -111,7 +111,7 @@ impl<'a> Instantiator<'a> {
                 span: variable.origin.span,
             };
             let kind = EquationKind::Equal(FlatExpr::Var(v), FlatExpr::real(0.0));
-            self.model.equations.push(Equation { kind, origin });
+            self.flat.model.equations.push(Equation { kind, origin });
         }
     }
 
@@ -180,7 +180,7 @@ impl<'a> Instantiator<'a> {
     /// The scalars of an instance with their names relative to it.
     pub(crate) fn leaves(&self, id: InstanceId, prefix: &str) -> Vec<(String, VarId)> {
         match self.instance(id).kind {
-            InstanceKind::Scalar(_) => self.var_of[id.0 as usize]
+            InstanceKind::Scalar(_) => self.tree.var_of[id.0 as usize]
                 .map(|v| (prefix.to_string(), v))
                 .into_iter()
                 .collect(),

@@ -122,7 +122,10 @@ impl<'a> Instantiator<'a> {
                 FlatExpr::Literal(Literal::Integer(i64::from(*index))),
             )),
             FlatExpr::Var(v)
-                if matches!(self.model.variable(*v).ty, ScalarType::Enumeration { .. }) =>
+                if matches!(
+                    self.flat.model.variable(*v).ty,
+                    ScalarType::Enumeration { .. }
+                ) =>
             {
                 Some(Shaped::scalar(FlatExpr::Builtin(
                     crate::flat::BuiltinCall::Ordinal,
@@ -142,7 +145,7 @@ impl Instantiator<'_> {
     /// What a non-enumeration argument is, for the message.
     fn kind_text(&self, x: &FlatExpr) -> String {
         match x {
-            FlatExpr::Var(v) => match &self.model.variable(*v).ty {
+            FlatExpr::Var(v) => match &self.flat.model.variable(*v).ty {
                 ScalarType::Real => "a Real variable".into(),
                 ScalarType::Integer => "an Integer variable".into(),
                 ScalarType::Boolean => "a Boolean variable".into(),

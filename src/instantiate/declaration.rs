@@ -46,11 +46,11 @@ impl<'a> Instantiator<'a> {
         }
         let Some((kind, dims, modifier)) = self.shape(parent, class, clause, decl, modifier) else {
             // Already reported; uses of the component would only repeat it.
-            self.broken.push((parent, decl.name.name.clone()));
+            self.tree.broken.push((parent, decl.name.name.clone()));
             return;
         };
         if self.too_large(&dims, decl) {
-            self.broken.push((parent, decl.name.name.clone()));
+            self.tree.broken.push((parent, decl.name.name.clone()));
             return;
         }
         let description: String = decl
@@ -114,7 +114,7 @@ impl<'a> Instantiator<'a> {
     /// Whether the declaration's elements would pass the instance limit (then reported).
     fn too_large(&mut self, dims: &[usize], decl: &ComponentDecl) -> bool {
         let elements = dims.iter().product::<usize>() as u128;
-        let size = self.instances.len() as u128 + elements;
+        let size = self.tree.instances.len() as u128 + elements;
         if size <= MAX_INSTANCES as u128 {
             return false;
         }
@@ -164,7 +164,7 @@ impl<'a> Instantiator<'a> {
             InstanceKind::Scalar(_) => {
                 let type_modifier = self.type_modifier(d.parent, d.class, d.clause, d.decl.span);
                 let child = self.add_instance(instance);
-                self.instances[child.0 as usize].modifier =
+                self.tree.instances[child.0 as usize].modifier =
                     element_modifier.merged_over(type_modifier);
             }
             InstanceKind::Composite { class, .. } => {

@@ -29,9 +29,9 @@ pub struct PendingConnect {
 
 impl<'a> Instantiator<'a> {
     pub(crate) fn translate_equations(&mut self) {
-        for k in 0..self.instances.len() {
+        for k in 0..self.tree.instances.len() {
             let id = InstanceId(k as u32);
-            for source in self.instances[k].equations.clone() {
+            for source in self.tree.instances[k].equations.clone() {
                 let scope = Scope {
                     instance: Some(id),
                     class: source.class,
@@ -47,9 +47,9 @@ impl<'a> Instantiator<'a> {
                 for mut eq in out {
                     eq.origin.component = origin_component.clone();
                     if source.initial {
-                        self.model.initial_equations.push(eq);
+                        self.flat.model.initial_equations.push(eq);
                     } else {
-                        self.model.equations.push(eq);
+                        self.flat.model.equations.push(eq);
                     }
                 }
             }
@@ -398,7 +398,8 @@ impl<'a> Instantiator<'a> {
             return;
         };
         let through_outer = |r: &ast::ComponentRef| {
-            self.outers
+            self.tree
+                .outers
                 .contains_key(&(instance, r.parts[0].ident.name.clone()))
         };
         if through_outer(from) || through_outer(to) {
@@ -415,7 +416,7 @@ impl<'a> Instantiator<'a> {
         ) else {
             return;
         };
-        self.pending.push(PendingConnect {
+        self.wiring.pending.push(PendingConnect {
             scope: instance,
             from: a,
             to: b,
@@ -463,7 +464,7 @@ impl<'a> Instantiator<'a> {
                 }
             }
         }
-        self.model.experiment = experiment;
+        self.flat.model.experiment = experiment;
     }
 }
 

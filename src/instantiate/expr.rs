@@ -525,9 +525,9 @@ impl<'a> Instantiator<'a> {
         }
         let scalars = self.all_scalars(args, name, span)?;
         let full = self.library.full_name(class);
-        if !self.model.functions.iter().any(|f| f.name == full) {
+        if !self.flat.model.functions.iter().any(|f| f.name == full) {
             let definition = self.self_contained_function(class)?;
-            self.model.functions.push(crate::flat::FlatFunction {
+            self.flat.model.functions.push(crate::flat::FlatFunction {
                 name: full.clone(),
                 definition,
             });

@@ -14,17 +14,17 @@ use super::tree::{InstanceId, InstanceKind};
 
 impl<'a> Instantiator<'a> {
     pub(crate) fn emit_variables(&mut self) {
-        self.var_of = vec![None; self.instances.len()];
-        for k in 0..self.instances.len() {
+        self.tree.var_of = vec![None; self.tree.instances.len()];
+        for k in 0..self.tree.instances.len() {
             let id = InstanceId(k as u32);
             if let InstanceKind::Scalar(ty) = self.instance(id).kind.clone() {
                 let variable = self.bare_variable(id, ty);
-                self.var_of[k] = Some(self.model.add_variable(variable));
+                self.tree.var_of[k] = Some(self.flat.model.add_variable(variable));
             }
         }
-        for k in 0..self.instances.len() {
-            if let Some(v) = self.var_of[k] {
-                let mut modifier = self.instances[k].modifier.clone();
+        for k in 0..self.tree.instances.len() {
+            if let Some(v) = self.tree.var_of[k] {
+                let mut modifier = self.tree.instances[k].modifier.clone();
                 let fixed = self
                     .structural_values
                     .borrow()
@@ -36,7 +36,7 @@ impl<'a> Instantiator<'a> {
                 }
                 self.fill_variable(v, &modifier);
                 if fixed.is_some() {
-                    self.model.variables[v.0 as usize].binding = fixed;
+                    self.flat.model.variables[v.0 as usize].binding = fixed;
                 }
             }
         }
@@ -122,7 +122,7 @@ impl<'a> Instantiator<'a> {
                         .collect::<Vec<_>>();
                     let suggestions =
                         super::error::suggestions(name, known.iter().map(String::as_str));
-                    let class = format!("{:?}", self.model.variable(v).ty);
+                    let class = format!("{:?}", self.flat.model.variable(v).ty);
                     let kind = super::InstErrorKind::UnknownModifier {
                         name: name.clone(),
                         class,
@@ -132,7 +132,7 @@ impl<'a> Instantiator<'a> {
                 }
             }
         }
-        let variable = &mut self.model.variables[v.0 as usize];
+        let variable = &mut self.flat.model.variables[v.0 as usize];
         variable.binding = binding;
         variable.attributes = attributes;
     }
@@ -151,11 +151,11 @@ impl<'a> Instantiator<'a> {
             m.scope.instance,
             m.scope.class,
         );
-        let shaped = match self.element_cache.get(&key) {
+        let shaped = match self.flat.element_cache.get(&key) {
             Some(known) => known.clone(),
             None => {
                 let shaped = self.translate(m.expr, m.scope, &Locals::default());
-                self.element_cache.insert(key, shaped.clone());
+                self.flat.element_cache.insert(key, shaped.clone());
                 shaped
             }
         }?;

@@ -56,9 +56,9 @@ impl<'a> Instantiator<'a> {
                 span: decl.span,
             };
             if self.check_outer(&outer) {
-                self.outers.insert(key, outer);
+                self.tree.outers.insert(key, outer);
             } else {
-                self.broken.push(key);
+                self.tree.broken.push(key);
             }
         }
     }
@@ -66,7 +66,7 @@ impl<'a> Instantiator<'a> {
     /// The instances an `outer` name of instance `id` refers to: the `inner` component of
     /// that name in the nearest enclosing instance.
     pub(crate) fn resolve_outer(&self, id: InstanceId, name: &str) -> Option<&Vec<InstanceId>> {
-        if !self.outers.contains_key(&(id, name.to_string())) {
+        if !self.tree.outers.contains_key(&(id, name.to_string())) {
             return None;
         }
         let a = self.enclosing_inner(id, name)?;
@@ -77,7 +77,7 @@ impl<'a> Instantiator<'a> {
     fn enclosing_inner(&self, id: InstanceId, name: &str) -> Option<InstanceId> {
         let mut at = self.instance(id).parent;
         while let Some(a) = at {
-            if self.inners.contains(&(a, name.to_string())) {
+            if self.tree.inners.contains(&(a, name.to_string())) {
                 return Some(a);
             }
             at = self.instance(a).parent;
@@ -167,14 +167,17 @@ impl<'a> Instantiator<'a> {
 
     /// The names declared `outer` in `class`, its bases and its components' classes.
     fn class_outers(&self, class: ClassId, depth: usize) -> BTreeSet<String> {
-        if let Some(known) = self.outer_names.borrow().get(&class) {
+        if let Some(known) = self.tree.outer_names.borrow().get(&class) {
             return known.clone();
         }
         if depth > MAX_OUTER_DEPTH {
             return BTreeSet::new();
         }
         // A class met again while its names are gathered (a cycle) adds nothing.
-        self.outer_names.borrow_mut().insert(class, BTreeSet::new());
+        self.tree
+            .outer_names
+            .borrow_mut()
+            .insert(class, BTreeSet::new());
         let mut out = BTreeSet::new();
         if let Some(def) = self.library.def(class) {
             if matches!(def.body, ClassBody::Long { .. }) {
@@ -194,7 +197,10 @@ impl<'a> Instantiator<'a> {
                 out.extend(self.class_outers(base, depth + 1));
             }
         }
-        self.outer_names.borrow_mut().insert(class, out.clone());
+        self.tree
+            .outer_names
+            .borrow_mut()
+            .insert(class, out.clone());
         out
     }
 }

@@ -33,13 +33,14 @@ mod overconstrained;
 mod records;
 mod redeclare;
 mod resolve;
+mod rooms;
 mod structural;
 mod tree;
 mod types;
 
 pub use error::{InstError, InstErrorKind, Unbalanced, suggestions};
 
-use crate::flat::{FlatModel, VarId};
+use crate::flat::FlatModel;
 use crate::library::{ClassId, ClassLoader, Library};
 use crate::syntax::ast::{Span, TypePrefix};
 
@@ -71,23 +72,13 @@ pub fn instantiate_with<'a>(
 pub(crate) struct Instantiator<'a> {
     pub(crate) library: &'a Library,
     pub(crate) lookup: Lookup<'a>,
-    pub(crate) instances: Vec<Instance<'a>>,
+    /// The instance tree being built.
+    pub(crate) tree: rooms::InstanceTree<'a>,
     pub(crate) errors: Vec<InstError>,
-    /// The flat variable of each scalar instance, indexed like `instances`.
-    pub(crate) var_of: Vec<Option<VarId>>,
-    pub(crate) model: FlatModel,
-    /// `connect` equations, turned into connection sets after all equations are read.
-    pub(crate) pending: Vec<equations::PendingConnect>,
-    /// Every pair of connector variables a `connect` joins, with where it is written, and
-    /// the connection sets they form (built once by `connect`, read by `balance`).
-    pub(crate) connections: connection_sets::ConnectionSets,
-    /// How many equations precede the connection equations in the flat model.
-    pub(crate) own_equations: usize,
-    /// Components that could not be instantiated (error reported), by enclosing instance.
-    pub(crate) broken: Vec<(tree::InstanceId, String)>,
-    /// Conditional components whose condition is false, by enclosing instance, with their
-    /// declaration: `connect` equations that reach them are dropped (spec 4.4.5).
-    pub(crate) disabled: Vec<(tree::InstanceId, String, Span)>,
+    /// The flat model being written.
+    pub(crate) flat: rooms::FlatRoom,
+    /// The `connect` equations, their connection sets and connection graph.
+    pub(crate) wiring: rooms::Wiring,
     /// Parameters whose values fixed the structure (an array size, a for-range...), with the
     /// value used: their bindings are replaced by that value in the flat model.
     pub(crate) structural_values:
@@ -96,24 +87,6 @@ pub(crate) struct Instantiator<'a> {
     /// what it fixed, in the order read (a log, so undoing is a truncation): the first
     /// entry of each becomes [`FlatModel::structural`].
     pub(crate) structural_uses: Vec<(tree::InstanceId, String)>,
-    /// Array expressions given as the value of a whole array, translated once: by the
-    /// expression's address and its scope.
-    pub(crate) element_cache: std::collections::BTreeMap<
-        (usize, Option<tree::InstanceId>, ClassId),
-        Option<expr::Shaped>,
-    >,
-    /// Components declared `inner`, by enclosing instance.
-    pub(crate) inners: std::collections::BTreeSet<(tree::InstanceId, String)>,
-    /// Components declared `outer`, by enclosing instance: no instances, names that refer
-    /// to an `inner` further out.
-    pub(crate) outers:
-        std::collections::BTreeMap<(tree::InstanceId, String), inner_outer::Outer<'a>>,
-    /// The names declared `outer` in each class or the classes of its components, for the
-    /// order of `inner` components.
-    pub(crate) outer_names:
-        std::cell::RefCell<std::collections::BTreeMap<ClassId, std::collections::BTreeSet<String>>>,
-    /// The virtual connection graph of overdetermined connectors (built on first use).
-    pub(crate) graph: Option<overconstrained::Graph>,
     /// Element names per class, for the modifier check.
     pub(crate) element_names: std::cell::RefCell<std::collections::BTreeMap<ClassId, Vec<String>>>,
 }
@@ -123,21 +96,11 @@ impl<'a> Instantiator<'a> {
         Instantiator {
             library,
             lookup: Lookup::new(library, loader),
-            instances: Vec::new(),
             errors: Vec::new(),
-            var_of: Vec::new(),
-            model: FlatModel::default(),
-            pending: Vec::new(),
-            connections: Default::default(),
-            own_equations: 0,
-            broken: Vec::new(),
-            disabled: Vec::new(),
+            tree: Default::default(),
+            flat: Default::default(),
+            wiring: Default::default(),
             element_names: Default::default(),
-            element_cache: Default::default(),
-            inners: Default::default(),
-            outers: Default::default(),
-            outer_names: Default::default(),
-            graph: None,
             structural_values: Default::default(),
             structural_uses: Default::default(),
         }
@@ -166,24 +129,25 @@ impl<'a> Instantiator<'a> {
             declared_in: None,
         });
         self.fill(root, class, Modifier::default(), &mut Vec::new());
-        self.model.name = self.library.full_name(class);
+        self.flat.model.name = self.library.full_name(class);
         self.emit_variables();
         self.translate_equations();
-        self.own_equations = self.model.equations.len();
+        self.flat.own_equations = self.flat.model.equations.len();
         self.connect_equations();
         self.read_experiment(class);
         if self.errors.is_empty() {
             self.check_balance(span);
         }
         self.record_structural();
-        std::mem::take(&mut self.model)
+        std::mem::take(&mut self.flat.model)
     }
 
     /// The flat variables of the parameters that fixed the structure, with what they fixed.
     fn record_structural(&mut self) {
         for (id, what) in &self.structural_uses {
-            if let Some(Some(v)) = self.var_of.get(id.0 as usize) {
-                self.model
+            if let Some(Some(v)) = self.tree.var_of.get(id.0 as usize) {
+                self.flat
+                    .model
                     .structural
                     .entry(*v)
                     .or_insert_with(|| what.clone());

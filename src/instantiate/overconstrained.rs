@@ -68,12 +68,12 @@ pub(crate) fn operator(r: &ComponentRef) -> Option<&str> {
 impl<'a> Instantiator<'a> {
     /// The solved graph, built on first use (after the instance tree is complete).
     pub(crate) fn connection_graph(&mut self) -> &Graph {
-        if self.graph.is_none() {
+        if self.wiring.graph.is_none() {
             let errors = self.errors.len();
             let mut edges = Edges::default();
-            for k in 0..self.instances.len() {
+            for k in 0..self.tree.instances.len() {
                 let id = InstanceId(k as u32);
-                for source in self.instances[k].equations.clone() {
+                for source in self.tree.instances[k].equations.clone() {
                     let scope = Scope {
                         instance: Some(id),
                         class: source.class,
@@ -91,9 +91,9 @@ impl<'a> Instantiator<'a> {
                     .into_iter()
                     .filter(|e| matches!(e.kind, InstErrorKind::Unsupported { .. })),
             );
-            self.graph = Some(graph);
+            self.wiring.graph = Some(graph);
         }
-        self.graph.as_ref().expect("built above")
+        self.wiring.graph.as_ref().expect("built above")
     }
 
     fn graph_equation(&mut self, e: &'a Equation, scope: Scope, edges: &mut Edges, nested: bool) {

@@ -187,7 +187,7 @@ impl<'a> Instantiator<'a> {
             return None;
         }
         let id = *selection.ids.get(at)?;
-        match self.var_of.get(id.0 as usize).copied().flatten() {
+        match self.tree.var_of.get(id.0 as usize).copied().flatten() {
             Some(v) => Some(FlatExpr::Var(v)),
             None => {
                 let what = format!(

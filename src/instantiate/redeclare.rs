@@ -105,7 +105,7 @@ impl<'a> Instantiator<'a> {
                 } => Modifier::from_arguments(m, redeclared.scope),
                 _ => Modifier::default(),
             };
-            self.instances[id.0 as usize]
+            self.tree.instances[id.0 as usize]
                 .class_overrides
                 .push(ClassOverride {
                     name: redeclared.name,

@@ -54,7 +54,8 @@ impl<'a> Instantiator<'a> {
             return Some(value);
         }
         let broken = scope.instance.is_some_and(|i| {
-            self.broken
+            self.tree
+                .broken
                 .iter()
                 .any(|(b, n)| *b == i && *n == first.ident.name)
         });
@@ -210,7 +211,7 @@ impl<'a> Instantiator<'a> {
         let mut elements = Vec::new();
         for id in selection.ids {
             match (
-                self.var_of.get(id.0 as usize).copied().flatten(),
+                self.tree.var_of.get(id.0 as usize).copied().flatten(),
                 &self.instance(id).kind,
             ) {
                 (Some(v), _) => elements.push(FlatExpr::Var(v)),

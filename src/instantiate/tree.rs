@@ -87,7 +87,7 @@ pub(crate) const MAX_INSTANCES: usize = 5_000_000;
 
 impl<'a> Instantiator<'a> {
     pub(crate) fn add_instance(&mut self, instance: Instance<'a>) -> InstanceId {
-        let id = InstanceId(self.instances.len() as u32);
+        let id = InstanceId(self.tree.instances.len() as u32);
         if let Some(parent) = instance.parent {
             let base = instance
                 .name
@@ -95,16 +95,16 @@ impl<'a> Instantiator<'a> {
                 .next()
                 .unwrap_or_default()
                 .to_string();
-            let parent = &mut self.instances[parent.0 as usize];
+            let parent = &mut self.tree.instances[parent.0 as usize];
             parent.children.push(id);
             parent.by_name.entry(base).or_default().push(id);
         }
-        self.instances.push(instance);
+        self.tree.instances.push(instance);
         id
     }
 
     pub(crate) fn instance(&self, id: InstanceId) -> &Instance<'a> {
-        &self.instances[id.0 as usize]
+        &self.tree.instances[id.0 as usize]
     }
 
     pub(crate) fn depth(&self, mut id: InstanceId) -> usize {
@@ -249,7 +249,7 @@ impl<'a> Instantiator<'a> {
                     }
                     if prefixes.inner {
                         for decl in &clause.components {
-                            self.inners.insert((id, decl.name.name.clone()));
+                            self.tree.inners.insert((id, decl.name.name.clone()));
                         }
                     }
                     if prefixes.redeclare {
@@ -303,7 +303,7 @@ impl<'a> Instantiator<'a> {
                         initial: *initial,
                         class,
                     };
-                    self.instances[id.0 as usize].equations.push(source);
+                    self.tree.instances[id.0 as usize].equations.push(source);
                 }
                 Section::Algorithm {
                     initial,
@@ -315,7 +315,7 @@ impl<'a> Instantiator<'a> {
                         initial: *initial,
                         class,
                     };
-                    self.instances[id.0 as usize].equations.push(source);
+                    self.tree.instances[id.0 as usize].equations.push(source);
                 }
                 _ => {}
             }

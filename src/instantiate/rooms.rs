@@ -1,0 +1,58 @@
+//! The three rooms of an [`Instantiator`](super::Instantiator), by what they hold: the
+//! instance tree being built, the flat model being written, and the `connect` wiring. Plain
+//! data; the passes in the sibling modules fill and read them.
+
+use std::cell::RefCell;
+use std::collections::{BTreeMap, BTreeSet};
+
+use super::tree::{Instance, InstanceId};
+use super::{connection_sets, equations, expr, inner_outer, overconstrained};
+use crate::flat::{FlatModel, VarId};
+use crate::library::ClassId;
+use crate::syntax::ast::Span;
+
+/// The instance tree: every instance, its flat variable, and what could not be or is not
+/// instantiated.
+#[derive(Default)]
+pub(crate) struct InstanceTree<'a> {
+    pub(crate) instances: Vec<Instance<'a>>,
+    /// The flat variable of each scalar instance, indexed like `instances`.
+    pub(crate) var_of: Vec<Option<VarId>>,
+    /// Components that could not be instantiated (error reported), by enclosing instance.
+    pub(crate) broken: Vec<(InstanceId, String)>,
+    /// Conditional components whose condition is false, by enclosing instance, with their
+    /// declaration: `connect` equations that reach them are dropped (spec 4.4.5).
+    pub(crate) disabled: Vec<(InstanceId, String, Span)>,
+    /// Components declared `inner`, by enclosing instance.
+    pub(crate) inners: BTreeSet<(InstanceId, String)>,
+    /// Components declared `outer`, by enclosing instance: no instances, names that refer
+    /// to an `inner` further out.
+    pub(crate) outers: BTreeMap<(InstanceId, String), inner_outer::Outer<'a>>,
+    /// The names declared `outer` in each class or the classes of its components, for the
+    /// order of `inner` components.
+    pub(crate) outer_names: RefCell<BTreeMap<ClassId, BTreeSet<String>>>,
+}
+
+/// The flat model being written: its variables and equations.
+#[derive(Default)]
+pub(crate) struct FlatRoom {
+    pub(crate) model: FlatModel,
+    /// How many equations precede the connection equations in the flat model.
+    pub(crate) own_equations: usize,
+    /// Array expressions given as the value of a whole array, translated once: by the
+    /// expression's address and its scope.
+    pub(crate) element_cache: BTreeMap<(usize, Option<InstanceId>, ClassId), Option<expr::Shaped>>,
+}
+
+/// The `connect` equations and what they become: connection sets and, for overdetermined
+/// connectors, the virtual connection graph.
+#[derive(Default)]
+pub(crate) struct Wiring {
+    /// `connect` equations, turned into connection sets after all equations are read.
+    pub(crate) pending: Vec<equations::PendingConnect>,
+    /// Every pair of connector variables a `connect` joins, with where it is written, and
+    /// the connection sets they form (built once by `connect`, read by `balance`).
+    pub(crate) sets: connection_sets::ConnectionSets,
+    /// The virtual connection graph of overdetermined connectors (built on first use).
+    pub(crate) graph: Option<overconstrained::Graph>,
+}
