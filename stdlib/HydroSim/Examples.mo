@@ -1125,7 +1125,7 @@ w_0 = sqrt(c/m) = 31.6 rad/s, w = 4 pi rad/s. The source delivers the spring for
   end PositionDrive;
 
   annotation(Documentation(info = "<html>
-<p>Each example is simulated by <code>tests/hydro_library.rs</code> and compared with its
+<p>Each example is simulated by <code>tests/hydro_library/</code> and compared with its
 analytic solution given in its documentation.</p>
 </html>"));
 end Examples;
