@@ -183,14 +183,15 @@ steady_tables() {
     for id in forward plate; do
         put "${id}_crossover" "$(sweep_awk "$work/t/$id.csv" '
             $c["status"] == "ok" { d = $c["duty"]; if (!(d in m)) order[++nd] = d; k = ++m[d]
-                q[d, k] = $c["q_A"] * 60000; g[d, k] = $c["eta"] - $c["eta_R"]; e[d, k] = $c["eta"]; r[d, k] = $c["eta_R"] }
+                q[d, k] = $c["q_A"] * 60000; g[d, k] = $c["eta"] - $c["eta_R"]; e[d, k] = $c["eta"]; r[d, k] = $c["eta_R"]
+                u[d, k] = (($c["stored"] < 0 ? -$c["stored"] : $c["stored"]) >= '"$stored_tol"' ? ", not settled" : "") }
             END { for (i = 1; i <= nd; i++) { d = order[i]; text = ""
                     for (k = 2; k <= m[d]; k++) if ((g[d, k - 1] < 0) != (g[d, k] < 0)) {
                         x = q[d, k - 1] + (q[d, k] - q[d, k - 1]) * g[d, k - 1] / (g[d, k - 1] - g[d, k])
-                        text = text sprintf("%scrosses at about %.2f l/min (%.3f against %.3f at %.2f l/min, %.3f against %.3f at %.2f l/min)",
-                            (text == "" ? "" : "; "), x, e[d, k - 1], r[d, k - 1], q[d, k - 1], e[d, k], r[d, k], q[d, k]) }
-                    if (text == "") text = sprintf("%s resistance control at every flow of the grid (lowest: %.3f against %.3f at %.2f l/min)",
-                        (g[d, 1] < 0 ? "below" : "above"), e[d, 1], r[d, 1], q[d, 1])
+                        text = text sprintf("%scrosses at about %.2f l/min (%.3f against %.3f at %.2f l/min%s, %.3f against %.3f at %.2f l/min%s)",
+                            (text == "" ? "" : "; "), x, e[d, k - 1], r[d, k - 1], q[d, k - 1], u[d, k - 1], e[d, k], r[d, k], q[d, k], u[d, k]) }
+                    if (text == "") text = sprintf("%s resistance control at every flow of the grid (lowest: %.3f against %.3f at %.2f l/min%s)",
+                        (g[d, 1] < 0 ? "below" : "above"), e[d, 1], r[d, 1], q[d, 1], u[d, 1])
                     printf "%sduty %s: %s", (i > 1 ? "; " : ""), d, text } }')"
     done
     # Static against plate at the lowest and highest throttle flow of each duty.
