@@ -102,13 +102,6 @@ impl Poppet {
 }
 
 impl Results {
-    fn row_at(&self, t: f64) -> usize {
-        let time = self.time();
-        (0..time.len())
-            .min_by(|&a, &b| (time[a] - t).abs().total_cmp(&(time[b] - t).abs()))
-            .unwrap()
-    }
-
     fn at(&self, name: &str, t: f64) -> f64 {
         self.column(name)[self.row_at(t)]
     }

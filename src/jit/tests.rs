@@ -9,7 +9,7 @@ use std::sync::Arc;
 use proptest::prelude::*;
 
 use super::compile_tapes;
-use crate::symbolic::testgen::{self, NVARS};
+use crate::symbolic::testgen::{self, NVARS, op};
 use crate::symbolic::{Ctx, ExprGraph, ExprId, Mode, NativeTape, Step, Tape};
 
 /// Every node an output, and every fifth one assigned to a variable's slot instead, so
@@ -98,16 +98,6 @@ fn run(tape: &Tape, xs: &[f64], mode: Mode, held: bool, tangents: Option<&[f64]>
         crossings: bits(&crossings),
         relations,
     }
-}
-
-fn op() -> impl Strategy<Value = testgen::Op> {
-    (
-        any::<u8>(),
-        any::<u16>(),
-        any::<u16>(),
-        any::<u16>(),
-        -2.0..2.0f64,
-    )
 }
 
 proptest! {

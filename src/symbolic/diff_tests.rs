@@ -7,7 +7,7 @@ use super::diff::{DiffError, diff, diff_time, diff_time_with};
 use super::expr_graph::ExprGraph;
 use super::node::{Fn1, Fn2, Node};
 use super::print::to_text;
-use super::testgen::{self, NVARS, close};
+use super::testgen::{self, NVARS, close, op};
 use super::walk::eval_reference;
 use crate::flat::VarId;
 
@@ -97,16 +97,6 @@ fn deep_chain_without_recursion() {
     let xs = [1.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0];
     let v = eval_reference(&g, d, &testgen::leaf(&xs), &testgen::user);
     assert!(close(v, 2.0, 1e-12), "{v}");
-}
-
-fn op() -> impl Strategy<Value = testgen::Op> {
-    (
-        any::<u8>(),
-        any::<u16>(),
-        any::<u16>(),
-        any::<u16>(),
-        -2.0..2.0f64,
-    )
 }
 
 proptest! {

@@ -9,7 +9,7 @@ use super::expr_graph::ExprGraph;
 use super::node::{Crossing, ExprId, Node, Relation};
 use super::tape::{Step, Tape, TapeError};
 use super::tape_eval::{Ctx, Mode, Scratch};
-use super::testgen::{self, NVARS, close};
+use super::testgen::{self, NVARS, close, op};
 use super::walk::eval_reference;
 use crate::flat::VarId;
 
@@ -31,16 +31,6 @@ fn outputs_of(ids: &[ExprId]) -> Vec<Step> {
         expr: *e,
     };
     ids.iter().enumerate().map(out).collect()
-}
-
-fn op() -> impl Strategy<Value = testgen::Op> {
-    (
-        any::<u8>(),
-        any::<u16>(),
-        any::<u16>(),
-        any::<u16>(),
-        -2.0..2.0f64,
-    )
 }
 
 proptest! {

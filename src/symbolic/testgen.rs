@@ -9,6 +9,18 @@ use crate::flat::VarId;
 /// their count) and a constant.
 pub type Op = (u8, u16, u16, u16, f64);
 
+/// Random instructions for the property tests that build programs with [`build`].
+pub fn op() -> impl proptest::strategy::Strategy<Value = Op> {
+    use proptest::prelude::*;
+    (
+        any::<u8>(),
+        any::<u16>(),
+        any::<u16>(),
+        any::<u16>(),
+        -2.0..2.0f64,
+    )
+}
+
 pub const NVARS: u32 = 4;
 
 /// Builds the program and returns every node it produced (leaves first). `smooth` limits it

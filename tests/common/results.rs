@@ -35,6 +35,14 @@ impl Results {
         self.column("time")
     }
 
+    /// The row whose time is closest to `t`.
+    pub fn row_at(&self, t: f64) -> usize {
+        let time = self.time();
+        (0..time.len())
+            .min_by(|&a, &b| (time[a] - t).abs().total_cmp(&(time[b] - t).abs()))
+            .unwrap()
+    }
+
     /// The value of `name` in the last row.
     pub fn last(&self, name: &str) -> f64 {
         *self.column(name).last().expect("rows")

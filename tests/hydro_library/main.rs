@@ -40,14 +40,6 @@ mod valves;
 mod volumes;
 
 impl Results {
-    /// The row whose time is closest to `t`.
-    fn row_at(&self, t: f64) -> usize {
-        let time = self.time();
-        (0..time.len())
-            .min_by(|&a, &b| (time[a] - t).abs().total_cmp(&(time[b] - t).abs()))
-            .unwrap()
-    }
-
     fn at(&self, name: &str, t: f64) -> f64 {
         self.column(name)[self.row_at(t)]
     }

@@ -200,14 +200,6 @@ pub fn parameter_default(class: &str, name: &str) -> f64 {
 }
 
 impl Results {
-    /// The row whose time is closest to `t`.
-    pub fn row_at(&self, t: f64) -> usize {
-        let time = self.time();
-        (0..time.len())
-            .min_by(|&a, &b| (time[a] - t).abs().total_cmp(&(time[b] - t).abs()))
-            .unwrap()
-    }
-
     /// `name` at time `t`, linearly interpolated between rows.
     pub fn interpolate(&self, name: &str, t: f64) -> f64 {
         let (time, y) = (self.time(), self.column(name));
