@@ -599,3 +599,27 @@ fn asserts_inside_an_if_statement_are_checked_when_their_branch_is_taken() {
         assert!(r.stderr.contains(message), "p = {p}: {}", r.stderr);
     }
 }
+
+#[test]
+fn check_of_a_file_in_a_directory_package_loads_it_through_its_package() {
+    // Alone, `within Rig.Circuits;` names a package that is on no library path; through
+    // its directory the sibling package `Rig.Parts` is found.
+    let run = hydrosim(&["check", &path("dirpkg/Rig/Circuits/Uses.mo")]);
+    assert!(run.ok, "{}", run.stderr);
+    assert!(
+        run.stderr
+            .contains("checked 1 file (1 model instantiated): no errors")
+    );
+    // The package file checks every model below it, read from the directory: Decay, Uses
+    // and Misspelt, of which one fails, shown in its own file.
+    let run = hydrosim(&["check", &path("dirpkg/Rig/package.mo")]);
+    assert!(!run.ok);
+    assert!(
+        run.stderr
+            .contains("checked 1 file (3 models, 1 with errors): 1 error"),
+        "{}",
+        run.stderr
+    );
+    let shown = "--> tests/fidelity/dirpkg/Rig/Circuits/Misspelt.mo:3:3";
+    assert!(run.stderr.contains(shown), "{}", run.stderr);
+}

@@ -36,7 +36,7 @@ fn check_file_in_process(path: &std::path::Path, text: &str) -> usize {
         let mut report = Report::new();
         let models = report
             .check_file(path, &hydrosim::pipeline::LibraryOptions::default())
-            .unwrap_or(0);
+            .map_or(0, |checked| checked.models);
         let _ = report.render();
         models
     }));

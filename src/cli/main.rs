@@ -160,10 +160,13 @@ fn main() -> ExitCode {
 
 fn check(files: &[PathBuf], library: &LibraryArgs) -> u8 {
     let mut report = Report::new();
-    let mut models = 0;
+    let (mut models, mut failed) = (0, 0);
     for path in files {
         match report.check_file(path, &library.options()) {
-            Ok(n) => models += n,
+            Ok(checked) => {
+                models += checked.models;
+                failed += checked.failed;
+            }
             Err(e) => {
                 eprintln!("error: cannot read `{}`: {}", e.path, e.reason);
                 return USAGE_ERROR;
@@ -179,7 +182,7 @@ fn check(files: &[PathBuf], library: &LibraryArgs) -> u8 {
         OK
     } else {
         eprintln!(
-            "checked {files_text} ({models_text}): {}",
+            "checked {files_text} ({models_text}, {failed} with errors): {}",
             plural(errors, "error")
         );
         MODEL_ERROR

@@ -26,7 +26,7 @@ pub use instantiate::instantiate_diagnostic;
 pub use library::library_diagnostic;
 pub use pipeline::pipeline_diagnostic;
 pub use render::render;
-pub use report::Report;
+pub use report::{Checked, Report};
 pub use run::{RunFailureText, run_failure_diagnostic, run_failure_text};
 pub use structure::structure_diagnostic;
 pub use syntax::syntax_diagnostic;

@@ -18,6 +18,14 @@ pub struct Report {
     pub diagnostics: Vec<Diagnostic>,
 }
 
+/// What `check` found in one file: the models and blocks instantiated, and how many of
+/// them had at least one error.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Checked {
+    pub models: usize,
+    pub failed: usize,
+}
+
 impl Report {
     pub fn new() -> Report {
         Report::default()
@@ -69,25 +77,31 @@ impl Report {
     }
 
     /// Checks one file: loads it and, when the report has no errors yet, instantiates every
-    /// model and block in it that is not partial. Returns how many models it found.
+    /// model and block in it that is not partial. Returns how many models it found and how
+    /// many of them had errors.
     pub fn check_file(
         &mut self,
         path: &Path,
         options: &LibraryOptions,
-    ) -> Result<usize, ReadError> {
+    ) -> Result<Checked, ReadError> {
         let mut errors = Vec::new();
         let loaded = pipeline::load_models(&mut self.sources, &mut errors, path, options);
         self.add(&errors);
         let (mut library, models) = loaded?;
         if self.has_errors() {
-            return Ok(0);
+            return Ok(Checked::default());
         }
+        let mut failed = 0;
         for &model in &models {
             let mut errors = Vec::new();
             pipeline::instantiate(&mut library, &mut self.sources, &mut errors, model);
+            failed += usize::from(!errors.is_empty());
             self.add(&errors);
         }
-        Ok(models.len())
+        Ok(Checked {
+            models: models.len(),
+            failed,
+        })
     }
 
     /// [`pipeline::analyse`]; its error joins the report.

@@ -243,14 +243,20 @@ fn library_errors(library: &mut Library, errors: &mut Vec<Error>) {
 }
 
 /// Stage 2 for `check`: loads one file and lists every model and block in it that is not
-/// partial (nested classes included). A file that cannot be read is a [`ReadError`]; one
-/// that does not load gives no models and its error.
+/// partial (nested classes included). A file that belongs to a directory package (its
+/// directory holds a `package.mo`) is loaded as that package's class, through the library,
+/// so that its siblings and its own directory's members are found as the library would
+/// find them; any other file is loaded alone. A file that cannot be read is a
+/// [`ReadError`]; one that does not load gives no models and its error.
 pub fn load_models(
     sources: &mut SourceMap,
     errors: &mut Vec<Error>,
     path: &Path,
     options: &LibraryOptions,
 ) -> Result<(Library, Vec<ClassId>), ReadError> {
+    if let Some(loaded) = load_package_member(sources, errors, path, options) {
+        return Ok(loaded);
+    }
     let mut library = library(options);
     let classes = match library.load_file(path, sources) {
         Ok(classes) => classes,
@@ -266,6 +272,60 @@ pub fn load_models(
     }
     library_errors(&mut library, errors);
     Ok((library, models))
+}
+
+/// `path` as a class of a directory package: the library gets the package's root
+/// directory first on its path, and the class is found by its qualified name. `None` when
+/// the file is not inside a directory package, or the library does not find it there.
+fn load_package_member(
+    sources: &mut SourceMap,
+    errors: &mut Vec<Error>,
+    path: &Path,
+    options: &LibraryOptions,
+) -> Option<(Library, Vec<ClassId>)> {
+    let (root, qualified) = directory_package_class(path)?;
+    let mut options = options.clone();
+    options.lib_dirs.insert(0, root);
+    let mut library = library(&options);
+    let class = library.resolve(&qualified, sources)?;
+    library.load_within(class, sources);
+    let mut models = Vec::new();
+    collect_models(&library, class, &mut models);
+    library_errors(&mut library, errors);
+    Some((library, models))
+}
+
+/// The root directory and the qualified name of the class a file holds, when the file is
+/// part of a directory package: `R/A/B/package.mo` is `A.B` and `R/A/B/C.mo` is `A.B.C`
+/// under root `R`, where every directory from `A` down holds a `package.mo`. The path stays
+/// as the user wrote it (files are shown as given) unless it runs out of names (`.`).
+fn directory_package_class(path: &Path) -> Option<(std::path::PathBuf, String)> {
+    let mut dir = parent_dir(path)?;
+    if !dir.join("package.mo").is_file() {
+        return None;
+    }
+    let mut names = Vec::new();
+    if path.file_name()? != "package.mo" {
+        names.push(path.file_stem()?.to_str()?.to_string());
+    }
+    while dir.join("package.mo").is_file() {
+        if dir.file_name().is_none() {
+            dir = std::fs::canonicalize(&dir).ok()?;
+        }
+        names.push(dir.file_name()?.to_str()?.to_string());
+        dir = parent_dir(&dir)?;
+    }
+    names.reverse();
+    Some((dir, names.join(".")))
+}
+
+/// The directory holding `path`; `.` for a bare file name.
+fn parent_dir(path: &Path) -> Option<std::path::PathBuf> {
+    let parent = path.parent()?;
+    Some(match parent.as_os_str().is_empty() {
+        true => std::path::PathBuf::from("."),
+        false => parent.to_path_buf(),
+    })
 }
 
 /// The models and blocks (not partial) in a class and its nested classes.

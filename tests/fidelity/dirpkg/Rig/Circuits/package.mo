@@ -1,0 +1,3 @@
+within Rig;
+package Circuits
+end Circuits;
