@@ -13,15 +13,20 @@
 //!     run's wall time per step, and per right-hand side and state (the whole run's time
 //!     divided, linear algebra included; benches/simulate.rs times the right-hand side alone).
 //!
-//! Best of `RUNS` (default 1: the runs are long; compile stages always best of 3).
+//! Compile stages: flatten, analyse, compile to tapes, native code (`jit::select`), each
+//! the CPU time of this thread (best of 3; the last two columns are the total in CPU and
+//! in wall time, which on a shared machine also counts other processes' turns).
+//! `CHAIN_MIN` (default 10) is the first chain length; `CHAIN_SIMULATE=0` skips the runs.
+//! Runs: best of `RUNS` (default 1: the runs are long).
 
 use std::io;
 use std::time::{Duration, Instant};
 mod common;
 
-use common::{TempModel, best_of, chain, ms};
+use common::{TempModel, chain, ms};
 use hydrosim::diagnostics::Report;
 use hydrosim::flat::FlatModel;
+use hydrosim::jit::{self, Backend};
 use hydrosim::pipeline::{self, LibraryOptions, SimulateOptions};
 use hydrosim::solve::Stats;
 
@@ -47,18 +52,87 @@ fn experiments() -> Vec<String> {
     names
 }
 
-/// The compile stages of one model: (flatten, analyse, compile) wall times, best of 3.
-fn stages(flatten: impl Fn() -> FlatModel) -> (FlatModel, [Duration; 3]) {
+/// Wall and CPU time of one stage (the CPU time of this thread: on a shared machine the
+/// wall time also counts the time other processes held the core).
+#[derive(Clone, Copy, Default)]
+struct Cost {
+    wall: Duration,
+    cpu: Duration,
+}
+
+impl std::ops::Add for Cost {
+    type Output = Cost;
+    fn add(self, o: Cost) -> Cost {
+        Cost {
+            wall: self.wall + o.wall,
+            cpu: self.cpu + o.cpu,
+        }
+    }
+}
+
+/// The CPU time this thread has run (`CLOCK_THREAD_CPUTIME_ID`).
+fn thread_cpu() -> Duration {
+    let mut t = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `t` is a valid timespec for the call to write.
+    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) };
+    assert_eq!(rc, 0, "clock_gettime");
+    Duration::new(t.tv_sec as u64, t.tv_nsec as u32)
+}
+
+/// `f` timed: its result and cost.
+fn timed<T>(f: impl FnOnce() -> T) -> (T, Cost) {
+    let (clock, cpu) = (Instant::now(), thread_cpu());
+    let value = f();
+    let cost = Cost {
+        wall: clock.elapsed(),
+        cpu: thread_cpu() - cpu,
+    };
+    (value, cost)
+}
+
+/// The least of each field over the runs.
+fn least(costs: &[Cost]) -> Cost {
+    Cost {
+        wall: costs.iter().map(|c| c.wall).min().unwrap_or_default(),
+        cpu: costs.iter().map(|c| c.cpu).min().unwrap_or_default(),
+    }
+}
+
+/// The compile stages of one model, file to ready-to-run: (flatten, analyse, compile to
+/// tapes, native code of the tapes), best of 3 each.
+fn stages(flatten: impl Fn() -> FlatModel) -> (FlatModel, [Cost; 4]) {
+    let mut runs = Vec::new();
     let mut flat = None;
-    let load = best_of(3, || flat = Some(flatten()));
-    let flat = flat.unwrap();
-    let mut analysis = None;
-    let analyse = best_of(3, || analysis = Some(pipeline::analyse(&flat).unwrap()));
-    let analysis = analysis.unwrap();
-    let compile = best_of(3, || {
-        pipeline::compile(&flat, &analysis).unwrap();
-    });
-    (flat, [load, analyse, compile])
+    for _ in 0..3 {
+        let (f, load) = timed(&flatten);
+        let (analysis, analyse) = timed(|| pipeline::analyse(&f).unwrap());
+        let (mut compiled, compile) = timed(|| pipeline::compile(&f, &analysis).unwrap());
+        let (notes, jit) = timed(|| jit::select(&mut compiled, Backend::Jit));
+        assert!(notes.is_empty(), "{notes:?}");
+        runs.push([load, analyse, compile, jit]);
+        flat = Some(f);
+    }
+    let best = std::array::from_fn(|k| least(&runs.iter().map(|r| r[k]).collect::<Vec<_>>()));
+    (flat.unwrap(), best)
+}
+
+/// The stage columns: CPU ms of each stage, then the total in CPU and wall ms.
+fn stage_columns(costs: &[Cost; 4]) -> String {
+    let total = costs.iter().fold(Cost::default(), |a, &c| a + c);
+    let mut s = String::new();
+    for c in costs {
+        s += &format!(" {:>9.2}", ms(c.cpu));
+    }
+    s + &format!(" {:>9.2} {:>9.2}", ms(total.cpu), ms(total.wall))
+}
+
+const STAGE_HEADER: [&str; 6] = ["flat", "analyse", "compile", "jit", "total", "wall"];
+
+fn stage_header() -> String {
+    STAGE_HEADER.iter().map(|h| format!(" {h:>9}")).collect()
 }
 
 /// One run of `flat` up to `stop` (rows every `interval`, or the experiment's), every
@@ -91,14 +165,11 @@ fn library_class(name: &str) -> FlatModel {
 
 fn experiments_table() {
     let cap: f64 = env("STOP", 0.05);
-    println!("(a) shipped experiments: compile stages (best of 3) and a run of <= {cap} s");
+    println!("(a) shipped experiments: compile stages (CPU ms, best of 3) and a run of <= {cap} s");
     println!(
-        "  {:<38} {:>9} {:>9} {:>9} {:>9} | {:>7} {:>8} {:>8} {:>9} {:>8}",
+        "  {:<38}{} | {:>7} {:>8} {:>8} {:>9} {:>8}",
         "experiment",
-        "flat ms",
-        "anal ms",
-        "comp ms",
-        "total ms",
+        stage_header(),
         "sim s",
         "steps",
         "rhs",
@@ -106,15 +177,12 @@ fn experiments_table() {
         "x real"
     );
     for name in experiments() {
-        let (flat, [a, b, c]) = stages(|| library_class(&name));
+        let (flat, costs) = stages(|| library_class(&name));
         let stop = flat.experiment.stop_time.unwrap_or(1.0).min(cap);
         let (stats, wall) = simulate(&flat, stop, None);
         println!(
-            "  {name:<38} {:>9.2} {:>9.2} {:>9.2} {:>9.2} | {stop:>7.3} {:>8} {:>8} {:>9.1} {:>8.4}",
-            ms(a),
-            ms(b),
-            ms(c),
-            ms(a + b + c),
+            "  {name:<38}{} | {stop:>7.3} {:>8} {:>8} {:>9.1} {:>8.4}",
+            stage_columns(&costs),
             stats.steps,
             stats.rhs_evals,
             ms(wall),
@@ -125,33 +193,34 @@ fn experiments_table() {
 
 fn chain_table() {
     let max: usize = env("CHAIN_MAX", 100_000);
-    println!("\n(b) the orifice/volume chain: compile stages and 5 ms simulated");
     println!(
-        "  {:>7} {:>9} {:>9} {:>9} {:>9} | {:>6} {:>7} {:>10} {:>14} {:>15}",
+        "\n(b) the orifice/volume chain: compile stages (CPU ms, best of 3) and 5 ms simulated"
+    );
+    println!(
+        "  {:>7}{} | {:>6} {:>7} {:>10} {:>14} {:>15}",
         "volumes",
-        "flat ms",
-        "anal ms",
-        "comp ms",
-        "total ms",
+        stage_header(),
         "steps",
         "rhs",
         "us/step",
         "wall/rhs/state",
         "wall/step/state"
     );
-    let mut n = 10;
+    let mut n = env("CHAIN_MIN", 10);
     while n <= max {
         let file = TempModel::new("Gen.mo", &chain(n, 1));
-        let (flat, [a, b, c]) = stages(|| file.flatten(Some("Gen.Circuit")));
+        let (flat, costs) = stages(|| file.flatten(Some("Gen.Circuit")));
+        if env("CHAIN_SIMULATE", 1) == 0 {
+            println!("  {n:>7}{}", stage_columns(&costs));
+            n *= 10;
+            continue;
+        }
         let (stats, wall) = simulate(&flat, 5e-3, Some(5e-3));
         let per_step = wall.as_secs_f64() / stats.steps.max(1) as f64;
         let per_rhs = wall.as_secs_f64() / stats.rhs_evals.max(1) as f64;
         println!(
-            "  {n:>7} {:>9.2} {:>9.2} {:>9.2} {:>9.2} | {:>6} {:>7} {:>10.1} {:>11.1} ns {:>12.1} ns",
-            ms(a),
-            ms(b),
-            ms(c),
-            ms(a + b + c),
+            "  {n:>7}{} | {:>6} {:>7} {:>10.1} {:>11.1} ns {:>12.1} ns",
+            stage_columns(&costs),
             stats.steps,
             stats.rhs_evals,
             per_step * 1e6,
