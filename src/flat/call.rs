@@ -80,23 +80,32 @@ impl Functions {
                 error,
             });
     }
+}
 
-    /// The function `name` as seen from inside function `from`: Modelica looks a name up in
-    /// the enclosing classes, innermost first, then at the top.
-    fn resolve(&self, from: ScopeId, name: &str) -> Option<usize> {
-        let caller = self.defs.get(from.0 as usize)?;
-        let mut scope: Vec<&str> = caller.name.split('.').collect();
-        loop {
-            let full = if scope.is_empty() {
-                name.to_string()
-            } else {
-                format!("{}.{name}", scope.join("."))
-            };
-            if let Some(i) = self.defs.iter().position(|d| d.name == full) {
-                return Some(i);
-            }
-            scope.pop()?;
+/// The function `name` as seen from inside function `from` (an index into `defs`):
+/// Modelica looks a name up in the enclosing classes, innermost first, then at the top;
+/// a `global` name (`.f`) only at the top.
+pub fn resolve_function(
+    defs: &[FlatFunction],
+    from: usize,
+    name: &str,
+    global: bool,
+) -> Option<usize> {
+    if global {
+        return defs.iter().position(|d| d.name == name);
+    }
+    let caller = defs.get(from)?;
+    let mut scope: Vec<&str> = caller.name.split('.').collect();
+    loop {
+        let full = if scope.is_empty() {
+            name.to_string()
+        } else {
+            format!("{}.{name}", scope.join("."))
+        };
+        if let Some(i) = defs.iter().position(|d| d.name == full) {
+            return Some(i);
         }
+        scope.pop()?;
     }
 }
 
@@ -151,11 +160,7 @@ impl Env for Functions {
         let dotted = dotted.join(".");
         // `.asin(u)` (spec 5.3.3) skips the enclosing classes: a top-level function or a
         // built-in one, never `Modelica.Math.asin` calling itself.
-        let i = if name.global {
-            self.defs.iter().position(|d| d.name == dotted)?
-        } else {
-            self.resolve(scope, &dotted)?
-        };
+        let i = resolve_function(&self.defs, scope.0 as usize, &dotted, name.global)?;
         Some((&self.defs[i].definition, ScopeId(i as u32)))
     }
 }

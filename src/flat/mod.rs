@@ -10,7 +10,7 @@ mod call;
 mod expr;
 mod print;
 
-pub use call::{CallFailure, Functions};
+pub use call::{CallFailure, Functions, resolve_function};
 pub use expr::{BuiltinCall, FlatExpr, Literal};
 pub use print::{expr as print_expr, print};
 

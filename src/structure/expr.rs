@@ -305,7 +305,11 @@ impl<'m> ExprLowering<'m> {
         for a in args {
             lowered.push(self.lower(a, origin)?);
         }
-        Ok(self.graph.intern(Node::Call(index as u32, lowered)))
+        let defs = &self.model.functions;
+        match crate::symbolic::inline_call(&mut self.graph, defs, index as u32, &lowered) {
+            Some(inlined) => Ok(inlined),
+            None => Ok(self.graph.intern(Node::Call(index as u32, lowered))),
+        }
     }
 
     fn builtin(&mut self, b: BuiltinCall, args: &[FlatExpr], origin: &Origin) -> Lowered {

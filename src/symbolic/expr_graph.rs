@@ -52,6 +52,17 @@ impl ExprGraph {
         id
     }
 
+    /// Forgets every node created since the graph had `len` nodes (an inlining that was
+    /// abandoned). Older nodes never refer to newer ones, so the rest stays whole.
+    pub fn rollback(&mut self, len: usize) {
+        while self.nodes.len() > len {
+            if let Some(node) = self.nodes.pop() {
+                self.index.remove(&node);
+            }
+            self.tunable.pop();
+        }
+    }
+
     pub fn constant(&mut self, value: f64) -> ExprId {
         self.intern(Node::Const(Const::new(value)))
     }

@@ -2,12 +2,15 @@
 //! expressions, with simplification that never changes meaning, differentiation (`diff`),
 //! solving for an unknown that appears linearly (`solve`), printing in Modelica syntax
 //! (`print`), and compilation to a flat evaluation tape with forward-mode tangents (`tape`,
-//! `tape_eval`) for the numeric engine. Read by the structural analysis and the simulator.
+//! `tape_eval`) for the numeric engine; user functions whose body it can express are
+//! inlined into it (`inline`). Read by the structural analysis and the simulator.
 
 mod diff;
 #[cfg(test)]
 mod diff_tests;
 mod expr_graph;
+mod inline;
+mod inline_expr;
 mod isolate;
 mod node;
 mod print;
@@ -22,6 +25,7 @@ mod walk;
 
 pub use diff::{DiffError, diff, diff_leaf, diff_time, diff_time_with};
 pub use expr_graph::{ExprGraph, apply_fn1, apply_fn2, relation_holds};
+pub use inline::{MAX_NODES as MAX_INLINED_NODES, inline_call};
 pub use isolate::{Solvability, solve_for, solve_for_node};
 pub use node::{Const, Crossing, ExprId, Fn1, Fn2, Node, Relation};
 pub use print::{to_text, to_text_with};
