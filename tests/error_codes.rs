@@ -286,8 +286,8 @@ fn run_failures_stop_at_the_analytic_instant() {
         (t - t_star).abs() < 1e-9,
         "E0535 at t = {t}, crossing at {t_star}"
     );
-    // E0537: log(1 - 2 t) has no value from t = 0.5; the first accepted step there fails
-    // (steps are at most an output interval, 1/500 of the run).
+    // E0537: the assert y > 0 of logArea(1 - 2 t) fails from t = 0.5; the first accepted
+    // step there fails (steps are at most an output interval, 1/500 of the run).
     let t = run_failure_of_example("E0537").t;
     assert!(
         (0.5..0.5 + 0.002).contains(&t),

@@ -179,9 +179,11 @@ fn the_pendulum_keeps_the_preferred_states_and_names_the_derivative_variables() 
 
 #[test]
 fn a_constraint_through_a_user_function_is_refused_with_the_differentiation_count() {
-    // Index 3 through sq(x) = 1 + time: the user function cannot be differentiated yet.
+    // Index 3 through sq(x) = 1 + time: a user function kept as a call (its `assert` keeps
+    // it from being inlined, tests/user_functions_lowered.rs) cannot be differentiated.
     let text = "model FunC\n  function sq\n    input Real u;\n    output Real y;\n  \
-                algorithm\n    y := u * u;\n  end sq;\n  Real x(start = 1);\n  Real v;\n  \
+                algorithm\n    assert(u > -1e10, \"bounded\");\n    y := u * u;\n  end sq;\n  \
+                Real x(start = 1);\n  Real v;\n  \
                 Real F;\nequation\n  der(x) = v;\n  der(v) = F;\n  sq(x) = 1 + time;\n\
                 end FunC;\n";
     let error = run(text, "FunC", 0.1, 0.01, 1e-6).err().expect("E0509");
@@ -190,7 +192,7 @@ fn a_constraint_through_a_user_function_is_refused_with_the_differentiation_coun
         error.contains("differentiates this equation 1 time"),
         "{error}"
     );
-    assert!(error.contains("FunC.mo:14:3"), "{error}");
+    assert!(error.contains("FunC.mo:15:3"), "{error}");
 }
 
 #[test]

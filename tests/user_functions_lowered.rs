@@ -427,3 +427,34 @@ fn index_reduction_differentiates_through_a_user_function() {
         );
     }
 }
+
+#[test]
+fn index_three_through_a_lowered_function_gives_the_analytic_force() {
+    // sq(x) = 1 + time with der(x) = v, der(v) = F: x = sqrt(1 + t), v = 1/(2 sqrt(1 + t)),
+    // F = -1/(4 (1 + t)^(3/2)): the constraint differentiated twice through sq.
+    let text = "model FunC\n  function sq\n    input Real u;\n    output Real y;\n  \
+                algorithm\n    y := u * u;\n  end sq;\n  Real x(start = 1);\n  Real v;\n  \
+                Real F;\nequation\n  der(x) = v;\n  der(v) = F;\n  sq(x) = 1 + time;\n\
+                end FunC;\n";
+    let opts = SimulateOptions {
+        stop: Some(1.0),
+        interval: Some(0.05),
+        tolerance: Some(1e-8),
+        ..SimulateOptions::default()
+    };
+    let r = run::try_run_text(text, "FunC", &opts).unwrap_or_else(|e| panic!("{e}"));
+    let (t, x, v, f) = (r.time(), r.column("x"), r.column("v"), r.column("F"));
+    assert!(t.len() > 15, "{} rows", t.len());
+    for i in 0..t.len() {
+        let s = (1.0 + t[i]).sqrt();
+        assert!((x[i] - s).abs() <= 1e-7, "x at {}: {} vs {s}", t[i], x[i]);
+        assert!((v[i] - 0.5 / s).abs() <= 1e-6, "v at {}: {}", t[i], v[i]);
+        let force = -0.25 / (s * s * s);
+        assert!(
+            (f[i] - force).abs() <= 1e-5,
+            "F at {}: {} vs {force}",
+            t[i],
+            f[i]
+        );
+    }
+}

@@ -21,10 +21,11 @@ use crate::syntax::ast::{
     ModificationValue, Section, Statement, StatementKind,
 };
 
-/// The most nodes one inlined call may add to the graph; above it the call is kept (a
-/// function with a long unrolled loop is cheaper to run by the evaluator than to compile
-/// into a tape that size: see docs/performance.md section 6).
-pub const MAX_NODES: usize = 4000;
+/// The most nodes one inlined call may add to the graph; above it the call is kept. Measured
+/// (docs/performance.md section 6): inlined code beats the evaluator at every size tried,
+/// its compile time included, after some 60 right-hand sides; the budget only bounds the
+/// memory and the native compile time (~0.1 ms a node) of a pathological unrolled loop.
+pub const MAX_NODES: usize = 100_000;
 
 /// How deep inlined calls may nest (recursion stops being inlined here).
 const MAX_DEPTH: usize = 16;

@@ -198,8 +198,8 @@ end Volume;
     Explanation {
         code: "E0537",
         title: "a function call failed during the run",
-        explanation: "A user function called from an equation failed at an accepted step: an error of the evaluator (its code is given, e.g. `log` of a negative number E0313, a failed `assert` in the function E0332), or a result that is not a number. Calls at the integrator's trial states may fail and be recovered from; a call that fails at an accepted state stops the run.",
-        example: "model A\n  function logArea\n    input Real y;\n    output Real a;\n  algorithm\n    a := log(y);\n  end logArea;\n  Real b;\nequation\n  b = logArea(1 - 2 * time);\nend A;\n",
+        explanation: "A user function called from an equation failed at an accepted step: an error of the evaluator (its code is given, e.g. `log` of a negative number E0313, a failed `assert` in the function E0332), or a result that is not a number. Calls at the integrator's trial states may fail and be recovered from; a call that fails at an accepted state stops the run. Functions whose body is plain arithmetic (scalar inputs and output, assignments, `if`, `for` over a constant range, no `assert`) are inlined into the equations instead: a `sqrt` or `log` outside its domain there is E0532, as in an equation.",
+        example: "model A\n  function logArea\n    input Real y;\n    output Real a;\n  algorithm\n    assert(y > 0, \"logArea needs a positive argument\");\n    a := log(y);\n  end logArea;\n  Real b;\nequation\n  b = logArea(1 - 2 * time);\nend A;\n",
         fix: "Keep the function's arguments in its domain (the message shows the failing operation), or guard inside the function.",
     },
     Explanation {
