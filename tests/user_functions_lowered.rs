@@ -291,7 +291,15 @@ const POLY: &str = "model Poly\n  \
     input Real x;\n    output Real y;\n  protected\n    Real r;\n  \
     algorithm\n    r := x;\n    while r > 1 loop\n      r := r / 2;\n    end while;\n    \
     y := r;\n  end halve;\n  \
-    Real y = poly(time, 4);\n  Real z = halve(10 + time);\nend Poly;\n";
+    function twicePoly \"a lowerable callee: inlined in turn\"\n    input Real x;\n    \
+    output Real y;\n  algorithm\n    y := 2 * poly(x, 4);\n  end twicePoly;\n  \
+    function halvePlus \"a callee that cannot be lowered keeps the caller a call\"\n    \
+    input Real x;\n    output Real y;\n  algorithm\n    \
+    y := if x > 100 then halve(x) else x;\n  end halvePlus;\n  \
+    function fact \"recursive: kept a call\"\n    input Integer n;\n    output Real y;\n  \
+    algorithm\n    y := if n <= 1 then 1 else n * fact(n - 1);\n  end fact;\n  \
+    Real y = poly(time, 4);\n  Real z = halve(10 + time);\n  Real w = twicePoly(time);\n  \
+    Real h = halvePlus(200 * time);\n  Real k = fact(3 + integer(time));\nend Poly;\n";
 
 #[test]
 fn a_function_with_a_loop_branches_and_locals_is_lowered_without_events() {
@@ -456,5 +464,60 @@ fn index_three_through_a_lowered_function_gives_the_analytic_force() {
             t[i],
             f[i]
         );
+    }
+}
+
+#[test]
+fn nested_calls_are_inlined_when_the_callee_can_be_and_kept_as_calls_otherwise() {
+    let flat = flatten(POLY, "Poly");
+    let functions = Functions::new(flat.functions.clone());
+    let twice = function_index(&flat, "Poly.twicePoly");
+    let l = lower(&flat, twice, &[None]);
+    let nodes = reachable(&l.graph, &[l.result]);
+    assert!(
+        nodes
+            .iter()
+            .all(|id| !matches!(l.graph.node(*id), Node::Call(..)))
+    );
+    for x in spread(50, 2.0) {
+        let expected = functions.call(twice, &[x]);
+        for tape in &l.tapes {
+            assert_eq!(
+                eval(tape, &[x], &[0.0]).0.to_bits(),
+                expected.to_bits(),
+                "at {x}"
+            );
+        }
+    }
+    for name in ["Poly.halvePlus", "Poly.fact"] {
+        let f = function_index(&flat, name);
+        let mut g = ExprGraph::new();
+        let x = g.var(VarId(0));
+        assert_eq!(
+            inline_call(&mut g, &flat.functions, f, &[x]),
+            None,
+            "{name}"
+        );
+        assert_eq!(g.len(), 1, "{name}: the graph as it was");
+    }
+    // The kept calls run by the evaluator: halvePlus(200 t) halves above 100 until <= 1;
+    // fact(3 + integer(t)) = 6 before t = 1.
+    let opts = SimulateOptions {
+        stop: Some(0.9),
+        interval: Some(0.1),
+        ..SimulateOptions::default()
+    };
+    let r = run::try_run_text(POLY, "Poly", &opts).unwrap_or_else(|e| panic!("{e}"));
+    for (i, t) in r.time().iter().enumerate() {
+        let u = 200.0 * t;
+        let mut halved = u;
+        while halved > 1.0 {
+            halved /= 2.0;
+        }
+        let expected = if u > 100.0 { halved } else { u };
+        assert_eq!(r.column("h")[i], expected, "halvePlus(200 * {t})");
+        assert_eq!(r.column("k")[i], 6.0, "fact(3) at {t}");
+        let w = 2.0 * (t + 2.0 * t * t + t * t * t - t.powi(4) / 4.0);
+        assert!((r.column("w")[i] - w).abs() <= 1e-12, "twicePoly({t})");
     }
 }

@@ -6,12 +6,13 @@
 //! or Boolean inputs, outputs and protected variables (the first output is the result),
 //! one algorithm section of assignments, `if`/`elseif` statements (merged as
 //! if-expressions: static single assignment), `for` loops over ranges known when compiling
-//! (unrolled), calls of built-in functions and of other functions (inlined in turn, or kept
-//! as [`Node::Call`] when they cannot be). Relations inside a function never generate
-//! events (spec 8.5), so every comparison is built as `noEvent`. Anything else (`while`,
-//! `return`, `assert`, arrays, records, `extends`, imports, a variable read before it is
-//! assigned, more than [`MAX_NODES`] new nodes) keeps the call: the caller then builds a
-//! [`Node::Call`], which the tape and the JIT run through the compile-time evaluator.
+//! (unrolled), calls of built-in functions and of other such functions (inlined in turn;
+//! a recursive call is not). Relations inside a function never generate events (spec
+//! 8.5), so every comparison is built as `noEvent`. Anything else (`while`, `return`,
+//! `assert`, arrays, records, `extends`, imports, a variable read before it is assigned, a
+//! callee that cannot be lowered, more than [`MAX_NODES`] new nodes) keeps the call: the
+//! caller then builds a `Node::Call`, which the tape and the JIT run through the
+//! compile-time evaluator.
 
 use super::expr_graph::ExprGraph;
 use super::node::ExprId;
@@ -26,9 +27,6 @@ use crate::syntax::ast::{
 /// its compile time included, after some 60 right-hand sides; the budget only bounds the
 /// memory and the native compile time (~0.1 ms a node) of a pathological unrolled loop.
 pub const MAX_NODES: usize = 100_000;
-
-/// How deep inlined calls may nest (recursion stops being inlined here).
-const MAX_DEPTH: usize = 16;
 
 /// Why a body cannot be inlined; the call is kept. No words: it never reaches a user.
 #[derive(Debug)]
@@ -89,7 +87,7 @@ pub fn inline_call(
     let mut inliner = Inliner {
         graph: g,
         defs,
-        depth: 0,
+        active: Vec::new(),
         start: before,
         budget,
     };
@@ -116,7 +114,8 @@ fn budget() -> usize {
 pub(super) struct Inliner<'g, 'f> {
     pub(super) graph: &'g mut ExprGraph,
     pub(super) defs: &'f [FlatFunction],
-    pub(super) depth: usize,
+    /// The functions being inlined, outermost first: a recursive call stays a call.
+    active: Vec<usize>,
     /// The graph's length when the outermost call began, and how many nodes it may add.
     start: usize,
     budget: usize,
@@ -134,16 +133,16 @@ impl Inliner<'_, '_> {
     /// The first output of function `f` called with `args`, as graph nodes.
     pub(super) fn call(&mut self, f: usize, args: &[ExprId]) -> Lowering<ExprId> {
         let def = &self.defs.get(f).ok_or(NotLowerable)?.definition;
-        if self.depth >= MAX_DEPTH {
+        if self.active.contains(&f) {
             return Err(NotLowerable);
         }
         let declared = declarations(def)?;
         if args.len() > declared.inputs.len() || declared.outputs.is_empty() {
             return Err(NotLowerable);
         }
-        self.depth += 1;
+        self.active.push(f);
         let result = self.run_body(f, &declared, args);
-        self.depth -= 1;
+        self.active.pop();
         result
     }
 

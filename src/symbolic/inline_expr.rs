@@ -6,7 +6,7 @@
 
 use super::expr_graph::ExprGraph;
 use super::inline::{Inliner, Lowering, NotLowerable, Scope};
-use super::node::{Crossing, ExprId, Fn1, Fn2, Node, Relation};
+use super::node::{Crossing, ExprId, Fn1, Fn2, Relation};
 use crate::flat::BuiltinCall;
 use crate::syntax::ast::{
     BinaryOp, CallTarget, ComponentRef, Expr, ExprKind, FunctionArg, FunctionArgs, UnaryOp,
@@ -59,7 +59,7 @@ impl Inliner<'_, '_> {
     }
 
     /// A call inside the body: a built-in (as the evaluator does, a one-part name that is
-    /// a built-in is the built-in), else a function of the model, inlined or kept as a call.
+    /// a built-in is the built-in), else a function of the model, inlined in turn.
     fn call_expr(
         &mut self,
         f: usize,
@@ -91,16 +91,11 @@ impl Inliner<'_, '_> {
         ) {
             return builtin(self.graph, b, &lowered);
         }
+        // A callee that cannot be lowered makes this function a call too: inside an
+        // inlined body it would run on both sides of every `if` (the tape evaluates both
+        // branches), and fail where the evaluator never runs it.
         let callee = callee.ok_or(NotLowerable)?;
-        let before = self.graph.len();
-        match self.call(callee, &lowered) {
-            Ok(e) => Ok(e),
-            Err(NotLowerable) => {
-                // Kept as a call of its own: the evaluator runs it.
-                self.graph.rollback(before);
-                Ok(self.graph.intern(Node::Call(callee as u32, lowered)))
-            }
-        }
+        self.call(callee, &lowered)
     }
 }
 
