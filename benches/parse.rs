@@ -1,11 +1,14 @@
-//! Parse speed on a large generated circuit file: `cargo bench --bench parse`.
+//! Parse speed on a large generated circuit file and on the Modelica Standard Library's files
+//! (when `MODELICAPATH` has it): `MODELICAPATH=/tmp/msl cargo bench --bench parse`.
 //!
-//! Prints MB/s of `syntax::parse` (text -> AST) and, as a reference measured in the same
-//! run, of a plain scan that counts `;` bytes, so the figure can be compared across machines
-//! as a ratio. Goal (issue 2): at least 20 MB/s.
+//! Prints MB/s of `syntax::parse` (text -> AST: the hand-written fast path, pest for what it
+//! leaves), of pest and the AST builder alone (the parser before the fast path), and of a
+//! plain scan that counts `;` bytes, all measured in the same run, so the figures can be
+//! compared across machines as ratios. Goal (issue 14): at least 20 MB/s, stretch 50.
 
 use std::fmt::Write as _;
 use std::hint::black_box;
+use std::path::{Path, PathBuf};
 mod common;
 
 use common::best_of;
@@ -47,36 +50,99 @@ fn generate(n: usize) -> String {
     s
 }
 
+/// Every `.mo` file under `dir`, sorted.
+fn mo_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    let mut paths: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).collect();
+    paths.sort();
+    for path in paths {
+        if path.is_dir() {
+            mo_files(&path, out);
+        } else if path.extension().is_some_and(|e| e == "mo") {
+            out.push(path);
+        }
+    }
+}
+
+/// The texts of the Modelica Standard Library's files, when `MODELICAPATH` has it.
+fn msl_texts() -> Option<Vec<String>> {
+    let path = std::env::var_os("MODELICAPATH")?;
+    let root = std::env::split_paths(&path).find(|p| p.join("Modelica/package.mo").is_file())?;
+    let mut files = Vec::new();
+    mo_files(&root, &mut files);
+    Some(
+        files
+            .iter()
+            .filter_map(|f| std::fs::read_to_string(f).ok())
+            .collect(),
+    )
+}
+
+/// MB/s of `parse` (the fast path, falling back to pest) and of pest alone on `texts`, and
+/// how many texts the fast path left to pest.
+fn measure(label: &str, texts: &[String]) {
+    let mb = texts.iter().map(|t| t.len()).sum::<usize>() as f64 / 1e6;
+    let runs = if mb > 20.0 { 3 } else { 5 };
+    let fast = best_of(runs, || {
+        for t in texts {
+            let _ = black_box(hydrosim::syntax::parse(black_box(t), 0));
+        }
+    });
+    let pest = best_of(runs, || {
+        for t in texts {
+            let _ = black_box(hydrosim::syntax::parse_with_pest(black_box(t), 0));
+        }
+    });
+    let scan = best_of(runs, || {
+        for t in texts {
+            black_box(black_box(t).bytes().filter(|b| *b == b';').count());
+        }
+    });
+    let left = texts
+        .iter()
+        .filter(|t| hydrosim::syntax::parse_fast_only(t, 0).is_none())
+        .count();
+    let rate = |d: std::time::Duration| mb / d.as_secs_f64();
+    println!("{label}: {mb:.1} MB in {} files", texts.len());
+    println!(
+        "  parse (fast path, text -> AST): {:>8.1} ms  {:>8.1} MB/s  ({left} files left to pest)",
+        fast.as_secs_f64() * 1e3,
+        rate(fast)
+    );
+    println!(
+        "  pest + builder (reference):     {:>8.1} ms  {:>8.1} MB/s",
+        pest.as_secs_f64() * 1e3,
+        rate(pest)
+    );
+    println!(
+        "  byte scan (machine reference):  {:>8.1} ms  {:>8.1} MB/s",
+        scan.as_secs_f64() * 1e3,
+        rate(scan)
+    );
+    println!(
+        "  fast / pest speed: {:.1}x; parse / scan: {:.4}; goal >= 20 MB/s: {}",
+        pest.as_secs_f64() / fast.as_secs_f64(),
+        rate(fast) / rate(scan),
+        if rate(fast) >= 20.0 { "met" } else { "NOT met" }
+    );
+}
+
 fn main() {
     let n: usize = std::env::var("GEN_N")
         .ok()
         .and_then(|v| v.parse().ok())
         .unwrap_or(8_000);
     let text = generate(n);
-    let mb = text.len() as f64 / 1e6;
-    let parse = best_of(5, || {
-        black_box(hydrosim::syntax::parse(black_box(&text), 0).expect("generated file parses"));
-    });
-    let scan = best_of(5, || {
-        black_box(black_box(&text).bytes().filter(|b| *b == b';').count());
-    });
-    let parse_rate = mb / parse.as_secs_f64();
-    let scan_rate = mb / scan.as_secs_f64();
-    println!(
-        "input: {mb:.1} MB generated circuit ({} lines)",
-        text.lines().count()
+    assert!(
+        hydrosim::syntax::parse(&text, 0).is_ok(),
+        "generated file parses"
     );
-    println!(
-        "parse (text -> AST): {:>8.1} ms  {parse_rate:>8.1} MB/s",
-        parse.as_secs_f64() * 1e3
-    );
-    println!(
-        "reference byte scan: {:>8.1} ms  {scan_rate:>8.1} MB/s",
-        scan.as_secs_f64() * 1e3
-    );
-    println!("parse / scan speed ratio: {:.4}", parse_rate / scan_rate);
-    println!(
-        "goal >= 20 MB/s: {}",
-        if parse_rate >= 20.0 { "met" } else { "NOT met" }
-    );
+    let lines = text.lines().count();
+    measure(&format!("generated circuit ({lines} lines)"), &[text]);
+    match msl_texts() {
+        Some(texts) => measure("Modelica Standard Library", &texts),
+        None => println!("Modelica Standard Library: skipped (not on MODELICAPATH)"),
+    }
 }

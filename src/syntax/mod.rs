@@ -6,6 +6,7 @@
 pub mod ast;
 mod build;
 mod error;
+mod fast;
 mod grammar;
 pub mod parser;
 pub mod printer;
@@ -14,5 +15,7 @@ mod source_map;
 pub(crate) mod tokens;
 
 pub use error::{Construct, Expected, Found, SyntaxError, SyntaxErrorKind};
-pub use parser::{parse, parse_expression};
+pub use parser::{
+    parse, parse_expression, parse_expression_with_pest, parse_fast_only, parse_with_pest,
+};
 pub use source_map::SourceMap;

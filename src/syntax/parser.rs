@@ -1,6 +1,8 @@
 //! Entry points of the syntax stage: text -> AST, with error recovery.
 //!
-//! Reads one file's text. pest parses it; on success `build` makes the AST. On failure the
+//! Reads one file's text. The fast path (`fast`: a hand-written lexer and recursive-descent
+//! parser) reads it first and, for valid text, returns the AST that pest and `build` would
+//! make. Otherwise pest parses it; on success `build` makes the AST. On failure the
 //! error is diagnosed (`recovery::diagnose`), the text is repaired in a copy of the same length (a
 //! missing `;` inserted, or the broken statement blanked out) and parsed again, so several
 //! independent errors are reported together. Offsets never move, so every span points into
@@ -30,6 +32,25 @@ const PARSER_STACK: usize = 256 * 1024 * 1024;
 
 /// Parses a whole file (a Modelica `stored-definition`).
 pub fn parse(source: &str, file: FileId) -> Result<StoredDefinition, Vec<SyntaxError>> {
+    if source.len() <= MAX_FILE_BYTES
+        && let Some(def) = super::fast::parse(source, file)
+    {
+        return Ok(def);
+    }
+    parse_with_pest(source, file)
+}
+
+/// The fast path alone: the AST when it reads the text, `None` when it leaves it to pest
+/// (for tests and benchmarks that compare the two).
+pub fn parse_fast_only(source: &str, file: FileId) -> Option<StoredDefinition> {
+    (source.len() <= MAX_FILE_BYTES)
+        .then(|| super::fast::parse(source, file))
+        .flatten()
+}
+
+/// Parses a whole file with pest and the builder only: the reference the fast path is
+/// tested against, and the parser of every text the fast path leaves alone.
+pub fn parse_with_pest(source: &str, file: FileId) -> Result<StoredDefinition, Vec<SyntaxError>> {
     parse_rule(source, file, Rule::stored_definition, |b, p| {
         b.stored_definition(p)
     })
@@ -37,6 +58,16 @@ pub fn parse(source: &str, file: FileId) -> Result<StoredDefinition, Vec<SyntaxE
 
 /// Parses one expression, for tests, `--set` values and tools.
 pub fn parse_expression(source: &str, file: FileId) -> Result<Expr, Vec<SyntaxError>> {
+    if source.len() <= MAX_FILE_BYTES
+        && let Some(expr) = super::fast::parse_expression(source, file)
+    {
+        return Ok(expr);
+    }
+    parse_expression_with_pest(source, file)
+}
+
+/// [`parse_expression`] with pest and the builder only (the fast path's reference).
+pub fn parse_expression_with_pest(source: &str, file: FileId) -> Result<Expr, Vec<SyntaxError>> {
     parse_rule(source, file, Rule::expression_only, |b, p| {
         let expr = p
             .into_inner()

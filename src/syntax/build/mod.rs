@@ -9,7 +9,7 @@ mod class;
 mod equation;
 mod expr;
 mod modification;
-mod operators;
+pub(crate) mod operators;
 
 use pest::iterators::{Pair, Pairs};
 use std::iter::Peekable;
@@ -99,7 +99,7 @@ impl Builder {
 }
 
 /// Length of `text` without trailing whitespace and comments.
-fn without_trailing_trivia(text: &str) -> usize {
+pub(crate) fn without_trailing_trivia(text: &str) -> usize {
     let mut end = text.len();
     loop {
         let trimmed = text[..end].trim_end().len();

@@ -17,21 +17,26 @@ use crate::syntax::error::SyntaxErrorKind;
 use crate::syntax::grammar::Rule;
 
 #[derive(Clone, Copy)]
-struct Op<T> {
-    op: T,
-    span: Span,
+pub(crate) struct Op<T> {
+    pub(crate) op: T,
+    pub(crate) span: Span,
 }
 
 /// One operand with the prefix operators written before it and the operator after it.
-struct Group {
-    prefixes: Vec<Op<UnaryOp>>,
-    operand: Expr,
-    infix: Option<Op<BinaryOp>>,
+pub(crate) struct Group {
+    pub(crate) prefixes: Vec<Op<UnaryOp>>,
+    pub(crate) operand: Expr,
+    pub(crate) infix: Option<Op<BinaryOp>>,
 }
 
 impl Builder {
     pub(crate) fn operator_expression(&mut self, p: P) -> Expr {
         let groups = self.groups(p);
+        self.assemble(groups)
+    }
+
+    /// The checked groups of one operator expression -> its tree (also the fast path's).
+    pub(crate) fn assemble(&mut self, groups: Vec<Group>) -> Expr {
         self.check_prefixes(&groups);
         self.check_chains(&groups);
         climb(&mut tokens(groups), 0)
@@ -132,7 +137,7 @@ impl Builder {
     }
 }
 
-fn unary(symbol: &str) -> UnaryOp {
+pub(crate) fn unary(symbol: &str) -> UnaryOp {
     match symbol {
         "-" => UnaryOp::Minus,
         "+" => UnaryOp::Plus,
