@@ -9,9 +9,8 @@
 use std::fmt::Write as _;
 use std::hint::black_box;
 use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
 mod common;
-
-use common::best_of;
 
 /// A package of `n` hydraulic component models and one circuit that uses them: declarations
 /// with modifiers and descriptions, equations with calls, if-expressions and arrays.
@@ -80,6 +79,49 @@ fn msl_texts() -> Option<Vec<String>> {
     )
 }
 
+/// Nanoseconds this thread has spent on a CPU (Linux `schedstat`): on a machine shared with
+/// other work the wall-clock time also counts the time spent waiting for a core.
+fn cpu_ns() -> Option<u64> {
+    let stat = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    stat.split_whitespace().next()?.parse().ok()
+}
+
+/// The least wall-clock time and the least CPU time (when known) of `runs` runs of `f`.
+fn best_of(runs: usize, mut f: impl FnMut()) -> (Duration, Option<Duration>) {
+    let mut wall = Duration::MAX;
+    let mut cpu: Option<Duration> = None;
+    for _ in 0..runs {
+        let (t, c) = (Instant::now(), cpu_ns());
+        f();
+        wall = wall.min(t.elapsed());
+        if let (Some(c0), Some(c1)) = (c, cpu_ns()) {
+            let d = Duration::from_nanos(c1 - c0);
+            cpu = Some(cpu.map_or(d, |b| b.min(d)));
+        }
+    }
+    (wall, cpu)
+}
+
+/// One line of the table: wall-clock and CPU time with their rates.
+fn line(label: &str, mb: f64, (wall, cpu): (Duration, Option<Duration>)) -> f64 {
+    let rate = |d: Duration| mb / d.as_secs_f64();
+    // schedstat advances with the scheduler's ticks: too coarse for a few milliseconds.
+    let cpu = cpu.filter(|c| *c > Duration::from_millis(20));
+    let cpu_text = cpu.map_or(String::new(), |c| {
+        format!(
+            "  CPU {:>8.1} ms {:>8.1} MB/s",
+            c.as_secs_f64() * 1e3,
+            rate(c)
+        )
+    });
+    println!(
+        "  {label:<32} wall {:>8.1} ms {:>8.1} MB/s{cpu_text}",
+        wall.as_secs_f64() * 1e3,
+        rate(wall)
+    );
+    rate(cpu.unwrap_or(wall))
+}
+
 /// MB/s of `parse` (the fast path, falling back to pest) and of pest alone on `texts`, and
 /// how many texts the fast path left to pest.
 fn measure(label: &str, texts: &[String]) {
@@ -90,11 +132,23 @@ fn measure(label: &str, texts: &[String]) {
             let _ = black_box(hydrosim::syntax::parse(black_box(t), 0));
         }
     });
-    let pest = best_of(runs, || {
-        for t in texts {
-            let _ = black_box(hydrosim::syntax::parse_with_pest(black_box(t), 0));
-        }
+    // `PARSE_BENCH=fast`: the fast path alone (for a profiler); pest's time is then not taken.
+    let fast_only = std::env::var("PARSE_BENCH").is_ok_and(|v| v == "fast");
+    let pest = (!fast_only).then(|| {
+        best_of(runs, || {
+            for t in texts {
+                let _ = black_box(hydrosim::syntax::parse_with_pest(black_box(t), 0));
+            }
+        })
     });
+    // The fast path's time includes dropping the trees (as every caller does); how much of
+    // it that is, measured on one kept set of trees.
+    let kept: Vec<_> = texts
+        .iter()
+        .map(|t| hydrosim::syntax::parse(t, 0))
+        .collect();
+    let mut kept = Some(kept);
+    let drop_time = best_of(1, || drop(kept.take()));
     let scan = best_of(runs, || {
         for t in texts {
             black_box(black_box(t).bytes().filter(|b| *b == b';').count());
@@ -104,28 +158,21 @@ fn measure(label: &str, texts: &[String]) {
         .iter()
         .filter(|t| hydrosim::syntax::parse_fast_only(t, 0).is_none())
         .count();
-    let rate = |d: std::time::Duration| mb / d.as_secs_f64();
-    println!("{label}: {mb:.1} MB in {} files", texts.len());
     println!(
-        "  parse (fast path, text -> AST): {:>8.1} ms  {:>8.1} MB/s  ({left} files left to pest)",
-        fast.as_secs_f64() * 1e3,
-        rate(fast)
+        "{label}: {mb:.1} MB in {} files ({left} left to pest by the fast path)",
+        texts.len()
     );
+    let fast_rate = line("parse (fast path, text -> AST)", mb, fast);
+    line("  of which dropping the trees", mb, drop_time);
+    if let Some(pest) = pest {
+        let pest_rate = line("pest + builder (the old parser)", mb, pest);
+        println!("  fast path / pest: {:.1}x", fast_rate / pest_rate);
+    }
+    let scan_rate = line("byte scan (machine reference)", mb, scan);
     println!(
-        "  pest + builder (reference):     {:>8.1} ms  {:>8.1} MB/s",
-        pest.as_secs_f64() * 1e3,
-        rate(pest)
-    );
-    println!(
-        "  byte scan (machine reference):  {:>8.1} ms  {:>8.1} MB/s",
-        scan.as_secs_f64() * 1e3,
-        rate(scan)
-    );
-    println!(
-        "  fast / pest speed: {:.1}x; parse / scan: {:.4}; goal >= 20 MB/s: {}",
-        pest.as_secs_f64() / fast.as_secs_f64(),
-        rate(fast) / rate(scan),
-        if rate(fast) >= 20.0 { "met" } else { "NOT met" }
+        "  parse / scan: {:.4}; goal >= 20 MB/s (CPU time): {}",
+        fast_rate / scan_rate,
+        if fast_rate >= 20.0 { "met" } else { "NOT met" }
     );
 }
 

@@ -71,6 +71,9 @@ keywords! {
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Tok {
     pub kind: K,
+    /// No `/` between the start of the line that holds the token's end and that end: a
+    /// span ending here needs none of the builder's trimming of comments.
+    pub clean: bool,
     pub start: u32,
     pub end: u32,
 }
@@ -89,6 +92,7 @@ pub(crate) fn lex(src: &str) -> Option<Vec<Tok>> {
         i = skip_trivia(b, i)?;
         if i >= b.len() {
             toks.push(tok(K::Eof, i, i));
+            mark_clean_lines(b, &mut toks);
             return Some(toks);
         }
         let (kind, end) = token(b, i)?;
@@ -97,9 +101,27 @@ pub(crate) fn lex(src: &str) -> Option<Vec<Tok>> {
     }
 }
 
+/// Sets [`Tok::clean`], in one pass over the text.
+fn mark_clean_lines(b: &[u8], toks: &mut [Tok]) {
+    let (mut at, mut slash) = (0, false);
+    for t in toks {
+        let end = t.end as usize;
+        for &c in &b[at..end] {
+            match c {
+                b'\n' => slash = false,
+                b'/' => slash = true,
+                _ => {}
+            }
+        }
+        at = end;
+        t.clean = !slash;
+    }
+}
+
 fn tok(kind: K, start: usize, end: usize) -> Tok {
     Tok {
         kind,
+        clean: false,
         start: start as u32,
         end: end as u32,
     }

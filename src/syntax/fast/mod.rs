@@ -139,8 +139,20 @@ impl<'s> Fast<'s> {
     }
 
     /// A rule's span as the builder computes it: from `start` to pest's position now.
+    /// When the rule ended at a token (or after whitespace without comments) whose line
+    /// holds no `/` up to it, the builder's trimming ends the span at that token: no scan.
     fn span(&self, start: usize) -> Span {
-        let end = start + without_trailing_trivia(&self.src[start..self.pos.max(start)]);
+        let last = self.i.checked_sub(1).map(|j| self.toks[j]);
+        let end = match last {
+            Some(t)
+                if t.clean
+                    && t.end as usize > start
+                    && !self.src.as_bytes()[t.end as usize..self.pos].contains(&b'/') =>
+            {
+                t.end as usize
+            }
+            _ => start + without_trailing_trivia(&self.src[start..self.pos.max(start)]),
+        };
         Span::new(self.file, start, end)
     }
 
