@@ -105,8 +105,8 @@ fn best_of(runs: usize, mut f: impl FnMut()) -> (Duration, Option<Duration>) {
 /// One line of the table: wall-clock and CPU time with their rates.
 fn line(label: &str, mb: f64, (wall, cpu): (Duration, Option<Duration>)) -> f64 {
     let rate = |d: Duration| mb / d.as_secs_f64();
-    // schedstat advances with the scheduler's ticks: too coarse for a few milliseconds.
-    let cpu = cpu.filter(|c| *c > Duration::from_millis(20));
+    // schedstat advances with the scheduler's ticks: a run too short shows none.
+    let cpu = cpu.filter(|c| !c.is_zero());
     let cpu_text = cpu.map_or(String::new(), |c| {
         format!(
             "  CPU {:>8.1} ms {:>8.1} MB/s",
@@ -149,11 +149,16 @@ fn measure(label: &str, texts: &[String]) {
         .collect();
     let mut kept = Some(kept);
     let drop_time = best_of(1, || drop(kept.take()));
-    let scan = best_of(runs, || {
-        for t in texts {
-            black_box(black_box(t).bytes().filter(|b| *b == b';').count());
+    // The scan is repeated so that its CPU time is long enough to measure; `scan` is per pass.
+    let passes = 40;
+    let (wall, cpu) = best_of(runs, || {
+        for _ in 0..passes {
+            for t in texts {
+                black_box(black_box(t).bytes().filter(|b| *b == b';').count());
+            }
         }
     });
+    let scan = (wall / passes, cpu.map(|c| c / passes));
     let left = texts
         .iter()
         .filter(|t| hydrosim::syntax::parse_fast_only(t, 0).is_none())

@@ -71,11 +71,16 @@ impl Fast<'_> {
         let prefixes = self.prefixes();
         let operand = self.primary()?;
         self.sk();
-        let mut groups = vec![Group {
+        let first = Group {
             prefixes,
             operand,
             infix: None,
-        }];
+        };
+        if self.binary_operator().is_none() && first.prefixes.is_empty() {
+            return Some(first.operand);
+        }
+        let mut groups = Vec::with_capacity(4);
+        groups.push(first);
         while let Some(op) = self.binary_operator() {
             self.sk();
             let t = self.bump();
@@ -92,8 +97,11 @@ impl Fast<'_> {
                 infix: None,
             });
         }
-        if groups.len() == 1 && groups[0].prefixes.is_empty() {
-            return groups.pop().map(|g| g.operand);
+        if let [a, b] = groups.as_slice()
+            && a.prefixes.is_empty()
+            && b.prefixes.is_empty()
+        {
+            return Some(binary(groups));
         }
         let mut builder = Builder::new(self.file);
         let expr = builder.assemble(groups);
@@ -408,4 +416,21 @@ impl Fast<'_> {
             span: self.span(start),
         })
     }
+}
+
+/// `a op b` without prefixes: what `assemble` builds for it (one operator cannot chain),
+/// without its token queue.
+fn binary(groups: Vec<Group>) -> Expr {
+    let mut it = groups.into_iter();
+    let (Some(a), Some(b)) = (it.next(), it.next()) else {
+        unreachable!("two groups");
+    };
+    let op = a.infix.expect("an operator between two operands").op;
+    let span = a.operand.span.to(b.operand.span);
+    let kind = ExprKind::Binary {
+        op,
+        lhs: Box::new(a.operand),
+        rhs: Box::new(b.operand),
+    };
+    Expr::new(kind, span)
 }
