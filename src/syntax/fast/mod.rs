@@ -14,6 +14,7 @@
 //! optional part); `pos` follows those rules (`sk` is one such skip).
 
 mod class;
+mod composition;
 mod equation;
 mod expr;
 mod lexer;
@@ -156,8 +157,18 @@ impl<'s> Fast<'s> {
         Span::new(self.file, start, end)
     }
 
+    /// A token's span as the builder computes it: it trims every pair's text as if it could
+    /// end in a comment, which cuts a string or quoted name short where its last line holds
+    /// `//` (`"a` newline `b // c"` spans `"a`); the same cut is made here.
     fn tok_span(&self, t: Tok) -> Span {
-        Span::new(self.file, t.start as usize, t.end as usize)
+        let (start, end) = (t.start as usize, t.end as usize);
+        let quoted = matches!(self.src.as_bytes().get(start), Some(b'"' | b'\''));
+        let end = if quoted && !t.clean {
+            start + without_trailing_trivia(&self.src[start..end])
+        } else {
+            end
+        };
+        Span::new(self.file, start, end)
     }
 
     fn text(&self, t: Tok) -> &'s str {
