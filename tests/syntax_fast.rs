@@ -212,6 +212,18 @@ const VOCABULARY: &[&str] = &[
     "a.b",
     "*/",
     "'",
+    // What the builder's trimming of trailing comments can trip over.
+    "'a//b'",
+    "'q\\'r'",
+    "\"/* s */\"",
+    "/* \" */",
+    "/* // */",
+    "\"x\\\"y\"",
+    "\"u\n// v\"",
+    "\r\n",
+    "/**/",
+    "//\n",
+    "a /* */ . b",
 ];
 
 fn soup() -> impl Strategy<Value = String> {
@@ -258,6 +270,96 @@ proptest! {
             format!("{:?}", parse_expression_with_pest(&text, 0))
         );
     }
+}
+
+/// Trivia put into valid files: comments holding quotes, slashes and stars, line breaks.
+const TRIVIA: &[&str] = &[
+    "// c \"q\n",
+    "/* \" */",
+    "/* // */",
+    "/**/",
+    "\n",
+    "\r\n",
+    "\t",
+    "// 'x' /*\n",
+    "/* a\n b */",
+];
+
+fn form_texts() -> Vec<String> {
+    let mut files = Vec::new();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    mo_files(&root.join("tests/syntax/forms"), &mut files);
+    mo_files(&root.join("tests/syntax/packages"), &mut files);
+    files
+        .iter()
+        .filter_map(|f| std::fs::read_to_string(f).ok())
+        .collect()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    /// Valid files with trivia inserted at random blanks (inside strings and comments too):
+    /// mostly still valid, so the fast path's spans meet the builder's trimming.
+    #[test]
+    fn valid_files_with_random_trivia_answer_as_pest_does(
+        file in any::<prop::sample::Index>(),
+        inserts in prop::collection::vec(
+            (any::<prop::sample::Index>(), prop::sample::select(TRIVIA)),
+            1..12,
+        ),
+    ) {
+        let texts = form_texts();
+        let mut text = texts[file.index(texts.len())].clone();
+        for (at, trivia) in inserts {
+            let blanks: Vec<usize> = text
+                .bytes()
+                .enumerate()
+                .filter(|(_, b)| *b == b' ' || *b == b'\n')
+                .map(|(i, _)| i)
+                .collect();
+            if blanks.is_empty() {
+                break;
+            }
+            text.insert_str(blanks[at.index(blanks.len())], trivia);
+        }
+        same_answer(&text)?;
+    }
+}
+
+/// Every trivia item at every fifth blank of every form file: the random test's cases made
+/// systematic, and a check that such texts do reach the fast path (the test is not vacuous).
+#[test]
+fn valid_files_with_trivia_at_every_fifth_blank_parse_as_pest_does() {
+    let mut through_fast_path = 0;
+    for text in form_texts() {
+        for trivia in TRIVIA {
+            let mut out = String::new();
+            for (k, piece) in text.split(' ').enumerate() {
+                if k > 0 {
+                    out.push(' ');
+                    if k % 5 == 0 {
+                        out.push_str(trivia);
+                    }
+                }
+                out.push_str(piece);
+            }
+            if let Some(fast) = parse_fast_only(&out, 0) {
+                through_fast_path += 1;
+                let reference =
+                    parse_with_pest(&out, 0).expect("pest accepts what the fast path does");
+                assert_eq!(format!("{fast:?}"), format!("{reference:?}"), "{out}");
+            }
+            assert_eq!(
+                format!("{:?}", parse(&out, 0)),
+                format!("{:?}", parse_with_pest(&out, 0))
+            );
+        }
+    }
+    assert!(
+        through_fast_path > 50,
+        "only {through_fast_path} texts took the fast path"
+    );
 }
 
 /// Nesting far beyond the fast path's depth limit: the answer is pest's (its error or its
