@@ -153,3 +153,30 @@ fn the_examples_of_four_packages_that_simulate_to_their_stop_time() {
         "fewer examples run than at the last count (53 at bb2c934)"
     );
 }
+
+#[test]
+fn two_heat_capacities_joined_by_a_conductor_equalise_with_the_time_constant() {
+    let Some(root) = msl_root() else { return };
+    let class = "Modelica.Thermal.HeatTransfer.Examples.TwoMasses";
+    let vars = "mass1.T,mass2.T,Tsensor1.T,Tsensor2.T,T_final_K";
+    let r = results(&root, class, vars);
+    assert_eq!(*r.time().last().unwrap(), 1.0);
+    // C1 = C2 = 15 J/K at 373.15 K and 273.15 K, G = 10 W/K: the difference decays as
+    // exp(-t / tau) with tau = C1 C2 / (G (C1 + C2)) = 0.75 s around the mean, which the
+    // energy C1 T1 + C2 T2 keeps at 323.15 K.
+    let tau = 15.0 * 15.0 / (10.0 * (15.0 + 15.0));
+    let (mean, half) = (323.15, 50.0);
+    let e1 = max_error(&r, "mass1.T", 0.0, |t| mean + half * (-t / tau).exp());
+    let e2 = max_error(&r, "mass2.T", 0.0, |t| mean - half * (-t / tau).exp());
+    assert!(
+        e1 < 1e-3 && e2 < 1e-3,
+        "the masses are {e1} K and {e2} K off"
+    );
+    // The sensors in degC call Units.Conversions.to_degC, which reads
+    // Modelica.Constants.T_zero while the simulation runs.
+    let e3 = max_error(&r, "Tsensor1.T", 0.0, |t| {
+        mean - 273.15 + half * (-t / tau).exp()
+    });
+    assert!(e3 < 1e-3, "Tsensor1 is {e3} degC off");
+    assert!((r.last("T_final_K") - mean).abs() < 1e-9);
+}

@@ -439,3 +439,75 @@ fn bind(
     }
     Ok(slots)
 }
+
+/// The numbers of a flat call (every value is a Real in the flat model) as the inputs of
+/// `def`, in declaration order: an input declared with literal dimensions takes that many
+/// numbers, row-major, as one array (instantiation writes the sizes of `:` inputs in);
+/// each number is made a value of its input's type by `convert`. Numbers past the inputs
+/// stay Reals.
+pub fn inputs_from_numbers(
+    def: &ClassDef,
+    numbers: &[f64],
+    convert: impl Fn(f64, &str) -> Value,
+) -> Vec<Value> {
+    let mut rest = numbers;
+    let mut values = Vec::new();
+    for (ty, dims) in input_layout(def) {
+        let count: usize = dims.iter().product();
+        if dims.is_empty() || count > rest.len() {
+            let Some((x, tail)) = rest.split_first() else {
+                break;
+            };
+            values.push(convert(*x, &ty));
+            rest = tail;
+            continue;
+        }
+        let (taken, tail) = rest.split_at(count);
+        let elements = taken.iter().map(|x| convert(*x, &ty)).collect();
+        values.push(Array::new(dims, elements).map_or(Value::Real(f64::NAN), Value::Array));
+        rest = tail;
+    }
+    values.extend(rest.iter().map(|x| Value::Real(*x)));
+    values
+}
+
+/// The public inputs of `def`: the last part of the type name and the dimensions, each
+/// an Integer literal (an input with other dimensions counts as a scalar).
+pub(crate) fn input_layout(def: &ClassDef) -> Vec<(String, Vec<usize>)> {
+    use crate::syntax::ast::{Causality, ElementKind, ExprKind, Section};
+    let Some(c) = def.composition() else {
+        return Vec::new();
+    };
+    let sections = c.sections.iter().filter_map(|s| match s {
+        Section::Public(list) => Some(list.iter()),
+        _ => None,
+    });
+    let literal = |s: &Subscript| match s {
+        Subscript::Expr(e) => match &e.kind {
+            ExprKind::Integer(t) => t.parse::<usize>().ok(),
+            _ => None,
+        },
+        Subscript::All(_) => None,
+    };
+    let mut out = Vec::new();
+    for element in c.elements.iter().chain(sections.flatten()) {
+        let ElementKind::Component { clause, .. } = &element.kind else {
+            continue;
+        };
+        if clause.prefix.causality != Some(Causality::Input) {
+            continue;
+        }
+        let ty = clause
+            .type_name
+            .parts
+            .last()
+            .map_or("", |p| p.name.as_str());
+        for decl in &clause.components {
+            // `Real[n] x[m]` is `Real x[m, n]` (spec 10.1).
+            let written = decl.subscripts.iter().chain(&clause.subscripts);
+            let dims = written.map(literal).collect::<Option<Vec<usize>>>();
+            out.push((ty.to_string(), dims.unwrap_or_default()));
+        }
+    }
+    out
+}

@@ -37,6 +37,7 @@ mod value;
 mod tests;
 
 pub use error::{CallFrame, EvalError, EvalErrorKind, NotAssignableReason};
+pub use function::inputs_from_numbers;
 pub(crate) use value::unescape;
 pub use value::{Array, Value, dims_text};
 

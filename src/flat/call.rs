@@ -42,11 +42,7 @@ impl Functions {
         let Some(def) = self.defs.get(f as usize) else {
             return f64::NAN;
         };
-        let values = args
-            .iter()
-            .zip(input_types(&def.definition).chain(std::iter::repeat("Real")))
-            .map(|(x, ty)| argument(*x, ty))
-            .collect();
+        let values = eval::inputs_from_numbers(&def.definition, args, argument);
         let outcome = eval::call_function(&def.definition, ScopeId(f), values, Vec::new(), self);
         match outcome.map(|outputs| outputs.into_iter().next()) {
             Ok(Some(Value::Real(x))) => x,
@@ -98,34 +94,6 @@ impl Functions {
             scope.pop()?;
         }
     }
-}
-
-/// The type names of the function's inputs, in order (`Integer`, `Boolean`, or anything else).
-fn input_types(def: &ClassDef) -> impl Iterator<Item = &str> {
-    use crate::syntax::ast::{Causality, ElementKind, Section};
-    let composition = def.composition();
-    let public = composition.into_iter().flat_map(|c| {
-        let sections = c.sections.iter().filter_map(|s| match s {
-            Section::Public(list) => Some(list.iter()),
-            _ => None,
-        });
-        c.elements.iter().chain(sections.flatten())
-    });
-    public
-        .filter_map(|e| match &e.kind {
-            ElementKind::Component { clause, .. }
-                if clause.prefix.causality == Some(Causality::Input) =>
-            {
-                let ty = clause
-                    .type_name
-                    .parts
-                    .last()
-                    .map_or("", |p| p.name.as_str());
-                Some(std::iter::repeat_n(ty, clause.components.len()))
-            }
-            _ => None,
-        })
-        .flatten()
 }
 
 /// A number of the flat model (every value is a Real there) as the value an input of type

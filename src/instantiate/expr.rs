@@ -523,16 +523,12 @@ impl<'a> Instantiator<'a> {
             self.unsupported(&format!("calling `{name}`, which is not a function"), span);
             return None;
         }
-        let scalars = self.all_scalars(args, name, span)?;
-        let full = self.library.full_name(class);
-        if !self.flat.model.functions.iter().any(|f| f.name == full) {
-            let definition = self.self_contained_function(class)?;
-            self.flat.model.functions.push(crate::flat::FlatFunction {
-                name: full.clone(),
-                definition,
-            });
+        let definition = self.self_contained_function(class)?;
+        if let Some(builtin) = super::call_args::builtin_wrapper(&definition) {
+            return self.builtin(builtin, args, span);
         }
-        Some(Shaped::scalar(FlatExpr::Call(full, scalars)))
+        let definition = self.with_package_constants(class, definition);
+        self.fitted_call(class, name, definition, args, span)
     }
 }
 

@@ -7,24 +7,30 @@
 //! resolved (`equations`, `expr`, with `algebra` and `array_functions` for arrays), and its
 //! `connect` equations into connection-set equations (`connect`, over the
 //! `connection_sets` that `balance` reads too); `balance` checks the counts. One component
-//! declaration becomes its instances in `declaration`. Changes nothing in the library;
+//! declaration becomes its instances in `declaration`, in the order `element_order` gives
+//! (a size or condition after the parameters it names); calls of user functions get their
+//! arguments fitted in `call_args` and their bodies' package constants in
+//! `function_constants`. Changes nothing in the library;
 //! errors are collected, not thrown, so one run reports them all.
 
 mod algebra;
 mod algorithm;
 mod array_functions;
 mod balance;
+mod call_args;
 mod conditional;
 mod connect;
 mod connection_sets;
 mod constants;
 mod conversions;
 mod declaration;
+mod element_order;
 mod equations;
 mod error;
 mod expr;
 mod flat_variables;
 mod function_body;
+mod function_constants;
 mod function_lookup;
 mod inner_outer;
 mod lookup;

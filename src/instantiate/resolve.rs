@@ -165,19 +165,24 @@ impl<'a> Instantiator<'a> {
             return None;
         }
         let mut choices: Vec<Vec<usize>> = Vec::new();
+        // The sizes of the dimensions kept: `:` and vectors of indices (spec 10.5).
+        let mut kept = Vec::new();
         for (k, s) in subscripts.iter().enumerate() {
             let size = array.dims[k];
-            choices.push(match s {
-                Subscript::All(_) => (1..=size).collect(),
-                Subscript::Expr(e) => vec![self.index_value(e, size, scope, locals)?],
-            });
+            match s {
+                Subscript::All(_) => {
+                    choices.push((1..=size).collect());
+                    kept.push(size);
+                }
+                Subscript::Expr(e) => {
+                    let (picks, vector) = self.index_values(e, size, scope, locals)?;
+                    if vector {
+                        kept.push(picks.len());
+                    }
+                    choices.push(picks);
+                }
+            }
         }
-        let kept: Vec<usize> = subscripts
-            .iter()
-            .zip(&array.dims)
-            .filter(|(s, _)| matches!(s, Subscript::All(_)))
-            .map(|(_, d)| *d)
-            .collect();
         let ids = combinations(&choices)
             .into_iter()
             .map(|index| array.ids[row_major(&index, &array.dims)])
@@ -185,25 +190,30 @@ impl<'a> Instantiator<'a> {
         Some(Selection { dims: kept, ids })
     }
 
-    /// One subscript's value, checked against the dimension.
-    fn index_value(
+    /// One subscript's indices, each checked against the dimension: an Integer, or a
+    /// vector of Integers (`x[{1, 3}]`, `x[2:end]`), which keeps the dimension (`true`).
+    fn index_values(
         &mut self,
         e: &'a Expr,
         size: usize,
         scope: Scope,
         locals: &Locals,
-    ) -> Option<usize> {
-        let value = self.integer_with_end(e, size, scope, locals)?;
-        if value < 1 || value as usize > size {
-            let kind = InstErrorKind::ShapeMismatch {
-                what: "the subscript".into(),
-                left: format!("index {value}"),
-                right: format!("a dimension of size {size}"),
-            };
-            self.error(kind, e.span);
-            return None;
+    ) -> Option<(Vec<usize>, bool)> {
+        let (values, vector) = self.indices_with_end(e, size, scope, locals)?;
+        let mut picks = Vec::with_capacity(values.len());
+        for value in values {
+            if value < 1 || value as usize > size {
+                let kind = InstErrorKind::ShapeMismatch {
+                    what: "the subscript".into(),
+                    left: format!("index {value}"),
+                    right: format!("a dimension of size {size}"),
+                };
+                self.error(kind, e.span);
+                return None;
+            }
+            picks.push(value as usize);
         }
-        Some(value as usize)
+        Some((picks, vector))
     }
 
     /// The flat variables of a selection of scalar instances.

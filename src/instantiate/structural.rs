@@ -133,18 +133,45 @@ impl<'a> Instantiator<'a> {
         Some(())
     }
 
-    /// A subscript's value, with `end` standing for the size of the dimension.
-    pub(crate) fn integer_with_end(
+    /// A subscript's indices, with `end` standing for the size of the dimension: one
+    /// Integer, or a vector of Integers (`{1, 3}`, `2:end`; then `true`, spec 10.5).
+    pub(crate) fn indices_with_end(
         &mut self,
         e: &'a Expr,
         size: usize,
         scope: Scope,
         locals: &Locals,
-    ) -> Option<i64> {
-        if contains_end(e) {
-            return self.structural_integer(&replace_end(e, size), scope, locals, "a subscript");
+    ) -> Option<(Vec<i64>, bool)> {
+        let replaced;
+        let e = if contains_end(e) {
+            replaced = replace_end(e, size);
+            &replaced
+        } else {
+            e
+        };
+        let value = self.structural(e, scope, locals, "a subscript")?;
+        let integers = match &value {
+            Value::Integer(i) => return Some((vec![*i], false)),
+            Value::Array(a) if a.dims().len() == 1 => a
+                .elements()
+                .iter()
+                .map(|v| match v {
+                    Value::Integer(i) => Some(*i),
+                    _ => None,
+                })
+                .collect::<Option<Vec<i64>>>(),
+            _ => None,
+        };
+        if let Some(integers) = integers {
+            return Some((integers, true));
         }
-        self.structural_integer(e, scope, locals, "a subscript")
+        let reason = format!(
+            "it is {}, not an Integer or a vector of Integers",
+            value.type_text()
+        );
+        let what = "a subscript".to_string();
+        self.error(InstErrorKind::NotStructural { what, reason }, e.span);
+        None
     }
 
     pub(crate) fn structural_integer(
@@ -313,6 +340,10 @@ fn contains_end(e: &Expr) -> bool {
         ExprKind::End => true,
         ExprKind::Unary { operand, .. } => contains_end(operand),
         ExprKind::Binary { lhs, rhs, .. } => contains_end(lhs) || contains_end(rhs),
+        ExprKind::Range { start, step, stop } => {
+            contains_end(start) || step.as_deref().is_some_and(contains_end) || contains_end(stop)
+        }
+        ExprKind::Array(items) => items.iter().any(contains_end),
         _ => false,
     }
 }
@@ -329,6 +360,14 @@ fn replace_end(e: &Expr, size: usize) -> Expr {
             lhs: Box::new(replace_end(lhs, size)),
             rhs: Box::new(replace_end(rhs, size)),
         },
+        ExprKind::Range { start, step, stop } => ExprKind::Range {
+            start: Box::new(replace_end(start, size)),
+            step: step.as_ref().map(|s| Box::new(replace_end(s, size))),
+            stop: Box::new(replace_end(stop, size)),
+        },
+        ExprKind::Array(items) => {
+            ExprKind::Array(items.iter().map(|x| replace_end(x, size)).collect())
+        }
         other => other.clone(),
     };
     Expr::new(kind, e.span)

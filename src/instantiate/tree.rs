@@ -211,6 +211,7 @@ impl<'a> Instantiator<'a> {
         let all = elements(def);
         let (inner, rest): (Vec<_>, Vec<_>) = all.into_iter().partition(|(e, _)| inner_first(e));
         let inner = self.order_inners(class, inner);
+        let rest = self.order_by_structure(class, rest);
         for (element, _protected) in inner.into_iter().chain(rest) {
             match &element.kind {
                 ElementKind::Extends(e) => {
