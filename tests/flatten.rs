@@ -335,7 +335,8 @@ fn whole_records_in_bindings_and_equations() {
 
 #[test]
 fn record_errors() {
-    for model in ["Misfit", "NotARecordValue"] {
+    // `NotARecordValue` (a function returning a record) is valid now: tests/records.rs.
+    for model in ["Misfit"] {
         let rendered = flatten("Records.mo", Some(&format!("Records.{model}"))).expect_err(model);
         insta::assert_snapshot!(format!("records_{model}"), rendered);
     }

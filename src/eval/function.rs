@@ -344,7 +344,10 @@ impl Machine<'_> {
             named: Vec::new(),
             span: d.span,
         };
-        self.call_user(call).ok()?.into_iter().next()
+        match self.call_user(call) {
+            Ok(values) => values.into_iter().next(),
+            Err(_) => self.record_skeleton(def, scope, 0),
+        }
     }
 
     /// The outputs in declaration order, or for a record constructor the record.

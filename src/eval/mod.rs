@@ -29,6 +29,7 @@ mod function;
 mod iterate;
 mod machine;
 mod ops;
+mod records;
 mod statements;
 mod types;
 mod value;

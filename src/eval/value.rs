@@ -117,6 +117,17 @@ impl Value {
         }
     }
 
+    /// The field at `path` of a record value (nested records followed); the value itself
+    /// for an empty path.
+    pub fn field_path(self, path: &[String]) -> Option<Value> {
+        path.iter().try_fold(self, |v, name| match v {
+            Value::Record { fields, .. } => {
+                fields.into_iter().find(|(n, _)| n == name).map(|(_, v)| v)
+            }
+            _ => None,
+        })
+    }
+
     /// The value as a Real: Reals and Integers.
     pub fn as_real(&self) -> Option<f64> {
         match self {

@@ -48,7 +48,8 @@ impl Functions {
             .map(|(x, ty)| argument(*x, ty))
             .collect();
         let outcome = eval::call_function(&def.definition, ScopeId(f), values, Vec::new(), self);
-        match outcome.map(|outputs| outputs.into_iter().next()) {
+        let first = |outputs: Vec<Value>| outputs.into_iter().next();
+        match outcome.map(|o| first(o).and_then(|v| v.field_path(&def.output_field))) {
             Ok(Some(Value::Real(x))) => x,
             Ok(Some(Value::Integer(i))) => i as f64,
             Ok(Some(Value::Boolean(b))) => f64::from(u8::from(b)),
@@ -144,6 +145,22 @@ impl Env for Functions {
     /// is not available at run time yet (it fails the call, with the name).
     fn variable(&self, _: ScopeId, _: &ComponentRef) -> Result<Option<Value>, EvalError> {
         Ok(None)
+    }
+
+    /// Classes are the flat model's functions and records (a record type of a function's
+    /// variable), looked up like functions.
+    fn class(
+        &self,
+        scope: ScopeId,
+        name: &crate::syntax::ast::Name,
+    ) -> Option<(&ClassDef, ScopeId)> {
+        let dotted: Vec<&str> = name.parts.iter().map(|p| p.name.as_str()).collect();
+        let dotted = dotted.join(".");
+        let i = match name.global {
+            true => self.defs.iter().position(|d| d.name == dotted)?,
+            false => self.resolve(scope, &dotted)?,
+        };
+        Some((&self.defs[i].definition, ScopeId(i as u32)))
     }
 
     fn function(&self, scope: ScopeId, name: &ComponentRef) -> Option<(&ClassDef, ScopeId)> {

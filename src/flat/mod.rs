@@ -146,6 +146,9 @@ pub struct Experiment {
 pub struct FlatFunction {
     pub name: String,
     pub definition: crate::syntax::ast::ClassDef,
+    /// The field of the first output (a record) a call yields, `["b", "c"]` for
+    /// `f(...).b.c` (then the name is `pkg.f:b:c`); empty for the output itself.
+    pub output_field: Vec<String>,
 }
 
 /// One flat model.

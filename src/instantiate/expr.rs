@@ -271,6 +271,9 @@ impl<'a> Instantiator<'a> {
         if ARRAY_FUNCTIONS.contains(&name.as_str()) {
             return self.array_function(&name, args, scope, locals, span);
         }
+        if let Some(table) = self.external_table_call(target, args, scope, locals, span) {
+            return table;
+        }
         let positional = self.positional(args, scope, locals, span)?;
         if self.is_conversion(target, "Integer", scope) {
             return self.integer_conversion(positional, span);
@@ -283,7 +286,7 @@ impl<'a> Instantiator<'a> {
         if let Some(builtin) = BuiltinCall::from_name(&name) {
             return self.builtin(builtin, positional, span);
         }
-        self.user_call(target, &name, positional, scope, span)
+        self.user_call(target, &name, positional, scope, span, false)
     }
 
     /// `sum(e for i in r)`, also `product`, `min`, `max` (spec 10.3.4.1): the reduction of
@@ -352,7 +355,7 @@ impl<'a> Instantiator<'a> {
         })
     }
 
-    fn positional(
+    pub(crate) fn positional(
         &mut self,
         args: &'a FunctionArgs,
         scope: Scope,
@@ -480,14 +483,16 @@ impl<'a> Instantiator<'a> {
 
 impl<'a> Instantiator<'a> {
     /// A call of a user function: looked up as a class from where the call is written; kept
-    /// as a call by full name, with scalar arguments.
-    fn user_call(
+    /// as a call by full name, with scalar arguments. A function returning a record is
+    /// called so only for one of its fields (`record_field`, see `record_values`).
+    pub(crate) fn user_call(
         &mut self,
         target: &'a CallTarget,
         name: &str,
         args: Vec<Shaped>,
         scope: Scope,
         span: Span,
+        record_field: bool,
     ) -> Option<Shaped> {
         let CallTarget::Ref(r) = target else {
             return None;
@@ -523,14 +528,20 @@ impl<'a> Instantiator<'a> {
             self.unsupported(&format!("calling `{name}`, which is not a function"), span);
             return None;
         }
+        if !record_field && let Some(record) = self.output_record(class) {
+            return self.record_as_scalar(record, span);
+        }
         let scalars = self.all_scalars(args, name, span)?;
         let full = self.library.full_name(class);
         if !self.flat.model.functions.iter().any(|f| f.name == full) {
             let definition = self.self_contained_function(class)?;
+            let callees = definition.clone();
             self.flat.model.functions.push(crate::flat::FlatFunction {
                 name: full.clone(),
                 definition,
+                output_field: Vec::new(),
             });
+            self.add_callees(class, &callees);
         }
         Some(Shaped::scalar(FlatExpr::Call(full, scalars)))
     }

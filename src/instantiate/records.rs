@@ -9,8 +9,8 @@
 use crate::flat::FlatExpr;
 use crate::library::ClassId;
 use crate::syntax::ast::{
-    CallTarget, ClassKind, ComponentDecl, ComponentRef, ElementKind, Expr, ExprKind, FunctionArg,
-    FunctionArgs, ModificationValue, Span,
+    CallTarget, ClassKind, ComponentClause, ComponentDecl, ComponentRef, ElementKind, Expr,
+    ExprKind, FunctionArg, FunctionArgs, ModificationValue, Span,
 };
 
 use super::Instantiator;
@@ -20,8 +20,11 @@ use super::lookup::{TypeRef, elements};
 use super::modifier::{ModValue, Modifier, Scope};
 use super::tree::{InstanceId, InstanceKind, MAX_DEPTH};
 
+/// A field of a record class: its name, declaration, clause and the class it is written in.
+pub(crate) type FieldClause<'a> = (String, &'a ComponentDecl, &'a ComponentClause, ClassId);
+
 /// Scalar fields of a record expression, by their names relative to it.
-type Fields = Vec<(String, FlatExpr)>;
+pub(crate) type Fields = Vec<(String, FlatExpr)>;
 
 impl<'a> Instantiator<'a> {
     /// Spreads the value of a record instance of `class` over its fields' modifiers.
@@ -40,8 +43,9 @@ impl<'a> Instantiator<'a> {
             self.spread_constructor(class, args, &value, modifier);
             return;
         }
-        if !matches!(value.expr.kind, ExprKind::Ref(_)) {
-            let what = "a record value that is not a record constructor call or a record component";
+        if !self.is_record_value_form(&value.expr.kind, value.scope) {
+            let what = "a record value that is not a record component, a record constructor \
+                        call, a call of a function returning a record or an if-expression";
             self.unsupported(what, value.expr.span);
             return;
         }
@@ -108,7 +112,7 @@ impl<'a> Instantiator<'a> {
     }
 
     /// The record class a call names, if it names one.
-    fn record_class(&self, scope: Scope, r: &ComponentRef) -> Option<ClassId> {
+    pub(crate) fn record_class(&self, scope: Scope, r: &ComponentRef) -> Option<ClassId> {
         let name = r.as_name(r.parts.len());
         match self.class_in_scope(scope.instance, scope.class, &name)? {
             TypeRef::Class(c) => self
@@ -125,15 +129,17 @@ impl<'a> Instantiator<'a> {
     pub(crate) fn record_fields(&self, class: ClassId) -> Vec<(String, &'a ComponentDecl)> {
         let mut out = Vec::new();
         self.collect_fields(class, 0, &mut out);
+        out.into_iter().map(|(n, d, _, _)| (n, d)).collect()
+    }
+
+    /// [`Self::record_fields`] with each field's clause and the class it is written in.
+    pub(crate) fn record_field_clauses(&self, class: ClassId) -> Vec<FieldClause<'a>> {
+        let mut out = Vec::new();
+        self.collect_fields(class, 0, &mut out);
         out
     }
 
-    fn collect_fields(
-        &self,
-        class: ClassId,
-        depth: usize,
-        out: &mut Vec<(String, &'a ComponentDecl)>,
-    ) {
+    fn collect_fields(&self, class: ClassId, depth: usize, out: &mut Vec<FieldClause<'a>>) {
         let Some(def) = self.library.def(class) else {
             return;
         };
@@ -148,9 +154,12 @@ impl<'a> Instantiator<'a> {
         }
         for (element, protected) in elements(def) {
             match &element.kind {
-                ElementKind::Component { clause, .. } if !protected => {
-                    out.extend(clause.components.iter().map(|d| (d.name.name.clone(), d)))
-                }
+                ElementKind::Component { clause, .. } if !protected => out.extend(
+                    clause
+                        .components
+                        .iter()
+                        .map(|d| (d.name.name.clone(), d, clause, class)),
+                ),
                 ElementKind::Extends(e) => {
                     if let Some(TypeRef::Class(b)) = self.lookup.base_class(class, &e.base) {
                         self.collect_fields(b, depth + 1, out);
@@ -166,7 +175,7 @@ impl<'a> Instantiator<'a> {
     /// and its fields when the value is picked from an array.
     pub(crate) fn field_value(&mut self, m: &ModValue<'a>) -> Option<FlatExpr> {
         let (ExprKind::Ref(r), Some(start)) = (&m.expr.kind, m.scope.instance) else {
-            return None;
+            return self.field_of_value(m);
         };
         let mut selection = self.select(start, r, m.scope, &Locals::default())?;
         for f in &m.field {
@@ -272,10 +281,19 @@ impl<'a> Instantiator<'a> {
             ExprKind::Call {
                 function: CallTarget::Ref(r),
                 ..
-            } => self.record_class(scope, r).is_some(),
+            } => self.record_class(scope, r).is_some() || self.calls_record_function(scope, r),
             ExprKind::Array(items) => items
                 .first()
                 .is_some_and(|i| self.is_record_expression(i, scope)),
+            ExprKind::If {
+                branches,
+                otherwise,
+            } => {
+                branches
+                    .iter()
+                    .any(|(_, v)| self.is_record_expression(v, scope))
+                    || self.is_record_expression(otherwise, scope)
+            }
             _ => false,
         }
     }
@@ -299,7 +317,12 @@ impl<'a> Instantiator<'a> {
 
     /// The scalar fields of a record expression: a record component (or an array of them),
     /// or a record constructor call whose missing arguments take the fields' defaults.
-    fn record_fields_of(&mut self, e: &'a Expr, scope: Scope, locals: &Locals) -> Option<Fields> {
+    pub(crate) fn record_fields_of(
+        &mut self,
+        e: &'a Expr,
+        scope: Scope,
+        locals: &Locals,
+    ) -> Option<Fields> {
         match &e.kind {
             ExprKind::Ref(r) => {
                 let start = scope.instance?;
@@ -325,12 +348,12 @@ impl<'a> Instantiator<'a> {
                 args,
             } => match self.record_class(scope, r) {
                 Some(class) => self.constructor_fields(class, args, scope, locals, e.span),
-                None => {
-                    let what = "a function call of record type in an equation between records";
-                    self.unsupported(what, e.span);
-                    None
-                }
+                None => self.call_fields(e, r, scope, locals),
             },
+            ExprKind::If {
+                branches,
+                otherwise,
+            } => self.if_fields(branches, otherwise, scope, locals, e.span),
             ExprKind::Array(items) => {
                 let mut out = Vec::new();
                 for (k, item) in items.iter().enumerate() {
@@ -346,7 +369,7 @@ impl<'a> Instantiator<'a> {
             _ => {
                 self.unsupported(
                     "an expression of record type other than a record component, a constructor \
-                     call or an array of them",
+                     call, a function call, an if-expression or an array of them",
                     e.span,
                 );
                 None
@@ -421,7 +444,7 @@ impl<'a> Instantiator<'a> {
 }
 
 /// The binding written in a record field's declaration.
-fn default_of(decl: &ComponentDecl) -> Option<&Expr> {
+pub(crate) fn default_of(decl: &ComponentDecl) -> Option<&Expr> {
     match &decl.modification.as_ref()?.binding.as_ref()?.value {
         ModificationValue::Expr(e) => Some(e),
         ModificationValue::Break(_) => None,

@@ -481,6 +481,12 @@ impl TreeEnv<'_, '_> {
         value: &ModValue<'_>,
         span: Span,
     ) -> Result<Option<Value>, EvalError> {
+        if value.pick.is_empty() && !matches!(value.expr.kind, ExprKind::Ref(_)) {
+            // A call returning a record, an if-expression or a constructor: the whole
+            // value evaluated, the field taken from it.
+            let whole = eval::eval(value.expr, self.scope_id(value.scope), self)?;
+            return Ok(whole.field_path(&value.field));
+        }
         let found = match (&value.expr.kind, value.scope.instance) {
             (ExprKind::Ref(r), Some(start)) if value.pick.is_empty() => {
                 let record = self.inst.find_scalar(start, r);

@@ -232,6 +232,7 @@ impl<'a> Instantiator<'a> {
                             self.fill_inherited(id, base, &mut rest, chain);
                             *modifier = rest;
                         }
+                        _ if self.is_predefined_external_object(class, &e.base) => {}
                         _ => self.unknown_name(&e.base.dotted(), from, e.base.span),
                     }
                 }

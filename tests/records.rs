@@ -1,0 +1,239 @@
+//! Record values (issue 11, spec 12.6) and the external table objects of the Modelica
+//! Standard Library (spec 12.9.7): small models in `tests/records/`, each valid one's values
+//! computed by hand, each invalid twin refused with its code. Runs the `hydrosim` binary as
+//! a user would and reads its CSV or its error codes.
+
+use std::process::Command;
+
+#[path = "common/results.rs"]
+mod results;
+use results::Results;
+
+struct Run {
+    ok: bool,
+    stdout: String,
+    stderr: String,
+}
+
+fn hydrosim(args: &[&str]) -> Run {
+    let out = Command::new(env!("CARGO_BIN_EXE_hydrosim"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("hydrosim runs");
+    Run {
+        ok: out.status.success(),
+        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+    }
+}
+
+fn path(file: &str) -> String {
+    format!("tests/records/{file}")
+}
+
+/// The results of `model` of `file` simulated to its stop time (exit 0, no error).
+fn simulate(file: &str, model: &str) -> Results {
+    let run = hydrosim(&["simulate", &path(file), "--model", model]);
+    assert!(run.ok, "{file} {model} failed:\n{}", run.stderr);
+    assert!(!run.stderr.contains("error["), "{}", run.stderr);
+    Results::from_csv(&run.stdout)
+}
+
+/// The error codes `hydrosim flatten` reports for `model` of `file` (it must fail), and
+/// its messages.
+fn refusal(file: &str, model: &str) -> (Vec<String>, String) {
+    let run = hydrosim(&["flatten", &path(file), "--model", model]);
+    assert!(!run.ok, "{file} {model} was accepted:\n{}", run.stdout);
+    let codes = run
+        .stderr
+        .match_indices("error[E")
+        .map(|(i, _)| run.stderr[i + 6..i + 11].to_string())
+        .collect();
+    (codes, run.stderr)
+}
+
+fn close(actual: f64, expected: f64, tolerance: f64, what: &str) {
+    assert!(
+        (actual - expected).abs() <= tolerance,
+        "{what}: {actual} is not within {tolerance} of {expected}"
+    );
+}
+
+/// Every row of `r`: `column(t)` against `exact(t)`.
+fn follows(r: &Results, column: &str, exact: impl Fn(f64) -> f64, tolerance: f64) {
+    for (t, x) in r.time().into_iter().zip(r.column(column)) {
+        close(x, exact(t), tolerance, &format!("{column} at t = {t}"));
+    }
+}
+
+#[test]
+fn a_function_returning_a_record_binds_each_field() {
+    let r = simulate("Values.mo", "Values.CallBinding");
+    follows(&r, "r.a", |t| t, 1e-9);
+    follows(&r, "r.b", |t| 2.0 * t, 1e-9);
+    follows(&r, "o.r.a", |t| t + 1.0, 1e-9);
+    follows(&r, "o.r.b", |t| t + 2.0, 1e-9);
+    follows(&r, "o.c", |t| 3.0 * (t + 1.0), 1e-9);
+}
+
+#[test]
+fn an_equation_between_a_record_and_a_call_is_one_equation_per_field() {
+    let r = simulate("Values.mo", "Values.CallEquation");
+    follows(&r, "r.a", |t| 2.0 * t, 1e-9);
+    follows(&r, "r.b", |t| 4.0 * t, 1e-9);
+    follows(&r, "o.r.a", |t| t, 1e-9);
+    follows(&r, "o.r.b", |t| t + 1.0, 1e-9);
+    follows(&r, "o.c", |t| 3.0 * t, 1e-9);
+}
+
+#[test]
+fn if_expressions_of_records_choose_every_field() {
+    let r = simulate("Values.mo", "Values.IfRecords");
+    follows(&r, "r.a", |_| 3.0, 0.0);
+    follows(&r, "r.b", |_| 30.0, 0.0);
+    // The switch at t = 0.5 is an event: its time has a row before and one after.
+    let rows: Vec<usize> = (0..r.time().len())
+        .filter(|&k| r.time()[k] != 0.5)
+        .collect();
+    assert!(rows.len() >= 4, "{} rows", rows.len());
+    let (sa, sb, tb) = (r.column("s.a"), r.column("s.b"), r.column("t.b"));
+    let (da, db) = (r.column("d.a"), r.column("d.b"));
+    for k in rows {
+        let t = r.time()[k];
+        let before = t < 0.5;
+        assert_eq!(
+            (sa[k], sb[k]),
+            if before { (1.0, 10.0) } else { (3.0, 30.0) },
+            "s at {t}"
+        );
+        close(
+            tb[k],
+            if before { 50.0 } else { 2.0 * t },
+            1e-9,
+            &format!("t.b at {t}"),
+        );
+        // `D(1)` takes the default `b = 2`; `D(b = 4, a = 3)` names both.
+        assert_eq!(
+            (da[k], db[k]),
+            if before { (1.0, 2.0) } else { (3.0, 4.0) },
+            "d at {t}"
+        );
+    }
+}
+
+#[test]
+fn a_parameter_record_from_a_function_is_known_when_compiling() {
+    // p = make(3) = R(3, 6): n = 6 elements, each p.a = 3.
+    let r = simulate("Values.mo", "Values.ParameterRecord");
+    let header: Vec<String> = (1..=6).map(|k| format!("x[{k}]")).collect();
+    for name in &header {
+        assert_eq!(r.last(name), 3.0, "{name}");
+    }
+    let run = hydrosim(&[
+        "flatten",
+        &path("Values.mo"),
+        "--model",
+        "Values.ParameterRecord",
+    ]);
+    assert!(run.ok, "{}", run.stderr);
+    assert!(!run.stdout.contains("x[7]"), "{}", run.stdout);
+}
+
+#[test]
+fn records_of_different_fields_and_a_record_as_a_real_are_refused() {
+    let (codes, text) = refusal("Values.mo", "Values.FieldsDiffer");
+    assert_eq!(codes, ["E0407"], "{text}");
+    let (codes, text) = refusal("Values.mo", "Values.RecordAsScalar");
+    assert_eq!(codes, ["E0407"], "{text}");
+}
+
+#[test]
+fn a_table_object_interpolates_linearly_and_extrapolates_through_the_last_two_points() {
+    let r = simulate("Tables.mo", "Tables.Linear");
+    // data = [0, 1, 10; 1, 3, 20; 3, 4, 0], u = 6 t - 1 from -1 to 5.
+    let y1 = |u: f64| {
+        if u < 1.0 {
+            1.0 + 2.0 * u
+        } else {
+            3.0 + 0.5 * (u - 1.0)
+        }
+    };
+    let y2 = |u: f64| {
+        if u < 1.0 {
+            10.0 + 10.0 * u
+        } else {
+            20.0 - 10.0 * (u - 1.0)
+        }
+    };
+    follows(&r, "y1", |t| y1(6.0 * t - 1.0), 1e-9);
+    follows(&r, "y2", |t| y2(6.0 * t - 1.0), 1e-9);
+    follows(&r, "top", |_| 3.0, 0.0);
+}
+
+#[test]
+fn a_table_object_of_constant_segments_holds_its_end_points() {
+    let r = simulate("Tables.mo", "Tables.Constant");
+    // data = [0, 1; 1, 3; 3, 4]: 1 before u = 1 (and below u = 0), 3 up to u = 3, then 4.
+    let y = |u: f64| {
+        if u < 1.0 {
+            1.0
+        } else if u < 3.0 {
+            3.0
+        } else {
+            4.0
+        }
+    };
+    follows(&r, "y", |t| y(6.0 * t - 1.0), 0.0);
+    let r = simulate("Tables.mo", "Tables.OneRow");
+    follows(&r, "y", |_| 7.0, 0.0);
+}
+
+#[test]
+fn a_mass_braked_by_a_table_force_slows_at_the_force_over_the_mass() {
+    let r = simulate("Tables.mo", "Tables.Friction");
+    // m = 2, F = 4 for every v (held outside [0, 1]): v = 3 - 2 t.
+    follows(&r, "v", |t| 3.0 - 2.0 * t, 1e-6);
+}
+
+#[test]
+fn tables_hydrosim_cannot_build_are_refused_with_their_reason() {
+    let (codes, text) = refusal("Tables.mo", "Tables.FromFile");
+    assert_eq!(codes, ["E0405"], "{text}");
+    assert!(text.contains("a table read from a file"), "{text}");
+    let (codes, text) = refusal("Tables.mo", "Tables.Spline");
+    assert_eq!(codes, ["E0405"], "{text}");
+    assert!(text.contains("ContinuousDerivative"), "{text}");
+    let (codes, text) = refusal("Tables.mo", "Tables.OtherFunction");
+    assert_eq!(codes, ["E0405"], "{text}");
+    assert!(
+        text.contains("ModelicaStandardTables_CombiTable1D_read"),
+        "{text}"
+    );
+}
+
+#[test]
+fn invalid_tables_are_refused() {
+    let (codes, text) = refusal("Tables.mo", "Tables.BadColumn");
+    assert_eq!(codes, ["E0407"], "{text}");
+    let (codes, text) = refusal("Tables.mo", "Tables.NotIncreasing");
+    assert_eq!(codes, ["E0407"], "{text}");
+    assert!(text.contains("strictly increasing"), "{text}");
+}
+
+#[test]
+fn the_record_function_call_once_refused_in_the_flatten_tests_is_flattened() {
+    let run = hydrosim(&[
+        "flatten",
+        "tests/flatten/Records.mo",
+        "--model",
+        "Records.NotARecordValue",
+    ]);
+    assert!(run.ok, "{}", run.stderr);
+    assert!(
+        run.stdout
+            .contains("b.p = Records.NotARecordValue.make:p(2);"),
+        "{}",
+        run.stdout
+    );
+}
