@@ -153,3 +153,32 @@ fn the_examples_of_four_packages_that_simulate_to_their_stop_time() {
         "fewer examples run than at the last count (53 at bb2c934)"
     );
 }
+
+/// Translational.Examples.Brake (table objects, records of friction, `pre(mode)`): two
+/// masses of 1 kg at 1 m/s; from t = 0.1 the brakes press with fn = fn_max * 2 = 2 N at
+/// mu = 0.5 (the table `mu_pos = [0, 0.5]`): a Coulomb force F = 1 N decelerates each mass at
+/// F / m until it stops at t = 0.1 + m v0 / F = 1.1 s, and it stays stuck to StopTime.
+#[test]
+fn the_translational_brake_stops_the_mass_at_m_v0_over_the_coulomb_force() {
+    let Some(root) = msl_root() else { return };
+    let class = "Modelica.Mechanics.Translational.Examples.Brake";
+    let r = results(&root, class, "mass1.v,mass2.v,brake.f");
+    assert_eq!(r.last("time"), 2.0, "ran to StopTime");
+    let (m, v0, force, t_on) = (1.0, 1.0, 0.5 * 2.0, 0.1);
+    let t_stop = t_on + m * v0 / force;
+    let exact = |t: f64| {
+        if t <= t_on {
+            v0
+        } else {
+            (v0 - force / m * (t - t_on)).max(0.0)
+        }
+    };
+    for name in ["mass1.v", "mass2.v"] {
+        let err = max_error(&r, name, 0.0, exact);
+        assert!(err < 1e-6, "{name} differs from the braked motion by {err}");
+    }
+    // Stuck from the stop on: zero force, the mass at rest.
+    let after = r.row_at(t_stop + 0.05);
+    assert!(r.column("brake.f")[after..].iter().all(|f| f.abs() < 1e-9));
+    assert!(r.column("mass1.v")[after..].iter().all(|v| v.abs() < 1e-9));
+}

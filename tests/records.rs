@@ -237,3 +237,24 @@ fn the_record_function_call_once_refused_in_the_flatten_tests_is_flattened() {
         run.stdout
     );
 }
+
+#[test]
+fn pre_of_an_integer_defined_outside_a_when_follows_it_after_the_event() {
+    // The friction elements of the Modelica Standard Library switch `table_signs` on
+    // `pre(mode)` with `mode` defined by an if-expression (no when-clause). After the event
+    // at t = 0.3, event iteration makes `pre(mode) = mode = 1`: k, s switch to 1 and x rises.
+    let r = simulate("Mode.mo", "Mode");
+    let (k, s2, x) = (r.column("k"), r.column("s[2]"), r.column("x"));
+    let time = r.time();
+    let after = time
+        .iter()
+        .rposition(|&t| t == 0.3)
+        .expect("a row at the event");
+    for row in 0..time.len() {
+        let t = time[row];
+        let expected = if row >= after { 1.0 } else { -1.0 };
+        assert_eq!((k[row], s2[row]), (expected, expected), "k, s[2] at {t}");
+        let x_exact = if t <= 0.3 { 1.0 - t } else { 0.7 + (t - 0.3) };
+        close(x[row], x_exact, 1e-9, &format!("x at {t}"));
+    }
+}

@@ -194,16 +194,14 @@ impl<'a> Instantiator<'a> {
         scope: Scope,
         locals: &Locals,
     ) -> Option<Shaped> {
-        let mut flat = Vec::new();
+        let mut conditions = Vec::new();
+        let mut values = Vec::new();
         for (c, v) in branches {
-            let c = self.translate_scalar(c, scope, locals)?;
-            flat.push((c, self.translate_scalar(v, scope, locals)?));
+            conditions.push(self.translate_scalar(c, scope, locals)?);
+            values.push((self.translate(v, scope, locals)?, v.span));
         }
-        let otherwise = Box::new(self.translate_scalar(otherwise, scope, locals)?);
-        Some(Shaped::scalar(FlatExpr::If {
-            branches: flat,
-            otherwise,
-        }))
+        let last = self.translate(otherwise, scope, locals)?;
+        super::record_values::if_of_arrays(self, conditions, values, last)
     }
 
     fn array(

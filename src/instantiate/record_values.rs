@@ -354,3 +354,36 @@ impl<'a> Instantiator<'a> {
         None
     }
 }
+
+/// `if c1 then a1 elseif ... else b` of scalars or of arrays of one size (spec 3.6.5): an
+/// if-expression per element, the conditions shared.
+pub(crate) fn if_of_arrays(
+    inst: &mut Instantiator<'_>,
+    conditions: Vec<FlatExpr>,
+    values: Vec<(super::expr::Shaped, Span)>,
+    otherwise: super::expr::Shaped,
+) -> Option<super::expr::Shaped> {
+    if let Some((v, span)) = values.iter().find(|(v, _)| v.dims != otherwise.dims) {
+        let kind = super::InstErrorKind::ShapeMismatch {
+            what: "the branches of the if-expression".into(),
+            left: v.shape_text(),
+            right: otherwise.shape_text(),
+        };
+        inst.error(kind, *span);
+        return None;
+    }
+    let elements = (0..otherwise.elements.len())
+        .map(|k| FlatExpr::If {
+            branches: conditions
+                .iter()
+                .zip(&values)
+                .map(|(c, (v, _))| (c.clone(), v.elements[k].clone()))
+                .collect(),
+            otherwise: Box::new(otherwise.elements[k].clone()),
+        })
+        .collect();
+    Some(super::expr::Shaped {
+        dims: otherwise.dims,
+        elements,
+    })
+}

@@ -211,7 +211,7 @@ pub fn compile(model: &FlatModel, analysis: &Analysis) -> Result<CompiledModel, 
         fixed: dae.fixed.clone(),
         nominal: nominals(dae),
         parameters: parameter_values(dae, n),
-        discrete_vars: discrete_vars(dae, n),
+        discrete_vars: discrete_vars(model, dae, n),
         initial,
         init_unknowns: (analysis.init.free_states.iter())
             .chain(&analysis.init.discrete)
@@ -255,9 +255,22 @@ fn parameter_values(dae: &Dae, n: usize) -> Vec<(u32, f64)> {
         .collect()
 }
 
-fn discrete_vars(dae: &Dae, n: usize) -> Vec<u32> {
+/// The discrete-time variables (spec 3.8.3) event iteration watches: those assigned in
+/// when-clauses, and every Integer, Boolean or enumeration unknown (`mode = if v > 0 then 1
+/// else 2` outside a when-clause too: its `pre` must follow it).
+fn discrete_vars(model: &FlatModel, dae: &Dae, n: usize) -> Vec<u32> {
+    use crate::flat::ScalarType;
+    let discrete_type = |v: usize| {
+        let ty = &model.variables[v].ty;
+        matches!(
+            ty,
+            ScalarType::Integer | ScalarType::Boolean | ScalarType::Enumeration { .. }
+        )
+    };
     (0..n)
-        .filter(|v| dae.roles[*v] == Role::Discrete)
+        .filter(|&v| {
+            dae.roles[v] == Role::Discrete || (dae.roles[v] == Role::Unknown && discrete_type(v))
+        })
         .map(|v| v as u32)
         .collect()
 }
