@@ -99,6 +99,10 @@ pub struct CompiledModel {
     pub parameters: Vec<(u32, f64)>,
     /// Flat variables assigned in when-clauses.
     pub discrete_vars: Vec<u32>,
+    /// Integer, Boolean and enumeration unknowns defined outside when-clauses (a Boolean
+    /// of a friction mode solved with its loop): event iteration watches their values
+    /// rounded to integers, as they are discrete-time (spec 3.8.3).
+    pub typed_discrete: Vec<u32>,
     /// The initialization's residuals, as outputs.
     pub initial: Tape,
     /// The states, then the discrete variables, the initialization solves for.
@@ -211,7 +215,8 @@ pub fn compile(model: &FlatModel, analysis: &Analysis) -> Result<CompiledModel, 
         fixed: dae.fixed.clone(),
         nominal: nominals(dae),
         parameters: parameter_values(dae, n),
-        discrete_vars: discrete_vars(model, dae, n),
+        discrete_vars: discrete_vars(dae, n),
+        typed_discrete: typed_discrete(model, dae, n),
         initial,
         init_unknowns: (analysis.init.free_states.iter())
             .chain(&analysis.init.discrete)
@@ -255,10 +260,16 @@ fn parameter_values(dae: &Dae, n: usize) -> Vec<(u32, f64)> {
         .collect()
 }
 
-/// The discrete-time variables (spec 3.8.3) event iteration watches: those assigned in
-/// when-clauses, and every Integer, Boolean or enumeration unknown (`mode = if v > 0 then 1
-/// else 2` outside a when-clause too: its `pre` must follow it).
-fn discrete_vars(model: &FlatModel, dae: &Dae, n: usize) -> Vec<u32> {
+fn discrete_vars(dae: &Dae, n: usize) -> Vec<u32> {
+    (0..n)
+        .filter(|v| dae.roles[*v] == Role::Discrete)
+        .map(|v| v as u32)
+        .collect()
+}
+
+/// The Integer, Boolean or enumeration unknowns outside when-clauses (`mode = if v > 0
+/// then 1 else 2`): their `pre` must follow them through event iteration.
+fn typed_discrete(model: &FlatModel, dae: &Dae, n: usize) -> Vec<u32> {
     use crate::flat::ScalarType;
     let discrete_type = |v: usize| {
         let ty = &model.variables[v].ty;
@@ -268,9 +279,7 @@ fn discrete_vars(model: &FlatModel, dae: &Dae, n: usize) -> Vec<u32> {
         )
     };
     (0..n)
-        .filter(|&v| {
-            dae.roles[v] == Role::Discrete || (dae.roles[v] == Role::Unknown && discrete_type(v))
-        })
+        .filter(|&v| dae.roles[v] == Role::Unknown && discrete_type(v))
         .map(|v| v as u32)
         .collect()
 }

@@ -258,7 +258,19 @@ fn changed_discrete(sys: &System) -> Vec<u32> {
         now != pre && !(now.is_nan() && pre.is_nan())
     };
     let vars = sys.model.discrete_vars.iter().copied();
-    vars.filter(|&v| differs(v as usize)).collect()
+    let mut out: Vec<u32> = vars.filter(|&v| differs(v as usize)).collect();
+    // Solved with a loop, a Boolean may read 1e-80 for false: compared as integers.
+    let integral = |v: usize| {
+        let (now, pre) = (sys.values[v].round(), sys.values[2 * n + v].round());
+        now != pre && !(now.is_nan() && pre.is_nan())
+    };
+    out.extend(
+        sys.model
+            .typed_discrete
+            .iter()
+            .filter(|&&v| integral(v as usize)),
+    );
+    out
 }
 
 /// After an event (samples inactive again): each when-condition's value, the reference
