@@ -147,7 +147,7 @@ impl<'a> Instantiator<'a> {
         };
         let leaves = self.function_output_leaves(scope, r, &full, call.span)?;
         let joined = path.join(".");
-        if !leaves.iter().any(|l| *l == joined) {
+        if !leaves.contains(&joined) {
             return self.no_such_field(&format!("the output of `{full}`"), &joined, call.span);
         }
         let name = format!("{full}:{}", path.join(":"));
