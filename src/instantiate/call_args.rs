@@ -133,10 +133,13 @@ impl<'a> Instantiator<'a> {
                 Some(f) if f.definition == definition => return candidate,
                 Some(_) => continue,
                 None => {
+                    let callees = definition.clone();
                     functions.push(FlatFunction {
                         name: candidate.clone(),
                         definition,
+                        output_field: Vec::new(),
                     });
+                    self.add_callees(class, &callees);
                     return candidate;
                 }
             }

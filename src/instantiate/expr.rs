@@ -194,16 +194,14 @@ impl<'a> Instantiator<'a> {
         scope: Scope,
         locals: &Locals,
     ) -> Option<Shaped> {
-        let mut flat = Vec::new();
+        let mut conditions = Vec::new();
+        let mut values = Vec::new();
         for (c, v) in branches {
-            let c = self.translate_scalar(c, scope, locals)?;
-            flat.push((c, self.translate_scalar(v, scope, locals)?));
+            conditions.push(self.translate_scalar(c, scope, locals)?);
+            values.push((self.translate(v, scope, locals)?, v.span));
         }
-        let otherwise = Box::new(self.translate_scalar(otherwise, scope, locals)?);
-        Some(Shaped::scalar(FlatExpr::If {
-            branches: flat,
-            otherwise,
-        }))
+        let last = self.translate(otherwise, scope, locals)?;
+        super::record_values::if_of_arrays(self, conditions, values, last)
     }
 
     fn array(
@@ -271,6 +269,9 @@ impl<'a> Instantiator<'a> {
         if ARRAY_FUNCTIONS.contains(&name.as_str()) {
             return self.array_function(&name, args, scope, locals, span);
         }
+        if let Some(table) = self.external_table_call(target, args, scope, locals, span) {
+            return table;
+        }
         let positional = self.positional(args, scope, locals, span)?;
         if self.is_conversion(target, "Integer", scope) {
             return self.integer_conversion(positional, span);
@@ -283,7 +284,7 @@ impl<'a> Instantiator<'a> {
         if let Some(builtin) = BuiltinCall::from_name(&name) {
             return self.builtin(builtin, positional, span);
         }
-        self.user_call(target, &name, positional, scope, span)
+        self.user_call(target, &name, positional, scope, span, false)
     }
 
     /// `sum(e for i in r)`, also `product`, `min`, `max` (spec 10.3.4.1): the reduction of
@@ -352,7 +353,7 @@ impl<'a> Instantiator<'a> {
         })
     }
 
-    fn positional(
+    pub(crate) fn positional(
         &mut self,
         args: &'a FunctionArgs,
         scope: Scope,
@@ -480,14 +481,16 @@ impl<'a> Instantiator<'a> {
 
 impl<'a> Instantiator<'a> {
     /// A call of a user function: looked up as a class from where the call is written; kept
-    /// as a call by full name, with scalar arguments.
-    fn user_call(
+    /// as a call by full name, with scalar arguments. A function returning a record is
+    /// called so only for one of its fields (`record_field`, see `record_values`).
+    pub(crate) fn user_call(
         &mut self,
         target: &'a CallTarget,
         name: &str,
         args: Vec<Shaped>,
         scope: Scope,
         span: Span,
+        record_field: bool,
     ) -> Option<Shaped> {
         let CallTarget::Ref(r) = target else {
             return None;
@@ -522,6 +525,9 @@ impl<'a> Instantiator<'a> {
         if !is_function {
             self.unsupported(&format!("calling `{name}`, which is not a function"), span);
             return None;
+        }
+        if !record_field && let Some(record) = self.output_record(class) {
+            return self.record_as_scalar(record, span);
         }
         let definition = self.self_contained_function(class)?;
         if let Some(builtin) = super::call_args::builtin_wrapper(&definition) {

@@ -99,6 +99,10 @@ pub struct CompiledModel {
     pub parameters: Vec<(u32, f64)>,
     /// Flat variables assigned in when-clauses.
     pub discrete_vars: Vec<u32>,
+    /// Integer, Boolean and enumeration unknowns defined outside when-clauses (a Boolean
+    /// of a friction mode solved with its loop): event iteration watches their values
+    /// rounded to integers, as they are discrete-time (spec 3.8.3).
+    pub typed_discrete: Vec<u32>,
     /// The initialization's residuals, as outputs.
     pub initial: Tape,
     /// The states, then the discrete variables, the initialization solves for.
@@ -212,6 +216,7 @@ pub fn compile(model: &FlatModel, analysis: &Analysis) -> Result<CompiledModel, 
         nominal: nominals(dae),
         parameters: parameter_values(dae, n),
         discrete_vars: discrete_vars(dae, n),
+        typed_discrete: typed_discrete(model, dae, n),
         initial,
         init_unknowns: (analysis.init.free_states.iter())
             .chain(&analysis.init.discrete)
@@ -258,6 +263,23 @@ fn parameter_values(dae: &Dae, n: usize) -> Vec<(u32, f64)> {
 fn discrete_vars(dae: &Dae, n: usize) -> Vec<u32> {
     (0..n)
         .filter(|v| dae.roles[*v] == Role::Discrete)
+        .map(|v| v as u32)
+        .collect()
+}
+
+/// The Integer, Boolean or enumeration unknowns outside when-clauses (`mode = if v > 0
+/// then 1 else 2`): their `pre` must follow them through event iteration.
+fn typed_discrete(model: &FlatModel, dae: &Dae, n: usize) -> Vec<u32> {
+    use crate::flat::ScalarType;
+    let discrete_type = |v: usize| {
+        let ty = &model.variables[v].ty;
+        matches!(
+            ty,
+            ScalarType::Integer | ScalarType::Boolean | ScalarType::Enumeration { .. }
+        )
+    };
+    (0..n)
+        .filter(|&v| dae.roles[v] == Role::Unknown && discrete_type(v))
         .map(|v| v as u32)
         .collect()
 }
