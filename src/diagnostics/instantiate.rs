@@ -11,6 +11,9 @@ use crate::syntax::ast::FileId;
 pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
     let words = match &e.kind {
         K::Evaluation { what, error } => return evaluation(e, what, error),
+        K::RuleBroken { rule, message } => Words::new(message.clone())
+            .label("breaks this rule")
+            .note(rule.statement()),
         K::UnknownClass { .. }
         | K::UnknownName { .. }
         | K::UnknownModifier { .. }

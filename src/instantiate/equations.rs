@@ -211,7 +211,11 @@ impl<'a> Instantiator<'a> {
                     }
                 })
                 .collect(),
-            Value::Integer(i) => Some(vec![*i]),
+            Value::Integer(i) => {
+                let message = format!("the range of this iterator is the scalar {i}");
+                self.broken(super::Rule::ScalarForRange, message, range.span);
+                return None;
+            }
             _ => None,
         };
         if values.is_none() {

@@ -100,6 +100,11 @@ pub enum InstErrorKind {
     NotAFunction { name: String },
     /// The virtual connection graph of overdetermined connectors is wrong (spec 9.4).
     Overconstrained { what: String },
+    /// A rule of the language broken (`rules`): the rule gives the code and its statement.
+    RuleBroken {
+        rule: super::rules::Rule,
+        message: String,
+    },
     /// The evaluator failed on a value needed now (`what`: "an array size", ...).
     Evaluation {
         what: String,
@@ -125,6 +130,7 @@ impl InstError {
 
     pub fn code(&self) -> &'static str {
         match self.kind {
+            InstErrorKind::RuleBroken { rule, .. } => rule.code(),
             InstErrorKind::UnknownClass { .. } => "E0401",
             InstErrorKind::UnknownName { .. } => "E0402",
             InstErrorKind::UnknownModifier { .. } => "E0403",

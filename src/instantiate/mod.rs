@@ -6,7 +6,8 @@
 //! scalars into flat variables (`flat_variables`), its equations into flat equations with every name
 //! resolved (`equations`, `expr`, with `algebra` and `array_functions` for arrays), and its
 //! `connect` equations into connection-set equations (`connect`, over the
-//! `connection_sets` that `balance` reads too); `balance` checks the counts. One component
+//! `connection_sets` that `balance` reads too); `rules` checks the language's rules that
+//! a model can break while all of this succeeds; `balance` checks the counts. One component
 //! declaration becomes its instances in `declaration`. Changes nothing in the library;
 //! errors are collected, not thrown, so one run reports them all.
 
@@ -34,11 +35,13 @@ mod records;
 mod redeclare;
 mod resolve;
 mod rooms;
+mod rules;
 mod structural;
 mod tree;
 mod types;
 
 pub use error::{InstError, InstErrorKind, Unbalanced, suggestions};
+pub use rules::Rule;
 
 use crate::flat::FlatModel;
 use crate::library::{ClassId, ClassLoader, Library};
@@ -134,6 +137,7 @@ impl<'a> Instantiator<'a> {
         self.translate_equations();
         self.flat.own_equations = self.flat.model.equations.len();
         self.connect_equations();
+        self.check_rules(class);
         self.read_experiment(class);
         if self.errors.is_empty() {
             self.check_balance(span);

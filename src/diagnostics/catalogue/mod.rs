@@ -18,11 +18,12 @@ mod functions;
 mod instantiation;
 mod library;
 mod names;
+mod rules;
 mod simulation;
 mod tools;
 
 /// Every entry, in code order, one file per stage: reading and syntax (E0001-E01xx),
-/// libraries (E02xx), evaluation (E03xx, in two files), instantiation (E04xx, in two files), then the
+/// libraries (E02xx), evaluation (E03xx, in two files), instantiation (E04xx, in three files: the language rules E0440-E0455 in `rules`), then the
 /// structural analysis' and the simulator's (E05xx), then the tools' (sweep, plot: E06xx).
 pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
     std::sync::LazyLock::new(|| {
@@ -33,6 +34,7 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
             .chain(functions::ENTRIES)
             .chain(names::ENTRIES)
             .chain(instantiation::ENTRIES)
+            .chain(rules::ENTRIES)
             .chain(simulation::ENTRIES)
             .chain(tools::ENTRIES)
             .collect()

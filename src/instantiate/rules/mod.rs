@@ -1,0 +1,143 @@
+//! The rules of the language that a model can break while instantiation still succeeds:
+//! restricted classes and names (`classes`, spec 4, 5, 7), the types and variability of
+//! values (`values`, spec 3, 4, 8) and connections (`connections`, spec 8, 9). Each broken
+//! rule is an [`InstErrorKind::RuleBroken`] with its own code, the rule and its section.
+//!
+//! Reads the instance tree, the class definitions it was built from and the flat model after
+//! the equations and connection sets are made; adds errors and changes nothing else.
+
+mod classes;
+mod connections;
+mod values;
+
+use super::Instantiator;
+use super::error::InstErrorKind;
+use crate::library::ClassId;
+use crate::syntax::ast::Span;
+
+/// A rule of the Modelica language that hydrosim checks after instantiation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Rule {
+    /// An Integer bound to a Real value (`/` and `^` give Real).
+    IntegerFromReal,
+    /// A built-in function given a constant argument outside its domain.
+    ConstantOutsideDomain,
+    /// `sign` or `abs` of a Boolean.
+    NumericOfBoolean,
+    /// `assert` whose condition is not a Boolean.
+    AssertCondition,
+    /// A constant bound to a parameter, a variable or `time`.
+    BindingVariability,
+    /// `flow` or `stream` on a variable that is not a Real.
+    FlowNotReal,
+    /// A record or connector with equations or algorithms.
+    EquationsInRecord,
+    /// A record or connector with protected elements.
+    ProtectedInRecord,
+    /// `extends` of a class of a kind this class may not extend.
+    ExtendsKind,
+    /// A partial class instantiated.
+    PartialInstance,
+    /// A predefined type's name (`Real`, ...) declared as an element.
+    ReservedName,
+    /// Two elements of one class with the same name.
+    DuplicateName,
+    /// An enumeration literal written twice.
+    RepeatedLiteral,
+    /// `connect` inside a when-equation.
+    ConnectInWhen,
+    /// Two outputs connected together.
+    OutputsConnected,
+    /// A for-loop or iterator over a scalar (`for i in 3 loop`).
+    ScalarForRange,
+}
+
+impl Rule {
+    pub fn code(self) -> &'static str {
+        match self {
+            Rule::IntegerFromReal => "E0440",
+            Rule::ConstantOutsideDomain => "E0441",
+            Rule::NumericOfBoolean => "E0442",
+            Rule::AssertCondition => "E0443",
+            Rule::BindingVariability => "E0444",
+            Rule::FlowNotReal => "E0445",
+            Rule::EquationsInRecord => "E0446",
+            Rule::ProtectedInRecord => "E0447",
+            Rule::ExtendsKind => "E0448",
+            Rule::PartialInstance => "E0449",
+            Rule::ReservedName => "E0450",
+            Rule::DuplicateName => "E0451",
+            Rule::RepeatedLiteral => "E0452",
+            Rule::ConnectInWhen => "E0453",
+            Rule::OutputsConnected => "E0454",
+            Rule::ScalarForRange => "E0455",
+        }
+    }
+
+    /// The rule as the specification states it, with its section.
+    pub fn statement(self) -> &'static str {
+        match self {
+            Rule::IntegerFromReal => {
+                "`/` and `^` give a Real even of two Integers; an Integer cannot be bound to a \
+                 Real (spec 3.4, 10.6)"
+            }
+            Rule::ConstantOutsideDomain => {
+                "`sqrt` needs an argument >= 0, `log` and `log10` one > 0, `asin` and `acos` one \
+                 in [-1, 1] (spec 3.7.3)"
+            }
+            Rule::NumericOfBoolean => "`sign` and `abs` take a Real or an Integer (spec 3.7.1)",
+            Rule::AssertCondition => "the condition of `assert` is a Boolean (spec 8.3.7)",
+            Rule::BindingVariability => {
+                "a constant is bound to a constant expression: literals and other constants \
+                 (spec 3.8, 4.5)"
+            }
+            Rule::FlowNotReal => "`flow` and `stream` apply to subtypes of Real (spec 4.5, 9.3)",
+            Rule::EquationsInRecord => {
+                "records and connectors hold no equations or algorithms (spec 4.7)"
+            }
+            Rule::ProtectedInRecord => {
+                "records and connectors have only public sections (spec 4.7)"
+            }
+            Rule::ExtendsKind => {
+                "a package extends packages, a function functions, a record records; models, \
+                 blocks, records and connectors extend no package or function (spec 7.1.3)"
+            }
+            Rule::PartialInstance => {
+                "a partial class cannot be instantiated; extend it or redeclare it with a \
+                 complete class (spec 4.7)"
+            }
+            Rule::ReservedName => {
+                "`Real`, `Integer`, `Boolean` and `String` are reserved: no element may be \
+                 declared with these names (spec 4.9)"
+            }
+            Rule::DuplicateName => "the elements of a class have distinct names (spec 4.4, 5.6)",
+            Rule::RepeatedLiteral => "the literals of an enumeration are distinct (spec 4.9.5)",
+            Rule::ConnectInWhen => {
+                "`connect` is not allowed inside a when-equation (spec 8.3.5, 9.1)"
+            }
+            Rule::ScalarForRange => {
+                "the range of a for-loop or an iterator is a vector: `1:n`, `{1, 3}` (spec \
+                 8.3.2.1, 10.4.2)"
+            }
+            Rule::OutputsConnected => {
+                "a connection set holds at most one output of a component: two signal sources \
+                 cannot drive one signal (spec 9.3)"
+            }
+        }
+    }
+}
+
+impl<'a> Instantiator<'a> {
+    /// Checks every rule of this module; called once the flat model and its connection sets
+    /// are made, before the balance check.
+    pub(crate) fn check_rules(&mut self, top: ClassId) {
+        self.class_rules(top);
+        self.value_rules();
+        self.connection_rules();
+    }
+
+    /// Records that `rule` is broken at `span`; `message` says by what.
+    pub(in crate::instantiate) fn broken(&mut self, rule: Rule, message: String, span: Span) {
+        self.error(InstErrorKind::RuleBroken { rule, message }, span);
+    }
+}
