@@ -6,9 +6,16 @@
 use hydrosim::diagnostics::Report;
 use hydrosim::pipeline::LibraryOptions;
 
+/// A scratch directory of its own for each call: tests run in parallel, several per code.
+fn scratch(name: &str) -> std::path::PathBuf {
+    static NEXT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    std::env::temp_dir().join(format!("hydrosim-rules-{name}-{}-{n}", std::process::id()))
+}
+
 /// The output of `hydrosim check` on `text` (empty when the model is accepted).
 fn check(name: &str, text: &str) -> String {
-    let dir = std::env::temp_dir().join(format!("hydrosim-rules-{name}-{}", std::process::id()));
+    let dir = scratch(name);
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("model.mo");
     std::fs::write(&path, text).unwrap();
@@ -188,7 +195,7 @@ fn partial_class_instantiated() {
 
 /// The output of `hydrosim flatten FILE --model A` on `text` (empty when it flattens).
 fn flatten_a(name: &str, text: &str) -> String {
-    let dir = std::env::temp_dir().join(format!("hydrosim-rules-{name}-{}", std::process::id()));
+    let dir = scratch(name);
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("model.mo");
     std::fs::write(&path, text).unwrap();
