@@ -6,7 +6,8 @@
 //! scalars into flat variables (`flat_variables`), its equations into flat equations with every name
 //! resolved (`equations`, `expr`, with `algebra` and `array_functions` for arrays), and its
 //! `connect` equations into connection-set equations (`connect`, over the
-//! `connection_sets` that `balance` reads too); `balance` checks the counts. One component
+//! `connection_sets` that `balance` reads too); `rules` checks the language's rules that
+//! a model can break while all of this succeeds; `balance` checks the counts. One component
 //! declaration becomes its instances in `declaration`, in the order `element_order` gives
 //! (a size or condition after the parameters it names); calls of user functions get their
 //! arguments fitted in `call_args` and their bodies' package constants in
@@ -43,11 +44,13 @@ mod records;
 mod redeclare;
 mod resolve;
 mod rooms;
+mod rules;
 mod structural;
 mod tree;
 mod types;
 
 pub use error::{InstError, InstErrorKind, Unbalanced, suggestions};
+pub use rules::Rule;
 
 use crate::flat::FlatModel;
 use crate::library::{ClassId, ClassLoader, Library};
@@ -143,6 +146,7 @@ impl<'a> Instantiator<'a> {
         self.translate_equations();
         self.flat.own_equations = self.flat.model.equations.len();
         self.connect_equations();
+        self.check_rules(class);
         self.read_experiment(class);
         if self.errors.is_empty() {
             self.check_balance(span);
