@@ -79,6 +79,7 @@ fn words(kind: &EvalErrorKind) -> Words {
         | NoOutput { .. }
         | OutputCount { .. }
         | ExternalFunction { .. } => calls(kind),
+        Table { .. } | TableFile { .. } => tables(kind),
         ArrayTooLarge { .. }
         | StringTooLong { .. }
         | LoopLimit { .. }
@@ -327,6 +328,28 @@ fn calls_continued(kind: &EvalErrorKind) -> Words {
             "hydrosim does not execute external code",
         )
         .note("its value cannot be computed at compile time; give the parameter a value instead"),
+        _ => other(kind),
+    }
+}
+
+fn tables(kind: &EvalErrorKind) -> Words {
+    use EvalErrorKind::*;
+    match kind {
+        Table { function, message } => say(
+            format!("the table function `{function}` failed: {message}"),
+            "in this call",
+        ),
+        TableFile {
+            function,
+            file,
+            table,
+        } => say(
+            format!(
+                "`{function}` would read table `{table}` from file `{file}`: tables on files are not supported yet"
+            ),
+            "in this call",
+        )
+        .note("give the table in the model (`table = [...]`, `tableOnFile = false`)"),
         _ => other(kind),
     }
 }

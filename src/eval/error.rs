@@ -122,6 +122,15 @@ pub enum EvalErrorKind {
     RecursionTooDeep { function: String, depth: usize },
     /// A function with an `external` clause.
     ExternalFunction { name: String },
+    /// A table function of the MSL (`ModelicaStandardTables_...`, run natively) failed: a
+    /// bad table, an index out of range, an abscissa outside a table without extrapolation.
+    Table { function: String, message: String },
+    /// A table to be read from a file (or a `usertab` function): not supported.
+    TableFile {
+        function: String,
+        file: String,
+        table: String,
+    },
     /// A called class that is not a function or record.
     NotAFunction { name: String, kind: String },
     /// A function without outputs used in an expression.
@@ -252,6 +261,8 @@ impl EvalErrorKind {
             EmptyReduction { .. } => "E0338",
             Cycle { .. } => "E0339",
             Unsupported { .. } => "E0340",
+            Table { .. } => "E0480",
+            TableFile { .. } => "E0481",
         }
     }
 }

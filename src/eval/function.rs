@@ -12,9 +12,10 @@ use super::class::{self, Body, Decl};
 use super::error::EvalErrorKind;
 use super::machine::{Local, Machine, Role};
 use super::statements::Flow;
+use super::tables;
 use super::types::{self, VarType};
 use super::{Array, EvalError, MAX_CALL_DEPTH, ScopeId, Value};
-use crate::syntax::ast::{ClassDef, ClassKind, External, Span, Subscript};
+use crate::syntax::ast::{ClassDef, ClassKind, External, Ident, Name, Span, Subscript};
 
 /// A call to run: the class, the scope its names are looked up in, the arguments and where
 /// the call is written.
@@ -38,13 +39,24 @@ impl Machine<'_> {
                 depth,
             }));
         }
+        if let Some(ctor) = tables::object::constructor(call.def) {
+            let scope = self.constructor_scope(call.scope, call.span);
+            return self.call_user(Call {
+                def: ctor,
+                scope,
+                ..call
+            });
+        }
         let record = matches!(call.def.kind, ClassKind::Record | ClassKind::OperatorRecord);
         if !record && !matches!(call.def.kind, ClassKind::Function { .. }) {
             let kind = call.def.kind.keyword().to_string();
             return Err(at(EvalErrorKind::NotAFunction { name, kind }));
         }
         let body = class::body_of(self.env, call.def, call.scope, name, record)?;
-        if let Some(ext) = body.external.filter(|e| !class::is_builtin_external(e)) {
+        if let Some(ext) = body
+            .external
+            .filter(|e| !class::is_builtin_external(e) && !tables::external::runs_natively(e))
+        {
             let name = body.name.clone();
             return Err(EvalError::new(
                 EvalErrorKind::ExternalFunction { name },
@@ -396,7 +408,38 @@ impl Machine<'_> {
                 (body.name.clone(), args)
             }
         };
+        if tables::external::is_table_function(&name) {
+            let kind = |e| table_error(&name, e);
+            return tables::external::call(&name, &args).map_err(|e| EvalError::new(kind(e), span));
+        }
         super::builtins::apply(&name, args, Vec::new()).map_err(|k| EvalError::new(k, span))
+    }
+
+    /// The scope of an external object's `constructor` (the class's own scope if the
+    /// environment cannot name it).
+    fn constructor_scope(&self, scope: ScopeId, span: Span) -> ScopeId {
+        let ident = Ident {
+            name: "constructor".into(),
+            span,
+        };
+        let name = Name {
+            global: false,
+            parts: vec![ident],
+            span,
+        };
+        self.env.class(scope, &name).map_or(scope, |(_, s)| s)
+    }
+}
+
+fn table_error(function: &str, e: tables::external::TableError) -> EvalErrorKind {
+    let function = function.to_string();
+    match e {
+        tables::external::TableError::File { file, table } => EvalErrorKind::TableFile {
+            function,
+            file,
+            table,
+        },
+        tables::external::TableError::Failed(message) => EvalErrorKind::Table { function, message },
     }
 }
 

@@ -30,6 +30,7 @@ mod iterate;
 mod machine;
 mod ops;
 mod statements;
+pub(crate) mod tables;
 mod types;
 mod value;
 

@@ -22,6 +22,7 @@ impl<'a> Instantiator<'a> {
                 self.tree.var_of[k] = Some(self.flat.model.add_variable(variable));
             }
         }
+        self.construct_external_objects();
         for k in 0..self.tree.instances.len() {
             if let Some(v) = self.tree.var_of[k] {
                 let mut modifier = self.tree.instances[k].modifier.clone();

@@ -23,6 +23,7 @@ mod declaration;
 mod equations;
 mod error;
 mod expr;
+mod external_objects;
 mod flat_variables;
 mod function_body;
 mod function_lookup;

@@ -188,6 +188,29 @@ impl<'a> Instantiator<'a> {
         eval::eval(e, env.scope_id(scope), &env)
     }
 
+    /// Whether `e` calls the constructor of an external object (`Table(...)` where `Table`
+    /// extends `ExternalObject`).
+    pub(crate) fn calls_external_object(&self, e: &Expr, scope: Scope) -> bool {
+        let ExprKind::Call {
+            function: crate::syntax::ast::CallTarget::Ref(function),
+            ..
+        } = &e.kind
+        else {
+            return false;
+        };
+        let locals = Locals::default();
+        let env = TreeEnv {
+            inst: self,
+            locals: &locals,
+            stack: RefCell::new(Vec::new()),
+            cycle: RefCell::new(None),
+            reads: RefCell::new(Vec::new()),
+            constants: Cell::new(0),
+        };
+        let found = env.function(env.scope_id(scope), function);
+        found.is_some_and(|(def, _)| eval::tables::object::is_external_object(def))
+    }
+
     /// Evaluates `e` now; an error is recorded and gives `None`.
     pub(crate) fn structural(
         &mut self,

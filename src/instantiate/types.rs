@@ -155,6 +155,10 @@ impl<'a> Instantiator<'a> {
     /// A class used as a type: a predefined type behind short type definitions, or a
     /// composite.
     fn kind_of_class(&self, class: ClassId, clause: &ComponentClause) -> InstanceKind {
+        // An external object (a table of the MSL) is the Integer handle of the object.
+        if (self.library.def(class)).is_some_and(crate::eval::tables::object::is_external_object) {
+            return InstanceKind::Scalar(ScalarType::Integer);
+        }
         let mut at = class;
         for _ in 0..MAX_DEPTH {
             let Some(def) = self.library.def(at) else {

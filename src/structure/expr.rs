@@ -429,12 +429,14 @@ fn unsupported(what: &str, origin: &Origin) -> StructureError {
     )
 }
 
-/// Whether a function's body is an `external` clause.
+/// Whether a function's body is an `external` clause (other than the MSL's table functions,
+/// which run natively).
 fn is_external(def: &crate::syntax::ast::ClassDef) -> bool {
     use crate::syntax::ast::ClassBody;
     match &def.body {
         ClassBody::Long { composition, .. } | ClassBody::Extends { composition, .. } => {
-            composition.external.is_some()
+            let native = crate::eval::tables::external::runs_natively;
+            composition.external.as_ref().is_some_and(|e| !native(e))
         }
         _ => false,
     }

@@ -19,6 +19,7 @@ mod instantiation;
 mod library;
 mod names;
 mod simulation;
+mod tables;
 mod tools;
 
 /// Every entry, in code order, one file per stage: reading and syntax (E0001-E01xx),
@@ -33,6 +34,7 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
             .chain(functions::ENTRIES)
             .chain(names::ENTRIES)
             .chain(instantiation::ENTRIES)
+            .chain(tables::ENTRIES)
             .chain(simulation::ENTRIES)
             .chain(tools::ENTRIES)
             .collect()
