@@ -153,3 +153,69 @@ fn the_examples_of_four_packages_that_simulate_to_their_stop_time() {
         "fewer examples run than at the last count (53 at bb2c934)"
     );
 }
+
+/// The MSL's own declarations of the table objects and functions
+/// (`Modelica.Blocks.Types.ExternalCombiTimeTable`, `ExternalCombiTable1D`, their
+/// `Tables.Internal` functions, with the real enumerations), run natively: a time table with a
+/// jump (a time event at its time) feeding a 1-D table, against the tables' values. (The
+/// blocks `CombiTimeTable` and `CombiTable1Ds` themselves need `size(columns, 1)` in their
+/// `extends` modifier, which instantiation does not find yet.)
+#[test]
+fn the_msl_table_functions_follow_their_tables() {
+    let Some(root) = msl_root() else { return };
+    let dir = std::env::temp_dir().join(format!("fidelity_msl_tables_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("TableFunctions.mo");
+    std::fs::write(&file, TABLE_FUNCTIONS).unwrap();
+    let target = file.to_string_lossy().into_owned();
+    let run = simulate(&root, &target, &["--stop", "3", "--vars", "y,z"]);
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(run.ok, "{}", run.stderr);
+    let r = Results::from_csv(&run.stdout);
+    let source = |t: f64| if t < 1.0 { t } else { 3.0 };
+    let lookup = |u: f64| {
+        if u <= 1.0 {
+            2.0 * u
+        } else {
+            2.0 + 0.5 * (u - 1.0)
+        }
+    };
+    let (time, y, z) = (r.time(), r.column("y"), r.column("z"));
+    for k in 0..time.len() {
+        let t = time[k];
+        if t != 1.0 {
+            assert!((y[k] - source(t)).abs() < 1e-9, "y({t}) = {}", y[k]);
+        }
+        assert!(
+            (z[k] - lookup(y[k])).abs() < 1e-9,
+            "z({t}) = {} for u = {}",
+            z[k],
+            y[k]
+        );
+    }
+    assert!(
+        time.iter().zip(&y).any(|(t, y)| *t == 1.0 && *y == 3.0),
+        "the jump at t = 1"
+    );
+}
+
+const TABLE_FUNCTIONS: &str = r#"model TableFunctions
+  import Modelica.Blocks.Types;
+  import Modelica.Blocks.Tables.Internal;
+  parameter Types.ExternalCombiTimeTable source = Types.ExternalCombiTimeTable("NoName",
+    "NoName", [0, 0; 1, 1; 1, 3; 2, 3], 0.0, {2}, Types.Smoothness.LinearSegments,
+    Types.Extrapolation.HoldLastPoint, 0.0, Types.TimeEvents.Always, false);
+  parameter Types.ExternalCombiTable1D lookup = Types.ExternalCombiTable1D("NoName",
+    "NoName", [0, 0; 1, 2; 3, 3], {2}, Types.Smoothness.LinearSegments,
+    Types.Extrapolation.LastTwoPoints, false);
+  discrete Real next(start = 0, fixed = true);
+  Real y;
+  Real z;
+equation
+  when {time >= pre(next), initial()} then
+    next = Internal.getNextTimeEvent(source, time);
+  end when;
+  y = Internal.getTimeTableValueNoDer(source, 1, time, next, pre(next));
+  z = Internal.getTable1DValueNoDer(lookup, 1, y);
+end TableFunctions;
+"#;

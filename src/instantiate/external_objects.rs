@@ -31,9 +31,11 @@ impl Instantiator<'_> {
                 continue;
             }
             let what = "an external object (a table)";
-            if let Some(v) = self.structural(value.expr, value.scope, &Locals::default(), what) {
-                self.structural_values.borrow_mut().insert(id, v);
-            }
+            // A failed construction is reported once; handle 0 (no table) then stands, so
+            // the constructor call is not translated as an equation too.
+            let v = self.structural(value.expr, value.scope, &Locals::default(), what);
+            let handle = v.unwrap_or(crate::eval::Value::Integer(0));
+            self.structural_values.borrow_mut().insert(id, handle);
         }
     }
 }

@@ -56,7 +56,7 @@ pub const ENTRIES: &[Explanation] = &[
         example: table_model!(
             "\"tab1\", \"data.txt\"",
             "2",
-            "  Real n[integer(value(t, 1, 0.5))];\n"
+            "  Real y = value(t, 1, time);\n"
         ),
         fix: "Give the table in the model: `table = [...]` with `tableOnFile = false`.",
     },
