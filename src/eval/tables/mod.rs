@@ -61,7 +61,9 @@ impl Smoothness {
     }
 }
 
-/// What happens outside the abscissa range (`Modelica.Blocks.Types.Extrapolation`).
+/// What happens outside the abscissa range (`Modelica.Blocks.Types.Extrapolation`, its
+/// literals).
+#[allow(clippy::enum_variant_names)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Extrapolation {
     HoldLastPoint,

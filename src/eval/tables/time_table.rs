@@ -8,7 +8,8 @@ use super::hermite::{self, Segment};
 use super::one_d::{chosen_columns, column_index, interval};
 use super::{Extrapolation, Matrix, Smoothness, check_abscissae, outside};
 
-/// Which table points are time events (`Modelica.Blocks.Types.TimeEvents`).
+/// Which table points are time events (`Modelica.Blocks.Types.TimeEvents`, its literals).
+#[allow(clippy::enum_variant_names)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum TimeEvents {
     Always,
