@@ -31,6 +31,7 @@ mod machine;
 mod ops;
 mod records;
 mod statements;
+pub(crate) mod tables;
 mod types;
 mod value;
 

@@ -29,6 +29,7 @@ mod element_order;
 mod equations;
 mod error;
 mod expr;
+mod external_objects;
 mod external_tables;
 mod flat_variables;
 mod function_body;

@@ -20,6 +20,7 @@ mod library;
 mod names;
 mod rules;
 mod simulation;
+mod tables;
 mod tools;
 
 /// Every entry, in code order, one file per stage: reading and syntax (E0001-E01xx),
@@ -35,6 +36,7 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
             .chain(names::ENTRIES)
             .chain(instantiation::ENTRIES)
             .chain(rules::ENTRIES)
+            .chain(tables::ENTRIES)
             .chain(simulation::ENTRIES)
             .chain(tools::ENTRIES)
             .collect()
