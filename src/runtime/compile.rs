@@ -101,7 +101,8 @@ pub struct CompiledModel {
     pub discrete_vars: Vec<u32>,
     /// The initialization's residuals, as outputs.
     pub initial: Tape,
-    /// The states, then the discrete variables, the initialization solves for.
+    /// The states, then the discrete variables, the initialization solves for, then the
+    /// `pre` slots (`2n + v`) it solves for.
     pub init_unknowns: Vec<u32>,
     /// Per tape (segments, then discrete): for each relation whose crossing function is
     /// `c*time + (parameters and discrete variables)`, `Some(c)`: it switches at a time known
@@ -216,6 +217,7 @@ pub fn compile(model: &FlatModel, analysis: &Analysis) -> Result<CompiledModel, 
         init_unknowns: (analysis.init.free_states.iter())
             .chain(&analysis.init.discrete)
             .map(|v| v.0)
+            .chain(analysis.init.pre.iter().map(|v| (2 * n) as u32 + v.0))
             .collect(),
         time_relations,
         min_delay,

@@ -301,9 +301,14 @@ fn fire_whens(
                 continue;
             }
             acted = true;
-            settle_assignments(&mut sys, &branch.actions, t);
+            // The initialization already solved this branch's equations with its own.
+            let assigned = initial && sys.fired_at_initialization.contains(&(c, b));
+            if !assigned {
+                settle_assignments(&mut sys, &branch.actions, t);
+            }
             for action in &branch.actions {
                 match action {
+                    ActionLayout::Assign { .. } if assigned => {}
                     ActionLayout::Assign { slot, output } => {
                         sys.values[*slot as usize] = sys.discrete_outputs[*output as usize]
                     }
@@ -352,7 +357,7 @@ fn fire_whens(
 /// The equations of one when-branch hold together (they are equations, not statements in
 /// order): `b = 2*a; a = u;` gives `b = 2*u`. Assigning and re-evaluating the discrete tape
 /// as often as the branch has assignments settles any acyclic dependency among them.
-fn settle_assignments(sys: &mut System, actions: &[ActionLayout], t: f64) {
+pub(super) fn settle_assignments(sys: &mut System, actions: &[ActionLayout], t: f64) {
     let assigns: Vec<(u32, u32)> = actions
         .iter()
         .filter_map(|a| match a {

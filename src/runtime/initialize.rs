@@ -4,12 +4,20 @@
 //! (`init_unknowns`; a discrete one's `pre` value stays its start value) and the outputs of
 //! delays (which at the start time equal their inputs: an algebraic loop through the delay
 //! lines); equations are the initial equations and `delay output = input`. Solved by damped
-//! Newton with a finite-difference Jacobian (a one-off, small system).
+//! Newton with a finite-difference Jacobian (a one-off, small system). The when-clauses on
+//! `initial()` are active during the initialization (spec 8.6): what they assign is part of
+//! its solution, found by alternating with the initial equations (`fired_at_initialization`
+//! tells the initial event not to assign it again).
 
 use nalgebra::{DMatrix, DVector};
 
+use super::compile::ActionLayout;
 use super::system::{EvalFailure, System};
 use crate::symbolic::Mode;
+
+/// How often the initial equations and the when-clauses on `initial()` alternate before
+/// the initialization counts as not converging.
+const MAX_WHEN_ROUNDS: usize = 20;
 
 pub fn initialize(sys: &mut System, t: f64) -> Result<(), EvalFailure> {
     let n = sys.n();
@@ -26,17 +34,74 @@ pub fn initialize(sys: &mut System, t: f64) -> Result<(), EvalFailure> {
         sys.values[2 * n + v] = sys.model.start[v];
     }
     sys.initial = true;
+    sys.fired_at_initialization.clear();
     let n_eq = sys.model.initial.outputs();
     let free: Vec<u32> = sys.model.init_unknowns.iter().copied().take(n_eq).collect();
-    let n_delays = sys.delays.len();
-    let result = solve(sys, t, &free, n_eq, n_delays);
-    sys.delays.fixed_outputs = None;
-    result?;
+    solve_with_initial_whens(sys, t, &free, n_eq)?;
     // The discrete tape's delays (in asserts, when-conditions) read their inputs too, so
     // that their history starts at the input's start value, as the equations' do.
     sys.evaluate_discrete(t, Mode::Event, None)?;
     sys.delays.record(t);
     Ok(())
+}
+
+/// The when-clauses on `initial()` hold during the initialization (spec 8.6): their
+/// equations join the initial equations', so an initial equation reads what they assign.
+/// Solved by alternation: the initial equations with the assigned values held, then the
+/// clauses evaluated at that solution, until the assigned values no longer change (a
+/// clause reading what the initial equations determine, those reading what it assigns).
+fn solve_with_initial_whens(
+    sys: &mut System,
+    t: f64,
+    free: &[u32],
+    n_eq: usize,
+) -> Result<(), EvalFailure> {
+    let n_delays = sys.delays.len();
+    for _ in 0..MAX_WHEN_ROUNDS {
+        let result = solve(sys, t, free, n_eq, n_delays);
+        sys.delays.fixed_outputs = None;
+        result?;
+        if !fire_initial_whens(sys, t)? {
+            return Ok(());
+        }
+    }
+    Err(EvalFailure::Newton {
+        segment: usize::MAX,
+        equations: Vec::new(),
+        residual: f64::NAN,
+    })
+}
+
+/// Assigns what the when-clauses active at the initialization compute, at the values
+/// last solved; records them as fired (the initial event does not assign them again, so
+/// `x = pre(x) + 1` counts once). Whether any assigned value changed.
+fn fire_initial_whens(sys: &mut System, t: f64) -> Result<bool, EvalFailure> {
+    sys.evaluate(t, Mode::Event)?;
+    sys.evaluate_discrete(t, Mode::Event, None)?;
+    let whens = sys.model.whens.clone();
+    let mut changed = false;
+    for (c, branches) in whens.iter().enumerate() {
+        let active = branches
+            .iter()
+            .position(|b| b.fires_at_start && sys.discrete_outputs[b.condition as usize] != 0.0);
+        let Some(b) = active else { continue };
+        if !sys.fired_at_initialization.contains(&(c, b)) {
+            sys.fired_at_initialization.push((c, b));
+        }
+        let assigns: Vec<(usize, usize)> = (branches[b].actions.iter())
+            .filter_map(|a| match a {
+                ActionLayout::Assign { slot, output } => Some((*slot as usize, *output as usize)),
+                _ => None,
+            })
+            .collect();
+        let before: Vec<u64> = assigns.iter().map(|a| sys.values[a.0].to_bits()).collect();
+        super::events::settle_assignments(sys, &branches[b].actions, t);
+        for (k, &(slot, output)) in assigns.iter().enumerate() {
+            sys.values[slot] = sys.discrete_outputs[output];
+            changed |= sys.values[slot].to_bits() != before[k];
+        }
+    }
+    Ok(changed)
 }
 
 /// Residuals of the initialization system for unknowns `z` = (free states, delay outputs).

@@ -54,6 +54,9 @@ pub struct System {
     pub delays: Delays,
     pub initial: bool,
     pub terminal: bool,
+    /// The when-branches (clause, branch) the initialization ran (those on `initial()`):
+    /// the initial event does not assign their values again.
+    pub fired_at_initialization: Vec<(usize, usize)>,
     outputs: Vec<f64>,
     output_tangents: Vec<f64>,
     pub discrete_outputs: Vec<f64>,
@@ -120,6 +123,7 @@ impl System {
             delays,
             initial: false,
             terminal: false,
+            fired_at_initialization: Vec::new(),
             outputs: vec![0.0; width],
             output_tangents: vec![0.0; width],
         }

@@ -38,17 +38,15 @@ pub fn emit_blt(a: &Analysis, model: &FlatModel) -> String {
     let names =
         |list: &[crate::flat::VarId]| list.iter().map(|v| name(*v)).collect::<Vec<_>>().join(", ");
     let init = &a.init;
-    let solved: Vec<_> = init
-        .free_states
-        .iter()
-        .chain(&init.discrete)
-        .copied()
+    let solved: Vec<String> = (init.free_states.iter().chain(&init.discrete))
+        .map(|v| name(*v))
+        .chain(init.pre.iter().map(|v| format!("pre({})", name(*v))))
         .collect();
     let _ = writeln!(
         out,
         "initialization: solves for ({}): {}",
         solved.len(),
-        names(&solved)
+        solved.join(", ")
     );
     let _ = writeln!(
         out,

@@ -12,7 +12,9 @@
 //! `v = pre(v)`). With `fixed = true` that value is its start value, a parameter of the
 //! initialization; without, `v` is an unknown of it that an initial equation (or an
 //! initial algorithm) may determine, else it also starts at its start value. One assigned
-//! in a when-clause on `initial()` is computed by that clause instead.
+//! in a when-clause on `initial()` is computed by that clause instead. A `pre(v)` that an
+//! initial equation reads, of a variable the continuous equations compute, is an unknown
+//! too (`InitSystem::pre`).
 
 use std::collections::BTreeSet;
 
@@ -35,6 +37,11 @@ pub struct InitSystem {
     /// The discrete variables (assigned in when-clauses, not `fixed`) that initial
     /// equations determine. `pre(v)` stays their start value while they are solved for.
     pub discrete: Vec<VarId>,
+    /// The variables whose `pre` value an initial equation determines (`pre(y) =
+    /// pre_y_start` of the library's hysteresis blocks): a variable computed by the
+    /// continuous equations, not `fixed`, with `pre(v)` in an initial equation. Its `pre`
+    /// value is an unknown of the initialization (spec 8.6), not its start value.
+    pub pre: Vec<VarId>,
 }
 
 pub fn initialization(
@@ -78,6 +85,7 @@ pub fn initialization(
             free_states: Vec::new(),
             defaulted: states,
             discrete: Vec::new(),
+            pre: Vec::new(),
         });
     }
     let mut walk = Walk {
@@ -85,7 +93,12 @@ pub fn initialization(
         mark: 0,
     };
     let discrete = free_discrete(dae, &mut walk);
-    let free: Vec<VarId> = states.iter().chain(&discrete).copied().collect();
+    let pre = free_pre(dae, &equations, &mut walk);
+    let n = dae.roles.len() as u32;
+    // A `pre` unknown is keyed `n + v` among the unknowns (`pre_key`).
+    let free: Vec<VarId> = (states.iter().chain(&discrete).copied())
+        .chain(pre.iter().map(|v| VarId(n + v.0)))
+        .collect();
     let deps = dependencies(dae, sorted, &free, &mut walk);
     let mut inc = Incidence::new(free.len());
     for eq in &equations {
@@ -109,11 +122,28 @@ pub fn initialization(
         equations,
         free_states: solved.into_iter().map(|i| states[i]).collect(),
         defaulted: defaulted.into_iter().map(|i| states[i]).collect(),
-        discrete: (states.len()..free.len())
+        discrete: (states.len()..states.len() + discrete.len())
             .filter(|i| matched(*i))
             .map(|i| free[i])
             .collect(),
+        pre: (states.len() + discrete.len()..free.len())
+            .filter(|i| matched(*i))
+            .map(|i| VarId(free[i].0 - n))
+            .collect(),
     })
+}
+
+/// The variables whose `pre` value is an unknown of the initialization: read as `pre(v)`
+/// by an initial equation, computed by the continuous equations (not assigned in
+/// when-clauses, whose `pre` values stay their start values), without `fixed = true`.
+fn free_pre(dae: &Dae, equations: &[Residual], walk: &mut Walk) -> Vec<VarId> {
+    let mut read = BTreeSet::new();
+    for eq in equations {
+        walk.pre_reads(dae, eq.expr, &mut read);
+    }
+    read.into_iter()
+        .filter(|v| dae.roles[v.0 as usize] == Role::Unknown && !dae.fixed[v.0 as usize])
+        .collect()
 }
 
 /// The discrete variables that are unknowns of the initialization: assigned in
@@ -146,9 +176,15 @@ fn dependencies(
     walk: &mut Walk,
 ) -> Vec<BTreeSet<VarId>> {
     let n = dae.roles.len();
-    let mut deps = vec![BTreeSet::new(); 2 * n];
+    let mut deps = vec![BTreeSet::new(); 3 * n];
     for s in free {
-        deps[s.0 as usize].insert(*s);
+        // A `pre` unknown (keyed `n + v`) is what `pre(v)` reads, at index `2n + v`.
+        let at = if (s.0 as usize) < n {
+            s.0 as usize
+        } else {
+            n + s.0 as usize
+        };
+        deps[at].insert(*s);
     }
     let slot = |u: &Unknown| match u {
         Unknown::Var(v) => v.0 as usize,
@@ -206,10 +242,29 @@ impl Walk {
             match dae.graph.node(id) {
                 Node::Var(v) => out.extend(deps[v.0 as usize].iter().copied()),
                 Node::Der(v) => out.extend(deps[n + v.0 as usize].iter().copied()),
+                Node::Pre(v) => out.extend(deps[2 * n + v.0 as usize].iter().copied()),
                 node => stack.extend(node.operands()),
             }
         }
         out
+    }
+
+    /// Adds the variables `e` reads as `pre(v)` to `out`.
+    fn pre_reads(&mut self, dae: &Dae, e: ExprId, out: &mut BTreeSet<VarId>) {
+        self.mark += 1;
+        self.stamp.resize(dae.graph.len(), 0);
+        let mut stack = vec![e];
+        while let Some(id) = stack.pop() {
+            if std::mem::replace(&mut self.stamp[id.0 as usize], self.mark) == self.mark {
+                continue;
+            }
+            match dae.graph.node(id) {
+                Node::Pre(v) => {
+                    out.insert(*v);
+                }
+                node => stack.extend(node.operands()),
+            }
+        }
     }
 
     /// Whether `e` reads `initial()`.

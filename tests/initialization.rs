@@ -1,0 +1,78 @@
+//! The initialization and the first evaluations of a run (issue 11): small models in
+//! `tests/initialization/`, each one that failed (or gave a wrong value) before its cause
+//! was fixed, simulated by the `hydrosim` binary and compared with values by hand.
+
+use std::process::Command;
+
+#[path = "common/results.rs"]
+mod results;
+use results::Results;
+
+/// The results of `model` of `file` simulated to its stop time (exit 0, no error).
+fn simulate(file: &str, model: &str) -> Results {
+    let out = Command::new(env!("CARGO_BIN_EXE_hydrosim"))
+        .args(["simulate", &format!("tests/initialization/{file}")])
+        .args(["--model", model])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("hydrosim runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{file} {model} failed:\n{stderr}");
+    assert!(!stderr.contains("error["), "{stderr}");
+    Results::from_csv(&String::from_utf8_lossy(&out.stdout))
+}
+
+fn close(actual: f64, expected: f64, tolerance: f64, what: &str) {
+    assert!(
+        (actual - expected).abs() <= tolerance,
+        "{what} = {actual} is not within {tolerance} of {expected}"
+    );
+}
+
+#[test]
+fn an_initial_equation_reads_what_a_when_initial_clause_assigns() {
+    let r = simulate("WhenInitial.mo", "WhenInitial.ReadByInitialEquation");
+    // a = 5 at the initialization (spec 8.6), so x(0) = 2 a = 10 (not 2 a.start = 2),
+    // then x = 10 exp(-t).
+    close(r.column("a")[0], 5.0, 0.0, "a(0)");
+    for (t, x) in r.time().into_iter().zip(r.column("x")) {
+        close(x, 10.0 * (-t).exp(), 1e-4 * 10.0, &format!("x({t})"));
+    }
+}
+
+#[test]
+fn a_when_initial_clause_reads_the_initial_solution_and_is_read_back() {
+    let r = simulate("WhenInitial.mo", "WhenInitial.ReadsInitialSolution");
+    // x(0) = x0 = 3, a = 4 x(0) = 12, y(0) = a + 1 = 13 and stays.
+    close(r.column("x")[0], 3.0, 1e-12, "x(0)");
+    close(r.column("a")[0], 12.0, 1e-12, "a(0)");
+    for y in r.column("y") {
+        close(y, 13.0, 1e-9, "y");
+    }
+}
+
+#[test]
+fn pre_in_a_when_initial_clause_counts_once() {
+    let r = simulate("WhenInitial.mo", "WhenInitial.CountsOnce");
+    // n = pre(n) + 1 with pre(n) = n.start = 10 at the initialization: n = 11, and the
+    // initial event does not count again; x(0) = n = 11.
+    for (n, x) in r.column("n").into_iter().zip(r.column("x")) {
+        close(n, 11.0, 0.0, "n");
+        close(x, 11.0, 1e-12, "x");
+    }
+}
+
+#[test]
+fn an_initial_equation_determines_the_pre_value_of_a_computed_boolean() {
+    let r = simulate("PreInitial.mo", "PreInitial");
+    // pre(y) = true, and u = 0.5 - t stays inside the band (-1, 1): y holds true, so
+    // x = t. With pre(y) at y's start (false) y would stay false and x = 0.
+    for (t, (y, x)) in r
+        .time()
+        .into_iter()
+        .zip(r.column("y").into_iter().zip(r.column("x")))
+    {
+        close(y, 1.0, 0.0, &format!("y({t})"));
+        close(x, t, 1e-9, &format!("x({t})"));
+    }
+}
