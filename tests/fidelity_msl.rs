@@ -153,3 +153,110 @@ fn the_examples_of_four_packages_that_simulate_to_their_stop_time() {
         "fewer examples run than at the last count (53 at bb2c934)"
     );
 }
+
+#[test]
+fn the_eddy_current_brakes_turn_the_kinetic_energy_into_heat() {
+    // Their torque/force calls `linearTemperatureDependency`, whose body calls
+    // `convertAlpha`: a function reached only from a function (was NaN at t = 0).
+    let Some(root) = msl_root() else { return };
+    let cases = [
+        (
+            "Modelica.Mechanics.Rotational.Examples.EddyCurrentBrake",
+            "inertia.w",
+        ),
+        (
+            "Modelica.Mechanics.Translational.Examples.EddyCurrentBrake",
+            "mass.v",
+        ),
+    ];
+    for (class, speed) in cases {
+        let r = results(&root, class, &format!("{speed},heatCapacitor.T"));
+        assert_eq!(
+            *r.time().last().unwrap(),
+            1.0,
+            "{class} ran to its StopTime"
+        );
+        // J = 1 (m = 1) from 20 rad/s (m/s) into an adiabatic capacitor C = 1 J/K:
+        // C (T - T0) = J (w0^2 - w^2) / 2 at every instant.
+        let (w, temperature) = (r.column(speed), r.column("heatCapacitor.T"));
+        let (w0, t0) = (w[0], temperature[0]);
+        assert_eq!(w0, 20.0);
+        for (wi, ti) in w.iter().zip(&temperature) {
+            let kinetic = (w0 * w0 - wi * wi) / 2.0;
+            let heat = ti - t0;
+            assert!(
+                (heat - kinetic).abs() <= 1e-3 * 200.0,
+                "{class}: {heat} J against {kinetic} J"
+            );
+        }
+        let last = *w.last().unwrap();
+        assert!(last < 0.5 * w0 && last > 0.0, "{class} brakes, to {last}");
+    }
+}
+
+/// `x` solving `a x = b` by Gaussian elimination with partial pivoting (small systems).
+fn solve_linear<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> [f64; N] {
+    for c in 0..N {
+        let p = (c..N)
+            .max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()))
+            .unwrap();
+        a.swap(c, p);
+        b.swap(c, p);
+        for r in c + 1..N {
+            let f = a[r][c] / a[c][c];
+            for k in c..N {
+                a[r][k] -= f * a[c][k];
+            }
+            b[r] -= f * b[c];
+        }
+    }
+    let mut x = [0.0; N];
+    for r in (0..N).rev() {
+        let known: f64 = (r + 1..N).map(|k| a[r][k] * x[k]).sum();
+        x[r] = (b[r] - known) / a[r][r];
+    }
+    x
+}
+
+#[test]
+fn the_differential_amplifier_follows_its_circuit_equations() {
+    // A loop with the OpAmp's power `p_out = v_out*i_out` was torn by dividing by v_out,
+    // a tearing variable that starts at 0 (residual inf at t = 0).
+    let Some(root) = msl_root() else { return };
+    let class = "Modelica.Electrical.Analog.Examples.OpAmps.DifferentialAmplifier";
+    let vars = "voltageSensor.v,sourceVoltage1.v,sourceVoltage2.v";
+    let r = results(&root, class, vars);
+    assert_eq!(*r.time().last().unwrap(), 0.2);
+    // Unsaturated, the circuit is linear: node a (in_n) between R1 = 100k from v1 and
+    // R3 = 1k to the output, node b (in_p) between R2 = 100k from v2 and R4 = 1k to the
+    // OpAmp's ground g, which floats on RGround = 100k and carries RInstrument = 100k from
+    // the output; out = V0 (b - a) with V0 = 1e4. The sensor reads out - g = G1 v1 + G2 v2.
+    let (r1, r3, r2, r4, ri, rg, v0) = (1e5, 1e3, 1e5, 1e3, 1e5, 1e5, 1e4);
+    let gain = |s1: f64, s2: f64| {
+        let a = [
+            [-1.0 / r1 - 1.0 / r3, 0.0, 1.0 / r3, 0.0],
+            [0.0, -1.0 / r2 - 1.0 / r4, 0.0, 1.0 / r4],
+            [v0, -v0, 1.0, 0.0],
+            [0.0, 1.0 / r4, 1.0 / ri, -1.0 / ri - 1.0 / r4 - 1.0 / rg],
+        ];
+        let [_, _, out, g] = solve_linear(a, [-s1 / r1, -s2 / r2, 0.0, 0.0]);
+        out - g
+    };
+    let (g1, g2) = (gain(1.0, 0.0), gain(0.0, 1.0));
+    // Close to -1/k and 1/k (k = 100), not equal: the floating ground rejects the common
+    // mode only partly (an error of 17 mV on the 5.66 V output against the ideal).
+    assert!((g1 + 0.01).abs() < 1e-5 && (g2 - 0.01).abs() < 1e-4);
+    let inputs = r
+        .column("sourceVoltage1.v")
+        .into_iter()
+        .zip(r.column("sourceVoltage2.v"));
+    let exact: Vec<f64> = inputs.map(|(v1, v2)| g1 * v1 + g2 * v2).collect();
+    let amplitude = exact.iter().fold(0.0f64, |m, y| m.max(y.abs()));
+    assert!(amplitude > 5.0, "the output peaks at {amplitude} V");
+    for (got, want) in r.column("voltageSensor.v").iter().zip(&exact) {
+        assert!(
+            (got - want).abs() <= 1e-6 * amplitude,
+            "{got} V against {want} V"
+        );
+    }
+}

@@ -63,6 +63,32 @@ fn pre_in_a_when_initial_clause_counts_once() {
 }
 
 #[test]
+fn a_function_called_only_from_another_function_runs_at_run_time() {
+    let r = simulate("TransitiveCalls.mo", "TransitiveCalls.Decay");
+    // k = exlin(ln 2, 40) = 2 through exlinPlain; x = exp(-2 t).
+    for (t, x) in r.time().into_iter().zip(r.column("x")) {
+        close(x, (-2.0 * t).exp(), 1e-5, &format!("x({t})"));
+    }
+}
+
+#[test]
+fn a_loop_with_a_product_is_not_torn_by_dividing_by_a_loop_unknown() {
+    let r = simulate("TornProduct.mo", "TornProduct");
+    // v = E + a v^2 with a = Rg/(R Vs) = 1e-3, E = 10: the root near E.
+    let a: f64 = 1e-3;
+    let v = (1.0 - (1.0 - 4.0 * a * 10.0).sqrt()) / (2.0 * a);
+    let i = v / 10.0;
+    for (t, (vt, q)) in r
+        .time()
+        .into_iter()
+        .zip(r.column("v").into_iter().zip(r.column("q")))
+    {
+        close(vt, v, 1e-9 * v, &format!("v({t})"));
+        close(q, i * t, 1e-6 * i.max(i * t), &format!("q({t})"));
+    }
+}
+
+#[test]
 fn an_initial_equation_determines_the_pre_value_of_a_computed_boolean() {
     let r = simulate("PreInitial.mo", "PreInitial");
     // pre(y) = true, and u = 0.5 - t stays inside the band (-1, 1): y holds true, so

@@ -525,13 +525,7 @@ impl<'a> Instantiator<'a> {
         }
         let scalars = self.all_scalars(args, name, span)?;
         let full = self.library.full_name(class);
-        if !self.flat.model.functions.iter().any(|f| f.name == full) {
-            let definition = self.self_contained_function(class)?;
-            self.flat.model.functions.push(crate::flat::FlatFunction {
-                name: full.clone(),
-                definition,
-            });
-        }
+        self.add_flat_function(class)?;
         Some(Shaped::scalar(FlatExpr::Call(full, scalars)))
     }
 }

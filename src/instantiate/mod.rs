@@ -25,6 +25,7 @@ mod error;
 mod expr;
 mod flat_variables;
 mod function_body;
+mod function_calls;
 mod function_lookup;
 mod inner_outer;
 mod lookup;

@@ -240,10 +240,16 @@ fn tear_block(
 ) -> TornSystem {
     let in_block: std::collections::BTreeSet<u32> = block.vars.iter().copied().collect();
     let mut solved = std::collections::BTreeMap::new();
+    let mut safe = std::collections::BTreeSet::new();
+    let (mut stamp, mut mark) = (Vec::new(), 0u32);
     for (&e, row) in block.eqs.iter().map(|e| (e, &inc.rows[*e as usize])) {
         for &u in row.iter().filter(|u| in_block.contains(u)) {
-            if let Some(Solvability::Linear { value, .. }) = solutions.get(&(e, u)) {
+            if let Some(Solvability::Linear { value, coefficient }) = solutions.get(&(e, u)) {
                 solved.insert((e, u), *value);
+                mark += 1;
+                if divides_safely(dae, unknowns, *coefficient, &in_block, &mut stamp, mark) {
+                    safe.insert((e, u));
+                }
             }
         }
     }
@@ -253,7 +259,7 @@ fn tear_block(
             .filter(|u| in_block.contains(u))
             .all(|u| solved.contains_key(&(e, *u)))
     });
-    let solvable = |e: u32, u: u32| solved.contains_key(&(e, u));
+    let solvable = |e: u32, u: u32| safe.contains(&(e, u));
     let priority = |u: u32| unknowns.tear_priority(dae, u);
     let torn = graph::tear(block, inc, &solvable, &priority);
     TornSystem {
@@ -270,6 +276,26 @@ fn tear_block(
             .collect(),
         linear,
     }
+}
+
+/// Whether the loop may solve an equation for an unknown by dividing by `coefficient`: a
+/// coefficient fixed during the run, or one read from outside the loop. One that reads the
+/// loop's own unknowns is 0 wherever they are (`p = v*i` solved for `i` divides by `v`, a
+/// tearing variable that starts at 0): an infinite residual at the start values, where
+/// Newton cannot begin. Such an equation is a residual or solved for another unknown.
+fn divides_safely(
+    dae: &Dae,
+    unknowns: &Unknowns,
+    coefficient: ExprId,
+    in_block: &std::collections::BTreeSet<u32>,
+    stamp: &mut Vec<u32>,
+    mark: u32,
+) -> bool {
+    dae.graph.is_run_constant(coefficient)
+        || !unknowns
+            .in_expression(&dae.graph, coefficient, stamp, mark)
+            .iter()
+            .any(|u| in_block.contains(u))
 }
 
 /// The structural singularity as an error: the over-determined equations and the

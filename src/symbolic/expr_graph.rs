@@ -179,7 +179,9 @@ impl ExprGraph {
         {
             return self.constant(x / y);
         }
-        if self.is(a, 0.0) && self.as_const(b).is_some_and(|y| y != 0.0) {
+        // `0/x` is 0 as `0*x` is (in `mul`): a charge `Tau*is/vt` with `Tau = 0` vanishes,
+        // and with it the derivative it multiplies (the library's semiconductors).
+        if self.is(a, 0.0) && !self.is(b, 0.0) {
             return a;
         }
         if self.is(b, 1.0) {
