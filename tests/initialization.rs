@@ -102,3 +102,15 @@ fn an_initial_equation_determines_the_pre_value_of_a_computed_boolean() {
         close(x, t, 1e-9, &format!("x({t})"));
     }
 }
+
+#[test]
+fn a_redeclared_source_keeps_the_start_time_its_original_declaration_passes_on() {
+    let r = simulate("RedeclaredSource.mo", "RedeclaredSource.Test");
+    // s.startTime = 0.5 reaches s.signalSource through `final startTime = startTime` of
+    // the replaced declaration: y = 0 before 0.5 s, 1 after (it was 1 from t = 0).
+    let rows = r.time().into_iter().zip(r.column("s.signalSource.y"));
+    // At the event itself (t = 0.5) both limits are written.
+    for (t, y) in rows.filter(|(t, _)| *t != 0.5) {
+        close(y, if t < 0.5 { 0.0 } else { 1.0 }, 0.0, &format!("y({t})"));
+    }
+}

@@ -368,8 +368,10 @@ impl<'a> Instantiator<'a> {
     }
 
     /// A component replaced by `redeclare Type name(...)`: the new type and modifiers, looked
-    /// up where the redeclaration was written; the original declaration's modifiers are
-    /// dropped (spec 7.3), the outer ones still apply.
+    /// up where the redeclaration was written, over the constraining modifiers (spec 7.3.2:
+    /// those of `constrainedby C(...)`, or without one those of the original declaration,
+    /// whose type is then the constraining type: `replaceable SignalSource signalSource(final
+    /// startTime = startTime)` of the library's sources); the outer ones still apply.
     fn redeclared_component(
         &mut self,
         id: InstanceId,
@@ -394,6 +396,22 @@ impl<'a> Instantiator<'a> {
             .as_ref()
             .map(|m| Modifier::from_modification(m, redeclared.scope))
             .unwrap_or_default();
+        let constraining = Scope {
+            instance: Some(id),
+            class: declaring,
+        };
+        let constraint = match &element.kind {
+            ElementKind::Component { constraint, .. } => constraint.as_ref(),
+            _ => None,
+        };
+        let inherited = match constraint {
+            Some(c) => {
+                (c.clause.modification.as_ref()).map(|m| Modifier::from_arguments(m, constraining))
+            }
+            None => (original.modification.as_ref())
+                .map(|m| Modifier::from_modification(m, constraining)),
+        };
+        let own = own.merged_over(inherited.unwrap_or_default());
         let class = redeclared.scope.class;
         self.component(id, class, redeclared.clause, decl, outer.merged_over(own));
     }
