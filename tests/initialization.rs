@@ -114,3 +114,19 @@ fn a_redeclared_source_keeps_the_start_time_its_original_declaration_passes_on()
         close(y, if t < 0.5 { 0.0 } else { 1.0 }, 0.0, &format!("y({t})"));
     }
 }
+
+#[test]
+fn a_schmitt_trigger_switches_where_its_branch_ends_and_its_currents_balance() {
+    let r = simulate("SchmittTrigger.mo", "SchmittTrigger");
+    // The output is -15 V until the rising input passes +1 V (t = 0.6 s), +15 V until the
+    // falling input passes -1 V (t = 1.6 s), then -15 V; the node's currents balance at
+    // every row (a Newton that stalled at the kink of the limiter left 2 mA against 1 mA).
+    let rows = r.time().into_iter().zip(r.column("vOut"));
+    for (t, v) in rows.filter(|(t, _)| (t - 0.6).abs() > 1e-9 && (t - 1.6).abs() > 1e-9) {
+        let want = if t > 0.6 && t < 1.6 { 15.0 } else { -15.0 };
+        close(v, want, 1e-9, &format!("vOut({t})"));
+    }
+    for (i1, i2) in r.column("i1").into_iter().zip(r.column("i2")) {
+        close(i1, i2, 1e-12, "i1 - i2");
+    }
+}

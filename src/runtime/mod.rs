@@ -6,6 +6,7 @@ mod compile;
 mod delay;
 mod diagnose;
 mod events;
+mod fold;
 mod initialize;
 mod model;
 mod slopes;

@@ -281,6 +281,11 @@ impl System {
         Ok(j)
     }
 
+    /// The first residual of the segment last run (of a loop with one tearing variable).
+    pub(super) fn first_residual(&self) -> f64 {
+        self.outputs[0]
+    }
+
     fn residual_norm(&self, k: usize) -> f64 {
         self.outputs[..k].iter().fold(0.0, |m, r| {
             if r.is_nan() {
@@ -348,15 +353,21 @@ impl System {
                 }
                 lambda *= 0.5;
             }
+            // Converged when the Newton step itself is below rounding: a damped step that
+            // is tiny only because the line search stalled (at a kink of `min`/`max`,
+            // where the loop's branch ends) is no solution.
             for (c, s) in tear.iter().enumerate() {
                 let scale = before[c]
                     .abs()
                     .max(self.model.nominal[(*s as usize) % self.n()]);
-                small &= (lambda * step[c]).abs() <= 1e-11 * scale;
+                small &= step[c].abs() <= 1e-11 * scale;
             }
             if small && norm.is_finite() {
                 return Ok(());
             }
+        }
+        if k == 1 && super::fold::bracketed(self, i, t)? {
+            return Ok(());
         }
         Err(EvalFailure::Newton {
             segment: i,
