@@ -42,7 +42,7 @@ impl<'a> Instantiator<'a> {
             let mut called = Vec::new();
             calls_in_class(&definition, &mut called);
             for r in called {
-                if let Some(callee) = self.called_function(class, &r) {
+                if let Some(callee) = self.called_function(class, r) {
                     pending.push(callee);
                 }
             }

@@ -9,6 +9,9 @@
 use super::system::{EvalFailure, System};
 use crate::symbolic::Mode;
 
+/// A value of the tearing variable and the residual there.
+type Point = (f64, f64);
+
 /// How many doublings of the step the search tries on each side (2^80 times the first).
 const MAX_DOUBLINGS: usize = 80;
 /// How many bisections locate a sign change at most (far below rounding long before).
@@ -55,9 +58,9 @@ fn sign_change(
     i: usize,
     t: f64,
     slot: usize,
-    (x0, f0): (f64, f64),
+    (x0, f0): Point,
     scale: f64,
-) -> Result<Option<((f64, f64), (f64, f64))>, EvalFailure> {
+) -> Result<Option<(Point, Point)>, EvalFailure> {
     let mut last = [(x0, f0), (x0, f0)];
     let mut open = [true, true];
     let mut h = 1e-6 * scale;
@@ -88,8 +91,8 @@ fn bisect(
     i: usize,
     t: f64,
     slot: usize,
-    (mut a, mut fa): (f64, f64),
-    (mut b, fb): (f64, f64),
+    (mut a, mut fa): Point,
+    (mut b, fb): Point,
     scale: f64,
 ) -> Result<f64, EvalFailure> {
     if fb == 0.0 {
