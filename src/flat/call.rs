@@ -133,10 +133,7 @@ impl Env for Functions {
     ) -> Option<(&ClassDef, ScopeId)> {
         let dotted: Vec<&str> = name.parts.iter().map(|p| p.name.as_str()).collect();
         let dotted = dotted.join(".");
-        let i = match name.global {
-            true => self.defs.iter().position(|d| d.name == dotted)?,
-            false => self.resolve(scope, &dotted)?,
-        };
+        let i = resolve_function(&self.defs, scope.0 as usize, &dotted, name.global)?;
         Some((&self.defs[i].definition, ScopeId(i as u32)))
     }
 
