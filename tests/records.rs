@@ -199,25 +199,49 @@ fn a_mass_braked_by_a_table_force_slows_at_the_force_over_the_mass() {
 #[test]
 fn tables_hydrosim_cannot_build_are_refused_with_their_reason() {
     let (codes, text) = refusal("Tables.mo", "Tables.FromFile");
-    assert_eq!(codes, ["E0405"], "{text}");
-    assert!(text.contains("a table read from a file"), "{text}");
-    let (codes, text) = refusal("Tables.mo", "Tables.Spline");
-    assert_eq!(codes, ["E0405"], "{text}");
-    assert!(text.contains("ContinuousDerivative"), "{text}");
-    let (codes, text) = refusal("Tables.mo", "Tables.OtherFunction");
-    assert_eq!(codes, ["E0405"], "{text}");
+    assert_eq!(codes, ["E0481"], "{text}");
+    assert!(text.contains("from file `data.txt`"), "{text}");
+    // An external table function hydrosim does not implement fails the run at its first
+    // call, naming the C function.
+    let run = hydrosim(&[
+        "simulate",
+        &path("Tables.mo"),
+        "--model",
+        "Tables.OtherFunction",
+    ]);
+    assert!(!run.ok, "Tables.OtherFunction ran:\n{}", run.stdout);
+    let text = run.stderr;
+    assert!(text.starts_with("error[E0537]"), "{text}");
     assert!(
-        text.contains("ModelicaStandardTables_CombiTable1D_read"),
+        text.contains("`ModelicaStandardTables_CombiTable1D_read` is not supported yet"),
         "{text}"
     );
 }
 
 #[test]
+fn an_akima_table_passes_through_its_points() {
+    // Smoothness.ContinuousDerivative runs natively (eval::tables); the spline meets the
+    // table's points (0, 1), (1, 2), (2, 0) at the knots.
+    let r = simulate("Tables.mo", "Tables.Spline");
+    let mut knots_met = 0;
+    for (t, y) in r.time().iter().zip(r.column("y")) {
+        for (knot, value) in [(0.0, 1.0), (1.0, 2.0), (2.0, 0.0)] {
+            if (t - knot).abs() < 1e-12 {
+                close(y, value, 1e-12, "y at a knot");
+                knots_met += 1;
+            }
+        }
+    }
+    assert!(knots_met >= 2, "the output grid meets {knots_met} knots");
+}
+
+#[test]
 fn invalid_tables_are_refused() {
     let (codes, text) = refusal("Tables.mo", "Tables.BadColumn");
-    assert_eq!(codes, ["E0407"], "{text}");
+    assert_eq!(codes, ["E0480"], "{text}");
+    assert!(text.contains("column number 3 is out of range"), "{text}");
     let (codes, text) = refusal("Tables.mo", "Tables.NotIncreasing");
-    assert_eq!(codes, ["E0407"], "{text}");
+    assert_eq!(codes, ["E0480"], "{text}");
     assert!(text.contains("strictly increasing"), "{text}");
 }
 

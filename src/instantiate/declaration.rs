@@ -169,12 +169,8 @@ impl<'a> Instantiator<'a> {
             }
             InstanceKind::Composite { class, .. } => {
                 let mut m = element_modifier;
-                let external = self.take_external_object(class, &mut m);
                 self.spread_record_value(class, &mut m);
                 let child = self.add_instance(instance);
-                if let Some(value) = external {
-                    self.tree.external_objects.insert(child, value);
-                }
                 self.fill(child, class, m, &mut Vec::new());
             }
         }

@@ -269,9 +269,6 @@ impl<'a> Instantiator<'a> {
         if ARRAY_FUNCTIONS.contains(&name.as_str()) {
             return self.array_function(&name, args, scope, locals, span);
         }
-        if let Some(table) = self.external_table_call(target, args, scope, locals, span) {
-            return table;
-        }
         let positional = self.positional(args, scope, locals, span)?;
         if self.is_conversion(target, "Integer", scope) {
             return self.integer_conversion(positional, span);

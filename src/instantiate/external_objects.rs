@@ -5,6 +5,8 @@
 //! instance tree; records the handles as structural values.
 
 use crate::flat::ScalarType;
+use crate::library::ClassId;
+use crate::syntax::ast::Name;
 
 use super::Instantiator;
 use super::expr::Locals;
@@ -37,5 +39,13 @@ impl Instantiator<'_> {
             let handle = v.unwrap_or(crate::eval::Value::Integer(0));
             self.structural_values.borrow_mut().insert(id, handle);
         }
+    }
+
+    /// Whether `base`, written in `class`, names the predefined `ExternalObject` (no class
+    /// of that name being found): such an `extends` is not an unknown name.
+    pub(crate) fn is_predefined_external_object(&self, class: ClassId, base: &Name) -> bool {
+        base.parts.len() == 1
+            && base.parts[0].name == "ExternalObject"
+            && self.lookup.base_class(class, base).is_none()
     }
 }

@@ -30,7 +30,6 @@ mod equations;
 mod error;
 mod expr;
 mod external_objects;
-mod external_tables;
 mod flat_variables;
 mod function_body;
 mod function_callees;

@@ -31,9 +31,6 @@ pub(crate) struct InstanceTree<'a> {
     /// The names declared `outer` in each class or the classes of its components, for the
     /// order of `inner` components.
     pub(crate) outer_names: RefCell<BTreeMap<ClassId, BTreeSet<String>>>,
-    /// External objects (spec 12.9.7) with their constructor calls, read by
-    /// `external_tables` where a function is called on them.
-    pub(crate) external_objects: BTreeMap<InstanceId, super::modifier::ModValue<'a>>,
 }
 
 /// The flat model being written: its variables and equations.

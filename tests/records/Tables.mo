@@ -113,13 +113,13 @@ package Tables "External table objects (spec 12.9.7) built the way the Modelica 
     Real y = value(tab, 1, time);
   end NotIncreasing;
 
-  model Spline "Valid, but Akima splines are not lowered yet"
+  model Spline "An Akima spline (ContinuousDerivative) through three points"
     final parameter Table1D tab = Table1D("NoName", "NoName", [0, 1; 1, 2; 2, 0], {2},
       Smoothness.ContinuousDerivative);
     Real y = value(tab, 1, time);
   end Spline;
 
-  model OtherFunction "Valid, but an external function hydrosim does not lower"
+  model OtherFunction "Valid, but calls an external table function hydrosim does not implement"
     final parameter Table1D tab = Table1D("NoName", "NoName", [0, 1; 1, 2], {2},
       Smoothness.LinearSegments);
     Real y = close(tab);
