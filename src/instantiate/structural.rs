@@ -204,14 +204,7 @@ impl<'a> Instantiator<'a> {
         scope: Scope,
         locals: &Locals,
     ) -> Result<Value, eval::EvalError> {
-        let env = TreeEnv {
-            inst: self,
-            locals,
-            stack: RefCell::new(Vec::new()),
-            cycle: RefCell::new(None),
-            reads: RefCell::new(Vec::new()),
-            constants: Cell::new(0),
-        };
+        let env = TreeEnv::new(self, locals);
         eval::eval(e, env.scope_id(scope), &env)
     }
 
@@ -226,14 +219,7 @@ impl<'a> Instantiator<'a> {
             return false;
         };
         let locals = Locals::default();
-        let env = TreeEnv {
-            inst: self,
-            locals: &locals,
-            stack: RefCell::new(Vec::new()),
-            cycle: RefCell::new(None),
-            reads: RefCell::new(Vec::new()),
-            constants: Cell::new(0),
-        };
+        let env = TreeEnv::new(self, &locals);
         let found = env.function(env.scope_id(scope), function);
         found.is_some_and(|(def, _)| eval::tables::object::is_external_object(def))
     }
@@ -247,14 +233,7 @@ impl<'a> Instantiator<'a> {
         what: &str,
     ) -> Option<Value> {
         let (result, cycle, reads) = {
-            let env = TreeEnv {
-                inst: self,
-                locals,
-                stack: RefCell::new(Vec::new()),
-                cycle: RefCell::new(None),
-                reads: RefCell::new(Vec::new()),
-                constants: Cell::new(0),
-            };
+            let env = TreeEnv::new(self, locals);
             let result = eval::eval(e, env.scope_id(scope), &env);
             (result, env.cycle.into_inner(), env.reads.into_inner())
         };
@@ -419,6 +398,20 @@ struct TreeEnv<'i, 'a> {
     /// Package constants being evaluated (`constant Integer n = m; constant Integer m = n;`
     /// must end).
     constants: Cell<usize>,
+}
+
+impl<'i, 'a> TreeEnv<'i, 'a> {
+    /// An evaluation environment that has read nothing yet.
+    fn new(inst: &'i Instantiator<'a>, locals: &'i Locals) -> Self {
+        TreeEnv {
+            inst,
+            locals,
+            stack: RefCell::new(Vec::new()),
+            cycle: RefCell::new(None),
+            reads: RefCell::new(Vec::new()),
+            constants: Cell::new(0),
+        }
+    }
 }
 
 impl TreeEnv<'_, '_> {
