@@ -3,30 +3,13 @@
 //! `tests/fidelity/`; each test runs the `hydrosim` binary as a user would (`simulate`,
 //! `check`, `flatten`) and reads its CSV or its error codes.
 
-use std::process::Command;
-
 #[path = "common/results.rs"]
 mod results;
 use results::Results;
 
-struct Run {
-    ok: bool,
-    stdout: String,
-    stderr: String,
-}
-
-fn hydrosim(args: &[&str]) -> Run {
-    let out = Command::new(env!("CARGO_BIN_EXE_hydrosim"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("hydrosim runs");
-    Run {
-        ok: out.status.success(),
-        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
-        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
-    }
-}
+#[path = "common/binary.rs"]
+mod binary;
+use binary::hydrosim;
 
 fn path(file: &str) -> String {
     format!("tests/fidelity/{file}")

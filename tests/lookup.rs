@@ -25,21 +25,7 @@ fn simulate(file: &str, model: &str) -> Results {
 
 /// The error codes `model` of `file` is refused with (flattening, else simulating).
 fn refused(file: &str, model: &str) -> Vec<String> {
-    let mut report = Report::new();
-    let flat = report.flatten(&path(file), Some(model), &LibraryOptions::default());
-    if let Some(flat) = flat.filter(|_| !report.has_errors()) {
-        let mut sink = std::io::sink();
-        report.simulate(flat, &SimulateOptions::default(), &mut sink);
-    }
-    let rendered = report.render();
-    let codes: Vec<String> = rendered
-        .lines()
-        .filter_map(|l| l.strip_prefix("error["))
-        .filter_map(|l| l.split(']').next())
-        .map(String::from)
-        .collect();
-    assert!(!codes.is_empty(), "{model} was accepted:\n{rendered}");
-    codes
+    run::refused_codes(&path(file), model)
 }
 
 fn first_code(file: &str, model: &str) -> String {

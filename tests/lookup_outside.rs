@@ -3,8 +3,7 @@
 //! `tests/lookup/OutsideModels.mo`. Each valid model runs to its StopTime with the values
 //! the spec gives; each invalid twin is refused with its error code.
 
-use hydrosim::diagnostics::Report;
-use hydrosim::pipeline::{LibraryOptions, SimulateOptions};
+use hydrosim::pipeline::SimulateOptions;
 
 #[path = "common/results.rs"]
 mod results;
@@ -21,22 +20,7 @@ fn simulate(model: &str) -> Results {
 
 /// The error codes `model` is refused with (flattening, else simulating).
 fn refused(model: &str) -> Vec<String> {
-    let class = format!("OutsideModels.{model}");
-    let mut report = Report::new();
-    let flat = report.flatten(FILE, Some(&class), &LibraryOptions::default());
-    if let Some(flat) = flat.filter(|_| !report.has_errors()) {
-        let mut sink = std::io::sink();
-        report.simulate(flat, &SimulateOptions::default(), &mut sink);
-    }
-    let rendered = report.render();
-    let codes: Vec<String> = rendered
-        .lines()
-        .filter_map(|l| l.strip_prefix("error["))
-        .filter_map(|l| l.split(']').next())
-        .map(String::from)
-        .collect();
-    assert!(!codes.is_empty(), "{model} was accepted:\n{rendered}");
-    codes
+    run::refused_codes(FILE, &format!("OutsideModels.{model}"))
 }
 
 /// The largest difference between column `name` and `exact(t)` over the run.

@@ -366,52 +366,18 @@ impl<'m> ExprLowering<'m> {
                 let (up, down) = (g.mul(*kp, *x), g.mul(*km, *x));
                 g.if_(positive, up, down)
             }
-            (_, [a]) if fn1(b).is_some() => g.fn1(fn1(b).unwrap_or(Fn1::Abs), *a),
-            (_, [a, c]) if fn2(b).is_some() => g.fn2(fn2(b).unwrap_or(Fn2::Min), *a, *c),
+            (_, [a]) if Fn1::of_builtin(b).is_some() => {
+                g.fn1(Fn1::of_builtin(b).unwrap_or(Fn1::Abs), *a)
+            }
+            (_, [a, c]) if Fn2::of_builtin(b).is_some() => {
+                g.fn2(Fn2::of_builtin(b).unwrap_or(Fn2::Min), *a, *c)
+            }
             _ => {
                 let what = format!("{}() with {} argument(s)", b.name(), args.len());
                 return Err(unsupported(&what, origin));
             }
         })
     }
-}
-
-fn fn1(b: BuiltinCall) -> Option<Fn1> {
-    use BuiltinCall as B;
-    Some(match b {
-        B::Abs => Fn1::Abs,
-        B::Sign => Fn1::Sign,
-        B::Sqrt => Fn1::Sqrt,
-        B::Sin => Fn1::Sin,
-        B::Cos => Fn1::Cos,
-        B::Tan => Fn1::Tan,
-        B::Asin => Fn1::Asin,
-        B::Acos => Fn1::Acos,
-        B::Atan => Fn1::Atan,
-        B::Sinh => Fn1::Sinh,
-        B::Cosh => Fn1::Cosh,
-        B::Tanh => Fn1::Tanh,
-        B::Exp => Fn1::Exp,
-        B::Log => Fn1::Log,
-        B::Log10 => Fn1::Log10,
-        B::Ceil => Fn1::Ceil,
-        B::Floor => Fn1::Floor,
-        B::Integer => Fn1::Integer,
-        _ => return None,
-    })
-}
-
-fn fn2(b: BuiltinCall) -> Option<Fn2> {
-    use BuiltinCall as B;
-    Some(match b {
-        B::Atan2 => Fn2::Atan2,
-        B::Min => Fn2::Min,
-        B::Max => Fn2::Max,
-        B::Div => Fn2::Div,
-        B::Mod => Fn2::Mod,
-        B::Rem => Fn2::Rem,
-        _ => return None,
-    })
 }
 
 fn parameter_error(name: &str, problem: ParameterProblem, origin: &Origin) -> StructureError {

@@ -135,46 +135,8 @@ fn builtin(g: &mut ExprGraph, b: BuiltinCall, args: &[ExprId]) -> Lowering<ExprI
     use BuiltinCall as B;
     Ok(match (b, args) {
         (B::NoEvent, [a]) | (B::Smooth, [_, a]) => *a,
-        (_, [a]) => g.fn1(fn1(b).ok_or(NotLowerable)?, *a),
-        (_, [a, c]) => g.fn2(fn2(b).ok_or(NotLowerable)?, *a, *c),
+        (_, [a]) => g.fn1(Fn1::of_builtin(b).ok_or(NotLowerable)?, *a),
+        (_, [a, c]) => g.fn2(Fn2::of_builtin(b).ok_or(NotLowerable)?, *a, *c),
         _ => return Err(NotLowerable),
-    })
-}
-
-fn fn1(b: BuiltinCall) -> Option<Fn1> {
-    use BuiltinCall as B;
-    Some(match b {
-        B::Abs => Fn1::Abs,
-        B::Sign => Fn1::Sign,
-        B::Sqrt => Fn1::Sqrt,
-        B::Sin => Fn1::Sin,
-        B::Cos => Fn1::Cos,
-        B::Tan => Fn1::Tan,
-        B::Asin => Fn1::Asin,
-        B::Acos => Fn1::Acos,
-        B::Atan => Fn1::Atan,
-        B::Sinh => Fn1::Sinh,
-        B::Cosh => Fn1::Cosh,
-        B::Tanh => Fn1::Tanh,
-        B::Exp => Fn1::Exp,
-        B::Log => Fn1::Log,
-        B::Log10 => Fn1::Log10,
-        B::Ceil => Fn1::Ceil,
-        B::Floor => Fn1::Floor,
-        B::Integer => Fn1::Integer,
-        _ => return None,
-    })
-}
-
-fn fn2(b: BuiltinCall) -> Option<Fn2> {
-    use BuiltinCall as B;
-    Some(match b {
-        B::Atan2 => Fn2::Atan2,
-        B::Min => Fn2::Min,
-        B::Max => Fn2::Max,
-        B::Div => Fn2::Div,
-        B::Mod => Fn2::Mod,
-        B::Rem => Fn2::Rem,
-        _ => return None,
     })
 }

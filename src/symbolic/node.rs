@@ -2,7 +2,7 @@
 //! nodes are stored once (hash-consing), so an id identifies a value, and structural
 //! algorithms can compare expressions by id.
 
-use crate::flat::VarId;
+use crate::flat::{BuiltinCall, VarId};
 
 /// Index of a node in an [`ExprGraph`](super::ExprGraph).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -163,5 +163,49 @@ impl Node {
             Node::If(c, a, b) | Node::Delay(c, a, b) => vec![*c, *a, *b],
             Node::Call(_, args) => args.clone(),
         }
+    }
+}
+
+impl Fn1 {
+    /// The function a built-in call of one argument computes, if it is one.
+    pub fn of_builtin(b: BuiltinCall) -> Option<Fn1> {
+        use BuiltinCall as B;
+        Some(match b {
+            B::Abs => Fn1::Abs,
+            B::Sign => Fn1::Sign,
+            B::Sqrt => Fn1::Sqrt,
+            B::Sin => Fn1::Sin,
+            B::Cos => Fn1::Cos,
+            B::Tan => Fn1::Tan,
+            B::Asin => Fn1::Asin,
+            B::Acos => Fn1::Acos,
+            B::Atan => Fn1::Atan,
+            B::Sinh => Fn1::Sinh,
+            B::Cosh => Fn1::Cosh,
+            B::Tanh => Fn1::Tanh,
+            B::Exp => Fn1::Exp,
+            B::Log => Fn1::Log,
+            B::Log10 => Fn1::Log10,
+            B::Ceil => Fn1::Ceil,
+            B::Floor => Fn1::Floor,
+            B::Integer => Fn1::Integer,
+            _ => return None,
+        })
+    }
+}
+
+impl Fn2 {
+    /// The function a built-in call of two arguments computes, if it is one.
+    pub fn of_builtin(b: BuiltinCall) -> Option<Fn2> {
+        use BuiltinCall as B;
+        Some(match b {
+            B::Atan2 => Fn2::Atan2,
+            B::Min => Fn2::Min,
+            B::Max => Fn2::Max,
+            B::Div => Fn2::Div,
+            B::Mod => Fn2::Mod,
+            B::Rem => Fn2::Rem,
+            _ => return None,
+        })
     }
 }

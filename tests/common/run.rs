@@ -94,3 +94,23 @@ pub fn run_to(target: &str, class: Option<&str>, opts: &SimulateOptions, stop: f
     );
     run.results
 }
+
+/// The error codes `class` of `target` is refused with: flattening, else simulating to
+/// the end. Fails the test when it is accepted.
+pub fn refused_codes(target: &str, class: &str) -> Vec<String> {
+    let mut report = Report::new();
+    let flat = report.flatten(target, Some(class), &LibraryOptions::default());
+    if let Some(flat) = flat.filter(|_| !report.has_errors()) {
+        let mut sink = std::io::sink();
+        report.simulate(flat, &SimulateOptions::default(), &mut sink);
+    }
+    let rendered = report.render();
+    let codes: Vec<String> = rendered
+        .lines()
+        .filter_map(|l| l.strip_prefix("error["))
+        .filter_map(|l| l.split(']').next())
+        .map(String::from)
+        .collect();
+    assert!(!codes.is_empty(), "{class} was accepted:\n{rendered}");
+    codes
+}
