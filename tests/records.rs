@@ -265,3 +265,10 @@ fn pre_of_an_integer_defined_outside_a_when_follows_it_after_the_event() {
         close(x[row], x_exact, 1e-9, &format!("x at {t}"));
     }
 }
+
+#[test]
+fn an_if_expression_over_a_name_declared_twice_is_refused_without_a_panic() {
+    let (codes, text) = refusal("DuplicateInIf.mo", "DuplicateInIf");
+    assert!(codes.iter().any(|c| c == "E0451"), "{text}");
+    assert!(!text.contains("panicked"), "{text}");
+}

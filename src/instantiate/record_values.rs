@@ -363,7 +363,12 @@ pub(crate) fn if_of_arrays(
     values: Vec<(super::expr::Shaped, Span)>,
     otherwise: super::expr::Shaped,
 ) -> Option<super::expr::Shaped> {
-    if let Some((v, span)) = values.iter().find(|(v, _)| v.dims != otherwise.dims) {
+    // Shapes are compared with their element counts too: a branch whose shape could not be
+    // worked out (an error already recorded) may carry fewer elements than its dimensions.
+    let misfit = |v: &super::expr::Shaped| {
+        v.dims != otherwise.dims || v.elements.len() != otherwise.elements.len()
+    };
+    if let Some((v, span)) = values.iter().find(|(v, _)| misfit(v)) {
         let kind = super::InstErrorKind::ShapeMismatch {
             what: "the branches of the if-expression".into(),
             left: v.shape_text(),
