@@ -379,3 +379,17 @@ fn deep_nesting_is_left_to_pest() {
         );
     }
 }
+
+/// Spans that end after a division, after a `//` inside a string, or before a comment on the
+/// same line: the fast path skips the builder's trimming only where the line holds no `//`,
+/// and must build the same spans as pest wherever it does.
+#[test]
+fn spans_after_divisions_and_comments_on_one_line_are_as_pest_builds_them() {
+    let text = "model M \"a/b\"\n  Real a = 1 / 2 \"d/e\" /* / */;\n  Real b = 3 / 4 // c / d\n  ;\n  \
+                Real c = 'q/r' / 2 \"x//y\";\n  parameter String s = \"a // b\n c\" / 1 \
+                annotation(x = 1/2);\nequation\n  a = b / c / (a - b) /* x */;\n  b = a ./ c // t\n  \
+                ;\n  c = a / b; // e\n  a = b/c;\n  b = 'p//q' + a / 2;\nend M;\n";
+    let fast = parse_fast_only(text, 0).expect("the fast path reads it");
+    let reference = parse_with_pest(text, 0).expect("pest reads it");
+    assert_eq!(format!("{fast:?}"), format!("{reference:?}"));
+}

@@ -67,42 +67,50 @@ impl Fast<'_> {
         Some(Expr::new(kind, self.span(start)))
     }
 
+    /// Operands with their prefixes and the operators between them, put together by the
+    /// builder's `assemble`; `a` alone and `a op b` (the commonest forms) without its queue.
     fn operator_expression(&mut self) -> Option<Expr> {
         let prefixes = self.prefixes();
         let operand = self.primary()?;
         self.sk();
-        let first = Group {
-            prefixes,
-            operand,
-            infix: None,
+        let Some(op) = self.binary_operator() else {
+            if prefixes.is_empty() {
+                return Some(operand);
+            }
+            return self.assemble(vec![group(prefixes, operand)]);
         };
-        if self.binary_operator().is_none() && first.prefixes.is_empty() {
-            return Some(first.operand);
+        let mut first = group(prefixes, operand);
+        first.infix = Some(self.infix(op));
+        let second = group(self.prefixes(), self.primary()?);
+        if self.binary_operator().is_none()
+            && first.prefixes.is_empty()
+            && second.prefixes.is_empty()
+        {
+            return Some(binary(op, first.operand, second.operand));
         }
         let mut groups = Vec::with_capacity(4);
-        groups.push(first);
+        groups.extend([first, second]);
         while let Some(op) = self.binary_operator() {
-            self.sk();
-            let t = self.bump();
-            let last = groups.last_mut()?;
-            last.infix = Some(Op {
-                op,
-                span: self.tok_span(t),
-            });
+            let infix = self.infix(op);
+            groups.last_mut()?.infix = Some(infix);
             let prefixes = self.prefixes();
-            let operand = self.primary()?;
-            groups.push(Group {
-                prefixes,
-                operand,
-                infix: None,
-            });
+            groups.push(group(prefixes, self.primary()?));
         }
-        if let [a, b] = groups.as_slice()
-            && a.prefixes.is_empty()
-            && b.prefixes.is_empty()
-        {
-            return Some(binary(groups));
+        self.assemble(groups)
+    }
+
+    /// Consumes the binary operator `op` (the next token).
+    fn infix(&mut self, op: BinaryOp) -> Op<BinaryOp> {
+        self.sk();
+        let t = self.bump();
+        Op {
+            op,
+            span: self.tok_span(t),
         }
+    }
+
+    /// The builder's operator assembly; `None` when it reports an error (pest then parses).
+    fn assemble(&self, groups: Vec<Group>) -> Option<Expr> {
         let mut builder = Builder::new(self.file);
         let expr = builder.assemble(groups);
         builder.errors.is_empty().then_some(expr)
@@ -418,19 +426,22 @@ impl Fast<'_> {
     }
 }
 
+fn group(prefixes: Vec<Op<UnaryOp>>, operand: Expr) -> Group {
+    Group {
+        prefixes,
+        operand,
+        infix: None,
+    }
+}
+
 /// `a op b` without prefixes: what `assemble` builds for it (one operator cannot chain),
 /// without its token queue.
-fn binary(groups: Vec<Group>) -> Expr {
-    let mut it = groups.into_iter();
-    let (Some(a), Some(b)) = (it.next(), it.next()) else {
-        unreachable!("two groups");
-    };
-    let op = a.infix.expect("an operator between two operands").op;
-    let span = a.operand.span.to(b.operand.span);
+fn binary(op: BinaryOp, lhs: Expr, rhs: Expr) -> Expr {
+    let span = lhs.span.to(rhs.span);
     let kind = ExprKind::Binary {
         op,
-        lhs: Box::new(a.operand),
-        rhs: Box::new(b.operand),
+        lhs: Box::new(lhs),
+        rhs: Box::new(rhs),
     };
     Expr::new(kind, span)
 }

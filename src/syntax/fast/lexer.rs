@@ -71,8 +71,9 @@ keywords! {
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Tok {
     pub kind: K,
-    /// No `/` between the start of the line that holds the token's end and that end: a
-    /// span ending here needs none of the builder's trimming of comments.
+    /// No `//` between the start of the line that holds the token's end and that end: a
+    /// span ending here needs none of the builder's trimming of comments (which looks for
+    /// a `//` on that line; a lone `/`, a division, starts none).
     pub clean: bool,
     pub start: u32,
     pub end: u32,
@@ -103,18 +104,19 @@ pub(crate) fn lex(src: &str) -> Option<Vec<Tok>> {
 
 /// Sets [`Tok::clean`], in one pass over the text.
 fn mark_clean_lines(b: &[u8], toks: &mut [Tok]) {
-    let (mut at, mut slash) = (0, false);
+    let (mut at, mut comment, mut previous) = (0, false, 0u8);
     for t in toks {
         let end = t.end as usize;
         for &c in &b[at..end] {
             match c {
-                b'\n' => slash = false,
-                b'/' => slash = true,
+                b'\n' => comment = false,
+                b'/' if previous == b'/' => comment = true,
                 _ => {}
             }
+            previous = c;
         }
         at = end;
-        t.clean = !slash;
+        t.clean = !comment;
     }
 }
 
