@@ -17,7 +17,9 @@
 //! the CPU time of this thread (best of 3; the last two columns are the total in CPU and
 //! in wall time, which on a shared machine also counts other processes' turns).
 //! `CHAIN_MIN` (default 10) is the first chain length; `CHAIN_SIMULATE=0` skips the runs.
-//! Runs: best of `RUNS` (default 1: the runs are long).
+//! Runs: best of `RUNS` (default 1: the runs are long). `BACKEND=tape` leaves the tapes to
+//! the interpreter (the "jit" column is then the time to drop no native code, and the runs
+//! are the interpreter's): whether the native code pays for a short run.
 
 use std::io;
 use std::time::{Duration, Instant};
@@ -29,6 +31,14 @@ use hydrosim::flat::FlatModel;
 use hydrosim::jit::{self, Backend};
 use hydrosim::pipeline::{self, LibraryOptions, SimulateOptions};
 use hydrosim::solve::Stats;
+
+/// The backend of the stages and runs: `BACKEND=tape`, else the default (native code).
+fn backend() -> Backend {
+    match std::env::var("BACKEND").as_deref() {
+        Ok("tape") => Backend::Tape,
+        _ => Backend::Jit,
+    }
+}
 
 fn env<T: std::str::FromStr>(name: &str, default: T) -> T {
     std::env::var(name)
@@ -110,7 +120,7 @@ fn stages(flatten: impl Fn() -> FlatModel) -> (FlatModel, [Cost; 4]) {
         let (f, load) = timed(&flatten);
         let (analysis, analyse) = timed(|| pipeline::analyse(&f).unwrap());
         let (mut compiled, compile) = timed(|| pipeline::compile(&f, &analysis).unwrap());
-        let (notes, jit) = timed(|| jit::select(&mut compiled, Backend::Jit));
+        let (notes, jit) = timed(|| jit::select(&mut compiled, backend()));
         assert!(notes.is_empty(), "{notes:?}");
         runs.push([load, analyse, compile, jit]);
         flat = Some(f);
@@ -141,6 +151,7 @@ fn simulate(flat: &FlatModel, stop: f64, interval: Option<f64>) -> (Stats, Durat
     let so = SimulateOptions {
         stop: Some(stop),
         interval,
+        backend: backend(),
         ..SimulateOptions::default()
     };
     let mut best: Option<(Stats, Duration)> = None;
