@@ -7,8 +7,9 @@
 //! model as compiled by hydrosim (`SimModel`), and `hbc_hand/model.rs`, the same equations
 //! written directly in Rust with an exact Jacobian by dual numbers. Prints for each the
 //! steps and evaluations, the integration wall time and the wall time per right-hand side,
-//! the ratios hydrosim / hand-written, the cost of one right-hand side alone (at the final
-//! state), and the largest differences of p_A and x between the two runs on the output grid
+//! and the CPU time of the thread (`CLOCK_THREAD_CPUTIME_ID`: on a shared machine the wall
+//! time also counts the other processes' turns), the ratios hydrosim / hand-written in both,
+//! the cost of one right-hand side alone (at the final state, CPU time), and the largest differences of p_A and x between the two runs on the output grid
 //! (the models are the same equations; their runs differ by what the tolerance allows).
 //! Up to 0.5 s the bench fails if they disagree by more than 1 bar or 0.2 mm, or their step
 //! counts by more than 10 %: then the hand-written model is no longer the shipped one.
@@ -66,11 +67,30 @@ fn method() -> Method {
     }
 }
 
-/// Best of `RUNS` runs of a fresh model; the last model is kept for the RHS timing.
+/// The CPU time this thread has run (`CLOCK_THREAD_CPUTIME_ID`).
+fn thread_cpu() -> Duration {
+    let mut t = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `t` is a valid timespec for the call to write.
+    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) };
+    assert_eq!(rc, 0, "clock_gettime");
+    Duration::new(t.tv_sec as u64, t.tv_nsec as u32)
+}
+
+/// Wall and CPU time of one run.
+#[derive(Clone, Copy)]
+struct Cost {
+    wall: Duration,
+    cpu: Duration,
+}
+
+/// Best of `RUNS` runs (by CPU time) of a fresh model; its model is kept for the RHS timing.
 fn timed<M: OdeModel>(
     make: impl Fn() -> (M, [usize; 2]),
     opts: &SolverOptions,
-) -> (Stats, Duration, Pick, Rc<RefCell<M>>) {
+) -> (Stats, Cost, Pick, Rc<RefCell<M>>) {
     let mut best = None;
     for _ in 0..env("RUNS", 1usize) {
         let (m, columns) = make();
@@ -79,43 +99,49 @@ fn timed<M: OdeModel>(
             columns,
             rows: BTreeMap::new(),
         };
-        let clock = Instant::now();
+        let (clock, cpu) = (Instant::now(), thread_cpu());
         let stats = solve::integrate_shared(model.clone(), opts, &mut sink).expect("the run");
-        let wall = clock.elapsed();
+        let cost = Cost {
+            wall: clock.elapsed(),
+            cpu: thread_cpu() - cpu,
+        };
         if best
             .as_ref()
-            .is_none_or(|b: &(Stats, Duration, Pick, _)| wall < b.1)
+            .is_none_or(|b: &(Stats, Cost, Pick, _)| cost.cpu < b.1.cpu)
         {
-            best = Some((stats, wall, sink, model));
+            best = Some((stats, cost, sink, model));
         }
     }
     best.unwrap()
 }
 
-/// Nanoseconds per right-hand side at the model's final state.
+/// CPU nanoseconds per right-hand side at the model's final state.
 fn rhs_ns<M: OdeModel>(model: &M, t: f64, x: &[f64]) -> f64 {
     let mut dx = vec![0.0; x.len()];
     let calls = 20_000;
-    let clock = Instant::now();
+    let cpu = thread_cpu();
     for _ in 0..calls {
         model.rhs(black_box(t), black_box(x), &mut dx);
         black_box(&dx);
     }
-    clock.elapsed().as_secs_f64() * 1e9 / calls as f64
+    (thread_cpu() - cpu).as_secs_f64() * 1e9 / calls as f64
 }
 
-fn line(name: &str, s: &Stats, wall: Duration) {
+fn line(name: &str, s: &Stats, c: Cost) {
+    let per_rhs = |d: Duration| d.as_secs_f64() * 1e6 / s.rhs_evals as f64;
     println!(
         "  {name:<12} steps {:>7} (rejected {:>6}), rhs {:>7}, jvp {:>6}, jac {:>5}, LU {:>6}, \
-         wall {:>9.1} ms, per rhs {:>7.2} us",
+         wall {:>9.1} ms, per rhs {:>7.2} us, CPU {:>8.1} ms, per rhs {:>6.2} us",
         s.steps,
         s.rejected_steps,
         s.rhs_evals,
         s.jvp_evals,
         s.jac_evals,
         s.linear_setups,
-        wall.as_secs_f64() * 1e3,
-        wall.as_secs_f64() * 1e6 / s.rhs_evals as f64
+        c.wall.as_secs_f64() * 1e3,
+        per_rhs(c.wall),
+        c.cpu.as_secs_f64() * 1e3,
+        per_rhs(c.cpu),
     );
 }
 
@@ -171,11 +197,13 @@ fn main() {
     );
     line("hydrosim", &s_h, w_h);
     line("by hand", &s_r, w_r);
-    let per = |s: &Stats, w: Duration| w.as_secs_f64() / s.rhs_evals as f64;
+    let per = |s: &Stats, d: Duration| d.as_secs_f64() / s.rhs_evals as f64;
     println!(
-        "  ratio hydrosim / by hand: wall {:.1}, wall per rhs {:.1}",
-        w_h.as_secs_f64() / w_r.as_secs_f64(),
-        per(&s_h, w_h) / per(&s_r, w_r)
+        "  ratio hydrosim / by hand: wall {:.1}, wall per rhs {:.1}, CPU {:.1}, CPU per rhs {:.1}",
+        w_h.wall.as_secs_f64() / w_r.wall.as_secs_f64(),
+        per(&s_h, w_h.wall) / per(&s_r, w_r.wall),
+        w_h.cpu.as_secs_f64() / w_r.cpu.as_secs_f64(),
+        per(&s_h, w_h.cpu) / per(&s_r, w_r.cpu),
     );
     let x = [0.0, 0.5, 0.1, 60e5, 63.4e5, 0.1, 0.01];
     let t = opts.stop;

@@ -29,6 +29,8 @@ pub struct Delays {
     /// Global index of the first delay of each tape.
     offsets: Vec<usize>,
     history: Vec<Vec<Record>>,
+    /// Per delay: where in its history the last read fell ([`find`] starts there).
+    cursors: Vec<usize>,
     /// The input each delay saw in the last evaluation.
     pub inputs: Vec<f64>,
     /// The time derivative of each input, valid at `slopes_at` only (any evaluation after
@@ -70,6 +72,7 @@ impl Delays {
         Delays {
             offsets,
             history: vec![Vec::new(); total],
+            cursors: vec![0; total],
             inputs: vec![0.0; total],
             input_slopes: vec![f64::NAN; total],
             slopes_at: f64::NAN,
@@ -95,8 +98,9 @@ impl Delays {
         if let Some(fixed) = &self.fixed_outputs {
             return fixed[g];
         }
+        let at = self.locate(g, t, delay_time);
         let h = &self.history[g];
-        match self.locate(g, t, delay_time) {
+        match at {
             At::Input => input,
             At::Held(v) => v,
             At::Record(r) => h[r].v,
@@ -112,8 +116,9 @@ impl Delays {
         if self.fixed_outputs.is_some() {
             return 0.0;
         }
+        let at = self.locate(g, t, delay_time);
         let h = &self.history[g];
-        match self.locate(g, t, delay_time) {
+        match at {
             At::Input => d_input,
             At::Held(_) => 0.0,
             At::Record(r) => slope(h, r),
@@ -126,7 +131,7 @@ impl Delays {
         self.slopes_at = t;
     }
 
-    fn locate(&self, g: usize, t: f64, delay_time: f64) -> At {
+    fn locate(&mut self, g: usize, t: f64, delay_time: f64) -> At {
         let h = &self.history[g];
         let Some(first) = h.first() else {
             return At::Input;
@@ -142,13 +147,14 @@ impl Delays {
         // there is tj only up to rounding, so records within `tol` of tq count as at tq.
         let tol = 1e-12 * (t.abs() + delay_time);
         let right = self.right_limit || (t - self.event_time).abs() <= tol;
-        let i = h.partition_point(|r| {
+        let i = find(h, self.cursors[g], |r| {
             if right {
                 r.t <= tq + tol
             } else {
                 r.t < tq - tol
             }
         });
+        self.cursors[g] = i;
         if i >= h.len() {
             return At::Held(h[h.len() - 1].v);
         }
@@ -181,6 +187,35 @@ impl Delays {
             });
         }
     }
+}
+
+/// How far [`find`] walks from its cursor before it searches.
+const WALK: usize = 4;
+
+/// `h.partition_point(before)` (the first record `before` is false for, `before` true on
+/// a prefix of the history), looked for from `cursor`, the previous answer. Between two
+/// reads the solver's time moves by a step, a record or two of the history: a short walk
+/// from the cursor finds the answer. Further away (a time that jumps back, in a Newton
+/// iteration or after a rejected step, or far forward) it is a binary search on the side
+/// of the cursor the answer lies. The same index as the search from scratch, always.
+fn find(h: &[Record], cursor: usize, before: impl Fn(&Record) -> bool) -> usize {
+    let mut i = cursor.min(h.len());
+    if i > 0 && !before(&h[i - 1]) {
+        for _ in 0..WALK {
+            i -= 1;
+            if i == 0 || before(&h[i - 1]) {
+                return i;
+            }
+        }
+        return h[..i].partition_point(before);
+    }
+    for _ in 0..WALK {
+        if i == h.len() || !before(&h[i]) {
+            return i;
+        }
+        i += 1;
+    }
+    i + h[i..].partition_point(before)
 }
 
 /// The cubic Hermite interpolant of the records `h[a]` and `h[a + 1]` (a gap of positive
@@ -269,6 +304,78 @@ mod tests {
         assert_eq!(d.value(0, 0, 0.0, 1.5 + 1e-9, 0.5), 2.0);
     }
 
+    #[test]
+    fn the_search_from_a_cursor_finds_what_the_search_from_scratch_finds() {
+        // Uneven times with jumps (two records at one time), every cursor, queries on,
+        // between and outside the records, both sides of a jump.
+        let times = [
+            0.0, 0.1, 0.1, 0.25, 0.3, 0.3, 0.3, 0.5, 0.9, 1.0, 1.4, 1.4, 2.0,
+        ];
+        let (mut walked, mut searched) = (0, 0);
+        for n in 0..=times.len() {
+            let h: Vec<Record> = times[..n]
+                .iter()
+                .map(|&t| Record {
+                    t,
+                    v: t,
+                    slope: 0.0,
+                })
+                .collect();
+            for q in 0..=44 {
+                let tq = -0.1 + 0.05 * q as f64;
+                for right in [false, true] {
+                    let before = |r: &Record| if right { r.t <= tq } else { r.t < tq };
+                    let expected = h.partition_point(before);
+                    for cursor in 0..=n + 2 {
+                        assert_eq!(
+                            find(&h, cursor, before),
+                            expected,
+                            "n {n} tq {tq} c {cursor}"
+                        );
+                        if cursor.abs_diff(expected) <= WALK {
+                            walked += 1;
+                        } else {
+                            searched += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert!(walked > 0 && searched > 0, "{walked} {searched}");
+    }
+
+    #[test]
+    fn reads_that_move_back_and_forth_give_the_values_of_a_fresh_history() {
+        // A history of 200 records (a jump in it); reads move forward like accepted steps,
+        // with jumps back like rejected steps and Newton iterations: each value and slope is
+        // bit for bit the one a history read for the first time (cursor at 0) gives.
+        let mut d = one_delay(&[], 0.0);
+        for i in 0..200 {
+            let t = 0.01 * i as f64;
+            d.inputs[0] = (3.0 * t).sin() + if i >= 120 { 1.0 } else { 0.0 };
+            d.record(t);
+            if i == 119 {
+                d.inputs[0] += 1.0;
+                d.record(t);
+            }
+        }
+        let mut t = 0.3;
+        for k in 0..2000 {
+            t += if k % 7 == 3 {
+                -0.037
+            } else {
+                0.0009 * (1 + k % 5) as f64
+            };
+            d.right_limit = k % 11 == 0;
+            let carried = (d.value(0, 0, 0.0, t, 0.25), d.slope(0, 0, 0.0, t, 0.25));
+            let cursor = std::mem::replace(&mut d.cursors[0], 0);
+            let fresh = (d.value(0, 0, 0.0, t, 0.25), d.slope(0, 0, 0.0, t, 0.25));
+            d.cursors[0] = cursor;
+            assert_eq!(carried.0.to_bits(), fresh.0.to_bits(), "value at {t}");
+            assert_eq!(carried.1.to_bits(), fresh.1.to_bits(), "slope at {t}");
+        }
+    }
+
     /// One delay with `points` recorded (without slopes) and `input` as its last input.
     fn one_delay(points: &[(f64, f64)], input: f64) -> Delays {
         let history = points.iter().map(|&(t, v)| Record {
@@ -279,6 +386,7 @@ mod tests {
         Delays {
             offsets: vec![0],
             history: vec![history.collect()],
+            cursors: vec![0],
             inputs: vec![input],
             input_slopes: vec![f64::NAN],
             slopes_at: f64::NAN,
