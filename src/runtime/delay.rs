@@ -13,7 +13,10 @@
 //! event (two records at one time) stays a jump: no slope reaches across it. Before the
 //! start time plus T the answer is the input at the start time (Modelica spec 3.7.4.1).
 //! During initialization the outputs can be fixed from outside, so the initial algebraic
-//! loop through delays can be solved by Newton.
+//! loop through delays can be solved by Newton. A read starts from where the last read of
+//! the same delay fell (a cursor, the search only when time jumps back or far ahead) and a
+//! read at the same time as the last one is answered from memory: the same numbers, bit for
+//! bit, as a search of the whole history.
 
 use crate::symbolic::Tape;
 
@@ -31,6 +34,10 @@ pub struct Delays {
     history: Vec<Vec<Record>>,
     /// Per delay: where in its history the last read fell ([`find`] starts there).
     cursors: Vec<usize>,
+    /// Per delay: the last value and slope read from its history, and for which query (a
+    /// Newton iteration reads the same delay at the same time many times). Cleared when
+    /// the histories grow.
+    memo: Vec<Memo>,
     /// The input each delay saw in the last evaluation.
     pub inputs: Vec<f64>,
     /// The time derivative of each input, valid at `slopes_at` only (any evaluation after
@@ -47,6 +54,32 @@ pub struct Delays {
     /// right limit of a jump arriving there, evaluations before it (the step that ends on
     /// it) the left limit, whatever rounding did to `t - T`.
     pub event_time: f64,
+}
+
+/// What a read of a history depends on besides the history.
+#[derive(Clone, Copy, Debug)]
+struct Query {
+    t: f64,
+    delay_time: f64,
+    right_limit: bool,
+    event_time: f64,
+}
+
+impl Query {
+    fn same(&self, o: &Query) -> bool {
+        let bits = |a: f64, b: f64| a.to_bits() == b.to_bits();
+        bits(self.t, o.t)
+            && bits(self.delay_time, o.delay_time)
+            && self.right_limit == o.right_limit
+            && bits(self.event_time, o.event_time)
+    }
+}
+
+/// A delay's last answers from its history (never the current input).
+#[derive(Clone, Copy, Debug, Default)]
+struct Memo {
+    value: Option<(Query, f64)>,
+    slope: Option<(Query, f64)>,
 }
 
 /// Where `t - T` falls in a delay's history.
@@ -73,6 +106,7 @@ impl Delays {
             offsets,
             history: vec![Vec::new(); total],
             cursors: vec![0; total],
+            memo: vec![Memo::default(); total],
             inputs: vec![0.0; total],
             input_slopes: vec![f64::NAN; total],
             slopes_at: f64::NAN,
@@ -98,14 +132,22 @@ impl Delays {
         if let Some(fixed) = &self.fixed_outputs {
             return fixed[g];
         }
+        let query = self.query(t, delay_time);
+        if let Some((q, v)) = self.memo[g].value
+            && q.same(&query)
+        {
+            return v;
+        }
         let at = self.locate(g, t, delay_time);
         let h = &self.history[g];
-        match at {
-            At::Input => input,
+        let v = match at {
+            At::Input => return input,
             At::Held(v) => v,
             At::Record(r) => h[r].v,
             At::Between(a, tq) => hermite(h, a, tq),
-        }
+        };
+        self.memo[g].value = Some((query, v));
+        v
     }
 
     /// The time derivative of the delayed value for delay `k` of tape `tape` at time `t`
@@ -116,13 +158,30 @@ impl Delays {
         if self.fixed_outputs.is_some() {
             return 0.0;
         }
+        let query = self.query(t, delay_time);
+        if let Some((q, v)) = self.memo[g].slope
+            && q.same(&query)
+        {
+            return v;
+        }
         let at = self.locate(g, t, delay_time);
         let h = &self.history[g];
-        match at {
-            At::Input => d_input,
+        let v = match at {
+            At::Input => return d_input,
             At::Held(_) => 0.0,
             At::Record(r) => slope(h, r),
             At::Between(a, tq) => hermite_slope(h, a, tq),
+        };
+        self.memo[g].slope = Some((query, v));
+        v
+    }
+
+    fn query(&self, t: f64, delay_time: f64) -> Query {
+        Query {
+            t,
+            delay_time,
+            right_limit: self.right_limit,
+            event_time: self.event_time,
         }
     }
 
@@ -170,6 +229,7 @@ impl Delays {
     /// Appends the current inputs at time `t` (non-decreasing), with their slopes if they
     /// were taken at this state.
     pub fn record(&mut self, t: f64) {
+        self.memo.fill(Memo::default());
         let slopes_known = self.slopes_at == t;
         for (g, h) in self.history.iter_mut().enumerate() {
             if h.last().is_some_and(|r| r.t > t) {
@@ -348,7 +408,8 @@ mod tests {
     fn reads_that_move_back_and_forth_give_the_values_of_a_fresh_history() {
         // A history of 200 records (a jump in it); reads move forward like accepted steps,
         // with jumps back like rejected steps and Newton iterations: each value and slope is
-        // bit for bit the one a history read for the first time (cursor at 0) gives.
+        // bit for bit the one a history read for the first time (cursor at 0, nothing
+        // remembered) gives, and a second read at the same time (remembered) gives it again.
         let mut d = one_delay(&[], 0.0);
         for i in 0..200 {
             let t = 0.01 * i as f64;
@@ -369,11 +430,36 @@ mod tests {
             d.right_limit = k % 11 == 0;
             let carried = (d.value(0, 0, 0.0, t, 0.25), d.slope(0, 0, 0.0, t, 0.25));
             let cursor = std::mem::replace(&mut d.cursors[0], 0);
+            d.memo[0] = Memo::default();
             let fresh = (d.value(0, 0, 0.0, t, 0.25), d.slope(0, 0, 0.0, t, 0.25));
             d.cursors[0] = cursor;
             assert_eq!(carried.0.to_bits(), fresh.0.to_bits(), "value at {t}");
             assert_eq!(carried.1.to_bits(), fresh.1.to_bits(), "slope at {t}");
+            let again = (d.value(0, 0, 0.0, t, 0.25), d.slope(0, 0, 0.0, t, 0.25));
+            assert_eq!(
+                again.0.to_bits(),
+                fresh.0.to_bits(),
+                "remembered value at {t}"
+            );
+            assert_eq!(
+                again.1.to_bits(),
+                fresh.1.to_bits(),
+                "remembered slope at {t}"
+            );
         }
+    }
+
+    #[test]
+    fn a_read_after_the_history_grew_sees_the_new_record() {
+        // Past the last record the value is held; once a later record exists, the same
+        // query interpolates towards it (nothing remembered from before survives a record).
+        let mut d = one_delay(&[(0.0, 0.0), (1.0, 1.0)], 3.0);
+        assert_eq!(d.value(0, 0, 3.0, 2.5, 1.0), 1.0);
+        assert_eq!(d.slope(0, 0, 0.0, 2.5, 1.0), 0.0);
+        d.record(2.0);
+        let v = d.value(0, 0, 3.0, 2.5, 1.0);
+        assert!(v > 1.0 && v < 3.0, "{v}");
+        assert!(d.slope(0, 0, 0.0, 2.5, 1.0) > 0.0);
     }
 
     /// One delay with `points` recorded (without slopes) and `input` as its last input.
@@ -387,6 +473,7 @@ mod tests {
             offsets: vec![0],
             history: vec![history.collect()],
             cursors: vec![0],
+            memo: vec![Memo::default()],
             inputs: vec![input],
             input_slopes: vec![f64::NAN],
             slopes_at: f64::NAN,

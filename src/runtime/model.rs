@@ -2,7 +2,9 @@
 //! evaluation state in [`System`]; the event logic is in `events`, the initialization in
 //! `init`. A failure inside a callback that cannot return an error (rhs, roots) makes the
 //! derivatives NaN so the driver stops, and is kept in [`SimModel::failure`] with the
-//! time, for the report.
+//! time, for the report. The point of the last evaluation is remembered, so that the
+//! accepted step, which the driver's root check has just evaluated at the same point, is
+//! not evaluated again.
 
 use std::cell::RefCell;
 
@@ -26,6 +28,8 @@ pub enum EventFailure {
 pub struct SimModel {
     pub sys: RefCell<System>,
     pub failure: RefCell<Option<(f64, EvalFailure)>>,
+    /// Where `sys` was last evaluated, if nothing has changed it since.
+    evaluated: RefCell<Evaluated>,
     /// An event that could not be completed (the run ends with `SolveError::EventFailed`).
     pub event_failure: Option<(f64, EventFailure)>,
     /// Per tape and sample: the index `k` of the last instant that fired (-1: none yet).
@@ -51,6 +55,28 @@ pub struct SimModel {
     pub start: f64,
 }
 
+/// The point of the last successful [`SimModel::evaluate_at`] whose values `sys` still
+/// holds (`valid`), and whether a user function call failed in it.
+#[derive(Default)]
+struct Evaluated {
+    valid: bool,
+    t: f64,
+    x: Vec<f64>,
+    call_failed: bool,
+}
+
+impl Evaluated {
+    /// Whether `sys` holds the evaluation at `(t, x)` (bit for bit), without a failed call.
+    fn holds(&self, t: f64, x: &[f64]) -> bool {
+        let same = |a: &f64, b: &f64| a.to_bits() == b.to_bits();
+        self.valid
+            && !self.call_failed
+            && same(&self.t, &t)
+            && self.x.len() == x.len()
+            && self.x.iter().zip(x).all(|(a, b)| same(a, b))
+    }
+}
+
 impl SimModel {
     pub fn new(model: CompiledModel, start: f64) -> SimModel {
         let when_before = model.whens.iter().map(|c| vec![false; c.len()]).collect();
@@ -59,6 +85,7 @@ impl SimModel {
             samples_fired,
             sys: RefCell::new(System::new(model)),
             failure: RefCell::new(None),
+            evaluated: RefCell::default(),
             event_failure: None,
             when_before,
             scheduled: Vec::new(),
@@ -79,14 +106,30 @@ impl SimModel {
     /// Sets the states and evaluates the continuous system; a failure is remembered.
     pub(super) fn evaluate_at(&self, t: f64, x: &[f64]) -> bool {
         let mut sys = self.sys.borrow_mut();
+        let mut evaluated = self.evaluated.borrow_mut();
+        evaluated.valid = false;
+        // A call that failed before this evaluation hides whether one fails in it.
+        let calls_clean = sys.model.functions.failure().is_none();
         sys.set_states(x);
         match sys.evaluate(t, Mode::Continuous) {
-            Ok(()) => true,
+            Ok(()) => {
+                evaluated.valid = calls_clean;
+                evaluated.t = t;
+                evaluated.x.clear();
+                evaluated.x.extend_from_slice(x);
+                evaluated.call_failed = sys.model.functions.failure().is_some();
+                true
+            }
             Err(e) => {
                 self.failure.borrow_mut().get_or_insert((t, e));
                 false
             }
         }
+    }
+
+    /// Forgets the last evaluation (the system's state changed other than by evaluating).
+    fn forget_evaluation(&self) {
+        self.evaluated.borrow_mut().valid = false;
     }
 }
 
@@ -119,12 +162,13 @@ impl SimModel {
         {
             return;
         }
-        for (output, message, warning) in sys.model.asserts.clone() {
-            if sys.discrete_outputs[output as usize] != 0.0 {
+        let sys = &*sys;
+        for (output, message, warning) in &sys.model.asserts {
+            if sys.discrete_outputs[*output as usize] != 0.0 {
                 continue;
             }
             let text = format!("assertion failed at t = {t}: {message}");
-            if warning {
+            if *warning {
                 if !self.messages.contains(&text) && self.messages.len() < 100 {
                     self.messages.push(text);
                 }
@@ -149,6 +193,7 @@ impl OdeModel for SimModel {
     }
 
     fn initial_state(&self, t: f64, x: &mut [f64]) {
+        self.forget_evaluation();
         let mut sys = self.sys.borrow_mut();
         if let Err(e) = super::initialize::initialize(&mut sys, t) {
             self.failure.borrow_mut().get_or_insert((t, e));
@@ -177,6 +222,8 @@ impl OdeModel for SimModel {
                 .map_err(|e| self.failure.borrow_mut().get_or_insert((t, e)).clone())
                 .is_ok()
         };
+        // The tangent passes write the values again: leave nothing to reuse.
+        self.forget_evaluation();
         if !ok {
             jv.iter_mut().for_each(|d| *d = f64::NAN);
         }
@@ -220,10 +267,13 @@ impl OdeModel for SimModel {
     }
 
     fn event(&mut self, t: f64, x: &mut [f64], cause: EventCause) -> EventAction {
+        self.forget_evaluation();
         if let Some(message) = self.pending_stop.clone() {
             return EventAction::Terminate { message };
         }
-        super::events::handle(self, t, x, cause)
+        let action = super::events::handle(self, t, x, cause);
+        self.forget_evaluation();
+        action
     }
 
     fn acts_at_terminal(&self) -> bool {
@@ -243,12 +293,17 @@ impl OdeModel for SimModel {
     fn accepted_step(&mut self, t: f64, x: &[f64]) {
         // Calls of trial states may fail and be recovered from; a call that fails at an
         // accepted state is an error of the model. The delays' inputs of this state are
-        // complete after one evaluation ([`System::record_delays`]).
+        // complete after one evaluation ([`System::record_delays`]). The driver has usually
+        // just evaluated this point for its roots: that evaluation stands (unless a call
+        // failed in it, which must be seen again here).
+        let held = self.evaluated.borrow().holds(t, x);
         self.sys.borrow().model.functions.clear_failure();
-        if self.evaluate_at(t, x) {
+        if held || self.evaluate_at(t, x) {
             self.sys.borrow_mut().record_delays(t);
             self.check_asserts(t);
         }
+        // The history grew and the tangents were written: the next evaluation is fresh.
+        self.forget_evaluation();
         let failed = self.sys.borrow().model.functions.failure();
         if let (Some(call), None) = (failed, &self.call_failure) {
             self.pending_stop = Some(format!("the call of `{}` failed", call.function));
