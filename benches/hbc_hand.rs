@@ -205,6 +205,14 @@ fn main() {
         w_h.cpu.as_secs_f64() / w_r.cpu.as_secs_f64(),
         per(&s_h, w_h.cpu) / per(&s_r, w_r.cpu),
     );
+    let blocks: Vec<usize> = (m_h.borrow().sys.borrow().model.segments.iter())
+        .map(|s| s.tear_slots.len())
+        .filter(|&k| k > 0)
+        .collect();
+    println!(
+        "  hydrosim's segments: {}, torn blocks (tearing variables): {blocks:?}",
+        m_h.borrow().sys.borrow().model.segments.len()
+    );
     let x = [0.0, 0.5, 0.1, 60e5, 63.4e5, 0.1, 0.01];
     let t = opts.stop;
     let (ns_h, ns_r) = (rhs_ns(&*m_h.borrow(), t, &x), rhs_ns(&*m_r.borrow(), t, &x));

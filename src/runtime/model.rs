@@ -105,13 +105,24 @@ impl SimModel {
 
     /// Sets the states and evaluates the continuous system; a failure is remembered.
     pub(super) fn evaluate_at(&self, t: f64, x: &[f64]) -> bool {
+        self.evaluate_by(t, x, |sys| sys.evaluate(t, Mode::Continuous))
+    }
+
+    /// Sets the states and evaluates the continuous system by `evaluate` (which computes
+    /// what [`System::evaluate`] does, and may do more); a failure is remembered.
+    fn evaluate_by(
+        &self,
+        t: f64,
+        x: &[f64],
+        evaluate: impl FnOnce(&mut System) -> Result<(), EvalFailure>,
+    ) -> bool {
         let mut sys = self.sys.borrow_mut();
         let mut evaluated = self.evaluated.borrow_mut();
         evaluated.valid = false;
         // A call that failed before this evaluation hides whether one fails in it.
         let calls_clean = sys.model.functions.failure().is_none();
         sys.set_states(x);
-        match sys.evaluate(t, Mode::Continuous) {
+        match evaluate(&mut sys) {
             Ok(()) => {
                 evaluated.valid = calls_clean;
                 evaluated.t = t;
@@ -131,6 +142,25 @@ impl SimModel {
     fn forget_evaluation(&self) {
         self.evaluated.borrow_mut().valid = false;
     }
+}
+
+/// Evaluates every segment at `t` (states in their slots) and writes the zero-crossing
+/// values of every tape (segments, then discrete) into `g`, the values and roots of
+/// [`System::evaluate`] then [`System::crossings`] in one pass: a segment without a loop
+/// computes its values and its crossings in one run of its tape, a torn one is solved and
+/// then run once more for its crossings.
+fn evaluate_crossings(sys: &mut System, t: f64, g: &mut [f64]) -> Result<(), EvalFailure> {
+    let mut offset = 0;
+    for i in 0..sys.model.segments.len() {
+        let m = sys.relations[i].len();
+        if !sys.model.segments[i].tear_slots.is_empty() {
+            sys.newton(i, t, Mode::Continuous)?;
+        }
+        sys.run_segment(i, t, Mode::Continuous, Some(&mut g[offset..offset + m]))?;
+        offset += m;
+    }
+    let m = sys.relations[sys.model.segments.len()].len();
+    sys.evaluate_discrete(t, Mode::Continuous, Some(&mut g[offset..offset + m]))
 }
 
 impl SimModel {
@@ -234,14 +264,11 @@ impl OdeModel for SimModel {
     }
 
     fn roots(&self, t: f64, x: &[f64], g: &mut [f64]) {
-        if !self.evaluate_at(t, x) {
+        if !self.evaluate_by(t, x, |sys| evaluate_crossings(sys, t, g)) {
             g.iter_mut().for_each(|v| *v = 1.0);
             return;
         }
-        let mut sys = self.sys.borrow_mut();
-        if let Err(e) = sys.crossings(t, g) {
-            self.failure.borrow_mut().get_or_insert((t, e));
-        }
+        let sys = self.sys.borrow();
         // Relations on time switch at scheduled time events, not by root finding.
         let mut k = 0;
         for tape in &sys.model.time_relations {
