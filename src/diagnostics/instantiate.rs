@@ -39,6 +39,10 @@ pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
         | K::TooLarge { .. }
         | K::CyclicBindings { .. }
         | K::Overconstrained { .. } => structure_words(&e.kind),
+        K::UnknownArgument { .. }
+        | K::DuplicateArgument { .. }
+        | K::MissingArguments { .. }
+        | K::TooManyArguments { .. } => super::calls::call_words(&e.kind),
         K::Unbalanced {
             equations,
             unknowns,
@@ -267,7 +271,7 @@ fn evaluation(e: &InstError, what: &str, error: &crate::eval::EvalError) -> Diag
 }
 
 /// "did you mean ...?" for the close names, if any.
-fn did_you_mean(suggestions: &[String]) -> Vec<String> {
+pub(super) fn did_you_mean(suggestions: &[String]) -> Vec<String> {
     match suggestions {
         [] => Vec::new(),
         [one] => vec![format!("did you mean `{one}`?")],

@@ -7,6 +7,7 @@
 //! message, and collects them for a run in [`Report`]. It is the last stage before the
 //! command line: nothing but `cli` imports it.
 
+mod calls;
 pub mod catalogue;
 mod eval;
 mod instantiate;

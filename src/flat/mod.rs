@@ -9,6 +9,7 @@
 mod call;
 mod expr;
 mod print;
+mod print_functions;
 
 pub use call::{CallFailure, Functions, resolve_function};
 pub use expr::{BuiltinCall, FlatExpr, Literal};

@@ -1,12 +1,16 @@
 //! The flat model as flat Modelica text: one `model ... end` in which every variable and
-//! equation appears, connection equations included. Expressions are printed through the
-//! syntax printer, so parenthesisation follows the same precedence rules.
+//! equation appears, connection equations included, after the functions it calls and the
+//! enumeration types it uses. The text is valid Modelica that reads back as the same model:
+//! a name that is not an identifier (`vol.port.p`, `p[3]`, a function's full name) is one
+//! quoted identifier (`'vol.port.p'`). Expressions are printed through the syntax printer,
+//! so parenthesisation follows the same precedence rules. Reads the flat model only.
 
 use std::fmt::Write as _;
 
+use super::print_functions::quoted;
 use super::{
-    Attributes, Connection, Equation, EquationKind, FlatExpr, FlatModel, Literal, ScalarType,
-    Variability, Variable,
+    Attributes, Equation, EquationKind, FlatExpr, FlatModel, Literal, ScalarType, Variability,
+    Variable,
 };
 use crate::syntax::ast::{
     self, CallTarget, ComponentRef, Expr, ExprKind, FunctionArg, FunctionArgs, Ident, RefPart, Span,
@@ -15,9 +19,9 @@ use crate::syntax::printer::print_expr;
 
 pub fn print(model: &FlatModel) -> String {
     let mut out = String::new();
-    for f in &model.functions {
-        let mut definition = f.definition.clone();
-        rename(&mut definition, &f.name);
+    out.push_str(&enumerations(model));
+    for k in 0..model.functions.len() {
+        let definition = super::print_functions::printable(&model.functions, k);
         let file = ast::StoredDefinition {
             within: None,
             classes: vec![ast::StoredClass {
@@ -29,7 +33,8 @@ pub fn print(model: &FlatModel) -> String {
         out.push_str(&crate::syntax::printer::print(&file));
         out.push('\n');
     }
-    writeln!(out, "model {}", model.name).unwrap();
+    let name = quoted(&model.name);
+    writeln!(out, "model {name}").unwrap();
     for v in &model.variables {
         writeln!(out, "  {};", declaration(model, v)).unwrap();
     }
@@ -39,25 +44,55 @@ pub fn print(model: &FlatModel) -> String {
     }
     out.push_str("equation\n");
     equations(model, &model.equations, 1, &mut out);
-    writeln!(out, "end {};", model.name).unwrap();
+    out.push_str(&experiment(&model.experiment));
+    writeln!(out, "end {name};").unwrap();
     out
 }
 
-/// A function printed under its full name, so the flat model names it as its calls do.
-fn rename(def: &mut ast::ClassDef, full: &str) {
-    def.name.name = full.to_string();
-    if let ast::ClassBody::Long { end_name, .. } = &mut def.body {
-        end_name.name = full.to_string();
+/// The `experiment` annotation the model was simulated with, if it had one.
+fn experiment(e: &super::Experiment) -> String {
+    let settings = [
+        ("StartTime", e.start_time),
+        ("StopTime", e.stop_time),
+        ("Interval", e.interval),
+        ("Tolerance", e.tolerance),
+    ];
+    let given: Vec<String> = settings
+        .iter()
+        .filter_map(|(name, value)| value.map(|v| format!("{name} = {}", real_text(v))))
+        .collect();
+    if given.is_empty() {
+        return String::new();
     }
+    format!("  annotation(experiment({}));\n", given.join(", "))
 }
 
+/// The enumeration types the variables have, declared under their full names, quoted.
+fn enumerations(model: &FlatModel) -> String {
+    let mut out = String::new();
+    let mut declared: Vec<&str> = Vec::new();
+    for v in &model.variables {
+        if let ScalarType::Enumeration { name, literals } = &v.ty
+            && !declared.contains(&name.as_str())
+            && !PREDEFINED_ENUMERATIONS.contains(&name.as_str())
+        {
+            declared.push(name);
+            let literals = literals.iter().map(|l| quoted(l)).collect::<Vec<_>>();
+            let name = quoted(name);
+            writeln!(out, "type {name} = enumeration({});\n", literals.join(", ")).unwrap();
+        }
+    }
+    out
+}
+
+/// The enumerations every Modelica model knows (spec 4.9.7).
+const PREDEFINED_ENUMERATIONS: &[&str] = &["StateSelect", "AssertionLevel"];
+
+/// A variable's declaration. `flow` and `stream` are not written: the connections are
+/// equations of the flat model already, and read back a `flow` variable of the top level
+/// would get the equation of an unconnected flow once more.
 fn declaration(model: &FlatModel, v: &Variable) -> String {
     let mut words = Vec::new();
-    match v.connection {
-        Connection::Flow => words.push("flow".to_string()),
-        Connection::Stream => words.push("stream".to_string()),
-        Connection::Potential => {}
-    }
     match v.variability {
         Variability::Constant => words.push("constant".into()),
         Variability::Parameter => words.push("parameter".into()),
@@ -71,10 +106,10 @@ fn declaration(model: &FlatModel, v: &Variable) -> String {
     }
     words.push(type_name(&v.ty));
     let attributes = attributes(model, &v.attributes);
-    words.push(format!("{}{attributes}", v.name));
+    words.push(format!("{}{attributes}", quoted(&v.name)));
     let mut text = words.join(" ");
     if let Some(b) = &v.binding {
-        write!(text, " = {}", expr(model, b)).unwrap();
+        write!(text, " = {}", flat_expr(model, b)).unwrap();
     }
     if !v.description.is_empty() {
         write!(text, " \"{}\"", v.description).unwrap();
@@ -88,7 +123,7 @@ fn type_name(ty: &ScalarType) -> String {
         ScalarType::Integer => "Integer".into(),
         ScalarType::Boolean => "Boolean".into(),
         ScalarType::String => "String".into(),
-        ScalarType::Enumeration { name, .. } => name.clone(),
+        ScalarType::Enumeration { name, .. } => quoted(name),
     }
 }
 
@@ -111,7 +146,7 @@ fn attributes(model: &FlatModel, a: &Attributes) -> String {
         ("nominal", &a.nominal),
     ] {
         if let Some(value) = value {
-            parts.push(format!("{name} = {}", expr(model, value)));
+            parts.push(format!("{name} = {}", flat_expr(model, value)));
         }
     }
     if let Some(fixed) = a.fixed {
@@ -134,9 +169,13 @@ fn equations(model: &FlatModel, list: &[Equation], depth: usize, out: &mut Strin
     let indent = "  ".repeat(depth);
     for e in list {
         match &e.kind {
-            EquationKind::Equal(l, r) => {
-                writeln!(out, "{indent}{} = {};", expr(model, l), expr(model, r)).unwrap()
-            }
+            EquationKind::Equal(l, r) => writeln!(
+                out,
+                "{indent}{} = {};",
+                flat_expr(model, l),
+                flat_expr(model, r)
+            )
+            .unwrap(),
             EquationKind::FlowSum(terms) => {
                 writeln!(out, "{indent}{} = 0.0;", flow_sum(model, terms)).unwrap()
             }
@@ -146,7 +185,7 @@ fn equations(model: &FlatModel, list: &[Equation], depth: usize, out: &mut Strin
             } => {
                 for (k, (c, body)) in branches.iter().enumerate() {
                     let keyword = if k == 0 { "if" } else { "elseif" };
-                    writeln!(out, "{indent}{keyword} {} then", expr(model, c)).unwrap();
+                    writeln!(out, "{indent}{keyword} {} then", flat_expr(model, c)).unwrap();
                     equations(model, body, depth + 1, out);
                 }
                 if !otherwise.is_empty() {
@@ -158,7 +197,7 @@ fn equations(model: &FlatModel, list: &[Equation], depth: usize, out: &mut Strin
             EquationKind::When { branches } => {
                 for (k, (c, body)) in branches.iter().enumerate() {
                     let keyword = if k == 0 { "when" } else { "elsewhen" };
-                    writeln!(out, "{indent}{keyword} {} then", expr(model, c)).unwrap();
+                    writeln!(out, "{indent}{keyword} {} then", flat_expr(model, c)).unwrap();
                     equations(model, body, depth + 1, out);
                 }
                 writeln!(out, "{indent}end when;").unwrap();
@@ -166,8 +205,8 @@ fn equations(model: &FlatModel, list: &[Equation], depth: usize, out: &mut Strin
             EquationKind::Reinit(v, value) => writeln!(
                 out,
                 "{indent}reinit({}, {});",
-                model.variable(*v).name,
-                expr(model, value)
+                quoted(&model.variable(*v).name),
+                flat_expr(model, value)
             )
             .unwrap(),
             EquationKind::Assert {
@@ -183,13 +222,13 @@ fn equations(model: &FlatModel, list: &[Equation], depth: usize, out: &mut Strin
                 writeln!(
                     out,
                     "{indent}assert({}, {}{level});",
-                    expr(model, condition),
-                    expr(model, message)
+                    flat_expr(model, condition),
+                    flat_expr(model, message)
                 )
                 .unwrap()
             }
             EquationKind::Terminate(message) => {
-                writeln!(out, "{indent}terminate({});", expr(model, message)).unwrap()
+                writeln!(out, "{indent}terminate({});", flat_expr(model, message)).unwrap()
             }
         }
     }
@@ -198,7 +237,7 @@ fn equations(model: &FlatModel, list: &[Equation], depth: usize, out: &mut Strin
 fn flow_sum(model: &FlatModel, terms: &[(f64, super::VarId)]) -> String {
     let mut text = String::new();
     for (k, (sign, v)) in terms.iter().enumerate() {
-        let name = &model.variable(*v).name;
+        let name = &quoted(&model.variable(*v).name);
         match (k, *sign < 0.0) {
             (0, false) => text.push_str(name),
             (0, true) => write!(text, "-{name}").unwrap(),
@@ -209,24 +248,32 @@ fn flow_sum(model: &FlatModel, terms: &[(f64, super::VarId)]) -> String {
     text
 }
 
-/// A flat expression as text, through the syntax printer.
+/// A flat expression as text, through the syntax printer (names as the flat model
+/// writes them: `vol.port.p`, for messages).
 pub fn expr(model: &FlatModel, e: &FlatExpr) -> String {
-    print_expr(&to_syntax(model, e))
+    print_expr(&to_syntax(model, e, false))
 }
 
-fn to_syntax(model: &FlatModel, e: &FlatExpr) -> Expr {
+/// A flat expression as flat Modelica: names that are not identifiers quoted.
+fn flat_expr(model: &FlatModel, e: &FlatExpr) -> String {
+    print_expr(&to_syntax(model, e, true))
+}
+
+fn to_syntax(model: &FlatModel, e: &FlatExpr, quote: bool) -> Expr {
+    let to_syntax = |e: &FlatExpr| to_syntax(model, e, quote);
+    let name = |n: &str| if quote { quoted(n) } else { n.to_string() };
     let kind = match e {
-        FlatExpr::Literal(l) => return literal(l),
-        FlatExpr::Var(v) => ExprKind::Ref(reference(&model.variable(*v).name)),
+        FlatExpr::Literal(l) => return literal(l, quote),
+        FlatExpr::Var(v) => ExprKind::Ref(reference(&name(&model.variable(*v).name))),
         FlatExpr::Time => ExprKind::Ref(reference("time")),
         FlatExpr::Unary(op, a) => ExprKind::Unary {
             op: *op,
-            operand: Box::new(to_syntax(model, a)),
+            operand: Box::new(to_syntax(a)),
         },
         FlatExpr::Binary(op, a, b) => ExprKind::Binary {
             op: *op,
-            lhs: Box::new(to_syntax(model, a)),
-            rhs: Box::new(to_syntax(model, b)),
+            lhs: Box::new(to_syntax(a)),
+            rhs: Box::new(to_syntax(b)),
         },
         FlatExpr::If {
             branches,
@@ -234,20 +281,24 @@ fn to_syntax(model: &FlatModel, e: &FlatExpr) -> Expr {
         } => ExprKind::If {
             branches: branches
                 .iter()
-                .map(|(c, v)| (to_syntax(model, c), to_syntax(model, v)))
+                .map(|(c, v)| (to_syntax(c), to_syntax(v)))
                 .collect(),
-            otherwise: Box::new(to_syntax(model, otherwise)),
+            otherwise: Box::new(to_syntax(otherwise)),
         },
-        FlatExpr::Builtin(b, args) => call(CallTarget::Ref(reference(b.name())), model, args),
-        FlatExpr::Call(name, args) => call(CallTarget::Ref(reference(name)), model, args),
+        FlatExpr::Builtin(b, args) => call(CallTarget::Ref(reference(b.name())), args, &to_syntax),
+        FlatExpr::Call(f, args) => call(CallTarget::Ref(reference(&name(f))), args, &to_syntax),
     };
     Expr::new(kind, Span::default())
 }
 
-fn call(function: CallTarget, model: &FlatModel, args: &[FlatExpr]) -> ExprKind {
+fn call(
+    function: CallTarget,
+    args: &[FlatExpr],
+    to_syntax: &dyn Fn(&FlatExpr) -> Expr,
+) -> ExprKind {
     let positional = args
         .iter()
-        .map(|a| FunctionArg::Expr(to_syntax(model, a)))
+        .map(|a| FunctionArg::Expr(to_syntax(a)))
         .collect();
     ExprKind::Call {
         function,
@@ -258,7 +309,7 @@ fn call(function: CallTarget, model: &FlatModel, args: &[FlatExpr]) -> ExprKind 
     }
 }
 
-fn literal(l: &Literal) -> Expr {
+fn literal(l: &Literal, quote: bool) -> Expr {
     let (kind, negative) = match l {
         Literal::Real(x) => (
             ExprKind::Real(real_text(x.abs())),
@@ -271,6 +322,16 @@ fn literal(l: &Literal) -> Expr {
                 raw: s.clone(),
                 span: Span::default(),
             }),
+            false,
+        ),
+        Literal::Enum {
+            type_name, literal, ..
+        } if quote && !PREDEFINED_ENUMERATIONS.contains(&type_name.as_str()) => (
+            ExprKind::Ref(reference(&format!(
+                "{}.{}",
+                quoted(type_name),
+                quoted(literal)
+            ))),
             false,
         ),
         Literal::Enum {

@@ -12,7 +12,8 @@
 //! it assigns, which start from `pre(v)` inside it (spec 11.2.7). Statements that do not
 //! lower this way (`while`, `break`, `return`, calls other than `assert` or a top-level
 //! `terminate`, several outputs, a when-statement inside another statement) are refused
-//! with E0405 naming the statement. An `assert` inside an if-statement is checked when
+//! with E0405 naming the statement; a top-level call statement of parameters only (a
+//! table check) is run when compiling instead. An `assert` inside an if-statement is checked when
 //! its branch is taken.
 //!
 //! Reads the instance tree and the flat variables; appends equations to `out` and errors.
@@ -144,6 +145,13 @@ impl<'a> Instantiator<'a> {
                 state.whens.push(kind);
                 Some(())
             }
+            StatementKind::Call { function, args }
+                if !state.in_when
+                    && state.nested == 0
+                    && self.checked_now(function, args, scope, locals, s.span) =>
+            {
+                Some(())
+            }
             other => {
                 let what = format!(
                     "{} in an algorithm section of a model",
@@ -152,6 +160,39 @@ impl<'a> Instantiator<'a> {
                 self.unsupported(&what, s.span);
                 None
             }
+        }
+    }
+
+    /// A call statement of parameters only, such as the table check
+    /// `isValidTable(table)` of `Modelica.Blocks.Sources.BooleanTable`: run now with the
+    /// parameters as declared. It holds (true: nothing more to do) or its assert fails
+    /// (true, the failure reported); false when it reads variables.
+    fn checked_now(
+        &mut self,
+        function: &crate::syntax::ast::ComponentRef,
+        args: &crate::syntax::ast::FunctionArgs,
+        scope: Scope,
+        locals: &Locals,
+        span: crate::syntax::ast::Span,
+    ) -> bool {
+        use crate::eval::EvalErrorKind;
+        let call = crate::syntax::ast::Expr::new(
+            crate::syntax::ast::ExprKind::Call {
+                function: crate::syntax::ast::CallTarget::Ref(function.clone()),
+                args: args.clone(),
+            },
+            span,
+        );
+        match self.evaluate_quietly(&call, scope, locals) {
+            Ok(_) => true,
+            Err(e) if matches!(e.kind, EvalErrorKind::NoOutput { .. }) => true,
+            Err(e) if matches!(e.kind, EvalErrorKind::AssertionFailed { .. }) => {
+                let what = "the check this call statement makes".to_string();
+                let kind = super::InstErrorKind::Evaluation { what, error: e };
+                self.error(kind, span);
+                true
+            }
+            Err(_) => false,
         }
     }
 

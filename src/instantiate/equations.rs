@@ -303,6 +303,29 @@ impl<'a> Instantiator<'a> {
         Some(otherwise.unwrap_or_default())
     }
 
+    /// The branch of an if-expression (an index into `branches`, or `branches.len()` for
+    /// the `else`) when every condition up to it is known now; its parameters then count
+    /// as structural.
+    pub(crate) fn decided_expression_branch(
+        &mut self,
+        branches: &'a [(ast::Expr, ast::Expr)],
+        scope: Scope,
+        locals: &Locals,
+    ) -> Option<usize> {
+        let before = self.structural_uses.len();
+        for (k, (c, _)) in branches.iter().enumerate() {
+            match self.quiet_structural(c, scope, locals) {
+                Some(Value::Boolean(true)) => return Some(k),
+                Some(Value::Boolean(false)) => continue,
+                _ => {
+                    self.structural_uses.truncate(before);
+                    return None;
+                }
+            }
+        }
+        Some(branches.len())
+    }
+
     /// Evaluates now if possible, recording nothing when it is not.
     fn quiet_structural(&mut self, e: &ast::Expr, scope: Scope, locals: &Locals) -> Option<Value> {
         let errors = self.errors.len();

@@ -105,6 +105,25 @@ pub enum InstErrorKind {
         rule: super::rules::Rule,
         message: String,
     },
+    /// A named argument that names no input of the function (spec 12.4.1).
+    UnknownArgument {
+        function: String,
+        name: String,
+        suggestions: Vec<String>,
+    },
+    /// An input given an argument twice: by position and by name, or by name twice.
+    DuplicateArgument { function: String, name: String },
+    /// Inputs without a default that a call gives no argument.
+    MissingArguments {
+        function: String,
+        missing: Vec<String>,
+    },
+    /// More positional arguments than the function has inputs.
+    TooManyArguments {
+        function: String,
+        given: usize,
+        inputs: usize,
+    },
     /// The evaluator failed on a value needed now (`what`: "an array size", ...).
     Evaluation {
         what: String,
@@ -158,6 +177,10 @@ impl InstError {
             InstErrorKind::PredefinedWithComponents { .. } => "E0424",
             InstErrorKind::NotAFunction { .. } => "E0425",
             InstErrorKind::Overconstrained { .. } => "E0426",
+            InstErrorKind::UnknownArgument { .. } => "E0460",
+            InstErrorKind::DuplicateArgument { .. } => "E0461",
+            InstErrorKind::MissingArguments { .. } => "E0462",
+            InstErrorKind::TooManyArguments { .. } => "E0463",
         }
     }
 }

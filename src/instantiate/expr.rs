@@ -141,7 +141,7 @@ impl<'a> Instantiator<'a> {
         }
     }
 
-    fn not_here<T>(&mut self, construct: &str, span: Span) -> Option<T> {
+    pub(crate) fn not_here<T>(&mut self, construct: &str, span: Span) -> Option<T> {
         self.unsupported(construct, span);
         None
     }
@@ -194,14 +194,58 @@ impl<'a> Instantiator<'a> {
         scope: Scope,
         locals: &Locals,
     ) -> Option<Shaped> {
+        let errors = self.errors.len();
         let mut conditions = Vec::new();
         let mut values = Vec::new();
         for (c, v) in branches {
-            conditions.push(self.translate_scalar(c, scope, locals)?);
-            values.push((self.translate(v, scope, locals)?, v.span));
+            conditions.push(self.translate_scalar(c, scope, locals));
+            values.push((self.translate(v, scope, locals), v.span));
         }
-        let last = self.translate(otherwise, scope, locals)?;
-        super::record_values::if_of_arrays(self, conditions, values, last)
+        let last = self.translate(otherwise, scope, locals);
+        // Branches that cannot be kept side by side: a misfit, a failure, or Strings (which
+        // a run cannot evaluate) are decided now when the conditions are known.
+        let fits = values.iter().all(|(v, _)| {
+            v.as_ref()
+                .zip(last.as_ref())
+                .is_some_and(|(v, last)| v.dims == last.dims)
+        }) && !values
+            .iter()
+            .map(|(v, _)| v)
+            .chain([&last])
+            .flatten()
+            .any(|v| v.elements.iter().any(|e| self.mentions_string(e)));
+        if !fits && let Some(k) = self.decided_expression_branch(branches, scope, locals) {
+            // A condition known now picks its branch (spec 3.6.5: the branches of a
+            // parameter condition may differ in size); the others are not part of the model.
+            let chosen = values.get(k).map_or(last.clone(), |(v, _)| v.clone());
+            if chosen.is_some() {
+                self.errors.truncate(errors);
+                return chosen;
+            }
+        }
+        let conditions = conditions.into_iter().collect::<Option<Vec<_>>>()?;
+        let values = values
+            .into_iter()
+            .map(|(v, span)| v.map(|v| (v, span)))
+            .collect::<Option<Vec<_>>>()?;
+        super::record_values::if_of_arrays(self, conditions, values, last?)
+    }
+
+    /// Whether `e` reads a String variable or holds a String literal.
+    fn mentions_string(&self, e: &FlatExpr) -> bool {
+        let string = |e: &FlatExpr| self.mentions_string(e);
+        match e {
+            FlatExpr::Literal(l) => matches!(l, crate::flat::Literal::String(_)),
+            FlatExpr::Var(v) => self.flat.model.variable(*v).ty == crate::flat::ScalarType::String,
+            FlatExpr::Time => false,
+            FlatExpr::Unary(_, a) => string(a),
+            FlatExpr::Binary(_, a, b) => string(a) || string(b),
+            FlatExpr::If {
+                branches,
+                otherwise,
+            } => branches.iter().any(|(c, v)| string(c) || string(v)) || string(otherwise),
+            FlatExpr::Builtin(_, args) | FlatExpr::Call(_, args) => args.iter().any(string),
+        }
     }
 
     fn array(
@@ -269,7 +313,11 @@ impl<'a> Instantiator<'a> {
         if ARRAY_FUNCTIONS.contains(&name.as_str()) {
             return self.array_function(&name, args, scope, locals, span);
         }
-        let positional = self.positional(args, scope, locals, span)?;
+        let arguments = self.arguments(args, scope, locals, span)?;
+        if BuiltinCall::from_name(&name).is_none() && !matches!(name.as_str(), "sum" | "product") {
+            return self.user_call(target, &name, arguments, scope, span, false);
+        }
+        let positional = self.builtin_arguments(&name, arguments, span)?;
         if self.is_conversion(target, "Integer", scope) {
             return self.integer_conversion(positional, span);
         }
@@ -278,10 +326,10 @@ impl<'a> Instantiator<'a> {
             "min" | "max" if positional.len() == 1 => return self.reduce(&name, positional, span),
             _ => {}
         }
-        if let Some(builtin) = BuiltinCall::from_name(&name) {
-            return self.builtin(builtin, positional, span);
+        match BuiltinCall::from_name(&name) {
+            Some(builtin) => self.builtin(builtin, positional, span),
+            None => None,
         }
-        self.user_call(target, &name, positional, scope, span, false)
     }
 
     /// `sum(e for i in r)`, also `product`, `min`, `max` (spec 10.3.4.1): the reduction of
@@ -357,9 +405,7 @@ impl<'a> Instantiator<'a> {
         locals: &Locals,
         span: Span,
     ) -> Option<Vec<Shaped>> {
-        if !args.named.is_empty() {
-            return self.not_here("named arguments in calls within equations", span);
-        }
+        let _ = span;
         let mut out = Vec::new();
         for a in &args.positional {
             match a {
@@ -484,7 +530,7 @@ impl<'a> Instantiator<'a> {
         &mut self,
         target: &'a CallTarget,
         name: &str,
-        args: Vec<Shaped>,
+        args: super::named_args::Arguments,
         scope: Scope,
         span: Span,
         record_field: bool,
@@ -526,7 +572,8 @@ impl<'a> Instantiator<'a> {
         if !record_field && let Some(record) = self.output_record(class) {
             return self.record_as_scalar(record, span);
         }
-        let definition = self.self_contained_function(class)?;
+        let definition = self.with_plain_types(class, self.self_contained_function(class)?);
+        let (definition, args) = self.positional_arguments(name, definition, args, span)?;
         if let Some(builtin) = super::call_args::builtin_wrapper(&definition) {
             return self.builtin(builtin, args, span);
         }

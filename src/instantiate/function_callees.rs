@@ -52,11 +52,12 @@ impl<'a> Instantiator<'a> {
 
     /// A function's self-contained definition, or a record's (its constructor).
     fn callable_definition(&self, class: ClassId) -> Option<ClassDef> {
-        match self.library.def(class)?.kind {
-            ClassKind::Function { .. } => self.self_contained_function(class),
-            ClassKind::Record => self.library.def(class).cloned(),
-            _ => None,
-        }
+        let def = match self.library.def(class)?.kind {
+            ClassKind::Function { .. } => self.self_contained_function(class)?,
+            ClassKind::Record => self.library.def(class).cloned()?,
+            _ => return None,
+        };
+        Some(self.with_plain_types(class, def))
     }
 }
 

@@ -137,9 +137,9 @@ impl<'a> Instantiator<'a> {
         let ExprKind::Call { function, args } = &call.kind else {
             return None;
         };
-        let positional = self.positional(args, scope, locals, call.span)?;
+        let arguments = self.arguments(args, scope, locals, call.span)?;
         let name = r.as_name(r.parts.len()).dotted();
-        let shaped = self.user_call(function, &name, positional, scope, call.span, true)?;
+        let shaped = self.user_call(function, &name, arguments, scope, call.span, true)?;
         let Some(FlatExpr::Call(full, args)) = shaped.into_scalar() else {
             let what = "a record value from a call that is not a user function call";
             self.unsupported(what, call.span);

@@ -127,10 +127,11 @@ impl<'a> Instantiator<'a> {
                 .collect(),
             None => Vec::new(),
         };
-        Selection {
-            dims,
-            ids: ids.clone(),
-        }
+        // A name declared twice (E0451, reported by the rules) has the instances of both
+        // declarations: the first one's are the name's, so no knock-on misfit follows.
+        let count: usize = dims.iter().product();
+        let ids = ids.iter().take(count.max(1)).copied().collect();
+        Selection { dims, ids }
     }
 
     fn has_child(&self, id: InstanceId, name: &str) -> bool {
@@ -428,7 +429,7 @@ pub const ATTRIBUTES: &[&str] = &[
 ];
 
 fn base_name(name: &str) -> &str {
-    name.split('[').next().unwrap_or(name)
+    super::tree::without_subscripts(name)
 }
 
 /// Every index tuple picking one value from each choice list, row-major.

@@ -89,12 +89,7 @@ impl<'a> Instantiator<'a> {
     pub(crate) fn add_instance(&mut self, instance: Instance<'a>) -> InstanceId {
         let id = InstanceId(self.tree.instances.len() as u32);
         if let Some(parent) = instance.parent {
-            let base = instance
-                .name
-                .split('[')
-                .next()
-                .unwrap_or_default()
-                .to_string();
+            let base = without_subscripts(&instance.name).to_string();
             let parent = &mut self.tree.instances[parent.0 as usize];
             parent.children.push(id);
             parent.by_name.entry(base).or_default().push(id);
@@ -524,4 +519,17 @@ pub fn subscript_text(index: &[usize]) -> String {
     }
     let parts: Vec<String> = index.iter().map(usize::to_string).collect();
     format!("[{}]", parts.join(","))
+}
+
+/// An instance's name without its subscripts (`x[2]` -> `x`); a quoted name keeps the
+/// brackets inside its quotes (`'p[3]'`, a name of flat Modelica).
+pub(crate) fn without_subscripts(name: &str) -> &str {
+    let quoted_end = name
+        .strip_prefix('\'')
+        .and_then(|rest| rest.find('\''))
+        .map_or(0, |k| k + 2);
+    match name[quoted_end..].find('[') {
+        Some(k) => &name[..quoted_end + k],
+        None => name,
+    }
 }

@@ -22,8 +22,11 @@ impl<'a> Instantiator<'a> {
         let mut found = Vec::new();
         for equation in self.flat.model.equations.iter() {
             let span = equation.origin.span;
+            // A parameter's value counts outside if- and when-clauses only (a branch may
+            // guard the call).
+            let unguarded = matches!(equation.kind, EquationKind::Equal(..));
             equation_exprs(&equation.kind, &mut |e| {
-                let faults = self.expr_faults(e).into_iter();
+                let faults = self.expr_faults(e, unguarded).into_iter();
                 found.extend(faults.map(|(rule, message, _)| (rule, message, span)));
             });
             if let EquationKind::Assert { condition, .. } = &equation.kind
@@ -61,7 +64,7 @@ impl<'a> Instantiator<'a> {
                 found.push((Rule::BindingVariability, m, span));
             }
             found.extend(
-                self.expr_faults(binding)
+                self.expr_faults(binding, true)
                     .into_iter()
                     .map(|(r, m, _)| (r, m, span)),
             );
@@ -107,8 +110,9 @@ impl<'a> Instantiator<'a> {
     }
 
     /// The rules an expression breaks wherever it is written: constant arguments outside a
-    /// function's domain, `sign`/`abs` of a Boolean.
-    fn expr_faults(&self, expr: &FlatExpr) -> Vec<(Rule, String, Span)> {
+    /// function's domain, `sign`/`abs` of a Boolean; with `parameters`, also arguments
+    /// computed from parameters as declared, outside if-expressions.
+    fn expr_faults(&self, expr: &FlatExpr, parameters: bool) -> Vec<(Rule, String, Span)> {
         let mut found = Vec::new();
         visit(expr, &mut |e| {
             let FlatExpr::Builtin(call, args) = e else {
@@ -121,7 +125,7 @@ impl<'a> Instantiator<'a> {
                 let m = format!("`{}` is given a Boolean", call.name());
                 found.push((Rule::NumericOfBoolean, m, Span::default()));
             }
-            if let Some(x) = self.constant_value(arg, 0)
+            if let Some(x) = self.constant_value(arg, 0, &mut None)
                 && outside_domain(*call, x)
             {
                 let m = format!(
@@ -131,11 +135,52 @@ impl<'a> Instantiator<'a> {
                 found.push((Rule::ConstantOutsideDomain, m, Span::default()));
             }
         });
+        if parameters {
+            visit_unguarded(expr, &mut |e| found.extend(self.parameter_fault(e)));
+        }
         found
     }
 
-    /// The value of an expression of literals and constants, if it is one.
-    fn constant_value(&self, expr: &FlatExpr, depth: usize) -> Option<f64> {
+    /// A built-in given a value computed from parameters (as declared) outside its domain.
+    fn parameter_fault(&self, e: &FlatExpr) -> Option<(Rule, String, Span)> {
+        let FlatExpr::Builtin(call, args) = e else {
+            return None;
+        };
+        let [arg] = args.as_slice() else { return None };
+        if self.constant_value(arg, 0, &mut None).is_some() {
+            return None; // a constant argument: reported as one
+        }
+        let mut reads = Some(Vec::new());
+        let x = self.constant_value(arg, 0, &mut reads)?;
+        if !outside_domain(*call, x) {
+            return None;
+        }
+        let names: Vec<String> = reads
+            .unwrap_or_default()
+            .iter()
+            .map(|n| format!("`{n}`"))
+            .collect();
+        let m = format!(
+            "`{}` is given {x}, computed from the declared value of {} {}, outside its domain",
+            call.name(),
+            if names.len() == 1 {
+                "the parameter"
+            } else {
+                "the parameters"
+            },
+            names.join(", ")
+        );
+        Some((Rule::ConstantOutsideDomain, m, Span::default()))
+    }
+
+    /// The value of an expression of literals and constants, if it is one; with `reads`
+    /// (the parameters read, gathered there), of parameters with their bindings too.
+    fn constant_value(
+        &self,
+        expr: &FlatExpr,
+        depth: usize,
+        reads: &mut Option<Vec<String>>,
+    ) -> Option<f64> {
         if depth > MAX_CONSTANT_DEPTH {
             return None;
         }
@@ -144,26 +189,35 @@ impl<'a> Instantiator<'a> {
             FlatExpr::Literal(Literal::Integer(i)) => Some(*i as f64),
             FlatExpr::Var(v) => {
                 let variable = self.flat.model.variable(*v);
-                if variable.variability != Variability::Constant {
-                    return None;
+                let parameter = variable.variability == Variability::Parameter
+                    && variable.attributes.fixed != Some(false);
+                match reads {
+                    _ if variable.variability == Variability::Constant => {}
+                    Some(names) if parameter => {
+                        if !names.contains(&variable.name) {
+                            names.push(variable.name.clone());
+                        }
+                    }
+                    _ => return None,
                 }
-                self.constant_value(variable.binding.as_ref()?, depth + 1)
+                self.constant_value(variable.binding.as_ref()?, depth + 1, reads)
             }
             FlatExpr::Unary(UnaryOp::Minus | UnaryOp::ElemMinus, e) => {
-                Some(-self.constant_value(e, depth + 1)?)
+                Some(-self.constant_value(e, depth + 1, reads)?)
             }
             FlatExpr::Unary(UnaryOp::Plus | UnaryOp::ElemPlus, e) => {
-                self.constant_value(e, depth + 1)
+                self.constant_value(e, depth + 1, reads)
             }
             FlatExpr::Binary(op, a, b) => {
                 let (a, b) = (
-                    self.constant_value(a, depth + 1)?,
-                    self.constant_value(b, depth + 1)?,
+                    self.constant_value(a, depth + 1, reads)?,
+                    self.constant_value(b, depth + 1, reads)?,
                 );
                 match op {
                     BinaryOp::Add | BinaryOp::ElemAdd => Some(a + b),
                     BinaryOp::Sub | BinaryOp::ElemSub => Some(a - b),
                     BinaryOp::Mul | BinaryOp::ElemMul => Some(a * b),
+                    BinaryOp::Div | BinaryOp::ElemDiv if b != 0.0 => Some(a / b),
                     _ => None,
                 }
             }
@@ -301,6 +355,28 @@ fn visit<'e>(expr: &'e FlatExpr, f: &mut dyn FnMut(&'e FlatExpr)) {
         }
         FlatExpr::Builtin(_, args) | FlatExpr::Call(_, args) => {
             args.iter().for_each(|a| visit(a, f))
+        }
+        FlatExpr::Literal(_) | FlatExpr::Var(_) | FlatExpr::Time => {}
+    }
+}
+
+/// Calls `f` on `expr` and the expressions inside it that are always evaluated: not the
+/// branches of an if-expression (nor its later conditions), which a condition may guard.
+fn visit_unguarded<'e>(expr: &'e FlatExpr, f: &mut dyn FnMut(&'e FlatExpr)) {
+    f(expr);
+    match expr {
+        FlatExpr::Unary(_, e) => visit_unguarded(e, f),
+        FlatExpr::Binary(_, a, b) => {
+            visit_unguarded(a, f);
+            visit_unguarded(b, f);
+        }
+        FlatExpr::If { branches, .. } => {
+            if let Some((c, _)) = branches.first() {
+                visit_unguarded(c, f);
+            }
+        }
+        FlatExpr::Builtin(_, args) | FlatExpr::Call(_, args) => {
+            args.iter().for_each(|a| visit_unguarded(a, f))
         }
         FlatExpr::Literal(_) | FlatExpr::Var(_) | FlatExpr::Time => {}
     }
