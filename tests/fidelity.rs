@@ -173,7 +173,7 @@ fn merging_of_modifications_follows_the_example_of_spec_7_2_3() {
     assert_eq!(r.last("sum"), 335.0);
     let run = hydrosim(&["flatten", &path("Values.mo"), "--model", "Merging"]);
     assert!(
-        run.stdout.contains("parameter Real x5.a = x3.a;"),
+        run.stdout.contains("parameter Real 'x5.a' = 'x3.a';"),
         "{}",
         run.stdout
     );

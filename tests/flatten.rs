@@ -18,9 +18,12 @@ fn flatten(file: &str, model: Option<&str>) -> Result<FlatModel, String> {
     }
 }
 
+/// The flat text with the quotes of its names taken off (`'tank.vol.k'` read as
+/// `tank.vol.k`): these tests check names and equations; `tests/flat_roundtrip.rs` checks
+/// the quoted text reads back.
 fn flat_text(file: &str, model: Option<&str>) -> String {
     let m = flatten(file, model).unwrap_or_else(|e| panic!("{file}: {e}"));
-    hydrosim::flat::print(&m)
+    hydrosim::flat::print(&m).replace('\'', "")
 }
 
 #[test]
@@ -52,7 +55,7 @@ fn three_connectors_in_one_set_sum_their_flows() {
     let mut expected = node.clone();
     expected.sort_by(|a, b| a.1.cmp(&b.1));
     assert_eq!(first, expected);
-    let text = hydrosim::flat::print(&m);
+    let text = hydrosim::flat::print(&m).replace('\'', "");
     assert!(
         text.contains("probe.i = 0.0;"),
         "unconnected top-level flow must be zero:\n{text}"

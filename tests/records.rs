@@ -239,7 +239,7 @@ fn the_record_function_call_once_refused_in_the_flatten_tests_is_flattened() {
     assert!(run.ok, "{}", run.stderr);
     assert!(
         run.stdout
-            .contains("b.p = Records.NotARecordValue.make:p(2);"),
+            .contains("'b.p' = 'Records.NotARecordValue.make:p'(2);"),
         "{}",
         run.stdout
     );

@@ -101,6 +101,7 @@ fn field_function(defs: &[FlatFunction], k: usize) -> Option<ClassDef> {
         .map(|d| d.name.name.clone())
         .collect();
     let text = field_text(&def.name.name, &names, &record.dotted(), &f.output_field);
+    // `record` is the printed plain function's output type: already renamed.
     let file = crate::syntax::parser::parse(&text, 0).ok()?;
     let mut field = file.classes.into_iter().next()?.class;
     if let ClassBody::Long { composition, .. } = &mut field.body {
@@ -143,7 +144,13 @@ fn rename_in_element(element: &mut Element, rename: &Rename) {
     let ElementKind::Component { clause, .. } = &mut element.kind else {
         return;
     };
-    if let Some(full) = rename(&clause.type_name.dotted(), clause.type_name.global) {
+    let parts: Vec<&str> = clause
+        .type_name
+        .parts
+        .iter()
+        .map(|p| p.name.as_str())
+        .collect();
+    if let Some(full) = rename(&parts.join("."), clause.type_name.global) {
         clause.type_name = Name {
             global: false,
             parts: vec![ident(full)],

@@ -21,7 +21,11 @@ pub const ENTRIES: &[Explanation] = &[
                       that lies outside its domain: `sqrt` of a negative number, `log` or \
                       `log10` of a number not above zero, `asin` or `acos` of a number beyond \
                       [-1, 1] (spec 3.7.3). The value is known when compiling, so the model \
-                      is refused instead of computing NaN.",
+                      is refused instead of computing NaN. An argument computed from \
+                      parameters is checked with their declared values (`sqrt(p)` with \
+                      `parameter Real p = -1`) where the call is always evaluated: not inside \
+                      an if-expression or an if- or when-clause, whose condition may guard \
+                      it. The declared value counts even when `--set` would change it.",
         example: "model A\n  parameter Real p = sqrt(-1);\nend A;\n",
         fix: "Correct the argument; a value that may legitimately be negative needs a guard \
               (`sqrt(max(x, 0))`).",
