@@ -53,34 +53,67 @@ fn sorted_lines(text: &str) -> Vec<&str> {
     lines
 }
 
+/// Flattens `class` (of the file `source`, or of the library when it is `None`), reads
+/// the flat text back and checks it flattens to the same lines and simulates to the same
+/// numbers.
+fn reads_back(dir: &Path, class: &str, source: Option<&str>) {
+    let model: Vec<&str> = match source {
+        None => vec![class],
+        Some(file) => vec![file, "--model", class],
+    };
+    let text = flat_text(&model);
+    hydrosim::syntax::parse(&text, 0).unwrap_or_else(|e| panic!("{class}: {e:?}"));
+    let file = dir.join(format!("{class}.mo"));
+    std::fs::write(&file, &text).unwrap();
+    let file = file.to_str().unwrap();
+    let quoted = format!("'{class}'");
+    let again = flat_text(&[file, "--model", &quoted]);
+    assert_eq!(
+        sorted_lines(&again),
+        sorted_lines(&text),
+        "{class}: flattened again"
+    );
+    let original = short_run(&model);
+    let back = short_run(&[file, "--model", &quoted]);
+    let names: Vec<String> = back
+        .names
+        .iter()
+        .map(|n| n.trim_matches('\'').into())
+        .collect();
+    assert_eq!(names, original.names, "{class}: the columns");
+    assert_eq!(back.rows, original.rows, "{class}: the numbers");
+}
+
+fn scratch(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("hydrosim-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
 #[test]
 fn every_experiment_reads_back_from_its_flat_text_and_simulates_the_same() {
-    let dir = std::env::temp_dir().join(format!("hydrosim-flat-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("flat-experiments");
     let list = experiments();
     assert!(list.len() >= 10, "{list:?}");
     for class in &list {
-        let text = flat_text(&[class]);
-        hydrosim::syntax::parse(&text, 0).unwrap_or_else(|e| panic!("{class}: {e:?}"));
-        let file = dir.join(format!("{class}.mo"));
-        std::fs::write(&file, &text).unwrap();
-        let file = file.to_str().unwrap();
-        let quoted = format!("'{class}'");
-        let again = flat_text(&[file, "--model", &quoted]);
-        assert_eq!(
-            sorted_lines(&again),
-            sorted_lines(&text),
-            "{class}: flattened again"
-        );
-        let original = short_run(&[class]);
-        let back = short_run(&[file, "--model", &quoted]);
-        let names: Vec<String> = back
-            .names
-            .iter()
-            .map(|n| n.trim_matches('\'').into())
-            .collect();
-        assert_eq!(names, original.names, "{class}: the columns");
-        assert_eq!(back.rows, original.rows, "{class}: the numbers");
+        reads_back(&dir, class, None);
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Functions the experiments do not call: a specialisation with its inputs reordered for
+/// named arguments, the one-field variants of functions returning (nested) records and the
+/// records they use, an if-expression decided when compiling.
+#[test]
+fn functions_of_every_kind_read_back_the_same() {
+    let dir = scratch("flat-functions");
+    for (file, class) in [
+        ("tests/calls/Named.mo", "Named.Calls"),
+        ("tests/calls/Sized.mo", "Sized.Picked"),
+        ("tests/records/Values.mo", "Values.CallBinding"),
+        ("tests/flatten/Records.mo", "Records.NotARecordValue"),
+    ] {
+        reads_back(&dir, class, Some(file));
     }
     let _ = std::fs::remove_dir_all(&dir);
 }

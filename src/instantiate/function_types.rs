@@ -109,13 +109,41 @@ fn is_literal(s: &Subscript) -> bool {
 fn plain_name(dotted: &str, global: bool, written: &Name) -> Name {
     Name {
         global,
-        parts: dotted
-            .split('.')
+        parts: name_parts(dotted)
+            .into_iter()
             .map(|p| Ident {
                 name: p.to_string(),
                 span: written.span,
             })
             .collect(),
         span: written.span,
+    }
+}
+
+/// The parts of a dotted full name; a quoted part keeps its dots (`'A.B'.c`).
+fn name_parts(dotted: &str) -> Vec<&str> {
+    let mut parts = Vec::new();
+    let (mut start, mut quoted) = (0, false);
+    for (k, c) in dotted.char_indices() {
+        match c {
+            '\'' => quoted = !quoted,
+            '.' if !quoted => {
+                parts.push(&dotted[start..k]);
+                start = k + 1;
+            }
+            _ => {}
+        }
+    }
+    parts.push(&dotted[start..]);
+    parts
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn a_quoted_part_keeps_its_dots() {
+        assert_eq!(super::name_parts("A.B.c"), ["A", "B", "c"]);
+        assert_eq!(super::name_parts("'A.B'.c"), ["'A.B'", "c"]);
+        assert_eq!(super::name_parts("'Values.Outer'"), ["'Values.Outer'"]);
     }
 }
