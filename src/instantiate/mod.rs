@@ -36,6 +36,7 @@ mod function_callees;
 mod function_constants;
 mod function_lookup;
 mod function_types;
+mod if_expression;
 mod inner_outer;
 mod lookup;
 mod modifier;
