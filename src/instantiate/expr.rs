@@ -141,7 +141,7 @@ impl<'a> Instantiator<'a> {
         }
     }
 
-    fn not_here<T>(&mut self, construct: &str, span: Span) -> Option<T> {
+    pub(crate) fn not_here<T>(&mut self, construct: &str, span: Span) -> Option<T> {
         self.unsupported(construct, span);
         None
     }
@@ -185,23 +185,6 @@ impl<'a> Instantiator<'a> {
         };
         self.error(kind, span);
         None
-    }
-
-    fn if_expression(
-        &mut self,
-        branches: &'a [(Expr, Expr)],
-        otherwise: &'a Expr,
-        scope: Scope,
-        locals: &Locals,
-    ) -> Option<Shaped> {
-        let mut conditions = Vec::new();
-        let mut values = Vec::new();
-        for (c, v) in branches {
-            conditions.push(self.translate_scalar(c, scope, locals)?);
-            values.push((self.translate(v, scope, locals)?, v.span));
-        }
-        let last = self.translate(otherwise, scope, locals)?;
-        super::record_values::if_of_arrays(self, conditions, values, last)
     }
 
     fn array(
@@ -269,7 +252,11 @@ impl<'a> Instantiator<'a> {
         if ARRAY_FUNCTIONS.contains(&name.as_str()) {
             return self.array_function(&name, args, scope, locals, span);
         }
-        let positional = self.positional(args, scope, locals, span)?;
+        let arguments = self.arguments(args, scope, locals, span)?;
+        if BuiltinCall::from_name(&name).is_none() && !matches!(name.as_str(), "sum" | "product") {
+            return self.user_call(target, &name, arguments, scope, span, false);
+        }
+        let positional = self.builtin_arguments(&name, arguments, span)?;
         if self.is_conversion(target, "Integer", scope) {
             return self.integer_conversion(positional, span);
         }
@@ -278,10 +265,10 @@ impl<'a> Instantiator<'a> {
             "min" | "max" if positional.len() == 1 => return self.reduce(&name, positional, span),
             _ => {}
         }
-        if let Some(builtin) = BuiltinCall::from_name(&name) {
-            return self.builtin(builtin, positional, span);
+        match BuiltinCall::from_name(&name) {
+            Some(builtin) => self.builtin(builtin, positional, span),
+            None => None,
         }
-        self.user_call(target, &name, positional, scope, span, false)
     }
 
     /// `sum(e for i in r)`, also `product`, `min`, `max` (spec 10.3.4.1): the reduction of
@@ -357,9 +344,7 @@ impl<'a> Instantiator<'a> {
         locals: &Locals,
         span: Span,
     ) -> Option<Vec<Shaped>> {
-        if !args.named.is_empty() {
-            return self.not_here("named arguments in calls within equations", span);
-        }
+        let _ = span;
         let mut out = Vec::new();
         for a in &args.positional {
             match a {
@@ -484,7 +469,7 @@ impl<'a> Instantiator<'a> {
         &mut self,
         target: &'a CallTarget,
         name: &str,
-        args: Vec<Shaped>,
+        args: super::named_args::Arguments,
         scope: Scope,
         span: Span,
         record_field: bool,
@@ -526,7 +511,8 @@ impl<'a> Instantiator<'a> {
         if !record_field && let Some(record) = self.output_record(class) {
             return self.record_as_scalar(record, span);
         }
-        let definition = self.self_contained_function(class)?;
+        let definition = self.with_plain_types(class, self.self_contained_function(class)?);
+        let (definition, args) = self.positional_arguments(name, definition, args, span)?;
         if let Some(builtin) = super::call_args::builtin_wrapper(&definition) {
             return self.builtin(builtin, args, span);
         }
