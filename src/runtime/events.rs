@@ -126,6 +126,7 @@ pub fn handle(model: &mut SimModel, t: f64, x: &mut [f64], cause: EventCause) ->
         .and_then(|_| sys.evaluate(t, Mode::Continuous));
     let action = match result {
         Ok(()) => {
+            sys.keep_branch();
             sys.record_delays(t);
             action
         }

@@ -187,6 +187,7 @@ impl OdeModel for SimModel {
     }
 
     fn roots(&self, t: f64, x: &[f64], g: &mut [f64]) {
+        self.sys.borrow_mut().restore_branch();
         if !self.evaluate_at(t, x) {
             g.iter_mut().for_each(|v| *v = 1.0);
             return;
@@ -245,7 +246,9 @@ impl OdeModel for SimModel {
         // accepted state is an error of the model. The delays' inputs of this state are
         // complete after one evaluation ([`System::record_delays`]).
         self.sys.borrow().model.functions.clear_failure();
+        self.sys.borrow_mut().restore_branch();
         if self.evaluate_at(t, x) {
+            self.sys.borrow_mut().keep_branch();
             self.sys.borrow_mut().record_delays(t);
             self.check_asserts(t);
         }

@@ -7,7 +7,7 @@ use nalgebra::{DMatrix, DVector};
 
 use super::compile::CompiledModel;
 use super::delay::Delays;
-use crate::symbolic::{Ctx, Mode, Scratch, Tape};
+use crate::symbolic::{Ctx, Mode, Relation, Scratch, Tape, relation_holds};
 
 /// The hysteresis of event relations (see `symbolic::crossing`): 1e-9 relative to their
 /// operands plus 1e-12 absolute; far below any tolerance a run uses, far above rounding
@@ -62,6 +62,10 @@ pub struct System {
     pub discrete_outputs: Vec<f64>,
     /// Per segment: its delays may read slots later segments assign ([`super::slopes`]).
     rerun_for_delays: Vec<bool>,
+    /// Per segment: its tearing slots that hold a Boolean, Integer or enumeration.
+    integral_tears: Vec<Vec<u32>>,
+    /// The torn blocks' tearing values at the last accepted point ([`System::keep_branch`]).
+    branch: Vec<f64>,
 }
 
 impl System {
@@ -110,6 +114,7 @@ impl System {
         }
         System {
             rerun_for_delays: super::slopes::reads_later_segments(&model.segments),
+            integral_tears: integral_tears(&model),
             discrete_scratch: model.discrete.scratch(),
             discrete_outputs: vec![0.0; model.discrete.outputs()],
             model,
@@ -126,6 +131,66 @@ impl System {
             fired_at_initialization: Vec::new(),
             outputs: vec![0.0; width],
             output_tangents: vec![0.0; width],
+            branch: Vec::new(),
+        }
+    }
+
+    /// Whether every residual of segment `i` (as last evaluated) is within the rounding of
+    /// its tearing values: `|r_i| <= 8 eps sum_j |J_ij| max(|z_j|, nominal_j)`, what moving
+    /// each `z_j` by 8 units in its last place (of its magnitude, or its nominal value near
+    /// zero) can change `r_i` by. Such an iterate cannot be told from the solution in
+    /// floating point, whatever Newton's step says: with two friction elements both stuck
+    /// the loop's Jacobian is singular (its solution is not unique) and the step is
+    /// meaningless, but a residual of 4.4e-16 on torques of order 1 is a solution.
+    fn residuals_at_rounding(&mut self, i: usize, t: f64) -> Result<bool, EvalFailure> {
+        let tear = self.model.segments[i].tear_slots.clone();
+        let r: Vec<f64> = self.outputs[..tear.len()].to_vec();
+        let j = self.block_jacobian(i, t)?;
+        let n = self.n();
+        let size = |s: u32| {
+            let v = self.values[s as usize].abs();
+            v.max(self.model.nominal[s as usize % n])
+        };
+        let sizes: Vec<f64> = tear.iter().map(|&s| size(s)).collect();
+        Ok(r.iter().enumerate().all(|(row, ri)| {
+            let scale: f64 = (0..tear.len()).map(|c| j[(row, c)].abs() * sizes[c]).sum();
+            ri.abs() <= 8.0 * f64::EPSILON * scale
+        }))
+    }
+
+    /// Sets the Boolean, Integer and enumeration tearing values of segment `i` to their
+    /// full Newton step (`before - step`), rounded to integers. Newton leaves them off by
+    /// rounding (a Boolean at 4.5e-13), and a tape reads every nonzero value as true:
+    /// `locked = not startForward` would be false with `startForward` at 4.5e-13. Their
+    /// residuals (`b = relation`) are exact at integers, and a damped step would stop
+    /// them halfway, or (rounded) never let them change.
+    fn round_integral_tears(&mut self, i: usize, before: &[f64], step: &DVector<f64>) {
+        let tear = &self.model.segments[i].tear_slots;
+        for (c, &slot) in tear.iter().enumerate() {
+            if self.integral_tears[i].contains(&slot) {
+                self.values[slot as usize] = (before[c] - step[c]).round();
+            }
+        }
+    }
+
+    /// Remembers the torn blocks' solution at an accepted point (or after an event): the
+    /// branch the run is on. A loop may have several solutions for one state (a Schmitt
+    /// trigger by positive feedback has three between its thresholds).
+    pub fn keep_branch(&mut self) {
+        let values = &self.values;
+        let tears = self.model.segments.iter().flat_map(|s| &s.tear_slots);
+        self.branch = tears.map(|&slot| values[slot as usize]).collect();
+    }
+
+    /// Starts the torn blocks' Newton from the branch kept at the last accepted point, so
+    /// that an evaluation between two accepted points (locating an event) continues that
+    /// branch, whatever point was evaluated last: started from a trial point past the end
+    /// of the branch, Newton would find the other branch at once, and the event would be
+    /// located where the branch was left, not where it ends.
+    pub fn restore_branch(&mut self) {
+        let tears = self.model.segments.iter().flat_map(|s| &s.tear_slots);
+        for (&slot, &x) in tears.zip(&self.branch) {
+            self.values[slot as usize] = x;
         }
     }
 
@@ -298,28 +363,122 @@ impl System {
 
     /// Solves segment `i` for its tearing variables. Between events its relations are
     /// held; at an event (spec 8.6) the block is solved with them fixed, they are evaluated
-    /// again at the solution, and the two alternate until the relations settle.
+    /// again at the solution, and the two alternate until the relations settle: a fixed
+    /// point, in which every relation agrees with the solution found with it. The next set
+    /// to solve with flips every relation the solution disagrees with or, when that set
+    /// was tried, one of them alone; from a set whose every such neighbour was tried (or
+    /// whose solve failed), the search goes back to the sets before it. A gear that stops
+    /// while its driving side decelerated it: its backward-start relation disagrees when
+    /// rolling forward and its forward-start relation when rolling backward, and only the
+    /// set with both off, locked, agrees (LossyGearDemo3).
     pub(super) fn newton(&mut self, i: usize, t: f64, mode: Mode) -> Result<(), EvalFailure> {
         if mode == Mode::Continuous || self.relations[i].is_empty() {
             return self.newton_held(i, t, mode);
         }
-        let mut seen: Vec<Vec<bool>> = Vec::new();
+        self.newton_held(i, t, Mode::Event)?;
+        let mut tried: Vec<(Vec<bool>, Vec<usize>)> = Vec::new();
+        let mut failure = None;
         for _ in 0..MAX_RELATION_PASSES {
-            self.newton_held(i, t, mode)?;
-            let before = self.relations[i].clone();
-            self.run_segment(i, t, Mode::Event, None)?;
-            if self.relations[i] == before {
+            let held = self.relations[i].clone();
+            let wrong = self.disagreeing_relations(i, t, &held)?;
+            if wrong.is_empty() {
                 return Ok(());
             }
-            if seen.contains(&self.relations[i]) {
+            tried.push((held, wrong));
+            let Some(next) = next_relations(&tried) else {
                 break;
+            };
+            self.relations[i] = next;
+            if let Err(e) = self.newton_from_here(i, t) {
+                failure.get_or_insert(e);
+                tried.push((self.relations[i].clone(), Vec::new()));
             }
-            seen.push(before);
         }
-        Err(EvalFailure::RelationsCycle {
+        Err(failure.unwrap_or(EvalFailure::RelationsCycle {
             segment: i,
             equations: self.model.segments[i].equations.clone(),
-        })
+        }))
+    }
+
+    /// Newton on segment `i` with its relations held, from the tearing values it has now,
+    /// which it keeps if it fails.
+    fn newton_from_here(&mut self, i: usize, t: f64) -> Result<(), EvalFailure> {
+        let tear = &self.model.segments[i].tear_slots;
+        let start: Vec<f64> = tear.iter().map(|&s| self.values[s as usize]).collect();
+        let result = self.newton_held(i, t, Mode::Continuous);
+        if result.is_err() {
+            let tear = &self.model.segments[i].tear_slots;
+            for (&s, &x) in tear.iter().zip(&start) {
+                self.values[s as usize] = x;
+            }
+        }
+        result
+    }
+
+    /// The relations of segment `i` that disagree with the solution found with them
+    /// `held`: each judged from its operands as that solution gives them (every value of
+    /// the segment from the held branches). An order relation the solution violates by no
+    /// more than its hysteresis band agrees: the solution lies on its switching point up to
+    /// rounding (a friction law's kink, where both branches meet), so the held value is
+    /// consistent with it. Leaves the segment evaluated with `held`.
+    fn disagreeing_relations(
+        &mut self,
+        i: usize,
+        t: f64,
+        held: &[bool],
+    ) -> Result<Vec<usize>, EvalFailure> {
+        // `lhs - rhs` (crossings without bands), then the banded crossings
+        let (mut d, mut banded) = (vec![0.0; held.len()], vec![0.0; held.len()]);
+        self.held_crossings(i, t, &mut d, false)?;
+        self.held_crossings(i, t, &mut banded, true)?;
+        let infos = self.model.segments[i].tape.relations();
+        let agrees = |k: usize| {
+            let rel = infos[k].relation;
+            let ordered = !matches!(rel, Relation::Eq | Relation::Ne);
+            let band = (banded[k] - d[k]).abs();
+            relation_holds(rel, d[k], 0.0) == held[k] || ordered && d[k].abs() <= band
+        };
+        let wrong: Vec<usize> = (0..held.len()).filter(|&k| !agrees(k)).collect();
+        Ok(wrong)
+    }
+
+    /// Evaluates segment `i` with its relations held, writing their zero-crossing values
+    /// (with the hysteresis bands, also at the initialization, where
+    /// [`System::run_segment`] has none, if `banded`; else `lhs - rhs`).
+    fn held_crossings(
+        &mut self,
+        i: usize,
+        t: f64,
+        g: &mut [f64],
+        banded: bool,
+    ) -> Result<(), EvalFailure> {
+        let System {
+            model,
+            values,
+            scratch,
+            relations,
+            samples,
+            bands,
+            delays,
+            outputs,
+            ..
+        } = self;
+        let mut delay =
+            |k: u32, input: f64, delay_time: f64| delays.value(i, k, input, t, delay_time);
+        let mut call = |f: u32, a: &[f64]| model.functions.call(f, a);
+        let mut ctx = Ctx::new(
+            t,
+            Mode::Continuous,
+            &mut relations[i],
+            &samples[i],
+            &mut delay,
+            &mut call,
+        )
+        .with_phase(self.initial, self.terminal)
+        .with_bands(if banded { &bands[i] } else { &[] });
+        let tape = &model.segments[i].tape;
+        (tape.eval_crossings(&mut scratch[i], values, outputs, g, &mut ctx))
+            .map_err(|e| EvalFailure::Internal(e.to_string()))
     }
 
     /// Newton's method on segment `i` with its relations as they are (after the first pass,
@@ -343,6 +502,7 @@ impl System {
                 for (c, s) in tear.iter().enumerate() {
                     self.values[*s as usize] = before[c] - lambda * step[c];
                 }
+                self.round_integral_tears(i, &before, &step);
                 self.run_segment(i, t, Mode::Continuous, None)?;
                 let new_norm = self.residual_norm(k);
                 // Sufficient decrease: a full step that only mirrors the iterate to the other
@@ -365,6 +525,9 @@ impl System {
             if small && norm.is_finite() {
                 return Ok(());
             }
+        }
+        if norm.is_finite() && self.residuals_at_rounding(i, t)? {
+            return Ok(());
         }
         if k == 1 && super::fold::bracketed(self, i, t)? {
             return Ok(());
@@ -544,4 +707,30 @@ impl System {
         tape.eval(&mut scratch, values, out, &mut ctx)
             .map_err(|e| EvalFailure::Internal(e.to_string()))
     }
+}
+
+/// The relations to solve a loop with next, from the sets `tried` (each with the relations
+/// its solution disagrees with, none for a failed solve), the last first: the set with
+/// every disagreeing relation flipped, or with one of them alone, that was not tried;
+/// `None` when there is none (the relations cycle).
+fn next_relations(tried: &[(Vec<bool>, Vec<usize>)]) -> Option<Vec<bool>> {
+    let is_new = |set: &Vec<bool>| !tried.iter().any(|(s, _)| s == set);
+    let flipped = |held: &[bool], ks: &[usize]| {
+        let mut next = held.to_vec();
+        ks.iter().for_each(|&k| next[k] = !next[k]);
+        next
+    };
+    tried.iter().rev().find_map(|(held, wrong)| {
+        let all = (!wrong.is_empty()).then(|| flipped(held, wrong));
+        let singles = wrong.iter().map(|&k| flipped(held, &[k]));
+        all.into_iter().chain(singles).find(is_new)
+    })
+}
+
+/// Per segment, its tearing slots that hold a Boolean, Integer or enumeration.
+fn integral_tears(model: &CompiledModel) -> Vec<Vec<u32>> {
+    let segments = model.segments.iter();
+    (segments.map(|s| s.tear_slots.iter().copied()))
+        .map(|tears| tears.filter(|t| model.typed_discrete.contains(t)).collect())
+        .collect()
 }
