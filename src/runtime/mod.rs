@@ -8,6 +8,7 @@ mod diagnose;
 mod events;
 mod fold;
 mod initialize;
+mod loop_relations;
 mod model;
 mod slopes;
 mod sparsity;
