@@ -264,6 +264,7 @@ impl OdeModel for SimModel {
     }
 
     fn roots(&self, t: f64, x: &[f64], g: &mut [f64]) {
+        self.sys.borrow_mut().restore_branch();
         if !self.evaluate_by(t, x, |sys| evaluate_crossings(sys, t, g)) {
             g.iter_mut().for_each(|v| *v = 1.0);
             return;
@@ -325,7 +326,12 @@ impl OdeModel for SimModel {
         // failed in it, which must be seen again here).
         let held = self.evaluated.borrow().holds(t, x);
         self.sys.borrow().model.functions.clear_failure();
+        // The roots' evaluation started from the branch of the last accepted point too.
+        if !held {
+            self.sys.borrow_mut().restore_branch();
+        }
         if held || self.evaluate_at(t, x) {
+            self.sys.borrow_mut().keep_branch();
             self.sys.borrow_mut().record_delays(t);
             self.check_asserts(t);
         }

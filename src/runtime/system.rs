@@ -14,9 +14,6 @@ use crate::symbolic::{Ctx, Mode, Scratch, Tape};
 /// noise. Not applied at the initialization, where relations are exact.
 pub const RELATION_HYSTERESIS: f64 = 1e-9;
 
-/// The most solve/re-evaluate passes of a loop whose residuals contain relations.
-const MAX_RELATION_PASSES: usize = 20;
-
 /// Why an evaluation failed.
 #[derive(Clone, Debug, PartialEq)]
 pub enum EvalFailure {
@@ -42,7 +39,7 @@ pub struct System {
     pub values: Vec<f64>,
     tangents: Vec<f64>,
     probe: Vec<f64>,
-    scratch: Vec<Scratch>,
+    pub(super) scratch: Vec<Scratch>,
     discrete_scratch: Scratch,
     /// Per segment, then the discrete tape last.
     pub relations: Vec<Vec<bool>>,
@@ -50,18 +47,22 @@ pub struct System {
     pub samples: Vec<Vec<bool>>,
     /// Per tape: each relation's relative hysteresis band (0 for relations on time, which
     /// switch at scheduled instants).
-    bands: Vec<Vec<f64>>,
+    pub(super) bands: Vec<Vec<f64>>,
     pub delays: Delays,
     pub initial: bool,
     pub terminal: bool,
     /// The when-branches (clause, branch) the initialization ran (those on `initial()`):
     /// the initial event does not assign their values again.
     pub fired_at_initialization: Vec<(usize, usize)>,
-    outputs: Vec<f64>,
+    pub(super) outputs: Vec<f64>,
     output_tangents: Vec<f64>,
     pub discrete_outputs: Vec<f64>,
     /// Per segment: its delays may read slots later segments assign ([`super::slopes`]).
     rerun_for_delays: Vec<bool>,
+    /// Per segment: its tearing slots that hold a Boolean, Integer or enumeration.
+    integral_tears: Vec<Vec<u32>>,
+    /// The torn blocks' tearing values at the last accepted point ([`System::keep_branch`]).
+    branch: Vec<f64>,
 }
 
 impl System {
@@ -110,6 +111,7 @@ impl System {
         }
         System {
             rerun_for_delays: super::slopes::reads_later_segments(&model.segments),
+            integral_tears: integral_tears(&model),
             discrete_scratch: model.discrete.scratch(),
             discrete_outputs: vec![0.0; model.discrete.outputs()],
             model,
@@ -126,6 +128,66 @@ impl System {
             fired_at_initialization: Vec::new(),
             outputs: vec![0.0; width],
             output_tangents: vec![0.0; width],
+            branch: Vec::new(),
+        }
+    }
+
+    /// Whether every residual of segment `i` (as last evaluated) is within the rounding of
+    /// its tearing values: `|r_i| <= 8 eps sum_j |J_ij| max(|z_j|, nominal_j)`, what moving
+    /// each `z_j` by 8 units in its last place (of its magnitude, or its nominal value near
+    /// zero) can change `r_i` by. Such an iterate cannot be told from the solution in
+    /// floating point, whatever Newton's step says: with two friction elements both stuck
+    /// the loop's Jacobian is singular (its solution is not unique) and the step is
+    /// meaningless, but a residual of 4.4e-16 on torques of order 1 is a solution.
+    fn residuals_at_rounding(&mut self, i: usize, t: f64) -> Result<bool, EvalFailure> {
+        let tear = self.model.segments[i].tear_slots.clone();
+        let r: Vec<f64> = self.outputs[..tear.len()].to_vec();
+        let j = self.block_jacobian(i, t)?;
+        let n = self.n();
+        let size = |s: u32| {
+            let v = self.values[s as usize].abs();
+            v.max(self.model.nominal[s as usize % n])
+        };
+        let sizes: Vec<f64> = tear.iter().map(|&s| size(s)).collect();
+        Ok(r.iter().enumerate().all(|(row, ri)| {
+            let scale: f64 = (0..tear.len()).map(|c| j[(row, c)].abs() * sizes[c]).sum();
+            ri.abs() <= 8.0 * f64::EPSILON * scale
+        }))
+    }
+
+    /// Sets the Boolean, Integer and enumeration tearing values of segment `i` to their
+    /// full Newton step (`before - step`), rounded to integers. Newton leaves them off by
+    /// rounding (a Boolean at 4.5e-13), and a tape reads every nonzero value as true:
+    /// `locked = not startForward` would be false with `startForward` at 4.5e-13. Their
+    /// residuals (`b = relation`) are exact at integers, and a damped step would stop
+    /// them halfway, or (rounded) never let them change.
+    fn round_integral_tears(&mut self, i: usize, before: &[f64], step: &DVector<f64>) {
+        let tear = &self.model.segments[i].tear_slots;
+        for (c, &slot) in tear.iter().enumerate() {
+            if self.integral_tears[i].contains(&slot) {
+                self.values[slot as usize] = (before[c] - step[c]).round();
+            }
+        }
+    }
+
+    /// Remembers the torn blocks' solution at an accepted point (or after an event): the
+    /// branch the run is on. A loop may have several solutions for one state (a Schmitt
+    /// trigger by positive feedback has three between its thresholds).
+    pub fn keep_branch(&mut self) {
+        let values = &self.values;
+        let tears = self.model.segments.iter().flat_map(|s| &s.tear_slots);
+        self.branch = tears.map(|&slot| values[slot as usize]).collect();
+    }
+
+    /// Starts the torn blocks' Newton from the branch kept at the last accepted point, so
+    /// that an evaluation between two accepted points (locating an event) continues that
+    /// branch, whatever point was evaluated last: started from a trial point past the end
+    /// of the branch, Newton would find the other branch at once, and the event would be
+    /// located where the branch was left, not where it ends.
+    pub fn restore_branch(&mut self) {
+        let tears = self.model.segments.iter().flat_map(|s| &s.tear_slots);
+        for (&slot, &x) in tears.zip(&self.branch) {
+            self.values[slot as usize] = x;
         }
     }
 
@@ -296,35 +358,9 @@ impl System {
         })
     }
 
-    /// Solves segment `i` for its tearing variables. Between events its relations are
-    /// held; at an event (spec 8.6) the block is solved with them fixed, they are evaluated
-    /// again at the solution, and the two alternate until the relations settle.
-    pub(super) fn newton(&mut self, i: usize, t: f64, mode: Mode) -> Result<(), EvalFailure> {
-        if mode == Mode::Continuous || self.relations[i].is_empty() {
-            return self.newton_held(i, t, mode);
-        }
-        let mut seen: Vec<Vec<bool>> = Vec::new();
-        for _ in 0..MAX_RELATION_PASSES {
-            self.newton_held(i, t, mode)?;
-            let before = self.relations[i].clone();
-            self.run_segment(i, t, Mode::Event, None)?;
-            if self.relations[i] == before {
-                return Ok(());
-            }
-            if seen.contains(&self.relations[i]) {
-                break;
-            }
-            seen.push(before);
-        }
-        Err(EvalFailure::RelationsCycle {
-            segment: i,
-            equations: self.model.segments[i].equations.clone(),
-        })
-    }
-
     /// Newton's method on segment `i` with its relations as they are (after the first pass,
     /// which in event mode sets them from the starting values).
-    fn newton_held(&mut self, i: usize, t: f64, mode: Mode) -> Result<(), EvalFailure> {
+    pub(super) fn newton_held(&mut self, i: usize, t: f64, mode: Mode) -> Result<(), EvalFailure> {
         let tear = self.model.segments[i].tear_slots.clone();
         let k = tear.len();
         self.run_segment(i, t, mode, None)?;
@@ -343,6 +379,7 @@ impl System {
                 for (c, s) in tear.iter().enumerate() {
                     self.values[*s as usize] = before[c] - lambda * step[c];
                 }
+                self.round_integral_tears(i, &before, &step);
                 self.run_segment(i, t, Mode::Continuous, None)?;
                 let new_norm = self.residual_norm(k);
                 // Sufficient decrease: a full step that only mirrors the iterate to the other
@@ -365,6 +402,9 @@ impl System {
             if small && norm.is_finite() {
                 return Ok(());
             }
+        }
+        if norm.is_finite() && self.residuals_at_rounding(i, t)? {
+            return Ok(());
         }
         if k == 1 && super::fold::bracketed(self, i, t)? {
             return Ok(());
@@ -544,4 +584,12 @@ impl System {
         tape.eval(&mut scratch, values, out, &mut ctx)
             .map_err(|e| EvalFailure::Internal(e.to_string()))
     }
+}
+
+/// Per segment, its tearing slots that hold a Boolean, Integer or enumeration.
+fn integral_tears(model: &CompiledModel) -> Vec<Vec<u32>> {
+    let segments = model.segments.iter();
+    (segments.map(|s| s.tear_slots.iter().copied()))
+        .map(|tears| tears.filter(|t| model.typed_discrete.contains(t)).collect())
+        .collect()
 }
