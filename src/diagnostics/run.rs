@@ -94,6 +94,7 @@ fn kind_text(kind: &RunFailureKind, t: f64) -> RunFailureText {
             reinit,
         } => not_settled(*iterations, changing, *reinit),
         K::RelationsCycle { culprits } => relations_cycle(culprits),
+        K::InconsistentInit { equations, at } => inconsistent_init(equations, *at),
         K::SolverPanic { message, method } => solver_panic(message, *method),
         K::OutOfRange {
             name,
@@ -109,6 +110,9 @@ fn kind_text(kind: &RunFailureKind, t: f64) -> RunFailureText {
         } => chattering(*events, *window, relations),
         K::StateNotFinite { state } => plain(format!(
             "the state `{state}` is not finite (NaN or infinite) after an event"
+        )),
+        K::OutputNotFinite { name } => plain(format!(
+            "the result `{name}` is not finite (NaN or infinite)"
         )),
         K::DerivativeNotFinite { state } => plain(format!(
             "the derivative of `{state}` is not finite (NaN or infinite)"
@@ -150,6 +154,22 @@ fn not_settled(iterations: usize, changing: &[Changed], reinit: bool) -> RunFail
     f.notes.push(
         "when-clauses whose assignments make their own or each other's conditions become true again (two branches that undo each other) loop; make the conditions exclusive or give the switch hysteresis".into(),
     );
+    f
+}
+
+fn inconsistent_init(equations: &[(EquationRef, f64)], at: Option<Span>) -> RunFailureText {
+    let listed: Vec<EquationRef> = equations.iter().map(|e| e.0.clone()).collect();
+    let mut f = plain(format!(
+        "the initialization is over-determined and inconsistent: {} {} not hold where the other initial equations put the start",
+        equation_list(&listed),
+        if listed.len() == 1 { "does" } else { "do" }
+    ));
+    f.at = at.map(|s| (s, "this equation does not hold".into()));
+    for (e, r) in equations {
+        f.notes.push(format!("`{}` misses by {r:e}", e.text));
+    }
+    f.notes
+        .push("remove the condition that repeats another, or make the two agree".into());
     f
 }
 

@@ -106,6 +106,12 @@ pub enum RunFailureKind {
     InitNewton {
         residual: f64,
     },
+    /// Extra initial equations that contradict what the others determine (E0552): each
+    /// with its residual at their solution, and the span of the first.
+    InconsistentInit {
+        equations: Vec<(EquationRef, f64)>,
+        at: Option<Span>,
+    },
     /// A compiler bug reported by the runtime (E0520).
     Internal {
         message: String,
@@ -143,6 +149,10 @@ pub enum RunFailureKind {
     /// A state not finite after an event (E0531).
     StateNotFinite {
         state: String,
+    },
+    /// A result not finite, the equation not found (E0531).
+    OutputNotFinite {
+        name: String,
     },
     /// A derivative not finite, the equation not found (E0531).
     DerivativeNotFinite {
@@ -188,13 +198,16 @@ impl RunFailure {
             | K::InvalidModel { .. } => "E0530",
             K::Newton { domain: d, .. } => domain(d, "E0533"),
             K::InitNewton { .. } => "E0533",
+            K::InconsistentInit { .. } => "E0552",
             K::Internal { .. } => "E0520",
             K::NotSettled { .. } => "E0538",
             K::RelationsCycle { .. } => "E0540",
             K::SolverPanic { .. } => "E0539",
             K::OutOfRange { .. } => "E0541",
             K::Chattering { .. } => "E0534",
-            K::StateNotFinite { .. } | K::DerivativeNotFinite { .. } => "E0531",
+            K::StateNotFinite { .. }
+            | K::DerivativeNotFinite { .. }
+            | K::OutputNotFinite { .. } => "E0531",
             K::NonFinite { domain: d, .. } => domain(d, "E0531"),
         }
     }
@@ -216,7 +229,9 @@ pub(super) fn describe(error: &SolveError, cx: &Context) -> RunFailure {
         return RunFailure::new(*t, RunFailureKind::CallFailed(call.clone()));
     }
     let mut f = describe_error(error, cx);
-    f.failed_call = cx.model.sys.borrow().model.functions.failure();
+    if !matches!(f.kind, RunFailureKind::CallFailed(_)) {
+        f.failed_call = cx.model.sys.borrow().model.functions.failure();
+    }
     f
 }
 
@@ -247,6 +262,15 @@ fn describe_error(error: &SolveError, cx: &Context) -> RunFailure {
             x, index, in_rhs, ..
         } => {
             return non_finite(t, *index, x, *in_rhs, cx);
+        }
+        SolveError::OutputNotFinite { column, x, .. } => {
+            let failure = output_not_finite(t, *column, x, cx);
+            // A user function that failed computing it is the cause, as at a step (E0537).
+            let call = cx.model.sys.borrow().model.functions.failure();
+            return match call {
+                Some(call) => RunFailure::new(t, K::CallFailed(call)),
+                None => failure,
+            };
         }
         SolveError::OutOfRange {
             column,
@@ -311,6 +335,7 @@ pub(super) fn assertion(t: f64, message: &str) -> RunFailure {
 fn error_time(error: &SolveError) -> f64 {
     match error {
         SolveError::NonFinite { t, .. }
+        | SolveError::OutputNotFinite { t, .. }
         | SolveError::StepFailed { t, .. }
         | SolveError::TooManySteps { t, .. }
         | SolveError::Chattering { t, .. }
@@ -345,7 +370,33 @@ fn evaluation(t: f64, failure: &EvalFailure, cx: &Context) -> RunFailureKind {
         EvalFailure::RelationsCycle { equations, .. } => RunFailureKind::RelationsCycle {
             culprits: culprits(equations, &residuals(equations, cx), cx),
         },
+        EvalFailure::InconsistentInit {
+            equations,
+            residuals,
+        } => inconsistent_init(equations, residuals, cx),
         EvalFailure::Internal(m) => RunFailureKind::Internal { message: m.clone() },
+    }
+}
+
+/// The extra initial equations (indices into the initialization's equations) that do not
+/// hold, as model text with their residuals.
+fn inconsistent_init(equations: &[usize], residuals: &[f64], cx: &Context) -> RunFailureKind {
+    let init = &cx.analysis.init.equations;
+    let named = (equations.iter().zip(residuals))
+        .filter_map(|(e, r)| init.get(*e).map(|eq| (eq, *r)))
+        .map(|(eq, r)| {
+            let text = equation_text(&cx.analysis.dae, cx.flat, eq.expr);
+            let component = eq.origin.component.clone();
+            (EquationRef { text, component }, r)
+        })
+        .collect();
+    let at = (equations.first())
+        .and_then(|e| init.get(*e))
+        .map(|eq| eq.origin.span)
+        .filter(|s| s.range().end > 0);
+    RunFailureKind::InconsistentInit {
+        equations: named,
+        at,
     }
 }
 
@@ -396,6 +447,27 @@ fn non_finite(t: f64, index: usize, x: &[f64], in_rhs: bool, cx: &Context) -> Ru
     let kind = match site {
         Some(site) => non_finite_at(t, &site, cx),
         None => RunFailureKind::DerivativeNotFinite { state },
+    };
+    RunFailure::new(t, kind)
+}
+
+/// A result that is NaN or infinite: the equation that first computed a value that is not
+/// finite at that state, else the result by name.
+fn output_not_finite(t: f64, column: usize, x: &[f64], cx: &Context) -> RunFailure {
+    let site = cx.model.sys.borrow_mut().locate_non_finite(t, x);
+    let kind = match site {
+        Some(site) => non_finite_at(t, &site, cx),
+        None => RunFailureKind::OutputNotFinite {
+            name: cx
+                .model
+                .sys
+                .borrow()
+                .model
+                .names
+                .get(column)
+                .cloned()
+                .unwrap_or_default(),
+        },
     };
     RunFailure::new(t, kind)
 }

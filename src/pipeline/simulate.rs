@@ -72,6 +72,42 @@ pub struct SimulationOutcome {
     pub options: SolverOptions,
 }
 
+/// A warning naming each redundant initial equation (spec 8.6: an over-determined
+/// initialization, accepted because it held), none when the run refused them.
+fn redundant_notes(
+    analysis: &Analysis,
+    flat: &FlatModel,
+    outcome: &SimulationOutcome,
+) -> Vec<String> {
+    let refused = (outcome.failure.as_ref())
+        .is_some_and(|f| matches!(f.kind, failure::RunFailureKind::InconsistentInit { .. }));
+    let init = &analysis.init;
+    if refused || init.redundant == 0 {
+        return Vec::new();
+    }
+    let extra = &init.equations[init.equations.len() - init.redundant..];
+    let texts: Vec<String> = (extra.iter())
+        .map(|eq| {
+            format!(
+                "`{}`",
+                crate::structure::equation_text(&analysis.dae, flat, eq.expr)
+            )
+        })
+        .collect();
+    vec![format!(
+        "the initialization has {} equations for {} unknowns: {} {} what the others determine and {} at their solution (redundant, spec 8.6)",
+        init.equations.len(),
+        init.equations.len() - init.redundant,
+        texts.join(", "),
+        if init.redundant == 1 {
+            "restates"
+        } else {
+            "restate"
+        },
+        if init.redundant == 1 { "holds" } else { "hold" },
+    )]
+}
+
 /// Simulates `flat`, writing CSV to `out`: set parameters -> analyse -> compile -> solve
 /// (-> write). A model error stops it; a run that fails part-way is an outcome with
 /// `failure` set.
@@ -94,6 +130,9 @@ pub fn simulate(
     let solver = solver_options(&flat, opts)?;
     let mut outcome = solve(&flat, &analysis, compiled, solver, &opts.vars, out)?;
     outcome.messages.splice(0..0, notes);
+    outcome
+        .messages
+        .splice(0..0, redundant_notes(&analysis, &flat, &outcome));
     outcome.analyse_wall = analyse_wall;
     outcome.compile_wall = compile_wall;
     Ok(outcome)

@@ -4,10 +4,12 @@
 //! (`init_unknowns`; a discrete one's `pre` value stays its start value) and the outputs of
 //! delays (which at the start time equal their inputs: an algebraic loop through the delay
 //! lines); equations are the initial equations and `delay output = input`. Solved by damped
-//! Newton with a finite-difference Jacobian (a one-off, small system). The when-clauses on
+//! Newton with a finite-difference Jacobian (a one-off, small system), its line search
+//! measuring each residual in the units of its equation's sensitivity. The when-clauses on
 //! `initial()` are active during the initialization (spec 8.6): what they assign is part of
 //! its solution, found by alternating with the initial equations (`fired_at_initialization`
-//! tells the initial event not to assign it again).
+//! tells the initial event not to assign it again). Initial equations beyond the unknowns
+//! (`InitSystem::redundant`, the tape's last outputs) must hold at the solution.
 
 use nalgebra::{DMatrix, DVector};
 
@@ -38,11 +40,48 @@ pub fn initialize(sys: &mut System, t: f64) -> Result<(), EvalFailure> {
     let n_eq = sys.model.initial.outputs();
     let free: Vec<u32> = sys.model.init_unknowns.iter().copied().take(n_eq).collect();
     solve_with_initial_whens(sys, t, &free, n_eq)?;
+    check_redundant(sys, t, free.len(), n_eq)?;
     // The discrete tape's delays (in asserts, when-conditions) read their inputs too, so
     // that their history starts at the input's start value, as the equations' do.
     sys.evaluate_discrete(t, Mode::Event, None)?;
     sys.delays.record(t);
     Ok(())
+}
+
+/// Relative to the largest magnitude of the values, how far an extra initial equation may
+/// miss (rounding of the solution the others determine) and still count as holding.
+const REDUNDANT_TOLERANCE: f64 = 1e-8;
+
+/// The initial equations past the first `n_free` (as many as there are unknowns) restate
+/// what those determine (`InitSystem::redundant`): each must hold at their solution (spec
+/// 8.6), within [`REDUNDANT_TOLERANCE`] of the values' magnitude, else the initialization
+/// is inconsistent.
+fn check_redundant(
+    sys: &mut System,
+    t: f64,
+    n_free: usize,
+    n_eq: usize,
+) -> Result<(), EvalFailure> {
+    if n_eq <= n_free {
+        return Ok(());
+    }
+    sys.evaluate(t, Mode::Event)?;
+    let mut r = vec![0.0; n_eq];
+    sys.initial_residuals(t, &mut r)?;
+    let n = sys.n();
+    let magnitude = (sys.values[..n].iter())
+        .filter(|v| v.is_finite())
+        .fold(1.0f64, |a, v| a.max(v.abs()));
+    let bad: Vec<usize> = (n_free..n_eq)
+        .filter(|k| !(r[*k].abs() <= REDUNDANT_TOLERANCE * magnitude))
+        .collect();
+    if bad.is_empty() {
+        return Ok(());
+    }
+    Err(EvalFailure::InconsistentInit {
+        residuals: bad.iter().map(|k| r[*k]).collect(),
+        equations: bad,
+    })
 }
 
 /// The when-clauses on `initial()` hold during the initialization (spec 8.6): their
@@ -147,12 +186,17 @@ fn solve(
     z.extend_from_slice(&sys.delays.inputs);
     let mut r = vec![0.0; m];
     residuals(sys, t, free, &z, n_eq, &mut r)?;
+    // The merit of a step is the largest residual in the units of its equation's own
+    // sensitivity, fixed at the start: an equation of rates (1e5 1/s) next to one of
+    // ratios (1) would otherwise steer the line search alone.
+    let mut weights: Option<Vec<f64>> = None;
     for _ in 0..50 {
-        let norm = r.iter().fold(0.0f64, |a, b| a.max(b.abs()));
-        if m == 0 || norm == 0.0 {
+        if m == 0 || r.iter().all(|v| *v == 0.0) {
             return Ok(());
         }
         let j = jacobian(sys, t, free, &z, n_eq, &r)?;
+        let w = weights.get_or_insert_with(|| row_weights(&j));
+        let norm = weighted_norm(&r, w);
         let Some(step) = j.lu().solve(&DVector::from_column_slice(&r)) else {
             break;
         };
@@ -163,7 +207,7 @@ fn solve(
                 z[i] = before[i] - lambda * step[i];
             }
             residuals(sys, t, free, &z, n_eq, &mut r)?;
-            let new_norm = r.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+            let new_norm = weighted_norm(&r, w);
             if new_norm <= (1.0 - 0.1 * lambda) * norm || lambda < 1e-4 {
                 break;
             }
@@ -182,6 +226,32 @@ fn solve(
         segment: usize::MAX,
         equations: Vec::new(),
         residual,
+    })
+}
+
+/// Per equation, one over its largest sensitivity to an unknown (1 for an equation that
+/// depends on none, or whose sensitivity is not finite): the residual in units of a step.
+fn row_weights(j: &DMatrix<f64>) -> Vec<f64> {
+    (0..j.nrows())
+        .map(|row| {
+            let most = j.row(row).iter().fold(0.0f64, |a, v| a.max(v.abs()));
+            if most > 0.0 && most.is_finite() {
+                1.0 / most
+            } else {
+                1.0
+            }
+        })
+        .collect()
+}
+
+/// The largest weighted residual (NaN counts as infinite: a step into it is refused).
+fn weighted_norm(r: &[f64], w: &[f64]) -> f64 {
+    r.iter().zip(w).fold(0.0f64, |a, (v, w)| {
+        if v.is_nan() {
+            f64::INFINITY
+        } else {
+            a.max((v * w).abs())
+        }
     })
 }
 

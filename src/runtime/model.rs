@@ -243,8 +243,10 @@ impl OdeModel for SimModel {
     fn accepted_step(&mut self, t: f64, x: &[f64]) {
         // Calls of trial states may fail and be recovered from; a call that fails at an
         // accepted state is an error of the model. The delays' inputs of this state are
-        // complete after one evaluation ([`System::record_delays`]).
+        // complete after one evaluation ([`System::record_delays`]). So may the blocks of a
+        // trial state: a failure the integrator recovered from is not what stops it later.
         self.sys.borrow().model.functions.clear_failure();
+        self.failure.borrow_mut().take();
         if self.evaluate_at(t, x) {
             self.sys.borrow_mut().record_delays(t);
             self.check_asserts(t);

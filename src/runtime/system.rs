@@ -14,6 +14,10 @@ use crate::symbolic::{Ctx, Mode, Scratch, Tape};
 /// noise. Not applied at the initialization, where relations are exact.
 pub const RELATION_HYSTERESIS: f64 = 1e-9;
 
+/// The Newton step (relative to the tearing variables' scale) below which a step that
+/// cannot lower the residual has reached its rounding floor: the block is solved.
+const ROUNDING_FLOOR_STEP: f64 = 1e-8;
+
 /// The most solve/re-evaluate passes of a loop whose residuals contain relations.
 const MAX_RELATION_PASSES: usize = 20;
 
@@ -31,6 +35,12 @@ pub enum EvalFailure {
     RelationsCycle {
         segment: usize,
         equations: Vec<usize>,
+    },
+    /// The initialization is over-determined and these of its extra equations (indices into
+    /// the initial equations) do not hold at the solution of the others: their residuals.
+    InconsistentInit {
+        equations: Vec<usize>,
+        residuals: Vec<f64>,
     },
     /// The tape was given arrays of the wrong size (a compiler bug, reported not panicked).
     Internal(String),
@@ -336,9 +346,11 @@ impl System {
             let j = self.block_jacobian(i, t)?;
             let r = DVector::from_column_slice(&self.outputs[..k]);
             let Some(step) = j.lu().solve(&r) else { break };
+            if step.iter().any(|v| !v.is_finite()) {
+                break;
+            }
             let before: Vec<f64> = tear.iter().map(|s| self.values[*s as usize]).collect();
             let mut lambda = 1.0;
-            let mut small = true;
             for _ in 0..12 {
                 for (c, s) in tear.iter().enumerate() {
                     self.values[*s as usize] = before[c] - lambda * step[c];
@@ -353,16 +365,15 @@ impl System {
                 }
                 lambda *= 0.5;
             }
+            let size = self.relative_step(i, &before, step.as_slice());
             // Converged when the Newton step itself is below rounding: a damped step that
             // is tiny only because the line search stalled (at a kink of `min`/`max`,
-            // where the loop's branch ends) is no solution.
-            for (c, s) in tear.iter().enumerate() {
-                let scale = before[c]
-                    .abs()
-                    .max(self.model.nominal[(*s as usize) % self.n()]);
-                small &= step[c].abs() <= 1e-11 * scale;
-            }
-            if small && norm.is_finite() {
+            // where the loop's branch ends) is no solution. A full step that cannot lower
+            // the residual although it moves the iterate by less than 1e-8 of its scale
+            // has reached the rounding floor of an ill-conditioned block (a transistor's
+            // 1e-12 F capacitances next to its currents): the solution to that accuracy.
+            let floor = lambda < 1.0 && size <= ROUNDING_FLOOR_STEP;
+            if (size <= 1e-11 || floor) && norm.is_finite() {
                 return Ok(());
             }
         }
@@ -373,6 +384,17 @@ impl System {
             segment: i,
             equations: self.model.segments[i].equations.clone(),
             residual: norm,
+        })
+    }
+
+    /// The largest Newton step of segment `i`'s tearing variables relative to their scale
+    /// (their value before the step, at least their nominal value).
+    fn relative_step(&self, i: usize, before: &[f64], step: &[f64]) -> f64 {
+        let tear = &self.model.segments[i].tear_slots;
+        let n = self.n();
+        (tear.iter().enumerate()).fold(0.0, |most, (c, s)| {
+            let scale = before[c].abs().max(self.model.nominal[*s as usize % n]);
+            most.max(step[c].abs() / scale)
         })
     }
 

@@ -394,6 +394,11 @@ impl<'s, Mo: OdeModel> Run<'s, Mo> {
 
     fn row(&mut self, t: f64, x: &[f64]) -> Result<(), SolveError> {
         self.model.borrow().outputs(t, x, &mut self.out);
+        // A NaN or infinity in any result ends the run before its row is written.
+        if let Some(column) = self.out.iter().position(|v| !v.is_finite()) {
+            let x = x.to_vec();
+            return Err(SolveError::OutputNotFinite { t, column, x });
+        }
         self.sink
             .row(t, &self.out)
             .map_err(|error| SolveError::Output { t, error })?;

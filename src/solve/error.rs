@@ -28,6 +28,9 @@ pub enum SolveError {
         message: String,
         x: Vec<f64>,
     },
+    /// Result column `column` was NaN or infinite at `t` (state `x`); the row was not
+    /// written.
+    OutputNotFinite { t: f64, column: usize, x: Vec<f64> },
     /// `max_steps` reached.
     TooManySteps { t: f64, steps: usize },
     /// More than `max` events within `window` seconds up to `t`; `roots` are the zero-crossing
@@ -79,6 +82,9 @@ impl fmt::Display for SolveError {
             }
             Self::StepFailed { t, h, message, .. } => {
                 write!(f, "step failed at t = {t} (h = {h:e}): {message}")
+            }
+            Self::OutputNotFinite { t, column, .. } => {
+                write!(f, "result column {column} is not finite at t = {t}")
             }
             Self::TooManySteps { t, steps } => {
                 write!(f, "maximum number of steps ({steps}) reached at t = {t}")

@@ -3,7 +3,9 @@
 //! equations (the initial equations, then `v = start` for every algebraic unknown with
 //! `fixed = true`), the states and discrete variables it solves for, and the free states
 //! no equation determines (they keep their start value, as other Modelica tools do).
-//! Equations that determine nothing new are an error (E0510) naming them. Structure only:
+//! Equations that determine nothing new are an error (E0510) naming them, unless they read
+//! unknowns of the initialization: then they may restate what the others determine (spec
+//! 8.6), and are kept last for the runtime to check (`InitSystem::redundant`). Structure only:
 //! which unknown each equation can determine is found by matching equations to the
 //! unknowns they depend on through the sorted blocks.
 //!
@@ -42,6 +44,11 @@ pub struct InitSystem {
     /// continuous equations, not `fixed`, with `pre(v)` in an initial equation. Its `pre`
     /// value is an unknown of the initialization (spec 8.6), not its start value.
     pub pre: Vec<VarId>,
+    /// How many of `equations`, the last ones, restate what the others determine: an
+    /// over-determined initialization (spec 8.6 lets a tool accept it when consistent).
+    /// Each reads unknowns of the initialization; the runtime checks that it holds at the
+    /// solution of the others, and refuses the run when it does not.
+    pub redundant: usize,
 }
 
 pub fn initialization(
@@ -86,6 +93,7 @@ pub fn initialization(
             defaulted: states,
             discrete: Vec::new(),
             pre: Vec::new(),
+            redundant: 0,
         });
     }
     let mut walk = Walk {
@@ -101,21 +109,27 @@ pub fn initialization(
         .collect();
     let deps = dependencies(dae, sorted, &free, &mut walk);
     let mut inc = Incidence::new(free.len());
+    let mut reads_unknowns = Vec::with_capacity(equations.len());
     for eq in &equations {
         let states = walk.dependencies(dae, eq.expr, &deps);
-        inc.push_row(
-            free.iter()
-                .enumerate()
-                .filter(|(_, s)| states.contains(s))
-                .map(|(i, _)| i as u32)
-                .collect(),
-        );
+        let row: Vec<u32> = (free.iter().enumerate())
+            .filter(|(_, s)| states.contains(s))
+            .map(|(i, _)| i as u32)
+            .collect();
+        reads_unknowns.push(!row.is_empty());
+        inc.push_row(row);
     }
     let matching = maximum_matching(&inc);
     let unmatched = matching.unmatched_eqs();
-    if !unmatched.is_empty() {
+    // An extra equation that reads unknowns of the initialization may restate what the
+    // others determine (two connected lines each setting the current between them to
+    // zero): set aside, last, for the runtime to check. One that reads none of them is a
+    // second condition on given values: refused here.
+    if unmatched.iter().any(|e| !reads_unknowns[*e as usize]) {
         return Err(over_determined(dae, model, &equations, &unmatched, &free));
     }
+    let redundant = unmatched.len();
+    let equations = redundant_last(equations, &unmatched);
     let matched = |i: usize| matching.var_to_eq[i].is_some();
     let (solved, defaulted) = (0..states.len()).partition::<Vec<_>, _>(|i| matched(*i));
     Ok(InitSystem {
@@ -130,7 +144,17 @@ pub fn initialization(
             .filter(|i| matched(*i))
             .map(|i| VarId(free[i].0 - n))
             .collect(),
+        redundant,
     })
+}
+
+/// `equations` with those numbered in `extra` moved to the end, in their order.
+fn redundant_last(equations: Vec<Residual>, extra: &[u32]) -> Vec<Residual> {
+    let extra: BTreeSet<usize> = extra.iter().map(|e| *e as usize).collect();
+    let (mut kept, last): (Vec<_>, Vec<_>) =
+        (equations.into_iter().enumerate()).partition(|(i, _)| !extra.contains(i));
+    kept.extend(last);
+    kept.into_iter().map(|(_, r)| r).collect()
 }
 
 /// The variables whose `pre` value is an unknown of the initialization: read as `pre(v)`

@@ -100,7 +100,7 @@ end Volume;
     Explanation {
         code: "E0510",
         title: "initialization unbalanced",
-        explanation: "The initial equations and `fixed = true` start values do not determine the start state exactly: too many or too few conditions.",
+        explanation: "The initial equations and `fixed = true` start values do not determine the start state exactly: too many or too few conditions. An extra condition that reads only given values (a `fixed = true` start value, a parameter) is refused here; one that reads unknowns of the initialization may restate another and is checked when the run starts instead (E0552).",
         example: r#"model Volume
   Real p(start = 1e5, fixed = true);
 initial equation
@@ -229,5 +229,12 @@ end Volume;
         explanation: "Every result row is checked against the `min` and `max` attributes of its variables (spec 4.9: the value must stay within them), with a slack of 1e-3 of the bound's magnitude or the variable's nominal value, so that rounding and the solver's tolerance never trigger it. A value outside means the run diverged (an unstable integration, a wrong sign in the model) or the model left the domain its author declared (a negative absolute pressure, a volume below zero). The run stops there with the rows computed so far, including the row that left the range.",
         example: "model A \"an unstable growth that leaves the declared range just after t = log(2)\"\n  Real x(start = 1, fixed = true, max = 2);\nequation\n  der(x) = x;\nend A;\n",
         fix: "If the model should not reach such values, look for the instability (try a tighter `--tolerance`, another `--method`, check the parameters); if it may, widen or remove the bound.",
+    },
+    Explanation {
+        code: "E0552",
+        title: "redundant initial equations contradict the others",
+        explanation: "The initialization has more equations than unknowns, and the extra ones read unknowns the others determine: they may restate the same condition (two connected line models each setting the current between them to zero), which spec 8.6 lets a tool accept when it is consistent. hydrosim solves the others, checks that each extra equation holds there (within 1e-8 of the largest value's magnitude) and warns that it is redundant; one that does not hold makes the initialization inconsistent, and the run is refused before its first row.",
+        example: "model Twice \"x is set to 1 and to 2 at the start\"\n  Real x;\ninitial equation\n  x = 1;\n  x = 2;\nequation\n  der(x) = -x;\nend Twice;\n",
+        fix: "Remove the initial equation (or the `fixed = true`) that repeats another condition, or make the two agree.",
     },
 ];
