@@ -73,7 +73,7 @@ fn check_redundant(
         .filter(|v| v.is_finite())
         .fold(1.0f64, |a, v| a.max(v.abs()));
     let bad: Vec<usize> = (n_free..n_eq)
-        .filter(|k| !(r[*k].abs() <= REDUNDANT_TOLERANCE * magnitude))
+        .filter(|k| r[*k].is_nan() || r[*k].abs() > REDUNDANT_TOLERANCE * magnitude)
         .collect();
     if bad.is_empty() {
         return Ok(());
