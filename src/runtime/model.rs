@@ -321,11 +321,13 @@ impl OdeModel for SimModel {
     fn accepted_step(&mut self, t: f64, x: &[f64]) {
         // Calls of trial states may fail and be recovered from; a call that fails at an
         // accepted state is an error of the model. The delays' inputs of this state are
-        // complete after one evaluation ([`System::record_delays`]). The driver has usually
-        // just evaluated this point for its roots: that evaluation stands (unless a call
-        // failed in it, which must be seen again here).
+        // complete after one evaluation ([`System::record_delays`]). So may the blocks of a
+        // trial state: a failure the integrator recovered from is not what stops it later.
+        // The driver has usually just evaluated this point for its roots: that evaluation
+        // stands (unless a call failed in it, which must be seen again here).
         let held = self.evaluated.borrow().holds(t, x);
         self.sys.borrow().model.functions.clear_failure();
+        self.failure.borrow_mut().take();
         // The roots' evaluation started from the branch of the last accepted point too.
         if !held {
             self.sys.borrow_mut().restore_branch();
