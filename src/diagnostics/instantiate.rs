@@ -5,12 +5,13 @@
 use codespan_reporting::diagnostic::{Diagnostic, Label};
 
 use super::words::Words;
-use crate::instantiate::{InstError, InstErrorKind as K, Unbalanced};
+use crate::instantiate::{DerivativeFault, InstError, InstErrorKind as K, Unbalanced};
 use crate::syntax::ast::FileId;
 
 pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
     let words = match &e.kind {
         K::Evaluation { what, error } => return evaluation(e, what, error),
+        K::DerivativeAnnotation { function, fault } => derivative_words(function, fault),
         K::RuleBroken { rule, message } => Words::new(message.clone())
             .label("breaks this rule")
             .note(rule.statement()),
@@ -310,4 +311,28 @@ fn culprit_notes(culprits: &[Unbalanced]) -> Vec<String> {
         ));
     }
     notes
+}
+
+/// A `derivative` annotation of function `function` that is wrong (spec 12.7.1).
+fn derivative_words(function: &str, fault: &DerivativeFault) -> Words {
+    let message = match fault {
+        DerivativeFault::NotAFunction { name } => format!(
+            "the derivative annotation of `{function}` names `{name}`, which is not a function"
+        ),
+        DerivativeFault::Signature {
+            derivative,
+            problem,
+        } => format!(
+            "`{derivative}`, the derivative of `{function}` by its annotation, does not fit: {problem}"
+        ),
+        DerivativeFault::NotAnInput { option, name } => format!(
+            "the derivative annotation of `{function}` gives {option} = {name}, which is not an input of `{function}`"
+        ),
+        DerivativeFault::Malformed { problem } => {
+            format!("the derivative annotation of `{function}` is malformed: {problem}")
+        }
+    };
+    Words::new(message).label("this annotation").note(
+        "`derivative = f_der` names a function taking the inputs, then the derivatives of the Real inputs not excluded by noDerivative or zeroDerivative (spec 12.7.1)",
+    )
 }

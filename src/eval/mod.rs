@@ -26,6 +26,7 @@ mod class;
 mod error;
 mod format;
 mod function;
+pub mod function_annotation;
 mod iterate;
 mod machine;
 mod ops;

@@ -105,6 +105,11 @@ pub enum InstErrorKind {
         rule: super::rules::Rule,
         message: String,
     },
+    /// A function's `derivative` annotation (spec 12.7.1) is wrong (E0456-E0459).
+    DerivativeAnnotation {
+        function: String,
+        fault: super::function_derivatives::DerivativeFault,
+    },
     /// The evaluator failed on a value needed now (`what`: "an array size", ...).
     Evaluation {
         what: String,
@@ -131,6 +136,7 @@ impl InstError {
     pub fn code(&self) -> &'static str {
         match self.kind {
             InstErrorKind::RuleBroken { rule, .. } => rule.code(),
+            InstErrorKind::DerivativeAnnotation { ref fault, .. } => fault.code(),
             InstErrorKind::UnknownClass { .. } => "E0401",
             InstErrorKind::UnknownName { .. } => "E0402",
             InstErrorKind::UnknownModifier { .. } => "E0403",

@@ -34,6 +34,7 @@ mod flat_variables;
 mod function_body;
 mod function_callees;
 mod function_constants;
+mod function_derivatives;
 mod function_lookup;
 mod inner_outer;
 mod lookup;
@@ -50,6 +51,7 @@ mod tree;
 mod types;
 
 pub use error::{InstError, InstErrorKind, Unbalanced, suggestions};
+pub use function_derivatives::DerivativeFault;
 pub use rules::Rule;
 
 use crate::flat::FlatModel;
@@ -146,6 +148,7 @@ impl<'a> Instantiator<'a> {
         self.translate_equations();
         self.flat.own_equations = self.flat.model.equations.len();
         self.connect_equations();
+        self.resolve_derivatives();
         self.check_rules(class);
         self.read_experiment(class);
         if self.errors.is_empty() {

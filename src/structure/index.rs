@@ -60,7 +60,7 @@ fn incidence(dae: &mut Dae, list: &[Level]) -> Incidence {
     }
     let mut inc = Incidence::new(list.len());
     for eq in &dae.equations {
-        let reachable = crate::symbolic::reachable(&dae.graph, &[eq.expr]);
+        let reachable = crate::symbolic::reachable_read(&dae.graph, &[eq.expr]);
         let mut row: Vec<u32> = reachable
             .iter()
             .filter_map(|n| {

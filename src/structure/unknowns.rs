@@ -112,6 +112,7 @@ impl Unknowns {
             }
             match g.node(id) {
                 Node::Delay(_, t, max) => stack.extend([*t, *max]),
+                Node::Call(f, args) => stack.extend(g.call_reads(*f, args)),
                 node if node.operands().is_empty() => {
                     if let Some(&u) = self.by_node.get(i).filter(|u| **u != u32::MAX) {
                         out.push(u);

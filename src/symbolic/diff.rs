@@ -17,9 +17,10 @@ use crate::flat::VarId;
 /// Why an expression could not be differentiated.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum DiffError {
-    /// A user function whose arguments depend on the differentiation variable (derivative
-    /// annotations are not supported yet). The index is the function's.
-    UserFunction(u32),
+    /// A call of a user function, not inlined, whose arguments depend on the
+    /// differentiation variable, and none of whose `derivative` annotations applies (its
+    /// full name, or `#index` if the graph does not know it).
+    UserFunction(String),
     /// `d/dt der(v)` was needed and the caller did not say which variable stands for `der(v)`.
     SecondDerivative(VarId),
 }
@@ -27,7 +28,10 @@ pub enum DiffError {
 impl fmt::Display for DiffError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            DiffError::UserFunction(k) => write!(f, "cannot differentiate user function #{k}"),
+            DiffError::UserFunction(name) => write!(
+                f,
+                "cannot differentiate the call of `{name}`: it is not inlined and no derivative annotation of it applies (spec 12.7.1)"
+            ),
             DiffError::SecondDerivative(v) => {
                 write!(f, "cannot differentiate der(v{}) with respect to time", v.0)
             }
@@ -139,7 +143,7 @@ fn rule(
         Node::Fn1(f, a) => fn1_rule(g, id, *f, *a, d[0]),
         Node::Fn2(f, a, b) => fn2_rule(g, *f, *a, *b, d[0], d[1]),
         Node::Delay(_, t, tmax) => delay_rule(g, *t, *tmax, d, by),
-        Node::Call(f, _) => return Err(DiffError::UserFunction(*f)),
+        Node::Call(f, args) => return super::call_derivative::call_rule(g, *f, args, d),
         // Relations, logic, sample(): piecewise constant.
         _ => g.constant(0.0),
     })

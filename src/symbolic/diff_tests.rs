@@ -79,7 +79,10 @@ fn delays_and_calls() {
         "delay(der(x), y*time, 1)*(1 - (der(y)*time + y))"
     );
     let c = g.intern(Node::Call(2, vec![x]));
-    assert_eq!(diff(&mut g, c, VarId(0)), Err(DiffError::UserFunction(2)));
+    assert_eq!(
+        diff(&mut g, c, VarId(0)),
+        Err(DiffError::UserFunction("#2".into()))
+    );
     let dc = diff(&mut g, c, VarId(1)).unwrap();
     assert_eq!(g.as_const(dc), Some(0.0));
 }

@@ -20,6 +20,8 @@ pub struct ExprGraph {
     tunable: Vec<bool>,
     // Lookup only; ids come from `nodes`, so iteration order never matters.
     index: HashMap<Node, ExprId>,
+    /// The derivative annotations of the functions of [`Node::Call`]s (`call_derivative`).
+    pub(super) calls: super::call_derivative::CallRules,
 }
 
 impl ExprGraph {

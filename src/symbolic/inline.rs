@@ -72,13 +72,22 @@ impl Scope {
 }
 
 /// Inlines the call of function `f` (an index into `defs`) with the lowered `args`.
-/// `None` (and the graph unchanged) if the function cannot be lowered.
+/// `None` if the function cannot be lowered: the graph is unchanged but for the rules of
+/// the function's derivative annotations, registered for the call the caller then builds.
 pub fn inline_call(
     g: &mut ExprGraph,
     defs: &[FlatFunction],
     f: u32,
     args: &[ExprId],
 ) -> Option<ExprId> {
+    let inlined = try_inline(g, defs, f, args);
+    if inlined.is_none() {
+        super::call_derivative::register(g, defs, f, args.len());
+    }
+    inlined
+}
+
+fn try_inline(g: &mut ExprGraph, defs: &[FlatFunction], f: u32, args: &[ExprId]) -> Option<ExprId> {
     let budget = budget();
     if budget == 0 {
         return None;

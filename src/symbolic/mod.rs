@@ -5,6 +5,8 @@
 //! `tape_eval`) for the numeric engine; user functions whose body it can express are
 //! inlined into it (`inline`). Read by the structural analysis and the simulator.
 
+mod call_derivative;
+mod call_reads;
 mod diff;
 #[cfg(test)]
 mod diff_tests;
@@ -23,6 +25,7 @@ mod tape_tests;
 pub(crate) mod testgen;
 mod walk;
 
+pub use call_derivative::CallRules;
 pub use diff::{DiffError, diff, diff_leaf, diff_time, diff_time_with};
 pub use expr_graph::{ExprGraph, apply_fn1, apply_fn2, relation_holds};
 pub use inline::{MAX_NODES as MAX_INLINED_NODES, inline_call};
@@ -33,4 +36,4 @@ pub use tape::{DelayInfo, Instr, Op, Program, RelationInfo, SampleInfo, Step, Ta
 pub use tape_eval::{
     Ctx, EvalError, Mode, NativeTape, Scratch, crossing, fn1_tangent, fn2_tangent, pow_tangent,
 };
-pub use walk::{contains, eval_reference, reachable, substitute};
+pub use walk::{contains, eval_reference, reachable, reachable_read, substitute};

@@ -29,6 +29,27 @@ pub fn reachable(g: &ExprGraph, roots: &[ExprId]) -> Vec<ExprId> {
     out
 }
 
+/// The nodes the values of `roots` depend on, ascending: [`reachable`], except that a
+/// user-function call leads only to the arguments its function can read
+/// ([`ExprGraph::call_reads`]). The structural analysis' incidences.
+pub fn reachable_read(g: &ExprGraph, roots: &[ExprId]) -> Vec<ExprId> {
+    let mut seen: HashSet<ExprId> = HashSet::new();
+    let mut stack: Vec<ExprId> = roots.to_vec();
+    let mut out = Vec::new();
+    while let Some(id) = stack.pop() {
+        if (id.0 as usize) >= g.len() || !seen.insert(id) {
+            continue;
+        }
+        out.push(id);
+        match g.node(id) {
+            Node::Call(f, args) => stack.extend(g.call_reads(*f, args)),
+            node => stack.extend(node.operands()),
+        }
+    }
+    out.sort_unstable();
+    out
+}
+
 /// `e` with every occurrence of the node `target` replaced by `with`, simplified on the way
 /// (so substituting `x := 0` into `a*x + b` gives `b`). Iterative, in id order.
 pub fn substitute(g: &mut ExprGraph, e: ExprId, target: ExprId, with: ExprId) -> ExprId {

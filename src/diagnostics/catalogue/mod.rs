@@ -12,6 +12,7 @@ pub struct Explanation {
     pub fix: &'static str,
 }
 
+mod derivatives;
 mod evaluation;
 mod front_end;
 mod functions;
@@ -24,7 +25,7 @@ mod tables;
 mod tools;
 
 /// Every entry, in code order, one file per stage: reading and syntax (E0001-E01xx),
-/// libraries (E02xx), evaluation (E03xx, in two files), instantiation (E04xx, in three files: the language rules E0440-E0455 in `rules`), then the
+/// libraries (E02xx), evaluation (E03xx, in two files), instantiation (E04xx, in three files: the language rules E0440-E0455 in `rules`, derivative annotations E0456-E0459 in `derivatives`), then the
 /// structural analysis' and the simulator's (E05xx), then the tools' (sweep, plot: E06xx).
 pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
     std::sync::LazyLock::new(|| {
@@ -36,6 +37,7 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
             .chain(names::ENTRIES)
             .chain(instantiation::ENTRIES)
             .chain(rules::ENTRIES)
+            .chain(derivatives::ENTRIES)
             .chain(tables::ENTRIES)
             .chain(simulation::ENTRIES)
             .chain(tools::ENTRIES)
