@@ -86,6 +86,21 @@ fn an_order_2_annotation_gives_the_second_derivative() {
 }
 
 #[test]
+fn an_adaptor_call_reduces_the_index_and_its_unread_arguments_are_no_incidence() {
+    // v2 = first({v1, dv}, t) reads only v1: solving it for dv (which the body never reads)
+    // would be singular, so index reduction must differentiate it. Both capacitors start
+    // at 0 with fixed = true: the dummy state's start is redundant and consistent.
+    // (C1 + C2) der(v) = sin t: v = (1 - cos t)/3.3, i = C2 der(v) = 2.2 sin(t)/3.3.
+    let r = simulate(DERIVATIVES, "Derivatives.Capacitors");
+    for v in ["v1", "v2"] {
+        let e = worst(&r, |at| at(v) - (1.0 - at("time").cos()) / 3.3);
+        assert!(e < 1e-5, "{v} - (1 - cos t)/3.3 reaches {e}");
+    }
+    let e = worst(&r, |at| at("i") - 2.2 * at("time").sin() / 3.3);
+    assert!(e < 1e-5, "i - 2.2 sin(t)/3.3 reaches {e}");
+}
+
+#[test]
 fn zero_derivative_applies_while_the_input_is_constant() {
     // y = k x^2 with a parameter k = 0.5: der(x) = 1/(1 + x), so x + x^2/2 = t + 1.5.
     let r = simulate(DERIVATIVES, "Derivatives.ZeroDerivative");
@@ -122,4 +137,81 @@ fn options_naming_no_input_and_bad_orders_are_refused() {
     assert_eq!(codes, ["E0458"], "{stderr}");
     let (codes, stderr) = refused("flatten", REFUSED, "Refused.BadOrder");
     assert_eq!(codes, ["E0459"], "{stderr}");
+}
+
+/// The `MODELICAPATH` root that holds `Modelica/package.mo`, if any.
+fn msl_root() -> Option<std::path::PathBuf> {
+    let path = std::env::var_os("MODELICAPATH")?;
+    let root = std::env::split_paths(&path).find(|p| p.join("Modelica/package.mo").is_file());
+    if root.is_none() {
+        eprintln!("skipped: no Modelica/package.mo on MODELICAPATH");
+    }
+    root
+}
+
+/// `class` of the Modelica Standard Library simulated to its StopTime 1, columns `vars`.
+fn msl(class: &str, vars: &str) -> Option<Results> {
+    let root = msl_root()?;
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_hydrosim"))
+        .args(["simulate", class, "--vars", vars])
+        .env("MODELICAPATH", root)
+        .output()
+        .expect("hydrosim runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{class} failed:\n{stderr}");
+    let r = Results::from_csv(&String::from_utf8_lossy(&out.stdout));
+    assert_eq!(*r.time().last().unwrap(), 1.0, "{class} stopped early");
+    Some(r)
+}
+
+#[test]
+fn msl_rotational_fmu_inertias_move_as_one_rigid_body() {
+    // A torque 10 sin(4 pi t) drives DirectInertia (J = 1.1), which drives InverseInertia
+    // (J = 2.2) through the adaptors (Move's position function, order 1 and 2): together
+    // a = 10 sin(4 pi t)/3.3, and the inverse inertia's torque is 2.2 a.
+    let class = "Modelica.Mechanics.Rotational.Examples.GenerationOfFMUs";
+    let vars = "directInertia.phi,directInertia.a,inverseInertia.inertia.phi,inverseInertia.tau";
+    let Some(r) = msl(class, vars) else { return };
+    let (w, a) = (4.0 * std::f64::consts::PI, 10.0 / 3.3);
+    let phi = worst(&r, |at| {
+        let t = at("time");
+        at("directInertia.phi") - a / w * (t - (w * t).sin() / w)
+    });
+    assert!(phi < 1e-6, "phi - analytic reaches {phi}");
+    let same = worst(&r, |at| {
+        at("inverseInertia.inertia.phi") - at("directInertia.phi")
+    });
+    assert!(
+        same < 1e-12,
+        "the inverse inertia's angle differs by {same}"
+    );
+    let tau = worst(&r, |at| {
+        at("inverseInertia.tau") - 2.2 * at("directInertia.a")
+    });
+    assert!(tau < 1e-9, "tau - 2.2 a reaches {tau}");
+}
+
+#[test]
+fn msl_analog_fmu_capacitors_and_inductors_share_their_state() {
+    // A current sin(4 pi t) into DirectCapacitor (1 mF) parallel to InverseCapacitor (2 mF):
+    // v = (1 - cos 4 pi t)/(4 pi 3e-3); the inductor pair (1 mH + 2 mH) driven by the voltage
+    // sin(4 pi t) has the same current. Both pairs start at 0 with fixed = true.
+    let class = "Modelica.Electrical.Analog.Examples.GenerationOfFMUs";
+    let names = [
+        "directCapacitor1.capacitor.v",
+        "inverseCapacitor1.capacitor.v",
+        "directInductor3.inductor.i",
+        "inverseInductor3.inductor.i",
+    ];
+    let Some(r) = msl(class, &names.join(",")) else {
+        return;
+    };
+    let w = 4.0 * std::f64::consts::PI;
+    for name in names {
+        let e = worst(&r, |at| {
+            at(name) - (1.0 - (w * at("time")).cos()) / (w * 3e-3)
+        });
+        // 53 V (A) at the peak; the run's default tolerance.
+        assert!(e < 2e-3, "{name} - analytic reaches {e}");
+    }
 }

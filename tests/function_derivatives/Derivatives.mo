@@ -152,4 +152,19 @@ package Derivatives "Functions with derivative annotations (spec 12.7.1) that in
     y = scaled(x, k);
     annotation(experiment(StopTime = 1));
   end ZeroDerivativeVaries;
+
+  model Capacitors "Two capacitors made one by the adaptors' pattern, both with fixed = true starts (consistent): (C1 + C2) der(v) = sin(t)"
+    parameter Real C1 = 1.1;
+    parameter Real C2 = 2.2;
+    Real v1(start = 0, fixed = true);
+    Real v2(start = 0, fixed = true);
+    Real i;
+    Real dv;
+  equation
+    C1 * der(v1) = sin(time) - i;
+    dv = der(v1);
+    v2 = first({v1, dv}, time);
+    i = C2 * der(v2);
+    annotation(experiment(StopTime = 1));
+  end Capacitors;
 end Derivatives;

@@ -87,7 +87,7 @@ end Relief;
     Explanation {
         code: "E0509",
         title: "cannot differentiate",
-        explanation: "hydrosim takes `der()` of variables only, so `der(p * V)` must be written out (`V * der(p)` for a constant `V`). Index reduction also needs time derivatives of equations (as often as the index requires), and reports here what it cannot differentiate, with how often it differentiates that equation (a user function in an equation that must be differentiated: derivative annotations are not supported yet).",
+        explanation: "hydrosim takes `der()` of variables only, so `der(p * V)` must be written out (`V * der(p)` for a constant `V`). Index reduction also needs time derivatives of equations (as often as the index requires), and reports here what it cannot differentiate, with how often it differentiates that equation (a call of a user function that is not inlined, a while loop or an array input, is differentiated through its `derivative` annotation, spec 12.7.1; without one that applies, it cannot be).",
         example: r#"model Volume
   parameter Real V = 1e-3;
   Real p(start = 1e5, fixed = true);
