@@ -15,6 +15,8 @@ pub struct Declared {
     pub name: String,
     /// The last part of the type name (`Real`, `Integer`, `Angle`, ...).
     pub ty: String,
+    /// The type name as written.
+    pub type_name: crate::syntax::ast::Name,
     /// The dimensions, when each is an Integer literal; `None` otherwise (`x[:]`, `x[n]`).
     pub dims: Option<Vec<usize>>,
 }
@@ -60,6 +62,7 @@ pub fn declared(def: &ClassDef, which: Causality) -> Vec<Declared> {
             out.push(Declared {
                 name: decl.name.name.clone(),
                 ty: ty.to_string(),
+                type_name: clause.type_name.clone(),
                 dims: written.map(literal).collect(),
             });
         }
@@ -174,37 +177,101 @@ fn reference_text(e: &Expr) -> Option<String> {
     Some(parts.join("."))
 }
 
-/// Replaces the function name of the `index`th `derivative` annotation of `def` by the
-/// global reference `.full` (instantiation's resolution, so that the name means the same
-/// function wherever the flat model is read).
-pub fn resolve_derivative_name(def: &mut ClassDef, index: usize, full: &str) {
-    let Some(annotation) = composition_annotation_mut(def) else {
+/// Adds `noDerivative = name` for each of `names` to the `index`th `derivative` annotation
+/// of `def` (instantiation's record of the inputs that contain no Real, which take no
+/// derivative whatever the annotation says, spec 12.7.1).
+pub fn add_no_derivative(def: &mut ClassDef, index: usize, names: &[String]) {
+    use crate::syntax::ast::{Binding, ElementModification, Modification};
+    let Some(m) = derivative_entry_mut(def, index) else {
         return;
     };
-    let entries = annotation.arguments.iter_mut().filter_map(|a| match a {
-        Argument::Modify(m) if m.name.dotted() == "derivative" => Some(m),
-        _ => None,
-    });
-    let Some(m) = entries.into_iter().nth(index) else {
+    let Some(modification) = m.modification.as_mut() else {
         return;
     };
-    let binding = m.modification.as_mut().and_then(|x| x.binding.as_mut());
-    let Some(ModificationValue::Expr(e)) = binding.map(|b| &mut b.value) else {
-        return;
-    };
-    let span = e.span;
-    let parts = full.split('.').map(|p| crate::syntax::ast::RefPart {
+    let span = m.span;
+    let arguments = modification
+        .arguments
+        .get_or_insert_with(|| ClassModification {
+            arguments: Vec::new(),
+            span,
+        });
+    for name in names {
+        arguments
+            .arguments
+            .push(Argument::Modify(ElementModification {
+                each: false,
+                is_final: false,
+                name: dotted(&["noDerivative"], span),
+                modification: Some(Modification {
+                    arguments: None,
+                    binding: Some(Binding {
+                        assign: false,
+                        value: ModificationValue::Expr(Expr {
+                            kind: ExprKind::Ref(reference(&[name.as_str()], false, span)),
+                            span,
+                        }),
+                    }),
+                }),
+                description: Vec::new(),
+                span,
+            }));
+    }
+}
+
+fn dotted(parts: &[&str], span: Span) -> crate::syntax::ast::Name {
+    crate::syntax::ast::Name {
+        global: false,
+        parts: parts
+            .iter()
+            .map(|p| crate::syntax::ast::Ident {
+                name: p.to_string(),
+                span,
+            })
+            .collect(),
+        span,
+    }
+}
+
+fn reference(parts: &[&str], global: bool, span: Span) -> crate::syntax::ast::ComponentRef {
+    let parts = parts.iter().map(|p| crate::syntax::ast::RefPart {
         ident: crate::syntax::ast::Ident {
             name: p.to_string(),
             span,
         },
         subscripts: Vec::new(),
     });
-    e.kind = ExprKind::Ref(crate::syntax::ast::ComponentRef {
-        global: true,
+    crate::syntax::ast::ComponentRef {
+        global,
         parts: parts.collect(),
         span,
+    }
+}
+
+fn derivative_entry_mut(
+    def: &mut ClassDef,
+    index: usize,
+) -> Option<&mut crate::syntax::ast::ElementModification> {
+    let annotation = composition_annotation_mut(def)?;
+    let mut entries = annotation.arguments.iter_mut().filter_map(|a| match a {
+        Argument::Modify(m) if m.name.dotted() == "derivative" => Some(m),
+        _ => None,
     });
+    entries.nth(index)
+}
+
+/// Replaces the function name of the `index`th `derivative` annotation of `def` by the
+/// global reference `.full` (instantiation's resolution, so that the name means the same
+/// function wherever the flat model is read).
+pub fn resolve_derivative_name(def: &mut ClassDef, index: usize, full: &str) {
+    let Some(m) = derivative_entry_mut(def, index) else {
+        return;
+    };
+    let binding = m.modification.as_mut().and_then(|x| x.binding.as_mut());
+    let Some(ModificationValue::Expr(e)) = binding.map(|b| &mut b.value) else {
+        return;
+    };
+    let parts: Vec<&str> = full.split('.').collect();
+    e.kind = ExprKind::Ref(reference(&parts, true, e.span));
 }
 
 fn composition_annotation_mut(def: &mut ClassDef) -> Option<&mut ClassModification> {

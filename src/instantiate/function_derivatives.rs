@@ -8,7 +8,8 @@
 //! functions, rewrites the annotations' names and adds errors E0456-E0459.
 
 use crate::eval::function_annotation::{
-    DerivativeAnnotation, declared, derivative_annotations, resolve_derivative_name,
+    DerivativeAnnotation, add_no_derivative, declared, derivative_annotations,
+    resolve_derivative_name,
 };
 use crate::flat::FlatFunction;
 use crate::library::ClassId;
@@ -68,11 +69,17 @@ impl<'a> Instantiator<'a> {
             return;
         };
         let (name, definition) = (f.name.clone(), f.definition.clone());
+        let not_real = self.inputs_without_reals(class, &definition);
         for (k, a) in derivative_annotations(&definition).iter().enumerate() {
-            match self.derivative_function(class, &definition, a) {
+            let mut a = a.clone();
+            let implied = not_real.iter().filter(|n| !a.no_derivative.contains(n));
+            let implied: Vec<String> = implied.cloned().collect();
+            a.no_derivative.extend(implied.iter().cloned());
+            match self.derivative_function(class, &definition, &a) {
                 Ok(full) => {
                     let def = &mut self.flat.model.functions[i].definition;
                     resolve_derivative_name(def, k, &full);
+                    add_no_derivative(def, k, &implied);
                 }
                 Err(fault) => self.error(
                     InstErrorKind::DerivativeAnnotation {
@@ -123,6 +130,45 @@ impl<'a> Instantiator<'a> {
             self.add_callees(callee, &def);
         }
         Ok(full)
+    }
+}
+
+impl Instantiator<'_> {
+    /// The inputs of `definition` (function `class`) whose type is not Real or derived from
+    /// it (Integer, Boolean, String, enumerations, external objects, records): they take
+    /// no derivative (spec 12.7.1).
+    fn inputs_without_reals(&self, class: ClassId, definition: &ClassDef) -> Vec<String> {
+        let inputs = declared(definition, Causality::Input);
+        let real = |i: &&crate::eval::function_annotation::Declared| {
+            self.is_real_type(Some(class), &i.type_name, 0)
+                .unwrap_or_else(|| i.is_real())
+        };
+        inputs
+            .iter()
+            .filter(|i| !real(i))
+            .map(|i| i.name.clone())
+            .collect()
+    }
+
+    /// Whether `name` (written in class `from`) is Real or a type derived from it; `None`
+    /// if it cannot be told.
+    fn is_real_type(&self, from: Option<ClassId>, name: &Name, depth: usize) -> Option<bool> {
+        if depth > 16 {
+            return None;
+        }
+        let class = match self.lookup.class(from, name)? {
+            TypeRef::Builtin(ty) => return Some(ty == crate::flat::ScalarType::Real),
+            TypeRef::Class(class) => class,
+        };
+        if let Some((ty, _)) = self.lookup.predefined_base(class) {
+            return Some(ty == crate::flat::ScalarType::Real);
+        }
+        match &self.library.def(class)?.body {
+            crate::syntax::ast::ClassBody::Short { base, .. } => {
+                self.is_real_type(self.library.class(class).parent, base, depth + 1)
+            }
+            _ => Some(false),
+        }
     }
 }
 
