@@ -88,8 +88,7 @@ fn an_order_2_annotation_gives_the_second_derivative() {
 #[test]
 fn an_adaptor_call_reduces_the_index_and_its_unread_arguments_are_no_incidence() {
     // v2 = first({v1, dv}, t) reads only v1: solving it for dv (which the body never reads)
-    // would be singular, so index reduction must differentiate it. Both capacitors start
-    // at 0 with fixed = true: the dummy state's start is redundant and consistent.
+    // would be singular, so index reduction must differentiate it.
     // (C1 + C2) der(v) = sin t: v = (1 - cos t)/3.3, i = C2 der(v) = 2.2 sin(t)/3.3.
     let r = simulate(DERIVATIVES, "Derivatives.Capacitors");
     for v in ["v1", "v2"] {
@@ -189,29 +188,4 @@ fn msl_rotational_fmu_inertias_move_as_one_rigid_body() {
         at("inverseInertia.tau") - 2.2 * at("directInertia.a")
     });
     assert!(tau < 1e-9, "tau - 2.2 a reaches {tau}");
-}
-
-#[test]
-fn msl_analog_fmu_capacitors_and_inductors_share_their_state() {
-    // A current sin(4 pi t) into DirectCapacitor (1 mF) parallel to InverseCapacitor (2 mF):
-    // v = (1 - cos 4 pi t)/(4 pi 3e-3); the inductor pair (1 mH + 2 mH) driven by the voltage
-    // sin(4 pi t) has the same current. Both pairs start at 0 with fixed = true.
-    let class = "Modelica.Electrical.Analog.Examples.GenerationOfFMUs";
-    let names = [
-        "directCapacitor1.capacitor.v",
-        "inverseCapacitor1.capacitor.v",
-        "directInductor3.inductor.i",
-        "inverseInductor3.inductor.i",
-    ];
-    let Some(r) = msl(class, &names.join(",")) else {
-        return;
-    };
-    let w = 4.0 * std::f64::consts::PI;
-    for name in names {
-        let e = worst(&r, |at| {
-            at(name) - (1.0 - (w * at("time")).cos()) / (w * 3e-3)
-        });
-        // 53 V (A) at the peak; the run's default tolerance.
-        assert!(e < 2e-3, "{name} - analytic reaches {e}");
-    }
 }

@@ -51,11 +51,6 @@ pub fn initialization(
 ) -> Result<InitSystem, StructureError> {
     let mut equations = dae.initial.clone();
     let state_set: BTreeSet<VarId> = sorted.states.iter().copied().collect();
-    // The `fixed` starts of dummy states (differentiated, not chosen as states by index
-    // reduction): redundant when the states' starts determine them, as for two inertias
-    // made rigid by an adaptor (spec 8.6 lets a tool drop consistent redundant equations).
-    let differentiated = dae.state_flags();
-    let mut dummy_starts = BTreeSet::new();
     for (v, role) in dae.roles.iter().enumerate() {
         let id = VarId(v as u32);
         // A discrete unknown (Boolean, Integer, `discrete`) with `fixed = true` fixes its
@@ -72,9 +67,6 @@ pub fn initialization(
             };
             let x = dae.graph.var(id);
             let origin = model.variable(id).origin.clone();
-            if differentiated[v] {
-                dummy_starts.insert(equations.len() as u32);
-            }
             equations.push(Residual {
                 expr: dae.graph.sub(x, start),
                 origin,
@@ -119,12 +111,9 @@ pub fn initialization(
                 .collect(),
         );
     }
-    let mut matching = maximum_matching(&inc);
+    let matching = maximum_matching(&inc);
     let unmatched = matching.unmatched_eqs();
-    if !unmatched.is_empty() && unmatched.iter().all(|e| dummy_starts.contains(e)) {
-        (equations, inc) = without_rows(equations, &inc, &unmatched, free.len());
-        matching = maximum_matching(&inc);
-    } else if !unmatched.is_empty() {
+    if !unmatched.is_empty() {
         return Err(over_determined(dae, model, &equations, &unmatched, &free));
     }
     let matched = |i: usize| matching.var_to_eq[i].is_some();
@@ -294,24 +283,6 @@ impl Walk {
         }
         false
     }
-}
-
-/// `equations` and their incidence rows without the equations `drop`.
-fn without_rows(
-    equations: Vec<Residual>,
-    inc: &Incidence,
-    drop: &[u32],
-    n_vars: usize,
-) -> (Vec<Residual>, Incidence) {
-    let mut kept = Incidence::new(n_vars);
-    let mut out = Vec::new();
-    for (e, eq) in equations.into_iter().enumerate() {
-        if !drop.contains(&(e as u32)) {
-            kept.push_row(inc.rows[e].clone());
-            out.push(eq);
-        }
-    }
-    (out, kept)
 }
 
 fn over_determined(

@@ -153,11 +153,11 @@ package Derivatives "Functions with derivative annotations (spec 12.7.1) that in
     annotation(experiment(StopTime = 1));
   end ZeroDerivativeVaries;
 
-  model Capacitors "Two capacitors made one by the adaptors' pattern, both with fixed = true starts (consistent): (C1 + C2) der(v) = sin(t)"
+  model Capacitors "Two capacitors made one by the adaptors' pattern, the first with a fixed = true start: (C1 + C2) der(v) = sin(t)"
     parameter Real C1 = 1.1;
     parameter Real C2 = 2.2;
     Real v1(start = 0, fixed = true);
-    Real v2(start = 0, fixed = true);
+    Real v2(start = 0);
     Real i;
     Real dv;
   equation
