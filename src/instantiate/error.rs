@@ -124,6 +124,11 @@ pub enum InstErrorKind {
         given: usize,
         inputs: usize,
     },
+    /// A function's `derivative` annotation (spec 12.7.1) is wrong (E0456-E0459).
+    DerivativeAnnotation {
+        function: String,
+        fault: super::function_derivatives::DerivativeFault,
+    },
     /// The evaluator failed on a value needed now (`what`: "an array size", ...).
     Evaluation {
         what: String,
@@ -150,6 +155,7 @@ impl InstError {
     pub fn code(&self) -> &'static str {
         match self.kind {
             InstErrorKind::RuleBroken { rule, .. } => rule.code(),
+            InstErrorKind::DerivativeAnnotation { ref fault, .. } => fault.code(),
             InstErrorKind::UnknownClass { .. } => "E0401",
             InstErrorKind::UnknownName { .. } => "E0402",
             InstErrorKind::UnknownModifier { .. } => "E0403",
