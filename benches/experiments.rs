@@ -14,8 +14,9 @@
 //!     divided, linear algebra included; benches/simulate.rs times the right-hand side alone).
 //!
 //! Compile stages: flatten, analyse, compile to tapes, native code (`jit::select`), each
-//! the CPU time of this thread (best of 3; the last two columns are the total in CPU and
-//! in wall time, which on a shared machine also counts other processes' turns).
+//! the CPU time of this process, all its threads (the native code is compiled on rayon's
+//! threads; best of 3; the last two columns are the total in CPU and in wall time, which
+//! on a shared machine also counts other processes' turns).
 //! `CHAIN_MIN` (default 10) is the first chain length; `CHAIN_SIMULATE=0` skips the runs.
 //! Runs: best of `RUNS` (default 1: the runs are long).
 
@@ -52,8 +53,8 @@ fn experiments() -> Vec<String> {
     names
 }
 
-/// Wall and CPU time of one stage (the CPU time of this thread: on a shared machine the
-/// wall time also counts the time other processes held the core).
+/// Wall and CPU time of one stage (the CPU time of this process: on a shared machine the
+/// wall time also counts the time other processes held the cores).
 #[derive(Clone, Copy, Default)]
 struct Cost {
     wall: Duration,
@@ -70,25 +71,25 @@ impl std::ops::Add for Cost {
     }
 }
 
-/// The CPU time this thread has run (`CLOCK_THREAD_CPUTIME_ID`).
-fn thread_cpu() -> Duration {
+/// The CPU time this process has run, over all its threads (`CLOCK_PROCESS_CPUTIME_ID`).
+fn process_cpu() -> Duration {
     let mut t = libc::timespec {
         tv_sec: 0,
         tv_nsec: 0,
     };
     // SAFETY: `t` is a valid timespec for the call to write.
-    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) };
+    let rc = unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut t) };
     assert_eq!(rc, 0, "clock_gettime");
     Duration::new(t.tv_sec as u64, t.tv_nsec as u32)
 }
 
 /// `f` timed: its result and cost.
 fn timed<T>(f: impl FnOnce() -> T) -> (T, Cost) {
-    let (clock, cpu) = (Instant::now(), thread_cpu());
+    let (clock, cpu) = (Instant::now(), process_cpu());
     let value = f();
     let cost = Cost {
         wall: clock.elapsed(),
-        cpu: thread_cpu() - cpu,
+        cpu: process_cpu() - cpu,
     };
     (value, cost)
 }

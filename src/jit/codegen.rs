@@ -4,7 +4,9 @@
 //! functions, through the event helper) and the values with their forward-mode tangents.
 //! Arithmetic, comparisons, logic, `if`, `abs`, `sign`, `sqrt`, `floor` and `ceil` are
 //! inline (IEEE operations, correctly rounded, so equal to the interpreter's); everything
-//! else calls a helper of `env` that runs the interpreter's own code. Reads the tape only.
+//! else calls a helper of `env` that runs the interpreter's own code. A large tape is
+//! built piece by piece (`split`): each piece one such function, the registers it shares
+//! with other pieces in the spill array. Reads the tape only.
 
 use cranelift_codegen::ir::condcodes::{FloatCC, IntCC};
 use cranelift_codegen::ir::{
@@ -15,21 +17,23 @@ use cranelift_codegen::isa::{CallConv, TargetFrontendConfig};
 use cranelift_frontend::{FunctionBuilder, FunctionBuilderContext};
 
 use super::env::{self, Env, FN1, FN2, RELATIONS, code_of};
+use super::split::{LOCAL, Split};
 use crate::symbolic::{Fn1, Op, Relation, Tape};
 
-/// Which function of a tape.
-#[derive(Clone, Copy, PartialEq, Eq)]
+/// Which function of a tape (of a piece of it).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {
-    /// `(env, values, outputs)`.
+    /// `(env, values, outputs, spill)`.
     Value,
-    /// `(env, values, tangents, outputs, output_tangents)`.
+    /// `(env, values, tangents, outputs, output_tangents, spill)`; the spill array holds
+    /// the registers' tangents after their values.
     Tangent,
 }
 
 /// The signature of a function of `kind`.
 pub fn signature(kind: Kind, ptr: Type, cc: CallConv) -> Signature {
     let mut sig = Signature::new(cc);
-    let n = if kind == Kind::Value { 3 } else { 5 };
+    let n = if kind == Kind::Value { 4 } else { 6 };
     sig.params.extend((0..n).map(|_| AbiParam::new(ptr)));
     sig
 }
@@ -42,11 +46,15 @@ pub struct Unsupported(pub String);
 /// use, not once at the entry: a value defined at the entry and used throughout a large
 /// tape would be live across all of it, which costs the register allocator (superlinearly)
 /// and the code spills.
+///
+/// A register another piece wrote is `Spilled` (its index in the spill array) until
+/// this piece first reads it.
 #[derive(Clone, Copy)]
 enum Reg {
     Unset,
     Const(f64),
     Value(Value),
+    Spilled(u32),
 }
 
 struct Emitter<'f> {
@@ -58,11 +66,16 @@ struct Emitter<'f> {
     dregs: Vec<Option<Value>>,
     sigs: Vec<(&'static str, SigRef)>,
     args: Option<StackSlot>,
+    /// Per register, its index in the spill array or `LOCAL`; the number spilled.
+    spill: &'f [u32],
+    spilled: u32,
 }
 
-/// Builds the function of `kind` for `tape` into `func`.
+/// Builds the function of `kind` for piece `piece` of `tape` (cut as `split` says) into
+/// `func`.
 pub fn build(
     tape: &Tape,
+    (split, piece): (&Split, usize),
     kind: Kind,
     func: &mut Function,
     fctx: &mut FunctionBuilderContext,
@@ -86,11 +99,23 @@ pub fn build(
         dregs: vec![None; program.registers],
         sigs: Vec::new(),
         args: None,
+        spill: &split.spill,
+        spilled: split.spilled as u32,
     };
+    for (reg, &k) in e.regs.iter_mut().zip(&split.spill) {
+        if k != LOCAL {
+            *reg = Reg::Spilled(k);
+        }
+    }
     for &(r, c) in program.consts {
         *e.regs.get_mut(r as usize).ok_or_else(|| bad_register(r))? = Reg::Const(c);
     }
-    for ins in program.code {
+    let range = split.pieces.get(piece).cloned().unwrap_or_default();
+    let code = program
+        .code
+        .get(range)
+        .ok_or_else(|| Unsupported("no such piece".into()))?;
+    for ins in code {
         e.instr(kind, ins.dst, ins.op, program.call_args)?;
     }
     e.b.ins().return_(&[]);
@@ -103,6 +128,14 @@ impl Emitter<'_> {
         let slot = (self.regs.get_mut(r as usize)).ok_or_else(|| bad_register(r))?;
         *slot = Reg::Value(v);
         self.dregs[r as usize] = dv;
+        let k = self.spill[r as usize];
+        if k != LOCAL {
+            let spill = *self.params.last().expect("the spill parameter");
+            self.store(v, spill, k);
+            if let Some(dv) = dv {
+                self.store(dv, spill, self.spilled + k);
+            }
+        }
         Ok(())
     }
 
@@ -110,6 +143,10 @@ impl Emitter<'_> {
         match self.regs.get(r as usize) {
             Some(Reg::Value(v)) => Ok(*v),
             Some(Reg::Const(c)) => Ok(self.b.ins().f64const(*c)),
+            Some(Reg::Spilled(_)) => {
+                self.unspill(r);
+                self.r(r)
+            }
             _ => Err(bad_register(r)),
         }
     }
@@ -118,8 +155,25 @@ impl Emitter<'_> {
     fn t(&mut self, r: u32) -> Result<Value, Unsupported> {
         match self.regs.get(r as usize) {
             Some(Reg::Const(_)) => Ok(self.zero()),
+            Some(Reg::Spilled(_)) => {
+                self.unspill(r);
+                self.t(r)
+            }
             _ => (self.dregs.get(r as usize).copied().flatten()).ok_or_else(|| bad_register(r)),
         }
+    }
+
+    /// Loads spilled register `r` (and in a tangent function its tangent) from the spill
+    /// array, where the piece that wrote it stored it; later reads reuse the loads.
+    fn unspill(&mut self, r: u32) {
+        let Some(&Reg::Spilled(k)) = self.regs.get(r as usize) else {
+            return;
+        };
+        let spill = *self.params.last().expect("the spill parameter");
+        let v = self.load(spill, k);
+        let dv = (self.params.len() == 6).then(|| self.load(spill, self.spilled + k));
+        self.regs[r as usize] = Reg::Value(v);
+        self.dregs[r as usize] = dv;
     }
 
     fn zero(&mut self) -> Value {

@@ -23,13 +23,14 @@
 mod codegen;
 mod env;
 mod native;
+mod split;
 #[cfg(test)]
 mod tests;
 
 use std::collections::BTreeMap;
 use std::sync::{Arc, Mutex, Weak};
 
-pub use native::{NativeCode, compile_tapes};
+pub use native::{NativeCode, PIECE, compile_tapes, compile_tapes_cut};
 
 use crate::runtime::CompiledModel;
 use crate::symbolic::{NativeTape, Tape};

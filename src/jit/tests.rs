@@ -2,13 +2,16 @@
 //! node kind (relations with and without events, logic, `if`, piecewise and transcendental
 //! functions, delays, samples, user calls, assignments that invalidate cached registers):
 //! values, outputs, crossing functions, relation states and tangents, bit for bit (NaNs
-//! compared as NaN, see [`bits`]). Test builds only.
+//! compared as NaN, see [`bits`]); and the same with the tape cut into pieces of a few
+//! instructions (`split`), whose registers pass between pieces through memory. Test
+//! builds only.
 
 use std::sync::Arc;
 
 use proptest::prelude::*;
 
-use super::compile_tapes;
+use super::split::{LOCAL, split};
+use super::{compile_tapes, compile_tapes_cut};
 use crate::symbolic::testgen::{self, NVARS, op};
 use crate::symbolic::{Ctx, ExprGraph, ExprId, Mode, NativeTape, Step, Tape};
 
@@ -109,6 +112,7 @@ proptest! {
         xs in prop::array::uniform7(-2.0..2.0f64),
         seed in prop::array::uniform6(-1.0..1.0f64),
         smooth in any::<bool>(),
+        piece in 1..8usize,
     ) {
         let mut g = ExprGraph::new();
         let ids = testgen::build(&mut g, &prog, smooth);
@@ -116,6 +120,9 @@ proptest! {
         let code = compile_tapes(&[&tape]).unwrap().remove(0).unwrap();
         let mut native = tape.clone();
         native.set_native(Some(code as Arc<dyn NativeTape>));
+        let cut = compile_tapes_cut(&[&tape], piece).unwrap().remove(0).unwrap();
+        let mut pieces = tape.clone();
+        pieces.set_native(Some(cut as Arc<dyn NativeTape>));
         for (mode, held, tangents) in [
             (Mode::Event, false, None),
             (Mode::Continuous, true, None),
@@ -124,7 +131,9 @@ proptest! {
         ] {
             let want = run(&tape, &xs, mode, held, tangents);
             let got = run(&native, &xs, mode, held, tangents);
-            prop_assert_eq!(got, want, "{:?} held {} tangents {:?}", mode, held, tangents);
+            prop_assert_eq!(&got, &want, "{:?} held {} tangents {:?}", mode, held, tangents);
+            let cut = run(&pieces, &xs, mode, held, tangents);
+            prop_assert_eq!(cut, want, "pieces of {} {:?} held {}", piece, mode, held);
         }
     }
 }
@@ -143,4 +152,30 @@ fn an_empty_tape_runs_natively() {
         run(&native, &xs, Mode::Event, false, None),
         run(&tape, &xs, Mode::Event, false, None)
     );
+}
+
+/// A tape cut into pieces of at most `max` instructions (twice that to reach a store):
+/// the pieces cover the program in order, and exactly the registers read in a piece after
+/// another piece wrote them get a place in the spill array, numbered densely.
+#[test]
+fn a_tape_is_cut_into_bounded_pieces_sharing_only_what_crosses() {
+    let pick = |i: u16| ((i * 7) as u8, i, i / 2, i / 3, 0.5);
+    let prog: Vec<testgen::Op> = (0..40).map(pick).collect();
+    let mut g = ExprGraph::new();
+    let ids = testgen::build(&mut g, &prog, true);
+    let tape = Tape::compile(&g, &steps_of(&ids), &testgen::slot_of).unwrap();
+    let program = tape.program();
+    let s = split(&program, 5);
+    assert!(s.pieces.len() > 3, "{:?}", s.pieces);
+    let mut next = 0;
+    for p in &s.pieces {
+        assert_eq!(p.start, next);
+        assert!(!p.is_empty() && p.len() <= 10, "{p:?}");
+        next = p.end;
+    }
+    assert_eq!(next, program.code.len());
+    let mut numbers: Vec<u32> = s.spill.iter().copied().filter(|&k| k != LOCAL).collect();
+    numbers.sort_unstable();
+    assert_eq!(numbers, (0..s.spilled as u32).collect::<Vec<_>>());
+    assert!(s.spilled > 0);
 }
