@@ -40,9 +40,7 @@ impl<'a> Instantiator<'a> {
         mut list: Vec<(&'a Element, bool)>,
     ) -> Vec<(&'a Element, bool)> {
         let mut needs: Vec<Needs> = list.iter().map(|(e, _)| self.needs(class, e)).collect();
-        let forward = (0..list.len())
-            .any(|i| (i + 1..list.len()).any(|j| !needs[i].names.is_disjoint(&needs[j].declares)));
-        if !forward {
+        if !names_a_later_declaration(&needs) {
             return list;
         }
         let mut ordered = Vec::with_capacity(list.len());
@@ -139,6 +137,20 @@ impl<'a> Instantiator<'a> {
         }
         false
     }
+}
+
+/// Whether some element names what a later element declares: per name, the last element
+/// declaring it (one pass, not a comparison of every pair: a flat model's class can hold
+/// 10^5 elements).
+fn names_a_later_declaration(needs: &[Needs]) -> bool {
+    let mut last = std::collections::BTreeMap::new();
+    for (j, n) in needs.iter().enumerate() {
+        for name in &n.declares {
+            last.insert(name.as_str(), j);
+        }
+    }
+    let later = |i: usize, name: &String| last.get(name.as_str()).is_some_and(|&j| j > i);
+    (needs.iter().enumerate()).any(|(i, n)| n.names.iter().any(|name| later(i, name)))
 }
 
 fn is_constant(v: Option<Variability>) -> bool {
