@@ -5,7 +5,7 @@
 //! (`x + 0 = x`, `x * 1 = x`, `x * 0 = 0`, constant folding, `--x = x`, `if true then a else
 //! b = a`); they never reorder operands, so printing stays close to what was written.
 
-use std::collections::HashMap;
+use rustc_hash::FxHashMap as HashMap;
 
 use super::node::{Const, Crossing, ExprId, Fn1, Fn2, Node, Relation};
 use crate::flat::VarId;

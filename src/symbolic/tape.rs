@@ -8,7 +8,9 @@
 //! an inner node if none of its operands was recomputed after it — so every step sees the
 //! values the preceding assignments produced.
 
-use std::collections::{BTreeSet, HashMap};
+use std::collections::BTreeSet;
+
+use rustc_hash::{FxHashMap as HashMap, FxHashSet};
 use std::fmt;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -262,14 +264,14 @@ impl<'a> Compiler<'a> {
         Compiler {
             g,
             slot_of,
-            reg: HashMap::new(),
-            emitted: HashMap::new(),
-            last_write: HashMap::new(),
+            reg: HashMap::default(),
+            emitted: HashMap::default(),
+            last_write: HashMap::default(),
             clock: 0,
-            slot_deps: HashMap::new(),
-            relation_of: HashMap::new(),
-            sample_of: HashMap::new(),
-            delay_of: HashMap::new(),
+            slot_deps: HashMap::default(),
+            relation_of: HashMap::default(),
+            sample_of: HashMap::default(),
+            delay_of: HashMap::default(),
             tape,
         }
     }
@@ -337,7 +339,7 @@ impl<'a> Compiler<'a> {
 
     /// The nodes the step needs at run time, ascending (topological).
     fn order(&self, root: ExprId) -> Vec<ExprId> {
-        let mut seen = std::collections::HashSet::new();
+        let mut seen = FxHashSet::default();
         let mut stack = vec![root];
         let mut out = Vec::new();
         while let Some(id) = stack.pop() {
