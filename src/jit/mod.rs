@@ -7,11 +7,11 @@
 //! neither fuses multiply-adds nor reassociates), and everything not inline calls the
 //! interpreter's own functions (`env`), so both agree bit for bit (`tests/jit.rs`).
 //!
-//! Shape, chosen by measurement (benches/simulate.rs, the orifice/volume chain): one
-//! function per tape and kind (values; values with tangents), registers as SSA values.
-//! Per tape because a tape is already one block of the BLT (or all explicit ones), the unit
-//! the engine evaluates; splitting it further would add calls and spill registers to memory
-//! at every cut. The RHS per call, measured on 2 shared cores (load 10-25, so absolute
+//! Shape, chosen by measurement (benches/simulate.rs, the orifice/volume chain): per tape
+//! and kind (values; values with tangents) one function, registers as SSA values; a tape
+//! longer than `PIECE` instructions is cut into several run in order (`split`), because
+//! Cranelift's compile time grows faster than the function (docs/performance.md 3.1), and
+//! the pieces are compiled in parallel. The RHS per call, measured on 2 shared cores (load 10-25, so absolute
 //! numbers vary 2x between runs; the ratios are within one run): tape/JIT 6-8x at 100 to
 //! 10,000 volumes, JIT/hand-written 2.3x at 100 and 5x at 10,000 volumes (the rest is the
 //! engine around the tape: the state copied into 3n slots, the segments' loop). The cost is
