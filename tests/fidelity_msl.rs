@@ -149,8 +149,8 @@ fn the_examples_of_four_packages_that_simulate_to_their_stop_time() {
         "the examples of MSL 4.x in the four packages"
     );
     assert!(
-        passed >= 87,
-        "fewer examples run than at the last count (87 of 93 in session 27)"
+        passed >= 89,
+        "fewer examples run than at the last count (89 of 93 in session 27)"
     );
 }
 

@@ -83,18 +83,41 @@ fn a_position_source_on_a_mass_needs_the_force_m_times_the_second_derivative() {
 }
 
 #[test]
-fn a_position_source_on_a_mass_with_its_start_values_fixed_is_one_condition_too_many() {
-    // `Mass` fixes s and v at the start; a position source determines both, so these two
-    // conditions are too many (E0510 names them) until the model releases them.
+fn a_position_source_on_a_mass_with_a_fixed_start_it_contradicts_is_refused_naming_it() {
+    // `Mass` fixes s and v at the start; a position source determines both (s and v are
+    // dummy states), so the two starts are extra initial equations checked at the
+    // solution (E0552): s(0) = A sin(0) = 0 holds, v(0) = A w = 0.1257 misses v_start = 0.
     let text = POSITION_ON_MASS.replace(", s(fixed = false), v(fixed = false)", "");
     let error = run(&text, "PositionOnMass", 0.1, 0.01, 1e-6)
         .err()
-        .expect("E0510");
-    assert!(error.contains("E0510"), "{error}");
+        .expect("E0552");
+    assert!(error.contains("InconsistentInit"), "{error}");
+    assert!(error.contains("0 = mass.v"), "{error}");
+    assert!(!error.contains("mass.s"), "s(0) = 0 holds: {error}");
+    let miss = 0.01 * 2.0 * PI * 2.0;
     assert!(
-        error.contains("mass.s") && error.contains("mass.v"),
-        "{error}"
+        error.contains(&format!("{miss:?}")),
+        "misses by A w: {error}"
     );
+}
+
+#[test]
+fn a_position_source_on_a_mass_with_fixed_starts_it_agrees_with_runs() {
+    // The consistent twin: v_start = A w, the velocity the source gives at t = 0.
+    let text = POSITION_ON_MASS.replace(
+        ", s(fixed = false), v(fixed = false)",
+        ", v_start = 0.01 * 2 * 3.141592653589793 * 2",
+    );
+    let r = run(&text, "PositionOnMass", 0.1, 0.01, 1e-8).unwrap_or_else(|e| panic!("{e}"));
+    let (a, w) = (0.01, 2.0 * PI * 2.0);
+    let (t, v) = (r.time(), r.column("mass.v"));
+    for i in 0..t.len() {
+        assert!(
+            (v[i] - a * w * (w * t[i]).cos()).abs() < 1e-9 * a * w,
+            "v at {}",
+            t[i]
+        );
+    }
 }
 
 /// The pendulum of length L in Cartesian coordinates: the rod force F keeps x^2 + y^2 = L^2.

@@ -58,6 +58,11 @@ pub fn initialization(
 ) -> Result<InitSystem, StructureError> {
     let mut equations = dae.initial.clone();
     let state_set: BTreeSet<VarId> = sorted.states.iter().copied().collect();
+    // The `fixed` starts of dummy states (differentiated, not chosen as states by index
+    // reduction): the states' starts may already determine them, as for two inertias made
+    // rigid by an adaptor; such a start is an extra equation the runtime checks.
+    let differentiated = dae.state_flags();
+    let mut dummy_starts = BTreeSet::new();
     for (v, role) in dae.roles.iter().enumerate() {
         let id = VarId(v as u32);
         // A discrete unknown (Boolean, Integer, `discrete`) with `fixed = true` fixes its
@@ -74,6 +79,9 @@ pub fn initialization(
             };
             let x = dae.graph.var(id);
             let origin = model.variable(id).origin.clone();
+            if differentiated[v] {
+                dummy_starts.insert(equations.len() as u32);
+            }
             equations.push(Residual {
                 expr: dae.graph.sub(x, start),
                 origin,
@@ -123,9 +131,11 @@ pub fn initialization(
     let unmatched = matching.unmatched_eqs();
     // An extra equation that reads unknowns of the initialization may restate what the
     // others determine (two connected lines each setting the current between them to
-    // zero): set aside, last, for the runtime to check. One that reads none of them is a
-    // second condition on given values: refused here.
-    if unmatched.iter().any(|e| !reads_unknowns[*e as usize]) {
+    // zero), and so may the start of a dummy state: set aside, last, for the runtime to
+    // check. Any other that reads none of them is a second condition on given values:
+    // refused here.
+    let given_only = |e: &u32| !reads_unknowns[*e as usize] && !dummy_starts.contains(e);
+    if unmatched.iter().any(given_only) {
         return Err(over_determined(dae, model, &equations, &unmatched, &free));
     }
     let redundant = unmatched.len();
