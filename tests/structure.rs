@@ -21,11 +21,31 @@ fn blt_of(target: &str, model: Option<&str>) -> String {
 #[test]
 fn a_volume_pinned_by_a_tank_cannot_also_have_a_fixed_start() {
     // The volume sits straight on the tank: index reduction makes its pressure algebraic
-    // (800000 Pa), so its `fixed = true` start value of 1e5 Pa is one condition too many.
+    // (800000 Pa), so its `fixed = true` start value of 1e5 Pa is one condition too many:
+    // an extra initial equation the run checks at the solution (spec 8.6) and refuses
+    // (E0552), as it misses by 7e5 Pa.
     let text = blt_of("tests/flatten/Circuit.mo", Some("Circuit.System"));
-    assert!(text.contains("E0510"), "{text}");
-    assert!(text.contains("vol.port.p - 100000"), "{text}");
+    let redundant = text.split("redundant, checked at the solution (1):").nth(1);
+    assert!(
+        redundant.is_some_and(|r| r.contains("vol.port.p - 100000")),
+        "{text}"
+    );
     insta::assert_snapshot!(text);
+    let mut report = Report::new();
+    let flat = report.flatten(
+        "tests/flatten/Circuit.mo",
+        Some("Circuit.System"),
+        &LibraryOptions::default(),
+    );
+    let flat = flat.unwrap_or_else(|| panic!("{}", report.render()));
+    let outcome = report.simulate(flat, &SimulateOptions::default(), &mut Vec::new());
+    assert!(outcome.is_none_or(|o| o.failure.is_some()));
+    let rendered = report.render();
+    assert!(rendered.contains("E0552"), "{rendered}");
+    assert!(
+        rendered.contains("vol.port.p") && rendered.contains("7e5"),
+        "{rendered}"
+    );
 }
 
 #[test]

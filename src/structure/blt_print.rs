@@ -54,9 +54,21 @@ pub fn emit_blt(a: &Analysis, model: &FlatModel) -> String {
         init.defaulted.len(),
         names(&init.defaulted)
     );
-    let _ = writeln!(out, "  equations ({}):", init.equations.len());
-    for r in &init.equations {
+    let (solving, redundant) = (init.equations).split_at(init.equations.len() - init.redundant);
+    let _ = writeln!(out, "  equations ({}):", solving.len());
+    for r in solving {
         let _ = writeln!(out, "    {}", equation_text(&a.dae, model, r.expr));
+    }
+    if !redundant.is_empty() {
+        // Extra equations (spec 8.6): the run checks that they hold at the solution.
+        let _ = writeln!(
+            out,
+            "  redundant, checked at the solution ({}):",
+            redundant.len()
+        );
+        for r in redundant {
+            let _ = writeln!(out, "    {}", equation_text(&a.dae, model, r.expr));
+        }
     }
     out
 }
