@@ -100,7 +100,7 @@ end Volume;
     Explanation {
         code: "E0510",
         title: "initialization unbalanced",
-        explanation: "The initial equations and `fixed = true` start values do not determine the start state exactly: too many or too few conditions. An extra condition that reads only given values (a `fixed = true` start value, a parameter) is refused here; one that reads unknowns of the initialization may restate another and is checked when the run starts instead (E0552).",
+        explanation: "The initial equations and `fixed = true` start values do not determine the start state exactly: too many or too few conditions. An extra condition that reads only given values (a `fixed = true` start value, a parameter) is refused here; one that reads unknowns of the initialization, or the `fixed = true` start of a dummy state (a variable index reduction differentiated but did not keep as a state), may restate another and is checked when the run starts instead (E0552).",
         example: r#"model Volume
   Real p(start = 1e5, fixed = true);
 initial equation
@@ -233,7 +233,7 @@ end Volume;
     Explanation {
         code: "E0552",
         title: "redundant initial equations contradict the others",
-        explanation: "The initialization has more equations than unknowns, and the extra ones read unknowns the others determine: they may restate the same condition (two connected line models each setting the current between them to zero), which spec 8.6 lets a tool accept when it is consistent. hydrosim solves the others, checks that each extra equation holds there (within 1e-8 of the largest value's magnitude) and warns that it is redundant; one that does not hold makes the initialization inconsistent, and the run is refused before its first row.",
+        explanation: "The initialization has more equations than unknowns, and the extra ones read unknowns the others determine: they may restate the same condition (two connected line models each setting the current between them to zero; two rigidly coupled inertias each with a `fixed = true` start, one of them a dummy state after index reduction), which spec 8.6 lets a tool accept when it is consistent. hydrosim solves the others, checks that each extra equation holds there (within 1e-8 of the largest value's magnitude) and warns that it is redundant; one that does not hold makes the initialization inconsistent, and the run is refused before its first row.",
         example: "model Twice \"x is set to 1 and to 2 at the start\"\n  Real x;\ninitial equation\n  x = 1;\n  x = 2;\nequation\n  der(x) = -x;\nend Twice;\n",
         fix: "Remove the initial equation (or the `fixed = true`) that repeats another condition, or make the two agree.",
     },
