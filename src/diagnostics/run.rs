@@ -323,10 +323,16 @@ fn domain_hint(function: &str) -> &'static str {
     }
 }
 
-/// "`a = b` (in pipe), `c = d`".
+/// How many equations of a block a failure message quotes: a loop of the Modelica Standard
+/// Library's friction or transistor models holds 40-60, more than a reader can take in.
+const EQUATIONS_QUOTED: usize = 8;
+
+/// "`a = b` (in pipe), `c = d`"; past [`EQUATIONS_QUOTED`], "... and 52 more equations of
+/// the block (`hydrosim flatten --emit blt` lists them)".
 fn equation_list(equations: &[EquationRef]) -> String {
-    let quoted: Vec<String> = equations
+    let mut quoted: Vec<String> = equations
         .iter()
+        .take(EQUATIONS_QUOTED)
         .map(|e| {
             if e.component.is_empty() {
                 format!("`{}`", e.text)
@@ -335,6 +341,12 @@ fn equation_list(equations: &[EquationRef]) -> String {
             }
         })
         .collect();
+    if equations.len() > EQUATIONS_QUOTED {
+        quoted.push(format!(
+            "and {} more equations of the block (`hydrosim flatten --emit blt` lists them)",
+            equations.len() - EQUATIONS_QUOTED
+        ));
+    }
     quoted.join(", ")
 }
 
@@ -354,5 +366,49 @@ fn inputs(reads: &[(String, f64)]) -> String {
         "no variables".into()
     } else {
         read.join(", ")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn block(n: usize) -> Vec<EquationRef> {
+        (0..n)
+            .map(|i| EquationRef {
+                text: format!("0 = x{i}"),
+                component: if i == 0 { "pipe".into() } else { String::new() },
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_short_block_is_quoted_whole() {
+        let text = equation_list(&block(EQUATIONS_QUOTED));
+        assert!(text.starts_with("`0 = x0` (in pipe), `0 = x1`"), "{text}");
+        assert!(
+            text.ends_with(&format!("`0 = x{}`", EQUATIONS_QUOTED - 1)),
+            "{text}"
+        );
+        assert!(!text.contains("more"), "{text}");
+    }
+
+    #[test]
+    fn a_long_block_is_quoted_up_to_the_limit_and_counts_the_rest() {
+        let text = equation_list(&block(EQUATIONS_QUOTED + 32));
+        assert!(
+            text.contains(&format!("`0 = x{}`", EQUATIONS_QUOTED - 1)),
+            "{text}"
+        );
+        assert!(
+            !text.contains(&format!("`0 = x{}`", EQUATIONS_QUOTED)),
+            "{text}"
+        );
+        assert!(
+            text.ends_with(
+                "and 32 more equations of the block (`hydrosim flatten --emit blt` lists them)"
+            ),
+            "{text}"
+        );
     }
 }
