@@ -8,8 +8,9 @@ use hydrosim::diagnostics::Report;
 use hydrosim::pipeline::{LibraryOptions, SimulateOptions};
 use hydrosim::solve::Method;
 use std::f64::consts::PI;
-use std::path::PathBuf;
-use std::process::Command;
+
+#[path = "common/binary.rs"]
+mod binary;
 
 const METHODS: [Method; 3] = [Method::Bdf, Method::Esdirk34, Method::TrBdf2];
 
@@ -154,28 +155,9 @@ fn a_mass_against_coulomb_friction_in_the_library_style_stops_at_the_analytic_ti
     }
 }
 
-/// The `MODELICAPATH` root that holds `Modelica/package.mo`, if any.
-fn msl_root() -> Option<PathBuf> {
-    let path = std::env::var_os("MODELICAPATH");
-    let root = path
-        .and_then(|p| std::env::split_paths(&p).find(|p| p.join("Modelica/package.mo").is_file()));
-    if root.is_none() {
-        eprintln!("skipped: no Modelica/package.mo on MODELICAPATH");
-    }
-    root
-}
-
 /// Simulates a Standard Library example with the binary; it must run to its stop time.
 fn msl_run(class: &str, vars: &str) -> Option<Run> {
-    let root = msl_root()?;
-    let out = Command::new(env!("CARGO_BIN_EXE_hydrosim"))
-        .args(["simulate", class, "--vars", vars])
-        .env("MODELICAPATH", root)
-        .output()
-        .expect("hydrosim runs");
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "{class} failed:\n{stderr}");
-    Some(Run::from_csv(&String::from_utf8_lossy(&out.stdout)))
+    Some(Run::from_csv(&binary::msl_simulate_csv(class, vars)?))
 }
 
 #[test]

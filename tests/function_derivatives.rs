@@ -138,27 +138,9 @@ fn options_naming_no_input_and_bad_orders_are_refused() {
     assert_eq!(codes, ["E0459"], "{stderr}");
 }
 
-/// The `MODELICAPATH` root that holds `Modelica/package.mo`, if any.
-fn msl_root() -> Option<std::path::PathBuf> {
-    let path = std::env::var_os("MODELICAPATH")?;
-    let root = std::env::split_paths(&path).find(|p| p.join("Modelica/package.mo").is_file());
-    if root.is_none() {
-        eprintln!("skipped: no Modelica/package.mo on MODELICAPATH");
-    }
-    root
-}
-
 /// `class` of the Modelica Standard Library simulated to its StopTime 1, columns `vars`.
 fn msl(class: &str, vars: &str) -> Option<Results> {
-    let root = msl_root()?;
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_hydrosim"))
-        .args(["simulate", class, "--vars", vars])
-        .env("MODELICAPATH", root)
-        .output()
-        .expect("hydrosim runs");
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "{class} failed:\n{stderr}");
-    let r = Results::from_csv(&String::from_utf8_lossy(&out.stdout));
+    let r = Results::from_csv(&binary::msl_simulate_csv(class, vars)?);
     assert_eq!(*r.time().last().unwrap(), 1.0, "{class} stopped early");
     Some(r)
 }

@@ -4,8 +4,6 @@
 //! or a value by hand. The library's own examples (when `MODELICAPATH` holds it) are run
 //! too and skip with a message otherwise.
 
-use std::path::PathBuf;
-
 #[path = "common/binary.rs"]
 mod binary;
 #[path = "common/results.rs"]
@@ -165,27 +163,9 @@ fn redundant_initial_equations_that_contradict_are_refused_naming_them() {
     );
 }
 
-/// The `MODELICAPATH` root that holds `Modelica/package.mo`, if any.
-fn msl_root() -> Option<PathBuf> {
-    let path = std::env::var_os("MODELICAPATH")?;
-    let root = std::env::split_paths(&path).find(|p| p.join("Modelica/package.mo").is_file());
-    if root.is_none() {
-        eprintln!("skipped: no Modelica/package.mo on MODELICAPATH");
-    }
-    root
-}
-
 /// The library's `class` run to its stop time (exit 0, no error): the stop time reached.
 fn library_example_runs(class: &str, vars: &str) -> Option<Results> {
-    let root = msl_root()?;
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_hydrosim"))
-        .args(["simulate", class, "--vars", vars])
-        .env("MODELICAPATH", root)
-        .output()
-        .expect("hydrosim runs");
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "{class} failed:\n{stderr}");
-    Some(Results::from_csv(&String::from_utf8_lossy(&out.stdout)))
+    Some(Results::from_csv(&binary::msl_simulate_csv(class, vars)?))
 }
 
 #[test]

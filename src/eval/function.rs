@@ -520,40 +520,8 @@ pub fn inputs_from_numbers(
 /// The public inputs of `def`: the last part of the type name and the dimensions, each
 /// an Integer literal (an input with other dimensions counts as a scalar).
 pub(crate) fn input_layout(def: &ClassDef) -> Vec<(String, Vec<usize>)> {
-    use crate::syntax::ast::{Causality, ElementKind, ExprKind, Section};
-    let Some(c) = def.composition() else {
-        return Vec::new();
-    };
-    let sections = c.sections.iter().filter_map(|s| match s {
-        Section::Public(list) => Some(list.iter()),
-        _ => None,
-    });
-    let literal = |s: &Subscript| match s {
-        Subscript::Expr(e) => match &e.kind {
-            ExprKind::Integer(t) => t.parse::<usize>().ok(),
-            _ => None,
-        },
-        Subscript::All(_) => None,
-    };
-    let mut out = Vec::new();
-    for element in c.elements.iter().chain(sections.flatten()) {
-        let ElementKind::Component { clause, .. } = &element.kind else {
-            continue;
-        };
-        if clause.prefix.causality != Some(Causality::Input) {
-            continue;
-        }
-        let ty = clause
-            .type_name
-            .parts
-            .last()
-            .map_or("", |p| p.name.as_str());
-        for decl in &clause.components {
-            // `Real[n] x[m]` is `Real x[m, n]` (spec 10.1).
-            let written = decl.subscripts.iter().chain(&clause.subscripts);
-            let dims = written.map(literal).collect::<Option<Vec<usize>>>();
-            out.push((ty.to_string(), dims.unwrap_or_default()));
-        }
-    }
-    out
+    let inputs = super::function_annotation::declared(def, crate::syntax::ast::Causality::Input);
+    (inputs.into_iter())
+        .map(|d| (d.ty, d.dims.unwrap_or_default()))
+        .collect()
 }

@@ -4,7 +4,7 @@
 //! the segment's slot values and relation states in [`System`].
 
 use super::system::{EvalFailure, System};
-use crate::symbolic::{Ctx, Mode, Relation, relation_holds};
+use crate::symbolic::{Mode, Relation, relation_holds};
 
 /// The most solve/re-evaluate passes of a loop whose residuals contain relations.
 const MAX_RELATION_PASSES: usize = 20;
@@ -101,33 +101,7 @@ impl System {
         g: &mut [f64],
         banded: bool,
     ) -> Result<(), EvalFailure> {
-        let System {
-            model,
-            values,
-            scratch,
-            relations,
-            samples,
-            bands,
-            delays,
-            outputs,
-            ..
-        } = self;
-        let mut delay =
-            |k: u32, input: f64, delay_time: f64| delays.value(i, k, input, t, delay_time);
-        let mut call = |f: u32, a: &[f64]| model.functions.call(f, a);
-        let mut ctx = Ctx::new(
-            t,
-            Mode::Continuous,
-            &mut relations[i],
-            &samples[i],
-            &mut delay,
-            &mut call,
-        )
-        .with_phase(self.initial, self.terminal)
-        .with_bands(if banded { &bands[i] } else { &[] });
-        let tape = &model.segments[i].tape;
-        (tape.eval_crossings(&mut scratch[i], values, outputs, g, &mut ctx))
-            .map_err(|e| EvalFailure::Internal(e.to_string()))
+        self.run_segment_banded(i, t, Mode::Continuous, Some(g), banded)
     }
 }
 

@@ -240,6 +240,20 @@ impl System {
         mode: Mode,
         crossings: Option<&mut [f64]>,
     ) -> Result<(), EvalFailure> {
+        // The hysteresis bands hold between events, not at the initialization.
+        let banded = !self.initial;
+        self.run_segment_banded(i, t, mode, crossings, banded)
+    }
+
+    /// [`System::run_segment`] with the relations' hysteresis bands if `banded`.
+    pub(super) fn run_segment_banded(
+        &mut self,
+        i: usize,
+        t: f64,
+        mode: Mode,
+        crossings: Option<&mut [f64]>,
+        banded: bool,
+    ) -> Result<(), EvalFailure> {
         let System {
             model,
             values,
@@ -264,7 +278,7 @@ impl System {
             &mut call,
         )
         .with_phase(self.initial, self.terminal)
-        .with_bands(if self.initial { &[] } else { &bands[i] });
+        .with_bands(if banded { &bands[i] } else { &[] });
         let result = match crossings {
             Some(g) => tape.eval_crossings(&mut scratch[i], values, outputs, g, &mut ctx),
             None => tape.eval(&mut scratch[i], values, outputs, &mut ctx),
