@@ -109,8 +109,10 @@ impl Drop for Scratch {
 /// Checks that the first error is `code` and snapshots the output under the code's name.
 fn snapshot(code: &str, rendered: &str) {
     let first = rendered.lines().next().unwrap_or_default();
+    // A warning's code (E0473) is rendered `warning[...]`.
+    let shown = |level: &str| first.starts_with(&format!("{level}[{code}]"));
     assert!(
-        first.starts_with(&format!("error[{code}]")),
+        shown("error") || shown("warning"),
         "{code}: the first error is not {code}:\n{rendered}"
     );
     insta::assert_snapshot!(code, rendered);

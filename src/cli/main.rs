@@ -174,7 +174,7 @@ fn check(files: &[PathBuf], library: &LibraryArgs) -> u8 {
         }
     }
     eprint!("{}", report.render());
-    let errors = report.diagnostics.len();
+    let errors = report.error_count();
     let files_text = plural(files.len(), "file");
     let models_text = plural(models, "model");
     if errors == 0 {

@@ -12,6 +12,10 @@ pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
     let words = match &e.kind {
         K::Evaluation { what, error } => return evaluation(e, what, error),
         K::DerivativeAnnotation { function, fault } => derivative_words(function, fault),
+        K::ClassExtension { fault } => {
+            let (message, label, note) = fault.words();
+            Words::new(message).label(label).note(note)
+        }
         K::RuleBroken { rule, message } => Words::new(message.clone())
             .label("breaks this rule")
             .note(rule.statement()),
@@ -28,6 +32,7 @@ pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
         | K::FinalRedeclared { .. }
         | K::NotReplaceable { .. }
         | K::MissingInner { .. }
+        | K::DefaultInner { .. }
         | K::InnerMismatch { .. }
         | K::OuterModified { .. }
         | K::DisabledComponent { .. } => declaration_words(&e.kind),
@@ -51,7 +56,11 @@ pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
             culprits,
         } => unbalanced_words(*equations, *unknowns, free, culprits),
     };
-    words.at(e.code(), e.span)
+    let mut diagnostic = words.at(e.code(), e.span);
+    if e.is_warning() {
+        diagnostic.severity = codespan_reporting::diagnostic::Severity::Warning;
+    }
+    diagnostic
 }
 
 /// A name that is not found, not of the right kind, or not visible.
@@ -133,7 +142,9 @@ fn declaration_words(kind: &K) -> Words {
                 .label("this declaration")
                 .note("an `outer` component takes its values from the `inner` one; modify that")
         }
-        K::MissingInner { .. } | K::InnerMismatch { .. } => inner_words(kind),
+        K::MissingInner { .. } | K::DefaultInner { .. } | K::InnerMismatch { .. } => {
+            inner_words(kind)
+        }
         K::DisabledComponent { path, declared } => Words::new(format!(
             "`{path}` is a conditional component whose condition is false"
         ))
@@ -156,6 +167,13 @@ fn inner_words(kind: &K) -> Words {
         .label("declared `outer` here")
         .note(format!(
             "an enclosing model must declare `inner ... {name}`, which this component refers to"
+        )),
+        K::DefaultInner { name, class } => Words::new(format!(
+            "no `inner {name}` for this `outer {name}`: `inner {class} {name}` is added at the top of the model"
+        ))
+        .label("declared `outer` here")
+        .note(format!(
+            "spec 5.4: an outer without inner gets one of its class when the class can be instantiated; declare `inner {class} {name}` in the model to set its values"
         )),
         K::InnerMismatch {
             name,

@@ -32,7 +32,14 @@ impl Report {
     }
 
     pub fn has_errors(&self) -> bool {
-        !self.diagnostics.is_empty()
+        self.error_count() > 0
+    }
+
+    /// The diagnostics that are errors, not warnings.
+    pub fn error_count(&self) -> usize {
+        (self.diagnostics.iter())
+            .filter(|d| d.severity != codespan_reporting::diagnostic::Severity::Warning)
+            .count()
     }
 
     /// All diagnostics as text.
@@ -95,7 +102,7 @@ impl Report {
         for &model in &models {
             let mut errors = Vec::new();
             pipeline::instantiate(&mut library, &mut self.sources, &mut errors, model);
-            failed += usize::from(!errors.is_empty());
+            failed += usize::from(errors.iter().any(|e| !e.is_warning()));
             self.add(&errors);
         }
         Ok(Checked {

@@ -77,6 +77,9 @@ pub enum InstErrorKind {
     NotReplaceable { name: String },
     /// An `outer` component with no `inner` of the same name in an enclosing instance.
     MissingInner { name: String },
+    /// A warning (spec 5.4): no `inner` for an `outer` whose class can be instantiated, so
+    /// one of the outer's class was added at the top of the model.
+    DefaultInner { name: String, class: String },
     /// The `inner` component's class lacks a public element of the `outer` one's.
     InnerMismatch {
         name: String,
@@ -125,6 +128,10 @@ pub enum InstErrorKind {
         inputs: usize,
     },
     /// A function's `derivative` annotation (spec 12.7.1) is wrong (E0456-E0459).
+    /// A class extends, or a call of the function it completes, refused (E0470-E0472).
+    ClassExtension {
+        fault: super::class_extends::ClassExtensionFault,
+    },
     DerivativeAnnotation {
         function: String,
         fault: super::function_derivatives::DerivativeFault,
@@ -152,10 +159,16 @@ impl InstError {
         InstError { kind, span }
     }
 
+    /// Whether this is a warning: shown, but the model is accepted.
+    pub fn is_warning(&self) -> bool {
+        matches!(self.kind, InstErrorKind::DefaultInner { .. })
+    }
+
     pub fn code(&self) -> &'static str {
         match self.kind {
             InstErrorKind::RuleBroken { rule, .. } => rule.code(),
             InstErrorKind::DerivativeAnnotation { ref fault, .. } => fault.code(),
+            InstErrorKind::ClassExtension { ref fault } => fault.code(),
             InstErrorKind::UnknownClass { .. } => "E0401",
             InstErrorKind::UnknownName { .. } => "E0402",
             InstErrorKind::UnknownModifier { .. } => "E0403",
@@ -176,6 +189,7 @@ impl InstError {
             InstErrorKind::FinalRedeclared { .. } => "E0417",
             InstErrorKind::NotReplaceable { .. } => "E0418",
             InstErrorKind::MissingInner { .. } => "E0419",
+            InstErrorKind::DefaultInner { .. } => "E0473",
             InstErrorKind::InnerMismatch { .. } => "E0420",
             InstErrorKind::OuterModified { .. } => "E0421",
             InstErrorKind::ProtectedAccess { .. } => "E0422",

@@ -511,6 +511,9 @@ impl<'a> Instantiator<'a> {
         if !record_field && let Some(record) = self.output_record(class) {
             return self.record_as_scalar(record, span);
         }
+        if !self.check_callable(class, name, span) {
+            return None;
+        }
         let definition = self.with_plain_types(class, self.self_contained_function(class)?);
         let (definition, args) = self.positional_arguments(name, definition, args, span)?;
         if let Some(builtin) = super::call_args::builtin_wrapper(&definition) {

@@ -31,7 +31,16 @@ struct BaseParts {
 impl<'a> Instantiator<'a> {
     /// The definition of function `class` with its inlinable bases inlined.
     pub(crate) fn self_contained_function(&self, class: ClassId) -> Option<ClassDef> {
+        self.self_contained_at(class, 0)
+    }
+
+    /// [`Self::self_contained_function`] at `depth` in a chain of class extends (spec
+    /// 7.3.1, written out as long classes by `class_extends`).
+    pub(crate) fn self_contained_at(&self, class: ClassId, depth: usize) -> Option<ClassDef> {
         let mut def = self.library.def(class)?.clone();
+        if depth < MAX_BASE_DEPTH {
+            self.write_out_extension(class, &mut def, depth);
+        }
         if let Some(c) = composition_mut(&mut def) {
             self.inline_bases(class, c, 0);
         }

@@ -6,7 +6,9 @@
 //! declared; among themselves, an `inner` whose class holds (at any depth) an `outer` of
 //! another `inner` of the same class comes after it, so `inner A a; inner Env env;` works
 //! when `A` has `outer Env env` somewhere inside (declaration order otherwise, and for
-//! cycles). Modifiers on an `outer` are errors.
+//! cycles). Modifiers on an `outer` are errors. An `outer` without `inner` whose class can
+//! be instantiated gets one of its class at the top of the model, with a warning (E0473,
+//! spec 5.4); an `inner` of an enumeration or a type fits an `outer` of that type.
 //!
 //! Reads the instance tree; records the `inner` and `outer` declarations and errors.
 
@@ -93,6 +95,9 @@ impl<'a> Instantiator<'a> {
             .and_then(|a| self.instance(a).by_name.get(&outer.name))
             .and_then(|ids| ids.first().copied())
         else {
+            if self.default_inner(outer) {
+                return true;
+            }
             let kind = InstErrorKind::MissingInner {
                 name: outer.name.clone(),
             };
@@ -107,6 +112,8 @@ impl<'a> Instantiator<'a> {
                 .missing_element(have, want)
                 .map(|m| (self.library.full_name(have), m)),
             (Some(TypeRef::Builtin(_)), InstanceKind::Scalar(_)) | (None, _) => None,
+            // An enumeration or a type of a predefined one (`outer parameter Mode mode`).
+            (Some(TypeRef::Class(want)), InstanceKind::Scalar(_)) if self.is_type(want) => None,
             _ => Some((
                 self.instance(inner).path.clone(),
                 "(a scalar against a class)".into(),
@@ -123,6 +130,53 @@ impl<'a> Instantiator<'a> {
         };
         self.error(kind, outer.span);
         false
+    }
+}
+
+impl<'a> Instantiator<'a> {
+    /// For an `outer` without `inner` whose class can be instantiated (not partial, spec
+    /// 5.4): an `inner` component of the outer's declaration added at the top of the model,
+    /// with a warning (E0473). `false` when there is none to add (the error is the caller's).
+    fn default_inner(&mut self, outer: &Outer<'a>) -> bool {
+        let root = self.top_instance(outer.parent);
+        let decl = (outer.clause.components.iter()).find(|d| d.name.name == outer.name);
+        let Some(decl) = decl else { return false };
+        let taken = self.instance(root).by_name.contains_key(&outer.name);
+        let instantiable =
+            match self.class_in_scope(Some(outer.parent), outer.class, &outer.clause.type_name) {
+                Some(TypeRef::Builtin(_)) => true,
+                Some(TypeRef::Class(c)) => self.library.def(c).is_some_and(|d| !d.partial),
+                None => false,
+            };
+        if taken || !instantiable {
+            return false;
+        }
+        self.tree.inners.insert((root, outer.name.clone()));
+        self.component(root, outer.class, outer.clause, decl, Modifier::default());
+        if !self.instance(root).by_name.contains_key(&outer.name) {
+            return false;
+        }
+        let kind = InstErrorKind::DefaultInner {
+            name: outer.name.clone(),
+            class: outer.clause.type_name.dotted(),
+        };
+        self.warnings.push(super::InstError::new(kind, outer.span));
+        true
+    }
+
+    /// The top of the instance tree `id` is in.
+    fn top_instance(&self, mut id: InstanceId) -> InstanceId {
+        while let Some(parent) = self.instance(id).parent {
+            id = parent;
+        }
+        id
+    }
+
+    /// Whether `class` is a `type` (an enumeration, or a predefined type's short class).
+    fn is_type(&self, class: ClassId) -> bool {
+        self.library
+            .def(class)
+            .is_some_and(|d| d.kind == crate::syntax::ast::ClassKind::Type)
     }
 }
 

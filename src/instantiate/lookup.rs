@@ -360,6 +360,8 @@ impl<'a> Lookup<'a> {
         {
             out.push(b);
         }
+        // A class extends (spec 7.3.1) extends the class of its name in the bases around it.
+        out.extend(self.extended_class(class));
         out
     }
 

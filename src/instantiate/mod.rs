@@ -19,6 +19,7 @@ mod algorithm;
 mod array_functions;
 mod balance;
 mod call_args;
+mod class_extends;
 mod conditional;
 mod connect;
 mod connection_sets;
@@ -53,6 +54,7 @@ mod structural;
 mod tree;
 mod types;
 
+pub use class_extends::ClassExtensionFault;
 pub use error::{InstError, InstErrorKind, Unbalanced, suggestions};
 pub use function_derivatives::DerivativeFault;
 pub use rules::Rule;
@@ -77,12 +79,23 @@ pub fn instantiate_with<'a>(
     loader: &'a dyn ClassLoader,
     class: ClassId,
 ) -> Result<FlatModel, Vec<InstError>> {
+    instantiate_warned(library, loader, class).0
+}
+
+/// [`instantiate_with`], with the warnings (E0473: a default `inner` added) found too,
+/// whether or not there were errors.
+pub fn instantiate_warned<'a>(
+    library: &'a Library,
+    loader: &'a dyn ClassLoader,
+    class: ClassId,
+) -> (Result<FlatModel, Vec<InstError>>, Vec<InstError>) {
     let mut inst = Instantiator::new(library, loader);
     let model = inst.run(class);
+    let warnings = std::mem::take(&mut inst.warnings);
     if inst.errors.is_empty() {
-        Ok(model)
+        (Ok(model), warnings)
     } else {
-        Err(inst.errors)
+        (Err(inst.errors), warnings)
     }
 }
 
@@ -92,6 +105,8 @@ pub(crate) struct Instantiator<'a> {
     /// The instance tree being built.
     pub(crate) tree: rooms::InstanceTree<'a>,
     pub(crate) errors: Vec<InstError>,
+    /// Shown, but the model is accepted (`InstError::is_warning`).
+    pub(crate) warnings: Vec<InstError>,
     /// The flat model being written.
     pub(crate) flat: rooms::FlatRoom,
     /// The `connect` equations, their connection sets and connection graph.
@@ -114,6 +129,7 @@ impl<'a> Instantiator<'a> {
             library,
             lookup: Lookup::new(library, loader),
             errors: Vec::new(),
+            warnings: Vec::new(),
             tree: Default::default(),
             flat: Default::default(),
             wiring: Default::default(),

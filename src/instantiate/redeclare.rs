@@ -13,6 +13,7 @@ use crate::library::ClassId;
 use crate::syntax::ast::{ClassDef, Constraint, Element, ElementKind, Name, Span};
 
 use super::Instantiator;
+use super::class_extends::is_class_extension;
 use super::error::InstErrorKind;
 use super::lookup::{TypeRef, elements};
 use super::modifier::{ClassTarget, Modifier, Redeclared, RedeclaredClass, Scope};
@@ -36,7 +37,7 @@ impl<'a> Instantiator<'a> {
             match &element.kind {
                 ElementKind::Class {
                     prefixes, class: c, ..
-                } if prefixes.redeclare => {
+                } if prefixes.redeclare || is_class_extension(c) => {
                     let Some(own) = self.lookup.member(class, &c.name.name) else {
                         continue;
                     };
@@ -145,6 +146,16 @@ impl<'a> Instantiator<'a> {
         target: ClassId,
     ) -> bool {
         let name = redeclared.name.as_str();
+        if self.is_own_extension(class, target) {
+            // Its extended class is a base: only the base's declaration is checked.
+            let Some(fault) = self.class_extension_fault(target) else {
+                return true;
+            };
+            // At the class, as when the class extends is instantiated alone.
+            let span = self.library.def(target).map_or(redeclared.span, |d| d.span);
+            self.error(InstErrorKind::ClassExtension { fault }, span);
+            return false;
+        }
         let Some((declaring, element)) = self.declaring_element(class, name, true) else {
             let known = self.element_names(class);
             let suggestions = super::error::suggestions(name, known.iter().map(String::as_str));
@@ -328,7 +339,12 @@ impl<'a> Instantiator<'a> {
             let found = match &element.kind {
                 ElementKind::Class {
                     class: c, prefixes, ..
-                } => want_class && !prefixes.redeclare && c.name.name == name,
+                } => {
+                    want_class
+                        && !prefixes.redeclare
+                        && !is_class_extension(c)
+                        && c.name.name == name
+                }
                 ElementKind::Component {
                     clause, prefixes, ..
                 } => {

@@ -152,10 +152,8 @@ impl<'a> Instantiator<'a> {
             return;
         }
         if matches!(def.body, ClassBody::Extends { .. }) {
-            self.unsupported(
-                "a class defined by `extends Name(...) ... end Name` (class extension)",
-                def.span,
-            );
+            self.fill_class_extension(id, class, def, &mut modifier, chain);
+            self.report_unused(class, &modifier);
             return;
         }
         chain.push(class);
@@ -200,6 +198,19 @@ impl<'a> Instantiator<'a> {
     ) {
         self.element_redeclarations(id, class, def, modifier);
         self.apply_class_redeclarations(id, class, modifier);
+        self.fill_own_elements(id, class, def, modifier, chain);
+    }
+
+    /// The elements of `def` (its `extends` among them) added to instance `id`, once its
+    /// redeclarations have joined `modifier`.
+    pub(crate) fn fill_own_elements(
+        &mut self,
+        id: InstanceId,
+        class: ClassId,
+        def: &'a ClassDef,
+        modifier: &mut Modifier<'a>,
+        chain: &mut Vec<ClassId>,
+    ) {
         // `inner` components first: the components whose `outer` refers to them may need
         // their values to be built (an array size `env.n`).
         let inner_first = |e: &&Element| matches!(&e.kind, ElementKind::Component { prefixes, .. } if prefixes.inner && !prefixes.outer);
@@ -261,7 +272,7 @@ impl<'a> Instantiator<'a> {
     }
 
     /// The elements and equations of a base class, added to instance `id`.
-    fn fill_inherited(
+    pub(crate) fn fill_inherited(
         &mut self,
         id: InstanceId,
         base: ClassId,
@@ -279,6 +290,9 @@ impl<'a> Instantiator<'a> {
         let Some(def) = self.library.def(base) else {
             return;
         };
+        if matches!(def.body, ClassBody::Extends { .. }) {
+            return self.fill_class_extension(id, base, def, modifier, chain);
+        }
         if !matches!(def.body, ClassBody::Long { .. }) {
             self.unsupported("extending a short class or an enumeration", def.span);
             return;
@@ -289,7 +303,7 @@ impl<'a> Instantiator<'a> {
         self.collect_equations(id, base, def);
     }
 
-    fn collect_equations(&mut self, id: InstanceId, class: ClassId, def: &'a ClassDef) {
+    pub(crate) fn collect_equations(&mut self, id: InstanceId, class: ClassId, def: &'a ClassDef) {
         let Some(c) = def.composition() else { return };
         for section in &c.sections {
             match section {
@@ -440,7 +454,7 @@ impl<'a> Instantiator<'a> {
     }
 
     /// Modifiers left over after instantiating a class name elements it does not have.
-    fn report_unused(&mut self, class: ClassId, modifier: &Modifier<'a>) {
+    pub(crate) fn report_unused(&mut self, class: ClassId, modifier: &Modifier<'a>) {
         for (name, span) in &modifier.final_violations {
             self.error(InstErrorKind::FinalModified { name: name.clone() }, *span);
         }

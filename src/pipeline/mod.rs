@@ -94,6 +94,13 @@ pub enum Error {
     },
 }
 
+impl Error {
+    /// A warning: shown, but the model is accepted (`InstError::is_warning`).
+    pub fn is_warning(&self) -> bool {
+        matches!(self, Error::Instantiate(e) if e.is_warning())
+    }
+}
+
 /// Where models come from: `--lib` roots and `MODELICAPATH`, before the embedded library.
 #[derive(Clone, Debug, Default)]
 pub struct LibraryOptions {
@@ -351,9 +358,15 @@ pub fn instantiate(
     class: ClassId,
 ) -> Option<FlatModel> {
     library.sync_sources(sources);
-    let result = instantiate::instantiate(library, class);
+    let (result, warnings) = instantiate::instantiate_warned(library, library, class);
     library.sync_sources(sources);
     library_errors(library, errors);
+    // Warnings (a default `inner`, E0473) join the errors; `Error::is_warning` tells them.
+    errors.extend(
+        warnings
+            .into_iter()
+            .map(|w| Error::Instantiate(Box::new(w))),
+    );
     match result {
         Ok(flat) => Some(flat),
         Err(found) => {

@@ -54,8 +54,11 @@ pub const ENTRIES: &[Explanation] = &[
         title: "`outer` component without `inner`",
         explanation: "An `outer` component creates no instance of its own: it refers to the \
                       component of the same name declared `inner` in the nearest enclosing model \
-                      (spec 5.4). None of the enclosing models declares one.",
-        example: "model A\n  model Env\n    parameter Real T = 293;\n  end Env;\n  model Part\n    \
+                      (spec 5.4). None of the enclosing models declares one, and the outer's \
+                      class is partial, so none can be added in its place (an outer of a class \
+                      that can be instantiated gets a default one, with the warning E0473).",
+        example: "model A\n  partial model Env\n    parameter Real T = 293;\n  end Env;\n  model \
+                  Part\n    \
                   outer Env env;\n    Real x = env.T;\n  end Part;\n  Part part;\nend A;\n",
         fix: "Declare `inner Env env;` in the model that holds the components sharing it.",
     },

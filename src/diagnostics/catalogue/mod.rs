@@ -13,6 +13,7 @@ pub struct Explanation {
 }
 
 mod calls;
+mod class_extends;
 mod derivatives;
 mod evaluation;
 mod front_end;
@@ -40,6 +41,7 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
             .chain(rules::ENTRIES)
             .chain(derivatives::ENTRIES)
             .chain(calls::ENTRIES)
+            .chain(class_extends::ENTRIES)
             .chain(tables::ENTRIES)
             .chain(simulation::ENTRIES)
             .chain(tools::ENTRIES)
