@@ -11,7 +11,7 @@
 //! Reads the pending connects and the flat variables; adds equations to the flat model and
 //! keeps the connection sets in `Instantiator::connections`.
 
-use crate::flat::{Connection, Equation, EquationKind, FlatExpr, Origin, VarId};
+use crate::flat::{Connection, Equation, EquationKind, FlatExpr, Origin, VarId, Variability};
 
 use super::Instantiator;
 use super::connection_sets::{ConnectionSets, Element, Join};
@@ -53,6 +53,11 @@ impl<'a> Instantiator<'a> {
                     continue;
                 }
                 for (va, vb) in self.matching_leaves(a, b, pending.span) {
+                    // Two parameters or constants give no connection equation (spec 9.3).
+                    let of = |v| self.flat.model.variable(v).variability;
+                    if of(va) <= Variability::Parameter && of(va) == of(vb) {
+                        continue;
+                    }
                     joins.push(Join {
                         scope: pending.scope,
                         a: (va, self.is_inside(a, pending.scope)),

@@ -105,15 +105,25 @@ impl<'a> Instantiator<'a> {
             ImportKind::Unqualified(n) => Some(n.clone()),
             _ => None,
         });
-        qualified
-            .collect::<Vec<_>>()
-            .into_iter()
-            .chain(unqualified)
-            .filter(|package| !package.parts.is_empty())
-            .find_map(|package| match self.lookup.class(Some(c), &package) {
-                Some(TypeRef::Class(p)) if self.inherited_constant(p, name, 0).is_some() => Some(p),
-                _ => None,
-            })
+        let holding = |package: &Name| match self.lookup.class(Some(c), package) {
+            Some(TypeRef::Class(p)) if self.inherited_constant(p, name, 0).is_some() => Some(p),
+            _ => None,
+        };
+        let qualified: Vec<Name> = qualified.collect();
+        if let Some(p) = qualified
+            .iter()
+            .filter(|n| !n.parts.is_empty())
+            .find_map(holding)
+        {
+            return Some(p);
+        }
+        // Two unqualified imports providing the name is an error (spec 5.3.1).
+        let mut found = unqualified.filter_map(|n| holding(&n).map(|p| (n.dotted(), p)));
+        let (package, first) = found.next()?;
+        if let Some((other, _)) = found.next() {
+            self.lookup.note_import_conflict(c, name, package, other);
+        }
+        Some(first)
     }
 
     /// The class whose constant `name` a simple name written in `from` denotes (spec 5.3.1):
@@ -132,6 +142,9 @@ impl<'a> Instantiator<'a> {
             }
             if let Some(p) = self.imported_constant_in(c, name) {
                 return Some(p);
+            }
+            if self.library.def(c).is_some_and(|d| d.encapsulated) {
+                return None; // the lookup stops at an encapsulated class (spec 5.3.1)
             }
             at = self.library.class(c).parent;
         }

@@ -1,7 +1,8 @@
 //! Class name lookup by Modelica's scoping rules (spec 5.3): a name is looked up in the
 //! class where it is written (its nested classes, imports and inherited classes), then in
-//! each enclosing class outwards (stopping at an `encapsulated` one), then at the top level
-//! of the library path; the predefined types come last.
+//! each enclosing class outwards, then at the top level of the library path; the predefined
+//! types come last. An `encapsulated` class ends the chain: past it only the predefined
+//! types are found, not the enclosing classes nor the top level (spec 5.3.1).
 //!
 //! The lookup contract, rule by rule (issue 19), and where each is implemented:
 //! - Simple names (spec 5.3.1): [`Lookup::class`] -> `first`: the scope chain from the
@@ -93,6 +94,9 @@ pub struct Lookup<'a> {
     /// The bases of each class asked about: a class with 10,000 components is read once.
     bases: RefCell<BTreeMap<ClassId, Vec<ClassId>>>,
     imports: RefCell<BTreeMap<ClassId, Vec<&'a Import>>>,
+    /// Per class, the names its lookups found in two unqualified imports (spec 5.3.1), with
+    /// the two packages: reported by the import rules.
+    conflicts: RefCell<BTreeMap<ClassId, BTreeMap<String, (String, String)>>>,
     /// The predefined type each class asked about extends, if any.
     predefined: RefCell<BTreeMap<ClassId, Option<(ScalarType, &'a Extends)>>>,
 }
@@ -109,6 +113,7 @@ impl<'a> Lookup<'a> {
             depth: Cell::new(0),
             bases: RefCell::new(BTreeMap::new()),
             imports: RefCell::new(BTreeMap::new()),
+            conflicts: RefCell::default(),
             predefined: RefCell::new(BTreeMap::new()),
         }
     }
@@ -138,7 +143,7 @@ impl<'a> Lookup<'a> {
         let first = match local {
             Some(c) => TypeRef::Class(c),
             None if self.library.def(class).is_some_and(|d| d.encapsulated) => {
-                self.top(parts[0])?
+                TypeRef::Builtin(builtin(parts[0])?)
             }
             None => self.first(self.library.class(class).parent, parts[0])?,
         };
@@ -241,7 +246,8 @@ impl<'a> Lookup<'a> {
             }
             let encapsulated = self.library.def(c).is_some_and(|d| d.encapsulated);
             scope = match self.library.class(c).parent {
-                _ if encapsulated => None,
+                // Past an encapsulated class only the predefined types are found (spec 5.3.1).
+                _ if encapsulated => return builtin(ident).map(TypeRef::Builtin),
                 Some(parent) => Some(parent),
                 None => return self.within(c, ident).or_else(|| self.top(ident)),
             };
@@ -363,9 +369,11 @@ impl<'a> Lookup<'a> {
         out
     }
 
-    /// A class brought in by an import clause of `class`.
+    /// A class brought in by an import clause of `class`: the qualified ones first, then
+    /// the public classes of the unqualified ones (two of which must not both have it).
     fn imported(&self, class: ClassId, ident: &str) -> Option<ClassId> {
-        for import in self.imports_of(class) {
+        let imports = self.imports_of(class);
+        for import in &imports {
             let target = match &import.kind {
                 ImportKind::Renaming { alias, name } if alias.name == ident => {
                     self.class(None, name)
@@ -378,16 +386,47 @@ impl<'a> Lookup<'a> {
                 ImportKind::Multiple { name, idents } if idents.iter().any(|i| i.name == ident) => {
                     self.class(None, name).and_then(|p| self.in_class(p, ident))
                 }
-                ImportKind::Unqualified(name) => {
-                    self.class(None, name).and_then(|p| self.in_class(p, ident))
-                }
                 _ => None,
             };
             if let Some(TypeRef::Class(c)) = target {
                 return Some(c);
             }
         }
-        None
+        let mut found = imports.iter().filter_map(|import| match &import.kind {
+            ImportKind::Unqualified(name) => match self.class(None, name)? {
+                TypeRef::Class(p) => {
+                    let c = self.member(p, ident).filter(|&c| !self.is_protected(c))?;
+                    Some((name.dotted(), c))
+                }
+                TypeRef::Builtin(_) => None,
+            },
+            _ => None,
+        });
+        let (package, first) = found.next()?;
+        if let Some((other, _)) = found.next() {
+            self.note_import_conflict(class, ident, package, other);
+        }
+        Some(first)
+    }
+
+    /// Records that `ident`, used in `class`, is found through the unqualified imports of
+    /// packages `a` and `b`.
+    pub(crate) fn note_import_conflict(&self, class: ClassId, ident: &str, a: String, b: String) {
+        self.conflicts
+            .borrow_mut()
+            .entry(class)
+            .or_default()
+            .entry(ident.to_string())
+            .or_insert((a, b));
+    }
+
+    /// The names used in `class` found through two of its unqualified imports.
+    pub fn import_conflicts(&self, class: ClassId) -> BTreeMap<String, (String, String)> {
+        self.conflicts
+            .borrow()
+            .get(&class)
+            .cloned()
+            .unwrap_or_default()
     }
 
     /// `B.C` written where `import A.B;` (or `import B = A.B;`) is in scope: `A.B.C`.

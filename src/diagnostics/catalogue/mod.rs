@@ -18,6 +18,7 @@ mod evaluation;
 mod front_end;
 mod functions;
 mod instantiation;
+mod language_rules;
 mod library;
 mod names;
 mod rules;
@@ -41,6 +42,7 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
             .chain(derivatives::ENTRIES)
             .chain(calls::ENTRIES)
             .chain(tables::ENTRIES)
+            .chain(language_rules::ENTRIES)
             .chain(simulation::ENTRIES)
             .chain(tools::ENTRIES)
             .collect()

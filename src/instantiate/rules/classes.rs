@@ -45,6 +45,8 @@ impl<'a> Instantiator<'a> {
             todo.extend(self.library.class(class).parent);
             self.restricted_class(class, def);
             self.declared_names(def);
+            self.import_rules(class, def);
+            self.protection_rules(class, def);
         }
     }
 
@@ -210,7 +212,7 @@ fn may_extend(derived: ClassKind, base: ClassKind) -> bool {
     }
 }
 
-fn kind_name(kind: ClassKind) -> &'static str {
+pub(super) fn kind_name(kind: ClassKind) -> &'static str {
     match kind {
         ClassKind::Class => "class",
         ClassKind::Model => "model",

@@ -8,6 +8,8 @@
 
 mod classes;
 mod connections;
+mod imports;
+mod protection;
 mod values;
 
 use super::Instantiator;
@@ -50,6 +52,24 @@ pub enum Rule {
     OutputsConnected,
     /// A for-loop or iterator over a scalar (`for i in 3 loop`).
     ScalarForRange,
+    /// A name used that two unqualified imports provide.
+    ImportConflict,
+    /// Two qualified imports with one import name, or one named like a local element.
+    ImportNameTaken,
+    /// An import from a class that is not a package.
+    ImportNotFromPackage,
+    /// An import of a protected element.
+    ImportProtected,
+    /// A causal connector variable connected to one without causality.
+    ConnectCausality,
+    /// A parameter or constant connector variable connected to one of another variability.
+    ConnectVariability,
+    /// A connection set with an outside input and another signal source.
+    SignalSources,
+    /// A protected element modified or redeclared from outside, or redeclared public.
+    ProtectedModified,
+    /// A component named like the first part of a type it or its class uses.
+    ComponentHidesType,
 }
 
 impl Rule {
@@ -71,6 +91,15 @@ impl Rule {
             Rule::ConnectInWhen => "E0453",
             Rule::OutputsConnected => "E0454",
             Rule::ScalarForRange => "E0455",
+            Rule::ImportConflict => "E0482",
+            Rule::ImportNameTaken => "E0483",
+            Rule::ImportNotFromPackage => "E0484",
+            Rule::ImportProtected => "E0485",
+            Rule::ConnectCausality => "E0486",
+            Rule::ConnectVariability => "E0487",
+            Rule::SignalSources => "E0488",
+            Rule::ProtectedModified => "E0489",
+            Rule::ComponentHidesType => "E0490",
         }
     }
 
@@ -122,6 +151,41 @@ impl Rule {
             Rule::OutputsConnected => {
                 "a connection set holds at most one output of a component: two signal sources \
                  cannot drive one signal (spec 9.3)"
+            }
+            Rule::ImportConflict => {
+                "a name used must not be found through several unqualified imports (spec 5.3.1)"
+            }
+            Rule::ImportNameTaken => {
+                "qualified imports have distinct import names, and names that no element of \
+                 the class has: that element would hide the import (spec 5.3.1, 13.2.2)"
+            }
+            Rule::ImportNotFromPackage => {
+                "one can import only from packages: in `import A.B.C;` and `import A.B.*;`, \
+                 `A.B` is a package (spec 13.2.1, 13.2.2)"
+            }
+            Rule::ImportProtected => {
+                "a protected element cannot be imported: imports reach the public elements of \
+                 a package (spec 4.1, 5.3.1)"
+            }
+            Rule::ConnectCausality => {
+                "causal variables (`input`/`output`) connect only to causal variables (spec 9.3)"
+            }
+            Rule::ConnectVariability => {
+                "`connect` joins parameters only to parameters and constants only to constants \
+                 (spec 9.3)"
+            }
+            Rule::SignalSources => {
+                "a connection set holds at most one source of a signal: one output of a \
+                 component or one public input connector of the class itself (spec 9.3)"
+            }
+            Rule::ProtectedModified => {
+                "a protected element is modified only in an `extends` clause of a class \
+                 extending it (not inside a component) or on its own declaration, is not \
+                 redeclared from outside, and is not redeclared public (spec 4.1, 7.3.3)"
+            }
+            Rule::ComponentHidesType => {
+                "components and classes share one namespace: a component cannot have the name \
+                 of its type or of the first part of a type name of its class (spec 5.3.2)"
             }
         }
     }
