@@ -146,6 +146,19 @@ mod chapter_13_imports {
             &format!("{package}model A\n  import P.x;\n  Real z = x;\nend A;\n"),
         );
     }
+
+    #[test]
+    fn a_protected_constant_is_not_brought_by_an_unqualified_import() {
+        let package =
+            "package P\n  constant Real x = 2;\nprotected\n  constant Real y = 3;\nend P;\n";
+        let refused = check(
+            "E0402-unqualified-protected",
+            &format!("{package}model A\n  import P.*;\n  Real z = y;\nend A;\n"),
+        );
+        assert!(refused.starts_with("error[E0402]"), "{refused}");
+        let twin = format!("{package}model A\n  import P.*;\n  Real z = x;\nend A;\n");
+        assert_eq!(check("E0402-unqualified-public", &twin), "");
+    }
 }
 
 mod chapter_7_protected {

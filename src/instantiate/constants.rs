@@ -117,8 +117,15 @@ impl<'a> Instantiator<'a> {
         {
             return Some(p);
         }
-        // Two unqualified imports providing the name is an error (spec 5.3.1).
-        let mut found = unqualified.filter_map(|n| holding(&n).map(|p| (n.dotted(), p)));
+        // Only public elements come through unqualified imports, and two unqualified
+        // imports providing the name is an error (spec 5.3.1).
+        let public = |p: &ClassId| {
+            !self
+                .declared_element(*p, name, 0)
+                .is_some_and(|(_, hidden)| hidden)
+        };
+        let mut found =
+            unqualified.filter_map(|n| holding(&n).filter(public).map(|p| (n.dotted(), p)));
         let (package, first) = found.next()?;
         if let Some((other, _)) = found.next() {
             self.lookup.note_import_conflict(c, name, package, other);

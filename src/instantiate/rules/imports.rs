@@ -129,7 +129,7 @@ impl<'a> Instantiator<'a> {
     /// The element named `name` that `class` declares or inherits, and whether it is
     /// protected there (declared in a protected section or inherited through a protected
     /// `extends`, spec 7.1.2).
-    pub(super) fn declared_element(
+    pub(in crate::instantiate) fn declared_element(
         &self,
         class: ClassId,
         name: &str,
