@@ -19,6 +19,7 @@ mod evaluation;
 mod front_end;
 mod functions;
 mod instantiation;
+mod language_rules;
 mod library;
 mod names;
 mod rules;
@@ -43,6 +44,7 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
             .chain(calls::ENTRIES)
             .chain(class_extends::ENTRIES)
             .chain(tables::ENTRIES)
+            .chain(language_rules::ENTRIES)
             .chain(simulation::ENTRIES)
             .chain(tools::ENTRIES)
             .collect()
