@@ -18,6 +18,10 @@ use super::modifier::Scope;
 #[derive(Clone, Debug, Default)]
 pub struct Locals {
     pub indices: Vec<(String, i64)>,
+    /// Variables of a function body being inlined for operator records (spec 14).
+    pub values: Vec<(String, super::operator_records::Value)>,
+    /// How many inlined calls enclose these locals.
+    pub depth: usize,
 }
 
 impl Locals {
@@ -32,7 +36,10 @@ impl Locals {
     pub fn with(&self, name: &str, value: i64) -> Locals {
         let mut indices = self.indices.clone();
         indices.push((name.to_string(), value));
-        Locals { indices }
+        Locals {
+            indices,
+            ..self.clone()
+        }
     }
 }
 
@@ -76,6 +83,9 @@ impl<'a> Instantiator<'a> {
         scope: Scope,
         locals: &Locals,
     ) -> Option<Shaped> {
+        if let Some(lowered) = self.operator_scalar(e, scope, locals) {
+            return lowered;
+        }
         let scalar = |x: FlatExpr| Some(Shaped::scalar(x));
         match &e.kind {
             ExprKind::Integer(text) => match text.parse::<i64>() {

@@ -30,6 +30,11 @@ impl<'a> Instantiator<'a> {
         scope: Scope,
         locals: &Locals,
     ) -> Option<FlatExpr> {
+        if !path.is_empty()
+            && let Some(lowered) = self.operator_fields(e, scope, locals)
+        {
+            return lowered.and_then(|f| self.pick_field(f, path, e.span));
+        }
         match &e.kind {
             ExprKind::Ref(_) if path.is_empty() => self.translate_scalar(e, scope, locals),
             ExprKind::Ref(_) => {
@@ -211,7 +216,7 @@ impl<'a> Instantiator<'a> {
 
     /// The scalar fields of a record class, nested records spread (`b.c`); a field that is
     /// an array is not supported here yet.
-    fn class_leaves(
+    pub(crate) fn class_leaves(
         &mut self,
         record: ClassId,
         prefix: &str,
@@ -255,7 +260,10 @@ impl<'a> Instantiator<'a> {
     /// before).
     pub(crate) fn is_record_value_form(&self, kind: &ExprKind, scope: Scope) -> bool {
         match kind {
-            ExprKind::Ref(_) | ExprKind::If { .. } => true,
+            ExprKind::Ref(_)
+            | ExprKind::If { .. }
+            | ExprKind::Binary { .. }
+            | ExprKind::Unary { .. } => true,
             ExprKind::Call {
                 function: CallTarget::Ref(r),
                 ..

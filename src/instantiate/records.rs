@@ -38,7 +38,8 @@ impl<'a> Instantiator<'a> {
         } = &value.expr.kind
             && value.pick.is_empty()
             && value.field.is_empty()
-            && self.record_class(value.scope, r).is_some()
+            && let Some(c) = self.record_class(value.scope, r)
+            && self.operator_functions(c, "'constructor'").is_empty()
         {
             self.spread_constructor(class, args, &value, modifier);
             return;
@@ -247,7 +248,9 @@ impl<'a> Instantiator<'a> {
         locals: &Locals,
         span: Span,
     ) -> Option<Option<Vec<(FlatExpr, FlatExpr)>>> {
-        if !self.is_record_expression(lhs, scope) && !self.is_record_expression(rhs, scope) {
+        if !self.is_record_expression(lhs, scope, locals)
+            && !self.is_record_expression(rhs, scope, locals)
+        {
             return None;
         }
         let l = self.record_fields_of(lhs, scope, locals);
@@ -273,8 +276,14 @@ impl<'a> Instantiator<'a> {
         ))
     }
 
-    fn is_record_expression(&self, e: &Expr, scope: Scope) -> bool {
+    fn is_record_expression(&self, e: &'a Expr, scope: Scope, locals: &Locals) -> bool {
         match &e.kind {
+            ExprKind::Binary { .. } | ExprKind::Unary { .. } => {
+                self.record_class_of(e, scope, locals).is_some()
+            }
+            ExprKind::Ref(r) if super::operator_records::bound(locals, r).is_some() => {
+                self.record_class_of(e, scope, locals).is_some()
+            }
             ExprKind::Ref(r) => scope
                 .instance
                 .is_some_and(|i| self.reference_is_composite(i, r)),
@@ -284,15 +293,15 @@ impl<'a> Instantiator<'a> {
             } => self.record_class(scope, r).is_some() || self.calls_record_function(scope, r),
             ExprKind::Array(items) => items
                 .first()
-                .is_some_and(|i| self.is_record_expression(i, scope)),
+                .is_some_and(|i| self.is_record_expression(i, scope, locals)),
             ExprKind::If {
                 branches,
                 otherwise,
             } => {
                 branches
                     .iter()
-                    .any(|(_, v)| self.is_record_expression(v, scope))
-                    || self.is_record_expression(otherwise, scope)
+                    .any(|(_, v)| self.is_record_expression(v, scope, locals))
+                    || self.is_record_expression(otherwise, scope, locals)
             }
             _ => false,
         }
@@ -323,6 +332,9 @@ impl<'a> Instantiator<'a> {
         scope: Scope,
         locals: &Locals,
     ) -> Option<Fields> {
+        if let Some(lowered) = self.operator_fields(e, scope, locals) {
+            return lowered;
+        }
         match &e.kind {
             ExprKind::Ref(r) => {
                 let start = scope.instance?;
@@ -420,7 +432,7 @@ impl<'a> Instantiator<'a> {
                     return None;
                 }
             };
-            if self.is_record_expression(expr, at) {
+            if self.is_record_expression(expr, at, locals) {
                 let inner = self.record_fields_of(expr, at, locals)?;
                 out.extend(inner.into_iter().map(|(n, x)| (format!("{name}.{n}"), x)));
                 continue;

@@ -20,6 +20,7 @@ mod functions;
 mod instantiation;
 mod library;
 mod names;
+mod operator_records;
 mod rules;
 mod simulation;
 mod tables;
@@ -40,6 +41,7 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
             .chain(rules::ENTRIES)
             .chain(derivatives::ENTRIES)
             .chain(calls::ENTRIES)
+            .chain(operator_records::ENTRIES)
             .chain(tables::ENTRIES)
             .chain(simulation::ENTRIES)
             .chain(tools::ENTRIES)

@@ -112,6 +112,12 @@ impl<'a> Instantiator<'a> {
                     self.library.full_name(base)
                 );
                 self.broken(Rule::ExtendsKind, message, e.base.span);
+            } else if base_def.kind == ClassKind::OperatorRecord {
+                let message = format!(
+                    "`{name}` extends the operator record `{}`",
+                    self.library.full_name(base)
+                );
+                self.broken(Rule::ExtendsOperatorRecord, message, e.base.span);
             }
         }
     }

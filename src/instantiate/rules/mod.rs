@@ -50,6 +50,12 @@ pub enum Rule {
     OutputsConnected,
     /// A for-loop or iterator over a scalar (`for i in 3 loop`).
     ScalarForRange,
+    /// No operator function of the operand records matches (spec 14).
+    OperatorNoMatch,
+    /// Several operator functions match (spec 14).
+    OperatorAmbiguous,
+    /// A class extends an operator record (spec 14).
+    ExtendsOperatorRecord,
 }
 
 impl Rule {
@@ -71,6 +77,9 @@ impl Rule {
             Rule::ConnectInWhen => "E0453",
             Rule::OutputsConnected => "E0454",
             Rule::ScalarForRange => "E0455",
+            Rule::OperatorNoMatch => "E0475",
+            Rule::OperatorAmbiguous => "E0476",
+            Rule::ExtendsOperatorRecord => "E0477",
         }
     }
 
@@ -118,6 +127,20 @@ impl Rule {
             Rule::ScalarForRange => {
                 "the range of a for-loop or an iterator is a vector: `1:n`, `{1, 3}` (spec \
                  8.3.2.1, 10.4.2)"
+            }
+            Rule::OperatorNoMatch => {
+                "an operator on operator records is a call of the unique function of the \
+                 operands' operator (or constructor) whose inputs the arguments match, else \
+                 of one whose inputs they match after one constructor conversion (spec 14.3, \
+                 14.5, 14.6)"
+            }
+            Rule::OperatorAmbiguous => {
+                "exactly one operator function may match an operator call: an ambiguous \
+                 match is an error (spec 14.3, 14.5)"
+            }
+            Rule::ExtendsOperatorRecord => {
+                "no class extends an operator record, except a short class definition \
+                 modifying its components (spec 14)"
             }
             Rule::OutputsConnected => {
                 "a connection set holds at most one output of a component: two signal sources \
