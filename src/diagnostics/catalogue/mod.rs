@@ -22,6 +22,7 @@ mod instantiation;
 mod language_rules;
 mod library;
 mod names;
+mod operator_records;
 mod rules;
 mod simulation;
 mod tables;
@@ -43,6 +44,7 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
             .chain(derivatives::ENTRIES)
             .chain(calls::ENTRIES)
             .chain(class_extends::ENTRIES)
+            .chain(operator_records::ENTRIES)
             .chain(tables::ENTRIES)
             .chain(language_rules::ENTRIES)
             .chain(simulation::ENTRIES)
