@@ -95,6 +95,9 @@ fn error_codes_are_stable_per_kind() {
     }
 }
 
+/// The one code of the catalogue that is a warning (a default `inner`, spec 5.4).
+const WARNING: &str = "E0473";
+
 #[test]
 fn every_catalogue_example_produces_its_own_code() {
     use hydrosim::diagnostics::catalogue::{CATALOGUE, explain};
@@ -117,7 +120,14 @@ fn every_catalogue_example_produces_its_own_code() {
             // Evaluation (E03xx) and instantiation errors (E04xx): the example is checked
             // as `hydrosim check` does, which instantiates every model of the file.
             report.check_file(&path, &options).unwrap();
-            assert!(report.has_errors(), "{} example checks", entry.code);
+            // A warning's example (E0473) is accepted, its warning shown.
+            let refused = entry.code != WARNING;
+            assert_eq!(
+                report.has_errors(),
+                refused,
+                "{} example checks",
+                entry.code
+            );
         } else {
             // Structural errors (E05xx) flatten and fail in the analysis.
             let flat = report.flatten(path.to_str().unwrap(), None, &options);
@@ -147,8 +157,13 @@ fn every_catalogue_example_produces_its_own_code() {
         }
         let rendered = report.render();
         let first = rendered.lines().next().unwrap_or_default();
+        let level = if entry.code == WARNING {
+            "warning"
+        } else {
+            "error"
+        };
         assert!(
-            first.starts_with(&format!("error[{}]", entry.code)),
+            first.starts_with(&format!("{level}[{}]", entry.code)),
             "{}: example gives\n{rendered}",
             entry.code
         );

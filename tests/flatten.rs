@@ -362,7 +362,9 @@ fn outer_components_refer_to_the_nearest_inner() {
 
 #[test]
 fn inner_outer_and_stream_errors() {
-    for model in ["NoInner", "Mismatch", "Modified", "OuterConnect"] {
+    // No `inner env` for `tank`'s `outer env`: one of its class is added (a warning, E0473).
+    flatten("InnerOuter.mo", Some("InnerOuter.NoInner")).expect("a default inner");
+    for model in ["Mismatch", "Modified", "OuterConnect"] {
         let rendered =
             flatten("InnerOuter.mo", Some(&format!("InnerOuter.{model}"))).expect_err(model);
         insta::assert_snapshot!(format!("inner_outer_{model}"), rendered);

@@ -235,15 +235,21 @@ fn outer_names_resolve_through_several_levels_of_inner() {
 }
 
 #[test]
-fn an_outer_without_its_inner_further_out_is_refused() {
-    // `outer i` in `a` and in `a.b`, `outer settings` in `a.b`: no inner for them.
-    let codes = refused("InnerOuterNested.mo", "InnerOuterNested.NoOuterI");
-    assert_eq!(codes[0], "E0419");
-    assert_eq!(
-        codes.iter().filter(|c| *c == "E0419").count(),
-        3,
-        "{codes:?}"
+fn an_outer_without_its_inner_further_out_gets_a_default_inner() {
+    // `outer i` in `a` and in `a.b`, `outer settings` in `a.b`: no inner for them, so one
+    // of each outer's class is added at the top with the warning E0473 (spec 5.4), `i`
+    // once for both of its outers; no error.
+    let mut report = Report::new();
+    let target = path("InnerOuterNested.mo");
+    let flat = report.flatten(
+        &target,
+        Some("InnerOuterNested.NoOuterI"),
+        &LibraryOptions::default(),
     );
+    let rendered = report.render();
+    assert!(flat.is_some() && !report.has_errors(), "{rendered}");
+    assert_eq!(rendered.matches("warning[E0473]").count(), 2, "{rendered}");
+    assert!(rendered.contains("no `inner i`") && rendered.contains("no `inner settings`"));
 }
 
 // Item 5: overconstrained connectors on a tree-shaped graph (spec 9.4).
