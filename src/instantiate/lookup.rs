@@ -43,6 +43,10 @@ use crate::syntax::ast::{
     ClassBody, ClassDef, ElementKind, Extends, Import, ImportKind, Name, Section,
 };
 
+/// The names a class uses that two of its unqualified imports provide, each with the two
+/// packages providing it.
+pub type ImportConflicts = BTreeMap<String, (String, String)>;
+
 /// What a type name denotes.
 #[derive(Clone, Debug, PartialEq)]
 pub enum TypeRef {
@@ -96,7 +100,7 @@ pub struct Lookup<'a> {
     imports: RefCell<BTreeMap<ClassId, Vec<&'a Import>>>,
     /// Per class, the names its lookups found in two unqualified imports (spec 5.3.1), with
     /// the two packages: reported by the import rules.
-    conflicts: RefCell<BTreeMap<ClassId, BTreeMap<String, (String, String)>>>,
+    conflicts: RefCell<BTreeMap<ClassId, ImportConflicts>>,
     /// The predefined type each class asked about extends, if any.
     predefined: RefCell<BTreeMap<ClassId, Option<(ScalarType, &'a Extends)>>>,
 }
@@ -421,7 +425,7 @@ impl<'a> Lookup<'a> {
     }
 
     /// The names used in `class` found through two of its unqualified imports.
-    pub fn import_conflicts(&self, class: ClassId) -> BTreeMap<String, (String, String)> {
+    pub fn import_conflicts(&self, class: ClassId) -> ImportConflicts {
         self.conflicts
             .borrow()
             .get(&class)
