@@ -143,17 +143,51 @@ impl<'a> Instantiator<'a> {
         if bound(locals, r).is_some() {
             return None;
         }
-        let mut at = scope.instance?;
+        let first = &r.parts.first()?.ident.name;
+        let Some(mut at) = scope
+            .instance
+            .filter(|&i| self.instance(i).by_name.contains_key(first))
+        else {
+            return self
+                .record_constant(r, scope, locals)
+                .map(|(class, _, _)| class);
+        };
         for part in &r.parts {
             at = *self.instance(at).by_name.get(&part.ident.name)?.first()?;
         }
         match self.instance(at).kind {
-            InstanceKind::Composite {
-                class,
-                connector: false,
-            } if self.is_record_class(class) => Some(self.record_root(class)),
-            _ => None,
+            // A record, or a connector defined as one (`connector ComplexOutput = output
+            // Complex`).
+            InstanceKind::Composite { class, .. } => {
+                let root = self.record_root(class);
+                self.is_record_class(root).then_some(root)
+            }
+            InstanceKind::Scalar(_) => None,
         }
+    }
+
+    /// A package constant of a record type (`Modelica.ComplexMath.j`, or `j` imported):
+    /// its record class, its binding and the class that declares it.
+    pub(crate) fn record_constant(
+        &self,
+        r: &ComponentRef,
+        scope: Scope,
+        locals: &Locals,
+    ) -> Option<(ClassId, &'a Expr, Scope)> {
+        if locals.depth >= super::tree::MAX_DEPTH {
+            return None;
+        }
+        let (owner, binding) = self.package_constant_binding(scope.instance, scope.class, r)?;
+        let own = Scope {
+            instance: None,
+            class: owner,
+        };
+        let deeper = Locals {
+            depth: locals.depth + 1,
+            ..Locals::default()
+        };
+        let class = self.record_class_of(binding, own, &deeper)?;
+        Some((class, binding, own))
     }
 
     fn is_record_class(&self, class: ClassId) -> bool {

@@ -56,9 +56,10 @@ impl<'a> Instantiator<'a> {
         locals: &Locals,
     ) -> Option<Option<Value>> {
         match &e.kind {
-            ExprKind::Ref(r) => match bound(locals, r)? {
-                v @ Value::Record { .. } if r.parts.len() == 1 => Some(Some(v.clone())),
-                _ => None,
+            ExprKind::Ref(r) => match bound(locals, r) {
+                Some(v @ Value::Record { .. }) if r.parts.len() == 1 => Some(Some(v.clone())),
+                Some(_) => None,
+                None => self.record_constant_value(r, scope, locals),
             },
             ExprKind::Binary { op, lhs, rhs } => {
                 let a = self.record_class_of(lhs, scope, locals);
@@ -78,6 +79,28 @@ impl<'a> Instantiator<'a> {
             } => self.operator_call(r, args, scope, locals, e.span),
             _ => None,
         }
+    }
+
+    /// The value of a record package constant, read where no component has its name.
+    fn record_constant_value(
+        &mut self,
+        r: &ComponentRef,
+        scope: Scope,
+        locals: &Locals,
+    ) -> Option<Option<Value>> {
+        let first = &r.parts.first()?.ident.name;
+        if scope
+            .instance
+            .is_some_and(|i| self.instance(i).by_name.contains_key(first))
+        {
+            return None;
+        }
+        let (class, binding, own) = self.record_constant(r, scope, locals)?;
+        let deeper = Locals {
+            depth: locals.depth + 1,
+            ..Locals::default()
+        };
+        Some(self.op_value_of(binding, ArgType::Record(class), own, &deeper))
     }
 
     fn operator_call(
