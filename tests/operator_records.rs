@@ -88,6 +88,8 @@ fn complex_arithmetic_gives_the_hand_computed_values() {
     follows(&r, "k.im", |t| 2.0 * (1.0 + t), exact);
     follows(&r, "e.re", f64::cos, exact);
     follows(&r, "e.im", f64::sin, exact);
+    follows(&r, "w.re", |_| 0.0, exact);
+    follows(&r, "w.im", |_| 2.0, exact);
     follows(&r, "m", |_| 10f64.sqrt(), exact);
     follows(&r, "r", |t| t, exact);
     follows(&r, "ph", |_| 0.5, exact);

@@ -516,10 +516,11 @@ pub(crate) fn known_condition(c: &FlatExpr) -> Option<bool> {
     }
 }
 
+/// A call's positional argument expressions, then its named ones with their names.
+pub(crate) type CallExprs<'a> = (Vec<&'a Expr>, Vec<(String, &'a Expr)>);
+
 /// The arguments of a call, positional ones first, as expressions.
-pub(crate) fn call_exprs<'a>(
-    args: &'a FunctionArgs,
-) -> Option<(Vec<&'a Expr>, Vec<(String, &'a Expr)>)> {
+pub(crate) fn call_exprs(args: &FunctionArgs) -> Option<CallExprs<'_>> {
     let mut positional = Vec::new();
     for a in &args.positional {
         let FunctionArg::Expr(e) = a else { return None };

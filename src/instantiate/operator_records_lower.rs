@@ -21,6 +21,9 @@ use super::modifier::Scope;
 use super::operator_records::{ArgType, Value, bound, call_exprs};
 use super::records::Fields;
 
+/// A call's positional argument values, then its named ones with their names.
+type ArgumentValues = (Vec<Value>, Vec<(String, Value)>);
+
 impl<'a> Instantiator<'a> {
     /// A record value this module lowers, as its scalar fields; `None`: not one of its forms.
     pub(crate) fn operator_fields(
@@ -287,7 +290,7 @@ impl<'a> Instantiator<'a> {
         args: &'a FunctionArgs,
         scope: Scope,
         locals: &Locals,
-    ) -> Option<(Vec<Value>, Vec<(String, Value)>)> {
+    ) -> Option<ArgumentValues> {
         let (positional, named) = call_exprs(args)?;
         let mut p = Vec::new();
         for e in positional {

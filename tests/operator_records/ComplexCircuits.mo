@@ -11,6 +11,7 @@ package ComplexCircuits "Modelica's Complex (the MSL's Complex.mo) in equations 
     Complex c;
     Complex k "a Real times a Complex, converted through 'constructor'";
     Complex e;
+    Complex w "the library's constant j, qualified";
     Real m;
     Real r;
     Real ph;
@@ -23,6 +24,7 @@ package ComplexCircuits "Modelica's Complex (the MSL's Complex.mo) in equations 
     c = Modelica.ComplexMath.conj(b);
     k = (1 + time) * a;
     e = Modelica.ComplexMath.exp(Complex(0, time));
+    w = 2 * Modelica.ComplexMath.j;
     m = Modelica.ComplexMath.abs(b);
     r = Modelica.ComplexMath.real(a * Complex(time, 0));
     ph = Modelica.ComplexMath.arg(Modelica.ComplexMath.fromPolar(2, 0.5));
