@@ -9,6 +9,7 @@
 
 mod calls;
 pub mod catalogue;
+mod connectors;
 mod eval;
 mod instantiate;
 mod library;

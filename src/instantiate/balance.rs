@@ -232,8 +232,15 @@ impl<'a> Instantiator<'a> {
         set_equations + open
     }
 
-    /// One sum for a set of flows, one equation fewer than its variables for potentials.
+    /// One sum for a set of flows, one equation fewer than its variables for potentials,
+    /// one for each outside member of a set of streams (spec 15.2).
     fn set_count(&self, set: Vec<Element>) -> usize {
+        if set
+            .iter()
+            .any(|&(v, _)| self.flat.model.variable(v).connection == Connection::Stream)
+        {
+            return set.iter().filter(|(_, inside)| !inside).count();
+        }
         let mut vars: Vec<VarId> = set.into_iter().map(|(v, _)| v).collect();
         if vars
             .iter()

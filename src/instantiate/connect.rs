@@ -22,6 +22,8 @@ impl<'a> Instantiator<'a> {
     /// The connection sets of every pending `connect` (kept in `self.wiring.sets`), their
     /// equations, and `f = 0` for the open flows.
     pub(crate) fn connect_equations(&mut self) {
+        self.check_stream_connectors();
+        self.quiet_actual_streams();
         let connections = ConnectionSets::of(self.pending_joins());
         for set in connections.sets() {
             let origin = Origin {
@@ -31,6 +33,7 @@ impl<'a> Instantiator<'a> {
             self.one_set(&set.elements, origin);
         }
         self.open_flows(&connections);
+        self.in_stream_equations(&connections);
         self.wiring.sets = connections;
     }
 
@@ -70,8 +73,7 @@ impl<'a> Instantiator<'a> {
             .iter()
             .any(|(v, _)| self.flat.model.variable(*v).connection == Connection::Stream)
         {
-            self.unsupported("`stream` variables in connections", origin.span);
-            return;
+            return self.stream_set(set, origin);
         }
         let flow = set
             .iter()

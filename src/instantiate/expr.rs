@@ -246,8 +246,7 @@ impl<'a> Instantiator<'a> {
             return self.homotopy(args, scope, locals, span);
         }
         if name == "inStream" || name == "actualStream" {
-            let what = format!("`{name}` of `stream` variables");
-            return self.not_here(&what, span);
+            return self.stream_operator(&name, args, scope, locals, span);
         }
         if ARRAY_FUNCTIONS.contains(&name.as_str()) {
             return self.array_function(&name, args, scope, locals, span);

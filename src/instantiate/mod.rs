@@ -49,6 +49,8 @@ mod redeclare;
 mod resolve;
 mod rooms;
 mod rules;
+mod stream;
+mod stream_sets;
 mod structural;
 mod tree;
 mod types;
@@ -56,6 +58,7 @@ mod types;
 pub use error::{InstError, InstErrorKind, Unbalanced, suggestions};
 pub use function_derivatives::DerivativeFault;
 pub use rules::Rule;
+pub use stream::StreamFault;
 
 use crate::flat::FlatModel;
 use crate::library::{ClassId, ClassLoader, Library};

@@ -6,7 +6,7 @@ use std::cell::RefCell;
 use std::collections::{BTreeMap, BTreeSet};
 
 use super::tree::{Instance, InstanceId};
-use super::{connection_sets, equations, expr, inner_outer, overconstrained};
+use super::{connection_sets, equations, expr, inner_outer, overconstrained, stream};
 use crate::flat::{FlatModel, VarId};
 use crate::library::ClassId;
 use crate::syntax::ast::Span;
@@ -55,4 +55,6 @@ pub(crate) struct Wiring {
     pub(crate) sets: connection_sets::ConnectionSets,
     /// The virtual connection graph of overdetermined connectors (built on first use).
     pub(crate) graph: Option<overconstrained::Graph>,
+    /// The variables standing for `inStream` of stream variables (spec 15.2).
+    pub(crate) streams: stream::InStreams,
 }

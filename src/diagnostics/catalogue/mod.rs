@@ -13,6 +13,7 @@ pub struct Explanation {
 }
 
 mod calls;
+mod connectors;
 mod derivatives;
 mod evaluation;
 mod front_end;
@@ -40,6 +41,7 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
             .chain(rules::ENTRIES)
             .chain(derivatives::ENTRIES)
             .chain(calls::ENTRIES)
+            .chain(connectors::ENTRIES)
             .chain(tables::ENTRIES)
             .chain(simulation::ENTRIES)
             .chain(tools::ENTRIES)

@@ -1,0 +1,37 @@
+//! Words for the errors of stream connectors (spec 15, E0464-E0466). Reads the error;
+//! changes nothing.
+
+use super::words::Words;
+use crate::instantiate::StreamFault;
+
+pub(super) fn stream_words(fault: &StreamFault) -> Words {
+    match fault {
+        StreamFault::FlowCount {
+            connector,
+            stream,
+            flows,
+        } => {
+            let found = match flows.as_slice() {
+                [] => "no scalar flow variable".to_string(),
+                names => format!("{} scalar flow variables ({})", names.len(), names.join(", ")),
+            };
+            Words::new(format!(
+                "the stream connector `{connector}` has {found}, not exactly one"
+            ))
+            .label(format!("`{stream}` is a stream variable"))
+            .note("a connector with a `stream` variable has exactly one scalar `flow` variable, the flow that carries its streams (spec 15.1)")
+        }
+        StreamFault::NotAStream { operator, argument } => Words::new(format!(
+            "`{operator}` of {argument}, which is not a stream variable"
+        ))
+        .label("not a `stream` variable of a connector")
+        .note(format!(
+            "`{operator}(v)` takes one variable `v` declared with the `stream` prefix in a connector, or an array of them (spec 15.2, 15.3)"
+        )),
+        StreamFault::MixedSet { stream, other } => Words::new(format!(
+            "`connect` joins the stream variable `{stream}` to `{other}`, which is not a stream variable"
+        ))
+        .label("in this connection")
+        .note("stream variables connect only to stream variables (spec 9.3)"),
+    }
+}
