@@ -1,12 +1,12 @@
-//! Words for the errors of stream connectors (spec 15, E0464-E0466). Reads the error;
+//! Words for the errors of stream and expandable connectors (spec 15, 9.1.3: E0464-E0467). Reads the error;
 //! changes nothing.
 
 use super::words::Words;
-use crate::instantiate::StreamFault;
+use crate::instantiate::ConnectorFault;
 
-pub(super) fn stream_words(fault: &StreamFault) -> Words {
+pub(super) fn connector_words(fault: &ConnectorFault) -> Words {
     match fault {
-        StreamFault::FlowCount {
+        ConnectorFault::FlowCount {
             connector,
             stream,
             flows,
@@ -21,17 +21,22 @@ pub(super) fn stream_words(fault: &StreamFault) -> Words {
             .label(format!("`{stream}` is a stream variable"))
             .note("a connector with a `stream` variable has exactly one scalar `flow` variable, the flow that carries its streams (spec 15.1)")
         }
-        StreamFault::NotAStream { operator, argument } => Words::new(format!(
+        ConnectorFault::NotAStream { operator, argument } => Words::new(format!(
             "`{operator}` of {argument}, which is not a stream variable"
         ))
         .label("not a `stream` variable of a connector")
         .note(format!(
             "`{operator}(v)` takes one variable `v` declared with the `stream` prefix in a connector, or an array of them (spec 15.2, 15.3)"
         )),
-        StreamFault::MixedSet { stream, other } => Words::new(format!(
+        ConnectorFault::MixedSet { stream, other } => Words::new(format!(
             "`connect` joins the stream variable `{stream}` to `{other}`, which is not a stream variable"
         ))
         .label("in this connection")
         .note("stream variables connect only to stream variables (spec 9.3)"),
+        ConnectorFault::FlowInExpandable { connector, flow } => Words::new(format!(
+            "the expandable connector `{connector}` declares the flow variable `{flow}`"
+        ))
+        .label("a `flow` variable of an expandable connector")
+        .note("an expandable connector holds no flow variable of its own; it may hold connectors that have flows (spec 9.1.3)"),
     }
 }

@@ -12,7 +12,7 @@ pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
     let words = match &e.kind {
         K::Evaluation { what, error } => return evaluation(e, what, error),
         K::DerivativeAnnotation { function, fault } => derivative_words(function, fault),
-        K::Stream { fault } => super::connectors::stream_words(fault),
+        K::Connector { fault } => super::connectors::connector_words(fault),
         K::RuleBroken { rule, message } => Words::new(message.clone())
             .label("breaks this rule")
             .note(rule.statement()),

@@ -23,6 +23,7 @@ impl<'a> Instantiator<'a> {
     /// equations, and `f = 0` for the open flows.
     pub(crate) fn connect_equations(&mut self) {
         self.check_stream_connectors();
+        self.check_expandable_connectors();
         self.quiet_actual_streams();
         let connections = ConnectionSets::of(self.pending_joins());
         for set in connections.sets() {

@@ -129,8 +129,10 @@ pub enum InstErrorKind {
         function: String,
         fault: super::function_derivatives::DerivativeFault,
     },
-    /// A rule of stream connectors broken (spec 15, E0464-E0466).
-    Stream { fault: super::stream::StreamFault },
+    /// A rule of stream or expandable connectors broken (spec 15, 9.1.3: E0464-E0467).
+    Connector {
+        fault: super::stream::ConnectorFault,
+    },
     /// The evaluator failed on a value needed now (`what`: "an array size", ...).
     Evaluation {
         what: String,
@@ -158,7 +160,7 @@ impl InstError {
         match self.kind {
             InstErrorKind::RuleBroken { rule, .. } => rule.code(),
             InstErrorKind::DerivativeAnnotation { ref fault, .. } => fault.code(),
-            InstErrorKind::Stream { ref fault } => fault.code(),
+            InstErrorKind::Connector { ref fault } => fault.code(),
             InstErrorKind::UnknownClass { .. } => "E0401",
             InstErrorKind::UnknownName { .. } => "E0402",
             InstErrorKind::UnknownModifier { .. } => "E0403",

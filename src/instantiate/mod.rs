@@ -28,6 +28,7 @@ mod declaration;
 mod element_order;
 mod equations;
 mod error;
+mod expandable;
 mod expr;
 mod external_objects;
 mod flat_variables;
@@ -58,7 +59,7 @@ mod types;
 pub use error::{InstError, InstErrorKind, Unbalanced, suggestions};
 pub use function_derivatives::DerivativeFault;
 pub use rules::Rule;
-pub use stream::StreamFault;
+pub use stream::ConnectorFault;
 
 use crate::flat::FlatModel;
 use crate::library::{ClassId, ClassLoader, Library};

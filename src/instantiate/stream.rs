@@ -24,9 +24,10 @@ use super::expr::{Locals, Shaped};
 use super::modifier::Scope;
 use super::tree::{InstanceId, InstanceKind};
 
-/// A stream rule broken (spec 15), with its code.
+/// A rule of stream connectors (spec 15) or expandable connectors (spec 9.1.3) broken,
+/// with its code.
 #[derive(Clone, Debug, PartialEq)]
-pub enum StreamFault {
+pub enum ConnectorFault {
     /// A connector with a stream variable and not exactly one scalar flow variable (E0464).
     FlowCount {
         connector: String,
@@ -37,14 +38,17 @@ pub enum StreamFault {
     NotAStream { operator: String, argument: String },
     /// A stream variable joined by `connect` to one that is not a stream variable (E0466).
     MixedSet { stream: String, other: String },
+    /// An expandable connector that declares a flow variable itself (E0467).
+    FlowInExpandable { connector: String, flow: String },
 }
 
-impl StreamFault {
+impl ConnectorFault {
     pub fn code(&self) -> &'static str {
         match self {
-            StreamFault::FlowCount { .. } => "E0464",
-            StreamFault::NotAStream { .. } => "E0465",
-            StreamFault::MixedSet { .. } => "E0466",
+            ConnectorFault::FlowCount { .. } => "E0464",
+            ConnectorFault::NotAStream { .. } => "E0465",
+            ConnectorFault::MixedSet { .. } => "E0466",
+            ConnectorFault::FlowInExpandable { .. } => "E0467",
         }
     }
 }
@@ -102,11 +106,11 @@ impl<'a> Instantiator<'a> {
     }
 
     fn not_a_stream<T>(&mut self, operator: &str, argument: &str, span: Span) -> Option<T> {
-        let fault = StreamFault::NotAStream {
+        let fault = ConnectorFault::NotAStream {
             operator: operator.to_string(),
             argument: argument.to_string(),
         };
-        self.error(InstErrorKind::Stream { fault }, span);
+        self.error(InstErrorKind::Connector { fault }, span);
         None
     }
 

@@ -30,7 +30,7 @@ use crate::syntax::ast::{BinaryOp, Span, UnaryOp};
 use super::Instantiator;
 use super::connection_sets::{ConnectionSets, Element};
 use super::error::InstErrorKind;
-use super::stream::StreamFault;
+use super::stream::ConnectorFault;
 use super::tree::InstanceKind;
 
 /// The relative size of the smallest flow below which the mixing weights blend into equal
@@ -68,13 +68,13 @@ impl<'a> Instantiator<'a> {
             let path = &self.instance(connector).path;
             let name = &self.flat.model.variable(v).name;
             let stream = name.strip_prefix(&format!("{path}.")).unwrap_or(name);
-            let fault = StreamFault::FlowCount {
+            let fault = ConnectorFault::FlowCount {
                 connector: self.library.full_name(class),
                 stream: stream.to_string(),
                 flows: flows.into_iter().map(|(n, _)| n).collect(),
             };
             let span = self.flat.model.variable(v).origin.span;
-            self.error(InstErrorKind::Stream { fault }, span);
+            self.error(InstErrorKind::Connector { fault }, span);
         }
     }
 
@@ -86,11 +86,11 @@ impl<'a> Instantiator<'a> {
         if let Some(&(other, _)) = set.iter().find(|(v, _)| !is_stream(self, *v)) {
             let stream = set.iter().find(|(v, _)| is_stream(self, *v)).map(|e| e.0);
             let name = |v: VarId| self.flat.model.variable(v).name.clone();
-            let fault = StreamFault::MixedSet {
+            let fault = ConnectorFault::MixedSet {
                 stream: stream.map(name).unwrap_or_default(),
                 other: name(other),
             };
-            self.error(InstErrorKind::Stream { fault }, origin.span);
+            self.error(InstErrorKind::Connector { fault }, origin.span);
             return;
         }
         for &(q, inside) in set {

@@ -1,4 +1,5 @@
-//! Catalogue entries of stream connectors (E0464-E0466, spec 15).
+//! Catalogue entries of stream connectors (E0464-E0466, spec 15) and expandable connectors
+//! (E0467, spec 9.1.3).
 
 use super::Explanation;
 
@@ -43,5 +44,17 @@ pub const ENTRIES: &[Explanation] = &[
                   a.h = 1e3;\n  b.h = 2e3;\nend A;\n",
         fix: "Declare the variable `stream` in both connectors, or connect connectors of the \
               same kind.",
+    },
+    Explanation {
+        code: "E0467",
+        title: "a flow variable in an expandable connector",
+        explanation: "An expandable connector (a bus) shall not contain a component declared \
+                      with the prefix `flow` (spec 9.1.3): its elements are signals whose \
+                      connections make them equal. It may hold ordinary connectors, and those \
+                      may have flows.",
+        example: "expandable connector Bus\n  Real v;\n  flow Real i;\nend Bus;\n\nmodel A\n  \
+                  Bus bus;\nequation\n  bus.v = 1;\nend A;\n",
+        fix: "Put the flow in a connector of its own (`connector Pin Real v; flow Real i; end \
+              Pin;`) and declare a component of that connector in the bus.",
     },
 ];

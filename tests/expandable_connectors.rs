@@ -1,0 +1,75 @@
+//! Expandable connectors (spec 9.1.3) with the models of `tests/expandable/`: signals
+//! through the declared elements of a bus, a connector with a flow carried in a bus, an
+//! expandable connector declaring a flow (E0467) and an element added by `connect`
+//! (augmentation, not supported: E0402). Values are computed by hand. Runs the `hydrosim`
+//! binary as a user would.
+
+#[path = "common/results.rs"]
+mod results;
+use results::Results;
+
+#[path = "common/binary.rs"]
+mod binary;
+use binary::hydrosim;
+
+const BUSES: &str = "tests/expandable/Buses.mo";
+
+fn simulate(model: &str) -> Results {
+    let run = hydrosim(&["simulate", BUSES, "--model", model, "--stop", "1"]);
+    assert!(run.ok, "{model} failed:\n{}", run.stderr);
+    assert!(!run.stderr.contains("error["), "{}", run.stderr);
+    Results::from_csv(&run.stdout)
+}
+
+fn follows(r: &Results, column: &str, exact: impl Fn(f64) -> f64) {
+    let times = r.time();
+    assert!(times.len() >= 3, "{column}: too few rows");
+    for (t, x) in times.into_iter().zip(r.column(column)) {
+        let e = exact(t);
+        assert!(
+            (x - e).abs() <= 1e-12 * e.abs().max(1.0),
+            "{column} at {t}: {x}, not {e}"
+        );
+    }
+}
+
+/// The rendered errors of `hydrosim flatten` on `model`, which must have exactly `code`.
+fn refusal(model: &str, code: &str) -> String {
+    let run = hydrosim(&["flatten", BUSES, "--model", model]);
+    assert!(!run.ok, "{model} was accepted:\n{}", run.stdout);
+    let codes: Vec<&str> = run
+        .stderr
+        .match_indices("error[E")
+        .map(|(i, _)| &run.stderr[i + 6..i + 11])
+        .collect();
+    assert_eq!(codes, vec![code], "{}", run.stderr);
+    run.stderr
+}
+
+#[test]
+fn signals_pass_through_the_declared_elements_of_a_bus() {
+    let r = simulate("Buses.Declared");
+    follows(&r, "bus.speed", |t| 2.0 * t);
+    follows(&r, "gain.u", |t| 2.0 * t);
+    follows(&r, "bus.torque", |t| 6.0 * t);
+}
+
+#[test]
+fn a_connector_carried_in_a_bus_keeps_its_flow_sum() {
+    // r1 to 10 V and r2 to 0 V, both 2 ohm, meet at the bus pin: 5 V, 2.5 A through both.
+    let r = simulate("Buses.Powered");
+    follows(&r, "bus.pin.v", |_| 5.0);
+    follows(&r, "r2.p.i", |_| 2.5);
+    follows(&r, "r1.p.i", |_| -2.5);
+}
+
+#[test]
+fn an_expandable_connector_declares_no_flow() {
+    insta::assert_snapshot!("flow_in_expandable", refusal("Buses.WithFlow", "E0467"));
+}
+
+#[test]
+fn an_element_added_by_connect_is_refused() {
+    let text = refusal("Buses.Augmented", "E0402");
+    assert!(text.contains("bus.extra"), "{text}");
+}
