@@ -55,6 +55,17 @@ fn signals_pass_through_the_declared_elements_of_a_bus() {
 }
 
 #[test]
+fn a_declared_element_nothing_reaches_is_not_present() {
+    // spec 9.1.3: `bus.torque` is only potentially present; without it the model balances.
+    let r = simulate("Buses.Unused");
+    follows(&r, "gain.y", |t| 6.0 * t);
+    let run = hydrosim(&["flatten", BUSES, "--model", "Buses.Unused"]);
+    assert!(run.ok, "{}", run.stderr);
+    assert!(run.stdout.contains("'bus.speed'"), "{}", run.stdout);
+    assert!(!run.stdout.contains("torque"), "{}", run.stdout);
+}
+
+#[test]
 fn a_connector_carried_in_a_bus_keeps_its_flow_sum() {
     // r1 to 10 V and r2 to 0 V, both 2 ohm, meet at the bus pin: 5 V, 2.5 A through both.
     let r = simulate("Buses.Powered");

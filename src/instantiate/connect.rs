@@ -36,6 +36,7 @@ impl<'a> Instantiator<'a> {
         self.open_flows(&connections);
         self.in_stream_equations(&connections);
         self.wiring.sets = connections;
+        self.drop_absent_bus_elements();
     }
 
     /// The pairs of connector variables the pending `connect`s join, in the order written.

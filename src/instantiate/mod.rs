@@ -29,6 +29,7 @@ mod element_order;
 mod equations;
 mod error;
 mod expandable;
+mod expandable_absent;
 mod expr;
 mod external_objects;
 mod flat_variables;

@@ -208,7 +208,7 @@ impl<'a> Instantiator<'a> {
 }
 
 /// Applies `f` to every expression of an equation, nested equations included.
-fn for_each_expr(kind: &mut EquationKind, f: &impl Fn(&mut FlatExpr)) {
+pub(crate) fn for_each_expr(kind: &mut EquationKind, f: &impl Fn(&mut FlatExpr)) {
     match kind {
         EquationKind::Equal(a, b) => {
             f(a);
@@ -229,14 +229,21 @@ fn for_each_expr(kind: &mut EquationKind, f: &impl Fn(&mut FlatExpr)) {
                 .for_each(|e| for_each_expr(&mut e.kind, f));
         }
         EquationKind::When { branches } => {
-            for (_, equations) in branches {
+            for (condition, equations) in branches {
+                f(condition);
                 equations
                     .iter_mut()
                     .for_each(|e| for_each_expr(&mut e.kind, f));
             }
         }
-        EquationKind::Reinit(_, e) => f(e),
-        EquationKind::FlowSum(_) | EquationKind::Assert { .. } | EquationKind::Terminate(_) => {}
+        EquationKind::Reinit(_, e) | EquationKind::Terminate(e) => f(e),
+        EquationKind::Assert {
+            condition, message, ..
+        } => {
+            f(condition);
+            f(message);
+        }
+        EquationKind::FlowSum(_) => {}
     }
 }
 

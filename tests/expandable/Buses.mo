@@ -54,6 +54,15 @@ package Buses "Expandable connectors (spec 9.1.3): declared elements, and a flow
     connect(r2.p, bus.pin);
   end Powered;
 
+  model Unused "bus.torque is declared but never connected nor used: not present"
+    Sensor sensor;
+    Gain gain;
+    Bus bus;
+  equation
+    connect(sensor.y, bus.speed);
+    connect(bus.speed, gain.u);
+  end Unused;
+
   model WithFlow
     BadBus bus;
   equation
