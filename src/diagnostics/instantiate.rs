@@ -16,6 +16,7 @@ pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
             let (message, label, note) = fault.words();
             Words::new(message).label(label).note(note)
         }
+        K::Connector { fault } => super::connectors::connector_words(fault),
         K::RuleBroken { rule, message } => Words::new(message.clone())
             .label("breaks this rule")
             .note(rule.statement()),

@@ -14,6 +14,7 @@ pub struct Explanation {
 
 mod calls;
 mod class_extends;
+mod connectors;
 mod derivatives;
 mod evaluation;
 mod front_end;
@@ -45,6 +46,7 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
             .chain(calls::ENTRIES)
             .chain(class_extends::ENTRIES)
             .chain(operator_records::ENTRIES)
+            .chain(connectors::ENTRIES)
             .chain(tables::ENTRIES)
             .chain(language_rules::ENTRIES)
             .chain(simulation::ENTRIES)
