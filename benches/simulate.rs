@@ -112,7 +112,7 @@ fn per_call(n: usize, mut f: impl FnMut()) -> f64 {
 
 fn rhs_row(pairs: usize) {
     let (tape, tape_jvp, by_model, jv_tape, _) = rhs_cost(pairs, Backend::Tape);
-    let (jit, jit_jvp, by_jit, jv_jit, compile) = rhs_cost(pairs, Backend::Jit);
+    let (jit, jit_jvp, by_jit, jv_jit, compile) = rhs_cost(pairs, Backend::JitSync);
     let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
     assert_eq!(bits(&by_model), bits(&by_jit), "the backends' rhs differ");
     assert_eq!(bits(&jv_tape), bits(&jv_jit), "the backends' jvp differ");

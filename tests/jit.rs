@@ -47,7 +47,7 @@ fn run(source: &str, stop: f64, method: Method, backend: Backend) -> Option<Run>
 /// Both backends on `source`; returns whether it simulated at all.
 fn same_with_both(source: &str, stop: f64, method: Method) -> bool {
     let tape = run(source, stop, method, Backend::Tape);
-    let jit = run(source, stop, method, Backend::Jit);
+    let jit = run(source, stop, method, Backend::JitSync);
     if let Some(jit) = &jit {
         let notes: Vec<_> = jit
             .messages

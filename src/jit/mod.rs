@@ -20,6 +20,7 @@
 //! opt_level speed with constants at the entry, for equal run time within the noise).
 //! Reads the compiled model; writes only its tapes' native code.
 
+mod background;
 mod codegen;
 mod env;
 mod native;
@@ -30,6 +31,7 @@ mod tests;
 use std::collections::BTreeMap;
 use std::sync::{Arc, Mutex, Weak};
 
+pub use background::{Attachment, Background, Finished, compile_detached, start as background};
 pub use native::{NativeCode, PIECE, compile_tapes, compile_tapes_cut};
 
 use crate::runtime::CompiledModel;
@@ -40,9 +42,14 @@ use crate::symbolic::{NativeTape, Tape};
 pub enum Backend {
     /// The interpreter (`symbolic::tape_eval`).
     Tape,
-    /// Native code compiled by Cranelift (the default: faster, see `docs/performance.md`).
+    /// Native code compiled by Cranelift on a background thread, attached to each tape
+    /// when ready; until then the interpreter runs it (the default: ready at once, and
+    /// faster once attached; the same results, see `background`).
     #[default]
     Jit,
+    /// Native code compiled before the run starts (benches; notes name any tape left to
+    /// the interpreter).
+    JitSync,
 }
 
 /// Native code already compiled, by tape id: the copies of one compiled model a sweep runs
@@ -50,18 +57,42 @@ pub enum Backend {
 static COMPILED: Mutex<BTreeMap<u64, Weak<NativeCode>>> = Mutex::new(BTreeMap::new());
 
 /// Attaches native code of `backend` to every tape of `model` (or, for [`Backend::Tape`],
-/// removes it). Returns a note for each tape left to the interpreter, naming why.
+/// removes it; for [`Backend::Jit`], starts compiling it in the background). Returns a
+/// note for each tape left to the interpreter, naming why (none in the background).
 pub fn select(model: &mut CompiledModel, backend: Backend) -> Vec<String> {
-    let mut tapes: Vec<(String, &mut Tape)> = (model.segments.iter_mut().enumerate())
-        .map(|(i, s)| (format!("segment {i}"), &mut s.tape))
-        .collect();
-    tapes.push(("the discrete tape".to_string(), &mut model.discrete));
-    tapes.push(("the initial equations".to_string(), &mut model.initial));
-    if backend == Backend::Tape {
-        tapes.iter_mut().for_each(|(_, t)| t.set_native(None));
-        return Vec::new();
+    match backend {
+        Backend::Tape => {
+            named_tapes_mut(model).for_each(|(_, t)| t.set_native(None));
+            Vec::new()
+        }
+        Backend::JitSync => attach(named_tapes_mut(model).collect()),
+        Backend::Jit => {
+            drop(background::start(model));
+            Vec::new()
+        }
     }
-    attach(tapes)
+}
+
+/// Every tape of `model` with its name in notes: the segments', the discrete tape, the
+/// initial equations.
+fn named_tapes(model: &CompiledModel) -> Vec<(String, &Tape)> {
+    let segments = model.segments.iter().enumerate();
+    let mut tapes: Vec<(String, &Tape)> = segments
+        .map(|(i, s)| (format!("segment {i}"), &s.tape))
+        .collect();
+    tapes.push(("the discrete tape".to_string(), &model.discrete));
+    tapes.push(("the initial equations".to_string(), &model.initial));
+    tapes
+}
+
+/// [`named_tapes`], to change.
+fn named_tapes_mut(model: &mut CompiledModel) -> impl Iterator<Item = (String, &mut Tape)> {
+    let segments = model.segments.iter_mut().enumerate();
+    let segments = segments.map(|(i, s)| (format!("segment {i}"), &mut s.tape));
+    segments.chain([
+        ("the discrete tape".to_string(), &mut model.discrete),
+        ("the initial equations".to_string(), &mut model.initial),
+    ])
 }
 
 fn attach(mut tapes: Vec<(String, &mut Tape)>) -> Vec<String> {

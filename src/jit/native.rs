@@ -161,14 +161,43 @@ pub fn compile_tapes_cut(
     tapes: &[&Tape],
     piece: usize,
 ) -> Result<Vec<Result<Arc<NativeCode>, Unsupported>>, String> {
+    compile_tapes_with(tapes, piece, Threads::All)
+}
+
+/// Where the functions are compiled.
+pub enum Threads<'a> {
+    /// On rayon's pool, in parallel.
+    All,
+    /// One after another on the calling thread, stopping (`Err`) before the next one once
+    /// the function says so.
+    One(&'a dyn Fn() -> bool),
+}
+
+/// [`compile_tapes_cut`] on `threads`.
+pub fn compile_tapes_with(
+    tapes: &[&Tape],
+    piece: usize,
+    threads: Threads,
+) -> Result<Vec<Result<Arc<NativeCode>, Unsupported>>, String> {
     let isa = host_isa()?;
     let mut module = JITModule::new(JITBuilder::with_isa(isa.clone(), default_libcall_names()));
     let splits: Vec<Split> = tapes.iter().map(|t| split(&t.program(), piece)).collect();
     let jobs = declare(&mut module, &splits)?;
-    let codes: Vec<Result<Code, Unsupported>> = jobs
-        .par_iter()
-        .map(|job| compile_job(&isa, tapes[job.tape], &splits[job.tape], job))
-        .collect();
+    let one = |job: &Job| compile_job(&isa, tapes[job.tape], &splits[job.tape], job);
+    let codes: Vec<Result<Code, Unsupported>> = match threads {
+        Threads::All => jobs.par_iter().map(one).collect(),
+        Threads::One(stop) => {
+            let mut codes = Vec::with_capacity(jobs.len());
+            for job in &jobs {
+                if stop() {
+                    drop(Memory(Some(module)));
+                    return Err("stopped".to_string());
+                }
+                codes.push(one(job));
+            }
+            codes
+        }
+    };
     let mut failed: Vec<Option<Unsupported>> = vec![None; tapes.len()];
     for (job, code) in jobs.iter().zip(codes) {
         let defined = code.and_then(|c| {

@@ -31,8 +31,11 @@ impl MethodArg {
 pub enum BackendArg {
     /// The tape interpreter: portable, the reference.
     Tape,
-    /// The tapes compiled to native code by Cranelift (default: faster).
+    /// The tapes compiled to native code by Cranelift in the background while the run
+    /// starts on the interpreter (default: ready at once, faster once attached).
     Jit,
+    /// The native code compiled before the run starts.
+    JitSync,
 }
 
 #[derive(clap::Args, Clone, Debug)]
@@ -71,6 +74,7 @@ impl RunArgs {
             backend: match self.backend {
                 BackendArg::Tape => crate::jit::Backend::Tape,
                 BackendArg::Jit => crate::jit::Backend::Jit,
+                BackendArg::JitSync => crate::jit::Backend::JitSync,
             },
             sets: self.sets.clone(),
             ..SimulateOptions::default()

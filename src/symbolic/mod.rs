@@ -34,6 +34,7 @@ pub use node::{Const, Crossing, ExprId, Fn1, Fn2, Node, Relation};
 pub use print::{to_text, to_text_with};
 pub use tape::{DelayInfo, Instr, Op, Program, RelationInfo, SampleInfo, Step, Tape, TapeError};
 pub use tape_eval::{
-    Ctx, EvalError, Mode, NativeTape, Scratch, crossing, fn1_tangent, fn2_tangent, pow_tangent,
+    Ctx, EvalError, Mode, NativeSlot, NativeTape, Scratch, WeakSlot, crossing, fn1_tangent,
+    fn2_tangent, pow_tangent,
 };
 pub use walk::{contains, eval_reference, reachable, reachable_read, substitute};

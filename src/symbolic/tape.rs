@@ -17,7 +17,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use super::expr_graph::ExprGraph;
 use super::node::{Crossing, ExprId, Fn1, Fn2, Node, Relation};
-use super::tape_eval::NativeTape;
+use super::tape_eval::{NativeSlot, NativeTape};
 
 /// One step of a tape program, run in order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -135,8 +135,8 @@ pub struct Tape {
     samples: Vec<SampleInfo>,
     delays: Vec<DelayInfo>,
     deps: Vec<Vec<u32>>,
-    /// Native code for this tape (the `jit` backend): when set, evaluation runs it.
-    pub(super) native: Option<Arc<dyn NativeTape>>,
+    /// Native code for this tape (the `jit` backend): when filled, evaluation runs it.
+    pub(super) native: NativeSlot,
 }
 
 static NEXT_TAPE: AtomicU64 = AtomicU64::new(1);
@@ -210,13 +210,20 @@ impl Tape {
         self.id
     }
 
-    /// Runs `native` in place of the interpreter from now on (`None`: the interpreter).
+    /// Runs `native` in place of the interpreter from now on (`None`: the interpreter),
+    /// in a slot of its own (the clones keep theirs).
     pub fn set_native(&mut self, native: Option<Arc<dyn NativeTape>>) {
-        self.native = native;
+        self.native = NativeSlot::new(native);
     }
 
     pub fn is_native(&self) -> bool {
-        self.native.is_some()
+        self.native.get().is_some()
+    }
+
+    /// The slot the native code is run from, shared with the tape's clones: filled later
+    /// (from another thread), it switches them all to the native code.
+    pub fn native_slot(&self) -> &NativeSlot {
+        &self.native
     }
 }
 
@@ -259,7 +266,7 @@ impl<'a> Compiler<'a> {
             samples: Vec::new(),
             delays: Vec::new(),
             deps: Vec::new(),
-            native: None,
+            native: NativeSlot::default(),
         };
         Compiler {
             g,

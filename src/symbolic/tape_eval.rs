@@ -6,6 +6,8 @@
 //! So a delay or user function in an unselected branch is still called.
 
 use std::f64::consts::LN_10;
+use std::sync::atomic::{AtomicBool, Ordering as AtomicOrdering};
+use std::sync::{Arc, OnceLock, Weak};
 
 use super::expr_graph::{apply_fn1, apply_fn2, relation_holds};
 use super::node::Relation;
@@ -139,6 +141,59 @@ pub trait NativeTape: Send + Sync + std::fmt::Debug {
     );
 }
 
+/// A tape's native code: shared by the tape and its clones, filled at most once, possibly
+/// by another thread while the tape runs (`jit`'s background compile). Each evaluation
+/// reads it once, so it runs wholly native or wholly interpreted.
+#[derive(Clone, Debug, Default)]
+pub struct NativeSlot(Arc<SlotState>);
+
+#[derive(Debug, Default)]
+struct SlotState {
+    code: OnceLock<Arc<dyn NativeTape>>,
+    /// A background compile for this slot has been started.
+    requested: AtomicBool,
+}
+
+/// A slot seen from a compile that must not keep it alive.
+#[derive(Clone, Debug)]
+pub struct WeakSlot(Weak<SlotState>);
+
+impl NativeSlot {
+    /// A new slot holding `code`, or empty.
+    pub fn new(code: Option<Arc<dyn NativeTape>>) -> NativeSlot {
+        let slot = NativeSlot::default();
+        if let Some(code) = code {
+            let _ = slot.0.code.set(code);
+        }
+        slot
+    }
+
+    pub fn get(&self) -> Option<&Arc<dyn NativeTape>> {
+        self.0.code.get()
+    }
+
+    /// Marks a compile for this slot as started: false if one already was.
+    pub fn request(&self) -> bool {
+        !self.0.requested.swap(true, AtomicOrdering::AcqRel)
+    }
+
+    pub fn downgrade(&self) -> WeakSlot {
+        WeakSlot(Arc::downgrade(&self.0))
+    }
+}
+
+impl WeakSlot {
+    /// Fills the slot if a tape still holds it and it is empty: whether it did.
+    pub fn fill(&self, code: Arc<dyn NativeTape>) -> bool {
+        (self.0.upgrade()).is_some_and(|slot| slot.code.set(code).is_ok())
+    }
+
+    /// Every tape holding the slot has been dropped.
+    pub fn is_dropped(&self) -> bool {
+        self.0.strong_count() == 0
+    }
+}
+
 /// Register storage for evaluating a tape, reused across evaluations so that evaluating
 /// allocates nothing. Made for one tape; given another, it reinitialises itself.
 #[derive(Clone, Debug, Default)]
@@ -211,7 +266,7 @@ impl Tape {
         ctx: &mut Ctx,
     ) -> Result<(), EvalError> {
         self.check(values.len(), outputs.len(), ctx)?;
-        if let Some(native) = &self.native {
+        if let Some(native) = self.native.get() {
             native.eval(values, outputs, None, ctx);
             return Ok(());
         }
@@ -233,7 +288,7 @@ impl Tape {
     ) -> Result<(), EvalError> {
         self.check(values.len(), outputs.len(), ctx)?;
         need("crossings", self.relations().len(), crossings.len())?;
-        if let Some(native) = &self.native {
+        if let Some(native) = self.native.get() {
             native.eval(values, outputs, Some(crossings), ctx);
             return Ok(());
         }
@@ -353,7 +408,7 @@ impl Tape {
         self.check(values.len(), outputs.len(), ctx)?;
         need("tangents", self.n_slots, tangents.len())?;
         need("output tangents", self.n_outputs, output_tangents.len())?;
-        if let Some(native) = &self.native {
+        if let Some(native) = self.native.get() {
             native.eval_tangent(values, tangents, outputs, output_tangents, ctx);
             return Ok(());
         }
