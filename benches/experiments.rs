@@ -13,14 +13,20 @@
 //!     run's wall time per step, and per right-hand side and state (the whole run's time
 //!     divided, linear algebra included; benches/simulate.rs times the right-hand side alone).
 //!
-//! Compile stages: flatten, analyse, compile to tapes, native code (`jit::select`), each
-//! the CPU time of this process, all its threads (the native code is compiled on rayon's
-//! threads; best of 3; the last two columns are the total in CPU and in wall time, which
-//! on a shared machine also counts other processes' turns).
+//! Compile stages, best of 3: flatten, analyse, compile to tapes (the CPU time of this
+//! thread), native code compiled before the run (`--backend jit-sync`, the CPU time of the
+//! process: it compiles on rayon's threads), and the total to ready-to-run that way; then
+//! `--backend jit` (the default): starting the background compile ("spawn", this thread;
+//! the bench then waits for the compile, untimed, before the next stage) and the total to
+//! ready-to-run, the solver then starting on the interpreter, in CPU and wall time (which on
+//! a shared machine also counts other processes' turns).
 //! `CHAIN_MIN` (default 10) is the first chain length; `CHAIN_SIMULATE=0` skips the runs.
-//! Runs: best of `RUNS` (default 1: the runs are long). `BACKEND=tape` leaves the tapes to
-//! the interpreter (the "jit" column is then the time to drop no native code, and the runs
-//! are the interpreter's): whether the native code pays for a short run.
+//! Runs: best of `RUNS` (default 1: the runs are long); in (a) one run on each backend
+//! (`tape`, `jit` with the native code attached when ready, `jit-sync`), in (b) on
+//! `BACKEND` (`tape`, `jit-sync`, else `jit`). The wall time (and the CPU time of this
+//! thread, which leaves out the background compile and rayon's threads) of a run is
+//! `pipeline::simulate` from the flat model: analysis, compilation, native code as the
+//! backend does it, and the run.
 
 use std::io;
 use std::time::{Duration, Instant};
@@ -33,10 +39,11 @@ use hydrosim::jit::{self, Backend};
 use hydrosim::pipeline::{self, LibraryOptions, SimulateOptions};
 use hydrosim::solve::Stats;
 
-/// The backend of the stages and runs: `BACKEND=tape`, else the default (native code).
+/// The backend of the chain's runs: `BACKEND=tape|jit-sync`, else the default.
 fn backend() -> Backend {
     match std::env::var("BACKEND").as_deref() {
         Ok("tape") => Backend::Tape,
+        Ok("jit-sync") => Backend::JitSync,
         _ => Backend::Jit,
     }
 }
@@ -81,27 +88,33 @@ impl std::ops::Add for Cost {
     }
 }
 
-/// The CPU time this process has run, over all its threads (`CLOCK_PROCESS_CPUTIME_ID`).
-fn process_cpu() -> Duration {
+/// The CPU time of `clock`: `CLOCK_PROCESS_CPUTIME_ID` (all threads) or
+/// `CLOCK_THREAD_CPUTIME_ID` (this one).
+fn cpu_time(clock: libc::clockid_t) -> Duration {
     let mut t = libc::timespec {
         tv_sec: 0,
         tv_nsec: 0,
     };
     // SAFETY: `t` is a valid timespec for the call to write.
-    let rc = unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut t) };
+    let rc = unsafe { libc::clock_gettime(clock, &mut t) };
     assert_eq!(rc, 0, "clock_gettime");
     Duration::new(t.tv_sec as u64, t.tv_nsec as u32)
 }
 
-/// `f` timed: its result and cost.
-fn timed<T>(f: impl FnOnce() -> T) -> (T, Cost) {
-    let (clock, cpu) = (Instant::now(), process_cpu());
+/// `f` timed on the CPU clock `clock`: its result and cost.
+fn timed_on<T>(clock: libc::clockid_t, f: impl FnOnce() -> T) -> (T, Cost) {
+    let (wall, cpu) = (Instant::now(), cpu_time(clock));
     let value = f();
     let cost = Cost {
-        wall: clock.elapsed(),
-        cpu: process_cpu() - cpu,
+        wall: wall.elapsed(),
+        cpu: cpu_time(clock) - cpu,
     };
     (value, cost)
+}
+
+/// `f` timed on this thread's CPU clock.
+fn timed<T>(f: impl FnOnce() -> T) -> (T, Cost) {
+    timed_on(libc::CLOCK_THREAD_CPUTIME_ID, f)
 }
 
 /// The least of each field over the runs.
@@ -113,34 +126,46 @@ fn least(costs: &[Cost]) -> Cost {
 }
 
 /// The compile stages of one model, file to ready-to-run: (flatten, analyse, compile to
-/// tapes, native code of the tapes), best of 3 each.
-fn stages(flatten: impl Fn() -> FlatModel) -> (FlatModel, [Cost; 4]) {
+/// tapes, native code of the tapes before the run, starting its background compile), best
+/// of 3 each.
+fn stages(flatten: impl Fn() -> FlatModel) -> (FlatModel, [Cost; 5]) {
     let mut runs = Vec::new();
     let mut flat = None;
     for _ in 0..3 {
         let (f, load) = timed(&flatten);
         let (analysis, analyse) = timed(|| pipeline::analyse(&f).unwrap());
         let (mut compiled, compile) = timed(|| pipeline::compile(&f, &analysis).unwrap());
-        let (notes, jit) = timed(|| jit::select(&mut compiled, backend()));
+        let process = libc::CLOCK_PROCESS_CPUTIME_ID;
+        let (notes, sync) = timed_on(process, || jit::select(&mut compiled, Backend::JitSync));
         assert!(notes.is_empty(), "{notes:?}");
-        runs.push([load, analyse, compile, jit]);
+        let fresh = pipeline::compile(&f, &analysis).unwrap();
+        let (background, spawn) = timed(|| jit::background(&fresh));
+        let finished = background.join();
+        assert!(matches!(finished, jit::Finished::Attached { ref notes, .. } if notes.is_empty()));
+        runs.push([load, analyse, compile, sync, spawn]);
         flat = Some(f);
     }
     let best = std::array::from_fn(|k| least(&runs.iter().map(|r| r[k]).collect::<Vec<_>>()));
     (flat.unwrap(), best)
 }
 
-/// The stage columns: CPU ms of each stage, then the total in CPU and wall ms.
-fn stage_columns(costs: &[Cost; 4]) -> String {
-    let total = costs.iter().fold(Cost::default(), |a, &c| a + c);
+/// The stage columns: CPU ms of each stage and the total with the native code compiled
+/// first; the background compile's start and the total to ready-to-run with it, in CPU
+/// and wall ms.
+fn stage_columns(costs: &[Cost; 5]) -> String {
+    let sum = |c: &[Cost]| c.iter().fold(Cost::default(), |a, &c| a + c);
+    let (sync, ready) = (sum(&costs[..4]), sum(&costs[..3]) + costs[4]);
     let mut s = String::new();
-    for c in costs {
+    for c in &costs[..4] {
         s += &format!(" {:>9.2}", ms(c.cpu));
     }
-    s + &format!(" {:>9.2} {:>9.2}", ms(total.cpu), ms(total.wall))
+    s += &format!(" {:>9.2} {:>9.3}", ms(sync.cpu), ms(costs[4].cpu));
+    s + &format!(" {:>9.2} {:>9.2}", ms(ready.cpu), ms(ready.wall))
 }
 
-const STAGE_HEADER: [&str; 6] = ["flat", "analyse", "compile", "jit", "total", "wall"];
+const STAGE_HEADER: [&str; 8] = [
+    "flat", "analyse", "compile", "jit-sync", "total", "spawn", "ready", "wall",
+];
 
 fn stage_header() -> String {
     STAGE_HEADER.iter().map(|h| format!(" {h:>9}")).collect()
@@ -148,24 +173,28 @@ fn stage_header() -> String {
 
 /// One run of `flat` up to `stop` (rows every `interval`, or the experiment's), every
 /// column formatted and discarded: its statistics and wall time.
-fn simulate(flat: &FlatModel, stop: f64, interval: Option<f64>) -> (Stats, Duration) {
+fn simulate(flat: &FlatModel, stop: f64, interval: Option<f64>, backend: Backend) -> (Stats, Cost) {
     let so = SimulateOptions {
         stop: Some(stop),
         interval,
-        backend: backend(),
+        backend,
         ..SimulateOptions::default()
     };
-    let mut best: Option<(Stats, Duration)> = None;
+    let mut costs = Vec::new();
+    let mut stats = None;
     for _ in 0..env("RUNS", 1usize) {
-        let clock = Instant::now();
-        let outcome = pipeline::simulate(flat.clone(), &so, &mut io::sink()).unwrap();
-        let wall = clock.elapsed();
+        let (outcome, cost) =
+            timed(|| pipeline::simulate(flat.clone(), &so, &mut io::sink()).unwrap());
         assert!(outcome.failure.is_none(), "{:?}", outcome.failure);
-        if best.as_ref().is_none_or(|b| wall < b.1) {
-            best = Some((outcome.stats, wall));
-        }
+        costs.push(cost);
+        stats = Some(outcome.stats);
     }
-    best.unwrap()
+    (stats.unwrap(), least(&costs))
+}
+
+/// A run's wall and CPU ms (this thread's: the background compile and rayon's not).
+fn run_columns(c: Cost) -> String {
+    format!(" {:>7.1}/{:<7.1}", ms(c.wall), ms(c.cpu))
 }
 
 fn library_class(name: &str) -> FlatModel {
@@ -179,26 +208,32 @@ fn experiments_table() {
     let cap: f64 = env("STOP", 0.05);
     println!("(a) shipped experiments: compile stages (CPU ms, best of 3) and a run of <= {cap} s");
     println!(
-        "  {:<38}{} | {:>7} {:>8} {:>8} {:>9} {:>8}",
+        "  {:<38}{} | {:>7} {:>8} {:>8} {:>15} {:>15} {:>15}",
         "experiment",
         stage_header(),
         "sim s",
         "steps",
         "rhs",
-        "wall ms",
-        "x real"
+        "tape wall/cpu",
+        "jit wall/cpu",
+        "sync wall/cpu"
     );
     for name in experiments() {
         let (flat, costs) = stages(|| library_class(&name));
         let stop = flat.experiment.stop_time.unwrap_or(1.0).min(cap);
-        let (stats, wall) = simulate(&flat, stop, None);
+        let (stats, tape) = simulate(&flat, stop, None, Backend::Tape);
+        let (jit, background) = simulate(&flat, stop, None, Backend::Jit);
+        let (sync, sync_wall) = simulate(&flat, stop, None, Backend::JitSync);
+        assert_eq!((jit.steps, jit.rhs_evals), (stats.steps, stats.rhs_evals));
+        assert_eq!((sync.steps, sync.rhs_evals), (stats.steps, stats.rhs_evals));
         println!(
-            "  {name:<38}{} | {stop:>7.3} {:>8} {:>8} {:>9.1} {:>8.4}",
+            "  {name:<38}{} | {stop:>7.3} {:>8} {:>8} {} {} {}",
             stage_columns(&costs),
             stats.steps,
             stats.rhs_evals,
-            ms(wall),
-            stop / wall.as_secs_f64()
+            run_columns(tape),
+            run_columns(background),
+            run_columns(sync_wall)
         );
     }
 }
@@ -227,7 +262,8 @@ fn chain_table() {
             n *= 10;
             continue;
         }
-        let (stats, wall) = simulate(&flat, 5e-3, Some(5e-3));
+        let (stats, cost) = simulate(&flat, 5e-3, Some(5e-3), backend());
+        let wall = cost.wall;
         let per_step = wall.as_secs_f64() / stats.steps.max(1) as f64;
         let per_rhs = wall.as_secs_f64() / stats.rhs_evals.max(1) as f64;
         println!(
