@@ -10,6 +10,7 @@ use std::sync::Arc;
 
 use proptest::prelude::*;
 
+use super::native::{Threads, compile_tapes_with};
 use super::split::{LOCAL, split};
 use super::{compile_tapes, compile_tapes_cut};
 use crate::symbolic::testgen::{self, NVARS, op};
@@ -178,4 +179,41 @@ fn a_tape_is_cut_into_bounded_pieces_sharing_only_what_crosses() {
     numbers.sort_unstable();
     assert_eq!(numbers, (0..s.spilled as u32).collect::<Vec<_>>());
     assert!(s.spilled > 0);
+}
+
+/// Compiled one function after another (the background compile's way), a tape gives the
+/// bits it gives compiled in parallel; asked to stop, the compile stops before its first
+/// function. Filled later, a tape's slot switches its clones to the native code too.
+#[test]
+fn a_sequential_compile_gives_the_same_code_and_stops_when_asked() {
+    let prog: Vec<testgen::Op> = (0..30u16)
+        .map(|i| ((i * 5) as u8, i, i / 2, i / 3, 0.5))
+        .collect();
+    let mut g = ExprGraph::new();
+    let ids = testgen::build(&mut g, &prog, true);
+    let tape = Tape::compile(&g, &steps_of(&ids), &testgen::slot_of).unwrap();
+    let go = || false;
+    let one = compile_tapes_with(&[&tape], 4, Threads::One(&go))
+        .unwrap()
+        .remove(0)
+        .unwrap();
+    let stop = || true;
+    let stopped = compile_tapes_with(&[&tape], 4, Threads::One(&stop));
+    assert!(stopped.is_err());
+    let clone = tape.clone();
+    assert!(!clone.is_native());
+    let slot = tape.native_slot().downgrade();
+    assert!(slot.fill(one as Arc<dyn NativeTape>));
+    assert!(clone.is_native() && tape.is_native());
+    let xs = [0.3, -0.7, 1.1, 0.0, 2.0, -1.5, 0.25];
+    let mut interpreted = tape.clone();
+    interpreted.set_native(None);
+    for mode in [Mode::Event, Mode::Continuous] {
+        assert_eq!(
+            run(&clone, &xs, mode, false, None),
+            run(&interpreted, &xs, mode, false, None)
+        );
+    }
+    drop((tape, clone));
+    assert!(slot.is_dropped());
 }
