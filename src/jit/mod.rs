@@ -6,6 +6,8 @@
 //! oracle: the native code computes the same IEEE operations in the same order (Cranelift
 //! neither fuses multiply-adds nor reassociates), and everything not inline calls the
 //! interpreter's own functions (`env`), so both agree bit for bit (`tests/jit.rs`).
+//! The default backend compiles in the background while the run starts on the interpreter
+//! and attaches the code to each tape when ready (`background`); `jit-sync` compiles first.
 //!
 //! Shape, chosen by measurement (benches/simulate.rs, the orifice/volume chain): per tape
 //! and kind (values; values with tangents) one function, registers as SSA values; a tape
