@@ -109,9 +109,10 @@ impl<'a> Instantiator<'a> {
         in_bus
     }
 
-    /// Whether a scalar instance lies inside an expandable connector.
-    fn in_expandable(&self, id: InstanceId) -> bool {
-        let mut at = self.instance(id).parent;
+    /// Whether an instance is, or lies inside, an expandable connector (also used by the
+    /// connection rules: a bus variable takes its causality from what it connects to).
+    pub(crate) fn in_expandable(&self, id: InstanceId) -> bool {
+        let mut at = Some(id);
         while let Some(p) = at {
             if let InstanceKind::Composite { class, .. } = self.instance(p).kind
                 && self

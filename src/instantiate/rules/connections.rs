@@ -173,23 +173,6 @@ impl<'a> Instantiator<'a> {
         }
     }
 
-    /// Whether an instance lies in an expandable connector.
-    fn in_expandable(&self, id: InstanceId) -> bool {
-        let mut at = Some(id);
-        while let Some(i) = at.filter(|&i| self.within_connector(i) || i == id) {
-            if let InstanceKind::Composite { class, .. } = self.instance(i).kind
-                && self
-                    .library
-                    .def(class)
-                    .is_some_and(|d| d.kind == ClassKind::ExpandableConnector)
-            {
-                return true;
-            }
-            at = self.instance(i).parent;
-        }
-        false
-    }
-
     /// Whether an instance is an input (itself or through its connector) of a connector
     /// declared public.
     fn is_public_input(&self, mut id: InstanceId) -> bool {
