@@ -11,10 +11,13 @@
 //! A when-statement at the top of the section becomes a when-equation on the variables
 //! it assigns, which start from `pre(v)` inside it (spec 11.2.7). Statements that do not
 //! lower this way (`while`, `break`, `return`, calls other than `assert` or a top-level
-//! `terminate`, several outputs, a when-statement inside another statement) are refused
+//! `terminate`, a when-statement inside another statement) are refused
 //! with E0405 naming the statement; a top-level call statement of parameters only (a
 //! table check) is run when compiling instead. An `assert` inside an if-statement is checked when
-//! its branch is taken.
+//! its branch is taken. An if-statement whose conditions are known when compiling runs
+//! only the branch they choose; `(a, b) := f(x)` assigns each target its output (one
+//! flat function per scalar of an output, `output_selection`); a when-condition that is a
+//! vector acts on each element.
 //!
 //! Reads the instance tree and the flat variables; appends equations to `out` and errors.
 
@@ -132,6 +135,11 @@ impl<'a> Instantiator<'a> {
                 state.nested -= 1;
                 done
             }
+            StatementKind::MultiAssign {
+                targets,
+                function,
+                args,
+            } => self.multi_assignment(targets, function, args, s.span, (scope, locals), state),
             StatementKind::When { branches } if state.nested == 0 && !state.in_when => {
                 self.when_statement(branches, scope, locals, state)
             }
@@ -236,6 +244,9 @@ impl<'a> Instantiator<'a> {
         locals: &Locals,
         state: &mut State,
     ) -> Option<()> {
+        if let Some(chosen) = self.decided_statements(branches, otherwise, scope, locals) {
+            return self.statements(chosen, scope, locals, state);
+        }
         let base = state.whens.len();
         let mut outcomes = Vec::new();
         for (condition, body) in branches {
@@ -318,8 +329,14 @@ impl<'a> Instantiator<'a> {
     ) -> Option<()> {
         let mut flat = Vec::new();
         for (condition, body) in branches {
-            let c = self.translate_scalar(condition, scope, locals)?;
-            let c = self.current(c, state);
+            // `when {a, b}` (or a Boolean vector) acts when any element becomes true: one
+            // branch per element with the same body (spec 11.2.7, as in equations).
+            let conditions = self.translate(condition, scope, locals)?;
+            if conditions.dims.len() > 1 {
+                let what = "a when-condition that is a Boolean matrix";
+                self.unsupported(what, condition.span);
+                return None;
+            }
             let mut inner = State {
                 values: state.values.clone(),
                 in_when: true,
@@ -336,7 +353,7 @@ impl<'a> Instantiator<'a> {
                 self.unsupported(what, condition.span);
                 return None;
             }
-            let equations = inner
+            let equations: Vec<crate::flat::Equation> = inner
                 .order
                 .iter()
                 .map(|v| crate::flat::Equation {
@@ -345,9 +362,61 @@ impl<'a> Instantiator<'a> {
                 })
                 .collect();
             state.when_assigned.extend(inner.order.iter().copied());
-            flat.push((c, equations));
+            for c in conditions.elements {
+                flat.push((self.current(c, state), equations.clone()));
+            }
         }
         state.whens.push(EquationKind::When { branches: flat });
+        Some(())
+    }
+
+    /// The branch of an if-statement whose conditions up to it are known when compiling
+    /// (`if size(table, 1) > 1 then`): only it is executed, as for if-equations.
+    fn decided_statements(
+        &mut self,
+        branches: &'a [(crate::syntax::ast::Expr, Vec<Statement>)],
+        otherwise: Option<&'a [Statement]>,
+        scope: Scope,
+        locals: &Locals,
+    ) -> Option<&'a [Statement]> {
+        let (errors, uses) = (self.errors.len(), self.structural_uses.len());
+        for (condition, body) in branches {
+            let known = self.structural(condition, scope, locals, "a condition");
+            self.errors.truncate(errors);
+            match known {
+                Some(crate::eval::Value::Boolean(true)) => return Some(body),
+                Some(crate::eval::Value::Boolean(false)) => continue,
+                _ => {
+                    self.structural_uses.truncate(uses);
+                    return None;
+                }
+            }
+        }
+        Some(otherwise.unwrap_or_default())
+    }
+
+    /// `(a, , b) := f(x)`: each target variable assigned its element of its output.
+    fn multi_assignment(
+        &mut self,
+        targets: &'a [Option<crate::syntax::ast::Expr>],
+        function: &'a crate::syntax::ast::ComponentRef,
+        args: &'a crate::syntax::ast::FunctionArgs,
+        span: crate::syntax::ast::Span,
+        (scope, locals): (Scope, &Locals),
+        state: &mut State,
+    ) -> Option<()> {
+        let pairs = self.tuple_call(targets, function, args, span, scope, locals)?;
+        let mut assigned = Vec::new();
+        for (t, e) in pairs {
+            let FlatExpr::Var(v) = t else {
+                self.unsupported("an assignment to something other than a variable", span);
+                return None;
+            };
+            assigned.push((v, self.current(e, state)));
+        }
+        for (v, e) in assigned {
+            state.assign(v, e);
+        }
         Some(())
     }
 

@@ -1,7 +1,8 @@
 //! One component declaration -> its instances: the type, the array dimensions, the
 //! prefixes and the modifier of each element, checked against the depth and size limits
 //! (an error recorded instead of instances when a limit is passed or the type or size
-//! cannot be found). Called by the instance tree (`tree`) for each declaration.
+//! cannot be found); an array of size 0 has no instances and is only recorded with its
+//! dimensions. Called by the instance tree (`tree`) for each declaration.
 //!
 //! Reads the library through the instantiator's lookups; adds instances to the arena.
 
@@ -51,6 +52,11 @@ impl<'a> Instantiator<'a> {
         };
         if self.too_large(&dims, decl) {
             self.tree.broken.push((parent, decl.name.name.clone()));
+            return;
+        }
+        if dims.contains(&0) {
+            let key = (parent, decl.name.name.clone());
+            self.tree.empty_arrays.insert(key, dims);
             return;
         }
         let description: String = decl
@@ -107,7 +113,9 @@ impl<'a> Instantiator<'a> {
             instance: Some(parent),
             class,
         };
-        let dims = self.dimensions(&subscripts, modifier.value.as_ref(), scope, decl.span);
+        let own = (parent, decl.name.name.as_str());
+        let binding = modifier.value.as_ref();
+        let dims = self.dimensions(own, &subscripts, binding, scope, decl.span);
         Some((kind?, dims?, modifier))
     }
 

@@ -75,6 +75,13 @@ impl<'a> Instantiator<'a> {
         };
         match &e.kind {
             ast::EquationKind::Simple { lhs, rhs } => {
+                if let ast::ExprKind::Tuple(targets) = &lhs.kind {
+                    let pairs = self.tuple_equation(targets, rhs, scope, locals);
+                    for (a, b) in pairs.unwrap_or_default() {
+                        push(out, EquationKind::Equal(a, b));
+                    }
+                    return;
+                }
                 if let Some(pairs) = self.record_equation(lhs, rhs, scope, locals, e.span) {
                     for (a, b) in pairs.into_iter().flatten() {
                         push(out, EquationKind::Equal(a, b));
@@ -87,6 +94,17 @@ impl<'a> Instantiator<'a> {
                 ) else {
                     return;
                 };
+                if l.dims != r.dims && r.dims.is_empty() {
+                    let errors = self.errors.len();
+                    let pairs = self.array_output_equation(l.clone(), rhs, scope, locals);
+                    if let Some(pairs) = pairs {
+                        pairs
+                            .into_iter()
+                            .for_each(|(a, b)| push(out, EquationKind::Equal(a, b)));
+                        return;
+                    }
+                    self.errors.truncate(errors);
+                }
                 if l.dims != r.dims {
                     let kind = InstErrorKind::ShapeMismatch {
                         what: "the two sides of the equation".into(),

@@ -467,7 +467,7 @@ impl<'a> Instantiator<'a> {
     /// called so only for one of its fields (`record_field`, see `record_values`).
     pub(crate) fn user_call(
         &mut self,
-        target: &'a CallTarget,
+        target: &CallTarget,
         name: &str,
         args: super::named_args::Arguments,
         scope: Scope,

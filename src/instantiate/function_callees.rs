@@ -53,7 +53,10 @@ impl<'a> Instantiator<'a> {
     /// A function's self-contained definition, or a record's (its constructor).
     fn callable_definition(&self, class: ClassId) -> Option<ClassDef> {
         let def = match self.library.def(class)?.kind {
-            ClassKind::Function { .. } => self.self_contained_function(class)?,
+            ClassKind::Function { .. } => {
+                // Its package constants as literals, like the function called directly.
+                self.with_package_constants(class, self.self_contained_function(class)?)
+            }
             ClassKind::Record => self.library.def(class).cloned()?,
             _ => return None,
         };

@@ -23,6 +23,13 @@ pub struct Selection {
     pub ids: Vec<InstanceId>,
 }
 
+impl Selection {
+    /// Whether the name selects something: instances, or an array of size 0.
+    pub(crate) fn exists(&self) -> bool {
+        !self.ids.is_empty() || !self.dims.is_empty()
+    }
+}
+
 impl<'a> Instantiator<'a> {
     /// A reference in an expression.
     pub(crate) fn reference(
@@ -44,6 +51,9 @@ impl<'a> Instantiator<'a> {
             .instance
             .filter(|&i| self.has_child(i, &first.ident.name))
         {
+            if let Some(indexed) = self.variable_subscript(instance, r, scope, locals) {
+                return Some(indexed);
+            }
             let selection = self.select(instance, r, scope, locals)?;
             return self.variables_of(selection, r.span);
         }
@@ -88,7 +98,7 @@ impl<'a> Instantiator<'a> {
             };
             for &id in &current.ids {
                 let elements = self.children_named(id, &part.ident.name);
-                if elements.ids.is_empty() {
+                if !elements.exists() {
                     self.unknown_member(id, &part.ident.name, part.ident.span);
                     return None;
                 }
@@ -110,8 +120,10 @@ impl<'a> Instantiator<'a> {
     pub(crate) fn children_named(&self, id: InstanceId, name: &str) -> Selection {
         let own = self.instance(id).by_name.get(name);
         let Some(ids) = own.or_else(|| self.resolve_outer(id, name)) else {
+            // An array of size 0: its dimensions, no elements.
+            let empty = self.tree.empty_arrays.get(&(id, name.to_string()));
             return Selection {
-                dims: Vec::new(),
+                dims: empty.cloned().unwrap_or_default(),
                 ids: Vec::new(),
             };
         };
@@ -135,7 +147,7 @@ impl<'a> Instantiator<'a> {
     }
 
     fn has_child(&self, id: InstanceId, name: &str) -> bool {
-        !self.children_named(id, name).ids.is_empty()
+        self.children_named(id, name).exists()
     }
 
     fn find_child(&self, scope: Scope, name: &str) -> Option<InstanceId> {
@@ -218,7 +230,7 @@ impl<'a> Instantiator<'a> {
     }
 
     /// The flat variables of a selection of scalar instances.
-    fn variables_of(&mut self, selection: Selection, span: Span) -> Option<Shaped> {
+    pub(crate) fn variables_of(&mut self, selection: Selection, span: Span) -> Option<Shaped> {
         let mut elements = Vec::new();
         for id in selection.ids {
             match (
@@ -371,7 +383,7 @@ impl<'a> Instantiator<'a> {
             at = self.find_scalar(start, &prefix)?;
         }
         let selection = self.children_named(at, &last.ident.name);
-        if selection.ids.is_empty() {
+        if !selection.exists() {
             None
         } else {
             Some((selection.dims, selection.ids))

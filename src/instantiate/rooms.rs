@@ -6,7 +6,7 @@ use std::cell::RefCell;
 use std::collections::{BTreeMap, BTreeSet};
 
 use super::tree::{Instance, InstanceId};
-use super::{connection_sets, equations, expr, inner_outer, overconstrained};
+use super::{connection_sets, dimensions, equations, expr, inner_outer, overconstrained};
 use crate::flat::{FlatModel, VarId};
 use crate::library::ClassId;
 use crate::syntax::ast::Span;
@@ -20,6 +20,11 @@ pub(crate) struct InstanceTree<'a> {
     pub(crate) var_of: Vec<Option<VarId>>,
     /// Components that could not be instantiated (error reported), by enclosing instance.
     pub(crate) broken: Vec<(InstanceId, String)>,
+    /// Arrays with a size 0 (spec 10.1: `u[nu]` with `nu = 0`), by enclosing instance, with
+    /// their dimensions: no instances, but a name (`size(u, 1)` is 0, `sum(u)` is 0).
+    pub(crate) empty_arrays: BTreeMap<(InstanceId, String), Vec<usize>>,
+    /// The declaration whose array sizes are being evaluated (`dimensions`).
+    pub(crate) declaring: Option<dimensions::Declaring>,
     /// Conditional components whose condition is false, by enclosing instance, with their
     /// declaration: `connect` equations that reach them are dropped (spec 4.4.5).
     pub(crate) disabled: Vec<(InstanceId, String, Span)>,

@@ -8,7 +8,7 @@ use std::cell::{Cell, RefCell};
 
 use crate::eval::{self, Array, Env, EvalError, EvalErrorKind, ScopeId, Value};
 use crate::library::ClassId;
-use crate::syntax::ast::{ClassDef, ComponentRef, Expr, ExprKind, Span, Subscript, Variability};
+use crate::syntax::ast::{ClassDef, ComponentRef, Expr, ExprKind, Span, Variability};
 
 use super::Instantiator;
 use super::error::InstErrorKind;
@@ -24,56 +24,6 @@ pub(crate) const MAX_DECLARED_ELEMENTS: usize = 1_000_000;
 const CLASS_SCOPE: u32 = 1 << 31;
 
 impl<'a> Instantiator<'a> {
-    /// The dimensions given by declaration subscripts, each a non-negative Integer; a `:`
-    /// takes the size of the binding's value in that dimension (spec 10.1:
-    /// `parameter Real table[:, 2] = [0, 1; 1, 3]`).
-    pub(crate) fn dimensions(
-        &mut self,
-        subscripts: &[&'a Subscript],
-        binding: Option<&ModValue<'a>>,
-        scope: Scope,
-        span: Span,
-    ) -> Option<Vec<usize>> {
-        let mut dims = Vec::new();
-        for (k, s) in subscripts.iter().enumerate() {
-            let Subscript::Expr(e) = s else {
-                let Some(size) = self.size_from_binding(binding, k) else {
-                    self.unsupported(
-                        "array dimensions `:` without a binding known when compiling",
-                        span,
-                    );
-                    return None;
-                };
-                dims.push(size);
-                continue;
-            };
-            let n = self.structural_integer(e, scope, &Locals::default(), "an array size")?;
-            if n < 0 {
-                let reason = format!("it is {n}");
-                self.error(
-                    InstErrorKind::NotStructural {
-                        what: "an array size".into(),
-                        reason,
-                    },
-                    e.span,
-                );
-                return None;
-            }
-            dims.push(n as usize);
-        }
-        self.within_size_limit(&dims, "this array declaration", span)?;
-        Some(dims)
-    }
-
-    /// Size `k` (from 0) of the value of a declaration's binding, evaluated now.
-    fn size_from_binding(&self, binding: Option<&ModValue<'a>>, k: usize) -> Option<usize> {
-        let binding = binding.filter(|b| b.pick.is_empty() && b.field.is_empty())?;
-        match self.evaluate_quietly(binding.expr, binding.scope, &Locals::default()) {
-            Ok(Value::Array(a)) => a.dims().get(k).copied(),
-            _ => None,
-        }
-    }
-
     /// The element count of an array of sizes `dims` that instantiation is about to
     /// allocate (a declaration, `fill`, a range, a product, a comprehension, the equations
     /// of a for-loop): E0430 above [`MAX_DECLARED_ELEMENTS`], before anything is allocated.
@@ -642,11 +592,15 @@ impl Env for TreeEnv<'_, '_> {
     }
 
     /// The dimensions of an array variable (a state's too): `size(x, 1)` needs no value.
+    /// The declaration being sized too (`size(A, 1)` in `A[:, size(A, 1)] = ...`).
     fn dims(&self, scope: ScopeId, name: &ComponentRef) -> Option<Vec<usize>> {
         let (instance, _) = self.scope_of(scope);
-        self.inst
-            .find_value_instances(instance?, name)
-            .map(|(dims, _)| dims)
+        let found = self.inst.find_value_instances(instance?, name);
+        let own = || match name.parts.as_slice() {
+            [only] => self.inst.own_dims(instance?, &only.ident.name),
+            _ => None,
+        };
+        found.map(|(dims, _)| dims).or_else(own)
     }
 }
 

@@ -336,7 +336,9 @@ impl<'a> Instantiator<'a> {
                 continue;
             }
             let outer = modifier.take(&decl.name.name).unwrap_or_default();
-            if is_final && outer.changes_something() {
+            // The field of a whole record value (`r = r0`) is r0's: no modification of it.
+            let record_field = outer.value.as_ref().is_some_and(|v| !v.field.is_empty());
+            if is_final && !record_field && outer.changes_something() {
                 let span = outer.value.as_ref().map_or(decl.name.span, |v| v.expr.span);
                 self.error(
                     InstErrorKind::FinalModified {
