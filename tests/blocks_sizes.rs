@@ -179,3 +179,26 @@ fn an_algorithm_assigns_several_outputs_and_skips_a_branch_known_false() {
         close(r.column("t[2]")[k], 4.0 * a, 1e-9);
     }
 }
+
+#[test]
+fn a_whole_record_value_sets_its_final_fields_too() {
+    let r = simulate("FinalFields.mo", "FinalFields.WholeValue", "1");
+    close(r.last("y"), 6.0, 0.0);
+    let codes = error_codes("FinalFields.mo", "FinalFields.FieldModified");
+    assert_eq!(codes, ["E0414"]);
+}
+
+#[test]
+fn two_when_statements_on_one_variable_are_one_equation() {
+    let r = simulate("Whens.mo", "Whens.TwoWhens", "1");
+    let at = |t: f64| r.column("on")[r.row_at(t)];
+    assert_eq!((at(0.2), at(0.5), at(0.9)), (0.0, 1.0, 0.0));
+}
+
+#[test]
+fn a_colon_takes_its_size_from_a_component_declared_later() {
+    let r = simulate("Sizes.mo", "Sizes.Later", "1");
+    close(r.last("n"), 1.0, 0.0);
+    close(r.column("count")[r.row_at(0.25)], 0.0, 0.0);
+    close(r.last("count"), 1.0, 0.0);
+}

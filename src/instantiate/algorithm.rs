@@ -366,7 +366,20 @@ impl<'a> Instantiator<'a> {
                 flat.push((self.current(c, state), equations.clone()));
             }
         }
-        state.whens.push(EquationKind::When { branches: flat });
+        // Two when-statements of the section that assign the same variables are one
+        // equation each (spec 11.1.2): the later one first, as it wins when both act.
+        let targets = when_targets(&flat);
+        let earlier = state.whens.iter_mut().find_map(|w| match w {
+            EquationKind::When { branches } if when_targets(branches) == targets => Some(branches),
+            _ => None,
+        });
+        match earlier {
+            Some(branches) => {
+                flat.append(branches);
+                *branches = flat;
+            }
+            None => state.whens.push(EquationKind::When { branches: flat }),
+        }
         Some(())
     }
 
@@ -553,4 +566,16 @@ fn statement_name(kind: &StatementKind) -> &'static str {
         StatementKind::While { .. } => "a while-statement",
         StatementKind::When { .. } => "a when-statement",
     }
+}
+
+/// The variables the branches of a when-equation built from a when-statement assign.
+fn when_targets(branches: &[(FlatExpr, Vec<crate::flat::Equation>)]) -> BTreeSet<VarId> {
+    let assigned = branches
+        .iter()
+        .flat_map(|(_, body)| body)
+        .filter_map(|e| match &e.kind {
+            EquationKind::Equal(FlatExpr::Var(v), _) => Some(*v),
+            _ => None,
+        });
+    assigned.collect()
 }

@@ -10,13 +10,17 @@
 //! evaluator's `size`.
 
 use crate::eval::Value;
-use crate::syntax::ast::{Expr, ExprKind, Span, Subscript};
+use crate::library::ClassId;
+use crate::syntax::ast::{
+    ClassBody, ComponentClause, ComponentRef, ElementKind, Expr, ExprKind, Name, Span, Subscript,
+};
 
 use super::Instantiator;
 use super::error::InstErrorKind;
 use super::expr::Locals;
+use super::lookup::{TypeRef, elements};
 use super::modifier::{ModValue, Scope};
-use super::tree::InstanceId;
+use super::tree::{InstanceId, MAX_DEPTH};
 
 /// A declaration whose sizes are being evaluated: where it is declared, its name and the
 /// sizes of its binding (when known).
@@ -122,12 +126,15 @@ impl<'a> Instantiator<'a> {
                 let square = rows.iter().all(|r| r.len() == first.len());
                 (scalars && square).then(|| vec![rows.len(), first.len()])
             }
-            ExprKind::Ref(r) => match scope.instance {
-                Some(start) if r.parts.iter().all(|p| p.subscripts.is_empty()) => {
-                    self.find_value_instances(start, r).map(|(dims, _)| dims)
+            ExprKind::Ref(r) if r.parts.iter().all(|p| p.subscripts.is_empty()) => {
+                let found = scope
+                    .instance
+                    .and_then(|at| self.find_value_instances(at, r));
+                match found {
+                    Some((dims, _)) => Some(dims),
+                    None => self.declared_scalar(scope.class, r),
                 }
-                _ => None,
-            },
+            }
             ExprKind::Integer(_) | ExprKind::Real(_) | ExprKind::Bool(_) => Some(Vec::new()),
             _ => None,
         }
@@ -138,5 +145,73 @@ impl<'a> Instantiator<'a> {
     pub(crate) fn own_dims(&self, at: InstanceId, name: &str) -> Option<Vec<usize>> {
         let d = self.tree.declaring.as_ref()?;
         (d.parent == at && d.name == name).then(|| d.binding_dims.clone())
+    }
+}
+impl<'a> Instantiator<'a> {
+    /// `Some([])` when `r` names a scalar by its declarations alone (a component not
+    /// instantiated yet: `reset = {stop.on}` while `start` comes before `stop`): every
+    /// part declared without subscripts, the last of a predefined type.
+    fn declared_scalar(&self, class: ClassId, r: &ComponentRef) -> Option<Vec<usize>> {
+        let mut at = class;
+        for (k, part) in r.parts.iter().enumerate() {
+            let (clause, owner) = self.declared_clause(at, &part.ident.name, 0)?;
+            let decl = clause
+                .components
+                .iter()
+                .find(|d| d.name.name == part.ident.name)?;
+            if !clause.subscripts.is_empty() || !decl.subscripts.is_empty() {
+                return None;
+            }
+            match self.scalar_or_class(owner, &clause.type_name)? {
+                TypeRef::Builtin(_) => return (k + 1 == r.parts.len()).then(Vec::new),
+                TypeRef::Class(c) => at = c,
+            }
+        }
+        None
+    }
+
+    /// The clause declaring component `name` in `class` or its bases, with the class it
+    /// is written in.
+    fn declared_clause(
+        &self,
+        class: ClassId,
+        name: &str,
+        depth: usize,
+    ) -> Option<(&'a ComponentClause, ClassId)> {
+        let def = self.library.def(class)?;
+        for (element, _) in elements(def) {
+            if let ElementKind::Component { clause, .. } = &element.kind
+                && clause.components.iter().any(|d| d.name.name == name)
+            {
+                return Some((clause, class));
+            }
+        }
+        if depth > MAX_DEPTH {
+            return None;
+        }
+        let bases = self.lookup.bases(class, def);
+        bases
+            .into_iter()
+            .filter(|&b| b != class)
+            .find_map(|b| self.declared_clause(b, name, depth + 1))
+    }
+
+    /// A type name looked up from `class`, short classes without subscripts followed to
+    /// what they stand for (`connector BooleanOutput = output Boolean`).
+    fn scalar_or_class(&self, class: ClassId, name: &Name) -> Option<TypeRef> {
+        let mut found = self.lookup.class(Some(class), name)?;
+        for _ in 0..MAX_DEPTH {
+            let TypeRef::Class(c) = found else {
+                return Some(found);
+            };
+            match &self.library.def(c)?.body {
+                ClassBody::Short {
+                    base, subscripts, ..
+                } if subscripts.is_empty() => found = self.lookup.class(Some(c), base)?,
+                ClassBody::Short { .. } => return None,
+                _ => return Some(found),
+            }
+        }
+        None
     }
 }

@@ -40,4 +40,16 @@ package Sizes
     Integer count = buttons.count;
     Integer n = buttons.n;
   end TwoButtons;
+  connector BooleanOutput = output Boolean;
+
+  block Sender
+    BooleanOutput pressed = time > 0.5;
+  end Sender;
+
+  model Later "a `:` sized from a component declared after it (the MSL's Interaction1)"
+    Buttons first(reset = {second.pressed});
+    Sender second;
+    Integer n = first.n;
+    Integer count = first.count;
+  end Later;
 end Sizes;

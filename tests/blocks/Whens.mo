@@ -14,4 +14,14 @@ package Whens
       m := pre(m) + 1;
     end when;
   end Vector;
+  model TwoWhens "one variable set by two when-statements: one equation (spec 11.1.2)"
+    Boolean on(start = false, fixed = true);
+  algorithm
+    when time > 0.3 then
+      on := true;
+    end when;
+    when {time > 0.6} then
+      on := false;
+    end when;
+  end TwoWhens;
 end Whens;
