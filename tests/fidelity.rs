@@ -273,7 +273,9 @@ fn array_sizes_from_bindings_reductions_and_comprehensions() {
     assert_eq!(r.last("w13"), 13.0);
     assert_eq!(r.last("w21"), 21.0);
     assert_eq!(r.last("total"), 72.0);
-    assert_eq!(error_codes("Library.mo", "UnknownSize"), ["E0405"]);
+    // `x[:] = {u, u}`: the size comes from the binding's shape, its values are variables.
+    let (r, _) = simulate("Library.mo", "UnknownSize");
+    assert_eq!(r.column("x[2]"), r.time());
 }
 
 #[test]

@@ -244,9 +244,34 @@ impl<'a> Instantiator<'a> {
         locals: &Locals,
         state: &mut State,
     ) -> Option<()> {
+        let errors = self.errors.len();
+        let mut both = state.clone();
+        if self
+            .both_branches(branches, otherwise, scope, locals, &mut both)
+            .is_some()
+        {
+            *state = both;
+            return Some(());
+        }
+        // A branch that cannot be translated (`table[1, 1]` of an empty table) is skipped
+        // when the conditions known when compiling do not take it.
+        let failed = self.errors.split_off(errors);
         if let Some(chosen) = self.decided_statements(branches, otherwise, scope, locals) {
             return self.statements(chosen, scope, locals, state);
         }
+        self.errors.extend(failed);
+        None
+    }
+
+    /// Every branch executed, each variable given an if-expression over the conditions.
+    fn both_branches(
+        &mut self,
+        branches: &'a [(crate::syntax::ast::Expr, Vec<Statement>)],
+        otherwise: Option<&'a [Statement]>,
+        scope: Scope,
+        locals: &Locals,
+        state: &mut State,
+    ) -> Option<()> {
         let base = state.whens.len();
         let mut outcomes = Vec::new();
         for (condition, body) in branches {
