@@ -78,7 +78,8 @@ fn words(kind: &EvalErrorKind) -> Words {
         | NotAFunction { .. }
         | NoOutput { .. }
         | OutputCount { .. }
-        | ExternalFunction { .. } => calls(kind),
+        | ExternalFunction { .. }
+        | ExternalCall { .. } => calls(kind),
         Table { .. } | TableFile { .. } => tables(kind),
         ArrayTooLarge { .. }
         | StringTooLong { .. }
@@ -328,6 +329,10 @@ fn calls_continued(kind: &EvalErrorKind) -> Words {
             "hydrosim does not execute external code",
         )
         .note("its value cannot be computed at compile time; give the parameter a value instead"),
+        ExternalCall { function, message } => say(
+            format!("the C function `{function}` (run natively by hydrosim) failed: {message}"),
+            "in this call",
+        ),
         _ => other(kind),
     }
 }

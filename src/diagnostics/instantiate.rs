@@ -12,6 +12,7 @@ pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
     let words = match &e.kind {
         K::Evaluation { what, error } => return evaluation(e, what, error),
         K::DerivativeAnnotation { function, fault } => derivative_words(function, fault),
+        K::Purity { function, fault } => purity_words(function, fault),
         K::RuleBroken { rule, message } => Words::new(message.clone())
             .label("breaks this rule")
             .note(rule.statement()),
@@ -319,6 +320,13 @@ fn culprit_notes(culprits: &[Unbalanced]) -> Vec<String> {
 
 /// A `derivative` annotation of function `function` that is wrong (spec 12.7.1).
 fn derivative_words(function: &str, fault: &DerivativeFault) -> Words {
+    if let DerivativeFault::Inverse { problem } = fault {
+        return Words::new(format!(
+            "the inverse annotation of `{function}` is wrong: {problem}"
+        ))
+        .label("this annotation")
+        .note("`inverse(u = f_inv(y, p))` names a function that solves `y = f(u, p)` for the input `u`, called with the function's inputs and output (spec 12.8)");
+    }
     let message = match fault {
         DerivativeFault::NotAFunction { name } => format!(
             "the derivative annotation of `{function}` names `{name}`, which is not a function"
@@ -335,8 +343,28 @@ fn derivative_words(function: &str, fault: &DerivativeFault) -> Words {
         DerivativeFault::Malformed { problem } => {
             format!("the derivative annotation of `{function}` is malformed: {problem}")
         }
+        DerivativeFault::Inverse { problem } => problem.clone(),
     };
     Words::new(message).label("this annotation").note(
         "`derivative = f_der` names a function taking the inputs, then the derivatives of the Real inputs not excluded by noDerivative or zeroDerivative (spec 12.7.1)",
     )
+}
+
+/// Words for a call of an impure function where only pure ones may be (spec 12.3).
+fn purity_words(function: &str, fault: &crate::instantiate::PurityFault) -> Words {
+    use crate::instantiate::PurityFault as F;
+    let rule = "an impure function is called only from impure functions, when-clauses, \
+                initial equations and algorithms, bindings of parameters and constants, or \
+                inside `pure(...)` (spec 12.3)";
+    let words = match fault {
+        F::CalledFromPure { caller } => Words::new(format!(
+            "the pure function `{caller}` calls the impure function `{function}`"
+        ))
+        .label("impure call in a pure function"),
+        F::CalledInEquation => Words::new(format!(
+            "the impure function `{function}` is called in an equation or algorithm that runs at every step"
+        ))
+        .label("impure call outside a when-clause"),
+    };
+    words.note(rule)
 }

@@ -125,6 +125,9 @@ pub enum EvalErrorKind {
     /// A table function of the MSL (`ModelicaStandardTables_...`, run natively) failed: a
     /// bad table, an index out of range, an abscissa outside a table without extrapolation.
     Table { function: String, message: String },
+    /// A C function of `ModelicaStrings`/`ModelicaInternal` run natively failed (a file that
+    /// cannot be read or written, an argument of the wrong type).
+    ExternalCall { function: String, message: String },
     /// A table to be read from a file (or a `usertab` function): not supported.
     TableFile {
         function: String,
@@ -261,6 +264,7 @@ impl EvalErrorKind {
             EmptyReduction { .. } => "E0338",
             Cycle { .. } => "E0339",
             Unsupported { .. } => "E0340",
+            ExternalCall { .. } => "E0341",
             Table { .. } => "E0480",
             TableFile { .. } => "E0481",
         }

@@ -5,7 +5,8 @@
 //! (positional, then named, then defaults, which may use other inputs), declares outputs and
 //! protected variables, runs the algorithm and returns the outputs in declaration order. A
 //! scalar input given an array makes a vectorised call, one call per element. `external`
-//! functions are not run (`external "builtin"` ones are the built-ins they name).
+//! functions are not run (`external "builtin"` ones are the built-ins they name; the MSL's
+//! table, string and stream C functions run natively: `tables`, `strings_call`).
 
 use super::arrays::{self, check_size};
 use super::class::{self, Body, Decl};
@@ -56,6 +57,7 @@ impl Machine<'_> {
         if let Some(ext) = body
             .external
             .filter(|e| !class::is_builtin_external(e) && !tables::external::runs_natively(e))
+            .filter(|e| !super::strings::runs_natively(e))
         {
             let name = body.name.clone();
             return Err(EvalError::new(
@@ -144,6 +146,10 @@ impl Machine<'_> {
         m.depth = self.depth + 1;
         m.function = Some(body.name.clone());
         m.declare(body, slots, span)?;
+        if let Some(ext) = body.external.filter(|e| super::strings::runs_natively(e)) {
+            m.native_external(body, ext, span)?;
+            return m.results(body, span);
+        }
         if let Some(ext) = body.external {
             return m.builtin_external(body, ext, span).map(|v| vec![v]);
         }

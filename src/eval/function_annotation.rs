@@ -274,6 +274,45 @@ pub fn resolve_derivative_name(def: &mut ClassDef, index: usize, full: &str) {
     e.kind = ExprKind::Ref(reference(&parts, true, e.span));
 }
 
+/// Adds `derivative = .full` to the class annotation of `def` (a derivative made by
+/// instantiation, `smoothOrder`).
+pub fn add_derivative(def: &mut ClassDef, full: &str) {
+    use crate::syntax::ast::{Binding, ClassBody, ElementModification, Modification};
+    let span = def.name.span;
+    let (ClassBody::Long { composition, .. } | ClassBody::Extends { composition, .. }) =
+        &mut def.body
+    else {
+        return;
+    };
+    let annotation = composition
+        .annotation
+        .get_or_insert_with(|| ClassModification {
+            arguments: Vec::new(),
+            span,
+        });
+    let parts: Vec<&str> = full.split('.').collect();
+    let value = ModificationValue::Expr(Expr {
+        kind: ExprKind::Ref(reference(&parts, true, span)),
+        span,
+    });
+    annotation
+        .arguments
+        .push(Argument::Modify(ElementModification {
+            each: false,
+            is_final: false,
+            name: dotted(&["derivative"], span),
+            modification: Some(Modification {
+                arguments: None,
+                binding: Some(Binding {
+                    assign: false,
+                    value,
+                }),
+            }),
+            description: Vec::new(),
+            span,
+        }));
+}
+
 fn composition_annotation_mut(def: &mut ClassDef) -> Option<&mut ClassModification> {
     use crate::syntax::ast::ClassBody;
     match &mut def.body {

@@ -129,6 +129,11 @@ pub enum InstErrorKind {
         function: String,
         fault: super::function_derivatives::DerivativeFault,
     },
+    /// An impure function called where only pure ones may be (spec 12.3; E0492, E0493).
+    Purity {
+        function: String,
+        fault: super::purity::PurityFault,
+    },
     /// The evaluator failed on a value needed now (`what`: "an array size", ...).
     Evaluation {
         what: String,
@@ -156,6 +161,7 @@ impl InstError {
         match self.kind {
             InstErrorKind::RuleBroken { rule, .. } => rule.code(),
             InstErrorKind::DerivativeAnnotation { ref fault, .. } => fault.code(),
+            InstErrorKind::Purity { ref fault, .. } => fault.code(),
             InstErrorKind::UnknownClass { .. } => "E0401",
             InstErrorKind::UnknownName { .. } => "E0402",
             InstErrorKind::UnknownModifier { .. } => "E0403",

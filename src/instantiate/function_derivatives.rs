@@ -35,6 +35,9 @@ pub enum DerivativeFault {
     NotAnInput { option: &'static str, name: String },
     /// The value is not a name, or `order` is not a positive Integer literal (E0459).
     Malformed { problem: String },
+    /// An `inverse` annotation (spec 12.8) that names no function, or whose arguments or
+    /// input are not the function's inputs and output (E0494).
+    Inverse { problem: String },
 }
 
 impl DerivativeFault {
@@ -44,6 +47,7 @@ impl DerivativeFault {
             DerivativeFault::Signature { .. } => "E0457",
             DerivativeFault::NotAnInput { .. } => "E0458",
             DerivativeFault::Malformed { .. } => "E0459",
+            DerivativeFault::Inverse { .. } => "E0494",
         }
     }
 }
@@ -55,8 +59,50 @@ impl<'a> Instantiator<'a> {
         let mut i = 0;
         while i < self.flat.model.functions.len() && i < MAX_FUNCTIONS {
             self.resolve_derivatives_of(i);
+            self.resolve_inverses_of(i);
             i += 1;
         }
+        self.add_smooth_derivatives();
+    }
+
+    /// For each flat function with `smoothOrder >= 1`, no `derivative` annotation and a
+    /// body that stays a call (not inlined), its derivative by forward-mode differentiation
+    /// (`symbolic::smooth_order`), added to the flat model and named by a `derivative`
+    /// annotation; the derivative has `smoothOrder - 1` and is differentiated in turn.
+    fn add_smooth_derivatives(&mut self) {
+        let mut i = 0;
+        while i < self.flat.model.functions.len() && i < MAX_FUNCTIONS {
+            if let Some(derivative) = self.smooth_derivative(i) {
+                let full = derivative.name.clone();
+                self.flat.model.functions.push(derivative);
+                let def = &mut self.flat.model.functions[i].definition;
+                crate::eval::function_annotation::add_derivative(def, &full);
+            }
+            i += 1;
+        }
+    }
+
+    fn smooth_derivative(&self, i: usize) -> Option<FlatFunction> {
+        let functions = &self.flat.model.functions;
+        let f = &functions[i];
+        let order = crate::symbolic::smooth_order(&f.definition)?;
+        let annotated = !derivative_annotations(&f.definition).is_empty();
+        if order < 1.0 || annotated || !f.output_field.is_empty() || f.name.contains(':') {
+            return None;
+        }
+        if inlines(functions, i)? {
+            return None;
+        }
+        let mut name = format!("{}_der", f.name);
+        while functions.iter().any(|g| g.name == name) {
+            name.push('_');
+        }
+        let definition = crate::symbolic::smooth_derivative_function(&f.definition, &name)?;
+        Some(FlatFunction {
+            name,
+            definition,
+            output_field: Vec::new(),
+        })
     }
 
     fn resolve_derivatives_of(&mut self, i: usize) {
@@ -90,6 +136,79 @@ impl<'a> Instantiator<'a> {
                 ),
             }
         }
+    }
+
+    /// Resolves the `inverse` annotations of flat function `i` (spec 12.8): each inverse
+    /// function is added to the flat model and named by its full name.
+    fn resolve_inverses_of(&mut self, i: usize) {
+        let f = &self.flat.model.functions[i];
+        let base = f.name.split('#').next().unwrap_or_default();
+        let Some(class) = self.library.find_id(base).filter(|_| !f.name.contains(':')) else {
+            return;
+        };
+        let (name, definition) = (f.name.clone(), f.definition.clone());
+        let inverses = crate::eval::function_inverse::inverse_annotations(&definition);
+        for (k, a) in inverses.iter().enumerate() {
+            match self.inverse_function(class, &definition, a) {
+                Ok(full) => {
+                    let def = &mut self.flat.model.functions[i].definition;
+                    crate::eval::function_inverse::resolve_inverse_name(def, k, &full);
+                }
+                Err(problem) => self.error(
+                    InstErrorKind::DerivativeAnnotation {
+                        function: name.clone(),
+                        fault: DerivativeFault::Inverse { problem },
+                    },
+                    a.span,
+                ),
+            }
+        }
+    }
+
+    /// The full name of the inverse function of `a`, added to the flat model.
+    fn inverse_function(
+        &mut self,
+        class: ClassId,
+        definition: &ClassDef,
+        a: &crate::eval::function_inverse::InverseAnnotation,
+    ) -> Result<String, String> {
+        let inputs = declared(definition, Causality::Input);
+        let outputs = declared(definition, Causality::Output);
+        if !inputs.iter().any(|d| d.name == a.input) {
+            return Err(format!("`{}` is not an input", a.input));
+        }
+        let known = |n: &String| inputs.iter().chain(&outputs).any(|d| &d.name == n);
+        if let Some(bad) = a.args.iter().find(|n| !known(n)) {
+            return Err(format!(
+                "the arguments of the inverse are names of inputs and outputs; `{bad}` is not"
+            ));
+        }
+        let not_found = || format!("`{}` is not a function", a.function);
+        if a.function.is_empty() {
+            return Err("its value is not a call of a function".to_string());
+        }
+        let name = dotted_name(&a.function, a.span);
+        let Some(TypeRef::Class(callee)) = self.lookup.class(Some(class), &name) else {
+            return Err(not_found());
+        };
+        if !matches!(
+            self.library.def(callee).map(|d| &d.kind),
+            Some(ClassKind::Function { .. })
+        ) {
+            return Err(not_found());
+        }
+        let full = self.library.full_name(callee);
+        let def = self.self_contained_function(callee).ok_or_else(not_found)?;
+        let functions = &mut self.flat.model.functions;
+        if !functions.iter().any(|f| f.name == full) {
+            functions.push(FlatFunction {
+                name: full.clone(),
+                definition: def.clone(),
+                output_field: Vec::new(),
+            });
+            self.add_callees(callee, &def);
+        }
+        Ok(full)
     }
 
     /// The full name of the function annotation `a` of `definition` (class `class`) names,
@@ -170,6 +289,18 @@ impl Instantiator<'_> {
             _ => Some(false),
         }
     }
+}
+
+/// Whether a call of function `i` is inlined into the expression graph (then its body is
+/// differentiated there); `None` if its inputs' sizes are not literals.
+fn inlines(functions: &[FlatFunction], i: usize) -> Option<bool> {
+    let inputs = declared(&functions[i].definition, Causality::Input);
+    let arity: usize = inputs.iter().map(|d| d.scalars()).sum::<Option<usize>>()?;
+    let mut g = crate::symbolic::ExprGraph::new();
+    let args: Vec<_> = (0..arity)
+        .map(|k| g.var(crate::flat::VarId(k as u32)))
+        .collect();
+    Some(crate::symbolic::inline_call(&mut g, functions, i as u32, &args).is_some())
 }
 
 fn dotted_name(text: &str, span: Span) -> Name {

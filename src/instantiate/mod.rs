@@ -43,6 +43,7 @@ mod lookup;
 mod modifier;
 mod named_args;
 mod overconstrained;
+mod purity;
 mod record_values;
 mod records;
 mod redeclare;
@@ -55,6 +56,7 @@ mod types;
 
 pub use error::{InstError, InstErrorKind, Unbalanced, suggestions};
 pub use function_derivatives::DerivativeFault;
+pub use purity::PurityFault;
 pub use rules::Rule;
 
 use crate::flat::FlatModel;
@@ -153,6 +155,7 @@ impl<'a> Instantiator<'a> {
         self.connect_equations();
         self.resolve_derivatives();
         self.check_rules(class);
+        self.check_purity();
         self.read_experiment(class);
         if self.errors.is_empty() {
             self.check_balance(span);

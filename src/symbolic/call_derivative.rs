@@ -52,12 +52,21 @@ struct FunctionRules {
     derived: Option<(u32, usize)>,
     /// Per scalar argument, whether the function can read it (`call_reads`); `None`: all.
     reads: Option<Vec<bool>>,
+    /// The function's `inverse` annotations (spec 12.8).
+    inverses: Vec<super::inverse::InverseRule>,
 }
 
 /// The derivative rules of the functions called in one graph, by function index.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct CallRules {
     by_function: BTreeMap<u32, FunctionRules>,
+}
+
+impl CallRules {
+    /// The inverse rules of function `f` (none if its rules were not registered).
+    pub(super) fn inverse_rules(&self, f: u32) -> &[super::inverse::InverseRule] {
+        self.by_function.get(&f).map_or(&[], |r| &r.inverses)
+    }
 }
 
 impl ExprGraph {
@@ -90,7 +99,11 @@ pub(super) fn register(g: &mut ExprGraph, defs: &[FlatFunction], f: u32, arity: 
             rules: Vec::new(),
             derived,
             reads: super::call_reads::reads(&def.definition),
+            inverses: super::inverse::rules(defs, def),
         };
+        for rule in &entry.inverses {
+            pending.push((rule.target, Some(rule.arity()), None));
+        }
         for a in derivative_annotations(&def.definition) {
             let Some(target) = defs.iter().position(|d| d.name == a.function) else {
                 continue;

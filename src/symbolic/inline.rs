@@ -89,8 +89,9 @@ pub fn inline_call(
 
 fn try_inline(g: &mut ExprGraph, defs: &[FlatFunction], f: u32, args: &[ExprId]) -> Option<ExprId> {
     let budget = budget();
-    if budget == 0 {
-        return None;
+    let def = &defs.get(f as usize)?.definition;
+    if budget == 0 || !crate::eval::function_inverse::inverse_annotations(def).is_empty() {
+        return None; // a function with an inverse (spec 12.8) stays a call the solver can invert
     }
     let before = g.len();
     let mut inliner = Inliner {

@@ -37,7 +37,14 @@ pub fn solve_for_node(g: &mut ExprGraph, residual: ExprId, unknown: ExprId) -> S
         return Solvability::Absent;
     }
     if hidden_or_piecewise(g, residual, unknown) {
-        return Solvability::Nonlinear;
+        // `y = f(u)` with `inverse(u = f_inv(y))` (spec 12.8): `u = f_inv(y)`.
+        return match super::inverse::solve(g, residual, unknown) {
+            Some(value) => Solvability::Linear {
+                value,
+                coefficient: g.constant(1.0),
+            },
+            None => Solvability::Nonlinear,
+        };
     }
     let Ok(a) = diff_leaf(g, residual, unknown) else {
         return Solvability::Nonlinear;

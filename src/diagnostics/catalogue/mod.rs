@@ -16,6 +16,7 @@ mod calls;
 mod derivatives;
 mod evaluation;
 mod front_end;
+mod funcs;
 mod functions;
 mod instantiation;
 mod library;
@@ -35,12 +36,14 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
             .chain(library::ENTRIES)
             .chain(evaluation::ENTRIES)
             .chain(functions::ENTRIES)
+            .chain(funcs::EVALUATION)
             .chain(names::ENTRIES)
             .chain(instantiation::ENTRIES)
             .chain(rules::ENTRIES)
             .chain(derivatives::ENTRIES)
             .chain(calls::ENTRIES)
             .chain(tables::ENTRIES)
+            .chain(funcs::INSTANTIATION)
             .chain(simulation::ENTRIES)
             .chain(tools::ENTRIES)
             .collect()
