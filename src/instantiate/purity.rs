@@ -1,8 +1,10 @@
 //! Purity (spec 12.3): an `impure` function may be called only from impure functions,
 //! when-equations and when-statements, initial equations and algorithms, bindings of
-//! parameters and constants, and inside `pure(...)`. A pure function (one declared `pure`
-//! or without a prefix) that calls an impure one is refused (E0492), and so is an impure
-//! function called in an equation or algorithm of a model outside those places (E0493).
+//! parameters and constants, and inside `pure(...)`. A function declared `pure` that calls
+//! an impure one is refused (E0492), and so is a function declared `impure` called in an
+//! equation or algorithm of a model outside those places (E0493). A function without a
+//! prefix is not checked: the MSL's such functions call impure ones (they are taken as
+//! impure, as other tools do, but their calls are not refused).
 //!
 //! Reads the classes of the instance tree (with their bases), their equation and algorithm
 //! sections and component bindings, and the functions they call, transitively, found
@@ -80,10 +82,13 @@ impl Instantiator<'_> {
             let Some(def) = self.library.def(f) else {
                 continue;
             };
-            let pure = !matches!(
+            // Only a function declared `pure` is held to it: one without a prefix that
+            // calls an impure function is taken as impure, as the MSL writes them
+            // (`FastFourierTransform.realFFTwriteToFile` prints).
+            let pure = matches!(
                 def.kind,
                 ClassKind::Function {
-                    purity: Purity::Impure,
+                    purity: Purity::Pure,
                     ..
                 }
             );

@@ -6,14 +6,14 @@ package Purity "Impure functions (spec 12.3): where they may be called and where
     y := u + 1;
   end counter;
 
-  function pureCaller "A pure function (no prefix) that calls an impure one: E0492"
+  pure function pureCaller "A function declared pure that calls an impure one: E0492"
     input Real u;
     output Real y;
   algorithm
     y := 2 * counter(u);
   end pureCaller;
 
-  function pureWrapped "A pure function that calls an impure one inside pure(...): allowed"
+  pure function pureWrapped "A pure function that calls an impure one inside pure(...): allowed"
     input Real u;
     output Real y;
   algorithm
@@ -46,6 +46,13 @@ package Purity "Impure functions (spec 12.3): where they may be called and where
     annotation(experiment(StopTime = 1));
   end InBinding;
 
+  function unprefixed "No purity prefix, calls an impure function: not refused (the MSL's FastFourierTransform.realFFTwriteToFile does so)"
+    input Real u;
+    output Real y;
+  algorithm
+    y := counter(u);
+  end unprefixed;
+
   model InWhen "Valid twin: an impure call in a when-equation, in a parameter binding, in pure(...)"
     parameter Real p = counter(1);
     discrete Real d(start = 0, fixed = true);
@@ -56,7 +63,7 @@ package Purity "Impure functions (spec 12.3): where they may be called and where
       d = impureCaller(time);
     end when;
     w = pureWrapped(time);
-    c = pure(counter(time));
+    c = pure(counter(time)) + unprefixed(time);
     annotation(experiment(StopTime = 1));
   end InWhen;
 

@@ -26,13 +26,14 @@ pub static INSTANTIATION: &[Explanation] = &[
     Explanation {
         code: "E0492",
         title: "a pure function calls an impure function",
-        explanation: "A function declared `pure`, or without a purity prefix, is pure: its \
-                      outputs depend only on its inputs, so it may be evaluated once, or as often \
-                      as a solver wants (spec 12.3). It may not call an `impure` function, \
-                      except inside `pure(...)`, which states that the call may be treated as \
-                      pure.",
+        explanation: "A function declared `pure` promises that its outputs depend only on its \
+                      inputs, so it may be evaluated once, or as often as a solver wants (spec \
+                      12.3). It may not call an `impure` function, except inside `pure(...)`, \
+                      which states that the call may be treated as pure. (A function without a \
+                      prefix that calls an impure one is not refused: the Modelica Standard \
+                      Library writes such functions, and tools take them as impure.)",
         example: "model A\n  impure function next\n    input Real u;\n    output Real y;\n  \
-                  algorithm\n    y := u + 1;\n  end next;\n  function twice\n    input Real u;\n    \
+                  algorithm\n    y := u + 1;\n  end next;\n  pure function twice\n    input Real u;\n    \
                   output Real y;\n  algorithm\n    y := 2 * next(u);\n  end twice;\n  Real x = \
                   twice(time);\nend A;\n",
         fix: "Declare the caller `impure function` too (then it may be called only where impure \
