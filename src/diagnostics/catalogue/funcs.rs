@@ -15,8 +15,8 @@ pub static EVALUATION: &[Explanation] = &[Explanation {
                       start index below 1.",
     example: "model A\n  impure function countLines\n    input String fileName;\n    output \
                   Integer numberOfLines;\n  external \"C\" numberOfLines = \
-                  ModelicaInternal_countLines(fileName);\n  end countLines;\n  parameter Integer \
-                  n = countLines(\"no/such/dir/missing.txt\");\n  Real x = n;\nend A;\n",
+                  ModelicaInternal_countLines(fileName);\n  end countLines;\n  Real \
+                  x[countLines(\"no/such/dir/missing.txt\")];\nend A;\n",
     fix: "Name a file that exists (paths are relative to the directory hydrosim runs in), \
               or give the function the arguments its declaration asks for.",
 }];
