@@ -117,13 +117,13 @@ fn only_call(
     let order = reachable(g, &[residual]);
     let mut found = None;
     for &id in &order {
-        if let Node::Call(f, args) = g.node(id) {
-            if args.contains(&unknown) {
-                if found.is_some() {
-                    return None;
-                }
-                found = Some((id, *f, args.clone()));
+        if let Node::Call(f, args) = g.node(id)
+            && args.contains(&unknown)
+        {
+            if found.is_some() {
+                return None;
             }
+            found = Some((id, *f, args.clone()));
         }
     }
     found
