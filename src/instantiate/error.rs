@@ -140,6 +140,11 @@ pub enum InstErrorKind {
     Connector {
         fault: super::stream::ConnectorFault,
     },
+    /// An impure function called where only pure ones may be (spec 12.3; E0492, E0493).
+    Purity {
+        function: String,
+        fault: super::purity::PurityFault,
+    },
     /// The evaluator failed on a value needed now (`what`: "an array size", ...).
     Evaluation {
         what: String,
@@ -174,6 +179,7 @@ impl InstError {
             InstErrorKind::DerivativeAnnotation { ref fault, .. } => fault.code(),
             InstErrorKind::ClassExtension { ref fault } => fault.code(),
             InstErrorKind::Connector { ref fault } => fault.code(),
+            InstErrorKind::Purity { ref fault, .. } => fault.code(),
             InstErrorKind::UnknownClass { .. } => "E0401",
             InstErrorKind::UnknownName { .. } => "E0402",
             InstErrorKind::UnknownModifier { .. } => "E0403",

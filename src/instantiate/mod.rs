@@ -51,6 +51,7 @@ mod operator_records_inline;
 mod operator_records_lower;
 mod output_selection;
 mod overconstrained;
+mod purity;
 mod record_values;
 mod records;
 mod redeclare;
@@ -67,6 +68,7 @@ mod variable_subscript;
 pub use class_extends::ClassExtensionFault;
 pub use error::{InstError, InstErrorKind, Unbalanced, suggestions};
 pub use function_derivatives::DerivativeFault;
+pub use purity::PurityFault;
 pub use rules::Rule;
 pub use stream::ConnectorFault;
 
@@ -180,6 +182,7 @@ impl<'a> Instantiator<'a> {
         self.connect_equations();
         self.resolve_derivatives();
         self.check_rules(class);
+        self.check_purity();
         self.read_experiment(class);
         if self.errors.is_empty() {
             self.check_balance(span);

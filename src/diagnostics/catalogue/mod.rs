@@ -18,6 +18,7 @@ mod connectors;
 mod derivatives;
 mod evaluation;
 mod front_end;
+mod funcs;
 mod functions;
 mod instantiation;
 mod language_rules;
@@ -39,6 +40,7 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
             .chain(library::ENTRIES)
             .chain(evaluation::ENTRIES)
             .chain(functions::ENTRIES)
+            .chain(funcs::EVALUATION)
             .chain(names::ENTRIES)
             .chain(instantiation::ENTRIES)
             .chain(rules::ENTRIES)
@@ -49,6 +51,7 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
             .chain(connectors::ENTRIES)
             .chain(tables::ENTRIES)
             .chain(language_rules::ENTRIES)
+            .chain(funcs::INSTANTIATION)
             .chain(simulation::ENTRIES)
             .chain(tools::ENTRIES)
             .collect()
