@@ -361,7 +361,7 @@ fn outer_components_refer_to_the_nearest_inner() {
 }
 
 #[test]
-fn inner_outer_and_stream_errors() {
+fn inner_outer_errors_and_two_stream_connectors() {
     // No `inner env` for `tank`'s `outer env`: one of its class is added (a warning, E0473).
     flatten("InnerOuter.mo", Some("InnerOuter.NoInner")).expect("a default inner");
     for model in ["Mismatch", "Modified", "OuterConnect"] {
@@ -369,13 +369,11 @@ fn inner_outer_and_stream_errors() {
             flatten("InnerOuter.mo", Some(&format!("InnerOuter.{model}"))).expect_err(model);
         insta::assert_snapshot!(format!("inner_outer_{model}"), rendered);
     }
-    let rendered = flatten("Stream.mo", None).expect_err("stream");
+    // Two connected stream connectors: `inStream` of one is the other's outflow (spec 15.2).
+    let text = flat_text("Stream.mo", None);
+    assert!(text.contains("h = inStream(a.port.h_outflow);"), "{text}");
     assert!(
-        rendered.contains("`stream` variables in connections"),
-        "{rendered}"
-    );
-    assert!(
-        rendered.contains("`inStream` of `stream` variables"),
-        "{rendered}"
+        text.contains("inStream(a.port.h_outflow) = b.port.h_outflow;"),
+        "{text}"
     );
 }

@@ -62,47 +62,6 @@ impl<'a> Instantiator<'a> {
             self.resolve_inverses_of(i);
             i += 1;
         }
-        self.add_smooth_derivatives();
-    }
-
-    /// For each flat function with `smoothOrder >= 1`, no `derivative` annotation and a
-    /// body that stays a call (not inlined), its derivative by forward-mode differentiation
-    /// (`symbolic::smooth_order`), added to the flat model and named by a `derivative`
-    /// annotation; the derivative has `smoothOrder - 1` and is differentiated in turn.
-    fn add_smooth_derivatives(&mut self) {
-        let mut i = 0;
-        while i < self.flat.model.functions.len() && i < MAX_FUNCTIONS {
-            if let Some(derivative) = self.smooth_derivative(i) {
-                let full = derivative.name.clone();
-                self.flat.model.functions.push(derivative);
-                let def = &mut self.flat.model.functions[i].definition;
-                crate::eval::function_annotation::add_derivative(def, &full);
-            }
-            i += 1;
-        }
-    }
-
-    fn smooth_derivative(&self, i: usize) -> Option<FlatFunction> {
-        let functions = &self.flat.model.functions;
-        let f = &functions[i];
-        let order = crate::symbolic::smooth_order(&f.definition)?;
-        let annotated = !derivative_annotations(&f.definition).is_empty();
-        if order < 1.0 || annotated || !f.output_field.is_empty() || f.name.contains(':') {
-            return None;
-        }
-        if inlines(functions, i)? {
-            return None;
-        }
-        let mut name = format!("{}_der", f.name);
-        while functions.iter().any(|g| g.name == name) {
-            name.push('_');
-        }
-        let definition = crate::symbolic::smooth_derivative_function(&f.definition, &name)?;
-        Some(FlatFunction {
-            name,
-            definition,
-            output_field: Vec::new(),
-        })
     }
 
     fn resolve_derivatives_of(&mut self, i: usize) {
@@ -289,18 +248,6 @@ impl Instantiator<'_> {
             _ => Some(false),
         }
     }
-}
-
-/// Whether a call of function `i` is inlined into the expression graph (then its body is
-/// differentiated there); `None` if its inputs' sizes are not literals.
-fn inlines(functions: &[FlatFunction], i: usize) -> Option<bool> {
-    let inputs = declared(&functions[i].definition, Causality::Input);
-    let arity: usize = inputs.iter().map(|d| d.scalars()).sum::<Option<usize>>()?;
-    let mut g = crate::symbolic::ExprGraph::new();
-    let args: Vec<_> = (0..arity)
-        .map(|k| g.var(crate::flat::VarId(k as u32)))
-        .collect();
-    Some(crate::symbolic::inline_call(&mut g, functions, i as u32, &args).is_some())
 }
 
 fn dotted_name(text: &str, span: Span) -> Name {

@@ -368,7 +368,12 @@ pub fn instantiate(
             .map(|w| Error::Instantiate(Box::new(w))),
     );
     match result {
-        Ok(flat) => Some(flat),
+        Ok(mut flat) => {
+            // The derivatives of `smoothOrder` functions that stay calls: whether a body
+            // inlines is the symbolic stage's decision, so they are added here.
+            crate::symbolic::add_smooth_derivatives(&mut flat);
+            Some(flat)
+        }
         Err(found) => {
             errors.extend(found.into_iter().map(|e| Error::Instantiate(Box::new(e))));
             None

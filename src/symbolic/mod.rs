@@ -18,6 +18,7 @@ mod isolate;
 mod node;
 mod print;
 mod rebuild;
+mod smooth_derivatives;
 mod smooth_order;
 mod smooth_order_calls;
 mod smooth_order_expr;
@@ -36,7 +37,7 @@ pub use inline::{MAX_NODES as MAX_INLINED_NODES, inline_call};
 pub use isolate::{Solvability, solve_for, solve_for_node};
 pub use node::{Const, Crossing, ExprId, Fn1, Fn2, Node, Relation};
 pub use print::{to_text, to_text_with};
-pub use smooth_order::{derivative_function as smooth_derivative_function, smooth_order};
+pub use smooth_derivatives::add_smooth_derivatives;
 pub use tape::{DelayInfo, Instr, Op, Program, RelationInfo, SampleInfo, Step, Tape, TapeError};
 pub use tape_eval::{
     Ctx, EvalError, Mode, NativeSlot, NativeTape, Scratch, WeakSlot, crossing, fn1_tangent,

@@ -1,5 +1,5 @@
-// Stream connectors are not supported yet: their connections and `inStream` are errors that
-// name the construct.
+// Two stream connectors connected: `inStream` of one is the other's `h_outflow` (spec 15.2);
+// tests/stream_connectors.rs has the mixing cases.
 model Stream
   connector FluidPort
     Real p;

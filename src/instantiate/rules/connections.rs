@@ -12,7 +12,7 @@ use super::Rule;
 use crate::flat::{VarId, Variability};
 use crate::instantiate::Instantiator;
 use crate::instantiate::tree::{InstanceId, InstanceKind};
-use crate::syntax::ast::{Causality, ClassKind, Equation, EquationKind, Span};
+use crate::syntax::ast::{Causality, Equation, EquationKind, Span};
 
 impl<'a> Instantiator<'a> {
     pub(super) fn connection_rules(&mut self) {
