@@ -5,51 +5,9 @@
 //! refused with its code as the first error and a valid twin that `hydrosim check` accepts;
 //! the valid connections of parameters are simulated too (no connection equation for them).
 
-use hydrosim::diagnostics::Report;
-use hydrosim::pipeline::LibraryOptions;
-
-/// A scratch directory of its own for each call: tests run in parallel, several per code.
-fn scratch(name: &str) -> std::path::PathBuf {
-    static NEXT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-    let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-    std::env::temp_dir().join(format!(
-        "hydrosim-rules-connections-{name}-{}-{n}",
-        std::process::id()
-    ))
-}
-
-/// The output of `hydrosim check` on `text` (empty when every model is accepted).
-fn check(name: &str, text: &str) -> String {
-    let dir = scratch(name);
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("model.mo");
-    std::fs::write(&path, text).unwrap();
-    let mut report = Report::new();
-    report
-        .check_file(&path, &LibraryOptions::default())
-        .unwrap();
-    let rendered = if report.has_errors() {
-        report.render()
-    } else {
-        String::new()
-    };
-    let _ = std::fs::remove_dir_all(&dir);
-    rendered
-}
-
-/// `invalid` is refused with `code` first, and `valid` is accepted.
-fn twins(code: &str, invalid: &str, valid: &str) {
-    let refused = check(&format!("{code}-invalid"), invalid);
-    assert!(
-        refused.starts_with(&format!("error[{code}]")),
-        "{code}: the invalid model is not refused with {code}:\n{refused}"
-    );
-    let accepted = check(&format!("{code}-valid"), valid);
-    assert!(
-        accepted.is_empty(),
-        "{code}: the valid twin is refused:\n{accepted}"
-    );
-}
+#[path = "common/twins.rs"]
+mod twins;
+use twins::twins;
 
 /// A model of two connector classes `C1` and `C2` holding `x1` and `x2` declared as given,
 /// with a potential `e` and its flow `f`: a part holding a `C1` and one holding a `C2`, each

@@ -147,25 +147,53 @@ impl FlatExpr {
     pub fn variables(&self, out: &mut Vec<VarId>) {
         match self {
             FlatExpr::Var(v) => out.push(*v),
-            FlatExpr::Literal(_) | FlatExpr::Time => {}
-            FlatExpr::Unary(_, e) => e.variables(out),
+            _ => self.for_each_child(|c| c.variables(out)),
+        }
+    }
+
+    /// Calls `f` on each direct subexpression, in order (conditions before their values).
+    pub fn for_each_child<'e>(&'e self, mut f: impl FnMut(&'e FlatExpr)) {
+        match self {
+            FlatExpr::Var(_) | FlatExpr::Literal(_) | FlatExpr::Time => {}
+            FlatExpr::Unary(_, e) => f(e),
             FlatExpr::Binary(_, a, b) => {
-                a.variables(out);
-                b.variables(out);
+                f(a);
+                f(b);
             }
             FlatExpr::If {
                 branches,
                 otherwise,
             } => {
                 for (c, v) in branches {
-                    c.variables(out);
-                    v.variables(out);
+                    f(c);
+                    f(v);
                 }
-                otherwise.variables(out);
+                f(otherwise);
             }
-            FlatExpr::Builtin(_, args) | FlatExpr::Call(_, args) => {
-                args.iter().for_each(|a| a.variables(out))
+            FlatExpr::Builtin(_, args) | FlatExpr::Call(_, args) => args.iter().for_each(f),
+        }
+    }
+
+    /// [`Self::for_each_child`], each subexpression given to `f` to change.
+    pub fn for_each_child_mut(&mut self, mut f: impl FnMut(&mut FlatExpr)) {
+        match self {
+            FlatExpr::Var(_) | FlatExpr::Literal(_) | FlatExpr::Time => {}
+            FlatExpr::Unary(_, e) => f(e),
+            FlatExpr::Binary(_, a, b) => {
+                f(a);
+                f(b);
             }
+            FlatExpr::If {
+                branches,
+                otherwise,
+            } => {
+                for (c, v) in branches {
+                    f(c);
+                    f(v);
+                }
+                f(otherwise);
+            }
+            FlatExpr::Builtin(_, args) | FlatExpr::Call(_, args) => args.iter_mut().for_each(f),
         }
     }
 }

@@ -131,25 +131,7 @@ impl<'a> Instantiator<'a> {
 fn renumber(e: &mut FlatExpr, map: &impl Fn(VarId) -> VarId) {
     match e {
         FlatExpr::Var(v) => *v = map(*v),
-        FlatExpr::Literal(_) | FlatExpr::Time => {}
-        FlatExpr::Unary(_, a) => renumber(a, map),
-        FlatExpr::Binary(_, a, b) => {
-            renumber(a, map);
-            renumber(b, map);
-        }
-        FlatExpr::If {
-            branches,
-            otherwise,
-        } => {
-            for (c, v) in branches {
-                renumber(c, map);
-                renumber(v, map);
-            }
-            renumber(otherwise, map);
-        }
-        FlatExpr::Builtin(_, args) | FlatExpr::Call(_, args) => {
-            args.iter_mut().for_each(|a| renumber(a, map))
-        }
+        _ => e.for_each_child_mut(|c| renumber(c, map)),
     }
 }
 

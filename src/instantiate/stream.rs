@@ -250,30 +250,10 @@ pub(crate) fn for_each_expr(kind: &mut EquationKind, f: &impl Fn(&mut FlatExpr))
 /// Rewrites `e` bottom-up: a product with a flow factor and the `actualStream` of that
 /// flow's stream puts the latter under `noEvent`.
 fn quiet(e: &mut FlatExpr, made: &BTreeMap<VarId, (VarId, VarId)>) {
-    match e {
-        FlatExpr::Unary(_, a) => quiet(a, made),
-        FlatExpr::Binary(op, a, b) => {
-            quiet(a, made);
-            quiet(b, made);
-            if matches!(op, BinaryOp::Mul | BinaryOp::ElemMul) {
-                quiet_factor(a, b, made);
-                quiet_factor(b, a, made);
-            }
-        }
-        FlatExpr::If {
-            branches,
-            otherwise,
-        } => {
-            for (c, v) in branches {
-                quiet(c, made);
-                quiet(v, made);
-            }
-            quiet(otherwise, made);
-        }
-        FlatExpr::Builtin(_, args) | FlatExpr::Call(_, args) => {
-            args.iter_mut().for_each(|a| quiet(a, made))
-        }
-        FlatExpr::Literal(_) | FlatExpr::Var(_) | FlatExpr::Time => {}
+    e.for_each_child_mut(|c| quiet(c, made));
+    if let FlatExpr::Binary(BinaryOp::Mul | BinaryOp::ElemMul, a, b) = e {
+        quiet_factor(a, b, made);
+        quiet_factor(b, a, made);
     }
 }
 

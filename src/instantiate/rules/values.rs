@@ -337,27 +337,7 @@ fn variability_name(v: Variability) -> &'static str {
 /// Calls `f` on `expr` and every expression inside it.
 fn visit<'e>(expr: &'e FlatExpr, f: &mut dyn FnMut(&'e FlatExpr)) {
     f(expr);
-    match expr {
-        FlatExpr::Unary(_, e) => visit(e, f),
-        FlatExpr::Binary(_, a, b) => {
-            visit(a, f);
-            visit(b, f);
-        }
-        FlatExpr::If {
-            branches,
-            otherwise,
-        } => {
-            for (c, e) in branches {
-                visit(c, f);
-                visit(e, f);
-            }
-            visit(otherwise, f);
-        }
-        FlatExpr::Builtin(_, args) | FlatExpr::Call(_, args) => {
-            args.iter().for_each(|a| visit(a, f))
-        }
-        FlatExpr::Literal(_) | FlatExpr::Var(_) | FlatExpr::Time => {}
-    }
+    expr.for_each_child(|c| visit(c, f));
 }
 
 /// Calls `f` on `expr` and the expressions inside it that are always evaluated: not the
