@@ -146,27 +146,10 @@ impl<'a> Instantiator<'a> {
         if a.function.is_empty() {
             return Err("its value is not a call of a function".to_string());
         }
-        let name = dotted_name(&a.function, a.span);
-        let Some(TypeRef::Class(callee)) = self.lookup.class(Some(class), &name) else {
-            return Err(not_found());
-        };
-        if !matches!(
-            self.library.def(callee).map(|d| &d.kind),
-            Some(ClassKind::Function { .. })
-        ) {
-            return Err(not_found());
-        }
-        let full = self.library.full_name(callee);
-        let def = self.self_contained_function(callee).ok_or_else(not_found)?;
-        let functions = &mut self.flat.model.functions;
-        if !functions.iter().any(|f| f.name == full) {
-            functions.push(FlatFunction {
-                name: full.clone(),
-                definition: def.clone(),
-                output_field: Vec::new(),
-            });
-            self.add_callees(callee, &def);
-        }
+        let (callee, full, def) = self
+            .function_named(class, &a.function, a.span)
+            .ok_or_else(not_found)?;
+        self.add_flat_function(callee, &full, def);
         Ok(full)
     }
 
@@ -182,32 +165,49 @@ impl<'a> Instantiator<'a> {
         let not_found = || DerivativeFault::NotAFunction {
             name: a.function.clone(),
         };
-        let name = dotted_name(&a.function, a.span);
-        let Some(TypeRef::Class(callee)) = self.lookup.class(Some(class), &name) else {
-            return Err(not_found());
-        };
-        if !matches!(
-            self.library.def(callee).map(|d| &d.kind),
-            Some(ClassKind::Function { .. })
-        ) {
-            return Err(not_found());
-        }
-        let full = self.library.full_name(callee);
-        let def = self.self_contained_function(callee).ok_or_else(not_found)?;
+        let (callee, full, def) = self
+            .function_named(class, &a.function, a.span)
+            .ok_or_else(not_found)?;
         check_signature(definition, &def, a).map_err(|problem| DerivativeFault::Signature {
             derivative: full.clone(),
             problem,
         })?;
+        self.add_flat_function(callee, &full, def);
+        Ok(full)
+    }
+
+    /// The function an annotation names by `text` (looked up from `class`): its class, full
+    /// name and self-contained definition; `None` if it names no function.
+    fn function_named(
+        &self,
+        class: ClassId,
+        text: &str,
+        span: Span,
+    ) -> Option<(ClassId, String, ClassDef)> {
+        let Some(TypeRef::Class(callee)) = self.lookup.class(Some(class), &dotted_name(text, span))
+        else {
+            return None;
+        };
+        let kind = self.library.def(callee).map(|d| &d.kind);
+        if !matches!(kind, Some(ClassKind::Function { .. })) {
+            return None;
+        }
+        let def = self.self_contained_function(callee)?;
+        Some((callee, self.library.full_name(callee), def))
+    }
+
+    /// Adds function `callee` (full name `full`) and the functions it calls to the flat
+    /// model, once.
+    fn add_flat_function(&mut self, callee: ClassId, full: &str, def: ClassDef) {
         let functions = &mut self.flat.model.functions;
         if !functions.iter().any(|f| f.name == full) {
             functions.push(FlatFunction {
-                name: full.clone(),
+                name: full.to_string(),
                 definition: def.clone(),
                 output_field: Vec::new(),
             });
             self.add_callees(callee, &def);
         }
-        Ok(full)
     }
 }
 
