@@ -313,3 +313,15 @@ fn scalar_for_range() {
     };
     twins("E0455", &model("n"), &model("1:n"));
 }
+
+#[test]
+fn colon_dimension_without_binding() {
+    // The size of a `:` comes from the binding, here given by the modifier of the component
+    // (spec 10.1); without any binding the component has no size.
+    twins(
+        "E0431",
+        "model A\n  parameter Real table[:, 2];\n  Real y = 1;\nend A;\n",
+        "model A\n  record R\n    parameter Real table[:, 2];\n  end R;\n  \
+         R r(table = [0, 1; 1, 2]);\n  Real y = r.table[2, 2];\nend A;\n",
+    );
+}

@@ -56,7 +56,8 @@ impl<'a> Instantiator<'a> {
             name: name.to_string(),
             binding_dims,
         });
-        let dims = self.subscript_sizes(subscripts, binding_dims.as_deref(), scope, span);
+        let bound = binding.is_some();
+        let dims = self.subscript_sizes(subscripts, (binding_dims.as_deref(), bound), scope, span);
         self.tree.declaring = saved;
         let dims = dims?;
         self.within_size_limit(&dims, "this array declaration", span)?;
@@ -66,7 +67,7 @@ impl<'a> Instantiator<'a> {
     fn subscript_sizes(
         &mut self,
         subscripts: &[&'a Subscript],
-        binding_dims: Option<&[usize]>,
+        (binding_dims, bound): (Option<&[usize]>, bool),
         scope: Scope,
         span: Span,
     ) -> Option<Vec<usize>> {
@@ -74,10 +75,7 @@ impl<'a> Instantiator<'a> {
         for (k, s) in subscripts.iter().enumerate() {
             let Subscript::Expr(e) = s else {
                 let Some(&size) = binding_dims.and_then(|d| d.get(k)) else {
-                    self.unsupported(
-                        "array dimensions `:` without a binding known when compiling",
-                        span,
-                    );
+                    self.colon_without_size(bound, span);
                     return None;
                 };
                 dims.push(size);
@@ -93,6 +91,20 @@ impl<'a> Instantiator<'a> {
             dims.push(n as usize);
         }
         Some(dims)
+    }
+
+    /// A `:` dimension whose size nothing gives: with no binding at all the model is not
+    /// valid Modelica (E0431); a binding whose sizes hydrosim cannot find is E0405.
+    fn colon_without_size(&mut self, bound: bool, span: Span) {
+        if bound {
+            self.unsupported(
+                "array dimensions `:` without a binding known when compiling",
+                span,
+            );
+        } else {
+            let message = "this array dimension `:` has no binding to take its size from".into();
+            self.broken(super::rules::Rule::ColonWithoutBinding, message, span);
+        }
     }
 
     /// The sizes of a declaration's binding: of its value evaluated now, else of the shape

@@ -1,9 +1,22 @@
-//! Catalogue entries of the language rules checked after instantiation (E0440-E0455): values
+//! Catalogue entries of the language rules checked after instantiation (E0431, E0440-E0455): values
 //! and their types, restricted classes, names and connections.
 
 use super::Explanation;
 
 pub const ENTRIES: &[Explanation] = &[
+    Explanation {
+        code: "E0431",
+        title: "an array dimension `:` with no binding",
+        explanation: "A `:` in the dimensions of a component says that its size comes from its \
+                      binding (spec 10.1): `parameter Real table[:, 2] = [0, 1; 1, 2]` has 2 \
+                      rows. A component of a model, block, record or connector with a `:` and \
+                      no binding, neither in its declaration nor in a modifier, has no size. \
+                      Only the inputs and outputs of functions may leave a `:` open, to take \
+                      the size of their argument.",
+        example: "model A\n  parameter Real table[:, 2];\nend A;\n",
+        fix: "Give the component a binding (`parameter Real table[:, 2] = [0, 0; 1, 1]`), or a \
+              modifier where it is used (`A a(table = [0, 0; 1, 1])`), or a fixed size.",
+    },
     Explanation {
         code: "E0440",
         title: "an Integer bound to a Real value",

@@ -52,6 +52,8 @@ pub enum Rule {
     OutputsConnected,
     /// A for-loop or iterator over a scalar (`for i in 3 loop`).
     ScalarForRange,
+    /// An array dimension `:` of a component with no binding to take its size from.
+    ColonWithoutBinding,
     /// A name used that two unqualified imports provide.
     ImportConflict,
     /// Two qualified imports with one import name, or one named like a local element.
@@ -97,6 +99,7 @@ impl Rule {
             Rule::ConnectInWhen => "E0453",
             Rule::OutputsConnected => "E0454",
             Rule::ScalarForRange => "E0455",
+            Rule::ColonWithoutBinding => "E0431",
             Rule::ImportConflict => "E0482",
             Rule::ImportNameTaken => "E0483",
             Rule::ImportNotFromPackage => "E0484",
@@ -156,6 +159,10 @@ impl Rule {
             Rule::ScalarForRange => {
                 "the range of a for-loop or an iterator is a vector: `1:n`, `{1, 3}` (spec \
                  8.3.2.1, 10.4.2)"
+            }
+            Rule::ColonWithoutBinding => {
+                "a `:` dimension of a component takes its size from the component's binding \
+                 (spec 10.1); only function inputs and outputs may leave it open"
             }
             Rule::OperatorNoMatch => {
                 "an operator on operator records is a call of the unique function of the \
