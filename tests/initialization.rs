@@ -130,3 +130,22 @@ fn a_schmitt_trigger_switches_where_its_branch_ends_and_its_currents_balance() {
         close(i1, i2, 1e-12, "i1 - i2");
     }
 }
+
+#[test]
+fn an_initial_equation_determines_the_pre_value_of_a_when_assigned_integer() {
+    let r = simulate("PreOfWhenAssigned.mo", "PreOfWhenAssigned");
+    // pre(y) = 7 and y = pre(y) at the initialization; the samples at 0.25 and 0.75 add 2.
+    // Before, the initialization refused `pre(y) = y_start` (E0510: it read no unknown).
+    let samples = [0.25, 0.75];
+    for (t, y) in r.time().into_iter().zip(r.column("y")) {
+        // At an event row the value is its left or its right limit.
+        let left = 7.0 + 2.0 * samples.iter().filter(|s| **s < t).count() as f64;
+        let right = 7.0 + 2.0 * samples.iter().filter(|s| **s <= t).count() as f64;
+        assert!(
+            y == left || y == right,
+            "y({t}) = {y}, expected {left} or {right}"
+        );
+    }
+    assert_eq!(r.column("y")[0], 7.0);
+    assert_eq!(r.last("y"), 11.0);
+}

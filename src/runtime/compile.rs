@@ -108,6 +108,10 @@ pub struct CompiledModel {
     /// The states, then the discrete variables, the initialization solves for, then the
     /// `pre` slots (`2n + v`) it solves for.
     pub init_unknowns: Vec<u32>,
+    /// The discrete unknowns of the initialization (assigned in when-clauses, not on
+    /// `initial()`): their when-clauses are not active then, so `v = pre(v)` (spec 8.6) and
+    /// the initialization writes each value to its `pre` slot too.
+    pub init_discrete: Vec<u32>,
     /// Per tape (segments, then discrete): for each relation whose crossing function is
     /// `c*time + (parameters and discrete variables)`, `Some(c)`: it switches at a time known
     /// in advance, scheduled as a time event.
@@ -224,6 +228,7 @@ pub fn compile(model: &FlatModel, analysis: &Analysis) -> Result<CompiledModel, 
             .map(|v| v.0)
             .chain(analysis.init.pre.iter().map(|v| (2 * n) as u32 + v.0))
             .collect(),
+        init_discrete: analysis.init.discrete.iter().map(|v| v.0).collect(),
         time_relations,
         min_delay,
         delay_times,

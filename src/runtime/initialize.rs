@@ -1,7 +1,7 @@
 //! Initialization: reads the compiled model's start values, `fixed` flags and initial
 //! equations; writes consistent values of every slot at the start time. Unknowns are the
 //! states and discrete variables the structural analysis matched to the initial equations
-//! (`init_unknowns`; a discrete one's `pre` value stays its start value) and the outputs of
+//! (`init_unknowns`; a discrete one's `pre` value is the same unknown, spec 8.6) and the outputs of
 //! delays (which at the start time equal their inputs: an algebraic loop through the delay
 //! lines); equations are the initial equations and `delay output = input`. Solved by damped
 //! Newton with a finite-difference Jacobian (a one-off, small system), its line search
@@ -154,6 +154,11 @@ fn residuals(
 ) -> Result<(), EvalFailure> {
     for (i, s) in free.iter().enumerate() {
         sys.values[*s as usize] = z[i];
+    }
+    // An inactive when-clause reads `v = pre(v)` (spec 8.6): `pre(v)` is the same unknown.
+    let n = sys.n();
+    for &v in &sys.model.init_discrete {
+        sys.values[2 * n + v as usize] = sys.values[v as usize];
     }
     let delays = &z[free.len()..];
     if !delays.is_empty() {

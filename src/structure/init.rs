@@ -12,8 +12,9 @@
 //! Discrete variables (spec 8.6): a variable assigned in when-clauses keeps its `pre`
 //! value during the initialization (its when-equations are not active then, so they read
 //! `v = pre(v)`). With `fixed = true` that value is its start value, a parameter of the
-//! initialization; without, `v` is an unknown of it that an initial equation (or an
-//! initial algorithm) may determine, else it also starts at its start value. One assigned
+//! initialization; without, `v` and `pre(v)` are one unknown of it that an initial
+//! equation (or an initial algorithm) may determine (`pre(y) = y_start` of the library's
+//! triggered blocks), else it also starts at its start value. One assigned
 //! in a when-clause on `initial()` is computed by that clause instead. A `pre(v)` that an
 //! initial equation reads, of a variable the continuous equations compute, is an unknown
 //! too (`InitSystem::pre`).
@@ -37,7 +38,7 @@ pub struct InitSystem {
     /// their start value.
     pub defaulted: Vec<VarId>,
     /// The discrete variables (assigned in when-clauses, not `fixed`) that initial
-    /// equations determine. `pre(v)` stays their start value while they are solved for.
+    /// equations determine, through `v` or `pre(v)`: the two are one unknown (spec 8.6).
     pub discrete: Vec<VarId>,
     /// The variables whose `pre` value an initial equation determines (`pre(y) =
     /// pre_y_start` of the library's hysteresis blocks): a variable computed by the
@@ -219,6 +220,11 @@ fn dependencies(
             n + s.0 as usize
         };
         deps[at].insert(*s);
+        // A free discrete variable's when-clauses are not active at the initialization,
+        // so `v = pre(v)` (spec 8.6): `pre(v)` reads the same unknown.
+        if at < n && dae.roles[at] == Role::Discrete {
+            deps[2 * n + at].insert(*s);
+        }
     }
     let slot = |u: &Unknown| match u {
         Unknown::Var(v) => v.0 as usize,
