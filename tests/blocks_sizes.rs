@@ -27,11 +27,7 @@ fn simulate(file: &str, model: &str, stop: &str) -> Results {
 fn error_codes(file: &str, model: &str) -> Vec<String> {
     let run = hydrosim(&["flatten", &path(file), "--model", model]);
     assert!(!run.ok, "{file} {model} was accepted:\n{}", run.stdout);
-    let stderr = &run.stderr;
-    stderr
-        .match_indices("error[E")
-        .map(|(i, _)| stderr[i + 6..i + 11].to_string())
-        .collect()
+    binary::error_codes(&run.stderr)
 }
 
 fn close(actual: f64, expected: f64, tolerance: f64) {

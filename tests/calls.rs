@@ -11,7 +11,7 @@ use results::Results;
 
 #[path = "common/binary.rs"]
 mod binary;
-use binary::hydrosim;
+use binary::{error_codes, hydrosim};
 
 /// The results of `model` of `tests/calls/FILE` simulated to its stop time.
 fn simulate(file: &str, model: &str) -> Results {
@@ -26,11 +26,7 @@ fn simulate(file: &str, model: &str) -> Results {
 fn refusal(path: &str, model: &str) -> (Vec<String>, String) {
     let run = hydrosim(&["flatten", path, "--model", model]);
     assert!(!run.ok, "{path} {model} was accepted:\n{}", run.stdout);
-    let codes = run
-        .stderr
-        .match_indices("error[E")
-        .map(|(i, _)| run.stderr[i + 6..i + 11].to_string())
-        .collect();
+    let codes = error_codes(&run.stderr);
     (codes, run.stderr)
 }
 

@@ -10,7 +10,7 @@ use results::Results;
 
 #[path = "common/binary.rs"]
 mod binary;
-use binary::hydrosim;
+use binary::{error_codes, hydrosim};
 
 const BUSES: &str = "tests/expandable/Buses.mo";
 
@@ -37,12 +37,7 @@ fn follows(r: &Results, column: &str, exact: impl Fn(f64) -> f64) {
 fn refusal(model: &str, code: &str) -> String {
     let run = hydrosim(&["flatten", BUSES, "--model", model]);
     assert!(!run.ok, "{model} was accepted:\n{}", run.stdout);
-    let codes: Vec<&str> = run
-        .stderr
-        .match_indices("error[E")
-        .map(|(i, _)| &run.stderr[i + 6..i + 11])
-        .collect();
-    assert_eq!(codes, vec![code], "{}", run.stderr);
+    assert_eq!(error_codes(&run.stderr), vec![code], "{}", run.stderr);
     run.stderr
 }
 

@@ -31,10 +31,7 @@ fn error_codes(file: &str, model: &str) -> Vec<String> {
 }
 
 fn codes(stderr: &str) -> Vec<String> {
-    stderr
-        .match_indices("error[E")
-        .map(|(i, _)| stderr[i + 6..i + 11].to_string())
-        .collect()
+    binary::error_codes(stderr)
 }
 
 fn close(actual: f64, expected: f64, tolerance: f64) {

@@ -11,7 +11,7 @@ use results::Results;
 
 #[path = "common/binary.rs"]
 mod binary;
-use binary::hydrosim;
+use binary::{error_codes, hydrosim};
 
 const DERIVATIVES: &str = "tests/function_derivatives/Derivatives.mo";
 const REFUSED: &str = "tests/function_derivatives/Refused.mo";
@@ -30,11 +30,7 @@ fn simulate(file: &str, model: &str) -> Results {
 fn refused(command: &str, file: &str, model: &str) -> (Vec<String>, String) {
     let run = hydrosim(&[command, file, "--model", model]);
     assert!(!run.ok, "{model} was accepted:\n{}", run.stdout);
-    let codes = run
-        .stderr
-        .match_indices("error[E")
-        .map(|(i, _)| run.stderr[i + 6..i + 11].to_string())
-        .collect();
+    let codes = error_codes(&run.stderr);
     (codes, run.stderr)
 }
 

@@ -5,16 +5,14 @@
 
 #[path = "common/binary.rs"]
 mod binary;
-use binary::hydrosim;
+use binary::{error_codes, hydrosim};
 
 const PURITY: &str = "tests/functions/Purity.mo";
 
 fn codes(model: &str) -> Vec<String> {
     let run = hydrosim(&["flatten", PURITY, "--model", model]);
     assert!(!run.ok, "{model} was accepted:\n{}", run.stdout);
-    (run.stderr.match_indices("error[E"))
-        .map(|(i, _)| run.stderr[i + 6..i + 11].to_string())
-        .collect()
+    error_codes(&run.stderr)
 }
 
 #[test]

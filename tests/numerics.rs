@@ -8,7 +8,7 @@
 mod binary;
 #[path = "common/results.rs"]
 mod results;
-use binary::{Run, hydrosim};
+use binary::{Run, error_codes, hydrosim};
 use results::Results;
 
 fn run(file: &str, model: &str) -> Run {
@@ -29,9 +29,7 @@ fn simulate(file: &str, model: &str) -> Results {
 }
 
 fn codes(stderr: &str) -> Vec<String> {
-    (stderr.match_indices("error[E"))
-        .map(|(i, _)| stderr[i + 6..i + 11].to_string())
-        .collect()
+    error_codes(stderr)
 }
 
 fn relative(a: f64, b: f64) -> f64 {

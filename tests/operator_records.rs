@@ -11,7 +11,7 @@ use results::Results;
 
 #[path = "common/binary.rs"]
 mod binary;
-use binary::{hydrosim, msl_root};
+use binary::{error_codes, hydrosim, msl_root};
 
 fn path(file: &str) -> String {
     format!("tests/operator_records/{file}")
@@ -147,11 +147,7 @@ fn a_users_vector_record_chooses_among_its_constructors_and_operators() {
 fn refusal(model: &str) -> (Vec<String>, String) {
     let run = hydrosim(&["flatten", &path("Vectors.mo"), "--model", model]);
     assert!(!run.ok, "{model} was accepted:\n{}", run.stdout);
-    let codes = run
-        .stderr
-        .match_indices("error[E")
-        .map(|(i, _)| run.stderr[i + 6..i + 11].to_string())
-        .collect();
+    let codes = error_codes(&run.stderr);
     (codes, run.stderr)
 }
 

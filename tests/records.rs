@@ -9,7 +9,7 @@ use results::Results;
 
 #[path = "common/binary.rs"]
 mod binary;
-use binary::hydrosim;
+use binary::{error_codes, hydrosim};
 
 fn path(file: &str) -> String {
     format!("tests/records/{file}")
@@ -28,11 +28,7 @@ fn simulate(file: &str, model: &str) -> Results {
 fn refusal(file: &str, model: &str) -> (Vec<String>, String) {
     let run = hydrosim(&["flatten", &path(file), "--model", model]);
     assert!(!run.ok, "{file} {model} was accepted:\n{}", run.stdout);
-    let codes = run
-        .stderr
-        .match_indices("error[E")
-        .map(|(i, _)| run.stderr[i + 6..i + 11].to_string())
-        .collect();
+    let codes = error_codes(&run.stderr);
     (codes, run.stderr)
 }
 

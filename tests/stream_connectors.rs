@@ -11,7 +11,7 @@ use results::Results;
 
 #[path = "common/binary.rs"]
 mod binary;
-use binary::hydrosim;
+use binary::{error_codes, hydrosim};
 
 const STREAMS: &str = "tests/stream/Streams.mo";
 
@@ -129,12 +129,7 @@ fn a_mixing_volume_relaxes_exponentially_to_the_mixed_inflow() {
 fn refusal(model: &str, code: &str) -> String {
     let run = hydrosim(&["flatten", "tests/stream/Refusals.mo", "--model", model]);
     assert!(!run.ok, "{model} was accepted:\n{}", run.stdout);
-    let codes: Vec<&str> = run
-        .stderr
-        .match_indices("error[E")
-        .map(|(i, _)| &run.stderr[i + 6..i + 11])
-        .collect();
-    assert_eq!(codes, vec![code], "{}", run.stderr);
+    assert_eq!(error_codes(&run.stderr), vec![code], "{}", run.stderr);
     run.stderr
 }
 

@@ -26,6 +26,13 @@ pub fn hydrosim(args: &[&str]) -> Run {
     }
 }
 
+/// The codes of the errors in `stderr`, in order: `error[E0464]: ...` gives `E0464`.
+pub fn error_codes(stderr: &str) -> Vec<String> {
+    (stderr.match_indices("error[E"))
+        .map(|(i, _)| stderr[i + 6..i + 11].to_string())
+        .collect()
+}
+
 /// The `MODELICAPATH` root that holds `Modelica/package.mo`, if any: a test that needs the
 /// Modelica Standard Library skips, with a message, where it is absent.
 pub fn msl_root() -> Option<std::path::PathBuf> {
