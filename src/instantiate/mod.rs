@@ -62,6 +62,7 @@ mod stream;
 mod stream_sets;
 mod structural;
 mod tree;
+mod tree_env;
 mod types;
 mod variable_subscript;
 
