@@ -206,16 +206,9 @@ impl<'a> Instantiator<'a> {
         let Value::Array(array) = value else {
             return None;
         };
-        let elements = array
-            .elements()
-            .iter()
-            .map(|v| {
-                Some(FlatExpr::Literal(match v {
-                    Value::Integer(i) => Literal::Integer(*i),
-                    Value::Real(x) => Literal::Real(*x),
-                    _ => return None,
-                }))
-            })
+        // Integers, Reals or enumeration literals (`E.a:E.c`, spec 3.7.3).
+        let elements = (array.elements().iter())
+            .map(super::flat_variables::literal)
             .collect::<Option<Vec<_>>>()?;
         Some(vector(elements))
     }

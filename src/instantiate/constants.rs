@@ -14,16 +14,33 @@ use super::lookup::{TypeRef, elements};
 use super::modifier::Scope;
 
 impl<'a> Instantiator<'a> {
-    /// `P.c` or `c`: a constant declared in an enclosing package, replaced by its value.
+    /// `P.c` or `c`: a constant declared in an enclosing package, replaced by its value;
+    /// `P.c[i, j]` its elements. `None` when `r` names no package constant, `Some(None)`
+    /// when it does and its value or subscripts gave an error.
     pub(crate) fn package_constant(
         &mut self,
         r: &'a ComponentRef,
         scope: Scope,
         locals: &Locals,
-    ) -> Option<Shaped> {
-        if r.parts.iter().any(|p| !p.subscripts.is_empty()) {
+    ) -> Option<Option<Shaped>> {
+        let (last, packages) = r.parts.split_last()?;
+        if packages.iter().any(|p| !p.subscripts.is_empty()) {
             return None;
         }
+        let value = self.unsubscripted_constant(r, scope, locals)?;
+        if last.subscripts.is_empty() {
+            return Some(value);
+        }
+        Some(self.subscript_value(value?, &last.subscripts, scope, locals, r.span))
+    }
+
+    /// The value of the package constant `r` names, its subscripts left out.
+    fn unsubscripted_constant(
+        &mut self,
+        r: &'a ComponentRef,
+        scope: Scope,
+        locals: &Locals,
+    ) -> Option<Option<Shaped>> {
         let names: Vec<&str> = r.parts.iter().map(|p| p.ident.name.as_str()).collect();
         let (last, packages) = names.split_last()?;
         let class = if packages.is_empty() {
@@ -36,17 +53,17 @@ impl<'a> Instantiator<'a> {
             }
         };
         if let Some(literal) = self.enumeration_member(class, last) {
-            return Some(Shaped::scalar(literal));
+            return Some(Some(Shaped::scalar(literal)));
         }
         let (owner, binding) = self.inherited_constant(class, last, 0)?;
-        self.translate(
+        Some(self.translate(
             binding,
             Scope {
                 instance: None,
                 class: owner,
             },
             locals,
-        )
+        ))
     }
 
     /// The binding of the package constant `r` (`c`, `P.c`) written in `class` (for

@@ -121,17 +121,10 @@ impl<'a> Instantiator<'a> {
             FlatExpr::Literal(Literal::Enum { index, .. }) => Some(Shaped::scalar(
                 FlatExpr::Literal(Literal::Integer(i64::from(*index))),
             )),
-            FlatExpr::Var(v)
-                if matches!(
-                    self.flat.model.variable(*v).ty,
-                    ScalarType::Enumeration { .. }
-                ) =>
-            {
-                Some(Shaped::scalar(FlatExpr::Builtin(
-                    crate::flat::BuiltinCall::Ordinal,
-                    vec![x],
-                )))
-            }
+            x if self.is_enumeration_valued(x) => Some(Shaped::scalar(FlatExpr::Builtin(
+                crate::flat::BuiltinCall::Ordinal,
+                vec![x.clone()],
+            ))),
             other => {
                 let found = self.kind_text(other);
                 self.error(wrong(found), span);
@@ -142,6 +135,33 @@ impl<'a> Instantiator<'a> {
 }
 
 impl Instantiator<'_> {
+    /// Whether `x` is a value of an enumeration type: a literal, a variable, its `pre`, or
+    /// an if-expression of such (a package constant's element picked by a variable, NaN
+    /// outside the array).
+    fn is_enumeration_valued(&self, x: &FlatExpr) -> bool {
+        match x {
+            FlatExpr::Literal(Literal::Enum { .. }) => true,
+            FlatExpr::Var(v) => matches!(
+                self.flat.model.variable(*v).ty,
+                ScalarType::Enumeration { .. }
+            ),
+            FlatExpr::Builtin(crate::flat::BuiltinCall::Pre, args) => {
+                args.len() == 1 && self.is_enumeration_valued(&args[0])
+            }
+            FlatExpr::If {
+                branches,
+                otherwise,
+            } => {
+                // An index outside the array picks NaN (variable_subscript.rs).
+                let no_value =
+                    matches!(**otherwise, FlatExpr::Literal(Literal::Real(r)) if r.is_nan());
+                branches.iter().all(|(_, e)| self.is_enumeration_valued(e))
+                    && (no_value || self.is_enumeration_valued(otherwise))
+            }
+            _ => false,
+        }
+    }
+
     /// What a non-enumeration argument is, for the message.
     fn kind_text(&self, x: &FlatExpr) -> String {
         match x {

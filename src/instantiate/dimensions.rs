@@ -81,6 +81,10 @@ impl<'a> Instantiator<'a> {
                 dims.push(size);
                 continue;
             };
+            if let Some(n) = self.type_as_size(e, scope) {
+                dims.push(n);
+                continue;
+            }
             let n = self.structural_integer(e, scope, &Locals::default(), "an array size")?;
             if n < 0 {
                 let reason = format!("it is {n}");
@@ -91,6 +95,48 @@ impl<'a> Instantiator<'a> {
             dims.push(n as usize);
         }
         Some(dims)
+    }
+
+    /// A dimension written as a type (spec 10.1): `Boolean` has 2 values, an enumeration
+    /// one per literal. A component of that name is a size as usual.
+    pub(crate) fn type_as_size(&self, e: &Expr, scope: Scope) -> Option<usize> {
+        let ExprKind::Ref(r) = &e.kind else {
+            return None;
+        };
+        let first = &r.parts[0].ident.name;
+        let component = scope
+            .instance
+            .is_some_and(|i| self.children_named(i, first).exists());
+        if component || r.parts.iter().any(|p| !p.subscripts.is_empty()) {
+            return None;
+        }
+        match self.class_in_scope(scope.instance, scope.class, &r.as_name(r.parts.len()))? {
+            TypeRef::Builtin(crate::flat::ScalarType::Boolean) => Some(2),
+            TypeRef::Builtin(_) => None,
+            TypeRef::Class(c) => self.enumeration_size(c),
+        }
+    }
+
+    /// The number of literals of an enumeration type, through short type definitions.
+    fn enumeration_size(&self, class: ClassId) -> Option<usize> {
+        use crate::syntax::ast::EnumLiterals;
+        let mut at = class;
+        for _ in 0..MAX_DEPTH {
+            match &self.library.def(at)?.body {
+                ClassBody::Enumeration {
+                    literals: EnumLiterals::List(list),
+                    ..
+                } => return Some(list.len()),
+                ClassBody::Short { base, .. } => {
+                    match self.lookup.class(self.library.class(at).parent, base)? {
+                        TypeRef::Class(next) => at = next,
+                        TypeRef::Builtin(_) => return None,
+                    }
+                }
+                _ => return None,
+            }
+        }
+        None
     }
 
     /// A `:` dimension whose size nothing gives: with no binding at all the model is not

@@ -216,6 +216,10 @@ impl<'a> Instantiator<'a> {
         scope: Scope,
         locals: &Locals,
     ) -> Option<Vec<i64>> {
+        if self.type_as_size(range, scope).is_some() {
+            let what = "a for-range that is a type (`for e in E loop`, `for b in Boolean loop`)";
+            return self.not_here(what, range.span);
+        }
         let value = self.structural(range, scope, locals, "a for-range")?;
         let values: Option<Vec<i64>> = match &value {
             Value::Array(a) => a

@@ -189,7 +189,7 @@ impl<'a> Instantiator<'a> {
 }
 
 /// A scalar value as a flat literal.
-fn literal(value: &crate::eval::Value) -> Option<crate::flat::FlatExpr> {
+pub(crate) fn literal(value: &crate::eval::Value) -> Option<crate::flat::FlatExpr> {
     use crate::eval::Value;
     use crate::flat::{FlatExpr, Literal};
     Some(FlatExpr::Literal(match value {
@@ -197,6 +197,15 @@ fn literal(value: &crate::eval::Value) -> Option<crate::flat::FlatExpr> {
         Value::Integer(i) => Literal::Integer(*i),
         Value::Boolean(b) => Literal::Boolean(*b),
         Value::String(s) => Literal::String(s.clone()),
+        Value::Enum {
+            type_name,
+            index,
+            literal,
+        } => Literal::Enum {
+            type_name: type_name.clone(),
+            literal: literal.clone(),
+            index: *index,
+        },
         _ => return None,
     }))
 }

@@ -61,7 +61,7 @@ impl<'a> Instantiator<'a> {
             return Some(Shaped::scalar(literal));
         }
         if let Some(value) = self.package_constant(r, scope, locals) {
-            return Some(value);
+            return value;
         }
         let broken = scope.instance.is_some_and(|i| {
             self.tree
@@ -205,7 +205,7 @@ impl<'a> Instantiator<'a> {
 
     /// One subscript's indices, each checked against the dimension: an Integer, or a
     /// vector of Integers (`x[{1, 3}]`, `x[2:end]`), which keeps the dimension (`true`).
-    fn index_values(
+    pub(crate) fn index_values(
         &mut self,
         e: &'a Expr,
         size: usize,

@@ -96,16 +96,15 @@ impl<'a> Instantiator<'a> {
         };
         let value = self.structural(e, scope, locals, "a subscript")?;
         let integers = match &value {
-            Value::Integer(i) => return Some((vec![*i], false)),
             Value::Array(a) if a.dims().len() == 1 => a
                 .elements()
                 .iter()
-                .map(|v| match v {
-                    Value::Integer(i) => Some(*i),
-                    _ => None,
-                })
+                .map(subscript_position)
                 .collect::<Option<Vec<i64>>>(),
-            _ => None,
+            scalar => match subscript_position(scalar) {
+                Some(i) => return Some((vec![i], false)),
+                None => None,
+            },
         };
         if let Some(integers) = integers {
             return Some((integers, true));
@@ -318,6 +317,17 @@ fn replace_end(e: &Expr, size: usize) -> Expr {
         other => other.clone(),
     };
     Expr::new(kind, e.span)
+}
+
+/// The 1-based position a scalar subscript names (spec 10.5): an Integer itself, a Boolean
+/// `false` 1 and `true` 2, an enumeration literal its ordinal.
+fn subscript_position(v: &Value) -> Option<i64> {
+    match v {
+        Value::Integer(i) => Some(*i),
+        Value::Boolean(b) => Some(i64::from(*b) + 1),
+        Value::Enum { index, .. } => Some(i64::from(*index)),
+        _ => None,
+    }
 }
 
 #[cfg(test)]
