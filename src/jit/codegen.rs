@@ -17,6 +17,8 @@ use cranelift_codegen::isa::{CallConv, TargetFrontendConfig};
 use cranelift_frontend::{FunctionBuilder, FunctionBuilderContext};
 
 use super::env::{self, Env, FN1, FN2, RELATIONS, code_of};
+use rustc_hash::FxHashMap;
+
 use super::split::{LOCAL, Split};
 use crate::symbolic::{Fn1, Op, Relation, Tape};
 
@@ -48,7 +50,9 @@ pub struct Unsupported(pub String);
 /// and the code spills.
 ///
 /// A register another piece wrote is `Spilled` (its index in the spill array) until
-/// this piece first reads it.
+/// this piece first reads it. Only the registers a piece defines or loads are kept (in a
+/// map): what the others hold follows from the tape's split, so a piece costs time in
+/// proportion to its own length.
 #[derive(Clone, Copy)]
 enum Reg {
     Unset,
@@ -62,8 +66,11 @@ struct Emitter<'f> {
     ptr: Type,
     cc: CallConv,
     params: Vec<Value>,
-    regs: Vec<Reg>,
-    dregs: Vec<Option<Value>>,
+    /// The registers this piece has defined or loaded: value and tangent.
+    defined: FxHashMap<u32, (Value, Option<Value>)>,
+    /// Per register, its index in the tape's constants or `LOCAL`.
+    constant: &'f [u32],
+    consts: &'f [(u32, f64)],
     sigs: Vec<(&'static str, SigRef)>,
     args: Option<StackSlot>,
     /// Per register, its index in the spill array or `LOCAL`; the number spilled.
@@ -90,27 +97,20 @@ pub fn build(
     b.seal_block(entry);
     let params = b.block_params(entry).to_vec();
     let program = tape.program();
+    let range = split.pieces.get(piece).cloned().unwrap_or_default();
     let mut e = Emitter {
         b,
         ptr,
         cc,
         params,
-        regs: vec![Reg::Unset; program.registers],
-        dregs: vec![None; program.registers],
+        defined: FxHashMap::with_capacity_and_hasher(range.len(), Default::default()),
+        constant: &split.constant,
+        consts: program.consts,
         sigs: Vec::new(),
         args: None,
         spill: &split.spill,
         spilled: split.spilled as u32,
     };
-    for (reg, &k) in e.regs.iter_mut().zip(&split.spill) {
-        if k != LOCAL {
-            *reg = Reg::Spilled(k);
-        }
-    }
-    for &(r, c) in program.consts {
-        *e.regs.get_mut(r as usize).ok_or_else(|| bad_register(r))? = Reg::Const(c);
-    }
-    let range = split.pieces.get(piece).cloned().unwrap_or_default();
     let code = program
         .code
         .get(range)
@@ -124,11 +124,22 @@ pub fn build(
 }
 
 impl Emitter<'_> {
+    /// What register `r` holds now (`Unset` also when there is no such register).
+    fn reg(&self, r: u32) -> Reg {
+        if let Some(&(v, _)) = self.defined.get(&r) {
+            return Reg::Value(v);
+        }
+        let i = r as usize;
+        match (self.constant.get(i), self.spill.get(i)) {
+            (Some(&c), _) if c != LOCAL => Reg::Const(self.consts[c as usize].1),
+            (_, Some(&k)) if k != LOCAL => Reg::Spilled(k),
+            _ => Reg::Unset,
+        }
+    }
+
     fn set(&mut self, r: u32, v: Value, dv: Option<Value>) -> Result<(), Unsupported> {
-        let slot = (self.regs.get_mut(r as usize)).ok_or_else(|| bad_register(r))?;
-        *slot = Reg::Value(v);
-        self.dregs[r as usize] = dv;
-        let k = self.spill[r as usize];
+        let k = *self.spill.get(r as usize).ok_or_else(|| bad_register(r))?;
+        self.defined.insert(r, (v, dv));
         if k != LOCAL {
             let spill = *self.params.last().expect("the spill parameter");
             self.store(v, spill, k);
@@ -140,40 +151,39 @@ impl Emitter<'_> {
     }
 
     fn r(&mut self, r: u32) -> Result<Value, Unsupported> {
-        match self.regs.get(r as usize) {
-            Some(Reg::Value(v)) => Ok(*v),
-            Some(Reg::Const(c)) => Ok(self.b.ins().f64const(*c)),
-            Some(Reg::Spilled(_)) => {
+        match self.reg(r) {
+            Reg::Value(v) => Ok(v),
+            Reg::Const(c) => Ok(self.b.ins().f64const(c)),
+            Reg::Spilled(_) => {
                 self.unspill(r);
                 self.r(r)
             }
-            _ => Err(bad_register(r)),
+            Reg::Unset => Err(bad_register(r)),
         }
     }
 
     /// A register's tangent (a constant's is 0).
     fn t(&mut self, r: u32) -> Result<Value, Unsupported> {
-        match self.regs.get(r as usize) {
-            Some(Reg::Const(_)) => Ok(self.zero()),
-            Some(Reg::Spilled(_)) => {
+        match self.reg(r) {
+            Reg::Const(_) => Ok(self.zero()),
+            Reg::Spilled(_) => {
                 self.unspill(r);
                 self.t(r)
             }
-            _ => (self.dregs.get(r as usize).copied().flatten()).ok_or_else(|| bad_register(r)),
+            _ => (self.defined.get(&r).and_then(|d| d.1)).ok_or_else(|| bad_register(r)),
         }
     }
 
     /// Loads spilled register `r` (and in a tangent function its tangent) from the spill
     /// array, where the piece that wrote it stored it; later reads reuse the loads.
     fn unspill(&mut self, r: u32) {
-        let Some(&Reg::Spilled(k)) = self.regs.get(r as usize) else {
+        let Reg::Spilled(k) = self.reg(r) else {
             return;
         };
         let spill = *self.params.last().expect("the spill parameter");
         let v = self.load(spill, k);
         let dv = (self.params.len() == 6).then(|| self.load(spill, self.spilled + k));
-        self.regs[r as usize] = Reg::Value(v);
-        self.dregs[r as usize] = dv;
+        self.defined.insert(r, (v, dv));
     }
 
     fn zero(&mut self) -> Value {

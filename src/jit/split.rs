@@ -22,6 +22,11 @@ pub struct Split {
     pub spill: Vec<u32>,
     /// The number of spilled registers.
     pub spilled: usize,
+    /// Per register, its index in the program's constants, or [`LOCAL`]: found once per
+    /// tape, so that a piece's function starts in time proportional to the piece, not to
+    /// the tape (1,200 pieces of a tape of 10^6 registers spent most of their native-code
+    /// time clearing per-register tables).
+    pub constant: Vec<u32>,
 }
 
 /// Cuts `program` into pieces of about `max` instructions (at least one): a piece that has
@@ -55,7 +60,20 @@ pub fn split(program: &Program, max: usize) -> Split {
         pieces,
         spill,
         spilled,
+        constant: constants(program),
     }
+}
+
+/// Per register, its index in `program.consts`, or [`LOCAL`] (constants naming no register
+/// of the program are left out: reading such a register fails to compile).
+fn constants(program: &Program) -> Vec<u32> {
+    let mut constant = vec![LOCAL; program.registers];
+    for (k, &(r, _)) in program.consts.iter().enumerate() {
+        if let Some(c) = constant.get_mut(r as usize) {
+            *c = k as u32;
+        }
+    }
+    constant
 }
 
 fn cut(program: &Program, max: usize) -> Vec<Range<usize>> {

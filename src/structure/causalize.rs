@@ -63,7 +63,7 @@ pub fn causalize(dae: &mut Dae, model: &FlatModel) -> Result<SortedSystem, Struc
         .filter(|v| flags[*v] && dae.roles[*v] == Role::Unknown)
         .map(|v| VarId(v as u32))
         .collect();
-    let mut solutions = Solutions::new();
+    let mut solutions = Solutions::default();
     let mut incidence = incidence(dae, &unknowns, &mut solutions);
     let mut matching = graph::maximum_matching(&incidence);
     let mut auxiliary = Vec::new();
@@ -98,7 +98,7 @@ fn is_regular(incidence: &Incidence, matching: &Matching) -> bool {
 
 /// How each equation can be solved for each unknown in it, found once (solving is the
 /// expensive part of causalization). Only looked up, so hash order never matters.
-type Solutions = std::collections::HashMap<(u32, u32), Solvability>;
+type Solutions = rustc_hash::FxHashMap<(u32, u32), Solvability>;
 
 /// Equation → unknowns, each row with the unknowns the equation can be solved for
 /// explicitly (linear, constant coefficient) first.

@@ -6,7 +6,7 @@
 //! before users), with the results memoised, so shared subexpressions are differentiated
 //! once and deep chains need no recursion.
 
-use std::collections::HashMap;
+use rustc_hash::FxHashMap as HashMap;
 use std::fmt;
 
 use super::expr_graph::ExprGraph;
@@ -80,7 +80,7 @@ pub fn diff_time_with(
 
 fn derive(g: &mut ExprGraph, e: ExprId, by: &mut By) -> Result<ExprId, DiffError> {
     let zero = g.constant(0.0);
-    let mut memo: HashMap<ExprId, ExprId> = HashMap::new();
+    let mut memo: HashMap<ExprId, ExprId> = HashMap::default();
     for id in reachable(g, &[e]) {
         let node = g.node(id).clone();
         let d: Vec<ExprId> = node

@@ -4,7 +4,7 @@
 //! [`ExprGraph::rebuild`] (in `rebuild.rs`, with `rewrite`). Reads the graph; `substitute`
 //! may add nodes to it.
 
-use std::collections::HashSet;
+use rustc_hash::{FxHashMap, FxHashSet};
 
 use super::expr_graph::{ExprGraph, apply_fn1, apply_fn2, relation_holds};
 use super::node::{ExprId, Node};
@@ -14,7 +14,7 @@ use super::node::{ExprId, Node};
 /// fine) and a set sized by the reachable part, not by the whole graph, so calling it once
 /// per equation on a large graph stays cheap.
 pub fn reachable(g: &ExprGraph, roots: &[ExprId]) -> Vec<ExprId> {
-    let mut seen: HashSet<ExprId> = HashSet::new();
+    let mut seen: FxHashSet<ExprId> = FxHashSet::default();
     let mut stack: Vec<ExprId> = roots.to_vec();
     let mut out = Vec::new();
     while let Some(id) = stack.pop() {
@@ -33,7 +33,7 @@ pub fn reachable(g: &ExprGraph, roots: &[ExprId]) -> Vec<ExprId> {
 /// user-function call leads only to the arguments its function can read
 /// ([`ExprGraph::call_reads`]). The structural analysis' incidences.
 pub fn reachable_read(g: &ExprGraph, roots: &[ExprId]) -> Vec<ExprId> {
-    let mut seen: HashSet<ExprId> = HashSet::new();
+    let mut seen: FxHashSet<ExprId> = FxHashSet::default();
     let mut stack: Vec<ExprId> = roots.to_vec();
     let mut out = Vec::new();
     while let Some(id) = stack.pop() {
@@ -54,7 +54,7 @@ pub fn reachable_read(g: &ExprGraph, roots: &[ExprId]) -> Vec<ExprId> {
 /// (so substituting `x := 0` into `a*x + b` gives `b`). Iterative, in id order.
 pub fn substitute(g: &mut ExprGraph, e: ExprId, target: ExprId, with: ExprId) -> ExprId {
     let order = reachable(g, &[e]);
-    let mut map: std::collections::HashMap<ExprId, ExprId> = std::collections::HashMap::new();
+    let mut map: FxHashMap<ExprId, ExprId> = FxHashMap::default();
     for id in order {
         let new = if id == target {
             with
