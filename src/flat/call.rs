@@ -80,7 +80,8 @@ impl Functions {
 }
 
 /// The function `name` as seen from inside function `from` (an index into `defs`):
-/// Modelica looks a name up in the enclosing classes, innermost first, then at the top;
+/// Modelica looks a name up through the function's own imports, then in the enclosing
+/// classes, innermost first, then at the top;
 /// a `global` name (`.f`) only at the top.
 pub fn resolve_function(
     defs: &[FlatFunction],
@@ -92,6 +93,10 @@ pub fn resolve_function(
         return defs.iter().position(|d| d.name == name);
     }
     let caller = defs.get(from)?;
+    let imported = super::call_imports::through_imports(&caller.definition, name);
+    if let Some(i) = (imported.iter()).find_map(|f| defs.iter().position(|d| &d.name == f)) {
+        return Some(i);
+    }
     let mut scope: Vec<&str> = caller.name.split('.').collect();
     loop {
         let full = if scope.is_empty() {

@@ -7,6 +7,7 @@
 //! like `p[3]`, and connections are turned into equations.
 
 mod call;
+mod call_imports;
 mod expr;
 mod print;
 mod print_functions;

@@ -112,6 +112,9 @@ pub struct CompiledModel {
     /// `initial()`): their when-clauses are not active then, so `v = pre(v)` (spec 8.6) and
     /// the initialization writes each value to its `pre` slot too.
     pub init_discrete: Vec<u32>,
+    /// The initialization sorted into blocks solved in order (indices into `initial`'s
+    /// outputs and `init_unknowns`).
+    pub init_blocks: Vec<crate::structure::InitBlock>,
     /// Per tape (segments, then discrete): for each relation whose crossing function is
     /// `c*time + (parameters and discrete variables)`, `Some(c)`: it switches at a time known
     /// in advance, scheduled as a time event.
@@ -229,6 +232,7 @@ pub fn compile(model: &FlatModel, analysis: &Analysis) -> Result<CompiledModel, 
             .chain(analysis.init.pre.iter().map(|v| (2 * n) as u32 + v.0))
             .collect(),
         init_discrete: analysis.init.discrete.iter().map(|v| v.0).collect(),
+        init_blocks: analysis.init.blocks.clone(),
         time_relations,
         min_delay,
         delay_times,

@@ -3,8 +3,10 @@
 //! states and discrete variables the structural analysis matched to the initial equations
 //! (`init_unknowns`; a discrete one's `pre` value is the same unknown, spec 8.6) and the outputs of
 //! delays (which at the start time equal their inputs: an algebraic loop through the delay
-//! lines); equations are the initial equations and `delay output = input`. Solved by damped
-//! Newton with a finite-difference Jacobian (a one-off, small system), its line search
+//! lines); equations are the initial equations and `delay output = input`. Solved block by
+//! block in the order the structure sorted them (`init_blocks`: `q = 1/p` after `p = 2`),
+//! each by damped Newton from the values the blocks before it determined (all at once when
+//! the model has delays), with a finite-difference Jacobian (a one-off, small system), its line search
 //! measuring each residual in the units of its equation's sensitivity. The when-clauses on
 //! `initial()` are active during the initialization (spec 8.6): what they assign is part of
 //! its solution, found by alternating with the initial equations (`fired_at_initialization`
@@ -95,9 +97,9 @@ fn solve_with_initial_whens(
     free: &[u32],
     n_eq: usize,
 ) -> Result<(), EvalFailure> {
-    let n_delays = sys.delays.len();
+    let parts = parts(sys, free);
     for _ in 0..MAX_WHEN_ROUNDS {
-        let result = solve(sys, t, free, n_eq, n_delays);
+        let result = parts.iter().try_for_each(|p| solve(sys, t, p, n_eq));
         sys.delays.fixed_outputs = None;
         result?;
         if !fire_initial_whens(sys, t)? {
@@ -143,16 +145,47 @@ fn fire_initial_whens(sys: &mut System, t: f64) -> Result<bool, EvalFailure> {
     Ok(changed)
 }
 
-/// Residuals of the initialization system for unknowns `z` = (free states, delay outputs).
+/// A part of the initialization that one damped Newton iteration solves: the unknowns
+/// at these slots, the initial equations at these rows (outputs of the initial tape),
+/// and, when `delays`, the delays' outputs with their equations `output = input`.
+struct Part {
+    slots: Vec<u32>,
+    rows: Vec<usize>,
+    delays: bool,
+}
+
+/// The parts in the order they are solved: every block of the initialization
+/// (`init_blocks`) from the values of the blocks before it, or, when the model has delays
+/// (their outputs close a loop the structure does not see), all of it at once.
+fn parts(sys: &System, free: &[u32]) -> Vec<Part> {
+    let blocks = &sys.model.init_blocks;
+    let sorted = blocks.iter().map(|b| b.unknowns.len()).sum::<usize>() == free.len();
+    if sys.delays.len() > 0 || blocks.is_empty() || !sorted {
+        return vec![Part {
+            slots: free.to_vec(),
+            rows: (0..free.len()).collect(),
+            delays: true,
+        }];
+    }
+    (blocks.iter())
+        .map(|b| Part {
+            slots: b.unknowns.iter().map(|u| free[*u as usize]).collect(),
+            rows: b.equations.iter().map(|e| *e as usize).collect(),
+            delays: false,
+        })
+        .collect()
+}
+
+/// Residuals of `part` for its unknowns `z` (its slots, then the delay outputs).
 fn residuals(
     sys: &mut System,
     t: f64,
-    free: &[u32],
+    part: &Part,
     z: &[f64],
     n_eq: usize,
     out: &mut [f64],
 ) -> Result<(), EvalFailure> {
-    for (i, s) in free.iter().enumerate() {
+    for (i, s) in part.slots.iter().enumerate() {
         sys.values[*s as usize] = z[i];
     }
     // An inactive when-clause reads `v = pre(v)` (spec 8.6): `pre(v)` is the same unknown.
@@ -160,7 +193,7 @@ fn residuals(
     for &v in &sys.model.init_discrete {
         sys.values[2 * n + v as usize] = sys.values[v as usize];
     }
-    let delays = &z[free.len()..];
+    let delays = &z[part.slots.len()..];
     if !delays.is_empty() {
         sys.delays.fixed_outputs = Some(delays.to_vec());
     }
@@ -169,28 +202,26 @@ fn residuals(
     sys.evaluate(t, Mode::Event)?;
     let mut init = vec![0.0; n_eq];
     sys.initial_residuals(t, &mut init)?;
-    out[..n_eq.min(free.len())].copy_from_slice(&init[..n_eq.min(free.len())]);
+    for (k, row) in part.rows.iter().enumerate() {
+        out[k] = init[*row];
+    }
     for (k, y) in delays.iter().enumerate() {
-        out[free.len() + k] = y - sys.delays.inputs[k];
+        out[part.slots.len() + k] = y - sys.delays.inputs[k];
     }
     Ok(())
 }
 
-fn solve(
-    sys: &mut System,
-    t: f64,
-    free: &[u32],
-    n_eq: usize,
-    n_delays: usize,
-) -> Result<(), EvalFailure> {
-    let m = free.len() + n_delays;
-    let mut z: Vec<f64> = free.iter().map(|s| sys.values[*s as usize]).collect();
+fn solve(sys: &mut System, t: f64, part: &Part, n_eq: usize) -> Result<(), EvalFailure> {
+    let mut z: Vec<f64> = part.slots.iter().map(|s| sys.values[*s as usize]).collect();
     // Twice: a delay's input may be read before the variables it depends on are computed.
     sys.evaluate(t, Mode::Event)?;
     sys.evaluate(t, Mode::Event)?;
-    z.extend_from_slice(&sys.delays.inputs);
+    if part.delays {
+        z.extend_from_slice(&sys.delays.inputs);
+    }
+    let m = z.len();
     let mut r = vec![0.0; m];
-    residuals(sys, t, free, &z, n_eq, &mut r)?;
+    residuals(sys, t, part, &z, n_eq, &mut r)?;
     // The merit of a step is the largest residual in the units of its equation's own
     // sensitivity, fixed at the start: an equation of rates (1e5 1/s) next to one of
     // ratios (1) would otherwise steer the line search alone.
@@ -199,7 +230,7 @@ fn solve(
         if m == 0 || r.iter().all(|v| *v == 0.0) {
             return Ok(());
         }
-        let j = jacobian(sys, t, free, &z, n_eq, &r)?;
+        let j = jacobian(sys, t, part, &z, n_eq, &r)?;
         let w = weights.get_or_insert_with(|| row_weights(&j));
         let norm = weighted_norm(&r, w);
         let Some(step) = j.lu().solve(&DVector::from_column_slice(&r)) else {
@@ -211,7 +242,7 @@ fn solve(
             for i in 0..m {
                 z[i] = before[i] - lambda * step[i];
             }
-            residuals(sys, t, free, &z, n_eq, &mut r)?;
+            residuals(sys, t, part, &z, n_eq, &mut r)?;
             let new_norm = weighted_norm(&r, w);
             if new_norm <= (1.0 - 0.1 * lambda) * norm || lambda < 1e-4 {
                 break;
@@ -263,7 +294,7 @@ fn weighted_norm(r: &[f64], w: &[f64]) -> f64 {
 fn jacobian(
     sys: &mut System,
     t: f64,
-    free: &[u32],
+    part: &Part,
     z: &[f64],
     n_eq: usize,
     r: &[f64],
@@ -278,12 +309,12 @@ fn jacobian(
     for c in 0..m {
         let h = 1e-7 * z[c].abs().max(scale);
         zp[c] = z[c] + h;
-        residuals(sys, t, free, &zp, n_eq, &mut rp)?;
+        residuals(sys, t, part, &zp, n_eq, &mut rp)?;
         for row in 0..m {
             j[(row, c)] = (rp[row] - r[row]) / h;
         }
         zp[c] = z[c];
     }
-    residuals(sys, t, free, z, n_eq, &mut rp)?;
+    residuals(sys, t, part, z, n_eq, &mut rp)?;
     Ok(j)
 }

@@ -7,7 +7,8 @@
 //! unknowns of the initialization: then they may restate what the others determine (spec
 //! 8.6), and are kept last for the runtime to check (`InitSystem::redundant`). Structure only:
 //! which unknown each equation can determine is found by matching equations to the
-//! unknowns they depend on through the sorted blocks.
+//! unknowns they depend on through the sorted blocks; the matched ones are sorted into
+//! blocks (`init_blocks`) that the runtime solves in order.
 //!
 //! Discrete variables (spec 8.6): a variable assigned in when-clauses keeps its `pre`
 //! value during the initialization (its when-equations are not active then, so they read
@@ -16,8 +17,8 @@
 //! equation (or an initial algorithm) may determine (`pre(y) = y_start` of the library's
 //! triggered blocks), else it also starts at its start value. One assigned
 //! in a when-clause on `initial()` is computed by that clause instead. A `pre(v)` that an
-//! initial equation reads, of a variable the continuous equations compute, is an unknown
-//! too (`InitSystem::pre`).
+//! initial equation reads, of a variable the continuous equations (or a clause on
+//! `initial()`) compute, is an unknown too (`InitSystem::pre`).
 
 use std::collections::BTreeSet;
 
@@ -25,6 +26,7 @@ use super::causalize::{SolvedBlock, SortedSystem};
 use super::dae::{Dae, Residual, Role, WhenAction};
 use super::error::{Culprit, StructureError, StructureErrorKind as Kind};
 use super::graph::{Incidence, maximum_matching};
+use super::init_blocks::{InitBlock, init_blocks};
 use super::unknowns::Unknown;
 use crate::flat::{FlatModel, VarId};
 use crate::symbolic::{ExprId, Node};
@@ -42,14 +44,18 @@ pub struct InitSystem {
     pub discrete: Vec<VarId>,
     /// The variables whose `pre` value an initial equation determines (`pre(y) =
     /// pre_y_start` of the library's hysteresis blocks): a variable computed by the
-    /// continuous equations, not `fixed`, with `pre(v)` in an initial equation. Its `pre`
-    /// value is an unknown of the initialization (spec 8.6), not its start value.
+    /// continuous equations or by a when-clause on `initial()`, not `fixed`, with `pre(v)`
+    /// in an initial equation. Its `pre` value is an unknown of the initialization (spec
+    /// 8.6), not its start value.
     pub pre: Vec<VarId>,
     /// How many of `equations`, the last ones, restate what the others determine: an
     /// over-determined initialization (spec 8.6 lets a tool accept it when consistent).
     /// Each reads unknowns of the initialization; the runtime checks that it holds at the
     /// solution of the others, and refuses the run when it does not.
     pub redundant: usize,
+    /// The equations and unknowns above (not the redundant ones) sorted into blocks, in
+    /// the order the runtime solves them (`init_blocks`).
+    pub blocks: Vec<InitBlock>,
 }
 
 pub fn initialization(
@@ -103,14 +109,16 @@ pub fn initialization(
             discrete: Vec::new(),
             pre: Vec::new(),
             redundant: 0,
+            blocks: Vec::new(),
         });
     }
     let mut walk = Walk {
         stamp: vec![0; dae.graph.len()],
         mark: 0,
     };
-    let discrete = free_discrete(dae, &mut walk);
-    let pre = free_pre(dae, &equations, &mut walk);
+    let at_initial = assigned_at_initial(dae, &mut walk);
+    let discrete = free_discrete(dae, &at_initial);
+    let pre = free_pre(dae, &equations, &at_initial, &mut walk);
     let n = dae.roles.len() as u32;
     // A `pre` unknown is keyed `n + v` among the unknowns (`pre_key`).
     let free: Vec<VarId> = (states.iter().chain(&discrete).copied())
@@ -140,6 +148,7 @@ pub fn initialization(
         return Err(over_determined(dae, model, &equations, &unmatched, &free));
     }
     let redundant = unmatched.len();
+    let blocks = init_blocks(&inc, &matching);
     let equations = redundant_last(equations, &unmatched);
     let matched = |i: usize| matching.var_to_eq[i].is_some();
     let (solved, defaulted) = (0..states.len()).partition::<Vec<_>, _>(|i| matched(*i));
@@ -156,6 +165,7 @@ pub fn initialization(
             .map(|i| VarId(free[i].0 - n))
             .collect(),
         redundant,
+        blocks,
     })
 }
 
@@ -169,22 +179,33 @@ fn redundant_last(equations: Vec<Residual>, extra: &[u32]) -> Vec<Residual> {
 }
 
 /// The variables whose `pre` value is an unknown of the initialization: read as `pre(v)`
-/// by an initial equation, computed by the continuous equations (not assigned in
-/// when-clauses, whose `pre` values stay their start values), without `fixed = true`.
-fn free_pre(dae: &Dae, equations: &[Residual], walk: &mut Walk) -> Vec<VarId> {
+/// by an initial equation, without `fixed = true`, and either computed by the continuous
+/// equations or assigned by a when-clause on `initial()` (which computes `v` at the
+/// initialization, so `pre(v)` is not `v` then: `pre(t_next) = time - 1` beside `when
+/// initial() then t_next := time - 1` of MathBoolean.OnDelay). The `pre` values of other
+/// when-assigned variables are `v` itself or their start values.
+fn free_pre(
+    dae: &Dae,
+    equations: &[Residual],
+    at_initial: &BTreeSet<VarId>,
+    walk: &mut Walk,
+) -> Vec<VarId> {
     let mut read = BTreeSet::new();
     for eq in equations {
         walk.pre_reads(dae, eq.expr, &mut read);
     }
     read.into_iter()
-        .filter(|v| dae.roles[v.0 as usize] == Role::Unknown && !dae.fixed[v.0 as usize])
+        .filter(|v| !dae.fixed[v.0 as usize])
+        .filter(|v| match dae.roles[v.0 as usize] {
+            Role::Unknown => true,
+            Role::Discrete => at_initial.contains(v),
+            _ => false,
+        })
         .collect()
 }
 
-/// The discrete variables that are unknowns of the initialization: assigned in
-/// when-clauses, without `fixed = true`, and not assigned by a clause on `initial()`
-/// (which is active at the initialization and computes them).
-fn free_discrete(dae: &Dae, walk: &mut Walk) -> Vec<VarId> {
+/// The variables assigned by a when-clause on `initial()`, active at the initialization.
+fn assigned_at_initial(dae: &Dae, walk: &mut Walk) -> BTreeSet<VarId> {
     let mut at_initial = BTreeSet::new();
     for branch in dae.whens.iter().flat_map(|c| &c.branches) {
         if walk.reads_initial(dae, branch.condition) {
@@ -194,6 +215,13 @@ fn free_discrete(dae: &Dae, walk: &mut Walk) -> Vec<VarId> {
             }));
         }
     }
+    at_initial
+}
+
+/// The discrete variables that are unknowns of the initialization: assigned in
+/// when-clauses, without `fixed = true`, and not assigned by a clause on `initial()`
+/// (which is active at the initialization and computes them).
+fn free_discrete(dae: &Dae, at_initial: &BTreeSet<VarId>) -> Vec<VarId> {
     (0..dae.roles.len())
         .map(|v| VarId(v as u32))
         .filter(|v| dae.roles[v.0 as usize] == Role::Discrete && !dae.fixed[v.0 as usize])

@@ -12,6 +12,7 @@ mod error;
 mod expr;
 mod index;
 mod init;
+mod init_blocks;
 mod lower;
 mod text;
 mod tunable;
@@ -27,6 +28,7 @@ pub use dae::{
 };
 pub use error::{Culprit, ParameterProblem, StructureError, StructureErrorKind};
 pub use init::InitSystem;
+pub use init_blocks::InitBlock;
 pub use lower::{lower, lower_tunable};
 pub use text::{equation_text, expr_text};
 pub use tunable::tunable_parameters;
