@@ -160,7 +160,7 @@ struct Part {
 fn parts(sys: &System, free: &[u32]) -> Vec<Part> {
     let blocks = &sys.model.init_blocks;
     let sorted = blocks.iter().map(|b| b.unknowns.len()).sum::<usize>() == free.len();
-    if sys.delays.len() > 0 || blocks.is_empty() || !sorted {
+    if !sys.delays.is_empty() || blocks.is_empty() || !sorted {
         return vec![Part {
             slots: free.to_vec(),
             rows: (0..free.len()).collect(),
