@@ -31,6 +31,7 @@ pub mod function_inverse;
 mod iterate;
 mod machine;
 mod ops;
+pub mod random;
 mod records;
 mod statements;
 mod strings;

@@ -34,7 +34,7 @@ const NATIVE: &[&str] = &[
 
 /// Whether `name` is one of the C functions run here.
 pub(crate) fn is_native(name: &str) -> bool {
-    NATIVE.contains(&name)
+    NATIVE.contains(&name) || super::random::NATIVE.contains(&name)
 }
 
 /// Whether an `external` clause calls one of the C functions run here.
@@ -69,6 +69,9 @@ fn outputs(outputs: Vec<Value>) -> Returned {
 /// Runs the C function `name` on the input arguments (the output arguments left out).
 /// An error is the message, in words.
 pub(crate) fn call(name: &str, args: &[Value]) -> Result<Returned, String> {
+    if let Some(generated) = super::random::call(name, args) {
+        return generated;
+    }
     let a = Args(args);
     let result = match name {
         "ModelicaStrings_length" => value(int(a.text(0)?.len())),
@@ -115,6 +118,32 @@ impl Args<'_> {
         let v = self.get(k)?;
         v.as_integer()
             .ok_or_else(|| format!("argument {} is {}, not an Integer", k + 1, v.type_text()))
+    }
+
+    pub(crate) fn real(&self, k: usize) -> Result<f64, String> {
+        let v = self.get(k)?;
+        v.as_real()
+            .ok_or_else(|| format!("argument {} is {}, not a Real", k + 1, v.type_text()))
+    }
+
+    /// A vector of Integers.
+    pub(crate) fn ints(&self, k: usize) -> Result<Vec<i64>, String> {
+        let v = self.get(k)?;
+        let not = || {
+            format!(
+                "argument {} is {}, not an Integer vector",
+                k + 1,
+                v.type_text()
+            )
+        };
+        match v {
+            Value::Array(a) if a.ndims() == 1 => a
+                .elements()
+                .iter()
+                .map(|e| e.as_integer().ok_or_else(not))
+                .collect(),
+            _ => Err(not()),
+        }
     }
 
     fn boolean(&self, k: usize) -> Result<bool, String> {

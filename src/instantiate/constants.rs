@@ -49,6 +49,26 @@ impl<'a> Instantiator<'a> {
         )
     }
 
+    /// `getInstanceName()` written in `instance` (spec 3.7.4): the simple name of the class
+    /// simulated, then the path of the instance (`Vehicle.engine.controller`).
+    pub(crate) fn instance_name(&self, instance: Option<super::tree::InstanceId>) -> FlatExpr {
+        let root = match self.tree.instances.first().map(|r| &r.kind) {
+            Some(super::tree::InstanceKind::Composite { class, .. }) => {
+                self.library.full_name(*class)
+            }
+            _ => String::new(),
+        };
+        let simple = root.rsplit('.').next().unwrap_or_default();
+        let path = instance
+            .map(|i| self.instance(i).path.as_str())
+            .unwrap_or("");
+        let name = match path {
+            "" => simple.to_string(),
+            path => format!("{simple}.{path}"),
+        };
+        FlatExpr::Literal(Literal::String(name))
+    }
+
     /// The binding of the package constant `r` (`c`, `P.c`) written in `class` (for
     /// `instance`), with the class declaring it; for the evaluator.
     pub(crate) fn package_constant_binding(

@@ -255,6 +255,9 @@ impl<'a> Instantiator<'a> {
         if name == "homotopy" {
             return self.homotopy(args, scope, locals, span);
         }
+        if name == "getInstanceName" && args.positional.is_empty() && args.named.is_empty() {
+            return Some(Shaped::scalar(self.instance_name(scope.instance)));
+        }
         if name == "inStream" || name == "actualStream" {
             return self.stream_operator(&name, args, scope, locals, span);
         }

@@ -34,6 +34,7 @@ mod expandable;
 mod expandable_absent;
 mod expr;
 mod external_objects;
+mod external_outputs;
 mod flat_variables;
 mod function_body;
 mod function_callees;

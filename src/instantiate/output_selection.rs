@@ -178,7 +178,7 @@ impl<'a> Instantiator<'a> {
             return Some(name);
         }
         let plain = self.flat.model.functions.iter().find(|f| f.name == full)?;
-        let Some(definition) = selecting(&plain.definition, output, index) else {
+        let Some(definition) = selecting(&plain.definition, full, output, index) else {
             let what = format!(
                 "an output other than the first of `{full}`, a function with `return` or no algorithm"
             );
@@ -227,8 +227,9 @@ fn outputs(def: &ClassDef) -> Vec<(String, usize)> {
 /// A copy of function `def` whose one output is element `index` of its output `output`:
 /// the other outputs become local variables, the annotations (a derivative of the whole
 /// function) are dropped. `None` when the copy would not compute it: a `return` would skip
-/// the final assignment, or there is no algorithm.
-fn selecting(def: &ClassDef, output: &str, index: &[usize]) -> Option<ClassDef> {
+/// the final assignment, or there is neither an algorithm nor an external clause.
+fn selecting(def: &ClassDef, full: &str, output: &str, index: &[usize]) -> Option<ClassDef> {
+    let itself = super::external_outputs::call_of_itself(def, full);
     let mut def = def.clone();
     let template = selection_template(output, index)?;
     let ClassBody::Long { composition, .. } = &mut def.body else {
@@ -242,8 +243,16 @@ fn selecting(def: &ClassDef, output: &str, index: &[usize]) -> Option<ClassDef> 
             _ => None,
         })
         .collect::<Vec<_>>();
-    if algorithms.is_empty() || algorithms.iter().any(|s| returns(s)) {
+    if algorithms.iter().any(|s| returns(s)) {
         return None;
+    }
+    if algorithms.is_empty() {
+        // An external function: the copy calls the function itself (`external_outputs`).
+        composition.external = None;
+        composition.sections.push(Section::Algorithm {
+            initial: false,
+            statements: vec![itself?],
+        });
     }
     for element in public_elements(composition) {
         if let ElementKind::Component { clause, .. } = &mut element.kind

@@ -16,8 +16,13 @@ use super::modifier::{ModValue, Scope};
 use super::structural::picked;
 use super::tree::{InstanceId, InstanceKind};
 
-/// Scope ids handed to the evaluator: an instance, or (high bit set) a class alone.
+/// Scope ids handed to the evaluator: an instance, or (high bit set) a class alone, or
+/// (next bit set) an index into the environment's table of instances met in a class
+/// other than their own: text inherited from a base class (`extends PartialNoise`)
+/// resolves names from the base, where its imports are (imports are not inherited,
+/// spec 13.2.1), and components from the instance.
 const CLASS_SCOPE: u32 = 1 << 31;
+const WRITTEN_IN: u32 = 1 << 30;
 
 fn not_constant(what: &str, span: Span) -> EvalError {
     EvalError {
@@ -42,6 +47,8 @@ pub(super) struct TreeEnv<'i, 'a> {
     /// Package constants being evaluated (`constant Integer n = m; constant Integer m = n;`
     /// must end).
     constants: Cell<usize>,
+    /// The scopes of instances written in an inherited class (see [`WRITTEN_IN`]).
+    written_in: RefCell<Vec<(InstanceId, ClassId)>>,
 }
 
 impl<'i, 'a> TreeEnv<'i, 'a> {
@@ -54,6 +61,7 @@ impl<'i, 'a> TreeEnv<'i, 'a> {
             cycle: RefCell::new(None),
             reads: RefCell::new(Vec::new()),
             constants: Cell::new(0),
+            written_in: RefCell::new(Vec::new()),
         }
     }
 }
@@ -86,7 +94,18 @@ impl TreeEnv<'_, '_> {
 
     pub(super) fn scope_id(&self, scope: Scope) -> ScopeId {
         match scope.instance {
-            Some(i) => ScopeId(i.0),
+            Some(i) if self.inst.class_of(i).is_none_or(|c| c == scope.class) => ScopeId(i.0),
+            Some(i) => {
+                let mut table = self.written_in.borrow_mut();
+                let at = match table.iter().position(|&e| e == (i, scope.class)) {
+                    Some(at) => at,
+                    None => {
+                        table.push((i, scope.class));
+                        table.len() - 1
+                    }
+                };
+                ScopeId(at as u32 | WRITTEN_IN)
+            }
             None => ScopeId(scope.class.0 | CLASS_SCOPE),
         }
     }
@@ -94,6 +113,9 @@ impl TreeEnv<'_, '_> {
     fn scope_of(&self, id: ScopeId) -> (Option<InstanceId>, Option<ClassId>) {
         if id.0 & CLASS_SCOPE != 0 {
             (None, Some(ClassId(id.0 & !CLASS_SCOPE)))
+        } else if id.0 & WRITTEN_IN != 0 {
+            let (i, c) = self.written_in.borrow()[(id.0 & !WRITTEN_IN) as usize];
+            (Some(i), Some(c))
         } else {
             let instance = InstanceId(id.0);
             (Some(instance), self.inst.class_of(instance))
