@@ -290,3 +290,20 @@ fn two_roots_no_root_and_loops_are_refused() {
     // A loop needs equalityConstraint, which hydrosim does not apply yet.
     assert_eq!(first_code(file, "Overconstrained.Loop"), "E0405");
 }
+
+// A redeclared component of an extends clause whose modifier reads a parameter declared
+// after the extends (SM_PermanentMagnet's `thermalPort(final useDamperCage =
+// useDamperCage)`): the extends is instantiated after that parameter.
+
+#[test]
+fn a_redeclaration_modifier_reads_a_parameter_declared_after_the_extends() {
+    let off = simulate("RedeclaredModifier.mo", "RedeclaredModifier.Machine");
+    assert_eq!(off.last("port.magnet"), 3.0);
+    assert!(
+        !off.names.iter().any(|n| n == "port.cage"),
+        "{:?}",
+        off.names
+    );
+    let on = simulate("RedeclaredModifier.mo", "RedeclaredModifier.WithCage");
+    assert_eq!(on.last("machine.port.cage"), 2.0);
+}

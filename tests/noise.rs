@@ -120,6 +120,16 @@ fn get_instance_name_is_the_simulated_class_then_the_instance_path() {
 }
 
 #[test]
+fn a_parameter_bound_to_a_fixed_false_parameter_is_known_after_the_initialization() {
+    // `actual = if ... then seed else 0` with `seed(fixed = false)`: E0503 before; the
+    // external `automatic()` in the branch not taken is never called (E0501 before); a
+    // call with a String literal argument is evaluated when compiling (E0502 before).
+    let r = simulate("External.mo", "External.SeedChain", 0.1);
+    assert_eq!(r.last("y"), 5.0 + "SeedChain".len() as f64);
+    assert_eq!(r.column("y")[0], r.last("y"));
+}
+
+#[test]
 fn an_imported_package_constant_sizes_an_inherited_array() {
     // `import generator = ...Gen;` in the base class: imports are not inherited (spec
     // 13.2.1), the declaration's names are looked up where it is written.

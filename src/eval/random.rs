@@ -26,6 +26,11 @@ pub(crate) const NATIVE: &[&str] = &[
     "ModelicaRandom_setInternalState_xorshift1024star",
 ];
 
+/// Whether an `external` clause calls a C function run natively here or in `strings`.
+pub(crate) fn runs_natively(ext: &crate::syntax::ast::External) -> bool {
+    super::strings::runs_natively(ext)
+}
+
 /// 2^-64.
 const INV_2_64: f64 = 5.421_010_862_427_522e-20;
 

@@ -15,7 +15,8 @@ use std::collections::BTreeSet;
 use crate::library::ClassId;
 use crate::syntax::ast::{
     Argument, CallTarget, ClassBody, ClassModification, ComponentRef, Element, ElementKind, Expr,
-    ExprKind, FunctionArg, FunctionArgs, Modification, ModificationValue, Subscript, Variability,
+    ExprKind, FunctionArg, FunctionArgs, Modification, ModificationValue, RedeclaredElement,
+    Subscript, Variability,
 };
 
 use super::Instantiator;
@@ -174,12 +175,28 @@ fn modification_names(m: &Modification, out: &mut BTreeSet<String>) {
     }
 }
 
+/// The names in the arguments, those of a redeclared component's modifiers too
+/// (`redeclare ThermalPortSMPM thermalPort(final useDamperCage = useDamperCage)`).
 fn arguments_names(a: &ClassModification, out: &mut BTreeSet<String>) {
     for argument in &a.arguments {
-        if let Argument::Modify(m) = argument
-            && let Some(m) = &m.modification
-        {
-            modification_names(m, out);
+        match argument {
+            Argument::Modify(m) => {
+                if let Some(m) = &m.modification {
+                    modification_names(m, out);
+                }
+            }
+            Argument::Redeclare(r) => {
+                if let RedeclaredElement::Component(clause) = &r.element {
+                    subscripts_names(&clause.subscripts, out);
+                    for decl in &clause.components {
+                        subscripts_names(&decl.subscripts, out);
+                        decl.modification
+                            .iter()
+                            .for_each(|m| modification_names(m, out));
+                    }
+                }
+            }
+            Argument::Break(_) => {}
         }
     }
 }

@@ -92,6 +92,9 @@ impl<'m> ExprLowering<'m> {
             if var.binding.is_none() && var.attributes.fixed == Some(false) {
                 continue; // an unknown of the initialization (spec 8.6), see `lower`
             }
+            if self.reads_initialized_parameter(index) {
+                continue; // its binding is an equation of the initialization, see `lower`
+            }
             let Some(expr) = var.binding.as_ref().or(var.attributes.start.as_ref()) else {
                 continue; // reported by `lower` as a parameter without a value
             };
@@ -111,6 +114,22 @@ impl<'m> ExprLowering<'m> {
             }
         }
         Ok(())
+    }
+
+    /// Whether the binding of parameter `index` reads a parameter without a value yet: one
+    /// with `fixed = false` or one bound to such (earlier in the dependency order).
+    fn reads_initialized_parameter(&self, index: usize) -> bool {
+        let vars = &self.model.variables;
+        let mut read = Vec::new();
+        if let Some(e) = &vars[index].binding {
+            e.variables(&mut read);
+        }
+        read.iter().any(|v| {
+            let var = &vars[v.0 as usize];
+            var.variability == Variability::Parameter
+                && var.ty != ScalarType::String
+                && self.values[v.0 as usize].is_none()
+        })
     }
 
     /// A binding that calls user functions with constant arguments (`A = area(d)`, `d` a
@@ -210,16 +229,37 @@ impl<'m> ExprLowering<'m> {
                 branches,
                 otherwise,
             } => {
-                let mut result = self.lower(otherwise, origin)?;
-                for (c, v) in branches.iter().rev() {
-                    let (c, v) = (self.lower(c, origin)?, self.lower(v, origin)?);
-                    result = self.graph.if_(c, v, result);
+                // A branch after a condition known now to hold is never lowered (an
+                // external call there, `if useAutomaticSeed then automaticGlobalSeed()`).
+                let mut live = Vec::new();
+                for (c, v) in branches {
+                    let c = self.lower(c, origin)?;
+                    match self.graph.as_const(c) {
+                        Some(x) if x != 0.0 => return self.lower_if(live, v, origin),
+                        Some(_) => {}
+                        None => live.push((c, v)),
+                    }
                 }
-                Ok(result)
+                self.lower_if(live, otherwise, origin)
             }
             FlatExpr::Builtin(b, args) => self.builtin(*b, args, origin),
             FlatExpr::Call(name, args) => self.call(name, args, origin),
         }
+    }
+
+    /// `if c1 then v1 elseif ... else otherwise` of lowered conditions.
+    fn lower_if(
+        &mut self,
+        live: Vec<(ExprId, &FlatExpr)>,
+        otherwise: &FlatExpr,
+        origin: &Origin,
+    ) -> Lowered {
+        let mut result = self.lower(otherwise, origin)?;
+        for (c, v) in live.into_iter().rev() {
+            let v = self.lower(v, origin)?;
+            result = self.graph.if_(c, v, result);
+        }
+        Ok(result)
     }
 
     fn literal(&mut self, l: &Literal, origin: &Origin) -> Lowered {
@@ -256,6 +296,8 @@ impl<'m> ExprLowering<'m> {
             ));
         }
         let free = var.binding.is_none() && var.attributes.fixed == Some(false);
+        // Bound to a `fixed = false` parameter: an unknown of the initialization too.
+        let free = free || var.variability == Variability::Parameter && var.binding.is_some();
         if matches!(
             var.variability,
             Variability::Parameter | Variability::Constant
@@ -295,6 +337,9 @@ impl<'m> ExprLowering<'m> {
         let Some(index) = index else {
             return Err(unsupported(&format!("a call of `{name}`"), origin));
         };
+        if let Some(x) = self.literal_call(index, args) {
+            return Ok(self.graph.constant(x));
+        }
         if is_external(&self.model.functions[index].definition) {
             let what = format!(
                 "a call of the external function `{name}`: hydrosim never runs external code; write the function in Modelica"
@@ -309,6 +354,36 @@ impl<'m> ExprLowering<'m> {
         match crate::symbolic::inline_call(&mut self.graph, defs, index as u32, &lowered) {
             Some(inlined) => Ok(inlined),
             None => Ok(self.graph.intern(Node::Call(index as u32, lowered))),
+        }
+    }
+
+    /// A call whose arguments are literals, one a String (the run time passes numbers
+    /// only): its value now, `automaticLocalSeed("UniformNoise.uniformNoise1")`.
+    fn literal_call(&self, index: usize, args: &[FlatExpr]) -> Option<f64> {
+        use crate::eval::{ScopeId, Value};
+        if !args
+            .iter()
+            .any(|a| matches!(a, FlatExpr::Literal(Literal::String(_))))
+        {
+            return None;
+        }
+        let value = |a: &FlatExpr| match a {
+            FlatExpr::Literal(Literal::String(s)) => Some(Value::String(s.clone())),
+            FlatExpr::Literal(Literal::Real(x)) => Some(Value::Real(*x)),
+            FlatExpr::Literal(Literal::Integer(i)) => Some(Value::Integer(*i)),
+            FlatExpr::Literal(Literal::Boolean(b)) => Some(Value::Boolean(*b)),
+            _ => None,
+        };
+        let values = args.iter().map(value).collect::<Option<Vec<_>>>()?;
+        let functions = crate::flat::Functions::new(self.model.functions.clone());
+        let def = &self.model.functions[index].definition;
+        let scope = ScopeId(index as u32);
+        let out = crate::eval::call_function(def, scope, values, Vec::new(), &functions).ok()?;
+        match out.into_iter().next()? {
+            Value::Real(x) => Some(x),
+            Value::Integer(i) => Some(i as f64),
+            Value::Boolean(b) => Some(f64::from(u8::from(b))),
+            _ => None,
         }
     }
 
@@ -405,7 +480,10 @@ fn is_external(def: &crate::syntax::ast::ClassDef) -> bool {
     use crate::syntax::ast::ClassBody;
     match &def.body {
         ClassBody::Long { composition, .. } | ClassBody::Extends { composition, .. } => {
-            let native = crate::eval::tables::external::runs_natively;
+            let native = |e: &crate::syntax::ast::External| {
+                crate::eval::tables::external::runs_natively(e)
+                    || crate::eval::random::runs_natively(e)
+            };
             composition.external.as_ref().is_some_and(|e| !native(e))
         }
         _ => false,

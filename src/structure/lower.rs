@@ -38,7 +38,9 @@ pub fn lower_tunable(model: &FlatModel, tunable: &[bool]) -> Result<Dae, Structu
         } else {
             Role::Unknown
         };
-        if var.variability == Variability::Parameter && dae.roles[i] == Role::Unknown {
+        // A parameter bound to a `fixed = false` one is solved with its binding equation.
+        let bound = var.binding.is_some();
+        if var.variability == Variability::Parameter && dae.roles[i] == Role::Unknown && !bound {
             return Err(StructureError::new(
                 Kind::Unsupported {
                     construct: format!("parameter `{}` without a value (fixed = false)", var.name),

@@ -46,4 +46,23 @@ package External
   equation
     n = len(getInstanceName());
   end Vehicle;
+  function automatic "As Modelica.Math.Random.Utilities.automaticGlobalSeed"
+    input Real dummy = 0;
+    output Integer seed;
+    external "C" seed = ModelicaRandom_automaticGlobalSeed(dummy);
+  end automatic;
+
+  model SeedChain "The initialization of Modelica.Blocks.Noise.GlobalSeed and PartialNoise"
+    parameter Boolean useAutomatic = false;
+    parameter Integer fixedSeed = 5;
+    final parameter Integer seed(fixed = false);
+    parameter Integer actual = if fixedSeed > 0 then seed else 0;
+    final parameter Integer localSeed(fixed = false);
+    Real y;
+  initial equation
+    seed = if useAutomatic then automatic() else fixedSeed;
+    localSeed = len(getInstanceName());
+  equation
+    y = actual + localSeed;
+  end SeedChain;
 end External;
