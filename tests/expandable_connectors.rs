@@ -1,8 +1,9 @@
 //! Expandable connectors (spec 9.1.3) with the models of `tests/expandable/`: signals
 //! through the declared elements of a bus, a connector with a flow carried in a bus, an
-//! expandable connector declaring a flow (E0467) and an element added by `connect`
-//! (augmentation, not supported: E0402). Values are computed by hand. Runs the `hydrosim`
-//! binary as a user would.
+//! expandable connector declaring a flow (E0467), elements added by `connect`
+//! (augmentation: scalars, arrays, through bus-to-bus connects and sub-buses, read by other
+//! components) and an element read that nothing adds (E0427). Values are computed by
+//! hand. Runs the `hydrosim` binary as a user would.
 
 #[path = "common/results.rs"]
 mod results;
@@ -75,7 +76,61 @@ fn an_expandable_connector_declares_no_flow() {
 }
 
 #[test]
-fn an_element_added_by_connect_is_refused() {
-    let text = refusal("Buses.Augmented", "E0402");
-    assert!(text.contains("bus.extra"), "{text}");
+fn an_element_added_by_connect_carries_its_signal() {
+    // sensor.y = 2t reaches gain.u through the added bus.extra: gain.y = 6t.
+    let r = simulate("Buses.Augmented");
+    follows(&r, "bus.extra", |t| 2.0 * t);
+    follows(&r, "gain.y", |t| 6.0 * t);
+}
+
+#[test]
+fn an_added_element_is_read_by_another_component() {
+    // reader.bus is connected to bus, so it has bus.extra too: z = 5 * 2t.
+    let r = simulate("Buses.ReadElsewhere");
+    follows(&r, "reader.z", |t| 10.0 * t);
+    follows(&r, "reader.bus.extra", |t| 2.0 * t);
+}
+
+#[test]
+fn an_added_array_takes_the_sizes_of_what_it_is_connected_to() {
+    // bus.arr = {t, 2t, 3t}; z = arr[2] + arr[3] = 5t.
+    let r = simulate("Buses.AddedArray");
+    follows(&r, "reader.z", |t| 5.0 * t);
+    follows(&r, "bus.arr[1]", |t| t);
+}
+
+#[test]
+fn a_subscripted_addition_makes_an_array() {
+    let r = simulate("Buses.AddedIndexed");
+    follows(&r, "gain.y", |t| 6.0 * t);
+    let run = hydrosim(&["flatten", BUSES, "--model", "Buses.AddedIndexed"]);
+    assert!(run.ok, "{}", run.stderr);
+    assert!(run.stdout.contains("'bus.v[2]'"), "{}", run.stdout);
+    assert!(!run.stdout.contains("'bus.v[1]'"), "{}", run.stdout);
+}
+
+#[test]
+fn a_bus_to_bus_connect_augments_both() {
+    // x is added to b1 by the sensor and read from b2 by the gain; the declared speed and
+    // torque of both buses are reached by nothing but each other: not present.
+    let r = simulate("Buses.BusToBus");
+    follows(&r, "gain.y", |t| 6.0 * t);
+    follows(&r, "b2.x", |t| 2.0 * t);
+    let run = hydrosim(&["flatten", BUSES, "--model", "Buses.BusToBus"]);
+    assert!(run.ok, "{}", run.stderr);
+    assert!(!run.stdout.contains("speed"), "{}", run.stdout);
+}
+
+#[test]
+fn a_connect_adds_to_a_sub_bus() {
+    let r = simulate("Buses.Nested");
+    follows(&r, "bus.sub.extra", |t| 2.0 * t);
+    follows(&r, "gain.y", |t| 6.0 * t);
+}
+
+#[test]
+fn an_element_read_that_no_connect_adds_is_refused() {
+    let text = refusal("Buses.ReadMissing", "E0427");
+    assert!(text.contains("bus.nothing"), "{text}");
+    insta::assert_snapshot!("element_not_in_expandable", text);
 }

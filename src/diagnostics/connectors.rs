@@ -1,4 +1,4 @@
-//! Words for the errors of stream and expandable connectors (spec 15, 9.1.3: E0464-E0467). Reads the error;
+//! Words for the errors of stream and expandable connectors (spec 15, 9.1.3: E0464-E0467, E0427). Reads the error;
 //! changes nothing.
 
 use super::words::Words;
@@ -38,5 +38,10 @@ pub(super) fn connector_words(fault: &ConnectorFault) -> Words {
         ))
         .label("a `flow` variable of an expandable connector")
         .note("an expandable connector holds no flow variable of its own; it may hold connectors that have flows (spec 9.1.3)"),
+        ConnectorFault::NotInExpandable { name } => Words::new(format!(
+            "`{name}` is not an element of its expandable connector: it does not declare it and no `connect` adds it"
+        ))
+        .label("used here")
+        .note("an expandable connector has the elements it declares and those a `connect` adds anywhere in its connection set (spec 9.1.3); an equation alone does not add one"),
     }
 }

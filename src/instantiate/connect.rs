@@ -11,6 +11,8 @@
 //! Reads the pending connects and the flat variables; adds equations to the flat model and
 //! keeps the connection sets in `Instantiator::connections`.
 
+use std::collections::BTreeSet;
+
 use crate::flat::{Connection, Equation, EquationKind, FlatExpr, Origin, VarId, Variability};
 
 use super::Instantiator;
@@ -25,7 +27,14 @@ impl<'a> Instantiator<'a> {
         self.check_stream_connectors();
         self.check_expandable_connectors();
         self.quiet_actual_streams();
-        let connections = ConnectionSets::of(self.pending_joins());
+        let joins = self.pending_joins();
+        let absent = self.absent_bus_elements(&joins);
+        let present = |j: &Join| {
+            ![j.a.0, j.b.0]
+                .iter()
+                .any(|v| absent.contains(&(v.0 as usize)))
+        };
+        let connections = ConnectionSets::of(joins.into_iter().filter(present).collect());
         for set in connections.sets() {
             let origin = Origin {
                 component: String::from("connect"),
@@ -33,10 +42,10 @@ impl<'a> Instantiator<'a> {
             };
             self.one_set(&set.elements, origin);
         }
-        self.open_flows(&connections);
+        self.open_flows(&connections, &absent);
         self.in_stream_equations(&connections);
         self.wiring.sets = connections;
-        self.drop_absent_bus_elements();
+        self.drop_absent_bus_elements(&absent);
     }
 
     /// The pairs of connector variables the pending `connect`s join, in the order written.
@@ -108,11 +117,14 @@ impl<'a> Instantiator<'a> {
     }
 
     /// `f = 0` for each flow variable of a connector that no `connect` reaches from outside.
-    fn open_flows(&mut self, connections: &ConnectionSets) {
+    fn open_flows(&mut self, connections: &ConnectionSets, absent: &BTreeSet<usize>) {
         for k in 0..self.flat.model.variables.len() {
             let v = VarId(k as u32);
             let variable = self.flat.model.variable(v);
-            if variable.connection != Connection::Flow || connections.contains(&(v, true)) {
+            if variable.connection != Connection::Flow
+                || connections.contains(&(v, true))
+                || absent.contains(&k)
+            {
                 continue;
             }
             let origin = Origin {
@@ -161,7 +173,12 @@ impl<'a> Instantiator<'a> {
         b: InstanceId,
         span: crate::syntax::ast::Span,
     ) -> Vec<(VarId, VarId)> {
-        let (la, lb) = (self.leaves(a, ""), self.leaves(b, ""));
+        let (mut la, mut lb) = (self.leaves(a, ""), self.leaves(b, ""));
+        if self.is_bus(a) || self.is_bus(b) {
+            // The elements of joined buses are the same set, each in its own order.
+            la.sort_by(|x, y| x.0.cmp(&y.0));
+            lb.sort_by(|x, y| x.0.cmp(&y.0));
+        }
         let names = |l: &[(String, VarId)]| l.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>();
         if names(&la) != names(&lb) {
             let kind = InstErrorKind::ShapeMismatch {

@@ -1,8 +1,7 @@
-//! Expandable connectors (spec 9.1.3): what hydrosim checks of them. Their declared
-//! elements connect like those of any connector; augmentation (an element that a `connect`
-//! would add, `connect(bus.x, sig.y)` with `x` not declared) is not supported and is refused
-//! with E0402 where the element is named. An expandable connector declares no flow variable
-//! of its own (E0467); a connector inside it may have flows.
+//! Expandable connectors (spec 9.1.3): what hydrosim checks of them. Their elements (the
+//! declared ones and those `connect`s add, `expandable_augment`) connect like those of any
+//! connector. An expandable connector declares no flow variable of its own (E0467); a
+//! connector inside it may have flows.
 //!
 //! Reads the instance tree and the flat variables; adds errors.
 

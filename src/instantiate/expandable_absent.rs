@@ -1,8 +1,11 @@
-//! The potentially present elements of expandable connectors (spec 9.1.3): a declared
-//! element of a bus that no `connect` and no equation reaches is not present, so it is no
-//! variable of the flat model. Runs once the connection equations are made: drops those
-//! variables and renumbers the rest everywhere they are named (equations, attributes and
-//! bindings, the structural parameters, the instance tree's variables, the joins).
+//! The potentially present elements of expandable connectors (spec 9.1.3): an element of
+//! a bus whose connection set holds only elements of buses, none of them named in an
+//! equation or a binding, is not present, so it is no variable of the flat model (a
+//! declared element nothing reaches, or one that bus-to-bus connects alone join). The
+//! connection sets are made without them; once the connection equations are made, those
+//! variables are dropped and the rest renumbered everywhere they are named (equations,
+//! attributes and bindings, the structural parameters, the instance tree's variables, the
+//! joins).
 //!
 //! Reads and rewrites the flat model, `var_of` and the connection sets.
 
@@ -17,8 +20,7 @@ use super::stream::for_each_expr;
 use super::tree::{InstanceId, InstanceKind};
 
 impl<'a> Instantiator<'a> {
-    pub(crate) fn drop_absent_bus_elements(&mut self) {
-        let absent = self.absent_bus_elements();
+    pub(crate) fn drop_absent_bus_elements(&mut self, absent: &BTreeSet<usize>) {
         if absent.is_empty() {
             return;
         }
@@ -73,9 +75,9 @@ impl<'a> Instantiator<'a> {
         self.flat.element_cache.clear();
     }
 
-    /// The flat variables of elements of expandable connectors that no join and no
-    /// equation or binding names.
-    fn absent_bus_elements(&self) -> BTreeSet<usize> {
+    /// The flat variables of elements of expandable connectors that no equation or binding
+    /// names and that these joins connect to nothing but such elements.
+    pub(crate) fn absent_bus_elements(&self, joins: &[Join]) -> BTreeSet<usize> {
         let mut in_bus = BTreeSet::new();
         for (k, var) in self.tree.var_of.iter().enumerate() {
             if let Some(v) = var
@@ -88,9 +90,6 @@ impl<'a> Instantiator<'a> {
             return in_bus;
         }
         let mut used = Vec::new();
-        for join in self.wiring.sets.joins() {
-            used.extend([join.a.0, join.b.0]);
-        }
         let model = &self.flat.model;
         for equation in model.equations.iter().chain(&model.initial_equations) {
             equation_variables(&equation.kind, &mut used);
@@ -103,9 +102,18 @@ impl<'a> Instantiator<'a> {
                 .flatten()
                 .for_each(|e| e.variables(&mut used));
         }
-        for v in used {
-            in_bus.remove(&(v.0 as usize));
+        let used: BTreeSet<usize> = used.into_iter().map(|v| v.0 as usize).collect();
+        let reached = |(v, _): &(VarId, bool)| {
+            let k = v.0 as usize;
+            !in_bus.contains(&k) || used.contains(&k)
+        };
+        let mut present = used.clone();
+        for set in ConnectionSets::of(joins.to_vec()).sets() {
+            if set.elements.iter().any(reached) {
+                present.extend(set.elements.iter().map(|(v, _)| v.0 as usize));
+            }
         }
+        in_bus.retain(|k| !present.contains(k));
         in_bus
     }
 

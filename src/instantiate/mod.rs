@@ -32,6 +32,7 @@ mod equations;
 mod error;
 mod expandable;
 mod expandable_absent;
+mod expandable_augment;
 mod expr;
 mod external_objects;
 mod flat_variables;
@@ -176,6 +177,7 @@ impl<'a> Instantiator<'a> {
             declared_in: None,
         });
         self.fill(root, class, Modifier::default(), &mut Vec::new());
+        self.augment_expandable_connectors();
         self.flat.model.name = self.library.full_name(class);
         self.emit_variables();
         self.translate_equations();

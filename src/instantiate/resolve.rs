@@ -157,7 +157,7 @@ impl<'a> Instantiator<'a> {
     }
 
     /// Applies subscripts to an array selection: integers pick, `:` keeps the dimension.
-    fn subscript(
+    pub(crate) fn subscript(
         &mut self,
         array: Selection,
         subscripts: &'a [Subscript],
@@ -304,6 +304,11 @@ impl<'a> Instantiator<'a> {
         } else {
             format!("{owner}.{name}")
         };
+        if self.is_bus(id) {
+            // spec 9.1.3: only a `connect` adds an element to an expandable connector.
+            let fault = super::stream::ConnectorFault::NotInExpandable { name: full };
+            return self.error(InstErrorKind::Connector { fault }, span);
+        }
         self.error(
             InstErrorKind::UnknownName {
                 name: full,

@@ -40,6 +40,9 @@ pub enum ConnectorFault {
     MixedSet { stream: String, other: String },
     /// An expandable connector that declares a flow variable itself (E0467).
     FlowInExpandable { connector: String, flow: String },
+    /// An element of an expandable connector that it does not declare and that no
+    /// `connect` adds (E0427).
+    NotInExpandable { name: String },
 }
 
 impl ConnectorFault {
@@ -49,6 +52,7 @@ impl ConnectorFault {
             ConnectorFault::NotAStream { .. } => "E0465",
             ConnectorFault::MixedSet { .. } => "E0466",
             ConnectorFault::FlowInExpandable { .. } => "E0467",
+            ConnectorFault::NotInExpandable { .. } => "E0427",
         }
     }
 }

@@ -69,12 +69,89 @@ package Buses "Expandable connectors (spec 9.1.3): declared elements, and a flow
     bus.v = 1;
   end WithFlow;
 
-  model Augmented "connect adds `extra` to the bus: not supported"
+  model Augmented "connect adds `extra` to the bus (spec 9.1.3), a gain reads it"
     Sensor sensor;
+    Gain gain;
     Bus bus;
   equation
     connect(sensor.y, bus.extra);
-    bus.speed = 1;
-    bus.torque = 2;
+    connect(bus.extra, gain.u);
   end Augmented;
+
+  model Reader "Reads an element its bus does not declare: added by the connects outside"
+    Bus bus;
+    Real z;
+  equation
+    z = 5*bus.extra;
+  end Reader;
+
+  model ReadElsewhere "bus.extra added by connect, read in the equation of another component"
+    Sensor sensor;
+    Reader reader;
+    Bus bus;
+  equation
+    connect(sensor.y, bus.extra);
+    connect(bus, reader.bus);
+  end ReadElsewhere;
+
+  block Sensors
+    output Real y[3] = {time, 2*time, 3*time};
+  end Sensors;
+
+  model ArrayReader
+    Bus bus;
+    Real z;
+  equation
+    z = bus.arr[2] + bus.arr[3];
+  end ArrayReader;
+
+  model AddedArray "connect adds the array `arr` with the sizes of what it is connected to"
+    Sensors sensors;
+    ArrayReader reader;
+    Bus bus;
+  equation
+    connect(sensors.y, bus.arr);
+    connect(bus, reader.bus);
+  end AddedArray;
+
+  model AddedIndexed "connect adds `v[2]`: `v` becomes an array of 2, `v[1]` not present"
+    Sensor sensor;
+    Gain gain;
+    Bus bus;
+  equation
+    connect(sensor.y, bus.v[2]);
+    connect(bus.v[2], gain.u);
+  end AddedIndexed;
+
+  model BusToBus "an element added to one bus is in the other too"
+    Sensor sensor;
+    Gain gain;
+    Bus b1, b2;
+  equation
+    connect(sensor.y, b1.x);
+    connect(b1, b2);
+    connect(b2.x, gain.u);
+  end BusToBus;
+
+  expandable connector Outer
+    Bus sub;
+  end Outer;
+
+  model Nested "connect adds `extra` to the sub-bus `bus.sub`"
+    Sensor sensor;
+    Gain gain;
+    Outer bus;
+  equation
+    connect(sensor.y, bus.sub.extra);
+    connect(bus.sub.extra, gain.u);
+  end Nested;
+
+  model ReadMissing "`bus.nothing` is read, but no connect adds it: refused"
+    Sensor sensor;
+    Bus bus;
+    Real z;
+  equation
+    connect(sensor.y, bus.speed);
+    z = bus.nothing;
+  end ReadMissing;
 end Buses;
