@@ -2,8 +2,9 @@
 //! through the declared elements of a bus, a connector with a flow carried in a bus, an
 //! expandable connector declaring a flow (E0467), elements added by `connect`
 //! (augmentation: scalars, arrays, through bus-to-bus connects and sub-buses, read by other
-//! components) and an element read that nothing adds (E0427). Values are computed by
-//! hand. Runs the `hydrosim` binary as a user would.
+//! components), the causality an element takes from what it is connected to (two parts
+//! driving one element: E0454) and an element read that nothing adds (E0427). Values are
+//! computed by hand. Runs the `hydrosim` binary as a user would.
 
 #[path = "common/results.rs"]
 mod results;
@@ -133,4 +134,22 @@ fn an_element_read_that_no_connect_adds_is_refused() {
     let text = refusal("Buses.ReadMissing", "E0427");
     assert!(text.contains("bus.nothing"), "{text}");
     insta::assert_snapshot!("element_not_in_expandable", text);
+}
+
+#[test]
+fn a_bus_element_takes_the_causality_of_what_it_is_connected_to() {
+    // driver.bus.cmd is fed by the driver's sensor (an output), consumer.bus.cmd feeds
+    // the consumer's gain (an input): joined, the gain gets 3 * 2t.
+    let r = simulate("Buses.Deduced");
+    follows(&r, "consumer.gain.y", |t| 6.0 * t);
+    follows(&r, "consumer.bus.cmd", |t| 2.0 * t);
+}
+
+#[test]
+fn two_parts_driving_one_bus_element_are_two_sources() {
+    let text = refusal("Buses.TwoDrivers", "E0454");
+    assert!(
+        text.contains("d1.bus.cmd") && text.contains("d2.bus.cmd"),
+        "{text}"
+    );
 }

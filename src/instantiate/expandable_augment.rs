@@ -31,7 +31,7 @@ const MAX_ROUNDS: usize = 8;
 
 /// One side of a `connect`: instances that exist, or an element a bus does not have yet,
 /// with its subscripts (`bus.x[3]`).
-enum Side {
+pub(super) enum Side {
     Present(Selection),
     Added {
         bus: InstanceId,
@@ -40,9 +40,10 @@ enum Side {
     },
 }
 
-struct WrittenConnect {
-    a: Side,
-    b: Side,
+pub(super) struct WrittenConnect {
+    pub(super) scope: InstanceId,
+    pub(super) a: Side,
+    pub(super) b: Side,
     span: Span,
 }
 
@@ -64,13 +65,15 @@ impl<'a> Instantiator<'a> {
             return;
         }
         let (errors, uses) = (self.errors.len(), self.structural_uses.len());
+        let mut connects = self.written_connects();
         for _ in 0..MAX_ROUNDS {
-            let connects = self.written_connects();
             let groups = self.bus_sets(&connects);
             if !self.complete_bus_sets(&connects, &groups) {
                 break;
             }
+            connects = self.written_connects();
         }
+        self.deduce_bus_causalities(&connects);
         self.errors.truncate(errors);
         self.structural_uses.truncate(uses);
     }
@@ -85,7 +88,7 @@ impl<'a> Instantiator<'a> {
 
     /// Every `connect` of the tree whose sides resolve, `for` loops unrolled and every
     /// branch of an `if` read.
-    fn written_connects(&mut self) -> Vec<WrittenConnect> {
+    pub(super) fn written_connects(&mut self) -> Vec<WrittenConnect> {
         let mut out = Vec::new();
         for k in 0..self.tree.instances.len() {
             let id = InstanceId(k as u32);
@@ -115,7 +118,13 @@ impl<'a> Instantiator<'a> {
                 let a = self.bus_side(at, from, scope, locals);
                 let b = self.bus_side(at, to, scope, locals);
                 if let (Some(a), Some(b)) = (a, b) {
-                    out.push(WrittenConnect { a, b, span: e.span });
+                    let span = e.span;
+                    out.push(WrittenConnect {
+                        scope: at,
+                        a,
+                        b,
+                        span,
+                    });
                 }
             }
             ast::EquationKind::For { indices, body } => {

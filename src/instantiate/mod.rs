@@ -33,6 +33,7 @@ mod error;
 mod expandable;
 mod expandable_absent;
 mod expandable_augment;
+mod expandable_causality;
 mod expr;
 mod external_objects;
 mod flat_variables;

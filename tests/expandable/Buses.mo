@@ -154,4 +154,32 @@ package Buses "Expandable connectors (spec 9.1.3): declared elements, and a flow
     connect(sensor.y, bus.speed);
     z = bus.nothing;
   end ReadMissing;
+  model Driver "bus.cmd is fed inside: an output of the driver (spec 9.1.3)"
+    Bus bus;
+    Sensor sensor;
+  equation
+    connect(sensor.y, bus.cmd);
+  end Driver;
+
+  model Consumer "bus.cmd feeds a gain inside: an input of the consumer"
+    Bus bus;
+    Gain gain;
+  equation
+    connect(bus.cmd, gain.u);
+  end Consumer;
+
+  model Deduced "the buses of two parts joined: cmd flows from the driver to the consumer"
+    Driver driver;
+    Consumer consumer;
+  equation
+    connect(driver.bus, consumer.bus);
+  end Deduced;
+
+  model TwoDrivers "two parts both drive bus.cmd: two sources in one set, refused"
+    Driver d1, d2;
+    Consumer consumer;
+  equation
+    connect(d1.bus, d2.bus);
+    connect(d2.bus, consumer.bus);
+  end TwoDrivers;
 end Buses;
