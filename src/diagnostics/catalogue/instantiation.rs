@@ -1,5 +1,6 @@
 //! Catalogue entries of instantiation: conditional components, redeclarations, inner/outer
-//! (E0415-E0426) and the size limits (E0430).
+//! (E0415-E0426), an element of an expandable connector that nothing adds (E0427) and
+//! the size limits (E0430).
 
 use super::Explanation;
 
@@ -138,6 +139,19 @@ pub const ENTRIES: &[Explanation] = &[
                   p.v = 1;\n  end Source;\n  Source s1;\n  Source s2;\nequation\n  \
                   connect(s1.p, s2.p);\nend A;\n",
         fix: "Keep one `Connections.root` per connected set; make the others `potentialRoot`.",
+    },
+    Explanation {
+        code: "E0427",
+        title: "an element of an expandable connector that nothing adds",
+        explanation: "An expandable connector (a bus) has the elements it declares and those that \
+                      a `connect` adds: `connect(sensor.y, bus.speed)` gives `bus.speed`, and every \
+                      bus joined to that one by `connect` has it too (spec 9.1.3). An equation \
+                      that reads an element no declaration and no `connect` of its connection set \
+                      gives has nothing to read.",
+        example: "model A\n  expandable connector Bus\n  end Bus;\n  Bus bus;\n  Real z;\nequation\n  \
+                  z = bus.speed;\nend A;\n",
+        fix: "Connect a signal to the element (`connect(sensor.y, bus.speed)`), declare it in the \
+              bus, or correct its name.",
     },
     Explanation {
         code: "E0430",

@@ -17,7 +17,6 @@ mod class_extends;
 mod connectors;
 mod derivatives;
 mod evaluation;
-mod expandable;
 mod front_end;
 mod funcs;
 mod functions;
@@ -48,7 +47,6 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
             .chain(derivatives::ENTRIES)
             .chain(calls::ENTRIES)
             .chain(connectors::ENTRIES)
-            .chain(expandable::ENTRIES)
             .chain(class_extends::ENTRIES)
             .chain(operator_records::ENTRIES)
             .chain(tables::ENTRIES)
