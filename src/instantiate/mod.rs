@@ -32,6 +32,8 @@ mod equations;
 mod error;
 mod expandable;
 mod expandable_absent;
+mod expandable_augment;
+mod expandable_causality;
 mod expr;
 mod external_objects;
 mod external_outputs;
@@ -177,6 +179,7 @@ impl<'a> Instantiator<'a> {
             declared_in: None,
         });
         self.fill(root, class, Modifier::default(), &mut Vec::new());
+        self.augment_expandable_connectors();
         self.flat.model.name = self.library.full_name(class);
         self.emit_variables();
         self.translate_equations();
