@@ -384,6 +384,10 @@ fn purity_words(function: &str, fault: &crate::instantiate::PurityFault) -> Word
             "the impure function `{function}` is called in an equation or algorithm that runs at every step"
         ))
         .label("impure call outside a when-clause"),
+        F::CalledInModifier => Words::new(format!(
+            "the impure function `{function}` is called in an attribute modifier"
+        ))
+        .label("impure call in a modifier"),
     };
     words.note(rule)
 }

@@ -9,9 +9,12 @@
 //! `start` value otherwise (spec 11.1.2).
 //!
 //! A when-statement at the top of the section becomes a when-equation on the variables
-//! it assigns, which start from `pre(v)` inside it (spec 11.2.7). Statements that do not
+//! it assigns, which start from `pre(v)` inside it (spec 11.2.7; `when`). An assignment to
+//! an array element with a subscript computed at run time rebinds each element the
+//! subscript may select (`targets`). Statements that do not
 //! lower this way (`while`, `break`, `return`, calls other than `assert` or a top-level
-//! `terminate`, a when-statement inside another statement) are refused
+//! `terminate` (of the section or of a when-statement), a when-statement inside another
+//! statement) are refused
 //! with E0405 naming the statement; a top-level call statement of parameters only (a
 //! table check) is run when compiling instead. An `assert` inside an if-statement is checked when
 //! its branch is taken. An if-statement whose conditions are known when compiling runs
@@ -29,6 +32,9 @@ use crate::syntax::ast::{Statement, StatementKind};
 use super::Instantiator;
 use super::expr::Locals;
 use super::modifier::Scope;
+
+mod targets;
+mod when;
 
 /// The values the statements executed so far gave, and the order of first assignment.
 #[derive(Clone, Default)]
@@ -144,9 +150,7 @@ impl<'a> Instantiator<'a> {
                 self.when_statement(branches, scope, locals, state)
             }
             StatementKind::Call { function, args }
-                if !state.in_when
-                    && is_assertion(function)
-                    && (state.nested == 0 || is_assert(function)) =>
+                if is_assertion(function) && (state.nested == 0 || is_assert(function)) =>
             {
                 let kind = self.call_equation(function, args, scope, locals, s.span)?;
                 let kind = self.current_assertion(kind, state);
@@ -214,6 +218,9 @@ impl<'a> Instantiator<'a> {
         state: &mut State,
     ) -> Option<()> {
         let value = self.translate(value, scope, locals)?;
+        if let Some(done) = self.run_time_target(target, &value, span, (scope, locals), state) {
+            return done;
+        }
         let target = self.reference(target, scope, locals)?;
         if target.dims != value.dims {
             let what = "an assignment whose two sides have different sizes";
@@ -339,71 +346,6 @@ impl<'a> Instantiator<'a> {
         for v in self.integer_values(range, scope, locals)? {
             let inner = locals.with(&first.name.name, v);
             self.for_statement(rest, body, scope, &inner, state)?;
-        }
-        Some(())
-    }
-
-    /// A when-statement at the top of the section: one when-equation, each branch
-    /// assigning the variables its statements assign (from `pre(v)`, spec 11.2.7).
-    fn when_statement(
-        &mut self,
-        branches: &'a [(crate::syntax::ast::Expr, Vec<Statement>)],
-        scope: Scope,
-        locals: &Locals,
-        state: &mut State,
-    ) -> Option<()> {
-        let mut flat = Vec::new();
-        for (condition, body) in branches {
-            // `when {a, b}` (or a Boolean vector) acts when any element becomes true: one
-            // branch per element with the same body (spec 11.2.7, as in equations).
-            let conditions = self.translate(condition, scope, locals)?;
-            if conditions.dims.len() > 1 {
-                let what = "a when-condition that is a Boolean matrix";
-                self.unsupported(what, condition.span);
-                return None;
-            }
-            let mut inner = State {
-                values: state.values.clone(),
-                in_when: true,
-                ..State::default()
-            };
-            inner.assigned = state
-                .assigned
-                .union(&state.when_assigned)
-                .copied()
-                .collect();
-            self.statements(body, scope, locals, &mut inner)?;
-            if inner.order.iter().any(|v| state.assigned.contains(v)) {
-                let what = "a variable assigned both inside and outside a when-statement";
-                self.unsupported(what, condition.span);
-                return None;
-            }
-            let equations: Vec<crate::flat::Equation> = inner
-                .order
-                .iter()
-                .map(|v| crate::flat::Equation {
-                    kind: EquationKind::Equal(FlatExpr::Var(*v), inner.values[v].clone()),
-                    origin: crate::flat::Origin::default(),
-                })
-                .collect();
-            state.when_assigned.extend(inner.order.iter().copied());
-            for c in conditions.elements {
-                flat.push((self.current(c, state), equations.clone()));
-            }
-        }
-        // Two when-statements of the section that assign the same variables are one
-        // equation each (spec 11.1.2): the later one first, as it wins when both act.
-        let targets = when_targets(&flat);
-        let earlier = state.whens.iter_mut().find_map(|w| match w {
-            EquationKind::When { branches } if when_targets(branches) == targets => Some(branches),
-            _ => None,
-        });
-        match earlier {
-            Some(branches) => {
-                flat.append(branches);
-                *branches = flat;
-            }
-            None => state.whens.push(EquationKind::When { branches: flat }),
         }
         Some(())
     }
@@ -591,16 +533,4 @@ fn statement_name(kind: &StatementKind) -> &'static str {
         StatementKind::While { .. } => "a while-statement",
         StatementKind::When { .. } => "a when-statement",
     }
-}
-
-/// The variables the branches of a when-equation built from a when-statement assign.
-fn when_targets(branches: &[(FlatExpr, Vec<crate::flat::Equation>)]) -> BTreeSet<VarId> {
-    let assigned = branches
-        .iter()
-        .flat_map(|(_, body)| body)
-        .filter_map(|e| match &e.kind {
-            EquationKind::Equal(FlatExpr::Var(v), _) => Some(*v),
-            _ => None,
-        });
-    assigned.collect()
 }

@@ -137,6 +137,7 @@ impl<'a> Instantiator<'a> {
                     let mut inner = Vec::new();
                     body.iter()
                         .for_each(|b| self.equation(b, scope, locals, &mut inner));
+                    let inner = self.when_body(inner);
                     // `when {c1, c2}` acts when any element becomes true: the same as
                     // `when c1 then .. elsewhen c2 then ..` with the same body (spec 8.3.5)
                     let elements = match &c.kind {

@@ -65,6 +65,7 @@ mod tree;
 mod tree_env;
 mod types;
 mod variable_subscript;
+mod when_equations;
 
 pub use class_extends::ClassExtensionFault;
 pub use error::{InstError, InstErrorKind, Unbalanced, suggestions};

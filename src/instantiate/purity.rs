@@ -2,7 +2,8 @@
 //! when-equations and when-statements, initial equations and algorithms, bindings of
 //! parameters and constants, and inside `pure(...)`. A function declared `pure` that calls
 //! an impure one is refused (E0492), and so is a function declared `impure` called in an
-//! equation or algorithm of a model outside those places (E0493). A function without a
+//! equation or algorithm of a model outside those places (E0493) or in an attribute
+//! modifier such as `start = f()` (E0495: an attribute is no binding). A function without a
 //! prefix is not checked: the MSL's such functions call impure ones (they are taken as
 //! impure, as other tools do, but their calls are not refused).
 //!
@@ -19,8 +20,8 @@ use super::lookup::{TypeRef, elements};
 use super::tree::InstanceKind;
 use crate::library::ClassId;
 use crate::syntax::ast::{
-    CallTarget, ClassDef, ClassKind, ComponentRef, ElementKind, Equation, EquationKind, Expr,
-    ExprKind, FunctionArg, FunctionArgs, ModificationValue, Purity, Section, Statement,
+    Argument, CallTarget, ClassDef, ClassKind, ComponentRef, ElementKind, Equation, EquationKind,
+    Expr, ExprKind, FunctionArg, FunctionArgs, ModificationValue, Purity, Section, Statement,
     StatementKind, Subscript, Variability,
 };
 
@@ -32,6 +33,8 @@ pub enum PurityFault {
     /// It is called in an equation or algorithm outside when-clauses and initial sections
     /// (E0493).
     CalledInEquation,
+    /// It is called in an attribute modifier (`start = f()`), which is no binding (E0495).
+    CalledInModifier,
 }
 
 impl PurityFault {
@@ -39,6 +42,7 @@ impl PurityFault {
         match self {
             PurityFault::CalledFromPure { .. } => "E0492",
             PurityFault::CalledInEquation => "E0493",
+            PurityFault::CalledInModifier => "E0495",
         }
     }
 }
@@ -55,16 +59,24 @@ impl Instantiator<'_> {
             let Some(def) = self.library.def(class) else {
                 continue;
             };
-            let mut calls = Vec::new();
+            let (mut calls, mut in_modifiers) = (Vec::new(), Vec::new());
             model_calls(def, &mut calls);
-            for (r, restricted) in calls {
+            attribute_calls(def, &mut in_modifiers);
+            let faults = (calls
+                .into_iter()
+                .map(|c| (c, PurityFault::CalledInEquation)))
+            .chain(
+                in_modifiers
+                    .into_iter()
+                    .map(|c| (c, PurityFault::CalledInModifier)),
+            );
+            for ((r, restricted), fault) in faults {
                 let Some((callee, impure)) = self.function_called(class, r) else {
                     continue;
                 };
                 functions.insert(callee);
                 if impure && restricted {
                     let function = self.library.full_name(callee);
-                    let fault = PurityFault::CalledInEquation;
                     self.error(InstErrorKind::Purity { function, fault }, r.span);
                 }
             }
@@ -169,6 +181,43 @@ fn model_calls<'e>(def: &'e ClassDef, out: &mut Vec<Found<'e>>) {
                 statements,
             } => statements.iter().for_each(|s| statement(s, !initial, out)),
             _ => {}
+        }
+    }
+}
+
+/// The calls in the attribute modifiers of a model's components (`Real x(start = f())`):
+/// restricted whatever the variability, as an attribute is no binding (spec 12.3).
+fn attribute_calls<'e>(def: &'e ClassDef, out: &mut Vec<Found<'e>>) {
+    const ATTRIBUTES: [&str; 9] = [
+        "start",
+        "fixed",
+        "nominal",
+        "min",
+        "max",
+        "quantity",
+        "unit",
+        "displayUnit",
+        "stateSelect",
+    ];
+    for (element, _) in elements(def) {
+        let ElementKind::Component { clause, .. } = &element.kind else {
+            continue;
+        };
+        let modifications =
+            (clause.components.iter()).filter_map(|d| d.modification.as_ref()?.arguments.as_ref());
+        for argument in modifications.flat_map(|c| &c.arguments) {
+            let Argument::Modify(m) = argument else {
+                continue;
+            };
+            let [name] = m.name.parts.as_slice() else {
+                continue;
+            };
+            let binding = m.modification.as_ref().and_then(|m| m.binding.as_ref());
+            if let Some(ModificationValue::Expr(e)) = binding.map(|b| &b.value)
+                && ATTRIBUTES.contains(&name.name.as_str())
+            {
+                expr(e, true, out);
+            }
         }
     }
 }

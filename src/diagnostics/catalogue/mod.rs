@@ -12,6 +12,7 @@ pub struct Explanation {
     pub fix: &'static str,
 }
 
+mod algorithm_rules;
 mod calls;
 mod class_extends;
 mod connectors;
@@ -44,6 +45,7 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
             .chain(names::ENTRIES)
             .chain(instantiation::ENTRIES)
             .chain(rules::ENTRIES)
+            .chain(algorithm_rules::ENTRIES)
             .chain(derivatives::ENTRIES)
             .chain(calls::ENTRIES)
             .chain(connectors::ENTRIES)
@@ -52,6 +54,7 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
             .chain(tables::ENTRIES)
             .chain(language_rules::ENTRIES)
             .chain(funcs::INSTANTIATION)
+            .chain(algorithm_rules::PURITY)
             .chain(simulation::ENTRIES)
             .chain(tools::ENTRIES)
             .collect()

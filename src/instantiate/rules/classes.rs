@@ -78,6 +78,7 @@ impl<'a> Instantiator<'a> {
     /// The restrictions of records and connectors, and the kinds of the classes extended.
     fn restricted_class(&mut self, class: ClassId, def: &'a ClassDef) {
         let name = self.library.full_name(class);
+        self.record_restrictions(&name, def);
         if let Some(c) = def.composition()
             && is_record_like(def.kind)
         {

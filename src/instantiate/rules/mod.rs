@@ -6,10 +6,12 @@
 //! Reads the instance tree, the class definitions it was built from and the flat model after
 //! the equations and connection sets are made; adds errors and changes nothing else.
 
+mod call_bounds;
 mod classes;
 mod connections;
 mod imports;
 mod protection;
+mod restrictions;
 mod values;
 
 use super::Instantiator;
@@ -78,6 +80,14 @@ pub enum Rule {
     OperatorAmbiguous,
     /// A class extends an operator record (spec 14).
     ExtendsOperatorRecord,
+    /// The branches of an if-equation inside a when-clause assign different variables.
+    WhenIfBranches,
+    /// An element of a record declared `inner` or `outer`.
+    InnerOuterInRecord,
+    /// `time` read in a declaration of a record or connector.
+    TimeInRecord,
+    /// A bound of `delay` or `sample` that is not a parameter expression.
+    CallBoundVariable,
 }
 
 impl Rule {
@@ -112,6 +122,10 @@ impl Rule {
             Rule::OperatorNoMatch => "E0475",
             Rule::OperatorAmbiguous => "E0476",
             Rule::ExtendsOperatorRecord => "E0477",
+            Rule::WhenIfBranches => "E0436",
+            Rule::InnerOuterInRecord => "E0437",
+            Rule::TimeInRecord => "E0438",
+            Rule::CallBoundVariable => "E0439",
         }
     }
 
@@ -178,6 +192,23 @@ impl Rule {
                 "no class extends an operator record, except a short class definition \
                  modifying its components (spec 14)"
             }
+            Rule::WhenIfBranches => {
+                "inside a when-clause, every branch of an if-equation assigns the same \
+                 variables, each once: the when-clause assigns them at each of its events \
+                 (spec 8.3.4, 8.3.5)"
+            }
+            Rule::InnerOuterInRecord => {
+                "the elements of a record are not `inner` or `outer` (spec 4.7)"
+            }
+            Rule::TimeInRecord => {
+                "`time` is a variable of models and blocks: the declarations of a record or \
+                 connector do not read it (spec 3.6.7, 4.7)"
+            }
+            Rule::CallBoundVariable => {
+                "the delay time of `delay(e, delayTime)`, the maximum of `delay(e, \
+                 delayTime, delayMax)` and both arguments of `sample(start, interval)` are \
+                 parameter expressions (spec 3.7.4, 3.7.5)"
+            }
             Rule::OutputsConnected => {
                 "a connection set holds at most one output of a component: two signal sources \
                  cannot drive one signal (spec 9.3)"
@@ -227,6 +258,7 @@ impl<'a> Instantiator<'a> {
     pub(crate) fn check_rules(&mut self, top: ClassId) {
         self.class_rules(top);
         self.value_rules();
+        self.call_bound_rules();
         self.connection_rules();
     }
 

@@ -335,7 +335,7 @@ fn variability_name(v: Variability) -> &'static str {
 }
 
 /// Calls `f` on `expr` and every expression inside it.
-fn visit<'e>(expr: &'e FlatExpr, f: &mut dyn FnMut(&'e FlatExpr)) {
+pub(super) fn visit<'e>(expr: &'e FlatExpr, f: &mut dyn FnMut(&'e FlatExpr)) {
     f(expr);
     expr.for_each_child(|c| visit(c, f));
 }
@@ -363,7 +363,7 @@ fn visit_unguarded<'e>(expr: &'e FlatExpr, f: &mut dyn FnMut(&'e FlatExpr)) {
 }
 
 /// Calls `f` on each expression an equation holds, nested equations included.
-fn equation_exprs<'e>(kind: &'e EquationKind, f: &mut dyn FnMut(&'e FlatExpr)) {
+pub(super) fn equation_exprs<'e>(kind: &'e EquationKind, f: &mut dyn FnMut(&'e FlatExpr)) {
     match kind {
         EquationKind::Equal(a, b) => {
             f(a);
