@@ -243,3 +243,22 @@ fn an_assert_inside_a_when_statement_checks_the_values_it_assigns() {
     let e = failed.expect("the assert fails at the third sample");
     assert!(e.contains("too many samples"), "{e}");
 }
+
+#[test]
+fn two_when_statements_of_asserts_only_both_act() {
+    // at 0.3 both act: the first one's assert fails (one when-equation with elsewhen
+    // would let the second win)
+    let text = "model TwoAsserts
+  Real x = time;
+algorithm
+  when sample(0.3, 1) then
+    assert(x < 0.2, \"first\");
+  end when;
+  when sample(0.1, 0.1) then
+    assert(x < 10, \"second\");
+  end when;
+end TwoAsserts;
+";
+    let e = try_run_text(text, "TwoAsserts", &stop_at(0.4)).err().expect("refused");
+    assert!(e.contains("first"), "{e}");
+}

@@ -67,9 +67,14 @@ impl<'a> Instantiator<'a> {
         }
         // Two when-statements of the section that assign the same variables are one
         // equation each (spec 11.1.2): the later one first, as it wins when both act.
+        // Ones that assign nothing (asserts only) stay apart: each acts on its own.
         let targets = when_targets(&flat);
         let earlier = state.whens.iter_mut().find_map(|w| match w {
-            EquationKind::When { branches } if when_targets(branches) == targets => Some(branches),
+            EquationKind::When { branches }
+                if !targets.is_empty() && when_targets(branches) == targets =>
+            {
+                Some(branches)
+            }
             _ => None,
         });
         match earlier {
