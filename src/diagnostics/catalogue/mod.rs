@@ -36,7 +36,7 @@ mod tools;
 /// structural analysis' and the simulator's (E05xx), then the tools' (sweep, plot: E06xx).
 pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
     std::sync::LazyLock::new(|| {
-        front_end::ENTRIES
+        let mut entries = front_end::ENTRIES
             .iter()
             .chain(library::ENTRIES)
             .chain(evaluation::ENTRIES)
@@ -57,7 +57,10 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
             .chain(algorithm_rules::PURITY)
             .chain(simulation::ENTRIES)
             .chain(tools::ENTRIES)
-            .collect()
+            .collect::<Vec<_>>();
+        // E0436-E0439 (algorithm_rules) fall between rules' E0431 and E0440
+        entries.sort_by_key(|e| e.code);
+        entries
     });
 
 /// The entry for a code such as `E0101` (case-insensitive; `0101` and `101` work too).
