@@ -259,6 +259,8 @@ algorithm
   end when;
 end TwoAsserts;
 ";
-    let e = try_run_text(text, "TwoAsserts", &stop_at(0.4)).err().expect("refused");
+    let e = try_run_text(text, "TwoAsserts", &stop_at(0.4))
+        .err()
+        .expect("refused");
     assert!(e.contains("first"), "{e}");
 }
