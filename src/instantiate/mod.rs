@@ -139,6 +139,11 @@ pub(crate) struct Instantiator<'a> {
     pub(crate) structural_uses: Vec<(tree::InstanceId, String)>,
     /// Element names per class, for the modifier check.
     pub(crate) element_names: std::cell::RefCell<std::collections::BTreeMap<ClassId, Vec<String>>>,
+    /// Per class, the first element declaring each name, with whether it is protected (the
+    /// rules look names up once per reference: a scan per lookup made flattening quadratic).
+    pub(crate) element_index: std::cell::RefCell<
+        std::collections::BTreeMap<ClassId, std::rc::Rc<rules::imports::ElementIndex<'a>>>,
+    >,
 }
 
 impl<'a> Instantiator<'a> {
@@ -152,6 +157,7 @@ impl<'a> Instantiator<'a> {
             flat: Default::default(),
             wiring: Default::default(),
             element_names: Default::default(),
+            element_index: Default::default(),
             structural_values: Default::default(),
             structural_uses: Default::default(),
         }

@@ -139,10 +139,8 @@ impl<'a> Instantiator<'a> {
     ) -> Option<(&'a crate::syntax::ast::Element, bool)> {
         let library = self.library;
         let def = library.def(class)?;
-        for (element, protected) in each_element(def) {
-            if names_element(element, name) {
-                return Some((element, protected));
-            }
+        if let Some(&found) = self.element_index(class, def).get(name) {
+            return Some(found);
         }
         if depth > 32 {
             return None;
@@ -161,6 +159,28 @@ impl<'a> Instantiator<'a> {
         None
     }
 }
+
+impl<'a> Instantiator<'a> {
+    /// The first element of `def` (class `class`) declaring each name, built once per class.
+    fn element_index(&self, class: ClassId, def: &'a ClassDef) -> std::rc::Rc<ElementIndex<'a>> {
+        if let Some(known) = self.element_index.borrow().get(&class) {
+            return known.clone();
+        }
+        let mut index = ElementIndex::default();
+        for (element, protected) in each_element(def) {
+            for name in element_names(element) {
+                index.entry(name).or_insert((element, protected));
+            }
+        }
+        let index = std::rc::Rc::new(index);
+        self.element_index.borrow_mut().insert(class, index.clone());
+        index
+    }
+}
+
+/// Names -> the first element declaring them, with whether it is protected.
+pub(in crate::instantiate) type ElementIndex<'a> =
+    std::collections::BTreeMap<&'a str, (&'a crate::syntax::ast::Element, bool)>;
 
 /// `A.B` of `A.B.C`; none for a name of one part (`import A;` imports a top-level class).
 fn prefix(name: &Name) -> Option<Name> {

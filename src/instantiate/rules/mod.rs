@@ -9,7 +9,7 @@
 mod call_bounds;
 mod classes;
 mod connections;
-mod imports;
+pub(super) mod imports;
 mod protection;
 mod restrictions;
 mod values;
