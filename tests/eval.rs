@@ -86,7 +86,7 @@ fn collect(
     mut path: Vec<String>,
     out: &mut Vec<(Vec<String>, &'static ClassDef)>,
 ) {
-    path.push(def.name.name.clone());
+    path.push(def.name.name.to_string());
     out.push((path.clone(), def));
     for element in elements(def) {
         if let ElementKind::Class { class, .. } = &element.kind {
@@ -123,7 +123,11 @@ fn binding_of<'a>(def: &'a ClassDef, name: &str) -> Option<&'a Expr> {
 
 impl Env for PackageEnv {
     fn variable(&self, scope: ScopeId, name: &ComponentRef) -> Result<Option<Value>, EvalError> {
-        let parts: Vec<String> = name.parts.iter().map(|p| p.ident.name.clone()).collect();
+        let parts: Vec<String> = name
+            .parts
+            .iter()
+            .map(|p| p.ident.name.to_string())
+            .collect();
         let (last, prefix) = parts.split_last().expect("a name has parts");
         let found = if prefix.is_empty() {
             self.constant(scope.0 as usize, last)
@@ -151,13 +155,17 @@ impl Env for PackageEnv {
     }
 
     fn function(&self, scope: ScopeId, name: &ComponentRef) -> Option<(&ClassDef, ScopeId)> {
-        let parts: Vec<String> = name.parts.iter().map(|p| p.ident.name.clone()).collect();
+        let parts: Vec<String> = name
+            .parts
+            .iter()
+            .map(|p| p.ident.name.to_string())
+            .collect();
         let index = self.resolve(scope, &parts)?;
         Some((self.classes[index].1, ScopeId(index as u32)))
     }
 
     fn class(&self, scope: ScopeId, name: &Name) -> Option<(&ClassDef, ScopeId)> {
-        let parts: Vec<String> = name.parts.iter().map(|p| p.name.clone()).collect();
+        let parts: Vec<String> = name.parts.iter().map(|p| p.name.to_string()).collect();
         let index = self.resolve(scope, &parts)?;
         Some((self.classes[index].1, ScopeId(index as u32)))
     }

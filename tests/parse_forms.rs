@@ -168,7 +168,10 @@ fn nested_element<'a>(
     name: &str,
 ) -> (&'a ElementPrefixes, &'a ClassDef, Option<&'a Constraint>) {
     let all = nested_classes(class);
-    let names: Vec<String> = all.iter().map(|(_, c, _)| c.name.name.clone()).collect();
+    let names: Vec<String> = all
+        .iter()
+        .map(|(_, c, _)| c.name.name.to_string())
+        .collect();
     all.into_iter()
         .find(|(_, c, _)| c.name.name == name)
         .unwrap_or_else(|| {
@@ -221,7 +224,7 @@ fn components(class: &ClassDef) -> Vec<Comp<'_>> {
 fn component_names(class: &ClassDef) -> Vec<String> {
     components(class)
         .iter()
-        .map(|c| c.decl.name.name.clone())
+        .map(|c| c.decl.name.name.to_string())
         .collect()
 }
 
@@ -1048,7 +1051,7 @@ fn der_class_specifier() {
             description,
         } => (
             function.dotted(),
-            wrt.iter().map(|i| i.name.clone()).collect::<Vec<_>>(),
+            wrt.iter().map(|i| i.name.to_string()).collect::<Vec<_>>(),
             description.clone(),
         ),
         other => panic!("`{name}` is a der class, got {other:?}"),

@@ -323,7 +323,7 @@ mod generate {
     pub fn ident() -> S<Ident> {
         select(NAMES)
             .prop_map(|n| Ident {
-                name: n.to_string(),
+                name: n.into(),
                 span: sp(),
             })
             .boxed()

@@ -126,7 +126,7 @@ fn short_text(def: &ClassDef) -> Option<String> {
     if let ClassBody::Enumeration { literals, .. } = &def.body {
         let names = match literals {
             EnumLiterals::Open => vec![":".to_string()],
-            EnumLiterals::List(l) => l.iter().map(|l| l.name.name.clone()).collect(),
+            EnumLiterals::List(l) => l.iter().map(|l| l.name.name.to_string()).collect(),
         };
         return Some(format!("enumeration({})", names.join(", ")));
     }
@@ -238,7 +238,7 @@ fn member(
         type_name = format!("{type_name}[{}]", dims.join(", "));
     }
     Member {
-        name: decl.name.name.clone(),
+        name: decl.name.name.to_string(),
         type_name,
         unit: unit_of(
             library,

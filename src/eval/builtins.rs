@@ -193,7 +193,10 @@ impl Machine<'_> {
         {
             let (function, name) = ("homotopy".to_string(), bad.name.name.clone());
             return Err(EvalError::new(
-                EvalErrorKind::UnknownArgument { function, name },
+                EvalErrorKind::UnknownArgument {
+                    function,
+                    name: name.to_string(),
+                },
                 span,
             ));
         }

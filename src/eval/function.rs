@@ -31,7 +31,7 @@ pub(crate) struct Call<'a> {
 impl Machine<'_> {
     /// Runs a call; returns the outputs (a record constructor returns the record).
     pub(crate) fn call_user(&mut self, call: Call) -> Result<Vec<Value>, EvalError> {
-        let name = call.def.name.name.clone();
+        let name = call.def.name.name.to_string();
         let at = |kind| EvalError::new(kind, call.span);
         if self.depth >= MAX_CALL_DEPTH {
             let depth = MAX_CALL_DEPTH;
@@ -407,7 +407,7 @@ impl Machine<'_> {
                     .iter()
                     .map(|a| self.eval(a))
                     .collect::<Result<Vec<_>, _>>()?;
-                (call.function.name.clone(), args)
+                (call.function.name.to_string(), args)
             }
             None => {
                 let inputs = (0..body.decls.len()).filter(|&p| body.decls[p].role == Role::Input);

@@ -60,7 +60,7 @@ pub fn declared(def: &ClassDef, which: Causality) -> Vec<Declared> {
             // `Real[n] x[m]` is `Real x[m, n]` (spec 10.1).
             let written = decl.subscripts.iter().chain(&clause.subscripts);
             out.push(Declared {
-                name: decl.name.name.clone(),
+                name: decl.name.name.to_string(),
                 ty: ty.to_string(),
                 type_name: clause.type_name.clone(),
                 dims: written.map(literal).collect(),
@@ -224,7 +224,7 @@ fn dotted(parts: &[&str], span: Span) -> crate::syntax::ast::Name {
         parts: parts
             .iter()
             .map(|p| crate::syntax::ast::Ident {
-                name: p.to_string(),
+                name: (*p).into(),
                 span,
             })
             .collect(),
@@ -235,7 +235,7 @@ fn dotted(parts: &[&str], span: Span) -> crate::syntax::ast::Name {
 fn reference(parts: &[&str], global: bool, span: Span) -> crate::syntax::ast::ComponentRef {
     let parts = parts.iter().map(|p| crate::syntax::ast::RefPart {
         ident: crate::syntax::ast::Ident {
-            name: p.to_string(),
+            name: (*p).into(),
             span,
         },
         subscripts: Vec::new(),

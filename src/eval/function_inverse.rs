@@ -73,7 +73,7 @@ fn call_of(m: &crate::syntax::ast::ElementModification) -> Option<(String, Vec<S
     let args = args.positional.iter().map(|a| match a {
         FunctionArg::Expr(x) => match &x.kind {
             ExprKind::Ref(n) if n.parts.len() == 1 && n.parts[0].subscripts.is_empty() => {
-                n.parts[0].ident.name.clone()
+                n.parts[0].ident.name.to_string()
             }
             _ => String::new(),
         },
@@ -120,7 +120,7 @@ pub fn resolve_inverse_name(def: &mut ClassDef, index: usize, full: &str) {
         let span = r.span;
         let parts = full.split('.').map(|p| crate::syntax::ast::RefPart {
             ident: crate::syntax::ast::Ident {
-                name: p.to_string(),
+                name: p.into(),
                 span,
             },
             subscripts: Vec::new(),

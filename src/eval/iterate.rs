@@ -256,7 +256,7 @@ impl Machine<'_> {
                 );
                 return Err(EvalError::new(unsupported(what), index.name.span));
             };
-            seqs.push((index.name.name.clone(), self.sequence(range)?));
+            seqs.push((index.name.name.to_string(), self.sequence(range)?));
         }
         Ok(seqs)
     }

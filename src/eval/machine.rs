@@ -228,7 +228,9 @@ impl<'e> Machine<'e> {
         }
         let unassigned = || {
             let name = r.parts[0].ident.name.clone();
-            at(EvalErrorKind::Unassigned { name })
+            at(EvalErrorKind::Unassigned {
+                name: name.to_string(),
+            })
         };
         let dims = match &self.locals[index].value {
             Some(v) => v.dims().to_vec(),
@@ -425,7 +427,7 @@ impl<'e> Machine<'e> {
         }
         let mut named = Vec::with_capacity(args.named.len());
         for arg in &args.named {
-            named.push((arg.name.name.clone(), self.argument(&arg.value)?));
+            named.push((arg.name.name.to_string(), self.argument(&arg.value)?));
         }
         Ok((positional, named))
     }
@@ -507,7 +509,7 @@ pub(crate) fn dotted_ref(text: &str, span: Span) -> ComponentRef {
         .split('.')
         .map(|name| RefPart {
             ident: Ident {
-                name: name.to_string(),
+                name: name.into(),
                 span,
             },
             subscripts: Vec::new(),

@@ -29,7 +29,7 @@ impl Machine<'_> {
             return None;
         }
         let env = self.env;
-        let body = class::body_of(env, def, scope, def.name.name.clone(), true).ok()?;
+        let body = class::body_of(env, def, scope, def.name.name.to_string(), true).ok()?;
         let mut fields = Vec::new();
         for d in &body.decls {
             if !d.dims.is_empty() {

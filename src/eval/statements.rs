@@ -98,7 +98,7 @@ impl Machine<'_> {
         }
         let base = self.locals.len();
         self.locals
-            .push(Local::iterator(first.name.name.clone(), None));
+            .push(Local::iterator(first.name.name.to_string(), None));
         let mut flow = Ok(Flow::Next);
         for i in 0..seq.len() {
             self.locals[base].value = Some(seq.get(i));
@@ -249,7 +249,7 @@ impl Machine<'_> {
         let name = || target.parts[0].ident.name.clone();
         let not_assignable = |reason| {
             at(EvalErrorKind::NotAssignable {
-                name: name(),
+                name: name().to_string(),
                 reason,
             })
         };
@@ -268,7 +268,7 @@ impl Machine<'_> {
             let value = types::coerce(&local.ty, value, what).map_err(at)?;
             if let Some(declared) = local.sizes.as_ref().filter(|d| !fits(d, value.dims())) {
                 return Err(at(EvalErrorKind::DeclaredSize {
-                    name: name(),
+                    name: name().to_string(),
                     declared: declared.clone(),
                     found: value.dims().to_vec(),
                 }));
@@ -277,7 +277,9 @@ impl Machine<'_> {
             return Ok(());
         }
         let Some(slot) = local.value.as_mut() else {
-            return Err(at(EvalErrorKind::Unassigned { name: name() }));
+            return Err(at(EvalErrorKind::Unassigned {
+                name: name().to_string(),
+            }));
         };
         place(slot, &steps, value).map_err(at)
     }
@@ -291,7 +293,7 @@ impl Machine<'_> {
         let mut steps = Vec::new();
         for (i, part) in target.parts.iter().enumerate() {
             if i > 0 {
-                steps.push(Step::Field(part.ident.name.clone()));
+                steps.push(Step::Field(part.ident.name.to_string()));
             }
             if part.subscripts.is_empty() {
                 continue;

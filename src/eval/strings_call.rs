@@ -36,7 +36,7 @@ impl Machine<'_> {
             }
         }
         let failed = |message| EvalErrorKind::ExternalCall {
-            function: function.clone(),
+            function: function.to_string(),
             message,
         };
         let returned =

@@ -128,7 +128,7 @@ pub(crate) fn enum_literals(env: &dyn Env, scope: ScopeId, type_name: &str) -> O
             ClassBody::Enumeration {
                 literals: EnumLiterals::List(list),
                 ..
-            } => return Some(list.iter().map(|l| l.name.name.clone()).collect()),
+            } => return Some(list.iter().map(|l| l.name.name.to_string()).collect()),
             _ => return None,
         }
     }
@@ -139,7 +139,7 @@ fn dotted_name(text: &str) -> Name {
     let parts = text
         .split('.')
         .map(|p| Ident {
-            name: p.to_string(),
+            name: p.into(),
             span: Span::default(),
         })
         .collect();

@@ -368,7 +368,7 @@ fn real_text(x: f64) -> String {
 /// A reference that prints as the flat name, e.g. `vol.port.p` or `p[3]`.
 fn reference(name: &str) -> ComponentRef {
     let ident = Ident {
-        name: name.to_string(),
+        name: name.into(),
         span: Span::default(),
     };
     ComponentRef {

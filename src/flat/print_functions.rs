@@ -50,9 +50,9 @@ pub fn printable(defs: &[FlatFunction], k: usize) -> ClassDef {
         rename_in_class(&mut def, &rename);
     }
     let full = quoted(&f.name);
-    def.name.name = full.clone();
+    def.name.name = full.clone().into();
     if let ClassBody::Long { end_name, .. } = &mut def.body {
-        end_name.name = full;
+        end_name.name = full.into();
     }
     def
 }
@@ -98,7 +98,7 @@ fn field_function(defs: &[FlatFunction], k: usize) -> Option<ClassDef> {
             _ => None,
         })
         .flatten()
-        .map(|d| d.name.name.clone())
+        .map(|d| d.name.name.to_string())
         .collect();
     let text = field_text(&def.name.name, &names, &record.dotted(), &f.output_field);
     // `record` is the printed plain function's output type: already renamed.
@@ -311,7 +311,7 @@ fn rename_ref(r: &mut ComponentRef, rename: &Rename) {
 
 fn ident(name: String) -> Ident {
     Ident {
-        name,
+        name: name.into(),
         span: Span::default(),
     }
 }

@@ -318,7 +318,7 @@ fn input_names(def: &ClassDef) -> Vec<String> {
         if let ElementKind::Component { clause, .. } = &element.kind
             && clause.prefix.causality == Some(Causality::Input)
         {
-            out.extend(clause.components.iter().map(|d| d.name.name.clone()));
+            out.extend(clause.components.iter().map(|d| d.name.name.to_string()));
         }
     }
     out

@@ -33,11 +33,11 @@ impl<'a> Instantiator<'a> {
             Some(false) => {
                 self.tree
                     .disabled
-                    .push((parent, decl.name.name.clone(), decl.span));
+                    .push((parent, decl.name.name.to_string(), decl.span));
                 false
             }
             None => {
-                self.tree.broken.push((parent, decl.name.name.clone()));
+                self.tree.broken.push((parent, decl.name.name.to_string()));
                 false
             }
         }

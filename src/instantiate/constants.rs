@@ -274,7 +274,7 @@ pub(crate) fn enumeration_literal(r: &ComponentRef) -> Option<FlatExpr> {
     let index = literals.iter().position(|l| *l == literal.ident.name)?;
     Some(FlatExpr::Literal(Literal::Enum {
         type_name: type_name.to_string(),
-        literal: literal.ident.name.clone(),
+        literal: literal.ident.name.to_string(),
         index: index as u32 + 1,
     }))
 }

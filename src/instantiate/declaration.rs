@@ -47,15 +47,15 @@ impl<'a> Instantiator<'a> {
         }
         let Some((kind, dims, modifier)) = self.shape(parent, class, clause, decl, modifier) else {
             // Already reported; uses of the component would only repeat it.
-            self.tree.broken.push((parent, decl.name.name.clone()));
+            self.tree.broken.push((parent, decl.name.name.to_string()));
             return;
         };
         if self.too_large(&dims, decl) {
-            self.tree.broken.push((parent, decl.name.name.clone()));
+            self.tree.broken.push((parent, decl.name.name.to_string()));
             return;
         }
         if dims.contains(&0) {
-            let key = (parent, decl.name.name.clone());
+            let key = (parent, decl.name.name.to_string());
             self.tree.empty_arrays.insert(key, dims);
             return;
         }

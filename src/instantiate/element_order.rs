@@ -82,7 +82,7 @@ impl<'a> Instantiator<'a> {
                         modification_names(m, &mut names);
                     }
                     if constant {
-                        declares.insert(decl.name.name.clone());
+                        declares.insert(decl.name.name.to_string());
                     }
                 }
                 for name in &declares {
@@ -106,7 +106,7 @@ impl<'a> Instantiator<'a> {
             if let ElementKind::Component { clause, .. } = &element.kind
                 && is_constant(clause.prefix.variability)
             {
-                out.extend(clause.components.iter().map(|d| d.name.name.clone()));
+                out.extend(clause.components.iter().map(|d| d.name.name.to_string()));
             }
         }
         for base in self.lookup.bases(class, def) {
@@ -186,7 +186,7 @@ fn arguments_names(a: &ClassModification, out: &mut BTreeSet<String>) {
 
 fn ref_names(r: &ComponentRef, out: &mut BTreeSet<String>) {
     if let Some(first) = r.parts.first().filter(|_| !r.global) {
-        out.insert(first.ident.name.clone());
+        out.insert(first.ident.name.to_string());
     }
     for part in &r.parts {
         subscripts_names(&part.subscripts, out);

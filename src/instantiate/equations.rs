@@ -445,7 +445,7 @@ impl<'a> Instantiator<'a> {
         let through_outer = |r: &ast::ComponentRef| {
             self.tree
                 .outers
-                .contains_key(&(instance, r.parts[0].ident.name.clone()))
+                .contains_key(&(instance, r.parts[0].ident.name.to_string()))
         };
         if through_outer(from) || through_outer(to) {
             self.unsupported("`connect` of a connector of an `outer` component", span);

@@ -55,7 +55,7 @@ impl<'a> Instantiator<'a> {
         let ExprKind::Ref(r) = &e.kind else {
             return;
         };
-        if r.parts.is_empty() || local.contains(&r.parts[0].ident.name) {
+        if r.parts.is_empty() || local.contains(r.parts[0].ident.name.as_str()) {
             return;
         }
         let scope = Scope {
@@ -118,7 +118,7 @@ fn local_names(def: &ClassDef) -> BTreeSet<String> {
     });
     for element in c.elements.iter().chain(listed.flatten()) {
         if let ElementKind::Component { clause, .. } = &element.kind {
-            out.extend(clause.components.iter().map(|d| d.name.name.clone()));
+            out.extend(clause.components.iter().map(|d| d.name.name.to_string()));
         }
     }
     for section in &c.sections {
@@ -133,7 +133,7 @@ fn loop_indices(statements: &[Statement], out: &mut BTreeSet<String>) {
     for s in statements {
         match &s.kind {
             StatementKind::For { indices, body } => {
-                out.extend(indices.iter().map(|i| i.name.name.clone()));
+                out.extend(indices.iter().map(|i| i.name.name.to_string()));
                 loop_indices(body, out);
             }
             StatementKind::If {

@@ -252,7 +252,7 @@ impl Instantiator<'_> {
 
 fn dotted_name(text: &str, span: Span) -> Name {
     let parts = text.split('.').map(|p| Ident {
-        name: p.to_string(),
+        name: p.into(),
         span,
     });
     Name {

@@ -112,7 +112,7 @@ fn plain_name(dotted: &str, global: bool, written: &Name) -> Name {
         parts: name_parts(dotted)
             .into_iter()
             .map(|p| Ident {
-                name: p.to_string(),
+                name: p.into(),
                 span: written.span,
             })
             .collect(),

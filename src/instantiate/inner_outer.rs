@@ -43,7 +43,7 @@ impl<'a> Instantiator<'a> {
         modifier: &mut Modifier<'a>,
     ) {
         for decl in &clause.components {
-            let name = decl.name.name.clone();
+            let name = decl.name.name.to_string();
             let outer_modifier = modifier.take(&name).is_some_and(|m| m.changes_something());
             if decl.modification.is_some() || outer_modifier {
                 let kind = InstErrorKind::OuterModified { name: name.clone() };

@@ -175,7 +175,7 @@ impl<'a> Modifier<'a> {
             ast::RedeclaredElement::Component(clause) => {
                 let name = clause.components[0].name.name.clone();
                 self.redeclared.push(Redeclared {
-                    name,
+                    name: name.to_string(),
                     clause,
                     scope,
                     is_final: r.is_final,
@@ -191,7 +191,7 @@ impl<'a> Modifier<'a> {
                     ..
                 } if subscripts.is_empty() => {
                     self.redeclared_classes.push(RedeclaredClass {
-                        name: def.name.name.clone(),
+                        name: def.name.name.to_string(),
                         target: ClassTarget::Named {
                             base,
                             modification: modification.as_ref(),

@@ -65,7 +65,7 @@ impl<'a> Instantiator<'a> {
                 return self.not_here("function partial application", n.name.span);
             };
             named.push(Named {
-                name: n.name.name.clone(),
+                name: n.name.name.to_string(),
                 value: self.translate(e, scope, locals)?,
                 span: n.name.span,
             });
@@ -193,7 +193,7 @@ pub(crate) fn function_inputs(def: &ClassDef) -> Vec<Input> {
     for element in public_elements(def) {
         if let Some(clause) = input_clause(element) {
             out.extend(clause.components.iter().map(|d| Input {
-                name: d.name.name.clone(),
+                name: d.name.name.to_string(),
                 default: d.modification.as_ref().is_some_and(|m| m.binding.is_some()),
             }));
         }
@@ -259,7 +259,7 @@ fn take_inputs(list: &mut Vec<Element>) -> Vec<(String, Element)> {
             if let ElementKind::Component { clause, .. } = &mut one.kind {
                 clause.components = vec![decl.clone()];
             }
-            inputs.push((decl.name.name.clone(), one));
+            inputs.push((decl.name.name.to_string(), one));
         }
     }
     *list = kept;

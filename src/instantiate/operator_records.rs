@@ -143,7 +143,7 @@ impl<'a> Instantiator<'a> {
         if bound(locals, r).is_some() {
             return None;
         }
-        let first = &r.parts.first()?.ident.name;
+        let first = r.parts.first()?.ident.name.as_str();
         let Some(mut at) = scope
             .instance
             .filter(|&i| self.instance(i).by_name.contains_key(first))
@@ -153,7 +153,11 @@ impl<'a> Instantiator<'a> {
                 .map(|(class, _, _)| class);
         };
         for part in &r.parts {
-            at = *self.instance(at).by_name.get(&part.ident.name)?.first()?;
+            at = *self
+                .instance(at)
+                .by_name
+                .get(part.ident.name.as_str())?
+                .first()?;
         }
         match self.instance(at).kind {
             // A record, or a connector defined as one (`connector ComplexOutput = output
@@ -386,7 +390,7 @@ impl<'a> Instantiator<'a> {
                 let array = !d.subscripts.is_empty() || !clause.subscripts.is_empty();
                 let has_default = super::records::default_of(d).is_some();
                 let ty = if array { ArgType::Array } else { ty };
-                out.push((ty, d.name.name.clone(), has_default));
+                out.push((ty, d.name.name.to_string(), has_default));
             }
         }
         out
@@ -531,7 +535,7 @@ pub(crate) fn call_exprs(args: &FunctionArgs) -> Option<CallExprs<'_>> {
         let FunctionArg::Expr(e) = &n.value else {
             return None;
         };
-        named.push((n.name.name.clone(), e));
+        named.push((n.name.name.to_string(), e));
     }
     Some((positional, named))
 }

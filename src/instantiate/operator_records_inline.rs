@@ -110,22 +110,22 @@ impl<'a> Instantiator<'a> {
                         (Some(v), _) => v,
                         (None, Some(e)) => self.declared_value(e, ty, scope, env)?,
                         (None, None) => {
-                            missing.push(d.name.name.clone());
+                            missing.push(d.name.name.to_string());
                             Value::Scalar(None)
                         }
                     }
                 } else {
                     if causality == Some(Causality::Output) && output.is_none() {
-                        output = Some(d.name.name.clone());
+                        output = Some(d.name.name.to_string());
                     }
                     self.op_initial_value(d, ty, scope, env)?
                 };
-                env.values.push((d.name.name.clone(), value));
+                env.values.push((d.name.name.to_string(), value));
             }
         }
         self.check_call(&name, given, inputs, missing, named, span)?;
         match output {
-            Some(o) => Some(o),
+            Some(o) => Some(o.to_string()),
             None => self.not_here(
                 &format!("`{name}`, a function without an output, inlined"),
                 span,

@@ -91,7 +91,7 @@ impl<'a> Instantiator<'a> {
         scope: Scope,
         locals: &Locals,
     ) -> Option<Option<Value>> {
-        let first = &r.parts.first()?.ident.name;
+        let first = r.parts.first()?.ident.name.as_str();
         if scope
             .instance
             .is_some_and(|i| self.instance(i).by_name.contains_key(first))

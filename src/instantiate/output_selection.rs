@@ -217,7 +217,7 @@ fn outputs(def: &ClassDef) -> Vec<(String, usize)> {
         if clause.prefix.causality == Some(Causality::Output) {
             for d in &clause.components {
                 let rank = clause.subscripts.len() + d.subscripts.len();
-                out.push((d.name.name.clone(), rank));
+                out.push((d.name.name.to_string(), rank));
             }
         }
     }

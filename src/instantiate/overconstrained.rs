@@ -218,7 +218,7 @@ impl<'a> Instantiator<'a> {
                     continue;
                 };
                 if self.lookup.member(t, "equalityConstraint").is_some() {
-                    out.extend(clause.components.iter().map(|d| d.name.name.clone()));
+                    out.extend(clause.components.iter().map(|d| d.name.name.to_string()));
                 }
             }
             classes.extend(self.lookup.bases(c, def));

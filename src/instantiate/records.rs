@@ -87,7 +87,7 @@ impl<'a> Instantiator<'a> {
                 self.unsupported("function partial application", n.name.span);
                 return;
             };
-            given.push((n.name.name.clone(), e, n.name.span));
+            given.push((n.name.name.to_string(), e, n.name.span));
         }
         for (name, e, span) in given {
             let child = Modifier {
@@ -159,7 +159,7 @@ impl<'a> Instantiator<'a> {
                     clause
                         .components
                         .iter()
-                        .map(|d| (d.name.name.clone(), d, clause, class)),
+                        .map(|d| (d.name.name.to_string(), d, clause, class)),
                 ),
                 ElementKind::Extends(e) => {
                     if let Some(TypeRef::Class(b)) = self.lookup.base_class(class, &e.base) {
@@ -314,7 +314,7 @@ impl<'a> Instantiator<'a> {
             let next = self
                 .instance(at)
                 .by_name
-                .get(&part.ident.name)
+                .get(part.ident.name.as_str())
                 .and_then(|ids| ids.first());
             match next {
                 Some(&id) => at = id,

@@ -42,7 +42,7 @@ impl<'a> Instantiator<'a> {
                         continue;
                     };
                     modifier.redeclared_classes.push(RedeclaredClass {
-                        name: c.name.name.clone(),
+                        name: c.name.name.to_string(),
                         target: ClassTarget::Class(own),
                         scope,
                         is_final: prefixes.is_final,
@@ -55,7 +55,7 @@ impl<'a> Instantiator<'a> {
                 } if prefixes.redeclare => {
                     for decl in &clause.components {
                         modifier.redeclared.push(Redeclared {
-                            name: decl.name.name.clone(),
+                            name: decl.name.name.to_string(),
                             clause,
                             scope,
                             is_final: prefixes.is_final,
@@ -298,10 +298,10 @@ impl<'a> Instantiator<'a> {
         for (element, protected) in elements(def) {
             match &element.kind {
                 ElementKind::Component { clause, .. } if !protected => {
-                    names.extend(clause.components.iter().map(|d| d.name.name.clone()))
+                    names.extend(clause.components.iter().map(|d| d.name.name.to_string()))
                 }
                 ElementKind::Class { class, .. } if !protected => {
-                    names.push(class.name.name.clone())
+                    names.push(class.name.name.to_string())
                 }
                 _ => {}
             }

@@ -334,9 +334,9 @@ impl<'a> Instantiator<'a> {
         for (element, _) in elements(def) {
             match &element.kind {
                 ElementKind::Component { clause, .. } => {
-                    names.extend(clause.components.iter().map(|d| d.name.name.clone()))
+                    names.extend(clause.components.iter().map(|d| d.name.name.to_string()))
                 }
-                ElementKind::Class { class, .. } => names.push(class.name.name.clone()),
+                ElementKind::Class { class, .. } => names.push(class.name.name.to_string()),
                 _ => {}
             }
         }
@@ -408,7 +408,7 @@ impl<'a> Instantiator<'a> {
                         _ => None,
                     })
                     .collect();
-                name = format!("{name}[{}]", index?.join(","));
+                name = format!("{name}[{}]", index?.join(",")).into();
             }
             let own = self
                 .instance(at)

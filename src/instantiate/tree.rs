@@ -257,7 +257,7 @@ impl<'a> Instantiator<'a> {
                     }
                     if prefixes.inner {
                         for decl in &clause.components {
-                            self.tree.inners.insert((id, decl.name.name.clone()));
+                            self.tree.inners.insert((id, decl.name.name.to_string()));
                         }
                     }
                     if prefixes.redeclare {
@@ -356,7 +356,7 @@ impl<'a> Instantiator<'a> {
                 let span = outer.value.as_ref().map_or(decl.name.span, |v| v.expr.span);
                 self.error(
                     InstErrorKind::FinalModified {
-                        name: decl.name.name.clone(),
+                        name: decl.name.name.to_string(),
                     },
                     span,
                 );

@@ -170,7 +170,7 @@ impl<'a> Instantiator<'a> {
             } = &def.body
             {
                 let name = self.library.full_name(at);
-                let literals = list.iter().map(|l| l.name.name.clone()).collect();
+                let literals = list.iter().map(|l| l.name.name.to_string()).collect();
                 return InstanceKind::Scalar(ScalarType::Enumeration { name, literals });
             }
             if let Some((ty, _)) = self.lookup.predefined_base(at) {

@@ -209,7 +209,7 @@ impl Store {
     /// Adds the classes nested in the definition at `loc` (of class `id`), recursively.
     fn add_nested(&self, id: ClassId, loc: &DefLoc, file: Option<FileId>) -> Vec<ClassId> {
         let children: Vec<(Step, String, bool)> = nested(self.def_at(loc))
-            .map(|(step, def, protected)| (step, def.name.name.clone(), protected))
+            .map(|(step, def, protected)| (step, def.name.name.to_string(), protected))
             .collect();
         let mut members = Vec::with_capacity(children.len());
         for (step, name, protected) in children {
@@ -306,7 +306,7 @@ pub(crate) fn component_names(def: &ClassDef) -> Vec<String> {
     for section in 0..sections as u32 {
         for element in elements(def, section) {
             if let ElementKind::Component { clause, .. } = &element.kind {
-                names.extend(clause.components.iter().map(|c| c.name.name.clone()));
+                names.extend(clause.components.iter().map(|c| c.name.name.to_string()));
             }
         }
     }

@@ -91,7 +91,7 @@ pub fn derivative_function(def: &ClassDef, name: &str) -> Option<ClassDef> {
     let mut names = Names {
         all: declarations
             .iter()
-            .flat_map(|d| d.clause.components.iter().map(|c| c.name.name.clone()))
+            .flat_map(|d| d.clause.components.iter().map(|c| c.name.name.to_string()))
             .collect(),
         duals: Vec::new(),
     };
@@ -114,7 +114,7 @@ pub fn derivative_function(def: &ClassDef, name: &str) -> Option<ClassDef> {
     let order = smooth_order(def).unwrap_or(1.0) - 1.0;
     let short = name.rsplit('.').next().unwrap_or(name).to_string();
     let ident = Ident {
-        name: short,
+        name: short.into(),
         span: def.name.span,
     };
     let composition = Composition {
@@ -219,7 +219,7 @@ fn dual_clause(
     for c in &clause.components {
         let binding = c.modification.as_ref().and_then(|m| m.binding.as_ref());
         let mut d = c.clone();
-        d.name.name = names.fresh(&c.name.name);
+        d.name.name = names.fresh(&c.name.name).into();
         d.modification = None;
         if let (true, Some(ModificationValue::Expr(e))) = (bound, binding.map(|b| &b.value)) {
             let value = tangent(e, &*names)?.or_zero(e);
@@ -304,7 +304,7 @@ fn statement(s: &Statement, names: &Names) -> Option<Vec<Statement>> {
                 return Some(vec![s.clone()]);
             };
             let mut dual_target = target.clone();
-            dual_target.parts[0].ident.name = dual;
+            dual_target.parts[0].ident.name = dual.into();
             let derivative = match tangent(value, names)? {
                 Tangent::Of(d) => d,
                 Tangent::Zero => Tangent::Zero.or_zero(value),

@@ -64,7 +64,7 @@ pub(super) fn call(name: &str, args: Vec<Expr>, span: Span) -> Expr {
         global: false,
         parts: vec![crate::syntax::ast::RefPart {
             ident: crate::syntax::ast::Ident {
-                name: name.to_string(),
+                name: name.into(),
                 span,
             },
             subscripts: Vec::new(),
@@ -225,7 +225,7 @@ fn reference(r: &ComponentRef, duals: &dyn Duals) -> Tangent {
     match duals.dual(&first.ident.name).filter(|_| !r.global) {
         Some(dual) => {
             let mut d = r.clone();
-            d.parts[0].ident.name = dual;
+            d.parts[0].ident.name = dual.into();
             Tangent::Of(node(ExprKind::Ref(d), r.span))
         }
         None => Tangent::Zero,

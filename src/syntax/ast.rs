@@ -10,6 +10,8 @@
 
 use std::fmt;
 
+pub use smol_str::SmolStr;
+
 mod expr;
 
 pub use expr::*;
@@ -66,10 +68,12 @@ impl fmt::Debug for Span {
     }
 }
 
-/// An identifier as written: `x`, `'quoted name'` (quotes kept).
+/// An identifier as written: `x`, `'quoted name'` (quotes kept). The name is a
+/// [`SmolStr`]: kept inline up to 23 bytes (no allocation, nearly every identifier), cloned
+/// in O(1); it derefs to `&str` and compares with `str` and `String`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Ident {
-    pub name: String,
+    pub name: SmolStr,
     pub span: Span,
 }
 

@@ -127,8 +127,8 @@ impl Builder {
         let end_name = self.ident(c.next());
         if end_name.name != name.name {
             let kind = SyntaxErrorKind::EndNameMismatch {
-                class: name.name.clone(),
-                end: end_name.name.clone(),
+                class: name.name.to_string(),
+                end: end_name.name.to_string(),
                 class_span: name.span,
             };
             self.error(kind, end_name.span);

@@ -14,7 +14,7 @@ pub(crate) mod operators;
 use pest::iterators::{Pair, Pairs};
 use std::iter::Peekable;
 
-use super::ast::{FileId, Ident, Name, Span, StringLit};
+use super::ast::{FileId, Ident, Name, SmolStr, Span, StringLit};
 use super::error::{SyntaxError, SyntaxErrorKind};
 use super::grammar::Rule;
 
@@ -59,7 +59,7 @@ impl Builder {
 
     fn ident(&self, p: P) -> Ident {
         Ident {
-            name: p.as_str().to_string(),
+            name: SmolStr::new(p.as_str()),
             span: self.span(&p),
         }
     }

@@ -20,7 +20,7 @@ mod expr;
 mod lexer;
 mod modification;
 
-use super::ast::{Expr, FileId, Ident, Name, Span, StoredDefinition, StringLit};
+use super::ast::{Expr, FileId, Ident, Name, SmolStr, Span, StoredDefinition, StringLit};
 use super::build::without_trailing_trivia;
 use lexer::{K, Kw, Tok};
 
@@ -189,7 +189,7 @@ impl<'s> Fast<'s> {
     fn ident(&mut self) -> Option<Ident> {
         let t = self.expect(K::Ident)?;
         Some(Ident {
-            name: self.text(t).to_string(),
+            name: SmolStr::new(self.text(t)),
             span: self.tok_span(t),
         })
     }
