@@ -519,7 +519,12 @@ mod generate {
             (1, Just(CallTarget::Pure).boxed()),
         ]);
         (target, function_args(e))
-            .prop_map(|(function, args)| ex(ExprKind::Call { function, args }))
+            .prop_map(|(function, args)| {
+                ex(ExprKind::Call {
+                    function,
+                    args: Box::new(args),
+                })
+            })
             .boxed()
     }
 

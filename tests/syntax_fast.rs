@@ -393,3 +393,21 @@ fn spans_after_divisions_and_comments_on_one_line_are_as_pest_builds_them() {
     let reference = parse_with_pest(text, 0).expect("pest reads it");
     assert_eq!(format!("{fast:?}"), format!("{reference:?}"));
 }
+
+/// The tree's sizes the parser's speed depends on (docs/performance.md section 7): an
+/// `Expr` within 64 bytes (it was 128 with the call arguments unboxed; every operand of
+/// an operator is one boxed `Expr`), an identifier no larger than a `String` and its span.
+#[test]
+fn expression_and_identifier_sizes_stay_small() {
+    use hydrosim::syntax::ast::{Expr, Ident};
+    assert!(
+        std::mem::size_of::<Expr>() <= 64,
+        "{}",
+        std::mem::size_of::<Expr>()
+    );
+    assert!(
+        std::mem::size_of::<Ident>() <= 40,
+        "{}",
+        std::mem::size_of::<Ident>()
+    );
+}

@@ -302,10 +302,10 @@ fn call(
         .collect();
     ExprKind::Call {
         function,
-        args: FunctionArgs {
+        args: Box::new(FunctionArgs {
             positional,
             ..FunctionArgs::default()
-        },
+        }),
     }
 }
 

@@ -187,7 +187,7 @@ impl<'a> Instantiator<'a> {
         let call = crate::syntax::ast::Expr::new(
             crate::syntax::ast::ExprKind::Call {
                 function: crate::syntax::ast::CallTarget::Ref(function.clone()),
-                args: args.clone(),
+                args: Box::new(args.clone()),
             },
             span,
         );

@@ -80,7 +80,7 @@ pub(super) fn call(name: &str, args: Vec<Expr>, span: Span) -> Expr {
     node(
         ExprKind::Call {
             function: CallTarget::Ref(r),
-            args,
+            args: Box::new(args),
         },
         span,
     )

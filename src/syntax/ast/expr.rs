@@ -46,9 +46,11 @@ pub enum ExprKind {
     String(StringLit),
     Bool(bool),
     Ref(ComponentRef),
+    /// The arguments are boxed: they are the largest part of any expression (72 bytes), and
+    /// unboxed they made every `Expr` 128 bytes rather than 64.
     Call {
         function: CallTarget,
-        args: FunctionArgs,
+        args: Box<FunctionArgs>,
     },
     Unary {
         op: UnaryOp,

@@ -111,7 +111,7 @@ impl Builder {
         };
         ExprKind::Call {
             function,
-            args: self.function_call_args(c.next()),
+            args: Box::new(self.function_call_args(c.next())),
         }
     }
 
@@ -121,7 +121,7 @@ impl Builder {
         match c.take(Rule::function_call_args) {
             Some(args) => ExprKind::Call {
                 function: CallTarget::Ref(reference),
-                args: self.function_call_args(args),
+                args: Box::new(self.function_call_args(args)),
             },
             None => ExprKind::Ref(reference),
         }

@@ -150,9 +150,10 @@ impl Fast<'_> {
             ExprKind::Call {
                 function: CallTarget::Ref(function),
                 args,
-            } if by_name && lhs.span.start as usize == start => {
-                Some(EquationKind::Call { function, args })
-            }
+            } if by_name && lhs.span.start as usize == start => Some(EquationKind::Call {
+                function,
+                args: *args,
+            }),
             _ => None,
         }
     }

@@ -182,7 +182,7 @@ impl Fast<'_> {
     fn builtin_call(&mut self, function: CallTarget) -> Option<ExprKind> {
         self.sk();
         self.bump();
-        let args = self.function_call_args()?;
+        let args = Box::new(self.function_call_args()?);
         Some(ExprKind::Call { function, args })
     }
 
@@ -194,7 +194,7 @@ impl Fast<'_> {
         }
         Some(ExprKind::Call {
             function: CallTarget::Ref(reference),
-            args: self.function_call_args()?,
+            args: Box::new(self.function_call_args()?),
         })
     }
 
