@@ -323,7 +323,7 @@ mod generate {
     pub fn ident() -> S<Ident> {
         select(NAMES)
             .prop_map(|n| Ident {
-                name: n.to_string(),
+                name: n.into(),
                 span: sp(),
             })
             .boxed()
@@ -519,7 +519,12 @@ mod generate {
             (1, Just(CallTarget::Pure).boxed()),
         ]);
         (target, function_args(e))
-            .prop_map(|(function, args)| ex(ExprKind::Call { function, args }))
+            .prop_map(|(function, args)| {
+                ex(ExprKind::Call {
+                    function,
+                    args: Box::new(args),
+                })
+            })
             .boxed()
     }
 
