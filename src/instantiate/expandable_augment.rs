@@ -195,7 +195,7 @@ impl<'a> Instantiator<'a> {
                         return None;
                     }
                     let index = self.added_index(&part.subscripts, scope, locals)?;
-                    let name = part.ident.name.clone();
+                    let name = part.ident.name.to_string();
                     return Some(Side::Added {
                         bus: id,
                         name,

@@ -20,7 +20,7 @@ fn interface(c: &ast::Composition) -> (Vec<String>, Vec<String>) {
         let ElementKind::Component { clause, .. } = &element.kind else {
             continue;
         };
-        let names = clause.components.iter().map(|d| d.name.name.clone());
+        let names = clause.components.iter().map(|d| d.name.name.to_string());
         match clause.prefix.causality {
             Some(Causality::Input) => inputs.extend(names),
             Some(Causality::Output) => outputs.extend(names),

@@ -207,7 +207,7 @@ impl<'a> Lookup<'a> {
         };
         elements(owner).into_iter().any(|(e, protected)| {
             protected
-                && matches!(&e.kind, ElementKind::Class { class, .. } if &class.name.name == name)
+                && matches!(&e.kind, ElementKind::Class { class, .. } if class.name.name == name)
         })
     }
 
