@@ -264,3 +264,39 @@ end TwoAsserts;
         .expect("refused");
     assert!(e.contains("first"), "{e}");
 }
+
+/// The pattern of `Modelica.Electrical.Digital.Delay.InertialDelaySensitive`: the first
+/// branch sets the time of the next change, the `elsewhen` branch alone assigns the output.
+const ELSEWHEN_OWN_TARGETS: &str = "model ElsewhenOwnTargets
+  Integer x(start = 0, fixed = true);
+  Integer y(start = -1, fixed = true);
+  discrete Real tNext;
+equation
+  x = if time < 2 then 5 else 6;
+algorithm
+  when {initial(), change(x) and not initial()} then
+    tNext := time + 0.3;
+  elsewhen time >= tNext then
+    y := x;
+  end when;
+end ElsewhenOwnTargets;
+";
+
+#[test]
+fn branches_of_a_when_statement_that_assign_different_variables_keep_the_others() {
+    // E0411 "2 equation(s) for 3 unknown(s)" before: only one branch's variables counted.
+    let r = try_run_text(ELSEWHEN_OWN_TARGETS, "ElsewhenOwnTargets", &stop_at(3.0))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let expected = [
+        (0.1, 5.0, -1.0, 0.3),
+        (0.5, 5.0, 5.0, 0.3),
+        (1.9, 5.0, 5.0, 0.3),
+        (2.1, 6.0, 5.0, 2.3),
+        (2.5, 6.0, 6.0, 2.3),
+    ];
+    for (t, x, y, t_next) in expected {
+        assert_eq!(at(&r, "x", t), x, "x at {t}");
+        assert_eq!(at(&r, "y", t), y, "y at {t}");
+        assert_eq!(at(&r, "tNext", t), t_next, "tNext at {t}");
+    }
+}

@@ -65,6 +65,7 @@ impl<'a> Instantiator<'a> {
                 flat.push((self.current(c, state), equations.clone()));
             }
         }
+        keep_unassigned(&mut flat, |v| self.initial_value(v, true));
         // Two when-statements of the section that assign the same variables are one
         // equation each (spec 11.1.2): the later one first, as it wins when both act.
         // Ones that assign nothing (asserts only) stay apart: each acts on its own.
@@ -85,6 +86,25 @@ impl<'a> Instantiator<'a> {
             None => state.whens.push(EquationKind::When { branches: flat }),
         }
         Some(())
+    }
+}
+
+/// Every branch assigns every variable some branch assigns: one the branch's statements
+/// leave alone keeps its value, `v = pre(v)` (spec 11.2.7), so `when a then x := 1;
+/// elsewhen b then y := 2; end when;` is one when-equation for `x` and `y`.
+fn keep_unassigned(
+    branches: &mut [(FlatExpr, Vec<crate::flat::Equation>)],
+    previous: impl Fn(VarId) -> FlatExpr,
+) {
+    let targets = when_targets(branches);
+    for (_, body) in branches.iter_mut() {
+        let own = when_targets(&[(FlatExpr::Time, body.clone())]);
+        for &v in targets.difference(&own) {
+            body.push(crate::flat::Equation {
+                kind: EquationKind::Equal(FlatExpr::Var(v), previous(v)),
+                origin: crate::flat::Origin::default(),
+            });
+        }
     }
 }
 
