@@ -39,7 +39,7 @@ fn at(r: &Results, name: &str, t: f64) -> f64 {
 fn xorshift64star_gives_the_c_librarys_values() {
     let (x, out) = random::xorshift64star(random::words(&[1, 2])[0]);
     assert_eq!(random::integers(&[x]), [1898718301, -1041382294]);
-    assert_eq!(random::uniform(out), 0.25753429030116642);
+    assert_eq!(random::uniform(out), 0.2575342903011664);
     let (x, out) = random::xorshift64star(random::words(&[-7, 123456789])[0]);
     assert_eq!(random::integers(&[x]), [-436486438, -1493633135]);
     assert_eq!(random::uniform(out), 0.15223643600437153);
@@ -62,7 +62,7 @@ fn xorshift128plus_and_xorshift1024star_give_the_c_librarys_values() {
     let w = random::words(&[1, 2, 3, 4]);
     let (next, out) = random::xorshift128plus([w[0], w[1]]);
     assert_eq!(random::integers(&next), [3, 4, 8454469, 16777354]);
-    assert_eq!(random::uniform(out), 0.50390628213108712);
+    assert_eq!(random::uniform(out), 0.5039062821310871);
     let state: Vec<i64> = (1..=32).collect();
     let words: [u64; 16] = random::words(&state).try_into().unwrap();
     let (next, p, out) = random::xorshift1024star(words, 0);
@@ -86,7 +86,7 @@ fn uniform_numbers_lie_in_the_half_open_unit_interval() {
 #[test]
 fn an_external_functions_outputs_in_a_tuple_equation() {
     let r = simulate("External.mo", "External.OneDraw", 0.1);
-    assert_eq!(r.last("r"), 0.50390628213108712);
+    assert_eq!(r.last("r"), 0.5039062821310871);
     let s: Vec<f64> = (1..=4).map(|i| r.last(&format!("s[{i}]"))).collect();
     assert_eq!(s, [3.0, 4.0, 8454469.0, 16777354.0]);
 }
@@ -94,9 +94,9 @@ fn an_external_functions_outputs_in_a_tuple_equation() {
 #[test]
 fn sampled_draws_follow_the_generators_sequence() {
     let r = simulate("External.mo", "External.Sampled", 0.25);
-    assert_eq!(at(&r, "r", 0.05), 0.50390628213108712);
-    assert_eq!(at(&r, "r", 0.15), 0.51562512485681167);
-    assert_eq!(r.last("r"), 0.76563085150430188);
+    assert_eq!(at(&r, "r", 0.05), 0.5039062821310871);
+    assert_eq!(at(&r, "r", 0.15), 0.5156251248568117);
+    assert_eq!(r.last("r"), 0.7656308515043019);
     assert_eq!(r.last("state[4]"), 1140875820.0);
 }
 
