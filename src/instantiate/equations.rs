@@ -28,6 +28,22 @@ pub struct PendingConnect {
 }
 
 impl<'a> Instantiator<'a> {
+    /// Every equation (not algorithm) written in the instance tree, with the scope it is
+    /// written in, in instance order.
+    pub(crate) fn written_equations(&self) -> Vec<(Scope, &'a Equation)> {
+        let mut out = Vec::new();
+        for (k, instance) in self.tree.instances.iter().enumerate() {
+            for source in &instance.equations {
+                let scope = Scope {
+                    instance: Some(InstanceId(k as u32)),
+                    class: source.class,
+                };
+                out.extend(source.equations.iter().map(|e| (scope, e)));
+            }
+        }
+        out
+    }
+
     pub(crate) fn translate_equations(&mut self) {
         for k in 0..self.tree.instances.len() {
             let id = InstanceId(k as u32);

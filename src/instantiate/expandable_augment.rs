@@ -90,17 +90,8 @@ impl<'a> Instantiator<'a> {
     /// branch of an `if` read.
     pub(super) fn written_connects(&mut self) -> Vec<WrittenConnect> {
         let mut out = Vec::new();
-        for k in 0..self.tree.instances.len() {
-            let id = InstanceId(k as u32);
-            for source in self.tree.instances[k].equations.clone() {
-                let scope = Scope {
-                    instance: Some(id),
-                    class: source.class,
-                };
-                for e in source.equations {
-                    self.connects_in(e, scope, &Locals::default(), &mut out);
-                }
-            }
+        for (scope, e) in self.written_equations() {
+            self.connects_in(e, scope, &Locals::default(), &mut out);
         }
         out
     }

@@ -71,17 +71,8 @@ impl<'a> Instantiator<'a> {
         if self.wiring.graph.is_none() {
             let errors = self.errors.len();
             let mut edges = Edges::default();
-            for k in 0..self.tree.instances.len() {
-                let id = InstanceId(k as u32);
-                for source in self.tree.instances[k].equations.clone() {
-                    let scope = Scope {
-                        instance: Some(id),
-                        class: source.class,
-                    };
-                    for e in source.equations {
-                        self.graph_equation(e, scope, &mut edges, false);
-                    }
-                }
+            for (scope, e) in self.written_equations() {
+                self.graph_equation(e, scope, &mut edges, false);
             }
             // Names that do not resolve are reported where the equations are translated.
             let found: Vec<_> = self.errors.drain(errors..).collect();
