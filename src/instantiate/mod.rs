@@ -141,7 +141,7 @@ pub(crate) struct Instantiator<'a> {
     pub(crate) element_names: std::cell::RefCell<std::collections::BTreeMap<ClassId, Vec<String>>>,
     /// Per class, the first element declaring each name, with whether it is protected (the
     /// rules look names up once per reference: a scan per lookup made flattening quadratic).
-    pub(crate) element_index: std::cell::RefCell<
+    pub(in crate::instantiate) element_index: std::cell::RefCell<
         std::collections::BTreeMap<ClassId, std::rc::Rc<rules::imports::ElementIndex<'a>>>,
     >,
 }

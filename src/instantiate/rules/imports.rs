@@ -139,16 +139,14 @@ impl<'a> Instantiator<'a> {
     ) -> Option<(&'a crate::syntax::ast::Element, bool)> {
         let library = self.library;
         let def = library.def(class)?;
-        if let Some(&found) = self.element_index(class, def).get(name) {
+        let index = self.element_index(class, def);
+        if let Some(&found) = index.names.get(name) {
             return Some(found);
         }
         if depth > 32 {
             return None;
         }
-        for (element, protected) in each_element(def) {
-            let ElementKind::Extends(e) = &element.kind else {
-                continue;
-            };
+        for &(e, protected) in &index.extends {
             if let Some(TypeRef::Class(base)) = self.lookup.base_class(class, &e.base)
                 && base != class
                 && let Some((found, inner)) = self.declared_element(base, name, depth + 1)
@@ -169,7 +167,10 @@ impl<'a> Instantiator<'a> {
         let mut index = ElementIndex::default();
         for (element, protected) in each_element(def) {
             for name in element_names(element) {
-                index.entry(name).or_insert((element, protected));
+                index.names.entry(name).or_insert((element, protected));
+            }
+            if let ElementKind::Extends(e) = &element.kind {
+                index.extends.push((e, protected));
             }
         }
         let index = std::rc::Rc::new(index);
@@ -178,9 +179,13 @@ impl<'a> Instantiator<'a> {
     }
 }
 
-/// Names -> the first element declaring them, with whether it is protected.
-pub(in crate::instantiate) type ElementIndex<'a> =
-    std::collections::BTreeMap<&'a str, (&'a crate::syntax::ast::Element, bool)>;
+/// A class's own elements for lookups by name: the first element declaring each name, and
+/// its `extends` clauses in order, each with whether it is protected.
+#[derive(Default)]
+pub(in crate::instantiate) struct ElementIndex<'a> {
+    names: std::collections::BTreeMap<&'a str, (&'a crate::syntax::ast::Element, bool)>,
+    extends: Vec<(&'a crate::syntax::ast::Extends, bool)>,
+}
 
 /// `A.B` of `A.B.C`; none for a name of one part (`import A;` imports a top-level class).
 fn prefix(name: &Name) -> Option<Name> {
