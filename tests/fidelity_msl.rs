@@ -7,19 +7,13 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+#[path = "common/binary.rs"]
+mod binary;
+use binary::msl_root;
+
 #[path = "common/results.rs"]
 mod results;
 use results::Results;
-
-/// The `MODELICAPATH` root that holds `Modelica/package.mo`, if any.
-fn msl_root() -> Option<PathBuf> {
-    let path = std::env::var_os("MODELICAPATH")?;
-    let root = std::env::split_paths(&path).find(|p| p.join("Modelica/package.mo").is_file());
-    if root.is_none() {
-        eprintln!("skipped: no Modelica/package.mo on MODELICAPATH");
-    }
-    root
-}
 
 struct Run {
     ok: bool,

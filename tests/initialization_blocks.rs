@@ -5,8 +5,12 @@
 //! `hydrosim` binary and compared with the values the equations and the physics give.
 //! The library is found through `MODELICAPATH`; its tests skip with a message without it.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
+
+#[path = "common/binary.rs"]
+mod binary;
+use binary::msl_root;
 
 #[path = "common/results.rs"]
 mod results;
@@ -98,16 +102,6 @@ fn a_function_calls_another_through_its_own_imports() {
     for (t, y) in r.time().into_iter().zip(r.column("y")) {
         close(y, asinh(t) + asinh(2.0 * t), 1e-12, &format!("y({t})"));
     }
-}
-
-/// The `MODELICAPATH` root that holds `Modelica/package.mo`, if any.
-fn msl_root() -> Option<PathBuf> {
-    let path = std::env::var_os("MODELICAPATH")?;
-    let root = std::env::split_paths(&path).find(|p| p.join("Modelica/package.mo").is_file());
-    if root.is_none() {
-        eprintln!("skipped: no Modelica/package.mo on MODELICAPATH");
-    }
-    root
 }
 
 fn library(root: &Path, class: &str, vars: &str) -> Results {

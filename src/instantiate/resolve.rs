@@ -168,15 +168,7 @@ impl<'a> Instantiator<'a> {
         if subscripts.is_empty() {
             return Some(array);
         }
-        if subscripts.len() != array.dims.len() {
-            let kind = InstErrorKind::ShapeMismatch {
-                what: "the subscripts".into(),
-                left: format!("{} subscript(s)", subscripts.len()),
-                right: format!("{} dimension(s)", array.dims.len()),
-            };
-            self.error(kind, span);
-            return None;
-        }
+        self.one_subscript_per_dimension(subscripts.len(), array.dims.len(), span)?;
         let mut choices: Vec<Vec<usize>> = Vec::new();
         // The sizes of the dimensions kept: `:` and vectors of indices (spec 10.5).
         let mut kept = Vec::new();
@@ -201,6 +193,25 @@ impl<'a> Instantiator<'a> {
             .map(|index| array.ids[row_major(&index, &array.dims)])
             .collect();
         Some(Selection { dims: kept, ids })
+    }
+
+    /// `Some` when there are as many subscripts as dimensions, else an error (E0407).
+    pub(crate) fn one_subscript_per_dimension(
+        &mut self,
+        subscripts: usize,
+        dims: usize,
+        span: Span,
+    ) -> Option<()> {
+        if subscripts == dims {
+            return Some(());
+        }
+        let kind = InstErrorKind::ShapeMismatch {
+            what: "the subscripts".into(),
+            left: format!("{subscripts} subscript(s)"),
+            right: format!("{dims} dimension(s)"),
+        };
+        self.error(kind, span);
+        None
     }
 
     /// One subscript's indices, each checked against the dimension: an Integer, or a

@@ -14,7 +14,6 @@ use crate::flat::{BuiltinCall, FlatExpr, Literal, ScalarType};
 use crate::syntax::ast::{BinaryOp, ComponentRef, Span, Subscript};
 
 use super::Instantiator;
-use super::error::InstErrorKind;
 use super::expr::{Locals, Shaped};
 use super::modifier::Scope;
 use super::tree::InstanceId;
@@ -66,15 +65,7 @@ impl<'a> Instantiator<'a> {
         locals: &Locals,
         span: Span,
     ) -> Option<Shaped> {
-        if subscripts.len() != value.dims.len() {
-            let kind = InstErrorKind::ShapeMismatch {
-                what: "the subscripts".into(),
-                left: format!("{} subscript(s)", subscripts.len()),
-                right: format!("{} dimension(s)", value.dims.len()),
-            };
-            self.error(kind, span);
-            return None;
-        }
+        self.one_subscript_per_dimension(subscripts.len(), value.dims.len(), span)?;
         self.pick_rows(value, subscripts, scope, locals)
     }
 
