@@ -12,9 +12,7 @@ use super::Rule;
 use crate::instantiate::Instantiator;
 use crate::instantiate::lookup::{TypeRef, elements};
 use crate::library::ClassId;
-use crate::syntax::ast::{
-    ClassDef, ClassKind, ElementKind, Ident, ImportKind, Name, Section, Span,
-};
+use crate::syntax::ast::{ClassDef, ClassKind, ElementKind, Ident, ImportKind, Name, Span};
 
 impl<'a> Instantiator<'a> {
     /// The import rules of one class.
@@ -165,7 +163,7 @@ impl<'a> Instantiator<'a> {
             return known.clone();
         }
         let mut index = ElementIndex::default();
-        for (element, protected) in each_element(def) {
+        for (element, protected) in elements(def) {
             for name in element_names(element) {
                 index.names.entry(name).or_insert((element, protected));
             }
@@ -215,36 +213,7 @@ fn import_names(kind: &ImportKind) -> Vec<&str> {
 fn declares(def: &ClassDef, name: &str) -> bool {
     elements(def)
         .into_iter()
-        .any(|(e, _)| names_element(e, name))
-}
-
-/// [`elements`] (and whether each is protected) without collecting them.
-fn each_element(def: &ClassDef) -> impl Iterator<Item = (&crate::syntax::ast::Element, bool)> {
-    let composition = def.composition();
-    let own = composition.into_iter().flat_map(|c| &c.elements);
-    let sections = composition.into_iter().flat_map(|c| &c.sections);
-    let listed = sections.flat_map(|section| {
-        let (list, protected) = match section {
-            Section::Public(list) => (list.as_slice(), false),
-            Section::Protected(list) => (list.as_slice(), true),
-            _ => (&[][..], false),
-        };
-        list.iter().map(move |e| (e, protected))
-    });
-    own.map(|e| (e, false)).chain(listed)
-}
-
-/// Whether `element` declares `name` ([`element_names`] without collecting them: this is
-/// asked of every element of a class per name looked up, 87 % of the chain's flat stage at
-/// 10,000 volumes when each call allocated).
-fn names_element(element: &crate::syntax::ast::Element, name: &str) -> bool {
-    match &element.kind {
-        ElementKind::Component { clause, .. } => {
-            clause.components.iter().any(|d| d.name.name == name)
-        }
-        ElementKind::Class { class, .. } => class.name.name == name,
-        _ => false,
-    }
+        .any(|(e, _)| element_names(e).contains(&name))
 }
 
 /// The names an element declares: its components' or its class's.
