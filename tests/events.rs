@@ -132,6 +132,22 @@ fn sample_with_an_offset_fires_at_every_instant() {
 }
 
 #[test]
+fn sample_times_computed_by_the_initialization_fire_at_their_instants() {
+    each_method("SampleFromInitialization", |r| {
+        let want: Vec<f64> = (0..7).map(|k| 0.35 + k as f64 * 0.1).collect();
+        assert_instants(&r.changes("n"), &want, 1e-9, "n", r);
+        assert_eq!(r.last("n"), 7.0, "n at the end ({:?})", r.method);
+        assert_eq!(
+            r.last("m"),
+            3.0,
+            "m at the end: 0, 0.4, 0.8 ({:?})",
+            r.method
+        );
+        assert_eq!(r.at(0.4, "m"), vec![1.0, 2.0], "m at 0.4 ({:?})", r.method);
+    });
+}
+
+#[test]
 fn sample_assigns_time_without_any_relation_on_time() {
     each_method("SampleTime", |r| {
         for k in 1..=5 {

@@ -125,6 +125,8 @@ pub struct CompiledModel {
     pub delay_times: Vec<Option<f64>>,
     /// Per tape: (start, interval) of each `sample`.
     pub samples: Vec<Vec<(f64, f64)>>,
+    /// The samples whose times the initialization gives (see [`super::timing`]).
+    pub sample_times: Option<super::timing::SampleTimes>,
     /// The user functions `Node::Call` indexes.
     pub functions: crate::flat::Functions,
     /// How the tunable parameters (a sweep's) take new values; see [`CompiledModel::retune`].
@@ -204,11 +206,12 @@ pub fn compile(model: &FlatModel, analysis: &Analysis) -> Result<CompiledModel, 
     let mut untunable = dae.untunable.clone();
     untunable.extend(super::tuning::fixed_uses(&dae.graph, &tapes));
     let time_relations = time_relations(dae, &tapes, &mut untunable);
-    let Timing {
+    let super::timing::Timing {
         min_delay,
         delay_times,
         samples,
-    } = timing(dae, &tapes);
+        sample_times,
+    } = super::timing::timing(dae, &tapes, n)?;
     Ok(CompiledModel {
         n_vars: n,
         states: sorted.states.iter().map(|v| v.0).collect(),
@@ -237,6 +240,7 @@ pub fn compile(model: &FlatModel, analysis: &Analysis) -> Result<CompiledModel, 
         min_delay,
         delay_times,
         samples,
+        sample_times,
         functions: crate::flat::Functions::new(model.functions.clone()),
         tuning: super::tuning::tuning(model, dae, untunable)?,
     })
@@ -313,44 +317,6 @@ fn time_relations(
                 .collect()
         })
         .collect()
-}
-
-/// The delays' and samples' times, where constant.
-struct Timing {
-    min_delay: Option<f64>,
-    delay_times: Vec<Option<f64>>,
-    samples: Vec<Vec<(f64, f64)>>,
-}
-
-fn timing(dae: &Dae, tapes: &[&Tape]) -> Timing {
-    let constant = |e: ExprId| dae.graph.as_const(e);
-    let delay_times: Vec<Option<f64>> = tapes
-        .iter()
-        .flat_map(|t| t.delays().iter().map(|d| constant(d.delay_time)))
-        .collect();
-    let min_delay = delay_times
-        .iter()
-        .flatten()
-        .copied()
-        .filter(|t| *t > 0.0)
-        .reduce(f64::min);
-    let samples = tapes
-        .iter()
-        .map(|t| {
-            t.samples()
-                .iter()
-                .map(|s| {
-                    let at = |e| constant(e).unwrap_or(f64::NAN);
-                    (at(s.start), at(s.interval))
-                })
-                .collect()
-        })
-        .collect();
-    Timing {
-        min_delay,
-        delay_times,
-        samples,
-    }
 }
 
 fn segments(dae: &Dae, sorted: &SortedSystem, n: usize) -> Result<Vec<Segment>, TapeError> {

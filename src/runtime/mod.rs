@@ -13,6 +13,7 @@ mod model;
 mod slopes;
 mod sparsity;
 mod system;
+mod timing;
 mod tuning;
 
 pub use compile::{Column, CompiledModel, compile};

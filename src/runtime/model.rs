@@ -225,7 +225,8 @@ impl OdeModel for SimModel {
     fn initial_state(&self, t: f64, x: &mut [f64]) {
         self.forget_evaluation();
         let mut sys = self.sys.borrow_mut();
-        if let Err(e) = super::initialize::initialize(&mut sys, t) {
+        let initialized = super::initialize::initialize(&mut sys, t);
+        if let Err(e) = initialized.and_then(|()| sys.resolve_sample_times(t)) {
             self.failure.borrow_mut().get_or_insert((t, e));
         }
         for (i, &v) in sys.model.states.iter().enumerate() {

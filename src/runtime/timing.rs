@@ -1,0 +1,132 @@
+//! The times of the delays and samples: reads the compiled tapes and the DAE's graph, writes
+//! the constant delay times and each `sample(start, interval)`'s instants. A start or an
+//! interval that reads a parameter the initialization computes (`fixed = false`, spec 8.6)
+//! is not constant when compiling; spec 3.7.5 makes both parameter expressions, so their
+//! values are fixed once the initialization is solved: [`SampleTimes`] computes them then.
+//! Without it such a sample never fires (its instants would be NaN).
+
+use super::system::{EvalFailure, System};
+use crate::structure::Dae;
+use crate::symbolic::{Ctx, ExprId, Mode, Step, Tape, TapeError};
+
+/// The delays' and samples' times, where constant.
+pub(super) struct Timing {
+    pub min_delay: Option<f64>,
+    pub delay_times: Vec<Option<f64>>,
+    pub samples: Vec<Vec<(f64, f64)>>,
+    pub sample_times: Option<SampleTimes>,
+}
+
+/// The samples whose start or interval is not constant when compiling.
+#[derive(Clone, Debug)]
+pub struct SampleTimes {
+    /// Outputs `2j` and `2j + 1`: the start and the interval of `targets[j]`.
+    pub tape: Tape,
+    /// (tape, sample) of each.
+    pub targets: Vec<(usize, usize)>,
+}
+
+pub(super) fn timing(dae: &Dae, tapes: &[&Tape], n: usize) -> Result<Timing, TapeError> {
+    let constant = |e: ExprId| dae.graph.as_const(e);
+    let delay_times: Vec<Option<f64>> = tapes
+        .iter()
+        .flat_map(|t| t.delays().iter().map(|d| constant(d.delay_time)))
+        .collect();
+    let min_delay = delay_times
+        .iter()
+        .flatten()
+        .copied()
+        .filter(|t| *t > 0.0)
+        .reduce(f64::min);
+    let at = |e| constant(e).unwrap_or(f64::NAN);
+    let samples: Vec<Vec<(f64, f64)>> = tapes
+        .iter()
+        .map(|t| {
+            t.samples()
+                .iter()
+                .map(|s| (at(s.start), at(s.interval)))
+                .collect()
+        })
+        .collect();
+    Ok(Timing {
+        min_delay,
+        delay_times,
+        sample_times: sample_times(dae, tapes, &samples, n)?,
+        samples,
+    })
+}
+
+/// The tape of the starts and intervals that are not constant, if there are any.
+fn sample_times(
+    dae: &Dae,
+    tapes: &[&Tape],
+    samples: &[Vec<(f64, f64)>],
+    n: usize,
+) -> Result<Option<SampleTimes>, TapeError> {
+    let mut steps = Vec::new();
+    let mut targets = Vec::new();
+    for (t, tape) in tapes.iter().enumerate() {
+        for (k, s) in tape.samples().iter().enumerate() {
+            let (start, interval) = samples[t][k];
+            if start.is_nan() || interval.is_nan() {
+                let index = 2 * targets.len() as u32;
+                steps.push(Step::Output {
+                    index,
+                    expr: s.start,
+                });
+                steps.push(Step::Output {
+                    index: index + 1,
+                    expr: s.interval,
+                });
+                targets.push((t, k));
+            }
+        }
+    }
+    if targets.is_empty() {
+        return Ok(None);
+    }
+    let tape = Tape::compile(&dae.graph, &steps, &super::compile::slot_of(n))?;
+    Ok(Some(SampleTimes { tape, targets }))
+}
+
+impl System {
+    /// Computes the samples' starts and intervals that read values of the initialization
+    /// (see the module comment), from the values it solved.
+    pub fn resolve_sample_times(&mut self, t: f64) -> Result<(), EvalFailure> {
+        let Some(times) = self.model.sample_times.take() else {
+            return Ok(());
+        };
+        let mut out = vec![0.0; 2 * times.targets.len()];
+        let result = self.run_sample_times(&times.tape, t, &mut out);
+        for (j, &(tape, k)) in times.targets.iter().enumerate() {
+            self.model.samples[tape][k] = (out[2 * j], out[2 * j + 1]);
+        }
+        self.model.sample_times = Some(times);
+        result
+    }
+
+    fn run_sample_times(
+        &mut self,
+        tape: &Tape,
+        t: f64,
+        out: &mut [f64],
+    ) -> Result<(), EvalFailure> {
+        let System { model, values, .. } = self;
+        let mut scratch = tape.scratch();
+        let mut relations = vec![false; tape.relations().len()];
+        let samples = vec![false; tape.samples().len()];
+        let mut delay = |_: u32, input: f64, _: f64| input;
+        let mut call = |f: u32, a: &[f64]| model.functions.call(f, a);
+        let mut ctx = Ctx::new(
+            t,
+            Mode::Event,
+            &mut relations,
+            &samples,
+            &mut delay,
+            &mut call,
+        )
+        .with_phase(true, false);
+        tape.eval(&mut scratch, values, out, &mut ctx)
+            .map_err(|e| EvalFailure::Internal(e.to_string()))
+    }
+}
