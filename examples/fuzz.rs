@@ -8,7 +8,8 @@
 //! cargo build --example fuzz && target/debug/examples/fuzz --seconds 60 [--seed N]
 //! ```
 //!
-//! Writes only under `--artifacts` (default `target/fuzz-bounded/`): `current.mo` (the
+//! Writes only under `--artifacts` (default `target/fuzz-bounded/`, also the working directory
+//! of the run, for files the mutants write): `current.mo` (the
 //! input being run, so a process abort leaves it behind), `crash-*.mo` and `hang-*.mo`.
 //! Exit code 0: no panic and no hang; 1: some, listed; 2: bad arguments. The coverage-
 //! guided libFuzzer targets are in `fuzz/` (nightly).
@@ -81,7 +82,7 @@ struct Counts {
 }
 
 fn main() {
-    let args = match parse_args() {
+    let mut args = match parse_args() {
         Ok(a) => a,
         Err(e) => {
             eprintln!("fuzz: {e}\nusage: fuzz [--seconds N] [--seed N] [--artifacts DIR]");
@@ -91,6 +92,17 @@ fn main() {
     if let Err(e) = std::fs::create_dir_all(&args.artifacts) {
         eprintln!("fuzz: cannot create {}: {e}", args.artifacts.display());
         std::process::exit(2);
+    }
+    // Mutants' `print(s, fileName)` write relative to the working directory: the artifacts
+    // directory is it, so nothing lands in the repository.
+    let moved = std::fs::canonicalize(&args.artifacts)
+        .and_then(|dir| std::env::set_current_dir(&dir).map(|()| dir));
+    match moved {
+        Ok(dir) => args.artifacts = dir,
+        Err(e) => {
+            eprintln!("fuzz: cannot enter {}: {e}", args.artifacts.display());
+            std::process::exit(2);
+        }
     }
     quiet_panics();
     println!(

@@ -3,7 +3,8 @@
 //! panic would be exit code 101), plus pathological nesting and bytes that are not UTF-8.
 //! Mutants of the simulatable models (`models/`, `tests/simulate/`) also go through flatten
 //! and a short simulation, each on a worker thread with a wall-clock bound. Writes only
-//! temporary files.
+//! temporary files: a mutant's `print(s, fileName)` writes relative to the working
+//! directory, which every test here first moves to a scratch directory ([`in_scratch_dir`]).
 
 use hydrosim::diagnostics::Report;
 use std::collections::BTreeMap;
@@ -22,6 +23,17 @@ fn path_hash(path: &std::path::Path) -> usize {
     let name = path.to_string_lossy();
     name.bytes()
         .fold(0usize, |h, b| h.wrapping_mul(31).wrapping_add(b as usize))
+}
+
+/// Moves the process (all its tests) to a scratch directory once: models write files
+/// (`print`) relative to it, and the repository must stay clean. Paths here are absolute.
+fn in_scratch_dir() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        let dir = std::env::temp_dir().join(format!("hydrosim-cwd-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::env::set_current_dir(&dir).unwrap();
+    });
 }
 
 #[path = "common/mutate.rs"]
@@ -61,6 +73,7 @@ fn check_in_process(name: &str, text: &str) {
 
 #[test]
 fn thousands_of_mutants_never_panic() {
+    in_scratch_dir();
     let files = corpus();
     assert!(files.len() >= 20, "corpus too small: {}", files.len());
     let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
@@ -98,6 +111,7 @@ fn thousands_of_mutants_never_panic() {
 
 #[test]
 fn pathological_nesting_is_an_error_or_parses_never_a_crash() {
+    in_scratch_dir();
     let deep = 30_000;
     let cases = [
         format!(
@@ -125,6 +139,7 @@ fn pathological_nesting_is_an_error_or_parses_never_a_crash() {
 
 #[test]
 fn the_binary_exits_0_or_1_on_mutants_and_on_bytes_that_are_not_utf8() {
+    in_scratch_dir();
     let dir = std::env::temp_dir().join(format!("hydrosim-no-panic-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let mut rng = Rng(42);
@@ -176,8 +191,9 @@ fn assert_exit(args: &[&str], expected: i32) {
 /// file stands alone.
 fn simulatable() -> Vec<(String, String)> {
     let mut files = Vec::new();
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     for dir in ["models/Examples", "tests/simulate", "tests/faults"] {
-        let Ok(entries) = std::fs::read_dir(dir) else {
+        let Ok(entries) = std::fs::read_dir(root.join(dir)) else {
             continue;
         };
         for path in entries.flatten().map(|e| e.path()) {
@@ -323,6 +339,7 @@ const PER_FILE: usize = 40;
 
 #[test]
 fn hundreds_of_model_mutants_flatten_and_simulate_without_panic() {
+    in_scratch_dir();
     let (counts, _) = simulate_mutants("ran", PER_FILE);
     // Only runs that reached their stop time count: a run ended at t = 0 by an event that
     // did not settle is no simulation.
@@ -332,6 +349,7 @@ fn hundreds_of_model_mutants_flatten_and_simulate_without_panic() {
 
 #[test]
 fn no_mutant_run_ends_early_without_a_failure() {
+    in_scratch_dir();
     let (_, early) = simulate_mutants("early", PER_FILE);
     if let Some((why, text)) = early.first() {
         panic!(

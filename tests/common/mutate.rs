@@ -68,11 +68,9 @@ impl Rng {
 
 pub fn corpus() -> Vec<PathBuf> {
     let mut files = Vec::new();
-    let mut dirs = vec![
-        PathBuf::from("tests"),
-        PathBuf::from("models"),
-        PathBuf::from("stdlib"),
-    ];
+    // Absolute: the fuzzers run with a scratch directory as the working directory.
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let mut dirs = vec![root.join("tests"), root.join("models"), root.join("stdlib")];
     while let Some(dir) = dirs.pop() {
         let Ok(entries) = std::fs::read_dir(&dir) else {
             continue;
