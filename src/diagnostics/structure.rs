@@ -93,6 +93,26 @@ fn words(kind: &Kind) -> (String, String, Vec<String>) {
             "here",
         ),
         Kind::Derivative { reason } => simple(format!("cannot differentiate: {reason}"), "here"),
+        Kind::AlwaysNotState { name } => (
+            format!("`{name}` has `stateSelect = StateSelect.always`, but it cannot be a state"),
+            "declared here".into(),
+            vec![
+                "no equation reads its derivative, not even after index reduction: \
+                 `always` asks for a state, and a variable without `der` is none \
+                 (spec 4.9.7.1)"
+                    .into(),
+            ],
+        ),
+        Kind::DiscreteOutsideWhen { name } => (
+            format!("`{name}` is a discrete Real that no when-clause assigns"),
+            "declared `discrete` here".into(),
+            vec![
+                "a Real declared `discrete` changes only at events: it is assigned in a \
+                 when-clause (equation or algorithm), not by an equation that holds at all \
+                 times (spec 4.5)"
+                    .into(),
+            ],
+        ),
         Kind::Singular {
             over_equations,
             under_variables,

@@ -350,8 +350,16 @@ impl<'s, Mo: OdeModel> Run<'s, Mo> {
     /// The model's next time event after the instant `t` just handled: one that rounding
     /// puts within the grid tolerance of `t` (a delay arrival computed as `t0 + 4T`) is the
     /// same instant, already handled, and would be handled again forever.
+    /// One that rounding puts within the tolerance of the stop time (`t0 + 10*T` for a stop
+    /// of `t0 + 10*T`) is at the stop time: the run ends exactly there, not a rounding before.
     fn next_time_event_after(&self, t: f64) -> Option<f64> {
-        self.model.borrow().next_time_event(t + self.grid.tol)
+        let next = self.model.borrow().next_time_event(t + self.grid.tol)?;
+        let stop = self.opts.stop;
+        Some(if (next - stop).abs() <= self.grid.tol {
+            stop
+        } else {
+            next
+        })
     }
 
     /// At the stop time, after the last row: the model's terminal event, if it has one,

@@ -3,8 +3,8 @@
 
 use super::alias::{Alias, eliminate_aliases};
 use super::causalize::{SortedSystem, causalize};
-use super::dae::Dae;
 use super::dae::WhenAction;
+use super::dae::{Dae, Role};
 use super::error::{StructureError, StructureErrorKind};
 use super::init::{InitSystem, initialization};
 use super::lower::lower_tunable;
@@ -28,6 +28,7 @@ pub fn analyse_tunable(model: &FlatModel, tunable: &[bool]) -> Result<Analysis, 
     let sorted = causalize(&mut dae, model)?;
     let model = &with_auxiliary(model, &sorted.auxiliary);
     reinit_targets_are_states(&dae, &sorted, model)?;
+    always_states_can_be_states(&dae, &sorted, model)?;
     let init = initialization(&mut dae, &sorted, model)?;
     Ok(Analysis {
         dae,
@@ -70,4 +71,81 @@ fn reinit_targets_are_states(
         }
     }
     Ok(())
+}
+
+/// `stateSelect = StateSelect.always` asks for a state (spec 4.9.7.1). It contradicts the
+/// model (E0512) on a variable assigned in a when-clause, and on one the state selection
+/// left out whose value depends on no state (`x = time`): no choice of states makes it
+/// one. A variable computed from states that hydrosim did not choose is not refused.
+fn always_states_can_be_states(
+    dae: &Dae,
+    sorted: &SortedSystem,
+    model: &FlatModel,
+) -> Result<(), StructureError> {
+    let n = model.variables.len();
+    let always = |v: usize| {
+        dae.state_select[v] == crate::flat::StateSelect::Always
+            && matches!(dae.roles[v], Role::Unknown | Role::Discrete)
+            && !sorted.states.contains(&crate::flat::VarId(v as u32))
+    };
+    let wanted: Vec<usize> = (0..n).filter(|&v| always(v)).collect();
+    if wanted.is_empty() {
+        return Ok(());
+    }
+    let on_states = depends_on_states(dae, sorted, n);
+    let contradiction = |v: &usize| dae.roles[*v] == Role::Discrete || !on_states[*v];
+    match wanted.into_iter().find(contradiction) {
+        Some(v) => {
+            let var = &model.variables[v];
+            let kind = StructureErrorKind::AlwaysNotState {
+                name: var.name.clone(),
+            };
+            Err(StructureError::new(kind, var.origin.clone()))
+        }
+        None => Ok(()),
+    }
+}
+
+/// Per variable: whether the sorted blocks compute it from a state (directly or through
+/// the blocks before it). The states themselves are.
+fn depends_on_states(dae: &Dae, sorted: &SortedSystem, n: usize) -> Vec<bool> {
+    use super::causalize::SolvedBlock;
+    use super::unknowns::Unknown;
+    let mut on = vec![false; n];
+    for s in &sorted.states {
+        on[s.0 as usize] = true;
+    }
+    for block in &sorted.blocks {
+        let (unknowns, exprs): (Vec<Unknown>, Vec<crate::symbolic::ExprId>) = match block {
+            SolvedBlock::Explicit { unknown, value, .. } => (vec![*unknown], vec![*value]),
+            SolvedBlock::Implicit {
+                unknown, residual, ..
+            } => (vec![*unknown], vec![*residual]),
+            SolvedBlock::Torn(t) => {
+                let unknowns = t.tear.iter().copied().chain(t.inner.iter().map(|i| i.0));
+                let exprs = t
+                    .inner
+                    .iter()
+                    .map(|i| i.1)
+                    .chain(t.residuals.iter().map(|r| r.0));
+                (unknowns.collect(), exprs.collect())
+            }
+        };
+        let mut reads = false;
+        for e in exprs {
+            dae.graph.visit(e, &mut |node| {
+                if let crate::symbolic::Node::Var(v) | crate::symbolic::Node::Der(v) = node {
+                    reads |= on.get(v.0 as usize).copied().unwrap_or(false);
+                }
+            });
+        }
+        for u in unknowns {
+            if let Unknown::Var(v) = u
+                && let Some(flag) = on.get_mut(v.0 as usize)
+            {
+                *flag |= reads;
+            }
+        }
+    }
+    on
 }

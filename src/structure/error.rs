@@ -50,6 +50,10 @@ pub enum StructureErrorKind {
         free: Vec<Culprit>,
         over: Vec<Culprit>,
     },
+    /// A Real declared `discrete` that no when-clause assigns (spec 4.5).
+    DiscreteOutsideWhen { name: String },
+    /// `stateSelect = StateSelect.always` on a variable that cannot be a state.
+    AlwaysNotState { name: String },
 }
 
 /// Why a parameter's value could not be computed.
@@ -84,6 +88,8 @@ impl StructureError {
             StructureErrorKind::Singular { .. } => "E0508",
             StructureErrorKind::Derivative { .. } => "E0509",
             StructureErrorKind::InitializationBalance { .. } => "E0510",
+            StructureErrorKind::DiscreteOutsideWhen { .. } => "E0511",
+            StructureErrorKind::AlwaysNotState { .. } => "E0512",
         }
     }
 }

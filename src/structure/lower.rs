@@ -59,9 +59,30 @@ pub fn lower_tunable(model: &FlatModel, tunable: &[bool]) -> Result<Dae, Structu
     for eq in &model.initial_equations {
         lower_equation(&mut lowering, eq, &mut dae, true)?;
     }
+    discrete_reals_in_when_clauses(model, &dae)?;
     dae.values = lowering.values();
     dae.graph = lowering.into_graph();
     Ok(dae)
+}
+
+/// A Real declared `discrete` is assigned in a when-clause (spec 4.5): one that no
+/// when-clause assigns is an unknown of the continuous equations (E0511). Checked after
+/// the equations, whose own errors (a when-equation not of the form `v = e`) come first.
+fn discrete_reals_in_when_clauses(model: &FlatModel, dae: &Dae) -> Result<(), StructureError> {
+    let outside = model.variables.iter().enumerate().find(|(i, var)| {
+        var.variability == Variability::Discrete
+            && var.ty == crate::flat::ScalarType::Real
+            && dae.roles[*i] == Role::Unknown
+    });
+    match outside {
+        Some((_, var)) => {
+            let kind = Kind::DiscreteOutsideWhen {
+                name: var.name.clone(),
+            };
+            Err(StructureError::new(kind, var.origin.clone()))
+        }
+        None => Ok(()),
+    }
 }
 
 /// A parameter with `fixed = false` and no binding (spec 8.6): an unknown of the

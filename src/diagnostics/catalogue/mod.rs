@@ -26,6 +26,7 @@ mod language_rules;
 mod library;
 mod names;
 mod operator_records;
+mod restriction_rules;
 mod rules;
 mod simulation;
 mod tables;
@@ -55,6 +56,8 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
             .chain(language_rules::ENTRIES)
             .chain(funcs::INSTANTIATION)
             .chain(algorithm_rules::PURITY)
+            .chain(restriction_rules::ENTRIES)
+            .chain(restriction_rules::STRUCTURE)
             .chain(simulation::ENTRIES)
             .chain(tools::ENTRIES)
             .collect::<Vec<_>>();

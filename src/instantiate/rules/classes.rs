@@ -164,7 +164,11 @@ impl<'a> Instantiator<'a> {
     }
 }
 
-/// The first literal of an enumeration written a second time.
+/// The attributes of an enumeration type (spec 4.9.5): `E.start` would be ambiguous.
+const ENUMERATION_ATTRIBUTES: [&str; 5] = ["quantity", "min", "max", "start", "fixed"];
+
+/// The first literal of an enumeration named like one of its attributes, else the first
+/// written a second time.
 fn repeated_literal(class: &ClassDef) -> Option<(Rule, String, Span)> {
     let ClassBody::Enumeration {
         literals: EnumLiterals::List(list),
@@ -173,6 +177,20 @@ fn repeated_literal(class: &ClassDef) -> Option<(Rule, String, Span)> {
     else {
         return None;
     };
+    if let Some(attribute) = list
+        .iter()
+        .find(|l| ENUMERATION_ATTRIBUTES.contains(&l.name.name.as_str()))
+    {
+        let message = format!(
+            "the enumeration `{}` has a literal `{}`, the name of one of its attributes",
+            class.name.name, attribute.name.name
+        );
+        return Some((
+            Rule::LiteralNamedLikeAttribute,
+            message,
+            attribute.name.span,
+        ));
+    }
     let mut seen = BTreeSet::new();
     let again = list.iter().find(|l| !seen.insert(l.name.name.as_str()))?;
     let message = format!(

@@ -6,6 +6,7 @@
 //! Reads the instance tree, the class definitions it was built from and the flat model after
 //! the equations and connection sets are made; adds errors and changes nothing else.
 
+mod block_connectors;
 mod call_bounds;
 mod classes;
 mod connections;
@@ -88,6 +89,10 @@ pub enum Rule {
     TimeInRecord,
     /// A bound of `delay` or `sample` that is not a parameter expression.
     CallBoundVariable,
+    /// A variable of a block's public connector with neither `input` nor `output`.
+    BlockConnectorDirection,
+    /// An enumeration literal named like an attribute of the type (`start`, ...).
+    LiteralNamedLikeAttribute,
 }
 
 impl Rule {
@@ -126,6 +131,8 @@ impl Rule {
             Rule::InnerOuterInRecord => "E0437",
             Rule::TimeInRecord => "E0438",
             Rule::CallBoundVariable => "E0439",
+            Rule::BlockConnectorDirection => "E0498",
+            Rule::LiteralNamedLikeAttribute => "E0499",
         }
     }
 
@@ -209,6 +216,14 @@ impl Rule {
                  delayTime, delayMax)` and both arguments of `sample(start, interval)` are \
                  parameter expressions (spec 3.7.4, 3.7.5)"
             }
+            Rule::BlockConnectorDirection => {
+                "every variable of a public connector of a block is an `input` or an `output`: \
+                 blocks connect by block-diagram semantics (spec 4.7)"
+            }
+            Rule::LiteralNamedLikeAttribute => {
+                "the literals of an enumeration are not named `quantity`, `min`, `max`, \
+                 `start` or `fixed`, the attributes of the type (spec 4.9.5)"
+            }
             Rule::OutputsConnected => {
                 "a connection set holds at most one output of a component: two signal sources \
                  cannot drive one signal (spec 9.3)"
@@ -260,6 +275,7 @@ impl<'a> Instantiator<'a> {
         self.value_rules();
         self.call_bound_rules();
         self.connection_rules();
+        self.block_connector_rules();
     }
 
     /// Records that `rule` is broken at `span`; `message` says by what.
