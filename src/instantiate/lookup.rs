@@ -37,6 +37,8 @@
 use std::cell::{Cell, RefCell};
 use std::collections::BTreeMap;
 
+use rustc_hash::FxHashMap;
+
 use crate::flat::ScalarType;
 use crate::library::{ClassId, ClassLoader, Library};
 use crate::syntax::ast::{
@@ -103,6 +105,22 @@ pub struct Lookup<'a> {
     conflicts: RefCell<BTreeMap<ClassId, ImportConflicts>>,
     /// The predefined type each class asked about extends, if any.
     predefined: RefCell<BTreeMap<ClassId, Option<(ScalarType, &'a Extends)>>>,
+    /// What each class name written in a class denotes (`class`), keyed by the class and
+    /// the name as written (`.A.B` when global): a chain's 10^5 components of one class
+    /// look its name up once. Lookup only, never iterated.
+    found: RefCell<FxHashMap<Option<ClassId>, FxHashMap<String, Option<TypeRef>>>>,
+}
+
+/// A class name as written: its parts joined by dots, with a leading dot when global.
+fn written(name: &Name) -> String {
+    let mut text = String::new();
+    for part in &name.parts {
+        if name.global || !text.is_empty() {
+            text.push('.');
+        }
+        text.push_str(part.name.as_str());
+    }
+    text
 }
 
 /// Deepest chain of inherited-member lookups followed.
@@ -119,11 +137,36 @@ impl<'a> Lookup<'a> {
             imports: RefCell::new(BTreeMap::new()),
             conflicts: RefCell::default(),
             predefined: RefCell::new(BTreeMap::new()),
+            found: RefCell::default(),
         }
     }
 
-    /// Resolves a (possibly dotted) class name written in class `from`.
+    /// Resolves a (possibly dotted) class name written in class `from`, each name once per
+    /// class: the members of a class, once read, do not change, so neither does the answer
+    /// (a lookup inside another's inherited-member walk, `depth` > 0, is not kept: it may
+    /// have been cut at `MAX_LOOKUP_DEPTH`).
     pub fn class(&self, from: Option<ClassId>, name: &Name) -> Option<TypeRef> {
+        let single = !name.global && name.parts.len() == 1;
+        let key = match single {
+            true => std::borrow::Cow::Borrowed(name.parts[0].name.as_str()),
+            false => std::borrow::Cow::Owned(written(name)),
+        };
+        let found = self.found.borrow();
+        if let Some(known) = found.get(&from).and_then(|names| names.get(key.as_ref())) {
+            return known.clone();
+        }
+        drop(found);
+        let depth = self.depth.get();
+        let answer = self.resolve_class(from, name);
+        if depth == 0 {
+            let mut found = self.found.borrow_mut();
+            let names = found.entry(from).or_default();
+            names.insert(key.into_owned(), answer.clone());
+        }
+        answer
+    }
+
+    fn resolve_class(&self, from: Option<ClassId>, name: &Name) -> Option<TypeRef> {
         let parts: Vec<&str> = name.parts.iter().map(|p| p.name.as_str()).collect();
         let first = if name.global {
             self.top(parts[0])
