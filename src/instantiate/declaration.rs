@@ -65,7 +65,7 @@ impl<'a> Instantiator<'a> {
             .iter()
             .map(|s| s.raw.as_str())
             .collect();
-        let declared = Declared {
+        let mut declared = Declared {
             parent,
             class,
             clause,
@@ -77,7 +77,7 @@ impl<'a> Instantiator<'a> {
             modifier,
         };
         for index in indices(&declared.dims) {
-            self.array_element(&declared, &index);
+            self.array_element(&mut declared, &index);
         }
     }
 
@@ -149,10 +149,15 @@ impl<'a> Instantiator<'a> {
 
     /// One element of the declaration (`index` empty for a scalar component): its instance,
     /// with its share of the modifier; a composite one filled with its class's contents.
-    fn array_element(&mut self, d: &Declared<'a, '_>, index: &[usize]) {
+    /// A scalar component (its one element) takes the declaration's modifier whole, as
+    /// `modifier_for_element` would copy it.
+    fn array_element(&mut self, d: &mut Declared<'a, '_>, index: &[usize]) {
         let name = format!("{}{}", d.decl.name.name, subscript_text(index));
         let path = self.child_path(d.parent, &name);
-        let element_modifier = self.modifier_for_element(&d.modifier, index, &d.dims);
+        let element_modifier = match index.is_empty() {
+            true => std::mem::take(&mut d.modifier),
+            false => self.modifier_for_element(&d.modifier, index, &d.dims),
+        };
         let instance = Instance {
             name,
             path,

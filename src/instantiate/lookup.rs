@@ -108,8 +108,11 @@ pub struct Lookup<'a> {
     /// What each class name written in a class denotes (`class`), keyed by the class and
     /// the name as written (`.A.B` when global): a chain's 10^5 components of one class
     /// look its name up once. Lookup only, never iterated.
-    found: RefCell<FxHashMap<Option<ClassId>, FxHashMap<String, Option<TypeRef>>>>,
+    found: RefCell<FxHashMap<Option<ClassId>, FoundNames>>,
 }
+
+/// What each class name written in one class denotes, by the name as written.
+type FoundNames = FxHashMap<String, Option<TypeRef>>;
 
 /// A class name as written: its parts joined by dots, with a leading dot when global.
 fn written(name: &Name) -> String {
