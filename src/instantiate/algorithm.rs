@@ -11,8 +11,9 @@
 //! A when-statement at the top of the section becomes a when-equation on the variables
 //! it assigns, which start from `pre(v)` inside it (spec 11.2.7; `when`). An assignment to
 //! an array element with a subscript computed at run time rebinds each element the
-//! subscript may select (`targets`). Statements that do not
-//! lower this way (`while`, `break`, `return`, calls other than `assert` or a top-level
+//! subscript may select (`targets`). `break` leaves the innermost for-loop, at a
+//! condition known at run time too (`loops`). Statements that do not
+//! lower this way (`while`, `return`, calls other than `assert` or a top-level
 //! `terminate` (of the section or of a when-statement), a when-statement inside another
 //! statement) are refused
 //! with E0405 naming the statement; a top-level call statement of parameters only (a
@@ -33,6 +34,7 @@ use super::Instantiator;
 use super::expr::Locals;
 use super::modifier::Scope;
 
+mod loops;
 mod targets;
 mod when;
 
@@ -53,6 +55,11 @@ struct State {
     in_when: bool,
     /// How many if- and for-statements enclose the statement (no when-statement there).
     nested: u32,
+    /// How many for-statements enclose the statement (`break` leaves the innermost).
+    loops: u32,
+    /// Inside a loop: where a `break` has left it (a Boolean expression, or literally
+    /// true); `None` while no `break` can have run.
+    broken: Option<FlatExpr>,
 }
 
 impl State {
@@ -110,7 +117,11 @@ impl<'a> Instantiator<'a> {
         state: &mut State,
     ) -> Option<()> {
         for s in statements {
-            self.statement(s, scope, locals, state)?;
+            match state.broken.clone() {
+                Some(b) if loops::is_true(&b) => break,
+                Some(b) => self.unless_broken(s, b, scope, locals, state)?,
+                None => self.statement(s, scope, locals, state)?,
+            }
         }
         Some(())
     }
@@ -137,7 +148,7 @@ impl<'a> Instantiator<'a> {
             }
             StatementKind::For { indices, body } => {
                 state.nested += 1;
-                let done = self.for_statement(indices, body, scope, locals, state);
+                let done = self.loop_statement(indices, body, scope, locals, state);
                 state.nested -= 1;
                 done
             }
@@ -146,6 +157,7 @@ impl<'a> Instantiator<'a> {
                 function,
                 args,
             } => self.multi_assignment(targets, function, args, s.span, (scope, locals), state),
+            StatementKind::Break => self.break_statement(s.span, state),
             StatementKind::When { branches } if state.nested == 0 && !state.in_when => {
                 self.when_statement(branches, scope, locals, state)
             }
@@ -301,6 +313,10 @@ impl<'a> Instantiator<'a> {
         state
             .whens
             .extend(guarded(&rest.whens[base..], &branch_taken(&earlier, None)));
+        let conditions: Vec<FlatExpr> = outcomes.iter().map(|(c, _)| c.clone()).collect();
+        let left: Vec<Option<FlatExpr>> = (outcomes.iter().map(|(_, s)| s.broken.clone()))
+            .chain([rest.broken.clone()])
+            .collect();
         let mut assigned: Vec<VarId> = Vec::new();
         for s in outcomes.iter().map(|(_, s)| s).chain([&rest]) {
             for v in &s.order {
@@ -314,39 +330,10 @@ impl<'a> Instantiator<'a> {
                 .iter()
                 .map(|(c, s)| (c.clone(), self.value_of(v, s)))
                 .collect();
-            let otherwise = Box::new(self.value_of(v, &rest));
-            state.assign(
-                v,
-                FlatExpr::If {
-                    branches,
-                    otherwise,
-                },
-            );
+            let otherwise = self.value_of(v, &rest);
+            state.assign(v, loops::choice(branches, otherwise));
         }
-        Some(())
-    }
-
-    fn for_statement(
-        &mut self,
-        indices: &'a [crate::syntax::ast::ForIndex],
-        body: &'a [Statement],
-        scope: Scope,
-        locals: &Locals,
-        state: &mut State,
-    ) -> Option<()> {
-        let Some((first, rest)) = indices.split_first() else {
-            return self.statements(body, scope, locals, state);
-        };
-        let Some(range) = &first.range else {
-            let what = "a for-statement whose range is deduced from its body";
-            self.unsupported(what, first.name.span);
-            return None;
-        };
-        self.range_within_limit(range, scope, locals)?;
-        for v in self.integer_values(range, scope, locals)? {
-            let inner = locals.with(&first.name.name, v);
-            self.for_statement(rest, body, scope, &inner, state)?;
-        }
+        state.broken = loops::broken_after_if(&conditions, &left);
         Some(())
     }
 

@@ -199,13 +199,15 @@ impl Delays {
             return At::Input; // delay(x, 0) = x
         }
         let tq = t - delay_time;
-        if tq <= first.t {
-            return At::Held(first.v);
-        }
         // A jump recorded at tj arrives at tj + T, an instant the solver lands on; t - T
         // there is tj only up to rounding, so records within `tol` of tq count as at tq.
         let tol = 1e-12 * (t.abs() + delay_time);
         let right = self.right_limit || (t - self.event_time).abs() <= tol;
+        // The jump the initial event made (from the initialization's value) arrives at
+        // the start time plus T like any other: its right limit there is the value after it.
+        if tq < first.t - tol || (tq <= first.t && !right) {
+            return At::Held(first.v);
+        }
         let i = find(h, self.cursors[g], |r| {
             if right {
                 r.t <= tq + tol

@@ -3,7 +3,10 @@
 //! relations. At an event: `pre` takes the left-limit values, relations are recomputed
 //! (those whose crossing function fired are flipped, so an event found at `h = 1e-15`
 //! still switches `h < 0`), when-clauses whose condition became true act, and this repeats
-//! until no discrete variable changes (event iteration).
+//! until no discrete variable changes (event iteration). The initial event's first pass
+//! is the initialization's own (its `pre` values, `initial()` true); the event iteration
+//! after it has `initial()` false (spec 3.7.3: a time event at the start), so
+//! `when change(x) and not initial()` sees what the initialization changed.
 
 use super::compile::ActionLayout;
 use super::model::{EventFailure, SimModel};
@@ -110,9 +113,11 @@ pub fn handle(model: &mut SimModel, t: f64, x: &mut [f64], cause: EventCause) ->
         sys.initial = initial;
         sys.terminal = cause == EventCause::Terminal;
         set_samples(&mut sys, &mut model.samples_fired, t, true);
-        let n = sys.n();
-        let (values, pre) = sys.values.split_at_mut(2 * n);
-        pre.copy_from_slice(&values[..n]);
+        if !initial {
+            let n = sys.n();
+            let (values, pre) = sys.values.split_at_mut(2 * n);
+            pre.copy_from_slice(&values[..n]);
+        }
     }
     let action = iterate(model, t, x, &flipped, initial);
     let mut sys = model.sys.borrow_mut();
@@ -200,7 +205,9 @@ fn iterate(
         }
         reinitialised |= reinit;
         let changing = changed_discrete(&model.sys.borrow());
-        if !reinit && changing.is_empty() {
+        // After the initialization's pass, one with `initial()` false always follows.
+        let initialization = initial && iteration == 0;
+        if !reinit && changing.is_empty() && !initialization {
             return EventAction::Continue;
         }
         if iteration + 1 == MAX_EVENT_ITERATIONS {
@@ -213,6 +220,7 @@ fn iterate(
             return EventAction::Fail;
         }
         let mut sys = model.sys.borrow_mut();
+        sys.initial &= !initialization;
         let n = sys.n();
         let (values, pre) = sys.values.split_at_mut(2 * n);
         pre.copy_from_slice(&values[..n]);

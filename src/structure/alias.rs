@@ -7,7 +7,7 @@
 
 use super::dae::{Attribute, Dae, Role, TunedAttribute, WhenAction};
 use super::error::{StructureError, StructureErrorKind as Kind};
-use crate::flat::{FlatModel, StateSelect, VarId};
+use crate::flat::{FlatModel, ScalarType, StateSelect, VarId, Variability};
 use crate::symbolic::{ExprGraph, ExprId, Node};
 
 /// An eliminated variable and what it equals.
@@ -40,6 +40,8 @@ struct Groups {
     constant: Vec<Option<f64>>,
     /// Per root: whether a state is in the group (such a group never becomes a constant).
     has_state: Vec<bool>,
+    /// Per root: the fixed start value a member gave the group (of the root's sign).
+    fixed_start: Vec<Option<f64>>,
 }
 
 impl Groups {
@@ -50,6 +52,7 @@ impl Groups {
             negated: vec![false; n],
             constant: vec![None; n],
             has_state: states.to_vec(),
+            fixed_start: vec![None; n],
         }
     }
 
@@ -86,7 +89,11 @@ pub fn eliminate_aliases(dae: &mut Dae, model: &FlatModel) -> Result<Vec<Alias>,
     for eq in std::mem::take(&mut dae.equations) {
         let eligible = |v: VarId| dae.roles[v.0 as usize] == Role::Unknown;
         let merged = match alias_equation(&dae.graph, eq.expr) {
-            Some(AliasEq::Pair(a, b, neg)) if eligible(a) && eligible(b) => {
+            Some(AliasEq::Pair(a, b, neg))
+                if eligible(a)
+                    && eligible(b)
+                    && !pre_fixed_apart(dae, model, &mut groups, (a, b, neg)) =>
+            {
                 join(&mut groups, a, b, neg)
             }
             Some(AliasEq::Const(a, c)) if eligible(a) && !states[a.0 as usize] => {
@@ -102,6 +109,41 @@ pub fn eliminate_aliases(dae: &mut Dae, model: &FlatModel) -> Result<Vec<Alias>,
     let aliases = choose_representatives(dae, &mut groups, &states, model)?;
     substitute(dae, &aliases);
     Ok(aliases)
+}
+
+/// Whether `a = ±b` joins two groups of discrete variables whose fixed start values differ:
+/// for a discrete variable `fixed` fixes `pre(v)` at the initialization (spec 8.6), which
+/// `a = b` does not relate, so the equation is kept and both `pre` values stay
+/// (`Modelica.Electrical.Digital.Examples.WiredX`). Records the group's fixed start when
+/// the two are joined. Continuous variables are joined, their conflict reported later.
+fn pre_fixed_apart(
+    dae: &Dae,
+    model: &FlatModel,
+    groups: &mut Groups,
+    (a, b, negated): (VarId, VarId, bool),
+) -> bool {
+    let discrete = |v: VarId| {
+        let var = &model.variables[v.0 as usize];
+        var.variability == Variability::Discrete || var.ty != ScalarType::Real
+    };
+    let fixed = |v: u32| {
+        dae.fixed[v as usize]
+            .then_some(dae.start[v as usize])
+            .flatten()
+    };
+    let ((ra, na), (rb, nb)) = (groups.find(a.0), groups.find(b.0));
+    let sign = |x: f64, flip: bool| if flip { -x } else { x };
+    let start_a = groups.fixed_start[ra as usize].or(fixed(ra));
+    let start_b = groups.fixed_start[rb as usize].or(fixed(rb));
+    // ra = (na ^ negated ^ nb) rb
+    let from_a = start_a.map(|x| sign(x, na ^ negated ^ nb));
+    if ra != rb && discrete(a) && discrete(b) && from_a.zip(start_b).is_some_and(|(x, y)| x != y) {
+        return true;
+    }
+    if ra != rb {
+        groups.fixed_start[rb as usize] = start_b.or(from_a);
+    }
+    false
 }
 
 fn join(groups: &mut Groups, a: VarId, b: VarId, negated: bool) -> bool {
