@@ -7,7 +7,10 @@
 //! block in the order the structure sorted them (`init_blocks`: `q = 1/p` after `p = 2`),
 //! each by damped Newton from the values the blocks before it determined (all at once when
 //! the model has delays), with a finite-difference Jacobian (a one-off, small system), its line search
-//! measuring each residual in the units of its equation's sensitivity. The when-clauses on
+//! measuring each residual in the units of its equation's sensitivity. A block `u = f(known)`
+//! (`InitBlock::explicit`) is evaluated, not solved; an Integer, Boolean or enumeration
+//! unknown only ever takes integer values (differences step it by 1, Newton rounds it), so
+//! a function of it (`initializeImpureRandom(seed)`) is never called with a fraction. The when-clauses on
 //! `initial()` are active during the initialization (spec 8.6): what they assign is part of
 //! its solution, found by alternating with the initial equations (`fired_at_initialization`
 //! tells the initial event not to assign it again). Initial equations beyond the unknowns
@@ -152,6 +155,10 @@ struct Part {
     slots: Vec<u32>,
     rows: Vec<usize>,
     delays: bool,
+    /// `Some(s)`: one equation `s*u + g = 0` for one unknown (`InitBlock::explicit`).
+    explicit: Option<i8>,
+    /// Per slot: whether it takes integer values only.
+    integral: Vec<bool>,
 }
 
 /// The parts in the order they are solved: every block of the initialization
@@ -161,10 +168,20 @@ fn parts(sys: &System, free: &[u32]) -> Vec<Part> {
     let blocks = &sys.model.init_blocks;
     let sorted = blocks.iter().map(|b| b.unknowns.len()).sum::<usize>() == free.len();
     if !sys.delays.is_empty() || blocks.is_empty() || !sorted {
+        let mut integral = vec![false; free.len()];
+        for b in blocks {
+            for (u, x) in b.unknowns.iter().zip(&b.integral) {
+                if let Some(slot) = integral.get_mut(*u as usize) {
+                    *slot = *x;
+                }
+            }
+        }
         return vec![Part {
             slots: free.to_vec(),
             rows: (0..free.len()).collect(),
             delays: true,
+            explicit: None,
+            integral,
         }];
     }
     (blocks.iter())
@@ -172,8 +189,48 @@ fn parts(sys: &System, free: &[u32]) -> Vec<Part> {
             slots: b.unknowns.iter().map(|u| free[*u as usize]).collect(),
             rows: b.equations.iter().map(|e| *e as usize).collect(),
             delays: false,
+            explicit: b.explicit,
+            integral: b.integral.clone(),
         })
         .collect()
+}
+
+/// Relative to its value, how far an assignment's residual may stay from zero (rounding
+/// of `f`'s evaluation) and still count as done; beyond, the block is solved by Newton.
+const ASSIGNMENT_TOLERANCE: f64 = 1e-12;
+
+/// Evaluates an explicit part `s*u + g = 0` (`g` free of `u`): `u <- u - s*r(u)`, which is
+/// `-s*g` to the rounding of `u`'s old magnitude, and once more from there, where the
+/// subtraction is exact (Sterbenz). Whether it is done: not if the residual stays (an
+/// equation that reads `u` where the structure did not see it), left to Newton.
+fn assign(
+    sys: &mut System,
+    t: f64,
+    part: &Part,
+    sign: i8,
+    n_eq: usize,
+) -> Result<bool, EvalFailure> {
+    let mut z = [sys.values[part.slots[0] as usize]];
+    let mut r = [0.0];
+    residuals(sys, t, part, &z, n_eq, &mut r)?;
+    for _ in 0..2 {
+        if r[0] == 0.0 || !r[0].is_finite() {
+            break;
+        }
+        z[0] -= f64::from(sign) * r[0];
+        if part.integral[0] {
+            z[0] = z[0].round();
+        }
+        residuals(sys, t, part, &z, n_eq, &mut r)?;
+    }
+    if r[0].is_nan() {
+        return Err(EvalFailure::Newton {
+            segment: usize::MAX,
+            equations: Vec::new(),
+            residual: r[0],
+        });
+    }
+    Ok(r[0].abs() <= ASSIGNMENT_TOLERANCE * z[0].abs().max(1.0))
 }
 
 /// Residuals of `part` for its unknowns `z` (its slots, then the delay outputs).
@@ -212,6 +269,11 @@ fn residuals(
 }
 
 fn solve(sys: &mut System, t: f64, part: &Part, n_eq: usize) -> Result<(), EvalFailure> {
+    if let Some(sign) = part.explicit
+        && assign(sys, t, part, sign, n_eq)?
+    {
+        return Ok(());
+    }
     let mut z: Vec<f64> = part.slots.iter().map(|s| sys.values[*s as usize]).collect();
     // Twice: a delay's input may be read before the variables it depends on are computed.
     sys.evaluate(t, Mode::Event)?;
@@ -241,6 +303,10 @@ fn solve(sys: &mut System, t: f64, part: &Part, n_eq: usize) -> Result<(), EvalF
         loop {
             for i in 0..m {
                 z[i] = before[i] - lambda * step[i];
+                // An integer unknown takes its full step, rounded: halved, it would stall.
+                if part.integral.get(i) == Some(&true) {
+                    z[i] = (before[i] - step[i]).round();
+                }
             }
             residuals(sys, t, part, &z, n_eq, &mut r)?;
             let new_norm = weighted_norm(&r, w);
@@ -307,7 +373,12 @@ fn jacobian(
     // to pressures of 1e7 Pa needs a step far above 1e-13.
     let scale = z.iter().fold(1e-6f64, |a, v| a.max(1e-3 * v.abs()));
     for c in 0..m {
-        let h = 1e-7 * z[c].abs().max(scale);
+        // An integer unknown is stepped by 1: a function of it takes no fraction.
+        let h = if part.integral.get(c) == Some(&true) {
+            1.0
+        } else {
+            1e-7 * z[c].abs().max(scale)
+        };
         zp[c] = z[c] + h;
         residuals(sys, t, part, &zp, n_eq, &mut rp)?;
         for row in 0..m {

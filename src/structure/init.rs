@@ -8,7 +8,8 @@
 //! 8.6), and are kept last for the runtime to check (`InitSystem::redundant`). Structure only:
 //! which unknown each equation can determine is found by matching equations to the
 //! unknowns they depend on through the sorted blocks; the matched ones are sorted into
-//! blocks (`init_blocks`) that the runtime solves in order.
+//! blocks (`init_blocks`) that the runtime solves in order; a block `u = f(known)` is
+//! marked explicit, with its unknowns that take integer values.
 //!
 //! Discrete variables (spec 8.6): a variable assigned in when-clauses keeps its `pre`
 //! value during the initialization (its when-equations are not active then, so they read
@@ -26,7 +27,7 @@ use super::causalize::{SolvedBlock, SortedSystem};
 use super::dae::{Dae, Residual, Role, WhenAction};
 use super::error::{Culprit, StructureError, StructureErrorKind as Kind};
 use super::graph::{Incidence, maximum_matching};
-use super::init_blocks::{InitBlock, init_blocks};
+use super::init_blocks::{InitBlock, explicit_sign, init_blocks};
 use super::unknowns::Unknown;
 use crate::flat::{FlatModel, VarId};
 use crate::symbolic::{ExprId, Node};
@@ -148,9 +149,21 @@ pub fn initialization(
         return Err(over_determined(dae, model, &equations, &unmatched, &free));
     }
     let redundant = unmatched.len();
-    let blocks = init_blocks(&inc, &matching);
+    let mut blocks = init_blocks(&inc, &matching);
     let equations = redundant_last(equations, &unmatched);
     let matched = |i: usize| matching.var_to_eq[i].is_some();
+    let keys: Vec<VarId> = (0..free.len())
+        .filter(|i| matched(*i))
+        .map(|i| free[i])
+        .collect();
+    let context = BlockContext {
+        dae,
+        model,
+        equations: &equations,
+        keys: &keys,
+        deps: &deps,
+    };
+    context.describe(&mut blocks, &mut walk);
     let (solved, defaulted) = (0..states.len()).partition::<Vec<_>, _>(|i| matched(*i));
     Ok(InitSystem {
         equations,
@@ -167,6 +180,58 @@ pub fn initialization(
         redundant,
         blocks,
     })
+}
+
+/// What [`BlockContext::describe`] reads: the initialization's equations (redundant ones
+/// last, as the blocks number them), the unknown of each matched position (a `pre` unknown
+/// keyed `n + v`) and what every variable depends on among them.
+struct BlockContext<'a> {
+    dae: &'a Dae,
+    model: &'a FlatModel,
+    equations: &'a [Residual],
+    keys: &'a [VarId],
+    deps: &'a [BTreeSet<VarId>],
+}
+
+impl BlockContext<'_> {
+    /// Marks each block's integral unknowns, and the blocks that are an assignment
+    /// `u = f(known)` ([`InitBlock::explicit`]).
+    fn describe(&self, blocks: &mut [InitBlock], walk: &mut Walk) {
+        for block in blocks {
+            block.integral = (block.unknowns.iter())
+                .map(|u| self.integral(self.keys[*u as usize]))
+                .collect();
+            if let ([e], [u]) = (&block.equations[..], &block.unknowns[..]) {
+                let key = self.keys[*u as usize];
+                let is_u = |node: &Node| self.is_unknown(node, key);
+                let free_of = |x: ExprId| !walk.dependencies(self.dae, x, self.deps).contains(&key);
+                let residual = self.equations[*e as usize].expr;
+                block.explicit = explicit_sign(&self.dae.graph, residual, is_u, free_of);
+            }
+        }
+    }
+
+    /// Whether the unknown `key` (of variable `v`, or of `pre(v)` keyed `n + v`) is an
+    /// Integer, Boolean or enumeration.
+    fn integral(&self, key: VarId) -> bool {
+        let v = VarId(key.0 % self.dae.roles.len() as u32);
+        use crate::flat::ScalarType as T;
+        let ty = &self.model.variable(v).ty;
+        matches!(ty, T::Integer | T::Boolean | T::Enumeration { .. })
+    }
+
+    /// Whether `node` is the unknown `key`: `v`, also as `pre(v)` for a discrete `v` (one
+    /// unknown, spec 8.6), or `pre(v)` for a `pre` unknown (keyed `n + v`).
+    fn is_unknown(&self, node: &Node, key: VarId) -> bool {
+        let n = self.dae.roles.len() as u32;
+        match *node {
+            Node::Var(v) => v == key,
+            Node::Pre(v) => {
+                key.0 == n + v.0 || (v == key && self.dae.roles[v.0 as usize] == Role::Discrete)
+            }
+            _ => false,
+        }
+    }
 }
 
 /// `equations` with those numbered in `extra` moved to the end, in their order.
