@@ -1,9 +1,11 @@
 //! Evaluating the compiled continuous system at a time and state: reads the compiled model,
 //! writes the slot values (every unknown, every derivative), the relation states (in event
 //! mode) and the delay inputs. Implicit and torn blocks are solved by Newton's method with
-//! the exact Jacobian from the tapes' forward-mode tangents.
+//! the exact Jacobian from the tapes' forward-mode tangents (`newton`).
 
 use nalgebra::{DMatrix, DVector};
+
+mod newton;
 
 use super::compile::CompiledModel;
 use super::delay::Delays;
@@ -139,44 +141,6 @@ impl System {
             outputs: vec![0.0; width],
             output_tangents: vec![0.0; width],
             branch: Vec::new(),
-        }
-    }
-
-    /// Whether every residual of segment `i` (as last evaluated) is within the rounding of
-    /// its tearing values: `|r_i| <= 8 eps sum_j |J_ij| max(|z_j|, nominal_j)`, what moving
-    /// each `z_j` by 8 units in its last place (of its magnitude, or its nominal value near
-    /// zero) can change `r_i` by. Such an iterate cannot be told from the solution in
-    /// floating point, whatever Newton's step says: with two friction elements both stuck
-    /// the loop's Jacobian is singular (its solution is not unique) and the step is
-    /// meaningless, but a residual of 4.4e-16 on torques of order 1 is a solution.
-    fn residuals_at_rounding(&mut self, i: usize, t: f64) -> Result<bool, EvalFailure> {
-        let tear = self.model.segments[i].tear_slots.clone();
-        let r: Vec<f64> = self.outputs[..tear.len()].to_vec();
-        let j = self.block_jacobian(i, t)?;
-        let n = self.n();
-        let size = |s: u32| {
-            let v = self.values[s as usize].abs();
-            v.max(self.model.nominal[s as usize % n])
-        };
-        let sizes: Vec<f64> = tear.iter().map(|&s| size(s)).collect();
-        Ok(r.iter().enumerate().all(|(row, ri)| {
-            let scale: f64 = (0..tear.len()).map(|c| j[(row, c)].abs() * sizes[c]).sum();
-            ri.abs() <= 8.0 * f64::EPSILON * scale
-        }))
-    }
-
-    /// Sets the Boolean, Integer and enumeration tearing values of segment `i` to their
-    /// full Newton step (`before - step`), rounded to integers. Newton leaves them off by
-    /// rounding (a Boolean at 4.5e-13), and a tape reads every nonzero value as true:
-    /// `locked = not startForward` would be false with `startForward` at 4.5e-13. Their
-    /// residuals (`b = relation`) are exact at integers, and a damped step would stop
-    /// them halfway, or (rounded) never let them change.
-    fn round_integral_tears(&mut self, i: usize, before: &[f64], step: &DVector<f64>) {
-        let tear = &self.model.segments[i].tear_slots;
-        for (c, &slot) in tear.iter().enumerate() {
-            if self.integral_tears[i].contains(&slot) {
-                self.values[slot as usize] = (before[c] - step[c]).round();
-            }
         }
     }
 
@@ -367,91 +331,6 @@ impl System {
         Ok(j)
     }
 
-    /// The first residual of the segment last run (of a loop with one tearing variable).
-    pub(super) fn first_residual(&self) -> f64 {
-        self.outputs[0]
-    }
-
-    fn residual_norm(&self, k: usize) -> f64 {
-        self.outputs[..k].iter().fold(0.0, |m, r| {
-            if r.is_nan() {
-                f64::INFINITY
-            } else {
-                m.max(r.abs())
-            }
-        })
-    }
-
-    /// Newton's method on segment `i` with its relations as they are (after the first pass,
-    /// which in event mode sets them from the starting values).
-    pub(super) fn newton_held(&mut self, i: usize, t: f64, mode: Mode) -> Result<(), EvalFailure> {
-        let tear = self.model.segments[i].tear_slots.clone();
-        let k = tear.len();
-        self.run_segment(i, t, mode, None)?;
-        let mut norm = self.residual_norm(k);
-        for _ in 0..60 {
-            if norm == 0.0 {
-                return Ok(());
-            }
-            let j = self.block_jacobian(i, t)?;
-            let r = DVector::from_column_slice(&self.outputs[..k]);
-            let Some(step) = j.lu().solve(&r) else { break };
-            if step.iter().any(|v| !v.is_finite()) {
-                break;
-            }
-            let before: Vec<f64> = tear.iter().map(|s| self.values[*s as usize]).collect();
-            let mut lambda = 1.0;
-            for _ in 0..12 {
-                for (c, s) in tear.iter().enumerate() {
-                    self.values[*s as usize] = before[c] - lambda * step[c];
-                }
-                self.round_integral_tears(i, &before, &step);
-                self.run_segment(i, t, Mode::Continuous, None)?;
-                let new_norm = self.residual_norm(k);
-                // Sufficient decrease: a full step that only mirrors the iterate to the other
-                // side of the root (a square-root law: Newton's 2-cycle) must be damped.
-                if new_norm <= (1.0 - 0.1 * lambda) * norm || new_norm == 0.0 || lambda < 1e-3 {
-                    norm = new_norm;
-                    break;
-                }
-                lambda *= 0.5;
-            }
-            let size = self.relative_step(i, &before, step.as_slice());
-            // Converged when the Newton step itself is below rounding: a damped step that
-            // is tiny only because the line search stalled (at a kink of `min`/`max`,
-            // where the loop's branch ends) is no solution. A full step that cannot lower
-            // the residual although it moves the iterate by less than 1e-8 of its scale
-            // has reached the rounding floor of an ill-conditioned block (a transistor's
-            // 1e-12 F capacitances next to its currents): the solution to that accuracy.
-            let floor = lambda < 1.0 && size <= ROUNDING_FLOOR_STEP;
-            if (size <= 1e-11 || floor) && norm.is_finite() {
-                return Ok(());
-            }
-        }
-        if norm.is_finite() && self.residuals_at_rounding(i, t)? {
-            return Ok(());
-        }
-        if k == 1 && super::fold::bracketed(self, i, t)? {
-            return Ok(());
-        }
-        Err(EvalFailure::Newton {
-            segment: i,
-            equations: self.model.segments[i].equations.clone(),
-            residual: norm,
-        })
-    }
-
-    /// The largest Newton step of segment `i`'s tearing variables relative to their scale
-    /// (their value before the step, at least their nominal value).
-    fn relative_step(&self, i: usize, before: &[f64], step: &[f64]) -> f64 {
-        let tear = &self.model.segments[i].tear_slots;
-        let n = self.n();
-        (tear.iter().enumerate()).fold(0.0, |most, (c, s)| {
-            let scale = before[c].abs().max(self.model.nominal[*s as usize % n]);
-            most.max(step[c].abs() / scale)
-        })
-    }
-
     /// Evaluates the discrete tape (when-conditions, assigned values, asserts).
     pub fn evaluate_discrete(
         &mut self,
@@ -581,9 +460,9 @@ impl System {
             self.tangent_segment(i, t, false, along_time)?;
             let rhs = DVector::from_column_slice(&self.output_tangents[..tear.len()]);
             let j = self.block_jacobian(i, t)?;
-            let dz = j
-                .lu()
-                .solve(&rhs)
+            // A singular loop (two stuck friction elements) moves along its least-norm
+            // solution, as its Newton step does.
+            let dz = newton::newton_step(j, &rhs)
                 .unwrap_or_else(|| DVector::from_element(tear.len(), f64::NAN));
             for (c, s) in tear.iter().enumerate() {
                 self.tangents[*s as usize] = -dz[c];
