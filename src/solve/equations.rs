@@ -1,7 +1,7 @@
 //! The adapter that shows an [`OdeModel`] to diffsol as `OdeEquations`: reads the model
 //! through a shared `RefCell` (the driver borrows it mutably only between solver calls),
 //! counts evaluations and records the first non-finite right-hand side value it sees.
-//! It changes nothing in the model.
+//! It changes nothing in the model, and never evaluates it at a non-finite state.
 //!
 //! The Jacobian comes from the model's exact JVP, coloured with the model's own sparsity
 //! pattern: diffsol's default pattern detection pushes NaN through the JVP, which gives a
@@ -165,7 +165,14 @@ impl<Mo: OdeModel, M: Matrix<T = f64>> NonLinearOp for RhsOp<'_, Mo, M> {
         Counters::bump(&c.rhs);
         let model = self.eqn.model.borrow();
         y.for_each_batch_host([x], |dx, [x], _| {
-            model.rhs(t, x, dx);
+            // A trial state with a NaN or an infinity (from a Newton update of the
+            // integrator) is not the model's to evaluate: its NaN fails the trial, the
+            // integrator shrinks its step, and no block is blamed for it.
+            if x.iter().all(|v| v.is_finite()) {
+                model.rhs(t, x, dx);
+            } else {
+                dx.fill(f64::NAN);
+            }
             c.check_finite(t, x, dx);
         });
     }
@@ -175,7 +182,13 @@ impl<Mo: OdeModel, M: Matrix<T = f64>> NonLinearOpJacobian for RhsOp<'_, Mo, M> 
     fn jac_mul_inplace(&self, x: &M::V, t: f64, v: &M::V, y: &mut M::V) {
         Counters::bump(&self.eqn.counters.jvp);
         let model = self.eqn.model.borrow();
-        y.for_each_batch_host([x, v], |jv, [x, v], _| model.jvp(t, x, v, jv));
+        y.for_each_batch_host([x, v], |jv, [x, v], _| {
+            if x.iter().all(|v| v.is_finite()) {
+                model.jvp(t, x, v, jv);
+            } else {
+                jv.fill(f64::NAN);
+            }
+        });
     }
     fn jacobian_inplace(&self, x: &M::V, t: f64, y: &mut M) {
         Counters::bump(&self.eqn.counters.jac);
