@@ -68,13 +68,47 @@ impl System {
     }
 
     /// Newton's method on segment `i` with its relations as they are (after the first pass,
-    /// which in event mode sets them from the starting values).
+    /// which in event mode sets them from the starting values), from the tearing values it
+    /// has; failing, once more from the branch kept at the last accepted point. A failure
+    /// leaves the tearing values it started from: a failed trial (a step too long) would
+    /// otherwise leave its last iterate where the shorter retry starts.
     pub(in crate::runtime) fn newton_held(
         &mut self,
         i: usize,
         t: f64,
         mode: Mode,
     ) -> Result<(), EvalFailure> {
+        let tear = self.model.segments[i].tear_slots.clone();
+        let start: Vec<f64> = tear.iter().map(|&s| self.values[s as usize]).collect();
+        let Err(failure) = self.newton_iterate(i, t, mode) else {
+            return Ok(());
+        };
+        if let Some(branch) = self.branch_of(i).filter(|b| *b != start) {
+            self.set_tears(i, &branch);
+            if self.newton_iterate(i, t, mode).is_ok() {
+                return Ok(());
+            }
+        }
+        self.set_tears(i, &start);
+        Err(failure)
+    }
+
+    /// The tearing values of segment `i` in the branch kept at the last accepted point.
+    fn branch_of(&self, i: usize) -> Option<Vec<f64>> {
+        let segments = &self.model.segments;
+        let offset: usize = segments[..i].iter().map(|s| s.tear_slots.len()).sum();
+        let k = segments[i].tear_slots.len();
+        self.branch.get(offset..offset + k).map(<[f64]>::to_vec)
+    }
+
+    fn set_tears(&mut self, i: usize, z: &[f64]) {
+        for (&s, &x) in self.model.segments[i].tear_slots.iter().zip(z) {
+            self.values[s as usize] = x;
+        }
+    }
+
+    /// [`System::newton_held`] from the tearing values as they are.
+    fn newton_iterate(&mut self, i: usize, t: f64, mode: Mode) -> Result<(), EvalFailure> {
         let tear = self.model.segments[i].tear_slots.clone();
         let k = tear.len();
         self.run_segment(i, t, mode, None)?;
