@@ -161,7 +161,10 @@ impl<'a> Instantiator<'a> {
             }
         }?;
         if shaped.dims.is_empty() {
-            return shaped.into_scalar();
+            // `phi[m] = f(m)`, `f` with an array output: element `pick` of that output.
+            let scalar = shaped.into_scalar()?;
+            let element = self.array_output_element(&scalar, &m.pick, m.expr.span);
+            return element.or(Some(scalar));
         }
         if shaped.dims != m.dims {
             let kind = super::InstErrorKind::ShapeMismatch {

@@ -3,7 +3,8 @@
 //! `f` declares `output Real cr[order]`. The run time calls a function for one Real, so
 //! each scalar of an output gets a flat function of its own, `f:cr[2]`: a copy of `f` whose
 //! outputs are protected variables and whose one output is set to that scalar after the
-//! algorithm has run. The equation becomes one scalar equation per element.
+//! algorithm has run. The equation becomes one scalar equation per element, and so does
+//! the declaration of an array bound to such a call (`phi[m] = symmetricOrientation(m)`).
 //!
 //! Reads the flat model's functions; adds the copies to them and returns the equations.
 
@@ -107,6 +108,27 @@ impl<'a> Instantiator<'a> {
             return None;
         }
         self.output_pairs(&full, &first, lhs, &args, rhs.span)
+    }
+
+    /// Element `index` of `call`, a call `f(args)` whose first output is an array of rank
+    /// `index.len()`: the call of the copy of `f` that yields that element (the binding
+    /// `parameter Real phi[m] = symmetricOrientation(m)` of each `phi[k]`); `None` for any
+    /// other expression.
+    pub(crate) fn array_output_element(
+        &mut self,
+        call: &FlatExpr,
+        index: &[usize],
+        span: Span,
+    ) -> Option<FlatExpr> {
+        let FlatExpr::Call(full, args) = call else {
+            return None;
+        };
+        let (output, rank) = self.output_ranks(full).into_iter().next()?;
+        if rank == 0 || rank != index.len() {
+            return None;
+        }
+        let name = self.selected_function(full, &output, index, span)?;
+        Some(FlatExpr::Call(name, args.clone()))
     }
 
     /// The call `rhs` translated: one call of a user function, by its flat name.
