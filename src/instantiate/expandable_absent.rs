@@ -73,6 +73,7 @@ impl<'a> Instantiator<'a> {
             .collect();
         self.wiring.sets = ConnectionSets::of(joins);
         self.flat.element_cache.clear();
+        self.flat.record_cache.clear();
     }
 
     /// The flat variables of elements of expandable connectors that no equation or binding

@@ -55,6 +55,7 @@ mod operator_records_lower;
 mod output_selection;
 mod overconstrained;
 mod purity;
+mod record_arrays;
 mod record_values;
 mod records;
 mod redeclare;

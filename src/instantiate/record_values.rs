@@ -31,7 +31,7 @@ impl<'a> Instantiator<'a> {
         locals: &Locals,
     ) -> Option<FlatExpr> {
         if !path.is_empty()
-            && let Some(lowered) = self.operator_fields(e, scope, locals)
+            && let Some(lowered) = self.shared_operator_fields(e, scope, locals)
         {
             return lowered.and_then(|f| self.pick_field(f, path, e.span));
         }
@@ -72,6 +72,29 @@ impl<'a> Instantiator<'a> {
                 None
             }
         }
+    }
+
+    /// [`Self::operator_fields`] of a binding's value, lowered once for all its fields: a
+    /// record bound to a call of a big record function (Spice3's `c2 =
+    /// mos2CalcCalcTempDependenciesRevised(p, m, c1, m_type)`) was inlined again for each of
+    /// its fields. Values under iterators or inside an inlined body are not shared.
+    fn shared_operator_fields(
+        &mut self,
+        e: &'a Expr,
+        scope: Scope,
+        locals: &Locals,
+    ) -> Option<Option<Fields>> {
+        let plain = locals.indices.is_empty() && locals.values.is_empty() && locals.depth == 0;
+        if !plain {
+            return self.operator_fields(e, scope, locals);
+        }
+        let key = (e as *const Expr as usize, scope.instance, scope.class);
+        if let Some(known) = self.flat.record_cache.get(&key) {
+            return known.clone();
+        }
+        let lowered = self.operator_fields(e, scope, locals);
+        self.flat.record_cache.insert(key, lowered.clone());
+        lowered
     }
 
     /// Field `path` of `R(...)`: the argument for its first name (or the field's default),
@@ -263,11 +286,17 @@ impl<'a> Instantiator<'a> {
             ExprKind::Ref(_)
             | ExprKind::If { .. }
             | ExprKind::Binary { .. }
-            | ExprKind::Unary { .. } => true,
+            | ExprKind::Unary { .. }
+            | ExprKind::Array(_)
+            | ExprKind::ArrayComprehension { .. } => true,
             ExprKind::Call {
                 function: CallTarget::Ref(r),
                 ..
-            } => self.calls_record_function(scope, r) || self.record_class(scope, r).is_some(),
+            } => {
+                self.calls_record_function(scope, r)
+                    || self.record_class(scope, r).is_some()
+                    || super::record_arrays::is_fill(r)
+            }
             _ => false,
         }
     }
@@ -275,9 +304,7 @@ impl<'a> Instantiator<'a> {
     /// A scalar field's binding taken from a record value that is not a component.
     pub(crate) fn field_of_value(&mut self, m: &ModValue<'a>) -> Option<FlatExpr> {
         if !m.pick.is_empty() {
-            let what = "an array of records given a record value other than a component";
-            self.unsupported(what, m.expr.span);
-            return None;
+            return self.picked_record_field(m);
         }
         if matches!(m.expr.kind, ExprKind::Ref(_)) {
             let what = "a record component as a record value outside an instance";

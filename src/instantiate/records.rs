@@ -294,6 +294,9 @@ impl<'a> Instantiator<'a> {
             ExprKind::Array(items) => items
                 .first()
                 .is_some_and(|i| self.is_record_expression(i, scope, locals)),
+            ExprKind::ArrayComprehension { body, .. } => {
+                self.is_record_expression(body, scope, locals)
+            }
             ExprKind::If {
                 branches,
                 otherwise,
@@ -334,6 +337,11 @@ impl<'a> Instantiator<'a> {
     ) -> Option<Fields> {
         if let Some(lowered) = self.operator_fields(e, scope, locals) {
             return lowered;
+        }
+        if !matches!(e.kind, ExprKind::Array(_))
+            && let Some(array) = self.record_array_fields(e, scope, locals)
+        {
+            return array;
         }
         match &e.kind {
             ExprKind::Ref(r) => {

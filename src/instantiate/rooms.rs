@@ -5,6 +5,7 @@
 use std::cell::RefCell;
 use std::collections::{BTreeMap, BTreeSet};
 
+use super::records::Fields;
 use super::tree::{Instance, InstanceId};
 use super::{connection_sets, dimensions, equations, expr, inner_outer, overconstrained, stream};
 use crate::flat::{FlatModel, VarId};
@@ -47,6 +48,9 @@ pub(crate) struct FlatRoom {
     /// Array expressions given as the value of a whole array, translated once: by the
     /// expression's address and its scope.
     pub(crate) element_cache: BTreeMap<(usize, Option<InstanceId>, ClassId), Option<expr::Shaped>>,
+    /// Record values of bindings lowered through inlined functions, all fields at once, keyed
+    /// like `element_cache` (`record_values::shared_operator_fields`).
+    pub(crate) record_cache: BTreeMap<(usize, Option<InstanceId>, ClassId), Option<Option<Fields>>>,
 }
 
 /// The `connect` equations and what they become: connection sets and, for overdetermined
