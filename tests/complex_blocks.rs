@@ -2,7 +2,9 @@
 //! array comprehensions (`{if c[k] then conj(u[k]) else u[k] for k in 1:n}`), in `fill`
 //! of a record constructor and of a record component, and with operator arithmetic inside
 //! a comprehension (the polynomial `b(jw)` of ComplexBlocks' TransferFunction), each in a
-//! binding and in an equation, against values computed by hand.
+//! binding and in an equation, against values computed by hand; the MSL's
+//! ShowTransferFunction against its analytic frequency response; and the product of two
+//! arrays of records (`'*'.scalarProduct`, array inputs not inlined yet) refused by name.
 
 #[path = "common/results.rs"]
 mod results;
@@ -96,4 +98,65 @@ fn operator_arithmetic_inside_a_comprehension_evaluates_the_polynomial() {
     follows(&r, "bw[3].re", |_| 3.0);
     follows(&r, "bSum.re", |t| 3.0 - w(t) * w(t));
     follows(&r, "bSum.im", |t| 2.0 * w(t));
+}
+
+#[test]
+fn the_msl_transfer_function_example_follows_the_analytic_frequency_response() {
+    let Some(csv) = binary::msl_simulate_csv(
+        "Modelica.ComplexBlocks.Examples.ShowTransferFunction",
+        "lg_w,dB,phi",
+    ) else {
+        return;
+    };
+    let r = Results::from_csv(&csv);
+    // H(jw) = -m / (m (jw)^2 + d jw + c) with m = 0.2, d = 0.01, c = 0.1.
+    let (m, d, c) = (0.2, 0.01, 0.1);
+    let rows = r
+        .column("lg_w")
+        .into_iter()
+        .zip(r.column("dB"))
+        .zip(r.column("phi"));
+    for ((lg_w, db), phi) in rows {
+        let w = 10f64.powf(lg_w);
+        let (re, im) = (c - m * w * w, d * w);
+        let den = re * re + im * im;
+        // -m / (re + j im) = -m (re - j im) / den.
+        let (h_re, h_im) = (-m * re / den, m * im / den);
+        let want_db = 20.0 * (h_re.hypot(h_im)).log10();
+        let want_phi = h_im.atan2(h_re);
+        assert!(
+            (db - want_db).abs() <= 1e-9 * (1.0 + want_db.abs()),
+            "dB at lg w = {lg_w}: {db} is not {want_db}"
+        );
+        assert!(
+            (phi - want_phi).abs() <= 1e-9,
+            "phi at lg w = {lg_w}: {phi} is not {want_phi}"
+        );
+    }
+    assert!(r.column("lg_w").len() > 100, "the sweep has its rows");
+}
+
+#[test]
+fn a_product_of_two_arrays_of_records_is_refused_by_name() {
+    let Some(root) = msl_root() else { return };
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_hydrosim"))
+        .args([
+            "flatten",
+            "tests/complex_blocks/Arrays.mo",
+            "--model",
+            "Arrays.VectorProduct",
+        ])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .env("MODELICAPATH", root)
+        .output()
+        .expect("hydrosim runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success(),
+        "accepted:\n{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+    // Not `c1.re` of `'*'.multiply` reported unknown (the arrays were taken for records).
+    assert_eq!(binary::error_codes(&stderr), ["E0405"], "{stderr}");
+    assert!(stderr.contains("`*` of an array of records"), "{stderr}");
 }

@@ -70,6 +70,16 @@ impl<'a> Instantiator<'a> {
                 if a.is_none() && b.is_none() {
                     return None;
                 }
+                if (a.is_some() && self.is_record_array(lhs, scope, locals))
+                    || (b.is_some() && self.is_record_array(rhs, scope, locals))
+                {
+                    let what = format!(
+                        "`{}` of an array of records (an operator function with array inputs, \
+                         such as `Complex.'*'.scalarProduct`, inlined)",
+                        op.symbol()
+                    );
+                    return Some(self.not_here(&what, e.span));
+                }
                 Some(self.lower_binary(*op, [lhs, rhs], [a, b], scope, locals, e.span))
             }
             ExprKind::Unary { op, operand } => {

@@ -162,6 +162,35 @@ impl<'a> Instantiator<'a> {
         })
     }
 
+    /// Whether `e` is an array of records: a comprehension, `fill` or array literal of
+    /// them, or a reference to a whole array of record components (`u`, not `u[k]`).
+    pub(crate) fn is_record_array(&self, e: &'a Expr, scope: Scope, locals: &Locals) -> bool {
+        match &e.kind {
+            ExprKind::Array(_) | ExprKind::ArrayComprehension { .. } => true,
+            ExprKind::Call {
+                function: CallTarget::Ref(r),
+                ..
+            } => is_fill(r),
+            ExprKind::Ref(r) if super::operator_records::bound(locals, r).is_none() => {
+                let Some(mut at) = scope.instance else {
+                    return false;
+                };
+                for part in &r.parts {
+                    let found = self.children_named(at, &part.ident.name);
+                    if !found.dims.is_empty() && part.subscripts.is_empty() {
+                        return true;
+                    }
+                    let Some(&next) = found.ids.first() else {
+                        return false;
+                    };
+                    at = next;
+                }
+                false
+            }
+            _ => false,
+        }
+    }
+
     /// The field `m.field` of element `m.pick` of the array of records `m.expr`: a binding
     /// of one field of one element of an array of records.
     pub(crate) fn picked_record_field(

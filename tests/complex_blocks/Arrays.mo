@@ -38,4 +38,12 @@ package Arrays "Arrays of Complex (the MSL's Complex.mo) built by comprehensions
     bw = {b[i]*w^(3 - i)*powerOfJ(3 - i) for i in 1:3};
     bSum = Complex(sum(bw.re), sum(bw.im));
   end Polynomial;
+
+  model VectorProduct "a * b of two arrays of Complex: 'scalarProduct', not inlined yet"
+    Complex a[2] = {Complex(1, 2), Complex(3, 4)};
+    Complex b[2] = {Complex(5, 6), Complex(7, 8)};
+    Complex p;
+  equation
+    p = a * b;
+  end VectorProduct;
 end Arrays;
