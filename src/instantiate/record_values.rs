@@ -5,7 +5,8 @@
 //! `f(...).b.c`); an if-expression becomes one if-expression per field.
 //!
 //! Reads the instance tree, the record and function classes and the expressions; adds
-//! flat functions; records errors.
+//! flat functions; keeps the record values of bindings lowered through inlined functions
+//! (`FlatRoom::record_cache`, one lowering for all their fields); records errors.
 
 use crate::flat::{FlatExpr, FlatFunction};
 use crate::library::ClassId;
