@@ -281,14 +281,18 @@ fn rooted_follows_the_direction_of_the_root_and_a_lone_potential_root_is_the_roo
 }
 
 #[test]
-fn two_roots_no_root_and_loops_are_refused() {
+fn no_root_and_wrong_operators_are_refused_and_a_loop_is_broken() {
     let file = "Overconstrained.mo";
-    assert_eq!(first_code(file, "Overconstrained.TwoRoots"), "E0426");
+    // Two definite roots joined by a connect are two spanning trees (spec 9.4.2): the graph
+    // is valid (tests/overconstrained.rs has the graphs that are not).
+    assert!(!refused(file, "Overconstrained.TwoRoots").contains(&"E0426".to_string()));
     assert_eq!(first_code(file, "Overconstrained.NoRoot"), "E0426");
     assert_eq!(first_code(file, "Overconstrained.NotAnOperator"), "E0402");
     assert_eq!(first_code(file, "Overconstrained.NotAComponent"), "E0423");
-    // A loop needs equalityConstraint, which hydrosim does not apply yet.
-    assert_eq!(first_code(file, "Overconstrained.Loop"), "E0405");
+    // The loop's connect outside the spanning tree gives equalityConstraint (no equation):
+    // two lines of R = 1 in parallel feed the load of R = 4 from V = 10.
+    let r = simulate(file, "Overconstrained.Loop");
+    assert!((r.last("load.p.i") - 10.0 / 4.5).abs() < 1e-9);
 }
 
 // A redeclared component of an extends clause whose modifier reads a parameter declared

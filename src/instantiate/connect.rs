@@ -66,7 +66,13 @@ impl<'a> Instantiator<'a> {
                     self.error(InstErrorKind::NotAConnector { name }, pending.span);
                     continue;
                 }
+                // A connect outside the spanning tree does not equate its overdetermined
+                // components (spec 9.4.2).
+                let broken = self.broken_variables(a, b, pending.span);
                 for (va, vb) in self.matching_leaves(a, b, pending.span) {
+                    if broken.contains(&va) {
+                        continue;
+                    }
                     // Two parameters or constants give no connection equation (spec 9.3).
                     let of = |v| self.flat.model.variable(v).variability;
                     if of(va) <= Variability::Parameter && of(va) == of(vb) {

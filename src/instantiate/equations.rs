@@ -431,7 +431,7 @@ impl<'a> Instantiator<'a> {
                 ))
             }
             (["Connections", "branch" | "root" | "potentialRoot"], _) => {
-                self.connections_equation(function, args, scope, span);
+                self.connections_equation(function, args, scope, locals, span);
                 None
             }
             (["Connections", op], _) => {

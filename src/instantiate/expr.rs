@@ -250,7 +250,7 @@ impl<'a> Instantiator<'a> {
         if let CallTarget::Ref(r) = target
             && let Some(op) = super::overconstrained::operator(r)
         {
-            return self.connections_query(op, args, scope, span);
+            return self.connections_query(op, args, scope, locals, span);
         }
         if name == "homotopy" {
             return self.homotopy(args, scope, locals, span);

@@ -9,7 +9,7 @@ use super::tree::{Instance, InstanceId};
 use super::{connection_sets, dimensions, equations, expr, inner_outer, overconstrained, stream};
 use crate::flat::{FlatModel, VarId};
 use crate::library::ClassId;
-use crate::syntax::ast::Span;
+use crate::syntax::ast::{self, Span};
 
 /// The instance tree: every instance, its flat variable, and what could not be or is not
 /// instantiated.
@@ -33,10 +33,16 @@ pub(crate) struct InstanceTree<'a> {
     /// Components declared `outer`, by enclosing instance: no instances, names that refer
     /// to an `inner` further out.
     pub(crate) outers: BTreeMap<(InstanceId, String), inner_outer::Outer<'a>>,
+    /// Each component's declaration, by enclosing instance and name: one inherited again
+    /// with the same declaration is the same component (spec 7.1.4).
+    pub(crate) declared: DeclaredComponents<'a>,
     /// The names declared `outer` in each class or the classes of its components, for the
     /// order of `inner` components.
     pub(crate) outer_names: RefCell<BTreeMap<ClassId, BTreeSet<String>>>,
 }
+
+type DeclaredComponents<'a> =
+    BTreeMap<(InstanceId, String), (&'a ast::ComponentClause, &'a ast::ComponentDecl)>;
 
 /// The flat model being written: its variables and equations.
 #[derive(Default)]

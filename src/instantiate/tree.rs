@@ -376,8 +376,30 @@ impl<'a> Instantiator<'a> {
             {
                 continue;
             }
+            if self.inherited_again(id, clause, decl) {
+                continue;
+            }
             self.component(id, class, clause, decl, merged);
         }
+    }
+
+    /// Whether `decl` repeats, word for word, a component `id` already has from another
+    /// class of its extends tree (TwoPin and its base both declaring `omega`): one component.
+    fn inherited_again(
+        &mut self,
+        id: InstanceId,
+        clause: &'a ComponentClause,
+        decl: &'a ComponentDecl,
+    ) -> bool {
+        let key = (id, decl.name.name.to_string());
+        if let Some((c, d)) = self.tree.declared.get(&key) {
+            return c.type_name == clause.type_name
+                && c.prefix == clause.prefix
+                && c.subscripts == clause.subscripts
+                && *d == decl;
+        }
+        self.tree.declared.insert(key, (clause, decl));
+        false
     }
 
     /// A component replaced by `redeclare Type name(...)`: the new type and modifiers, looked

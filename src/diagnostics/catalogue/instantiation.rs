@@ -127,18 +127,23 @@ pub const ENTRIES: &[Explanation] = &[
         title: "wrong graph of overdetermined connectors",
         explanation: "Connectors holding an overdetermined type or record (one that declares \
                       `equalityConstraint`, such as a reference angle or an orientation) form a \
-                      graph: `connect` and `Connections.branch` are its edges. Each connected part \
-                      needs exactly one root: one `Connections.root`, or one or more \
-                      `Connections.potentialRoot` of which the lowest priority is taken (spec \
-                      9.4). `Connections.rooted(a)` needs `a` in a `Connections.branch`.",
+                      graph: `connect` is an optional edge, `Connections.branch` a required one. \
+                      Each connected part needs a root: its `Connections.root`s, else the \
+                      `Connections.potentialRoot` of lowest priority (spec 9.4); a part that \
+                      reaches a connector of the model itself may get its root from outside. \
+                      From the roots a spanning tree is grown; a `connect` left out of it gives \
+                      `equalityConstraint` in place of equal records. There is no such tree when \
+                      two definite roots are joined by branches alone or branches close a loop. \
+                      `Connections.rooted(a)` needs `a` in a `Connections.branch`.",
         example: "model A\n  type Angle\n    extends Real;\n    function equalityConstraint\n      \
                   input Angle a;\n      input Angle b;\n      output Real residue[0];\n    \
                   algorithm\n    end equalityConstraint;\n  end Angle;\n  connector Plug\n    \
-                  Real v;\n    flow Real i;\n    Angle theta;\n  end Plug;\n  model Source\n    \
-                  Plug p;\n  equation\n    Connections.root(p.theta);\n    p.theta = 0;\n    \
-                  p.v = 1;\n  end Source;\n  Source s1;\n  Source s2;\nequation\n  \
-                  connect(s1.p, s2.p);\nend A;\n",
-        fix: "Keep one `Connections.root` per connected set; make the others `potentialRoot`.",
+                  Real v;\n    flow Real i;\n    Angle theta;\n  end Plug;\n  model Line\n    \
+                  Plug a;\n    Plug b;\n  equation\n    Connections.branch(a.theta, b.theta);\n    \
+                  a.theta = b.theta;\n    a.v = b.v;\n    a.i + b.i = 0;\n  end Line;\n  \
+                  Line line;\nend A;\n",
+        fix: "Give each connected set a root: `Connections.root` where the record is set (a \
+              source), `Connections.potentialRoot` where it may be (a ground).",
     },
     Explanation {
         code: "E0427",
