@@ -3,7 +3,8 @@
 //! Modelica.Electrical.QuasiStatic; their currents are checked against the analytic complex
 //! phasor solution, and the graphs that have no spanning tree are refused with E0426.
 
-use hydrosim::pipeline::SimulateOptions;
+use hydrosim::diagnostics::Report;
+use hydrosim::pipeline::{LibraryOptions, SimulateOptions};
 
 #[path = "common/results.rs"]
 mod results;
@@ -108,5 +109,26 @@ fn graphs_without_a_spanning_tree_are_refused() {
     for model in ["DoubleRootCircuit", "BranchLoopCircuit", "Closed"] {
         let codes = refused("Phasors.mo", &format!("Phasors.{model}"));
         assert!(codes.contains(&"E0426".to_string()), "{model}: {codes:?}");
+    }
+}
+
+#[test]
+fn a_component_alone_is_balanced_with_its_rootless_tree_rooted_from_outside() {
+    // A two-pin's reference angles form a spanning tree without a root, which a model using
+    // it roots: the balance counts that tree's record as given (spec 4.8), so the component
+    // is balanced and no E0426 is raised for a set that reaches its own connectors.
+    for model in ["Resistor", "Inductor", "Capacitor", "Source", "Ground"] {
+        let mut report = Report::new();
+        let class = format!("Phasors.{model}");
+        let flat = report.flatten(
+            &path("Phasors.mo"),
+            Some(&class),
+            &LibraryOptions::default(),
+        );
+        assert!(
+            flat.is_some() && !report.has_errors(),
+            "{model}: {}",
+            report.render()
+        );
     }
 }

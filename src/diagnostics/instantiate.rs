@@ -221,8 +221,9 @@ fn structure_words(kind: &K) -> Words {
         K::Overconstrained { what } => Words::new(format!("overdetermined connectors: {what}"))
             .label("here")
             .note(
-                "each connected set of overdetermined connectors needs exactly one root: one \
-                 `Connections.root`, or `Connections.potentialRoot`s to choose from (spec 9.4)",
+                "each connected set of overdetermined connectors needs a root, its \
+                 `Connections.root`s or else a `Connections.potentialRoot`, and a spanning tree \
+                 from the roots that holds every `Connections.branch` (spec 9.4)",
             ),
         _ => unreachable!("instantiate_diagnostic sends only structure errors here"),
     }

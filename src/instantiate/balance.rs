@@ -60,7 +60,8 @@ impl<'a> Instantiator<'a> {
             .equations
             .iter()
             .map(|e| count(&e.kind))
-            .sum();
+            .sum::<usize>()
+            + self.rootless_tree_equations();
         if equations == unknowns {
             return;
         }

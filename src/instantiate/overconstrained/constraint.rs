@@ -50,7 +50,7 @@ impl<'a> Instantiator<'a> {
     }
 
     /// Whether the `equalityConstraint` of `class` declares its output of size 0.
-    fn empty_residue(&self, class: ClassId) -> bool {
+    pub(super) fn empty_residue(&self, class: ClassId) -> bool {
         let Some(def) = self
             .lookup
             .member(class, "equalityConstraint")

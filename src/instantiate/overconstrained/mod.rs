@@ -46,6 +46,10 @@ pub(crate) struct Graph {
     /// `connect` edges not in the spanning forest: both nodes (in written order) and the
     /// start of the `connect`'s span.
     broken: BTreeSet<(InstanceId, InstanceId, u32, u32)>,
+    /// Equations the balance counts for the spanning trees without a root (spec 4.8: the
+    /// size of the record less that of its `equalityConstraint`'s residue, each), which a
+    /// model using this one as a component will root.
+    rootless: usize,
 }
 
 impl Graph {
@@ -109,6 +113,11 @@ impl<'a> Instantiator<'a> {
             .graph
             .as_ref()
             .is_some_and(|g| g.is_broken(a, b, span))
+    }
+
+    /// The equations the balance counts for rootless spanning trees (0 with no graph).
+    pub(crate) fn rootless_tree_equations(&self) -> usize {
+        self.wiring.graph.as_ref().map_or(0, |g| g.rootless)
     }
 
     fn overconstrained_error(&mut self, what: String, span: Span) {

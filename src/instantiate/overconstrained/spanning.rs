@@ -51,6 +51,9 @@ impl<'a> Instantiator<'a> {
             done.extend(members.iter().copied());
             let roots = self.pick_roots(&members, &edges, &clusters);
             graph.roots.extend(roots.iter().copied());
+            if roots.is_empty() {
+                graph.rootless += self.rootless_size(start);
+            }
             let starts = if roots.is_empty() { vec![start] } else { roots };
             forest.grow(&starts);
         }
@@ -132,6 +135,24 @@ impl<'a> Instantiator<'a> {
             self.overconstrained_error(what, self.instance(first).span);
         }
         Vec::new()
+    }
+
+    /// The scalars of the overdetermined record or type at `node` less its residue's: its
+    /// scalars when the residue has size 0, else 0 (a larger residue is not counted yet).
+    fn rootless_size(&self, node: InstanceId) -> usize {
+        let Some(parent) = self.instance(node).parent else {
+            return 0;
+        };
+        let name = &self.instance(node).name;
+        let declared = name.split('[').next().unwrap_or(name);
+        let class = self
+            .overdetermined_children(parent)
+            .into_iter()
+            .find(|(n, _)| n == declared);
+        match class {
+            Some((_, c)) if self.empty_residue(c) => self.leaves(node, "").len(),
+            _ => 0,
+        }
     }
 
     /// Whether `id` is inside a connector of the top-level model (which a model using this
