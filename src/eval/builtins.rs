@@ -83,6 +83,11 @@ impl Machine<'_> {
         args: &FunctionArgs,
         span: Span,
     ) -> Option<Result<Value, EvalError>> {
+        if name == "cardinality"
+            && let Some(found) = self.cardinality(args)
+        {
+            return Some(found);
+        }
         if NOT_CONSTANT.contains(&name) {
             let what = name.to_string();
             return Some(Err(EvalError::new(
@@ -91,6 +96,27 @@ impl Machine<'_> {
             )));
         }
         is_builtin(name).then(|| self.builtin_call(name, args, span))
+    }
+
+    /// `cardinality(c)` as the environment counts it, `c`'s subscripts evaluated.
+    fn cardinality(&mut self, args: &FunctionArgs) -> Option<Result<Value, EvalError>> {
+        let [FunctionArg::Expr(arg)] = args.positional.as_slice() else {
+            return None;
+        };
+        let ExprKind::Ref(r) = &arg.kind else {
+            return None;
+        };
+        let mut r = r.clone();
+        for sub in r.parts.iter_mut().flat_map(|p| p.subscripts.iter_mut()) {
+            if let crate::syntax::ast::Subscript::Expr(e) = sub {
+                match self.eval(e) {
+                    Ok(Value::Integer(i)) if i >= 0 => e.kind = ExprKind::Integer(i.to_string()),
+                    Ok(_) => return None,
+                    Err(error) => return Some(Err(error)),
+                }
+            }
+        }
+        self.env.cardinality(self.scope, &r)
     }
 
     fn builtin_call(

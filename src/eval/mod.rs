@@ -97,6 +97,17 @@ pub trait Env {
         let _ = (scope, name);
         None
     }
+
+    /// `cardinality(c)` written in `scope` (spec 3.7.4.3), `c`'s subscripts given as
+    /// literals: how many connect equations name connector `c`. Default: unknown.
+    fn cardinality(
+        &self,
+        scope: ScopeId,
+        connector: &ComponentRef,
+    ) -> Option<Result<Value, EvalError>> {
+        let _ = (scope, connector);
+        None
+    }
 }
 
 /// Evaluates `expr`, its names looked up from `scope`.

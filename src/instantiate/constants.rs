@@ -44,7 +44,8 @@ impl<'a> Instantiator<'a> {
         let names: Vec<&str> = r.parts.iter().map(|p| p.ident.name.as_str()).collect();
         let (last, packages) = names.split_last()?;
         let class = if packages.is_empty() {
-            self.constant_owner(scope.class, last)?
+            self.context_constant_owner(scope.instance, scope.class, last)
+                .or_else(|| self.constant_owner(scope.class, last))?
         } else {
             let name = r.as_name(packages.len());
             match self.class_in_scope(scope.instance, scope.class, &name)? {
@@ -99,7 +100,9 @@ impl<'a> Instantiator<'a> {
         }
         let (last, packages) = r.parts.split_last()?;
         let owner = if packages.is_empty() {
-            self.constant_owner(class, &last.ident.name)?
+            let name = &last.ident.name;
+            self.context_constant_owner(instance, class, name)
+                .or_else(|| self.constant_owner(class, name))?
         } else {
             match self.class_in_scope(instance, class, &r.as_name(packages.len()))? {
                 TypeRef::Class(c) => c,
@@ -207,6 +210,11 @@ impl<'a> Instantiator<'a> {
         if let Some(binding) = constant_binding(def, name) {
             return Some((class, binding));
         }
+        // `extends PartialMedium(final singleState = true)`: a modifier of an extends
+        // clause (or of a short class) gives the inherited constant its value here.
+        if let Some(binding) = inherited_modifier_binding(def, name) {
+            return Some((class, binding));
+        }
         if depth > 32 {
             return None;
         }
@@ -288,6 +296,47 @@ fn constant_binding<'d>(def: &'d crate::syntax::ast::ClassDef, name: &str) -> Op
         }
     }
     None
+}
+
+/// The value `name = e` that a modifier of one of the class's extends clauses, of its
+/// short definition `P = Q(name = e)` or of its class extends gives an inherited element.
+fn inherited_modifier_binding<'d>(
+    def: &'d crate::syntax::ast::ClassDef,
+    name: &str,
+) -> Option<&'d Expr> {
+    use crate::syntax::ast::ClassBody;
+    let own = match &def.body {
+        ClassBody::Short { modification, .. } | ClassBody::Extends { modification, .. } => {
+            modification.as_ref()
+        }
+        _ => None,
+    };
+    let clauses = elements(def)
+        .into_iter()
+        .filter_map(|(e, _)| match &e.kind {
+            ElementKind::Extends(x) => x.modification.as_ref(),
+            _ => None,
+        });
+    own.into_iter()
+        .chain(clauses)
+        .find_map(|m| modifier_binding(m, name))
+}
+
+/// The binding of `name = e` among a class modification's arguments.
+fn modifier_binding<'d>(
+    m: &'d crate::syntax::ast::ClassModification,
+    name: &str,
+) -> Option<&'d Expr> {
+    use crate::syntax::ast::{Argument, ModificationValue};
+    m.arguments.iter().find_map(|a| match a {
+        Argument::Modify(x) if x.name.parts.len() == 1 && x.name.parts[0].name == name => {
+            match &x.modification.as_ref()?.binding.as_ref()?.value {
+                ModificationValue::Expr(e) => Some(e),
+                _ => None,
+            }
+        }
+        _ => None,
+    })
 }
 
 /// The predefined enumeration types (spec 4.9.7 `StateSelect`, 8.3.7 `AssertionLevel`)

@@ -167,6 +167,12 @@ impl<'a> Instantiator<'a> {
             description: d.description.to_string(),
             span: d.decl.span,
             declared_in: Some(d.class),
+            package: match d.kind {
+                InstanceKind::Composite { .. } => {
+                    self.type_package(d.parent, d.class, &d.clause.type_name)
+                }
+                InstanceKind::Scalar(_) => None,
+            },
         };
         match d.kind {
             InstanceKind::Scalar(_) => {

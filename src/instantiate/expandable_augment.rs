@@ -374,6 +374,7 @@ impl<'a> Instantiator<'a> {
             description: s.description,
             span,
             declared_in,
+            package: s.package,
         });
         for child in s.children {
             let child_name = self.instance(child).name.clone();

@@ -258,6 +258,9 @@ impl<'a> Instantiator<'a> {
         if name == "getInstanceName" && args.positional.is_empty() && args.named.is_empty() {
             return Some(Shaped::scalar(self.instance_name(scope.instance)));
         }
+        if name == "cardinality" {
+            return self.cardinality_call(args, scope, locals, span);
+        }
         if name == "inStream" || name == "actualStream" {
             return self.stream_operator(&name, args, scope, locals, span);
         }

@@ -19,6 +19,7 @@ mod algorithm;
 mod array_functions;
 mod balance;
 mod call_args;
+mod cardinality;
 mod class_extends;
 mod conditional;
 mod connect;
@@ -54,6 +55,7 @@ mod operator_records_inline;
 mod operator_records_lower;
 mod output_selection;
 mod overconstrained;
+mod package_context;
 mod purity;
 mod record_values;
 mod records;
@@ -184,6 +186,7 @@ impl<'a> Instantiator<'a> {
             description: String::new(),
             span,
             declared_in: None,
+            package: None,
         });
         self.fill(root, class, Modifier::default(), &mut Vec::new());
         self.augment_expandable_connectors();

@@ -65,6 +65,10 @@ pub struct Instance<'a> {
     pub span: Span,
     /// The class whose declaration created this instance (None for the top level).
     pub declared_in: Option<ClassId>,
+    /// The package its class was found in (`Medium.BaseProperties` with `Medium = Water`:
+    /// `Water`), whose members names written in the class's package mean
+    /// (`package_context`).
+    pub package: Option<ClassId>,
 }
 
 /// A replaceable class redeclared for an instance: the class used instead, and the

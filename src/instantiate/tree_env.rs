@@ -238,6 +238,22 @@ impl TreeEnv<'_, '_> {
 }
 
 impl Env for TreeEnv<'_, '_> {
+    fn cardinality(
+        &self,
+        scope: ScopeId,
+        connector: &ComponentRef,
+    ) -> Option<Result<Value, EvalError>> {
+        let instance = self.scope_of(scope).0?;
+        let path = super::cardinality::literal_path(connector)?;
+        if !self.inst.names_connector(instance, &path) {
+            return None;
+        }
+        Some(match self.inst.cardinality_of(instance, &path) {
+            Ok(n) => Ok(Value::Integer(n)),
+            Err(what) => Err(not_constant(&what, connector.span)),
+        })
+    }
+
     fn variable(&self, scope: ScopeId, name: &ComponentRef) -> Result<Option<Value>, EvalError> {
         if let [only] = name.parts.as_slice()
             && let Some(i) = self

@@ -32,6 +32,7 @@ impl<'a> Instantiator<'a> {
                 .find(|o| o.name == first)
                 .map(|o| o.class)
         });
+        let replaced = replaced.or_else(|| self.context_class(instance, class, first));
         let Some(mut at) = replaced.filter(|_| !name.global) else {
             return self.lookup.class(Some(class), name);
         };
