@@ -186,7 +186,7 @@ impl<'a> Instantiator<'a> {
             description: String::new(),
             span,
             declared_in: None,
-            package: None,
+            package: self.library.class(class).parent,
         });
         self.fill(root, class, Modifier::default(), &mut Vec::new());
         self.augment_expandable_connectors();
