@@ -33,9 +33,7 @@ impl<'a> Instantiator<'a> {
         class: ClassId,
         type_name: &Name,
     ) -> Option<ClassId> {
-        let Some((_, prefix)) = type_name.parts.split_last() else {
-            return None;
-        };
+        let (_, prefix) = type_name.parts.split_last()?;
         if prefix.is_empty() {
             return self.context_package(Some(parent), class);
         }
@@ -71,8 +69,7 @@ impl<'a> Instantiator<'a> {
         class: ClassId,
         ident: &str,
     ) -> Option<ClassId> {
-        let package = self.context_package(instance, class)?;
-        let enclosing = self.library.class(class).parent?;
+        let (package, enclosing) = self.derived_context(instance, class)?;
         if self.lookup.member(class, ident).is_some()
             || self.lookup.member(enclosing, ident).is_none()
         {
@@ -90,14 +87,26 @@ impl<'a> Instantiator<'a> {
         class: ClassId,
         name: &str,
     ) -> Option<ClassId> {
-        let package = self.context_package(instance, class)?;
-        let enclosing = self.library.class(class).parent?;
+        let (package, enclosing) = self.derived_context(instance, class)?;
         if self.declared_element(class, name, 0).is_some()
             || self.declared_element(enclosing, name, 0).is_none()
         {
             return None;
         }
         Some(package)
+    }
+
+    /// The context package and the enclosing class of `class` when the package is not that
+    /// class itself but extends it: only then does a name mean something else than the
+    /// normal lookup finds (which also checks that no protected class is reached, E0422).
+    fn derived_context(
+        &self,
+        instance: Option<InstanceId>,
+        class: ClassId,
+    ) -> Option<(ClassId, ClassId)> {
+        let package = self.context_package(instance, class)?;
+        let enclosing = self.library.class(class).parent?;
+        (package != enclosing).then_some((package, enclosing))
     }
 
     /// Whether `class` extends `base`, directly or through its bases.
