@@ -481,24 +481,35 @@ impl System {
     /// The residuals of the initial equations at the values last evaluated.
     pub fn initial_residuals(&mut self, t: f64, out: &mut [f64]) -> Result<(), EvalFailure> {
         let System { model, values, .. } = self;
-        let tape = &model.initial;
-        let mut scratch = tape.scratch();
-        let mut relations = vec![false; tape.relations().len()];
-        let samples = vec![false; tape.samples().len()];
-        let mut delay = |_: u32, input: f64, _: f64| input;
-        let mut call = |f: u32, a: &[f64]| model.functions.call(f, a);
-        let mut ctx = Ctx::new(
-            t,
-            Mode::Event,
-            &mut relations,
-            &samples,
-            &mut delay,
-            &mut call,
-        )
-        .with_phase(true, false);
-        tape.eval(&mut scratch, values, out, &mut ctx)
-            .map_err(|e| EvalFailure::Internal(e.to_string()))
+        run_at_initialization(&model.initial, &model.functions, values, t, out)
     }
+}
+
+/// Runs `tape` over `values` as the initialization does: event mode, `initial()` true, no
+/// sample active, a delay passing its input through.
+pub(super) fn run_at_initialization(
+    tape: &Tape,
+    functions: &crate::flat::Functions,
+    values: &mut [f64],
+    t: f64,
+    out: &mut [f64],
+) -> Result<(), EvalFailure> {
+    let mut scratch = tape.scratch();
+    let mut relations = vec![false; tape.relations().len()];
+    let samples = vec![false; tape.samples().len()];
+    let mut delay = |_: u32, input: f64, _: f64| input;
+    let mut call = |f: u32, a: &[f64]| functions.call(f, a);
+    let mut ctx = Ctx::new(
+        t,
+        Mode::Event,
+        &mut relations,
+        &samples,
+        &mut delay,
+        &mut call,
+    )
+    .with_phase(true, false);
+    tape.eval(&mut scratch, values, out, &mut ctx)
+        .map_err(|e| EvalFailure::Internal(e.to_string()))
 }
 
 /// Per segment, its tearing slots that hold a Boolean, Integer or enumeration.

@@ -5,9 +5,9 @@
 //! values are fixed once the initialization is solved: [`SampleTimes`] computes them then.
 //! Without it such a sample never fires (its instants would be NaN).
 
-use super::system::{EvalFailure, System};
+use super::system::{EvalFailure, System, run_at_initialization};
 use crate::structure::Dae;
-use crate::symbolic::{Ctx, ExprId, Mode, Step, Tape, TapeError};
+use crate::symbolic::{ExprId, Step, Tape, TapeError};
 
 /// The delays' and samples' times, where constant.
 pub(super) struct Timing {
@@ -97,36 +97,12 @@ impl System {
             return Ok(());
         };
         let mut out = vec![0.0; 2 * times.targets.len()];
-        let result = self.run_sample_times(&times.tape, t, &mut out);
+        let System { model, values, .. } = &mut *self;
+        let result = run_at_initialization(&times.tape, &model.functions, values, t, &mut out);
         for (j, &(tape, k)) in times.targets.iter().enumerate() {
             self.model.samples[tape][k] = (out[2 * j], out[2 * j + 1]);
         }
         self.model.sample_times = Some(times);
         result
-    }
-
-    fn run_sample_times(
-        &mut self,
-        tape: &Tape,
-        t: f64,
-        out: &mut [f64],
-    ) -> Result<(), EvalFailure> {
-        let System { model, values, .. } = self;
-        let mut scratch = tape.scratch();
-        let mut relations = vec![false; tape.relations().len()];
-        let samples = vec![false; tape.samples().len()];
-        let mut delay = |_: u32, input: f64, _: f64| input;
-        let mut call = |f: u32, a: &[f64]| model.functions.call(f, a);
-        let mut ctx = Ctx::new(
-            t,
-            Mode::Event,
-            &mut relations,
-            &samples,
-            &mut delay,
-            &mut call,
-        )
-        .with_phase(true, false);
-        tape.eval(&mut scratch, values, out, &mut ctx)
-            .map_err(|e| EvalFailure::Internal(e.to_string()))
     }
 }
