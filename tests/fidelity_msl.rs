@@ -341,7 +341,7 @@ fn the_differential_amplifier_follows_its_circuit_equations() {
     // a tearing variable that starts at 0 (residual inf at t = 0).
     let Some(root) = msl_root() else { return };
     let class = "Modelica.Electrical.Analog.Examples.OpAmps.DifferentialAmplifier";
-    let vars = "voltageSensor.v,sourceVoltage1.v,sourceVoltage2.v";
+    let vars = "voltageSensor.v,sourceVoltage1.v,sourceVoltage2.v,rootMeanSquare.y";
     let r = results(&root, class, vars);
     assert_eq!(*r.time().last().unwrap(), 0.2);
     // Unsaturated, the circuit is linear: node a (in_n) between R1 = 100k from v1 and
@@ -376,4 +376,34 @@ fn the_differential_amplifier_follows_its_circuit_equations() {
             "{got} V against {want} V"
         );
     }
+    rms_of_the_last_period(&r);
+}
+
+/// RootMeanSquare (Blocks.Math.Mean of u^2, sampled every period from `t0 = time` set by
+/// an initial equation): its output at the end is the RMS of the sensor's voltage over the
+/// last period, integrated here by the trapezoid rule on the output grid. It stayed 0
+/// while a sample whose start the initialization computes never fired.
+fn rms_of_the_last_period(r: &Results) {
+    let (t, v, y) = (
+        r.time(),
+        r.column("voltageSensor.v"),
+        r.column("rootMeanSquare.y"),
+    );
+    let first = (1..t.len())
+        .find(|&i| y[i] != y[i - 1])
+        .expect("the RMS output changes");
+    let period = t[first];
+    let end = *t.last().unwrap();
+    let mut integral = 0.0;
+    for i in 1..t.len() {
+        if t[i - 1] >= end - period - 1e-12 && t[i] > t[i - 1] {
+            integral += (t[i] - t[i - 1]) * (v[i] * v[i] + v[i - 1] * v[i - 1]) / 2.0;
+        }
+    }
+    let rms = (integral / period).sqrt();
+    let got = *y.last().unwrap();
+    assert!(
+        (got - rms).abs() <= 1e-4 * rms,
+        "RMS {got} against {rms} over the last period"
+    );
 }
