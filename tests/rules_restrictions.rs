@@ -1,4 +1,5 @@
-//! The restrictions on blocks' connectors and enumeration literals (E0498, E0499, checked
+//! `break` only in loops (E0468), the restrictions on blocks' connectors and enumeration
+//! literals (E0498, E0499, checked
 //! when instantiating) and the variability and state-selection rules the structural
 //! analysis checks (E0511, E0512, at `simulate`): for each an invalid model refused with its
 //! code as the first error, and a valid twin as close to it as the rule allows that is
@@ -65,6 +66,23 @@ fn a_blocks_connector_inside_a_model_is_checked_too() {
         )
     };
     twins("E0498", &text(""), &text("input "));
+}
+
+#[test]
+fn break_is_only_inside_a_loop() {
+    let model = |body: &str| format!("model A\n  Real x;\nalgorithm\n  x := 0;\n{body}end A;\n");
+    let inside = "  for i in 1:3 loop\n    if time > 0.5 then\n      break;\n    end if;\n    \
+                  x := x + 1;\n  end for;\n";
+    let outside = "  if time > 0.5 then\n    break;\n  end if;\n  x := x + 1;\n";
+    twins("E0468", &model(outside), &model(inside));
+    // in a function the model calls, where it would end the function like `return`
+    let function = |statement: &str| {
+        format!(
+            "model A\n  function f\n    input Real u;\n    output Real y;\n  algorithm\n    \
+             y := u;\n    {statement}\n    y := 2 * u;\n  end f;\n  Real x = f(time);\nend A;\n"
+        )
+    };
+    twins("E0468", &function("break;"), &function("return;"));
 }
 
 #[test]

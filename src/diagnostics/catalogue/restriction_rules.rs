@@ -1,11 +1,25 @@
-//! Catalogue entries of the restrictions on blocks' connectors and on enumeration literals
-//! (E0498-E0499, src/instantiate/rules/block_connectors.rs and rules/classes.rs), and of the
+//! Catalogue entries of `break` outside a loop (E0468, src/instantiate/rules/break_statements.rs),
+//! the restrictions on blocks' connectors and on enumeration literals (E0498-E0499,
+//! src/instantiate/rules/block_connectors.rs and rules/classes.rs), and of the
 //! variability and state-selection rules the structural analysis checks (E0511-E0512,
 //! src/structure/lower.rs and analyse.rs).
 
 use super::Explanation;
 
 pub const ENTRIES: &[Explanation] = &[
+    Explanation {
+        code: "E0468",
+        title: "break outside a loop",
+        explanation: "`break` leaves the innermost `for` or `while` loop that encloses it \
+                      (spec 11.2.7); outside a loop it has no meaning. In a function it is \
+                      not a `return`: a function ends early with `return`. Checked in the \
+                      algorithms of the model's classes and of the functions its equations \
+                      call.",
+        example: "model A\n  Real x;\nalgorithm\n  x := 1;\n  if time > 0.5 then\n    \
+                  break;\n  end if;\nend A;\n",
+        fix: "Put the `break` inside the loop it should leave, or use `return` to end a \
+              function.",
+    },
     Explanation {
         code: "E0498",
         title: "a variable of a block's connector with neither input nor output",

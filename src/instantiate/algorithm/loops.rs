@@ -69,7 +69,9 @@ impl<'a> Instantiator<'a> {
         state: &mut State,
     ) -> Option<()> {
         if state.loops == 0 {
-            self.unsupported("`break` outside a for-loop", span);
+            // E0468, reported by the rules (rules/break_statements.rs), which see every
+            // algorithm of the instantiated classes
+            let _ = span;
             return None;
         }
         state.broken = Some(boolean(true));

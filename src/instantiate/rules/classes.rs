@@ -79,6 +79,7 @@ impl<'a> Instantiator<'a> {
     fn restricted_class(&mut self, class: ClassId, def: &'a ClassDef) {
         let name = self.library.full_name(class);
         self.record_restrictions(&name, def);
+        self.break_rules(&name, def);
         if let Some(c) = def.composition()
             && is_record_like(def.kind)
         {

@@ -7,6 +7,7 @@
 //! the equations and connection sets are made; adds errors and changes nothing else.
 
 mod block_connectors;
+mod break_statements;
 mod call_bounds;
 mod classes;
 mod connections;
@@ -93,6 +94,8 @@ pub enum Rule {
     BlockConnectorDirection,
     /// An enumeration literal named like an attribute of the type (`start`, ...).
     LiteralNamedLikeAttribute,
+    /// `break` outside a `for` or `while` loop.
+    BreakOutsideLoop,
 }
 
 impl Rule {
@@ -133,6 +136,7 @@ impl Rule {
             Rule::CallBoundVariable => "E0439",
             Rule::BlockConnectorDirection => "E0498",
             Rule::LiteralNamedLikeAttribute => "E0499",
+            Rule::BreakOutsideLoop => "E0468",
         }
     }
 
@@ -220,6 +224,10 @@ impl Rule {
                 "every variable of a public connector of a block is an `input` or an `output`: \
                  blocks connect by block-diagram semantics (spec 4.7)"
             }
+            Rule::BreakOutsideLoop => {
+                "`break` leaves the innermost enclosing `for` or `while` loop: it is only \
+                 allowed inside one (spec 11.2.7)"
+            }
             Rule::LiteralNamedLikeAttribute => {
                 "the literals of an enumeration are not named `quantity`, `min`, `max`, \
                  `start` or `fixed`, the attributes of the type (spec 4.9.5)"
@@ -276,6 +284,7 @@ impl<'a> Instantiator<'a> {
         self.call_bound_rules();
         self.connection_rules();
         self.block_connector_rules();
+        self.function_break_rules();
     }
 
     /// Records that `rule` is broken at `span`; `message` says by what.
