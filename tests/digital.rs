@@ -129,12 +129,17 @@ fn the_event_iteration_after_the_initialization_sees_initial_false() {
     // The initialization gives g = pre(aux) = 0; the event iteration after it (pre(aux) =
     // aux = 5, initial() false) changes g, so `change(g) and not initial()` acts once, and
     // `not initial()` becomes true once; `initial()` acts in the initialization only.
-    let r = try_run_text(AFTER_INIT, "AfterInit", &stop_at(1.0)).unwrap_or_else(|e| panic!("{e}"));
-    for t in [0.0, 0.5, 1.0] {
-        assert_eq!(at(&r, "g", t), 5.0, "g at {t}");
-        assert_eq!(at(&r, "n", t), 1.0, "n at {t}");
-        assert_eq!(at(&r, "m", t), 1.0, "m at {t}");
-        assert_eq!(at(&r, "p", t), 1.0, "p at {t}");
+    // With `aux = 5` the equation is a constant alias, which must not replace pre(aux)
+    // by 5: its fixed start 0 is pre(aux) at the initialization.
+    let constant = AFTER_INIT.replace("aux = if time < 100 then 5 else 6;", "aux = 5;");
+    for text in [AFTER_INIT, constant.as_str()] {
+        let r = try_run_text(text, "AfterInit", &stop_at(1.0)).unwrap_or_else(|e| panic!("{e}"));
+        for t in [0.0, 0.5, 1.0] {
+            assert_eq!(at(&r, "g", t), 5.0, "g at {t}");
+            assert_eq!(at(&r, "n", t), 1.0, "n at {t}");
+            assert_eq!(at(&r, "m", t), 1.0, "m at {t}");
+            assert_eq!(at(&r, "p", t), 1.0, "p at {t}");
+        }
     }
 }
 

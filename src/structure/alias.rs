@@ -96,7 +96,11 @@ pub fn eliminate_aliases(dae: &mut Dae, model: &FlatModel) -> Result<Vec<Alias>,
             {
                 join(&mut groups, a, b, neg)
             }
-            Some(AliasEq::Const(a, c)) if eligible(a) && !states[a.0 as usize] => {
+            Some(AliasEq::Const(a, c))
+                if eligible(a)
+                    && !states[a.0 as usize]
+                    && !pre_fixed_other(dae, model, &mut groups, a, c) =>
+            {
                 fix(&mut groups, a, c)
             }
             _ => false,
@@ -144,6 +148,26 @@ fn pre_fixed_apart(
         groups.fixed_start[rb as usize] = start_b.or(from_a);
     }
     false
+}
+
+/// Whether `a = c` fixes a discrete variable whose fixed start is another value: its
+/// `pre(a)` at the initialization is that start (spec 8.6), not `c`, so `a` is not replaced
+/// by the constant everywhere (`pre(aux)` read after `aux(start = 0, fixed = true) = 5`
+/// is 0 at the initialization, then 5); the equation is kept.
+fn pre_fixed_other(dae: &Dae, model: &FlatModel, groups: &mut Groups, a: VarId, c: f64) -> bool {
+    let var = &model.variables[a.0 as usize];
+    if var.variability != Variability::Discrete && var.ty == ScalarType::Real {
+        return false;
+    }
+    let (r, negated) = groups.find(a.0);
+    let fixed = |v: u32| {
+        dae.fixed[v as usize]
+            .then_some(dae.start[v as usize])
+            .flatten()
+    };
+    let start_r = groups.fixed_start[r as usize].or(fixed(r));
+    let start_a = start_r.map(|x| if negated { -x } else { x }).or(fixed(a.0));
+    start_a.is_some_and(|x| x != c)
 }
 
 fn join(groups: &mut Groups, a: VarId, b: VarId, negated: bool) -> bool {
