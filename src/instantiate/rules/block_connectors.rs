@@ -103,8 +103,8 @@ impl<'a> Instantiator<'a> {
             _ if fixed => None,
             InstanceKind::Scalar(_) => Some(id),
             InstanceKind::Composite { class, .. } => {
-                let expandable = self.library.def(class);
-                if expandable.is_some_and(|d| d.kind == ClassKind::ExpandableConnector) {
+                let def = self.library.def(class);
+                if def.is_some_and(|d| d.kind == ClassKind::ExpandableConnector) {
                     return None;
                 }
                 let children = instance.children.iter();
