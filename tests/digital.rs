@@ -10,6 +10,8 @@ mod results;
 #[path = "common/run.rs"]
 mod run;
 
+use hydrosim::pipeline::SimulateOptions;
+use hydrosim::solve::Method;
 use run::{stop_at, try_run_text};
 
 /// The value of `name` in the row closest to `t`.
@@ -133,12 +135,18 @@ fn the_event_iteration_after_the_initialization_sees_initial_false() {
     // by 5: its fixed start 0 is pre(aux) at the initialization.
     let constant = AFTER_INIT.replace("aux = if time < 100 then 5 else 6;", "aux = 5;");
     for text in [AFTER_INIT, constant.as_str()] {
-        let r = try_run_text(text, "AfterInit", &stop_at(1.0)).unwrap_or_else(|e| panic!("{e}"));
-        for t in [0.0, 0.5, 1.0] {
-            assert_eq!(at(&r, "g", t), 5.0, "g at {t}");
-            assert_eq!(at(&r, "n", t), 1.0, "n at {t}");
-            assert_eq!(at(&r, "m", t), 1.0, "m at {t}");
-            assert_eq!(at(&r, "p", t), 1.0, "p at {t}");
+        for method in [Method::Bdf, Method::Esdirk34, Method::TrBdf2] {
+            let opts = SimulateOptions {
+                method,
+                ..stop_at(1.0)
+            };
+            let r = try_run_text(text, "AfterInit", &opts).unwrap_or_else(|e| panic!("{e}"));
+            for t in [0.0, 0.5, 1.0] {
+                assert_eq!(at(&r, "g", t), 5.0, "g at {t} ({method:?})");
+                assert_eq!(at(&r, "n", t), 1.0, "n at {t} ({method:?})");
+                assert_eq!(at(&r, "m", t), 1.0, "m at {t} ({method:?})");
+                assert_eq!(at(&r, "p", t), 1.0, "p at {t} ({method:?})");
+            }
         }
     }
 }

@@ -157,7 +157,7 @@ impl<'a> Instantiator<'a> {
                 function,
                 args,
             } => self.multi_assignment(targets, function, args, s.span, (scope, locals), state),
-            StatementKind::Break => self.break_statement(s.span, state),
+            StatementKind::Break => self.break_statement(state),
             StatementKind::When { branches } if state.nested == 0 && !state.in_when => {
                 self.when_statement(branches, scope, locals, state)
             }

@@ -126,15 +126,8 @@ fn pre_fixed_apart(
     groups: &mut Groups,
     (a, b, negated): (VarId, VarId, bool),
 ) -> bool {
-    let discrete = |v: VarId| {
-        let var = &model.variables[v.0 as usize];
-        var.variability == Variability::Discrete || var.ty != ScalarType::Real
-    };
-    let fixed = |v: u32| {
-        dae.fixed[v as usize]
-            .then_some(dae.start[v as usize])
-            .flatten()
-    };
+    let discrete = |v: VarId| is_discrete(model, v);
+    let fixed = |v: u32| fixed_start(dae, v);
     let ((ra, na), (rb, nb)) = (groups.find(a.0), groups.find(b.0));
     let sign = |x: f64, flip: bool| if flip { -x } else { x };
     let start_a = groups.fixed_start[ra as usize].or(fixed(ra));
@@ -155,19 +148,26 @@ fn pre_fixed_apart(
 /// by the constant everywhere (`pre(aux)` read after `aux(start = 0, fixed = true) = 5`
 /// is 0 at the initialization, then 5); the equation is kept.
 fn pre_fixed_other(dae: &Dae, model: &FlatModel, groups: &mut Groups, a: VarId, c: f64) -> bool {
-    let var = &model.variables[a.0 as usize];
-    if var.variability != Variability::Discrete && var.ty == ScalarType::Real {
+    if !is_discrete(model, a) {
         return false;
     }
     let (r, negated) = groups.find(a.0);
-    let fixed = |v: u32| {
-        dae.fixed[v as usize]
-            .then_some(dae.start[v as usize])
-            .flatten()
-    };
-    let start_r = groups.fixed_start[r as usize].or(fixed(r));
-    let start_a = start_r.map(|x| if negated { -x } else { x }).or(fixed(a.0));
-    start_a.is_some_and(|x| x != c)
+    let start_r = groups.fixed_start[r as usize].or(fixed_start(dae, r));
+    let start_a = start_r.map(|x| if negated { -x } else { x });
+    start_a.or(fixed_start(dae, a.0)).is_some_and(|x| x != c)
+}
+
+/// A discrete-time variable: declared `discrete`, or of a type other than Real.
+fn is_discrete(model: &FlatModel, v: VarId) -> bool {
+    let var = &model.variables[v.0 as usize];
+    var.variability == Variability::Discrete || var.ty != ScalarType::Real
+}
+
+/// The start value of variable `v` when it is `fixed`.
+fn fixed_start(dae: &Dae, v: u32) -> Option<f64> {
+    dae.fixed[v as usize]
+        .then_some(dae.start[v as usize])
+        .flatten()
 }
 
 fn join(groups: &mut Groups, a: VarId, b: VarId, negated: bool) -> bool {

@@ -62,16 +62,11 @@ impl<'a> Instantiator<'a> {
         Some(())
     }
 
-    /// `break`: the innermost loop is left wherever this statement runs.
-    pub(super) fn break_statement(
-        &mut self,
-        span: crate::syntax::ast::Span,
-        state: &mut State,
-    ) -> Option<()> {
+    /// `break`: the innermost loop is left wherever this statement runs. Outside a loop it
+    /// does nothing here: that is rule E0468 (rules/break_statements.rs), which sees every
+    /// algorithm of the instantiated classes.
+    pub(super) fn break_statement(&mut self, state: &mut State) -> Option<()> {
         if state.loops == 0 {
-            // E0468, reported by the rules (rules/break_statements.rs), which see every
-            // algorithm of the instantiated classes
-            let _ = span;
             return None;
         }
         state.broken = Some(boolean(true));

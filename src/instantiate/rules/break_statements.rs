@@ -12,30 +12,40 @@ use crate::syntax::ast::{ClassDef, Section, Span, Statement, StatementKind};
 impl<'a> Instantiator<'a> {
     /// The `break`s outside loops in the algorithms of `def` (named `name`).
     pub(super) fn break_rules(&mut self, name: &str, def: &ClassDef) {
-        let Some(composition) = def.composition() else {
-            return;
-        };
-        let mut found = Vec::new();
-        for section in &composition.sections {
-            if let Section::Algorithm { statements, .. } = section {
-                breaks_outside_loops(statements, false, &mut found);
-            }
-        }
-        for span in found {
-            let message = format!("`break` outside a `for` or `while` loop in `{name}`");
-            self.broken(Rule::BreakOutsideLoop, message, span);
+        for span in breaks_in(def) {
+            self.break_outside_loop(name, span);
         }
     }
 
     /// [`Instantiator::break_rules`] for every function of the flat model.
     pub(super) fn function_break_rules(&mut self) {
-        let functions: Vec<(String, ClassDef)> = (self.flat.model.functions.iter())
-            .map(|f| (f.name.clone(), f.definition.clone()))
+        let found: Vec<(String, Span)> = (self.flat.model.functions.iter())
+            .flat_map(|f| {
+                breaks_in(&f.definition)
+                    .into_iter()
+                    .map(|s| (f.name.clone(), s))
+            })
             .collect();
-        for (name, def) in &functions {
-            self.break_rules(name, def);
+        for (name, span) in found {
+            self.break_outside_loop(&name, span);
         }
     }
+
+    fn break_outside_loop(&mut self, name: &str, span: Span) {
+        let message = format!("`break` outside a `for` or `while` loop in `{name}`");
+        self.broken(Rule::BreakOutsideLoop, message, span);
+    }
+}
+
+/// Where the algorithms of `def` hold a `break` outside a loop.
+fn breaks_in(def: &ClassDef) -> Vec<Span> {
+    let mut found = Vec::new();
+    for section in def.composition().map_or(&[][..], |c| &c.sections[..]) {
+        if let Section::Algorithm { statements, .. } = section {
+            breaks_outside_loops(statements, false, &mut found);
+        }
+    }
+    found
 }
 
 fn breaks_outside_loops(statements: &[Statement], in_loop: bool, out: &mut Vec<Span>) {
