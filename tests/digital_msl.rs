@@ -72,3 +72,24 @@ fn the_d_register_takes_its_data_at_rising_clock_edges() {
         assert_eq!(at(&r, "dFFREG.dataOut[2]", t), bit2, "bit 2 at {t}");
     }
 }
+
+#[test]
+fn the_counter_counts_the_falling_clock_edges_in_binary() {
+    let Some(r) = run("Modelica.Electrical.Digital.Examples.Counter", "Counter.q*") else {
+        return;
+    };
+    // Enable '1' from 1 s; the clock (period 1 s, 50 %) falls at 1.5, 2.5, ...; each JKFF
+    // toggles 1 ms after the edge that reaches it. At k + 0.75 s the four bits q[1..4]
+    // hold k mod 16 (k edges since enable), over all 100 s. Before the delays of events
+    // stopped bounding every step (0.001 s), the clock's instants drifted by rounding and
+    // the counter skipped: at 1.75 s it still read 0.
+    for k in 1..100 {
+        let t = k as f64 + 0.75;
+        let count = k % 16;
+        for bit in 0..4 {
+            let want = if count >> bit & 1 == 1 { ONE } else { ZERO };
+            let name = format!("Counter.q[{}]", bit + 1);
+            assert_eq!(at(&r, &name, t), want, "{name} at {t} (count {count})");
+        }
+    }
+}

@@ -15,6 +15,8 @@ struct Run {
     names: Vec<String>,
     rows: Vec<(f64, Vec<f64>)>,
     method: Method,
+    /// Accepted steps of the integrator.
+    steps: usize,
 }
 
 impl Run {
@@ -88,6 +90,7 @@ fn run_with(case: &str, method: Method, sets: &[(&str, f64)]) -> Run {
         names,
         rows,
         method,
+        steps: outcome.stats.steps,
     }
 }
 
@@ -668,5 +671,39 @@ fn a_jump_through_a_delay_arrives_exactly_one_delay_time_later() {
         );
         let x_end = r.last("x");
         assert!((x_end - 0.15).abs() < 1e-9, "x(0.3) = {x_end}");
+    });
+}
+
+#[test]
+fn a_delay_of_a_signal_that_changes_only_at_events_does_not_bound_the_steps() {
+    each_method("DelayOfEvents", |r| {
+        // k jumps at 0.1 j (j = 1..10); y = k(t - 1e-4) at 0.1 j + 1e-4 (the last after stop)
+        let arrivals: Vec<f64> = (1..=9).map(|j| 0.1 * j as f64 + 1e-4).collect();
+        assert_instants(&r.changes("y"), &arrivals, 1e-12, "y", r);
+        for (j, t) in arrivals.iter().enumerate() {
+            assert_eq!(r.at(*t, "y"), vec![j as f64, (j + 1) as f64], "y at {t}");
+        }
+        // high = k >= 3 goes true at 0.3 and comes out of its delay at 0.3001
+        assert_instants(&r.changes("b"), &[0.3 + 1e-4], 1e-12, "b", r);
+        // x(1) = sum over j of (1 - (0.1 j + 1e-4)) = 4.5 - 9e-4
+        let x = r.last("x");
+        assert!((x - 4.4991).abs() < 1e-9, "x(1) = {x} ({:?})", r.method);
+        // The steps run from event to event: bounded by the 0.1 ms delay they would be 10,000.
+        assert!(r.steps < 1000, "{} steps ({:?})", r.steps, r.method);
+    });
+}
+
+#[test]
+fn a_delay_of_a_continuous_signal_bounds_the_steps_by_its_delay_time() {
+    each_method("DelayOfSine", |r| {
+        // x(1) = integral from 0.01 to 1 of sin(10 (t - 0.01)) = (1 - cos(9.9)) / 10
+        let x = r.last("x");
+        let exact = (1.0 - 9.9f64.cos()) / 10.0;
+        assert!(
+            (x - exact).abs() < 1e-4,
+            "x(1) = {x}, exact {exact} ({:?})",
+            r.method
+        );
+        assert!(r.steps >= 99, "{} steps ({:?})", r.steps, r.method);
     });
 }

@@ -211,7 +211,7 @@ pub fn compile(model: &FlatModel, analysis: &Analysis) -> Result<CompiledModel, 
         delay_times,
         samples,
         sample_times,
-    } = super::timing::timing(dae, &tapes, n)?;
+    } = super::timing::timing(dae, &tapes, n, sorted)?;
     Ok(CompiledModel {
         n_vars: n,
         states: sorted.states.iter().map(|v| v.0).collect(),

@@ -6,8 +6,8 @@
 //! Without it such a sample never fires (its instants would be NaN).
 
 use super::system::{EvalFailure, System, run_at_initialization};
-use crate::structure::Dae;
-use crate::symbolic::{ExprId, Step, Tape, TapeError};
+use crate::structure::{Dae, SortedSystem, reads_varying, varies_between_events};
+use crate::symbolic::{DelayInfo, ExprId, Step, Tape, TapeError};
 
 /// The delays' and samples' times, where constant.
 pub(super) struct Timing {
@@ -26,16 +26,29 @@ pub struct SampleTimes {
     pub targets: Vec<(usize, usize)>,
 }
 
-pub(super) fn timing(dae: &Dae, tapes: &[&Tape], n: usize) -> Result<Timing, TapeError> {
+/// The delays of signals that change only at events ([`varies_between_events`], computed
+/// only where there are delays) are left out of `min_delay`: between events their
+/// histories are constant, so a step longer than the delay time reads a value already
+/// known, and each jump's arrival is a time event (`arrivals`). A Digital circuit's gate
+/// delays of a few ns no longer cap every step of a 100 s run.
+pub(super) fn timing(
+    dae: &Dae,
+    tapes: &[&Tape],
+    n: usize,
+    sorted: &SortedSystem,
+) -> Result<Timing, TapeError> {
     let constant = |e: ExprId| dae.graph.as_const(e);
-    let delay_times: Vec<Option<f64>> = tapes
-        .iter()
-        .flat_map(|t| t.delays().iter().map(|d| constant(d.delay_time)))
-        .collect();
-    let min_delay = delay_times
-        .iter()
-        .flatten()
-        .copied()
+    let delays = || tapes.iter().flat_map(|t| t.delays().iter());
+    let varies = match delays().next() {
+        Some(_) => varies_between_events(dae, sorted),
+        None => Vec::new(),
+    };
+    let delay_times: Vec<Option<f64>> = delays().map(|d| constant(d.delay_time)).collect();
+    let bounds_step = |d: &DelayInfo| reads_varying(dae, d.expr, &varies);
+    let min_delay = delays()
+        .zip(&delay_times)
+        .filter(|(d, _)| bounds_step(d))
+        .filter_map(|(_, t)| *t)
         .filter(|t| *t > 0.0)
         .reduce(f64::min);
     let at = |e| constant(e).unwrap_or(f64::NAN);

@@ -109,28 +109,12 @@ fn always_states_can_be_states(
 /// Per variable: whether the sorted blocks compute it from a state (directly or through
 /// the blocks before it). The states themselves are.
 fn depends_on_states(dae: &Dae, sorted: &SortedSystem, n: usize) -> Vec<bool> {
-    use super::causalize::SolvedBlock;
-    use super::unknowns::Unknown;
     let mut on = vec![false; n];
     for s in &sorted.states {
         on[s.0 as usize] = true;
     }
     for block in &sorted.blocks {
-        let (unknowns, exprs): (Vec<Unknown>, Vec<crate::symbolic::ExprId>) = match block {
-            SolvedBlock::Explicit { unknown, value, .. } => (vec![*unknown], vec![*value]),
-            SolvedBlock::Implicit {
-                unknown, residual, ..
-            } => (vec![*unknown], vec![*residual]),
-            SolvedBlock::Torn(t) => {
-                let unknowns = t.tear.iter().copied().chain(t.inner.iter().map(|i| i.0));
-                let exprs = t
-                    .inner
-                    .iter()
-                    .map(|i| i.1)
-                    .chain(t.residuals.iter().map(|r| r.0));
-                (unknowns.collect(), exprs.collect())
-            }
-        };
+        let (unknowns, exprs) = super::continuity::block_parts(block);
         let mut reads = false;
         for e in exprs {
             dae.graph.visit(e, &mut |node| {
@@ -140,7 +124,7 @@ fn depends_on_states(dae: &Dae, sorted: &SortedSystem, n: usize) -> Vec<bool> {
             });
         }
         for u in unknowns {
-            if let Unknown::Var(v) = u
+            if let super::unknowns::Unknown::Var(v) = u
                 && let Some(flag) = on.get_mut(v.0 as usize)
             {
                 *flag |= reads;

@@ -6,6 +6,7 @@ mod alias;
 mod analyse;
 mod blt_print;
 mod causalize;
+mod continuity;
 mod dae;
 mod derivatives;
 mod error;
@@ -23,6 +24,7 @@ pub use analyse::with_auxiliary;
 pub use analyse::{Analysis, analyse, analyse_tunable};
 pub use blt_print::emit_blt;
 pub use causalize::{SolvedBlock, SortedSystem, TornSystem, causalize};
+pub use continuity::{reads_varying, varies_between_events};
 pub use dae::{
     AssertCheck, Attribute, Dae, Residual, Role, TunedAttribute, WhenAction, WhenBranch, WhenClause,
 };
