@@ -707,3 +707,22 @@ fn a_delay_of_a_continuous_signal_bounds_the_steps_by_its_delay_time() {
         assert!(r.steps >= 99, "{} steps ({:?})", r.steps, r.method);
     });
 }
+
+#[test]
+fn sample_instants_are_exact_when_a_delay_bounds_the_steps() {
+    each_method("SampleUnderMaxStep", |r| {
+        // Steps of at most 1 ms: summed, they put 2 s at 1.99999999999989; the sample
+        // fires at 2 s itself, and `ti = time` stores it bit for bit.
+        for k in 1..=5 {
+            let t = k as f64;
+            assert_eq!(r.at(t, "n"), vec![k as f64, (k + 1) as f64], "n at {t}");
+            let ti = r.at(t + 0.5, "ti");
+            assert!(
+                ti.iter().all(|v| *v == t),
+                "ti at {}: {ti:?} ({:?})",
+                t + 0.5,
+                r.method
+            );
+        }
+    });
+}

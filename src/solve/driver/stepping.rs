@@ -87,13 +87,19 @@ impl<Mo: OdeModel> Run<'_, Mo> {
     }
 
     /// The next time the solver must land on exactly: a time event, stop, or the max step.
+    /// A max-step waypoint that rounding puts within the grid tolerance of the time event
+    /// or the stop after it is that instant: steps of 1 ms summed to 1.99999999999989
+    /// would otherwise take the event at 2 s there, and `when sample(0, 1) then t_i =
+    /// time` would store the rounding (a Digital clock's edges drifted so, run after run).
     pub(super) fn next_target(&self, t: f64) -> f64 {
         let mut target = self.opts.stop;
         if let Some(te) = self.next_te {
             target = target.min(te);
         }
-        if let Some(h) = self.h_max {
-            target = target.min(t + h);
+        if let Some(h) = self.h_max
+            && t + h < target - self.grid.tol
+        {
+            target = t + h;
         }
         target
     }
