@@ -171,3 +171,47 @@ fn reinit_of_the_alias_reverses_the_state_at_the_impact() {
     let exact = v1 * (t - t1) - g / 2.0 * (t - t1).powi(2);
     assert!((h - exact).abs() < 1e-4, "h({t}) = {h}, expected {exact}");
 }
+
+#[test]
+fn a_loop_never_divides_by_a_coefficient_that_can_be_zero() {
+    // `c*b` in the first equation: solving it for b divides by c = sin(2t), 0 at the start
+    // (an infinite residual before Newton starts, E0533). Coefficients computed outside
+    // the loop are kept out of the inner equations: the loop is solved with pivoting.
+    let mut report = Report::new();
+    let flat = report.flatten(
+        "tests/structure/RotorLoop.mo",
+        None,
+        &LibraryOptions::default(),
+    );
+    let flat = flat.unwrap_or_else(|| panic!("{}", report.render()));
+    let mut csv = Vec::new();
+    let outcome = report
+        .simulate(flat, &SimulateOptions::default(), &mut csv)
+        .unwrap_or_else(|| panic!("{}", report.render()));
+    assert!(outcome.failure.is_none(), "{}", report.render());
+    assert_eq!(outcome.stats.end_time, 2.0);
+    let text = String::from_utf8(csv).unwrap();
+    let mut lines = text.lines();
+    let names: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| names.iter().position(|n| *n == name).unwrap();
+    let (it, ia, ib) = (col("time"), col("a"), col("b"));
+    let mut rows = 0;
+    for line in lines {
+        let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+        let phi = 2.0 * v[it];
+        assert!(
+            (v[ia] - phi.sin()).abs() < 1e-9,
+            "a at {}: {}",
+            v[it],
+            v[ia]
+        );
+        assert!(
+            (v[ib] + phi.cos()).abs() < 1e-9,
+            "b at {}: {}",
+            v[it],
+            v[ib]
+        );
+        rows += 1;
+    }
+    assert_eq!(rows, 41);
+}

@@ -241,13 +241,11 @@ fn tear_block(
     let in_block: std::collections::BTreeSet<u32> = block.vars.iter().copied().collect();
     let mut solved = std::collections::BTreeMap::new();
     let mut safe = std::collections::BTreeSet::new();
-    let (mut stamp, mut mark) = (Vec::new(), 0u32);
     for (&e, row) in block.eqs.iter().map(|e| (e, &inc.rows[*e as usize])) {
         for &u in row.iter().filter(|u| in_block.contains(u)) {
             if let Some(Solvability::Linear { value, coefficient }) = solutions.get(&(e, u)) {
                 solved.insert((e, u), *value);
-                mark += 1;
-                if divides_safely(dae, unknowns, *coefficient, &in_block, &mut stamp, mark) {
+                if divides_safely(dae, *coefficient) {
                     safe.insert((e, u));
                 }
             }
@@ -278,24 +276,15 @@ fn tear_block(
     }
 }
 
-/// Whether the loop may solve an equation for an unknown by dividing by `coefficient`: a
-/// coefficient fixed during the run, or one read from outside the loop. One that reads the
-/// loop's own unknowns is 0 wherever they are (`p = v*i` solved for `i` divides by `v`, a
-/// tearing variable that starts at 0): an infinite residual at the start values, where
-/// Newton cannot begin. Such an equation is a residual or solved for another unknown.
-fn divides_safely(
-    dae: &Dae,
-    unknowns: &Unknowns,
-    coefficient: ExprId,
-    in_block: &std::collections::BTreeSet<u32>,
-    stamp: &mut Vec<u32>,
-    mark: u32,
-) -> bool {
+/// Whether the loop may solve an equation for an unknown by dividing by `coefficient`: only
+/// a coefficient fixed during the run. One that reads the loop's own unknowns is 0 wherever
+/// they are (`p = v*i` solved for `i` divides by `v`, a tearing variable that starts at 0);
+/// one computed outside the loop can be 0 too (a rotation matrix's `sin(phi)` at phi = 0,
+/// the MSL's `Rotator` in a motor model): an infinite residual, where Newton cannot begin.
+/// Such an equation is a residual or solved for another unknown; the loop's linear solve
+/// pivots instead of dividing blindly.
+fn divides_safely(dae: &Dae, coefficient: ExprId) -> bool {
     dae.graph.is_run_constant(coefficient)
-        || !unknowns
-            .in_expression(&dae.graph, coefficient, stamp, mark)
-            .iter()
-            .any(|u| in_block.contains(u))
 }
 
 /// The structural singularity as an error: the over-determined equations and the
