@@ -179,12 +179,9 @@ impl<'a> Instantiator<'a> {
     fn constant_owner(&self, from: ClassId, name: &str) -> Option<ClassId> {
         let mut at = Some(from);
         while let Some(c) = at {
-            if self
-                .library
-                .def(c)
-                .and_then(|d| constant_binding(d, name))
-                .is_some()
-            {
+            // Declared or inherited (spec 5.3.1: the enclosing classes' elements include
+            // their bases'; `Water.f` reads `R` that `Water` inherits and its extends sets).
+            if self.inherited_constant(c, name, 0).is_some() {
                 return Some(c);
             }
             if let Some(p) = self.imported_constant_in(c, name) {

@@ -13,6 +13,7 @@ use super::Instantiator;
 use super::array_functions::ARRAY_FUNCTIONS;
 use super::error::InstErrorKind;
 use super::modifier::Scope;
+use crate::library::ClassId;
 
 /// Values of `for` indices in scope, innermost last.
 #[derive(Clone, Debug, Default)]
@@ -507,9 +508,26 @@ impl<'a> Instantiator<'a> {
                 }
             },
         };
+        let before = self.enter_call_package(scope, r, class);
+        let call = self.call_of_class(class, &dotted, name, args, scope, span, record_field);
+        self.call_package.set(before);
+        call
+    }
+
+    /// [`Self::user_call`] of the function class it found.
+    fn call_of_class(
+        &mut self,
+        class: ClassId,
+        dotted: &crate::syntax::ast::Name,
+        name: &str,
+        args: super::named_args::Arguments,
+        scope: Scope,
+        span: Span,
+        record_field: bool,
+    ) -> Option<Shaped> {
         if scope
             .instance
-            .is_some_and(|i| self.override_modifier(i, &dotted).is_some())
+            .is_some_and(|i| self.override_modifier(i, dotted).is_some())
         {
             let what = format!("calling `{name}`, a function redeclared with a modification");
             self.unsupported(&what, span);

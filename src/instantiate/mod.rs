@@ -52,6 +52,7 @@ mod modifier;
 mod named_args;
 mod operator_records;
 mod operator_records_inline;
+mod operator_records_inline_parts;
 mod operator_records_lower;
 mod output_selection;
 mod overconstrained;
@@ -147,6 +148,10 @@ pub(crate) struct Instantiator<'a> {
     pub(in crate::instantiate) element_index: std::cell::RefCell<
         std::collections::BTreeMap<ClassId, std::rc::Rc<rules::imports::ElementIndex<'a>>>,
     >,
+    /// The package a function being called was reached through (`Water.f` for an `f`
+    /// that `Water` inherits): the names its text takes from its package mean that
+    /// package's members (`package_context`).
+    pub(crate) call_package: std::cell::Cell<Option<ClassId>>,
 }
 
 impl<'a> Instantiator<'a> {
@@ -163,6 +168,7 @@ impl<'a> Instantiator<'a> {
             element_index: Default::default(),
             structural_values: Default::default(),
             structural_uses: Default::default(),
+            call_package: Default::default(),
         }
     }
 

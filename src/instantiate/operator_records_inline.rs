@@ -7,13 +7,17 @@
 //! Loops, `when`, `return` and array variables are refused (E0405); `assert` statements
 //! are not checked in an inlined body.
 //!
+//! The function's declarations and algorithms are those of its self-contained definition,
+//! bases (a `redeclare function extends`, an `extends`) first
+//! (`operator_records_inline_parts`).
+//!
 //! Reads the function's class; records errors; adds nothing to the flat model.
 
 use crate::flat::FlatExpr;
 use crate::library::ClassId;
 use crate::syntax::ast::{
-    Argument, Causality, ClassDef, ComponentDecl, ComponentRef, ElementKind, Expr,
-    ModificationValue, Section, Span, Statement, StatementKind,
+    Argument, Causality, ComponentDecl, ComponentRef, Element, ElementKind, Expr,
+    ModificationValue, Span, Statement, StatementKind,
 };
 
 use super::Instantiator;
@@ -21,6 +25,7 @@ use super::error::InstErrorKind;
 use super::expr::Locals;
 use super::modifier::Scope;
 use super::operator_records::{ArgType, Value, known_condition};
+use super::operator_records_inline_parts::UnsplitBase;
 use super::records::default_of;
 
 /// How deep inlined calls may nest (a recursive function stops here).
@@ -43,11 +48,19 @@ impl<'a> Instantiator<'a> {
             );
             return self.not_here(&what, span);
         }
-        let library = self.library;
-        let def = library.def(f)?;
-        let Some(body) = def.composition().filter(|c| c.external.is_none()) else {
-            let what = format!("`{name}`, a function without an algorithm, on operator records");
-            return self.not_here(&what, span);
+        let parts = match self.inline_parts(f) {
+            Ok(parts) if !parts.external => parts,
+            Ok(_) => {
+                let what =
+                    format!("`{name}`, a function without an algorithm, on operator records");
+                return self.not_here(&what, span);
+            }
+            Err(UnsplitBase(base)) => {
+                let what = format!(
+                    "`{name}`, whose base `{base}` is modified or not found, inlined for operator records"
+                );
+                return self.not_here(&what, span);
+            }
         };
         let mut env = Locals {
             depth: locals.depth + 1,
@@ -57,23 +70,22 @@ impl<'a> Instantiator<'a> {
             instance: None,
             class: f,
         };
-        let output = self.bind_declarations(f, def, positional, named, &mut env, span)?;
-        for section in &body.sections {
-            if let Section::Algorithm { statements, .. } = section {
-                self.run_statements(statements, &mut env, scope, &name)?;
-            }
+        let output =
+            self.bind_declarations(f, &parts.elements, positional, named, &mut env, span)?;
+        for statements in parts.algorithms {
+            self.run_statements(statements, &mut env, scope, &name)?;
         }
         (env.values.iter().rev())
             .find(|(n, _)| *n == output)
             .map(|(_, v)| v.clone())
     }
 
-    /// Binds the inputs, outputs and protected variables of `def` in `env`; the name of the
-    /// first output.
+    /// Binds the inputs, outputs and protected variables of `f` (its `elements`) in `env`;
+    /// the name of the first output.
     fn bind_declarations(
         &mut self,
         f: ClassId,
-        def: &'a ClassDef,
+        elements: &[(&'a Element, bool)],
         positional: Vec<Value>,
         mut named: Vec<(String, Value)>,
         env: &mut Locals,
@@ -87,7 +99,7 @@ impl<'a> Instantiator<'a> {
         let given = positional.len();
         let mut positional = positional.into_iter();
         let (mut output, mut inputs, mut missing) = (None, 0, Vec::new());
-        for (element, _) in super::lookup::elements(def) {
+        for &(element, _) in elements {
             let ElementKind::Component { clause, .. } = &element.kind else {
                 continue;
             };

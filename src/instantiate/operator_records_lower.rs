@@ -146,7 +146,10 @@ impl<'a> Instantiator<'a> {
             return None;
         }
         let (positional, named) = self.argument_values(args, scope, locals)?;
-        Some(self.inline_function(f, positional, named, locals, span))
+        let before = self.enter_call_package(scope, r, f);
+        let value = self.inline_function(f, positional, named, locals, span);
+        self.call_package.set(before);
+        Some(value)
     }
 
     /// Whether a call of `f` is inlined here: it takes a record (as an argument or an

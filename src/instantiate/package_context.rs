@@ -11,7 +11,10 @@
 //! declared; a name written in a class whose enclosing class is that package or one of its
 //! bases, that the class does not hold itself and that the enclosing class holds, is looked
 //! up as a member of the package first (classes: `types::class_in_scope`; constants:
-//! `constants`). Reads the instance tree and the library; changes nothing.
+//! `constants`). A function has no instance: the package a call reached it through
+//! (`Water.f`, `f` inherited from `PartialMedium`) is its context while it is translated
+//! (`Instantiator::call_package`), so its constants are `Water`'s (spec 5.3).
+//! Reads the instance tree and the library; changes only `call_package`.
 
 use crate::library::ClassId;
 use crate::syntax::ast::Name;
@@ -55,7 +58,10 @@ impl<'a> Instantiator<'a> {
         instance: Option<InstanceId>,
         class: ClassId,
     ) -> Option<ClassId> {
-        let package = self.instance(instance?).package?;
+        let package = match instance {
+            Some(i) => self.instance(i).package?,
+            None => self.call_package.get()?,
+        };
         let enclosing = self.library.class(class).parent?;
         (enclosing == package || self.inherits(package, enclosing, 0)).then_some(package)
     }
@@ -107,6 +113,34 @@ impl<'a> Instantiator<'a> {
         let package = self.context_package(instance, class)?;
         let enclosing = self.library.class(class).parent?;
         (package != enclosing).then_some((package, enclosing))
+    }
+
+    /// Enters the call of function `f` written as `r` in `scope`: the package it was
+    /// reached through becomes the call's package when `f` is a member it inherits
+    /// (`P.f` with `P` a package extending the one declaring `f`, or a simple name whose
+    /// context package does); the package before, to restore when the call is made.
+    pub(crate) fn enter_call_package(
+        &self,
+        scope: super::modifier::Scope,
+        r: &crate::syntax::ast::ComponentRef,
+        f: ClassId,
+    ) -> Option<ClassId> {
+        let before = self.call_package.get();
+        let through = match r.parts.len() {
+            0 | 1 => self.context_package(scope.instance, scope.class),
+            n => match self.class_in_scope(scope.instance, scope.class, &r.as_name(n - 1)) {
+                Some(TypeRef::Class(p)) => Some(p),
+                _ => None,
+            },
+        };
+        let enclosing = self.library.class(f).parent;
+        if let (Some(p), Some(e)) = (through, enclosing)
+            && p != e
+            && self.inherits(p, e, 0)
+        {
+            self.call_package.set(Some(p));
+        }
+        before
     }
 
     /// Whether `class` extends `base`, directly or through its bases.
