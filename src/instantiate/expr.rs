@@ -508,8 +508,16 @@ impl<'a> Instantiator<'a> {
                 }
             },
         };
+        if scope
+            .instance
+            .is_some_and(|i| self.override_modifier(i, &dotted).is_some())
+        {
+            let what = format!("calling `{name}`, a function redeclared with a modification");
+            self.unsupported(&what, span);
+            return None;
+        }
         let before = self.enter_call_package(scope, r, class);
-        let call = self.call_of_class(class, &dotted, name, args, scope, span, record_field);
+        let call = self.call_of_class(class, name, args, span, record_field);
         self.call_package.set(before);
         call
     }
@@ -518,21 +526,11 @@ impl<'a> Instantiator<'a> {
     fn call_of_class(
         &mut self,
         class: ClassId,
-        dotted: &crate::syntax::ast::Name,
         name: &str,
         args: super::named_args::Arguments,
-        scope: Scope,
         span: Span,
         record_field: bool,
     ) -> Option<Shaped> {
-        if scope
-            .instance
-            .is_some_and(|i| self.override_modifier(i, dotted).is_some())
-        {
-            let what = format!("calling `{name}`, a function redeclared with a modification");
-            self.unsupported(&what, span);
-            return None;
-        }
         let is_function = self
             .library
             .def(class)
