@@ -13,6 +13,7 @@ use super::Instantiator;
 use super::array_functions::ARRAY_FUNCTIONS;
 use super::error::InstErrorKind;
 use super::modifier::Scope;
+use crate::library::ClassId;
 
 /// Values of `for` indices in scope, innermost last.
 #[derive(Clone, Debug, Default)]
@@ -515,6 +516,21 @@ impl<'a> Instantiator<'a> {
             self.unsupported(&what, span);
             return None;
         }
+        let before = self.enter_call_package(scope, r, class);
+        let call = self.call_of_class(class, name, args, span, record_field);
+        self.call_package.set(before);
+        call
+    }
+
+    /// [`Self::user_call`] of the function class it found.
+    fn call_of_class(
+        &mut self,
+        class: ClassId,
+        name: &str,
+        args: super::named_args::Arguments,
+        span: Span,
+        record_field: bool,
+    ) -> Option<Shaped> {
         let is_function = self
             .library
             .def(class)
