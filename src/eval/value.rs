@@ -121,11 +121,35 @@ impl Value {
     /// for an empty path.
     pub fn field_path(self, path: &[String]) -> Option<Value> {
         path.iter().try_fold(self, |v, name| match v {
-            Value::Record { fields, .. } => {
-                fields.into_iter().find(|(n, _)| n == name).map(|(_, v)| v)
-            }
+            Value::Record { fields, .. } => match name.split_once('[') {
+                // `T[2,3]`: an element of an array field.
+                Some((base, index)) => {
+                    let field = fields.into_iter().find(|(n, _)| n == base)?.1;
+                    field.element_at(index.strip_suffix(']')?)
+                }
+                None => fields.into_iter().find(|(n, _)| n == name).map(|(_, v)| v),
+            },
             _ => None,
         })
+    }
+
+    /// The element of an array at the written 1-based indices (`2,3`).
+    fn element_at(self, index: &str) -> Option<Value> {
+        let Value::Array(a) = self else { return None };
+        let index: Vec<usize> = (index.split(','))
+            .map(|i| i.trim().parse().ok())
+            .collect::<Option<_>>()?;
+        if index.len() != a.dims().len() {
+            return None;
+        }
+        let mut at = 0;
+        for (i, d) in index.iter().zip(a.dims()) {
+            if *i == 0 || i > d {
+                return None;
+            }
+            at = at * d + (i - 1);
+        }
+        a.into_elements().into_iter().nth(at)
     }
 
     /// The value as a Real: Reals and Integers.

@@ -267,6 +267,12 @@ impl<'a> Instantiator<'a> {
         if ARRAY_FUNCTIONS.contains(&name.as_str()) {
             return self.array_function(&name, args, scope, locals, span);
         }
+        if BuiltinCall::from_name(&name).is_none()
+            && let Some(call) =
+                self.record_argument_call(target, &name, args, scope, locals, span, false)
+        {
+            return call;
+        }
         let arguments = self.arguments(args, scope, locals, span)?;
         if BuiltinCall::from_name(&name).is_none() && !matches!(name.as_str(), "sum" | "product") {
             return self.user_call(target, &name, arguments, scope, span, false);

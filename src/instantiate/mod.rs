@@ -57,6 +57,7 @@ mod output_selection;
 mod overconstrained;
 mod package_context;
 mod purity;
+mod record_arguments;
 mod record_arrays;
 mod record_values;
 mod records;

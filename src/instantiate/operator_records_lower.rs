@@ -145,8 +145,19 @@ impl<'a> Instantiator<'a> {
         if !self.inlines(f, args, scope, locals) {
             return None;
         }
-        let (positional, named) = self.argument_values(args, scope, locals)?;
-        Some(self.inline_function(f, positional, named, locals, span))
+        // A body the inliner refuses (loops, arrays: E0405) is called at run time instead,
+        // its records passed by value (`record_arguments`): its refusals are taken back.
+        let mark = self.errors.len();
+        let inlined = self
+            .argument_values(args, scope, locals)
+            .and_then(|(positional, named)| {
+                self.inline_function(f, positional, named, locals, span)
+            });
+        if inlined.is_none() && self.only_refusals_since(mark) {
+            self.errors.truncate(mark);
+            return None;
+        }
+        Some(inlined)
     }
 
     /// Whether a call of `f` is inlined here: it takes a record (as an argument or an
@@ -171,7 +182,8 @@ impl<'a> Instantiator<'a> {
                 .chain(named)
                 .any(|e| self.record_class_of(e, scope, locals).is_some())
         });
-        record_input || record_output || record_argument
+        let array_input = self.input_types(f).iter().any(|i| i.0 == ArgType::Array);
+        (record_input || record_output || record_argument) && !array_input
     }
 
     /// `C(args)` through `'constructor'`, or `String(c, ...)` through `'String'`: the

@@ -166,9 +166,16 @@ impl<'a> Instantiator<'a> {
         let ExprKind::Call { function, args } = &call.kind else {
             return None;
         };
-        let arguments = self.arguments(args, scope, locals, call.span)?;
         let name = r.as_name(r.parts.len()).dotted();
-        let shaped = self.user_call(function, &name, arguments, scope, call.span, true)?;
+        let shaped = match self
+            .record_argument_call(function, &name, args, scope, locals, call.span, true)
+        {
+            Some(call) => call?,
+            None => {
+                let arguments = self.arguments(args, scope, locals, call.span)?;
+                self.user_call(function, &name, arguments, scope, call.span, true)?
+            }
+        };
         let Some(FlatExpr::Call(full, args)) = shaped.into_scalar() else {
             let what = "a record value from a call that is not a user function call";
             self.unsupported(what, call.span);
@@ -212,7 +219,7 @@ impl<'a> Instantiator<'a> {
             self.unsupported(&what, span);
             return None;
         };
-        self.class_leaves(record, "", 0, span)
+        self.leaves_of(record, "", 0, true, span)
     }
 
     /// The record class of a function's first output, if it is one.
@@ -247,6 +254,20 @@ impl<'a> Instantiator<'a> {
         depth: usize,
         span: Span,
     ) -> Option<Vec<String>> {
+        self.leaves_of(record, prefix, depth, false, span)
+    }
+
+    /// [`Self::class_leaves`]; with `arrays`, an array field of sizes known when compiling
+    /// is its elements (`T[1,1]` ... `T[3,3]`, the last index fastest), which a run-time
+    /// call's result is read by (`Value::field_path`).
+    fn leaves_of(
+        &mut self,
+        record: ClassId,
+        prefix: &str,
+        depth: usize,
+        arrays: bool,
+        span: Span,
+    ) -> Option<Vec<String>> {
         let mut out = Vec::new();
         for (name, decl, clause, written_in) in self.record_field_clauses(record) {
             let full = if prefix.is_empty() {
@@ -254,7 +275,20 @@ impl<'a> Instantiator<'a> {
             } else {
                 format!("{prefix}.{name}")
             };
-            if !decl.subscripts.is_empty() || !clause.subscripts.is_empty() {
+            let is_record = matches!(
+                self.lookup.class(Some(written_in), &clause.type_name),
+                Some(TypeRef::Class(c)) if self.is_record(c)
+            );
+            let array = !decl.subscripts.is_empty() || !clause.subscripts.is_empty();
+            if array
+                && arrays
+                && !is_record
+                && let Some(dims) = self.field_sizes(written_in, decl, clause)
+            {
+                out.extend(element_names(&full, &dims));
+                continue;
+            }
+            if array {
                 let what =
                     format!("the array field `{full}` of a record value from a function call");
                 self.unsupported(&what, span);
@@ -262,12 +296,36 @@ impl<'a> Instantiator<'a> {
             }
             match self.lookup.class(Some(written_in), &clause.type_name) {
                 Some(TypeRef::Class(c)) if self.is_record(c) && depth < super::tree::MAX_DEPTH => {
-                    out.extend(self.class_leaves(c, &full, depth + 1, span)?)
+                    out.extend(self.leaves_of(c, &full, depth + 1, arrays, span)?)
                 }
                 _ => out.push(full),
             }
         }
         Some(out)
+    }
+
+    /// The sizes of an array field, each an Integer known when compiling in its record.
+    fn field_sizes(
+        &self,
+        record: ClassId,
+        decl: &crate::syntax::ast::ComponentDecl,
+        clause: &crate::syntax::ast::ComponentClause,
+    ) -> Option<Vec<usize>> {
+        let own = Scope {
+            instance: None,
+            class: record,
+        };
+        (decl.subscripts.iter().chain(&clause.subscripts))
+            .map(|s| match s {
+                crate::syntax::ast::Subscript::Expr(e) => {
+                    match self.evaluate_quietly(e, own, &Locals::default()) {
+                        Ok(crate::eval::Value::Integer(n)) if n >= 0 => Some(n as usize),
+                        _ => None,
+                    }
+                }
+                crate::syntax::ast::Subscript::All(_) => None,
+            })
+            .collect()
     }
 
     /// Whether a call names a function whose first output is a record.
@@ -427,4 +485,23 @@ pub(crate) fn if_of_arrays(
         dims: otherwise.dims,
         elements,
     })
+}
+
+/// `name[i,j]` for every index of `dims`, the last index fastest (as instance names are).
+fn element_names(name: &str, dims: &[usize]) -> Vec<String> {
+    let mut out = vec![String::new()];
+    for &d in dims {
+        out = (out.iter())
+            .flat_map(|p| {
+                (1..=d).map(move |i| {
+                    if p.is_empty() {
+                        i.to_string()
+                    } else {
+                        format!("{p},{i}")
+                    }
+                })
+            })
+            .collect();
+    }
+    out.into_iter().map(|i| format!("{name}[{i}]")).collect()
 }
