@@ -145,11 +145,21 @@ impl<'a> Instantiator<'a> {
         if !self.inlines(f, args, scope, locals) {
             return None;
         }
-        let (positional, named) = self.argument_values(args, scope, locals)?;
+        // A body the inliner refuses (loops, arrays: E0405) is called at run time instead,
+        // its records passed by value (`record_arguments`): its refusals are taken back.
+        let mark = self.errors.len();
         let before = self.enter_call_package(scope, r, f);
-        let value = self.inline_function(f, positional, named, locals, span);
+        let inlined = self
+            .argument_values(args, scope, locals)
+            .and_then(|(positional, named)| {
+                self.inline_function(f, positional, named, locals, span)
+            });
         self.call_package.set(before);
-        Some(value)
+        if inlined.is_none() && self.only_refusals_since(mark) {
+            self.errors.truncate(mark);
+            return None;
+        }
+        Some(inlined)
     }
 
     /// Whether a call of `f` is inlined here: it takes a record (as an argument or an
@@ -174,7 +184,8 @@ impl<'a> Instantiator<'a> {
                 .chain(named)
                 .any(|e| self.record_class_of(e, scope, locals).is_some())
         });
-        record_input || record_output || record_argument
+        let array_input = self.input_types(f).iter().any(|i| i.0 == ArgType::Array);
+        (record_input || record_output || record_argument) && !array_input
     }
 
     /// `C(args)` through `'constructor'`, or `String(c, ...)` through `'String'`: the
