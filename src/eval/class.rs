@@ -143,7 +143,7 @@ fn gather_elements<'a>(
     for element in elements {
         match &element.kind {
             ElementKind::Component { clause, .. } => {
-                declare_clause(clause, protected, scope, body)?
+                declare_clause(env, clause, protected, scope, body)?
             }
             ElementKind::Extends(ext) if ext.modification.is_some() => {
                 let what = "`extends` with modifications in a function or record";
@@ -160,6 +160,7 @@ fn gather_elements<'a>(
 }
 
 fn declare_clause<'a>(
+    env: &'a dyn Env,
     clause: &'a ComponentClause,
     protected: bool,
     scope: ScopeId,
@@ -181,6 +182,11 @@ fn declare_clause<'a>(
         };
         let mut dims: Vec<&Subscript> = decl.subscripts.iter().collect();
         dims.extend(clause.subscripts.iter());
+        dims.extend(super::types::short_type_dims(
+            env,
+            scope,
+            &clause.type_name,
+        )?);
         body.decls.push(Decl {
             name: &decl.name.name,
             role,

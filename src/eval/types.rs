@@ -5,10 +5,13 @@
 //! Reads type names and, through [`Env::class`], their definitions. Produces a [`VarType`]
 //! (`Unknown` when the environment cannot say) and converted values.
 
+use super::EvalError;
 use super::arrays::to_real;
 use super::error::{KindResult, wrong_type};
 use super::{Env, ScopeId, Value};
-use crate::syntax::ast::{ClassBody, ClassDef, ClassKind, EnumLiterals, Ident, Name, Span};
+use crate::syntax::ast::{
+    ClassBody, ClassDef, ClassKind, EnumLiterals, ExprKind, Ident, Name, Span, Subscript,
+};
 
 /// How deep `type A = B; type B = C; ...` chains are followed.
 const MAX_ALIAS_DEPTH: usize = 32;
@@ -64,6 +67,41 @@ pub(crate) fn resolve<'e>(env: &'e dyn Env, scope: ScopeId, name: &Name) -> Reso
         }
     }
     plain(VarType::Unknown)
+}
+
+/// The array dimensions that the short type definitions behind `name` add after a
+/// variable's own (spec 4.5.1: `type A = Real[2]; type B = A[3];` makes `B b` a
+/// `Real[3, 2]`), outermost first. Only literal sizes: a size written as an expression
+/// would be evaluated where the variable is declared, not where its type is (an error).
+pub(crate) fn short_type_dims<'e>(
+    env: &'e dyn Env,
+    scope: ScopeId,
+    name: &Name,
+) -> Result<Vec<&'e Subscript>, EvalError> {
+    let (mut scope, mut name) = (scope, name.clone());
+    let mut dims = Vec::new();
+    for _ in 0..MAX_ALIAS_DEPTH {
+        let Some((def, s)) = env.class(scope, &name) else {
+            break;
+        };
+        let ClassBody::Short {
+            base, subscripts, ..
+        } = &def.body
+        else {
+            break;
+        };
+        for sub in subscripts {
+            let literal =
+                matches!(sub, Subscript::Expr(e) if matches!(e.kind, ExprKind::Integer(_)));
+            if !literal {
+                let what = "a size of a short type definition that is not an Integer literal, in a function or record";
+                return Err(EvalError::new(super::error::unsupported(what), name.span));
+            }
+            dims.push(sub);
+        }
+        (scope, name) = (s, base.clone());
+    }
+    Ok(dims)
 }
 
 fn plain<'e>(ty: VarType) -> Resolved<'e> {

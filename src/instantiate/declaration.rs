@@ -27,6 +27,8 @@ struct Declared<'a, 'd> {
     decl: &'a ComponentDecl,
     kind: InstanceKind,
     dims: Vec<usize>,
+    /// The trailing dimensions of `dims` that the short type definitions of the type give.
+    type_dims: Vec<usize>,
     prefix: TypePrefix,
     description: &'d str,
     modifier: Modifier<'a>,
@@ -45,7 +47,9 @@ impl<'a> Instantiator<'a> {
         if self.too_deep(parent, decl) {
             return;
         }
-        let Some((kind, dims, modifier)) = self.shape(parent, class, clause, decl, modifier) else {
+        let Some((kind, (dims, type_dims), modifier)) =
+            self.shape(parent, class, clause, decl, modifier)
+        else {
             // Already reported; uses of the component would only repeat it.
             self.tree.broken.push((parent, decl.name.name.to_string()));
             return;
@@ -73,6 +77,7 @@ impl<'a> Instantiator<'a> {
             kind,
             prefix: self.component_prefix(parent, class, clause),
             dims,
+            type_dims,
             description: &description,
             modifier,
         };
@@ -92,8 +97,9 @@ impl<'a> Instantiator<'a> {
         true
     }
 
-    /// The declaration's type, dimensions and modifier (a class override's modifier merged
-    /// in); `None` when the type or a dimension cannot be found (reported).
+    /// The declaration's type, dimensions (its own followed by its type's, and the type's
+    /// alone) and modifier (a class override's modifier merged in); `None` when the type or
+    /// a dimension cannot be found (reported).
     fn shape(
         &mut self,
         parent: InstanceId,
@@ -101,7 +107,7 @@ impl<'a> Instantiator<'a> {
         clause: &'a ComponentClause,
         decl: &'a ComponentDecl,
         modifier: Modifier<'a>,
-    ) -> Option<(InstanceKind, Vec<usize>, Modifier<'a>)> {
+    ) -> Option<(InstanceKind, (Vec<usize>, Vec<usize>), Modifier<'a>)> {
         let subscripts: Vec<&Subscript> =
             clause.subscripts.iter().chain(&decl.subscripts).collect();
         let kind = self.type_of(parent, class, clause);
@@ -115,8 +121,11 @@ impl<'a> Instantiator<'a> {
         };
         let own = (parent, decl.name.name.as_str());
         let binding = modifier.value.as_ref();
-        let dims = self.dimensions(own, &subscripts, binding, scope, decl.span);
-        Some((kind?, dims?, modifier))
+        let type_dims = self.short_type_dims(parent, class, clause, decl.span);
+        let mut dims = self.dimensions(own, &subscripts, binding, scope, decl.span)?;
+        let type_dims = type_dims?;
+        dims.extend_from_slice(&type_dims);
+        Some((kind?, (dims, type_dims), modifier))
     }
 
     /// Whether the declaration's elements would pass the instance limit (then reported).
@@ -181,7 +190,9 @@ impl<'a> Instantiator<'a> {
         };
         match d.kind {
             InstanceKind::Scalar(_) => {
-                let type_modifier = self.type_modifier(d.parent, d.class, d.clause, d.decl.span);
+                let type_index = &index[index.len() - d.type_dims.len()..];
+                let shape = (type_index, d.type_dims.as_slice());
+                let type_modifier = self.type_modifier(d.parent, d.class, d.clause, shape);
                 let child = self.add_instance(instance);
                 self.tree.instances[child.0 as usize].modifier =
                     element_modifier.merged_over(type_modifier);

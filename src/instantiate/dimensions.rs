@@ -64,7 +64,7 @@ impl<'a> Instantiator<'a> {
         Some(dims)
     }
 
-    fn subscript_sizes(
+    pub(crate) fn subscript_sizes(
         &mut self,
         subscripts: &[&'a Subscript],
         (binding_dims, bound): (Option<&[usize]>, bool),

@@ -81,6 +81,12 @@ impl<'a> Instantiator<'a> {
                 }
                 TypeRef::Class(id) => id,
             };
+            // A type extending a predefined one (`type TypeReal extends Real; end TypeReal;`
+            // of Modelica.Icons) stands for it as a short definition would.
+            if let Some((ty, _)) = self.lookup.predefined_base(id) {
+                found = TypeRef::Builtin(ty);
+                continue;
+            }
             let def = self.library.def(id)?;
             match &def.body {
                 ClassBody::Short {

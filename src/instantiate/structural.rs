@@ -210,9 +210,12 @@ impl<'a> Instantiator<'a> {
         }
     }
 
-    /// The modifier of one array element: an array literal value that is not `each` gives
-    /// element `index` (of an array declared with `dims`) its own entry; another array
-    /// expression is picked from when it is translated.
+    /// The modifier of one array element: an array literal value gives element `index` (of
+    /// an array declared with `dims`) its own entry, and so does the value of a modified
+    /// element that is not `each`; another array expression is picked from when it is
+    /// translated. The `each` of the declaration's own modifier (`s[2](each w = {0, 1, 0})`
+    /// arriving at `Real w[3]`) was spent on the arrays around it: it does not stop `w`'s
+    /// value being split over `w`'s own elements (spec 7.2.5).
     pub(crate) fn modifier_for_element(
         &self,
         modifier: &Modifier<'a>,
@@ -221,23 +224,30 @@ impl<'a> Instantiator<'a> {
     ) -> Modifier<'a> {
         let mut m = modifier.clone();
         if !index.is_empty() {
-            m.value = m.value.and_then(|v| {
-                if m.each {
-                    Some(v)
-                } else {
-                    element_of(v, index, dims)
-                }
-            });
-            m.children = m
-                .children
-                .into_iter()
-                .map(|(name, child, span)| {
-                    (name, self.modifier_for_element(&child, index, dims), span)
-                })
-                .collect();
+            m.value = m.value.and_then(|v| element_of(v, index, dims));
+            m.children = children_for_element(m.children, index, dims);
         }
         m
     }
+}
+
+/// The modifiers of the elements of one array element's class: a value given `each` is
+/// the whole value of every element; another is split as the declaration's own.
+fn children_for_element<'a>(
+    children: Vec<(String, Modifier<'a>, Span)>,
+    index: &[usize],
+    dims: &[usize],
+) -> Vec<(String, Modifier<'a>, Span)> {
+    children
+        .into_iter()
+        .map(|(name, mut child, span)| {
+            if !child.each {
+                child.value = child.value.and_then(|v| element_of(v, index, dims));
+            }
+            child.children = children_for_element(child.children, index, dims);
+            (name, child, span)
+        })
+        .collect()
 }
 
 /// Element `index` of an array literal value; another value is picked from later (a scalar

@@ -196,30 +196,42 @@ impl<'a> Instantiator<'a> {
     }
 
     /// The modifiers of the short type definitions between a component's type and the
-    /// predefined type (`type Pressure = Real(unit = "Pa")`), the nearest outermost.
+    /// predefined type (`type Pressure = Real(unit = "Pa")`), the nearest outermost, for
+    /// the element `index` of the array the short types' dimensions make (`type_dims`,
+    /// outermost first; both empty for a scalar type): the modifier of a short type with
+    /// dimensions applies to its whole array (`type Sequence = Integer[3](min = {1, 1, 1})`
+    /// gives element 2 `min = 1`; `each` to every element), the one of a short type without
+    /// them to the array of the types it is built on.
     pub(crate) fn type_modifier(
         &mut self,
         parent: InstanceId,
         class: ClassId,
         clause: &'a ComponentClause,
-        span: Span,
+        (index, type_dims): (&[usize], &[usize]),
     ) -> Modifier<'a> {
         let mut merged = Modifier::default();
         let mut at = match self.class_in_scope(Some(parent), class, &clause.type_name) {
             Some(TypeRef::Class(c)) => c,
             _ => return merged,
         };
+        // How many of the type's dimensions the short types walked so far gave.
+        let mut outer = 0;
         for _ in 0..MAX_DEPTH {
             let Some(def) = self.library.def(at) else {
                 break;
             };
+            let (index, dims) = (
+                &index[outer.min(index.len())..],
+                &type_dims[outer.min(type_dims.len())..],
+            );
             if let Some((_, extends)) = self.lookup.predefined_base(at) {
                 let scope = Scope {
                     instance: None,
                     class: at,
                 };
                 if let Some(m) = &extends.modification {
-                    merged = merged.merged_over(Modifier::from_arguments(m, scope));
+                    let own = Modifier::from_arguments(m, scope);
+                    merged = merged.merged_over(self.modifier_for_element(&own, index, dims));
                 }
                 break;
             }
@@ -232,22 +244,102 @@ impl<'a> Instantiator<'a> {
             else {
                 break;
             };
-            if !subscripts.is_empty() {
-                self.unsupported("array dimensions in a short type definition", span);
-            }
             let parent = self.library.class(at).parent.unwrap_or(at);
             let scope = Scope {
                 instance: None,
                 class: parent,
             };
             if let Some(m) = modification {
-                merged = merged.merged_over(Modifier::from_arguments(m, scope));
+                let own = Modifier::from_arguments(m, scope);
+                merged = merged.merged_over(self.modifier_for_element(&own, index, dims));
             }
+            outer += subscripts.len();
             match self.lookup.class(self.library.class(at).parent, base) {
                 Some(TypeRef::Class(next)) => at = next,
                 _ => break,
             }
         }
         merged
+    }
+
+    /// The array dimensions the short type definitions of a component's type add after
+    /// the component's own (spec 4.5.1, 10.1: `type A = Real[2]; type B = A[3];` makes
+    /// `B b[4]` a `Real[4, 3, 2]`), outermost first; each size evaluated where its short
+    /// type is written. `None` when a size cannot be found, or the dimensions belong to a
+    /// type hydrosim does not give them to yet (reported at `span`).
+    pub(crate) fn short_type_dims(
+        &mut self,
+        parent: InstanceId,
+        class: ClassId,
+        clause: &'a ComponentClause,
+        span: Span,
+    ) -> Option<Vec<usize>> {
+        let mut dims = Vec::new();
+        let Some(TypeRef::Class(mut at)) =
+            self.class_in_scope(Some(parent), class, &clause.type_name)
+        else {
+            return Some(dims);
+        };
+        let mut predefined = false;
+        for _ in 0..MAX_DEPTH {
+            let Some(ClassBody::Short {
+                base, subscripts, ..
+            }) = self.library.def(at).map(|d| &d.body)
+            else {
+                predefined = self.is_predefined_or_enumeration(at);
+                break;
+            };
+            if !subscripts.is_empty() {
+                dims.extend(self.short_type_sizes(at, subscripts, span)?);
+            }
+            match self.lookup.class(self.library.class(at).parent, base) {
+                Some(TypeRef::Class(next)) => at = next,
+                Some(TypeRef::Builtin(_)) => {
+                    predefined = true;
+                    break;
+                }
+                None => break,
+            }
+        }
+        if !dims.is_empty() && !predefined {
+            let construct =
+                "array dimensions in a short definition of a record, connector or model type";
+            self.unsupported(construct, span);
+            return None;
+        }
+        Some(dims)
+    }
+
+    /// The sizes written in short type `short`'s definition, evaluated in the class around
+    /// it (a short definition opens no scope of its own).
+    fn short_type_sizes(
+        &mut self,
+        short: ClassId,
+        subscripts: &'a [crate::syntax::ast::Subscript],
+        span: Span,
+    ) -> Option<Vec<usize>> {
+        use crate::syntax::ast::Subscript;
+        if subscripts.iter().any(|s| matches!(s, Subscript::All(_))) {
+            self.unsupported("a `:` dimension in a short type definition", span);
+            return None;
+        }
+        let scope = Scope {
+            instance: None,
+            class: self.library.class(short).parent.unwrap_or(short),
+        };
+        let subscripts: Vec<&Subscript> = subscripts.iter().collect();
+        let sizes = self.subscript_sizes(&subscripts, (None, false), scope, span)?;
+        self.within_size_limit(&sizes, "this array type", span)?;
+        Some(sizes)
+    }
+
+    /// Whether `class`, the end of a chain of short definitions, extends a predefined type
+    /// or is an enumeration (each array element is one scalar).
+    fn is_predefined_or_enumeration(&self, class: ClassId) -> bool {
+        self.lookup.predefined_base(class).is_some()
+            || self
+                .library
+                .def(class)
+                .is_some_and(|d| matches!(d.body, ClassBody::Enumeration { .. }))
     }
 }
