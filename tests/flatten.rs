@@ -364,7 +364,8 @@ fn outer_components_refer_to_the_nearest_inner() {
 fn inner_outer_errors_and_two_stream_connectors() {
     // No `inner env` for `tank`'s `outer env`: one of its class is added (a warning, E0473).
     flatten("InnerOuter.mo", Some("InnerOuter.NoInner")).expect("a default inner");
-    for model in ["Mismatch", "Modified", "OuterConnect"] {
+    // A `connect` through an outer is accepted: tests/inner_outer.rs checks its values.
+    for model in ["Mismatch", "Modified"] {
         let rendered =
             flatten("InnerOuter.mo", Some(&format!("InnerOuter.{model}"))).expect_err(model);
         insta::assert_snapshot!(format!("inner_outer_{model}"), rendered);

@@ -35,6 +35,7 @@ pub fn instantiate_diagnostic(e: &InstError) -> Diagnostic<FileId> {
         | K::NotReplaceable { .. }
         | K::MissingInner { .. }
         | K::DefaultInner { .. }
+        | K::InnerOuterAtTop { .. }
         | K::InnerMismatch { .. }
         | K::OuterModified { .. }
         | K::DisabledComponent { .. } => declaration_words(&e.kind),
@@ -144,9 +145,10 @@ fn declaration_words(kind: &K) -> Words {
                 .label("this declaration")
                 .note("an `outer` component takes its values from the `inner` one; modify that")
         }
-        K::MissingInner { .. } | K::DefaultInner { .. } | K::InnerMismatch { .. } => {
-            inner_words(kind)
-        }
+        K::MissingInner { .. }
+        | K::DefaultInner { .. }
+        | K::InnerOuterAtTop { .. }
+        | K::InnerMismatch { .. } => inner_words(kind),
         K::DisabledComponent { path, declared } => Words::new(format!(
             "`{path}` is a conditional component whose condition is false"
         ))
@@ -176,6 +178,13 @@ fn inner_words(kind: &K) -> Words {
         .label("declared `outer` here")
         .note(format!(
             "spec 5.4: an outer without inner gets one of its class when the class can be instantiated; declare `inner {class} {name}` in the model to set its values"
+        )),
+        K::InnerOuterAtTop { name } => Words::new(format!(
+            "`inner outer {name}` at the top of the model: it is an `inner` only"
+        ))
+        .label("declared `inner outer` here")
+        .note(format!(
+            "spec 5.4: the outer part refers to an `inner {name}` of an enclosing instance, and the model simulated has none; its own names `{name}` reach the inner part"
         )),
         K::InnerMismatch {
             name,

@@ -19,6 +19,7 @@ use super::Instantiator;
 use super::connection_sets::{ConnectionSets, Element, Join};
 use super::error::InstErrorKind;
 use super::tree::{InstanceId, InstanceKind};
+use crate::syntax::ast::ComponentRef;
 
 impl<'a> Instantiator<'a> {
     /// The connection sets of every pending `connect` (kept in `self.wiring.sets`), their
@@ -61,6 +62,7 @@ impl<'a> Instantiator<'a> {
                 self.error(kind, pending.span);
                 continue;
             }
+            let side = |k: usize| pending.through_outer[k];
             for (&a, &b) in pending.from.ids.iter().zip(&pending.to.ids) {
                 if let Some(name) = [a, b].into_iter().find_map(|i| self.non_connector(i)) {
                     self.error(InstErrorKind::NotAConnector { name }, pending.span);
@@ -80,8 +82,14 @@ impl<'a> Instantiator<'a> {
                     }
                     joins.push(Join {
                         scope: pending.scope,
-                        a: (va, self.is_inside(a, pending.scope)),
-                        b: (vb, self.is_inside(b, pending.scope)),
+                        a: (
+                            va,
+                            side(0).unwrap_or_else(|| self.is_inside(a, pending.scope)),
+                        ),
+                        b: (
+                            vb,
+                            side(1).unwrap_or_else(|| self.is_inside(b, pending.scope)),
+                        ),
                         span: pending.span,
                     });
                 }
@@ -149,13 +157,27 @@ impl<'a> Instantiator<'a> {
         while let Some(parent) = self.instance(at).parent.filter(|&p| p != scope) {
             at = parent;
         }
-        !matches!(
-            self.instance(at).kind,
+        !self.is_connector_instance(at)
+    }
+
+    /// Whether instance `id` is a connector (a scalar one: `RealInput`, or a composite).
+    fn is_connector_instance(&self, id: InstanceId) -> bool {
+        matches!(
+            self.instance(id).kind,
             InstanceKind::Composite {
                 connector: true,
                 ..
-            }
-        ) && !matches!(self.instance(at).kind, InstanceKind::Scalar(_))
+            } | InstanceKind::Scalar(_)
+        )
+    }
+
+    /// For a `connect` side `r` of instance `scope` whose first name is an `outer`
+    /// component: whether it is inside. The outer counts as a component of `scope` (spec
+    /// 9.1.2 tells inside from outside before outers are resolved): inside unless the
+    /// outer is itself a connector. `None` for a side written without an outer.
+    pub(crate) fn outer_side(&self, scope: InstanceId, r: &ComponentRef) -> Option<bool> {
+        let ids = self.resolve_outer(scope, &r.parts.first()?.ident.name)?;
+        Some(!self.is_connector_instance(*ids.first()?))
     }
 
     /// The path of `id` if it is a model, block or record component: `connect` joins

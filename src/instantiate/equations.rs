@@ -24,6 +24,9 @@ pub struct PendingConnect {
     pub scope: InstanceId,
     pub from: Selection,
     pub to: Selection,
+    /// For a side written through an `outer` component (spec 5.4), whether it is inside:
+    /// told by the reference as written, before the outer is resolved (spec 9.1.2).
+    pub through_outer: [Option<bool>; 2],
     pub span: Span,
 }
 
@@ -463,15 +466,6 @@ impl<'a> Instantiator<'a> {
         let Some(instance) = scope.instance else {
             return;
         };
-        let through_outer = |r: &ast::ComponentRef| {
-            self.tree
-                .outers
-                .contains_key(&(instance, r.parts[0].ident.name.to_string()))
-        };
-        if through_outer(from) || through_outer(to) {
-            self.unsupported("`connect` of a connector of an `outer` component", span);
-            return;
-        }
         if self.disabled_in(instance, from).is_some() || self.disabled_in(instance, to).is_some() {
             // A connection to a disabled conditional component is removed (spec 4.4.5).
             return;
@@ -482,10 +476,18 @@ impl<'a> Instantiator<'a> {
         ) else {
             return;
         };
+        let through_outer = [from, to].map(|r| self.outer_side(instance, r));
+        if through_outer.contains(&Some(false)) {
+            // An outer connector is an outside one of each instance that names it (spec
+            // 9.1.2), so one set would hold it from several sides: not handled yet.
+            self.unsupported("`connect` of an `outer` connector", span);
+            return;
+        }
         self.wiring.pending.push(PendingConnect {
             scope: instance,
             from: a,
             to: b,
+            through_outer,
             span,
         });
     }

@@ -80,6 +80,9 @@ pub enum InstErrorKind {
     /// A warning (spec 5.4): no `inner` for an `outer` whose class can be instantiated, so
     /// one of the outer's class was added at the top of the model.
     DefaultInner { name: String, class: String },
+    /// A warning (spec 5.4): an `inner outer` component of the model simulated itself, whose
+    /// outer part has no enclosing instance: it is an `inner` only.
+    InnerOuterAtTop { name: String },
     /// The `inner` component's class lacks a public element of the `outer` one's.
     InnerMismatch {
         name: String,
@@ -170,7 +173,10 @@ impl InstError {
 
     /// Whether this is a warning: shown, but the model is accepted.
     pub fn is_warning(&self) -> bool {
-        matches!(self.kind, InstErrorKind::DefaultInner { .. })
+        matches!(
+            self.kind,
+            InstErrorKind::DefaultInner { .. } | InstErrorKind::InnerOuterAtTop { .. }
+        )
     }
 
     pub fn code(&self) -> &'static str {
@@ -201,6 +207,7 @@ impl InstError {
             InstErrorKind::NotReplaceable { .. } => "E0418",
             InstErrorKind::MissingInner { .. } => "E0419",
             InstErrorKind::DefaultInner { .. } => "E0473",
+            InstErrorKind::InnerOuterAtTop { .. } => "E0516",
             InstErrorKind::InnerMismatch { .. } => "E0420",
             InstErrorKind::OuterModified { .. } => "E0421",
             InstErrorKind::ProtectedAccess { .. } => "E0422",

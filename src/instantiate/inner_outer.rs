@@ -49,19 +49,61 @@ impl<'a> Instantiator<'a> {
                 let kind = InstErrorKind::OuterModified { name: name.clone() };
                 self.error(kind, decl.span);
             }
-            let key = (parent, name.clone());
-            let outer = Outer {
-                parent,
-                name,
-                class,
-                clause,
-                span: decl.span,
-            };
-            if self.check_outer(&outer) {
-                self.tree.outers.insert(key, outer);
+            self.record_outer(parent, class, clause, decl.span, name);
+        }
+    }
+
+    /// An `inner outer` clause (spec 5.4): two declarations of each name. The `inner` one is
+    /// a component of `parent`, with the clause's modifiers, for the `outer`s below it; the
+    /// `outer` one, which the names written in `parent` reach first, refers to the `inner`
+    /// of an enclosing instance. At the top of the model there is no enclosing instance: the
+    /// clause is an `inner` only, with a warning (E0516).
+    pub(crate) fn declare_inner_outer(
+        &mut self,
+        parent: InstanceId,
+        class: ClassId,
+        element: &'a Element,
+        clause: &'a ComponentClause,
+        modifier: &mut Modifier<'a>,
+    ) {
+        let at_top = self.instance(parent).parent.is_none();
+        for decl in &clause.components {
+            let name = decl.name.name.to_string();
+            if at_top {
+                let kind = InstErrorKind::InnerOuterAtTop { name: name.clone() };
+                self.warnings.push(super::InstError::new(kind, decl.span));
             } else {
-                self.tree.broken.push(key);
+                // Recorded before the `inner` exists, so that a missing enclosing `inner`
+                // is added at the top (E0473), not taken to be this one.
+                self.record_outer(parent, class, clause, decl.span, name.clone());
             }
+            self.tree.inners.insert((parent, name));
+        }
+        self.component_clause(parent, class, element, clause, modifier);
+    }
+
+    /// Records `outer` component `name` of `parent` once an `inner` fits it; else it is
+    /// broken (the error already recorded).
+    fn record_outer(
+        &mut self,
+        parent: InstanceId,
+        class: ClassId,
+        clause: &'a ComponentClause,
+        span: Span,
+        name: String,
+    ) {
+        let key = (parent, name.clone());
+        let outer = Outer {
+            parent,
+            name,
+            class,
+            clause,
+            span,
+        };
+        if self.check_outer(&outer) {
+            self.tree.outers.insert(key, outer);
+        } else {
+            self.tree.broken.push(key);
         }
     }
 

@@ -118,8 +118,9 @@ impl<'a> Instantiator<'a> {
     /// The children of `id` called `name`: the scalar or all elements of the array `name`,
     /// with the array's dimensions.
     pub(crate) fn children_named(&self, id: InstanceId, name: &str) -> Selection {
-        let own = self.instance(id).by_name.get(name);
-        let Some(ids) = own.or_else(|| self.resolve_outer(id, name)) else {
+        // The `outer` first: of an `inner outer` element, names reach the outer (spec 5.4).
+        let outer = self.resolve_outer(id, name);
+        let Some(ids) = outer.or_else(|| self.instance(id).by_name.get(name)) else {
             // An array of size 0: its dimensions, no elements.
             let empty = self.tree.empty_arrays.get(&(id, name.to_string()));
             return Selection {
@@ -426,17 +427,15 @@ impl<'a> Instantiator<'a> {
                     .collect();
                 name = format!("{name}[{}]", index?.join(",")).into();
             }
-            let own = self
-                .instance(at)
-                .children
-                .iter()
-                .copied()
-                .find(|&c| self.instance(c).name == name);
-            at = match own {
-                Some(c) => c,
-                None if part.subscripts.is_empty() => *self.resolve_outer(at, &name)?.first()?,
-                None => return None,
+            // The `outer` first, as `children_named` does.
+            let outer = (part.subscripts.is_empty())
+                .then(|| self.resolve_outer(at, &name).and_then(|ids| ids.first()))
+                .flatten();
+            let own = || {
+                (self.instance(at).children.iter().copied())
+                    .find(|&c| self.instance(c).name == name)
             };
+            at = outer.copied().or_else(own)?;
         }
         Some(at)
     }

@@ -217,7 +217,8 @@ impl<'a> Instantiator<'a> {
     ) {
         // `inner` components first: the components whose `outer` refers to them may need
         // their values to be built (an array size `env.n`).
-        let inner_first = |e: &&Element| matches!(&e.kind, ElementKind::Component { prefixes, .. } if prefixes.inner && !prefixes.outer);
+        // An `inner outer` is an `inner` for the components below it (spec 5.4).
+        let inner_first = |e: &&Element| matches!(&e.kind, ElementKind::Component { prefixes, .. } if prefixes.inner);
         let all = elements(def);
         let (inner, rest): (Vec<_>, Vec<_>) = all.into_iter().partition(|(e, _)| inner_first(e));
         let inner = self.order_inners(class, inner);
@@ -251,8 +252,7 @@ impl<'a> Instantiator<'a> {
                     clause, prefixes, ..
                 } => {
                     if prefixes.inner && prefixes.outer {
-                        let what = "components declared both `inner` and `outer`";
-                        self.unsupported(what, element.span);
+                        self.declare_inner_outer(id, class, element, clause, modifier);
                         continue;
                     }
                     if prefixes.outer {
@@ -337,7 +337,7 @@ impl<'a> Instantiator<'a> {
         }
     }
 
-    fn component_clause(
+    pub(super) fn component_clause(
         &mut self,
         id: InstanceId,
         class: ClassId,

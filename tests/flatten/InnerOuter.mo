@@ -42,21 +42,4 @@ package InnerOuter
     Part part;
     inner Environment env;
   end Modified;
-  connector Pin
-    Real v;
-    flow Real i;
-  end Pin;
-  model Bus
-    Pin pin;
-  end Bus;
-  model User
-    outer Bus bus;
-    Pin p;
-  equation
-    connect(p, bus.pin);
-  end User;
-  model OuterConnect
-    inner Bus bus;
-    User user;
-  end OuterConnect;
 end InnerOuter;

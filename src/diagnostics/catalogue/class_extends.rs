@@ -1,6 +1,7 @@
 //! Catalogue entries of class extends (`redeclare model extends M ... end M;`, spec 7.3.1)
 //! and of calls of the functions it completes, checked when the model is instantiated
-//! (E0470-E0472), and the warning of a default `inner` (spec 5.4, E0473).
+//! (E0470-E0472), the warning of a default `inner` (spec 5.4, E0473) and that of an `inner
+//! outer` at the top of the model (E0516, listed with the instantiation's inner/outer).
 
 use super::Explanation;
 
@@ -62,3 +63,19 @@ pub static ENTRIES: &[Explanation] = &[
               values it has.",
     },
 ];
+
+/// The warning of an `inner outer` component at the top of the model (spec 5.4).
+pub static INNER_OUTER: &[Explanation] = &[Explanation {
+    code: "E0516",
+    title: "a warning: an `inner outer` component at the top of the model",
+    explanation: "An element declared `inner outer` is two declarations of one name (spec \
+                  5.4): an `inner` for the components below it, and an `outer` that the \
+                  names written beside it reach, referring to the `inner` of an enclosing \
+                  instance. In the model simulated itself there is no enclosing instance, \
+                  so the element is an `inner` only: its own names reach it, with the \
+                  modifiers written on it, and this warning says so; the model is accepted.",
+    example: "model Stage\n  model Env\n    parameter Real g = 9.81;\n  end Env;\n  inner outer \
+              Env env(g = 3);\n  Real y = env.g;\nend Stage;\n",
+    fix: "Use the class as a component of a model that declares the `inner` one (`inner Env \
+          env; Stage stage;`).",
+}];

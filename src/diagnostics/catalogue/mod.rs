@@ -51,6 +51,7 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
             .chain(calls::ENTRIES)
             .chain(connectors::ENTRIES)
             .chain(class_extends::ENTRIES)
+            .chain(class_extends::INNER_OUTER)
             .chain(operator_records::ENTRIES)
             .chain(tables::ENTRIES)
             .chain(language_rules::ENTRIES)
