@@ -60,6 +60,18 @@ pub enum BuiltinCall {
     SemiLinear,
     /// `Integer(e)`: the ordinal of an enumeration value (spec 4.9.5.2).
     Ordinal,
+    /// The synchronous language elements (spec 16): a clock constructor and the clock
+    /// operators. `instantiate::clocks` rewrites them all before the structural stage.
+    Clock,
+    Previous,
+    Hold,
+    Interval,
+    FirstTick,
+    SubSample,
+    SuperSample,
+    ShiftSample,
+    BackSample,
+    NoClock,
 }
 
 impl BuiltinCall {
@@ -101,6 +113,16 @@ impl BuiltinCall {
         ("integer", BuiltinCall::Integer),
         ("semiLinear", BuiltinCall::SemiLinear),
         ("Integer", BuiltinCall::Ordinal),
+        ("Clock", BuiltinCall::Clock),
+        ("previous", BuiltinCall::Previous),
+        ("hold", BuiltinCall::Hold),
+        ("interval", BuiltinCall::Interval),
+        ("firstTick", BuiltinCall::FirstTick),
+        ("subSample", BuiltinCall::SubSample),
+        ("superSample", BuiltinCall::SuperSample),
+        ("shiftSample", BuiltinCall::ShiftSample),
+        ("backSample", BuiltinCall::BackSample),
+        ("noClock", BuiltinCall::NoClock),
     ];
 
     /// The built-in called `name` in Modelica source, if there is one.

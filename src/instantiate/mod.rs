@@ -21,6 +21,7 @@ mod balance;
 mod call_args;
 mod cardinality;
 mod class_extends;
+mod clocks;
 mod conditional;
 mod connect;
 mod connection_sets;
@@ -203,6 +204,9 @@ impl<'a> Instantiator<'a> {
         if self.errors.is_empty() {
             self.check_balance(span);
         }
+        // After the balance check, which counts the clocked equations where they were
+        // written (the when-clauses gather several components' equations).
+        self.lower_clocks();
         self.record_structural();
         std::mem::take(&mut self.flat.model)
     }

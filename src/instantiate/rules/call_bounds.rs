@@ -47,7 +47,21 @@ impl<'a> Instantiator<'a> {
                 "the maximum delay of `delay(expr, delayTime, delayMax)`",
                 &args[2],
             ),
-            FlatExpr::Builtin(BuiltinCall::Sample, args) if args.len() == 2 => {
+            // `sample(u, c)` of a clock (spec 16.5.1) samples a value; it has no bounds.
+            FlatExpr::Builtin(BuiltinCall::Sample, args)
+                if args.len() == 2
+                    && !matches!(
+                        args[1],
+                        FlatExpr::Builtin(BuiltinCall::Clock, _)
+                            | FlatExpr::Builtin(
+                                BuiltinCall::SubSample
+                                    | BuiltinCall::SuperSample
+                                    | BuiltinCall::ShiftSample
+                                    | BuiltinCall::BackSample,
+                                _
+                            )
+                    ) =>
+            {
                 let start = self.varying(&args[0]).map(|_| &args[0]);
                 let which = if start.is_some() { "start" } else { "interval" };
                 let bound = start.unwrap_or(&args[1]);

@@ -96,6 +96,14 @@ pub enum Rule {
     LiteralNamedLikeAttribute,
     /// `break` outside a `for` or `while` loop.
     BreakOutsideLoop,
+    /// Two different clocks on one clocked partition (spec 16.7).
+    ClockConflict,
+    /// A clocked partition with continuous-time equations: a clocked variable read without
+    /// `hold` where time is continuous (spec 16.7.1).
+    ClockedInContinuous,
+    /// A clock operator (`previous`, `hold`, `sample(u)`, ...) on an expression that no clock
+    /// reaches (spec 16.7).
+    ClockMissing,
 }
 
 impl Rule {
@@ -137,6 +145,9 @@ impl Rule {
             Rule::BlockConnectorDirection => "E0498",
             Rule::LiteralNamedLikeAttribute => "E0499",
             Rule::BreakOutsideLoop => "E0468",
+            Rule::ClockConflict => "E0517",
+            Rule::ClockedInContinuous => "E0518",
+            Rule::ClockMissing => "E0519",
         }
     }
 
@@ -223,6 +234,21 @@ impl Rule {
             Rule::BlockConnectorDirection => {
                 "every variable of a public connector of a block is an `input` or an `output`: \
                  blocks connect by block-diagram semantics (spec 4.7)"
+            }
+            Rule::ClockConflict => {
+                "the equations of a clocked partition share one clock: the clocks named by \
+                 `sample(u, c)` and `when c` and those that `subSample`, `superSample`, \
+                 `shiftSample` and `backSample` relate to it agree (spec 16.7)"
+            }
+            Rule::ClockedInContinuous => {
+                "a clocked variable is read where time is continuous only through `hold` \
+                 (spec 16.5.1, 16.7.1): an equation reading it without is clocked, and a \
+                 clocked partition holds no `der` unless its clock names a solver method"
+            }
+            Rule::ClockMissing => {
+                "`previous`, `hold`, `noClock`, `interval`, `firstTick`, `sample(u)` and the \
+                 sub-clock operators apply to clocked expressions: some clock (`sample(u, c)`, \
+                 `when c`) must reach their partition (spec 16.4, 16.5, 16.7)"
             }
             Rule::BreakOutsideLoop => {
                 "`break` leaves the innermost enclosing `for` or `while` loop: it is only \
