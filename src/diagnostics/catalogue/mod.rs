@@ -15,6 +15,7 @@ pub struct Explanation {
 mod algorithm_rules;
 mod calls;
 mod class_extends;
+mod clocks;
 mod connectors;
 mod derivatives;
 mod evaluation;
@@ -58,6 +59,7 @@ pub static CATALOGUE: std::sync::LazyLock<Vec<&'static Explanation>> =
             .chain(algorithm_rules::PURITY)
             .chain(restriction_rules::ENTRIES)
             .chain(restriction_rules::STRUCTURE)
+            .chain(clocks::ENTRIES)
             .chain(simulation::ENTRIES)
             .chain(tools::ENTRIES)
             .collect::<Vec<_>>();
