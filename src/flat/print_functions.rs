@@ -31,8 +31,18 @@ pub fn quoted(name: &str) -> String {
     if plain || already {
         return name.to_string();
     }
-    let inner = name.replace('\\', "\\\\").replace('\'', "\\'");
-    format!("'{inner}'")
+    // One pass into one string: this runs for every variable and reference printed.
+    let mut text = String::with_capacity(name.len() + 2);
+    text.push('\'');
+    for c in name.chars() {
+        match c {
+            '\\' => text.push_str("\\\\"),
+            '\'' => text.push_str("\\'"),
+            _ => text.push(c),
+        }
+    }
+    text.push('\'');
+    text
 }
 
 /// Function `k` of `defs` as it is printed.
@@ -313,5 +323,21 @@ fn ident(name: String) -> Ident {
     Ident {
         name: name.into(),
         span: Span::default(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::quoted;
+
+    #[test]
+    fn quoted_escapes_backslashes_then_quotes() {
+        assert_eq!(quoted("x_1"), "x_1");
+        assert_eq!(quoted("'a.b'"), "'a.b'");
+        assert_eq!(quoted("vol.port.p"), "'vol.port.p'");
+        assert_eq!(quoted("p[3]"), "'p[3]'");
+        assert_eq!(quoted("a\\'b"), "'a\\\\\\'b'");
+        assert_eq!(quoted("'a'b'"), "'\\'a\\'b\\''");
+        assert_eq!(quoted(""), "''");
     }
 }
