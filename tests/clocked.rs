@@ -152,7 +152,7 @@ fn sub_clocks_tick_at_their_instants_with_the_latest_values() {
 #[test]
 fn two_clocks_on_one_partition_are_refused() {
     let text = errors("TwoClocks");
-    assert!(text.contains("E0517"), "{text}");
+    assert!(text.contains("E0429"), "{text}");
     assert!(
         text.contains("interval 0.1") && text.contains("interval 0.2"),
         "{text}"
@@ -162,14 +162,14 @@ fn two_clocks_on_one_partition_are_refused() {
 #[test]
 fn a_clocked_variable_in_a_continuous_equation_is_refused() {
     let text = errors("NoHold");
-    assert!(text.contains("E0518"), "{text}");
+    assert!(text.contains("E0432"), "{text}");
     assert!(!text.contains("E0405"), "{text}");
 }
 
 #[test]
 fn previous_of_a_variable_no_clock_reaches_is_refused() {
     let text = errors("NoClock");
-    assert!(text.contains("E0519") && text.contains("`x`"), "{text}");
+    assert!(text.contains("E0433") && text.contains("`x`"), "{text}");
 }
 
 #[test]
@@ -184,5 +184,5 @@ fn event_and_solver_clocks_are_named_as_not_supported() {
         text.contains("E0405") && text.contains("solverMethod"),
         "{text}"
     );
-    assert!(!text.contains("E0518") && !text.contains("E0519"), "{text}");
+    assert!(!text.contains("E0432") && !text.contains("E0433"), "{text}");
 }

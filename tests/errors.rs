@@ -95,8 +95,9 @@ fn error_codes_are_stable_per_kind() {
     }
 }
 
-/// The one code of the catalogue that is a warning (a default `inner`, spec 5.4).
-const WARNING: &str = "E0473";
+/// The codes of the catalogue that are warnings (spec 5.4: an `inner outer` at the top of
+/// the model, a default `inner`).
+const WARNINGS: [&str; 2] = ["E0428", "E0473"];
 
 #[test]
 fn every_catalogue_example_produces_its_own_code() {
@@ -121,7 +122,7 @@ fn every_catalogue_example_produces_its_own_code() {
             // as `hydrosim check` does, which instantiates every model of the file.
             report.check_file(&path, &options).unwrap();
             // A warning's example (E0473) is accepted, its warning shown.
-            let refused = entry.code != WARNING;
+            let refused = !WARNINGS.contains(&entry.code);
             assert_eq!(
                 report.has_errors(),
                 refused,
@@ -157,7 +158,7 @@ fn every_catalogue_example_produces_its_own_code() {
         }
         let rendered = report.render();
         let first = rendered.lines().next().unwrap_or_default();
-        let level = if entry.code == WARNING {
+        let level = if WARNINGS.contains(&entry.code) {
             "warning"
         } else {
             "error"

@@ -127,7 +127,7 @@ fn an_inner_outer_at_the_top_is_an_inner_with_a_warning() {
     let text = "model Stage\n  model Env\n    parameter Real g = 9.81;\n  end Env;\n  inner outer Env env(g = 3);\n  Real y = env.g;\nend Stage;\n";
     let (rendered, errors) = check("inner_outer_top", text);
     assert!(!errors, "refused:\n{rendered}");
-    assert!(rendered.starts_with("warning[E0516]"), "{rendered}");
+    assert!(rendered.starts_with("warning[E0428]"), "{rendered}");
     let r = run::try_run_text(text, "Stage", &run::stop_at(1.0)).unwrap();
     assert_eq!(r.last("y"), 3.0);
 }

@@ -18,6 +18,10 @@ use super::tree::{
     Instance, InstanceId, InstanceKind, MAX_DEPTH, MAX_INSTANCES, indices, subscript_text,
 };
 
+/// A declaration's dimensions: all of them (its own, then its short type's), and its short
+/// type's alone.
+type Dimensions = (Vec<usize>, Vec<usize>);
+
 /// A declaration resolved: what each of its elements is made from.
 struct Declared<'a, 'd> {
     parent: InstanceId,
@@ -107,7 +111,7 @@ impl<'a> Instantiator<'a> {
         clause: &'a ComponentClause,
         decl: &'a ComponentDecl,
         modifier: Modifier<'a>,
-    ) -> Option<(InstanceKind, (Vec<usize>, Vec<usize>), Modifier<'a>)> {
+    ) -> Option<(InstanceKind, Dimensions, Modifier<'a>)> {
         let subscripts: Vec<&Subscript> =
             clause.subscripts.iter().chain(&decl.subscripts).collect();
         let kind = self.type_of(parent, class, clause);

@@ -207,7 +207,7 @@ impl InstError {
             InstErrorKind::NotReplaceable { .. } => "E0418",
             InstErrorKind::MissingInner { .. } => "E0419",
             InstErrorKind::DefaultInner { .. } => "E0473",
-            InstErrorKind::InnerOuterAtTop { .. } => "E0516",
+            InstErrorKind::InnerOuterAtTop { .. } => "E0428",
             InstErrorKind::InnerMismatch { .. } => "E0420",
             InstErrorKind::OuterModified { .. } => "E0421",
             InstErrorKind::ProtectedAccess { .. } => "E0422",

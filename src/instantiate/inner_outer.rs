@@ -57,7 +57,7 @@ impl<'a> Instantiator<'a> {
     /// a component of `parent`, with the clause's modifiers, for the `outer`s below it; the
     /// `outer` one, which the names written in `parent` reach first, refers to the `inner`
     /// of an enclosing instance. At the top of the model there is no enclosing instance: the
-    /// clause is an `inner` only, with a warning (E0516).
+    /// clause is an `inner` only, with a warning (E0428).
     pub(crate) fn declare_inner_outer(
         &mut self,
         parent: InstanceId,

@@ -1,4 +1,4 @@
-model NoClock "E0519: previous of a variable that no clock reaches"
+model NoClock "E0433: previous of a variable that no clock reaches"
   Real x(start = 0);
 equation
   x = previous(x) + 1;

@@ -1,4 +1,4 @@
-model NoHold "E0518: a clocked variable read by a continuous-time equation without hold"
+model NoHold "E0432: a clocked variable read by a continuous-time equation without hold"
   Real y;
   Real x(start = 0, fixed = true);
 equation

@@ -1,4 +1,4 @@
-model TwoClocks "E0517: one partition on Clock(0.1) and on Clock(0.2)"
+model TwoClocks "E0429: one partition on Clock(0.1) and on Clock(0.2)"
   Real u = time;
   Real y;
   Real w;

@@ -1,7 +1,7 @@
 //! Catalogue entries of class extends (`redeclare model extends M ... end M;`, spec 7.3.1)
 //! and of calls of the functions it completes, checked when the model is instantiated
 //! (E0470-E0472), the warning of a default `inner` (spec 5.4, E0473) and that of an `inner
-//! outer` at the top of the model (E0516, listed with the instantiation's inner/outer).
+//! outer` at the top of the model (E0428, listed with the instantiation's inner/outer).
 
 use super::Explanation;
 
@@ -66,7 +66,7 @@ pub static ENTRIES: &[Explanation] = &[
 
 /// The warning of an `inner outer` component at the top of the model (spec 5.4).
 pub static INNER_OUTER: &[Explanation] = &[Explanation {
-    code: "E0516",
+    code: "E0428",
     title: "a warning: an `inner outer` component at the top of the model",
     explanation: "An element declared `inner outer` is two declarations of one name (spec \
                   5.4): an `inner` for the components below it, and an `outer` that the \

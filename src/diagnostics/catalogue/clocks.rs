@@ -1,11 +1,11 @@
-//! Catalogue entries of the rules of the synchronous language elements (E0517-E0519,
+//! Catalogue entries of the rules of the synchronous language elements (E0429-E0433,
 //! spec 16, src/instantiate/clocks/).
 
 use super::Explanation;
 
 pub const ENTRIES: &[Explanation] = &[
     Explanation {
-        code: "E0517",
+        code: "E0429",
         title: "two clocks on one clocked partition",
         explanation: "The equations connected by the variables they share (outside \
                       `sample`, `hold` and the sub-clock operators) form a partition, and \
@@ -21,7 +21,7 @@ pub const ENTRIES: &[Explanation] = &[
               second tick of `y`).",
     },
     Explanation {
-        code: "E0518",
+        code: "E0432",
         title: "a clocked variable read where time is continuous",
         explanation: "A clocked variable has a value only at the ticks of its clock; where \
                       time is continuous it is read through `hold(y)`, its value from the \
@@ -35,7 +35,7 @@ pub const ENTRIES: &[Explanation] = &[
         fix: "Read the clocked variable through `hold`: `der(x) = hold(y);`.",
     },
     Explanation {
-        code: "E0519",
+        code: "E0433",
         title: "a clock operator that no clock reaches",
         explanation: "`previous`, `hold`, `noClock`, `interval`, `firstTick`, `sample(u)` \
                       and the sub-clock operators apply to clocked expressions (spec 16.4, \

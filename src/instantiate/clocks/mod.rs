@@ -5,7 +5,7 @@
 //! Reads the flat equations and the bindings of variables once the connection equations
 //! are made; replaces the equations of the clocked partitions (and the bindings among them)
 //! by one when-clause per base clock, writes `hold(y)` elsewhere as `y`, and adds errors:
-//! E0517-E0519 for the rules of chapter 16 and E0405 for the clocks not supported yet
+//! E0429-E0433 for the rules of chapter 16 and E0405 for the clocks not supported yet
 //! (event clocks, solver clocks, varying intervals, inferred factors). A model without
 //! clock operators is left as it is.
 //!
@@ -306,7 +306,7 @@ fn lower(model: &mut FlatModel) -> Vec<(Fault, Origin)> {
     faults
 }
 
-/// The arguments of `hold` and `noClock` are clocked (E0519 otherwise).
+/// The arguments of `hold` and `noClock` are clocked (E0433 otherwise).
 fn check_held(
     scan: &Scan,
     inf: &partition::Inference,
@@ -326,7 +326,7 @@ fn check_held(
 }
 
 /// The if-, when- and other equations that are not items read clocked variables only
-/// through `hold` (E0518) and hold no other clock operator.
+/// through `hold` (E0432) and hold no other clock operator.
 fn check_others(
     model: &FlatModel,
     scanner: &Scanner,

@@ -4,8 +4,8 @@
 //! and `backSample` from the clocks named by `sample(u, c)` and `when c`.
 //!
 //! Reads the scans of the equations; gives the partitions with their clocks and the faults
-//! (E0517 two clocks on one partition, E0518 a clocked partition with continuous-time
-//! equations, E0519 a clock operator whose partition no clock reaches).
+//! (E0429 two clocks on one partition, E0432 a clocked partition with continuous-time
+//! equations, E0433 a clock operator whose partition no clock reaches).
 
 use super::scan::{Clock, Fault, Scan};
 use super::ticks::Derive;
@@ -208,7 +208,7 @@ pub(super) fn describe(model: &FlatModel, clock: &Clock) -> String {
     let t = clock.ticks;
     let scaled = |r: super::ticks::Rat| match (r.num, r.den) {
         (0, _) => "0".to_string(),
-        (1, 1) => format!("{base}"),
+        (1, 1) => base.to_string(),
         (n, 1) => format!("{n}*({base})"),
         (n, d) => format!("{n}/{d}*({base})"),
     };

@@ -145,9 +145,9 @@ impl Rule {
             Rule::BlockConnectorDirection => "E0498",
             Rule::LiteralNamedLikeAttribute => "E0499",
             Rule::BreakOutsideLoop => "E0468",
-            Rule::ClockConflict => "E0517",
-            Rule::ClockedInContinuous => "E0518",
-            Rule::ClockMissing => "E0519",
+            Rule::ClockConflict => "E0429",
+            Rule::ClockedInContinuous => "E0432",
+            Rule::ClockMissing => "E0433",
         }
     }
 
