@@ -18,6 +18,36 @@ fn blt_of(target: &str, model: Option<&str>) -> String {
     }
 }
 
+/// Simulates `path` with the default options to its stop time `stop`; the CSV's column
+/// names and rows.
+fn run_rows(path: &str, stop: f64) -> (Vec<String>, Vec<Vec<f64>>) {
+    let mut report = Report::new();
+    let flat = report.flatten(path, None, &LibraryOptions::default());
+    let flat = flat.unwrap_or_else(|| panic!("{}", report.render()));
+    let mut csv = Vec::new();
+    let outcome = report
+        .simulate(flat, &SimulateOptions::default(), &mut csv)
+        .unwrap_or_else(|| panic!("{}", report.render()));
+    assert!(outcome.failure.is_none(), "{}", report.render());
+    assert_eq!(
+        outcome.stats.end_time, stop,
+        "{:?}",
+        outcome.stats.terminated
+    );
+    let text = String::from_utf8(csv).unwrap();
+    let mut lines = text.lines();
+    let names = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(str::to_string)
+        .collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    (names, rows)
+}
+
 #[test]
 fn a_volume_pinned_by_a_tank_cannot_also_have_a_fixed_start() {
     // The volume sits straight on the tank: index reduction makes its pressure algebraic
@@ -117,29 +147,7 @@ fn reinit_of_an_alias_of_a_state_is_allowed_and_of_a_non_state_is_e0507() {
 /// time 1 s (before the second impact at t1 + 2 * 0.8 t1) h = v1 (t - t1) - g/2 (t - t1)^2.
 #[test]
 fn reinit_of_the_alias_reverses_the_state_at_the_impact() {
-    let mut report = Report::new();
-    let flat = report.flatten(
-        "tests/structure/ReinitAlias.mo",
-        None,
-        &LibraryOptions::default(),
-    );
-    let flat = flat.unwrap_or_else(|| panic!("{}", report.render()));
-    let mut csv = Vec::new();
-    let outcome = report
-        .simulate(flat, &SimulateOptions::default(), &mut csv)
-        .unwrap_or_else(|| panic!("{}", report.render()));
-    assert!(outcome.failure.is_none(), "{}", report.render());
-    assert_eq!(
-        outcome.stats.end_time, 1.0,
-        "{:?}",
-        outcome.stats.terminated
-    );
-    let text = String::from_utf8(csv).unwrap();
-    let mut lines = text.lines();
-    let names: Vec<&str> = lines.next().unwrap().split(',').collect();
-    let rows: Vec<Vec<f64>> = lines
-        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
-        .collect();
+    let (names, rows) = run_rows("tests/structure/ReinitAlias.mo", 1.0);
     let col = |name: &str| names.iter().position(|n| *n == name).unwrap();
     let (it, ih, iv) = (col("time"), col("h"), col("v"));
     let g = 9.81f64;
@@ -177,27 +185,10 @@ fn a_loop_never_divides_by_a_coefficient_that_can_be_zero() {
     // `c*b` in the first equation: solving it for b divides by c = sin(2t), 0 at the start
     // (an infinite residual before Newton starts, E0533). Coefficients computed outside
     // the loop are kept out of the inner equations: the loop is solved with pivoting.
-    let mut report = Report::new();
-    let flat = report.flatten(
-        "tests/structure/RotorLoop.mo",
-        None,
-        &LibraryOptions::default(),
-    );
-    let flat = flat.unwrap_or_else(|| panic!("{}", report.render()));
-    let mut csv = Vec::new();
-    let outcome = report
-        .simulate(flat, &SimulateOptions::default(), &mut csv)
-        .unwrap_or_else(|| panic!("{}", report.render()));
-    assert!(outcome.failure.is_none(), "{}", report.render());
-    assert_eq!(outcome.stats.end_time, 2.0);
-    let text = String::from_utf8(csv).unwrap();
-    let mut lines = text.lines();
-    let names: Vec<&str> = lines.next().unwrap().split(',').collect();
-    let col = |name: &str| names.iter().position(|n| *n == name).unwrap();
+    let (names, rows) = run_rows("tests/structure/RotorLoop.mo", 2.0);
+    let col = |name: &str| names.iter().position(|n| n == name).unwrap();
     let (it, ia, ib) = (col("time"), col("a"), col("b"));
-    let mut rows = 0;
-    for line in lines {
-        let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+    for v in &rows {
         let phi = 2.0 * v[it];
         assert!(
             (v[ia] - phi.sin()).abs() < 1e-9,
@@ -211,7 +202,6 @@ fn a_loop_never_divides_by_a_coefficient_that_can_be_zero() {
             v[it],
             v[ib]
         );
-        rows += 1;
     }
-    assert_eq!(rows, 41);
+    assert_eq!(rows.len(), 41);
 }

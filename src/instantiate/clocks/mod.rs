@@ -63,79 +63,9 @@ fn uses_clocks(model: &FlatModel) -> bool {
     let bindings = model.variables.iter().filter_map(|v| v.binding.as_ref());
     let mut any = bindings.into_iter().any(mentions_clocks);
     for eq in &model.equations {
-        each_expr(&eq.kind, &mut |e| any |= mentions_clocks(e));
+        super::rules::equation_exprs(&eq.kind, &mut |e| any |= mentions_clocks(e));
     }
     any
-}
-
-/// Calls `f` on each expression of an equation, nested equations included.
-fn each_expr(kind: &EquationKind, f: &mut dyn FnMut(&FlatExpr)) {
-    match kind {
-        EquationKind::Equal(a, b) => {
-            f(a);
-            f(b);
-        }
-        EquationKind::FlowSum(_) => {}
-        EquationKind::If {
-            branches,
-            otherwise,
-        } => {
-            for (c, body) in branches {
-                f(c);
-                body.iter().for_each(|e| each_expr(&e.kind, f));
-            }
-            otherwise.iter().for_each(|e| each_expr(&e.kind, f));
-        }
-        EquationKind::When { branches } => {
-            for (c, body) in branches {
-                f(c);
-                body.iter().for_each(|e| each_expr(&e.kind, f));
-            }
-        }
-        EquationKind::Reinit(_, e) | EquationKind::Terminate(e) => f(e),
-        EquationKind::Assert {
-            condition, message, ..
-        } => {
-            f(condition);
-            f(message);
-        }
-    }
-}
-
-/// [`each_expr`], each expression given to `f` to change.
-fn each_expr_mut(kind: &mut EquationKind, f: &mut dyn FnMut(&mut FlatExpr)) {
-    match kind {
-        EquationKind::Equal(a, b) => {
-            f(a);
-            f(b);
-        }
-        EquationKind::FlowSum(_) => {}
-        EquationKind::If {
-            branches,
-            otherwise,
-        } => {
-            for (c, body) in branches {
-                f(c);
-                body.iter_mut().for_each(|e| each_expr_mut(&mut e.kind, f));
-            }
-            otherwise
-                .iter_mut()
-                .for_each(|e| each_expr_mut(&mut e.kind, f));
-        }
-        EquationKind::When { branches } => {
-            for (c, body) in branches {
-                f(c);
-                body.iter_mut().for_each(|e| each_expr_mut(&mut e.kind, f));
-            }
-        }
-        EquationKind::Reinit(_, e) | EquationKind::Terminate(e) => f(e),
-        EquationKind::Assert {
-            condition, message, ..
-        } => {
-            f(condition);
-            f(message);
-        }
-    }
 }
 
 fn unsupported(what: &str) -> Fault {
@@ -338,7 +268,7 @@ fn check_others(
     for &i in others {
         let eq = &model.equations[i];
         let mut scan = Scan::default();
-        each_expr(&eq.kind, &mut |e| scanner.expr(e, &mut scan));
+        super::rules::equation_exprs(&eq.kind, &mut |e| scanner.expr(e, &mut scan));
         if let EquationKind::FlowSum(terms) = &eq.kind {
             scan.direct.extend(terms.iter().map(|(_, v)| *v));
         }
@@ -386,7 +316,7 @@ fn apply(
         .filter_map(|(eq, dropped)| (!dropped).then_some(eq))
         .collect();
     for eq in &mut kept {
-        each_expr_mut(&mut eq.kind, &mut rewrite::continuous);
+        super::stream::for_each_expr(&mut eq.kind, &rewrite::continuous);
     }
     for var in &mut model.variables {
         if let Some(b) = &mut var.binding {

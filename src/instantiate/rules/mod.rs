@@ -15,6 +15,7 @@ pub(super) mod imports;
 mod protection;
 mod restrictions;
 mod values;
+pub(crate) use values::equation_exprs;
 
 use super::Instantiator;
 use super::error::InstErrorKind;

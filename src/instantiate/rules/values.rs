@@ -363,7 +363,7 @@ fn visit_unguarded<'e>(expr: &'e FlatExpr, f: &mut dyn FnMut(&'e FlatExpr)) {
 }
 
 /// Calls `f` on each expression an equation holds, nested equations included.
-pub(super) fn equation_exprs<'e>(kind: &'e EquationKind, f: &mut dyn FnMut(&'e FlatExpr)) {
+pub(crate) fn equation_exprs<'e>(kind: &'e EquationKind, f: &mut dyn FnMut(&'e FlatExpr)) {
     match kind {
         EquationKind::Equal(a, b) => {
             f(a);
