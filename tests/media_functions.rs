@@ -54,3 +54,26 @@ fn a_redeclared_medium_package_gives_its_functions_and_constants() {
     close(r.last("gas.d"), 2e5 / (287.0 * 350.0), "gas.d");
     close(r.last("gas.y"), 287.0, "Gas.scaled(time) at t = 1");
 }
+
+#[test]
+fn a_callee_called_by_a_simple_name_reads_the_package_the_call_went_through() {
+    let r = simulate("CalledThroughPackage.TwiceThroughGas");
+    close(r.last("y"), 2.0 * 287.0, "Gas.twice(1) = 2 Gas.scaled(1)");
+}
+
+#[test]
+fn a_callee_reached_through_two_packages_with_different_constants_is_refused() {
+    // `twice` is one flat function for both packages, and its callee `scaled` is found by
+    // its full name at run time: one of Gas's or Other's R would be read by both calls.
+    let err = run::try_run(
+        "tests/media/CalledThroughPackage.mo",
+        Some("CalledThroughPackage.TwiceThroughTwo"),
+        &run::stop_at(1.0),
+    )
+    .err()
+    .expect("refused");
+    assert!(
+        err.contains("E0405") && err.contains("two packages"),
+        "{err}"
+    );
+}

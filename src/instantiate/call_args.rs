@@ -130,7 +130,15 @@ impl<'a> Instantiator<'a> {
                 format!("{full}#{k}")
             };
             match functions.iter().find(|f| f.name == candidate) {
-                Some(f) if f.definition == definition => return candidate,
+                Some(f) if f.definition == definition => {
+                    // The same text reached through another package may call other
+                    // callees (their constants): `add_callees` refuses a second version.
+                    let key = (candidate.clone(), self.call_package.get());
+                    if self.callees_checked.insert(key) {
+                        self.add_callees(class, &definition);
+                    }
+                    return candidate;
+                }
                 Some(_) => continue,
                 None => {
                     let callees = definition.clone();

@@ -32,13 +32,18 @@ impl<'a> Instantiator<'a> {
                     continue;
                 };
                 let full = self.library.full_name(callee);
-                if added >= MAX_CALLEES || self.flat.model.functions.iter().any(|f| f.name == full)
-                {
+                if added >= MAX_CALLEES {
                     continue;
                 }
                 let Some(def) = self.callable_definition(callee) else {
                     continue;
                 };
+                if let Some(known) = self.flat.model.functions.iter().find(|f| f.name == full) {
+                    if known.definition != def {
+                        self.called_in_two_packages(&full, name.span);
+                    }
+                    continue;
+                }
                 pending.push((callee, called_names(&def)));
                 self.flat.model.functions.push(FlatFunction {
                     name: full,
@@ -48,6 +53,20 @@ impl<'a> Instantiator<'a> {
                 added += 1;
             }
         }
+    }
+
+    /// A callee added once by its full name reads one package's constants: called again
+    /// from a function reached through another package that inherits it (`Other.twice`
+    /// calling `scaled` written in `Base`, after `Gas.twice` did; in the MSL, two media
+    /// whose functions call `PartialMedium.setState_pTX` with their own `reference_X`),
+    /// it would silently read the first package's. Refused until callees are named per
+    /// package.
+    fn called_in_two_packages(&mut self, full: &str, span: crate::syntax::ast::Span) {
+        let what = format!(
+            "`{full}` called from functions reached through two packages that give it \
+             different constants"
+        );
+        self.unsupported(&what, span);
     }
 
     /// A function's self-contained definition, or a record's (its constructor).

@@ -154,6 +154,9 @@ pub(crate) struct Instantiator<'a> {
     /// that `Water` inherits): the names its text takes from its package mean that
     /// package's members (`package_context`).
     pub(crate) call_package: std::cell::Cell<Option<ClassId>>,
+    /// The flat functions whose callees were checked in a package context
+    /// (`call_args::flat_function`): each pair once.
+    pub(crate) callees_checked: std::collections::BTreeSet<(String, Option<ClassId>)>,
 }
 
 impl<'a> Instantiator<'a> {
@@ -171,6 +174,7 @@ impl<'a> Instantiator<'a> {
             structural_values: Default::default(),
             structural_uses: Default::default(),
             call_package: Default::default(),
+            callees_checked: Default::default(),
         }
     }
 

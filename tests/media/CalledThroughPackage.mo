@@ -25,6 +25,12 @@ package CalledThroughPackage
     algorithm
       y := x * R;
     end scaled;
+    function twice "Calls scaled by a simple name: through Gas it is Gas.scaled"
+      input Real x;
+      output Real y;
+    algorithm
+      y := 2 * scaled(x);
+    end twice;
   end Base;
 
   package Gas
@@ -55,6 +61,15 @@ package CalledThroughPackage
     Real d = Medium.density(s);
     Real y = Medium.scaled(time);
   end Replaced;
+
+  model TwiceThroughGas "twice through one package: its callee reads that package's R"
+    Real y = Gas.twice(time);
+  end TwiceThroughGas;
+
+  model TwiceThroughTwo "twice through Gas and Other: refused (E0405), not one of them silently"
+    Real g = Gas.twice(time);
+    Real o = Other.twice(time);
+  end TwiceThroughTwo;
 
   model UsesReplaced
     Replaced gas(redeclare package Medium = Gas);
